@@ -1,0 +1,3 @@
+from tidyscene.cli import main
+
+main()

@@ -1,0 +1,69 @@
+"""The ``tidyscene`` command: a thin shell over the library.
+
+Each command group lives in its own module exposing ``register(app)``; this module only wires
+them together and turns library errors into one line on stderr and a documented exit code
+(2 bad input, 3 model unavailable, 4 unparseable model replies, 130 interrupted).
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import click
+import typer
+
+from tidyscene.errors import TidysceneError
+
+app = typer.Typer(
+    name="tidyscene",
+    help="Tidy a house from its 3D scene graph with a language model.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+# Command modules, in help order. Each defines ``register(app)``.
+COMMAND_MODULES = ("graph", "llm", "method", "prior", "bench", "viz")
+_registered = False
+
+
+def _register() -> None:
+    global _registered
+    if _registered:
+        return
+    for name in COMMAND_MODULES:
+        full = f"tidyscene.cli.{name}"
+        try:
+            mod = importlib.import_module(full)
+        except ModuleNotFoundError as e:  # a group not written yet; any other import error is loud
+            if e.name != full:
+                raise
+            continue
+        mod.register(app)
+    _registered = True
+
+
+def main(argv: list[str] | None = None) -> None:
+    _register()
+    try:
+        rv = app(args=argv, prog_name="tidyscene", standalone_mode=False)
+    except click.exceptions.UsageError as e:
+        e.show()
+        sys.exit(2)
+    except click.exceptions.Abort:
+        print("tidyscene: interrupted", file=sys.stderr)
+        sys.exit(130)
+    except KeyboardInterrupt:
+        print("tidyscene: interrupted; finished work is kept in the cache", file=sys.stderr)
+        sys.exit(130)
+    except TidysceneError as e:
+        print(f"tidyscene: error: {e}", file=sys.stderr)
+        sys.exit(e.exit_code)
+    except BrokenPipeError:
+        sys.exit(0)
+    sys.exit(rv if isinstance(rv, int) else 0)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

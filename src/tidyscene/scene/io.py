@@ -1,0 +1,195 @@
+"""Reading and writing scene-graph files, with errors that point at the broken field.
+
+Every problem in a file becomes one :class:`~tidyscene.errors.InputError` naming the file, a
+JSON path (``$.objects[3].box.extent[1]``) and what is wrong, so the CLI can print one line and
+exit 2. Files may be gzipped (``.json.gz``).
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import math
+import os
+import tempfile
+import zlib
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+
+from tidyscene.errors import InputError
+from tidyscene.scene.model import FORMAT, VERSION, SceneGraph
+
+
+def json_path(loc: tuple[Any, ...] | list[Any]) -> str:
+    """``('objects', 3, 'box')`` -> ``$.objects[3].box``."""
+    out = "$"
+    for part in loc:
+        out += f"[{part}]" if isinstance(part, int) else f".{part}"
+    return out
+
+
+def read_json(path: str | Path) -> Any:
+    """Parse a JSON or gzipped-JSON file, turning every low-level failure into an InputError."""
+    p = Path(path)
+    if not p.exists():
+        raise InputError("no such file", file=str(p))
+    if p.is_dir():
+        raise InputError("is a directory, expected a JSON file", file=str(p))
+    try:
+        raw = p.read_bytes()
+    except OSError as e:
+        raise InputError(f"cannot read: {e.strerror}", file=str(p)) from None
+    if raw[:2] == b"\x1f\x8b" or p.suffix == ".gz":
+        try:
+            raw = gzip.decompress(raw)
+        except (OSError, EOFError, zlib.error) as e:
+            raise InputError(f"not a valid gzip file ({e})", file=str(p)) from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InputError(f"not UTF-8 text (byte {e.start})", file=str(p)) from None
+    if not text.strip():
+        raise InputError("empty file", file=str(p))
+    try:
+        return json.loads(text, parse_constant=_reject_constant)
+    except _NonFinite as e:
+        raise InputError(f"{e} is not allowed in JSON", file=str(p)) from None
+    except json.JSONDecodeError as e:
+        what = "truncated JSON" if e.pos >= len(text.rstrip()) else "invalid JSON"
+        raise InputError(f"{what}: {e.msg} at line {e.lineno} column {e.colno}", file=str(p)) from None
+
+
+class _NonFinite(ValueError):
+    pass
+
+
+def _reject_constant(name: str) -> float:
+    raise _NonFinite(name)
+
+
+def validate_model(model: type[BaseModel], data: Any, file: str | None) -> Any:
+    """Validate ``data`` as ``model``; the first error becomes an InputError with its path."""
+    try:
+        return model.model_validate(data)
+    except ValidationError as e:
+        err = e.errors(include_url=False)[0]
+        msg = err["msg"]
+        if err["type"] == "missing":
+            msg = "required field is missing"
+        elif err["type"] == "extra_forbidden":
+            msg = "unknown field"
+        elif err["type"] == "literal_error":
+            msg = f"{msg} (got {err.get('input')!r})"
+        elif "input" in err and err["type"].endswith(("_type", "_parsing")):
+            msg = f"{msg} (got {type(err['input']).__name__} {err['input']!r:.40})"
+        msg = msg.removeprefix("Value error, ")
+        raise InputError(msg, file=file, path=json_path(err["loc"])) from None
+
+
+def scene_from_data(data: Any, file: str | None = None) -> SceneGraph:
+    """Check the envelope, validate fields, check cross-references, complete relations."""
+    if not isinstance(data, dict):
+        raise InputError(f"expected a JSON object, got {type(data).__name__}", file=file, path="$")
+    fmt = data.get("format")
+    if fmt != FORMAT:
+        raise InputError(f"'format' must be {FORMAT!r} (got {fmt!r})", file=file, path="$.format")
+    ver = data.get("version")
+    if ver != VERSION:
+        raise InputError(
+            f"unsupported schema version {ver!r}; this tidyscene reads version {VERSION}",
+            file=file,
+            path="$.version",
+        )
+    graph = validate_model(SceneGraph, data, file)
+    check_references(graph, file)
+    return complete_relations(graph)
+
+
+def check_references(g: SceneGraph, file: str | None = None) -> None:
+    """Ids are unique and every reference (room, relation end, area member) exists."""
+    rooms: dict[str, int] = {}
+    for i, r in enumerate(g.rooms):
+        if r.id in rooms:
+            raise InputError(f"duplicate room id {r.id!r} (first at $.rooms[{rooms[r.id]}])",
+                             file=file, path=f"$.rooms[{i}].id")
+        rooms[r.id] = i
+    ids: dict[str, int] = {}
+    for i, o in enumerate(g.objects):
+        if o.id in ids:
+            raise InputError(f"duplicate object id {o.id!r} (first at $.objects[{ids[o.id]}])",
+                             file=file, path=f"$.objects[{i}].id")
+        ids[o.id] = i
+        if o.room is not None and o.room not in rooms:
+            raise InputError(f"unknown room {o.room!r}", file=file, path=f"$.objects[{i}].room")
+    for i, rel in enumerate(g.relations):
+        for end in ("source", "target"):
+            oid = getattr(rel, end)
+            if oid not in ids:
+                raise InputError(f"relation to unknown object id {oid!r}",
+                                 file=file, path=f"$.relations[{i}].{end}")
+        if rel.source == rel.target:
+            raise InputError(f"relation from {rel.source!r} to itself",
+                             file=file, path=f"$.relations[{i}]")
+    area_ids: set[str] = set()
+    for i, a in enumerate(g.areas):
+        if a.id in area_ids:
+            raise InputError(f"duplicate area id {a.id!r}", file=file, path=f"$.areas[{i}].id")
+        area_ids.add(a.id)
+        if a.room not in rooms:
+            raise InputError(f"unknown room {a.room!r}", file=file, path=f"$.areas[{i}].room")
+        for j, m in enumerate(a.members):
+            if m not in ids:
+                raise InputError(f"area member is not an object id: {m!r}",
+                                 file=file, path=f"$.areas[{i}].members[{j}]")
+
+
+def complete_relations(g: SceneGraph) -> SceneGraph:
+    """Add the missing half of every on/support pair and of every near pair.
+
+    Files written by hand or by other tools often store one direction only; the pipeline's
+    sentences ("supports these", "supported by these") need both.
+    """
+    from tidyscene.scene.model import Relation
+
+    have = {(r.kind, r.source, r.target) for r in g.relations}
+    twin = {"on": "support", "support": "on", "near": "near"}
+    extra: list[Relation] = []
+    for r in g.relations:
+        if r.kind not in twin:
+            continue
+        key = (twin[r.kind], r.target, r.source)
+        if key not in have:
+            have.add(key)
+            extra.append(Relation(kind=twin[r.kind], source=r.target, target=r.source))
+    if not extra:
+        return g
+    return g.model_copy(update={"relations": [*g.relations, *extra]})
+
+
+def load_scene(path: str | Path) -> SceneGraph:
+    """Read a scene graph (or AEG) file; raises InputError naming file, field and problem."""
+    return scene_from_data(read_json(path), file=str(path))
+
+
+def dump_json(data: Any, path: str | Path) -> None:
+    """Write JSON atomically (temp file + rename) so a crash never leaves half a file."""
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(data, indent=1, ensure_ascii=False, allow_nan=False)
+    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            raw = text.encode("utf-8")
+            f.write(gzip.compress(raw) if p.suffix == ".gz" else raw)
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_scene(g: SceneGraph, path: str | Path) -> None:
+    dump_json(g.model_dump(mode="json", exclude_none=True), path)
+
+

@@ -1,0 +1,229 @@
+"""The scene graph: the one data model every stage reads and returns.
+
+A plain scene graph (rooms, objects, geometric relations, areas) and the affordance-enhanced
+graph (AEG) are the same type: enhancement only fills the optional fields (affordances, area
+names, room context, semantic relations, provenance). Keeping one type means every stage --
+import, enhance, detect, plan, apply, plot -- composes without adapters.
+
+Coordinates are metres, z up. A box is oriented by a yaw about z, which is all that household
+furniture and objects resting on it need.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+FORMAT = "tidyscene.scene"
+VERSION = 1
+
+RearrangementType = Literal["carriable", "receptacle", "other"]
+REARRANGEMENT_TYPES: tuple[str, ...] = ("carriable", "receptacle", "other")
+GeometricKind = Literal["near", "on", "support"]
+RelationKind = Literal["near", "on", "support", "semantic"]
+RELATION_KINDS: tuple[str, ...] = ("near", "on", "support", "semantic")
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_assignment=False)
+
+
+class Box(_Model):
+    """An oriented box: ``extent`` is the full size along the box's own x, y, z axes."""
+
+    center: tuple[float, float, float]
+    extent: tuple[float, float, float]
+    yaw: float = 0.0
+    source: str = Field(
+        "measured",
+        description="'measured', or 'estimated: <how>' when the extent is a guess (e.g. a "
+        "per-category prior because the data had positions only).",
+    )
+
+    @field_validator("center", "extent")
+    @classmethod
+    def _finite(cls, v: tuple[float, float, float]) -> tuple[float, float, float]:
+        for x in v:
+            if not math.isfinite(x):
+                raise ValueError(f"must be finite numbers (got {x})")
+        return v
+
+    @field_validator("extent")
+    @classmethod
+    def _non_negative(cls, v: tuple[float, float, float]) -> tuple[float, float, float]:
+        for x in v:
+            if x < 0:
+                raise ValueError(f"extents must be >= 0 (got {x})")
+        return v
+
+    @field_validator("yaw")
+    @classmethod
+    def _finite_yaw(cls, v: float) -> float:
+        if not math.isfinite(v):
+            raise ValueError(f"must be a finite number (got {v})")
+        return v
+
+    @property
+    def bottom(self) -> float:
+        return self.center[2] - self.extent[2] / 2
+
+    @property
+    def top(self) -> float:
+        return self.center[2] + self.extent[2] / 2
+
+
+class Affordance(_Model):
+    """What the language model said a node is for in *this* house.
+
+    Receptacles and "other" objects get all four local fields; carriables get ``geometry``
+    (geometry & functionality) and ``fine_category`` only. ``updated`` is the rewrite with the
+    room's global context and semantic edges (never for carriables).
+    """
+
+    geometry: str | None = None
+    relationship: str | None = None
+    usage: str | None = None
+    fine_category: str | None = None
+    updated: str | None = None
+
+    def text(self) -> str:
+        """The affordance as one paragraph, preferring the context-aware rewrite."""
+        if self.updated:
+            return self.updated
+        parts = [
+            ("Geometry", self.geometry),
+            ("Relationships", self.relationship),
+            ("Usage", self.usage),
+            ("Fine-grained category", self.fine_category),
+        ]
+        return " ".join(f"{k}: {v.strip()}" for k, v in parts if v)
+
+
+class Room(_Model):
+    id: str = Field(min_length=1)
+    category: str = Field(min_length=1, description="e.g. 'kitchen', 'living_room'")
+    context: str | None = Field(None, description="global context: the room's areas, in words")
+
+
+class SceneObject(_Model):
+    id: str = Field(min_length=1)
+    category: str = Field(min_length=1)
+    room: str | None = None
+    type: RearrangementType
+    box: Box | None = None
+    keyframe: str | None = Field(None, description="path of the image that shows it best")
+    attributes: dict[str, Any] = Field(default_factory=dict)
+    affordance: Affordance | None = None
+
+    @property
+    def name(self) -> str:
+        """A readable name for prompts: the category with spaces."""
+        return self.category.replace("_", " ")
+
+
+class Relation(_Model):
+    """A directed edge.
+
+    ``on``: source rests on (or inside) target. ``support``: source supports target -- the
+    other direction of the same contact; the loader completes missing halves so both are always
+    present. ``near``: stored in both directions. ``semantic``: a functional link the model
+    proposed, with its ``text``.
+    """
+
+    kind: RelationKind
+    source: str
+    target: str
+    text: str | None = None
+
+
+class Area(_Model):
+    id: str = Field(min_length=1)
+    room: str
+    members: list[str]
+    name: str | None = None
+    description: str | None = None
+    keyframe: str | None = None
+
+
+class Provenance(_Model):
+    """Where one model reply the pipeline used came from, so every answer can be traced."""
+
+    stage: str
+    subject: str | None = None
+    prompt_id: str
+    backend: str
+    model: str
+    cache_key: str
+    reply: str | None = None
+
+
+class SceneGraph(_Model):
+    format: Literal["tidyscene.scene"] = FORMAT
+    version: int = VERSION
+    name: str | None = None
+    source: dict[str, Any] = Field(default_factory=dict)
+    rooms: list[Room] = Field(default_factory=list)
+    objects: list[SceneObject] = Field(default_factory=list)
+    relations: list[Relation] = Field(default_factory=list)
+    areas: list[Area] = Field(default_factory=list)
+    provenance: list[Provenance] = Field(default_factory=list)
+    meta: dict[str, Any] = Field(default_factory=dict)
+
+    # ---- read-only views; stages build new graphs instead of mutating -------------------
+
+    # Views are rebuilt on each call (graphs hold hundreds of nodes); callers in loops keep
+    # the dict. A cache on the instance would go stale through ``model_copy(update=...)``.
+    def index(self) -> dict[str, SceneObject]:
+        return {o.id: o for o in self.objects}
+
+    def room_index(self) -> dict[str, Room]:
+        return {r.id: r for r in self.rooms}
+
+    def obj(self, oid: str) -> SceneObject:
+        for o in self.objects:
+            if o.id == oid:
+                return o
+        raise KeyError(oid)
+
+    def of_type(self, kind: str) -> list[SceneObject]:
+        return [o for o in self.objects if o.type == kind]
+
+    @property
+    def carriables(self) -> list[SceneObject]:
+        return self.of_type("carriable")
+
+    @property
+    def receptacles(self) -> list[SceneObject]:
+        return self.of_type("receptacle")
+
+    def targets(self, oid: str, kind: str) -> list[str]:
+        """Ids ``t`` with an edge ``oid -kind-> t``, in file order."""
+        return [r.target for r in self.relations if r.kind == kind and r.source == oid]
+
+    def support_of(self, oid: str) -> str | None:
+        """The object ``oid`` rests on (its current receptacle), if any."""
+        on = self.targets(oid, "on")
+        return on[0] if on else None
+
+    def area_of(self, oid: str) -> Area | None:
+        for a in self.areas:
+            if oid in a.members:
+                return a
+        return None
+
+    @property
+    def is_enhanced(self) -> bool:
+        return any(o.affordance is not None for o in self.objects)
+
+    def counts(self) -> dict[str, Any]:
+        """The summary ``graph check --json`` prints."""
+        return {
+            "rooms": len(self.rooms),
+            "objects": {t: len(self.of_type(t)) for t in REARRANGEMENT_TYPES},
+            "relations": {
+                k: sum(1 for r in self.relations if r.kind == k) for k in ("near", "on", "support")
+            },
+            "areas": len(self.areas),
+        }
