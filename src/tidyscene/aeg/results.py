@@ -1,0 +1,81 @@
+"""What detection and planning return: the plan file that ``plot``/``report``/``apply`` read.
+
+The plan embeds the AEG it was made from so that a plan file alone can be drawn, reported and
+traced back to every model reply (the AEG's ``provenance``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from tidyscene.scene.model import SceneGraph
+
+PLAN_FORMAT = "tidyscene.plan"
+PLAN_VERSION = 1
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class Misplacement(_Model):
+    """A carriable judged on its current receptacle; ``misplaced`` when score <= threshold."""
+
+    object: str
+    receptacle: str | None
+    score: float
+    misplaced: bool
+    analysis: str | None = None
+
+
+class Candidate(_Model):
+    receptacle: str
+    score: float
+
+
+class Move(_Model):
+    object: str
+    from_: str | None = Field(None, alias="from")
+    to: str
+    ranking: list[str] = Field(description="receptacle ids, best first, at most 8")
+    candidates: list[Candidate] = Field(default_factory=list, description="the top-k given to the decision")
+    scores: dict[str, float] = Field(default_factory=dict, description="placement score of every receptacle")
+    analysis: str | None = None
+
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+
+class Plan(_Model):
+    format: str = PLAN_FORMAT
+    version: int = PLAN_VERSION
+    aeg: SceneGraph
+    judgements: list[Misplacement] = Field(description="every carriable, ascending score")
+    moves: list[Move]
+    settings: dict[str, Any] = Field(default_factory=dict)
+    usage: dict[str, Any] = Field(default_factory=dict)
+
+    @property
+    def misplaced(self) -> list[Misplacement]:
+        return [j for j in self.judgements if j.misplaced]
+
+    def summary(self) -> dict[str, Any]:
+        """The ``tidy --json`` result."""
+        return {
+            "misplaced": [
+                {"object": m.object, "receptacle": m.receptacle, "score": m.score}
+                for m in self.misplaced
+            ],
+            "moves": [
+                {
+                    "object": m.object,
+                    "from": m.from_,
+                    "to": m.to,
+                    "ranking": m.ranking[:8],
+                    "analysis": m.analysis,
+                }
+                for m in self.moves
+            ],
+            "usage": self.usage,
+        }
