@@ -1,0 +1,82 @@
+"""The Housekeep annotations, splits and baseline tensors are read as their authors meant."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from tidyscene.bench.annotations import (
+    BASELINE_NAMES,
+    load_annotations,
+    load_baseline,
+    load_splits,
+    norm_name,
+)
+from tidyscene.errors import InputError
+
+
+@pytest.fixture(scope="module")
+def ann():
+    return load_annotations()
+
+
+def test_shape_and_vote_counts(ann):
+    assert len(ann.objects) == 269
+    assert len(ann.places) == 128
+    assert len(ann.rooms) == 17
+    assert ann.ranks.shape == (269, 128, 10)
+    # action_figure at bathroom|shelf: values [3,-1,3,-2,-1,3,2,2,0,0] -> 5 positive, 3 negative
+    i = ann.object_index["action_figure"]
+    j = ann.places.index("bathroom|shelf")
+    assert ann.positive_votes[i, j] == 5
+    assert ann.negative_votes[i, j] == 3
+    assert not ann.correct()[i, j]
+    assert ann.correct(5)[i, j]
+
+
+def test_receptacles_per_room_follow_place_list(ann):
+    per = ann.receptacles_per_room
+    assert sum(len(v) for v in per.values()) == 128
+    assert "counter" in per["kitchen"]
+    assert ann.place_index("Kitchen", "counter") == ann.places.index("kitchen|counter")
+    assert ann.place_index("kitchen", "piano") is None
+
+
+def test_splits_are_disjoint_and_cover_annotations(ann):
+    sp = load_splits()
+    tr, va, te = (set(sp.objects[k]) for k in ("train", "val", "test"))
+    assert (len(tr), len(va), len(te)) == (110, 27, 132)
+    assert not (tr & va) and not (tr & te) and not (va & te)
+    assert tr | va | te == set(ann.objects)
+
+
+@pytest.mark.parametrize("name", BASELINE_NAMES)
+def test_baselines_cover_every_annotated_place(ann, name):
+    bl = load_baseline(name)
+    s = bl.for_places(ann, list(ann.objects))
+    assert s.shape == (269, 128)
+    assert not np.isnan(s).any(), "a normalised name failed to match"
+
+
+def test_norm_name():
+    assert norm_name(" Coffee  table ") == "coffee_table"
+    assert norm_name("coffee_table") == "coffee_table"
+
+
+def test_bad_annotation_file_names_the_path(tmp_path):
+    good = json.loads(load_annotations.__defaults__[0].read_text())
+    obj = good["objects"][0]
+    place = good["room_receptacles"][0]
+    good["ranks"][obj][place] = [1, 2, 3]
+    f = tmp_path / "a.json"
+    f.write_text(json.dumps(good))
+    with pytest.raises(InputError) as e:
+        load_annotations(f)
+    assert str(f) in str(e.value) and obj in str(e.value) and "10 integers" in str(e.value)
+
+
+def test_missing_baseline_is_input_error(tmp_path):
+    with pytest.raises(InputError, match="no such baseline"):
+        load_baseline("nope", directory=tmp_path)
