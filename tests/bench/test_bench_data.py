@@ -39,7 +39,8 @@ def test_room_of_key():
 
 def test_episode_truth_matches_misplaced_count():
     f = [p for p in bundled_episode_files() if "Ihlen" in p.name][0]
-    eps = json.load(gzip.open(f))["episodes"]
+    with gzip.open(f) as fh:
+        eps = json.load(fh)["episodes"]
     for t in load_truths(f, [0, 1, 2]):
         assert len(t.misplaced_objects) == int(eps[t.episode]["misplaced_count"])
 
@@ -60,9 +61,21 @@ def test_relevance_from_votes():
 def test_bad_episode_file(tmp_path):
     f = tmp_path / "val__X.json.gz"
     with gzip.open(f, "wt") as fh:
-        json.dump({"episodes": [{"objs_keys": ["a"], "objs_cats": ["apple"], "recs_keys": ["r"],
-                                 "recs_cats": ["table"], "start_matrix": [[0, 1]],
-                                 "end_matrix": [[1]]}]}, fh)
+        json.dump(
+            {
+                "episodes": [
+                    {
+                        "objs_keys": ["a"],
+                        "objs_cats": ["apple"],
+                        "recs_keys": ["r"],
+                        "recs_cats": ["table"],
+                        "start_matrix": [[0, 1]],
+                        "end_matrix": [[1]],
+                    }
+                ]
+            },
+            fh,
+        )
     with pytest.raises(InputError) as e:
         load_truths(f)
     assert "$.episodes[0].start_matrix" in str(e.value)

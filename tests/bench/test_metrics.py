@@ -61,7 +61,11 @@ def test_misplacement_scores_hand_computed():
     assert s["precision"] == pytest.approx(0.6)
     assert s["f1"] == pytest.approx(2 * 0.6 * 0.75 / 1.35)
     assert misplacement_scores(Confusion(tn=5)) == {
-        "accuracy": 1.0, "recall": 0.0, "precision": 0.0, "f1": 0.0}
+        "accuracy": 1.0,
+        "recall": 0.0,
+        "precision": 0.0,
+        "f1": 0.0,
+    }
     assert (c + c).tp == 6
 
 

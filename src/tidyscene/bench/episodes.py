@@ -144,7 +144,9 @@ def episode_truth(ep: dict, *, scene: str, index: int, file: str = "") -> Episod
         start[ok] = on[0]
         correct[ok] = frozenset(rkeys[i] for i in range(len(rkeys)) if mats["end_matrix"][i][j])
     recs = tuple(
-        Receptacle(key=k, category=norm_name(c), room=room_of_key(k)[0], room_category=room_of_key(k)[1])
+        Receptacle(
+            key=k, category=norm_name(c), room=room_of_key(k)[0], room_category=room_of_key(k)[1]
+        )
         for k, c in zip(rkeys, rcats, strict=True)
     )
     return EpisodeTruth(

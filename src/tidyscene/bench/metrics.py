@@ -70,7 +70,9 @@ def ndcg_curve(
     return out
 
 
-def mean_ndcg(curves: Iterable[Mapping[int, float] | None], ks: Iterable[int] = KS) -> dict[str, float]:
+def mean_ndcg(
+    curves: Iterable[Mapping[int, float] | None], ks: Iterable[int] = KS
+) -> dict[str, float]:
     """Mean NDCG@k over objects (objects without relevant places skipped); keys are strings."""
     ks = tuple(ks)
     rows = [c for c in curves if c is not None]

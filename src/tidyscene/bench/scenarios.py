@@ -76,7 +76,9 @@ def load_scenarios(path: str | Path = TIDYBOT_SCENARIOS) -> list[Scenario]:
                 index=i,
                 room=str(s.get("room", "")),
                 receptacles=recs_t,
-                seen=tuple(_pairs(s.get("seen_placements"), file, f"{where}.seen_placements", recs_t)),
+                seen=tuple(
+                    _pairs(s.get("seen_placements"), file, f"{where}.seen_placements", recs_t)
+                ),
                 unseen=tuple(
                     _pairs(s.get("unseen_placements"), file, f"{where}.unseen_placements", recs_t)
                 ),
