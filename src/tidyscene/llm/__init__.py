@@ -1,0 +1,110 @@
+"""Model backends behind one protocol, the ``--llm`` spec parser, the reply cache and accounting.
+
+Entry point: :func:`resolve` turns a spec into a ready model, wrapped with the cache and the
+usage counters. Heavy libraries (llama_cpp, openai, sentence_transformers) are imported only
+when a backend that needs them is resolved.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from tidyscene.errors import InputError
+from tidyscene.llm.base import LanguageModel, Message, Reply, Scored, Usage
+from tidyscene.llm.spec import Spec, parse_spec, split_combination
+
+__all__ = [
+    "LanguageModel",
+    "Message",
+    "Reply",
+    "Scored",
+    "Spec",
+    "Usage",
+    "backend_of",
+    "next_token_logprobs",
+    "parse_spec",
+    "resolve",
+    "split_combination",
+]
+
+
+def backend_of(
+    spec: str | Spec,
+    *,
+    base_url: str | None = None,
+    api_key: str | None = None,
+    concurrency: int = 4,
+    timeout: float = 60.0,
+) -> LanguageModel:
+    """The bare backend for one spec, without cache or accounting."""
+    s = parse_spec(spec) if isinstance(spec, str) else spec
+    if s.kind == "embedded":
+        from tidyscene.llm.llamacpp import LlamaCppModel
+
+        return LlamaCppModel()
+    if s.kind == "llamacpp":
+        from tidyscene.llm.llamacpp import LlamaCppModel
+
+        return LlamaCppModel(s.arg)
+    if s.kind == "openai":
+        from tidyscene.llm.openai_compat import OpenAIModel
+
+        return OpenAIModel(
+            s.arg or "",
+            base_url=base_url,
+            api_key=api_key,
+            concurrency=concurrency,
+            timeout=timeout,
+        )
+    if s.kind == "embedding":
+        from tidyscene.llm.similarity import EmbeddingModel
+
+        return EmbeddingModel()
+    if s.kind == "random":
+        from tidyscene.llm.similarity import RandomModel
+
+        return RandomModel(int(s.arg or 0))
+    raise InputError(f"--llm {s}: resolved by the method layer, not by tidyscene.llm.resolve")
+
+
+def resolve(
+    spec: str = "embedded",
+    *,
+    base_url: str | None = None,
+    api_key: str | None = None,
+    concurrency: int = 4,
+    timeout: float = 60.0,
+    cache: bool | str | Path = True,
+    usage: Usage | None = None,
+):
+    """A ready model for ``spec``: the backend wrapped with the reply cache and accounting.
+
+    ``cache``: True = the default file (``paths.cache_dir()/replies.sqlite``), a path = that
+    file, False = no cache (accounting still counts). ``embedding`` and ``random`` are never
+    cached: computing them is cheaper than a database row. Pass one ``usage`` to several
+    resolves to count a whole command.
+    """
+    from tidyscene.llm.cache import CachedModel, ReplyCache
+
+    s = parse_spec(spec)
+    inner = backend_of(
+        s, base_url=base_url, api_key=api_key, concurrency=concurrency, timeout=timeout
+    )
+    store = None
+    if cache is not False and s.kind not in ("embedding", "random"):
+        store = ReplyCache(None if cache is True else Path(cache))
+    return CachedModel(inner, store, usage)
+
+
+def next_token_logprobs(
+    lm: LanguageModel, messages: list[Message], options: list[str]
+) -> dict[str, float]:
+    """Log-probability of each option as the reply's first token, for any model.
+
+    Uses the backend's one-decode helper where it has one, else ``score`` (same numbers for
+    single-token options, one candidate pass each).
+    """
+    fn = getattr(lm, "next_token_logprobs", None)
+    if fn is not None:
+        return fn(messages, options)
+    return dict(zip(options, lm.score(messages, options), strict=True))

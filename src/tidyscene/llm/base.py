@@ -18,7 +18,8 @@ from typing import Protocol, runtime_checkable
 class Message:
     role: str  # "system" | "user" | "assistant"
     content: str
-    images: tuple[str, ...] = ()  # file paths or data URLs; only sent where the backend takes images
+    # file paths or data URLs; only sent where the backend takes images
+    images: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -28,6 +29,23 @@ class Reply:
     model: str
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    seconds: float = 0.0
+    cached: bool = False
+    cache_key: str = ""
+
+
+@dataclass(frozen=True)
+class Scored:
+    """Scores of candidates for one prompt, with the accounting and provenance a Reply carries.
+
+    ``values`` are log-likelihoods for language-model backends, cosine similarities for
+    ``embedding`` and seeded draws for ``random``: higher is always better.
+    """
+
+    values: tuple[float, ...]
+    backend: str
+    model: str
+    prompt_tokens: int = 0
     seconds: float = 0.0
     cached: bool = False
     cache_key: str = ""
