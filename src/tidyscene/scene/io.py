@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import gzip
 import json
-import math
 import os
 import tempfile
 import zlib
@@ -58,7 +57,8 @@ def read_json(path: str | Path) -> Any:
         raise InputError(f"{e} is not allowed in JSON", file=str(p)) from None
     except json.JSONDecodeError as e:
         what = "truncated JSON" if e.pos >= len(text.rstrip()) else "invalid JSON"
-        raise InputError(f"{what}: {e.msg} at line {e.lineno} column {e.colno}", file=str(p)) from None
+        raise InputError(f"{what}: {e.msg} at line {e.lineno} column {e.colno}",
+                         file=str(p)) from None
 
 
 class _NonFinite(ValueError):
@@ -183,10 +183,17 @@ def dump_json(data: Any, path: str | Path) -> None:
         with os.fdopen(fd, "wb") as f:
             raw = text.encode("utf-8")
             f.write(gzip.compress(raw) if p.suffix == ".gz" else raw)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual permissions
         os.replace(tmp, p)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def save_scene(g: SceneGraph, path: str | Path) -> None:

@@ -1,0 +1,109 @@
+"""``tidyscene graph ...``: check scene-graph files and import them from other datasets."""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from pathlib import Path
+
+import typer
+
+from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+
+graph_app = typer.Typer(
+    help="Scene-graph files: validate, summarise, import from datasets.",
+    no_args_is_help=True,
+)
+
+
+class ImportKind(StrEnum):
+    housekeep = "housekeep"
+    tidybot = "tidybot"
+    conceptgraphs = "conceptgraphs"
+
+
+@graph_app.command("check")
+def check(
+    file: Path = typer.Argument(..., help="Scene graph (.json or .json.gz)."),
+    json_out: bool = JsonOpt,
+) -> None:
+    """Validate a scene-graph file and summarise what it holds."""
+    from tidyscene.scene.io import load_scene
+
+    g = load_scene(file)
+    counts = g.counts()
+    if json_out:
+        print_json(counts)
+        return
+    from rich.table import Table
+
+    t = Table(title=f"{file} ({g.name or 'unnamed'}): valid", title_justify="left")
+    t.add_column("what")
+    t.add_column("count", justify="right")
+    t.add_row("rooms", str(counts["rooms"]))
+    for k, v in counts["objects"].items():
+        t.add_row(f"objects: {k}", str(v))
+    for k, v in counts["relations"].items():
+        t.add_row(f"relations: {k}", str(v))
+    semantic = sum(1 for r in g.relations if r.kind == "semantic")
+    if semantic:
+        t.add_row("relations: semantic", str(semantic))
+    t.add_row("areas", str(counts["areas"]))
+    console.print(t)
+
+
+@graph_app.command("import")
+def import_(
+    kind: ImportKind = typer.Argument(..., help="Source format."),
+    src: Path = typer.Argument(..., help="Source file (episodes .json.gz, scenarios .yml, "
+                                         "ConceptGraphs .json)."),
+    out: Path = typer.Option(..., "-o", "--output", help="Scene graph to write (.json[.gz])."),
+    truth: Path | None = typer.Option(None, "--truth",
+                                      help="Also write the ground truth here (benchmarks)."),
+    episode: int | None = typer.Option(None, "--episode", help="housekeep: episode index."),
+    scenario: int | None = typer.Option(None, "--scenario",
+                                        help="tidybot: scenario index (0-based)."),
+    areas: bool = typer.Option(True, "--areas/--no-areas",
+                               help="Compute areas by spectral clustering."),
+    near: float = typer.Option(1.0, "--near", help="near when boxes are closer (metres)."),
+) -> None:
+    """Convert a dataset scene into a tidyscene scene graph."""
+    from tidyscene.errors import InputError
+    from tidyscene.scene.io import save_scene
+    from tidyscene.scene.truth import save_truth
+
+    t = None
+    if kind is ImportKind.housekeep:
+        if episode is None:
+            raise InputError("housekeep needs --episode N")
+        from tidyscene.scene.importers.housekeep import import_episode
+
+        g, t = import_episode(src, episode, near_threshold=near)
+    elif kind is ImportKind.tidybot:
+        if scenario is None:
+            raise InputError("tidybot needs --scenario N")
+        from tidyscene.scene.importers.tidybot import import_scenario
+
+        g, t = import_scenario(src, scenario, near_threshold=near)
+    else:
+        from tidyscene.scene.importers.conceptgraphs import import_file
+
+        g = import_file(src, near_threshold=near)
+    if truth is not None and t is None:
+        raise InputError(f"{kind.value} files carry no ground truth; drop --truth")
+    if areas:
+        from tidyscene.scene.hierarchy import build_areas
+
+        g = build_areas(g)
+    save_scene(g, out)
+    if truth is not None and t is not None:
+        save_truth(t, truth)
+    c = g.counts()
+    err_console.print(
+        f"wrote {out}: {c['rooms']} rooms, {sum(c['objects'].values())} objects "
+        f"({c['objects']['carriable']} carriable), {len(g.relations)} relations, "
+        f"{c['areas']} areas" + (f"; truth -> {truth}" if truth else "")
+    )
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(graph_app, name="graph")

@@ -1,0 +1,136 @@
+"""Category -> rearrangement type (carriable / receptacle / other).
+
+The method treats the three classes differently (carriables are moved, receptacles receive them,
+"other" objects are context only), so every importer and perception run needs the same answer
+for the same category. The answer comes from, in order:
+
+1. the user's override file (YAML mapping ``category: type``), if given;
+2. :data:`OTHER_CATEGORIES` -- fixtures and decorations that neither move nor hold things
+   (doors, windows, mirrors, pictures, plants, lamps, ...);
+3. Housekeep's annotated receptacle categories (``annotations.json`` ``room_receptacles``) and
+   the OVMM receptacle list -> receptacle;
+4. the OVMM object list and Housekeep's annotated objects -> carriable;
+5. for a category none of these knows, its **head noun** (the last word: ``coffee_table`` ->
+   ``table``, ``table_lamp`` -> ``lamp``) against :data:`FURNITURE_WORDS` (-> receptacle) and
+   :data:`OTHER_WORDS` (-> other), then any other word against :data:`FURNITURE_WORDS`
+   (``bottom_cabinet_no_top`` -> receptacle); anything else is assumed carriable, since a
+   household scene is mostly small things and a wrongly carriable fixture costs one bad
+   suggestion while a wrongly fixed carriable is never tidied.
+
+Names are normalised (case, spaces, hyphens -> underscores) so ``Coffee Table``,
+``coffee-table`` and ``coffee_table`` agree.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Mapping
+from functools import lru_cache
+from pathlib import Path
+
+import yaml
+
+from tidyscene import paths
+from tidyscene.errors import InputError
+from tidyscene.scene.model import REARRANGEMENT_TYPES
+
+OTHER_CATEGORIES = frozenset({
+    "door", "window", "mirror", "picture", "painting", "poster", "plant", "floor_lamp",
+    "lamp", "range_hood", "heater", "radiator", "curtain", "blinds", "wall_mounted_tv",
+    "standing_tv", "monitor", "television", "tv", "guitar", "ceiling_fan", "fan",
+    "fireplace", "light", "chandelier", "switch", "outlet", "vent", "wall", "floor",
+    "ceiling", "stairs", "railing", "column", "pillar", "towel_rack",
+})
+
+FURNITURE_WORDS = frozenset({
+    "table", "desk", "counter", "countertop", "cabinet", "cupboard", "shelf", "shelves",
+    "bookshelf", "bookcase", "rack", "bed", "sofa", "couch", "chair", "stool", "bench",
+    "ottoman", "drawer", "drawers", "dresser", "nightstand", "wardrobe", "closet", "chest",
+    "trunk", "sink", "bathtub", "tub", "toilet", "fridge", "refrigerator", "freezer", "oven",
+    "stove", "cooktop", "microwave", "dishwasher", "washer", "dryer", "cart", "stand", "hamper",
+    "basket", "bin", "trash_can", "carpet", "rug", "mat", "sideboard", "console", "island",
+    "shower", "vanity", "pantry", "crib", "treadmill",
+})
+
+OTHER_WORDS = frozenset({
+    "door", "window", "mirror", "picture", "painting", "poster", "frame", "plant", "lamp",
+    "curtain", "blinds", "radiator", "heater", "vent", "switch", "outlet", "light", "fan",
+    "wall", "floor", "ceiling", "stairs", "tv", "television", "monitor",
+})
+
+
+def normalise(category: str) -> str:
+    """``'Coffee Table'`` / ``'coffee-table'`` -> ``'coffee_table'``."""
+    s = re.sub(r"[\s\-]+", "_", category.strip().lower())
+    return re.sub(r"_+", "_", s).strip("_")
+
+
+@lru_cache(maxsize=1)
+def _ovmm() -> tuple[frozenset[str], frozenset[str]]:
+    data = json.loads(paths.OVMM_CAT_MAP.read_text())
+    objs = frozenset(normalise(k) for k in data["obj_category_to_obj_category_id"])
+    recs = frozenset(normalise(k) for k in data["recep_category_to_recep_category_id"])
+    return objs, recs
+
+
+@lru_cache(maxsize=1)
+def _housekeep() -> tuple[frozenset[str], frozenset[str]]:
+    f = paths.HOUSEKEEP_DIR / "annotations.json"
+    if not f.exists():
+        return frozenset(), frozenset()
+    data = json.loads(f.read_text())
+    objs = frozenset(normalise(o) for o in data.get("objects", []))
+    recs = frozenset(normalise(rr.split("|", 1)[-1]) for rr in data.get("room_receptacles", []))
+    return objs, recs
+
+
+def load_overrides(path: str | Path) -> dict[str, str]:
+    """Read a YAML mapping ``category: carriable|receptacle|other``."""
+    p = Path(path)
+    if not p.exists():
+        raise InputError("no such file", file=str(p))
+    try:
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except yaml.YAMLError as e:
+        raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=str(p)) from None
+    except UnicodeDecodeError:
+        raise InputError("not UTF-8 text", file=str(p)) from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise InputError(f"expected a mapping category: type, got {type(data).__name__}",
+                         file=str(p), path="$")
+    out: dict[str, str] = {}
+    for k, v in data.items():
+        if v not in REARRANGEMENT_TYPES:
+            raise InputError(f"type must be one of {', '.join(REARRANGEMENT_TYPES)} (got {v!r})",
+                             file=str(p), path=f"$.{k}")
+        out[normalise(str(k))] = v
+    return out
+
+
+def rearrangement_type(category: str, overrides: Mapping[str, str] | None = None) -> str:
+    """The rearrangement type of ``category``; see the module docstring for the rule order."""
+    c = normalise(category)
+    if overrides:
+        norm = {normalise(k): v for k, v in overrides.items()}
+        if c in norm:
+            return norm[c]
+    if c in OTHER_CATEGORIES:
+        return "other"
+    hk_objs, hk_recs = _housekeep()
+    ov_objs, ov_recs = _ovmm()
+    if c in hk_recs or c in ov_recs:
+        return "receptacle"
+    if c in ov_objs or c in hk_objs:
+        return "carriable"
+    words = c.split("_")
+    head = words[-1]
+    if c in FURNITURE_WORDS or head in FURNITURE_WORDS:
+        return "receptacle"
+    if c in OTHER_WORDS or head in OTHER_WORDS:
+        return "other"
+    if any(w in FURNITURE_WORDS for w in words):  # 'bottom_cabinet_no_top'
+        return "receptacle"
+    return "carriable"
