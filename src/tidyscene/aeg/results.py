@@ -40,8 +40,12 @@ class Move(_Model):
     from_: str | None = Field(None, alias="from")
     to: str
     ranking: list[str] = Field(description="receptacle ids, best first, at most 8")
-    candidates: list[Candidate] = Field(default_factory=list, description="the top-k given to the decision")
-    scores: dict[str, float] = Field(default_factory=dict, description="placement score of every receptacle")
+    candidates: list[Candidate] = Field(
+        default_factory=list, description="the top-k given to the decision"
+    )
+    scores: dict[str, float] = Field(
+        default_factory=dict, description="placement score of every receptacle"
+    )
     analysis: str | None = None
 
     model_config = ConfigDict(extra="forbid", populate_by_name=True)

@@ -1,0 +1,40 @@
+"""Misplacement detection: every carriable judged on the receptacle it rests on.
+
+One batch of requests (detection wording) goes to the judge, so a language-model judge can
+batch or reuse prefixes as it likes. Misplaced means score <= threshold (the method's 50);
+the result is in ascending score order because planning handles the worst-placed first.
+"""
+
+from __future__ import annotations
+
+from tidyscene.aeg.judging import Judge
+from tidyscene.aeg.requests import Context
+from tidyscene.aeg.results import Misplacement
+from tidyscene.scene.model import SceneGraph
+
+THRESHOLD = 50.0
+
+
+def detect(
+    aeg: SceneGraph, judge: Judge, threshold: float = THRESHOLD, *, task: str = "tidy the house"
+) -> list[Misplacement]:
+    ctx = Context(aeg, task)
+    carriables = aeg.carriables
+    reqs = []
+    for c in carriables:
+        sup = aeg.support_of(c.id)
+        place = ctx.index.get(sup) if sup else None
+        reqs.append(ctx.request("detect", c, place))
+    judged = judge.rate(reqs)
+    out = [
+        Misplacement(
+            object=c.id,
+            receptacle=aeg.support_of(c.id),
+            score=round(j.score, 2),
+            misplaced=j.score <= threshold,
+            analysis=j.analysis,
+        )
+        for c, j in zip(carriables, judged, strict=True)
+    ]
+    # ascending score; ties by id so the order never depends on file order
+    return sorted(out, key=lambda m: (m.score, m.object))

@@ -1,0 +1,257 @@
+"""The affordance-enhanced graph (AEG): what a language model says each node is for.
+
+The stages follow the method (Li, Yu, She et al. 2024): a local analysis of every node from
+its templated neighbourhood sentence (and key frame where the backend sees images); an analysis
+of every area from the objects it holds, whose results form each room's global context;
+semantic edges from every receptacle / "other" object to the related objects of its room;
+and a rewrite of those objects' affordances with the global context and the new edges.
+Carriables get the local analysis only: they move, so their surroundings say nothing about them.
+
+The ``context`` ablation switches parts off: ``vanilla`` (no model analysis; judges read the
+templated sentences), ``visual`` (key frame only), ``textual`` (sentence only),
+``visual+textual`` (both, local only) and ``full`` (both + global context + semantic edges +
+update). A backend that cannot generate (``embedding``, ``random``, ``prior``) gets template
+affordances, and ``meta["aeg"]`` says so, so nobody mistakes them for model analysis.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from tidyscene.aeg import replies
+from tidyscene.llm.base import LanguageModel
+from tidyscene.prompts import templates
+from tidyscene.scene.model import Affordance, Area, Provenance, Relation, Room, SceneGraph
+
+CONTEXTS = ("vanilla", "visual", "textual", "visual+textual", "full")
+MAX_RELATED = 5
+IMAGE_NOTE = "The attached image shows it."
+
+
+def _images(lm: LanguageModel, keyframe: str | None, use: bool) -> tuple[str, ...]:
+    if use and keyframe and getattr(lm, "supports_images", False) and Path(keyframe).exists():
+        return (keyframe,)
+    return ()
+
+
+def _with_areas(g: SceneGraph) -> SceneGraph:
+    """The graph with its object -> area -> room hierarchy, built if the file had none."""
+    if g.areas:
+        return g
+    from tidyscene.scene.hierarchy import build_areas
+
+    built = build_areas(g)
+    if isinstance(built, SceneGraph):
+        return built
+    return g.model_copy(update={"areas": list(built)})
+
+
+def enhance(
+    g: SceneGraph,
+    lm: LanguageModel,
+    *,
+    context: str = "full",
+    progress: bool = True,
+    max_related: int = MAX_RELATED,
+) -> SceneGraph:
+    """The AEG of ``g``: the same graph plus affordances, areas, semantic edges, provenance."""
+    if context not in CONTEXTS:
+        raise ValueError(f"context must be one of {CONTEXTS}, got {context!r}")
+    from tidyscene.scene.text import node_sentence
+
+    g = g.model_copy(deep=True)
+    if context == "full":
+        g = _with_areas(g)
+    meta: dict[str, Any] = {"context": context, "backend": lm.backend, "model": lm.model}
+    sentences = {o.id: node_sentence(g, o.id) for o in g.objects}
+
+    if context == "vanilla":
+        meta["affordances"] = "none (vanilla: judges read the templated sentences)"
+        g.meta["aeg"] = meta
+        return g
+    if not lm.can_generate:
+        for o in g.objects:
+            o.affordance = Affordance(geometry=sentences[o.id], fine_category=o.name)
+        meta["affordances"] = f"templates only ({lm.backend} cannot generate text)"
+        g.meta["aeg"] = meta
+        return g
+
+    provenance: list[Provenance] = list(g.provenance)
+
+    def record(stage: str, subject: str | None, pid: str, reply) -> None:
+        provenance.append(Provenance(**replies.provenance_of(stage, subject, pid, reply)))
+
+    # -- local analysis ---------------------------------------------------------------------
+    use_text = context != "visual"
+    use_image = context in ("visual", "visual+textual", "full")
+    if use_image and not getattr(lm, "supports_images", False):
+        meta["images"] = f"not used: the {lm.backend} backend takes no images"
+    prompts = []
+    for o in g.objects:
+        imgs = _images(lm, o.keyframe, use_image)
+        # visual-only: the picture (if any) and the category, not the scene-graph sentence
+        sentence = sentences[o.id] if use_text else f"A {o.name}."
+        name = "local_carriable" if o.type == "carriable" else "local_receptacle"
+        pid, msgs = templates.render(
+            name, images=imgs, sentence=sentence, name=o.name, image_note=IMAGE_NOTE if imgs else ""
+        )
+        prompts.append((o, pid, msgs))
+    n_fields = {"carriable": 2}
+    answers = replies.ask_many(
+        lm,
+        [m for _, _, m in prompts],
+        None,  # set per prompt below
+        [pid for _, pid, _ in prompts],
+        max_tokens=160,
+        desc="enhance: local",
+        progress=progress,
+        parsers=[
+            (lambda t, n=n_fields.get(o.type, 4): replies.parse_fields(t, n)) for o, _, _ in prompts
+        ],
+    )
+    for (o, pid, _), (fields, reply) in zip(prompts, answers, strict=True):
+        if o.type == "carriable":
+            o.affordance = Affordance(geometry=fields[0], fine_category=fields[1])
+        else:
+            o.affordance = Affordance(
+                geometry=fields[0], relationship=fields[1], usage=fields[2], fine_category=fields[3]
+            )
+        record("enhance.local", o.id, pid, reply)
+
+    if context != "full":
+        meta["affordances"] = "local analysis"
+        g.meta["aeg"] = meta
+        g.provenance = provenance
+        return g
+
+    # -- areas and the rooms' global context ------------------------------------------------
+    index = g.index()
+    area_prompts = []
+    for a in g.areas:
+        members = [index[m] for m in a.members if m in index]
+        lines = [
+            f"- {m.name}"
+            + (
+                f" ({m.affordance.fine_category})"
+                if m.affordance and m.affordance.fine_category
+                else ""
+            )
+            for m in members
+        ]
+        room = g.room_index().get(a.room)
+        imgs = _images(lm, a.keyframe, use_image)
+        pid, msgs = templates.render(
+            "area",
+            images=imgs,
+            room=(room.category if room else a.room).replace("_", " "),
+            members="\n".join(lines) or "- (nothing)",
+            image_note=IMAGE_NOTE if imgs else "",
+        )
+        area_prompts.append((a, pid, msgs))
+    answers = replies.ask_many(
+        lm,
+        [m for _, _, m in area_prompts],
+        lambda t: replies.parse_fields(t, 2),
+        [pid for _, pid, _ in area_prompts],
+        max_tokens=80,
+        desc="enhance: areas",
+        progress=progress,
+    )
+    areas: list[Area] = []
+    for (a, pid, _), ((name, desc), reply) in zip(area_prompts, answers, strict=True):
+        areas.append(a.model_copy(update={"name": name[:80], "description": desc[:300]}))
+        record("enhance.area", a.id, pid, reply)
+    g.areas = areas
+    rooms: list[Room] = []
+    for r in g.rooms:
+        mine = [a for a in areas if a.room == r.id]
+        ctx = "\n".join(f"- {a.name}: {a.description}" for a in mine) or None
+        rooms.append(r.model_copy(update={"context": ctx}))
+    g.rooms = rooms
+
+    # -- semantic edges ---------------------------------------------------------------------
+    by_room: dict[str | None, list] = {}
+    for o in g.objects:
+        by_room.setdefault(o.room, []).append(o)
+    hosts = [o for o in g.objects if o.type != "carriable"]
+    edge_prompts = []
+    for o in hosts:
+        others = [x for x in by_room.get(o.room, []) if x.id != o.id]
+        room = g.room_index().get(o.room) if o.room else None
+        pid, msgs = templates.render(
+            "semantic_edges",
+            room=(room.category if room else "house").replace("_", " "),
+            objects="\n".join(f"{x.id}: {x.name}" for x in others) or "(no other objects)",
+            subject_id=o.id,
+            name=o.name,
+            affordance=o.affordance.text() if o.affordance else sentences[o.id],
+            max_related=max_related,
+        )
+        edge_prompts.append((o, others, pid, msgs))
+    dropped_total = 0
+    kept_total = 0
+
+    def edge_parser(others):
+        ids = [x.id for x in others]
+        labels = {x.id: x.name for x in others}
+        return lambda t: replies.parse_related(t, ids, labels)
+
+    answers = replies.ask_many(
+        lm,
+        [m for *_, m in edge_prompts],
+        None,
+        [pid for _, _, pid, _ in edge_prompts],
+        max_tokens=160,
+        desc="enhance: semantic edges",
+        progress=progress,
+        parsers=[edge_parser(others) for _, others, _, _ in edge_prompts],
+    )
+    related: dict[str, list[tuple[str, str]]] = {}
+    relations = [r for r in g.relations if r.kind != "semantic"]
+    for (o, _, pid, _), ((found, dropped), reply) in zip(edge_prompts, answers, strict=True):
+        found = found[:max_related]
+        related[o.id] = found
+        dropped_total += dropped
+        kept_total += len(found)
+        relations.extend(
+            Relation(kind="semantic", source=o.id, target=t, text=txt) for t, txt in found
+        )
+        record("enhance.semantic", o.id, pid, reply)
+    g.relations = relations
+    meta["semantic_edges"] = {"kept": kept_total, "dropped_unknown_objects": dropped_total}
+
+    # -- affordance update with global context + edges (not carriables) --------------------
+    index = g.index()
+    room_ctx = {r.id: r.context for r in g.rooms}
+    upd_prompts = []
+    for o in hosts:
+        room = g.room_index().get(o.room) if o.room else None
+        rel_lines = [f"- {index[t].name} ({t}): {txt}" for t, txt in related.get(o.id, [])]
+        pid, msgs = templates.render(
+            "affordance_update",
+            room=(room.category if room else "house").replace("_", " "),
+            context=room_ctx.get(o.room) or "- (no areas)",
+            name=o.name,
+            subject_id=o.id,
+            affordance=o.affordance.text() if o.affordance else sentences[o.id],
+            relations="\n".join(rel_lines) or "- (none)",
+        )
+        upd_prompts.append((o, pid, msgs))
+    answers = replies.ask_many(
+        lm,
+        [m for *_, m in upd_prompts],
+        replies.parse_paragraph,
+        [pid for _, pid, _ in upd_prompts],
+        max_tokens=120,
+        desc="enhance: update",
+        progress=progress,
+    )
+    for (o, pid, _), (text, reply) in zip(upd_prompts, answers, strict=True):
+        o.affordance = (o.affordance or Affordance()).model_copy(update={"updated": text})
+        record("enhance.update", o.id, pid, reply)
+
+    meta["affordances"] = "local analysis + global context + semantic edges"
+    g.meta["aeg"] = meta
+    g.provenance = provenance
+    return g

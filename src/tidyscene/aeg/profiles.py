@@ -1,0 +1,126 @@
+"""``--llm`` profiles: which language model writes, and which judge scores.
+
+Syntax (on top of :mod:`tidyscene.llm.spec`)::
+
+    SPEC            one backend does everything it can
+                      embedded | openai:MODEL | llamacpp:PATH.gguf -> the model writes the
+                      affordances, scores (LMJudge, --mode generate|likelihood) and decides;
+                      embedding | random[:SEED] -> no text model: template affordances, the
+                      similarity / random judge scores, the top-scored receptacle is chosen;
+                      prior[:PATH] -> the learned placement prior scores, no text model.
+    JUDGE+WRITER    two parts: the first scores (detection and retrieval), the second is
+                      the language model that writes the affordances and makes the decision
+                      among the top-k; e.g. prior+embedded, embedding+openai:gpt-4o-mini.
+
+Keeping the split here (not in the backends) lets any judge be paired with any writer without
+the pipeline knowing which it has.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from tidyscene.aeg.judging import Judge
+from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
+from tidyscene.errors import InputError, ModelUnavailable
+from tidyscene.llm.base import LanguageModel, Message, Reply
+
+JUDGE_ONLY = ("embedding", "random", "prior")
+
+
+class NoTextModel:
+    """The writer of a profile without a language model: it cannot generate or score."""
+
+    can_generate = False
+    supports_images = False
+    supports_scoring = False
+
+    def __init__(self, backend: str, model: str = "-"):
+        self.backend = backend
+        self.model = model
+
+    def generate(self, messages: list[Message], **_: Any) -> Reply:
+        raise ModelUnavailable(
+            f"--llm {self.backend} has no text model; add one, e.g. {self.backend}+embedded"
+        )
+
+    def score(self, messages: list[Message], candidates: list[str]) -> list[float]:
+        raise ModelUnavailable(f"--llm {self.backend} has no text model to score with")
+
+
+@dataclass
+class Profile:
+    spec: str
+    lm: LanguageModel  # the writer (affordances, decisions)
+    judge: Judge  # the scorer (detection, retrieval, heatmap)
+
+
+def make_judge(
+    spec: str,
+    lm: LanguageModel | None,
+    mode: str = "generate",
+    prompting: str = "calibrated",
+    *,
+    progress: bool = True,
+) -> Judge:
+    """The judge a single spec names; language-model specs use ``lm`` (already resolved)."""
+    from tidyscene.llm.spec import parse_spec
+
+    s = parse_spec(spec)
+    if s.kind == "embedding":
+        return EmbeddingJudge()
+    if s.kind == "random":
+        return RandomJudge(int(s.arg) if s.arg else 0)
+    if s.kind == "prior":
+        try:
+            from tidyscene.prior.judge import PriorJudge
+        except ModuleNotFoundError as e:
+            raise ModelUnavailable(
+                "the learned prior (tidyscene.prior.judge) is not available"
+            ) from e
+        return PriorJudge(s.arg) if s.arg else PriorJudge()
+    if lm is None:
+        raise ValueError(f"spec {spec!r} needs a language model")
+    return LMJudge(lm, mode=mode, prompting=prompting, progress=progress)
+
+
+def resolve_profile(
+    spec: str,
+    *,
+    mode: str = "generate",
+    prompting: str = "calibrated",
+    base_url: str | None = None,
+    concurrency: int = 4,
+    cache: bool = True,
+    usage: Any = None,
+    progress: bool = True,
+) -> Profile:
+    from tidyscene.llm import resolve
+    from tidyscene.llm.spec import split_combination
+
+    parts = split_combination(spec)
+    if len(parts) > 2:
+        raise InputError(f"--llm {spec!r}: at most two parts, JUDGE+WRITER")
+
+    def writer(part) -> LanguageModel:
+        if part.kind in ("prior",):
+            return NoTextModel(part.kind)
+        return resolve(
+            str(part), base_url=base_url, concurrency=concurrency, cache=cache, usage=usage
+        )
+
+    if len(parts) == 1:
+        lm = writer(parts[0])
+        judge = make_judge(str(parts[0]), lm, mode, prompting, progress=progress)
+        return Profile(spec, lm, judge)
+    jpart, wpart = parts
+    if wpart.kind in JUDGE_ONLY:
+        raise InputError(
+            f"--llm {spec!r}: the part after '+' must be a language model "
+            f"(embedded, openai:MODEL, llamacpp:PATH), not {wpart.kind}"
+        )
+    lm = writer(wpart)
+    jlm = None if jpart.kind in JUDGE_ONLY else writer(jpart)
+    judge = make_judge(str(jpart), jlm, mode, prompting, progress=progress)
+    return Profile(spec, lm, judge)

@@ -1,0 +1,87 @@
+"""Turning an AEG into judge requests: what each judge is told about a subject and a place.
+
+Language-model judges read the affordance paragraphs when the graph has them (the point of the
+AEG) and the templated neighbourhood sentence otherwise (the ``vanilla`` ablation). Structured
+fields (categories, room, what the place holds, its area) are always filled for judges that
+look things up or embed short phrases.
+"""
+
+from __future__ import annotations
+
+from tidyscene.aeg.judging import JudgeRequest, Wording
+from tidyscene.scene.model import SceneGraph, SceneObject
+
+FLOOR = "floor"
+
+
+class Context:
+    """Per-graph lookups the request builders need, computed once per stage."""
+
+    def __init__(self, g: SceneGraph, task: str = "tidy the house"):
+        from tidyscene.scene.text import node_sentence
+
+        self.g = g
+        self.task = task
+        self.index = g.index()
+        self.rooms = g.room_index()
+        self._sentence = node_sentence
+        self._texts: dict[str, str] = {}
+        self.holds: dict[str, list[str]] = {}
+        for r in g.relations:
+            if (
+                r.kind == "on"
+                and r.source in self.index
+                and self.index[r.source].type == "carriable"
+            ):
+                self.holds.setdefault(r.target, []).append(r.source)
+        self.area_name = {m: a.name for a in g.areas if a.name for m in a.members}
+
+    def room_category(self, o: SceneObject) -> str:
+        room = self.rooms.get(o.room) if o.room else None
+        return room.category if room else (o.room or "house")
+
+    def text(self, oid: str) -> str:
+        if oid not in self._texts:
+            o = self.index[oid]
+            if o.affordance is not None and o.affordance.text():
+                self._texts[oid] = o.affordance.text()
+            else:
+                self._texts[oid] = self._sentence(self.g, oid)
+        return self._texts[oid]
+
+    def request(
+        self, wording: Wording, subject: SceneObject, place: SceneObject | None
+    ) -> JudgeRequest:
+        """A (carriable, receptacle) question; ``place=None`` is the floor of its room."""
+        holds = ()
+        if place is not None:
+            holds = tuple(
+                self.index[h].category for h in self.holds.get(place.id, []) if h != subject.id
+            )
+        return JudgeRequest(
+            wording=wording,
+            subject_id=subject.id,
+            subject_category=subject.category,
+            subject_text=self.text(subject.id),
+            place_id=place.id if place is not None else "",
+            place_category=place.category if place is not None else FLOOR,
+            room_category=self.room_category(place if place is not None else subject),
+            place_text=self.text(place.id) if place is not None else "",
+            place_holds=holds,
+            area_name=self.area_name.get(place.id) if place is not None else None,
+            task=self.task,
+        )
+
+    def activity_request(self, activity: str, obj: SceneObject) -> JudgeRequest:
+        return JudgeRequest(
+            wording="activity",
+            subject_id=activity,
+            subject_category=activity,
+            subject_text=activity,
+            place_id=obj.id,
+            place_category=obj.category,
+            room_category=self.room_category(obj),
+            place_text=self.text(obj.id),
+            area_name=self.area_name.get(obj.id),
+            task=activity,
+        )

@@ -1,0 +1,282 @@
+"""Judges: the scorers behind detection, planning and the activity heatmap.
+
+Every judge rates :class:`~tidyscene.aeg.judging.JudgeRequest` s on the method's 0-100 scale.
+
+* :class:`LMJudge` asks a language model. ``generate`` is the paper's way: the model writes a
+  score and a short analysis, which are parsed. ``likelihood`` reads the model's probabilities
+  over the score values ``0/100 .. 100/100`` and takes the expected score: no text is generated
+  and the prompt is laid out so the shared prefix (task, calibration, subject) comes first and
+  the place last, which lets in-process backends keep the prefix in their KV cache across the
+  receptacles of one carriable.
+* :class:`EmbeddingJudge` is the paper's similarity retrieval: cosine of MiniLM embeddings of
+  the subject and place phrases, mapped linearly to 0-100.
+* :class:`RandomJudge` is the paper's random baseline, seeded per (subject, place) so the same
+  question always gets the same draw whatever the batch order.
+
+Prompting ablations (the paper's study of the scorer prompt): ``calibrated`` (the calibration
+points), ``uncalibrated`` (the bare 0-100 question), ``fixed-example`` (calibration plus one fixed
+worked example), ``random-example`` (one drawn per subject) and ``self-example`` (the model first
+writes its own worked example for the wording, once per judge, then judges with it).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import random
+from collections.abc import Sequence
+from typing import Any
+
+from tidyscene.aeg.judging import Judgement, JudgeRequest
+from tidyscene.aeg.progress import track
+from tidyscene.errors import ModelUnavailable
+from tidyscene.llm.base import LanguageModel, Message
+from tidyscene.prompts import templates
+
+MODES = ("generate", "likelihood")
+PROMPTINGS = ("calibrated", "fixed-example", "random-example", "self-example", "uncalibrated")
+#: Score values whose probabilities the likelihood mode reads. Written "N/100" so that no
+#: candidate is a prefix of another ("10" vs "100"), which would bias the expectation.
+SCORE_VALUES = tuple(range(0, 101, 10))
+SCORE_CANDIDATES = tuple(f"{v}/100" for v in SCORE_VALUES)
+
+
+def _name(cat: str) -> str:
+    return cat.replace("_", " ").strip()
+
+
+def _seed_of(*parts: object) -> int:
+    h = hashlib.sha256("|".join(str(p) for p in parts).encode("utf-8")).digest()
+    return int.from_bytes(h[:8], "big")
+
+
+def judge_messages(
+    req: JudgeRequest, mode: str = "generate", prompting: str = "calibrated", example: str = ""
+) -> tuple[str, list[Message]]:
+    """The scorer prompt for one request: ``(prompt_id, messages)``."""
+    p = templates.parts()
+    w = req.wording
+    calibration = (p["uncalibrated"] if prompting == "uncalibrated" else p["calibration"])[w]
+    subject_text = req.subject_text if req.subject_text and w != "activity" else ""
+    holds = ""
+    if req.place_holds:
+        holds = " It holds: " + ", ".join(_name(c) for c in req.place_holds) + "."
+    area = f" It is in the {req.area_name}." if req.area_name else ""
+    fields = {
+        "subject_name": _name(req.subject_category),
+        "subject_text": subject_text,
+        "place_name": _name(req.place_category),
+        "room": _name(req.room_category),
+        "place_text": (req.place_text or "") + area + holds,
+    }
+    pid, msgs = templates.render(
+        "judge",
+        task=req.task,
+        calibration=calibration,
+        example=example,
+        subject_block=templates.fill(p["subject"][w], **fields),
+        place_block=templates.fill(p["place"][w], **fields),
+        answer_format=p["answer"][mode],
+    )
+    variant = f"{mode}.{prompting}.{w}@{templates.parts_digest()}"
+    return f"{pid}/{variant}", msgs
+
+
+def _example_text(entry: dict[str, Any]) -> str:
+    return templates.fill(templates.parts()["example_format"], **entry)
+
+
+def expected_score(logliks: Sequence[float], values: Sequence[float] = SCORE_VALUES) -> float:
+    """Expected value under the softmax of the log-likelihoods (numerically stable)."""
+    m = max(logliks)
+    ws = [math.exp(x - m) for x in logliks]
+    z = sum(ws)
+    return float(sum(w * v for w, v in zip(ws, values, strict=True)) / z)
+
+
+class LMJudge:
+    """A language model as the scorer (paper-faithful ``generate`` or fast ``likelihood``)."""
+
+    def __init__(
+        self,
+        lm: LanguageModel,
+        mode: str = "generate",
+        prompting: str = "calibrated",
+        *,
+        seed: int = 0,
+        progress: bool = True,
+        desc: str = "scoring",
+    ):
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+        if prompting not in PROMPTINGS:
+            raise ValueError(f"prompting must be one of {PROMPTINGS}, got {prompting!r}")
+        if not lm.can_generate:
+            raise ModelUnavailable(
+                f"--llm {lm.backend} cannot write or score text; it is not a language-model judge"
+            )
+        if mode == "likelihood" and not getattr(lm, "supports_scoring", True):
+            raise ModelUnavailable(
+                f"--mode likelihood needs token log-probabilities, but the {lm.backend} backend "
+                f"({lm.model}) returns none; use --mode generate"
+            )
+        self.lm = lm
+        self.mode = mode
+        self.prompting = prompting
+        self.seed = seed
+        self.progress = progress
+        self.desc = desc
+        self.name = f"{lm.backend}/{mode}"
+        self._self_examples: dict[str, str] = {}
+
+    # -- prompts ---------------------------------------------------------------------------
+
+    def _example(self, req: JudgeRequest) -> str:
+        pool = templates.parts()["examples"][req.wording]
+        if self.prompting == "fixed-example":
+            return _example_text(pool[0])
+        if self.prompting == "random-example":
+            rng = random.Random(_seed_of(self.seed, req.wording, req.subject_id))
+            return _example_text(rng.choice(pool))
+        if self.prompting == "self-example":
+            return self._self_example(req.wording)
+        return ""
+
+    def _self_example(self, wording: str) -> str:
+        if wording not in self._self_examples:
+            from tidyscene.aeg import replies
+
+            p = templates.parts()
+            ask = (
+                "Write one worked example of the following rating task, about an object and a "
+                "place of your choice, in the form:\n"
+                f"{p['example_format']}\n\n{p['calibration'][wording]}"
+            )
+            msgs = [Message("user", ask)]
+            text = replies.generate_text(self.lm, msgs, max_tokens=60)
+            line = text.strip().splitlines()[0] if text.strip() else ""
+            self._self_examples[wording] = line or _example_text(p["examples"][wording][0])
+        return self._self_examples[wording]
+
+    def messages(self, req: JudgeRequest) -> tuple[str, list[Message]]:
+        return judge_messages(req, self.mode, self.prompting, self._example(req))
+
+    # -- rating ----------------------------------------------------------------------------
+
+    def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
+        if not requests:
+            return []
+        prompts = [self.messages(r) for r in requests]
+        if self.mode == "generate":
+            return self._rate_generate(prompts)
+        return self._rate_likelihood(prompts)
+
+    def _rate_generate(self, prompts: list[tuple[str, list[Message]]]) -> list[Judgement]:
+        from tidyscene.aeg import replies
+
+        answers = replies.ask_many(
+            self.lm,
+            [m for _, m in prompts],
+            replies.parse_score,
+            [pid for pid, _ in prompts],
+            max_tokens=64,
+            desc=self.desc,
+            progress=self.progress,
+        )
+        out = []
+        for (pid, _), (value, reply) in zip(prompts, answers, strict=True):
+            score, analysis = value
+            out.append(
+                Judgement(
+                    score=max(0.0, min(100.0, float(score))),
+                    analysis=analysis,
+                    prompt_id=pid,
+                    cache_key=reply.cache_key if reply else None,
+                )
+            )
+        return out
+
+    def _rate_likelihood(self, prompts: list[tuple[str, list[Message]]]) -> list[Judgement]:
+        out = []
+        for pid, msgs in track(prompts, total=len(prompts), desc=self.desc, enabled=self.progress):
+            scored = self.lm.score(msgs, list(SCORE_CANDIDATES))
+            values = list(getattr(scored, "values", scored))
+            if len(values) != len(SCORE_CANDIDATES):
+                raise ModelUnavailable(
+                    f"{self.lm.backend} returned {len(values)} scores for "
+                    f"{len(SCORE_CANDIDATES)} candidates"
+                )
+            probs = _softmax(values)
+            out.append(
+                Judgement(
+                    score=expected_score(values),
+                    prompt_id=pid,
+                    cache_key=getattr(scored, "cache_key", None) or None,
+                    extra={c: round(p, 4) for c, p in zip(SCORE_CANDIDATES, probs, strict=True)},
+                )
+            )
+        return out
+
+
+def _softmax(xs: Sequence[float]) -> list[float]:
+    m = max(xs)
+    ws = [math.exp(x - m) for x in xs]
+    z = sum(ws)
+    return [w / z for w in ws]
+
+
+def subject_phrase(req: JudgeRequest) -> str:
+    return _name(req.subject_category)
+
+
+def place_phrase(req: JudgeRequest) -> str:
+    if req.wording == "activity":
+        return _name(req.place_category)
+    return f"{_name(req.place_category)} in the {_name(req.room_category)}"
+
+
+class EmbeddingJudge:
+    """Cosine similarity of MiniLM embeddings of short subject / place phrases, as 0-100.
+
+    Short category phrases, not the long affordance paragraphs: long texts share so many
+    household words that their cosines bunch together. The linear map puts cosine ``low`` at 0
+    and ``high`` at 100 (clipped); the defaults put the detection threshold 50 at cosine 0.35,
+    between the typical unrelated (~0.2) and related (~0.5) pairs of MiniLM.
+    """
+
+    name = "embedding"
+
+    def __init__(self, low: float = 0.1, high: float = 0.6):
+        self.low, self.high = low, high
+
+    def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
+        if not requests:
+            return []
+        from tidyscene.llm.embeddings import embed
+
+        subj = embed([subject_phrase(r) for r in requests])
+        place = embed([place_phrase(r) for r in requests])
+        cos = (subj * place).sum(axis=1)
+        out = []
+        for c in cos:
+            s = 100.0 * (float(c) - self.low) / (self.high - self.low)
+            out.append(Judgement(score=max(0.0, min(100.0, s)), extra={"cosine": float(c)}))
+        return out
+
+
+class RandomJudge:
+    """The random baseline: a uniform 0-100 draw seeded by (seed, wording, subject, place)."""
+
+    def __init__(self, seed: int = 0):
+        self.seed = seed
+        self.name = f"random:{seed}"
+
+    def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
+        return [
+            Judgement(
+                score=random.Random(
+                    _seed_of(self.seed, r.wording, r.subject_id, r.place_id)
+                ).uniform(0.0, 100.0)
+            )
+            for r in requests
+        ]
