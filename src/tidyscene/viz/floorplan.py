@@ -1,0 +1,301 @@
+"""Top-down floor plans as PNG: the scene, a plan's moves, and a relevance heatmap.
+
+One drawing routine serves all three pictures so that a heatmap and a plan of the same house
+look like the same house. matplotlib is imported lazily (Agg backend) to keep the CLI fast.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from tidyscene.aeg.results import Plan
+from tidyscene.scene.model import SceneGraph
+from tidyscene.viz import layout as L
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+LABEL_PT = 5.5  # receptacle labels: small, the picture is for a glance
+DPI = 160
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _figure(view: L.View, extra_width: float = 0.0) -> tuple[Figure, Axes]:
+    plt = _pyplot()
+    x0, y0, x1, y1 = view.bounds(margin=0.6)
+    w, h = x1 - x0, y1 - y0
+    # About 1.1 inch per metre, clamped so tiny or huge houses stay a sensible picture.
+    scale = min(1.1, 13.0 / max(w, 1e-6), 13.0 / max(h, 1e-6))
+    fw, fh = max(w * scale, 4.0) + extra_width, max(h * scale, 3.0) + 1.0
+    fig, ax = plt.subplots(figsize=(fw, fh), dpi=DPI)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)", fontsize=7)
+    ax.set_ylabel("y (m)", fontsize=7)
+    ax.tick_params(labelsize=6)
+    ax.grid(True, color="#EEEEEE", lw=0.5, zorder=0)
+    ax.set_axisbelow(True)
+    return fig, ax
+
+
+def _draw_rooms(ax: Axes, view: L.View) -> None:
+    from matplotlib.patches import Polygon
+
+    for k, poly in enumerate(view.regions.values()):
+        tint = L.ROOM_TINTS[k % len(L.ROOM_TINTS)]
+        ax.add_patch(Polygon(poly, closed=True, fc=tint, ec="#8A8A8A", lw=0.8, alpha=0.55,
+                             zorder=1))
+
+
+def _draw_furniture(ax: Axes, view: L.View, colours: dict[str, tuple] | None = None) -> None:
+    """Receptacles and 'other' objects as oriented rectangles (filled by ``colours`` if given)."""
+    from matplotlib.patches import Polygon
+
+    targets = view.targets()
+    # Largest first, so a table is drawn over the carpet it stands on.
+    for p in sorted(view.placed.values(), key=lambda p: -_area(p)):
+        o = p.obj
+        if o.type == "carriable" or p.corners is None:
+            continue
+        if colours is not None:
+            fc = colours.get(o.id, "#F2F2F2")
+        else:
+            fc = L.RECEPTACLE_FILL if o.type == "receptacle" else "white"
+        if o.id in targets and colours is None:
+            ec, lw, ls = L.TARGET, 1.8, "-"
+        elif o.type == "receptacle":
+            ec, lw, ls = L.RECEPTACLE_EDGE, 0.6, "-"
+        else:
+            ec, lw, ls = L.OTHER_EDGE, 0.5, (0, (2, 1.5))
+        ax.add_patch(Polygon(p.corners, closed=True, fc=fc, ec=ec, lw=lw, ls=ls,
+                             alpha=0.95 if o.type == "receptacle" else 0.7, zorder=3))
+
+
+def _area(p: L.Placed) -> float:
+    b = p.obj.box
+    return b.extent[0] * b.extent[1] if b is not None and p.corners is not None else 0.0
+
+
+def _draw_carriables(ax: Axes, view: L.View, colours: dict[str, tuple] | None = None) -> None:
+    ok_xy, bad_xy, heat = [], [], []
+    for p in view.placed.values():
+        if p.obj.type != "carriable":
+            continue
+        if colours is not None:
+            heat.append((p.xy, colours.get(p.obj.id, "#BBBBBB")))
+        elif view.is_misplaced(p.obj.id):
+            bad_xy.append(p.xy)
+        else:
+            ok_xy.append(p.xy)
+    if ok_xy:
+        xs, ys = zip(*ok_xy, strict=True)
+        ax.scatter(xs, ys, s=16, c=L.CARRIABLE, marker="o", edgecolors="white", linewidths=0.5,
+                   zorder=7)
+    if bad_xy:
+        xs, ys = zip(*bad_xy, strict=True)
+        ax.scatter(xs, ys, s=46, c=L.MISPLACED, marker="D", edgecolors="black", linewidths=0.6,
+                   zorder=9)
+    for xy, c in heat:
+        ax.scatter([xy[0]], [xy[1]], s=26, color=[c], marker="o", edgecolors="black",
+                   linewidths=0.5, zorder=7)
+
+
+def _draw_moves(ax: Axes, view: L.View) -> None:
+    from matplotlib.patches import FancyArrowPatch
+
+    for oid, m in view.moves.items():
+        src, dst = view.placed.get(oid), view.placed.get(m.to)
+        if src is None or dst is None:
+            continue
+        ax.add_patch(FancyArrowPatch(src.xy, dst.xy, arrowstyle="-|>", mutation_scale=11,
+                                     connectionstyle="arc3,rad=0.18", color=L.MISPLACED, lw=1.4,
+                                     shrinkA=4, shrinkB=4, zorder=8, alpha=0.9))
+
+
+def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, str]) -> None:
+    """Receptacle categories (small) and chosen carriable names, placed without overlap."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    inv = ax.transData.inverted()
+    requests: list[L.LabelRequest] = []
+    styles: dict[str, dict] = {}
+    targets = view.targets()
+
+    def measure(text: str, **kw) -> tuple[float, float]:
+        t = ax.text(0, 0, text, **kw)
+        bb = t.get_window_extent(renderer)
+        t.remove()
+        (ax0, ay0), (ax1, ay1) = inv.transform([(bb.x0, bb.y0), (bb.x1, bb.y1)])
+        return abs(ax1 - ax0) * 1.08, abs(ay1 - ay0) * 1.1
+
+    for rid, poly in view.regions.items():
+        text = L.room_label(view, rid).upper()
+        kw = {"fontsize": 7.5, "fontweight": "bold", "color": "#444444"}
+        w, h = measure(text, **kw)
+        cx, _ = L.polygon_centroid(poly)
+        requests.append(L.LabelRequest(f"room:{rid}", (cx, poly[:, 1].max() - h), w, h,
+                                       priority=1000))
+        styles[f"room:{rid}"] = {"text": text, **kw}
+    for oid, text in carriable_text.items():
+        p = view.placed.get(oid)
+        if p is None:
+            continue
+        kw = {"fontsize": 6.5, "fontweight": "bold",
+              "color": L.MISPLACED if view.is_misplaced(oid) else "#1A1A1A"}
+        w, h = measure(text, **kw)
+        requests.append(L.LabelRequest(oid, (p.xy[0], p.xy[1] + 1.2 * h), w, h, priority=100))
+        styles[oid] = {"text": text, **kw}
+    for p in view.placed.values():
+        o = p.obj
+        if o.type == "carriable" or p.corners is None:
+            continue
+        if o.type == "other" and _area(p) < 0.15 and o.id not in targets:
+            continue  # pictures, windows, doors: the dashed outline says enough
+        text = L.pretty(o.category)
+        kw = {"fontsize": LABEL_PT if o.type == "receptacle" else LABEL_PT - 0.5,
+              "color": "#222222" if o.type == "receptacle" else "#777777",
+              "style": "normal" if o.type == "receptacle" else "italic"}
+        if o.id in targets:
+            kw.update(color="#00573F", fontweight="bold")
+        w, h = measure(text, **kw)
+        area = o.box.extent[0] * o.box.extent[1] if o.box else 0.0
+        prio = (50 if o.id in targets else 0) + (10 if o.type == "receptacle" else 0) + area
+        requests.append(L.LabelRequest(o.id, p.xy, w, h, priority=prio))
+        styles[o.id] = {"text": text, **kw}
+    for key, (x, y) in L.place_labels(requests).items():
+        st = dict(styles[key])
+        text = st.pop("text")
+        ax.text(x, y, text, ha="center", va="center", zorder=10, clip_on=True,
+                bbox={"boxstyle": "square,pad=0.05", "fc": "white", "ec": "none", "alpha": 0.6},
+                **st)
+
+
+def _legend(ax: Axes, view: L.View, heat: bool) -> None:
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    h = [Patch(fc="#EDEDED", ec="#8A8A8A", label="room (hull of its objects)"),
+         Patch(fc=L.RECEPTACLE_FILL, ec=L.RECEPTACLE_EDGE, label="receptacle"),
+         Patch(fc="white", ec=L.OTHER_EDGE, ls="--", label="other (door, picture...)")]
+    if not heat:
+        h.append(Line2D([], [], ls="", marker="o", mfc=L.CARRIABLE, mec="white",
+                        label="carriable"))
+        if view.moves or view.judgements:
+            h += [Line2D([], [], ls="", marker="D", mfc=L.MISPLACED, mec="black",
+                         label="misplaced"),
+                  Line2D([], [], color=L.MISPLACED, lw=1.4, marker=">", markevery=[1],
+                         label="planned move"),
+                  Patch(fc=L.RECEPTACLE_FILL, ec=L.TARGET, lw=1.8, label="move target")]
+    else:
+        h.append(Line2D([], [], ls="", marker="o", mfc="#BBBBBB", mec="black",
+                        label="carriable (colour = score)"))
+    if heat:  # the colourbar takes the right-hand side
+        ax.legend(handles=h, loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=4, fontsize=7,
+                  frameon=False)
+    else:
+        ax.legend(handles=h, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7,
+                  frameon=False, borderaxespad=0)
+
+
+def _title(view: L.View, title: str | None) -> str:
+    g = view.graph
+    name = g.name or "scene"
+    if title:
+        return title
+    parts = [f"{len(g.rooms)} rooms", f"{len(g.receptacles)} receptacles",
+             f"{len(g.carriables)} carriables"]
+    if view.plan is not None:
+        parts.append(f"{sum(1 for j in view.judgements.values() if j.misplaced)} misplaced")
+        parts.append(f"{len(view.moves)} moves")
+    return f"{name} \u2014 " + ", ".join(parts)
+
+
+def _save(fig: Figure, path: str | Path, view: L.View) -> Path:
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if view.missing:
+        fig.text(0.01, 0.005, f"{len(view.missing)} object(s) without a box or support not drawn",
+                 fontsize=6, color="#777777")
+    fig.savefig(out, dpi=DPI, bbox_inches="tight", facecolor="white")
+    _pyplot().close(fig)
+    return out
+
+
+def render(source: SceneGraph | Plan, path: str | Path, title: str | None = None) -> Path:
+    view = L.build_view(source)
+    fig, ax = _figure(view, extra_width=2.2)
+    _draw_rooms(ax, view)
+    _draw_furniture(ax, view)
+    _draw_moves(ax, view)
+    _draw_carriables(ax, view)
+    carriable_text = {
+        oid: L.pretty(view.placed[oid].obj.category)
+        for oid in view.placed
+        if view.placed[oid].obj.type == "carriable" and view.is_misplaced(oid)
+    }
+    _draw_labels(ax, fig, view, carriable_text)
+    _legend(ax, view, heat=False)
+    ax.set_title(_title(view, title), fontsize=9)
+    return _save(fig, path, view)
+
+
+def plot_scene(g: SceneGraph, path: str | Path, title: str | None = None) -> Path:
+    """The house from above: rooms, receptacles (labelled by category), carriables."""
+    return render(g, path, title)
+
+
+def plot_plan(plan_or_graph: Plan | SceneGraph, path: str | Path, title: str | None = None) -> Path:
+    """The scene plus the plan: misplaced objects in red, arrows to their planned targets."""
+    return render(plan_or_graph, path, title)
+
+
+def plot_heatmap(
+    g: SceneGraph | Plan,
+    scores: dict[str, float],
+    path: str | Path,
+    title: str = "relevance",
+    top: int = 8,
+) -> Path:
+    """Per-object relevance (0-100) on the floor plan, with a colourbar.
+
+    Objects without a score are grey. The ``top`` highest-scored objects are named with
+    their score so the answer ("the coffee machine") can be read without the colourbar.
+    """
+    import matplotlib as mpl
+
+    view = L.build_view(g)
+    view.moves, view.judgements = {}, {}
+    cmap = mpl.colormaps["cividis"]  # perceptually uniform and colour-blind safe
+    norm = mpl.colors.Normalize(vmin=0, vmax=100)
+    colours = {oid: cmap(norm(max(0.0, min(100.0, float(s))))) for oid, s in scores.items()}
+    fig, ax = _figure(view, extra_width=3.0)
+    _draw_rooms(ax, view)
+    _draw_furniture(ax, view, colours)
+    _draw_carriables(ax, view, colours)
+    _draw_labels(ax, fig, view, {})
+    best = sorted((s, oid) for oid, s in scores.items() if oid in view.placed)[::-1][:top]
+    for s, oid in best:
+        p = view.placed[oid]
+        ax.annotate(f"{L.pretty(p.obj.category)} {s:.0f}", p.xy, xytext=(6, 6),
+                    textcoords="offset points", fontsize=6.5, fontweight="bold", zorder=11,
+                    arrowprops={"arrowstyle": "-", "color": "#333333", "lw": 0.5},
+                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "#333333",
+                          "lw": 0.4, "alpha": 0.85})
+    sm = mpl.cm.ScalarMappable(norm=norm, cmap=cmap)
+    cb = fig.colorbar(sm, ax=ax, fraction=0.03, pad=0.02)
+    cb.set_label("relevance (0-100)", fontsize=7)
+    cb.ax.tick_params(labelsize=6)
+    _legend(ax, view, heat=True)
+    ax.set_title(title, fontsize=9)
+    return _save(fig, path, view)

@@ -1,0 +1,72 @@
+"""Reading what the pictures draw: a scene graph, an AEG, or a plan, told apart by ``format``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from tidyscene.aeg.results import PLAN_FORMAT, PLAN_VERSION, Plan
+from tidyscene.errors import InputError
+from tidyscene.scene.io import (
+    check_references,
+    complete_relations,
+    read_json,
+    scene_from_data,
+    validate_model,
+)
+from tidyscene.scene.model import FORMAT, SceneGraph
+
+
+def plan_from_data(data: Any, file: str | None = None) -> Plan:
+    """Validate a plan: fields, its AEG's references, and that moves name existing objects."""
+    if not isinstance(data, dict):
+        raise InputError(f"expected a JSON object, got {type(data).__name__}", file=file, path="$")
+    if data.get("version") != PLAN_VERSION:
+        raise InputError(f"unsupported plan version {data.get('version')!r}; this tidyscene "
+                         f"reads version {PLAN_VERSION}", file=file, path="$.version")
+    aeg = data.get("aeg")
+    if isinstance(aeg, dict) and aeg.get("format") != FORMAT:
+        raise InputError(f"'format' must be {FORMAT!r} (got {aeg.get('format')!r})",
+                         file=file, path="$.aeg.format")
+    plan = validate_model(Plan, data, file)
+    try:
+        check_references(plan.aeg, file)
+    except InputError as e:  # re-anchor the path inside the plan
+        raise InputError(e.problem, file=file, path="$.aeg" + (e.path or "$")[1:]) from None
+    ids = plan.aeg.index()
+    for i, j in enumerate(plan.judgements):
+        if j.object not in ids:
+            raise InputError(f"unknown object id {j.object!r}", file=file,
+                             path=f"$.judgements[{i}].object")
+    for i, m in enumerate(plan.moves):
+        for field, oid in (("object", m.object), ("to", m.to)):
+            if oid not in ids:
+                raise InputError(f"unknown object id {oid!r}", file=file,
+                                 path=f"$.moves[{i}].{field}")
+    return plan.model_copy(update={"aeg": complete_relations(plan.aeg)})
+
+
+def load_drawable(path: str | Path) -> SceneGraph | Plan:
+    """A scene/AEG file or a plan file; anything else is an InputError naming ``$.format``."""
+    file = str(path)
+    data = read_json(path)
+    if not isinstance(data, dict):
+        raise InputError(f"expected a JSON object, got {type(data).__name__}", file=file, path="$")
+    fmt = data.get("format")
+    if fmt == PLAN_FORMAT:
+        return plan_from_data(data, file)
+    if fmt == FORMAT:
+        return scene_from_data(data, file)
+    raise InputError(f"'format' must be {FORMAT!r} or {PLAN_FORMAT!r} (got {fmt!r})",
+                     file=file, path="$.format")
+
+
+def load_plan(path: str | Path) -> Plan:
+    file = str(path)
+    data = read_json(path)
+    fmt = data.get("format") if isinstance(data, dict) else None
+    if fmt != PLAN_FORMAT:
+        hint = " (a scene graph: make a plan with `tidyscene tidy` first)" if fmt == FORMAT else ""
+        raise InputError(f"'format' must be {PLAN_FORMAT!r} (got {fmt!r}){hint}",
+                         file=file, path="$.format")
+    return plan_from_data(data, file)

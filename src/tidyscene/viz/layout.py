@@ -1,0 +1,238 @@
+"""Top-down geometry shared by the PNG floor plan and the HTML report's SVG.
+
+Both pictures must agree on where things are, so the projection, the room regions and the
+label placement live here, free of any drawing library.
+
+Room regions: Housekeep (and most scene graphs built from detections) give rooms no outline,
+only a label on each object. A room's region is therefore *derived*: the convex hull of the
+footprints of the room's objects, each footprint grown by ``pad`` metres so a room with one
+wall-mounted picture still gets an area. Convex hulls of non-convex rooms (an L-shaped hall)
+can overlap their neighbours; the pictures draw regions translucent for that reason. Objects
+without a room (Housekeep's doors and windows) belong to no region.
+
+Objects without a box are drawn at the centre of what they rest on (their ``on`` target), if
+that has a box; otherwise they are left out of the picture (and counted as such).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tidyscene.aeg.results import Move, Plan
+from tidyscene.scene.model import Box, SceneGraph, SceneObject
+
+#: Okabe & Ito (2008) colour-blind-safe palette.
+OKABE_ITO = {
+    "orange": "#E69F00",
+    "sky_blue": "#56B4E9",
+    "bluish_green": "#009E73",
+    "yellow": "#F0E442",
+    "blue": "#0072B2",
+    "vermillion": "#D55E00",
+    "reddish_purple": "#CC79A7",
+    "black": "#000000",
+}
+MISPLACED = "#D7261E"  # a plain red: "misplaced" must read as red; shape and size also differ
+CARRIABLE = OKABE_ITO["blue"]
+TARGET = OKABE_ITO["bluish_green"]
+RECEPTACLE_FILL = "#D9D9D9"
+RECEPTACLE_EDGE = "#555555"
+OTHER_EDGE = "#9A9A9A"
+#: Light tints for room regions (Okabe-Ito hues mixed with white), cycled.
+ROOM_TINTS = ["#F9E3B3", "#CDE8F8", "#B3E2D5", "#FAF6C2", "#B3D4E8", "#F2CFB3", "#EFD7E5",
+              "#E0E0E0"]
+
+
+def footprint(box: Box) -> np.ndarray:
+    """The 4 floor-plane corners (x, y) of an oriented box, counter-clockwise."""
+    cx, cy, _ = box.center
+    hx, hy = box.extent[0] / 2, box.extent[1] / 2
+    c, s = np.cos(box.yaw), np.sin(box.yaw)
+    local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+    rot = np.array([[c, -s], [s, c]])
+    return local @ rot.T + np.array([cx, cy])
+
+
+def _hull(points: np.ndarray) -> np.ndarray:
+    """Convex hull (Andrew's monotone chain), counter-clockwise, no repeated end point."""
+    pts = sorted({(float(x), float(y)) for x, y in points})
+    if len(pts) <= 2:
+        return np.array(pts)
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list[tuple[float, float]] = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    upper: list[tuple[float, float]] = []
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def polygon_centroid(poly: np.ndarray) -> tuple[float, float]:
+    x, y = poly[:, 0], poly[:, 1]
+    a = x * np.roll(y, -1) - np.roll(x, -1) * y
+    area = a.sum() / 2
+    if abs(area) < 1e-12:
+        return float(x.mean()), float(y.mean())
+    return float(((x + np.roll(x, -1)) * a).sum() / (6 * area)), float(
+        ((y + np.roll(y, -1)) * a).sum() / (6 * area)
+    )
+
+
+@dataclass
+class Placed:
+    """One object as the pictures see it."""
+
+    obj: SceneObject
+    xy: tuple[float, float]
+    corners: np.ndarray | None  # footprint when the object has its own box
+    boxed: bool  # False: drawn at its support's centre
+
+
+@dataclass
+class View:
+    """Everything a picture needs, computed once from a scene graph or a plan."""
+
+    graph: SceneGraph
+    placed: dict[str, Placed]
+    regions: dict[str, np.ndarray]  # room id -> hull polygon
+    missing: list[str]  # objects that could not be placed
+    judgements: dict[str, object] = field(default_factory=dict)  # object id -> Misplacement
+    moves: dict[str, Move] = field(default_factory=dict)  # object id -> Move
+    plan: Plan | None = None
+
+    def bounds(self, margin: float = 0.5) -> tuple[float, float, float, float]:
+        """(xmin, ymin, xmax, ymax) of everything drawn."""
+        pts = [p.corners for p in self.placed.values() if p.corners is not None]
+        pts += [np.array([p.xy]) for p in self.placed.values()]
+        pts += list(self.regions.values())
+        if not pts:
+            return (-1.0, -1.0, 1.0, 1.0)
+        allp = np.vstack(pts)
+        lo, hi = allp.min(0) - margin, allp.max(0) + margin
+        return float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])
+
+    def is_misplaced(self, oid: str) -> bool:
+        j = self.judgements.get(oid)
+        return bool(getattr(j, "misplaced", False)) or oid in self.moves
+
+    def targets(self) -> set[str]:
+        return {m.to for m in self.moves.values()}
+
+
+def room_regions(
+    g: SceneGraph, placed: dict[str, Placed], pad: float = 0.35
+) -> dict[str, np.ndarray]:
+    """Each room's region: the hull of its objects' footprints grown by ``pad`` metres."""
+    corners: dict[str, list[np.ndarray]] = {}
+    for p in placed.values():
+        if p.obj.room is None:
+            continue
+        if p.corners is not None:
+            b = p.obj.box
+            grown = b.model_copy(update={"extent": (b.extent[0] + 2 * pad, b.extent[1] + 2 * pad,
+                                                    b.extent[2])})
+            corners.setdefault(p.obj.room, []).append(footprint(grown))
+        else:
+            x, y = p.xy
+            sq = np.array([[x - pad, y - pad], [x + pad, y - pad], [x + pad, y + pad],
+                           [x - pad, y + pad]])
+            corners.setdefault(p.obj.room, []).append(sq)
+    out: dict[str, np.ndarray] = {}
+    for room in g.rooms:  # file order keeps colours stable
+        if room.id in corners:
+            hull = _hull(np.vstack(corners[room.id]))
+            if len(hull) >= 3:
+                out[room.id] = hull
+    return out
+
+
+def build_view(source: SceneGraph | Plan) -> View:
+    """Project a scene graph (or a plan's AEG) to the floor and gather the plan's verdicts."""
+    plan = source if isinstance(source, Plan) else None
+    g = plan.aeg if plan is not None else source
+    index = g.index()
+    placed: dict[str, Placed] = {}
+    for o in g.objects:
+        if o.box is not None:
+            placed[o.id] = Placed(o, (o.box.center[0], o.box.center[1]), footprint(o.box), True)
+    missing: list[str] = []
+    for o in g.objects:
+        if o.box is not None:
+            continue
+        sup = g.support_of(o.id)
+        if sup is not None and sup in index and index[sup].box is not None:
+            b = index[sup].box
+            placed[o.id] = Placed(o, (b.center[0], b.center[1]), None, False)
+        else:
+            missing.append(o.id)
+    view = View(g, placed, room_regions(g, placed), missing, plan=plan)
+    if plan is not None:
+        view.judgements = {j.object: j for j in plan.judgements}
+        view.moves = {m.object: m for m in plan.moves}
+    return view
+
+
+@dataclass
+class LabelRequest:
+    """A label to place: anchor point, size (same units as the anchor), higher priority first."""
+
+    key: str
+    anchor: tuple[float, float]
+    width: float
+    height: float
+    priority: float = 0.0
+
+
+def place_labels(
+    requests: list[LabelRequest],
+    offsets: tuple[tuple[float, float], ...] = ((0, 0), (0, 1.1), (0, -1.1), (1.1, 0), (-1.1, 0)),
+    blocked: list[tuple[float, float, float, float]] | None = None,
+) -> dict[str, tuple[float, float]]:
+    """Greedy placement: each label (by priority) takes the first offset not overlapping others.
+
+    Offsets are in label heights (dy) and half-widths (dx). Labels that fit nowhere are
+    dropped rather than drawn on top of each other: a floor plan with 80 overlapping words
+    is unreadable, and the object is still drawn (and named in the report's detail panel).
+    Returns key -> label centre.
+    """
+    taken: list[tuple[float, float, float, float]] = list(blocked or [])
+    out: dict[str, tuple[float, float]] = {}
+    for r in sorted(requests, key=lambda r: -r.priority):
+        for dx, dy in offsets:
+            cx = r.anchor[0] + dx * r.width / 2
+            cy = r.anchor[1] + dy * r.height
+            box = (cx - r.width / 2, cy - r.height / 2, cx + r.width / 2, cy + r.height / 2)
+            if not any(_overlap(box, t) for t in taken):
+                taken.append(box)
+                out[r.key] = (cx, cy)
+                break
+    return out
+
+
+def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def room_label(view: View, rid: str) -> str:
+    rooms = view.graph.room_index()
+    if rid not in rooms:
+        return rid
+    r = rooms[rid]
+    name = pretty(r.category)
+    # Two rooms of one category are told apart by id ("bedroom_1").
+    same = [x for x in view.graph.rooms if x.category == r.category]
+    return f"{name} ({rid})" if len(same) > 1 else name
+
+
+def pretty(category: str) -> str:
+    return category.replace("_", " ")
