@@ -361,9 +361,9 @@ class CachedModel:
                 )
             t0 = time.perf_counter()
             if verb == "score":
-                res = _detailed(self.inner, "score", messages, items)
+                res = detailed(self.inner, "score", messages, items)
             else:
-                res = _detailed(self.inner, "next_token_logprobs", messages, items)
+                res = detailed(self.inner, "next_token_logprobs", messages, items)
             secs = res.seconds or (time.perf_counter() - t0)
             record(self.usage, hit=False, prompt_tokens=res.prompt_tokens, seconds=secs)
             if self.cache:
@@ -391,7 +391,7 @@ class CachedModel:
         return dict(zip(options, vals, strict=True))
 
 
-def _detailed(lm: Any, verb: str, messages: list[Message], items: list[str]) -> Scored:
+def detailed(lm: Any, verb: str, messages: list[Message], items: list[str]) -> Scored:
     """Call a backend's ``*_detailed`` verb, or build a Scored from its plain verb."""
     fn = getattr(lm, f"{verb}_detailed", None)
     if fn is not None:
