@@ -1,0 +1,316 @@
+"""RGB-D frames -> scene graph: the perception stage as one pure-ish function.
+
+Order of work, and why:
+
+1. per frame: instance ids (``instances.png``, or the user's segmenter), visible pixels per
+   instance (the object x frame matrix), depth back-projected with the pose into per-instance
+   voxel sums -- frames are read one at a time so memory follows the house, not the sequence;
+2. fragments of one object merged (same label, 3D overlap) -- per-frame segmenter masks are
+   associated online, then one pass over everything;
+3. fragments too small or seen in one frame only are dropped (counted);
+4. boxes; rooms from the visibility matrix; relations from boxes; rearrangement types from the
+   taxonomy; areas; key frames (which need the relations: an object's key frame also counts
+   its neighbours' pixels) and their pictures.
+
+Nothing here prints: counts of everything skipped come back in :class:`BuildReport`.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tidyscene.errors import InputError
+from tidyscene.perception import frames as fr
+from tidyscene.perception.boxes import fit_box
+from tidyscene.perception.fusion import Fragment, points_to_voxels
+from tidyscene.perception.geometry import backproject, flying_pixels
+from tidyscene.perception.merge import Associator, MergeRule, merge_fragments
+from tidyscene.perception.segmenter import Segmenter, masks_to_instances
+from tidyscene.scene.model import Room, SceneGraph, SceneObject
+
+#: Labels a simulator's semantic sensor gives to the building itself, not to objects.
+STRUCTURE_LABELS = frozenset({
+    "wall", "floor", "ceiling", "background", "void", "unlabeled", "unlabelled", "unknown",
+    "misc", "objects", "beam", "column",
+})
+
+
+@dataclass(frozen=True)
+class BuildOptions:
+    voxel: float = 0.02            # fusion voxel edge (m)
+    min_points: int = 10           # voxels an object needs to be kept
+    min_frames: int = 2            # frames an object must be seen in to be kept
+    max_depth: float = 10.0        # readings beyond are ignored (m)
+    edge_jump: float = 0.1         # relative depth jump that marks flying pixels (0: off)
+    trim: float = 1.0              # percent of points ignored on each side of a box
+    near: float = 1.0              # "near" threshold between boxes (m)
+    stride: int = 1                # use every n-th frame
+    min_score: float = 0.3         # segmenter detections below are dropped
+    ignore: frozenset[str] = STRUCTURE_LABELS
+    keyframe_strategy: str = "neighbours"
+    merge: MergeRule = field(default_factory=MergeRule)
+
+
+@dataclass
+class BuildReport:
+    """What was used and what was skipped, for the command's table and ``--json``."""
+
+    frames: Counter = field(default_factory=Counter)
+    instances: Counter = field(default_factory=Counter)
+    rooms: int = 0
+    objects: int = 0
+    keyframes: int = 0
+
+    def to_dict(self) -> dict[str, Any]:
+        f = {k: int(self.frames.get(k, 0)) for k in (
+            "total", "used", "stride_skipped", "no_depth", "no_pose", "no_instances",
+            "segmented", "no_room")}
+        i = {k: int(self.instances.get(k, 0)) for k in (
+            "fragments", "merged", "kept", "too_few_points", "single_frame", "empty_masks",
+            "unlabelled", "ignored_labels", "low_score")}
+        return {"frames": f, "instances": i, "rooms": self.rooms, "objects": self.objects,
+                "keyframes": self.keyframes}
+
+
+def room_category(room_id: str) -> str:
+    """``'living_room_0'`` -> ``'living_room'`` (the Housekeep room-id habit)."""
+    head, sep, tail = room_id.rpartition("_")
+    return head if sep and tail.isdigit() else room_id
+
+
+def _labels_for(f: fr.FrameRef, fs: fr.FrameSet) -> tuple[dict[int, str], bool]:
+    """The id -> label map for frame ``f`` and whether its ids are per-frame."""
+    if f.labels is not None:
+        return f.labels, True
+    if fs.labels is not None:
+        return fs.labels, False
+    raise InputError(f"no instances.json naming the ids in {f.instances} (expected "
+                     f"{fs.root / 'instances.json'} or {f.dir / 'instances.json'})",
+                     file=str(fs.root / "instances.json"))
+
+
+def _fuse_frame(f: fr.FrameRef, fs: fr.FrameSet, opt: BuildOptions,
+                segmenter: Segmenter | None, report: BuildReport,
+                shared: dict[int, Fragment], assoc: Associator,
+                frame_instances: dict[int, dict[int, int]]) -> None:
+    intr = fs.intrinsics
+    inst = fr.read_instances(f, intr)
+    if inst is None:
+        if segmenter is None:
+            report.frames["no_instances"] += 1
+            return
+        rgb = fr.read_rgb(f)
+        if rgb is None:
+            report.frames["no_instances"] += 1
+            return
+        if rgb.shape[:2] != (intr.height, intr.width):
+            from PIL import Image
+
+            rgb = np.asarray(Image.fromarray(rgb).resize((intr.width, intr.height)))
+        dets = segmenter.segment(rgb)
+        inst, labels, dropped = masks_to_instances(dets, (intr.height, intr.width),
+                                                   opt.min_score)
+        report.instances["low_score"] += dropped
+        report.frames["segmented"] += 1
+        per_frame = True
+    else:
+        labels, per_frame = _labels_for(f, fs)
+    report.frames["used"] += 1
+    if f.room is None:
+        report.frames["no_room"] += 1
+
+    flat = inst.ravel()
+    counts = np.bincount(flat)
+    present = np.flatnonzero(counts)
+    present = present[present > 0]
+    keep = np.zeros(len(counts), dtype=bool)
+    frags: dict[int, Fragment] = {}
+    for iid in present.tolist():
+        label = labels.get(iid)
+        if label is None:
+            report.instances["unlabelled"] += 1
+            continue
+        if label.lower() in opt.ignore:
+            report.instances["ignored_labels"] += 1
+            continue
+        keep[iid] = True
+        if per_frame:
+            frag = Fragment(label=label, voxel=opt.voxel)
+            report.instances["fragments"] += 1
+        else:
+            frag = shared.get(iid)
+            if frag is None:
+                frag = shared[iid] = Fragment(label=label, voxel=opt.voxel)
+                report.instances["fragments"] += 1
+        frag.pixels[f.index] = frag.pixels.get(f.index, 0) + int(counts[iid])
+        frag.ids.add((f.index if per_frame else -1, iid))
+        frags[iid] = frag
+    frame_instances[f.index] = {iid: int(counts[iid]) for iid in frags}
+
+    depth = fr.read_depth(f, intr)
+    pose = fr.read_pose(f)
+    if depth is None:
+        report.frames["no_depth"] += 1
+    if pose is None:
+        report.frames["no_pose"] += 1
+    if depth is not None and pose is not None and frags:
+        ok = keep[inst] & (depth > 0) & (depth < opt.max_depth)
+        if opt.edge_jump > 0:
+            ok &= ~flying_pixels(depth, opt.edge_jump)
+        sel = np.flatnonzero(ok)
+        ids = flat[sel]
+        order = np.argsort(ids, kind="stable")
+        sel, ids = sel[order], ids[order]
+        pts = backproject(depth, sel, intr, pose)
+        cuts = np.flatnonzero(np.diff(ids)) + 1
+        starts = np.concatenate([[0], cuts])
+        ends = np.concatenate([cuts, [len(ids)]])
+        with_points = set()
+        for a, b in zip(starts.tolist(), ends.tolist(), strict=True):
+            if b <= a:
+                continue
+            iid = int(ids[a])
+            frags[iid].add(*points_to_voxels(pts[a:b], opt.voxel))
+            with_points.add(iid)
+        report.instances["empty_masks"] += len(set(frags) - with_points)
+    if per_frame:
+        for frag in frags.values():
+            if frag.n_voxels:
+                assoc.add(frag)
+            else:
+                report.instances["too_few_points"] += 1
+
+
+def build_scene(
+    frames_dir: str | Path,
+    options: BuildOptions = BuildOptions(),
+    *,
+    segmenter: Segmenter | None = None,
+    keyframes_dir: str | Path | None = None,
+    type_overrides: Mapping[str, str] | None = None,
+    on_frame: Callable[[int, int], None] | None = None,
+) -> tuple[SceneGraph, BuildReport]:
+    """Build the scene graph of the frame folder ``frames_dir`` (layout: docs/frames.md)."""
+    fs = fr.discover(frames_dir)
+    opt = options
+    report = BuildReport()
+    report.frames["total"] = len(fs.frames)
+    if opt.voxel <= 0:
+        raise InputError(f"--voxel must be > 0 (got {opt.voxel})")
+    if segmenter is None and all(f.instances is None for f in fs.frames):
+        raise InputError("no frame has instances.png; give instance masks or a segmenter "
+                         "(--segmenter MODULE:CLASS)", file=str(fs.root / "frames"))
+    shared: dict[int, Fragment] = {}
+    assoc = Associator(opt.merge)
+    frame_instances: dict[int, dict[int, int]] = {}
+    used = fs.frames[:: max(opt.stride, 1)]
+    report.frames["stride_skipped"] = len(fs.frames) - len(used)
+    for k, f in enumerate(used):
+        _fuse_frame(f, fs, opt, segmenter, report, shared, assoc, frame_instances)
+        if on_frame:
+            on_frame(k + 1, len(used))
+
+    frags, merges = merge_fragments([*shared.values(), *assoc.objects], opt.merge)
+    report.instances["merged"] = merges + assoc.merges
+    kept: list[Fragment] = []
+    for fg in frags:
+        if fg.n_voxels < opt.min_points:
+            report.instances["too_few_points"] += 1
+        elif fg.n_frames < opt.min_frames:
+            report.instances["single_frame"] += 1
+        else:
+            kept.append(fg)
+    if not kept and report.frames["used"] == 0:
+        raise InputError("no usable frame (each lacked instances or a segmenter)",
+                         file=str(fs.root / "frames"))
+    # Stable ids: per category, in order of first sight.
+    kept.sort(key=lambda g: (min(g.pixels), min(i for _, i in g.ids)))
+    g, objs = _assemble(fs, kept, opt, report, type_overrides)
+    if keyframes_dir is not None:
+        g = _write_keyframes(g, objs, fs, Path(keyframes_dir), report)
+    report.objects = len(g.objects)
+    report.rooms = len(g.rooms)
+    return g, report
+
+
+def _assemble(fs: fr.FrameSet, kept: list[Fragment], opt: BuildOptions, report: BuildReport,
+              type_overrides: Mapping[str, str] | None
+              ) -> tuple[SceneGraph, dict[str, Fragment]]:
+    from tidyscene.scene import keyframes as kf
+    from tidyscene.scene.hierarchy import build_areas
+    from tidyscene.scene.relations import infer_relations
+    from tidyscene.scene.taxonomy import normalise, rearrangement_type
+
+    per_cat: Counter = Counter()
+    objects: list[SceneObject] = []
+    by_id: dict[str, Fragment] = {}
+    n_frames = len(fs.frames)
+    vis = np.zeros((len(kept), n_frames), dtype=np.int64)
+    for row, fg in enumerate(kept):
+        cat = normalise(fg.label)
+        oid = f"{cat}_{per_cat[cat]}"
+        per_cat[cat] += 1
+        for fi, n in fg.pixels.items():
+            vis[row, fi] = n
+        box = fit_box(fg.points(), trim=opt.trim)
+        objects.append(SceneObject(
+            id=oid, category=cat, type=rearrangement_type(cat, type_overrides), box=box,
+            attributes={"points": fg.n_voxels, "frames": fg.n_frames,
+                        "pixels": int(sum(fg.pixels.values()))}))
+        by_id[oid] = fg
+    report.instances["kept"] = len(objects)
+    frame_rooms = [f.room for f in fs.frames]
+    rooms_of = kf.object_rooms(vis, frame_rooms)
+    room_ids = sorted({r for r in frame_rooms if r} | {r for r in rooms_of if r})
+    objects = [o.model_copy(update={"room": r}) for o, r in zip(objects, rooms_of, strict=True)]
+    relations = infer_relations(objects, near_threshold=opt.near)
+    g = SceneGraph(
+        name=fs.root.name,
+        source={"kind": "frames", "path": str(fs.root), "frames": len(fs.frames)},
+        rooms=[Room(id=r, category=room_category(r)) for r in room_ids],
+        objects=objects, relations=relations,
+        meta={"perception": {"voxel": opt.voxel, "visibility": "object x frame pixels"}},
+    )
+    g = build_areas(g)
+    return g, by_id
+
+
+def _write_keyframes(g: SceneGraph, by_id: dict[str, Fragment], fs: fr.FrameSet, out: Path,
+                     report: BuildReport) -> SceneGraph:
+    from tidyscene.perception.keyframe_images import draw_keyframe
+    from tidyscene.scene import keyframes as kf
+
+    n_frames = len(fs.frames)
+    ids = [o.id for o in g.objects]
+    vis = np.zeros((len(ids), n_frames), dtype=np.int64)
+    for row, oid in enumerate(ids):
+        for fi, n in by_id[oid].pixels.items():
+            vis[row, fi] = n
+    best = kf.object_keyframes(g, vis)  # object id -> frame index (or None)
+    objs = []
+    for o in g.objects:
+        fi = best.get(o.id)
+        if fi is None or o.box is None:
+            objs.append(o)
+            continue
+        f = fs.frames[fi]
+        rgb = fr.read_rgb(f)
+        if rgb is None:
+            objs.append(o)
+            continue
+        pose = fr.read_pose(f)
+        masks = None
+        if pose is None:
+            inst = fr.read_instances(f, fs.intrinsics)
+            mine = [i for (fidx, i) in by_id[o.id].ids if fidx in (-1, fi)]
+            masks = [np.isin(inst, mine)] if inst is not None else None
+        path = draw_keyframe(rgb, fs.intrinsics, pose, [o.box], masks, out / f"{o.id}.jpg")
+        report.keyframes += 1
+        objs.append(o.model_copy(update={"keyframe": str(path)}))
+    return g.model_copy(update={"objects": objs})
