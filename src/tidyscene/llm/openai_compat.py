@@ -100,16 +100,29 @@ class OpenAIModel:
 
     # ----------------------------------------------------------------- calls with retries
     def _call(self, what: str, **kwargs: Any):
+        with self._sem:  # a slot is held through the retries: --concurrency bounds load
+            return self._attempts(what, kwargs)
+
+    def _attempts(self, what: str, kwargs: dict[str, Any]):
         import openai
 
         last: Exception | None = None
+        deadline = time.monotonic() + self.timeout  # the whole call, retries included
+        attempts = 0
         for attempt in range(self.retries + 1):
             if attempt:
-                delay = self.backoff * (2 ** (attempt - 1))
-                time.sleep(delay * (0.75 + 0.5 * random.random()))
+                delay = self.backoff * (2 ** (attempt - 1)) * (0.75 + 0.5 * random.random())
+                if time.monotonic() + delay >= deadline:
+                    break
+                time.sleep(delay)
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
+            attempts += 1
             try:
-                with self._sem:
-                    return self._client.chat.completions.create(model=self.model, **kwargs)
+                return self._client.chat.completions.create(
+                    model=self.model, timeout=left, **kwargs
+                )
             except openai.AuthenticationError:
                 raise ModelUnavailable(
                     f"{self.base_url} rejected the API key (HTTP 401); check OPENAI_API_KEY"
@@ -133,7 +146,8 @@ class OpenAIModel:
             except (openai.APITimeoutError, openai.APIConnectionError) as e:
                 last = e
         raise ModelUnavailable(
-            f"{self.base_url} failed after {self.retries + 1} attempts: {_describe(last)}"
+            f"{self.base_url} failed after {attempts} attempt(s) within {self.timeout:g} s: "
+            f"{_describe(last)}"
         )
 
     # ----------------------------------------------------------------- protocol
@@ -285,7 +299,7 @@ def _describe(e: Exception | None) -> str:
     import openai
 
     if e is None:
-        return "no attempt made"
+        return "timed out"
     if isinstance(e, openai.APITimeoutError):
         return "timed out"
     if isinstance(e, openai.APIConnectionError):

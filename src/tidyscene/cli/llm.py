@@ -1,0 +1,101 @@
+"""``tidyscene llm check`` and ``tidyscene cache stats|clear``: is the model there, what is kept."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import typer
+
+from tidyscene.cli.common import (
+    BaseUrlOpt,
+    CachePathOpt,
+    JsonOpt,
+    LlmOpt,
+    TimeoutOpt,
+    console,
+    print_json,
+)
+
+llm_app = typer.Typer(help="Language-model backends.", no_args_is_help=True)
+cache_app = typer.Typer(help="The model-reply cache.", no_args_is_help=True)
+
+CHECK_PROMPT = "Reply with one word: ready"
+
+
+@llm_app.command("check")
+def check(
+    llm: str = LlmOpt,
+    base_url: str | None = BaseUrlOpt,
+    timeout: float = TimeoutOpt,
+    json_out: bool = JsonOpt,
+) -> None:
+    """Send one tiny prompt (never cached) and show the reply and how long it took."""
+    from tidyscene.llm import Message, resolve
+
+    t0 = time.perf_counter()
+    lm = resolve(llm, base_url=base_url, timeout=timeout, cache=False, concurrency=1)
+    messages = [Message("user", CHECK_PROMPT)]
+    if lm.can_generate:
+        reply = lm.generate(messages, max_tokens=8).text
+    else:  # judge-only backends: show that they score
+        vals = lm.score(messages, ["ready", "not ready"])
+        reply = f"score(ready)={vals[0]:.4f} score(not ready)={vals[1]:.4f}"
+    seconds = round(time.perf_counter() - t0, 3)
+    if json_out:
+        print_json({"backend": lm.backend, "model": lm.model, "reply": reply, "seconds": seconds})
+        return
+    console.print(f"[bold]{lm.backend}[/] {lm.model}: {reply!r}  ({seconds:.2f} s)")
+
+
+def _store(cache: Path | None):
+    from tidyscene.llm.cache import ReplyCache
+
+    return ReplyCache(cache)
+
+
+@cache_app.command("stats")
+def stats(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
+    """How many replies are kept, by backend and model, and what they cost to get."""
+    if cache is not None and not cache.exists():
+        raise _missing(cache)
+    st = _store(cache).stats()
+    if json_out:
+        print_json(st)
+        return
+    from rich.table import Table
+
+    console.print(
+        f"{st['path']}: {st['entries']} replies, {st['prompt_tokens']} prompt tokens, "
+        f"{st['completion_tokens']} generated tokens, {st['model_seconds']:.1f} s of model "
+        f"time, {st['bytes'] / 1e6:.2f} MB"
+    )
+    if st["by_model"]:
+        table = Table("backend", "model", "verb", "entries")
+        for row in st["by_model"]:
+            table.add_row(row["backend"], row["model"], row["verb"], str(row["entries"]))
+        console.print(table)
+
+
+@cache_app.command("clear")
+def clear(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
+    """Delete every kept reply."""
+    if cache is not None and not cache.exists():
+        raise _missing(cache)
+    store = _store(cache)
+    n = store.clear()
+    if json_out:
+        print_json({"path": str(store.path), "removed": n})
+        return
+    console.print(f"removed {n} replies from {store.path}")
+
+
+def _missing(path: Path):
+    from tidyscene.errors import InputError
+
+    return InputError("no such cache file", file=str(path))
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(llm_app, name="llm")
+    app.add_typer(cache_app, name="cache")
