@@ -1,0 +1,61 @@
+import numpy as np
+import pytest
+import viz_fixtures as fx
+from PIL import Image
+
+from tidyscene.viz.floorplan import plot_heatmap, plot_plan, plot_scene
+
+
+def _rgb(path):
+    return np.asarray(Image.open(path).convert("RGB")).astype(int)
+
+
+def _count_near(img, colour, tol=30):
+    return int((np.abs(img - np.array(colour)).sum(-1) < tol).sum())
+
+
+RED = (0xD7, 0x26, 0x1E)
+
+
+@pytest.fixture(scope="module")
+def plan():
+    return fx.housekeep_plan()
+
+
+def test_plan_png_shows_misplaced_objects_in_red_and_scene_png_does_not(plan, tmp_path):
+    a = plot_plan(plan, tmp_path / "plan.png")
+    b = plot_scene(plan.aeg, tmp_path / "scene.png")
+    img_a, img_b = _rgb(a), _rgb(b)
+    assert img_a.shape[1] >= 1000 and img_a.shape[0] >= 1000
+    assert _count_near(img_b, RED) == 0
+    assert _count_near(img_a, RED) > 300  # markers, arrows, labels
+
+
+def test_red_grows_with_the_number_of_moves(plan, tmp_path):
+    one = plan.model_copy(update={"moves": plan.moves[:1],
+                                  "judgements": [j.model_copy(update={"misplaced": j.object
+                                                                      == plan.moves[0].object})
+                                                 for j in plan.judgements]})
+    n_one = _count_near(_rgb(plot_plan(one, tmp_path / "one.png")), RED)
+    n_all = _count_near(_rgb(plot_plan(plan, tmp_path / "all.png")), RED)
+    assert 0 < n_one < n_all
+
+
+def test_heatmap_colours_follow_the_scores(plan, tmp_path):
+    g = plan.aeg
+    recs = [o.id for o in g.receptacles]
+    hot = plot_heatmap(g, {r: 100.0 for r in recs}, tmp_path / "hot.png", title="all 100")
+    cold = plot_heatmap(g, {r: 0.0 for r in recs}, tmp_path / "cold.png", title="all 0")
+    import matplotlib as mpl
+
+    top = tuple(int(255 * c) for c in mpl.colormaps["cividis"](1.0)[:3])
+    low = tuple(int(255 * c) for c in mpl.colormaps["cividis"](0.0)[:3])
+    h, c = _rgb(hot), _rgb(cold)
+    # Colourbar shows both ends in either picture; the furniture only in its own colour.
+    assert _count_near(h, top) > 5 * _count_near(c, top)
+    assert _count_near(c, low) > 5 * _count_near(h, low)
+
+
+def test_plot_accepts_a_bare_scene_graph_for_a_plan(plan, tmp_path):
+    out = plot_plan(plan.aeg, tmp_path / "sub" / "g.png")
+    assert out.exists() and Image.open(out).format == "PNG"
