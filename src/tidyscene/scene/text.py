@@ -1,0 +1,117 @@
+"""Text renderings of a scene graph for prompts: XML of a (sub)graph and one sentence per node.
+
+The sentence carries what the paper (Li, Yu, She et al. 2024) gives the language model about a
+node -- its name, category, room, and the objects near it, on it and under it -- and drops every
+part that has no edge, so a lone object gets one short sentence instead of empty lists.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from xml.etree import ElementTree as ET
+
+from tidyscene.scene.model import SceneGraph, SceneObject
+
+_KIND_TAG = {"near": "near", "on": "on", "support": "supports", "semantic": "related"}
+
+
+def _spaced(s: str) -> str:
+    return s.replace("_", " ")
+
+
+def room_phrase(g: SceneGraph, room_id: str | None) -> str | None:
+    """``'the living room'``; with the id when two rooms share a category."""
+    if room_id is None:
+        return None
+    rooms = g.room_index()
+    room = rooms.get(room_id)
+    if room is None:
+        return f"the {_spaced(room_id)}"
+    twins = sum(1 for r in g.rooms if r.category == room.category)
+    return f"the {_spaced(room.category)}" + (f" ({room.id})" if twins > 1 else "")
+
+
+def object_phrase(o: SceneObject) -> str:
+    """``'the coffee table (coffee_table_27_0)'``: readable, and the id the model must echo."""
+    return f"the {o.name} ({o.id})"
+
+
+def node_sentence(g: SceneGraph, oid: str, max_items: int | None = None) -> str:
+    """One paragraph about ``oid``: what and where it is, what is near, on and under it."""
+    idx = g.index()
+    o = idx[oid]
+    room = room_phrase(g, o.room)
+    parts = [f"The {o.name} ({o.id}) is a {o.type}"
+             + (f" in {room}." if room else ", not assigned to a room.")]
+
+    def listed(kind: str) -> list[str]:
+        ts = [t for t in dict.fromkeys(g.targets(oid, kind)) if t in idx]
+        more = 0
+        if max_items is not None and len(ts) > max_items:
+            more = len(ts) - max_items
+            ts = ts[:max_items]
+        words = [object_phrase(idx[t]) for t in ts]
+        if more:
+            words.append(f"{more} more")
+        return words
+
+    for kind, lead in (("near", "It is near"), ("support", "It supports"),
+                       ("on", "It is supported by")):
+        words = listed(kind)
+        if words:
+            parts.append(f"{lead} {_join(words)}.")
+    return " ".join(parts)
+
+
+def _join(words: list[str]) -> str:
+    if len(words) <= 2:
+        return " and ".join(words)
+    return ", ".join(words[:-1]) + ", and " + words[-1]
+
+
+def to_xml(g: SceneGraph, ids: Iterable[str] | None = None, indent: bool = True,
+           affordances: bool = True) -> str:
+    """XML of the objects ``ids`` (all when None), grouped by room and area, with the edges
+    among them. Edges leaving the subgraph are dropped: the prompt only names what it shows."""
+    keep = set(ids) if ids is not None else {o.id for o in g.objects}
+    root = ET.Element("scene", {"name": g.name} if g.name else {})
+    by_room: dict[str | None, list[SceneObject]] = {}
+    for o in g.objects:
+        if o.id in keep:
+            by_room.setdefault(o.room, []).append(o)
+    area_of = {m: a for a in g.areas for m in a.members}
+    rooms = g.room_index()
+    order = [r.id for r in g.rooms if r.id in by_room] + ([None] if None in by_room else [])
+    for rid in order:
+        if rid is None:
+            rel = ET.SubElement(root, "unassigned")
+        else:
+            attrs = {"id": rid, "category": rooms[rid].category}
+            rel = ET.SubElement(root, "room", attrs)
+            if rooms[rid].context:
+                ET.SubElement(rel, "context").text = rooms[rid].context
+        parents: dict[str, ET.Element] = {}
+        for o in by_room[rid]:
+            a = area_of.get(o.id)
+            parent = rel
+            if a is not None:
+                if a.id not in parents:
+                    at = {"id": a.id}
+                    if a.name:
+                        at["name"] = a.name
+                    parents[a.id] = ET.SubElement(rel, "area", at)
+                    if a.description:
+                        ET.SubElement(parents[a.id], "description").text = a.description
+                parent = parents[a.id]
+            el = ET.SubElement(parent, "object",
+                               {"id": o.id, "category": o.category, "type": o.type})
+            if affordances and o.affordance is not None and o.affordance.text():
+                ET.SubElement(el, "affordance").text = o.affordance.text()
+            for r in g.relations:
+                if r.source == o.id and r.target in keep:
+                    e = ET.SubElement(el, _KIND_TAG[r.kind], {"id": r.target})
+                    if r.text:
+                        e.text = r.text
+    if indent:
+        ET.indent(root)
+    return ET.tostring(root, encoding="unicode")

@@ -1,0 +1,71 @@
+"""Areas by spectral clustering on graphs with known cluster counts."""
+
+import numpy as np
+
+from tidyscene.scene.hierarchy import build_areas, eigengap_count, normalised_laplacian
+from tidyscene.scene.model import Box, Room, SceneGraph, SceneObject
+
+
+def block_adj(sizes, bridges=()):
+    n = sum(sizes)
+    a = np.zeros((n, n))
+    start = 0
+    for s in sizes:
+        a[start:start + s, start:start + s] = 1
+        start += s
+    for i, j in bridges:
+        a[i, j] = a[j, i] = 1
+    np.fill_diagonal(a, 0)
+    return a
+
+
+def test_laplacian_zero_eigenvalue_per_component():
+    vals = np.linalg.eigvalsh(normalised_laplacian(block_adj([3, 4, 2])))
+    assert np.sum(np.abs(vals) < 1e-9) == 3
+
+
+def test_eigengap_counts():
+    assert eigengap_count(block_adj([4, 4, 4])) == 3
+    assert eigengap_count(block_adj([6])) == 1
+    # two cliques joined by one bridge: still two clusters by the eigengap
+    assert eigengap_count(block_adj([5, 5], bridges=[(0, 5)])) == 2
+    assert eigengap_count(np.zeros((1, 1))) == 1
+    # two isolated objects: flat eigengap, but never merge disconnected groups
+    assert eigengap_count(np.zeros((2, 2))) == 2
+
+
+def cluster_scene(groups, spacing=10.0, room_id="kitchen_0"):
+    objs = []
+    for gi, n in enumerate(groups):
+        for k in range(n):
+            objs.append(SceneObject(
+                id=f"o{gi}_{k}", category="box", type="receptacle", room=room_id,
+                box=Box(center=(gi * spacing + 0.7 * k, (k % 2) * 0.5, 0.5),
+                        extent=(0.4, 0.4, 1.0))))
+    return SceneGraph(rooms=[Room(id=room_id, category="kitchen")], objects=objs)
+
+
+def test_build_areas_three_groups():
+    g = build_areas(cluster_scene([3, 4, 2]))
+    assert [a.id for a in g.areas] == ["kitchen_0/area_0", "kitchen_0/area_1",
+                                       "kitchen_0/area_2"]
+    got = sorted(sorted(a.members) for a in g.areas)
+    want = sorted(sorted(f"o{gi}_{k}" for k in range(n)) for gi, n in enumerate([3, 4, 2]))
+    assert got == want
+
+
+def test_build_areas_one_group_and_deterministic():
+    g = cluster_scene([5])
+    a1, a2 = build_areas(g), build_areas(g)
+    assert len(a1.areas) == 1 and a1.areas == a2.areas
+    assert a1.areas[0].members == [o.id for o in g.objects]
+
+
+def test_build_areas_per_room_and_skips_roomless():
+    g = cluster_scene([2, 2])
+    extra = SceneObject(id="lone", category="door", type="other",
+                        box=Box(center=(50, 50, 1), extent=(1, 0.1, 2)))
+    g = g.model_copy(update={"objects": [*g.objects, extra]})
+    areas = build_areas(g).areas
+    assert all(a.room == "kitchen_0" for a in areas) and len(areas) == 2
+    assert all("lone" not in a.members for a in areas)
