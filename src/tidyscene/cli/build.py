@@ -27,6 +27,9 @@ def build(
     segmenter: str | None = typer.Option(
         None, "--segmenter", help="MODULE:CLASS segmenting frames without instances.png."),
     min_score: float = typer.Option(0.3, "--min-score", help="Drop detections below."),
+    keyframe_strategy: str = typer.Option(
+        "context", "--keyframe-strategy",
+        help="context (object + neighbours), max_self, random or centering."),
     types: Path | None = typer.Option(
         None, "--types", help="YAML category: carriable|receptacle|other overrides."),
 ) -> None:
@@ -40,6 +43,11 @@ def build(
             raise InputError(f"{name} must be > 0 (got {v})")
     if stride < 1 or min_points < 1 or min_frames < 1:
         raise InputError("--stride, --min-points and --min-frames must be >= 1")
+    from tidyscene.scene.keyframes import STRATEGIES
+
+    if keyframe_strategy not in STRATEGIES:
+        raise InputError(f"--keyframe-strategy must be one of {', '.join(STRATEGIES)} "
+                         f"(got {keyframe_strategy!r})")
     seg = None
     if segmenter:
         from tidyscene.perception.segmenter import load_segmenter
@@ -52,7 +60,8 @@ def build(
         overrides = load_overrides(types)
     opt = BuildOptions(voxel=voxel, min_points=min_points, min_frames=min_frames,
                        max_depth=max_depth, edge_jump=edge_jump, trim=trim, near=near,
-                       stride=stride, min_score=min_score)
+                       stride=stride, min_score=min_score,
+                       keyframe_strategy=keyframe_strategy)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
 
     with Progress("[progress.description]{task.description}", BarColumn(),

@@ -57,12 +57,19 @@ class Fragment:
     label: str
     voxel: float
     pixels: dict[int, int] = field(default_factory=dict)
+    centroid_sums: dict[int, tuple[float, float]] = field(default_factory=dict)
     ids: set[tuple[int, int]] = field(default_factory=set)
     _keys: list[np.ndarray] = field(default_factory=list)
     _sums: list[np.ndarray] = field(default_factory=list)
     _counts: list[np.ndarray] = field(default_factory=list)
     _pending: int = 0
     _reduced: int = 0
+
+    def see(self, frame: int, pixels: int, sum_x: float, sum_y: float) -> None:
+        """Record ``pixels`` visible pixels (and their coordinate sums) in ``frame``."""
+        self.pixels[frame] = self.pixels.get(frame, 0) + pixels
+        ox, oy = self.centroid_sums.get(frame, (0.0, 0.0))
+        self.centroid_sums[frame] = (ox + sum_x, oy + sum_y)
 
     def add(self, keys: np.ndarray, sums: np.ndarray, counts: np.ndarray) -> None:
         self._keys.append(keys)
@@ -88,6 +95,9 @@ class Fragment:
         self._pending += other._pending
         for f, n in other.pixels.items():
             self.pixels[f] = self.pixels.get(f, 0) + n
+        for f, (sx, sy) in other.centroid_sums.items():
+            ox, oy = self.centroid_sums.get(f, (0.0, 0.0))
+            self.centroid_sums[f] = (ox + sx, oy + sy)
         self.ids |= other.ids
         self.compact()
 

@@ -53,7 +53,7 @@ class BuildOptions:
     stride: int = 1                # use every n-th frame
     min_score: float = 0.3         # segmenter detections below are dropped
     ignore: frozenset[str] = STRUCTURE_LABELS
-    keyframe_strategy: str = "neighbours"
+    keyframe_strategy: str = "context"  # see tidyscene.scene.keyframes.STRATEGIES
     merge: MergeRule = field(default_factory=MergeRule)
 
 
@@ -127,6 +127,11 @@ def _fuse_frame(f: fr.FrameRef, fs: fr.FrameSet, opt: BuildOptions,
 
     flat = inst.ravel()
     counts = np.bincount(flat)
+    # Mask centroids (for the "centering" key-frame strategy): coordinate sums per id.
+    sum_x = np.bincount(flat, weights=np.tile(np.arange(intr.width, dtype=np.float64),
+                                              intr.height), minlength=len(counts))
+    sum_y = np.bincount(flat, weights=np.repeat(np.arange(intr.height, dtype=np.float64),
+                                                intr.width), minlength=len(counts))
     present = np.flatnonzero(counts)
     present = present[present > 0]
     keep = np.zeros(len(counts), dtype=bool)
@@ -148,7 +153,7 @@ def _fuse_frame(f: fr.FrameRef, fs: fr.FrameSet, opt: BuildOptions,
             if frag is None:
                 frag = shared[iid] = Fragment(label=label, voxel=opt.voxel)
                 report.instances["fragments"] += 1
-        frag.pixels[f.index] = frag.pixels.get(f.index, 0) + int(counts[iid])
+        frag.see(f.index, int(counts[iid]), float(sum_x[iid]), float(sum_y[iid]))
         frag.ids.add((f.index if per_frame else -1, iid))
         frags[iid] = frag
     frame_instances[f.index] = {iid: int(counts[iid]) for iid in frags}
@@ -231,42 +236,65 @@ def build_scene(
                          file=str(fs.root / "frames"))
     # Stable ids: per category, in order of first sight.
     kept.sort(key=lambda g: (min(g.pixels), min(i for _, i in g.ids)))
-    g, objs = _assemble(fs, kept, opt, report, type_overrides)
+    g = _assemble(fs, kept, opt, report, type_overrides)
+    ids = [o.id for o in g.objects]
+    vis = _visibility(kept, len(fs.frames))
+    g = _choose_keyframes(g, kept, vis, fs, opt)
     if keyframes_dir is not None:
-        g = _write_keyframes(g, objs, fs, Path(keyframes_dir), report)
+        g = _write_keyframes(g, dict(zip(ids, kept, strict=True)), vis, fs,
+                             Path(keyframes_dir), report)
     report.objects = len(g.objects)
     report.rooms = len(g.rooms)
     return g, report
 
 
+def _visibility(kept: list[Fragment], n_frames: int) -> np.ndarray:
+    """The object x frame visible-pixel matrix."""
+    vis = np.zeros((len(kept), n_frames), dtype=np.int64)
+    for row, fg in enumerate(kept):
+        for fi, n in fg.pixels.items():
+            vis[row, fi] = n
+    return vis
+
+
+def _offsets(kept: list[Fragment], vis: np.ndarray, intr: fr.Intrinsics) -> np.ndarray:
+    """Distance of each object's mask centroid from the image centre, per frame (inf: unseen)."""
+    off = np.full(vis.shape, np.inf)
+    diag = float(np.hypot(intr.width, intr.height))
+    for row, fg in enumerate(kept):
+        for fi, (sx, sy) in fg.centroid_sums.items():
+            n = fg.pixels.get(fi, 0)
+            if n > 0:
+                off[row, fi] = np.hypot(sx / n - (intr.width - 1) / 2,
+                                        sy / n - (intr.height - 1) / 2) / diag
+    return off
+
+
 def _assemble(fs: fr.FrameSet, kept: list[Fragment], opt: BuildOptions, report: BuildReport,
-              type_overrides: Mapping[str, str] | None
-              ) -> tuple[SceneGraph, dict[str, Fragment]]:
-    from tidyscene.scene import keyframes as kf
+              type_overrides: Mapping[str, str] | None) -> SceneGraph:
     from tidyscene.scene.hierarchy import build_areas
+    from tidyscene.scene.keyframes import room_labels
     from tidyscene.scene.relations import infer_relations
     from tidyscene.scene.taxonomy import normalise, rearrangement_type
 
     per_cat: Counter = Counter()
     objects: list[SceneObject] = []
-    by_id: dict[str, Fragment] = {}
-    n_frames = len(fs.frames)
-    vis = np.zeros((len(kept), n_frames), dtype=np.int64)
-    for row, fg in enumerate(kept):
+    for fg in kept:
         cat = normalise(fg.label)
         oid = f"{cat}_{per_cat[cat]}"
         per_cat[cat] += 1
-        for fi, n in fg.pixels.items():
-            vis[row, fi] = n
         box = fit_box(fg.points(), trim=opt.trim)
         objects.append(SceneObject(
             id=oid, category=cat, type=rearrangement_type(cat, type_overrides), box=box,
             attributes={"points": fg.n_voxels, "frames": fg.n_frames,
                         "pixels": int(sum(fg.pixels.values()))}))
-        by_id[oid] = fg
     report.instances["kept"] = len(objects)
     frame_rooms = [f.room for f in fs.frames]
-    rooms_of = kf.object_rooms(vis, frame_rooms)
+    # A frame without a room label cannot vote: the object's room is then the label of the
+    # labelled frame where it is most visible.
+    vis = _visibility(kept, len(fs.frames))
+    vis[:, [r is None for r in frame_rooms]] = 0
+    rooms_of = room_labels(vis, frame_rooms)
     room_ids = sorted({r for r in frame_rooms if r} | {r for r in rooms_of if r})
     objects = [o.model_copy(update={"room": r}) for o, r in zip(objects, rooms_of, strict=True)]
     relations = infer_relations(objects, near_threshold=opt.near)
@@ -275,42 +303,73 @@ def _assemble(fs: fr.FrameSet, kept: list[Fragment], opt: BuildOptions, report: 
         source={"kind": "frames", "path": str(fs.root), "frames": len(fs.frames)},
         rooms=[Room(id=r, category=room_category(r)) for r in room_ids],
         objects=objects, relations=relations,
-        meta={"perception": {"voxel": opt.voxel, "visibility": "object x frame pixels"}},
+        meta={"perception": {"voxel": opt.voxel, "keyframe_strategy": opt.keyframe_strategy,
+                             "frames": [f.name for f in fs.frames]}},
     )
-    g = build_areas(g)
-    return g, by_id
+    return build_areas(g)
 
 
-def _write_keyframes(g: SceneGraph, by_id: dict[str, Fragment], fs: fr.FrameSet, out: Path,
-                     report: BuildReport) -> SceneGraph:
-    from tidyscene.perception.keyframe_images import draw_keyframe
-    from tidyscene.scene import keyframes as kf
+def _choose_keyframes(g: SceneGraph, kept: list[Fragment], vis: np.ndarray,
+                      fs: fr.FrameSet, opt: BuildOptions) -> SceneGraph:
+    """Key frame of each object and area, by name, in ``attributes["keyframe_frame"]``."""
+    from tidyscene.scene.keyframes import area_keyframes, keyframes, neighbours_from_graph
 
-    n_frames = len(fs.frames)
     ids = [o.id for o in g.objects]
-    vis = np.zeros((len(ids), n_frames), dtype=np.int64)
-    for row, oid in enumerate(ids):
-        for fi, n in by_id[oid].pixels.items():
-            vis[row, fi] = n
-    best = kf.object_keyframes(g, vis)  # object id -> frame index (or None)
+    offsets = _offsets(kept, vis, fs.intrinsics) if opt.keyframe_strategy == "centering" else None
+    best = keyframes(vis, neighbours_from_graph(g, ids), opt.keyframe_strategy,
+                     offsets=offsets)
     objs = []
-    for o in g.objects:
-        fi = best.get(o.id)
-        if fi is None or o.box is None:
-            objs.append(o)
-            continue
-        f = fs.frames[fi]
+    for o, fi in zip(g.objects, best.tolist(), strict=True):
+        if fi >= 0:
+            o = o.model_copy(update={"attributes": {**o.attributes,
+                                                    "keyframe_frame": fs.frames[fi].name}})
+        objs.append(o)
+    row = {oid: i for i, oid in enumerate(ids)}
+    abest = area_keyframes(vis, [[row[m] for m in a.members if m in row] for a in g.areas])
+    meta = dict(g.meta)
+    meta["perception"] = {**meta.get("perception", {}), "area_keyframe_frames": {
+        a.id: fs.frames[fi].name for a, fi in zip(g.areas, abest.tolist(), strict=True)
+        if fi >= 0}}
+    return g.model_copy(update={"objects": objs, "meta": meta})
+
+
+def _write_keyframes(g: SceneGraph, by_id: dict[str, Fragment], vis: np.ndarray,
+                     fs: fr.FrameSet, out: Path, report: BuildReport) -> SceneGraph:
+    """Draw each object's (and area's) key frame with its box(es) and set ``keyframe``."""
+    from tidyscene.perception.keyframe_images import draw_keyframe
+
+    by_name = {f.name: f for f in fs.frames}
+    index = g.index()
+
+    def picture(frame_name: str, oids: list[str], path: Path) -> str | None:
+        f = by_name[frame_name]
         rgb = fr.read_rgb(f)
         if rgb is None:
-            objs.append(o)
-            continue
+            return None
         pose = fr.read_pose(f)
         masks = None
         if pose is None:
             inst = fr.read_instances(f, fs.intrinsics)
-            mine = [i for (fidx, i) in by_id[o.id].ids if fidx in (-1, fi)]
-            masks = [np.isin(inst, mine)] if inst is not None else None
-        path = draw_keyframe(rgb, fs.intrinsics, pose, [o.box], masks, out / f"{o.id}.jpg")
+            if inst is None:
+                return None
+            masks = [np.isin(inst, [i for (fidx, i) in by_id[oid].ids if fidx in (-1, f.index)])
+                     for oid in oids]
+        boxes = [index[oid].box for oid in oids]
+        draw_keyframe(rgb, fs.intrinsics, pose, boxes, masks, path)
         report.keyframes += 1
-        objs.append(o.model_copy(update={"keyframe": str(path)}))
-    return g.model_copy(update={"objects": objs})
+        return str(path)
+
+    objs = []
+    for o in g.objects:
+        name = o.attributes.get("keyframe_frame")
+        p = picture(name, [o.id], out / f"{o.id}.jpg") if name and o.box else None
+        objs.append(o.model_copy(update={"keyframe": p}) if p else o)
+    area_frames = g.meta.get("perception", {}).get("area_keyframe_frames", {})
+    areas = []
+    for a in g.areas:
+        name = area_frames.get(a.id)
+        members = [m for m in a.members if m in index and index[m].box is not None]
+        p = (picture(name, members, out / f"{a.id.replace('/', '__')}.jpg")
+             if name and members else None)
+        areas.append(a.model_copy(update={"keyframe": p}) if p else a)
+    return g.model_copy(update={"objects": objs, "areas": areas})
