@@ -175,15 +175,28 @@ def load_truths(path: str | Path, indices: list[int] | None = None) -> list[Epis
     return out
 
 
-def positive_votes(ann: Annotations, obj_category: str, rec: Receptacle) -> int:
-    """Annotators (of 10) who called ``rec`` a correct place; 0 for places never annotated."""
-    if rec.room_category is None:
+#: Receptacle categories of the iGibson scenes that Housekeep annotated under another name. With
+#: this alias the >= 6 votes rule reproduces the episodes' ``end_matrix`` on 99.7 % of
+#: (object, receptacle) pairs of the bundled files (first 30 episodes each); without it, 97 %.
+RECEPTACLE_ALIASES = {"bottom_cabinet_no_top": "bottom_cabinet"}
+
+
+def votes_at(
+    ann: Annotations, obj_category: str, room_category: str | None, rec_category: str
+) -> int:
+    """Annotators (of 10) who called room|receptacle a correct place; 0 if never annotated."""
+    if not room_category:
         return 0
-    j = ann.place_index(rec.room_category, rec.category)
+    rec = norm_name(rec_category)
+    j = ann.place_index(room_category, RECEPTACLE_ALIASES.get(rec, rec))
     i = ann.object_index.get(norm_name(obj_category))
     if j is None or i is None:
         return 0
     return int(ann.positive_votes[i, j])
+
+
+def positive_votes(ann: Annotations, obj_category: str, rec: Receptacle) -> int:
+    return votes_at(ann, obj_category, rec.room_category, rec.category)
 
 
 def relevance(

@@ -1,0 +1,406 @@
+"""The Housekeep benchmark: misplacement detection and rearrangement ranking in real houses.
+
+Each *unit* of work is one episode of one house (an episode file). For it:
+
+* **misplacement**: every carriable is judged on the receptacle it starts on; truth is the
+  episode's start vs end matrices (positive = misplaced);
+* **rearrangement**: every *truly* misplaced carriable gets the method's 8-best receptacles
+  (the current one excluded) and NDCG@1..8 against the annotator votes for each receptacle's
+  room|category (see :mod:`tidyscene.bench.metrics` for the gain). Ranking the true misplaced
+  objects, not the detected ones, keeps the two measurements apart;
+* **messy scenes** (``--messy N`` per house): the carriables of the house's episodes are put on
+  seeded random receptacles -- each one on a correct receptacle (>= 6 votes) with probability
+  1/2, else on a wrong one -- and detection is scored again. The unit's AEG is reused as it is:
+  only the carriables' ``on`` edges change, so receptacles are analysed once per episode.
+
+Methods: ``ours`` (enhance -> detect -> plan with the ``--llm`` profile, ablations via
+``ours:context=…,prompting=…,retrieval=…,top_k=…,mode=…``), ``random``, the three Housekeep
+tensors (``housekeep-roberta-cm``, ``housekeep-glove-cm``, ``housekeep-zs-mlm``),
+``similarity`` (MiniLM cosine of object and receptacle phrases) and ``prior`` (the learned
+placement prior, when installed). Baselines rank by their judge's score; only ``ours`` adds the
+top-k decision step.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from tidyscene.aeg.judging import Judge
+from tidyscene.aeg.results import Misplacement
+from tidyscene.bench.annotations import Annotations, load_annotations
+from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
+from tidyscene.bench.episodes import read_episode_file, scene_name, votes_at
+from tidyscene.bench.methods import MethodSpec, ModelEnv, usage_delta
+from tidyscene.bench.metrics import (
+    CORRECT_VOTES,
+    KS,
+    Confusion,
+    gain_of,
+    mean_ndcg,
+    misplacement_scores,
+    ndcg_curve,
+)
+from tidyscene.bench.runs import Run, in_shard, latest, method_key, sum_usage
+from tidyscene.errors import InputError, ModelUnavailable
+from tidyscene.scene.model import Relation, SceneGraph
+
+METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")
+RANKING_SIZE = 8
+
+
+def prior_available() -> bool:
+    try:
+        import tidyscene.prior.judge  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def default_methods() -> tuple[str, ...]:
+    return tuple(m for m in METHODS if m != "prior" or prior_available())
+
+
+@dataclass(frozen=True)
+class Unit:
+    file: Path
+    scene: str
+    episode: int
+    messy: tuple[int, ...] = ()  # messy-scene numbers built from this episode's graph
+
+    @property
+    def item(self) -> str:
+        return f"{self.scene}/ep{self.episode:04d}"
+
+
+def plan_units(
+    files: list[Path], scenes: int | None, per_scene: int, messy: int, seed: int
+) -> list[Unit]:
+    """The run's units in a fixed order: houses in the order given, seeded episode samples."""
+    if per_scene < 1:
+        raise InputError("--episodes-per-scene must be >= 1")
+    if messy < 0:
+        raise InputError("--messy must be >= 0")
+    chosen = files[:scenes] if scenes is not None else files
+    units: list[Unit] = []
+    for f in chosen:
+        n = len(read_episode_file(f))
+        scene = scene_name(f)
+        rng = random.Random(f"episodes|{seed}|{scene}")
+        idx = sorted(rng.sample(range(n), min(per_scene, n)))
+        for pos, e in enumerate(idx):
+            mine = tuple(j for j in range(messy) if j % len(idx) == pos)
+            units.append(Unit(Path(f), scene, e, mine))
+    return units
+
+
+# ---------------------------------------------------------------------------- truth
+@dataclass
+class UnitTruth:
+    """Truth of one episode in the imported graph's ids."""
+
+    g: SceneGraph
+    start: dict[str, str | None]
+    misplaced: dict[str, bool]
+    candidates: list[str]  # receptacle ids every method ranks
+    room_cat: dict[str, str | None] = field(default_factory=dict)  # receptacle id -> room category
+
+    def relevance(self, ann: Annotations, obj: str, gain: str) -> dict[str, float]:
+        cat = self.g.obj(obj).category
+        idx = self.g.index()
+        return {
+            r: gain_of(votes_at(ann, cat, self.room_cat[r], idx[r].category), gain)
+            for r in self.candidates
+            if r != self.start.get(obj)
+        }
+
+    def correct_at(self, ann: Annotations, obj: str, rec: str) -> bool:
+        cat = self.g.obj(obj).category
+        return votes_at(ann, cat, self.room_cat[rec], self.g.obj(rec).category) >= CORRECT_VOTES
+
+
+def unit_truth(unit: Unit) -> UnitTruth:
+    from tidyscene.scene.importers.housekeep import import_episode
+
+    g, truth = import_episode(unit.file, unit.episode)
+    rooms = g.room_index()
+    cands = [o.id for o in g.receptacles]
+    room_cat = {o.id: (rooms[o.room].category if o.room in rooms else None) for o in g.objects}
+    return UnitTruth(
+        g=g,
+        start={t.object: t.start for t in truth.items},
+        misplaced={t.object: t.misplaced for t in truth.items},
+        candidates=cands,
+        room_cat=room_cat,
+    )
+
+
+def messy_placement(ut: UnitTruth, ann: Annotations, seed: int, unit: Unit, j: int):
+    """Seeded placement of every carriable: a correct receptacle with p = 1/2, else a wrong one.
+
+    Returns ``{carriable: (receptacle, truly_misplaced)}``. When an object has no correct (or
+    no wrong) receptacle in the house, the other kind is used.
+    """
+    rng = random.Random(f"messy|{seed}|{unit.scene}|{unit.episode}|{j}")
+    out: dict[str, tuple[str, bool]] = {}
+    for c in sorted(ut.misplaced):
+        good = [r for r in ut.candidates if ut.correct_at(ann, c, r)]
+        bad = [r for r in ut.candidates if r not in set(good)]
+        want_good = rng.random() < 0.5
+        pool = good if (want_good and good) or not bad else bad
+        rec = rng.choice(pool)
+        out[c] = (rec, rec not in good)
+    return out
+
+
+def reseat(g: SceneGraph, placement: dict[str, str]) -> SceneGraph:
+    """``g`` with carriables moved onto other receptacles; everything else (affordances,
+    areas, semantic edges of receptacles) kept, so an AEG is reused without new analysis."""
+    moved = set(placement)
+    rels = [
+        r
+        for r in g.relations
+        if not (
+            (r.kind == "on" and r.source in moved)
+            or (r.kind == "support" and r.target in moved)
+            or (r.kind == "near" and (r.source in moved or r.target in moved))
+        )
+    ]
+    for c, rec in sorted(placement.items()):
+        rels.append(Relation(kind="on", source=c, target=rec))
+        rels.append(Relation(kind="support", source=rec, target=c))
+    index = g.index()
+    objects = []
+    for o in g.objects:
+        if o.id in placement:
+            target = index[placement[o.id]]
+            upd: dict[str, Any] = {"room": target.room}
+            if o.box is not None and target.box is not None:
+                cx, cy, _ = target.box.center
+                z = target.box.top + o.box.extent[2] / 2
+                upd["box"] = o.box.model_copy(update={"center": (cx, cy, z)})
+            o = o.model_copy(update=upd)
+        objects.append(o)
+    return g.model_copy(update={"objects": objects, "relations": rels})
+
+
+# ---------------------------------------------------------------------------- methods
+def baseline_judge(spec: MethodSpec, seed: int) -> Judge:
+    from tidyscene.aeg.scoring import EmbeddingJudge, RandomJudge
+
+    if spec.name == "random":
+        return RandomJudge(seed)
+    if spec.name == "similarity":
+        return EmbeddingJudge()
+    if spec.name in HOUSEKEEP_METHODS:
+        return HousekeepJudge.named(spec.name)
+    if spec.name == "prior":
+        if not prior_available():
+            raise ModelUnavailable("the learned prior (tidyscene.prior.judge) is not installed")
+        from tidyscene.prior.judge import PriorJudge
+
+        return PriorJudge()
+    raise ValueError(spec.name)
+
+
+def rank_by_judge(ctx: Any, judge: Judge, obj: str, candidates: list[str], exclude: str | None):
+    """The 8 best receptacles for ``obj`` by ``judge`` (ties by id, as ``plan`` breaks them)."""
+    subject = ctx.index[obj]
+    places = [ctx.index[r] for r in candidates if r != exclude]
+    rated = judge.rate([ctx.request("place", subject, p) for p in places])
+    scores = {p.id: j.score for p, j in zip(places, rated, strict=True)}
+    return sorted(scores, key=lambda r: (-round(scores[r], 2), r))[:RANKING_SIZE]
+
+
+def _detect_confusion(g: SceneGraph, judge: Judge, truth: dict[str, bool], threshold: float):
+    from tidyscene.aeg.detect import detect
+
+    c = Confusion()
+    for m in detect(g, judge, threshold):
+        if m.object in truth:
+            c.add(truth[m.object], m.misplaced)
+    return c
+
+
+def run_unit(
+    unit: Unit,
+    ut: UnitTruth,
+    spec: MethodSpec,
+    env: ModelEnv,
+    ann: Annotations,
+    *,
+    seed: int,
+    gain: str,
+    threshold: float,
+) -> dict[str, Any]:
+    """One method on one episode (+ its messy scenes): the record written to items.jsonl."""
+    todo = sorted(o for o, m in ut.misplaced.items() if m)
+    rankings: dict[str, list[str]] = {}
+    if spec.name == "ours":
+        from tidyscene.aeg.enhance import enhance
+        from tidyscene.aeg.plan import plan
+
+        prof = env.profile(spec.opt("mode"), spec.opt("prompting"))
+        kw = {"context": spec.opt("context")} if spec.opt("context") else {}
+        g = enhance(ut.g, prof.lm, progress=False, **kw)
+        judge = prof.judge
+        moves = plan(
+            g,
+            [
+                Misplacement(object=o, receptacle=ut.start[o], score=0.0, misplaced=True)
+                for o in todo
+            ],
+            judge,
+            prof.lm,
+            top_k=spec.opt("top_k", 3),
+            retrieval=spec.opt("retrieval", "score"),
+            progress=False,
+            seed=seed,
+        )
+        rankings = {m.object: list(m.ranking) for m in moves}
+    else:
+        from tidyscene.aeg.requests import Context
+
+        g = ut.g
+        judge = baseline_judge(spec, seed)
+        ctx = Context(g)
+        for o in todo:
+            rankings[o] = rank_by_judge(ctx, judge, o, ut.candidates, ut.start[o])
+    curves = {}
+    for o in todo:
+        c = ndcg_curve(rankings.get(o, []), ut.relevance(ann, o, gain), KS)
+        curves[o] = None if c is None else [round(c[k], 6) for k in KS]
+    ep_conf = _detect_confusion(g, judge, ut.misplaced, threshold)
+    messy_conf = Confusion()
+    for j in unit.messy:
+        placed = messy_placement(ut, ann, seed, unit, j)
+        mg = reseat(g, {c: r for c, (r, _) in placed.items()})
+        messy_conf = messy_conf + _detect_confusion(
+            mg, judge, {c: bad for c, (_, bad) in placed.items()}, threshold
+        )
+    return {
+        "ndcg": curves,
+        "rankings": rankings,
+        "episode_confusion": ep_conf.as_dict(),
+        "messy_confusion": messy_conf.as_dict(),
+        "messy": len(unit.messy),
+    }
+
+
+def method_settings(spec: MethodSpec, llm: str, seed: int, gain: str, threshold: float):
+    return {
+        "options": dict(spec.options),
+        "llm": llm if spec.name == "ours" else None,
+        "seed": seed,
+        "gain": gain,
+        "threshold": threshold,
+    }
+
+
+def run_housekeep(
+    *,
+    files: list[Path],
+    methods: list[MethodSpec],
+    llm: str,
+    out: Path,
+    scenes: int | None = None,
+    per_scene: int = 2,
+    messy: int = 0,
+    seed: int = 0,
+    shard: tuple[int, int] = (1, 1),
+    gain: str = "votes",
+    threshold: float = 50.0,
+    progress: bool = True,
+    env: ModelEnv | None = None,
+) -> dict[str, Any]:
+    if not files:
+        raise InputError("no episode files given")
+    units = plan_units(files, scenes, per_scene, messy, seed)
+    mine = [u for pos, u in enumerate(units) if in_shard(pos, shard)]
+    settings = {
+        "llm": llm,
+        "files": [str(f) for f in files],
+        "scenes": scenes,
+        "episodes_per_scene": per_scene,
+        "messy": messy,
+        "seed": seed,
+        "gain": gain,
+        "threshold": threshold,
+        "methods": [m.label for m in methods],
+        "shard": f"{shard[0]}/{shard[1]}",
+    }
+    run = Run.open(out, "housekeep", settings)
+    env = env or ModelEnv(llm, seed=seed, progress=progress)
+    ann = load_annotations()
+    keys = {
+        m.label: method_key(m.label, method_settings(m, llm, seed, gain, threshold))
+        for m in methods
+    }
+    from tidyscene.aeg.progress import track
+
+    for unit in track(mine, total=len(mine), desc="housekeep", enabled=progress):
+        pending = [m for m in methods if not run.get(keys[m.label], unit.item)]
+        if not pending:
+            continue
+        ut = unit_truth(unit)
+        for spec in pending:
+            before = env.usage()
+            rec = run_unit(unit, ut, spec, env, ann, seed=seed, gain=gain, threshold=threshold)
+            rec.update(
+                item=unit.item,
+                method=spec.label,
+                method_key=keys[spec.label],
+                usage=usage_delta(before, env.usage()) if spec.name == "ours" else {},
+            )
+            run.put(rec)
+    result = aggregate_housekeep(latest(run.done.values()), [m.label for m in methods])
+    result["notes"] = run_notes(methods, env)
+    return result
+
+
+def run_notes(methods: list[MethodSpec], env: ModelEnv) -> list[str]:
+    notes = []
+    if any(m.name == "ours" for m in methods):
+        try:
+            writes = env.can_generate
+        except ModelUnavailable:
+            writes = True
+        if not writes:
+            notes.append(
+                f"ours with --llm {env.spec}: the spec cannot write text, so affordances come "
+                "from the node templates alone and the decision is the judge's best receptacle"
+            )
+    return notes
+
+
+def aggregate_housekeep(records: list[dict[str, Any]], order: list[str]) -> dict[str, Any]:
+    by: dict[str, list[dict[str, Any]]] = {}
+    for r in records:
+        by.setdefault(r["method"], []).append(r)
+    methods: dict[str, Any] = {}
+    for name in [m for m in order if m in by] + sorted(set(by) - set(order)):
+        recs = sorted(by[name], key=lambda r: r["item"])
+        curves = [
+            None if v is None else dict(zip(KS, v, strict=True))
+            for r in recs
+            for _, v in sorted(r["ndcg"].items())
+        ]
+        ep = sum((Confusion(**r["episode_confusion"]) for r in recs), Confusion())
+        me = sum((Confusion(**r["messy_confusion"]) for r in recs), Confusion())
+        allc = ep + me
+        methods[name] = {
+            "ndcg": mean_ndcg(curves, KS),
+            "misplacement": misplacement_scores(allc),
+            "misplacement_episodes": misplacement_scores(ep),
+            "misplacement_messy": misplacement_scores(me) if me.n else None,
+            "counts": {
+                "episodes": len(recs),
+                "ranked_objects": sum(1 for c in curves if c is not None),
+                "messy_scenes": sum(r["messy"] for r in recs),
+                "judged": allc.as_dict(),
+            },
+            "usage": sum_usage(r.get("usage", {}) for r in recs),
+        }
+    return {"methods": methods}

@@ -1,0 +1,211 @@
+"""Benchmark reports: a Markdown table, the JSON and a PNG plot in the results directory.
+
+The paper's own numbers are printed beside ours (attributed, with the model they used) so a
+reader never mistakes one for the other.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+from tidyscene.bench.runs import write_json
+from tidyscene.bench.scenarios import CRITERIA
+
+#: Li, Yu, She et al. 2024, "LLM-enhanced Scene Graph Learning for Household Rearrangement"
+#: (GPT-4V), on their own multi-room benchmark; TidyBot numbers from the same paper.
+PAPER_HOUSEKEEP = {
+    "ours (paper, GPT-4V)": {
+        "ndcg": {"1": 0.648, "8": 0.696},
+        "misplacement": {"accuracy": 0.829, "recall": 0.880, "precision": 0.908, "f1": 0.894},
+    },
+    "Housekeep (paper)": {
+        "ndcg": {"1": 0.265, "8": 0.351},
+        "misplacement": {"accuracy": 0.637, "recall": 0.707, "precision": 0.831, "f1": 0.764},
+    },
+    "Random (paper)": {"ndcg": {"1": 0.181, "8": 0.295}},
+}
+PAPER_TIDYBOT = {"ours (paper, GPT-4V)": 0.914, "TidyBot (paper, GPT-4V)": 0.907}
+
+
+def _f(x: Any, nd: int = 3) -> str:
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    return f"{x:.{nd}f}"
+
+
+def housekeep_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
+    ks = [str(k) for k in range(1, 9)]
+    head = "| method | " + " | ".join(f"NDCG@{k}" for k in ks)
+    head += " | acc | recall | prec | F1 | objects | judged | calls | tokens |"
+    sep = "|" + "---|" * (len(ks) + 9)
+    rows = [head, sep]
+    for name, m in result["methods"].items():
+        mp = m["misplacement"]
+        u = m.get("usage", {})
+        tokens = u.get("prompt_tokens", 0) + u.get("generated_tokens", 0)
+        judged = sum(m["counts"]["judged"].values())
+        rows.append(
+            f"| {name} | "
+            + " | ".join(_f(m["ndcg"].get(k)) for k in ks)
+            + f" | {_f(mp['accuracy'])} | {_f(mp['recall'])} | {_f(mp['precision'])} | "
+            f"{_f(mp['f1'])} | {m['counts']['ranked_objects']} | {judged} | "
+            f"{u.get('calls', 0)} | {tokens} |"
+        )
+    split_rows = [
+        "| method | episodes acc / rec / prec / F1 | messy acc / rec / prec / F1 |",
+        "|---|---|---|",
+    ]
+    for name, m in result["methods"].items():
+        e, x = m["misplacement_episodes"], m.get("misplacement_messy")
+        fmt = lambda d: " / ".join(_f(d[k]) for k in ("accuracy", "recall", "precision", "f1"))  # noqa: E731
+        split_rows.append(f"| {name} | {fmt(e)} | {fmt(x) if x else '–'} |")
+    paper = [
+        "| paper (their benchmark) | NDCG@1 | NDCG@8 | acc | recall | prec | F1 |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for name, m in PAPER_HOUSEKEEP.items():
+        mp = m.get("misplacement", {})
+        paper.append(
+            f"| {name} | {_f(m['ndcg'].get('1'))} | {_f(m['ndcg'].get('8'))} | "
+            + " | ".join(_f(mp.get(k)) for k in ("accuracy", "recall", "precision", "f1"))
+            + " |"
+        )
+    lines = [
+        "# Housekeep benchmark",
+        "",
+        _settings_line(settings),
+        "",
+        *rows,
+        "",
+        "Misplacement (positive = misplaced) by source:",
+        "",
+        *split_rows,
+        "",
+        *_notes(result),
+        "For reference, the paper's numbers (Li, Yu, She et al. 2024, GPT-4V, on their own "
+        "multi-room benchmark, not Housekeep's scenes):",
+        "",
+        *paper,
+        "",
+    ]
+    if result.get("orr_check"):
+        lines += ["Data check — within-room ORR mAP on Housekeep's test objects (>= 6 votes):", ""]
+        lines += [f"- {k}: {_f(v)}" for k, v in result["orr_check"].items()]
+        lines += ["", "(Housekeep reports 0.81 for RoBERTa+CM and 0.76 for GloVe+CM.)", ""]
+    return "\n".join(lines)
+
+
+def tidybot_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
+    head = "| method | accuracy | " + " | ".join(CRITERIA) + " | scenarios | calls | tokens |"
+    rows = [head, "|" + "---|" * (len(CRITERIA) + 5)]
+    for name, m in result["methods"].items():
+        u = m.get("usage", {})
+        tokens = u.get("prompt_tokens", 0) + u.get("generated_tokens", 0)
+        rows.append(
+            f"| {name} | {_f(m['accuracy'])} | "
+            + " | ".join(_f(m["by_criterion"].get(c)) for c in CRITERIA)
+            + f" | {m['scenarios']} | {u.get('calls', 0)} | {tokens} |"
+        )
+    paper = [f"- {k}: {v:.3f}" for k, v in PAPER_TIDYBOT.items()]
+    return "\n".join(
+        [
+            "# TidyBot benchmark",
+            "",
+            _settings_line(settings),
+            "",
+            "Accuracy = exact receptacle match per scenario, averaged over scenarios; per "
+            "criterion the objects of the scenarios with that tag are pooled.",
+            "",
+            *rows,
+            "",
+            *_notes(result),
+            "The paper's averages over criteria (Li, Yu, She et al. 2024, GPT-4V):",
+            "",
+            *paper,
+            "",
+        ]
+    )
+
+
+def _settings_line(settings: dict[str, Any]) -> str:
+    keep = {k: v for k, v in settings.items() if k not in ("files", "scenarios", "methods")}
+    return "Settings: " + ", ".join(f"`{k}={v}`" for k, v in keep.items())
+
+
+def _notes(result: dict[str, Any]) -> list[str]:
+    notes = result.get("notes") or []
+    return [*(f"> {n}" for n in notes), ""] if notes else []
+
+
+def plot_housekeep(result: dict[str, Any], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
+    ks = list(range(1, 9))
+    for name, m in result["methods"].items():
+        ys = [m["ndcg"].get(str(k)) for k in ks]
+        ax.plot(ks, ys, marker="o", label=name)
+    ax.set_xlabel("k")
+    ax.set_ylabel("NDCG@k")
+    ax.set_ylim(0, 1)
+    ax.set_title("Housekeep: NDCG@k of the 8-best receptacles")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_tidybot(result: dict[str, Any], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    names = list(result["methods"])
+    groups = ["overall", *CRITERIA]
+    fig, ax = plt.subplots(figsize=(9, 4.5), dpi=120)
+    width = 0.8 / max(1, len(names))
+    x = np.arange(len(groups))
+    for i, name in enumerate(names):
+        m = result["methods"][name]
+        ys = [m["accuracy"]] + [m["by_criterion"].get(c, float("nan")) for c in CRITERIA]
+        ax.bar(x + i * width - 0.4 + width / 2, ys, width, label=name)
+    ax.set_xticks(x, groups, fontsize=8)
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("accuracy")
+    ax.set_title("TidyBot: placement accuracy by sorting criterion")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def write_report(out: Path, bench: str, result: dict[str, Any], settings: dict[str, Any]) -> dict:
+    """Write ``results.json``, ``report.md`` and the plot; returns the paths written."""
+    out.mkdir(parents=True, exist_ok=True)
+    write_json(out / "results.json", clean({"bench": bench, "settings": settings, **result}))
+    if bench == "housekeep":
+        md, plot, png = housekeep_markdown(result, settings), plot_housekeep, "ndcg.png"
+    else:
+        md, plot, png = tidybot_markdown(result, settings), plot_tidybot, "accuracy.png"
+    (out / "report.md").write_text(md, encoding="utf-8")
+    plot(result, out / png)
+    return {"json": out / "results.json", "markdown": out / "report.md", "plot": out / png}
+
+
+def clean(x: Any) -> Any:
+    """NaN -> None, recursively, so the JSON is valid JSON (no bare NaN)."""
+    if isinstance(x, float) and math.isnan(x):
+        return None
+    if isinstance(x, dict):
+        return {k: clean(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [clean(v) for v in x]
+    return x

@@ -1,0 +1,307 @@
+"""The TidyBot benchmark: place each scenario's unseen objects given the user's seen examples.
+
+Methods (``--methods``):
+
+* ``ours`` -- the method's pipeline on the scenario imported as a scene graph: the seen objects
+  sit on their receptacles and are only *scene context* (what each receptacle already holds),
+  the unseen objects are placed by ``plan`` (the paper's setting).
+* ``summarisation`` -- TidyBot's recipe with our prompts: the model summarises rules from the
+  seen placements, then picks a receptacle for each unseen object under those rules (by the
+  likelihood of each receptacle name where the backend scores, else by a generated answer).
+* ``commonsense`` -- the ``--llm`` judge rates every receptacle for the object without any seen
+  placement; the best one wins.
+* ``nearest-neighbour`` -- MiniLM: copy the receptacle of the most similar seen object.
+* ``random`` -- a seeded uniform choice.
+"""
+
+from __future__ import annotations
+
+import random
+import re
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from tidyscene.aeg.judging import JudgeRequest
+from tidyscene.bench.methods import MethodSpec, ModelEnv, usage_delta
+from tidyscene.bench.metrics import ScenarioOutcome, tidybot_accuracy
+from tidyscene.bench.runs import Run, in_shard, latest, method_key, sum_usage
+from tidyscene.bench.scenarios import Scenario, load_scenarios
+from tidyscene.errors import ModelUnavailable
+from tidyscene.paths import TIDYBOT_SCENARIOS
+
+METHODS = ("ours", "summarisation", "commonsense", "nearest-neighbour", "random")
+PROMPTS = Path(__file__).resolve().parent / "prompts"
+
+
+def _prompt(name: str) -> str:
+    return (PROMPTS / f"{name}.txt").read_text(encoding="utf-8")
+
+
+def _norm(text: str) -> str:
+    return " ".join(re.sub(r"[^a-z0-9 ]+", " ", text.lower()).split())
+
+
+def match_receptacle(answer: str, receptacles: tuple[str, ...]) -> str | None:
+    """The receptacle a free-text answer names: the longest name found in it, else None.
+
+    Longest first so that "left storage box" wins over a bare "storage box"; the earliest
+    mention breaks ties between names of equal length.
+    """
+    a = f" {_norm(answer)} "
+    found = [(len(r), -a.find(f" {_norm(r)} "), r) for r in receptacles if f" {_norm(r)} " in a]
+    return max(found)[2] if found else None
+
+
+# ---------------------------------------------------------------------------- methods
+Predictor = Callable[[Scenario], dict[str, str | None]]
+
+
+def predict_random(s: Scenario, seed: int = 0) -> dict[str, str | None]:
+    rng = random.Random(f"tidybot|{seed}|{s.index}")
+    return {o: rng.choice(s.receptacles) for o, _ in s.unseen}
+
+
+def predict_nearest(s: Scenario) -> dict[str, str | None]:
+    """Copy the receptacle of the most similar seen object (cosine of MiniLM embeddings)."""
+    from tidyscene.llm.embeddings import embed
+
+    seen_objs = [o for o, _ in s.seen]
+    if not seen_objs:
+        return {o: None for o, _ in s.unseen}
+    sv = embed(seen_objs)
+    uv = embed([o for o, _ in s.unseen])
+    sims = uv @ sv.T
+    return {o: s.seen[int(sims[i].argmax())][1] for i, (o, _) in enumerate(s.unseen)}
+
+
+def _place_request(s: Scenario, obj: str, rec: str) -> JudgeRequest:
+    room = s.room or "room"
+    return JudgeRequest(
+        wording="place",
+        subject_id=obj,
+        subject_category=obj,
+        subject_text=f"a {obj}",
+        place_id=rec,
+        place_category=rec,
+        room_category=room,
+        place_text=f"a {rec} in the {room}",
+    )
+
+
+def predict_commonsense(s: Scenario, judge: Any) -> dict[str, str | None]:
+    reqs = [_place_request(s, o, r) for o, _ in s.unseen for r in s.receptacles]
+    scores = [j.score for j in judge.rate(reqs)]
+    n = len(s.receptacles)
+    out: dict[str, str | None] = {}
+    for i, (o, _) in enumerate(s.unseen):
+        row = scores[i * n : (i + 1) * n]
+        out[o] = s.receptacles[max(range(n), key=lambda k: (row[k], -k))]
+    return out
+
+
+def summarise_messages(s: Scenario) -> list:
+    from tidyscene.llm.base import Message
+
+    examples = "\n".join(f"- {o} -> {r}" for o, r in s.seen)
+    text = _prompt("tidybot_summarise").format(
+        room=s.room or "room", receptacles=", ".join(s.receptacles), examples=examples
+    )
+    return [Message("user", text)]
+
+
+def place_messages(s: Scenario, obj: str, rules: str | None) -> list:
+    from tidyscene.llm.base import Message
+
+    heading = "The person's rules:" if rules else "Use common sense about where things belong."
+    text = _prompt("tidybot_place").format(
+        room=s.room or "room",
+        receptacles=", ".join(s.receptacles),
+        rules_heading=heading,
+        rules=(rules or "").strip(),
+        object=obj,
+    )
+    return [Message("user", text.replace("\n\n\n", "\n\n"))]
+
+
+def choose(lm: Any, messages: list, options: tuple[str, ...]) -> str | None:
+    """One option: by length-normalised log-likelihood when the backend scores, else generated.
+
+    Normalising by characters is lm-evaluation-harness's ``acc_norm``: without it the shorter
+    receptacle names win for being short.
+    """
+    if getattr(lm, "supports_scoring", False):
+        cands = [" " + o for o in options]
+        ll = lm.score(messages, cands)
+        best = max(range(len(options)), key=lambda k: (ll[k] / max(1, len(cands[k])), -k))
+        return options[best]
+    reply = lm.generate(messages, max_tokens=24)
+    return match_receptacle(reply.text, options)
+
+
+def predict_summarisation(s: Scenario, lm: Any) -> tuple[dict[str, str | None], str]:
+    if not getattr(lm, "can_generate", False):
+        raise ModelUnavailable(f"summarisation needs a model that writes text, not {lm.backend}")
+    rules = lm.generate(summarise_messages(s), max_tokens=160).text.strip()
+    return {o: choose(lm, place_messages(s, o, rules), s.receptacles) for o, _ in s.unseen}, rules
+
+
+def predict_ours(s: Scenario, env: ModelEnv, spec: MethodSpec) -> dict[str, str | None]:
+    """The pipeline on the imported scenario; predictions are receptacle *names*."""
+    from tidyscene.aeg.enhance import enhance
+    from tidyscene.aeg.plan import plan
+    from tidyscene.aeg.results import Misplacement
+    from tidyscene.scene.importers.tidybot import import_scenario
+
+    g, truth = import_scenario(TIDYBOT_SCENARIOS, s.index)
+    prof = env.profile(spec.opt("mode"), spec.opt("prompting"))
+    context = spec.opt("context")
+    aeg = enhance(g, prof.lm, progress=False, **({"context": context} if context else {}))
+    index = aeg.index()
+    todo = [
+        Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
+        for t in truth.items
+    ]
+    moves = plan(
+        aeg,
+        todo,
+        prof.judge,
+        prof.lm,
+        top_k=spec.opt("top_k", 3),
+        retrieval=spec.opt("retrieval", "score"),
+        progress=False,
+        seed=env.seed,
+    )
+    names = {o.id: _scenario_name(o) for o in aeg.objects}
+    by_obj = {m.object: m.to for m in moves}
+    return {
+        names[t.object]: names.get(by_obj.get(t.object, ""), None)
+        for t in truth.items
+        if t.object in index
+    }
+
+
+def _scenario_name(o: Any) -> str:
+    """The scenario's own name of a node (importers keep it; fall back to the category)."""
+    return str(o.attributes.get("name") or o.category.replace("_", " "))
+
+
+def _judge_options(spec: MethodSpec) -> dict[str, Any]:
+    return {k: v for k, v in spec.options if k in ("prompting", "mode")}
+
+
+# ---------------------------------------------------------------------------- running
+def evaluate(s: Scenario, predictions: dict[str, str | None]) -> ScenarioOutcome:
+    truth = dict(s.unseen)
+    correct = sum(1 for o, r in truth.items() if predictions.get(o) == r)
+    return ScenarioOutcome(correct=correct, total=len(truth), tags=s.tags)
+
+
+def method_settings(spec: MethodSpec, llm: str, seed: int) -> dict[str, Any]:
+    """What the result of a method depends on (model-free baselines do not depend on --llm)."""
+    needs_llm = spec.name in ("ours", "summarisation", "commonsense")
+    return {"options": dict(spec.options), "llm": llm if needs_llm else None, "seed": seed}
+
+
+def run_tidybot(
+    *,
+    methods: list[MethodSpec],
+    llm: str,
+    out: Path,
+    limit: int | None = None,
+    shard: tuple[int, int] = (1, 1),
+    seed: int = 0,
+    scenarios_path: Path = TIDYBOT_SCENARIOS,
+    progress: bool = True,
+    env: ModelEnv | None = None,
+) -> dict[str, Any]:
+    """Run (a shard of) the benchmark into ``out``; returns the aggregate of what is there."""
+    scenarios = load_scenarios(scenarios_path)
+    if limit is not None:
+        scenarios = scenarios[:limit]
+    mine = [s for pos, s in enumerate(scenarios) if in_shard(pos, shard)]
+    settings = {
+        "llm": llm,
+        "limit": limit,
+        "seed": seed,
+        "scenarios": str(scenarios_path),
+        "methods": [m.label for m in methods],
+        "shard": f"{shard[0]}/{shard[1]}",
+    }
+    run = Run.open(out, "tidybot", settings)
+    env = env or ModelEnv(llm, seed=seed, progress=progress)
+    notes: list[str] = []
+    from tidyscene.aeg.progress import track
+
+    for spec in methods:
+        mkey = method_key(spec.label, method_settings(spec, llm, seed))
+        if spec.name in ("ours", "summarisation", "commonsense"):
+            note = _capability_note(spec, env)
+            if note:
+                notes.append(note)
+                if note.startswith("skipped"):
+                    continue
+        for s in track(mine, total=len(mine), desc=f"tidybot {spec.label}", enabled=progress):
+            item = f"scenario/{s.index:03d}"
+            if run.get(mkey, item):
+                continue
+            before = env.usage()
+            extra: dict[str, Any] = {}
+            if spec.name == "random":
+                pred = predict_random(s, seed)
+            elif spec.name == "nearest-neighbour":
+                pred = predict_nearest(s)
+            elif spec.name == "commonsense":
+                pred = predict_commonsense(s, env.judge(**_judge_options(spec)))
+            elif spec.name == "summarisation":
+                pred, extra["rules"] = predict_summarisation(s, env.lm)
+            else:
+                pred = predict_ours(s, env, spec)
+            o = evaluate(s, pred)
+            run.put(
+                {
+                    "item": item,
+                    "method": spec.label,
+                    "method_key": mkey,
+                    "correct": o.correct,
+                    "total": o.total,
+                    "tags": list(o.tags),
+                    "predictions": pred,
+                    "usage": usage_delta(before, env.usage()),
+                    **extra,
+                }
+            )
+    result = aggregate_tidybot(latest(run.done.values()), [m.label for m in methods])
+    result["notes"] = notes
+    return result
+
+
+def _capability_note(spec: MethodSpec, env: ModelEnv) -> str | None:
+    if spec.name == "summarisation" and not env.can_generate:
+        return f"skipped summarisation: --llm {env.spec} cannot write text"
+    if spec.name == "ours" and not env.can_generate:
+        return (
+            f"ours with --llm {env.spec}: the spec cannot write text, so affordances come from "
+            "the node templates alone and the decision is the judge's best receptacle"
+        )
+    return None
+
+
+def aggregate_tidybot(records: list[dict[str, Any]], order: list[str]) -> dict[str, Any]:
+    by: dict[str, list[dict[str, Any]]] = {}
+    for r in records:
+        by.setdefault(r["method"], []).append(r)
+    methods: dict[str, Any] = {}
+    for name in [m for m in order if m in by] + sorted(set(by) - set(order)):
+        recs = sorted(by[name], key=lambda r: r["item"])
+        acc = tidybot_accuracy(
+            [ScenarioOutcome(r["correct"], r["total"], tuple(r["tags"])) for r in recs]
+        )
+        methods[name] = {
+            "accuracy": acc["accuracy"],
+            "by_criterion": acc["by_criterion"],
+            "scenarios": acc["scenarios"],
+            "objects": acc["objects"],
+            "usage": sum_usage(r.get("usage", {}) for r in recs),
+        }
+    return {"methods": methods}

@@ -1,0 +1,179 @@
+"""``tidyscene bench``: the TidyBot and Housekeep benchmarks, merging shards, the data check."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tidyscene.cli.common import JsonOpt, err_console, print_json
+
+bench_app = typer.Typer(
+    help="Benchmarks: TidyBot placement accuracy, Housekeep NDCG@k and misplacement F1.",
+    no_args_is_help=True,
+)
+
+LlmOpt = typer.Option(
+    "embedded",
+    "--llm",
+    help="Model profile: embedded, embedding, random, "
+    "prior, openai:MODEL, llamacpp:PATH, or JUDGE+WRITER.",
+)
+OutOpt = typer.Option(
+    None,
+    "--out",
+    help="Results directory (default results/<bench>-<time>/); an existing one is resumed.",
+)
+ShardOpt = typer.Option(None, "--shard", help="Run part i of n (1-based), e.g. 2/4.")
+MethodsOpt = typer.Option(
+    None,
+    "--methods",
+    help="Methods, comma separated or repeated; ablations as ours:context=vanilla,top_k=1.",
+)
+QuietOpt = typer.Option(False, "--quiet", help="No progress bars.")
+
+
+def _finish(bench: str, out: Path, result: dict, settings: dict, as_json: bool) -> None:
+    from tidyscene.bench.report import clean, write_report
+
+    paths = write_report(out, bench, result, settings)
+    if as_json:
+        print_json(
+            clean({"methods": result["methods"], "notes": result.get("notes", []), "out": str(out)})
+        )
+        return
+    import sys
+
+    sys.stdout.write(paths["markdown"].read_text(encoding="utf-8"))
+    sys.stdout.flush()
+    err_console.print(
+        f"results: {out} (report.md, results.json, {paths['plot'].name}, items.jsonl)"
+    )
+
+
+@bench_app.command("tidybot")
+def tidybot_cmd(
+    llm: str = LlmOpt,
+    limit: int = typer.Option(None, "--limit", min=1, help="Only the first N scenarios."),
+    methods: list[str] = MethodsOpt,
+    seed: int = typer.Option(0, "--seed"),
+    scenarios: Path = typer.Option(None, "--scenarios", help="A TidyBot scenarios.yml."),
+    out: Path = OutOpt,
+    shard: str = ShardOpt,
+    quiet: bool = QuietOpt,
+    as_json: bool = JsonOpt,
+) -> None:
+    """TidyBot: place the unseen objects of each scenario; accuracy overall and per criterion."""
+    from tidyscene.bench import tidybot
+    from tidyscene.bench.methods import parse_methods
+    from tidyscene.bench.runs import default_out, parse_shard
+    from tidyscene.paths import TIDYBOT_SCENARIOS
+
+    specs = parse_methods(methods, tidybot.METHODS, tidybot.METHODS)
+    out = out or default_out("tidybot")
+    result = tidybot.run_tidybot(
+        methods=specs,
+        llm=llm,
+        out=out,
+        limit=limit,
+        shard=parse_shard(shard),
+        seed=seed,
+        scenarios_path=scenarios or TIDYBOT_SCENARIOS,
+        progress=not quiet,
+    )
+    _finish("tidybot", out, result, _settings(out), as_json)
+
+
+def _settings(out: Path) -> dict:
+    import json
+
+    return json.loads((out / "run.json").read_text(encoding="utf-8"))["settings"]
+
+
+@bench_app.command("housekeep")
+def housekeep_cmd(
+    episodes: list[Path] = typer.Option(
+        None,
+        "--episodes",
+        help="Housekeep episode files (.json.gz); default: the bundled train + val files.",
+    ),
+    llm: str = LlmOpt,
+    scenes: int = typer.Option(None, "--scenes", min=1, help="Only the first N files (houses)."),
+    per_scene: int = typer.Option(
+        2, "--episodes-per-scene", min=1, help="Episodes sampled (seeded) per house."
+    ),
+    messy: int = typer.Option(0, "--messy", min=0, help="Messy scenes generated per house."),
+    seed: int = typer.Option(0, "--seed"),
+    methods: list[str] = MethodsOpt,
+    gain: str = typer.Option("votes", "--gain", help="NDCG gain: votes (graded) or binary."),
+    threshold: float = typer.Option(50.0, "--threshold", help="Misplaced when score <= this."),
+    out: Path = OutOpt,
+    shard: str = ShardOpt,
+    quiet: bool = QuietOpt,
+    as_json: bool = JsonOpt,
+) -> None:
+    """Housekeep: NDCG@1..8 of the 8-best receptacles and misplacement accuracy / P / R / F1."""
+    from tidyscene.bench import housekeep
+    from tidyscene.bench.baselines import orr_check
+    from tidyscene.bench.episodes import bundled_episode_files
+    from tidyscene.bench.methods import parse_methods
+    from tidyscene.bench.runs import default_out, parse_shard
+    from tidyscene.errors import InputError
+
+    if gain not in ("votes", "binary"):
+        raise InputError(f"--gain {gain!r}: use votes or binary")
+    specs = parse_methods(methods, housekeep.METHODS, housekeep.default_methods())
+    files = list(episodes) if episodes else bundled_episode_files()
+    out = out or default_out("housekeep")
+    result = housekeep.run_housekeep(
+        files=files,
+        methods=specs,
+        llm=llm,
+        out=out,
+        scenes=scenes,
+        per_scene=per_scene,
+        messy=messy,
+        seed=seed,
+        shard=parse_shard(shard),
+        gain=gain,
+        threshold=threshold,
+        progress=not quiet,
+    )
+    result["orr_check"] = orr_check()
+    _finish("housekeep", out, result, _settings(out), as_json)
+
+
+@bench_app.command("merge")
+def merge_cmd(
+    dirs: list[Path] = typer.Argument(..., help="Results directories of the shards."),
+    output: Path = typer.Option(..., "-o", "--output", help="Directory for the merged report."),
+    as_json: bool = JsonOpt,
+) -> None:
+    """Join the results of ``--shard i/n`` runs into one report (same numbers as one run)."""
+    from tidyscene.bench.merge import merge
+
+    bench, settings, result = merge([str(d) for d in dirs], output)
+    _finish(bench, output, result, settings, as_json)
+
+
+@bench_app.command("orr")
+def orr_cmd(
+    split: str = typer.Option("test", "--split", help="Object split: train, val or test."),
+    as_json: bool = JsonOpt,
+) -> None:
+    """Data check: Housekeep's within-room ORR mAP of its own three score tensors."""
+    from tidyscene.bench.baselines import orr_check
+
+    res = orr_check(split)
+    if as_json:
+        print_json({"split": split, "orr_map": res})
+        return
+    from tidyscene.cli.common import console
+
+    for k, v in res.items():
+        console.print(f"{k:12s} {v:.3f}")
+    console.print("(Housekeep reports 0.81 for roberta-cm and 0.76 for glove-cm on test objects)")
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(bench_app, name="bench")
