@@ -51,3 +51,21 @@ def test_labels_never_overlap_and_priority_wins():
         for b in boxes[i + 1:]:
             assert not L._overlap(a, b)
     assert len(placed) < 20  # some had nowhere to go
+
+
+def test_carriables_on_one_spot_are_fanned_out():
+    g = SceneGraph(
+        rooms=[Room(id="k", category="kitchen")],
+        objects=[
+            SceneObject(id="t", category="table", room="k", type="receptacle",
+                        box=Box(center=(0, 0, 0.4), extent=(1, 1, 0.8))),
+            *[SceneObject(id=f"c{i}", category="cup", room="k", type="carriable")
+              for i in range(3)],
+        ],
+        relations=[Relation(kind="on", source=f"c{i}", target="t") for i in range(3)],
+    )
+    view = L.build_view(g)
+    xy = np.array([view.placed[f"c{i}"].xy for i in range(3)])
+    d = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1))
+    assert d[np.triu_indices(3, 1)].min() > 0.2
+    assert np.allclose(xy.mean(0), (0, 0), atol=1e-9)

@@ -11,7 +11,8 @@ can overlap their neighbours; the pictures draw regions translucent for that rea
 without a room (Housekeep's doors and windows) belong to no region.
 
 Objects without a box are drawn at the centre of what they rest on (their ``on`` target), if
-that has a box; otherwise they are left out of the picture (and counted as such).
+that has a box; otherwise they are left out of the picture (and counted as such). Carriables
+sharing one spot are fanned out on a 16 cm circle so each stays visible and clickable.
 """
 
 from __future__ import annotations
@@ -175,11 +176,38 @@ def build_view(source: SceneGraph | Plan) -> View:
             placed[o.id] = Placed(o, (b.center[0], b.center[1]), None, False)
         else:
             missing.append(o.id)
+    _spread_stacked(placed)
     view = View(g, placed, room_regions(g, placed), missing, plan=plan)
     if plan is not None:
         view.judgements = {j.object: j for j in plan.judgements}
         view.moves = {m.object: m for m in plan.moves}
     return view
+
+
+def _spread_stacked(placed: dict[str, Placed], near: float = 0.1, radius: float = 0.16) -> None:
+    """Carriables at (nearly) one point are fanned out on a small circle, display only.
+
+    Two objects on one shelf often share a position (always so when drawn at their support's
+    centre); stacked markers would hide one and make it unclickable in the report.
+    """
+    groups: list[list[Placed]] = []
+    for p in placed.values():
+        if p.obj.type != "carriable":
+            continue
+        for grp in groups:
+            if np.hypot(grp[0].xy[0] - p.xy[0], grp[0].xy[1] - p.xy[1]) < near:
+                grp.append(p)
+                break
+        else:
+            groups.append([p])
+    for grp in groups:
+        if len(grp) < 2:
+            continue
+        cx = float(np.mean([p.xy[0] for p in grp]))
+        cy = float(np.mean([p.xy[1] for p in grp]))
+        for k, p in enumerate(grp):
+            a = np.pi / 2 + 2 * np.pi * k / len(grp)
+            p.xy = (cx + radius * float(np.cos(a)), cy + radius * float(np.sin(a)))
 
 
 @dataclass

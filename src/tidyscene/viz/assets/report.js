@@ -146,6 +146,7 @@
   }
 
   function clear() {
+    svg.classList.remove("focus");
     document.querySelectorAll(".sel,.rel").forEach(function (n) { n.classList.remove("sel", "rel"); });
     var g = document.getElementById("badges");
     while (g.firstChild) g.removeChild(g.firstChild);
@@ -157,6 +158,7 @@
     document.querySelectorAll('[data-id="' + CSS.escape(id) + '"]').forEach(function (n) {
       if (n !== panel) n.classList.add("sel");
     });
+    svg.classList.toggle("focus", !!O[id].move);
     badges(O[id]);
     show(id);
   }
