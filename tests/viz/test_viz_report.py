@@ -1,6 +1,5 @@
 import json
 import re
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -127,5 +126,3 @@ def test_report_in_a_real_browser(report, plan, tmp_path):
     assert len(np.unique(img.reshape(-1, 3), axis=0)) > 200  # a picture, not a blank page
     red = (np.abs(img.astype(int) - np.array((0xD7, 0x26, 0x1E))).sum(-1) < 40).sum()
     assert red > 50  # the misplaced markers and arrows were rendered
-    keep = Path("/tmp/tidyscene_report_screenshot.png")
-    shutil.copy(shot, keep)
