@@ -25,6 +25,10 @@ from tidyscene.prompts import templates
 from tidyscene.scene.model import Affordance, Area, Provenance, Relation, Room, SceneGraph
 
 CONTEXTS = ("vanilla", "visual", "textual", "visual+textual", "full")
+#: The fields each prompt asks for, as the templates number them.
+LOCAL_FIELDS = ("Geometry and position", "Relationship", "Unique usage", "Fine-grained category")
+CARRIABLE_FIELDS = ("Geometry and functionality", "Fine-grained category")
+AREA_FIELDS = ("Name", "Description")
 MAX_RELATED = 5
 IMAGE_NOTE = "The attached image shows it."
 
@@ -33,6 +37,14 @@ def _images(lm: LanguageModel, keyframe: str | None, use: bool) -> tuple[str, ..
     if use and keyframe and getattr(lm, "supports_images", False) and Path(keyframe).exists():
         return (keyframe,)
     return ()
+
+
+_RAW = object()
+
+
+def _raw_fields(text: str) -> tuple:
+    """The fallback of a reply unreadable twice: a marker and the whole text."""
+    return (_RAW, " ".join(text.split())[:600] or "(no answer)", None, None)
 
 
 def _with_areas(g: SceneGraph) -> SceneGraph:
@@ -97,27 +109,36 @@ def enhance(
             name, images=imgs, sentence=sentence, name=o.name, image_note=IMAGE_NOTE if imgs else ""
         )
         prompts.append((o, pid, msgs))
-    n_fields = {"carriable": 2}
+
+    def local_parser(o):
+        names = CARRIABLE_FIELDS if o.type == "carriable" else LOCAL_FIELDS
+        return lambda t: replies.fields(t, names)
+
     answers = replies.ask_many(
         lm,
         [m for _, _, m in prompts],
-        None,  # set per prompt below
+        None,
         [pid for _, pid, _ in prompts],
         max_tokens=160,
         desc="enhance: local",
         progress=progress,
-        parsers=[
-            (lambda t, n=n_fields.get(o.type, 4): replies.parse_fields(t, n)) for o, _, _ in prompts
-        ],
+        parsers=[local_parser(o) for o, _, _ in prompts],
+        fallback=_raw_fields,
     )
+    unreadable = 0
     for (o, pid, _), (fields, reply) in zip(prompts, answers, strict=True):
-        if o.type == "carriable":
+        if fields[0] is _RAW:
+            # unreadable twice: the raw words are still the model's analysis; keep them whole
+            unreadable += 1
+            o.affordance = Affordance(geometry=fields[1], fine_category=o.name)
+        elif o.type == "carriable":
             o.affordance = Affordance(geometry=fields[0], fine_category=fields[1])
         else:
             o.affordance = Affordance(
                 geometry=fields[0], relationship=fields[1], usage=fields[2], fine_category=fields[3]
             )
         record("enhance.local", o.id, pid, reply)
+    meta["unreadable_replies"] = {"local": unreadable}
 
     if context != "full":
         meta["affordances"] = "local analysis"
@@ -152,16 +173,24 @@ def enhance(
     answers = replies.ask_many(
         lm,
         [m for _, _, m in area_prompts],
-        lambda t: replies.parse_fields(t, 2),
+        lambda t: replies.fields(t, AREA_FIELDS),
         [pid for _, pid, _ in area_prompts],
         max_tokens=80,
         desc="enhance: areas",
         progress=progress,
+        fallback=_raw_fields,
     )
     areas: list[Area] = []
-    for (a, pid, _), ((name, desc), reply) in zip(area_prompts, answers, strict=True):
+    unreadable = 0
+    for (a, pid, _), (vals, reply) in zip(area_prompts, answers, strict=True):
+        if vals[0] is _RAW:
+            unreadable += 1
+            name, desc = f"area {a.id}", vals[1]
+        else:
+            name, desc = vals
         areas.append(a.model_copy(update={"name": name[:80], "description": desc[:300]}))
         record("enhance.area", a.id, pid, reply)
+    meta["unreadable_replies"]["areas"] = unreadable
     g.areas = areas
     rooms: list[Room] = []
     for r in g.rooms:
@@ -194,8 +223,7 @@ def enhance(
 
     def edge_parser(others):
         ids = [x.id for x in others]
-        labels = {x.id: x.name for x in others}
-        return lambda t: replies.parse_related(t, ids, labels)
+        return lambda t: replies.parse_related(t, ids)
 
     answers = replies.ask_many(
         lm,
@@ -206,6 +234,7 @@ def enhance(
         desc="enhance: semantic edges",
         progress=progress,
         parsers=[edge_parser(others) for _, others, _, _ in edge_prompts],
+        fallback=lambda t: ([], len([ln for ln in t.splitlines() if ln.strip()])),
     )
     related: dict[str, list[tuple[str, str]]] = {}
     relations = [r for r in g.relations if r.kind != "semantic"]

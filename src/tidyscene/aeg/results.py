@@ -6,6 +6,7 @@ traced back to every model reply (the AEG's ``provenance``).
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -83,3 +84,22 @@ class Plan(_Model):
             ],
             "usage": self.usage,
         }
+
+
+def save_plan(plan: Plan, path: str | Path) -> None:
+    from tidyscene.scene.io import dump_json
+
+    dump_json(plan.model_dump(mode="json", by_alias=True), path)
+
+
+def load_plan(path: str | Path) -> Plan:
+    """A plan file, with errors that name the file and the JSON path (exit 2 in the CLI)."""
+    from tidyscene.errors import InputError
+    from tidyscene.scene.io import read_json, validate_model
+
+    data = read_json(path)
+    if not isinstance(data, dict) or data.get("format") != PLAN_FORMAT:
+        raise InputError(
+            f'not a plan file (expected "format": "{PLAN_FORMAT}")', file=str(path), path="$.format"
+        )
+    return validate_model(Plan, data, str(path))

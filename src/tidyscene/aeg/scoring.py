@@ -4,8 +4,9 @@ Every judge rates :class:`~tidyscene.aeg.judging.JudgeRequest` s on the method's
 
 * :class:`LMJudge` asks a language model. ``generate`` is the paper's way: the model writes a
   score and a short analysis, which are parsed. ``likelihood`` reads the model's probabilities
-  over the score values ``0/100 .. 100/100`` and takes the expected score: no text is generated
-  and the prompt is laid out so the shared prefix (task, calibration, subject) comes first and
+  over the digits ``0``-``9`` (a 0-100 score / 11.1) and takes the expected score: no text
+  is generated and the prompt is laid out so the shared prefix (task, calibration, subject)
+  comes first and
   the place last, which lets in-process backends keep the prefix in their KV cache across the
   receptacles of one carriable.
 * :class:`EmbeddingJudge` is the paper's similarity retrieval: cosine of MiniLM embeddings of
@@ -35,10 +36,12 @@ from tidyscene.prompts import templates
 
 MODES = ("generate", "likelihood")
 PROMPTINGS = ("calibrated", "fixed-example", "random-example", "self-example", "uncalibrated")
-#: Score values whose probabilities the likelihood mode reads. Written "N/100" so that no
-#: candidate is a prefix of another ("10" vs "100"), which would bias the expectation.
-SCORE_VALUES = tuple(range(0, 101, 10))
-SCORE_CANDIDATES = tuple(f"{v}/100" for v in SCORE_VALUES)
+#: The likelihood mode reads the probability of each digit 0-9 as the first token of the
+#: reply: one forward pass, and single tokens work on every backend (an OpenAI-compatible server
+#: gives first-token logprobs only). "0".."100" would not: "1" starts both 10 and 100. Digit d
+#: stands for the score d * 100 / 9 (0 -> 0, 9 -> 100, 4.5 -> 50).
+SCORE_CANDIDATES = tuple(str(d) for d in range(10))
+SCORE_VALUES = tuple(d * 100.0 / 9.0 for d in range(10))
 
 
 def _name(cat: str) -> str:
@@ -154,7 +157,10 @@ class LMJudge:
             )
             msgs = [Message("user", ask)]
             text = replies.generate_text(self.lm, msgs, max_tokens=60)
-            line = text.strip().splitlines()[0] if text.strip() else ""
+            lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+            line = lines[0][:300] if lines else ""
+            if line and not line.lower().startswith("example"):
+                line = "Example: " + line
             self._self_examples[wording] = line or _example_text(p["examples"][wording][0])
         return self._self_examples[wording]
 
@@ -197,10 +203,12 @@ class LMJudge:
         return out
 
     def _rate_likelihood(self, prompts: list[tuple[str, list[Message]]]) -> list[Judgement]:
+        scored = _score_all(
+            self.lm, [(m, list(SCORE_CANDIDATES)) for _, m in prompts], self.desc, self.progress
+        )
         out = []
-        for pid, msgs in track(prompts, total=len(prompts), desc=self.desc, enabled=self.progress):
-            scored = self.lm.score(msgs, list(SCORE_CANDIDATES))
-            values = list(getattr(scored, "values", scored))
+        for (pid, _), sc in zip(prompts, scored, strict=True):
+            values = list(getattr(sc, "values", sc))
             if len(values) != len(SCORE_CANDIDATES):
                 raise ModelUnavailable(
                     f"{self.lm.backend} returned {len(values)} scores for "
@@ -211,11 +219,32 @@ class LMJudge:
                 Judgement(
                     score=expected_score(values),
                     prompt_id=pid,
-                    cache_key=getattr(scored, "cache_key", None) or None,
+                    cache_key=getattr(sc, "cache_key", None) or None,
                     extra={c: round(p, 4) for c, p in zip(SCORE_CANDIDATES, probs, strict=True)},
                 )
             )
         return out
+
+
+def _score_all(lm: LanguageModel, reqs: list, desc: str, progress: bool) -> list:
+    """Scores of many prompts: the llm layer's batch helper (threads for servers, provenance)
+    where it exists, else one call after another."""
+    try:
+        from tidyscene.llm.batch import score_all
+    except ImportError:
+        return [
+            next_token_logprobs_list(lm, m, c)
+            for m, c in track(reqs, total=len(reqs), desc=desc, enabled=progress)
+        ]
+    return score_all(lm, reqs, next_token=True, desc=desc, progress=progress)
+
+
+def next_token_logprobs_list(lm: LanguageModel, messages: list[Message], options: list[str]):
+    fn = getattr(lm, "next_token_logprobs", None)
+    if fn is None:
+        return lm.score(messages, options)
+    got = fn(messages, options)
+    return [got[o] for o in options]
 
 
 def _softmax(xs: Sequence[float]) -> list[float]:

@@ -103,9 +103,11 @@ def fill(text: str, **fields: Any) -> str:
     return "\n".join(lines).strip()
 
 
-def render(name: str, *, images: tuple[str, ...] = (), **fields: Any) -> tuple[str, list[Message]]:
-    """``(prompt_id, messages)`` for template ``name``; images go with the user message."""
-    t = load(name)
+def render(
+    template: str, /, *, images: tuple[str, ...] = (), **fields: Any
+) -> tuple[str, list[Message]]:
+    """``(prompt_id, messages)`` for ``template``; images go with the user message."""
+    t = load(template)
     msgs = []
     if "system" in t.sections:
         msgs.append(Message("system", fill(t.sections["system"], **fields)))

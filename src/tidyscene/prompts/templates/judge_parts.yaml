@@ -35,7 +35,7 @@ answer:
     1. Score: a number from 0 to 100.
     2. Analysis: one short sentence on why.
   likelihood: |-
-    Answer with the score only, written as a multiple of ten out of 100, for example "70/100".
+    Answer with one digit only: the score on a scale from 0 to 9, where 0 stands for 0, 9 stands for 100 and 4 or 5 for about 50.
 # Worked examples for the example ablations. fixed-example always uses the first one of the
 # wording; random-example draws one (seeded by the subject); self-example builds one from the
 # scene itself (the subject with its best-known other place, see aeg/scoring.py).

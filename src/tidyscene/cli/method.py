@@ -1,0 +1,429 @@
+"""The method's commands: ``enhance``, ``detect``, ``plan``, ``tidy``, ``apply``, ``heatmap``.
+
+Thin: options are parsed here, the work is in :mod:`tidyscene.aeg`. Every command that calls a
+model shows progress on stderr and ends with the usage line (calls, cache hits, tokens); the
+reply cache keeps every finished call, so an interrupted run resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import typer
+
+from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+
+LlmOpt = typer.Option(
+    "embedded",
+    "--llm",
+    help="Model profile: embedded | openai:MODEL | llamacpp:PATH | embedding | random[:SEED] | "
+    "prior, or JUDGE+WRITER such as prior+embedded (see tidyscene.aeg.profiles).",
+)
+BaseUrlOpt = typer.Option(None, "--base-url", help="OpenAI-compatible server URL (openai:).")
+ConcurrencyOpt = typer.Option(4, "--concurrency", help="Requests in flight (servers).")
+ModeOpt = typer.Option("generate", "--mode", help="Scoring: generate (the paper) | likelihood.")
+ThresholdOpt = typer.Option(50.0, "--threshold", help="Misplaced when score <= this.")
+TopKOpt = typer.Option(3, "--top-k", help="Receptacles given to the decision prompt.")
+ContextOpt = typer.Option(
+    "full", "--context", help="AEG context: vanilla | visual | textual | visual+textual | full."
+)
+PromptingOpt = typer.Option(
+    "calibrated",
+    "--prompting",
+    help="Scorer prompt: calibrated | fixed-example | random-example | self-example | "
+    "uncalibrated.",
+)
+RetrievalOpt = typer.Option(
+    "score", "--retrieval", help="Candidates by: score | similarity | random."
+)
+CacheOpt = typer.Option(True, "--cache/--no-cache", help="Reuse and keep model replies.")
+
+
+def _settings(**kw: Any):
+    from tidyscene.aeg.pipeline import Settings
+
+    s = Settings(**kw)
+    s.check()
+    return s
+
+
+def _profile(llm: str, mode: str, prompting: str, base_url, concurrency: int, cache: bool, usage):
+    from tidyscene.aeg.profiles import resolve_profile
+
+    return resolve_profile(
+        llm,
+        mode=mode,
+        prompting=prompting,
+        base_url=base_url,
+        concurrency=concurrency,
+        cache=cache,
+        usage=usage,
+    )
+
+
+def _usage_line(usage) -> None:
+    u = usage.as_dict()
+    err_console.print(
+        f"[dim]model calls {u['calls']} (cache hits {u['cache_hits']}), "
+        f"prompt tokens {u['prompt_tokens']}, generated {u['generated_tokens']}, "
+        f"model time {u['seconds']:.1f} s[/dim]"
+    )
+
+
+def _load_aeg(path: Path):
+    from tidyscene.scene.io import load_scene
+
+    return load_scene(path)
+
+
+def _names(g) -> dict[str, str]:
+    return {o.id: o.name for o in g.objects}
+
+
+def _misplaced_table(judgements, g, title: str):
+    from rich.table import Table
+
+    names = _names(g)
+    t = Table(title=title, title_justify="left")
+    for col, j in (
+        ("object", "left"),
+        ("on", "left"),
+        ("score", "right"),
+        ("misplaced", "left"),
+        ("analysis", "left"),
+    ):
+        t.add_column(col, justify=j, overflow="fold")
+    for m in judgements:
+        t.add_row(
+            f"{names.get(m.object, m.object)} [dim]{m.object}[/dim]",
+            names.get(m.receptacle, "floor") if m.receptacle else "floor",
+            f"{m.score:.0f}",
+            "[red]yes[/red]" if m.misplaced else "no",
+            (m.analysis or "")[:100],
+        )
+    return t
+
+
+def _moves_table(moves, g, title: str = "moves"):
+    from rich.table import Table
+
+    names = _names(g)
+    t = Table(title=title, title_justify="left")
+    for col in ("object", "from", "to", "next best", "analysis"):
+        t.add_column(col, overflow="fold")
+    for mv in moves:
+        t.add_row(
+            f"{names.get(mv.object, mv.object)} [dim]{mv.object}[/dim]",
+            names.get(mv.from_, "floor") if mv.from_ else "floor",
+            f"[green]{names.get(mv.to, mv.to)}[/green] [dim]{mv.to}[/dim]",
+            ", ".join(names.get(r, r) for r in mv.ranking[1:4]),
+            (mv.analysis or "")[:120],
+        )
+    return t
+
+
+def enhance_cmd(
+    scene: Path = typer.Argument(..., help="Scene graph (.json[.gz])."),
+    out: Path = typer.Option(..., "-o", "--output", help="AEG file to write."),
+    llm: str = LlmOpt,
+    base_url: str | None = BaseUrlOpt,
+    concurrency: int = ConcurrencyOpt,
+    context: str = ContextOpt,
+    cache: bool = CacheOpt,
+    json_out: bool = JsonOpt,
+) -> None:
+    """Build the affordance-enhanced graph (AEG) of a scene."""
+    from tidyscene.aeg.enhance import enhance
+    from tidyscene.aeg.pipeline import stage
+    from tidyscene.llm.base import Usage
+    from tidyscene.scene.io import load_scene, save_scene
+
+    _settings(llm=llm, context=context)
+    g = load_scene(scene)
+    usage = Usage()
+    prof = _profile(llm, "generate", "calibrated", base_url, concurrency, cache, usage)
+    with stage("enhance"):
+        aeg = enhance(g, prof.lm, context=context)
+    save_scene(aeg, out)
+    info = {
+        "output": str(out),
+        "affordances": sum(1 for o in aeg.objects if o.affordance is not None),
+        "areas_named": sum(1 for a in aeg.areas if a.name),
+        "semantic_edges": sum(1 for r in aeg.relations if r.kind == "semantic"),
+        "replies": len(aeg.provenance),
+        "aeg": aeg.meta.get("aeg", {}),
+        "usage": usage.as_dict(),
+    }
+    if json_out:
+        print_json(info)
+        return
+    console.print(
+        f"wrote {out}: {info['affordances']} affordances, {info['areas_named']} named "
+        f"areas, {info['semantic_edges']} semantic edges ({info['aeg'].get('affordances')})"
+    )
+    _usage_line(usage)
+
+
+def detect_cmd(
+    aeg_file: Path = typer.Argument(..., metavar="AEG", help="AEG (or plain scene) file."),
+    llm: str = LlmOpt,
+    base_url: str | None = BaseUrlOpt,
+    concurrency: int = ConcurrencyOpt,
+    mode: str = ModeOpt,
+    threshold: float = ThresholdOpt,
+    prompting: str = PromptingOpt,
+    cache: bool = CacheOpt,
+    json_out: bool = JsonOpt,
+) -> None:
+    """Judge every carriable on its current receptacle; misplaced ones first."""
+    from tidyscene.aeg.detect import detect
+    from tidyscene.aeg.pipeline import stage
+    from tidyscene.llm.base import Usage
+
+    _settings(llm=llm, mode=mode, prompting=prompting, threshold=threshold)
+    g = _load_aeg(aeg_file)
+    usage = Usage()
+    prof = _profile(llm, mode, prompting, base_url, concurrency, cache, usage)
+    with stage("detect"):
+        res = detect(g, prof.judge, threshold)
+    if json_out:
+        print_json(
+            {
+                "misplaced": [
+                    {"object": m.object, "receptacle": m.receptacle, "score": m.score}
+                    for m in res
+                    if m.misplaced
+                ],
+                "judgements": [m.model_dump(mode="json") for m in res],
+                "usage": usage.as_dict(),
+            }
+        )
+        return
+    console.print(
+        _misplaced_table(
+            res,
+            g,
+            f"{aeg_file}: {sum(m.misplaced for m in res)} of {len(res)} carriables misplaced",
+        )
+    )
+    _usage_line(usage)
+
+
+def plan_cmd(
+    aeg_file: Path = typer.Argument(..., metavar="AEG", help="AEG (or plain scene) file."),
+    out: Path | None = typer.Option(None, "-o", "--output", help="Plan file to write."),
+    llm: str = LlmOpt,
+    base_url: str | None = BaseUrlOpt,
+    concurrency: int = ConcurrencyOpt,
+    mode: str = ModeOpt,
+    threshold: float = ThresholdOpt,
+    top_k: int = TopKOpt,
+    prompting: str = PromptingOpt,
+    retrieval: str = RetrievalOpt,
+    cache: bool = CacheOpt,
+    json_out: bool = JsonOpt,
+) -> None:
+    """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
+    s = _settings(
+        llm=llm,
+        mode=mode,
+        prompting=prompting,
+        threshold=threshold,
+        top_k=top_k,
+        retrieval=retrieval,
+    )
+    _run(
+        _load_aeg(aeg_file),
+        s,
+        out,
+        base_url,
+        concurrency,
+        cache,
+        json_out,
+        None,
+        None,
+        enhance_first=False,
+    )
+
+
+def tidy_cmd(
+    scene: Path = typer.Argument(..., help="Scene graph (.json[.gz])."),
+    out: Path = typer.Option(..., "-o", "--output", help="Plan file to write."),
+    llm: str = LlmOpt,
+    base_url: str | None = BaseUrlOpt,
+    concurrency: int = ConcurrencyOpt,
+    mode: str = ModeOpt,
+    threshold: float = ThresholdOpt,
+    top_k: int = TopKOpt,
+    context: str = ContextOpt,
+    prompting: str = PromptingOpt,
+    retrieval: str = RetrievalOpt,
+    cache: bool = CacheOpt,
+    report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
+    plot: Path | None = typer.Option(None, "--plot", help="Also draw the plan (PNG)."),
+    json_out: bool = JsonOpt,
+) -> None:
+    """Tidy the house: enhance, detect misplaced objects, plan where each should go."""
+    from tidyscene.scene.io import load_scene
+
+    s = _settings(
+        llm=llm,
+        mode=mode,
+        prompting=prompting,
+        threshold=threshold,
+        top_k=top_k,
+        retrieval=retrieval,
+        context=context,
+    )
+    _run(
+        load_scene(scene),
+        s,
+        out,
+        base_url,
+        concurrency,
+        cache,
+        json_out,
+        report,
+        plot,
+        enhance_first=True,
+    )
+
+
+def _run(g, s, out, base_url, concurrency, cache, json_out, report, plot, enhance_first):
+    from tidyscene.aeg.pipeline import tidy
+    from tidyscene.aeg.results import save_plan
+    from tidyscene.llm.base import Usage
+
+    usage = Usage()
+    prof = _profile(s.llm, s.mode, s.prompting, base_url, concurrency, cache, usage)
+    if not enhance_first and not g.is_enhanced and not g.meta.get("aeg"):
+        err_console.print(
+            "[yellow]note:[/yellow] the graph is not enhanced; judges read the "
+            "templated sentences (run `tidyscene enhance` first for the AEG)"
+        )
+        g = g.model_copy(update={"meta": {**g.meta, "aeg": {"context": "vanilla"}}})
+    p = tidy(g, prof.lm, prof.judge, s, usage=usage)
+    if out is not None:
+        save_plan(p, out)
+    extras = {}
+    if report is not None or plot is not None:
+        extras = _pictures(p, report, plot)
+    if json_out:
+        print_json({**p.summary(), **extras})
+        return
+    n = len(p.judgements)
+    console.print(
+        _misplaced_table(
+            p.judgements,
+            p.aeg,
+            f"{len(p.misplaced)} of {n} carriables misplaced "
+            f"(score <= {s.threshold:g}, judge {p.settings['judge']})",
+        )
+    )
+    console.print(_moves_table(p.moves, p.aeg))
+    if out is not None:
+        console.print(f"wrote {out}")
+    for k, v in extras.items():
+        console.print(f"wrote {v} ({k})")
+    _usage_line(usage)
+    wall = p.usage.get("wall_seconds", {})
+    err_console.print(f"[dim]wall time {wall.get('total', 0):.1f} s[/dim]")
+
+
+def _pictures(p, report: Path | None, plot: Path | None) -> dict[str, str]:
+    from tidyscene.errors import ModelUnavailable
+
+    got: dict[str, str] = {}
+    try:
+        if report is not None:
+            from tidyscene.viz.report import write_report
+
+            got["report"] = str(write_report(p, report))
+        if plot is not None:
+            from tidyscene.viz.floorplan import plot_plan
+
+            got["plot"] = str(plot_plan(p, plot))
+    except ImportError as e:
+        raise ModelUnavailable(f"--report/--plot need tidyscene.viz ({e})") from e
+    return got
+
+
+def apply_cmd(
+    plan_file: Path = typer.Argument(..., metavar="PLAN", help="Plan file (from tidy / plan)."),
+    out: Path = typer.Option(..., "-o", "--output", help="Tidied scene graph to write."),
+    json_out: bool = JsonOpt,
+) -> None:
+    """Write the tidied scene graph: every planned move done."""
+    from tidyscene.aeg.apply import apply_plan
+    from tidyscene.aeg.results import load_plan
+    from tidyscene.scene.io import save_scene
+
+    p = load_plan(plan_file)
+    g = apply_plan(p)
+    save_scene(g, out)
+    if json_out:
+        print_json({"output": str(out), "moves": len(p.moves)})
+        return
+    console.print(f"wrote {out}: {len(p.moves)} objects moved")
+
+
+def heatmap_cmd(
+    aeg_file: Path = typer.Argument(..., metavar="AEG", help="AEG (or plain scene) file."),
+    activity: str = typer.Option(..., "--activity", help='A human activity, e.g. "make coffee".'),
+    out: Path = typer.Option(..., "-o", "--output", help="Picture to write (PNG)."),
+    llm: str = LlmOpt,
+    base_url: str | None = BaseUrlOpt,
+    concurrency: int = ConcurrencyOpt,
+    mode: str = ModeOpt,
+    prompting: str = PromptingOpt,
+    cache: bool = CacheOpt,
+    top: int = typer.Option(10, "--top", help="Rows of the table."),
+    json_out: bool = JsonOpt,
+) -> None:
+    """Relevance of every object of the house to an activity, as a floor-plan heatmap."""
+    from tidyscene.aeg.heatmap import plot, relevance
+    from tidyscene.aeg.pipeline import stage
+    from tidyscene.errors import InputError
+    from tidyscene.llm.base import Usage
+
+    if not activity.strip():
+        raise InputError("--activity is empty")
+    _settings(llm=llm, mode=mode, prompting=prompting)
+    g = _load_aeg(aeg_file)
+    usage = Usage()
+    prof = _profile(llm, mode, prompting, base_url, concurrency, cache, usage)
+    with stage("heatmap"):
+        scores = relevance(g, activity, prof.judge)
+    path = plot(g, scores, out, title=f"relevance to: {activity}")
+    ranked = sorted(scores.items(), key=lambda kv: (-kv[1], kv[0]))
+    if json_out:
+        print_json(
+            {
+                "activity": activity,
+                "output": str(path),
+                "scores": dict(ranked),
+                "usage": usage.as_dict(),
+            }
+        )
+        return
+    from rich.table import Table
+
+    names = _names(g)
+    t = Table(title=f"most relevant to {activity!r}", title_justify="left")
+    t.add_column("object")
+    t.add_column("score", justify="right")
+    for oid, sc in ranked[:top]:
+        t.add_row(f"{names.get(oid, oid)} [dim]{oid}[/dim]", f"{sc:.0f}")
+    console.print(t)
+    console.print(f"wrote {path}")
+    _usage_line(usage)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("enhance")(enhance_cmd)
+    app.command("detect")(detect_cmd)
+    app.command("plan")(plan_cmd)
+    app.command("tidy")(tidy_cmd)
+    app.command("apply")(apply_cmd)
+    app.command("heatmap")(heatmap_cmd)
