@@ -12,6 +12,8 @@ llama context is a single mutable KV cache.
 
 from __future__ import annotations
 
+import atexit
+import contextlib
 import importlib.util
 import math
 import os
@@ -295,6 +297,16 @@ class LlamaCppModel:
 
 
 _model_locks: dict[str, threading.Lock] = {}
+
+
+@atexit.register
+def _close_all() -> None:
+    """Free the models while the interpreter can still run llama.cpp's destructors quietly."""
+    with _load_lock:
+        for llm in _loaded.values():
+            with contextlib.suppress(Exception):
+                llm.close()
+        _loaded.clear()
 
 
 def _model_lock(path: Path) -> threading.Lock:
