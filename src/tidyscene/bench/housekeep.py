@@ -51,6 +51,15 @@ METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")
 RANKING_SIZE = 8
 
 
+_ann: list[Annotations] = []
+
+
+def _annotations() -> Annotations:
+    if not _ann:
+        _ann.append(load_annotations())
+    return _ann[0]
+
+
 def prior_available() -> bool:
     try:
         import tidyscene.prior.judge  # noqa: F401
@@ -86,7 +95,7 @@ def plan_units(
     chosen = files[:scenes] if scenes is not None else files
     units: list[Unit] = []
     for f in chosen:
-        n = len(read_episode_file(f))
+        n = len(episodes_of(Path(f)))
         scene = scene_name(f)
         rng = random.Random(f"episodes|{seed}|{scene}")
         idx = sorted(rng.sample(range(n), min(per_scene, n)))
@@ -121,10 +130,42 @@ class UnitTruth:
         return votes_at(ann, cat, self.room_cat[rec], self.g.obj(rec).category) >= CORRECT_VOTES
 
 
-def unit_truth(unit: Unit) -> UnitTruth:
+_episodes_memo: dict[str, list[dict]] = {}
+
+
+def episodes_of(path: Path) -> list[dict]:
+    """The parsed episodes of one file, kept for the file being worked on (they are tens of MB
+    of JSON, and a run visits a file's episodes one after another)."""
+    key = str(Path(path).resolve())
+    if key not in _episodes_memo:
+        _episodes_memo.clear()
+        _episodes_memo[key] = read_episode_file(path)
+    return _episodes_memo[key]
+
+
+def import_unit(unit: Unit) -> tuple[SceneGraph, Any]:
+    """The scene importer on one episode, without re-parsing the whole file for each episode.
+
+    The importer reads a file path, so the one episode is written to a small temporary file of
+    the same format; the graph's ``source`` then names the real file and episode again.
+    """
+    import json
+    import tempfile
+
     from tidyscene.scene.importers.housekeep import import_episode
 
-    g, truth = import_episode(unit.file, unit.episode)
+    ep = episodes_of(unit.file)[unit.episode]
+    with tempfile.TemporaryDirectory() as d:
+        tmp = Path(d) / unit.file.name.removesuffix(".gz")
+        tmp.write_text(json.dumps({"episodes": [ep]}), encoding="utf-8")
+        g, truth = import_episode(tmp, 0)
+    src = {**g.source, "file": unit.file.name, "episode": unit.episode}
+    name = f"{unit.scene}_ep{unit.episode}"
+    return g.model_copy(update={"source": src, "name": name}), truth
+
+
+def unit_truth(unit: Unit) -> UnitTruth:
+    g, truth = import_unit(unit)
     rooms = g.room_index()
     cands = [o.id for o in g.receptacles]
     room_cat = {o.id: (rooms[o.room].category if o.room in rooms else None) for o in g.objects}
@@ -333,7 +374,7 @@ def run_housekeep(
     }
     run = Run.open(out, "housekeep", settings)
     env = env or ModelEnv(llm, seed=seed, progress=progress)
-    ann = load_annotations()
+    ann = _annotations()
     keys = {
         m.label: method_key(m.label, method_settings(m, llm, seed, gain, threshold))
         for m in methods

@@ -175,7 +175,7 @@ def predict_ours(s: Scenario, env: ModelEnv, spec: MethodSpec) -> dict[str, str 
     names = {o.id: _scenario_name(o) for o in aeg.objects}
     by_obj = {m.object: m.to for m in moves}
     return {
-        names[t.object]: names.get(by_obj.get(t.object, ""), None)
+        names[t.object]: names.get(by_obj.get(t.object, ""))
         for t in truth.items
         if t.object in index
     }

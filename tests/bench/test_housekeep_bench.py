@@ -1,0 +1,161 @@
+"""Housekeep benchmark logic with an oracle judge, the baselines, and one real CLI run."""
+
+import json
+import subprocess
+import sys
+from dataclasses import dataclass
+
+import pytest
+
+from tidyscene.aeg.judging import Judgement
+from tidyscene.aeg.profiles import NoTextModel, Profile
+from tidyscene.bench import housekeep
+from tidyscene.bench.annotations import load_annotations
+from tidyscene.bench.baselines import HousekeepJudge, orr_check
+from tidyscene.bench.episodes import bundled_episode_files, votes_at
+from tidyscene.bench.methods import ModelEnv, parse_methods
+
+VAL = [p for p in bundled_episode_files(("val",)) if "Merom" in p.name]
+ANN = load_annotations()
+
+
+class OracleJudge:
+    """Scores a place by the annotators' votes: a perfect judge, so NDCG must be 1."""
+
+    name = "oracle"
+
+    def __init__(self):
+        self.calls = 0
+
+    def rate(self, requests):
+        self.calls += len(requests)
+        return [
+            Judgement(
+                score=10.0 * votes_at(ANN, r.subject_category, r.room_category, r.place_category)
+            )
+            for r in requests
+        ]
+
+
+@dataclass
+class FakeEnv(ModelEnv):
+    judge_obj: OracleJudge | None = None
+
+    def profile(self, mode=None, prompting=None):
+        return Profile(self.spec, NoTextModel("fake"), self.judge_obj)
+
+
+def test_ours_with_an_oracle_judge_is_perfect(tmp_path):
+    oracle = OracleJudge()
+    env = FakeEnv("fake", judge_obj=oracle)
+    res = housekeep.run_housekeep(
+        files=VAL,
+        methods=parse_methods(["ours"], housekeep.METHODS, ()),
+        llm="fake",
+        out=tmp_path,
+        per_scene=2,
+        messy=2,
+        progress=False,
+        env=env,
+    )
+    m = res["methods"]["ours"]
+    assert oracle.calls > 0
+    assert m["ndcg"]["1"] == pytest.approx(1.0) and m["ndcg"]["8"] == pytest.approx(1.0)
+    # votes >= 6 (score >= 60) is the truth of messy scenes; episodes agree with it up to quirks
+    assert m["misplacement_messy"]["accuracy"] == pytest.approx(1.0)
+    assert m["misplacement_episodes"]["accuracy"] >= 0.9
+    assert m["counts"]["messy_scenes"] == 2
+
+
+def test_messy_placement_is_seeded_and_true_to_votes():
+    unit = housekeep.plan_units(VAL, None, 1, 1, 0)[0]
+    ut = housekeep.unit_truth(unit)
+    a = housekeep.messy_placement(ut, ANN, 0, unit, 0)
+    assert a == housekeep.messy_placement(ut, ANN, 0, unit, 0)
+    assert a != housekeep.messy_placement(ut, ANN, 1, unit, 0)
+    for c, (rec, bad) in a.items():
+        assert rec in ut.candidates
+        assert bad == (not ut.correct_at(ANN, c, rec))
+    g2 = housekeep.reseat(ut.g, {c: r for c, (r, _) in a.items()})
+    for c, (rec, _) in a.items():
+        assert g2.support_of(c) == rec
+        assert c in g2.targets(rec, "support")
+    assert len(g2.receptacles) == len(ut.g.receptacles)
+
+
+def test_housekeep_judge_lookup_and_scale():
+    j = HousekeepJudge.named("housekeep-roberta-cm")
+    raw = j.raw("bowl", "kitchen", "counter")
+    assert raw is not None and 0 <= raw <= 1
+    assert j.raw("bowl", "no_such_room", "counter") is None
+    unit = housekeep.plan_units(VAL, None, 1, 0, 0)[0]
+    ut = housekeep.unit_truth(unit)
+    from tidyscene.aeg.requests import Context
+
+    ctx = Context(ut.g)
+    c = ut.g.carriables[0]
+    reqs = [ctx.request("place", c, ut.g.obj(r)) for r in ut.candidates]
+    scores = [x.score for x in j.rate(reqs)]
+    assert all(0 <= s <= 100 for s in scores)
+
+
+def test_orr_data_check_reproduces_housekeep():
+    r = orr_check()
+    assert r["roberta-cm"] == pytest.approx(0.81, abs=0.01)
+    assert r["glove-cm"] == pytest.approx(0.76, abs=0.01)
+
+
+def _cli(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "tidyscene", *args], capture_output=True, text=True, timeout=600
+    )
+
+
+def test_cli_housekeep_real_run(tmp_path):
+    p = _cli(
+        "bench",
+        "housekeep",
+        "--llm",
+        "embedding",
+        "--scenes",
+        "1",
+        "--episodes-per-scene",
+        "1",
+        "--messy",
+        "1",
+        "--episodes",
+        str(VAL[0]),
+        "--methods",
+        "ours,random,similarity,housekeep-glove-cm",
+        "--out",
+        str(tmp_path),
+        "--json",
+        "--quiet",
+    )
+    assert p.returncode == 0, p.stderr
+    data = json.loads(p.stdout)
+    for name in ("ours", "random", "similarity", "housekeep-glove-cm"):
+        m = data["methods"][name]
+        assert list(m["ndcg"]) == [str(k) for k in range(1, 9)]
+        assert set(m["misplacement"]) == {"accuracy", "recall", "precision", "f1"}
+        assert "usage" in m
+    assert any("node templates" in n for n in data["notes"])
+    for f in ("report.md", "results.json", "ndcg.png", "items.jsonl", "run.json"):
+        assert (tmp_path / f).exists()
+
+
+def test_cli_bad_episode_file_is_one_line_exit_2(tmp_path):
+    p = _cli(
+        "bench",
+        "housekeep",
+        "--episodes",
+        str(tmp_path / "nope.json.gz"),
+        "--llm",
+        "embedding",
+        "--out",
+        str(tmp_path / "o"),
+    )
+    assert p.returncode == 2
+    assert "nope.json.gz" in p.stderr and "Traceback" not in p.stderr
+    p = _cli("bench", "housekeep", "--methods", "ours:top_k=zero", "--out", str(tmp_path / "o"))
+    assert p.returncode == 2 and "top_k" in p.stderr

@@ -1,0 +1,101 @@
+"""TidyBot benchmark methods with fake deterministic models, and one real CLI run."""
+
+import json
+import subprocess
+import sys
+
+from tidyscene.aeg.judging import Judgement
+from tidyscene.bench import tidybot
+from tidyscene.bench.scenarios import load_scenarios
+from tidyscene.llm.base import Reply
+
+S = load_scenarios()
+
+
+def test_match_receptacle_prefers_longest_name():
+    recs = ("storage box", "left storage box", "right storage box")
+    assert tidybot.match_receptacle("It goes in the Left storage box.", recs) == "left storage box"
+    assert tidybot.match_receptacle("the storage box", recs) == "storage box"
+    assert tidybot.match_receptacle("no idea", recs) is None
+
+
+class FirstLetterJudge:
+    name = "fake"
+
+    def rate(self, requests):
+        return [
+            Judgement(score=100.0 if r.place_category[0] == r.subject_category[0] else 10.0)
+            for r in requests
+        ]
+
+
+def test_commonsense_takes_the_best_scored_receptacle_ties_to_the_first():
+    s = S[0]  # receptacles: storage box, coffee table
+    pred = tidybot.predict_commonsense(s, FirstLetterJudge())
+    assert pred["stuffed animal"] == "storage box"
+    assert pred["orange"] == "storage box"  # a tie (both 10) goes to the first receptacle
+
+
+class FakeLM:
+    backend, model = "fake", "fake"
+    can_generate = supports_scoring = True
+    supports_images = False
+
+    def __init__(self):
+        self.prompts = []
+
+    def generate(self, messages, **kw):
+        self.prompts.append(messages[-1].content)
+        return Reply(
+            text="Put fruit on the coffee table. Put toys in the storage box.",
+            backend="fake",
+            model="fake",
+        )
+
+    def score(self, messages, candidates):
+        obj = messages[-1].content.split("where does the ")[1].split(" go?")[0]
+        fruit = obj in ("orange", "peach")
+        return [(-1.0 if ("table" in c) == fruit else -9.0) * len(c) for c in candidates]
+
+
+def test_summarisation_uses_the_seen_placements_then_places():
+    lm = FakeLM()
+    pred, rules = tidybot.predict_summarisation(S[0], lm)
+    assert "banana -> coffee table" in lm.prompts[0]
+    assert "Put fruit" in rules
+    o = tidybot.evaluate(S[0], pred)
+    assert (o.correct, o.total) == (4, 4)
+
+
+def test_random_is_seeded():
+    assert tidybot.predict_random(S[3], 1) == tidybot.predict_random(S[3], 1)
+
+
+def test_cli_tidybot_real_run(tmp_path):
+    p = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "tidyscene",
+            "bench",
+            "tidybot",
+            "--llm",
+            "embedding",
+            "--limit",
+            "1",
+            "--json",
+            "--quiet",
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert p.returncode == 0, p.stderr
+    data = json.loads(p.stdout)
+    assert set(data["methods"]) == {"ours", "commonsense", "nearest-neighbour", "random"}
+    for m in data["methods"].values():
+        assert 0 <= m["accuracy"] <= 1 and "category" in m["by_criterion"] and "usage" in m
+    assert any("summarisation" in n for n in data["notes"])
+    assert (tmp_path / "accuracy.png").exists() and (tmp_path / "report.md").exists()
