@@ -56,7 +56,9 @@ def read_json(path: str | Path) -> Any:
     except _NonFinite as e:
         raise InputError(f"{e} is not allowed in JSON", file=str(p)) from None
     except json.JSONDecodeError as e:
-        what = "truncated JSON" if e.pos >= len(text.rstrip()) else "invalid JSON"
+        # the decoder reports "Unterminated string" only when it reached the end of the text
+        at_end = e.pos >= len(text.rstrip()) or e.msg.startswith("Unterminated string")
+        what = "truncated JSON" if at_end else "invalid JSON"
         raise InputError(f"{what}: {e.msg} at line {e.lineno} column {e.colno}",
                          file=str(p)) from None
 

@@ -22,6 +22,7 @@ whole box of carriables, come from the per-category table in
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -56,6 +57,23 @@ def room_category(room_id: str) -> str:
     """``'living_room_0'`` -> ``'living_room'``."""
     head, sep, tail = room_id.rpartition("_")
     return head if sep and tail.isdigit() else room_id
+
+
+def read_episodes(path: str | Path) -> Any:
+    """The parsed episode file, cached while the file is unchanged: files hold up to 1,000
+    episodes (2 MB gzipped, ~2 s to parse) and benchmarks import them one by one. Treat the
+    result as read-only."""
+    p = Path(path)
+    try:
+        st = p.stat()
+    except OSError:
+        return read_json(p)  # raises the InputError for a missing/unreadable file
+    return _read_cached(str(p), st.st_mtime_ns, st.st_size)
+
+
+@lru_cache(maxsize=2)
+def _read_cached(path: str, mtime_ns: int, size: int) -> Any:
+    return read_json(path)
 
 
 def _episode(data: Any, episode: int, file: str) -> dict[str, Any]:
@@ -120,7 +138,7 @@ def import_episode(
 ) -> tuple[SceneGraph, Truth]:
     """Read episode ``episode`` (0-based index into ``episodes``) of a Housekeep file."""
     file = str(path)
-    ep = _episode(read_json(path), episode, file)
+    ep = _episode(read_episodes(path), episode, file)
     base = f"$.episodes[{episode}]"
     recs_keys = ep["recs_keys"]
     if not isinstance(recs_keys, list):
@@ -228,7 +246,7 @@ def _scene_name(ep: dict, file: str) -> str:
 
 
 def episode_count(path: str | Path) -> int:
-    data = read_json(path)
+    data = read_episodes(path)
     eps = data.get("episodes") if isinstance(data, dict) else None
     if not isinstance(eps, list):
         raise InputError("required field 'episodes' (a list) is missing", file=str(path),

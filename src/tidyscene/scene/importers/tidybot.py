@@ -20,6 +20,7 @@ from this made-up layout.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -37,13 +38,24 @@ _KEYS = ("room", "receptacles", "seen_objects", "seen_placements", "unseen_objec
          "unseen_placements")
 
 
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def load_scenarios(path: str | Path) -> list[dict[str, Any]]:
+    """The parsed scenario list, cached while the file is unchanged (YAML parsing is slow and
+    benchmarks import the 96 scenarios one by one). Treat the result as read-only."""
     p = Path(path)
-    file = str(p)
     if not p.exists():
-        raise InputError("no such file", file=file)
+        raise InputError("no such file", file=str(p))
+    st = p.stat()
+    return _load_cached(str(p), st.st_mtime_ns, st.st_size)
+
+
+@lru_cache(maxsize=2)
+def _load_cached(file: str, mtime_ns: int, size: int) -> list[dict[str, Any]]:
+    p = Path(file)
     try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+        data = yaml.load(p.read_text(encoding="utf-8"), Loader=_Loader)  # noqa: S506 (safe)
     except yaml.YAMLError as e:
         raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=file) from None
     except UnicodeDecodeError:

@@ -1,0 +1,58 @@
+from pathlib import Path
+
+import networkx as nx
+
+from tidyscene.scene.io import load_scene
+from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
+from tidyscene.scene.nx import from_networkx, to_networkx
+from tidyscene.scene.text import node_sentence, to_xml
+
+
+def scene():
+    objs = [
+        SceneObject(id="table_1", category="dining_table", room="kitchen_0", type="receptacle",
+                    box=Box(center=(0, 0, 0.4), extent=(1, 1, 0.8))),
+        SceneObject(id="mug_1", category="mug", room="kitchen_0", type="carriable"),
+        SceneObject(id="chair_1", category="chair", room="kitchen_0", type="receptacle"),
+        SceneObject(id="chair_2", category="chair", room="kitchen_0", type="receptacle"),
+        SceneObject(id="door_1", category="door", type="other"),
+    ]
+    rels = [Relation(kind="on", source="mug_1", target="table_1"),
+            Relation(kind="support", source="table_1", target="mug_1"),
+            Relation(kind="near", source="table_1", target="chair_1"),
+            Relation(kind="near", source="chair_1", target="table_1"),
+            Relation(kind="near", source="table_1", target="chair_2"),
+            Relation(kind="near", source="chair_2", target="table_1"),
+            Relation(kind="semantic", source="chair_1", target="table_1", text="seat at")]
+    return SceneGraph(name="t", rooms=[Room(id="kitchen_0", category="kitchen")],
+                      objects=objs, relations=rels)
+
+
+def test_sentences_leave_out_missing_parts():
+    g = scene()
+    s = node_sentence(g, "table_1")
+    assert s == ("The dining table (table_1) is a receptacle in the kitchen. It is near the "
+                 "chair (chair_1) and the chair (chair_2). It supports the mug (mug_1).")
+    assert node_sentence(g, "mug_1") == ("The mug (mug_1) is a carriable in the kitchen. "
+                                         "It is supported by the dining table (table_1).")
+    assert node_sentence(g, "door_1") == "The door (door_1) is a other, not assigned to a room."
+    assert "1 more" in node_sentence(g, "table_1", max_items=1)
+
+
+def test_xml_subgraph():
+    g = scene()
+    x = to_xml(g, ["table_1", "mug_1"])
+    assert '<object id="table_1" category="dining_table" type="receptacle">' in x
+    assert '<supports id="mug_1" />' in x and '<on id="table_1" />' in x
+    assert "chair" not in x  # edges leaving the subgraph are dropped
+    full = to_xml(g)
+    assert "<unassigned>" in full and '<related id="table_1">seat at</related>' in full
+
+
+def test_networkx_roundtrip():
+    g = scene()
+    G = to_networkx(g)
+    assert isinstance(G, nx.MultiDiGraph) and G.number_of_edges() == len(g.relations)
+    assert from_networkx(G) == g
+    demo = load_scene(Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json")
+    assert from_networkx(to_networkx(demo)) == demo
