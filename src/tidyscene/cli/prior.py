@@ -1,0 +1,92 @@
+"""``tidyscene prior``: train the learned placement prior and evaluate it against Housekeep's."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+
+prior_app = typer.Typer(
+    help="The learned placement prior: small towers on MiniLM embeddings, Housekeep votes.",
+    no_args_is_help=True,
+)
+
+
+def record_path(weights: Path) -> Path:
+    """The record that travels with a weights file: same name, ``.json``."""
+    return weights.with_suffix(".json")
+
+
+@prior_app.command("train")
+def train_cmd(
+    out: Path = typer.Option(
+        Path("prior-v1.npz"),
+        "--out",
+        help="Weights file to write (its record goes beside it as .json). The shipped file is "
+        "src/tidyscene/prior/weights/prior-v1.npz.",
+    ),
+    seed: int = typer.Option(0, "--seed", help="Seed of initialisation and dropout."),
+    as_json: bool = JsonOpt,
+) -> None:
+    """Train on the train-split objects, select the epoch on val, record test once."""
+    from rich.progress import Progress
+
+    from tidyscene.prior.data import load_prior_data
+    from tidyscene.prior.model import save_model
+    from tidyscene.prior.train import TrainConfig, train
+
+    data = load_prior_data()
+    cfg = TrainConfig(seed=seed)
+    with Progress(console=err_console, transient=True) as bar:
+        task = bar.add_task("training", total=cfg.epochs)
+
+        def progress(epoch: int, total: int, val: float) -> None:
+            bar.update(task, completed=epoch, description=f"training (val mAP {val:.4f})")
+
+        result = train(data, cfg, progress=progress)
+    save_model(out, result.arrays, result.config)
+    record = {**result.record, "weights": out.name}
+    record_path(out).write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
+    if as_json:
+        print_json(record)
+        return
+    m = record["orr_map"]
+    console.print(
+        f"wrote {out} ({out.stat().st_size / 1024:.0f} KB) and {record_path(out)}: "
+        f"ORR mAP train {m['train']:.4f}  val {m['val']:.4f}  test {m['test']:.4f}  "
+        f"(epoch {record['best_epoch']}, {record['train_seconds']} s)"
+    )
+
+
+@prior_app.command("eval")
+def eval_cmd(
+    weights: Path = typer.Option(None, "--weights", help="Weights file (default: shipped)."),
+    as_json: bool = JsonOpt,
+) -> None:
+    """Within-room ORR mAP on the test-split objects: prior vs Housekeep's baselines."""
+    from rich.table import Table
+
+    from tidyscene.prior.evaluate import evaluate
+    from tidyscene.prior.model import DEFAULT_WEIGHTS
+
+    res = evaluate(weights or DEFAULT_WEIGHTS)
+    if as_json:
+        print_json(res)
+        return
+    test = {**res["orr_map"], **res["extra"]["orr_map"]}
+    val = res["extra"]["val_orr_map"]
+    n = res["extra"]["counts"]
+    table = Table(title="Within-room ORR mAP (>= 6 votes), Housekeep objects unseen in training")
+    table.add_column("scorer")
+    table.add_column(f"test ({n['test']['objects']} obj, {n['test']['object_room_pairs']} pairs)")
+    table.add_column(f"val ({n['val']['objects']} obj)")
+    for name in sorted(test, key=lambda k: -test[k]):
+        table.add_row(name, f"{test[name]:.4f}", f"{val[name]:.4f}")
+    console.print(table)
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(prior_app, name="prior")
