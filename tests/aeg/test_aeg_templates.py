@@ -26,6 +26,7 @@ def test_render_fills_fields_and_refuses_a_missing_one():
 def test_judge_parts_carry_the_methods_calibration_points():
     p = templates.parts()
     detect, place = p["calibration"]["detect"], p["calibration"]["place"]
-    assert "100" in detect and "must move" in detect and "50" in detect and "hard to judge" in detect
+    assert "100" in detect and "must move" in detect
+    assert "50" in detect and "hard to judge" in detect
     assert "best place" in place and "unsuitable" in place and "special conditions" in place
     assert "100" not in p["uncalibrated"]["detect"].split("0 to 100")[1]

@@ -1,0 +1,93 @@
+"""End to end with real models on a small real Housekeep scene (one room of the demo house).
+
+Slow on 2 shared cores, so bounded: the dining room of Merom_1 (9 objects), likelihood scoring.
+"""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tidyscene.scene.io import load_scene, save_scene
+from tidyscene.scene.model import SceneGraph
+
+DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
+
+
+def one_room(g: SceneGraph, room: str) -> SceneGraph:
+    keep = {o.id for o in g.objects if o.room == room}
+    return g.model_copy(update={
+        "name": f"{g.name} ({room})",
+        "rooms": [r for r in g.rooms if r.id == room],
+        "objects": [o for o in g.objects if o.id in keep],
+        "relations": [r for r in g.relations if r.source in keep and r.target in keep],
+        "areas": [], "provenance": [], "meta": {},
+    })
+
+
+@pytest.fixture(scope="module")
+def small_scene(tmp_path_factory):
+    path = tmp_path_factory.mktemp("real") / "dining.json"
+    g = one_room(load_scene(DEMO), "dining_room_0")
+    assert g.carriables and g.receptacles
+    save_scene(g, path)
+    return path, g
+
+
+def tidy_cli(scene, out, *args, cache):
+    env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(cache), "HF_HUB_OFFLINE": "1"}
+    p = subprocess.run([sys.executable, "-m", "tidyscene", "tidy", str(scene), "-o", str(out),
+                        "--json", *args], capture_output=True, text=True, env=env, timeout=1800)
+    assert p.returncode == 0, p.stderr[-3000:]
+    return json.loads(p.stdout)
+
+
+def check_invariants(out, g: SceneGraph, plan_file: Path):
+    recs = {r.id for r in g.receptacles}
+    misplaced = {m["object"] for m in out["misplaced"]}
+    assert {mv["object"] for mv in out["moves"]} == misplaced  # only detected objects move
+    for mv in out["moves"]:
+        assert mv["to"] in recs and mv["to"] != mv["from"]
+        assert len(mv["ranking"]) <= 8 and mv["ranking"][0] == mv["to"]
+    plan = json.loads(plan_file.read_text())
+    ids = {o.id for o in g.objects}
+    for r in plan["aeg"]["relations"]:
+        assert r["source"] in ids and r["target"] in ids  # semantic edges link existing objects
+    for mv in plan["moves"]:
+        assert mv["to"] in [c["receptacle"] for c in mv["candidates"]]
+    assert out["usage"]["calls"] > 0
+
+
+@pytest.mark.slow
+@pytest.mark.model
+def test_tidy_embedded_full_context_offline(small_scene, tmp_path):
+    scene, g = small_scene
+    plan = tmp_path / "plan.json"
+    out = tidy_cli(scene, plan, "--llm", "embedded", "--mode", "likelihood", cache=tmp_path)
+    check_invariants(out, g, plan)
+    aeg = json.loads(plan.read_text())["aeg"]
+    assert aeg["meta"]["aeg"]["affordances"].startswith("local analysis + global")
+    assert all(o["affordance"]["geometry"] for o in aeg["objects"])
+    assert {p["backend"] for p in aeg["provenance"]} == {"embedded"}
+    # a rerun is served from the reply cache: nothing reaches the model
+    again = tidy_cli(scene, tmp_path / "plan2.json", "--llm", "embedded", "--mode", "likelihood",
+                     cache=tmp_path)
+    assert again["usage"]["calls"] == 0 and again["moves"] == out["moves"]
+
+
+@pytest.mark.slow
+@pytest.mark.model
+def test_tidy_through_openai_backend_against_loopback_server(small_scene, tmp_path):
+    testing = pytest.importorskip("tidyscene.llm.testing")
+    scene, g = small_scene
+    with testing.local_server() as server:
+        plan = tmp_path / "plan.json"
+        out = tidy_cli(scene, plan, "--llm", f"openai:{server.model}", "--base-url",
+                       server.base_url, "--mode", "likelihood", "--context", "vanilla",
+                       "--concurrency", "2", cache=tmp_path)
+    check_invariants(out, g, plan)
+    aeg = json.loads(plan.read_text())["aeg"]
+    assert {p["backend"] for p in aeg["provenance"]} == {"openai"}
