@@ -287,3 +287,28 @@ def write_frames(root: Path, house: House, width: int = 160, height: int = 120,
         np.savetxt(d / "pose.txt", pose)
         (d / "room.txt").write_text(room + "\n")
     return root
+
+
+def many_views(house: House, n: int, seed: int = 0) -> list:
+    """``n`` views along the furniture fans of :func:`make_house`, jittered (for benchmarks).
+
+    Eyes are interpolated between neighbouring eyes of one fan (all inside one room, above
+    the furniture), so every view is a plausible hand-held camera pose.
+    """
+    rng = np.random.default_rng(seed)
+    fans: dict[tuple, list] = {}
+    for room, eye, target in house.views:
+        fans.setdefault(target, []).append((room, eye))
+    keys = list(fans)
+    out = []
+    for k in range(n):
+        target = keys[k % len(keys)]
+        fan = fans[target]
+        t = rng.uniform(0, len(fan) - 1)
+        a, b = fan[int(t)], fan[min(int(t) + 1, len(fan) - 1)]
+        f = t - int(t)
+        eye = tuple((1 - f) * np.asarray(a[1]) + f * np.asarray(b[1])
+                    + rng.normal(0, 0.03, 3))
+        tgt = tuple(np.asarray(target) + rng.normal(0, 0.1, 3))
+        out.append((house.room_at(eye[0], eye[1]), eye, tgt))
+    return out

@@ -24,6 +24,10 @@ def build(
     trim: float = typer.Option(1.0, "--trim", help="Percent of points ignored per box side."),
     near: float = typer.Option(1.0, "--near", help="'near' threshold between boxes (m)."),
     stride: int = typer.Option(1, "--stride", help="Use every n-th frame."),
+    pixel_step: int = typer.Option(
+        0, "--pixel-step", help="Fuse every n-th pixel per axis (0: auto, width // 320)."),
+    contact_tol: float = typer.Option(
+        0.02, "--contact-tol", help="Vertical box overlaps up to this are noise (m)."),
     segmenter: str | None = typer.Option(
         None, "--segmenter", help="MODULE:CLASS segmenting frames without instances.png."),
     min_score: float = typer.Option(0.3, "--min-score", help="Drop detections below."),
@@ -60,7 +64,8 @@ def build(
         overrides = load_overrides(types)
     opt = BuildOptions(voxel=voxel, min_points=min_points, min_frames=min_frames,
                        max_depth=max_depth, edge_jump=edge_jump, trim=trim, near=near,
-                       stride=stride, min_score=min_score,
+                       stride=stride, pixel_step=pixel_step, contact_tol=contact_tol,
+                       min_score=min_score,
                        keyframe_strategy=keyframe_strategy)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
 

@@ -16,21 +16,31 @@ from tidyscene.perception.frames import Intrinsics
 
 
 @lru_cache(maxsize=4)
-def ray_table(intr: Intrinsics) -> tuple[np.ndarray, np.ndarray]:
-    """Per-pixel ``(u - cx) / fx`` and ``(v - cy) / fy`` at pixel centres, float32."""
+def ray_table(intr: Intrinsics) -> np.ndarray:
+    """Per-pixel ray ``((u - cx) / fx, (v - cy) / fy, 1)`` at pixel centres: (H*W, 3) float32.
+
+    Flat and contiguous so that selecting pixels by flat index is one gather.
+    """
     u = (np.arange(intr.width, dtype=np.float32) - np.float32(intr.cx)) / np.float32(intr.fx)
     v = (np.arange(intr.height, dtype=np.float32) - np.float32(intr.cy)) / np.float32(intr.fy)
-    return (np.broadcast_to(u[None, :], (intr.height, intr.width)),
-            np.broadcast_to(v[:, None], (intr.height, intr.width)))
+    rays = np.ones((intr.height, intr.width, 3), dtype=np.float32)
+    rays[..., 0] = u[None, :]
+    rays[..., 1] = v[:, None]
+    rays = rays.reshape(-1, 3)
+    rays.setflags(write=False)
+    return rays
 
 
 def backproject(depth: np.ndarray, sel: np.ndarray, intr: Intrinsics,
                 pose: np.ndarray) -> np.ndarray:
-    """World points (N, 3) float64 of the pixels ``sel`` (flat indices) of ``depth``."""
-    xu, yv = ray_table(intr)
-    d = depth.ravel()[sel]
-    cam = np.stack([xu.ravel()[sel] * d, yv.ravel()[sel] * d, d], axis=1).astype(np.float64)
-    return cam @ pose[:3, :3].T + pose[:3, 3]
+    """World points (N, 3) of the pixels ``sel`` (flat indices) of ``depth``.
+
+    float32 throughout: at 10 m its rounding is ~1 micrometre, far below any voxel, and it
+    halves the memory traffic that dominates this step.
+    """
+    cam = ray_table(intr)[sel] * depth.ravel()[sel][:, None]
+    r = pose[:3, :3].astype(np.float32)
+    return cam @ r.T + pose[:3, 3].astype(np.float32)
 
 
 def flying_pixels(depth: np.ndarray, rel_jump: float) -> np.ndarray:

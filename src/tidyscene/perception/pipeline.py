@@ -18,8 +18,9 @@ Nothing here prints: counts of everything skipped come back in :class:`BuildRepo
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -51,6 +52,8 @@ class BuildOptions:
     trim: float = 1.0              # percent of points ignored on each side of a box
     near: float = 1.0              # "near" threshold between boxes (m)
     stride: int = 1                # use every n-th frame
+    pixel_step: int = 0            # fuse every n-th pixel per axis (0: auto, width // 320)
+    contact_tol: float = 0.02      # vertical overlaps up to this are sensor noise (m)
     min_score: float = 0.3         # segmenter detections below are dropped
     ignore: frozenset[str] = STRUCTURE_LABELS
     keyframe_strategy: str = "context"  # see tidyscene.scene.keyframes.STRATEGIES
@@ -73,7 +76,7 @@ class BuildReport:
             "segmented", "no_room")}
         i = {k: int(self.instances.get(k, 0)) for k in (
             "fragments", "merged", "kept", "too_few_points", "single_frame", "empty_masks",
-            "unlabelled", "ignored_labels", "low_score")}
+            "unlabelled", "ignored_labels", "low_score", "contacts_settled")}
         return {"frames": f, "instances": i, "rooms": self.rooms, "objects": self.objects,
                 "keyframes": self.keyframes}
 
@@ -82,6 +85,20 @@ def room_category(room_id: str) -> str:
     """``'living_room_0'`` -> ``'living_room'`` (the Housekeep room-id habit)."""
     head, sep, tail = room_id.rpartition("_")
     return head if sep and tail.isdigit() else room_id
+
+
+@lru_cache(maxsize=2)
+def _step_mask(height: int, width: int, step: int) -> np.ndarray:
+    m = np.zeros((height, width), dtype=bool)
+    m[::step, ::step] = True
+    return m
+
+
+@lru_cache(maxsize=2)
+def _pixel_coords(width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
+    """Flat x and y pixel coordinates, for mask centroids by bincount."""
+    return (np.tile(np.arange(width, dtype=np.float64), height),
+            np.repeat(np.arange(height, dtype=np.float64), width))
 
 
 def _labels_for(f: fr.FrameRef, fs: fr.FrameSet) -> tuple[dict[int, str], bool]:
@@ -95,17 +112,45 @@ def _labels_for(f: fr.FrameRef, fs: fr.FrameSet) -> tuple[dict[int, str], bool]:
                      file=str(fs.root / "instances.json"))
 
 
-def _fuse_frame(f: fr.FrameRef, fs: fr.FrameSet, opt: BuildOptions,
-                segmenter: Segmenter | None, report: BuildReport,
-                shared: dict[int, Fragment], assoc: Associator,
-                frame_instances: dict[int, dict[int, int]]) -> None:
-    intr = fs.intrinsics
+@dataclass
+class _Loaded:
+    inst: np.ndarray | None
+    depth: np.ndarray | None
+    pose: np.ndarray | None
+    rgb: np.ndarray | None
+
+
+def _load(f: fr.FrameRef, intr: fr.Intrinsics, want_rgb: bool) -> _Loaded:
+    """Decode one frame's files (run ahead in a thread: image decoding releases the GIL)."""
     inst = fr.read_instances(f, intr)
+    rgb = fr.read_rgb(f) if inst is None and want_rgb else None
+    return _Loaded(inst, fr.read_depth(f, intr), fr.read_pose(f), rgb)
+
+
+def _prefetched(frames: list[fr.FrameRef], intr: fr.Intrinsics, want_rgb: bool,
+                ahead: int = 2) -> Iterator[tuple[fr.FrameRef, _Loaded]]:
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="tidyscene-frames") as pool:
+        futs = [pool.submit(_load, f, intr, want_rgb) for f in frames[:ahead]]
+        for k, f in enumerate(frames):
+            loaded = futs[k].result()
+            if k + ahead < len(frames):
+                futs.append(pool.submit(_load, frames[k + ahead], intr, want_rgb))
+            futs[k] = None  # type: ignore[call-overload]  # free the decoded images
+            yield f, loaded
+
+
+def _fuse_frame(f: fr.FrameRef, data: _Loaded, fs: fr.FrameSet, opt: BuildOptions,
+                segmenter: Segmenter | None, report: BuildReport,
+                shared: dict[int, Fragment], assoc: Associator) -> None:
+    intr = fs.intrinsics
+    inst = data.inst
     if inst is None:
         if segmenter is None:
             report.frames["no_instances"] += 1
             return
-        rgb = fr.read_rgb(f)
+        rgb = data.rgb
         if rgb is None:
             report.frames["no_instances"] += 1
             return
@@ -128,10 +173,12 @@ def _fuse_frame(f: fr.FrameRef, fs: fr.FrameSet, opt: BuildOptions,
     flat = inst.ravel()
     counts = np.bincount(flat)
     # Mask centroids (for the "centering" key-frame strategy): coordinate sums per id.
-    sum_x = np.bincount(flat, weights=np.tile(np.arange(intr.width, dtype=np.float64),
-                                              intr.height), minlength=len(counts))
-    sum_y = np.bincount(flat, weights=np.repeat(np.arange(intr.height, dtype=np.float64),
-                                                intr.width), minlength=len(counts))
+    if opt.keyframe_strategy == "centering":
+        px, py = _pixel_coords(intr.width, intr.height)
+        sum_x = np.bincount(flat, weights=px, minlength=len(counts))
+        sum_y = np.bincount(flat, weights=py, minlength=len(counts))
+    else:
+        sum_x = sum_y = np.zeros(len(counts))
     present = np.flatnonzero(counts)
     present = present[present > 0]
     keep = np.zeros(len(counts), dtype=bool)
@@ -156,16 +203,16 @@ def _fuse_frame(f: fr.FrameRef, fs: fr.FrameSet, opt: BuildOptions,
         frag.see(f.index, int(counts[iid]), float(sum_x[iid]), float(sum_y[iid]))
         frag.ids.add((f.index if per_frame else -1, iid))
         frags[iid] = frag
-    frame_instances[f.index] = {iid: int(counts[iid]) for iid in frags}
-
-    depth = fr.read_depth(f, intr)
-    pose = fr.read_pose(f)
+    depth, pose = data.depth, data.pose
     if depth is None:
         report.frames["no_depth"] += 1
     if pose is None:
         report.frames["no_pose"] += 1
     if depth is not None and pose is not None and frags:
         ok = keep[inst] & (depth > 0) & (depth < opt.max_depth)
+        step = opt.pixel_step or max(1, intr.width // 320)
+        if step > 1:
+            ok &= _step_mask(intr.height, intr.width, step)
         if opt.edge_jump > 0:
             ok &= ~flying_pixels(depth, opt.edge_jump)
         sel = np.flatnonzero(ok)
@@ -213,11 +260,10 @@ def build_scene(
                          "(--segmenter MODULE:CLASS)", file=str(fs.root / "frames"))
     shared: dict[int, Fragment] = {}
     assoc = Associator(opt.merge)
-    frame_instances: dict[int, dict[int, int]] = {}
     used = fs.frames[:: max(opt.stride, 1)]
     report.frames["stride_skipped"] = len(fs.frames) - len(used)
-    for k, f in enumerate(used):
-        _fuse_frame(f, fs, opt, segmenter, report, shared, assoc, frame_instances)
+    for k, (f, data) in enumerate(_prefetched(used, fs.intrinsics, segmenter is not None)):
+        _fuse_frame(f, data, fs, opt, segmenter, report, shared, assoc)
         if on_frame:
             on_frame(k + 1, len(used))
 
@@ -272,6 +318,7 @@ def _offsets(kept: list[Fragment], vis: np.ndarray, intr: fr.Intrinsics) -> np.n
 
 def _assemble(fs: fr.FrameSet, kept: list[Fragment], opt: BuildOptions, report: BuildReport,
               type_overrides: Mapping[str, str] | None) -> SceneGraph:
+    from tidyscene.perception.contacts import settle
     from tidyscene.scene.hierarchy import build_areas
     from tidyscene.scene.keyframes import room_labels
     from tidyscene.scene.relations import infer_relations
@@ -297,6 +344,8 @@ def _assemble(fs: fr.FrameSet, kept: list[Fragment], opt: BuildOptions, report: 
     rooms_of = room_labels(vis, frame_rooms)
     room_ids = sorted({r for r in frame_rooms if r} | {r for r in rooms_of if r})
     objects = [o.model_copy(update={"room": r}) for o, r in zip(objects, rooms_of, strict=True)]
+    objects, settled = settle(objects, opt.contact_tol)
+    report.instances["contacts_settled"] = settled
     relations = infer_relations(objects, near_threshold=opt.near)
     g = SceneGraph(
         name=fs.root.name,
