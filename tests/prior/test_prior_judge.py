@@ -1,0 +1,90 @@
+"""The shipped prior, as a Judge, tells good placements from bad ones."""
+
+from __future__ import annotations
+
+import pytest
+
+from tidyscene.aeg.judging import Judge, JudgeRequest
+from tidyscene.prior.judge import PriorJudge
+from tidyscene.prior.texts import phrase
+
+pytestmark = pytest.mark.model
+
+
+def req(obj, room, rec, wording="place", text="", holds=()):
+    return JudgeRequest(
+        wording=wording,
+        subject_id=obj,
+        subject_category=obj,
+        subject_text="",
+        place_id=f"{room}-{rec}",
+        place_category=rec,
+        room_category=room,
+        place_text=text,
+        place_holds=holds,
+    )
+
+
+@pytest.fixture(scope="module")
+def judge():
+    return PriorJudge()
+
+
+def test_is_a_judge(judge):
+    assert isinstance(judge, Judge)
+    assert judge.name == "prior"
+    assert judge.rate([]) == []
+
+
+def test_good_places_beat_bad_ones(judge):
+    # held-out objects (test split) and objects outside Housekeep
+    pairs = [
+        (("bowl", "kitchen", "top_cabinet"), ("bowl", "bathroom", "toilet")),
+        (("hair_conditioner", "bathroom", "shelf"), ("hair_conditioner", "kitchen", "oven")),
+        (("book", "home_office", "shelf"), ("book", "kitchen", "sink")),
+        (("coffee_mug", "kitchen", "counter"), ("coffee_mug", "bedroom", "bed")),
+        (("toothbrush", "bathroom", "counter"), ("toothbrush", "garage", "carpet")),
+    ]
+    reqs = [req(*good) for good, _ in pairs] + [req(*bad) for _, bad in pairs]
+    s = [j.score for j in judge.rate(reqs)]
+    n = len(pairs)
+    for i in range(n):
+        assert s[i] > s[n + i], pairs[i]
+    assert all(0.0 <= x <= 100.0 for x in s)
+
+
+def test_detect_and_place_agree_and_order_is_kept(judge):
+    a = req("apple", "kitchen", "fridge", "place")
+    b = req("apple", "kitchen", "fridge", "detect")
+    c = req("apple", "bathroom", "toilet", "detect")
+    ja, jb, jc = judge.rate([a, b, c])
+    assert ja.score == pytest.approx(jb.score)
+    assert ja.score > jc.score
+    # batching does not change a score
+    assert judge.rate([c])[0].score == pytest.approx(jc.score)
+
+
+def test_instance_suffixes_and_spelling_are_normalised(judge):
+    x = judge.rate([req("coffee_table", "living_room", "shelf")])[0].score
+    y = judge.rate([req("Coffee table", "living_room_0", "shelf")])[0].score
+    assert x == pytest.approx(y)
+    assert phrase("kitchen_0") == "kitchen"
+    assert phrase("Bottom_Cabinet") == "bottom cabinet"
+
+
+def test_activity_falls_back_to_similarity(judge):
+    def act(obj):
+        return JudgeRequest(
+            wording="activity",
+            subject_id="make coffee",
+            subject_category="make coffee",
+            subject_text="make coffee",
+            place_id=obj,
+            place_category=obj,
+            room_category="kitchen",
+            place_text="",
+        )
+
+    coffee, toilet = judge.rate([act("coffee_machine"), act("toilet")])
+    assert coffee.score > toilet.score
+    assert "cosine" in coffee.extra

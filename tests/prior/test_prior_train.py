@@ -1,0 +1,75 @@
+"""Retraining reproduces the shipped weights; training sees only train-split objects.
+
+Tolerance: 1e-5 absolute on every weight. On the machine that trained them the rerun is
+bit-for-bit (one thread, seeded, full batch); the slack covers float32 round-off differences
+of MiniLM or torch kernels on another x86-64 CPU, far below anything that moves a ranking.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from tidyscene.prior.data import load_prior_data, sha256
+from tidyscene.prior.model import DEFAULT_WEIGHTS, load_model
+from tidyscene.prior.train import TrainConfig, train
+
+pytestmark = pytest.mark.model
+
+
+@pytest.fixture(scope="module")
+def data():
+    return load_prior_data()
+
+
+@pytest.fixture(scope="module")
+def shipped_record():
+    return json.loads(DEFAULT_WEIGHTS.with_suffix(".json").read_text())
+
+
+def test_retraining_reproduces_shipped_weights(data, shipped_record):
+    cfg_fields = {
+        k: v for k, v in shipped_record["model"].items() if k in TrainConfig.__annotations__
+    }
+    result = train(data, TrainConfig(**cfg_fields))
+    shipped = load_model(DEFAULT_WEIGHTS)
+    assert set(result.arrays) == set(shipped.arrays)
+    for k, v in result.arrays.items():
+        np.testing.assert_allclose(v, shipped.arrays[k], rtol=0, atol=1e-5, err_msg=k)
+    assert result.record["best_epoch"] == shipped_record["best_epoch"]
+    for split in ("train", "val", "test"):
+        assert result.record["orr_map"][split] == pytest.approx(
+            shipped_record["orr_map"][split], abs=1e-4
+        )
+
+
+def test_record_names_the_data_it_was_trained_on(data, shipped_record):
+    from tidyscene.bench.annotations import ANNOTATIONS_FILE, SPLITS_FILE
+
+    assert shipped_record["data"]["sha256"] == data.hashes
+    assert data.hashes == {
+        "annotations.json": sha256(ANNOTATIONS_FILE),
+        "annotation_splits.yaml": sha256(SPLITS_FILE),
+    }
+
+
+def test_training_never_sees_val_or_test_votes(data):
+    """Scrambling the val/test objects' votes cannot change the optimiser's path."""
+    from dataclasses import replace
+
+    cfg = TrainConfig(epochs=20, eval_every=10)
+    base = train(data, cfg)
+    votes = data.vote_frac.copy()
+    held = np.r_[data.split_rows["val"], data.split_rows["test"]]
+    votes[held] = np.random.default_rng(1).random((held.size, votes.shape[1]))
+    other = train(replace(data, vote_frac=votes.astype(np.float32)), cfg)
+    # selection uses val *annotations* (ORR truth), not vote_frac, so the weights are equal
+    for k in base.arrays:
+        np.testing.assert_array_equal(base.arrays[k], other.arrays[k])
+
+
+def test_splits_are_disjoint_in_training_data(data):
+    tr, va, te = (set(data.split_rows[k].tolist()) for k in ("train", "val", "test"))
+    assert not (tr & va) and not (tr & te) and not (va & te)
