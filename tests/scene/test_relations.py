@@ -143,3 +143,20 @@ def test_deterministic_order():
             obj("chair", (0, 1.0, 0.45), (0.5, 0.5, 0.9))]
     first = [r.model_dump() for r in infer_relations(objs)]
     assert first == [r.model_dump() for r in infer_relations(objs)]
+
+
+def test_broad_phase_misses_nothing():
+    """k-d tree candidates + exact distances == exact distances over all pairs."""
+    from tidyscene.scene.relations import near_pairs
+
+    rng = np.random.default_rng(1)
+    objs = [obj(f"o{k}", tuple(rng.uniform([0, 0, 0], [6, 6, 2])),
+                tuple(rng.uniform(0.05, [3.0, 0.5, 1.0])), yaw=float(rng.uniform(0, 3)))
+            for k in range(150)]
+    b = BoxArrays.from_objects(objs)
+    full = distance_matrix(b)
+    for thr in (0.3, 1.0):
+        i, j = near_pairs(b, thr)
+        got = set(zip(i.tolist(), j.tolist(), strict=True))
+        want = {(a, c) for a in range(150) for c in range(a + 1, 150) if full[a, c] < thr}
+        assert got == want

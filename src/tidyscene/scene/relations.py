@@ -26,7 +26,7 @@ rotated footprint rectangle, so intersection volume = footprint intersection are
 overlap, and box distance = sqrt(footprint distance^2 + vertical gap^2). Footprint intersections
 are computed exactly by collecting clipped vertices (corners inside the other rectangle and
 edge/edge crossings) and taking the convex hull's area; all of it is vectorised over candidate
-pairs found by a cheap all-pairs broad phase, so 2,000 objects take well under a second
+pairs found by a k-d tree broad phase, so 2,000 objects take well under a second
 (``benchmarks/bench_relations.py``).
 """
 
@@ -219,9 +219,35 @@ def distance_matrix(b: BoxArrays) -> np.ndarray:
     return out
 
 
-def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
-    i, j = np.triu_indices(n, 1)
-    return i.astype(np.int64), j.astype(np.int64)
+def _radius(b: BoxArrays) -> np.ndarray:
+    """Radius of each footprint's bounding circle."""
+    return np.hypot(b.extent[:, 0], b.extent[:, 1]) / 2
+
+
+def _candidates(b: BoxArrays, reach: float) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs (i < j) whose footprint bounding circles come within ``reach`` of each other.
+
+    A k-d tree over footprint centres: each box asks for centres within its own radius plus
+    the largest radius plus ``reach``, which is never less than the pair's true bound, so no
+    pair that could touch or be near is missed.
+    """
+    n = len(b)
+    if n < 2:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty
+    from scipy.spatial import cKDTree
+
+    radius = _radius(b)
+    xy = b.center[:, :2]
+    hits = cKDTree(xy).query_ball_point(xy, r=radius + radius.max() + reach + 1e-9,
+                                        return_sorted=False)
+    lens = np.fromiter((len(h) for h in hits), dtype=np.int64, count=n)
+    i = np.repeat(np.arange(n, dtype=np.int64), lens)
+    j = np.fromiter((k for h in hits for k in h), dtype=np.int64, count=int(lens.sum()))
+    keep = i < j
+    i, j = i[keep], j[keep]
+    order = np.lexsort((j, i))
+    return i[order], j[order]
 
 
 def near_pairs(b: BoxArrays, threshold: float) -> tuple[np.ndarray, np.ndarray]:
@@ -230,10 +256,10 @@ def near_pairs(b: BoxArrays, threshold: float) -> tuple[np.ndarray, np.ndarray]:
     Broad phase: footprint bounding circles and z intervals must come within the threshold;
     exact distances are computed only for the survivors.
     """
-    i, j = _pairs(len(b))
+    i, j = _candidates(b, threshold)
     if len(i) == 0:
         return i, j
-    radius = np.hypot(b.extent[:, 0], b.extent[:, 1]) / 2
+    radius = _radius(b)
     cd = np.hypot(*(b.center[j, :2] - b.center[i, :2]).T)
     keep = (cd - radius[i] - radius[j] < threshold) & (vertical_gap(b, i, j) < threshold)
     i, j = i[keep], j[keep]
@@ -246,7 +272,7 @@ def support_pairs(
     b: BoxArrays, on_overlap: float = 0.8, on_gap: float = 0.2, contain: float = 0.8
 ) -> list[tuple[int, int]]:
     """Ordered pairs (upper, lower): ``upper`` is on/in ``lower``; reduced (see module doc)."""
-    i, j = _pairs(len(b))
+    i, j = _candidates(b, 0.0)
     if len(i) == 0:
         return []
     # broad phase: footprint axis-aligned bounding boxes overlap
