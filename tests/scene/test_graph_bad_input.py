@@ -1,10 +1,13 @@
 """Every malformed input: exit 2, one stderr line naming file, JSON path and problem."""
 
+import contextlib
 import gzip
+import io
 import json
 import os
 import subprocess
 import sys
+import traceback
 from pathlib import Path
 
 import pytest
@@ -16,10 +19,28 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
 EPISODES = HOUSEKEEP_DIR / "episodes" / "val__Merom_1_int.json.gz"
 
 
-def run(*args):
+def run_process(*args):
+    """The installed console script, as a user runs it."""
     env = {**os.environ, "HF_HUB_OFFLINE": "1"}
     return subprocess.run([str(EXE), *map(str, args)], capture_output=True, text=True, env=env,
                           timeout=120)
+
+
+def run(*args):
+    """The same entry point in-process (``tidyscene.cli.main``), to keep the suite fast."""
+    from tidyscene.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    code = 0
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            main([str(a) for a in args])
+        except SystemExit as e:
+            code = e.code if isinstance(e.code, int) else 1
+        except BaseException:  # a traceback would reach the user: report it as such
+            err.write("Traceback (most recent call last):\n" + traceback.format_exc())
+            code = 1
+    return subprocess.CompletedProcess(args, code, out.getvalue(), err.getvalue())
 
 
 def good():
@@ -133,7 +154,12 @@ def test_graph_check_rejects(tmp_path, name, content, path, words):
 
 def test_missing_file(tmp_path):
     f = tmp_path / "nope.json"
-    assert_one_line_error(run("graph", "check", f), f, None, "no such file")
+    assert_one_line_error(run_process("graph", "check", f), f, None, "no such file")
+
+
+def test_real_process_truncated(tmp_path):
+    f = write(tmp_path, "t.json", EX_TEXT[:500])
+    assert_one_line_error(run_process("graph", "check", f, "--json"), f, None, "truncated JSON")
 
 
 def _episodes_with(tmp_path, fn):
