@@ -3,8 +3,9 @@
 Renders the synthetic two-room house of ``tests/perception/synth.py`` with its exact ray-box
 caster to N frames of W x H (default 300 x 640x480; cached between runs), then runs the real
 command in a child process, ``--repeat`` times, and reports wall time (median and range) and
-the child's peak resident memory. A second table breaks one in-process run into stages
-(reading images, back-projection + fusion, the rest) so a regression points at its cause.
+the child's peak resident memory. A second table splits one in-process run at the end of the
+frame loop (decode + back-projection + fusion vs merge/boxes/relations/areas) so a regression
+points at its cause.
 
     .venv/bin/python benchmarks/bench_perception.py [--frames 300] [--size 640x480] [--repeat 3]
 """
@@ -12,10 +13,8 @@ the child's peak resident memory. A second table breaks one in-process run into 
 from __future__ import annotations
 
 import argparse
-import cProfile
 import json
 import os
-import pstats
 import statistics
 import subprocess
 import sys
@@ -63,26 +62,25 @@ def run_child(frames: Path, out: Path) -> tuple[float, float, dict]:
     return float(line[1]), int(line[3]) / 1024, json.loads(p.stdout)
 
 
-def stage_profile(frames: Path) -> list[tuple[str, float]]:
-    from tidyscene.perception.pipeline import build_scene
+def stages(frames: Path) -> list[tuple[str, float]]:
+    """Wall time of one in-process run, split where the frame loop ends."""
+    from tidyscene.perception import frames as fr
+    from tidyscene.perception.pipeline import _load, build_scene
 
-    prof = cProfile.Profile()
+    fs = fr.discover(frames)
     t = time.perf_counter()
-    prof.enable()
-    build_scene(frames)
-    prof.disable()
+    for f in fs.frames:
+        _load(f, fs.intrinsics, False)
+    decode = time.perf_counter() - t
+    marks: list[float] = []
+    t = time.perf_counter()
+    build_scene(frames, on_frame=lambda done, total: marks.append(time.perf_counter()))
     total = time.perf_counter() - t
-    st = pstats.Stats(prof)
-    cum = {f"{Path(k[0]).name}:{k[2]}": v[3] for k, v in st.stats.items()}  # cumulative
-
-    def c(name: str) -> float:
-        return sum(v for k, v in cum.items() if k.endswith(name))
-
-    read = c("frames.py:read_depth") + c("frames.py:read_instances")
-    fuse = c("pipeline.py:_fuse_frame") - read
-    rest = total - read - fuse
-    return [("read depth + instance images", read), ("back-project, filter, fuse", fuse),
-            ("merge, boxes, relations, areas, key frames", rest), ("total (profiled)", total)]
+    loop = marks[-1] - t
+    return [("decode images alone (sequential, for scale)", decode),
+            ("frame loop: decode (1 reader thread) + back-project + fuse", loop),
+            ("after the loop: merge, boxes, relations, areas, key frames", total - loop),
+            ("total in-process (no key-frame pictures)", total)]
 
 
 def main() -> None:
@@ -113,9 +111,9 @@ def main() -> None:
           f"{max(walls):>6.2f} | {1000 * med / args.frames:>8.1f} | {rss:>11.0f} | "
           f"{s['objects']:>7} | {s['counts']['relations']['on']:>2} |")
     print()
-    print("stages of one in-process run (cProfile adds overhead; shares matter):")
-    for name, sec in stage_profile(cache):
-        print(f"  {name:<45} {sec:7.2f} s")
+    print("stages of one in-process run:")
+    for name, sec in stages(cache):
+        print(f"  {name:<60} {sec:7.2f} s")
     print(f"\ncpu count: {os.cpu_count()}, load average: "
           f"{' '.join(f'{x:.1f}' for x in os.getloadavg())}")
 

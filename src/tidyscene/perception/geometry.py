@@ -53,12 +53,17 @@ def flying_pixels(depth: np.ndarray, rel_jump: float) -> np.ndarray:
     bad = np.zeros(depth.shape, dtype=bool)
     if rel_jump <= 0:
         return bad
+    # In log depth a relative jump is a difference: |log a - log b| > log(1 + rel). A missing
+    # reading (log 0 = -inf) next to a valid one is an infinite jump, as it should be.
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ld = np.log(depth.astype(np.float32, copy=False))
+    limit = np.float32(np.log1p(rel_jump))
     # Compare each pixel with its right and lower neighbour; mark both ends of a big jump.
     for axis in (0, 1):
-        a = depth[:-1, :] if axis == 0 else depth[:, :-1]
-        b = depth[1:, :] if axis == 0 else depth[:, 1:]
-        jump = np.abs(a - b) > rel_jump * np.minimum(a, b)
-        jump |= (a > 0) != (b > 0)
+        a = ld[:-1, :] if axis == 0 else ld[:, :-1]
+        b = ld[1:, :] if axis == 0 else ld[:, 1:]
+        with np.errstate(invalid="ignore"):
+            jump = np.abs(a - b) > limit
         if axis == 0:
             bad[:-1, :] |= jump
             bad[1:, :] |= jump

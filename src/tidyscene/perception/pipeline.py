@@ -88,10 +88,9 @@ def room_category(room_id: str) -> str:
 
 
 @lru_cache(maxsize=2)
-def _step_mask(height: int, width: int, step: int) -> np.ndarray:
-    m = np.zeros((height, width), dtype=bool)
-    m[::step, ::step] = True
-    return m
+def _grid_index(height: int, width: int, step: int) -> np.ndarray:
+    """Full-image flat index of each pixel of the ``step``-sampled grid, in grid order."""
+    return np.arange(height * width).reshape(height, width)[::step, ::step].ravel()
 
 
 @lru_cache(maxsize=2)
@@ -209,14 +208,16 @@ def _fuse_frame(f: fr.FrameRef, data: _Loaded, fs: fr.FrameSet, opt: BuildOption
     if pose is None:
         report.frames["no_pose"] += 1
     if depth is not None and pose is not None and frags:
-        ok = keep[inst] & (depth > 0) & (depth < opt.max_depth)
         step = opt.pixel_step or max(1, intr.width // 320)
-        if step > 1:
-            ok &= _step_mask(intr.height, intr.width, step)
-        if opt.edge_jump > 0:
-            ok &= ~flying_pixels(depth, opt.edge_jump)
-        sel = np.flatnonzero(ok)
-        ids = flat[sel]
+        bad = flying_pixels(depth, opt.edge_jump) if opt.edge_jump > 0 else None
+        # Work on the sampled grid only; map back to full-image flat indices at the end.
+        d_s, i_s = depth[::step, ::step], inst[::step, ::step]
+        ok = keep[i_s] & (d_s > 0) & (d_s < opt.max_depth)
+        if bad is not None:
+            ok &= ~bad[::step, ::step]
+        sel_s = np.flatnonzero(ok)
+        ids = i_s.ravel()[sel_s]
+        sel = _grid_index(intr.height, intr.width, step)[sel_s]
         order = np.argsort(ids, kind="stable")
         sel, ids = sel[order], ids[order]
         pts = backproject(depth, sel, intr, pose)
