@@ -49,6 +49,8 @@ from tidyscene.scene.model import Relation, SceneGraph
 
 METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")
 RANKING_SIZE = 8
+#: Every record also carries NDCG under the other gain, so reports can show both.
+OTHER_GAIN = {"votes": "binary", "binary": "votes"}
 
 
 _ann: list[Annotations] = []
@@ -309,10 +311,12 @@ def run_unit(
         ctx = Context(g)
         for o in todo:
             rankings[o] = rank_by_judge(ctx, judge, o, ut.candidates, ut.start[o])
-    curves = {}
+    other = OTHER_GAIN[gain]
+    curves, other_curves = {}, {}
     for o in todo:
-        c = ndcg_curve(rankings.get(o, []), ut.relevance(ann, o, gain), KS)
-        curves[o] = None if c is None else [round(c[k], 6) for k in KS]
+        for g_name, into in ((gain, curves), (other, other_curves)):
+            c = ndcg_curve(rankings.get(o, []), ut.relevance(ann, o, g_name), KS)
+            into[o] = None if c is None else [round(c[k], 6) for k in KS]
     ep_conf = _detect_confusion(g, judge, ut.misplaced, threshold)
     messy_conf = Confusion()
     for j in unit.messy:
@@ -323,6 +327,7 @@ def run_unit(
         )
     return {
         "ndcg": curves,
+        f"ndcg_{other}": other_curves,
         "rankings": rankings,
         "episode_confusion": ep_conf.as_dict(),
         "messy_confusion": messy_conf.as_dict(),
@@ -428,11 +433,24 @@ def aggregate_housekeep(records: list[dict[str, Any]], order: list[str]) -> dict
             for r in recs
             for _, v in sorted(r["ndcg"].items())
         ]
+        alt = {}
+        for g_name in OTHER_GAIN:
+            key = f"ndcg_{g_name}"
+            if recs and all(key in r for r in recs):
+                alt[key] = mean_ndcg(
+                    [
+                        None if v is None else dict(zip(KS, v, strict=True))
+                        for r in recs
+                        for _, v in sorted(r[key].items())
+                    ],
+                    KS,
+                )
         ep = sum((Confusion(**r["episode_confusion"]) for r in recs), Confusion())
         me = sum((Confusion(**r["messy_confusion"]) for r in recs), Confusion())
         allc = ep + me
         methods[name] = {
             "ndcg": mean_ndcg(curves, KS),
+            **alt,
             "misplacement": misplacement_scores(allc),
             "misplacement_episodes": misplacement_scores(ep),
             "misplacement_messy": misplacement_scores(me) if me.n else None,

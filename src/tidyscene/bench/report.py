@@ -61,6 +61,26 @@ def housekeep_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
         e, x = m["misplacement_episodes"], m.get("misplacement_messy")
         fmt = lambda d: " / ".join(_f(d[k]) for k in ("accuracy", "recall", "precision", "f1"))  # noqa: E731
         split_rows.append(f"| {name} | {fmt(e)} | {fmt(x) if x else '–'} |")
+    alt_rows: list[str] = []
+    alt_key = next(
+        (
+            k
+            for k in ("ndcg_binary", "ndcg_votes")
+            if result["methods"] and all(k in m for m in result["methods"].values())
+        ),
+        None,
+    )
+    if alt_key:
+        what = "binary gain (1 when >= 6 votes)" if alt_key == "ndcg_binary" else "vote gain"
+        alt_rows = [
+            f"NDCG@k with the {what}:",
+            "",
+            "| method | " + " | ".join(f"NDCG@{k}" for k in ks) + " |",
+            "|" + "---|" * (len(ks) + 1),
+        ]
+        for name, m in result["methods"].items():
+            alt_rows.append(f"| {name} | " + " | ".join(_f(m[alt_key].get(k)) for k in ks) + " |")
+        alt_rows.append("")
     paper = [
         "| paper (their benchmark) | NDCG@1 | NDCG@8 | acc | recall | prec | F1 |",
         "|---|---|---|---|---|---|---|",
@@ -77,8 +97,12 @@ def housekeep_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
         "",
         _settings_line(settings),
         "",
+        f"NDCG@k with the {_gain_text(settings)}; misplacement over the episodes' start "
+        "states and the generated messy scenes together:",
+        "",
         *rows,
         "",
+        *alt_rows,
         "Misplacement (positive = misplaced) by source:",
         "",
         *split_rows,
@@ -127,6 +151,12 @@ def tidybot_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
             "",
         ]
     )
+
+
+def _gain_text(settings: dict[str, Any]) -> str:
+    if settings.get("gain") == "binary":
+        return "binary gain (1 when >= 6 of 10 annotators voted the place correct)"
+    return "vote gain (number of the 10 annotators who voted the place correct)"
 
 
 def _settings_line(settings: dict[str, Any]) -> str:
