@@ -28,6 +28,8 @@ class FakeLM:
     supports_scoring: bool = True
     #: reply garbage to the first ask of these prompt kinds (to drive the re-ask)
     garble: set[str] = field(default_factory=set)
+    #: reply garbage to every ask (first and re-ask) of these prompt kinds
+    garble_always: set[str] = field(default_factory=set)
     #: the decision names the candidate by category only ("the shelf"), to drive the repair
     loose_choice: bool = False
     calls: list[str] = field(default_factory=list)
@@ -53,22 +55,36 @@ class FakeLM:
             return "example"
         return "other"
 
-    def generate(self, messages: list[Message], *, max_tokens: int = 256, temperature: float = 0.0,
-                 stop: list[str] | None = None) -> Reply:
+    def generate(
+        self,
+        messages: list[Message],
+        *,
+        max_tokens: int = 256,
+        temperature: float = 0.0,
+        stop: list[str] | None = None,
+    ) -> Reply:
         first_user = next(m.content for m in messages if m.role == "user")
         kind = self._kind(first_user)
         retry = messages[-1].role == "user" and len([m for m in messages if m.role == "user"]) > 1
         self.calls.append(kind if not retry else kind + ":retry")
-        text = self._answer(kind, first_user) if retry or kind not in self.garble else "hmm?"
-        return Reply(text=text, backend=self.backend, model=self.model,
-                     prompt_tokens=len(first_user.split()), completion_tokens=len(text.split()),
-                     cache_key=f"fake-{_h(first_user, retry):x}")
+        garbled = kind in self.garble_always or (kind in self.garble and not retry)
+        text = "hmm?" if garbled else self._answer(kind, first_user)
+        return Reply(
+            text=text,
+            backend=self.backend,
+            model=self.model,
+            prompt_tokens=len(first_user.split()),
+            completion_tokens=len(text.split()),
+            cache_key=f"fake-{_h(first_user, retry):x}",
+        )
 
     def _answer(self, kind: str, text: str) -> str:
         if kind == "local":
-            return ("1. Geometry and position: a box against the wall\n2. Relationship: near "
-                    "other furniture\n3. Unique usage: holds things\n4. Fine-grained category: "
-                    "plain piece")
+            return (
+                "1. Geometry and position: a box against the wall\n2. Relationship: near "
+                "other furniture\n3. Unique usage: holds things\n4. Fine-grained category: "
+                "plain piece"
+            )
         if kind == "local_carriable":
             return "1. Geometry and functionality: small and handy\n2. Fine-grained category: thing"
         if kind == "area":
@@ -85,10 +101,10 @@ class FakeLM:
             pick = _h(text) % len(cands)
             cid, name = cands[pick]
             if self.loose_choice:
-                return f"1. Best receptacle: the {name}\n2. Analysis: it fits."
-            return f"1. Best receptacle: {pick + 1}. {cid}\n2. Analysis: it fits."
+                return f"Best receptacle: the {name}\nAnalysis: it fits."
+            return f"Best receptacle: {pick + 1}. {cid}\nAnalysis: it fits."
         if kind == "judge":
-            return f"1. Score: {_h(text) % 101}\n2. Analysis: fake reasoning."
+            return f"Score: {_h(text) % 101}\nAnalysis: fake reasoning."
         if kind == "example":
             return "Example: cup on the shelf -> Score: 90. Analysis: cups go on shelves."
         return "ok"

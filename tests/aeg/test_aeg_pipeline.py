@@ -154,8 +154,13 @@ def test_retrieval_ablations_keep_the_invariants(aeg, retrieval):
 
 def test_tidy_apply_roundtrip(scene, tmp_path):
     lm = FakeLM()
-    p = tidy(scene, lm, LMJudge(lm, "generate", progress=False),
-             Settings(threshold=60, mode="generate"), progress=False)
+    p = tidy(
+        scene,
+        lm,
+        LMJudge(lm, "generate", progress=False),
+        Settings(threshold=60, mode="generate"),
+        progress=False,
+    )
     s = p.summary()
     assert set(s) == {"misplaced", "moves", "usage"}
     assert {m["object"] for m in s["misplaced"]} == {mv["object"] for mv in s["moves"]}

@@ -19,13 +19,17 @@ DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
 
 def one_room(g: SceneGraph, room: str) -> SceneGraph:
     keep = {o.id for o in g.objects if o.room == room}
-    return g.model_copy(update={
-        "name": f"{g.name} ({room})",
-        "rooms": [r for r in g.rooms if r.id == room],
-        "objects": [o for o in g.objects if o.id in keep],
-        "relations": [r for r in g.relations if r.source in keep and r.target in keep],
-        "areas": [], "provenance": [], "meta": {},
-    })
+    return g.model_copy(
+        update={
+            "name": f"{g.name} ({room})",
+            "rooms": [r for r in g.rooms if r.id == room],
+            "objects": [o for o in g.objects if o.id in keep],
+            "relations": [r for r in g.relations if r.source in keep and r.target in keep],
+            "areas": [],
+            "provenance": [],
+            "meta": {},
+        }
+    )
 
 
 @pytest.fixture(scope="module")
@@ -39,8 +43,13 @@ def small_scene(tmp_path_factory):
 
 def tidy_cli(scene, out, *args, cache):
     env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(cache), "HF_HUB_OFFLINE": "1"}
-    p = subprocess.run([sys.executable, "-m", "tidyscene", "tidy", str(scene), "-o", str(out),
-                        "--json", *args], capture_output=True, text=True, env=env, timeout=1800)
+    p = subprocess.run(
+        [sys.executable, "-m", "tidyscene", "tidy", str(scene), "-o", str(out), "--json", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=1800,
+    )
     assert p.returncode == 0, p.stderr[-3000:]
     return json.loads(p.stdout)
 
@@ -73,8 +82,9 @@ def test_tidy_embedded_full_context_offline(small_scene, tmp_path):
     assert all(o["affordance"]["geometry"] for o in aeg["objects"])
     assert {p["backend"] for p in aeg["provenance"]} == {"embedded"}
     # a rerun is served from the reply cache: nothing reaches the model
-    again = tidy_cli(scene, tmp_path / "plan2.json", "--llm", "embedded", "--mode", "likelihood",
-                     cache=tmp_path)
+    again = tidy_cli(
+        scene, tmp_path / "plan2.json", "--llm", "embedded", "--mode", "likelihood", cache=tmp_path
+    )
     assert again["usage"]["calls"] == 0 and again["moves"] == out["moves"]
 
 
@@ -85,9 +95,21 @@ def test_tidy_through_openai_backend_against_loopback_server(small_scene, tmp_pa
     scene, g = small_scene
     with testing.local_server() as server:
         plan = tmp_path / "plan.json"
-        out = tidy_cli(scene, plan, "--llm", f"openai:{server.model}", "--base-url",
-                       server.base_url, "--mode", "likelihood", "--context", "vanilla",
-                       "--concurrency", "2", cache=tmp_path)
+        out = tidy_cli(
+            scene,
+            plan,
+            "--llm",
+            f"openai:{server.model}",
+            "--base-url",
+            server.base_url,
+            "--mode",
+            "likelihood",
+            "--context",
+            "vanilla",
+            "--concurrency",
+            "2",
+            cache=tmp_path,
+        )
     check_invariants(out, g, plan)
     aeg = json.loads(plan.read_text())["aeg"]
     assert {p["backend"] for p in aeg["provenance"]} == {"openai"}

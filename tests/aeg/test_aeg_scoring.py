@@ -11,13 +11,21 @@ from tidyscene.aeg.scoring import (
     expected_score,
     judge_messages,
 )
-from tidyscene.errors import ModelUnavailable
+from tidyscene.errors import ModelReplyError, ModelUnavailable
 
 
 def req(subject="plate", place="shelf", room="kitchen", wording="detect", pid="shelf_1"):
-    return JudgeRequest(wording=wording, subject_id=f"{subject}_1", subject_category=subject,
-                        subject_text=f"A {subject}.", place_id=pid, place_category=place,
-                        room_category=room, place_text=f"A {place}.", place_holds=("cup",))
+    return JudgeRequest(
+        wording=wording,
+        subject_id=f"{subject}_1",
+        subject_category=subject,
+        subject_text=f"A {subject}.",
+        place_id=pid,
+        place_category=place,
+        room_category=room,
+        place_text=f"A {place}.",
+        place_holds=("cup",),
+    )
 
 
 def test_expected_score_is_the_probability_weighted_value():
@@ -55,6 +63,18 @@ def test_generate_judge_parses_score_and_analysis_and_reasks_garbage():
     assert all(0 <= j.score <= 100 and j.analysis == "fake reasoning." for j in out)
     assert lm.calls.count("judge:retry") == 2
     assert all(j.prompt_id.startswith("judge@") and j.cache_key for j in out)
+
+
+def test_generate_judge_falls_back_to_likelihood_when_the_score_stays_unreadable():
+    lm = FakeLM(garble_always={"judge"})
+    judge = LMJudge(lm, "generate", progress=False)
+    out = judge.rate([req(), req(place="sink", pid="k")])
+    assert judge.fallbacks == 2 and lm.calls.count("score") == 2
+    assert all(j.extra["fallback_from_generate"] == 1.0 and 0 <= j.score <= 100 for j in out)
+    with pytest.raises(ModelReplyError, match="judge@"):
+        LMJudge(
+            FakeLM(garble_always={"judge"}, supports_scoring=False), "generate", progress=False
+        ).rate([req()])
 
 
 def test_likelihood_judge_reads_probabilities_and_generates_nothing():

@@ -5,8 +5,15 @@ from tidyscene.prompts import templates
 
 def test_every_template_loads_with_a_user_message_and_a_versioned_id():
     names = templates.names()
-    assert {"local_receptacle", "local_carriable", "area", "semantic_edges",
-            "affordance_update", "judge", "decide"} <= set(names)
+    assert {
+        "local_receptacle",
+        "local_carriable",
+        "area",
+        "semantic_edges",
+        "affordance_update",
+        "judge",
+        "decide",
+    } <= set(names)
     for n in names:
         t = templates.load(n)
         assert t.sections["user"]
@@ -14,8 +21,9 @@ def test_every_template_loads_with_a_user_message_and_a_versioned_id():
 
 
 def test_render_fills_fields_and_refuses_a_missing_one():
-    pid, msgs = templates.render("local_carriable", sentence="A cup on a shelf.", name="cup",
-                                 image_note="")
+    pid, msgs = templates.render(
+        "local_carriable", sentence="A cup on a shelf.", name="cup", image_note=""
+    )
     assert pid == templates.load("local_carriable").id
     assert [m.role for m in msgs] == ["system", "user"]
     assert "A cup on a shelf." in msgs[1].content and "{" not in msgs[1].content

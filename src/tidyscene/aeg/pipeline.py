@@ -118,10 +118,7 @@ def tidy(
         "judge": getattr(judge, "name", type(judge).__name__),
         "writer": f"{lm.backend}:{lm.model}",
     }
-    return Plan(
-        aeg=aeg,
-        judgements=judgements,
-        moves=moves,
-        settings=settings_d,
-        usage=usage_dict(usage, wall),
-    )
+    used = usage_dict(usage, wall)
+    if getattr(judge, "fallbacks", 0):
+        used["unreadable_scores"] = judge.fallbacks  # scored by likelihood instead, see LMJudge
+    return Plan(aeg=aeg, judgements=judgements, moves=moves, settings=settings_d, usage=used)

@@ -69,9 +69,9 @@ def parse_related(text: str, ids: Sequence[str]) -> tuple[list[tuple[str, str]],
 def parse_choice(text: str, ids: Sequence[str], labels: dict[str, str]) -> tuple[str, str | None]:
     """``(chosen id, analysis)`` from the decision reply; the id is always one of ``ids``.
 
-    By id or number first; then by category name when that names one candidate only (a small
-    model often writes "the counter" for ``counter_3``). Anything else is a ParseError, so the
-    model is asked again.
+    By id or number first; then by category name (a small model often writes "the counter" for
+    ``counter_3``), taking the best-scored candidate of that category. Anything else is a
+    ParseError, so the model is asked again.
     """
     body = text
     m = re.search(r"analysis\W{0,3}\s*[:\-]\s*(.+)", parsing.clean(text), re.I | re.S)
@@ -87,6 +87,12 @@ def parse_choice(text: str, ids: Sequence[str], labels: dict[str, str]) -> tuple
                 return ids[parsing.parse_choice(body, names)], analysis
             except ParseProblem:
                 pass
+        # "the bottom cabinet" when two candidates are bottom cabinets: the first named category
+        # wins, and within it the best-scored candidate (``ids`` come best first)
+        said = f" {parsing.norm(body)} "
+        named = [i for i, n in zip(ids, names, strict=True) if f" {parsing.norm(n)} " in said]
+        if named:
+            return named[0], analysis
         raise first from None
 
 

@@ -131,6 +131,8 @@ class LMJudge:
         self.desc = desc
         self.name = f"{lm.backend}/{mode}"
         self._self_examples: dict[str, str] = {}
+        #: generate-mode requests whose replies held no readable score (see _rate_generate)
+        self.fallbacks = 0
 
     # -- prompts ---------------------------------------------------------------------------
 
@@ -174,12 +176,15 @@ class LMJudge:
             return []
         prompts = [self.messages(r) for r in requests]
         if self.mode == "generate":
-            return self._rate_generate(prompts)
+            return self._rate_generate(requests, prompts)
         return self._rate_likelihood(prompts)
 
-    def _rate_generate(self, prompts: list[tuple[str, list[Message]]]) -> list[Judgement]:
+    def _rate_generate(
+        self, requests: list[JudgeRequest], prompts: list[tuple[str, list[Message]]]
+    ) -> list[Judgement]:
         from tidyscene.aeg import replies
 
+        can_fall_back = bool(getattr(self.lm, "supports_scoring", False))
         answers = replies.ask_many(
             self.lm,
             [m for _, m in prompts],
@@ -188,9 +193,15 @@ class LMJudge:
             max_tokens=64,
             desc=self.desc,
             progress=self.progress,
+            fallback=(lambda _text: None) if can_fall_back else None,
         )
-        out = []
-        for (pid, _), (value, reply) in zip(prompts, answers, strict=True):
+        out: list[Judgement | None] = []
+        unreadable: list[int] = []
+        for i, ((pid, _), (value, reply)) in enumerate(zip(prompts, answers, strict=True)):
+            if value is None:
+                unreadable.append(i)
+                out.append(None)
+                continue
             score, analysis = value
             out.append(
                 Judgement(
@@ -200,7 +211,21 @@ class LMJudge:
                     cache_key=reply.cache_key if reply else None,
                 )
             )
-        return out
+        if unreadable:
+            # The model wrote no readable score twice: rather than abort the whole house, read
+            # its own probabilities over the score digits for these requests, and say so.
+            self.fallbacks += len(unreadable)
+            lik = [
+                judge_messages(
+                    requests[i], "likelihood", self.prompting, self._example(requests[i])
+                )
+                for i in unreadable
+            ]
+            for i, j in zip(unreadable, self._rate_likelihood(lik), strict=True):
+                j.extra["fallback_from_generate"] = 1.0
+                j.analysis = "(no readable score in the reply; likelihood of the score digits)"
+                out[i] = j
+        return [j for j in out if j is not None]
 
     def _rate_likelihood(self, prompts: list[tuple[str, list[Message]]]) -> list[Judgement]:
         scored = _score_all(
