@@ -50,6 +50,12 @@ def embedded_model_path() -> Path:
     return path
 
 
+def _threads() -> int:
+    """``TIDYSCENE_THREADS`` if set: 1 thread is ~10x faster when other processes load the
+    cores (llama.cpp's threads wait for each other), else up to 4."""
+    return int(os.environ.get("TIDYSCENE_THREADS") or 0) or max(1, min(4, os.cpu_count() or 1))
+
+
 def _load(path: Path):
     key = str(path.resolve())
     with _load_lock:
@@ -61,7 +67,8 @@ def _load(path: Path):
                     model_path=key,
                     n_ctx=N_CTX,
                     n_batch=512,
-                    n_threads=max(1, min(4, os.cpu_count() or 1)),
+                    n_threads=_threads(),
+                    n_threads_batch=_threads(),
                     logits_all=False,
                     verbose=False,
                 )

@@ -133,9 +133,15 @@ class OpenAIModel:
                 raise ModelUnavailable(
                     f"{self.base_url} has no model {self.model!r} or no chat endpoint (HTTP 404)"
                 ) from None
-            except (openai.RateLimitError, openai.InternalServerError) as e:
+            except openai.RateLimitError as e:
                 last = e
             except openai.APIStatusError as e:
+                if "logprobs" in kwargs and "logprob" in _short(e).lower():
+                    # a server that cannot give logprobs says so; asking again will not help
+                    raise ModelUnavailable(
+                        f"{self.base_url} refused the logprobs request (HTTP {e.status_code}): "
+                        f"{_short(e)}"
+                    ) from None
                 if e.status_code >= 500:
                     last = e
                     continue

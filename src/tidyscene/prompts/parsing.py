@@ -44,7 +44,7 @@ def norm(text: str) -> str:
 
 
 # ---------------------------------------------------------------------------- score 0-100
-_NUM = r"(\d{1,3}(?:\.\d+)?)"
+_NUM = r"(\d+(?:\.\d+)?)"
 _SCORE_LABEL = re.compile(
     r"\b(?:score|rating|suitability|answer)\b\s*(?:\(\s*0\s*-\s*100\s*\)\s*)?[:=]\s*"
     r"(?:about|around|approximately|roughly|~)?\s*" + _NUM + r"(?:\s*(?:/|out\s+of)\s*(100|10)\b)?",
@@ -100,6 +100,9 @@ _HEADER = re.compile(
     r"([A-Za-z][A-Za-z0-9&/,() '\-]{0,60}?)"  # label
     r"\s*(?::|\s[-–—]+\s|\s[-–—]+$)\s*(.*)$"  # separator, value
 )
+_BARE = re.compile(
+    r"^\s*(?:[-*•>]+\s*)?(?:\d{1,2}\s*[.)]\s*)?([A-Za-z][A-Za-z0-9&/,() '\-]{0,60}?)\s*$"
+)
 _NUMBERED_ONLY = re.compile(r"^\s*(?:[-*•>]+\s*)?(\d{1,2})\s*[.)]\s+(.*)$")
 
 
@@ -109,7 +112,7 @@ def _label_matches(label: str, name: str) -> float:
         return 0.0
     if a == b:
         return 1.0
-    if a.startswith(b) or b.startswith(a):
+    if min(len(a), len(b)) >= 4 and (a.startswith(b) or b.startswith(a)):
         return 0.9
     wa, wb = set(a.split()), set(b.split())
     overlap = len(wa & wb) / len(wa | wb)
@@ -157,6 +160,11 @@ def _field_start(
         if number and 1 <= int(number) <= len(fields) and fields[int(number) - 1] not in got:
             # "2. Relationships to others: ..." with a label reworded beyond recognition
             return fields[int(number) - 1], value if len(label.split()) <= 5 else line
+    m = _BARE.match(line)  # a heading line ("### Unique usage") with the value below
+    if m:
+        best = max(fields, key=lambda f: _label_matches(m.group(1), f))
+        if _label_matches(m.group(1), best) >= 0.9:
+            return best, ""
     m = _NUMBERED_ONLY.match(line)
     if m:
         i = int(m.group(1))
