@@ -287,7 +287,7 @@ def run_unit(
 
         prof = env.profile(spec.opt("mode"), spec.opt("prompting"))
         kw = {"context": spec.opt("context")} if spec.opt("context") else {}
-        g = enhance(ut.g, prof.lm, progress=False, **kw)
+        g = enhance(ut.g, prof.lm, progress=env.progress, **kw)
         judge = prof.judge
         moves = plan(
             g,
@@ -299,7 +299,7 @@ def run_unit(
             prof.lm,
             top_k=spec.opt("top_k", 3),
             retrieval=spec.opt("retrieval", "score"),
-            progress=False,
+            progress=env.progress,
             seed=seed,
         )
         rankings = {m.object: list(m.ranking) for m in moves}

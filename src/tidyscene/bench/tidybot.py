@@ -156,7 +156,7 @@ def predict_ours(s: Scenario, env: ModelEnv, spec: MethodSpec) -> dict[str, str 
     g, truth = import_scenario(TIDYBOT_SCENARIOS, s.index)
     prof = env.profile(spec.opt("mode"), spec.opt("prompting"))
     context = spec.opt("context")
-    aeg = enhance(g, prof.lm, progress=False, **({"context": context} if context else {}))
+    aeg = enhance(g, prof.lm, progress=env.progress, **({"context": context} if context else {}))
     index = aeg.index()
     todo = [
         Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
@@ -169,7 +169,7 @@ def predict_ours(s: Scenario, env: ModelEnv, spec: MethodSpec) -> dict[str, str 
         prof.lm,
         top_k=spec.opt("top_k", 3),
         retrieval=spec.opt("retrieval", "score"),
-        progress=False,
+        progress=env.progress,
         seed=env.seed,
     )
     names = {o.id: _scenario_name(o) for o in aeg.objects}
