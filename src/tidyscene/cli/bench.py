@@ -111,6 +111,7 @@ def housekeep_cmd(
     shard: str = ShardOpt,
     quiet: bool = QuietOpt,
     as_json: bool = JsonOpt,
+    more: list[Path] = typer.Argument(None, help="More episode files (``--episodes A B C``)."),
 ) -> None:
     """Housekeep: NDCG@1..8 of the 8-best receptacles and misplacement accuracy / P / R / F1."""
     from tidyscene.bench import housekeep
@@ -123,7 +124,9 @@ def housekeep_cmd(
     if gain not in ("votes", "binary"):
         raise InputError(f"--gain {gain!r}: use votes or binary")
     specs = parse_methods(methods, housekeep.METHODS, housekeep.default_methods())
-    files = list(episodes) if episodes else bundled_episode_files()
+    if more and not episodes:
+        raise InputError("episode files are given with --episodes FILE...")
+    files = [*episodes, *(more or [])] if episodes else bundled_episode_files()
     out = out or default_out("housekeep")
     result = housekeep.run_housekeep(
         files=files,
