@@ -32,10 +32,27 @@ def fields(text: str, names: Sequence[str]) -> list[str]:
 
 
 def parse_score(text: str) -> tuple[float, str | None]:
-    """``(score, analysis)`` from a "1. Score: N / 2. Analysis: ..." reply; analysis optional."""
-    score = parsing.parse_score(text)
-    m = re.search(r"analysis\W{0,3}\s*[:\-]\s*(.+)", parsing.clean(text), re.I | re.S)
-    analysis = " ".join(m.group(1).split())[:400] if m else None
+    """``(score, analysis)`` from the reply to a prompt that ends with "Score:".
+
+    The reply continues that line ("85. The plate belongs in a cabinet."), or restates it
+    ("Score: 85 / Analysis: ..."); either way the score is read by ``parsing.parse_score`` and
+    the words after it are the analysis.
+    """
+    body = text.strip()
+    labelled = re.match(r"^\W*score\W", body, re.I)
+    score = parsing.parse_score(body if labelled else f"Score: {body}")
+    m = re.search(r"analysis\W{0,3}\s*[:\-]\s*(.+)", parsing.clean(body), re.I | re.S)
+    if m:
+        analysis = m.group(1)
+    else:
+        rest = re.sub(
+            r"^\W*(?:score\W*)?\d{1,3}(?:\.\d+)?\s*(?:/\s*100|%)?[\s.,:;)\-]*",
+            "",
+            parsing.clean(body),
+            flags=re.I,
+        )
+        analysis = rest
+    analysis = " ".join(analysis.split())[:400]
     return score, analysis or None
 
 

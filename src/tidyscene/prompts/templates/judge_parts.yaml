@@ -30,10 +30,10 @@ place:
   place: "Place: the {place_name} in the {room}. {place_text}"
   activity: "Object: the {place_name} in the {room}. {place_text}"
 answer:
+  # Ends with "Score:" so that even a small model starts its reply with the number.
   generate: |-
-    Answer with exactly two lines:
-    Score: <a number from 0 to 100>
-    Analysis: <one short sentence on why>
+    Answer with the score, then one short sentence on why.
+    Score:
   likelihood: |-
     Answer with one digit only: the score on a scale from 0 to 9, where 0 stands for 0, 9 stands for 100 and 4 or 5 for about 50.
 # Worked examples for the example ablations. fixed-example always uses the first one of the
