@@ -99,3 +99,28 @@ def test_cli_tidybot_real_run(tmp_path):
         assert 0 <= m["accuracy"] <= 1 and "category" in m["by_criterion"] and "usage" in m
     assert any("summarisation" in n for n in data["notes"])
     assert (tmp_path / "accuracy.png").exists() and (tmp_path / "report.md").exists()
+
+
+class GarbageLM:
+    backend, model = "garbage", "garbage"
+    can_generate, supports_scoring, supports_images = True, False, False
+
+    def generate(self, messages, **kw):
+        return Reply(text="I like turtles.", backend="garbage", model="garbage")
+
+
+def test_an_unreadable_decision_costs_one_object_not_the_scene():
+    from tidyscene.aeg.results import Misplacement
+    from tidyscene.bench.methods import plan_each
+    from tidyscene.paths import TIDYBOT_SCENARIOS
+    from tidyscene.scene.importers.tidybot import import_scenario
+
+    g, truth = import_scenario(TIDYBOT_SCENARIOS, 0)
+    todo = [
+        Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
+        for t in truth.items
+    ]
+    moves, failed = plan_each(g, todo, FirstLetterJudge(), GarbageLM(), top_k=2, progress=False)
+    assert sorted(failed) == sorted(t.object for t in truth.items) and moves == []
+    moves, failed = plan_each(g, todo, FirstLetterJudge(), GarbageLM(), top_k=1, progress=False)
+    assert failed == [] and len(moves) == len(todo)  # top_k=1 needs no decision

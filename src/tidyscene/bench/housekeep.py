@@ -33,7 +33,7 @@ from tidyscene.aeg.results import Misplacement
 from tidyscene.bench.annotations import Annotations, load_annotations
 from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
 from tidyscene.bench.episodes import read_episode_file, scene_name, votes_at
-from tidyscene.bench.methods import MethodSpec, ModelEnv, usage_delta
+from tidyscene.bench.methods import MethodSpec, ModelEnv, plan_each, usage_delta
 from tidyscene.bench.metrics import (
     CORRECT_VOTES,
     KS,
@@ -281,15 +281,15 @@ def run_unit(
     """One method on one episode (+ its messy scenes): the record written to items.jsonl."""
     todo = sorted(o for o, m in ut.misplaced.items() if m)
     rankings: dict[str, list[str]] = {}
+    failed: list[str] = []
     if spec.name == "ours":
         from tidyscene.aeg.enhance import enhance
-        from tidyscene.aeg.plan import plan
 
         prof = env.profile(spec.opt("mode"), spec.opt("prompting"))
         kw = {"context": spec.opt("context")} if spec.opt("context") else {}
         g = enhance(ut.g, prof.lm, progress=env.progress, **kw)
         judge = prof.judge
-        moves = plan(
+        moves, failed = plan_each(
             g,
             [
                 Misplacement(object=o, receptacle=ut.start[o], score=0.0, misplaced=True)
@@ -332,6 +332,7 @@ def run_unit(
         "episode_confusion": ep_conf.as_dict(),
         "messy_confusion": messy_conf.as_dict(),
         "messy": len(unit.messy),
+        "failed": failed,
     }
 
 
@@ -458,6 +459,7 @@ def aggregate_housekeep(records: list[dict[str, Any]], order: list[str]) -> dict
                 "episodes": len(recs),
                 "ranked_objects": sum(1 for c in curves if c is not None),
                 "messy_scenes": sum(r["messy"] for r in recs),
+                "unreadable_decisions": sum(len(r.get("failed", [])) for r in recs),
                 "judged": allc.as_dict(),
             },
             "usage": sum_usage(r.get("usage", {}) for r in recs),

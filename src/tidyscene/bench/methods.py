@@ -153,3 +153,22 @@ def usage_delta(before: dict[str, Any], after: dict[str, Any]) -> dict[str, Any]
             d = v - before.get(k, 0)
             out[k] = round(d, 3) if isinstance(d, float) else d
     return out
+
+
+def plan_each(aeg: Any, todo: list[Any], judge: Any, lm: Any, **kw: Any):
+    """``aeg.plan`` one object at a time, so one unreadable decision costs one object.
+
+    The method re-asks once and then gives up on an object (ModelReplyError); in a benchmark
+    that object scores as a failure (no ranking: NDCG 0, TidyBot: wrong) and is counted, and
+    the rest of the scene is still planned. Returns ``(moves, failed object ids)``.
+    """
+    from tidyscene.aeg.plan import plan
+    from tidyscene.errors import ModelReplyError
+
+    moves, failed = [], []
+    for m in todo:
+        try:
+            moves.extend(plan(aeg, [m], judge, lm, **kw))
+        except ModelReplyError:
+            failed.append(m.object)
+    return moves, failed

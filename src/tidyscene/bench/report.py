@@ -165,7 +165,14 @@ def _settings_line(settings: dict[str, Any]) -> str:
 
 
 def _notes(result: dict[str, Any]) -> list[str]:
-    notes = result.get("notes") or []
+    notes = list(result.get("notes") or [])
+    for name, m in result.get("methods", {}).items():
+        n = m.get("unreadable_decisions") or m.get("counts", {}).get("unreadable_decisions")
+        if n:
+            notes.append(
+                f"{name}: {n} decision(s) the model never answered readably (after a re-ask) "
+                "count as failures (NDCG 0 / wrong receptacle)"
+            )
     return [*(f"> {n}" for n in notes), ""] if notes else []
 
 

@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.aeg.judging import JudgeRequest
-from tidyscene.bench.methods import MethodSpec, ModelEnv, usage_delta
+from tidyscene.bench.methods import MethodSpec, ModelEnv, plan_each, usage_delta
 from tidyscene.bench.metrics import ScenarioOutcome, tidybot_accuracy
 from tidyscene.bench.runs import Run, in_shard, latest, method_key, sum_usage
 from tidyscene.bench.scenarios import Scenario, load_scenarios
@@ -146,10 +146,12 @@ def predict_summarisation(s: Scenario, lm: Any) -> tuple[dict[str, str | None], 
     return {o: choose(lm, place_messages(s, o, rules), s.receptacles) for o, _ in s.unseen}, rules
 
 
-def predict_ours(s: Scenario, env: ModelEnv, spec: MethodSpec) -> dict[str, str | None]:
-    """The pipeline on the imported scenario; predictions are receptacle *names*."""
+def predict_ours(
+    s: Scenario, env: ModelEnv, spec: MethodSpec
+) -> tuple[dict[str, str | None], list]:
+    """The pipeline on the imported scenario: predictions by receptacle *name*, and the objects
+    whose decision the model never answered readably (they count as wrong)."""
     from tidyscene.aeg.enhance import enhance
-    from tidyscene.aeg.plan import plan
     from tidyscene.aeg.results import Misplacement
     from tidyscene.scene.importers.tidybot import import_scenario
 
@@ -162,7 +164,7 @@ def predict_ours(s: Scenario, env: ModelEnv, spec: MethodSpec) -> dict[str, str 
         Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
         for t in truth.items
     ]
-    moves = plan(
+    moves, failed = plan_each(
         aeg,
         todo,
         prof.judge,
@@ -174,11 +176,12 @@ def predict_ours(s: Scenario, env: ModelEnv, spec: MethodSpec) -> dict[str, str 
     )
     names = {o.id: _scenario_name(o) for o in aeg.objects}
     by_obj = {m.object: m.to for m in moves}
-    return {
+    pred = {
         names[t.object]: names.get(by_obj.get(t.object, ""))
         for t in truth.items
         if t.object in index
     }
+    return pred, [names[o] for o in failed]
 
 
 def _scenario_name(o: Any) -> str:
@@ -256,7 +259,7 @@ def run_tidybot(
             elif spec.name == "summarisation":
                 pred, extra["rules"] = predict_summarisation(s, env.lm)
             else:
-                pred = predict_ours(s, env, spec)
+                pred, extra["failed"] = predict_ours(s, env, spec)
             o = evaluate(s, pred)
             run.put(
                 {
@@ -302,6 +305,7 @@ def aggregate_tidybot(records: list[dict[str, Any]], order: list[str]) -> dict[s
             "by_criterion": acc["by_criterion"],
             "scenarios": acc["scenarios"],
             "objects": acc["objects"],
+            "unreadable_decisions": sum(len(r.get("failed", [])) for r in recs),
             "usage": sum_usage(r.get("usage", {}) for r in recs),
         }
     return {"methods": methods}
