@@ -180,3 +180,30 @@ def test_tidy_apply_roundtrip(scene, tmp_path):
     unmoved = {c.id for c in scene.carriables} - {mv.object for mv in p.moves}
     for oid in unmoved:
         assert g.support_of(oid) == scene.support_of(oid)
+
+
+def test_a_decision_that_stays_unreadable_takes_the_top_scored_and_says_so(aeg, scene):
+    from tidyscene.aeg.plan import UNREADABLE_DECISION
+
+    lm = FakeLM(garble_always={"decide"})
+    judgements = detect(aeg, RandomJudge(6), threshold=70)
+    moves = plan(aeg, judgements, RandomJudge(6), lm, top_k=3, progress=False)
+    assert moves and lm.calls.count("decide:retry") == len(moves)
+    for mv in moves:
+        assert mv.to == mv.candidates[0].receptacle and mv.analysis == UNREADABLE_DECISION
+    p = tidy(aeg, lm, RandomJudge(6), Settings(threshold=70), progress=False)
+    assert p.usage["unreadable_decisions"] == len(p.moves)
+
+
+def test_prose_naming_several_candidates_takes_the_first_named():
+    from tidyscene.aeg.replies import parse_choice
+
+    ids = ["top_cabinet_54_0", "sofa_chair_26_0", "shelf_58_0"]
+    labels = {
+        "top_cabinet_54_0": "top cabinet",
+        "sofa_chair_26_0": "sofa chair",
+        "shelf_58_0": "shelf",
+    }
+    text = "The top cabinet (top_cabinet_54_0) is in the kitchen, near the sofa chair."
+    assert parse_choice(text, ids, labels)[0] == "top_cabinet_54_0"
+    assert parse_choice("3. shelf_58_0 because plates go there", ids, labels)[0] == "shelf_58_0"

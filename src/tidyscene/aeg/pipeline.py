@@ -119,6 +119,11 @@ def tidy(
         "writer": f"{lm.backend}:{lm.model}",
     }
     used = usage_dict(usage, wall)
+    from tidyscene.aeg.plan import UNREADABLE_DECISION
+
+    undecided = sum(1 for m in moves if m.analysis == UNREADABLE_DECISION)
+    if undecided:
+        used["unreadable_decisions"] = undecided  # took the top-scored candidate, see plan
     if getattr(judge, "fallbacks", 0):
         used["unreadable_scores"] = judge.fallbacks  # scored by likelihood instead, see LMJudge
     return Plan(aeg=aeg, judgements=judgements, moves=moves, settings=settings_d, usage=used)

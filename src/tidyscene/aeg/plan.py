@@ -26,6 +26,8 @@ from tidyscene.scene.model import Provenance, SceneGraph
 
 RETRIEVALS = ("score", "similarity", "random")
 RANKING_SIZE = 8
+#: analysis of a move whose decision reply named no candidate even after the re-ask
+UNREADABLE_DECISION = "(the decision reply named no candidate; top-scored candidate taken)"
 
 
 def retrieval_judge(retrieval: str, judge: Judge, seed: int = 0) -> Judge:
@@ -110,7 +112,7 @@ def _decide(aeg, ctx, lm, subject, cands, labels, scores, task):
         return cands[0], why
     pid, msgs = decision_messages(ctx, subject, cands, task)
     cand_labels = {c: labels[c] for c in cands}
-    [((chosen, analysis), reply)] = replies.ask_many(
+    [(value, reply)] = replies.ask_many(
         lm,
         [msgs],
         lambda t: replies.parse_choice(t, cands, cand_labels),
@@ -118,7 +120,13 @@ def _decide(aeg, ctx, lm, subject, cands, labels, scores, task):
         max_tokens=120,
         desc="decide",
         progress=False,
+        fallback=lambda _t: None,
     )
+    if value is None:
+        # named no candidate, twice: the retrieval's best is the honest default; marked
+        chosen, analysis = cands[0], UNREADABLE_DECISION
+    else:
+        chosen, analysis = value
     aeg.provenance.append(
         Provenance(**replies.provenance_of("plan.decide", subject.id, pid, reply))
     )

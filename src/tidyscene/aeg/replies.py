@@ -110,6 +110,16 @@ def parse_choice(text: str, ids: Sequence[str], labels: dict[str, str]) -> tuple
         named = [i for i, n in zip(ids, names, strict=True) if f" {parsing.norm(n)} " in said]
         if named:
             return named[0], analysis
+        # prose that names several candidates: the reply continues "Best receptacle:", so the
+        # first one it names is its answer
+        first_at = []
+        for i, n in zip(ids, names, strict=True):
+            for key in {parsing.norm(i), parsing.norm(n)}:
+                pos = said.find(f" {key} ")
+                if key and pos >= 0:
+                    first_at.append((pos, i))
+        if first_at:
+            return min(first_at)[1], analysis
         raise first from None
 
 
