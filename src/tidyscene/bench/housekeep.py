@@ -357,7 +357,7 @@ def run_housekeep(
     messy: int = 0,
     seed: int = 0,
     shard: tuple[int, int] = (1, 1),
-    gain: str = "votes",
+    gain: str = "binary",
     threshold: float = 50.0,
     progress: bool = True,
     env: ModelEnv | None = None,

@@ -4,9 +4,12 @@ Every function here is pure and takes plain Python values, so the same code scor
 unsharded run, the merged parts of a sharded run, and the hand-computed cases in the tests.
 
 NDCG gain (the paper reports NDCG@1..8 of the planner's 8-best list): a receptacle's *gain* is
-the number of Housekeep annotators (of 10) who voted its room|receptacle a correct place for the
-object (``gain="votes"``, graded relevance, the default), or 1 when at least 6 did and 0
-otherwise (``gain="binary"``, Housekeep's own notion of a correct place). Linear gain with the
+1 when at least 6 of the 10 Housekeep annotators voted its room|receptacle a correct place for
+the object and 0 otherwise (``gain="binary"``: Housekeep's own notion of a correct place, the
+same rule as the misplacement truth; the benchmark's default), or the number of annotators who
+did (``gain="votes"``, graded relevance). With graded votes a random ranking already scores
+about 0.41 at NDCG@1 on the bundled houses, because most receptacles have a vote or two; with
+the binary gain random scores 0.19, near the paper's random baseline (0.181). Linear gain with the
 usual ``1 / log2(rank + 1)`` discount; the ideal ordering is over *all* the scene's receptacles,
 so a method is not rewarded for a short list.
 """

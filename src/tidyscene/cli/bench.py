@@ -105,7 +105,9 @@ def housekeep_cmd(
     messy: int = typer.Option(0, "--messy", min=0, help="Messy scenes generated per house."),
     seed: int = typer.Option(0, "--seed"),
     methods: list[str] = MethodsOpt,
-    gain: str = typer.Option("votes", "--gain", help="NDCG gain: votes (graded) or binary."),
+    gain: str = typer.Option(
+        "binary", "--gain", help="NDCG gain: binary (1 when >= 6 of 10 votes) or votes (graded)."
+    ),
     threshold: float = typer.Option(50.0, "--threshold", help="Misplaced when score <= this."),
     out: Path = OutOpt,
     shard: str = ShardOpt,
