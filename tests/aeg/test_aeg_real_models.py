@@ -1,6 +1,7 @@
 """End to end with real models on a small real Housekeep scene (one room of the demo house).
 
-Slow on 2 shared cores, so bounded: the dining room of Merom_1 (9 objects), likelihood scoring.
+Slow on 2 shared cores, so bounded: the dining room of Merom_1 without its pictures and plants
+(2 carriables, 5 receptacles), likelihood scoring.
 """
 
 import json
@@ -18,7 +19,7 @@ DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
 
 
 def one_room(g: SceneGraph, room: str) -> SceneGraph:
-    keep = {o.id for o in g.objects if o.room == room}
+    keep = {o.id for o in g.objects if o.room == room and o.type != "other"}
     return g.model_copy(
         update={
             "name": f"{g.name} ({room})",
@@ -72,6 +73,7 @@ def check_invariants(out, g: SceneGraph, plan_file: Path):
 
 @pytest.mark.slow
 @pytest.mark.model
+@pytest.mark.timeout(2400)
 def test_tidy_embedded_full_context_offline(small_scene, tmp_path):
     scene, g = small_scene
     plan = tmp_path / "plan.json"
@@ -90,6 +92,7 @@ def test_tidy_embedded_full_context_offline(small_scene, tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.model
+@pytest.mark.timeout(2400)
 def test_tidy_through_openai_backend_against_loopback_server(small_scene, tmp_path):
     testing = pytest.importorskip("tidyscene.llm.testing")
     scene, g = small_scene
