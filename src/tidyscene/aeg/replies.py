@@ -92,7 +92,8 @@ def parse_choice(text: str, ids: Sequence[str], labels: dict[str, str]) -> tuple
     """
     body = text
     m = re.search(r"analysis\W{0,3}\s*[:\-]\s*(.+)", parsing.clean(text), re.I | re.S)
-    analysis = " ".join(m.group(1).split())[:400] if m else None
+    # without an "Analysis:" label the whole reply (it continues "Best receptacle:") is the why
+    analysis = " ".join((m.group(1) if m else parsing.clean(text)).split())[:400] or None
     if m:
         body = parsing.clean(text)[: m.start()]
     try:
