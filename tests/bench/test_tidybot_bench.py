@@ -109,9 +109,17 @@ class GarbageLM:
         return Reply(text="I like turtles.", backend="garbage", model="garbage")
 
 
-def test_an_unreadable_decision_costs_one_object_not_the_scene():
+class GivingUpLM(GarbageLM):
+    def generate(self, messages, **kw):
+        from tidyscene.errors import ModelReplyError
+
+        if "stuffed animal" in messages[-1].content:
+            raise ModelReplyError("unreadable, twice")
+        return super().generate(messages, **kw)
+
+
+def _todo():
     from tidyscene.aeg.results import Misplacement
-    from tidyscene.bench.methods import plan_each
     from tidyscene.paths import TIDYBOT_SCENARIOS
     from tidyscene.scene.importers.tidybot import import_scenario
 
@@ -120,7 +128,27 @@ def test_an_unreadable_decision_costs_one_object_not_the_scene():
         Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
         for t in truth.items
     ]
-    moves, failed = plan_each(g, todo, FirstLetterJudge(), GarbageLM(), top_k=2, progress=False)
-    assert sorted(failed) == sorted(t.object for t in truth.items) and moves == []
-    moves, failed = plan_each(g, todo, FirstLetterJudge(), GarbageLM(), top_k=1, progress=False)
-    assert failed == [] and len(moves) == len(todo)  # top_k=1 needs no decision
+    return g, todo
+
+
+def test_unreadable_decisions_fall_back_and_are_counted():
+    from tidyscene.bench.methods import plan_each
+
+    g, todo = _todo()
+    moves, failed, fallbacks = plan_each(
+        g, todo, FirstLetterJudge(), GarbageLM(), top_k=2, progress=False
+    )
+    assert failed == [] and len(moves) == len(todo)
+    assert sorted(fallbacks) == sorted(m.object for m in todo)
+    moves, failed, fallbacks = plan_each(
+        g, todo, FirstLetterJudge(), GarbageLM(), top_k=1, progress=False
+    )
+    assert failed == fallbacks == [] and len(moves) == len(todo)  # top_k=1: no decision
+
+
+def test_a_method_that_gives_up_costs_one_object_not_the_scene():
+    from tidyscene.bench.methods import plan_each
+
+    g, todo = _todo()
+    moves, failed, _ = plan_each(g, todo, FirstLetterJudge(), GivingUpLM(), top_k=2, progress=False)
+    assert failed == ["stuffed_animal"] and len(moves) == len(todo) - 1

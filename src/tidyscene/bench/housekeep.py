@@ -282,6 +282,7 @@ def run_unit(
     todo = sorted(o for o, m in ut.misplaced.items() if m)
     rankings: dict[str, list[str]] = {}
     failed: list[str] = []
+    fallbacks: list[str] = []
     if spec.name == "ours":
         from tidyscene.aeg.enhance import enhance
 
@@ -289,7 +290,7 @@ def run_unit(
         kw = {"context": spec.opt("context")} if spec.opt("context") else {}
         g = enhance(ut.g, prof.lm, progress=env.progress, **kw)
         judge = prof.judge
-        moves, failed = plan_each(
+        moves, failed, fallbacks = plan_each(
             g,
             [
                 Misplacement(object=o, receptacle=ut.start[o], score=0.0, misplaced=True)
@@ -333,6 +334,7 @@ def run_unit(
         "messy_confusion": messy_conf.as_dict(),
         "messy": len(unit.messy),
         "failed": failed,
+        "fallbacks": fallbacks,
     }
 
 
@@ -460,6 +462,7 @@ def aggregate_housekeep(records: list[dict[str, Any]], order: list[str]) -> dict
                 "ranked_objects": sum(1 for c in curves if c is not None),
                 "messy_scenes": sum(r["messy"] for r in recs),
                 "unreadable_decisions": sum(len(r.get("failed", [])) for r in recs),
+                "decision_fallbacks": sum(len(r.get("fallbacks", [])) for r in recs),
                 "judged": allc.as_dict(),
             },
             "usage": sum_usage(r.get("usage", {}) for r in recs),

@@ -156,19 +156,22 @@ def usage_delta(before: dict[str, Any], after: dict[str, Any]) -> dict[str, Any]
 
 
 def plan_each(aeg: Any, todo: list[Any], judge: Any, lm: Any, **kw: Any):
-    """``aeg.plan`` one object at a time, so one unreadable decision costs one object.
+    """``aeg.plan`` one object at a time, so one failed decision costs one object.
 
-    The method re-asks once and then gives up on an object (ModelReplyError); in a benchmark
-    that object scores as a failure (no ranking: NDCG 0, TidyBot: wrong) and is counted, and
-    the rest of the scene is still planned. Returns ``(moves, failed object ids)``.
+    If the method gives up on an object (ModelReplyError), that object scores as a failure (no
+    ranking: NDCG 0; TidyBot: wrong) and the rest of the scene is still planned. Returns
+    ``(moves, failed object ids, ids whose decision was unreadable and fell back to the
+    top-scored candidate)`` -- the method marks those moves with ``UNREADABLE_DECISION``.
     """
-    from tidyscene.aeg.plan import plan
+    from tidyscene.aeg import plan as plan_mod
     from tidyscene.errors import ModelReplyError
 
+    marker = getattr(plan_mod, "UNREADABLE_DECISION", None)
     moves, failed = [], []
     for m in todo:
         try:
-            moves.extend(plan(aeg, [m], judge, lm, **kw))
+            moves.extend(plan_mod.plan(aeg, [m], judge, lm, **kw))
         except ModelReplyError:
             failed.append(m.object)
-    return moves, failed
+    fallbacks = [mv.object for mv in moves if marker is not None and mv.analysis == marker]
+    return moves, failed, fallbacks

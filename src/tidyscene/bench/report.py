@@ -173,6 +173,12 @@ def _notes(result: dict[str, Any]) -> list[str]:
                 f"{name}: {n} decision(s) the model never answered readably (after a re-ask) "
                 "count as failures (NDCG 0 / wrong receptacle)"
             )
+        f = m.get("decision_fallbacks") or m.get("counts", {}).get("decision_fallbacks")
+        if f:
+            notes.append(
+                f"{name}: {f} decision(s) were unreadable after a re-ask and took the "
+                "top-scored candidate (the method's fallback)"
+            )
     return [*(f"> {n}" for n in notes), ""] if notes else []
 
 

@@ -164,7 +164,7 @@ def predict_ours(
         Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
         for t in truth.items
     ]
-    moves, failed = plan_each(
+    moves, failed, fallbacks = plan_each(
         aeg,
         todo,
         prof.judge,
@@ -181,7 +181,7 @@ def predict_ours(
         for t in truth.items
         if t.object in index
     }
-    return pred, [names[o] for o in failed]
+    return pred, [names[o] for o in failed], [names[o] for o in fallbacks]
 
 
 def _scenario_name(o: Any) -> str:
@@ -259,7 +259,7 @@ def run_tidybot(
             elif spec.name == "summarisation":
                 pred, extra["rules"] = predict_summarisation(s, env.lm)
             else:
-                pred, extra["failed"] = predict_ours(s, env, spec)
+                pred, extra["failed"], extra["fallbacks"] = predict_ours(s, env, spec)
             o = evaluate(s, pred)
             run.put(
                 {
@@ -306,6 +306,7 @@ def aggregate_tidybot(records: list[dict[str, Any]], order: list[str]) -> dict[s
             "scenarios": acc["scenarios"],
             "objects": acc["objects"],
             "unreadable_decisions": sum(len(r.get("failed", [])) for r in recs),
+            "decision_fallbacks": sum(len(r.get("fallbacks", [])) for r in recs),
             "usage": sum_usage(r.get("usage", {}) for r in recs),
         }
     return {"methods": methods}
