@@ -180,5 +180,38 @@ def orr_cmd(
     console.print("(Housekeep reports 0.81 for roberta-cm and 0.76 for glove-cm on test objects)")
 
 
+@bench_app.command("cost")
+def cost_cmd(
+    episodes: Path = typer.Option(..., "--episodes", help="A Housekeep episode file (.json.gz)."),
+    episode: int = typer.Option(0, "--episode", min=0, help="Episode number in the file."),
+    llm: str = LlmOpt,
+    fast_llm: str = typer.Option(
+        None, "--fast-llm", help="Profile of the fast arm (default: --llm), e.g. prior+embedded."
+    ),
+    repeats: int = typer.Option(1, "--repeats", min=1, help="Runs of each arm; medians."),
+    rooms: int = typer.Option(None, "--rooms", min=1, help="Bound the house to N rooms."),
+    flat: bool = typer.Option(False, "--flat", help="Fast arm without hierarchical retrieval."),
+    quiet: bool = QuietOpt,
+    as_json: bool = JsonOpt,
+) -> None:
+    """Cost of tidying one house: paper-faithful generate vs fast mode, cold caches, NDCG@3."""
+    from tidyscene.bench.cost import print_table, run_cost
+
+    res = run_cost(
+        episodes,
+        episode,
+        llm=llm,
+        fast_llm=fast_llm,
+        repeats=repeats,
+        rooms=rooms,
+        hierarchical=not flat,
+        progress=not quiet,
+    )
+    if as_json:
+        print_json(res["result"])
+        return
+    print_table(res)
+
+
 def register(app: typer.Typer) -> None:
     app.add_typer(bench_app, name="bench")

@@ -1,0 +1,253 @@
+"""``bench cost``: what tidying one Housekeep house costs, paper-faithful vs fast, side by side.
+
+Both arms run in one process, one after the other, each with a fresh (cold) reply cache file,
+on the same imported episode:
+
+* ``generate`` -- the paper: full enhancement (local analysis of every node, areas, semantic
+  edges, update), detection of every carriable and scoring of every receptacle with a
+  generated score (``LMJudge`` ``generate`` mode), then the top-k decision;
+* ``fast`` -- :func:`tidyscene.aeg.fast.tidy_fast` (compact likelihood judge with prefix
+  reuse, hierarchical retrieval, lazy enhancement, short caps).
+
+Both arms plan the episode's *truly* misplaced carriables (as ``bench housekeep`` does), so
+NDCG@3 is over the same objects; detection still runs over every carriable and is paid for.
+NDCG@3 uses the Housekeep benchmark's truth and gain (binary: >= 6 of 10 annotator votes).
+``seconds`` is the wall time of the pipeline, model load excluded (the model is loaded before
+the first arm; it is shared by the process).
+"""
+
+from __future__ import annotations
+
+import statistics
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from tidyscene.aeg.results import Misplacement
+from tidyscene.errors import InputError
+from tidyscene.scene.model import SceneGraph
+
+KEYS = ("calls", "prompt_tokens", "generated_tokens", "seconds", "ndcg3")
+ARMS = ("generate", "fast")
+
+
+def cut_rooms(g: SceneGraph, rooms: int, keep_first: list[str]) -> SceneGraph:
+    """``g`` restricted to ``rooms`` rooms: those holding ``keep_first`` objects first, then the
+    rooms with most receptacles. Only for bounding a run; the default is the whole house."""
+    by_id = {o.id: o for o in g.objects}
+    wanted = [by_id[o].room for o in keep_first if o in by_id and by_id[o].room]
+    count: dict[str, int] = {}
+    for o in g.receptacles:
+        if o.room:
+            count[o.room] = count.get(o.room, 0) + 1
+    order = list(dict.fromkeys(wanted + sorted(count, key=lambda r: (-count[r], r))))
+    keep = set(order[:rooms])
+    objs = [o for o in g.objects if o.room in keep]
+    ids = {o.id for o in objs}
+    rels = [r for r in g.relations if r.source in ids and r.target in ids]
+    areas = [
+        a.model_copy(update={"members": [m for m in a.members if m in ids]})
+        for a in g.areas
+        if a.room in keep
+    ]
+    return g.model_copy(
+        update={
+            "objects": objs,
+            "relations": rels,
+            "rooms": [r for r in g.rooms if r.id in keep],
+            "areas": areas,
+        }
+    )
+
+
+def _truth(file: Path, episode: int, rooms: int | None):
+    from tidyscene.bench.episodes import scene_name
+    from tidyscene.bench.housekeep import Unit, episodes_of, unit_truth
+
+    n = len(episodes_of(file))
+    if not 0 <= episode < n:
+        raise InputError(f"--episode {episode}: the file has episodes 0..{n - 1}", file=str(file))
+    ut = unit_truth(Unit(file, scene_name(file), episode))
+    if rooms is not None:
+        todo = sorted(o for o, m in ut.misplaced.items() if m)
+        g = cut_rooms(ut.g, rooms, [ut.start[o] for o in todo if ut.start.get(o)] + todo)
+        ids = {o.id for o in g.objects}
+        rec = {o.id for o in g.receptacles}
+        ut.g = g
+        ut.candidates = [c for c in ut.candidates if c in rec]
+        ut.misplaced = {o: m for o, m in ut.misplaced.items() if o in ids}
+        ut.start = {o: s for o, s in ut.start.items() if o in ids}
+    return ut
+
+
+def ndcg3(ut, rankings: dict[str, list[str]]) -> float | None:
+    from tidyscene.bench.housekeep import _annotations
+    from tidyscene.bench.metrics import ndcg_at_k
+
+    ann = _annotations()
+    vals = []
+    for o, ranking in sorted(rankings.items()):
+        v = ndcg_at_k(ranking, ut.relevance(ann, o, "binary"), 3)
+        if v is not None:
+            vals.append(v)
+    return round(statistics.fmean(vals), 4) if vals else None
+
+
+def _arm(arm: str, ut, spec: str, cache_file: Path, progress: bool, fast_opts) -> dict[str, Any]:
+    from tidyscene.aeg.pipeline import stage
+    from tidyscene.aeg.profiles import resolve_profile
+    from tidyscene.llm.base import Usage
+
+    usage = Usage()
+    mode = "generate"
+    prof = resolve_profile(spec, mode=mode, cache=cache_file, usage=usage, progress=progress)
+    todo = [
+        Misplacement(object=o, receptacle=ut.start.get(o), score=0.0, misplaced=True)
+        for o in sorted(o for o, m in ut.misplaced.items() if m)
+    ]
+    t0 = time.perf_counter()
+    if arm == "generate":
+        from tidyscene.aeg.detect import detect
+        from tidyscene.aeg.enhance import enhance
+        from tidyscene.aeg.plan import plan
+
+        with stage("enhance"):
+            aeg = enhance(ut.g, prof.lm, progress=progress)
+        with stage("detect"):
+            judgements = detect(aeg, prof.judge)
+        with stage("plan"):
+            moves = plan(aeg, todo, prof.judge, prof.lm, top_k=3, progress=progress)
+        judge_name = prof.judge.name
+    else:
+        from tidyscene.aeg.fast import fast_judge, tidy_fast
+
+        p = tidy_fast(
+            ut.g,
+            prof.lm,
+            prof.judge,
+            opts=fast_opts,
+            usage=usage,
+            progress=progress,
+            plan_for=todo,
+        )
+        judgements, moves = p.judgements, p.moves
+        judge_name = fast_judge(prof.judge).name
+    seconds = time.perf_counter() - t0
+    u = usage.as_dict()
+    detected = {m.object for m in judgements if m.misplaced}
+    truth = {o for o, m in ut.misplaced.items() if m}
+    return {
+        "calls": u["calls"],
+        "prompt_tokens": u["prompt_tokens"],
+        "generated_tokens": u["generated_tokens"],
+        "seconds": round(seconds, 3),
+        "ndcg3": ndcg3(ut, {m.object: list(m.ranking) for m in moves}),
+        "_detail": {
+            "judge": judge_name,
+            "by_stage": {k: dict(v) for k, v in usage.by_stage.items()},
+            "detected": len(detected),
+            "detected_true": len(detected & truth),
+            "truly_misplaced": len(truth),
+        },
+    }
+
+
+def run_cost(
+    file: Path,
+    episode: int,
+    *,
+    llm: str = "embedded",
+    fast_llm: str | None = None,
+    repeats: int = 1,
+    rooms: int | None = None,
+    hierarchical: bool = True,
+    progress: bool = True,
+) -> dict[str, Any]:
+    """Both arms ``repeats`` times (alternating, each with a cold cache); medians per key."""
+    from tidyscene.aeg.fast import FastOptions
+
+    if repeats < 1:
+        raise InputError("--repeats must be >= 1")
+    if rooms is not None and rooms < 1:
+        raise InputError("--rooms must be >= 1")
+    ut = _truth(Path(file), episode, rooms)
+    opts = FastOptions(hierarchical=hierarchical)
+    runs: dict[str, list[dict[str, Any]]] = {a: [] for a in ARMS}
+    with tempfile.TemporaryDirectory(prefix="tidyscene-cost-") as d:
+        for i in range(repeats):
+            for arm in ARMS:
+                spec = llm if arm == "generate" or not fast_llm else fast_llm
+                cache = Path(d) / f"{arm}-{i}.sqlite"  # a fresh file: a cold cache
+                runs[arm].append(_arm(arm, ut, spec, cache, progress, opts))
+    out: dict[str, Any] = {}
+    for arm in ARMS:
+        rs = runs[arm]
+        med: dict[str, Any] = {}
+        for k in KEYS:
+            vals = [r[k] for r in rs if r[k] is not None]
+            if not vals:
+                med[k] = None
+            elif k == "calls" or k.endswith("tokens"):
+                med[k] = int(statistics.median(vals))
+            else:
+                med[k] = round(statistics.median(vals), 4)
+        out[arm] = med
+    g, f = out["generate"], out["fast"]
+    gt = g["prompt_tokens"] + g["generated_tokens"]
+    ft = f["prompt_tokens"] + f["generated_tokens"]
+    out["ratio"] = {
+        "tokens": round(gt / ft, 2) if ft else None,
+        "seconds": round(g["seconds"] / f["seconds"], 2) if f["seconds"] else None,
+    }
+    detail = {
+        "scene": ut.g.name,
+        "rooms": len(ut.g.rooms),
+        "receptacles": len(ut.g.receptacles),
+        "objects": len(ut.g.objects),
+        "carriables": len(ut.g.carriables),
+        "repeats": repeats,
+        "llm": llm,
+        "fast_llm": fast_llm or llm,
+        "hierarchical": hierarchical,
+        "runs": {a: [{k: r[k] for k in KEYS} | r["_detail"] for r in runs[a]] for a in ARMS},
+    }
+    return {"result": out, "detail": detail}
+
+
+def print_table(res: dict[str, Any]) -> None:
+    from rich.table import Table
+
+    from tidyscene.cli.common import console
+
+    r, d = res["result"], res["detail"]
+    t = Table(
+        title=(
+            f"cost of tidying {d['scene']} ({d['rooms']} rooms, {d['receptacles']} receptacles, "
+            f"{d['carriables']} carriables); medians of {d['repeats']} cold-cache run(s)"
+        ),
+        title_justify="left",
+    )
+    t.add_column("mode")
+    t.add_column("judge")
+    for k in KEYS:
+        t.add_column(k, justify="right")
+    for arm in ARMS:
+        judge = d["runs"][arm][0]["judge"]
+        t.add_row(arm, judge, *("-" if r[arm][k] is None else str(r[arm][k]) for k in KEYS))
+    console.print(t)
+    console.print(
+        f"ratio generate/fast: tokens {r['ratio']['tokens']}x, seconds {r['ratio']['seconds']}x"
+    )
+    for arm in ARMS:
+        run = d["runs"][arm][0]
+        stages = ", ".join(
+            f"{k}: {int(v.get('calls', 0))} calls / "
+            f"{int(v.get('prompt_tokens', 0) + v.get('generated_tokens', 0))} tok / "
+            f"{v.get('seconds', 0):.1f} s"
+            for k, v in run["by_stage"].items()
+        )
+        console.print(
+            f"[dim]{arm}: detected {run['detected']} misplaced ({run['detected_true']} of "
+            f"{run['truly_misplaced']} truly misplaced); {stages}[/dim]"
+        )
