@@ -33,6 +33,9 @@ class Settings:
     threshold: float = THRESHOLD
     task: str = "tidy the house"
     seed: int = 0
+    #: the fast mode (tidyscene.aeg.fast): compact likelihood judge, hierarchical retrieval,
+    #: lazy enhancement; ``mode`` and ``context`` are then not used
+    fast: bool = False
 
     def check(self) -> None:
         for name, value, allowed in (
@@ -86,6 +89,10 @@ def tidy(
     """
     s = settings or Settings()
     s.check()
+    if s.fast:
+        from tidyscene.aeg.fast import tidy_fast
+
+        return tidy_fast(scene, lm, judge, s, usage=usage, progress=progress)
     wall: dict[str, float] = {}
     t0 = time.perf_counter()
     if scene.is_enhanced or scene.meta.get("aeg"):

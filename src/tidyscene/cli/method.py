@@ -38,6 +38,12 @@ RetrievalOpt = typer.Option(
     "score", "--retrieval", help="Candidates by: score | similarity | random."
 )
 CacheOpt = typer.Option(True, "--cache/--no-cache", help="Reuse and keep model replies.")
+FastOpt = typer.Option(
+    False,
+    "--fast",
+    help="Fast mode (docs/fast.md): compact likelihood judge with prefix reuse, rooms first, "
+    "lazy capped enhancement; --mode/--context are then not used.",
+)
 
 
 def _settings(**kw: Any):
@@ -131,6 +137,7 @@ def enhance_cmd(
     concurrency: int = ConcurrencyOpt,
     context: str = ContextOpt,
     cache: bool = CacheOpt,
+    fast: bool = FastOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Build the affordance-enhanced graph (AEG) of a scene."""
@@ -144,7 +151,12 @@ def enhance_cmd(
     usage = Usage()
     prof = _profile(llm, "generate", "calibrated", base_url, concurrency, cache, usage)
     with stage("enhance"):
-        aeg = enhance(g, prof.lm, context=context)
+        if fast:
+            from tidyscene.aeg.fast import fast_enhance
+
+            aeg = fast_enhance(g, prof.lm)
+        else:
+            aeg = enhance(g, prof.lm, context=context)
     save_scene(aeg, out)
     info = {
         "output": str(out),
@@ -174,6 +186,7 @@ def detect_cmd(
     threshold: float = ThresholdOpt,
     prompting: str = PromptingOpt,
     cache: bool = CacheOpt,
+    fast: bool = FastOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Judge every carriable on its current receptacle; misplaced ones first."""
@@ -185,8 +198,13 @@ def detect_cmd(
     g = _load_aeg(aeg_file)
     usage = Usage()
     prof = _profile(llm, mode, prompting, base_url, concurrency, cache, usage)
+    judge = prof.judge
+    if fast:
+        from tidyscene.aeg.fast import fast_judge
+
+        judge = fast_judge(judge)
     with stage("detect"):
-        res = detect(g, prof.judge, threshold)
+        res = detect(g, judge, threshold)
     if json_out:
         print_json(
             {
@@ -222,6 +240,7 @@ def plan_cmd(
     prompting: str = PromptingOpt,
     retrieval: str = RetrievalOpt,
     cache: bool = CacheOpt,
+    fast: bool = FastOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
@@ -232,6 +251,7 @@ def plan_cmd(
         threshold=threshold,
         top_k=top_k,
         retrieval=retrieval,
+        fast=fast,
     )
     _run(
         _load_aeg(aeg_file),
@@ -262,6 +282,7 @@ def tidy_cmd(
     cache: bool = CacheOpt,
     report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
     plot: Path | None = typer.Option(None, "--plot", help="Also draw the plan (PNG)."),
+    fast: bool = FastOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Tidy the house: enhance, detect misplaced objects, plan where each should go."""
@@ -275,6 +296,7 @@ def tidy_cmd(
         top_k=top_k,
         retrieval=retrieval,
         context=context,
+        fast=fast,
     )
     _run(
         load_scene(scene),
@@ -297,7 +319,7 @@ def _run(g, s, out, base_url, concurrency, cache, json_out, report, plot, enhanc
 
     usage = Usage()
     prof = _profile(s.llm, s.mode, s.prompting, base_url, concurrency, cache, usage)
-    if not enhance_first and not g.is_enhanced and not g.meta.get("aeg"):
+    if not enhance_first and not s.fast and not g.is_enhanced and not g.meta.get("aeg"):
         err_console.print(
             "[yellow]note:[/yellow] the graph is not enhanced; judges read the "
             "templated sentences (run `tidyscene enhance` first for the AEG)"

@@ -1,0 +1,239 @@
+"""The fast mode (tidyscene.aeg.fast) on the bundled real Housekeep scene with deterministic
+fake models: the plan invariants of the normal mode, lazy enhancement, hierarchical retrieval,
+and prompts that memoise across scenes."""
+
+import json
+import math
+import os
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+from aeg_fakes import FakeLM
+
+from tidyscene.aeg.fast import (
+    CompactJudge,
+    FastOptions,
+    fast_enhance,
+    fast_judge,
+    lazy_enhance,
+    retrieve,
+)
+from tidyscene.aeg.pipeline import Settings, tidy
+from tidyscene.aeg.requests import Context
+from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
+from tidyscene.llm.base import Message
+from tidyscene.scene.io import load_scene
+
+DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene(DEMO)
+
+
+@pytest.fixture(scope="module")
+def fast_plan(scene):
+    lm = FakeLM()
+    p = tidy(scene, lm, LMJudge(lm, "generate"), Settings(fast=True), progress=False)
+    return p, lm
+
+
+def test_fast_plan_obeys_the_plan_invariants(scene, fast_plan):
+    p, _ = fast_plan
+    receptacles = {o.id for o in scene.receptacles}
+    detected = {m.object for m in p.judgements if m.misplaced}
+    assert len(p.judgements) == len(scene.carriables)
+    assert p.moves, "the fake judge flags some carriables"
+    assert {m.object for m in p.moves} <= detected  # only detected objects move
+    for m in p.moves:
+        assert m.to in receptacles and m.to != m.from_
+        assert m.to in {c.receptacle for c in m.candidates}
+        assert 1 <= len(m.ranking) <= 8 and m.ranking[0] == m.to
+        assert len(set(m.ranking)) == len(m.ranking) and set(m.ranking) <= receptacles
+    assert p.settings["fast"]["hierarchical"] is True
+    assert p.settings["judge"] == "fake/fast-likelihood"
+
+
+def test_fast_mode_generates_no_scores(fast_plan):
+    _, lm = fast_plan
+    assert "judge" not in lm.calls  # scoring by digit likelihoods, never a generated score
+    assert "score" in lm.calls
+    kinds = set(lm.calls) - {"score"}
+    assert kinds <= {"local_carriable", "local", "decide"}  # no areas, edges or update
+
+
+def test_lazy_enhancement_writes_exactly_the_nodes_the_decisions_read(scene, fast_plan):
+    p, lm = fast_plan
+    read = set()
+    for m in p.moves:
+        if len(m.candidates) > 1:
+            read |= {m.object} | {c.receptacle for c in m.candidates}
+    enhanced = {o.id for o in p.aeg.objects if o.affordance is not None}
+    assert enhanced == read
+    assert set(p.aeg.meta["aeg"]["lazy"]) == read
+    assert lm.calls.count("decide") == sum(1 for m in p.moves if len(m.candidates) > 1)
+    traced = {pr.subject for pr in p.aeg.provenance if pr.stage == "enhance.local"}
+    assert traced == read
+    assert not any(o.type == "other" for o in p.aeg.objects if o.id in read)
+    assert not scene.is_enhanced and all(o.affordance is None for o in scene.objects)
+
+
+def test_lazy_enhancement_skips_nodes_already_analysed(scene):
+    g = scene.model_copy(deep=True)
+    lm = FakeLM()
+    ids = [g.carriables[0].id, g.receptacles[0].id]
+    assert lazy_enhance(g, lm, ids, progress=False) == ids
+    n = len(lm.calls)
+    assert lazy_enhance(g, lm, ids + [g.receptacles[1].id], progress=False) == [g.receptacles[1].id]
+    assert len(lm.calls) == n + 1
+
+
+def test_fast_enhance_covers_carriables_and_receptacles_only(scene):
+    g = fast_enhance(scene, FakeLM(), progress=False)
+    for o in g.objects:
+        assert (o.affordance is not None) == (o.type in ("carriable", "receptacle"))
+    assert not g.areas or all(a.name is None for a in g.areas)
+    assert not any(r.kind == "semantic" for r in g.relations)
+
+
+def test_fast_judge_keeps_judges_that_are_not_language_models():
+    e, r = EmbeddingJudge(), RandomJudge(3)
+    assert fast_judge(e) is e and fast_judge(r) is r
+    assert isinstance(fast_judge(LMJudge(FakeLM(), "likelihood")), CompactJudge)
+
+
+# ---------------------------------------------------------------------------- retrieval
+@dataclass
+class RoomLM:
+    """Puts all probability on one digit read from the prompt's place line: rooms by a table,
+    receptacles by their category (so every score is known in advance)."""
+
+    room_digit: dict[str, int]
+    backend: str = "room"
+    model: str = "room-1"
+    can_generate: bool = False
+    supports_images: bool = False
+    supports_scoring: bool = True
+    places: list[str] = field(default_factory=list)
+
+    def next_token_logprobs(self, messages: list[Message], options: list[str]):
+        line = messages[-1].content.splitlines()[-1]
+        self.places.append(line)
+        if "somewhere in the" in line:
+            room = line.split("somewhere in the ")[1].rstrip(".")
+            d = self.room_digit.get(room, 0)
+        else:
+            d = sum(map(ord, line)) % 10
+        return {o: (0.0 if int(o) == d else -50.0) for o in options}
+
+    def score(self, messages, candidates):
+        got = self.next_token_logprobs(messages, candidates)
+        return [got[c] for c in candidates]
+
+
+def _rooms(scene):
+    rooms = scene.room_index()
+    by: dict[str, list] = {}
+    for r in scene.receptacles:
+        by.setdefault(rooms[r.room].category.replace("_", " "), []).append(r)
+    return by
+
+
+def test_hierarchical_retrieval_scores_only_the_receptacles_of_the_best_rooms(scene):
+    by = _rooms(scene)
+    cats = sorted(by, key=lambda c: (len(by[c]), c))
+    best, second = cats[-1], cats[-2]
+    digits = {c: 1 for c in by} | {best: 9, second: 8}
+    lm = RoomLM(digits)
+    ctx = Context(scene)
+    subject = scene.carriables[0]
+    places = [r for r in scene.receptacles if r.id != scene.support_of(subject.id)]
+    opts = FastOptions(rooms=2, min_scored=1)
+    got = retrieve(ctx, CompactJudge(lm, progress=False), subject, places, opts)
+    kept = {r.id for c in (best, second) for r in by[c] if r in places}
+    assert set(got.scores) == kept  # only the two best rooms' receptacles were scored
+    assert sorted(got.order) == sorted(p.id for p in places)  # every place still ranked
+    assert set(got.order[: len(kept)]) == kept
+    assert got.order[: len(kept)] == sorted(kept, key=lambda r: (-got.scores[r], r))
+    n_room_prompts = sum("somewhere in the" in x for x in lm.places)
+    assert n_room_prompts == len(by)  # one prompt per room category (same category = memo)
+    # the rest follows room by room, best room first
+    rest_rooms = [ctx.room_category(ctx.index[r]).replace("_", " ") for r in got.order[len(kept) :]]
+    ranks = [-digits[c] for c in rest_rooms]
+    assert ranks == sorted(ranks)
+
+
+def test_hierarchical_retrieval_adds_rooms_until_enough_receptacles_are_scored(scene):
+    by = _rooms(scene)
+    smallest = min(by, key=lambda c: (len(by[c]), c))
+    digits = {c: 1 for c in by} | {smallest: 9}
+    lm = RoomLM(digits)
+    subject = scene.carriables[0]
+    opts = FastOptions(rooms=1, min_scored=8)
+    got = retrieve(
+        Context(scene), CompactJudge(lm, progress=False), subject, scene.receptacles, opts
+    )
+    assert len(got.scores) >= 8
+    assert {r.id for r in by[smallest]} <= set(got.scores)
+    flat = retrieve(
+        Context(scene),
+        CompactJudge(lm, progress=False),
+        subject,
+        scene.receptacles,
+        FastOptions(hierarchical=False),
+    )
+    assert set(flat.scores) == {r.id for r in scene.receptacles}
+
+
+def test_compact_prompts_hold_no_scene_ids_so_the_cache_memoises_across_scenes(scene):
+    lm = FakeLM()
+    judge = CompactJudge(lm, progress=False)
+    ctx = Context(scene)
+    subject = scene.carriables[0]
+    reqs = [ctx.request("place", subject, r) for r in scene.receptacles]
+    for r in reqs:
+        text = " ".join(m.content for m in judge.messages(r))
+        assert r.place_id not in text and r.subject_id not in text
+    judge.rate(reqs)
+    distinct = {(r.place_category, r.room_category) for r in reqs}
+    assert lm.calls.count("score") == len(distinct) < len(reqs)
+    # a second scene with other ids but the same categories costs nothing more
+    renamed = [
+        r.__class__(**{**r.__dict__, "subject_id": "x_9", "place_id": f"y_{i}"})
+        for i, r in enumerate(reqs)
+    ]
+    a, b = judge.rate(reqs), judge.rate(renamed)
+    assert lm.calls.count("score") == len(distinct)
+    assert [j.score for j in a] == [j.score for j in b]
+    assert all(0.0 <= j.score <= 100.0 and math.isfinite(j.score) for j in a)
+
+
+def test_tidy_fast_cli_json(tmp_path):
+    env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(tmp_path / "cache"), "HF_HUB_OFFLINE": "1"}
+    p = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "tidyscene",
+            "tidy",
+            str(DEMO),
+            "-o",
+            str(tmp_path / "p.json"),
+            "--llm",
+            "random",
+            "--fast",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
+    assert p.returncode == 0, p.stderr[-2000:]
+    out = json.loads(p.stdout)
+    assert set(out) >= {"misplaced", "moves", "usage"}
+    assert all(len(m["ranking"]) <= 8 for m in out["moves"])
