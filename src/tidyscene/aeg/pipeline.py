@@ -25,7 +25,7 @@ from tidyscene.scene.model import SceneGraph
 @dataclass
 class Settings:
     llm: str = "embedded"
-    mode: str = "generate"
+    mode: str = "auto"
     context: str = "full"
     prompting: str = "calibrated"
     retrieval: str = "score"
@@ -39,7 +39,7 @@ class Settings:
 
     def check(self) -> None:
         for name, value, allowed in (
-            ("mode", self.mode, MODES),
+            ("mode", self.mode, ("auto", *MODES)),
             ("context", self.context, CONTEXTS),
             ("prompting", self.prompting, PROMPTINGS),
             ("retrieval", self.retrieval, RETRIEVALS),

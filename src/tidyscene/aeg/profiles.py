@@ -12,6 +12,12 @@ Syntax (on top of :mod:`tidyscene.llm.spec`)::
                       the language model that writes the affordances and makes the decision
                       among the top-k; e.g. prior+embedded, embedding+openai:gpt-4o-mini.
 
+The default ``--mode auto`` picks, per spec, the judge that won on the benchmarks: for the
+offline ``embedded`` spec that is the learned prior scoring with SmolLM2 writing and deciding
+(``prior+embedded``; SmolLM2-135M as a scorer ranked receptacles at or below random on Housekeep,
+see the README's results); for every other spec it is the paper's ``generate`` mode. An explicit
+``--mode generate|likelihood`` always makes the language model the judge (paper-faithful).
+
 Keeping the split here (not in the backends) lets any judge be paired with any writer without
 the pipeline knowing which it has.
 """
@@ -27,6 +33,15 @@ from tidyscene.errors import InputError, ModelUnavailable
 from tidyscene.llm.base import LanguageModel, Message, Reply
 
 JUDGE_ONLY = ("embedding", "random", "prior")
+#: What ``--llm embedded --mode auto`` (the default) runs; chosen by measurement (README).
+EMBEDDED_DEFAULT = "prior+embedded"
+
+
+def effective(spec: str, mode: str) -> tuple[str, str]:
+    """Resolve ``--mode auto``: the measured default profile for ``embedded``, else generate."""
+    if mode != "auto":
+        return spec, mode
+    return (EMBEDDED_DEFAULT if spec.strip() == "embedded" else spec), "generate"
 
 
 class NoTextModel:
@@ -88,7 +103,7 @@ def make_judge(
 def resolve_profile(
     spec: str,
     *,
-    mode: str = "generate",
+    mode: str = "auto",
     prompting: str = "calibrated",
     base_url: str | None = None,
     concurrency: int = 4,
@@ -99,6 +114,7 @@ def resolve_profile(
     from tidyscene.llm import resolve
     from tidyscene.llm.spec import split_combination
 
+    spec, mode = effective(spec, mode)
     parts = split_combination(spec)
     if len(parts) > 2:
         raise InputError(f"--llm {spec!r}: at most two parts, JUDGE+WRITER")

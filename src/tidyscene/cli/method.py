@@ -22,7 +22,13 @@ LlmOpt = typer.Option(
 )
 BaseUrlOpt = typer.Option(None, "--base-url", help="OpenAI-compatible server URL (openai:).")
 ConcurrencyOpt = typer.Option(4, "--concurrency", help="Requests in flight (servers).")
-ModeOpt = typer.Option("generate", "--mode", help="Scoring: generate (the paper) | likelihood.")
+ModeOpt = typer.Option(
+    "auto",
+    "--mode",
+    help="Judge: auto (embedded: the learned prior scores, SmolLM2 writes and decides -- the "
+    "measured best; other specs: generate) | generate (the paper: the model writes a score) | "
+    "likelihood (expected score from the model's digit probabilities).",
+)
 ThresholdOpt = typer.Option(50.0, "--threshold", help="Misplaced when score <= this.")
 TopKOpt = typer.Option(3, "--top-k", help="Receptacles given to the decision prompt.")
 ContextOpt = typer.Option(
