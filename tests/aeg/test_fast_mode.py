@@ -54,7 +54,7 @@ def test_fast_plan_obeys_the_plan_invariants(scene, fast_plan):
         assert m.to in {c.receptacle for c in m.candidates}
         assert 1 <= len(m.ranking) <= 8 and m.ranking[0] == m.to
         assert len(set(m.ranking)) == len(m.ranking) and set(m.ranking) <= receptacles
-    assert p.settings["fast"]["hierarchical"] is True
+    assert p.settings["fast"]["hierarchical"] is False  # flat by default (measured)
     assert p.settings["judge"] == "fake/fast-likelihood"
 
 
@@ -152,7 +152,7 @@ def test_hierarchical_retrieval_scores_only_the_receptacles_of_the_best_rooms(sc
     ctx = Context(scene)
     subject = scene.carriables[0]
     places = [r for r in scene.receptacles if r.id != scene.support_of(subject.id)]
-    opts = FastOptions(rooms=2, min_scored=1)
+    opts = FastOptions(hierarchical=True, rooms=2, min_scored=1)
     got = retrieve(ctx, CompactJudge(lm, progress=False), subject, places, opts)
     kept = {r.id for c in (best, second) for r in by[c] if r in places}
     assert set(got.scores) == kept  # only the two best rooms' receptacles were scored
@@ -173,7 +173,7 @@ def test_hierarchical_retrieval_adds_rooms_until_enough_receptacles_are_scored(s
     digits = {c: 1 for c in by} | {smallest: 9}
     lm = RoomLM(digits)
     subject = scene.carriables[0]
-    opts = FastOptions(rooms=1, min_scored=8)
+    opts = FastOptions(hierarchical=True, rooms=1, min_scored=8)
     got = retrieve(
         Context(scene), CompactJudge(lm, progress=False), subject, scene.receptacles, opts
     )

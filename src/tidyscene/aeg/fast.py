@@ -10,9 +10,10 @@ What the paper-faithful run spends, and what this mode does instead (issue 9):
   prefix, kept in the in-process backend's KV cache) followed by the place as a ~15-token
   suffix. The prompt holds categories and rooms only, no scene ids and no per-scene texts, so
   identical questions across messy scenes, episodes and benchmark methods hit the reply cache.
-* **Hierarchical retrieval** (option, on by default): the rooms are scored first, then only the
-  receptacles of the best rooms (at least ``min_scored`` receptacles, so the 8-best ranking is
-  made of scored receptacles); the rest follow in room order, unscored.
+* **Hierarchical retrieval** (option; off by default, as it measured a worse NDCG): the rooms
+  are scored first, then only the receptacles of the best rooms (at least ``min_scored``
+  receptacles, so the 8-best ranking is made of scored receptacles); the rest follow in room
+  order, unscored.
 * **Lazy enhancement**: the affordance paragraphs are read only by the decision prompts, so the
   local analysis runs only for the nodes those prompts read -- the carriables being moved and
   their top-k candidates -- with short generation caps and no re-ask (a reply cut at the cap is
@@ -44,9 +45,7 @@ from tidyscene.prompts import templates
 from tidyscene.scene.model import Affordance, Provenance, SceneGraph
 
 #: the digit answer of the compact prompt (same 0-9 -> 0-100 mapping as the likelihood mode)
-FAST_ANSWER = (
-    "Answer with one digit only, from 0 to 9: 0 stands for 0, 9 for 100, 4 or 5 for about 50."
-)
+FAST_ANSWER = "Answer with one digit, 0 to 9 (0 stands for 0, 9 for 100, 4 or 5 for 50)."
 FAST_SYSTEM = (
     "You are a careful household assistant who judges where things belong in a home. "
     "The task is: {task}."
@@ -59,7 +58,7 @@ ROOM_PLACE = "room"  # place_category of a room-level request (hierarchical retr
 class FastOptions:
     """Knobs of the fast mode; the defaults are the measured choice (see docs/fast.md)."""
 
-    hierarchical: bool = True
+    hierarchical: bool = False  # option: rooms first (fewer calls, worse NDCG with SmolLM2)
     rooms: int = 2  # best rooms whose receptacles are scored ...
     min_scored: int = RANKING_SIZE  # ... and more rooms until this many receptacles are scored
     carriable_tokens: int = 48  # generation caps of the lazy local analysis

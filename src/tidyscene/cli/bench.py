@@ -109,6 +109,12 @@ def housekeep_cmd(
         "binary", "--gain", help="NDCG gain: binary (1 when >= 6 of 10 votes) or votes (graded)."
     ),
     threshold: float = typer.Option(50.0, "--threshold", help="Misplaced when score <= this."),
+    objects: str = typer.Option(
+        "all",
+        "--objects",
+        help="Judge only carriables of this Housekeep object split: all | train | val | test "
+        "(test = unseen by the learned prior and by Housekeep's trained baselines).",
+    ),
     out: Path = OutOpt,
     shard: str = ShardOpt,
     quiet: bool = QuietOpt,
@@ -143,6 +149,7 @@ def housekeep_cmd(
         gain=gain,
         threshold=threshold,
         progress=not quiet,
+        objects=objects,
     )
     result["orr_check"] = orr_check()
     _finish("housekeep", out, result, _settings(out), as_json)
@@ -190,7 +197,9 @@ def cost_cmd(
     ),
     repeats: int = typer.Option(1, "--repeats", min=1, help="Runs of each arm; medians."),
     rooms: int = typer.Option(None, "--rooms", min=1, help="Bound the house to N rooms."),
-    flat: bool = typer.Option(False, "--flat", help="Fast arm without hierarchical retrieval."),
+    hierarchical: bool = typer.Option(
+        False, "--hierarchical", help="Fast arm scores rooms first (measured: worse NDCG)."
+    ),
     quiet: bool = QuietOpt,
     as_json: bool = JsonOpt,
 ) -> None:
@@ -204,7 +213,7 @@ def cost_cmd(
         fast_llm=fast_llm,
         repeats=repeats,
         rooms=rooms,
-        hierarchical=not flat,
+        hierarchical=hierarchical,
         progress=not quiet,
     )
     if as_json:
