@@ -24,13 +24,14 @@ top-k decision step.
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 from tidyscene.aeg.judging import Judge
 from tidyscene.aeg.results import Misplacement
-from tidyscene.bench.annotations import Annotations, load_annotations
+from tidyscene.bench.annotations import Annotations, load_annotations, norm_name
 from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
 from tidyscene.bench.episodes import read_episode_file, scene_name, votes_at
 from tidyscene.bench.methods import MethodSpec, ModelEnv, plan_each, usage_delta
@@ -338,14 +339,44 @@ def run_unit(
     }
 
 
-def method_settings(spec: MethodSpec, llm: str, seed: int, gain: str, threshold: float):
-    return {
+def method_settings(
+    spec: MethodSpec, llm: str, seed: int, gain: str, threshold: float, objects: str = "all"
+):
+    out = {
         "options": dict(spec.options),
         "llm": llm if spec.name == "ours" else None,
         "seed": seed,
         "gain": gain,
         "threshold": threshold,
     }
+    if objects != "all":  # keeps the keys of earlier all-object runs valid for resume
+        out["objects"] = objects
+    return out
+
+
+OBJECT_SPLITS = ("all", "train", "val", "test")
+
+
+def restrict_objects(ut: UnitTruth, split: str) -> UnitTruth:
+    """Judge and rank only the carriables of one Housekeep object split.
+
+    The learned prior and Housekeep's RoBERTa/GloVe+CM were trained on the annotations of the
+    train-split objects, and the benchmark's truth comes from the same annotations, so numbers
+    over all objects flatter every learned method; ``test`` keeps only objects none of them saw.
+    """
+    if split == "all":
+        return ut
+    keep = set(_splits().objects[split])
+    idx = ut.g.index()
+    mis = {o: m for o, m in ut.misplaced.items() if norm_name(idx[o].category) in keep}
+    return replace(ut, misplaced=mis, start={o: ut.start[o] for o in mis})
+
+
+@lru_cache(maxsize=1)
+def _splits():
+    from tidyscene.bench.annotations import load_splits
+
+    return load_splits()
 
 
 def run_housekeep(
@@ -363,9 +394,12 @@ def run_housekeep(
     threshold: float = 50.0,
     progress: bool = True,
     env: ModelEnv | None = None,
+    objects: str = "all",
 ) -> dict[str, Any]:
     if not files:
         raise InputError("no episode files given")
+    if objects not in OBJECT_SPLITS:
+        raise InputError(f"--objects {objects!r}: choose one of {', '.join(OBJECT_SPLITS)}")
     units = plan_units(files, scenes, per_scene, messy, seed)
     mine = [u for pos, u in enumerate(units) if in_shard(pos, shard)]
     settings = {
@@ -377,6 +411,7 @@ def run_housekeep(
         "seed": seed,
         "gain": gain,
         "threshold": threshold,
+        "objects": objects,
         "methods": [m.label for m in methods],
         "shard": f"{shard[0]}/{shard[1]}",
     }
@@ -384,7 +419,7 @@ def run_housekeep(
     env = env or ModelEnv(llm, seed=seed, progress=progress)
     ann = _annotations()
     keys = {
-        m.label: method_key(m.label, method_settings(m, llm, seed, gain, threshold))
+        m.label: method_key(m.label, method_settings(m, llm, seed, gain, threshold, objects))
         for m in methods
     }
     from tidyscene.aeg.progress import track
@@ -393,7 +428,7 @@ def run_housekeep(
         pending = [m for m in methods if not run.get(keys[m.label], unit.item)]
         if not pending:
             continue
-        ut = unit_truth(unit)
+        ut = restrict_objects(unit_truth(unit), objects)
         for spec in pending:
             before = env.usage()
             rec = run_unit(unit, ut, spec, env, ann, seed=seed, gain=gain, threshold=threshold)
