@@ -88,3 +88,32 @@ def test_activity_falls_back_to_similarity(judge):
     coffee, toilet = judge.rate([act("coffee_machine"), act("toilet")])
     assert coffee.score > toilet.score
     assert "cosine" in coffee.extra
+
+
+def test_calibration_is_monotone_and_shipped(judge):
+    """The Platt map in the weights keeps every ranking and moves 50 off the vote-fraction 0.5."""
+    import numpy as np
+
+    cal = judge.model.arrays["calibration"]
+    assert cal.shape == (2,) and cal[0] > 0
+    z = np.linspace(-5, 5, 41)
+    assert np.all(np.diff(judge.model.calibrate(z)) > 0)
+    reqs = [req("apple", "kitchen", r) for r in ("fridge", "counter", "toilet", "bed", "sink")]
+    raw = judge.prior_logits(reqs)
+    got = [j.extra["p_correct"] for j in judge.rate(reqs)]
+    assert np.argsort(raw).tolist() == np.argsort(got).tolist()
+    np.testing.assert_allclose(got, 1 / (1 + np.exp(-(cal[0] * raw + cal[1]))), rtol=1e-9)
+
+
+def test_context_term_off_by_default_and_boosts_when_on(judge):
+    from tidyscene.prior.judge import GATED_CONTEXT, PriorJudge
+
+    a = req("stapler", "home_office", "shelf", holds=("paper_clip", "pen", "notebook"))
+    b = req("stapler", "home_office", "shelf")
+    sa, sb = (j.score for j in judge.rate([a, b]))
+    assert sa == pytest.approx(sb)  # default: context ignored
+    on = PriorJudge(judge.model, context=GATED_CONTEXT)
+    sa, sb = (j.score for j in on.rate([a, b]))
+    assert sa > sb  # similar held objects raise the score
+    one = req("stapler", "home_office", "shelf", holds=("pen",))
+    assert on.rate([one])[0].score == pytest.approx(sb)  # gate: fewer than 2 held -> no term

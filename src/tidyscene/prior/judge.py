@@ -2,10 +2,20 @@
 
 "detect" and "place" ask the same question of the prior (how likely would people call this
 receptacle in this room a correct place for this object?), so both return
-``100 * P(correct)``; 50 sits near 5 of 10 annotator votes, the method's "hard to judge".
-The v1 model reads ``subject_category``, ``room_category`` and ``place_category`` only: the
-Housekeep annotations have no receptacle context to learn ``place_holds``, ``area_name`` or
-``place_text`` from, and an untrained weight on them would be a guess, so they are ignored.
+``100 * P(correct)`` with ``P = sigmoid(a * logit + b)``: the towers' logit through the Platt
+map stored in the weights file (fitted on train-split objects only, both classes weighted
+equally). The towers estimate the *vote fraction*, and 5 of 10 votes is not "correct" (6 are);
+the balanced map puts 50 where a correct and a wrong place are equally likely. On the Housekeep
+benchmark it moved misplacement F1 from 0.690 to 0.802 on the val scenes (0.733 -> 0.833 on
+train scenes) with rankings unchanged (the map is monotone). See ``weights/prior-v1.md``.
+
+Receptacle context (``place_holds``): :class:`ContextTerm` adds
+``weight * (max cosine(subject, held category) - offset)`` to the logit. It is **off by
+default** (``CONTEXT = None``): the best setting chosen on even TidyBot scenarios and gated so the
+Housekeep *train* scenes lose nothing (16, 0.4, >= 2 held, boosts only) raised TidyBot from 0.319
+to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463; ungated
+(32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
+``place_text`` stay unused: nothing in the annotations teaches them.
 
 "activity" (how relevant is object X to "make coffee"?) is not what the prior was trained on;
 it falls back to MiniLM cosine between the activity text and the object's phrase (plus its
@@ -14,6 +24,7 @@ description when given), ``score = 100 * max(cos, 0)``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +32,22 @@ import numpy as np
 from tidyscene.aeg.judging import Judgement, JudgeRequest
 from tidyscene.prior.model import DEFAULT_WEIGHTS, PriorModel, load_model
 from tidyscene.prior.texts import phrase
+
+
+@dataclass(frozen=True)
+class ContextTerm:
+    """``weight * (max cosine(subject, held category) - offset)`` added to the logit when the
+    place holds at least ``min_holds`` carriables; ``boost_only`` clips the term at 0."""
+
+    weight: float
+    offset: float
+    min_holds: int = 1
+    boost_only: bool = False
+
+
+#: Measured best gated setting (module docstring); not the default because it hurt Housekeep val.
+GATED_CONTEXT = ContextTerm(weight=16.0, offset=0.4, min_holds=2, boost_only=True)
+CONTEXT: ContextTerm | None = None
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -32,8 +59,13 @@ class PriorJudge:
 
     name = "prior"
 
-    def __init__(self, weights: str | Path | PriorModel = DEFAULT_WEIGHTS):
+    def __init__(
+        self,
+        weights: str | Path | PriorModel = DEFAULT_WEIGHTS,
+        context: ContextTerm | None = CONTEXT,
+    ):
         self.model = weights if isinstance(weights, PriorModel) else load_model(weights)
+        self.context = context
         self._obj: dict[str, np.ndarray] = {}
         self._place: dict[tuple[str, str], np.ndarray] = {}
 
@@ -57,15 +89,50 @@ class PriorJudge:
                 self._place[p] = v
         return np.stack([self._place[p] for p in pairs])
 
-    def probabilities(self, requests: list[JudgeRequest]) -> np.ndarray:
-        """P(correct place) for placement requests, in order."""
+    def prior_logits(self, requests: list[JudgeRequest]) -> np.ndarray:
+        """The towers' raw logits (before calibration), in order."""
         if not requests:
             return np.zeros(0)
         o = self._object_vectors([phrase(r.subject_category) for r in requests])
         p = self._place_vectors(
             [(phrase(r.room_category), phrase(r.place_category)) for r in requests]
         )
-        return _sigmoid(np.einsum("nd,nd->n", o, p))
+        return np.einsum("nd,nd->n", o, p)
+
+    def context_similarity(self, requests: list[JudgeRequest]) -> np.ndarray:
+        """Max MiniLM cosine of the subject vs each category the place holds; NaN if empty."""
+        from tidyscene.llm.embeddings import embed
+
+        out = np.full(len(requests), np.nan)
+        rows = [i for i, r in enumerate(requests) if r.place_holds]
+        if not rows:
+            return out
+        texts = {phrase(r.subject_category) for r in requests}
+        texts |= {phrase(h) for i in rows for h in requests[i].place_holds}
+        vec = dict(zip(sorted(texts), embed(sorted(texts)), strict=True))
+        for i in rows:
+            r = requests[i]
+            s = vec[phrase(r.subject_category)]
+            out[i] = max(float(vec[phrase(h)] @ s) for h in r.place_holds)
+        return out
+
+    def logits(self, requests: list[JudgeRequest]) -> np.ndarray:
+        """Calibrated prior logit plus the context term where it applies."""
+        z = self.model.calibrate(self.prior_logits(requests))
+        c = self.context
+        if c is not None and c.weight and requests:
+            sim = self.context_similarity(requests)
+            n = np.array([len(r.place_holds) for r in requests])
+            on = (n >= c.min_holds) & ~np.isnan(sim)
+            t = np.nan_to_num(sim) - c.offset
+            if c.boost_only:
+                t = np.maximum(t, 0.0)
+            z = z + np.where(on, c.weight * t, 0.0)
+        return z
+
+    def probabilities(self, requests: list[JudgeRequest]) -> np.ndarray:
+        """P(correct place) for placement requests, in order."""
+        return _sigmoid(self.logits(requests))
 
     def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
         out: list[Judgement | None] = [None] * len(requests)

@@ -20,6 +20,8 @@ from tidyscene.errors import InputError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
 DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v1.npz"
+#: ``[a, b]`` of the Platt map ``a * logit + b`` (a > 0, so rankings never change).
+CALIBRATION = "calibration"
 #: Array names, in the order the towers use them.
 TOWERS = {
     "obj": ("obj.w1", "obj.b1", "obj.w2", "obj.b2"),
@@ -47,6 +49,14 @@ class PriorModel:
     def place_vectors(self, e_room: np.ndarray, e_rec: np.ndarray) -> np.ndarray:
         x = np.concatenate([e_room, e_rec], axis=1).astype(np.float64)
         return _mlp(x, *(self.arrays[k] for k in TOWERS["place"]))
+
+    def calibrate(self, logits: np.ndarray) -> np.ndarray:
+        """Monotone map of tower logits to logits of P(place is correct); identity for files
+        written before calibration existed."""
+        cal = self.arrays.get(CALIBRATION)
+        if cal is None:
+            return np.asarray(logits, dtype=np.float64)
+        return cal[0] * np.asarray(logits, dtype=np.float64) + cal[1]
 
     def logits(self, e_obj: np.ndarray, e_room: np.ndarray, e_rec: np.ndarray) -> np.ndarray:
         """Row-wise logits for aligned rows (n, 384) each."""

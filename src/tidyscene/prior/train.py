@@ -22,7 +22,7 @@ import numpy as np
 
 from tidyscene.bench.orr import orr_map
 from tidyscene.prior.data import PriorData
-from tidyscene.prior.model import PriorModel
+from tidyscene.prior.model import CALIBRATION, PriorModel
 
 
 @dataclass(frozen=True)
@@ -66,6 +66,40 @@ def _export(obj_tower, place_tower) -> dict[str, np.ndarray]:
         out[f"{prefix}.w2"] = tw[3].weight.detach().numpy().copy()
         out[f"{prefix}.b2"] = tw[3].bias.detach().numpy().copy()
     return out
+
+
+def platt(
+    logits: np.ndarray, correct: np.ndarray, balanced: bool = True, iters: int = 100
+) -> tuple[float, float]:
+    """Logistic regression of ``correct`` on ``logits`` (Newton steps, deterministic):
+    ``(a, b)`` with ``P(correct) = sigmoid(a * logit + b)``. ``balanced`` weights the two
+    classes equally, i.e. the map assumes an even prior of correct and wrong places."""
+    x = np.asarray(logits, dtype=np.float64).ravel()
+    y = np.asarray(correct, dtype=np.float64).ravel()
+    sw = np.ones_like(y)
+    if balanced:
+        sw = np.where(y > 0, 0.5 / max(y.mean(), 1e-12), 0.5 / max(1 - y.mean(), 1e-12))
+    X = np.stack([x, np.ones_like(x)], axis=1)
+    w = np.array([1.0, 0.0])
+    for _ in range(iters):
+        p = 0.5 * (1.0 + np.tanh(0.5 * (X @ w)))
+        grad = X.T @ (sw * (p - y))
+        hess = (X * (sw * p * (1.0 - p))[:, None]).T @ X + 1e-9 * np.eye(2)
+        step = np.linalg.solve(hess, grad)
+        w = w - step
+        if np.abs(step).max() < 1e-12:
+            break
+    return float(w[0]), float(w[1])
+
+
+def fit_calibration(model: PriorModel, data: PriorData) -> tuple[float, float]:
+    """Platt map fitted on the train-split objects x every annotated room|receptacle pair,
+    target "place is correct" (>= 6 of 10 votes, Housekeep's and the benchmark's truth)."""
+    from tidyscene.bench.metrics import CORRECT_VOTES
+
+    rows = data.split_rows["train"]
+    z = model.logit_matrix(data.e_obj[rows], data.e_room, data.e_rec)
+    return platt(z, data.ann.positive_votes[rows] >= CORRECT_VOTES)
 
 
 def evaluate_split(model: PriorModel, data: PriorData, split: str) -> float:
@@ -116,6 +150,8 @@ def train(
     seconds = time.perf_counter() - t0
     model = PriorModel(_as64(best_arrays), {})
     metrics = {s: round(evaluate_split(model, data, s), 6) for s in ("train", "val", "test")}
+    a, b = fit_calibration(model, data)
+    best_arrays = {**best_arrays, CALIBRATION: np.array([a, b], dtype=np.float32)}
     config = {"arch": "two-tower-mlp", "embedding": "all-MiniLM-L6-v2", **asdict(cfg)}
     record = {
         "model": config,
@@ -129,6 +165,13 @@ def train(
             "selection": "epoch with the best val within-room ORR mAP (>= 6 votes)",
         },
         "best_epoch": best_epoch,
+        "calibration": {
+            "map": "P(correct) = sigmoid(a * logit + b)",
+            "a": round(a, 6),
+            "b": round(b, 6),
+            "fitted_on": "train-split objects x every annotated room|receptacle pair, target "
+            ">= 6 of 10 votes, classes weighted equally (balanced Platt)",
+        },
         "orr_map": metrics,
         "train_seconds": round(seconds, 1),
         "environment": {
