@@ -26,10 +26,10 @@ from tidyscene.scene.io import load_scene
 DEMO = Path(__file__).resolve().parents[1] / "examples" / "merom_1_ep0.json"
 
 
-def once(scene, llm: str, cache: Path, profiler=None) -> dict:
+def once(scene, llm: str, mode: str, cache: Path, profiler=None) -> dict:
     usage = Usage()
     t0 = time.perf_counter()
-    prof = resolve_profile(llm, cache=cache, usage=usage, progress=False)
+    prof = resolve_profile(llm, mode=mode, cache=cache, usage=usage, progress=False)
     load = time.perf_counter() - t0
     if profiler is not None:
         profiler.start()
@@ -46,6 +46,7 @@ def once(scene, llm: str, cache: Path, profiler=None) -> dict:
         "prompt_tokens": u["prompt_tokens"],
         "generated_tokens": u["generated_tokens"],
         "model_seconds": u["seconds"],
+        "judge": p.settings["judge"],
         "misplaced": len(p.misplaced),
         "moves": len(p.moves),
         "by_stage": {
@@ -57,6 +58,11 @@ def once(scene, llm: str, cache: Path, profiler=None) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--llm", default="embedded")
+    ap.add_argument(
+        "--mode",
+        default="auto",
+        help="auto (embedded = prior judge + SmolLM2 writer) | likelihood | generate (LM judge)",
+    )
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--scene", type=Path, default=DEMO)
     ap.add_argument("--profile", action="store_true", help="pyinstrument profile of the last run")
@@ -73,7 +79,7 @@ def main() -> None:
                 from pyinstrument import Profiler
 
                 profiler = Profiler()
-            runs.append(once(scene, a.llm, Path(d) / f"c{i}.sqlite", profiler))
+            runs.append(once(scene, a.llm, a.mode, Path(d) / f"c{i}.sqlite", profiler))
             if profiler is not None:
                 prof_text = profiler.output_text(unicode=False, color=False)
     keys = ("wall_seconds", "calls", "prompt_tokens", "generated_tokens", "model_seconds")
@@ -90,7 +96,10 @@ def main() -> None:
     if a.json:
         print(json.dumps(out, indent=2))
     else:
-        print(f"fast tidy of {a.scene.name} with --llm {a.llm}: {a.repeats} cold-cache runs")
+        print(
+            f"fast tidy of {a.scene.name} with --llm {a.llm} --mode {a.mode} "
+            f"(judge {runs[0]['judge']}): {a.repeats} cold-cache runs"
+        )
         print(
             f"  median wall {med['wall_seconds']:.2f} s (model {med['model_seconds']:.2f} s), "
             f"calls {med['calls']:.0f}, prompt tokens {med['prompt_tokens']:.0f}, "

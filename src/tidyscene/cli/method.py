@@ -47,8 +47,8 @@ CacheOpt = typer.Option(True, "--cache/--no-cache", help="Reuse and keep model r
 FastOpt = typer.Option(
     False,
     "--fast",
-    help="Fast mode (docs/fast.md): compact likelihood judge with prefix reuse, rooms first, "
-    "lazy capped enhancement; --mode/--context are then not used.",
+    help="Fast mode (docs/fast.md): an LM judge scores by digit likelihoods on compact "
+    "prompts with prefix reuse; lazy, capped enhancement of the nodes the decisions read.",
 )
 
 
