@@ -1,7 +1,9 @@
-"""End to end with real models on a small real Housekeep scene (one room of the demo house).
+"""End to end with real models on small real Housekeep scenes cut from the demo house.
 
-Slow on 2 shared cores, so bounded: the dining room of Merom_1 without its pictures and plants
-(2 carriables, 5 receptacles), likelihood scoring.
+Bounded for 2 shared cores: the paper-faithful full-context run (every node analysed, areas,
+semantic edges, updates) on a three-node cut of the dining room; the fast mode of the default
+offline profile and the openai backend on the whole dining room without its pictures and plants
+(2 carriables, 5 receptacles).
 """
 
 import json
@@ -18,8 +20,10 @@ from tidyscene.scene.model import SceneGraph
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
 
 
-def one_room(g: SceneGraph, room: str) -> SceneGraph:
+def one_room(g: SceneGraph, room: str, only: set[str] | None = None) -> SceneGraph:
     keep = {o.id for o in g.objects if o.room == room and o.type != "other"}
+    if only is not None:
+        keep &= only
     return g.model_copy(
         update={
             "name": f"{g.name} ({room})",
@@ -34,6 +38,17 @@ def one_room(g: SceneGraph, room: str) -> SceneGraph:
 
 
 @pytest.fixture(scope="module")
+def tiny_scene(tmp_path_factory):
+    path = tmp_path_factory.mktemp("real") / "dining3.json"
+    g = one_room(
+        load_scene(DEMO), "dining_room_0", {"xylitol_sweetener_1", "chair_21_0", "table_20_0"}
+    )
+    assert len(g.objects) == 3 and g.support_of("xylitol_sweetener_1") == "chair_21_0"
+    save_scene(g, path)
+    return path, g
+
+
+@pytest.fixture(scope="module")
 def small_scene(tmp_path_factory):
     path = tmp_path_factory.mktemp("real") / "dining.json"
     g = one_room(load_scene(DEMO), "dining_room_0")
@@ -43,7 +58,13 @@ def small_scene(tmp_path_factory):
 
 
 def tidy_cli(scene, out, *args, cache):
-    env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(cache), "HF_HUB_OFFLINE": "1"}
+    # a generous per-request timeout: the loopback server shares 2 cores with the client
+    env = {
+        **os.environ,
+        "TIDYSCENE_CACHE_DIR": str(cache),
+        "HF_HUB_OFFLINE": "1",
+        "TIDYSCENE_TIMEOUT": "600",
+    }
     p = subprocess.run(
         [sys.executable, "-m", "tidyscene", "tidy", str(scene), "-o", str(out), "--json", *args],
         capture_output=True,
@@ -74,8 +95,8 @@ def check_invariants(out, g: SceneGraph, plan_file: Path):
 @pytest.mark.slow
 @pytest.mark.model
 @pytest.mark.timeout(2400)
-def test_tidy_embedded_full_context_offline(small_scene, tmp_path):
-    scene, g = small_scene
+def test_tidy_embedded_full_context_offline(tiny_scene, tmp_path):
+    scene, g = tiny_scene
     plan = tmp_path / "plan.json"
     out = tidy_cli(scene, plan, "--llm", "embedded", "--mode", "likelihood", cache=tmp_path)
     check_invariants(out, g, plan)
@@ -88,6 +109,23 @@ def test_tidy_embedded_full_context_offline(small_scene, tmp_path):
         scene, tmp_path / "plan2.json", "--llm", "embedded", "--mode", "likelihood", cache=tmp_path
     )
     assert again["usage"]["calls"] == 0 and again["moves"] == out["moves"]
+
+
+@pytest.mark.slow
+@pytest.mark.model
+@pytest.mark.timeout(1800)
+def test_tidy_default_profile_fast_offline(small_scene, tmp_path):
+    """What ``make demo`` runs: --llm embedded (prior judge, SmolLM2 writer) in fast mode."""
+    scene, g = small_scene
+    plan = tmp_path / "plan.json"
+    out = tidy_cli(scene, plan, "--fast", cache=tmp_path)
+    check_invariants(out, g, plan)
+    saved = json.loads(plan.read_text())
+    assert saved["settings"]["judge"] == "prior"
+    lazy = set(saved["aeg"]["meta"]["aeg"]["lazy"])
+    moved = {m["object"] for m in out["moves"]}
+    assert moved <= lazy  # every moved object was analysed by the writer
+    assert {p["backend"] for p in saved["aeg"]["provenance"]} == {"embedded"}
 
 
 @pytest.mark.slow
@@ -105,10 +143,7 @@ def test_tidy_through_openai_backend_against_loopback_server(small_scene, tmp_pa
             f"openai:{server.model}",
             "--base-url",
             server.base_url,
-            "--mode",
-            "likelihood",
-            "--context",
-            "vanilla",
+            "--fast",
             "--concurrency",
             "2",
             cache=tmp_path,

@@ -7,6 +7,7 @@ when a backend that needs them is resolved.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from tidyscene.errors import InputError
@@ -67,17 +68,37 @@ def backend_of(
     raise InputError(f"--llm {s}: resolved by the method layer, not by tidyscene.llm.resolve")
 
 
+def default_timeout() -> float:
+    """Seconds per server request: ``$TIDYSCENE_TIMEOUT`` or 60.
+
+    An environment default (not only ``llm check --timeout``) so every command that talks to a
+    slow or remote server -- a loaded box, a cold vLLM -- can be given more time at once.
+    """
+    raw = os.environ.get("TIDYSCENE_TIMEOUT", "").strip()
+    if not raw:
+        return 60.0
+    try:
+        value = float(raw)
+    except ValueError:
+        raise InputError(f"TIDYSCENE_TIMEOUT={raw!r}: expected seconds, e.g. 120") from None
+    if not value > 0:
+        raise InputError(f"TIDYSCENE_TIMEOUT={raw!r}: must be > 0")
+    return value
+
+
 def resolve(
     spec: str = "embedded",
     *,
     base_url: str | None = None,
     api_key: str | None = None,
     concurrency: int = 4,
-    timeout: float = 60.0,
+    timeout: float | None = None,
     cache: bool | str | Path = True,
     usage: Usage | None = None,
 ):
     """A ready model for ``spec``: the backend wrapped with the reply cache and accounting.
+
+    ``timeout`` None = :func:`default_timeout`.
 
     ``cache``: True = the default file (``paths.cache_dir()/replies.sqlite``), a path = that
     file, False = no cache (accounting still counts). ``embedding`` and ``random`` are never
@@ -88,7 +109,11 @@ def resolve(
 
     s = parse_spec(spec)
     inner = backend_of(
-        s, base_url=base_url, api_key=api_key, concurrency=concurrency, timeout=timeout
+        s,
+        base_url=base_url,
+        api_key=api_key,
+        concurrency=concurrency,
+        timeout=default_timeout() if timeout is None else timeout,
     )
     store = None
     if cache is not False and s.kind not in ("embedding", "random"):
