@@ -51,9 +51,21 @@ def embedded_model_path() -> Path:
 
 
 def _threads() -> int:
-    """``TIDYSCENE_THREADS`` if set: 1 thread is ~10x faster when other processes load the
-    cores (llama.cpp's threads wait for each other), else up to 4."""
-    return int(os.environ.get("TIDYSCENE_THREADS") or 0) or max(1, min(4, os.cpu_count() or 1))
+    """``TIDYSCENE_THREADS`` if set, else the cores that are free now (1 to 4).
+
+    llama.cpp's threads wait for each other at every layer, so a thread whose core is taken by
+    another process stalls them all: measured here, one thread was ~10x faster than two while
+    other jobs loaded the 2 cores. The load average at model load is the cheap signal of that.
+    """
+    env = int(os.environ.get("TIDYSCENE_THREADS") or 0)
+    if env > 0:
+        return env
+    cores = os.cpu_count() or 1
+    try:
+        busy = os.getloadavg()[0]
+    except OSError:  # not on every platform
+        busy = 0.0
+    return max(1, min(4, cores, int(cores - busy + 0.5)))
 
 
 def _load(path: Path):
