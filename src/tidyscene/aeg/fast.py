@@ -35,7 +35,8 @@ from typing import Any
 
 from tidyscene.aeg import replies
 from tidyscene.aeg.judging import Judge, Judgement, JudgeRequest
-from tidyscene.aeg.plan import RANKING_SIZE, UNREADABLE_DECISION, decision_messages
+from tidyscene.aeg.plan import RANKING_SIZE, UNREADABLE_DECISION
+from tidyscene.aeg.plan import _decide as plan_decide
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import Candidate, Misplacement, Move, Plan
@@ -379,31 +380,10 @@ def fast_plan(
 
 
 def _decide(aeg, ctx, lm, subject, cands, labels, r: Retrieved, opts: FastOptions):
-    if len(cands) == 1 or not lm.can_generate:
-        why = None
-        if not lm.can_generate:
-            why = f"highest placement score ({r.scores.get(cands[0], 0.0):.0f})"
-        return cands[0], why
-    pid, msgs = decision_messages(ctx, subject, cands, ctx.task)
-    cand_labels = {c: labels[c] for c in cands}
-    [(value, reply)] = replies.ask_many(
-        lm,
-        [msgs],
-        lambda t: replies.parse_choice(t, cands, cand_labels),
-        [pid],
-        max_tokens=opts.decide_tokens,
-        desc="decide",
-        progress=False,
-        fallback=lambda _t: None,
+    scores = {c: r.scores.get(c, 0.0) for c in cands}
+    return plan_decide(
+        aeg, ctx, lm, subject, cands, labels, scores, ctx.task, max_tokens=opts.decide_tokens
     )
-    if value is None:
-        chosen, analysis = cands[0], UNREADABLE_DECISION
-    else:
-        chosen, analysis = value
-    aeg.provenance.append(
-        Provenance(**replies.provenance_of("plan.decide", subject.id, pid, reply))
-    )
-    return chosen, analysis
 
 
 def tidy_fast(

@@ -106,7 +106,8 @@ def decision_messages(ctx: Context, subject, cands: list[str], task: str):
     )
 
 
-def _decide(aeg, ctx, lm, subject, cands, labels, scores, task):
+def _decide(aeg, ctx, lm, subject, cands, labels, scores, task, max_tokens: int = 120):
+    """The decision among the top-k; the fast mode calls it with a shorter cap."""
     if len(cands) == 1 or not lm.can_generate:
         why = None if lm.can_generate else f"highest placement score ({scores[cands[0]]:.0f})"
         return cands[0], why
@@ -117,7 +118,7 @@ def _decide(aeg, ctx, lm, subject, cands, labels, scores, task):
         [msgs],
         lambda t: replies.parse_choice(t, cands, cand_labels),
         [pid],
-        max_tokens=120,
+        max_tokens=max_tokens,
         desc="decide",
         progress=False,
         fallback=lambda _t: None,
