@@ -55,7 +55,10 @@ def _threads() -> int:
 
     llama.cpp's threads wait for each other at every layer, so a thread whose core is taken by
     another process stalls them all: measured here, one thread was ~10x faster than two while
-    other jobs loaded the 2 cores. The load average at model load is the cheap signal of that.
+    other jobs loaded the 2 cores. The load average at model load is the cheap signal of that;
+    up to one unit of it is taken as this process's own recent work (a benchmark's earlier runs),
+    which must not talk it down to one thread on an idle machine (measured: 35.7 s vs 19.6 s
+    median for the demo's fast tidy with one vs two threads on free cores).
     """
     env = int(os.environ.get("TIDYSCENE_THREADS") or 0)
     if env > 0:
@@ -65,7 +68,8 @@ def _threads() -> int:
         busy = os.getloadavg()[0]
     except OSError:  # not on every platform
         busy = 0.0
-    return max(1, min(4, cores, int(cores - busy + 0.5)))
+    others = max(0.0, busy - 1.0)
+    return max(1, min(4, cores, int(cores - others + 0.75)))
 
 
 def _load(path: Path):
