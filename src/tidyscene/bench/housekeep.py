@@ -34,7 +34,7 @@ from tidyscene.aeg.results import Misplacement
 from tidyscene.bench.annotations import Annotations, load_annotations, norm_name
 from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
 from tidyscene.bench.episodes import read_episode_file, scene_name, votes_at
-from tidyscene.bench.methods import MethodSpec, ModelEnv, plan_each, usage_delta
+from tidyscene.bench.methods import MethodSpec, ModelEnv, no_text_note, plan_each, usage_delta
 from tidyscene.bench.metrics import (
     CORRECT_VOTES,
     KS,
@@ -44,7 +44,7 @@ from tidyscene.bench.metrics import (
     misplacement_scores,
     ndcg_curve,
 )
-from tidyscene.bench.runs import Run, in_shard, latest, method_key, sum_usage
+from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.errors import InputError, ModelUnavailable
 from tidyscene.scene.model import Relation, SceneGraph
 
@@ -452,20 +452,13 @@ def run_notes(methods: list[MethodSpec], env: ModelEnv) -> list[str]:
         except ModelUnavailable:
             writes = True
         if not writes:
-            notes.append(
-                f"ours with --llm {env.spec}: the spec cannot write text, so affordances come "
-                "from the node templates alone and the decision is the judge's best receptacle"
-            )
+            notes.append(no_text_note(env.spec))
     return notes
 
 
 def aggregate_housekeep(records: list[dict[str, Any]], order: list[str]) -> dict[str, Any]:
-    by: dict[str, list[dict[str, Any]]] = {}
-    for r in records:
-        by.setdefault(r["method"], []).append(r)
     methods: dict[str, Any] = {}
-    for name in [m for m in order if m in by] + sorted(set(by) - set(order)):
-        recs = sorted(by[name], key=lambda r: r["item"])
+    for name, recs in by_method(records, order):
         curves = [
             None if v is None else dict(zip(KS, v, strict=True))
             for r in recs

@@ -99,6 +99,14 @@ def _split_methods(text: str) -> list[str]:
     return out
 
 
+def no_text_note(spec: str) -> str:
+    """What a report says when ``ours`` ran with a spec that cannot write text."""
+    return (
+        f"ours with --llm {spec}: the spec cannot write text, so affordances come from the node "
+        "templates alone and the decision is the judge's best receptacle"
+    )
+
+
 @dataclass
 class ModelEnv:
     """The ``--llm`` profile (writer + judge), built lazily and shared by every method.

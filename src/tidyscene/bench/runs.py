@@ -121,6 +121,21 @@ def latest(records: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
     return [by[k] for k in sorted(by)]
 
 
+def by_method(
+    records: Iterable[dict[str, Any]], order: list[str]
+) -> Iterator[tuple[str, list[dict[str, Any]]]]:
+    """Each method's records sorted by item, methods in ``order`` first, then any others.
+
+    Both benchmarks aggregate from these groups, so sharded, merged and resumed runs add up the
+    same records in the same order.
+    """
+    by: dict[str, list[dict[str, Any]]] = {}
+    for r in records:
+        by.setdefault(r["method"], []).append(r)
+    for name in [m for m in order if m in by] + sorted(set(by) - set(order)):
+        yield name, sorted(by[name], key=lambda r: r["item"])
+
+
 def load_parts(dirs: list[str | Path]) -> tuple[str, dict[str, Any], list[dict[str, Any]]]:
     """The bench, shared settings and all item records of shard directories, checked alike."""
     if not dirs:

@@ -23,9 +23,9 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.aeg.judging import JudgeRequest
-from tidyscene.bench.methods import MethodSpec, ModelEnv, plan_each, usage_delta
+from tidyscene.bench.methods import MethodSpec, ModelEnv, no_text_note, plan_each, usage_delta
 from tidyscene.bench.metrics import ScenarioOutcome, tidybot_accuracy
-from tidyscene.bench.runs import Run, in_shard, latest, method_key, sum_usage
+from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.bench.scenarios import Scenario, load_scenarios
 from tidyscene.errors import ModelUnavailable
 from tidyscene.paths import TIDYBOT_SCENARIOS
@@ -283,20 +283,13 @@ def _capability_note(spec: MethodSpec, env: ModelEnv) -> str | None:
     if spec.name == "summarisation" and not env.can_generate:
         return f"skipped summarisation: --llm {env.spec} cannot write text"
     if spec.name == "ours" and not env.can_generate:
-        return (
-            f"ours with --llm {env.spec}: the spec cannot write text, so affordances come from "
-            "the node templates alone and the decision is the judge's best receptacle"
-        )
+        return no_text_note(env.spec)
     return None
 
 
 def aggregate_tidybot(records: list[dict[str, Any]], order: list[str]) -> dict[str, Any]:
-    by: dict[str, list[dict[str, Any]]] = {}
-    for r in records:
-        by.setdefault(r["method"], []).append(r)
     methods: dict[str, Any] = {}
-    for name in [m for m in order if m in by] + sorted(set(by) - set(order)):
-        recs = sorted(by[name], key=lambda r: r["item"])
+    for name, recs in by_method(records, order):
         acc = tidybot_accuracy(
             [ScenarioOutcome(r["correct"], r["total"], tuple(r["tags"])) for r in recs]
         )
