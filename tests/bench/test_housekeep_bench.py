@@ -95,8 +95,27 @@ def test_housekeep_judge_lookup_and_scale():
     ctx = Context(ut.g)
     c = ut.g.carriables[0]
     reqs = [ctx.request("place", c, ut.g.obj(r)) for r in ut.candidates]
-    scores = [x.score for x in j.rate(reqs)]
+    rated = j.rate(reqs)
+    scores = [x.score for x in rated]
     assert all(0 <= s <= 100 for s in scores)
+    # rank-preserving: distinct raw tensor scores keep their order (no saturation at 100)
+    raw_scores = [x.extra["raw"] for x in rated]
+    pairs = [(a, b) for a, b in zip(raw_scores, scores, strict=True) if a >= 0]
+    for (ra, sa) in pairs:
+        for (rb, sb) in pairs:
+            if ra > rb:
+                assert sa > sb
+    assert sum(s == 100.0 for s in scores) <= 1
+
+
+def test_housekeep_judge_scale_keeps_detection_threshold():
+    j = HousekeepJudge.named("housekeep-roberta-cm")
+    assert j.scale(j.tau) == pytest.approx(50.0)
+    assert j.scale(1.0) == 100.0 and j.scale(0.0) == 0.0
+    grid = [i / 1000 for i in range(1001)]
+    vals = [j.scale(r) for r in grid]
+    assert all(b > a for a, b in zip(vals, vals[1:], strict=False))
+    assert all((v <= 50.0) == (r <= j.tau + 1e-12) for r, v in zip(grid, vals, strict=True))
 
 
 def test_orr_data_check_reproduces_housekeep():
