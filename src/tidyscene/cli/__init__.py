@@ -24,7 +24,7 @@ app = typer.Typer(
 )
 
 # Command modules, in help order. Each defines ``register(app)``.
-COMMAND_MODULES = ("graph", "build", "llm", "method", "prior", "bench", "viz")
+COMMAND_MODULES = ("graph", "build", "llm", "method", "rank", "prior", "bench", "viz")
 _registered = False
 
 
