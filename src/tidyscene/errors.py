@@ -17,21 +17,52 @@ class InputError(TidysceneError):
     """A file or argument the user gave is unusable.
 
     ``file`` and ``path`` (a JSON path such as ``$.objects[3].box.extent``) locate the problem
-    so the message can point at it without a traceback.
+    so the message can point at it without a traceback. ``also`` carries the other problems
+    of the same file, so that a user fixing a hand-written scene sees every one at once: the
+    message then has one line per problem (the CLI prints each as its own error line).
     """
 
     exit_code = 2
+    #: lines shown at most; the rest are counted in one closing line
+    MAX_LINES = 50
 
-    def __init__(self, problem: str, file: str | None = None, path: str | None = None):
+    def __init__(
+        self,
+        problem: str,
+        file: str | None = None,
+        path: str | None = None,
+        *,
+        also: tuple[InputError, ...] | list[InputError] = (),
+    ):
         self.problem = problem
         self.file = file
         self.path = path
+        self.also = tuple(also)
         super().__init__(self.render())
 
-    def render(self) -> str:
+    @property
+    def problems(self) -> list[InputError]:
+        """This problem and the others of the same input, in file order."""
+        return [self, *self.also]
+
+    def line(self) -> str:
         parts = [str(p) for p in (self.file, self.path) if p]
         where = ": ".join(parts)
         return f"{where}: {self.problem}" if where else self.problem
+
+    def render(self) -> str:
+        lines = [e.line() for e in self.problems]
+        if len(lines) > self.MAX_LINES:
+            more = len(lines) - self.MAX_LINES
+            where = f"{self.file}: " if self.file else ""
+            lines = [*lines[: self.MAX_LINES], f"{where}... and {more} more problems"]
+        return "\n".join(lines)
+
+    @classmethod
+    def combine(cls, errors: list[InputError]) -> InputError:
+        """One error carrying all of ``errors`` (at least one)."""
+        first, *rest = errors
+        return cls(first.problem, first.file, first.path, also=rest)
 
 
 class ModelUnavailable(TidysceneError):

@@ -1,13 +1,10 @@
 """Every malformed input: exit 2, one stderr line naming file, JSON path and problem."""
 
-import contextlib
 import gzip
-import io
 import json
 import os
 import subprocess
 import sys
-import traceback
 from pathlib import Path
 
 import pytest
@@ -28,19 +25,9 @@ def run_process(*args):
 
 def run(*args):
     """The same entry point in-process (``tidyscene.cli.main``), to keep the suite fast."""
-    from tidyscene.cli import main
+    from tidyscene.cli import run_captured
 
-    out, err = io.StringIO(), io.StringIO()
-    code = 0
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            main([str(a) for a in args])
-        except SystemExit as e:
-            code = e.code if isinstance(e.code, int) else 1
-        except BaseException:  # a traceback would reach the user: report it as such
-            err.write("Traceback (most recent call last):\n" + traceback.format_exc())
-            code = 1
-    return subprocess.CompletedProcess(args, code, out.getvalue(), err.getvalue())
+    return run_captured(list(args))
 
 
 def good():
@@ -128,10 +115,14 @@ SCENE_CASES = [
 ]
 
 
-def assert_one_line_error(res, file, path, words):
+def assert_one_line_error(res, file, path, words, *, only=True):
+    """The problem is the first error line; ``only``: and the only one. Every line is one whole
+    error naming the file (a file with several problems lists each on its own line)."""
     assert res.returncode == 2, (res.returncode, res.stdout, res.stderr)
     lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1, res.stderr
+    if only:
+        assert len(lines) == 1, res.stderr
+    assert all(ln.startswith(f"tidyscene: error: {file}") for ln in lines), res.stderr
     line = lines[0]
     assert "Traceback" not in res.stderr
     assert str(file) in line
@@ -149,7 +140,36 @@ def test_nan_case_really_has_nan():
 def test_graph_check_rejects(tmp_path, name, content, path, words):
     suffix = ".json.gz" if name == "gz_garbage" else ".json"
     f = write(tmp_path, name + suffix, content)
-    assert_one_line_error(run("graph", "check", f, "--json"), f, path, words)
+    # a duplicated id also leaves the references to the renamed one dangling: said too
+    only = not name.startswith("duplicate_")
+    assert_one_line_error(run("graph", "check", f, "--json"), f, path, words, only=only)
+
+
+def test_every_schema_error_of_a_file_at_once(tmp_path):
+    def three(d):
+        del d["objects"][3]["category"]
+        d["objects"][5]["type"] = "furniture"
+        d["objects"][7]["box"]["extent"] = [1.0, -0.5, 1.0]
+
+    f = write(tmp_path, "three.json", mutate(three))
+    res = run("graph", "check", f)
+    assert res.returncode == 2
+    lines = res.stderr.strip().splitlines()
+    assert [ln.split(": ")[3] for ln in lines] == [
+        "$.objects[3].category", "$.objects[5].type", "$.objects[7].box.extent"], res.stderr
+    assert all(ln.startswith(f"tidyscene: error: {f}: ") for ln in lines)
+
+
+def test_every_broken_reference_at_once(tmp_path):
+    def two(d):
+        d["relations"][0]["target"] = "ghost_1"
+        d["objects"][4]["room"] = "attic_9"
+
+    f = write(tmp_path, "refs.json", mutate(two))
+    lines = run("graph", "check", f).stderr.strip().splitlines()
+    assert len(lines) == 2, lines
+    assert "$.objects[4].room: unknown room" in lines[0]
+    assert "$.relations[0].target: relation to unknown object id 'ghost_1'" in lines[1]
 
 
 def test_missing_file(tmp_path):

@@ -20,8 +20,12 @@ def test_check_json_exact_keys():
     res = run("graph", "check", ROOT / "examples" / "merom_1_ep0.json", "--json")
     assert res.returncode == 0, res.stderr
     got = json.loads(res.stdout)
+    warnings = got.pop("warnings")
     assert got == load_scene(ROOT / "examples" / "merom_1_ep0.json").counts()
     assert list(got) == ["rooms", "objects", "relations", "areas"]
+    # the house's trash cans are a category the judge never saw: said, with its path
+    assert [w["code"] for w in warnings] == ["unknown-category"] * 2
+    assert all("'trash_can'" in w["problem"] for w in warnings)
     assert list(got["objects"]) == ["carriable", "receptacle", "other"]
     assert list(got["relations"]) == ["near", "on", "support"]
     assert got["objects"]["carriable"] == 9 and got["relations"]["on"] == 9

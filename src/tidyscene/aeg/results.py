@@ -48,8 +48,28 @@ class Move(_Model):
         default_factory=dict, description="placement score of every receptacle"
     )
     analysis: str | None = None
+    from_score: float | None = Field(
+        None, description="placement score of the place it is moved from (safe moves)"
+    )
+    decided_by: str | None = Field(
+        None,
+        description="'judge' (its best stood: no other candidate within the decision margin) "
+        "or 'writer' (the language model chose among the candidates within the margin)",
+    )
 
     model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+
+class Unsure(_Model):
+    """A flagged carriable left where it is: no place is clearly better than its current one
+    (by the judge, with the safety margin), or every better place is one the run would flag."""
+
+    object: str
+    receptacle: str | None
+    score: float = Field(description="placement score of its current place")
+    best: str | None = Field(None, description="the best other receptacle the judge found")
+    best_score: float | None = None
+    reason: str
 
 
 class Plan(_Model):
@@ -58,6 +78,9 @@ class Plan(_Model):
     aeg: SceneGraph
     judgements: list[Misplacement] = Field(description="every carriable, ascending score")
     moves: list[Move]
+    unsure: list[Unsure] = Field(
+        default_factory=list, description="flagged, but left in place (no clearly better place)"
+    )
     settings: dict[str, Any] = Field(default_factory=dict)
     usage: dict[str, Any] = Field(default_factory=dict)
 
@@ -82,6 +105,7 @@ class Plan(_Model):
                 }
                 for m in self.moves
             ],
+            "unsure": [u.model_dump(mode="json") for u in self.unsure],
             "usage": self.usage,
         }
 

@@ -8,6 +8,7 @@ them together and turns library errors into one line on stderr and a documented 
 from __future__ import annotations
 
 import importlib
+import subprocess
 import sys
 
 import click
@@ -24,7 +25,7 @@ app = typer.Typer(
 )
 
 # Command modules, in help order. Each defines ``register(app)``.
-COMMAND_MODULES = ("graph", "build", "llm", "method", "rank", "prior", "bench", "viz")
+COMMAND_MODULES = ("graph", "build", "llm", "method", "rank", "score", "prior", "bench", "viz")
 _registered = False
 
 
@@ -58,11 +59,34 @@ def main(argv: list[str] | None = None) -> None:
         print("tidyscene: interrupted; finished work is kept in the cache", file=sys.stderr)
         sys.exit(130)
     except TidysceneError as e:
-        print(f"tidyscene: error: {e}", file=sys.stderr)
+        for line in str(e).splitlines() or [""]:  # several problems of one file: one line each
+            print(f"tidyscene: error: {line}", file=sys.stderr)
         sys.exit(e.exit_code)
     except BrokenPipeError:
         sys.exit(0)
     sys.exit(rv if isinstance(rv, int) else 0)
+
+
+def run_captured(argv: list[str]) -> subprocess.CompletedProcess:
+    """:func:`main` in this process with stdout and stderr captured: what a user of the
+    console script would see, for tests and notebooks. An exception that escapes ``main``
+    (which a user would see as a traceback) comes back as exit code 1 with the traceback in
+    stderr."""
+    import contextlib
+    import io
+    import traceback
+
+    out, err = io.StringIO(), io.StringIO()
+    code = 0
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            main([str(a) for a in argv])
+        except SystemExit as e:
+            code = e.code if isinstance(e.code, int) else 1
+        except BaseException:
+            err.write("Traceback (most recent call last):\n" + traceback.format_exc())
+            code = 1
+    return subprocess.CompletedProcess(argv, code, out.getvalue(), err.getvalue())
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -6,6 +6,7 @@ from enum import StrEnum
 from pathlib import Path
 
 import typer
+from rich.markup import escape
 
 from tidyscene.cli.common import JsonOpt, console, err_console, print_json
 
@@ -26,13 +27,15 @@ def check(
     file: Path = typer.Argument(..., help="Scene graph (.json or .json.gz)."),
     json_out: bool = JsonOpt,
 ) -> None:
-    """Validate a scene-graph file and summarise what it holds."""
+    """Validate a scene-graph file, summarise what it holds, warn about what will tidy badly."""
     from tidyscene.scene.io import load_scene
+    from tidyscene.scene.lint import scene_warnings
 
     g = load_scene(file)
     counts = g.counts()
+    warnings = scene_warnings(g)
     if json_out:
-        print_json(counts)
+        print_json({**counts, "warnings": [w.as_dict() for w in warnings]})
         return
     from rich.table import Table
 
@@ -49,6 +52,58 @@ def check(
         t.add_row("relations: semantic", str(semantic))
     t.add_row("areas", str(counts["areas"]))
     console.print(t)
+    for w in warnings:
+        err_console.print("[yellow]warning:[/yellow] " + escape(w.line(str(file))), soft_wrap=True)
+
+
+@graph_app.command("relate")
+def relate_cmd(
+    file: Path = typer.Argument(..., help="Scene graph with boxes (.json or .json.gz)."),
+    out: Path = typer.Option(..., "-o", "--output", help="Scene graph to write."),
+    near: float = typer.Option(1.0, "--near", help="near when boxes are closer (metres)."),
+    json_out: bool = JsonOpt,
+) -> None:
+    """Derive near / on / support relations from the objects' boxes (semantic edges kept)."""
+    from tidyscene.errors import InputError
+    from tidyscene.scene.io import load_scene, save_scene
+    from tidyscene.scene.lint import scene_warnings
+    from tidyscene.scene.relations import relate
+
+    if not near > 0:
+        raise InputError(f"--near must be > 0 metres (got {near})")
+    g = relate(load_scene(file), near_threshold=near)
+    save_scene(g, out)
+    counts = g.counts()
+    warnings = scene_warnings(g)
+    if json_out:
+        print_json({"output": str(out), **counts, "warnings": [w.as_dict() for w in warnings]})
+        return
+    r = counts["relations"]
+    console.print(f"wrote {out}: {r['on']} on, {r['support']} support, {r['near']} near relations")
+    for w in warnings:
+        err_console.print("[yellow]warning:[/yellow] " + escape(w.line(str(out))), soft_wrap=True)
+
+
+@graph_app.command("categories")
+def categories_cmd(
+    kind: str | None = typer.Option(
+        None, "--type", help="Only this kind: carriable | receptacle | other | room."
+    ),
+    json_out: bool = JsonOpt,
+) -> None:
+    """The known categories (the taxonomy's and the learned prior's vocabulary), by kind."""
+    from tidyscene.errors import InputError
+    from tidyscene.scene.taxonomy import known_categories
+
+    known = known_categories()
+    if kind is not None and kind not in known:
+        raise InputError(f"--type {kind!r}: choose one of {', '.join(known)}")
+    shown = {k: list(v) for k, v in known.items() if kind is None or k == kind}
+    if json_out:
+        print_json(shown)
+        return
+    for k, names in shown.items():
+        console.print(f"[bold]{k}[/bold] ({len(names)}): " + ", ".join(names), soft_wrap=True)
 
 
 @graph_app.command("import")

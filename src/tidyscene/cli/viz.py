@@ -37,6 +37,9 @@ def plot(
 def report(
     plan: Path = typer.Argument(..., help="A plan JSON file (from `tidyscene tidy`)."),
     output: Path = typer.Option(..., "-o", "--output", help="HTML file to write."),
+    truth: Path | None = typer.Option(
+        None, "--truth", help="Truth file of the plan's scene: also show the plan against it."
+    ),
     json_out: bool = JsonOpt,
 ) -> None:
     """One self-contained HTML page: clickable floor plan, moves, scores, usage, settings."""
@@ -44,7 +47,13 @@ def report(
     from tidyscene.viz.report import write_report
 
     p = load_plan(plan)
-    out = write_report(p, output)
+    t = None
+    if truth is not None:
+        from tidyscene.scene.truth import check_against, load_truth
+
+        t = load_truth(truth)
+        check_against(t, {o.id for o in p.aeg.objects}, str(truth))
+    out = write_report(p, output, t)
     size = out.stat().st_size
     if json_out:
         print_json({"output": str(out), "bytes": size, "objects": len(p.aeg.objects),

@@ -1,8 +1,9 @@
 """Reading and writing scene-graph files, with errors that point at the broken field.
 
-Every problem in a file becomes one :class:`~tidyscene.errors.InputError` naming the file, a
-JSON path (``$.objects[3].box.extent[1]``) and what is wrong, so the CLI can print one line and
-exit 2. Files may be gzipped (``.json.gz``).
+Every problem in a file becomes one line of an :class:`~tidyscene.errors.InputError` naming the
+file, a JSON path (``$.objects[3].box.extent[1]``) and what is wrong; all the schema problems of
+a file are reported together (then, once the fields are right, all the broken references), so
+the CLI prints one line per problem and exits 2. Files may be gzipped (``.json.gz``).
 """
 
 from __future__ import annotations
@@ -71,23 +72,34 @@ def _reject_constant(name: str) -> float:
     raise _NonFinite(name)
 
 
+def _problem(err: dict[str, Any]) -> str:
+    msg = err["msg"]
+    if err["type"] == "missing":
+        msg = "required field is missing"
+    elif err["type"] == "extra_forbidden":
+        msg = "unknown field"
+    elif err["type"] == "literal_error":
+        msg = f"{msg} (got {err.get('input')!r})"
+    elif "input" in err and err["type"].endswith(("_type", "_parsing")):
+        msg = f"{msg} (got {type(err['input']).__name__} {err['input']!r:.40})"
+    return msg.removeprefix("Value error, ")
+
+
 def validate_model(model: type[BaseModel], data: Any, file: str | None) -> Any:
-    """Validate ``data`` as ``model``; the first error becomes an InputError with its path."""
+    """Validate ``data`` as ``model``; every error becomes one line of an InputError, each with
+    its JSON path, so a hand-written file is fixed in one round."""
     try:
         return model.model_validate(data)
     except ValidationError as e:
-        err = e.errors(include_url=False)[0]
-        msg = err["msg"]
-        if err["type"] == "missing":
-            msg = "required field is missing"
-        elif err["type"] == "extra_forbidden":
-            msg = "unknown field"
-        elif err["type"] == "literal_error":
-            msg = f"{msg} (got {err.get('input')!r})"
-        elif "input" in err and err["type"].endswith(("_type", "_parsing")):
-            msg = f"{msg} (got {type(err['input']).__name__} {err['input']!r:.40})"
-        msg = msg.removeprefix("Value error, ")
-        raise InputError(msg, file=file, path=json_path(err["loc"])) from None
+        found: list[InputError] = []
+        seen: set[str] = set()
+        for err in e.errors(include_url=False):
+            path = json_path(err["loc"])
+            if path in seen:  # a union reports each of its arms at the same place
+                continue
+            seen.add(path)
+            found.append(InputError(_problem(err), file=file, path=path))
+        raise InputError.combine(found) from None
 
 
 def scene_from_data(data: Any, file: str | None = None) -> SceneGraph:
@@ -110,41 +122,47 @@ def scene_from_data(data: Any, file: str | None = None) -> SceneGraph:
 
 
 def check_references(g: SceneGraph, file: str | None = None) -> None:
-    """Ids are unique and every reference (room, relation end, area member) exists."""
+    """Ids are unique and every reference (room, relation end, area member) exists; all the
+    broken ones are reported together."""
+    found: list[InputError] = []
+
+    def bad(problem: str, path: str) -> None:
+        found.append(InputError(problem, file=file, path=path))
+
     rooms: dict[str, int] = {}
     for i, r in enumerate(g.rooms):
         if r.id in rooms:
-            raise InputError(f"duplicate room id {r.id!r} (first at $.rooms[{rooms[r.id]}])",
-                             file=file, path=f"$.rooms[{i}].id")
-        rooms[r.id] = i
+            bad(f"duplicate room id {r.id!r} (first at $.rooms[{rooms[r.id]}])", f"$.rooms[{i}].id")
+        else:
+            rooms[r.id] = i
     ids: dict[str, int] = {}
     for i, o in enumerate(g.objects):
         if o.id in ids:
-            raise InputError(f"duplicate object id {o.id!r} (first at $.objects[{ids[o.id]}])",
-                             file=file, path=f"$.objects[{i}].id")
-        ids[o.id] = i
+            bad(f"duplicate object id {o.id!r} (first at $.objects[{ids[o.id]}])",
+                f"$.objects[{i}].id")
+        else:
+            ids[o.id] = i
         if o.room is not None and o.room not in rooms:
-            raise InputError(f"unknown room {o.room!r}", file=file, path=f"$.objects[{i}].room")
+            bad(f"unknown room {o.room!r}", f"$.objects[{i}].room")
     for i, rel in enumerate(g.relations):
         for end in ("source", "target"):
             oid = getattr(rel, end)
             if oid not in ids:
-                raise InputError(f"relation to unknown object id {oid!r}",
-                                 file=file, path=f"$.relations[{i}].{end}")
+                bad(f"relation to unknown object id {oid!r}", f"$.relations[{i}].{end}")
         if rel.source == rel.target:
-            raise InputError(f"relation from {rel.source!r} to itself",
-                             file=file, path=f"$.relations[{i}]")
+            bad(f"relation from {rel.source!r} to itself", f"$.relations[{i}]")
     area_ids: set[str] = set()
     for i, a in enumerate(g.areas):
         if a.id in area_ids:
-            raise InputError(f"duplicate area id {a.id!r}", file=file, path=f"$.areas[{i}].id")
+            bad(f"duplicate area id {a.id!r}", f"$.areas[{i}].id")
         area_ids.add(a.id)
         if a.room not in rooms:
-            raise InputError(f"unknown room {a.room!r}", file=file, path=f"$.areas[{i}].room")
+            bad(f"unknown room {a.room!r}", f"$.areas[{i}].room")
         for j, m in enumerate(a.members):
             if m not in ids:
-                raise InputError(f"area member is not an object id: {m!r}",
-                                 file=file, path=f"$.areas[{i}].members[{j}]")
+                bad(f"area member is not an object id: {m!r}", f"$.areas[{i}].members[{j}]")
+    if found:
+        raise InputError.combine(found)
 
 
 def complete_relations(g: SceneGraph) -> SceneGraph:

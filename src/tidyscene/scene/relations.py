@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tidyscene.scene.model import Relation, SceneObject
+from tidyscene.scene.model import Relation, SceneGraph, SceneObject
 
 _EPS = 1e-9
 #: How far boxes may interpenetrate vertically (metres) and still count as touching. Only
@@ -344,3 +344,22 @@ def infer_relations(
         rels.append(Relation(kind="near", source=ids[a], target=ids[c]))
         rels.append(Relation(kind="near", source=ids[c], target=ids[a]))
     return rels
+
+
+def relate(g: SceneGraph, near_threshold: float = 1.0) -> SceneGraph:
+    """``g`` with its near / on / support relations derived from the boxes.
+
+    The geometric relations between objects that both have a box are replaced by the inferred
+    ones; relations touching an object without a box (nothing to infer from) and every
+    ``semantic`` edge are kept as they were.
+    """
+    boxed = {o.id for o in g.objects if o.box is not None}
+    kept = [
+        r
+        for r in g.relations
+        if r.kind == "semantic" or not (r.source in boxed and r.target in boxed)
+    ]
+    inferred = infer_relations(g.objects, near_threshold)
+    have = {(r.kind, r.source, r.target) for r in kept}
+    new = [r for r in inferred if (r.kind, r.source, r.target) not in have]
+    return g.model_copy(update={"relations": [*kept, *new]})

@@ -134,3 +134,52 @@ def rearrangement_type(category: str, overrides: Mapping[str, str] | None = None
     if any(w in FURNITURE_WORDS for w in words):  # 'bottom_cabinet_no_top'
         return "receptacle"
     return "carriable"
+
+
+@lru_cache(maxsize=1)
+def _housekeep_rooms() -> frozenset[str]:
+    f = paths.HOUSEKEEP_DIR / "annotations.json"
+    if not f.exists():
+        return frozenset()
+    data = json.loads(f.read_text())
+    return frozenset(normalise(rr.split("|", 1)[0]) for rr in data.get("room_receptacles", []))
+
+
+@lru_cache(maxsize=1)
+def known_categories() -> dict[str, tuple[str, ...]]:
+    """The published vocabulary: every category the taxonomy and the learned prior know, by
+    kind (``carriable``, ``receptacle``, ``other``, ``room``), sorted.
+
+    Carriables and receptacles are the Housekeep-annotated and OVMM categories (the prior was
+    trained on the Housekeep ones; other names are judged by their meaning alone, which is
+    why ``graph check`` warns about them); ``room`` holds Housekeep's 17 room categories.
+    """
+    hk_objs, hk_recs = _housekeep()
+    ov_objs, ov_recs = _ovmm()
+    out: dict[str, set[str]] = {"carriable": set(), "receptacle": set(), "other": set()}
+    for c in hk_objs | hk_recs | ov_objs | ov_recs | OTHER_CATEGORIES:
+        out[rearrangement_type(c)].add(c)
+    known = {k: tuple(sorted(v)) for k, v in out.items()}
+    known["room"] = tuple(sorted(_housekeep_rooms()))
+    return known
+
+
+def _words(c: str) -> set[str]:
+    return {w for w in c.split("_") if len(w) > 2 and w not in ("the", "and", "top", "with")}
+
+
+def nearest_known(category: str, kind: str, n: int = 3) -> list[str]:
+    """Up to ``n`` known categories of ``kind`` closest to ``category``: close spellings first
+    (``bookshelf`` -> ``shelf``), then those sharing a word (``kitchen_shelf`` -> ``shelf``)."""
+    import difflib
+
+    c = normalise(category)
+    pool = known_categories().get(kind, ())
+    out = list(difflib.get_close_matches(c, pool, n=n, cutoff=0.6))
+    words = _words(c)
+    for k in pool:
+        if len(out) >= n:
+            break
+        if k not in out and words & _words(k):
+            out.append(k)
+    return out[:n]

@@ -31,8 +31,11 @@ def plan_from_data(data: Any, file: str | None = None) -> Plan:
     plan = validate_model(Plan, data, file)
     try:
         check_references(plan.aeg, file)
-    except InputError as e:  # re-anchor the path inside the plan
-        raise InputError(e.problem, file=file, path="$.aeg" + (e.path or "$")[1:]) from None
+    except InputError as e:  # re-anchor the paths inside the plan
+        raise InputError.combine([
+            InputError(x.problem, file=file, path="$.aeg" + (x.path or "$")[1:])
+            for x in e.problems
+        ]) from None
     ids = plan.aeg.index()
     for i, j in enumerate(plan.judgements):
         if j.object not in ids:

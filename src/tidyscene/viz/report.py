@@ -254,6 +254,12 @@ def _kv_table(d: dict[str, Any], table_id: str) -> str:
     return f'<table class="kv" id="{table_id}">{rows}</table>'
 
 
+def _grid(table_id: str, heads: list[str], rows: list[str]) -> str:
+    head = "".join(f"<th>{h}</th>" for h in heads)
+    return (f'<table id="{table_id}" class="grid"><thead><tr>{head}</tr></thead>'
+            f'<tbody>{"".join(rows)}</tbody></table>')
+
+
 def _moves_table(plan: Plan, names: dict[str, str | None]) -> str:
     if not plan.moves:
         return '<p class="muted">No moves: nothing was judged misplaced.</p>'
@@ -271,10 +277,8 @@ def _moves_table(plan: Plan, names: dict[str, str | None]) -> str:
             f"<td class=num>{_esc(_fmt(to_score)) if to_score is not None else ''}</td>"
             f'<td class="analysis">{_esc(m.analysis or "")}</td></tr>'
         )
-    head = ("<tr><th>#</th><th>object</th><th>from</th><th>to</th><th>detection score</th>"
-            "<th>target score</th><th>analysis</th></tr>")
-    return (f'<table id="moves" class="grid"><thead>{head}</thead>'
-            f'<tbody>{"".join(rows)}</tbody></table>')
+    return _grid("moves", ["#", "object", "from", "to", "detection score", "target score",
+                           "analysis"], rows)
 
 
 def _judgement_table(plan: Plan, names: dict[str, str | None]) -> str:
@@ -288,12 +292,60 @@ def _judgement_table(plan: Plan, names: dict[str, str | None]) -> str:
             f"</span> {_esc(_fmt(j.score))}</td>"
             f"<td>{'misplaced' if j.misplaced else 'ok'}</td></tr>"
         )
-    head = "<tr><th>object</th><th>on</th><th>score</th><th>verdict</th></tr>"
-    return (f'<table id="judgements" class="grid"><thead>{head}</thead>'
-            f'<tbody>{"".join(rows)}</tbody></table>')
+    return _grid("judgements", ["object", "on", "score", "verdict"], rows)
 
 
-def render_report(plan: Plan) -> str:
+def _unsure_table(plan: Plan, names: dict[str, str | None]) -> str:
+    if not plan.unsure:
+        return ""
+    rows = []
+    for u in plan.unsure:
+        best = f"{names.get(u.best) or u.best} ({_fmt(u.best_score)})" if u.best else "\u2014"
+        rows.append(
+            f'<tr class="moverow" data-id="{_esc(u.object)}" tabindex="0">'
+            f"<td><b>{_esc(names.get(u.object) or u.object)}</b></td>"
+            f"<td>{_esc(names.get(u.receptacle) or u.receptacle or 'floor')} "
+            f"({_esc(_fmt(u.score))})</td><td>{_esc(best)}</td><td>{_esc(u.reason)}</td></tr>"
+        )
+    heads = ["object", "stays on (score)", "best other place (score)", "why it stays"]
+    return f'<section><h2>Unsure, left in place</h2>{_grid("unsure", heads, rows)}</section>'
+
+
+def _truth_section(score: Any, names: dict[str, str | None]) -> str:
+    """The plan against the scene's truth (``tidyscene.bench.plan_score``)."""
+    rates = score.as_dict()["rates"]
+
+    def pct(x: float | None) -> str:
+        return "n/a" if x is None else f"{100 * x:.0f}%"
+
+    def n(oid: str | None) -> str:
+        return (names.get(oid) or oid) if oid else "floor"
+
+    dash = "\u2014"
+    rows = []
+    for r in score.objects:
+        good = r.verdict in ("fixed", "correct, left in place", "moved, still correct")
+        rows.append(
+            f'<tr class="moverow{"" if good else " bad"}" data-id="{_esc(r.object)}" '
+            f'tabindex="0"><td>{_esc(n(r.object))}</td><td>{_esc(n(r.start))}</td>'
+            f"<td>{_esc(n(r.to)) if r.to else dash}</td>"
+            f"<td>{_esc(', '.join(dict.fromkeys(n(c) for c in r.correct)) or '(none)')}</td>"
+            f"<td>{_esc(r.verdict)}</td></tr>"
+        )
+    heads = ["object", "was on", "moved to", "correct places (truth)", "verdict"]
+    summary = (
+        f"moved {score.moved}: {score.moved_misplaced} were misplaced "
+        f"({pct(rates['moved_misplaced'])}), {score.moved_correct} go to a correct place "
+        f"({pct(rates['moved_correct'])}); misplaced {score.misplaced} before, "
+        f"{score.misplaced_after} after; moves to a place scored lower: {score.worse_moves}"
+    )
+    return (f'<section><h2>Against the truth</h2><p class="summary" id="truth-summary">'
+            f'{_esc(summary)}</p>{_grid("truth", heads, rows)}</section>')
+
+
+def render_report(plan: Plan, truth: Any = None) -> str:
+    """The page; ``truth`` (a :class:`~tidyscene.scene.truth.Truth`) adds how the plan scores
+    against it."""
     view = L.build_view(plan)
     data = page_data(plan, view)
     g = plan.aeg
@@ -303,6 +355,11 @@ def render_report(plan: Plan) -> str:
                f"{len(plan.moves)} moves")
     if view.missing:
         summary += f" \u00b7 {len(view.missing)} not drawn (no box)"
+    truth_html = ""
+    if truth is not None:
+        from tidyscene.bench.plan_score import score_plan
+
+        truth_html = _truth_section(score_plan(plan, truth), data["names"])
     css = (_ASSETS / "report.css").read_text(encoding="utf-8")
     js = (_ASSETS / "report.js").read_text(encoding="utf-8")
     legend = (
@@ -321,6 +378,7 @@ def render_report(plan: Plan) -> str:
 <header><h1>Plan for {_esc(title)}</h1><p class="summary">{_esc(summary)}</p></header>
 <section id="map">{floorplan_svg(view)}{legend}</section>
 <section><h2>Moves</h2>{_moves_table(plan, data["names"])}</section>
+{_unsure_table(plan, data["names"])}{truth_html}
 <section class="cols"><div><h2>Detection scores</h2>{_judgement_table(plan, data["names"])}</div>
 <div><h2>Usage</h2>{_kv_table(plan.usage, "usage")}<h2>Settings</h2>{_kv_table(plan.settings,
 "settings")}</div></section>
@@ -336,11 +394,12 @@ plan, or a row in the tables, to see what the model said about it.</p></aside>
 """
 
 
-def write_report(plan: Plan, path: str | Path) -> Path:
-    """Write the report; returns the path. The file needs nothing but a browser."""
+def write_report(plan: Plan, path: str | Path, truth: Any = None) -> Path:
+    """Write the report (with the plan's score against ``truth`` when given); returns the
+    path. The file needs nothing but a browser."""
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(render_report(plan), encoding="utf-8")
+    tmp.write_text(render_report(plan, truth), encoding="utf-8")
     tmp.replace(out)
     return out

@@ -1,0 +1,382 @@
+"""True explanations: checking the texts shown to people, and grounded templates instead.
+
+A small writer model echoes its prompt ("what this particular basket is used for here."), copies
+one analysis to the next object, names receptacles that do not exist, states tautologies ("The
+best receptacle for the coffeemaker is the trash can.") and stops mid-sentence. None of that may
+reach a person as if it were an explanation. Every analysis of a move and every affordance text
+is therefore checked here:
+
+* **no prompt echo**: most of its words are not runs copied from our prompt templates (the
+  instruction wording, with this node's name filled in), and no long run is;
+* **every id it names exists** in the scene;
+* **it names this object** (and for an analysis, the target receptacle): the category's phrase
+  or its head noun;
+* **it ends at a sentence end** (fine-grained categories are phrases: exempt);
+* an analysis also **gives a reason**: some words beyond the two names and the words of
+  choosing ("best", "place", "put", ...).
+
+A text that fails is replaced by a grounded template: sentences built only from the graph and
+the judge -- the scores, the rooms, what the receptacle holds and is near, and what the judge
+rates as the receptacle's typical objects. Everything here is pure: the callers (the tidy
+composition) decide where the results go and count the replacements in ``usage``.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from functools import cache
+
+from tidyscene.aeg.judging import Judge, JudgeRequest
+from tidyscene.scene.model import Affordance, SceneGraph, SceneObject
+
+#: a copied run of this many template words is an echo whatever the rest says
+ECHO_RUN = 8
+#: ... and so is a text whose words lie mostly (this share) in 4-word runs of a template
+ECHO_SHARE = 0.6
+_N = 4
+_ID = re.compile(r"\b[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*_\d+\b")
+_WORD = re.compile(r"[a-z0-9]+")
+_FILLER = {"no", "top", "with", "of", "the", "and", "a", "an", "for", "in", "on"}
+#: words of choosing that carry no reason ("the best place for the mug is the cupboard")
+_CHOOSING = {
+    "the", "a", "an", "is", "are", "be", "it", "its", "this", "that", "for", "to", "of", "in",
+    "on", "at", "and", "or", "so", "best", "better", "good", "place", "places", "receptacle",
+    "receptacles", "candidate", "candidates", "option", "choice", "put", "go", "goes", "should",
+    "would", "belong", "belongs", "most", "suitable", "appropriate", "ideal", "right", "there",
+    "here", "one", "number", "answer", "object", "i", "choose", "chose", "pick", "picked",
+}
+
+
+def words(text: str) -> list[str]:
+    return _WORD.findall(text.lower())
+
+
+def spaced(category: str) -> str:
+    return category.replace("_", " ").strip()
+
+
+def _head_nouns(category: str) -> set[str]:
+    ws = [w for w in category.lower().replace("-", "_").split("_") if w and not w.isdigit()]
+    content = [w for w in ws if w not in _FILLER]
+    heads = set(content[-1:]) if content else set(ws[-1:])
+    return heads | {h + "s" for h in heads} | {h + "es" for h in heads}
+
+
+def names(text: str, category: str) -> bool:
+    """Does ``text`` name a thing of ``category``: its phrase, or its head noun (plural too)?"""
+    low = " ".join(words(text))
+    phrase = " ".join(words(spaced(category)))
+    if phrase and f" {phrase} " in f" {low} ":
+        return True
+    return bool(_head_nouns(category) & set(low.split()))
+
+
+def ends_sentence(text: str) -> bool:
+    t = text.rstrip().rstrip("\"')]*")
+    return t.endswith((".", "!", "?"))
+
+
+def named_ids(text: str) -> list[str]:
+    """Tokens written like scene ids (``shelf_58_0``, ``lamp_1``)."""
+    return list(dict.fromkeys(_ID.findall(text)))
+
+
+# ---------------------------------------------------------------------------- prompt echo
+@cache
+def _template_pieces() -> tuple[str, ...]:
+    """The static text of every prompt template and scorer piece, placeholders kept."""
+    from tidyscene.prompts import templates
+
+    out = []
+    for name in templates.names():
+        out.extend(templates.load(name).sections.values())
+
+    def walk(x) -> None:
+        if isinstance(x, str):
+            out.append(x)
+        elif isinstance(x, dict):
+            for v in x.values():
+                walk(v)
+        elif isinstance(x, list):
+            for v in x:
+                walk(v)
+
+    walk(templates.parts())
+    return tuple(out)
+
+
+class _Break(dict):
+    def __missing__(self, key: str) -> str:
+        return "\x00"
+
+
+@cache
+def _echo_grams(fills: tuple[tuple[str, str], ...]) -> frozenset[tuple[str, ...]]:
+    """4-grams of the templates with ``fills`` put in; unknown placeholders break runs."""
+    grams: set[tuple[str, ...]] = set()
+    fill = _Break(fills)
+    for piece in _template_pieces():
+        try:
+            text = piece.format_map(fill)
+        except (ValueError, IndexError):  # a brace that is not a placeholder
+            text = piece
+        for part in text.split("\x00"):
+            ws = tuple(words(part))
+            grams.update(ws[i : i + _N] for i in range(len(ws) - _N + 1))
+    return frozenset(grams)
+
+
+def echoes_prompt(text: str, fills: dict[str, str] | None = None) -> bool:
+    """Is ``text`` mostly (or in one long run) copied from the prompt templates?"""
+    ws = words(text)
+    if len(ws) < _N:
+        return False
+    grams = _echo_grams(tuple(sorted((fills or {}).items())))
+    covered = [False] * len(ws)
+    longest = run = 0
+    for i in range(len(ws) - _N + 1):
+        if tuple(ws[i : i + _N]) in grams:
+            for k in range(i, i + _N):
+                covered[k] = True
+            run = run + 1 if run else _N
+            longest = max(longest, run)
+        else:
+            run = 0
+    return longest >= ECHO_RUN or sum(covered) / len(ws) >= ECHO_SHARE
+
+
+# ---------------------------------------------------------------------------- checks
+def check_text(
+    text: str | None,
+    *,
+    scene_ids: set[str] | frozenset[str],
+    must_name: Sequence[str] = (),
+    fills: dict[str, str] | None = None,
+    sentence: bool = True,
+    reason: bool = False,
+) -> list[str]:
+    """The problems of ``text`` (empty list: it may be shown). ``must_name``: categories the
+    text must name; ``fills``: template fields to fill when looking for echoes."""
+    if text is None or not text.strip():
+        return ["empty"]
+    problems = []
+    if echoes_prompt(text, fills):
+        problems.append("echoes the prompt")
+    ghosts = [i for i in named_ids(text) if i not in scene_ids]
+    if ghosts:
+        problems.append("names ids not in the scene: " + ", ".join(ghosts[:3]))
+    for cat in must_name:
+        if not names(text, cat):
+            problems.append(f"does not name the {spaced(cat)}")
+    if sentence and not ends_sentence(text):
+        problems.append("stops mid-sentence")
+    if reason:
+        named = set()
+        for cat in must_name:
+            named |= set(words(spaced(cat))) | _head_nouns(cat)
+        rest = [w for w in words(text) if w not in _CHOOSING and w not in named
+                and not w.isdigit()]
+        if len(rest) < 3:
+            problems.append("gives no reason")
+    return problems
+
+
+def check_analysis(text: str | None, g: SceneGraph, obj: SceneObject, target: SceneObject,
+                   ids: set[str] | None = None) -> list[str]:
+    """Problems of a move's analysis: it must name the object and the target and say why."""
+    return check_text(
+        text,
+        scene_ids=ids if ids is not None else {o.id for o in g.objects},
+        must_name=(obj.category, target.category),
+        fills={"subject_name": obj.name, "name": obj.name, "subject_id": obj.id},
+        reason=True,
+    )
+
+
+AFFORDANCE_FIELDS = ("geometry", "relationship", "usage", "fine_category", "updated")
+
+
+def check_affordance(a: Affordance, o: SceneObject, ids: set[str]) -> list[str]:
+    """Problems of a node's affordance: each field clean, and the whole names the node."""
+    problems = []
+    fills = {"name": o.name}
+    for f in AFFORDANCE_FIELDS:
+        v = getattr(a, f)
+        if v is None:
+            continue
+        for p in check_text(v, scene_ids=ids, fills=fills, sentence=f != "fine_category"):
+            problems.append(f"{f}: {p}")
+    whole = " ".join(v for f in AFFORDANCE_FIELDS if (v := getattr(a, f)))
+    if whole and not names(whole, o.category):
+        problems.append(f"does not name the {o.name}")
+    return problems
+
+
+# ---------------------------------------------------------------------------- grounding
+def _list(items: Sequence[str], limit: int = 3) -> str:
+    items = list(dict.fromkeys(items))
+    shown = [f"the {x}" for x in items[:limit]]
+    if len(items) > limit:
+        shown.append(f"{len(items) - limit} more")
+    if len(shown) <= 2:
+        return " and ".join(shown)
+    return ", ".join(shown[:-1]) + ", and " + shown[-1]
+
+
+@dataclass
+class Grounding:
+    """What the templates may say about a scene, from the graph and the judge only."""
+
+    g: SceneGraph
+    judge: Judge
+    task: str = "tidy the house"
+    #: categories the judge's typical objects are drawn from, and how the text names them
+    vocabulary: tuple[str, ...] = ()
+    vocabulary_words: str = "the known object categories"
+    _lifts: dict[tuple[str, str], list[tuple[float, str]]] | None = None
+
+    def __post_init__(self) -> None:
+        self.index = self.g.index()
+        self.rooms = self.g.room_index()
+        self.ids = set(self.index)
+        self.holds: dict[str, list[str]] = {}
+        self.near: dict[str, list[str]] = {}
+        for r in self.g.relations:
+            if r.kind == "on" and r.source in self.index and r.target in self.index:
+                self.holds.setdefault(r.target, []).append(r.source)
+            elif r.kind == "near" and r.source in self.index and r.target in self.index:
+                self.near.setdefault(r.source, []).append(r.target)
+
+    def room(self, o: SceneObject | None) -> str:
+        if o is None or o.room is None:
+            return "house"
+        r = self.rooms.get(o.room)
+        return spaced(r.category if r else o.room)
+
+    def place(self, o: SceneObject | None) -> str:
+        if o is None:
+            return "the floor"
+        return f"the {o.name} in the {self.room(o)}"
+
+    def _place_key(self, o: SceneObject) -> tuple[str, str]:
+        rcat = self.rooms[o.room].category if o.room in self.rooms else (o.room or "house")
+        return rcat, o.category
+
+    def _lift(self) -> dict[tuple[str, str], list[tuple[float, str]]]:
+        """Per (room, receptacle) category pair of the scene: each vocabulary category's score
+        there minus its mean over all the pairs -- how much this place stands out for it. Raw
+        scores would crown the categories the judge rates well everywhere."""
+        if self._lifts is None:
+            import numpy as np
+
+            places = sorted({self._place_key(r) for r in self.g.receptacles})
+            vocab = list(self.vocabulary)
+            reqs = [
+                JudgeRequest(
+                    wording="place", subject_id=c, subject_category=c, subject_text="",
+                    place_id=f"{room}|{cat}", place_category=cat, room_category=room,
+                    place_text="", task=self.task,
+                )
+                for room, cat in places
+                for c in vocab
+            ]
+            rated = self.judge.rate(reqs) if reqs else []
+            m = np.array([j.score for j in rated]).reshape(len(places), len(vocab))
+            lift = m - m.mean(axis=0, keepdims=True) if len(places) else m
+            self._lifts = {
+                pl: sorted((float(-lift[i, k]), vocab[k]) for k in range(len(vocab)))
+                for i, pl in enumerate(places)
+            }
+        return self._lifts
+
+    def typical(self, receptacle: SceneObject, k: int = 3) -> list[str]:
+        """The ``k`` vocabulary categories for which the judge rates this receptacle most above
+        their average place in this house (empty without a vocabulary)."""
+        if not self.vocabulary:
+            return []
+        ranked = self._lift().get(self._place_key(receptacle), [])
+        return [c for _, c in ranked[:k]]
+
+    def facts(self, rec: SceneObject, skip: Iterable[str] = ()) -> dict[str, str]:
+        """Sentences about a receptacle: what it ``holds``, what it is ``near`` (furniture and
+        fixtures) and what the judge rates as ``typical`` for it (when it has a vocabulary)."""
+        skip = set(skip)
+        held = [self.index[h].name for h in self.holds.get(rec.id, []) if h not in skip]
+        near = [self.index[n].name for n in self.near.get(rec.id, [])
+                if self.index[n].type != "carriable" and n not in skip]
+        out = {}
+        if rec.type == "receptacle":
+            out["holds"] = (f"The {rec.name} holds {_list(held)}." if held
+                            else f"The {rec.name} holds nothing else yet.")
+        if near:
+            out["near"] = f"It is near {_list(near)}."
+        typical = self.typical(rec) if rec.type == "receptacle" else []
+        if typical:
+            out["typical"] = (
+                f"Of {self.vocabulary_words}, the judge rates "
+                f"{_list([spaced(c) for c in typical])} as most typical for "
+                f"{_a(rec.name)} in {_a(self.room(rec))}."
+            )
+        return out
+
+    def move_analysis(self, obj: SceneObject, src: SceneObject | None, dst: SceneObject,
+                      src_score: float | None, dst_score: float, decided_by: str | None,
+                      margin: float | None = None) -> str:
+        """The grounded analysis of a move: scores, rooms, what the target holds and is near,
+        and what the judge rates as typical for it."""
+        here = f" (score {src_score:.0f})" if src_score is not None else ""
+        if decided_by == "writer" and margin is not None:
+            how = (f"the writer's choice among the places within {margin:g} points of the "
+                   "judge's best")
+        else:
+            how = "the judge's best place for it"
+        first = (f"The {obj.name} goes from {self.place(src)}{here} to {self.place(dst)} "
+                 f"(score {dst_score:.0f}), {how}.")
+        return " ".join([first, *self.facts(dst, skip=[obj.id]).values()])
+
+    def affordance(self, o: SceneObject) -> Affordance:
+        """A grounded affordance for ``o``: where it is, what it holds and is near, and (for a
+        receptacle) what the judge rates as its typical objects."""
+        if o.type == "carriable":
+            on = [t for t in self.g.targets(o.id, "on") if t in self.index]
+            where = self.place(self.index[on[0]]) if on else f"the floor of the {self.room(o)}"
+            return Affordance(
+                geometry=f"The {o.name} is a carriable object, now on {where}.",
+                fine_category=o.name,
+            )
+        f = self.facts(o)
+        rel = " ".join(x for x in (f.get("holds"), f.get("near")) if x)
+        return Affordance(
+            geometry=f"The {o.name} stands in the {self.room(o)}.",
+            relationship=rel or None,
+            usage=f.get("typical"),
+            fine_category=o.name,
+        )
+
+
+def _a(phrase: str) -> str:
+    return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
+
+
+@dataclass
+class Checked:
+    """What :func:`check_affordances` replaced: node id -> the problems found."""
+
+    replaced: dict[str, list[str]] = field(default_factory=dict)
+
+
+def check_affordances(g: SceneGraph, grounding: Grounding) -> Checked:
+    """Replace, in place, every affordance of ``g`` that fails :func:`check_affordance` by the
+    grounded one; returns what was replaced and why."""
+    ids = set(grounding.ids)
+    out = Checked()
+    for o in g.objects:
+        if o.affordance is None:
+            continue
+        problems = check_affordance(o.affordance, o, ids)
+        if problems:
+            o.affordance = grounding.affordance(o)
+            out.replaced[o.id] = problems
+    return out
