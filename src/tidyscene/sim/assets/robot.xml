@@ -1,0 +1,88 @@
+<!--
+  tidyscene's mobile manipulator, written for the tidy-up simulation (docs/sim.md).
+
+  A round holonomic base (planar x, y, yaw joints: the base drives in any direction, as a robot on
+  omni wheels does), a mast with a lift carriage, a telescoping arm that reaches forward, and a
+  two-finger gripper hanging from the arm's end. Every joint has a range and a position servo;
+  the reach envelope that planning uses is read off this file (tidyscene.sim.robot), not
+  restated elsewhere.
+
+  Collision classes (contype / conaffinity bits): 1 = static house, 2 = carriable objects,
+  4 = robot. The robot touches the house but not the objects: a grasp is a weld constraint,
+  switched on when the gripper is at the object (as in Habitat's rearrangement tasks).
+-->
+<mujoco model="tidyscene-mobile-manipulator">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.005" integrator="implicitfast"/>
+
+  <default>
+    <default class="robot">
+      <geom contype="4" conaffinity="1" condim="3" friction="0.8 0.02 0.001"/>
+      <joint armature="0.05"/>
+      <default class="shell">
+        <geom rgba="0.93 0.93 0.95 1"/>
+      </default>
+      <default class="accent">
+        <geom rgba="0.16 0.45 0.85 1"/>
+      </default>
+      <default class="finger">
+        <geom rgba="0.2 0.2 0.22 1"/>
+      </default>
+    </default>
+  </default>
+
+  <worldbody>
+    <body name="base" pos="0 0 0" childclass="robot">
+      <joint name="base_x" type="slide" axis="1 0 0" damping="5"/>
+      <joint name="base_y" type="slide" axis="0 1 0" damping="5"/>
+      <joint name="base_yaw" type="hinge" axis="0 0 1" damping="2"/>
+      <geom name="base" class="shell" type="cylinder" size="0.25 0.11" pos="0 0 0.13" mass="30"/>
+      <geom name="bumper" class="accent" type="cylinder" size="0.255 0.02" pos="0 0 0.05" mass="1"/>
+      <geom name="heading" class="accent" type="box" size="0.04 0.04 0.005" pos="0.17 0 0.245"
+            mass="0.1"/>
+      <geom name="mast" class="shell" type="box" size="0.04 0.05 1.1" pos="-0.18 0 1.34" mass="4"/>
+      <!-- a camera that follows the base from behind and above, keeping its world heading -->
+      <camera name="follow" mode="track" pos="0 -1.9 3.3" xyaxes="1 0 0 0 0.866 0.5" fovy="55"/>
+      <body name="carriage" pos="-0.18 0 0.2" gravcomp="1">
+        <joint name="lift" type="slide" axis="0 0 1" range="0 2.0" damping="20"/>
+        <geom name="carriage" class="accent" type="box" size="0.07 0.07 0.05" mass="2"/>
+        <body name="arm" pos="0.07 0 0" gravcomp="1">
+          <joint name="arm_ext" type="slide" axis="1 0 0" range="0 0.95" damping="10"/>
+          <geom name="arm" class="shell" type="box" size="0.1 0.03 0.025" pos="0.1 0 0"
+                mass="1"/>
+          <body name="wrist" pos="0.2 0 0" gravcomp="1">
+            <geom name="wrist" class="accent" type="cylinder" size="0.03 0.045" pos="0 0 -0.045"
+                  mass="0.3"/>
+            <body name="palm" pos="0 0 -0.1" gravcomp="1">
+              <geom name="palm" class="shell" type="box" size="0.21 0.03 0.012" mass="0.3"/>
+              <site name="grip" pos="0 0 -0.11" size="0.012" rgba="1 0.3 0.2 0.6"/>
+              <!-- the fingers close along the arm, so the hand is only 6 cm wide sideways and
+                   slips between neighbouring furniture -->
+              <body name="finger_l" pos="0.2 0 0" gravcomp="1">
+                <joint name="finger_l" type="slide" axis="-1 0 0" range="0 0.19" damping="2"/>
+                <geom name="finger_l" class="finger" type="box" size="0.008 0.02 0.06"
+                      pos="0 0 -0.07" mass="0.05"/>
+              </body>
+              <body name="finger_r" pos="-0.2 0 0" gravcomp="1">
+                <joint name="finger_r" type="slide" axis="1 0 0" range="0 0.19" damping="2"/>
+                <geom name="finger_r" class="finger" type="box" size="0.008 0.02 0.06"
+                      pos="0 0 -0.07" mass="0.05"/>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <!-- Position servos (kp, and kv for damping: implicitfast integrates it stably). -->
+  <actuator>
+    <position name="base_x" joint="base_x" kp="20000" kv="2000" ctrlrange="-1000 1000"/>
+    <position name="base_y" joint="base_y" kp="20000" kv="2000" ctrlrange="-1000 1000"/>
+    <position name="base_yaw" joint="base_yaw" kp="3000" kv="300" ctrlrange="-1000 1000"/>
+    <position name="lift" joint="lift" kp="6000" kv="400" ctrlrange="0 2.0"/>
+    <position name="arm_ext" joint="arm_ext" kp="3000" kv="150" ctrlrange="0 0.95"/>
+    <position name="finger_l" joint="finger_l" kp="300" kv="10" ctrlrange="0 0.19"/>
+    <position name="finger_r" joint="finger_r" kp="300" kv="10" ctrlrange="0 0.19"/>
+  </actuator>
+</mujoco>

@@ -1,0 +1,805 @@
+"""Carry out a plan in the physics simulator and check what came of it.
+
+``execute_plan`` builds the world (:mod:`tidyscene.sim.world`), works out for every move a base
+pose from which the arm reaches the object and a free spot on the target's top with a pose that
+reaches it, orders the moves to minimise driving (:mod:`tidyscene.sim.route`, against the
+plan's own order), then drives and manipulates with position servos, step by step in MuJoCo:
+
+1. drive the base along the shortest free path to the pick pose, turning to face the object;
+2. raise the lift above the object, extend the arm, open the fingers, lower to the object;
+3. when the grip site is within ``GRASP_TOL`` of the object's grasp point, close the fingers
+   and switch on the weld that holds it (Habitat-style grasp); otherwise the move fails;
+4. lift, retract, drive to the place pose carrying it, raise above the target's top, extend,
+   lower to ``RELEASE_GAP`` above the surface, open and release: it falls and settles;
+5. verify after settling: touching the target's top face, centre inside the target's
+   footprint, at rest. Anything else is a failure with its reason.
+
+A move that cannot be done (nowhere to stand, no free space on the target, top out of the
+lift's reach, grasp missed, fell off) is reported, never raised. Bad plans (unknown objects, a
+target that is not a receptacle, missing boxes) raise :class:`~tidyscene.errors.InputError`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tidyscene.errors import InputError
+from tidyscene.scene.model import Box, Relation, SceneGraph
+from tidyscene.scene.relations import BoxArrays, footprint_distance
+from tidyscene.sim.grid import Grid, polyline_length
+from tidyscene.sim.robot import Envelope, envelope, use_egl
+from tidyscene.sim.route import solve_order
+from tidyscene.sim.world import Placed, World, build_world
+
+#: Grip site must be this close (m) to the object's grasp point for the weld to switch on.
+GRASP_TOL = 0.03
+#: Height (m) above the target's top at which the object's bottom is released.
+RELEASE_GAP = 0.02
+#: Height (m) the gripper travels above what it passes over before lowering.
+APPROACH = 0.12
+#: At rest: linear (m/s) and angular (rad/s) speed limits of a settled object.
+REST_SPEED, REST_SPIN = 0.02, 0.3
+#: Servo speed limits: base (m/s), yaw (rad/s), lift and arm (m/s), fingers (m/s).
+DRIVE_SPEED, TURN_SPEED, LIFT_SPEED, ARM_SPEED, FINGER_SPEED = 0.8, 1.5, 0.5, 0.5, 0.25
+#: Control period (s): servo targets are updated this often.
+CONTROL_DT = 0.02
+#: Video: one frame per this much simulated time, played at FPS (so 3x real time).
+FRAME_DT, FPS = 0.2, 15
+
+
+@dataclass
+class MoveOutcome:
+    """What happened to one planned move."""
+
+    object: str
+    target: str
+    status: str = "pending"  # done | failed
+    reason: str | None = None
+    path_m: float = 0.0  # driving for this move: to the pick pose, then to the place pose
+    sim_seconds: float = 0.0
+    position: list[float] | None = None  # where the object ended (x, y, z)
+    on: str | None = None  # what it rests on at the end, by contact
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "object": self.object, "target": self.target, "status": self.status,
+            "reason": self.reason, "path_m": round(self.path_m, 3),
+            "sim_seconds": round(self.sim_seconds, 2),
+            "position": [round(x, 4) for x in self.position] if self.position else None,
+            "on": self.on,
+        }
+
+
+@dataclass
+class RunResult:
+    """The outcome of a run; ``summary()`` is the ``execute --json`` result."""
+
+    outcomes: list[MoveOutcome]
+    order: list[str]
+    travel_m: float
+    baseline_travel_m: float
+    driven_m: float
+    sim_seconds: float
+    wall_seconds: float
+    scene: SceneGraph
+    routes: list[dict[str, Any]] = field(default_factory=list)  # per leg: object, kind, points
+    start: list[float] = field(default_factory=list)
+    video: str | None = None
+
+    @property
+    def succeeded(self) -> int:
+        return sum(1 for o in self.outcomes if o.status == "done")
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "moves": len(self.outcomes),
+            "succeeded": self.succeeded,
+            "failed": [{"object": o.object, "reason": o.reason}
+                       for o in self.outcomes if o.status != "done"],
+            "order": self.order,
+            "travel_m": round(self.travel_m, 3),
+            "baseline_travel_m": round(self.baseline_travel_m, 3),
+            "sim_seconds": round(self.sim_seconds, 2),
+            "wall_seconds": round(self.wall_seconds, 2),
+            "video": self.video,
+        }
+
+    def as_dict(self) -> dict[str, Any]:
+        """``result.json``: the summary, every move's outcome and the driven route."""
+        return {
+            "format": "tidyscene.run", "version": 1, **self.summary(),
+            "driven_m": round(self.driven_m, 3),
+            "outcomes": [o.as_dict() for o in self.outcomes],
+            "start": [round(x, 3) for x in self.start],
+            "routes": self.routes,
+        }
+
+
+# ---- validation --------------------------------------------------------------------------------
+
+
+def check_plan(plan: Any, file: str | None = None) -> None:
+    """Raise InputError (one line, exit 2) for a plan the simulator cannot carry out at all."""
+    g: SceneGraph = plan.aeg
+    index = g.index()
+    seen: set[str] = set()
+    for i, mv in enumerate(plan.moves):
+        where = f"$.moves[{i}]"
+        o = index.get(mv.object)
+        if o is None:
+            raise InputError(f"object {mv.object!r} is not in the plan's scene", file,
+                             f"{where}.object")
+        if o.type != "carriable":
+            raise InputError(f"object {mv.object!r} is a {o.type}, not a carriable", file,
+                             f"{where}.object")
+        if mv.object in seen:
+            raise InputError(f"object {mv.object!r} is moved twice", file, f"{where}.object")
+        seen.add(mv.object)
+        t = index.get(mv.to)
+        if t is None:
+            raise InputError(f"target {mv.to!r} is not in the plan's scene", file, f"{where}.to")
+        if t.type != "receptacle":
+            raise InputError(f"target {mv.to!r} is a {t.type}, not a receptacle", file,
+                             f"{where}.to")
+        for what, x in (("object", o), ("target", t)):
+            if x.box is None:
+                raise InputError(f"{what} {x.id!r} has no box; the simulator needs its geometry",
+                                 file, f"{where}.{'object' if what == 'object' else 'to'}")
+
+
+# ---- where to stand and where to put things ---------------------------------------------------
+
+
+@dataclass
+class Reach:
+    """A base pose (grid cell, position, yaw facing the point) that reaches ``point``."""
+
+    cell: int
+    xy: np.ndarray
+    yaw: float
+    point: np.ndarray  # the gripper's target (x, y)
+    clear_z: float  # the grip site's height while the arm travels out and back
+
+
+class Planner:
+    """Base poses and spots on the occupancy grid, checked against the reach envelope."""
+
+    def __init__(self, world: World, env: Envelope):
+        self.w, self.env = world, env
+        g = world.grid
+        idx, xy = g.free_xy()
+        start = g.flat(g.cell(world.start_xy))
+        keep = g.component[idx] == g.component[start]
+        self.cells, self.cell_xy = idx[keep], xy[keep]
+        # every solid the arm can hit, as (centre, half, yaw); a container's panels one by one
+        solids = []
+        for p in world.static.values():
+            for c, h in (p.panels or [(p.center, p.half)]):
+                solids.append((np.asarray(c, float), np.asarray(h, float), p.yaw))
+        self.solids = solids
+
+    def _clear(self, rects: tuple[np.ndarray, np.ndarray, np.ndarray], z_lo: float,
+               z_hi: float) -> np.ndarray:
+        """For rectangles (centres (k, 2), half sizes (k, 2), yaws (k,)): does none overlap
+        the footprint of a solid that reaches into [z_lo, z_hi]? Exact separating-axis test
+        (the project's :func:`~tidyscene.scene.relations.footprint_distance`)."""
+        centre, half, yaw = rects
+        k = len(centre)
+        solids = [(c, h, y) for c, h, y in self.solids if c[2] + h[2] >= z_lo and
+                  c[2] - h[2] <= z_hi]
+        if not solids or k == 0:
+            return np.ones(k, bool)
+        m = len(solids)
+        cen = np.zeros((k + m, 3))
+        ext = np.zeros((k + m, 3))
+        yw = np.zeros(k + m)
+        cen[:k, :2], ext[:k, :2], yw[:k] = centre, 2 * half, yaw
+        for i, (c, h, y) in enumerate(solids):
+            cen[k + i], ext[k + i], yw[k + i] = c, 2 * h, y
+        boxes = BoxArrays([str(i) for i in range(k + m)], cen, ext, yw)
+        ii = np.repeat(np.arange(k), m)
+        jj = np.tile(np.arange(k, k + m), k)
+        hit = footprint_distance(boxes, ii, jj) <= 1e-9
+        return ~hit.reshape(k, m).any(axis=1)
+
+    def arm_clear(self, base: np.ndarray, point: np.ndarray, grip_z: float,
+                  clear_z: float) -> np.ndarray:
+        """For bases (k, 2): can the arm reach over ``point`` at ``clear_z`` and lower the grip
+        site to ``grip_z`` without touching the house?
+
+        Two swept volumes are tested against every solid: the hand's travel (a rectangle from
+        the retracted arm to ``point``, as long as the open fingers are apart and as wide as
+        the palm) from the fingertips to the top of the arm, and the hand's descent at
+        ``point`` from ``clear_z`` to ``grip_z``.
+        """
+        env = self.env
+        along = point[None, :] - base
+        dist = np.maximum(np.linalg.norm(along, axis=1), 1e-9)
+        u = along / dist[:, None]
+        yaw = np.arctan2(u[:, 1], u[:, 0])
+        # the hand is long along the arm (fingers close that way) and narrow across it
+        along_h, across_h = env.palm_half_along, env.palm_half_across
+        start = base + env.reach_min * u
+        travel = ((start + point[None, :]) / 2,
+                  np.stack([(dist - env.reach_min) / 2 + along_h,
+                            np.full(len(base), across_h)], -1), yaw)
+        descent = (np.repeat(point[None, :], len(base), 0),
+                   np.tile([along_h, across_h], (len(base), 1)), yaw)
+        top = clear_z + env.arm_above_grip
+        ok = self._clear(travel, clear_z - env.finger_below_grip, top)
+        ok &= self._clear(descent, grip_z - env.finger_below_grip, top)
+        return ok
+
+    def reach(self, point: np.ndarray, grip_z: float, clear_z: float,
+              front: Placed | None = None, ceiling: float = math.inf) -> Reach | None:
+        """The free pose nearest ``point`` from which the arm reaches it with nothing in the way.
+
+        ``grip_z`` must be within the lift's range; the gripper travels at ``clear_z`` or, if
+        something is in the way there, up to 0.4 m higher (below ``ceiling`` for the arm). With
+        ``front`` (an open container) the base must stand before its opening.
+        """
+        env = self.env
+        if not (env.grip_z_min <= grip_z <= env.grip_z_max):
+            return None
+        dist = np.linalg.norm(self.cell_xy - point, axis=1)
+        lo = max(env.reach_min, env.footprint_radius)
+        ok = (dist >= lo) & (dist <= env.reach_max - 0.02)
+        if front is not None and front.opening is not None:
+            n = front.opening
+            c, s = math.cos(front.yaw), math.sin(front.yaw)
+            half_n = abs(n @ np.array([c, s])) * front.half[0] + abs(n @ np.array([-s, c])) \
+                * front.half[1]
+            ok &= (self.cell_xy - front.center[:2]) @ n > half_n
+        cand = np.flatnonzero(ok)
+        if len(cand) == 0:
+            return None
+        cand = cand[np.argsort(dist[cand], kind="stable")][:600]
+        for extra in (0.0, 0.1, 0.2, 0.3, 0.4):
+            cz = clear_z + extra
+            if cz > env.grip_z_max or cz + env.arm_above_grip > ceiling:
+                break
+            ok = self.arm_clear(self.cell_xy[cand], point, grip_z, cz)
+            if ok.any():
+                k = cand[np.flatnonzero(ok)[0]]
+                xy = self.cell_xy[k]
+                yaw = math.atan2(point[1] - xy[1], point[0] - xy[0])
+                return Reach(int(self.cells[k]), xy.copy(), yaw,
+                             np.asarray(point, float).copy(), float(cz))
+        return None
+
+    def spot(self, target: Placed, size: np.ndarray, occupied: list[tuple[np.ndarray,
+             np.ndarray]], grip_offset: float) -> tuple[np.ndarray, Reach] | None:
+        """A free spot on ``target``'s top for an object of footprint ``size`` (x, y) and the
+        pose that reaches it: the reachable free spot nearest the top's centre.
+
+        ``occupied``: (centre xy, half sizes xy) of what already rests on the target.
+        """
+        margin = float(np.max(size)) / 2 + 0.02
+        hx, hy = target.half[0] - margin, target.half[1] - margin
+        if hx < 0 or hy < 0:
+            hx, hy = max(hx, 0.0), max(hy, 0.0)  # smaller than the object: only the centre
+        us = np.arange(-hx, hx + 1e-9, 0.05) if hx > 0 else np.zeros(1)
+        vs = np.arange(-hy, hy + 1e-9, 0.05) if hy > 0 else np.zeros(1)
+        uu, vv = np.meshgrid(us, vs)
+        c, s = math.cos(target.yaw), math.sin(target.yaw)
+        local = np.stack([uu.ravel(), vv.ravel()], -1)
+        spots = target.center[:2] + local @ np.array([[c, s], [-s, c]])
+        free = np.ones(len(spots), bool)
+        half = np.asarray(size, float) / 2 + 0.02
+        for oc, oh in occupied:
+            free &= ~((np.abs(spots[:, 0] - oc[0]) < half[0] + oh[0])
+                      & (np.abs(spots[:, 1] - oc[1]) < half[1] + oh[1]))
+        if not free.any():
+            return None
+        spots = spots[free]
+        spots = spots[np.argsort(np.linalg.norm(spots - target.center[:2], axis=1), kind="stable")]
+        grip_z = target.put_z + RELEASE_GAP + grip_offset
+        clear = approach_height(self.env, target, grip_z)
+        if clear is None:
+            return None
+        ceiling = target.ceiling - 0.01
+        for p in spots[:60]:
+            r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling)
+            if r is not None:
+                return p, r
+        return None
+
+
+def approach_height(env: Envelope, target: Placed, grip_z: float) -> float | None:
+    """Height the grip site travels at over ``target``: APPROACH above ``grip_z``, or less
+    inside a container (the arm must stay under its roof); None when nothing fits."""
+    room = target.ceiling - env.arm_above_grip - 0.02 - grip_z
+    if room < 0.03:
+        return None
+    return grip_z + min(APPROACH, room)
+
+
+def grip_offset(half: np.ndarray) -> float:
+    """Height of the grasp point above the object's bottom: its middle, at most 8 cm up, and
+    high enough that the fingertips stay 1 cm above the surface it stands on."""
+    return float(max(min(half[2], 0.08), envelope().finger_below_grip + 0.01))
+
+
+# ---- the controller -----------------------------------------------------------------------------
+
+
+class Controller:
+    """Position-servo control of the robot in a running simulation, with optional recording."""
+
+    def __init__(self, world: World, recorder: Any | None = None):
+        import mujoco
+
+        self.mj = mujoco
+        self.w = world
+        self.m, self.d = world.compile()
+        self.rec = recorder
+        self.next_frame = 0.0
+        self.act = {self.m.actuator(i).name: i for i in range(self.m.nu)}
+        self.qadr = {n: int(self.m.joint(n).qposadr[0]) for n in self.act}
+        self.dadr = {n: int(self.m.joint(n).dofadr[0]) for n in self.act}
+        self.body = {oid: self.m.body(p.geom).id for oid, p in world.carriables.items()}
+        self.geom = {oid: self.m.geom(p.geom).id for oid, p in world.carriables.items()}
+        # a container's panels are named static:<id>/<k>; all of them belong to <id>
+        self.geom_owner = {}
+        for gi in range(self.m.ngeom):
+            name = self.m.geom(gi).name
+            if name.startswith("static:"):
+                self.geom_owner[gi] = name[len("static:"):].split("/")[0]
+        self.weld = {oid: self.m.equality(n).id for oid, n in world.welds.items()}
+        self.palm = self.m.body("palm").id
+        self.grip = self.m.site("grip").id
+        self.steps_per_control = max(1, round(CONTROL_DT / self.m.opt.timestep))
+        self.odometer = 0.0
+        x, y = world.start_xy
+        self.set_joint("base_x", x)
+        self.set_joint("base_y", y)
+        self.set_joint("lift", 0.9)
+        mujoco.mj_forward(self.m, self.d)
+
+    # ---- low level
+    def say(self, text: str) -> None:
+        """The video's caption from now on."""
+        if self.rec is not None:
+            self.rec.caption = text
+
+    def set_joint(self, name: str, value: float) -> None:
+        self.d.qpos[self.qadr[name]] = value
+        self.d.ctrl[self.act[name]] = value
+
+    def q(self, name: str) -> float:
+        return float(self.d.qpos[self.qadr[name]])
+
+    @property
+    def time(self) -> float:
+        return float(self.d.time)
+
+    def base_xy(self) -> np.ndarray:
+        return np.array([self.q("base_x"), self.q("base_y")])
+
+    def tick(self) -> None:
+        """One control period of physics, recording a frame when one is due."""
+        before = self.base_xy()
+        self.mj.mj_step(self.m, self.d, nstep=self.steps_per_control)
+        self.odometer += float(np.linalg.norm(self.base_xy() - before))
+        if self.rec is not None and self.d.time >= self.next_frame:
+            self.rec.frame(self.m, self.d)
+            self.next_frame += FRAME_DT
+
+    def wait(self, seconds: float) -> None:
+        for _ in range(max(1, round(seconds / CONTROL_DT))):
+            self.tick()
+
+    def servo(self, targets: dict[str, float], tol: float = 0.01, timeout: float = 2.0) -> bool:
+        """Move joints to ``targets`` at their speed limits, then wait until within ``tol``."""
+        speed = {"lift": LIFT_SPEED, "arm_ext": ARM_SPEED, "finger_l": FINGER_SPEED,
+                 "finger_r": FINGER_SPEED, "base_yaw": TURN_SPEED}
+        start = {n: float(self.d.ctrl[self.act[n]]) for n in targets}
+        dur = max(abs(v - start[n]) / speed.get(n, DRIVE_SPEED) for n, v in targets.items())
+        steps = max(1, math.ceil(dur / CONTROL_DT))
+        for k in range(1, steps + 1):
+            a = k / steps
+            for n, v in targets.items():
+                self.d.ctrl[self.act[n]] = start[n] + a * (v - start[n])
+            self.tick()
+        t_end = self.time + timeout
+        while self.time < t_end:
+            if all(abs(self.q(n) - v) < tol for n, v in targets.items()):
+                return True
+            self.tick()
+        return False
+
+    def drive(self, pts: np.ndarray, yaw: float) -> bool:
+        """Follow the polyline ``pts`` at DRIVE_SPEED, turning to ``yaw`` on the way."""
+        y0 = float(self.d.ctrl[self.act["base_yaw"]])
+        dy = (yaw - y0 + math.pi) % (2 * math.pi) - math.pi
+        length = polyline_length(pts)
+        dur = max(length / DRIVE_SPEED, abs(dy) / TURN_SPEED, CONTROL_DT)
+        seg = np.linalg.norm(np.diff(pts, axis=0), axis=1) if len(pts) > 1 else np.zeros(0)
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        steps = max(1, math.ceil(dur / CONTROL_DT))
+        for k in range(1, steps + 1):
+            a = k / steps
+            s = a * length
+            if len(pts) > 1 and length > 0:
+                x = np.interp(s, cum, pts[:, 0])
+                y = np.interp(s, cum, pts[:, 1])
+            else:
+                x, y = pts[-1]
+            self.d.ctrl[self.act["base_x"]] = x
+            self.d.ctrl[self.act["base_y"]] = y
+            self.d.ctrl[self.act["base_yaw"]] = y0 + a * dy
+            self.tick()
+        t_end = self.time + 2.0
+        goal = pts[-1]
+        while self.time < t_end:
+            if (np.linalg.norm(self.base_xy() - goal) < 0.02
+                    and abs(self.q("base_yaw") - (y0 + dy)) < 0.02):
+                return True
+            self.tick()
+        return False
+
+    # ---- object state
+    def obj_pos(self, oid: str) -> np.ndarray:
+        return self.d.xpos[self.body[oid]].copy()
+
+    def obj_yaw(self, oid: str) -> float:
+        w, x, y, z = self.d.xquat[self.body[oid]]
+        return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+    def obj_speed(self, oid: str) -> tuple[float, float]:
+        v = np.zeros(6)
+        self.mj.mj_objectVelocity(self.m, self.d, self.mj.mjtObj.mjOBJ_BODY, self.body[oid], v, 0)
+        return float(np.linalg.norm(v[3:])), float(np.linalg.norm(v[:3]))
+
+    def contacts(self, oid: str) -> list[tuple[str, float]]:
+        """What ``oid`` touches (static object id, ``floor``, ``wall:k`` or another
+        carriable's id) and the height of each contact point."""
+        g = self.geom[oid]
+        out = []
+        for c in self.d.contact[: self.d.ncon]:
+            other = c.geom2 if c.geom1 == g else c.geom1 if c.geom2 == g else None
+            if other is None:
+                continue
+            owner = self.geom_owner.get(int(other))
+            if owner is None:
+                name = self.m.geom(int(other)).name
+                owner = name[4:] if name.startswith("obj:") else name
+            out.append((owner, float(c.pos[2])))
+        return out
+
+    def resting_on(self, oid: str) -> tuple[str | None, float]:
+        """What ``oid`` rests on: the thing it touches lowest (its support), and at what height.
+
+        Side contacts with neighbours are higher than the supporting face, so the lowest
+        contact is the one bearing the weight.
+        """
+        cs = self.contacts(oid)
+        if not cs:
+            return None, -1.0
+        return min(cs, key=lambda t: t[1])
+
+    def settle(self, oids: list[str], timeout: float = 3.0, calm: float = 0.4) -> None:
+        """Step until the objects have been at rest for ``calm`` seconds (or ``timeout``)."""
+        t_end, still = self.time + timeout, 0.0
+        while self.time < t_end and still < calm:
+            self.tick()
+            ok = all(v < REST_SPEED and w < REST_SPIN for v, w in map(self.obj_speed, oids))
+            still = still + CONTROL_DT if ok else 0.0
+
+    def grasp(self, oid: str) -> None:
+        """Switch on the weld holding ``oid`` to the palm where it is now."""
+        import mujoco
+
+        e = self.weld[oid]
+        pq = self.d.xquat[self.palm]
+        oq = self.d.xquat[self.body[oid]]
+        rel_q = np.zeros(4)
+        inv = np.zeros(4)
+        mujoco.mju_negQuat(inv, pq)
+        mujoco.mju_mulQuat(rel_q, inv, oq)
+        rel_p = np.zeros(3)
+        mujoco.mju_rotVecQuat(rel_p, self.d.xpos[self.body[oid]] - self.d.xpos[self.palm], inv)
+        # weld data: anchor (3), relpos (3), relquat (4), torquescale (1)
+        self.m.eq_data[e, 0:3] = 0.0
+        self.m.eq_data[e, 3:6] = rel_p
+        self.m.eq_data[e, 6:10] = rel_q
+        self.m.eq_data[e, 10] = 1.0
+        self.d.eq_active[e] = 1
+
+    def release(self, oid: str) -> None:
+        self.d.eq_active[self.weld[oid]] = 0
+
+
+def execute_plan(
+    plan: Any,
+    *,
+    video: str | Path | None = None,
+    optimise: bool = True,
+    file: str | None = None,
+) -> RunResult:
+    """Carry out ``plan`` (a :class:`tidyscene.aeg.results.Plan`) in MuJoCo and verify it."""
+    check_plan(plan, file)
+    use_egl()
+    t_wall = time.perf_counter()
+    g: SceneGraph = plan.aeg
+    env = envelope()
+    try:
+        world = build_world(g)
+    except ValueError as e:
+        raise InputError(str(e), file, "$.aeg") from e
+    recorder = None
+    if video is not None:
+        from tidyscene.sim.video import Recorder
+
+        recorder = Recorder(world, video, fps=FPS)
+    ctl = Controller(world, recorder)
+    ctl.wait(0.6)  # the house settles before the robot moves
+    planner = Planner(world, env)
+
+    outcomes = [MoveOutcome(mv.object, mv.to) for mv in plan.moves]
+    halves = {oid: p.half for oid, p in world.carriables.items()}
+
+    # ---- the stops: a pick pose per object, a spot + place pose per target --------------------
+    occupants: dict[str, list[tuple[str, np.ndarray, np.ndarray]]] = {}
+    for oid in world.carriables:
+        on, _ = ctl.resting_on(oid)
+        if on in world.static:
+            occupants.setdefault(on, []).append((oid, ctl.obj_pos(oid)[:2], halves[oid][:2]))
+    picks: dict[int, Reach] = {}
+    places: dict[int, tuple[np.ndarray, Reach]] = {}
+    leaving = {mv.object for mv in plan.moves}
+    for k, mv in enumerate(plan.moves):
+        half = halves[mv.object]
+        pos = ctl.obj_pos(mv.object)
+        gz = pos[2] - half[2] + grip_offset(half)
+        below = world.static.get(ctl.resting_on(mv.object)[0] or "")
+        pick = planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH, front=below,
+                             ceiling=below.ceiling - 0.01 if below else math.inf)
+        if pick is None:
+            outcomes[k].status, outcomes[k].reason = "failed", (
+                "unreachable: no free base pose from which the arm reaches the object")
+            continue
+        tgt = world.static[mv.to]
+        if tgt.put_z + RELEASE_GAP + grip_offset(half) + APPROACH > env.grip_z_max:
+            outcomes[k].status, outcomes[k].reason = "failed", (
+                f"unreachable: the target's top ({tgt.put_z:.2f} m) is above the lift's reach")
+            continue
+        occ = [(c, h) for o, c, h in occupants.get(mv.to, []) if o not in leaving]
+        occ += [(c, h) for o, c, h in occupants.get(mv.to, []) if o in leaving]
+        found = planner.spot(tgt, 2 * half[:2], occ, grip_offset(half))
+        if found is None:  # maybe room once the objects leaving this target have gone
+            occ_stay = [(c, h) for o, c, h in occupants.get(mv.to, []) if o not in leaving]
+            found = planner.spot(tgt, 2 * half[:2], occ_stay, grip_offset(half))
+        if found is None:
+            outcomes[k].status, outcomes[k].reason = "failed", (
+                "no free space on the target within the arm's reach")
+            continue
+        picks[k], places[k] = pick, found
+        occupants.setdefault(mv.to, []).append((f"reserved:{k}", found[0], half[:2]))
+
+    # ---- order: distances between the stops over the grid ---------------------------------
+    todo = [k for k in range(len(plan.moves)) if k in picks]
+    grid: Grid = world.grid
+    start_cell = grid.flat(grid.cell(world.start_xy))
+    sources = [start_cell] + [picks[k].cell for k in todo] + [places[k][1].cell for k in todo]
+    dist, pred = grid.distances(sources)
+    n = len(todo)
+    start_cost = np.array([dist[0, picks[k].cell] for k in todo]).reshape(n)
+    within = np.array([dist[1 + i, places[k][1].cell] for i, k in enumerate(todo)]).reshape(n)
+    cost = np.array([[dist[1 + n + i, picks[kj].cell] for kj in todo]
+                     for i in range(n)]).reshape(n, n)
+    finite = np.isfinite(start_cost) & np.isfinite(within)
+    for i in np.flatnonzero(~finite):
+        k = todo[i]
+        outcomes[k].status, outcomes[k].reason = "failed", "unreachable: no free path to it"
+    keep = np.flatnonzero(finite)
+    todo = [todo[i] for i in keep]
+    start_cost, within, cost = start_cost[keep], within[keep], cost[np.ix_(keep, keep)]
+    src_row = {("start", None): 0}
+    for i, k in enumerate([k for k in range(len(plan.moves)) if k in picks]):
+        src_row[("pick", k)] = 1 + i
+        src_row[("place", k)] = 1 + n + i
+
+    def leg(row_key: tuple, target_cell: int) -> np.ndarray:
+        r = src_row[row_key]
+        pts = grid.path(pred[r], sources[r], target_cell)
+        return grid.shorten(pts) if pts is not None else np.zeros((0, 2))
+
+    def driven(order: list[int]) -> float:
+        """Length of the shortened paths the base drives for ``order`` (indices into todo)."""
+        total, prev = 0.0, ("start", None)
+        for i in order:
+            k = todo[i]
+            total += polyline_length(leg(prev, picks[k].cell))
+            total += polyline_length(leg(("pick", k), places[k][1].cell))
+            prev = ("place", k)
+        return total
+
+    baseline = list(range(len(todo)))
+    order = solve_order(start_cost, cost) if optimise else baseline
+    travel, base_travel = driven(order), driven(baseline)
+    if travel > base_travel:  # the grid-distance optimum lost to the shortened paths: keep plan's
+        order, travel = baseline, base_travel
+
+    # ---- carry out ----------------------------------------------------------------------------
+    routes: list[dict[str, Any]] = []
+    prev: tuple = ("start", None)
+    for j, i in enumerate(order):
+        k = todo[i]
+        mv, out = plan.moves[k], outcomes[k]
+        t0 = ctl.time
+        ctl.say(f"move {j + 1}/{len(order)}: {mv.object} -> {mv.to}")
+        pick = picks[k]
+        path = leg(prev, pick.cell)
+        routes.append({"object": mv.object, "kind": "to_pick",
+                       "points": np.round(path, 3).tolist()})
+        out.path_m += polyline_length(path)
+        _do_move(ctl, planner, world, mv.object, mv.to, pick, places[k], path, leg, k, out, routes)
+        prev = ("place", k)
+        out.sim_seconds = ctl.time - t0
+    done = sum(1 for o in outcomes if o.status == "done")
+    ctl.say(f"finished: {done}/{len(outcomes)} moves done")
+    ctl.wait(1.0)
+
+    # ---- the tidied scene as measured -------------------------------------------------------
+    for out in outcomes:
+        p = ctl.obj_pos(out.object)
+        out.position = [float(x) for x in p]
+        out.on = ctl.resting_on(out.object)[0]
+    measured = measured_scene(g, ctl, world, {o.object: o for o in outcomes})
+    video_path = None
+    if recorder is not None:
+        video_path = recorder.close()
+    return RunResult(
+        outcomes=outcomes,
+        order=[plan.moves[todo[i]].object for i in order],
+        travel_m=travel,
+        baseline_travel_m=base_travel,
+        driven_m=ctl.odometer,
+        sim_seconds=ctl.time,
+        wall_seconds=time.perf_counter() - t_wall,
+        scene=measured,
+        routes=routes,
+        start=[float(x) for x in world.start_xy],
+        video=video_path,
+    )
+
+
+def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str, pick: Reach,
+             place: tuple[np.ndarray, Reach], path: np.ndarray, leg, k: int, out: MoveOutcome,
+             routes: list) -> None:
+    """Drive, pick, carry, place and verify one move, filling ``out``."""
+    env = planner.env
+    half = world.carriables[oid].half
+    if not ctl.drive(path, pick.yaw):
+        out.status, out.reason = "failed", "blocked: the base could not reach the pick pose"
+        return
+    # the object may have moved since planning (knocked, settled): aim at where it is now
+    pos = ctl.obj_pos(oid)
+    off = grip_offset(half)
+    grip_z = pos[2] - half[2] + off
+    clear = pick.clear_z
+    ok = _reach_to(ctl, env, pos[:2], clear, open_to=float(max(half[0], half[1]) + 0.04))
+    ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
+    err = float(np.linalg.norm(ctl.d.site_xpos[ctl.grip] - np.array([pos[0], pos[1], grip_z])))
+    if not ok or err > GRASP_TOL:
+        out.status, out.reason = "failed", (
+            f"grasp failed: the gripper stopped {err * 100:.0f} cm from the object")
+        _stow(ctl, env, clear)
+        return
+    yaw_rel = ctl.obj_yaw(oid) - ctl.q("base_yaw")  # fingers close along the arm
+    width = abs(math.cos(yaw_rel)) * half[0] + abs(math.sin(yaw_rel)) * half[1]
+    close = float(np.clip(env.finger_open - width - 0.004, *env.finger_range))
+    ctl.servo({"finger_l": close, "finger_r": close}, tol=0.01, timeout=0.5)
+    ctl.grasp(oid)
+    _stow(ctl, env, clear)
+    # carry to the place pose
+    spot, reach = place
+    path2 = leg(("pick", k), reach.cell)
+    routes.append({"object": oid, "kind": "to_place", "points": np.round(path2, 3).tolist()})
+    out.path_m += polyline_length(path2)
+    if not ctl.drive(path2, reach.yaw):
+        ctl.release(oid)
+        out.status, out.reason = "failed", "blocked: the base could not reach the place pose"
+        return
+    tgt = world.static[to]
+    grip_z = tgt.put_z + RELEASE_GAP + off
+    clear = reach.clear_z
+    arrived = _reach_to(ctl, env, spot, clear, open_to=None)
+    ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
+    wide = float(env.finger_range[0])
+    ctl.release(oid)
+    ctl.servo({"finger_l": wide, "finger_r": wide}, tol=0.02, timeout=0.5)
+    _stow(ctl, env, clear)
+    ctl.settle([oid])
+    pos = ctl.obj_pos(oid)
+    v, w = ctl.obj_speed(oid)
+    touching = [z for owner, z in ctl.contacts(oid) if owner == to]
+    if not touching or max(touching) < tgt.put_z - 0.02:
+        on = ctl.resting_on(oid)[0]
+        where = "on the floor" if on == "floor" else f"on {on}" if on else "in the air"
+        why = "the arm was blocked before the spot; " if not arrived else ""
+        out.status, out.reason = "failed", f"fell off: {why}it came to rest {where}"
+    elif not tgt.inside(pos[:2]):
+        out.status, out.reason = "failed", "fell off: its centre is outside the target's top"
+    elif v >= REST_SPEED or w >= REST_SPIN:
+        out.status, out.reason = "failed", f"not at rest after settling ({v:.2f} m/s)"
+    else:
+        out.status = "done"
+    ctl.say(f"{oid} -> {to}: {out.status}" + (f" ({out.reason})" if out.reason else ""))
+
+
+def _lift_for(ctl: Controller, env: Envelope, grip_z: float) -> float:
+    """Lift joint value that puts the grip site at height ``grip_z``."""
+    return float(np.clip(ctl.q("lift") + grip_z - ctl.d.site_xpos[ctl.grip][2], *env.lift_range))
+
+
+def _reach_to(ctl: Controller, env: Envelope, point: np.ndarray, clear_z: float,
+              open_to: float | None) -> bool:
+    """Raise to ``clear_z``, face ``point`` and extend the arm over it (fingers opened)."""
+    ctl.servo({"lift": _lift_for(ctl, env, clear_z)}, timeout=1.5)
+    base = ctl.base_xy()
+    yaw_now = ctl.q("base_yaw")
+    want = math.atan2(point[1] - base[1], point[0] - base[0])
+    dy = (want - yaw_now + math.pi) % (2 * math.pi) - math.pi
+    ctl.servo({"base_yaw": yaw_now + dy}, tol=0.01, timeout=1.0)
+    # the grip site's horizontal distance from the base centre grows one to one with arm_ext
+    r = float(np.linalg.norm(point - base))
+    ext = r - env.reach_min
+    targets = {"arm_ext": float(np.clip(ext, *env.arm_range))}
+    if open_to is not None:
+        q = float(np.clip(env.finger_open - open_to, *env.finger_range))
+        targets.update(finger_l=q, finger_r=q)
+    return ctl.servo(targets, timeout=1.5) and env.arm_range[0] <= ext <= env.arm_range[1]
+
+
+def _stow(ctl: Controller, env: Envelope, clear_z: float) -> None:
+    """Lift clear, retract the arm: the carrying pose."""
+    ctl.servo({"lift": _lift_for(ctl, env, clear_z)}, timeout=1.0)
+    ctl.servo({"arm_ext": env.arm_range[0]}, timeout=1.5)
+
+
+# ---- the measured scene ---------------------------------------------------------------------
+
+
+def measured_scene(g: SceneGraph, ctl: Controller, world: World,
+                   outcomes: dict[str, MoveOutcome]) -> SceneGraph:
+    """The plan's scene with every carriable where the simulator left it.
+
+    Boxes of carriables take the measured centre and yaw; a moved object that was placed takes
+    the target's room. Geometric relations touching a carriable are recomputed with
+    :func:`tidyscene.scene.relations.infer_relations` (same near threshold as the source);
+    relations among furniture, which did not move, and semantic edges are kept as they were.
+    """
+    from tidyscene.scene.relations import infer_relations
+
+    out = g.model_copy(deep=True)
+    index = out.index()
+    carriable = set()
+    for oid in world.carriables:
+        o = index[oid]
+        carriable.add(oid)
+        p = ctl.obj_pos(oid)
+        o.box = Box(center=(float(p[0]), float(p[1]), float(p[2])), extent=o.box.extent,
+                    yaw=ctl.obj_yaw(oid), source="measured: tidyscene execute (MuJoCo)")
+        oc = outcomes.get(oid)
+        if oc is not None and oc.status == "done":
+            o.room = index[oc.target].room
+    near = float(g.source.get("near_threshold", 1.0)) if isinstance(g.source, dict) else 1.0
+    fresh = [r for r in infer_relations(out.objects, near_threshold=near)
+             if r.source in carriable or r.target in carriable]
+    kept = [r for r in out.relations
+            if r.kind == "semantic" or (r.source not in carriable and r.target not in carriable)]
+    out.relations = kept + [Relation(kind=r.kind, source=r.source, target=r.target)
+                            for r in fresh]
+    out.meta = {**out.meta, "executed": {
+        "moves": len(outcomes),
+        "succeeded": sum(1 for o in outcomes.values() if o.status == "done"),
+    }}
+    return out
