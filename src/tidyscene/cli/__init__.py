@@ -25,7 +25,9 @@ app = typer.Typer(
 )
 
 # Command modules, in help order. Each defines ``register(app)``.
-COMMAND_MODULES = ("graph", "build", "llm", "method", "rank", "score", "prior", "bench", "viz")
+COMMAND_MODULES = (
+    "graph", "build", "llm", "method", "rank", "score", "prior", "bench", "viz", "execute",
+)
 _registered = False
 
 

@@ -33,7 +33,7 @@ from tidyscene.errors import InputError
 from tidyscene.scene.model import Box, Relation, SceneGraph
 from tidyscene.scene.relations import BoxArrays, footprint_distance
 from tidyscene.sim.grid import Grid, polyline_length
-from tidyscene.sim.robot import Envelope, envelope, use_egl
+from tidyscene.sim.robot import WRIST_ANGLES, Envelope, envelope, use_egl
 from tidyscene.sim.route import solve_order
 from tidyscene.sim.world import Placed, World, build_world
 
@@ -91,6 +91,7 @@ class RunResult:
     routes: list[dict[str, Any]] = field(default_factory=list)  # per leg: object, kind, points
     start: list[float] = field(default_factory=list)
     video: str | None = None
+    world_xml: str = ""
 
     @property
     def succeeded(self) -> int:
@@ -165,6 +166,7 @@ class Reach:
     yaw: float
     point: np.ndarray  # the gripper's target (x, y)
     clear_z: float  # the grip site's height while the arm travels out and back
+    wrist: float  # wrist angle (0: fingers close along the arm)
 
 
 class Planner:
@@ -209,22 +211,27 @@ class Planner:
         return ~hit.reshape(k, m).any(axis=1)
 
     def arm_clear(self, base: np.ndarray, point: np.ndarray, grip_z: float,
-                  clear_z: float) -> np.ndarray:
+                  clear_z: float, wrist: float, load: tuple[float, float] = (0.0, 0.0)
+                  ) -> np.ndarray:
         """For bases (k, 2): can the arm reach over ``point`` at ``clear_z`` and lower the grip
-        site to ``grip_z`` without touching the house?
+        site to ``grip_z`` without touching the house, the hand turned by ``wrist``?
 
         Two swept volumes are tested against every solid: the hand's travel (a rectangle from
-        the retracted arm to ``point``, as long as the open fingers are apart and as wide as
-        the palm) from the fingertips to the top of the arm, and the hand's descent at
-        ``point`` from ``clear_z`` to ``grip_z``.
+        the retracted arm to ``point``, as long and wide as the hand turned by the wrist) from
+        the fingertips to the top of the arm, and the hand's descent at ``point`` from
+        ``clear_z`` down to ``grip_z``. ``load`` = (radius, depth below the grip site) of the
+        object in the hand, which travels the same way (out to a place, back from a pick).
         """
         env = self.env
         along = point[None, :] - base
         dist = np.maximum(np.linalg.norm(along, axis=1), 1e-9)
         u = along / dist[:, None]
         yaw = np.arctan2(u[:, 1], u[:, 0])
-        # the hand is long along the arm (fingers close that way) and narrow across it
-        along_h, across_h = env.palm_half_along, env.palm_half_across
+        c, s = abs(math.cos(wrist)), abs(math.sin(wrist))
+        along_h = max(c * env.palm_half_along + s * env.palm_half_across, load[0])
+        across_h = max(s * env.palm_half_along + c * env.palm_half_across, load[0])
+        # the load's bottom meets its surface at the end of the descent: 1 cm of slack there
+        below = max(env.finger_below_grip, load[1] - 0.01)
         start = base + env.reach_min * u
         travel = ((start + point[None, :]) / 2,
                   np.stack([(dist - env.reach_min) / 2 + along_h,
@@ -232,17 +239,20 @@ class Planner:
         descent = (np.repeat(point[None, :], len(base), 0),
                    np.tile([along_h, across_h], (len(base), 1)), yaw)
         top = clear_z + env.arm_above_grip
-        ok = self._clear(travel, clear_z - env.finger_below_grip, top)
-        ok &= self._clear(descent, grip_z - env.finger_below_grip, top)
+        ok = self._clear(travel, clear_z - below, top)
+        ok &= self._clear(descent, grip_z - below, top)
         return ok
 
     def reach(self, point: np.ndarray, grip_z: float, clear_z: float,
-              front: Placed | None = None, ceiling: float = math.inf) -> Reach | None:
+              front: Placed | None = None, ceiling: float = math.inf,
+              wrists: tuple[float, ...] = WRIST_ANGLES, load: tuple[float, float] = (0.0, 0.0)
+              ) -> Reach | None:
         """The free pose nearest ``point`` from which the arm reaches it with nothing in the way.
 
         ``grip_z`` must be within the lift's range; the gripper travels at ``clear_z`` or, if
         something is in the way there, up to 0.4 m higher (below ``ceiling`` for the arm). With
-        ``front`` (an open container) the base must stand before its opening.
+        ``front`` (an open container) the base must stand before its opening. ``wrists``:
+        the wrist angles allowed, in order of preference; ``load`` as for :meth:`arm_clear`.
         """
         env = self.env
         if not (env.grip_z_min <= grip_z <= env.grip_z_max):
@@ -264,19 +274,21 @@ class Planner:
             cz = clear_z + extra
             if cz > env.grip_z_max or cz + env.arm_above_grip > ceiling:
                 break
-            ok = self.arm_clear(self.cell_xy[cand], point, grip_z, cz)
-            if ok.any():
-                k = cand[np.flatnonzero(ok)[0]]
-                xy = self.cell_xy[k]
-                yaw = math.atan2(point[1] - xy[1], point[0] - xy[0])
-                return Reach(int(self.cells[k]), xy.copy(), yaw,
-                             np.asarray(point, float).copy(), float(cz))
+            for wrist in wrists:
+                ok = self.arm_clear(self.cell_xy[cand], point, grip_z, cz, wrist, load)
+                if ok.any():
+                    k = cand[np.flatnonzero(ok)[0]]
+                    xy = self.cell_xy[k]
+                    yaw = math.atan2(point[1] - xy[1], point[0] - xy[0])
+                    return Reach(int(self.cells[k]), xy.copy(), yaw,
+                                 np.asarray(point, float).copy(), float(cz), wrist)
         return None
 
     def spot(self, target: Placed, size: np.ndarray, occupied: list[tuple[np.ndarray,
-             np.ndarray]], grip_offset: float) -> tuple[np.ndarray, Reach] | None:
+             np.ndarray]], grip_offset: float, wrist: float) -> tuple[np.ndarray, Reach] | None:
         """A free spot on ``target``'s top for an object of footprint ``size`` (x, y) and the
-        pose that reaches it: the reachable free spot nearest the top's centre.
+        pose that reaches it: on an empty top the reachable spot nearest its centre, else the
+        one snug beside what is already there (so later objects still find room).
 
         ``occupied``: (centre xy, half sizes xy) of what already rests on the target.
         """
@@ -284,28 +296,35 @@ class Planner:
         hx, hy = target.half[0] - margin, target.half[1] - margin
         if hx < 0 or hy < 0:
             hx, hy = max(hx, 0.0), max(hy, 0.0)  # smaller than the object: only the centre
-        us = np.arange(-hx, hx + 1e-9, 0.05) if hx > 0 else np.zeros(1)
-        vs = np.arange(-hy, hy + 1e-9, 0.05) if hy > 0 else np.zeros(1)
+        def axis(h: float) -> np.ndarray:  # 2.5 cm steps out from the middle, both ways
+            k = np.arange(0.0, h + 1e-9, 0.025)
+            return np.concatenate([-k[:0:-1], k])
+
+        us, vs = axis(hx), axis(hy)
         uu, vv = np.meshgrid(us, vs)
         c, s = math.cos(target.yaw), math.sin(target.yaw)
         local = np.stack([uu.ravel(), vv.ravel()], -1)
         spots = target.center[:2] + local @ np.array([[c, s], [-s, c]])
         free = np.ones(len(spots), bool)
-        half = np.asarray(size, float) / 2 + 0.02
+        half = np.asarray(size, float) / 2 + 0.01
         for oc, oh in occupied:
             free &= ~((np.abs(spots[:, 0] - oc[0]) < half[0] + oh[0])
                       & (np.abs(spots[:, 1] - oc[1]) < half[1] + oh[1]))
         if not free.any():
             return None
         spots = spots[free]
-        spots = spots[np.argsort(np.linalg.norm(spots - target.center[:2], axis=1), kind="stable")]
+        # an empty top: nearest its centre; else snug beside what is there, leaving room
+        ref = np.array([oc for oc, _ in occupied]) if occupied else target.center[None, :2]
+        near = np.linalg.norm(spots[:, None, :] - ref[None, :, :], axis=2).min(axis=1)
+        spots = spots[np.argsort(near, kind="stable")]
         grip_z = target.put_z + RELEASE_GAP + grip_offset
         clear = approach_height(self.env, target, grip_z)
         if clear is None:
             return None
         ceiling = target.ceiling - 0.01
         for p in spots[:60]:
-            r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling)
+            r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling, wrists=(wrist,),
+                           load=(float(np.hypot(*size)) / 2, grip_offset))
             if r is not None:
                 return p, r
         return None
@@ -397,7 +416,8 @@ class Controller:
 
     def servo(self, targets: dict[str, float], tol: float = 0.01, timeout: float = 2.0) -> bool:
         """Move joints to ``targets`` at their speed limits, then wait until within ``tol``."""
-        speed = {"lift": LIFT_SPEED, "arm_ext": ARM_SPEED, "finger_l": FINGER_SPEED,
+        speed = {"lift": LIFT_SPEED, "arm_ext": ARM_SPEED, "wrist": TURN_SPEED,
+                 "finger_l": FINGER_SPEED,
                  "finger_r": FINGER_SPEED, "base_yaw": TURN_SPEED}
         start = {n: float(self.d.ctrl[self.act[n]]) for n in targets}
         dur = max(abs(v - start[n]) / speed.get(n, DRIVE_SPEED) for n, v in targets.items())
@@ -472,6 +492,14 @@ class Controller:
                 owner = name[4:] if name.startswith("obj:") else name
             out.append((owner, float(c.pos[2])))
         return out
+
+    def sink(self, oid: str) -> float:
+        """How deep ``oid`` has sunk into what it touches (MuJoCo's soft contacts allow a
+        fraction of a millimetre); measured boxes are raised by this so that "resting on"
+        reads as touching, not interpenetrating, to the relation rules."""
+        g = self.geom[oid]
+        d = [c.dist for c in self.d.contact[: self.d.ncon] if g in (c.geom1, c.geom2)]
+        return float(max(0.0, -min(d))) if d else 0.0
 
     def resting_on(self, oid: str) -> tuple[str | None, float]:
         """What ``oid`` rests on: the thing it touches lowest (its support), and at what height.
@@ -559,23 +587,39 @@ def execute_plan(
         pos = ctl.obj_pos(mv.object)
         gz = pos[2] - half[2] + grip_offset(half)
         below = world.static.get(ctl.resting_on(mv.object)[0] or "")
-        pick = planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH, front=below,
-                             ceiling=below.ceiling - 0.01 if below else math.inf)
-        if pick is None:
+        yaw_o = ctl.obj_yaw(mv.object)
+        graspable = tuple(a for a in WRIST_ANGLES if 2 * _width(half, yaw_o, a, 0.0)
+                          <= 2 * env.finger_open - 0.01)
+        if not graspable:
             outcomes[k].status, outcomes[k].reason = "failed", (
-                "unreachable: no free base pose from which the arm reaches the object")
+                "too wide to grasp: wider than the open fingers whichever way the wrist turns")
             continue
         tgt = world.static[mv.to]
         if tgt.put_z + RELEASE_GAP + grip_offset(half) + APPROACH > env.grip_z_max:
             outcomes[k].status, outcomes[k].reason = "failed", (
                 f"unreachable: the target's top ({tgt.put_z:.2f} m) is above the lift's reach")
             continue
-        occ = [(c, h) for o, c, h in occupants.get(mv.to, []) if o not in leaving]
-        occ += [(c, h) for o, c, h in occupants.get(mv.to, []) if o in leaving]
-        found = planner.spot(tgt, 2 * half[:2], occ, grip_offset(half))
-        if found is None:  # maybe room once the objects leaving this target have gone
-            occ_stay = [(c, h) for o, c, h in occupants.get(mv.to, []) if o not in leaving]
-            found = planner.spot(tgt, 2 * half[:2], occ_stay, grip_offset(half))
+        here = occupants.get(mv.to, [])
+        occ_all = [(c, h) for _, c, h in here]
+        occ_stay = [(c, h) for o, c, h in here if o not in leaving]
+        pick = found = None
+        for wrist in graspable:  # the wrist is fixed from grasp to release: both must work
+            pick_w = planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH,
+                                   front=below, ceiling=below.ceiling - 0.01 if below else math.inf,
+                                   wrists=(wrist,),
+                                   load=(float(np.hypot(*half[:2])), grip_offset(half)))
+            if pick_w is None:
+                continue
+            pick = pick_w
+            # room beside what is there now, else once the objects leaving it have gone
+            found = (planner.spot(tgt, 2 * half[:2], occ_all, grip_offset(half), wrist)
+                     or planner.spot(tgt, 2 * half[:2], occ_stay, grip_offset(half), wrist))
+            if found is not None:
+                break
+        if pick is None:
+            outcomes[k].status, outcomes[k].reason = "failed", (
+                "unreachable: no free base pose from which the arm reaches the object")
+            continue
         if found is None:
             outcomes[k].status, outcomes[k].reason = "failed", (
                 "no free space on the target within the arm's reach")
@@ -668,6 +712,7 @@ def execute_plan(
         routes=routes,
         start=[float(x) for x in world.start_xy],
         video=video_path,
+        world_xml=world.xml,
     )
 
 
@@ -685,7 +730,8 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     off = grip_offset(half)
     grip_z = pos[2] - half[2] + off
     clear = pick.clear_z
-    ok = _reach_to(ctl, env, pos[:2], clear, open_to=float(max(half[0], half[1]) + 0.04))
+    ok = _reach_to(ctl, env, pos[:2], clear, open_to=float(max(half[0], half[1]) + 0.04),
+                   wrist=pick.wrist)
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
     err = float(np.linalg.norm(ctl.d.site_xpos[ctl.grip] - np.array([pos[0], pos[1], grip_z])))
     if not ok or err > GRASP_TOL:
@@ -693,8 +739,7 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
             f"grasp failed: the gripper stopped {err * 100:.0f} cm from the object")
         _stow(ctl, env, clear)
         return
-    yaw_rel = ctl.obj_yaw(oid) - ctl.q("base_yaw")  # fingers close along the arm
-    width = abs(math.cos(yaw_rel)) * half[0] + abs(math.sin(yaw_rel)) * half[1]
+    width = _width(half, ctl.obj_yaw(oid), pick.wrist, ctl.q("base_yaw"))
     close = float(np.clip(env.finger_open - width - 0.004, *env.finger_range))
     ctl.servo({"finger_l": close, "finger_r": close}, tol=0.01, timeout=0.5)
     ctl.grasp(oid)
@@ -711,7 +756,7 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     tgt = world.static[to]
     grip_z = tgt.put_z + RELEASE_GAP + off
     clear = reach.clear_z
-    arrived = _reach_to(ctl, env, spot, clear, open_to=None)
+    arrived = _reach_to(ctl, env, spot, clear, open_to=None, wrist=pick.wrist)
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
     wide = float(env.finger_range[0])
     ctl.release(oid)
@@ -735,15 +780,21 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     ctl.say(f"{oid} -> {to}: {out.status}" + (f" ({out.reason})" if out.reason else ""))
 
 
+def _width(half: np.ndarray, obj_yaw: float, wrist: float, base_yaw: float) -> float:
+    """Half the object's width along the line the fingers close on."""
+    r = obj_yaw - (base_yaw + wrist)
+    return float(abs(math.cos(r)) * half[0] + abs(math.sin(r)) * half[1])
+
+
 def _lift_for(ctl: Controller, env: Envelope, grip_z: float) -> float:
     """Lift joint value that puts the grip site at height ``grip_z``."""
     return float(np.clip(ctl.q("lift") + grip_z - ctl.d.site_xpos[ctl.grip][2], *env.lift_range))
 
 
 def _reach_to(ctl: Controller, env: Envelope, point: np.ndarray, clear_z: float,
-              open_to: float | None) -> bool:
-    """Raise to ``clear_z``, face ``point`` and extend the arm over it (fingers opened)."""
-    ctl.servo({"lift": _lift_for(ctl, env, clear_z)}, timeout=1.5)
+              open_to: float | None, wrist: float) -> bool:
+    """Raise to ``clear_z``, face ``point``, turn the wrist and extend the arm over it."""
+    ctl.servo({"lift": _lift_for(ctl, env, clear_z), "wrist": wrist}, timeout=1.5)
     base = ctl.base_xy()
     yaw_now = ctl.q("base_yaw")
     want = math.atan2(point[1] - base[1], point[0] - base[0])
@@ -772,7 +823,8 @@ def measured_scene(g: SceneGraph, ctl: Controller, world: World,
                    outcomes: dict[str, MoveOutcome]) -> SceneGraph:
     """The plan's scene with every carriable where the simulator left it.
 
-    Boxes of carriables take the measured centre and yaw; a moved object that was placed takes
+    Boxes of carriables take the measured centre (raised by the contact's sink depth) and
+    yaw; a moved object that was placed takes
     the target's room. Geometric relations touching a carriable are recomputed with
     :func:`tidyscene.scene.relations.infer_relations` (same near threshold as the source);
     relations among furniture, which did not move, and semantic edges are kept as they were.
@@ -786,6 +838,7 @@ def measured_scene(g: SceneGraph, ctl: Controller, world: World,
         o = index[oid]
         carriable.add(oid)
         p = ctl.obj_pos(oid)
+        p[2] += ctl.sink(oid) + 1e-6
         o.box = Box(center=(float(p[0]), float(p[1]), float(p[2])), extent=o.box.extent,
                     yaw=ctl.obj_yaw(oid), source="measured: tidyscene execute (MuJoCo)")
         oc = outcomes.get(oid)

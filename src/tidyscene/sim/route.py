@@ -4,17 +4,18 @@ Each move is one stop made of two base poses, pick then place; the drive between
 same whatever the order, so only the legs *between* moves (the place pose of one to the pick
 pose of the next, and the start to the first pick) depend on the order. That is an asymmetric
 open TSP starting at the robot's start, solved with OR-Tools' routing solver: cheapest-arc
-first solution, then guided local search within a small time budget -- exact for the handful
-of moves a plan has, and well-kept code rather than ours. The caller keeps the plan's order if
-the solver's is not shorter, so the result is never worse than the baseline.
+first solution, then guided local search within a small time budget (optimal on the
+brute-force checks in the tests). The caller keeps the plan's order if the solver's is not
+shorter, so the result is never worse than the baseline.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-#: Seconds the local search may spend improving the first solution.
-TIME_LIMIT_S = 1
+#: Milliseconds the local search may spend improving the first solution: a base plus a little
+#: per move (plans have a handful to a few dozen moves).
+TIME_BASE_MS, TIME_PER_MOVE_MS = 200, 40
 
 
 def solve_order(start_cost: np.ndarray, cost: np.ndarray) -> list[int]:
@@ -44,7 +45,7 @@ def solve_order(start_cost: np.ndarray, cost: np.ndarray) -> list[int]:
     params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
     params.local_search_metaheuristic = (
         routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH)
-    params.time_limit.seconds = TIME_LIMIT_S
+    params.time_limit.FromMilliseconds(TIME_BASE_MS + TIME_PER_MOVE_MS * n)
     sol = routing.SolveWithParameters(params)
     if sol is None:
         return list(range(n))

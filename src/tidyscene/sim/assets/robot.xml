@@ -54,17 +54,20 @@
             <geom name="wrist" class="accent" type="cylinder" size="0.03 0.045" pos="0 0 -0.045"
                   mass="0.3"/>
             <body name="palm" pos="0 0 -0.1" gravcomp="1">
-              <geom name="palm" class="shell" type="box" size="0.21 0.03 0.012" mass="0.3"/>
+              <!-- wrist: 0 = fingers close along the arm (a narrow hand that slips between
+                   furniture), pi/2 = across it (a short hand for shallow cabinets) -->
+              <joint name="wrist" type="hinge" axis="0 0 1" range="-0.1 1.671" damping="1"/>
+              <geom name="palm" class="shell" type="box" size="0.17 0.03 0.012" mass="0.3"/>
               <site name="grip" pos="0 0 -0.11" size="0.012" rgba="1 0.3 0.2 0.6"/>
               <!-- the fingers close along the arm, so the hand is only 6 cm wide sideways and
                    slips between neighbouring furniture -->
-              <body name="finger_l" pos="0.2 0 0" gravcomp="1">
-                <joint name="finger_l" type="slide" axis="-1 0 0" range="0 0.19" damping="2"/>
+              <body name="finger_l" pos="0.16 0 0" gravcomp="1">
+                <joint name="finger_l" type="slide" axis="-1 0 0" range="0 0.15" damping="2"/>
                 <geom name="finger_l" class="finger" type="box" size="0.008 0.02 0.06"
                       pos="0 0 -0.07" mass="0.05"/>
               </body>
-              <body name="finger_r" pos="-0.2 0 0" gravcomp="1">
-                <joint name="finger_r" type="slide" axis="1 0 0" range="0 0.19" damping="2"/>
+              <body name="finger_r" pos="-0.16 0 0" gravcomp="1">
+                <joint name="finger_r" type="slide" axis="1 0 0" range="0 0.15" damping="2"/>
                 <geom name="finger_r" class="finger" type="box" size="0.008 0.02 0.06"
                       pos="0 0 -0.07" mass="0.05"/>
               </body>
@@ -82,7 +85,8 @@
     <position name="base_yaw" joint="base_yaw" kp="3000" kv="300" ctrlrange="-1000 1000"/>
     <position name="lift" joint="lift" kp="6000" kv="400" ctrlrange="0 2.0"/>
     <position name="arm_ext" joint="arm_ext" kp="3000" kv="150" ctrlrange="0 0.95"/>
-    <position name="finger_l" joint="finger_l" kp="300" kv="10" ctrlrange="0 0.19"/>
-    <position name="finger_r" joint="finger_r" kp="300" kv="10" ctrlrange="0 0.19"/>
+    <position name="wrist" joint="wrist" kp="200" kv="20" ctrlrange="-0.1 1.671"/>
+    <position name="finger_l" joint="finger_l" kp="300" kv="10" ctrlrange="0 0.15"/>
+    <position name="finger_r" joint="finger_r" kp="300" kv="10" ctrlrange="0 0.15"/>
   </actuator>
 </mujoco>

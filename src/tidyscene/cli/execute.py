@@ -1,0 +1,60 @@
+"""``tidyscene execute PLAN``: a simulated robot carries out the plan (``tidyscene.sim``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+
+#: Files written into RUN_DIR.
+RESULT, SCENE, VIDEO, WORLD = "result.json", "tidied.json", "run.mp4", "world.xml"
+
+
+def execute(
+    plan: Path = typer.Argument(..., help="A plan JSON file (from `tidyscene tidy`)."),
+    output: Path = typer.Option(
+        None, "-o", "--output", help="RUN_DIR: result.json, tidied.json (the scene as the "
+        "simulator left it), world.xml (the MJCF) and with --video run.mp4."),
+    video: bool = typer.Option(False, "--video", help="Record run.mp4: top-down and follow views."),
+    keep_order: bool = typer.Option(
+        False, "--keep-order", help="Do the moves in the plan's order (no route optimisation)."),
+    json_out: bool = JsonOpt,
+) -> None:
+    """Carry out every move in MuJoCo with our mobile manipulator and verify where things end.
+
+    Moves are reordered to minimise driving (OR-Tools), compared with the plan's own order.
+    A move that cannot be done is reported with its reason, not raised.
+    """
+    from tidyscene.aeg.results import load_plan
+    from tidyscene.errors import InputError
+
+    if video and output is None:
+        raise InputError("--video needs -o RUN_DIR to write the video into", path="--video")
+    p = load_plan(plan)
+    from tidyscene.scene.io import dump_json, save_scene
+    from tidyscene.sim.execute import execute_plan
+
+    run = execute_plan(p, video=(output / VIDEO) if video and output else None,
+                       optimise=not keep_order, file=str(plan))
+    if output is not None:
+        output.mkdir(parents=True, exist_ok=True)
+        dump_json(run.as_dict(), output / RESULT)
+        save_scene(run.scene, output / SCENE)
+        (output / WORLD).write_text(run.world_xml, encoding="utf-8")
+    if json_out:
+        print_json(run.summary())
+        return
+    for o in run.outcomes:
+        mark = "[green]done[/]" if o.status == "done" else f"[red]failed[/]: {o.reason}"
+        console.print(f"{o.object} -> {o.target}: {mark}")
+    s = run.summary()
+    err_console.print(
+        f"{s['succeeded']}/{s['moves']} moves done; route {s['travel_m']:.1f} m "
+        f"(plan's order {s['baseline_travel_m']:.1f} m); {s['sim_seconds']:.0f} s simulated "
+        f"in {s['wall_seconds']:.1f} s" + (f"; wrote {output}" if output else ""))
+
+
+def register(app: typer.Typer) -> None:
+    app.command("execute")(execute)
