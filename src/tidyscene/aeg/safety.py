@@ -1,0 +1,124 @@
+"""Safe moves: which places a flagged object may be moved to, and who decides among them.
+
+A person trusts a plan that never makes things worse. The rules, all in the judge's own terms
+(the placement scores the plan already computed):
+
+* **clearly better**: a target must score at least ``margin`` points above the object's current
+  place (its placement score there; the floor of its room when it rests on nothing);
+* **not flagged there**: a target must score above the detection threshold -- otherwise the same
+  run would flag the object again on its new place;
+* **disposal only for rubbish**: trash cans, recycling bins and the like are targets only for an
+  object the judge rates as rubbish (the activity question "rubbish to throw away", above
+  ``rubbish`` on the 0-100 scale);
+* **the judge's lead stands**: the writer model chooses only among the candidates within
+  ``decision_margin`` points of the best; when no other candidate is that close, the judge's best
+  is the decision and no model is asked.
+
+An object with no eligible place is *unsure, left in place*, with the reason. The margins are
+chosen by cross-validation on the Housekeep train houses (``benchmarks/bench_trust.py --cv``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from tidyscene.aeg.judging import Judge, JudgeRequest
+
+#: the activity whose relevance says how much an object is rubbish
+RUBBISH = "rubbish to throw away"
+#: receptacle-category words that mark a disposal receptacle
+DISPOSAL_WORDS = ("trash", "garbage", "recycl", "waste", "rubbish", "litter", "dustbin",
+                  "compost")
+
+
+def is_disposal(category: str) -> bool:
+    c = category.lower()
+    return any(w in c for w in DISPOSAL_WORDS)
+
+
+@dataclass(frozen=True)
+class Rules:
+    margin: float = 10.0
+    threshold: float = 50.0
+    decision_margin: float | None = 10.0
+    rubbish: float = 50.0
+
+
+@dataclass
+class Eligible:
+    """The places a move may go to (best first), or why there are none."""
+
+    places: list[str]
+    reason: str | None = None
+
+
+def _name(c: str) -> str:
+    return c.replace("_", " ")
+
+
+def eligible_places(
+    order: Sequence[str],
+    scores: dict[str, float],
+    here: float,
+    category: dict[str, str],
+    is_rubbish: Callable[[], bool],
+    rules: Rules,
+    *,
+    here_name: str = "its current place",
+) -> Eligible:
+    """Filter ``order`` (receptacle ids, best first; only the scored ones count) by the rules.
+
+    ``is_rubbish`` is called at most once, and only when a disposal receptacle would otherwise
+    be eligible (it may cost a judge call)."""
+    scored = [r for r in order if r in scores]
+    if not scored:
+        return Eligible([], "no other place was scored")
+    best = scored[0]
+    better = [r for r in scored if scores[r] >= here + rules.margin]
+    if not better:
+        return Eligible([], (
+            f"no place is clearly better than {here_name} (score {here:.0f}): the best, the "
+            f"{_name(category[best])}, scores {scores[best]:.0f} (a move needs "
+            f"{rules.margin:g} points more)"))
+    unflagged = [r for r in better if scores[r] > rules.threshold]
+    if not unflagged:
+        return Eligible([], (
+            f"every clearly better place would still be flagged: the best, the "
+            f"{_name(category[best])}, scores {scores[best]:.0f} (<= {rules.threshold:g})"))
+    out: list[str] = []
+    rubbish: bool | None = None
+    for r in unflagged:
+        if is_disposal(category[r]):
+            if rubbish is None:
+                rubbish = is_rubbish()
+            if not rubbish:
+                continue
+        out.append(r)
+    if not out:
+        return Eligible([], (
+            "only disposal receptacles score clearly higher, and the judge does not rate it "
+            "as rubbish"))
+    return Eligible(out)
+
+
+def decision_set(places: Sequence[str], scores: dict[str, float], top_k: int,
+                 decision_margin: float | None) -> list[str]:
+    """The candidates the writer may choose among: the top-k eligible places, cut to those
+    within ``decision_margin`` of the best (``None``: all top-k, the paper's decision)."""
+    cands = list(places[:top_k])
+    if decision_margin is None or not cands:
+        return cands
+    top = scores[cands[0]]
+    return [c for c in cands if top - scores[c] <= decision_margin]
+
+
+def rubbish_score(judge: Judge, subject_category: str, room_category: str, task: str) -> float:
+    """How much the judge rates an object as rubbish (0-100, activity wording, category
+    only: the neighbourhood text would colour the answer)."""
+    req = JudgeRequest(
+        wording="activity", subject_id=RUBBISH, subject_category=RUBBISH, subject_text=RUBBISH,
+        place_id=subject_category, place_category=subject_category,
+        room_category=room_category, place_text="", task=task,
+    )
+    return float(judge.rate([req])[0].score)
