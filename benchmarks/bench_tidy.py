@@ -1,10 +1,11 @@
 """Wall time of a whole fast ``tidy`` of the demo scene (a real Housekeep house), cold cache.
 
 Each repeat resolves the profile with a fresh reply-cache file (so nothing is served from a
-previous run) and runs :func:`tidyscene.aeg.pipeline.tidy` with ``Settings(fast=True)``: the
-same code path as ``tidyscene tidy SCENE --fast``. Model load is timed separately (once per
-process; the CLI pays it on every invocation). ``--profile`` prints a pyinstrument profile of
-the last repeat, to see what bounds the rest (prompt reading, generation, Python overhead).
+previous run) and runs :func:`tidyscene.aeg.pipeline.tidy` with the fast preset
+(``configure("fast")``): the same code path as ``tidyscene tidy SCENE --fast``. Model load is
+timed separately (once per process; the CLI pays it on every invocation). ``--profile`` prints
+a pyinstrument profile of the last repeat, to see what bounds the rest (prompt reading,
+generation, Python overhead).
 
     .venv/bin/python benchmarks/bench_tidy.py [--llm embedded] [--repeats 3] [--profile] [--json]
 """
@@ -18,8 +19,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from tidyscene.aeg.pipeline import Settings, tidy
+from tidyscene.aeg.pipeline import tidy
 from tidyscene.aeg.profiles import resolve_profile
+from tidyscene.aeg.settings import configure
 from tidyscene.llm.base import Usage
 from tidyscene.scene.io import load_scene
 
@@ -29,12 +31,13 @@ DEMO = Path(__file__).resolve().parents[1] / "examples" / "merom_1_ep0.json"
 def once(scene, llm: str, mode: str, cache: Path, profiler=None) -> dict:
     usage = Usage()
     t0 = time.perf_counter()
-    prof = resolve_profile(llm, mode=mode, cache=cache, usage=usage, progress=False)
+    choice, settings = configure("fast", mode=mode)
+    prof = resolve_profile(llm, choice=choice, cache=cache, usage=usage, progress=False)
     load = time.perf_counter() - t0
     if profiler is not None:
         profiler.start()
     t1 = time.perf_counter()
-    p = tidy(scene, prof.lm, prof.judge, Settings(llm=llm, fast=True), usage=usage, progress=False)
+    p = tidy(scene, prof, settings, usage=usage, progress=False)
     wall = time.perf_counter() - t1
     if profiler is not None:
         profiler.stop()
@@ -61,7 +64,7 @@ def main() -> None:
     ap.add_argument(
         "--mode",
         default="auto",
-        help="auto (embedded = prior judge + SmolLM2 writer) | likelihood | generate (LM judge)",
+        help="auto (embedded = prior judge + SmolLM2 writer) | likelihood (the LM judges)",
     )
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--scene", type=Path, default=DEMO)

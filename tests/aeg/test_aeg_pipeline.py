@@ -8,11 +8,12 @@ from aeg_fakes import FakeLM
 from tidyscene.aeg.apply import apply_plan
 from tidyscene.aeg.detect import detect
 from tidyscene.aeg.enhance import enhance
-from tidyscene.aeg.pipeline import Settings, tidy
+from tidyscene.aeg.pipeline import tidy
 from tidyscene.aeg.plan import plan
 from tidyscene.aeg.profiles import NoTextModel
 from tidyscene.aeg.results import load_plan, save_plan
 from tidyscene.aeg.scoring import LMJudge, RandomJudge
+from tidyscene.aeg.settings import Settings
 from tidyscene.scene.io import load_scene, save_scene
 
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
@@ -154,13 +155,7 @@ def test_retrieval_ablations_keep_the_invariants(aeg, retrieval):
 
 def test_tidy_apply_roundtrip(scene, tmp_path):
     lm = FakeLM()
-    p = tidy(
-        scene,
-        lm,
-        LMJudge(lm, "generate", progress=False),
-        Settings(threshold=60, mode="generate"),
-        progress=False,
-    )
+    p = tidy(scene, (lm, LMJudge(lm, "generate", progress=False)), Settings(threshold=60))
     s = p.summary()
     assert set(s) == {"misplaced", "moves", "usage"}
     assert {m["object"] for m in s["misplaced"]} == {mv["object"] for mv in s["moves"]}
@@ -191,7 +186,7 @@ def test_a_decision_that_stays_unreadable_takes_the_top_scored_and_says_so(aeg, 
     assert moves and lm.calls.count("decide:retry") == len(moves)
     for mv in moves:
         assert mv.to == mv.candidates[0].receptacle and mv.analysis == UNREADABLE_DECISION
-    p = tidy(aeg, lm, RandomJudge(6), Settings(threshold=70), progress=False)
+    p = tidy(aeg, (lm, RandomJudge(6)), Settings(threshold=70), progress=False)
     assert p.usage["unreadable_decisions"] == len(p.moves)
 
 

@@ -50,11 +50,14 @@ def test_prompt_puts_the_shared_prefix_before_the_place():
 @pytest.mark.parametrize("prompting", PROMPTINGS)
 def test_prompting_ablations_change_the_prompt_as_documented(prompting):
     lm = FakeLM()
-    pid, msgs = LMJudge(lm, prompting=prompting, progress=False).messages(req())
+    mode = "likelihood" if prompting == "compact" else "generate"
+    pid, msgs = LMJudge(lm, mode, prompting, progress=False).messages(req())
     text = msgs[-1].content
     assert ("must move" in text) == (prompting != "uncalibrated")
     assert ("Example:" in text) == prompting.endswith("example")
     assert prompting in pid
+    if prompting == "compact":  # categories and rooms only: no ids, no descriptions
+        assert "shelf_1" not in text and "A plate." not in text and "Answer with one digit" in text
 
 
 def test_generate_judge_parses_score_and_analysis_and_reasks_garbage():

@@ -1,6 +1,6 @@
-"""The fast mode (tidyscene.aeg.fast) on the bundled real Housekeep scene with deterministic
-fake models: the plan invariants of the normal mode, lazy enhancement, hierarchical retrieval,
-and prompts that memoise across scenes."""
+"""The fast preset on the bundled real Housekeep scene with deterministic fake models: the plan
+invariants of the full preset, lazy enhancement, hierarchical retrieval, compact prompts that
+memoise across scenes, and options the preset refuses."""
 
 import json
 import math
@@ -13,19 +13,20 @@ from pathlib import Path
 import pytest
 from aeg_fakes import FakeLM
 
-from tidyscene.aeg.fast import (
-    CompactJudge,
-    FastOptions,
-    fast_enhance,
-    fast_judge,
-    lazy_enhance,
-    retrieve,
-)
-from tidyscene.aeg.pipeline import Settings, tidy
+from tidyscene.aeg.enhance import analyse_lazily, enhance
+from tidyscene.aeg.pipeline import tidy
+from tidyscene.aeg.plan import retrieve
+from tidyscene.aeg.profiles import NoTextModel
 from tidyscene.aeg.requests import Context
-from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
+from tidyscene.aeg.scoring import LMJudge, RandomJudge
+from tidyscene.aeg.settings import Settings, configure
+from tidyscene.errors import InputError
 from tidyscene.llm.base import Message
 from tidyscene.scene.io import load_scene
+
+
+def compact(lm) -> LMJudge:
+    return LMJudge(lm, "likelihood", "compact", progress=False)
 
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
 
@@ -38,7 +39,9 @@ def scene():
 @pytest.fixture(scope="module")
 def fast_plan(scene):
     lm = FakeLM()
-    p = tidy(scene, lm, LMJudge(lm, "generate"), Settings(fast=True), progress=False)
+    choice, settings = configure("fast")
+    assert (choice.auto_mode, choice.prompting) == ("likelihood", "compact")
+    p = tidy(scene, (lm, compact(lm)), settings, progress=False)
     return p, lm
 
 
@@ -54,8 +57,11 @@ def test_fast_plan_obeys_the_plan_invariants(scene, fast_plan):
         assert m.to in {c.receptacle for c in m.candidates}
         assert 1 <= len(m.ranking) <= 8 and m.ranking[0] == m.to
         assert len(set(m.ranking)) == len(m.ranking) and set(m.ranking) <= receptacles
-    assert p.settings["fast"]["hierarchical"] is False  # flat by default (measured)
-    assert p.settings["judge"] == "fake/fast-likelihood"
+    assert p.settings["retrieval"] == "score"  # flat by default (measured)
+    assert p.settings["context"] == "lazy" and p.settings["decide_tokens"] == 32
+    assert p.settings["judge"] == "fake/likelihood.compact"
+    assert (p.settings["mode"], p.settings["prompting"]) == ("likelihood", "compact")
+    assert "seed" not in p.settings and "rooms" not in p.settings  # only what ran
 
 
 def test_fast_mode_generates_no_scores(fast_plan):
@@ -86,24 +92,56 @@ def test_lazy_enhancement_skips_nodes_already_analysed(scene):
     g = scene.model_copy(deep=True)
     lm = FakeLM()
     ids = [g.carriables[0].id, g.receptacles[0].id]
-    assert lazy_enhance(g, lm, ids, progress=False) == ids
+    assert analyse_lazily(g, lm, ids, progress=False) == ids
     n = len(lm.calls)
-    assert lazy_enhance(g, lm, ids + [g.receptacles[1].id], progress=False) == [g.receptacles[1].id]
+    more = analyse_lazily(g, lm, ids + [g.receptacles[1].id], progress=False)
+    assert more == [g.receptacles[1].id]
     assert len(lm.calls) == n + 1
 
 
-def test_fast_enhance_covers_carriables_and_receptacles_only(scene):
-    g = fast_enhance(scene, FakeLM(), progress=False)
-    for o in g.objects:
-        assert (o.affordance is not None) == (o.type in ("carriable", "receptacle"))
-    assert not g.areas or all(a.name is None for a in g.areas)
+def test_the_lazy_context_analyses_nothing_up_front(scene):
+    lm = FakeLM()
+    g = enhance(scene, lm, context="lazy", progress=False)
+    assert lm.calls == [] and all(o.affordance is None for o in g.objects)
+    assert g.meta["aeg"]["context"] == "lazy"
     assert not any(r.kind == "semantic" for r in g.relations)
 
 
-def test_fast_judge_keeps_judges_that_are_not_language_models():
-    e, r = EmbeddingJudge(), RandomJudge(3)
-    assert fast_judge(e) is e and fast_judge(r) is r
-    assert isinstance(fast_judge(LMJudge(FakeLM(), "likelihood")), CompactJudge)
+def test_the_fast_preset_keeps_judges_that_are_not_language_models(scene):
+    _, settings = configure("fast")
+    p = tidy(scene, (NoTextModel("random"), RandomJudge(3)), settings, progress=False)
+    assert p.settings["judge"] == "random:3" and "mode" not in p.settings
+    assert all(o.affordance is None or o.affordance.text() for o in p.aeg.objects)
+
+
+@pytest.mark.parametrize(
+    "given, word",
+    [
+        ({"context": "full"}, "context"),
+        ({"mode": "generate"}, "mode"),
+        ({"prompting": "calibrated"}, "prompting"),
+    ],
+)
+def test_the_fast_preset_refuses_options_it_decides(given, word):
+    with pytest.raises(InputError, match=word):
+        configure("fast", **given)
+
+
+def test_settings_refuse_options_nothing_reads():
+    with pytest.raises(InputError, match="seed"):
+        Settings(seed=3).check()  # only random retrieval reads the seed
+    with pytest.raises(InputError, match="rooms"):
+        Settings(rooms=3).check()
+    Settings(retrieval="random", seed=3).check()
+    with pytest.raises(InputError, match="compact"):
+        configure("full", prompting="compact")  # the compact prompt is read by likelihood
+    configure("full", mode="likelihood", prompting="compact")
+
+
+def test_hierarchical_retrieval_needs_a_judge_that_rates_rooms(scene):
+    s = Settings(retrieval="hierarchical")
+    with pytest.raises(InputError, match="hierarchical"):
+        tidy(scene, (NoTextModel("random"), RandomJudge(1)), s, progress=False)
 
 
 # ---------------------------------------------------------------------------- retrieval
@@ -115,7 +153,7 @@ class RoomLM:
     room_digit: dict[str, int]
     backend: str = "room"
     model: str = "room-1"
-    can_generate: bool = False
+    can_generate: bool = True  # a judge model; retrieval never asks it to write
     supports_images: bool = False
     supports_scoring: bool = True
     places: list[str] = field(default_factory=list)
@@ -152,8 +190,7 @@ def test_hierarchical_retrieval_scores_only_the_receptacles_of_the_best_rooms(sc
     ctx = Context(scene)
     subject = scene.carriables[0]
     places = [r for r in scene.receptacles if r.id != scene.support_of(subject.id)]
-    opts = FastOptions(hierarchical=True, rooms=2, min_scored=1)
-    got = retrieve(ctx, CompactJudge(lm, progress=False), subject, places, opts)
+    got = retrieve(ctx, compact(lm), subject, places, hierarchical=True, rooms=2, min_scored=1)
     kept = {r.id for c in (best, second) for r in by[c] if r in places}
     assert set(got.scores) == kept  # only the two best rooms' receptacles were scored
     assert sorted(got.order) == sorted(p.id for p in places)  # every place still ranked
@@ -173,30 +210,23 @@ def test_hierarchical_retrieval_adds_rooms_until_enough_receptacles_are_scored(s
     digits = {c: 1 for c in by} | {smallest: 9}
     lm = RoomLM(digits)
     subject = scene.carriables[0]
-    opts = FastOptions(hierarchical=True, rooms=1, min_scored=8)
     got = retrieve(
-        Context(scene), CompactJudge(lm, progress=False), subject, scene.receptacles, opts
+        Context(scene), compact(lm), subject, scene.receptacles, hierarchical=True, rooms=1
     )
     assert len(got.scores) >= 8
     assert {r.id for r in by[smallest]} <= set(got.scores)
-    flat = retrieve(
-        Context(scene),
-        CompactJudge(lm, progress=False),
-        subject,
-        scene.receptacles,
-        FastOptions(hierarchical=False),
-    )
+    flat = retrieve(Context(scene), compact(lm), subject, scene.receptacles)
     assert set(flat.scores) == {r.id for r in scene.receptacles}
 
 
 def test_compact_prompts_hold_no_scene_ids_so_the_cache_memoises_across_scenes(scene):
     lm = FakeLM()
-    judge = CompactJudge(lm, progress=False)
+    judge = compact(lm)
     ctx = Context(scene)
     subject = scene.carriables[0]
     reqs = [ctx.request("place", subject, r) for r in scene.receptacles]
     for r in reqs:
-        text = " ".join(m.content for m in judge.messages(r))
+        text = " ".join(m.content for m in judge.messages(r)[1])
         assert r.place_id not in text and r.subject_id not in text
     judge.rate(reqs)
     distinct = {(r.place_category, r.room_category) for r in reqs}

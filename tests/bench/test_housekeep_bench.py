@@ -41,7 +41,7 @@ class OracleJudge:
 class FakeEnv(ModelEnv):
     judge_obj: OracleJudge | None = None
 
-    def profile(self, mode=None, prompting=None):
+    def profile(self, choice=None):
         return Profile(self.spec, NoTextModel("fake"), self.judge_obj)
 
 

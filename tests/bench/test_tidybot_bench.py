@@ -118,37 +118,36 @@ class GivingUpLM(GarbageLM):
         return super().generate(messages, **kw)
 
 
-def _todo():
-    from tidyscene.aeg.results import Misplacement
+def _scenario():
     from tidyscene.paths import TIDYBOT_SCENARIOS
     from tidyscene.scene.importers.tidybot import import_scenario
 
     g, truth = import_scenario(TIDYBOT_SCENARIOS, 0)
-    todo = [
-        Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
-        for t in truth.items
-    ]
-    return g, todo
+    return g, [t.object for t in truth.items]
+
+
+def _ours(g, todo, judge, lm, top_k):
+    """``ours`` as the benchmark runs it: tidy on the benchmark's objects, no detection."""
+    from tidyscene.aeg.pipeline import tidy
+    from tidyscene.aeg.plan import UNREADABLE_DECISION
+    from tidyscene.aeg.settings import Settings
+
+    s = Settings(context="vanilla", top_k=top_k)  # the plan step alone: no model analysis
+    p = tidy(g, (lm, judge), s, objects=todo, detect=False, progress=False)
+    fallbacks = [m.object for m in p.moves if m.analysis == UNREADABLE_DECISION]
+    return p.moves, p.usage.get("failed_objects", []), fallbacks
 
 
 def test_unreadable_decisions_fall_back_and_are_counted():
-    from tidyscene.bench.methods import plan_each
-
-    g, todo = _todo()
-    moves, failed, fallbacks = plan_each(
-        g, todo, FirstLetterJudge(), GarbageLM(), top_k=2, progress=False
-    )
+    g, todo = _scenario()
+    moves, failed, fallbacks = _ours(g, todo, FirstLetterJudge(), GarbageLM(), top_k=2)
     assert failed == [] and len(moves) == len(todo)
-    assert sorted(fallbacks) == sorted(m.object for m in todo)
-    moves, failed, fallbacks = plan_each(
-        g, todo, FirstLetterJudge(), GarbageLM(), top_k=1, progress=False
-    )
+    assert sorted(fallbacks) == sorted(todo)
+    moves, failed, fallbacks = _ours(g, todo, FirstLetterJudge(), GarbageLM(), top_k=1)
     assert failed == fallbacks == [] and len(moves) == len(todo)  # top_k=1: no decision
 
 
 def test_a_method_that_gives_up_costs_one_object_not_the_scene():
-    from tidyscene.bench.methods import plan_each
-
-    g, todo = _todo()
-    moves, failed, _ = plan_each(g, todo, FirstLetterJudge(), GivingUpLM(), top_k=2, progress=False)
+    g, todo = _scenario()
+    moves, failed, _ = _ours(g, todo, FirstLetterJudge(), GivingUpLM(), top_k=2)
     assert failed == ["stuffed_animal"] and len(moves) == len(todo) - 1

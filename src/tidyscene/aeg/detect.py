@@ -7,7 +7,7 @@ the result is in ascending score order because planning handles the worst-placed
 
 from __future__ import annotations
 
-from tidyscene.aeg.judging import Judge
+from tidyscene.aeg.judging import TASK, Judge
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import Misplacement
 from tidyscene.scene.model import SceneGraph
@@ -16,7 +16,7 @@ THRESHOLD = 50.0
 
 
 def detect(
-    aeg: SceneGraph, judge: Judge, threshold: float = THRESHOLD, *, task: str = "tidy the house"
+    aeg: SceneGraph, judge: Judge, threshold: float = THRESHOLD, *, task: str = TASK
 ) -> list[Misplacement]:
     ctx = Context(aeg, task)
     carriables = aeg.carriables

@@ -12,29 +12,48 @@ templated sentences), ``visual`` (key frame only), ``textual`` (sentence only),
 ``visual+textual`` (both, local only) and ``full`` (both + global context + semantic edges +
 update). A backend that cannot generate (``embedding``, ``random``, ``prior``) gets template
 affordances, and ``meta["aeg"]`` says so, so nobody mistakes them for model analysis.
+
+``lazy`` (the fast preset) analyses nothing up front: the planner asks :func:`analyse_lazily`
+for the nodes its decision prompts read -- the carriables being moved and their top-k
+candidates -- with short generation caps and no re-ask (a reply cut at the cap is kept as raw
+words). Areas, semantic edges and the update are skipped: nothing downstream reads them then.
+Both contexts write affordances through one helper, :func:`local_analysis`.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from tidyscene.aeg import replies
 from tidyscene.llm.base import LanguageModel
 from tidyscene.prompts import templates
-from tidyscene.scene.model import Affordance, Area, Provenance, Relation, Room, SceneGraph
+from tidyscene.scene.model import (
+    Affordance,
+    Area,
+    Provenance,
+    Relation,
+    Room,
+    SceneGraph,
+    SceneObject,
+)
+from tidyscene.scene.text import node_sentence
 
-CONTEXTS = ("vanilla", "visual", "textual", "visual+textual", "full")
+CONTEXTS = ("vanilla", "visual", "textual", "visual+textual", "full", "lazy")
 #: The fields each prompt asks for, as the templates number them.
 LOCAL_FIELDS = ("Geometry and position", "Relationship", "Unique usage", "Fine-grained category")
 CARRIABLE_FIELDS = ("Geometry and functionality", "Fine-grained category")
 AREA_FIELDS = ("Name", "Description")
 MAX_RELATED = 5
 IMAGE_NOTE = "The attached image shows it."
+#: generation caps of the local analysis: every node up front, and lazily (carriable, other)
+LOCAL_TOKENS = 160
+LAZY_TOKENS = (48, 64)
 
 
 def _images(lm: LanguageModel, keyframe: str | None, use: bool) -> tuple[str, ...]:
-    if use and keyframe and getattr(lm, "supports_images", False) and Path(keyframe).exists():
+    if use and keyframe and lm.supports_images and Path(keyframe).exists():
         return (keyframe,)
     return ()
 
@@ -59,6 +78,144 @@ def _with_areas(g: SceneGraph) -> SceneGraph:
     return g.model_copy(update={"areas": list(built)})
 
 
+def local_analysis(
+    g: SceneGraph,
+    lm: LanguageModel,
+    objects: Sequence[SceneObject],
+    sentences: dict[str, str],
+    *,
+    images: bool = False,
+    max_tokens: int | tuple[int, int] = LOCAL_TOKENS,
+    reask: bool = True,
+    desc: str = "enhance: local",
+    progress: bool = True,
+) -> int:
+    """The method's local analysis of ``objects``, in place: an affordance and a provenance
+    row each. Returns how many replies stayed unreadable (their raw words are kept whole).
+
+    ``max_tokens`` is one cap for every node (one batch, in order) or (carriable, other) caps
+    (carriables asked first). ``reask=False`` keeps a reply that does not parse -- e.g. one cut
+    at a short cap -- as raw words without asking again.
+    """
+    if isinstance(max_tokens, int):
+        groups = [(list(objects), max_tokens, desc)]
+    else:
+        kinds = (("carriable", max_tokens[0]), ("other", max_tokens[1]))
+        groups = [
+            (
+                [o for o in objects if (o.type == "carriable") == (k == "carriable")],
+                cap,
+                f"{desc}: {k}",
+            )
+            for k, cap in kinds
+        ]
+    unreadable = 0
+    for group, cap, what in groups:
+        if not group:
+            continue
+        prompts = []
+        for o in group:
+            imgs = _images(lm, o.keyframe, images)
+            name = "local_carriable" if o.type == "carriable" else "local_receptacle"
+            pid, msgs = templates.render(
+                name,
+                images=imgs,
+                sentence=sentences[o.id],
+                name=o.name,
+                image_note=IMAGE_NOTE if imgs else "",
+            )
+            prompts.append((o, pid, msgs))
+        answers = replies.ask_many(
+            lm,
+            [m for _, _, m in prompts],
+            None,
+            [pid for _, pid, _ in prompts],
+            max_tokens=cap,
+            desc=what,
+            progress=progress,
+            parsers=[_local_parser(o, reask) for o, _, _ in prompts],
+            fallback=_raw_fields,
+        )
+        for (o, pid, _), (vals, reply) in zip(prompts, answers, strict=True):
+            if vals[0] is _RAW:
+                unreadable += 1
+                o.affordance = Affordance(geometry=vals[1], fine_category=o.name)
+            elif o.type == "carriable":
+                o.affordance = Affordance(geometry=vals[0], fine_category=vals[1])
+            else:
+                o.affordance = Affordance(
+                    geometry=vals[0], relationship=vals[1], usage=vals[2], fine_category=vals[3]
+                )
+            g.provenance.append(
+                Provenance(**replies.provenance_of("enhance.local", o.id, pid, reply))
+            )
+    return unreadable
+
+
+def _local_parser(o: SceneObject, reask: bool):
+    names = CARRIABLE_FIELDS if o.type == "carriable" else LOCAL_FIELDS
+    if reask:
+        return lambda t: replies.fields(t, names)
+
+    def lenient(text: str):
+        try:
+            return replies.fields(text, names)
+        except replies.ParseProblem:
+            return _raw_fields(text)
+
+    return lenient
+
+
+def analyse_lazily(
+    g: SceneGraph,
+    lm: LanguageModel,
+    ids: Sequence[str],
+    *,
+    max_tokens: tuple[int, int] = LAZY_TOKENS,
+    progress: bool = True,
+) -> list[str]:
+    """The ``lazy`` context's local analysis of the nodes in ``ids`` that have no affordance
+    yet, in place; returns the ids analysed now.
+
+    ``meta["aeg"]["lazy"]`` lists every node analysed so far, so a reader of the AEG knows
+    which affordances exist and why. A backend that cannot write gets the templated sentence.
+    """
+    index = g.index()
+    todo = [
+        index[i]
+        for i in dict.fromkeys(ids)
+        if index[i].affordance is None or not index[i].affordance.text()
+    ]
+    meta = dict(g.meta.get("aeg") or {})
+    meta.setdefault("context", "lazy")
+    meta.setdefault("backend", lm.backend)
+    meta.setdefault("model", lm.model)
+    done = list(meta.get("lazy", []))
+    sentences = {o.id: node_sentence(g, o.id) for o in todo}
+    if todo and lm.can_generate:
+        local_analysis(
+            g,
+            lm,
+            todo,
+            sentences,
+            max_tokens=max_tokens,
+            reask=False,
+            desc="enhance (lazy)",
+            progress=progress,
+        )
+    elif todo:
+        for o in todo:  # no text model: the templated sentence, marked as such in meta
+            o.affordance = Affordance(geometry=sentences[o.id], fine_category=o.name)
+        meta["affordances"] = f"templates only ({lm.backend} cannot generate text)"
+    done += [o.id for o in todo]
+    meta["lazy"] = done
+    meta.setdefault(
+        "affordances", "lazy local analysis of the nodes the decision prompts read (fast preset)"
+    )
+    g.meta["aeg"] = meta
+    return [o.id for o in todo]
+
+
 def enhance(
     g: SceneGraph,
     lm: LanguageModel,
@@ -67,12 +224,18 @@ def enhance(
     progress: bool = True,
     max_related: int = MAX_RELATED,
 ) -> SceneGraph:
-    """The AEG of ``g``: the same graph plus affordances, areas, semantic edges, provenance."""
+    """The AEG of ``g``: the same graph plus affordances, areas, semantic edges, provenance.
+
+    ``context="lazy"`` returns the graph unanalysed, marked lazy: :func:`analyse_lazily`
+    analyses nodes when they are needed.
+    """
     if context not in CONTEXTS:
         raise ValueError(f"context must be one of {CONTEXTS}, got {context!r}")
-    from tidyscene.scene.text import node_sentence
-
     g = g.model_copy(deep=True)
+    if context == "lazy":
+        if not g.meta.get("aeg"):
+            g.meta["aeg"] = {"context": "lazy", "backend": lm.backend, "model": lm.model}
+        return g
     if context == "full":
         g = _with_areas(g)
     meta: dict[str, Any] = {"context": context, "backend": lm.backend, "model": lm.model}
@@ -89,61 +252,22 @@ def enhance(
         g.meta["aeg"] = meta
         return g
 
-    provenance: list[Provenance] = list(g.provenance)
-
     def record(stage: str, subject: str | None, pid: str, reply) -> None:
-        provenance.append(Provenance(**replies.provenance_of(stage, subject, pid, reply)))
+        g.provenance.append(Provenance(**replies.provenance_of(stage, subject, pid, reply)))
 
     # -- local analysis ---------------------------------------------------------------------
     use_text = context != "visual"
     use_image = context in ("visual", "visual+textual", "full")
-    if use_image and not getattr(lm, "supports_images", False):
+    if use_image and not lm.supports_images:
         meta["images"] = f"not used: the {lm.backend} backend takes no images"
-    prompts = []
-    for o in g.objects:
-        imgs = _images(lm, o.keyframe, use_image)
-        # visual-only: the picture (if any) and the category, not the scene-graph sentence
-        sentence = sentences[o.id] if use_text else f"A {o.name}."
-        name = "local_carriable" if o.type == "carriable" else "local_receptacle"
-        pid, msgs = templates.render(
-            name, images=imgs, sentence=sentence, name=o.name, image_note=IMAGE_NOTE if imgs else ""
-        )
-        prompts.append((o, pid, msgs))
-
-    def local_parser(o):
-        names = CARRIABLE_FIELDS if o.type == "carriable" else LOCAL_FIELDS
-        return lambda t: replies.fields(t, names)
-
-    answers = replies.ask_many(
-        lm,
-        [m for _, _, m in prompts],
-        None,
-        [pid for _, pid, _ in prompts],
-        max_tokens=160,
-        desc="enhance: local",
-        progress=progress,
-        parsers=[local_parser(o) for o, _, _ in prompts],
-        fallback=_raw_fields,
-    )
-    unreadable = 0
-    for (o, pid, _), (fields, reply) in zip(prompts, answers, strict=True):
-        if fields[0] is _RAW:
-            # unreadable twice: the raw words are still the model's analysis; keep them whole
-            unreadable += 1
-            o.affordance = Affordance(geometry=fields[1], fine_category=o.name)
-        elif o.type == "carriable":
-            o.affordance = Affordance(geometry=fields[0], fine_category=fields[1])
-        else:
-            o.affordance = Affordance(
-                geometry=fields[0], relationship=fields[1], usage=fields[2], fine_category=fields[3]
-            )
-        record("enhance.local", o.id, pid, reply)
+    # visual-only: the picture (if any) and the category, not the scene-graph sentence
+    shown = sentences if use_text else {o.id: f"A {o.name}." for o in g.objects}
+    unreadable = local_analysis(g, lm, g.objects, shown, images=use_image, progress=progress)
     meta["unreadable_replies"] = {"local": unreadable}
 
     if context != "full":
         meta["affordances"] = "local analysis"
         g.meta["aeg"] = meta
-        g.provenance = provenance
         return g
 
     # -- areas and the rooms' global context ------------------------------------------------
@@ -282,5 +406,4 @@ def enhance(
 
     meta["affordances"] = "local analysis + global context + semantic edges"
     g.meta["aeg"] = meta
-    g.provenance = provenance
     return g

@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 from typing import Literal, Protocol, runtime_checkable
 
 Wording = Literal["detect", "place", "activity"]
+#: the task every prompt states unless told otherwise
+TASK = "tidy the house"
 
 
 @dataclass(frozen=True)
@@ -37,7 +39,7 @@ class JudgeRequest:
     place_text: str  # affordance / neighbourhood description of the place
     place_holds: tuple[str, ...] = ()  # categories of the carriables already on it
     area_name: str | None = None
-    task: str = "tidy the house"
+    task: str = TASK
 
 
 @dataclass

@@ -1,66 +1,44 @@
-"""The whole method in one call: enhance -> detect -> plan, into a Plan file.
+"""The whole method in one call, :func:`tidy`: enhance -> detect -> plan, into a Plan file.
+
+This is the only function that chains the stages: ``tidyscene tidy`` / ``plan``, the fast
+preset, ``make demo`` and the "ours" method of every benchmark run it. What differs between
+them is data: the :class:`~tidyscene.aeg.settings.Settings` (a preset, e.g.
+``Settings.fast()``) and the profile (which model writes, which judge scores).
 
 Each stage's model calls are attributed to it in the usage record (``usage.by_stage``), and
 wall time per stage is kept in ``plan.usage["wall_seconds"]``: the numbers the cost study and
-the ``tidy`` summary print. The ablation switches of the paper live in :class:`Settings`.
+the ``tidy`` summary print.
+
+Example::
+
+    from tidyscene.aeg.pipeline import tidy
+    from tidyscene.aeg.profiles import resolve_profile
+    from tidyscene.aeg.settings import configure
+
+    choice, settings = configure("fast")          # or configure("full", context="vanilla")
+    plan = tidy(scene, resolve_profile("embedded", choice=choice), settings)
 """
 
 from __future__ import annotations
 
-import contextlib
 import time
-from dataclasses import asdict, dataclass
+from collections.abc import Sequence
 from typing import Any
 
-from tidyscene.aeg.detect import THRESHOLD, detect
-from tidyscene.aeg.enhance import CONTEXTS, enhance
+from tidyscene.aeg.detect import detect as find_misplaced
+from tidyscene.aeg.enhance import enhance
 from tidyscene.aeg.judging import Judge
-from tidyscene.aeg.plan import RETRIEVALS, plan
-from tidyscene.aeg.results import Plan
-from tidyscene.aeg.scoring import MODES, PROMPTINGS
+from tidyscene.aeg.plan import UNREADABLE_DECISION, plan, rates_rooms
+from tidyscene.aeg.profiles import Profile
+from tidyscene.aeg.results import Misplacement, Plan
+from tidyscene.aeg.scoring import LMJudge
+from tidyscene.aeg.settings import Settings
+from tidyscene.errors import InputError
 from tidyscene.llm.base import LanguageModel, Usage
+from tidyscene.llm.cache import stage
 from tidyscene.scene.model import SceneGraph
 
-
-@dataclass
-class Settings:
-    llm: str = "embedded"
-    mode: str = "auto"
-    context: str = "full"
-    prompting: str = "calibrated"
-    retrieval: str = "score"
-    top_k: int = 3
-    threshold: float = THRESHOLD
-    task: str = "tidy the house"
-    seed: int = 0
-    #: the fast mode (tidyscene.aeg.fast): compact likelihood judge, hierarchical retrieval,
-    #: lazy enhancement; ``mode`` and ``context`` are then not used
-    fast: bool = False
-
-    def check(self) -> None:
-        for name, value, allowed in (
-            ("mode", self.mode, ("auto", *MODES)),
-            ("context", self.context, CONTEXTS),
-            ("prompting", self.prompting, PROMPTINGS),
-            ("retrieval", self.retrieval, RETRIEVALS),
-        ):
-            if value not in allowed:
-                from tidyscene.errors import InputError
-
-                raise InputError(f"--{name} {value!r}: choose one of {', '.join(allowed)}")
-        if self.top_k < 1:
-            from tidyscene.errors import InputError
-
-            raise InputError(f"--top-k must be >= 1 (got {self.top_k})")
-
-
-def stage(name: str):
-    """The llm layer's per-stage accounting, or nothing if it is not there."""
-    try:
-        from tidyscene.llm.cache import stage as llm_stage
-    except ImportError:
-        return contextlib.nullcontext()
-    return llm_stage(name)
+Models = Profile | tuple[LanguageModel, Judge]
 
 
 def usage_dict(usage: Usage | None, wall: dict[str, float]) -> dict[str, Any]:
@@ -76,23 +54,35 @@ def usage_dict(usage: Usage | None, wall: dict[str, float]) -> dict[str, Any]:
 
 def tidy(
     scene: SceneGraph,
-    lm: LanguageModel,
-    judge: Judge,
+    models: Models,
     settings: Settings | None = None,
     *,
+    objects: Sequence[str] | None = None,
+    detect: bool = True,
     usage: Usage | None = None,
     progress: bool = True,
 ) -> Plan:
     """Tidy ``scene``: the Plan with every carriable judged and every misplaced one moved.
 
+    ``models`` is a :class:`~tidyscene.aeg.profiles.Profile` or an ``(lm, judge)`` pair: the
+    writer (affordances, decisions) and the scorer (detection, retrieval).
+
+    ``objects`` plans exactly these carriables (from where they stand) instead of the detected
+    ones: a benchmark's own truth, so methods are ranked on the same objects. Detection still
+    judges every carriable, unless ``detect=False`` (no judgements: a benchmark that measures
+    placement only). Objects the judge could not score (ModelReplyError) are then skipped and
+    listed in ``plan.usage["failed_objects"]`` instead of stopping the run.
+
     A graph that is already enhanced (an AEG file) is not enhanced again.
     """
+    lm, judge = (models.lm, models.judge) if isinstance(models, Profile) else models
     s = settings or Settings()
     s.check()
-    if s.fast:
-        from tidyscene.aeg.fast import tidy_fast
-
-        return tidy_fast(scene, lm, judge, s, usage=usage, progress=progress)
+    if s.retrieval == "hierarchical" and not rates_rooms(judge):
+        raise InputError(
+            "--retrieval hierarchical rates rooms, which only the compact likelihood judge does "
+            f"(--fast or --mode likelihood --prompting compact); the judge is {judge.name}"
+        )
     wall: dict[str, float] = {}
     t0 = time.perf_counter()
     if scene.is_enhanced or scene.meta.get("aeg"):
@@ -102,14 +92,26 @@ def tidy(
             aeg = enhance(scene, lm, context=s.context, progress=progress)
     wall["enhance"] = time.perf_counter() - t0
     t1 = time.perf_counter()
-    with stage("detect"):
-        judgements = detect(aeg, judge, s.threshold, task=s.task)
+    if objects is None and not detect:
+        raise ValueError("detect=False plans nothing unless objects are given")
+    judgements: list[Misplacement] = []
+    if detect:
+        with stage("detect"):
+            judgements = find_misplaced(aeg, judge, s.threshold, task=s.task)
     wall["detect"] = time.perf_counter() - t1
     t2 = time.perf_counter()
+    failed: list[str] | None = None
+    to_plan: Sequence[Misplacement] = judgements
+    if objects is not None:
+        failed = []
+        to_plan = [
+            Misplacement(object=o, receptacle=aeg.support_of(o), score=0.0, misplaced=True)
+            for o in sorted(dict.fromkeys(objects))
+        ]
     with stage("plan"):
         moves = plan(
             aeg,
-            judgements,
+            to_plan,
             judge,
             lm,
             top_k=s.top_k,
@@ -117,20 +119,44 @@ def tidy(
             task=s.task,
             progress=progress,
             seed=s.seed,
+            decide_tokens=s.decide_tokens,
+            rooms=s.rooms,
+            min_scored=s.min_scored,
+            lazy=s.lazy_tokens if s.context == "lazy" else None,
+            failed=failed,
         )
     wall["plan"] = time.perf_counter() - t2
     wall["total"] = time.perf_counter() - t0
-    settings_d = {
-        **asdict(s),
-        "judge": getattr(judge, "name", type(judge).__name__),
-        "writer": f"{lm.backend}:{lm.model}",
-    }
-    used = usage_dict(usage, wall)
-    from tidyscene.aeg.plan import UNREADABLE_DECISION
+    return Plan(
+        aeg=aeg,
+        judgements=judgements,
+        moves=moves,
+        settings=recorded(s, lm, judge, models),
+        usage=_usage(usage, wall, moves, judge, failed),
+    )
 
+
+def recorded(s: Settings, lm: LanguageModel, judge: Judge, models: Models) -> dict[str, Any]:
+    """What a plan says about how it was made: only settings that ran."""
+    out: dict[str, Any] = {}
+    if isinstance(models, Profile):
+        out["llm"] = models.spec
+    out.update(s.record())
+    if isinstance(judge, LMJudge):
+        out["mode"] = judge.mode
+        out["prompting"] = judge.prompting
+    out["judge"] = judge.name
+    out["writer"] = f"{lm.backend}:{lm.model}"
+    return out
+
+
+def _usage(usage, wall, moves, judge, failed) -> dict[str, Any]:
+    used = usage_dict(usage, wall)
     undecided = sum(1 for m in moves if m.analysis == UNREADABLE_DECISION)
     if undecided:
         used["unreadable_decisions"] = undecided  # took the top-scored candidate, see plan
-    if getattr(judge, "fallbacks", 0):
+    if isinstance(judge, LMJudge) and judge.fallbacks:
         used["unreadable_scores"] = judge.fallbacks  # scored by likelihood instead, see LMJudge
-    return Plan(aeg=aeg, judgements=judgements, moves=moves, settings=settings_d, usage=used)
+    if failed:
+        used["failed_objects"] = failed
+    return used

@@ -7,33 +7,54 @@ names (:func:`tidyscene.aeg.replies.parse_choice`) and otherwise the model is as
 A backend that cannot write text takes the top-scored candidate. The 8 best receptacles are
 kept as a ranking (chosen first) for NDCG.
 
-``retrieval`` is the paper's study of the candidate step: ``score`` (the judge given),
-``similarity`` (MiniLM cosine) or ``random`` (seeded).
+``retrieval`` is the candidate step: ``score`` (the judge given), ``similarity`` (MiniLM
+cosine) and ``random`` (seeded) are the paper's study of it; ``hierarchical`` scores the rooms
+first and then only the receptacles of the best rooms (at least ``min_scored`` of them, so the
+8-best ranking is made of scored receptacles), the rest following in room order, unscored. It
+needs a judge that can rate a room as a whole: the compact likelihood judge.
+
+Every misplaced object is retrieved first, then decided. With ``lazy`` caps (the ``lazy``
+context of the fast preset) the nodes the decision prompts read -- the object and its top-k --
+are analysed between the two (:func:`tidyscene.aeg.enhance.analyse_lazily`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 from tidyscene.aeg import replies
-from tidyscene.aeg.judging import Judge
+from tidyscene.aeg.enhance import analyse_lazily
+from tidyscene.aeg.judging import TASK, Judge
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import Candidate, Misplacement, Move
+from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
+from tidyscene.errors import ModelReplyError
 from tidyscene.llm.base import LanguageModel
+from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates
-from tidyscene.scene.model import Provenance, SceneGraph
+from tidyscene.scene.model import Provenance, SceneGraph, SceneObject
 
-RETRIEVALS = ("score", "similarity", "random")
+RETRIEVALS = ("score", "similarity", "random", "hierarchical")
+#: receptacles kept in a move's ranking (what NDCG@1..8 reads)
 RANKING_SIZE = 8
+#: receptacles given to the decision prompt
+TOP_K = 3
+#: generation cap of the decision reply
+DECIDE_TOKENS = 120
 #: analysis of a move whose decision reply named no candidate even after the re-ask
 UNREADABLE_DECISION = "(the decision reply named no candidate; top-scored candidate taken)"
 
 
 def retrieval_judge(retrieval: str, judge: Judge, seed: int = 0) -> Judge:
-    from tidyscene.aeg.scoring import EmbeddingJudge, RandomJudge
-
-    if retrieval == "score":
+    """The judge that scores the candidates for ``retrieval``."""
+    if retrieval in ("score", "hierarchical"):
+        if retrieval == "hierarchical" and not rates_rooms(judge):
+            raise ValueError(
+                f"hierarchical retrieval rates rooms, which only the compact likelihood judge "
+                f"does (the judge is {judge.name})"
+            )
         return judge
     if retrieval == "similarity":
         return EmbeddingJudge()
@@ -42,20 +63,81 @@ def retrieval_judge(retrieval: str, judge: Judge, seed: int = 0) -> Judge:
     raise ValueError(f"retrieval must be one of {RETRIEVALS}, got {retrieval!r}")
 
 
+def rates_rooms(judge: Judge) -> bool:
+    return isinstance(judge, LMJudge) and judge.prompting == "compact"
+
+
+@dataclass
+class Retrieved:
+    scores: dict[str, float]  # receptacle id -> score, the scored ones
+    order: list[str]  # every place, best first (scored ones, then the rest by room score)
+
+
+def retrieve(
+    ctx: Context,
+    judge: Judge,
+    subject: SceneObject,
+    places: Sequence[SceneObject],
+    *,
+    hierarchical: bool = False,
+    rooms: int = 2,
+    min_scored: int = RANKING_SIZE,
+) -> Retrieved:
+    """Scores and order of ``places`` for ``subject``: all of them, or rooms first."""
+
+    def score(ps) -> dict[str, float]:
+        rated = judge.rate([ctx.request("place", subject, p) for p in ps])
+        return {p.id: round(j.score, 2) for p, j in zip(ps, rated, strict=True)}
+
+    if not hierarchical:
+        s = score(list(places))
+        return Retrieved(s, sorted(s, key=lambda r: (-s[r], r)))
+    by_room: dict[str, list] = {}
+    for p in places:
+        by_room.setdefault(p.room or "house", []).append(p)
+    room_ids = sorted(by_room)
+    rated = judge.rate([ctx.room_request(subject, rid) for rid in room_ids])
+    rs = {rid: round(j.score, 2) for rid, j in zip(room_ids, rated, strict=True)}
+    room_order = sorted(room_ids, key=lambda r: (-rs[r], r))
+    kept: list = []
+    n_rooms = 0
+    for rid in room_order:
+        if n_rooms >= rooms and len(kept) >= min_scored:
+            break
+        kept.extend(by_room[rid])
+        n_rooms += 1
+    s = score(kept)
+    order = sorted(s, key=lambda r: (-s[r], r))
+    for rid in room_order[n_rooms:]:
+        order.extend(sorted(p.id for p in by_room[rid]))
+    return Retrieved(s, order)
+
+
 def plan(
     aeg: SceneGraph,
     judgements: Sequence[Misplacement],
     judge: Judge,
     lm: LanguageModel,
-    top_k: int = 3,
+    top_k: int = TOP_K,
     retrieval: str = "score",
     *,
-    task: str = "tidy the house",
+    task: str = TASK,
     progress: bool = True,
     seed: int = 0,
+    decide_tokens: int = DECIDE_TOKENS,
+    rooms: int = 2,
+    min_scored: int = RANKING_SIZE,
+    lazy: tuple[int, int] | None = None,
+    failed: list[str] | None = None,
 ) -> list[Move]:
     """One Move per misplaced carriable, worst-placed first; decisions are recorded in
-    ``aeg.provenance`` (the AEG is updated in place with the decision replies)."""
+    ``aeg.provenance`` (the AEG is updated in place with the decision replies).
+
+    ``lazy`` (carriable, other) generation caps: analyse the nodes the decisions read first
+    (the lazy context). ``failed``: when given, an object whose scoring or decision fails
+    (ModelReplyError) is listed there and skipped instead of stopping the plan -- the
+    benchmarks count it as a failure and go on.
+    """
     if top_k < 1:
         raise ValueError("top_k must be >= 1")
     scorer = retrieval_judge(retrieval, judge, seed)
@@ -63,18 +145,48 @@ def plan(
     receptacles = aeg.receptacles
     labels = {r.id: r.name for r in receptacles}
     todo = sorted((j for j in judgements if j.misplaced), key=lambda m: (m.score, m.object))
-    moves: list[Move] = []
-    for m in track(todo, total=len(todo), desc="plan", enabled=progress):
-        subject = ctx.index[m.object]
+    found: list[tuple[Misplacement, Retrieved]] = []
+    for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
         places = [r for r in receptacles if r.id != m.receptacle]
         if not places:
             continue
-        rated = scorer.rate([ctx.request("place", subject, r) for r in places])
-        scores = {r.id: round(j.score, 2) for r, j in zip(places, rated, strict=True)}
-        order = sorted(scores, key=lambda rid: (-scores[rid], rid))
-        cands = order[:top_k]
-        chosen, analysis = _decide(aeg, ctx, lm, subject, cands, labels, scores, task)
-        ranking = [chosen] + [r for r in order if r != chosen]
+        try:
+            got = retrieve(
+                ctx,
+                scorer,
+                ctx.index[m.object],
+                places,
+                hierarchical=retrieval == "hierarchical",
+                rooms=rooms,
+                min_scored=min_scored,
+            )
+        except ModelReplyError:
+            if failed is None:
+                raise
+            failed.append(m.object)
+            continue
+        found.append((m, got))
+    if lazy is not None and lm.can_generate:
+        needed = [
+            x for m, r in found if len(r.order[:top_k]) > 1 for x in (m.object, *r.order[:top_k])
+        ]
+        with stage("enhance"):
+            analyse_lazily(aeg, lm, needed, max_tokens=lazy, progress=progress)
+        ctx = Context(aeg, task)  # the new affordances are what the decisions read
+    moves: list[Move] = []
+    for m, r in track(found, total=len(found), desc="plan: decide", enabled=progress):
+        cands = r.order[:top_k]
+        scores = {c: r.scores.get(c, 0.0) for c in cands}
+        try:
+            chosen, analysis = _decide(
+                aeg, ctx, lm, ctx.index[m.object], cands, labels, scores, task, decide_tokens
+            )
+        except ModelReplyError:
+            if failed is None:
+                raise
+            failed.append(m.object)
+            continue
+        ranking = [chosen] + [x for x in r.order if x != chosen]
         moves.append(
             Move(
                 object=m.object,
@@ -82,7 +194,7 @@ def plan(
                 to=chosen,
                 ranking=ranking[:RANKING_SIZE],
                 candidates=[Candidate(receptacle=c, score=scores[c]) for c in cands],
-                scores=scores,
+                scores=r.scores,
                 analysis=analysis,
             )
         )
@@ -106,8 +218,8 @@ def decision_messages(ctx: Context, subject, cands: list[str], task: str):
     )
 
 
-def _decide(aeg, ctx, lm, subject, cands, labels, scores, task, max_tokens: int = 120):
-    """The decision among the top-k; the fast mode calls it with a shorter cap."""
+def _decide(aeg, ctx, lm, subject, cands, labels, scores, task, max_tokens: int = DECIDE_TOKENS):
+    """The decision among the top-k candidates (best-scored first)."""
     if len(cands) == 1 or not lm.can_generate:
         why = None if lm.can_generate else f"highest placement score ({scores[cands[0]]:.0f})"
         return cands[0], why

@@ -15,8 +15,9 @@ Syntax (on top of :mod:`tidyscene.llm.spec`)::
 The default ``--mode auto`` picks, per spec, the judge that won on the benchmarks: for the
 offline ``embedded`` spec that is the learned prior scoring with SmolLM2 writing and deciding
 (``prior+embedded``; SmolLM2-135M as a scorer ranked receptacles at or below random on Housekeep,
-see the README's results); for every other spec it is the paper's ``generate`` mode. An explicit
-``--mode generate|likelihood`` always makes the language model the judge (paper-faithful).
+see the README's results); for every other spec it is the preset's mode for a language-model
+judge (``generate``, the paper's, or ``likelihood`` under the fast preset). An explicit
+``--mode generate|likelihood`` always makes the language model the judge.
 
 Keeping the split here (not in the backends) lets any judge be paired with any writer without
 the pipeline knowing which it has.
@@ -29,6 +30,7 @@ from typing import Any
 
 from tidyscene.aeg.judging import Judge
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
+from tidyscene.aeg.settings import JudgeChoice, configure
 from tidyscene.errors import InputError, ModelUnavailable
 from tidyscene.llm.base import LanguageModel, Message, Reply
 
@@ -37,11 +39,12 @@ JUDGE_ONLY = ("embedding", "random", "prior")
 EMBEDDED_DEFAULT = "prior+embedded"
 
 
-def effective(spec: str, mode: str) -> tuple[str, str]:
-    """Resolve ``--mode auto``: the measured default profile for ``embedded``, else generate."""
+def effective(spec: str, mode: str, auto_mode: str = "generate") -> tuple[str, str]:
+    """Resolve ``--mode auto``: the measured default profile for ``embedded``, else
+    ``auto_mode`` (the preset's mode for a language-model judge)."""
     if mode != "auto":
         return spec, mode
-    return (EMBEDDED_DEFAULT if spec.strip() == "embedded" else spec), "generate"
+    return (EMBEDDED_DEFAULT if spec.strip() == "embedded" else spec), auto_mode
 
 
 class NoTextModel:
@@ -103,18 +106,30 @@ def make_judge(
 def resolve_profile(
     spec: str,
     *,
-    mode: str = "auto",
-    prompting: str = "calibrated",
+    preset: str = "full",
+    mode: str | None = None,
+    prompting: str | None = None,
+    choice: JudgeChoice | None = None,
     base_url: str | None = None,
     concurrency: int = 4,
     cache: bool = True,
     usage: Any = None,
     progress: bool = True,
 ) -> Profile:
+    """The writer and the judge ``spec`` names.
+
+    A language-model judge scores as ``preset`` says with ``mode``/``prompting`` (see
+    :func:`tidyscene.aeg.settings.configure`), or as an already made ``choice`` says.
+    """
     from tidyscene.llm import resolve
     from tidyscene.llm.spec import split_combination
 
-    spec, mode = effective(spec, mode)
+    if choice is None:
+        choice, _ = configure(preset, mode=mode, prompting=prompting)
+    elif mode is not None or prompting is not None:
+        raise TypeError("give choice or mode/prompting, not both")
+    spec, mode = effective(spec, choice.mode, choice.auto_mode)
+    prompting = choice.prompting
     parts = split_combination(spec)
     if len(parts) > 2:
         raise InputError(f"--llm {spec!r}: at most two parts, JUDGE+WRITER")

@@ -8,16 +8,18 @@ look things up or embed short phrases.
 
 from __future__ import annotations
 
-from tidyscene.aeg.judging import JudgeRequest, Wording
+from tidyscene.aeg.judging import TASK, JudgeRequest, Wording
 from tidyscene.scene.model import SceneGraph, SceneObject
 
 FLOOR = "floor"
+#: ``place_category`` of a request about a room as a whole (hierarchical retrieval)
+ROOM_PLACE = "room"
 
 
 class Context:
     """Per-graph lookups the request builders need, computed once per stage."""
 
-    def __init__(self, g: SceneGraph, task: str = "tidy the house"):
+    def __init__(self, g: SceneGraph, task: str = TASK):
         from tidyscene.scene.text import node_sentence
 
         self.g = g
@@ -69,6 +71,21 @@ class Context:
             place_text=self.text(place.id) if place is not None else "",
             place_holds=holds,
             area_name=self.area_name.get(place.id) if place is not None else None,
+            task=self.task,
+        )
+
+    def room_request(self, subject: SceneObject, room_id: str) -> JudgeRequest:
+        """How well would ``subject`` go somewhere in room ``room_id``? (no place texts)"""
+        room = self.rooms.get(room_id)
+        return JudgeRequest(
+            wording="place",
+            subject_id=subject.id,
+            subject_category=subject.category,
+            subject_text="",
+            place_id=room_id,
+            place_category=ROOM_PLACE,
+            room_category=room.category if room else room_id,
+            place_text="",
             task=self.task,
         )
 

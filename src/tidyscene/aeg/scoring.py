@@ -17,7 +17,14 @@ Every judge rates :class:`~tidyscene.aeg.judging.JudgeRequest` s on the method's
 Prompting ablations (the paper's study of the scorer prompt): ``calibrated`` (the calibration
 points), ``uncalibrated`` (the bare 0-100 question), ``fixed-example`` (calibration plus one fixed
 worked example), ``random-example`` (one drawn per subject) and ``self-example`` (the model first
-writes its own worked example for the wording, once per judge, then judges with it).
+writes its own worked example for the wording, once per judge, then judges with it). ``compact``
+is the fast preset's scorer (likelihood mode only): the calibration, the digit answer format and
+two short lines (``judge_compact.txt``), categories and rooms only -- no scene ids and no
+descriptions -- so the same question in another scene, episode or benchmark method is the same
+prompt; requests are asked subject by subject so the shared prefix stays in the KV cache, and it
+can rate a room as a whole (``place_category == ROOM_PLACE``, hierarchical retrieval).
+
+In likelihood mode a judge asks each distinct prompt once and remembers the answer.
 """
 
 from __future__ import annotations
@@ -28,14 +35,23 @@ import random
 from collections.abc import Sequence
 from typing import Any
 
+from tidyscene.aeg import replies
 from tidyscene.aeg.judging import Judgement, JudgeRequest
-from tidyscene.aeg.progress import track
+from tidyscene.aeg.requests import ROOM_PLACE
 from tidyscene.errors import ModelUnavailable
 from tidyscene.llm.base import LanguageModel, Message
+from tidyscene.llm.batch import score_all
 from tidyscene.prompts import templates
 
 MODES = ("generate", "likelihood")
-PROMPTINGS = ("calibrated", "fixed-example", "random-example", "self-example", "uncalibrated")
+PROMPTINGS = (
+    "calibrated",
+    "fixed-example",
+    "random-example",
+    "self-example",
+    "uncalibrated",
+    "compact",
+)
 #: The likelihood mode reads the probability of each digit 0-9 as the first token of the
 #: reply: one forward pass, and single tokens work on every backend (an OpenAI-compatible server
 #: gives first-token logprobs only). "0".."100" would not: "1" starts both 10 and 100. Digit d
@@ -85,6 +101,28 @@ def judge_messages(
     return f"{pid}/{variant}", msgs
 
 
+def compact_messages(req: JudgeRequest) -> tuple[str, list[Message]]:
+    """The compact scorer prompt (the fast preset's): ``(prompt_id, messages)``."""
+    p = templates.parts()
+    c = p["compact"]
+    w = req.wording
+    fields = {
+        "subject_name": req.subject_category if w == "activity" else _name(req.subject_category),
+        "place_name": _name(req.place_category),
+        "room": _name(req.room_category),
+    }
+    where = c["room"] if req.place_category == ROOM_PLACE and w != "activity" else c["place"]
+    pid, msgs = templates.render(
+        "judge_compact",
+        task=req.task,
+        calibration=p["calibration"][w],
+        answer=c["answer"],
+        subject_line=templates.fill(c["subject"][w], **fields),
+        place_line=templates.fill(where[w], **fields),
+    )
+    return f"{pid}/likelihood.compact.{w}@{templates.parts_digest()}", msgs
+
+
 def _example_text(entry: dict[str, Any]) -> str:
     return templates.fill(templates.parts()["example_format"], **entry)
 
@@ -98,7 +136,7 @@ def expected_score(logliks: Sequence[float], values: Sequence[float] = SCORE_VAL
 
 
 class LMJudge:
-    """A language model as the scorer (paper-faithful ``generate`` or fast ``likelihood``)."""
+    """A language model as the scorer (paper-faithful ``generate`` or ``likelihood``)."""
 
     def __init__(
         self,
@@ -114,11 +152,13 @@ class LMJudge:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
         if prompting not in PROMPTINGS:
             raise ValueError(f"prompting must be one of {PROMPTINGS}, got {prompting!r}")
+        if prompting == "compact" and mode != "likelihood":
+            raise ValueError("the compact scorer prompt is read by likelihood (mode='likelihood')")
         if not lm.can_generate:
             raise ModelUnavailable(
                 f"--llm {lm.backend} cannot write or score text; it is not a language-model judge"
             )
-        if mode == "likelihood" and not getattr(lm, "supports_scoring", True):
+        if mode == "likelihood" and not lm.supports_scoring:
             raise ModelUnavailable(
                 f"--mode likelihood needs token log-probabilities, but the {lm.backend} backend "
                 f"({lm.model}) returns none; use --mode generate"
@@ -129,8 +169,9 @@ class LMJudge:
         self.seed = seed
         self.progress = progress
         self.desc = desc
-        self.name = f"{lm.backend}/{mode}"
+        self.name = f"{lm.backend}/{mode}" + ("" if prompting == "calibrated" else f".{prompting}")
         self._self_examples: dict[str, str] = {}
+        self._memo: dict[tuple, Judgement] = {}  # likelihood answers by prompt
         #: generate-mode requests whose replies held no readable score (see _rate_generate)
         self.fallbacks = 0
 
@@ -149,8 +190,6 @@ class LMJudge:
 
     def _self_example(self, wording: str) -> str:
         if wording not in self._self_examples:
-            from tidyscene.aeg import replies
-
             p = templates.parts()
             ask = (
                 "Write one worked example of the following rating task, about an object and a "
@@ -167,6 +206,8 @@ class LMJudge:
         return self._self_examples[wording]
 
     def messages(self, req: JudgeRequest) -> tuple[str, list[Message]]:
+        if self.prompting == "compact":
+            return compact_messages(req)
         return judge_messages(req, self.mode, self.prompting, self._example(req))
 
     # -- rating ----------------------------------------------------------------------------
@@ -177,14 +218,18 @@ class LMJudge:
         prompts = [self.messages(r) for r in requests]
         if self.mode == "generate":
             return self._rate_generate(requests, prompts)
-        return self._rate_likelihood(prompts)
+        order = None
+        if self.prompting == "compact":  # subject by subject: the longest shared prefixes
+            order = sorted(
+                range(len(requests)),
+                key=lambda i: (requests[i].wording, requests[i].task, requests[i].subject_category),
+            )
+        return self._rate_likelihood(prompts, order)
 
     def _rate_generate(
         self, requests: list[JudgeRequest], prompts: list[tuple[str, list[Message]]]
     ) -> list[Judgement]:
-        from tidyscene.aeg import replies
-
-        can_fall_back = bool(getattr(self.lm, "supports_scoring", False))
+        can_fall_back = self.lm.supports_scoring
         answers = replies.ask_many(
             self.lm,
             [m for _, m in prompts],
@@ -227,49 +272,43 @@ class LMJudge:
                 out[i] = j
         return [j for j in out if j is not None]
 
-    def _rate_likelihood(self, prompts: list[tuple[str, list[Message]]]) -> list[Judgement]:
-        scored = _score_all(
-            self.lm, [(m, list(SCORE_CANDIDATES)) for _, m in prompts], self.desc, self.progress
-        )
-        out = []
-        for (pid, _), sc in zip(prompts, scored, strict=True):
-            values = list(getattr(sc, "values", sc))
-            if len(values) != len(SCORE_CANDIDATES):
-                raise ModelUnavailable(
-                    f"{self.lm.backend} returned {len(values)} scores for "
-                    f"{len(SCORE_CANDIDATES)} candidates"
-                )
-            probs = _softmax(values)
-            out.append(
-                Judgement(
+    def _rate_likelihood(
+        self, prompts: list[tuple[str, list[Message]]], order: list[int] | None = None
+    ) -> list[Judgement]:
+        """Expected digit scores; each distinct prompt is asked once (in ``order``) per judge."""
+        keys = [tuple((m.role, m.content, m.images) for m in msgs) for _, msgs in prompts]
+        todo: dict[tuple, int] = {}
+        for i in order if order is not None else range(len(prompts)):
+            if keys[i] not in self._memo and keys[i] not in todo:
+                todo[keys[i]] = i
+        if todo:
+            asked = list(todo.values())
+            scored = score_all(
+                self.lm,
+                [(prompts[i][1], list(SCORE_CANDIDATES)) for i in asked],
+                next_token=True,
+                desc=self.desc,
+                progress=self.progress and len(asked) > 1,
+            )
+            for i, sc in zip(asked, scored, strict=True):
+                values = list(sc.values)
+                if len(values) != len(SCORE_CANDIDATES):
+                    raise ModelUnavailable(
+                        f"{self.lm.backend} returned {len(values)} scores for "
+                        f"{len(SCORE_CANDIDATES)} candidates"
+                    )
+                probs = _softmax(values)
+                self._memo[keys[i]] = Judgement(
                     score=expected_score(values),
-                    prompt_id=pid,
-                    cache_key=getattr(sc, "cache_key", None) or None,
+                    prompt_id=prompts[i][0],
+                    cache_key=sc.cache_key or None,
                     extra={c: round(p, 4) for c, p in zip(SCORE_CANDIDATES, probs, strict=True)},
                 )
-            )
+        out = []
+        for k in keys:
+            j = self._memo[k]
+            out.append(Judgement(j.score, j.analysis, j.prompt_id, j.cache_key, dict(j.extra)))
         return out
-
-
-def _score_all(lm: LanguageModel, reqs: list, desc: str, progress: bool) -> list:
-    """Scores of many prompts: the llm layer's batch helper (threads for servers, provenance)
-    where it exists, else one call after another."""
-    try:
-        from tidyscene.llm.batch import score_all
-    except ImportError:
-        return [
-            next_token_logprobs_list(lm, m, c)
-            for m, c in track(reqs, total=len(reqs), desc=desc, enabled=progress)
-        ]
-    return score_all(lm, reqs, next_token=True, desc=desc, progress=progress)
-
-
-def next_token_logprobs_list(lm: LanguageModel, messages: list[Message], options: list[str]):
-    fn = getattr(lm, "next_token_logprobs", None)
-    if fn is None:
-        return lm.score(messages, options)
-    got = fn(messages, options)
-    return [got[o] for o in options]
 
 
 def _softmax(xs: Sequence[float]) -> list[float]:

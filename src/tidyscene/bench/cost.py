@@ -1,13 +1,13 @@
 """``bench cost``: what tidying one Housekeep house costs, paper-faithful vs fast, side by side.
 
-Both arms run in one process, one after the other, each with a fresh (cold) reply cache file,
-on the same imported episode:
+Both arms are :func:`tidyscene.aeg.pipeline.tidy`, run in one process one after the other,
+each with a fresh (cold) reply cache file, on the same imported episode:
 
-* ``generate`` -- the paper: full enhancement (local analysis of every node, areas, semantic
-  edges, update), detection of every carriable and scoring of every receptacle with a
-  generated score (``LMJudge`` ``generate`` mode), then the top-k decision;
-* ``fast`` -- :func:`tidyscene.aeg.fast.tidy_fast` (compact likelihood judge with prefix
-  reuse, hierarchical retrieval, lazy enhancement, short caps).
+* ``generate`` -- the ``full`` preset with ``--mode generate`` (the paper): full enhancement
+  (local analysis of every node, areas, semantic edges, update), detection of every carriable
+  and scoring of every receptacle with a generated score, then the top-k decision;
+* ``fast`` -- the ``fast`` preset with ``--mode likelihood`` (compact likelihood judge with
+  prefix reuse, lazy enhancement, short caps; ``--hierarchical``: rooms first).
 
 Both arms plan the episode's *truly* misplaced carriables (as ``bench housekeep`` does), so
 NDCG@3 is over the same objects; detection still runs over every carriable and is paid for.
@@ -24,7 +24,6 @@ import time
 from pathlib import Path
 from typing import Any
 
-from tidyscene.aeg.results import Misplacement
 from tidyscene.errors import InputError
 from tidyscene.scene.model import SceneGraph
 
@@ -94,45 +93,24 @@ def ndcg3(ut, rankings: dict[str, list[str]]) -> float | None:
     return round(statistics.fmean(vals), 4) if vals else None
 
 
-def _arm(arm: str, ut, spec: str, cache_file: Path, progress: bool, fast_opts) -> dict[str, Any]:
-    from tidyscene.aeg.pipeline import stage
+def _arm(arm: str, ut, spec: str, cache_file: Path, progress: bool, hierarchical: bool):
+    from tidyscene.aeg.pipeline import tidy
     from tidyscene.aeg.profiles import resolve_profile
+    from tidyscene.aeg.settings import configure
     from tidyscene.llm.base import Usage
 
     usage = Usage()
-    mode = "generate"
-    prof = resolve_profile(spec, mode=mode, cache=cache_file, usage=usage, progress=progress)
-    todo = [
-        Misplacement(object=o, receptacle=ut.start.get(o), score=0.0, misplaced=True)
-        for o in sorted(o for o, m in ut.misplaced.items() if m)
-    ]
-    t0 = time.perf_counter()
     if arm == "generate":
-        from tidyscene.aeg.detect import detect
-        from tidyscene.aeg.enhance import enhance
-        from tidyscene.aeg.plan import plan
-
-        with stage("enhance"):
-            aeg = enhance(ut.g, prof.lm, progress=progress)
-        with stage("detect"):
-            judgements = detect(aeg, prof.judge)
-        with stage("plan"):
-            moves = plan(aeg, todo, prof.judge, prof.lm, top_k=3, progress=progress)
-        judge_name = prof.judge.name
+        choice, settings = configure("full", mode="generate")
     else:
-        from tidyscene.aeg.fast import fast_judge, tidy_fast
-
-        p = tidy_fast(
-            ut.g,
-            prof.lm,
-            prof.judge,
-            opts=fast_opts,
-            usage=usage,
-            progress=progress,
-            plan_for=todo,
+        choice, settings = configure(
+            "fast", mode="likelihood", retrieval="hierarchical" if hierarchical else None
         )
-        judgements, moves = p.judgements, p.moves
-        judge_name = fast_judge(prof.judge).name
+    prof = resolve_profile(spec, choice=choice, cache=cache_file, usage=usage, progress=progress)
+    todo = sorted(o for o, m in ut.misplaced.items() if m)
+    t0 = time.perf_counter()
+    p = tidy(ut.g, prof, settings, objects=todo, usage=usage, progress=progress)
+    judgements, moves, judge_name = p.judgements, p.moves, prof.judge.name
     seconds = time.perf_counter() - t0
     u = usage.as_dict()
     detected = {m.object for m in judgements if m.misplaced}
@@ -161,25 +139,22 @@ def run_cost(
     fast_llm: str | None = None,
     repeats: int = 1,
     rooms: int | None = None,
-    hierarchical: bool = True,
+    hierarchical: bool = False,
     progress: bool = True,
 ) -> dict[str, Any]:
     """Both arms ``repeats`` times (alternating, each with a cold cache); medians per key."""
-    from tidyscene.aeg.fast import FastOptions
-
     if repeats < 1:
         raise InputError("--repeats must be >= 1")
     if rooms is not None and rooms < 1:
         raise InputError("--rooms must be >= 1")
     ut = _truth(Path(file), episode, rooms)
-    opts = FastOptions(hierarchical=hierarchical)
     runs: dict[str, list[dict[str, Any]]] = {a: [] for a in ARMS}
     with tempfile.TemporaryDirectory(prefix="tidyscene-cost-") as d:
         for i in range(repeats):
             for arm in ARMS:
                 spec = llm if arm == "generate" or not fast_llm else fast_llm
                 cache = Path(d) / f"{arm}-{i}.sqlite"  # a fresh file: a cold cache
-                runs[arm].append(_arm(arm, ut, spec, cache, progress, opts))
+                runs[arm].append(_arm(arm, ut, spec, cache, progress, hierarchical))
     out: dict[str, Any] = {}
     for arm in ARMS:
         rs = runs[arm]
@@ -213,41 +188,3 @@ def run_cost(
         "runs": {a: [{k: r[k] for k in KEYS} | r["_detail"] for r in runs[a]] for a in ARMS},
     }
     return {"result": out, "detail": detail}
-
-
-def print_table(res: dict[str, Any]) -> None:
-    from rich.table import Table
-
-    from tidyscene.cli.common import console
-
-    r, d = res["result"], res["detail"]
-    t = Table(
-        title=(
-            f"cost of tidying {d['scene']} ({d['rooms']} rooms, {d['receptacles']} receptacles, "
-            f"{d['carriables']} carriables); medians of {d['repeats']} cold-cache run(s)"
-        ),
-        title_justify="left",
-    )
-    t.add_column("mode")
-    t.add_column("judge")
-    for k in KEYS:
-        t.add_column(k, justify="right")
-    for arm in ARMS:
-        judge = d["runs"][arm][0]["judge"]
-        t.add_row(arm, judge, *("-" if r[arm][k] is None else str(r[arm][k]) for k in KEYS))
-    console.print(t)
-    console.print(
-        f"ratio generate/fast: tokens {r['ratio']['tokens']}x, seconds {r['ratio']['seconds']}x"
-    )
-    for arm in ARMS:
-        run = d["runs"][arm][0]
-        stages = ", ".join(
-            f"{k}: {int(v.get('calls', 0))} calls / "
-            f"{int(v.get('prompt_tokens', 0) + v.get('generated_tokens', 0))} tok / "
-            f"{v.get('seconds', 0):.1f} s"
-            for k, v in run["by_stage"].items()
-        )
-        console.print(
-            f"[dim]{arm}: detected {run['detected']} misplaced ({run['detected_true']} of "
-            f"{run['truly_misplaced']} truly misplaced); {stages}[/dim]"
-        )

@@ -13,8 +13,10 @@ Each *unit* of work is one episode of one house (an episode file). For it:
   1/2, else on a wrong one -- and detection is scored again. The unit's AEG is reused as it is:
   only the carriables' ``on`` edges change, so receptacles are analysed once per episode.
 
-Methods: ``ours`` (enhance -> detect -> plan with the ``--llm`` profile, ablations via
-``ours:context=…,prompting=…,retrieval=…,top_k=…,mode=…``), ``random``, the three Housekeep
+Methods: ``ours`` (:func:`tidyscene.aeg.pipeline.tidy` with the ``--llm`` profile -- exactly
+``tidyscene tidy`` -- planning the truly misplaced objects; ablations via
+``ours:context=…,prompting=…,retrieval=…,top_k=…,mode=…`` and the fast preset via
+``ours:fast=1``), ``random``, the three Housekeep
 tensors (``housekeep-roberta-cm``, ``housekeep-glove-cm``, ``housekeep-zs-mlm``),
 ``similarity`` (MiniLM cosine of object and receptacle phrases) and ``prior`` (the learned
 placement prior, when installed). Baselines rank by their judge's score; only ``ours`` adds the
@@ -30,11 +32,17 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.aeg.judging import Judge
-from tidyscene.aeg.results import Misplacement
+from tidyscene.aeg.plan import RANKING_SIZE
 from tidyscene.bench.annotations import Annotations, load_annotations, norm_name
 from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
 from tidyscene.bench.episodes import read_episode_file, scene_name, votes_at
-from tidyscene.bench.methods import MethodSpec, ModelEnv, no_text_note, plan_each, usage_delta
+from tidyscene.bench.methods import (
+    MethodSpec,
+    ModelEnv,
+    no_text_note,
+    run_ours,
+    usage_delta,
+)
 from tidyscene.bench.metrics import (
     CORRECT_VOTES,
     KS,
@@ -49,7 +57,6 @@ from tidyscene.errors import InputError, ModelUnavailable
 from tidyscene.scene.model import Relation, SceneGraph
 
 METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")
-RANKING_SIZE = 8
 #: Every record also carries NDCG under the other gain, so reports can show both.
 OTHER_GAIN = {"votes": "binary", "binary": "votes"}
 
@@ -261,8 +268,12 @@ def rank_by_judge(ctx: Any, judge: Judge, obj: str, candidates: list[str], exclu
 def _detect_confusion(g: SceneGraph, judge: Judge, truth: dict[str, bool], threshold: float):
     from tidyscene.aeg.detect import detect
 
+    return _confusion(detect(g, judge, threshold), truth)
+
+
+def _confusion(judgements, truth: dict[str, bool]) -> Confusion:
     c = Confusion()
-    for m in detect(g, judge, threshold):
+    for m in judgements:
         if m.object in truth:
             c.add(truth[m.object], m.misplaced)
     return c
@@ -285,26 +296,10 @@ def run_unit(
     failed: list[str] = []
     fallbacks: list[str] = []
     if spec.name == "ours":
-        from tidyscene.aeg.enhance import enhance
-
-        prof = env.profile(spec.opt("mode"), spec.opt("prompting"))
-        kw = {"context": spec.opt("context")} if spec.opt("context") else {}
-        g = enhance(ut.g, prof.lm, progress=env.progress, **kw)
-        judge = prof.judge
-        moves, failed, fallbacks = plan_each(
-            g,
-            [
-                Misplacement(object=o, receptacle=ut.start[o], score=0.0, misplaced=True)
-                for o in todo
-            ],
-            judge,
-            prof.lm,
-            top_k=spec.opt("top_k", 3),
-            retrieval=spec.opt("retrieval", "score"),
-            progress=env.progress,
-            seed=seed,
-        )
-        rankings = {m.object: list(m.ranking) for m in moves}
+        p, judge, failed, fallbacks = run_ours(ut.g, env, spec, todo, threshold=threshold)
+        g = p.aeg
+        rankings = {m.object: list(m.ranking) for m in p.moves}
+        ep_conf = _confusion(p.judgements, ut.misplaced)
     else:
         from tidyscene.aeg.requests import Context
 
@@ -313,13 +308,13 @@ def run_unit(
         ctx = Context(g)
         for o in todo:
             rankings[o] = rank_by_judge(ctx, judge, o, ut.candidates, ut.start[o])
+        ep_conf = _detect_confusion(g, judge, ut.misplaced, threshold)
     other = OTHER_GAIN[gain]
     curves, other_curves = {}, {}
     for o in todo:
         for g_name, into in ((gain, curves), (other, other_curves)):
             c = ndcg_curve(rankings.get(o, []), ut.relevance(ann, o, g_name), KS)
             into[o] = None if c is None else [round(c[k], 6) for k in KS]
-    ep_conf = _detect_confusion(g, judge, ut.misplaced, threshold)
     messy_conf = Confusion()
     for j in unit.messy:
         placed = messy_placement(ut, ann, seed, unit, j)

@@ -1,9 +1,11 @@
 """What both benchmarks share about methods: names with options, the model, its accounting.
 
 A method is named ``NAME`` or ``NAME:key=value,key=value`` on the command line, e.g.
-``ours:context=vanilla`` or ``ours:top_k=1`` for the method's ablations. The model behind
-``--llm`` is resolved once per run and shared by every method that needs it, so the reply cache
-and the usage counters see one model.
+``ours:context=vanilla`` or ``ours:top_k=1`` for the method's ablations and ``ours:fast=1`` for
+the fast preset. ``ours`` is :func:`tidyscene.aeg.pipeline.tidy` with the settings and judge
+choice of :func:`ours_config`, so plain ``ours`` is exactly what ``tidyscene tidy`` runs by
+default. The model behind ``--llm`` is resolved once per run and shared by every method that
+needs it, so the reply cache and the usage counters see one model.
 """
 
 from __future__ import annotations
@@ -11,16 +13,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from tidyscene.aeg.settings import OPTIONS, JudgeChoice, Settings, configure
 from tidyscene.errors import InputError
 
-#: Ablation switches of the method (issue 4) and the values each takes.
+#: The method's options a benchmark takes (``ours:key=value``): values from the one table.
 OURS_OPTIONS: dict[str, tuple[str, ...] | type] = {
-    "context": ("vanilla", "visual", "textual", "visual+textual", "full"),
-    "prompting": ("calibrated", "fixed-example", "random-example", "self-example", "uncalibrated"),
-    "retrieval": ("score", "similarity", "random"),
-    "mode": ("generate", "likelihood"),
-    "top_k": int,
+    k: (OPTIONS[k].choices or OPTIONS[k].kind)
+    for k in ("context", "prompting", "retrieval", "mode", "top_k", "fast")
 }
+_TRUE, _FALSE = ("1", "true", "yes"), ("0", "false", "no")
 
 
 @dataclass(frozen=True)
@@ -56,7 +57,11 @@ def parse_method(text: str, known: tuple[str, ...]) -> MethodSpec:
                     + ", ".join(f"{k}=…" for k in OURS_OPTIONS)
                 )
             allowed = OURS_OPTIONS[key]
-            if allowed is int:
+            if allowed is bool:
+                if value.lower() not in _TRUE + _FALSE:
+                    raise InputError(f"method option {key} is 1 or 0 (got {value!r})")
+                val = 1 if value.lower() in _TRUE else 0
+            elif allowed is int:
                 try:
                     val: Any = int(value)
                 except ValueError:
@@ -69,7 +74,22 @@ def parse_method(text: str, known: tuple[str, ...]) -> MethodSpec:
                     raise InputError(f"method option {key}={value!r}: one of {', '.join(allowed)}")
                 val = value
             opts.append((key, val))
-    return MethodSpec(name, tuple(sorted(opts)))
+    spec = MethodSpec(name, tuple(sorted(opts)))
+    if name == "ours":
+        ours_config(spec)  # refuse what the preset does not take, before anything runs
+    return spec
+
+
+def ours_config(spec: MethodSpec, threshold: float | None = None) -> tuple[JudgeChoice, Settings]:
+    """The judge choice and settings ``ours`` runs with for this method spec."""
+    o = dict(spec.options)
+    return configure(
+        "fast" if o.pop("fast", 0) else "full",
+        mode=o.pop("mode", None),
+        prompting=o.pop("prompting", None),
+        threshold=threshold,
+        **o,
+    )
 
 
 def parse_methods(texts: list[str] | None, known: tuple[str, ...], default: tuple[str, ...]):
@@ -109,7 +129,7 @@ def no_text_note(spec: str) -> str:
 
 @dataclass
 class ModelEnv:
-    """The ``--llm`` profile (writer + judge), built lazily and shared by every method.
+    """The ``--llm`` profiles (writer + judge), built lazily and shared by every method.
 
     Baselines that need no model never load one. All profiles of one run share one ``Usage``
     so a method's cost is the difference of its counters before and after each item.
@@ -118,26 +138,21 @@ class ModelEnv:
     spec: str
     seed: int = 0
     progress: bool = True
-    _profiles: dict[tuple, Any] = field(default_factory=dict)
+    _profiles: dict[JudgeChoice, Any] = field(default_factory=dict)
     _usage: Any = None
 
-    def profile(self, mode: str | None = None, prompting: str | None = None) -> Any:
-        key = (mode, prompting)
-        if key not in self._profiles:
+    def profile(self, choice: JudgeChoice | None = None) -> Any:
+        choice = choice or JudgeChoice()
+        if choice not in self._profiles:
             from tidyscene.aeg.profiles import resolve_profile
             from tidyscene.llm.base import Usage
 
             if self._usage is None:
                 self._usage = Usage()
-            kw: dict[str, Any] = {}
-            if mode:
-                kw["mode"] = mode
-            if prompting:
-                kw["prompting"] = prompting
-            self._profiles[key] = resolve_profile(
-                self.spec, usage=self._usage, progress=False, **kw
+            self._profiles[choice] = resolve_profile(
+                self.spec, choice=choice, usage=self._usage, progress=False
             )
-        return self._profiles[key]
+        return self._profiles[choice]
 
     @property
     def lm(self) -> Any:
@@ -145,10 +160,10 @@ class ModelEnv:
 
     @property
     def can_generate(self) -> bool:
-        return bool(getattr(self.lm, "can_generate", False))
+        return bool(self.lm.can_generate)
 
-    def judge(self, mode: str | None = None, prompting: str | None = None) -> Any:
-        return self.profile(mode, prompting).judge
+    def judge(self, choice: JudgeChoice | None = None) -> Any:
+        return self.profile(choice).judge
 
     def usage(self) -> dict[str, Any]:
         return dict(self._usage.as_dict()) if self._usage is not None else {}
@@ -163,23 +178,27 @@ def usage_delta(before: dict[str, Any], after: dict[str, Any]) -> dict[str, Any]
     return out
 
 
-def plan_each(aeg: Any, todo: list[Any], judge: Any, lm: Any, **kw: Any):
-    """``aeg.plan`` one object at a time, so one failed decision costs one object.
+def run_ours(
+    g: Any,
+    env: ModelEnv,
+    spec: MethodSpec,
+    objects: list[str],
+    *,
+    threshold: float | None = None,
+    detect: bool = True,
+):
+    """``ours`` on one scene: :func:`tidyscene.aeg.pipeline.tidy` planning ``objects`` (the
+    benchmark's truth).
 
-    If the method gives up on an object (ModelReplyError), that object scores as a failure (no
-    ranking: NDCG 0; TidyBot: wrong) and the rest of the scene is still planned. Returns
-    ``(moves, failed object ids, ids whose decision was unreadable and fell back to the
-    top-scored candidate)`` -- the method marks those moves with ``UNREADABLE_DECISION``.
+    Returns ``(plan, the judge, failed ids, ids whose decision was unreadable and took the
+    top-scored candidate)``; a failed object scores as a failure (no ranking: NDCG 0;
+    TidyBot: wrong) and the rest of the scene is still planned.
     """
-    from tidyscene.aeg import plan as plan_mod
-    from tidyscene.errors import ModelReplyError
+    from tidyscene.aeg.pipeline import tidy
+    from tidyscene.aeg.plan import UNREADABLE_DECISION
 
-    marker = getattr(plan_mod, "UNREADABLE_DECISION", None)
-    moves, failed = [], []
-    for m in todo:
-        try:
-            moves.extend(plan_mod.plan(aeg, [m], judge, lm, **kw))
-        except ModelReplyError:
-            failed.append(m.object)
-    fallbacks = [mv.object for mv in moves if marker is not None and mv.analysis == marker]
-    return moves, failed, fallbacks
+    choice, settings = ours_config(spec, threshold)
+    prof = env.profile(choice)
+    p = tidy(g, prof, settings, objects=objects, detect=detect, progress=env.progress)
+    fallbacks = [m.object for m in p.moves if m.analysis == UNREADABLE_DECISION]
+    return p, prof.judge, list(p.usage.get("failed_objects", [])), fallbacks

@@ -2,9 +2,10 @@
 
 Methods (``--methods``):
 
-* ``ours`` -- the method's pipeline on the scenario imported as a scene graph: the seen objects
-  sit on their receptacles and are only *scene context* (what each receptacle already holds),
-  the unseen objects are placed by ``plan`` (the paper's setting).
+* ``ours`` -- :func:`tidyscene.aeg.pipeline.tidy` on the scenario imported as a scene graph:
+  the seen objects sit on their receptacles and are only *scene context* (what each receptacle
+  already holds), the unseen objects are planned (the paper's setting; no detection is run,
+  as nothing measures it here).
 * ``summarisation`` -- TidyBot's recipe with our prompts: the model summarises rules from the
   seen placements, then picks a receptacle for each unseen object under those rules (by the
   likelihood of each receptacle name where the backend scores, else by a generated answer).
@@ -23,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.aeg.judging import JudgeRequest
-from tidyscene.bench.methods import MethodSpec, ModelEnv, no_text_note, plan_each, usage_delta
+from tidyscene.bench.methods import MethodSpec, ModelEnv, no_text_note, run_ours, usage_delta
 from tidyscene.bench.metrics import ScenarioOutcome, tidybot_accuracy
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.bench.scenarios import Scenario, load_scenarios
@@ -151,29 +152,13 @@ def predict_ours(
 ) -> tuple[dict[str, str | None], list]:
     """The pipeline on the imported scenario: predictions by receptacle *name*, and the objects
     whose decision the model never answered readably (they count as wrong)."""
-    from tidyscene.aeg.enhance import enhance
-    from tidyscene.aeg.results import Misplacement
     from tidyscene.scene.importers.tidybot import import_scenario
 
     g, truth = import_scenario(TIDYBOT_SCENARIOS, s.index)
-    prof = env.profile(spec.opt("mode"), spec.opt("prompting"))
-    context = spec.opt("context")
-    aeg = enhance(g, prof.lm, progress=env.progress, **({"context": context} if context else {}))
+    p, _, failed, fallbacks = run_ours(g, env, spec, [t.object for t in truth.items], detect=False)
+    aeg = p.aeg
     index = aeg.index()
-    todo = [
-        Misplacement(object=t.object, receptacle=t.start, score=0.0, misplaced=True)
-        for t in truth.items
-    ]
-    moves, failed, fallbacks = plan_each(
-        aeg,
-        todo,
-        prof.judge,
-        prof.lm,
-        top_k=spec.opt("top_k", 3),
-        retrieval=spec.opt("retrieval", "score"),
-        progress=env.progress,
-        seed=env.seed,
-    )
+    moves = p.moves
     names = {o.id: _scenario_name(o) for o in aeg.objects}
     by_obj = {m.object: m.to for m in moves}
     pred = {
@@ -187,10 +172,6 @@ def predict_ours(
 def _scenario_name(o: Any) -> str:
     """The scenario's own name of a node (importers keep it; fall back to the category)."""
     return str(o.attributes.get("name") or o.category.replace("_", " "))
-
-
-def _judge_options(spec: MethodSpec) -> dict[str, Any]:
-    return {k: v for k, v in spec.options if k in ("prompting", "mode")}
 
 
 # ---------------------------------------------------------------------------- running
@@ -255,7 +236,7 @@ def run_tidybot(
             elif spec.name == "nearest-neighbour":
                 pred = predict_nearest(s)
             elif spec.name == "commonsense":
-                pred = predict_commonsense(s, env.judge(**_judge_options(spec)))
+                pred = predict_commonsense(s, env.judge())
             elif spec.name == "summarisation":
                 pred, extra["rules"] = predict_summarisation(s, env.lm)
             else:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -204,7 +205,7 @@ def cost_cmd(
     as_json: bool = JsonOpt,
 ) -> None:
     """Cost of tidying one house: paper-faithful generate vs fast mode, cold caches, NDCG@3."""
-    from tidyscene.bench.cost import print_table, run_cost
+    from tidyscene.bench.cost import run_cost
 
     res = run_cost(
         episodes,
@@ -219,7 +220,46 @@ def cost_cmd(
     if as_json:
         print_json(res["result"])
         return
-    print_table(res)
+    _print_cost(res)
+
+
+def _print_cost(res: dict[str, Any]) -> None:
+    from rich.table import Table
+
+    from tidyscene.bench.cost import ARMS, KEYS
+    from tidyscene.cli.common import console
+
+    r, d = res["result"], res["detail"]
+    t = Table(
+        title=(
+            f"cost of tidying {d['scene']} ({d['rooms']} rooms, {d['receptacles']} receptacles, "
+            f"{d['carriables']} carriables); medians of {d['repeats']} cold-cache run(s)"
+        ),
+        title_justify="left",
+    )
+    t.add_column("mode")
+    t.add_column("judge")
+    for k in KEYS:
+        t.add_column(k, justify="right")
+    for arm in ARMS:
+        judge = d["runs"][arm][0]["judge"]
+        t.add_row(arm, judge, *("-" if r[arm][k] is None else str(r[arm][k]) for k in KEYS))
+    console.print(t)
+    console.print(
+        f"ratio generate/fast: tokens {r['ratio']['tokens']}x, seconds {r['ratio']['seconds']}x"
+    )
+    for arm in ARMS:
+        run = d["runs"][arm][0]
+        stages = ", ".join(
+            f"{k}: {int(v.get('calls', 0))} calls / "
+            f"{int(v.get('prompt_tokens', 0) + v.get('generated_tokens', 0))} tok / "
+            f"{v.get('seconds', 0):.1f} s"
+            for k, v in run["by_stage"].items()
+        )
+        console.print(
+            f"[dim]{arm}: detected {run['detected']} misplaced ({run['detected_true']} of "
+            f"{run['truly_misplaced']} truly misplaced); {stages}[/dim]"
+        )
 
 
 def register(app: typer.Typer) -> None:

@@ -12,6 +12,7 @@ from typing import Any
 
 import typer
 
+from tidyscene.aeg.settings import OPTIONS
 from tidyscene.cli.common import JsonOpt, console, err_console, print_json
 
 LlmOpt = typer.Option(
@@ -22,51 +23,36 @@ LlmOpt = typer.Option(
 )
 BaseUrlOpt = typer.Option(None, "--base-url", help="OpenAI-compatible server URL (openai:).")
 ConcurrencyOpt = typer.Option(4, "--concurrency", help="Requests in flight (servers).")
-ModeOpt = typer.Option(
-    "auto",
-    "--mode",
-    help="Judge: auto (embedded: the learned prior scores, SmolLM2 writes and decides -- the "
-    "measured best; other specs: generate) | generate (the paper: the model writes a score) | "
-    "likelihood (expected score from the model's digit probabilities).",
-)
-ThresholdOpt = typer.Option(50.0, "--threshold", help="Misplaced when score <= this.")
-TopKOpt = typer.Option(3, "--top-k", help="Receptacles given to the decision prompt.")
-ContextOpt = typer.Option(
-    "full", "--context", help="AEG context: vanilla | visual | textual | visual+textual | full."
-)
-PromptingOpt = typer.Option(
-    "calibrated",
-    "--prompting",
-    help="Scorer prompt: calibrated | fixed-example | random-example | self-example | "
-    "uncalibrated.",
-)
-RetrievalOpt = typer.Option(
-    "score", "--retrieval", help="Candidates by: score | similarity | random."
-)
+# the method's options: values and help from the one table (tidyscene.aeg.settings.OPTIONS);
+# None = not given, so a preset can tell a given option from its own default
+ModeOpt = typer.Option("auto", "--mode", help=OPTIONS["mode"].help)
+ThresholdOpt = typer.Option(None, "--threshold", help=OPTIONS["threshold"].help + " Default 50.")
+TopKOpt = typer.Option(None, "--top-k", help=OPTIONS["top_k"].help + " Default 3.")
+ContextOpt = typer.Option(None, "--context", help=OPTIONS["context"].help)
+PromptingOpt = typer.Option(None, "--prompting", help=OPTIONS["prompting"].help)
+RetrievalOpt = typer.Option(None, "--retrieval", help=OPTIONS["retrieval"].help + " Default score.")
 CacheOpt = typer.Option(True, "--cache/--no-cache", help="Reuse and keep model replies.")
 FastOpt = typer.Option(
     False,
     "--fast",
-    help="Fast mode (docs/fast.md): an LM judge scores by digit likelihoods on compact "
-    "prompts with prefix reuse; lazy, capped enhancement of the nodes the decisions read.",
+    help="The fast preset (docs/fast.md): lazy, capped analysis of the nodes the decisions "
+    "read; a language-model judge reads digit likelihoods on compact prompts with prefix "
+    "reuse; short decisions.",
 )
 
 
-def _settings(**kw: Any):
-    from tidyscene.aeg.pipeline import Settings
+def _configure(fast: bool, **given: Any):
+    from tidyscene.aeg.settings import configure
 
-    s = Settings(**kw)
-    s.check()
-    return s
+    return configure("fast" if fast else "full", **given)
 
 
-def _profile(llm: str, mode: str, prompting: str, base_url, concurrency: int, cache: bool, usage):
+def _profile(llm: str, choice, base_url, concurrency: int, cache: bool, usage):
     from tidyscene.aeg.profiles import resolve_profile
 
     return resolve_profile(
         llm,
-        mode=mode,
-        prompting=prompting,
+        choice=choice,
         base_url=base_url,
         concurrency=concurrency,
         cache=cache,
@@ -147,22 +133,20 @@ def enhance_cmd(
     json_out: bool = JsonOpt,
 ) -> None:
     """Build the affordance-enhanced graph (AEG) of a scene."""
-    from tidyscene.aeg.enhance import enhance
-    from tidyscene.aeg.pipeline import stage
+    from tidyscene.aeg.enhance import analyse_lazily, enhance
     from tidyscene.llm.base import Usage
+    from tidyscene.llm.cache import stage
     from tidyscene.scene.io import load_scene, save_scene
 
-    _settings(llm=llm, context=context)
+    choice, s = _configure(fast, context=context)
     g = load_scene(scene)
     usage = Usage()
-    prof = _profile(llm, "generate", "calibrated", base_url, concurrency, cache, usage)
+    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
     with stage("enhance"):
-        if fast:
-            from tidyscene.aeg.fast import fast_enhance
-
-            aeg = fast_enhance(g, prof.lm)
-        else:
-            aeg = enhance(g, prof.lm, context=context)
+        aeg = enhance(g, prof.lm, context=s.context)
+        if s.context == "lazy":  # the nodes a plan can read: carriables and receptacles
+            ids = [o.id for o in aeg.objects if o.type in ("carriable", "receptacle")]
+            analyse_lazily(aeg, prof.lm, ids, max_tokens=s.lazy_tokens)
     save_scene(aeg, out)
     info = {
         "output": str(out),
@@ -197,20 +181,15 @@ def detect_cmd(
 ) -> None:
     """Judge every carriable on its current receptacle; misplaced ones first."""
     from tidyscene.aeg.detect import detect
-    from tidyscene.aeg.pipeline import stage
     from tidyscene.llm.base import Usage
+    from tidyscene.llm.cache import stage
 
-    _settings(llm=llm, mode=mode, prompting=prompting, threshold=threshold)
+    choice, s = _configure(fast, mode=mode, prompting=prompting, threshold=threshold)
     g = _load_aeg(aeg_file)
     usage = Usage()
-    prof = _profile(llm, mode, prompting, base_url, concurrency, cache, usage)
-    judge = prof.judge
-    if fast:
-        from tidyscene.aeg.fast import fast_judge
-
-        judge = fast_judge(judge)
+    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
     with stage("detect"):
-        res = detect(g, judge, threshold)
+        res = detect(g, prof.judge, s.threshold, task=s.task)
     if json_out:
         print_json(
             {
@@ -250,17 +229,18 @@ def plan_cmd(
     json_out: bool = JsonOpt,
 ) -> None:
     """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
-    s = _settings(
-        llm=llm,
+    choice, s = _configure(
+        fast,
         mode=mode,
         prompting=prompting,
         threshold=threshold,
         top_k=top_k,
         retrieval=retrieval,
-        fast=fast,
     )
     _run(
         _load_aeg(aeg_file),
+        llm,
+        choice,
         s,
         out,
         base_url,
@@ -294,18 +274,19 @@ def tidy_cmd(
     """Tidy the house: enhance, detect misplaced objects, plan where each should go."""
     from tidyscene.scene.io import load_scene
 
-    s = _settings(
-        llm=llm,
+    choice, s = _configure(
+        fast,
         mode=mode,
         prompting=prompting,
         threshold=threshold,
         top_k=top_k,
         retrieval=retrieval,
         context=context,
-        fast=fast,
     )
     _run(
         load_scene(scene),
+        llm,
+        choice,
         s,
         out,
         base_url,
@@ -318,20 +299,22 @@ def tidy_cmd(
     )
 
 
-def _run(g, s, out, base_url, concurrency, cache, json_out, report, plot, enhance_first):
+def _run(
+    g, llm, choice, s, out, base_url, concurrency, cache, json_out, report, plot, enhance_first
+):
     from tidyscene.aeg.pipeline import tidy
     from tidyscene.aeg.results import save_plan
     from tidyscene.llm.base import Usage
 
     usage = Usage()
-    prof = _profile(s.llm, s.mode, s.prompting, base_url, concurrency, cache, usage)
-    if not enhance_first and not s.fast and not g.is_enhanced and not g.meta.get("aeg"):
+    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
+    if not enhance_first and s.context != "lazy" and not g.is_enhanced and not g.meta.get("aeg"):
         err_console.print(
             "[yellow]note:[/yellow] the graph is not enhanced; judges read the "
             "templated sentences (run `tidyscene enhance` first for the AEG)"
         )
         g = g.model_copy(update={"meta": {**g.meta, "aeg": {"context": "vanilla"}}})
-    p = tidy(g, prof.lm, prof.judge, s, usage=usage)
+    p = tidy(g, prof, s, usage=usage)
     if out is not None:
         save_plan(p, out)
     extras = {}
@@ -360,20 +343,14 @@ def _run(g, s, out, base_url, concurrency, cache, json_out, report, plot, enhanc
 
 
 def _pictures(p, report: Path | None, plot: Path | None) -> dict[str, str]:
-    from tidyscene.errors import ModelUnavailable
+    from tidyscene.viz.floorplan import plot_plan
+    from tidyscene.viz.report import write_report
 
     got: dict[str, str] = {}
-    try:
-        if report is not None:
-            from tidyscene.viz.report import write_report
-
-            got["report"] = str(write_report(p, report))
-        if plot is not None:
-            from tidyscene.viz.floorplan import plot_plan
-
-            got["plot"] = str(plot_plan(p, plot))
-    except ImportError as e:
-        raise ModelUnavailable(f"--report/--plot need tidyscene.viz ({e})") from e
+    if report is not None:
+        got["report"] = str(write_report(p, report))
+    if plot is not None:
+        got["plot"] = str(plot_plan(p, plot))
     return got
 
 
@@ -410,20 +387,21 @@ def heatmap_cmd(
     json_out: bool = JsonOpt,
 ) -> None:
     """Relevance of every object of the house to an activity, as a floor-plan heatmap."""
-    from tidyscene.aeg.heatmap import plot, relevance
-    from tidyscene.aeg.pipeline import stage
+    from tidyscene.aeg.heatmap import relevance
     from tidyscene.errors import InputError
     from tidyscene.llm.base import Usage
+    from tidyscene.llm.cache import stage
+    from tidyscene.viz.floorplan import plot_heatmap
 
     if not activity.strip():
         raise InputError("--activity is empty")
-    _settings(llm=llm, mode=mode, prompting=prompting)
+    choice, _ = _configure(False, mode=mode, prompting=prompting)
     g = _load_aeg(aeg_file)
     usage = Usage()
-    prof = _profile(llm, mode, prompting, base_url, concurrency, cache, usage)
+    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
     with stage("heatmap"):
         scores = relevance(g, activity, prof.judge)
-    path = plot(g, scores, out, title=f"relevance to: {activity}")
+    path = Path(plot_heatmap(g, scores, out, title=f"relevance to: {activity}"))
     ranked = sorted(scores.items(), key=lambda kv: (-kv[1], kv[0]))
     if json_out:
         print_json(

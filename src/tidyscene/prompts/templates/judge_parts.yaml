@@ -54,3 +54,20 @@ examples:
     - {subject: "read a book", place: "floor lamp in the living room", score: 50, why: "light helps but is not needed by day"}
 example_format: |-
   Example: {subject} on the {place} -> Score: {score}. Analysis: {why}.
+# The compact scorer (judge_compact.txt, prompting "compact", likelihood mode only): one line
+# for the subject and one for the place, categories and rooms only, so the same question in
+# another scene (other ids, other descriptions) is the same prompt and hits the reply cache.
+compact:
+  answer: "Answer with one digit, 0 to 9 (0 stands for 0, 9 for 100, 4 or 5 for 50)."
+  subject:
+    detect: "Object: {subject_name}."
+    place: "Object: {subject_name}."
+    activity: "Activity: {subject_name}."
+  place:
+    detect: "Its current place: the {place_name} in the {room}."
+    place: "Place: the {place_name} in the {room}."
+    activity: "Object: the {place_name} in the {room}."
+  # a room as a whole (hierarchical retrieval scores rooms before their receptacles)
+  room:
+    detect: "Its current place: somewhere in the {room}."
+    place: "Place: somewhere in the {room}."

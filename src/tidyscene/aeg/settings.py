@@ -1,0 +1,260 @@
+"""What the pipeline does, apart from which models do it: one settings object and its presets.
+
+Two things are chosen for a run, and they are kept apart:
+
+* the **profile** (:mod:`tidyscene.aeg.profiles`): which model writes (``--llm``) and how a
+  language-model judge scores (``--mode``, ``--prompting``);
+* the **settings** (:class:`Settings`): what the stages do -- the AEG ``context``, the
+  ``retrieval`` of candidates, ``top_k``, the detection ``threshold``, the ``task`` ...
+
+A :class:`Preset` names a consistent choice of both. ``full`` is the method as the paper runs
+it (every node analysed, areas, semantic edges, affordance update; a language-model judge
+writes its score). ``fast`` keeps the method's flow but spends model tokens only where they
+change the answer: lazy, capped local analysis of the nodes the decision prompts read
+(``context="lazy"``), a language-model judge reading digit likelihoods on compact, id-free
+prompts (``mode="likelihood"``, ``prompting="compact"``) and short decisions (docs/fast.md).
+An option a preset decides is refused if given another value, never silently ignored, and a
+plan records only the settings that ran (:meth:`Settings.record`).
+
+:data:`OPTIONS` is the one table of the options users set: the CLI's ``--context``,
+``--retrieval`` ... and the benchmarks' ``ours:key=value`` options read it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields, replace
+from typing import Any
+
+from tidyscene.aeg.detect import THRESHOLD
+from tidyscene.aeg.enhance import CONTEXTS, LAZY_TOKENS
+from tidyscene.aeg.judging import TASK
+from tidyscene.aeg.plan import DECIDE_TOKENS, RANKING_SIZE, RETRIEVALS, TOP_K
+from tidyscene.aeg.scoring import MODES, PROMPTINGS
+from tidyscene.errors import InputError
+
+#: ``--mode``: ``auto`` lets the profile pick (see :func:`tidyscene.aeg.profiles.effective`).
+MODE_CHOICES = ("auto", *MODES)
+
+
+@dataclass(frozen=True)
+class Settings:
+    """What the stages do. The defaults are the ``full`` preset; see :data:`PRESETS`."""
+
+    #: the AEG: vanilla | visual | textual | visual+textual | full | lazy (see ``enhance``)
+    context: str = "full"
+    #: how the decision's candidates are found: score | similarity | random | hierarchical
+    retrieval: str = "score"
+    top_k: int = TOP_K
+    threshold: float = THRESHOLD
+    task: str = TASK
+    #: seed of ``retrieval="random"`` (nothing else reads it)
+    seed: int = 0
+    #: generation cap of the decision reply
+    decide_tokens: int = DECIDE_TOKENS
+    #: generation caps (carriable, other node) of the lazy local analysis (context="lazy")
+    lazy_tokens: tuple[int, int] = LAZY_TOKENS
+    #: hierarchical retrieval: the best rooms whose receptacles are scored, and more rooms
+    #: until at least ``min_scored`` receptacles are
+    rooms: int = 2
+    min_scored: int = RANKING_SIZE
+
+    @classmethod
+    def full(cls) -> Settings:
+        """The ``full`` preset's settings (the defaults)."""
+        return PRESETS["full"].settings
+
+    @classmethod
+    def fast(cls) -> Settings:
+        """The ``fast`` preset's settings (with ``resolve_profile(spec, preset="fast")``)."""
+        return PRESETS["fast"].settings
+
+    def check(self) -> None:
+        """Refuse values no stage takes, and values of options the other settings never read."""
+        for name, value, allowed in (
+            ("context", self.context, CONTEXTS),
+            ("retrieval", self.retrieval, RETRIEVALS),
+        ):
+            if value not in allowed:
+                raise InputError(f"--{name} {value!r}: choose one of {', '.join(allowed)}")
+        for name in ("top_k", "decide_tokens", "rooms", "min_scored"):
+            if getattr(self, name) < 1:
+                raise InputError(
+                    f"--{name.replace('_', '-')} must be >= 1 (got {getattr(self, name)})"
+                )
+        if min(self.lazy_tokens) < 1:
+            raise InputError(f"lazy_tokens must be >= 1 (got {self.lazy_tokens})")
+        default = Settings()
+        for name in _unused(self):
+            if getattr(self, name) != getattr(default, name):
+                raise InputError(f"{name}={getattr(self, name)!r} is not used {_USED_BY[name]}")
+
+    def record(self) -> dict[str, Any]:
+        """The settings as a plan records them: only those the run read."""
+        skip = set(_unused(self))
+        out = {k: v for k, v in asdict(self).items() if k not in skip}
+        if "lazy_tokens" in out:
+            out["lazy_tokens"] = list(out["lazy_tokens"])
+        return out
+
+
+#: options that only one value of another option reads
+_USED_BY = {
+    "seed": "unless retrieval=random",
+    "lazy_tokens": "unless context=lazy",
+    "rooms": "unless retrieval=hierarchical",
+    "min_scored": "unless retrieval=hierarchical",
+}
+
+
+def _unused(s: Settings) -> list[str]:
+    out = []
+    if s.retrieval != "random":
+        out.append("seed")
+    if s.context != "lazy":
+        out.append("lazy_tokens")
+    if s.retrieval != "hierarchical":
+        out += ["rooms", "min_scored"]
+    return out
+
+
+@dataclass(frozen=True)
+class Preset:
+    """A consistent choice of settings and of how a language-model judge scores."""
+
+    name: str
+    settings: Settings
+    #: what ``--mode auto`` gives a language-model judge under this preset
+    auto_mode: str
+    #: the scorer prompt the preset fixes (None: the user's ``--prompting``)
+    prompting: str | None = None
+    #: the ``--mode`` values the preset takes
+    modes: tuple[str, ...] = MODE_CHOICES
+    #: settings the preset decides; another value is refused
+    fixed: tuple[str, ...] = ()
+    help: str = ""
+
+
+PRESETS: dict[str, Preset] = {
+    "full": Preset(
+        "full",
+        Settings(),
+        auto_mode="generate",
+        help="the method as the paper runs it: every node analysed, areas, semantic edges, "
+        "affordance update; a language-model judge writes its score",
+    ),
+    "fast": Preset(
+        "fast",
+        Settings(context="lazy", decide_tokens=32),
+        auto_mode="likelihood",
+        prompting="compact",
+        modes=("auto", "likelihood"),
+        fixed=("context", "decide_tokens", "lazy_tokens"),
+        help="lazy, capped analysis of the nodes the decisions read; a language-model judge "
+        "reads digit likelihoods on compact prompts; short decisions (docs/fast.md)",
+    ),
+}
+
+
+@dataclass(frozen=True)
+class JudgeChoice:
+    """How a language-model judge scores (the profile's half of a preset)."""
+
+    mode: str = "auto"
+    prompting: str = "calibrated"
+    #: what ``mode="auto"`` means for a language-model judge
+    auto_mode: str = "generate"
+
+
+def configure(
+    preset: str = "full", *, mode: str | None = None, prompting: str | None = None, **given: Any
+) -> tuple[JudgeChoice, Settings]:
+    """The judge choice and settings of ``preset`` with the options the user gave.
+
+    ``None`` means "not given". An option the preset fixes, given another value, is an
+    InputError: e.g. ``--fast --context full`` (fast analyses lazily) or ``--fast --mode
+    generate`` (fast reads digit likelihoods).
+    """
+    if preset not in PRESETS:
+        raise InputError(f"preset {preset!r}: choose one of {', '.join(PRESETS)}")
+    p = PRESETS[preset]
+    given = {k: v for k, v in given.items() if v is not None}
+    unknown = set(given) - {f.name for f in fields(Settings)}
+    if unknown:
+        raise TypeError(f"unknown settings: {', '.join(sorted(unknown))}")
+    for k, v in given.items():
+        if k in p.fixed and v != getattr(p.settings, k):
+            raise InputError(
+                f"--{k.replace('_', '-')} {v}: the {preset} preset uses "
+                f"{k}={getattr(p.settings, k)!r} ({p.help})"
+            )
+    mode = mode or "auto"
+    if mode not in MODE_CHOICES:
+        raise InputError(f"--mode {mode!r}: choose one of {', '.join(MODE_CHOICES)}")
+    if mode not in p.modes:
+        raise InputError(f"--mode {mode}: the {preset} preset takes {' or '.join(p.modes)}")
+    if prompting is not None and prompting not in PROMPTINGS:
+        raise InputError(f"--prompting {prompting!r}: choose one of {', '.join(PROMPTINGS)}")
+    if p.prompting is not None and prompting not in (None, p.prompting):
+        raise InputError(
+            f"--prompting {prompting}: the {preset} preset scores with the {p.prompting} prompt"
+        )
+    choice = JudgeChoice(mode, prompting or p.prompting or "calibrated", p.auto_mode)
+    lm_mode = p.auto_mode if mode == "auto" else mode
+    if choice.prompting == "compact" and lm_mode != "likelihood":
+        raise InputError("--prompting compact is read by digit likelihoods: add --mode likelihood")
+    s = replace(p.settings, **given)
+    s.check()
+    return choice, s
+
+
+@dataclass(frozen=True)
+class Option:
+    """One user option: the CLI flag ``--NAME`` and the benchmark option ``ours:NAME=…``."""
+
+    name: str
+    kind: type
+    choices: tuple[str, ...] | None
+    help: str
+
+
+#: Every option a user sets for the method, with its values: the one place the CLI and the
+#: benchmarks' ``ours:…`` options come from. ``fast`` selects the fast preset.
+OPTIONS: dict[str, Option] = {
+    o.name: o
+    for o in (
+        Option(
+            "mode",
+            str,
+            MODE_CHOICES,
+            "Judge: auto (embedded: the learned prior scores, SmolLM2 writes and decides -- the "
+            "measured best; other specs: generate, or likelihood with --fast) | generate (the "
+            "paper: the model writes a score) | likelihood (expected score from the model's "
+            "digit probabilities).",
+        ),
+        Option(
+            "prompting",
+            str,
+            PROMPTINGS,
+            "Scorer prompt of a language-model judge: "
+            + " | ".join(PROMPTINGS)
+            + " (compact: the fast preset's id-free prompt, likelihood mode only). "
+            "Default calibrated; compact with --fast.",
+        ),
+        Option(
+            "context",
+            str,
+            CONTEXTS,
+            "AEG context: " + " | ".join(CONTEXTS) + ". Default full; lazy with --fast.",
+        ),
+        Option(
+            "retrieval",
+            str,
+            RETRIEVALS,
+            "Candidates by: " + " | ".join(RETRIEVALS) + " (hierarchical: rooms first, needs "
+            "the compact likelihood judge).",
+        ),
+        Option("top_k", int, None, "Receptacles given to the decision prompt."),
+        Option("threshold", float, None, "Misplaced when score <= this."),
+        Option("fast", bool, None, "The fast preset (docs/fast.md)."),
+    )
+}
