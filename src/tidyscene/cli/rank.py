@@ -13,8 +13,8 @@ from tidyscene.cli.method import (
     ConcurrencyOpt,
     ModeOpt,
     ThresholdOpt,
+    _configure,
     _profile,
-    _settings,
 )
 
 TOP = 3
@@ -40,11 +40,11 @@ def rank_cmd(
     from tidyscene.llm.base import Usage
     from tidyscene.scene.io import load_scene
 
-    _settings(llm=llm, mode=mode, threshold=threshold)
+    choice, s = _configure(False, mode=mode, threshold=threshold)
     g = load_scene(scene)
     usage = Usage()
-    prof = _profile(llm, mode, "calibrated", base_url, concurrency, cache, usage)
-    res = rank(g, prof.judge, threshold)
+    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
+    res = rank(g, prof.judge, s.threshold, task=s.task)
     if json_out:
         print_json({"objects": [r.as_dict() for r in res], "usage": usage.as_dict()})
         return
