@@ -41,3 +41,12 @@ def test_eval_with_missing_weights_is_one_line_exit_2(tmp_path):
     )
     assert p.returncode == 2
     assert "x.npz" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_check_json_contract(app):
+    r = CliRunner().invoke(app, ["prior", "check", "--llm", "random:0", "--json"])
+    assert r.exit_code == 0, r.output
+    out = json.loads(r.stdout)
+    assert set(out) == {"llm", "top1", "passed", "total", "misses"}
+    assert out["total"] >= 100 and 0 <= out["top1"] <= 1
+    assert out["passed"] + len(out["misses"]) == out["total"]

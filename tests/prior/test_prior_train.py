@@ -1,6 +1,7 @@
 """Retraining reproduces the shipped weights; training sees only train-split objects.
 
-Tolerance: 1e-5 absolute on every weight. On the machine that trained them the rerun is
+Tolerance: 1e-5 absolute on every weight (the prior-v2 ensemble: 5 cross-validation folds and
+the final ensemble, about a minute on one thread). On the machine that trained them the rerun is
 bit-for-bit (one thread, seeded, full batch); the slack covers float32 round-off differences
 of MiniLM or torch kernels on another x86-64 CPU, far below anything that moves a ranking.
 """
@@ -29,6 +30,7 @@ def shipped_record():
     return json.loads(DEFAULT_WEIGHTS.with_suffix(".json").read_text())
 
 
+@pytest.mark.slow
 def test_retraining_reproduces_shipped_weights(data, shipped_record):
     cfg_fields = {
         k: v for k, v in shipped_record["model"].items() if k in TrainConfig.__annotations__
@@ -38,8 +40,8 @@ def test_retraining_reproduces_shipped_weights(data, shipped_record):
     assert set(result.arrays) == set(shipped.arrays)
     for k, v in result.arrays.items():
         np.testing.assert_allclose(v, shipped.arrays[k], rtol=0, atol=1e-5, err_msg=k)
-    assert result.record["best_epoch"] == shipped_record["best_epoch"]
-    for split in ("train", "val", "test"):
+    assert result.record["blend"] == shipped_record["blend"]
+    for split in ("train", "val", "test", "train_out_of_fold"):
         assert result.record["orr_map"][split] == pytest.approx(
             shipped_record["orr_map"][split], abs=1e-4
         )
@@ -56,18 +58,37 @@ def test_record_names_the_data_it_was_trained_on(data, shipped_record):
 
 
 def test_training_never_sees_val_or_test_votes(data):
-    """Scrambling the val/test objects' votes cannot change the optimiser's path."""
+    """Scrambling every val/test vote (the optimiser's targets *and* the annotation ranks that
+    the calibration reads) cannot change a single trained or calibrated number."""
     from dataclasses import replace
 
-    cfg = TrainConfig(epochs=20, eval_every=10)
+    from tidyscene.bench.annotations import Annotations
+
+    cfg = TrainConfig(epochs=5, members=1, folds=2)
     base = train(data, cfg)
-    votes = data.vote_frac.copy()
+    rng = np.random.default_rng(1)
     held = np.r_[data.split_rows["val"], data.split_rows["test"]]
-    votes[held] = np.random.default_rng(1).random((held.size, votes.shape[1]))
-    other = train(replace(data, vote_frac=votes.astype(np.float32)), cfg)
-    # selection uses val *annotations* (ORR truth), not vote_frac, so the weights are equal
+    votes = data.vote_frac.copy()
+    votes[held] = rng.random((held.size, votes.shape[1]))
+    ranks = data.ann.ranks.copy()
+    ranks[held] = rng.integers(-5, 6, size=ranks[held].shape)
+    ann = Annotations(objects=data.ann.objects, places=data.ann.places, ranks=ranks)
+    other = train(replace(data, vote_frac=votes.astype(np.float32), ann=ann), cfg)
+    assert set(base.arrays) == set(other.arrays)
     for k in base.arrays:
-        np.testing.assert_array_equal(base.arrays[k], other.arrays[k])
+        np.testing.assert_array_equal(base.arrays[k], other.arrays[k], err_msg=k)
+    assert base.record["blend"] == other.record["blend"]
+    assert base.record["calibration"] == other.record["calibration"]
+    assert base.record["orr_map"]["train"] == other.record["orr_map"]["train"]
+
+
+def test_cv_folds_keep_head_nouns_apart(data):
+    from tidyscene.prior.train import head_noun, object_folds
+
+    objs = data.split_objects["train"]
+    for a, b in object_folds(objs, 5):
+        assert not {head_noun(objs[i]) for i in a} & {head_noun(objs[i]) for i in b}
+        assert not set(a) & set(b)
 
 
 def test_splits_are_disjoint_in_training_data(data):

@@ -23,15 +23,16 @@ def record_path(weights: Path) -> Path:
 @prior_app.command("train")
 def train_cmd(
     out: Path = typer.Option(
-        Path("prior-v1.npz"),
+        Path("prior-v2.npz"),
         "--out",
         help="Weights file to write (its record goes beside it as .json). The shipped file is "
-        "src/tidyscene/prior/weights/prior-v1.npz.",
+        "src/tidyscene/prior/weights/prior-v2.npz.",
     ),
     seed: int = typer.Option(0, "--seed", help="Seed of initialisation and dropout."),
     as_json: bool = JsonOpt,
 ) -> None:
-    """Train on the train-split objects, select the epoch on val, record test once."""
+    """Train on the train-split objects only (settings chosen by cross-validation over them);
+    val and test are scored once for the record."""
     from rich.progress import Progress
 
     from tidyscene.prior.data import load_prior_data
@@ -41,10 +42,10 @@ def train_cmd(
     data = load_prior_data()
     cfg = TrainConfig(seed=seed)
     with Progress(console=err_console, transient=True) as bar:
-        task = bar.add_task("training", total=cfg.epochs)
+        task = bar.add_task("training", total=cfg.folds + 1)
 
-        def progress(epoch: int, total: int, val: float) -> None:
-            bar.update(task, completed=epoch, description=f"training (val mAP {val:.4f})")
+        def progress(step: int, total: int, what: str) -> None:
+            bar.update(task, completed=step, description=what)
 
         result = train(data, cfg, progress=progress)
     save_model(out, result.arrays, result.config)
@@ -57,7 +58,7 @@ def train_cmd(
     console.print(
         f"wrote {out} ({out.stat().st_size / 1024:.0f} KB) and {record_path(out)}: "
         f"ORR mAP train {m['train']:.4f}  val {m['val']:.4f}  test {m['test']:.4f}  "
-        f"(epoch {record['best_epoch']}, {record['train_seconds']} s)"
+        f"(train out-of-fold {m['train_out_of_fold']:.4f}; {record['train_seconds']} s)"
     )
 
 
@@ -86,6 +87,30 @@ def eval_cmd(
     for name in sorted(test, key=lambda k: -test[k]):
         table.add_row(name, f"{test[name]:.4f}", f"{val[name]:.4f}")
     console.print(table)
+
+
+@prior_app.command("check")
+def check_cmd(
+    llm: str = typer.Option(
+        "prior", "--llm", help="Judge to check: prior[:WEIGHTS], embedding, random[:SEED]."
+    ),
+    as_json: bool = JsonOpt,
+) -> None:
+    """Commonsense check: top-1 of the whole house for 113 everyday objects in a plain
+    five-room house (data/commonsense_check.yaml; never tuned on)."""
+    from tidyscene.aeg.profiles import make_judge
+    from tidyscene.prior.check import run_check
+
+    res = run_check(make_judge(llm, None, progress=False))
+    if as_json:
+        print_json({"llm": llm, **res.as_dict()})
+        return
+    console.print(
+        f"{llm}: top place acceptable for {res.passed} of {res.total} everyday objects "
+        f"({100 * res.top1:.0f} %)"
+    )
+    for obj, place in sorted(res.misses.items()):
+        console.print(f"  [dim]miss[/dim] {obj} -> {place}")
 
 
 def register(app: typer.Typer) -> None:

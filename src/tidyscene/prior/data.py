@@ -16,7 +16,7 @@ from tidyscene.bench.annotations import (
     load_splits,
 )
 from tidyscene.bench.orr import split_objects
-from tidyscene.prior.texts import phrase
+from tidyscene.prior.texts import answer, phrase, query
 
 
 def sha256(path: str | Path) -> str:
@@ -33,6 +33,13 @@ class PriorData:
     e_rec: np.ndarray  # (n_places, 384)
     vote_frac: np.ndarray  # (n_objects, n_places) positive votes / 10
     hashes: dict[str, str]
+    e_query: np.ndarray | None = None  # (n_objects, 384) "Where do you keep the X?"
+    e_answer: np.ndarray | None = None  # (n_places, 384) "In the ROOM, in the RECEPTACLE."
+
+    def cosines(self, rows: np.ndarray) -> np.ndarray:
+        """(len(rows), n_places) zero-shot cosines of those objects against every place."""
+        assert self.e_query is not None and self.e_answer is not None
+        return self.e_query[rows].astype(np.float64) @ self.e_answer.T.astype(np.float64)
 
 
 def load_prior_data(
@@ -52,4 +59,8 @@ def load_prior_data(
         e_rec=embed([phrase(c) for c in ann.place_receptacles]),
         vote_frac=ann.positive_votes.astype(np.float32) / 10.0,
         hashes={"annotations.json": sha256(annotations), "annotation_splits.yaml": sha256(splits)},
+        e_query=embed([query(o) for o in ann.objects]),
+        e_answer=embed(
+            [answer(r, c) for r, c in zip(ann.place_rooms, ann.place_receptacles, strict=True)]
+        ),
     )

@@ -2,14 +2,18 @@
 
 "detect" and "place" ask the same question of the prior (how likely would people call this
 receptacle in this room a correct place for this object?), so both return
-``100 * P(correct)`` with ``P = sigmoid(a * logit + b)``: the towers' logit through the Platt
-map stored in the weights file (fitted on train-split objects only, both classes weighted
-equally). The towers estimate the *vote fraction*, and 5 of 10 votes is not "correct" (6 are);
-the balanced map puts 50 where a correct and a wrong place are equally likely. On the Housekeep
-benchmark it moved misplacement F1 from 0.690 to 0.802 on the val scenes (0.733 -> 0.833 on
-train scenes) with rankings unchanged (the map is monotone). See ``weights/prior-v1.md``.
+``100 * P(correct)`` with ``P = sigmoid(a * score + b)``: the blended score of the towers'
+ensemble and the zero-shot term (:mod:`tidyscene.prior.model`) through the Platt map stored in
+the weights file (fitted on out-of-fold scores of train-split objects only, both classes weighted
+equally, so 50 is where a correct and a wrong place are equally likely for an object the towers
+have not seen). See ``weights/prior-v2.md``.
 
-Receptacle context (``place_holds``): :class:`ContextTerm` adds
+Detection stays pointwise (the current place's own probability): deciding relative to the
+object's best places in the house (the gap to the best other place, its softmax share, its rank)
+was measured by cross-validation on train objects in train houses and did not beat it (F1 0.884
+vs 0.885), so :func:`tidyscene.aeg.detect.detect` is unchanged.
+
+Receptacle context (``place_holds``, measured with prior-v1): :class:`ContextTerm` adds
 ``weight * (max cosine(subject, held category) - offset)`` to the logit. It is **off by
 default** (``CONTEXT = None``): the best setting chosen on even TidyBot scenarios and gated so the
 Housekeep *train* scenes lose nothing (16, 0.4, >= 2 held, boosts only) raised TidyBot from 0.319
@@ -31,7 +35,7 @@ import numpy as np
 
 from tidyscene.aeg.judging import Judgement, JudgeRequest
 from tidyscene.prior.model import DEFAULT_WEIGHTS, PriorModel, load_model
-from tidyscene.prior.texts import phrase
+from tidyscene.prior.texts import answer, phrase, query
 
 
 @dataclass(frozen=True)
@@ -90,14 +94,22 @@ class PriorJudge:
         return np.stack([self._place[p] for p in pairs])
 
     def prior_logits(self, requests: list[JudgeRequest]) -> np.ndarray:
-        """The towers' raw logits (before calibration), in order."""
+        """The prior's blended scores (towers plus the zero-shot term; before calibration)."""
         if not requests:
             return np.zeros(0)
         o = self._object_vectors([phrase(r.subject_category) for r in requests])
         p = self._place_vectors(
             [(phrase(r.room_category), phrase(r.place_category)) for r in requests]
         )
-        return np.einsum("nd,nd->n", o, p)
+        tower = np.einsum("nd,nd->n", o, p)
+        cos = None
+        if self.model.uses_zeroshot:
+            from tidyscene.llm.embeddings import embed
+
+            q = embed([query(r.subject_category) for r in requests])
+            a = embed([answer(r.room_category, r.place_category) for r in requests])
+            cos = np.einsum("nd,nd->n", q, a)
+        return self.model.blend(tower, cos)
 
     def context_similarity(self, requests: list[JudgeRequest]) -> np.ndarray:
         """Max MiniLM cosine of the subject vs each category the place holds; NaN if empty."""

@@ -1,10 +1,17 @@
-"""The placement prior's forward pass in numpy: two small towers over frozen MiniLM embeddings.
+"""The placement prior's forward pass in numpy: small towers over frozen MiniLM embeddings.
 
-``logit(object, room, receptacle) = f(e_object) . g([e_room, e_receptacle]) + b``; the
-probability ``sigmoid(logit)`` estimates the fraction of Housekeep annotators who would call the
-place correct. Two towers rather than one network over the pair: the place tower runs once per
-place and the object tower once per object, so rating every receptacle of a house for every
-carriable is one matrix product. Inference needs numpy only (torch is for training).
+``tower(object, room, receptacle) = f(e_object) . g([e_room, e_receptacle])``; ``sigmoid`` of it
+estimates the fraction of Housekeep annotators who would call the place correct. Two towers
+rather than one network over the pair: the place tower runs once per place and the object tower
+once per object, so rating every receptacle of a house for every carriable is one matrix
+product. Inference needs numpy only (torch is for training).
+
+prior-v2 files hold an *ensemble* (members ``m0.``, ``m1.``, ... each a pair of towers; the
+tower logit is the members' mean, computed as one dot product of concatenated vectors) and a
+*blend* with a zero-shot term: ``score = (tower - t_mu) / t_sd + w * (cos - c_mu) / c_sd``, where
+``cos`` is the MiniLM cosine of "Where do you keep the OBJECT?" and "In the ROOM, in the
+RECEPTACLE." (:mod:`tidyscene.prior.texts`). The calibration then maps ``score`` to the logit of
+P(correct). prior-v1 files (one unprefixed member, no blend) load unchanged.
 """
 
 from __future__ import annotations
@@ -19,10 +26,12 @@ from scipy.special import erf
 from tidyscene.errors import InputError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
-DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v1.npz"
+DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v2.npz"
 #: ``[a, b]`` of the Platt map ``a * logit + b`` (a > 0, so rankings never change).
 CALIBRATION = "calibration"
-#: Array names, in the order the towers use them.
+#: ``[t_mu, t_sd, w, c_mu, c_sd]`` of the zero-shot blend (module docstring).
+BLEND = "blend"
+#: Array names (after a member's prefix), in the order the towers use them.
 TOWERS = {
     "obj": ("obj.w1", "obj.b1", "obj.w2", "obj.b2"),
     "place": ("place.w1", "place.b1", "place.w2", "place.b2"),
@@ -38,33 +47,74 @@ def _mlp(x: np.ndarray, w1: np.ndarray, b1: np.ndarray, w2: np.ndarray, b2: np.n
     return gelu(x @ w1.T + b1) @ w2.T + b2
 
 
+def member_prefixes(arrays: dict[str, np.ndarray]) -> list[str]:
+    """``[""]`` for a v1 file, ``["m0.", "m1.", ...]`` for an ensemble."""
+    tail = TOWERS["obj"][0]
+    return sorted(k[: -len(tail)] for k in arrays if k.endswith(tail))
+
+
 @dataclass(frozen=True)
 class PriorModel:
     arrays: dict[str, np.ndarray]
     config: dict
 
+    @property
+    def members(self) -> list[str]:
+        return member_prefixes(self.arrays)
+
+    @property
+    def uses_zeroshot(self) -> bool:
+        b = self.arrays.get(BLEND)
+        return b is not None and float(b[2]) != 0.0
+
     def object_vectors(self, e_obj: np.ndarray) -> np.ndarray:
-        return _mlp(e_obj.astype(np.float64), *(self.arrays[k] for k in TOWERS["obj"]))
+        """Members' object vectors side by side, scaled by 1/K (so a dot product with
+        :meth:`place_vectors` is the members' mean logit)."""
+        x = e_obj.astype(np.float64)
+        ms = self.members
+        parts = [_mlp(x, *(self.arrays[p + k] for k in TOWERS["obj"])) for p in ms]
+        return np.concatenate(parts, axis=1) / len(ms)
 
     def place_vectors(self, e_room: np.ndarray, e_rec: np.ndarray) -> np.ndarray:
         x = np.concatenate([e_room, e_rec], axis=1).astype(np.float64)
-        return _mlp(x, *(self.arrays[k] for k in TOWERS["place"]))
+        parts = [_mlp(x, *(self.arrays[p + k] for k in TOWERS["place"])) for p in self.members]
+        return np.concatenate(parts, axis=1)
+
+    def blend(self, tower: np.ndarray, cos: np.ndarray | None) -> np.ndarray:
+        """Tower logits combined with the zero-shot cosines (identity without a blend)."""
+        b = self.arrays.get(BLEND)
+        tower = np.asarray(tower, dtype=np.float64)
+        if b is None:
+            return tower
+        out = (tower - b[0]) / b[1]
+        if float(b[2]) != 0.0:
+            if cos is None:
+                raise ValueError("this prior blends a zero-shot term: cosines are needed")
+            out = out + b[2] * (np.asarray(cos, dtype=np.float64) - b[3]) / b[4]
+        return out
 
     def calibrate(self, logits: np.ndarray) -> np.ndarray:
-        """Monotone map of tower logits to logits of P(place is correct); identity for files
+        """Monotone map of blended scores to logits of P(place is correct); identity for files
         written before calibration existed."""
         cal = self.arrays.get(CALIBRATION)
         if cal is None:
             return np.asarray(logits, dtype=np.float64)
         return cal[0] * np.asarray(logits, dtype=np.float64) + cal[1]
 
-    def logits(self, e_obj: np.ndarray, e_room: np.ndarray, e_rec: np.ndarray) -> np.ndarray:
-        """Row-wise logits for aligned rows (n, 384) each."""
-        return np.einsum("nd,nd->n", self.object_vectors(e_obj), self.place_vectors(e_room, e_rec))
-
-    def logit_matrix(self, e_obj: np.ndarray, e_room: np.ndarray, e_rec: np.ndarray):
-        """(n_objects, n_places) logits: every object against every (room, receptacle) row."""
+    def tower_matrix(self, e_obj: np.ndarray, e_room: np.ndarray, e_rec: np.ndarray):
+        """(n_objects, n_places) tower logits: every object against every (room, rec) row."""
         return self.object_vectors(e_obj) @ self.place_vectors(e_room, e_rec).T
+
+    def logit_matrix(
+        self,
+        e_obj: np.ndarray,
+        e_room: np.ndarray,
+        e_rec: np.ndarray,
+        cos: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """(n_objects, n_places) blended scores (before calibration); ``cos`` is the
+        (n_objects, n_places) zero-shot cosine matrix, needed when the model blends one."""
+        return self.blend(self.tower_matrix(e_obj, e_room, e_rec), cos)
 
 
 def save_model(path: str | Path, arrays: dict[str, np.ndarray], config: dict) -> None:
@@ -87,7 +137,8 @@ def load_model(path: str | Path = DEFAULT_WEIGHTS) -> PriorModel:
             config = json.loads(str(z["config_json"]))
     except (OSError, ValueError, KeyError) as e:
         raise InputError(f"not a prior weights file ({e})", file=file) from None
-    missing = [k for t in TOWERS.values() for k in t if k not in arrays]
+    prefixes = member_prefixes(arrays) or [""]
+    missing = [p + k for p in prefixes for t in TOWERS.values() for k in t if p + k not in arrays]
     if missing:
         raise InputError(f"weights file lacks arrays {missing}", file=file)
     return PriorModel(arrays=arrays, config=config)

@@ -1,14 +1,23 @@
-"""Training the placement prior: deterministic, CPU, seconds.
+"""Training the placement prior (prior-v2): deterministic, CPU, about a minute.
 
-Only the train-split objects' votes are seen by the optimiser; the val-split objects choose the
-epoch to keep (early stopping on within-room ORR mAP, Housekeep's metric); the test split is
-scored once at the end for the record and never steers anything.
+Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
+standardisation and by the calibration. Every design choice (epochs, ensemble size, the
+zero-shot weight and phrasing, the loss) was made by 5-fold cross-validation over the train
+objects, grouped by head noun (``master_chef_can`` and ``tomato_soup_can`` on the same side), and
+is a constant of :class:`TrainConfig`; val and test objects are scored once at the end, for the
+record (``weights/prior-v2.md`` has the table of what was tried).
 
-Loss: binary cross-entropy of ``sigmoid(logit)`` against the fraction of annotators who ranked
-the place as correct. It beat a within-room listwise softmax on val (see the record's notes), is
-calibrated (0.5 ~ 5 of 10 votes), and a calibrated probability is what the 0-100 judge needs.
-Determinism: one thread, fixed seeds, full-batch updates, no data-order randomness besides the
-seeded dropout masks.
+Steps:
+
+1. out-of-fold tower logits for every train object (the ensemble trained without its fold);
+2. the blend's statistics and the Platt calibration fitted on those out-of-fold scores, so the
+   0-100 score is calibrated for objects the towers have *not* seen (what a judge meets);
+3. the ensemble (``members`` seeds) trained on all train objects: the shipped towers.
+
+Loss: binary cross-entropy of ``sigmoid(tower)`` against the fraction of annotators who ranked the
+place correct, over every (train object, annotated room|receptacle) pair, full batch. House-level
+listwise losses (softmax over a house's places, other rooms' places as negatives) were measured
+and did not beat it (the table). Determinism: one thread, fixed seeds, full-batch updates.
 """
 
 from __future__ import annotations
@@ -22,7 +31,7 @@ import numpy as np
 
 from tidyscene.bench.orr import orr_map
 from tidyscene.prior.data import PriorData
-from tidyscene.prior.model import CALIBRATION, PriorModel
+from tidyscene.prior.model import BLEND, CALIBRATION, PriorModel
 
 
 @dataclass(frozen=True)
@@ -32,8 +41,10 @@ class TrainConfig:
     dropout: float = 0.1
     lr: float = 1e-3
     weight_decay: float = 1e-4
-    epochs: int = 300
-    eval_every: int = 10
+    epochs: int = 75  # CV: best of 25..300 for every seed
+    members: int = 5  # seeds seed .. seed + members - 1, logits averaged
+    zeroshot_weight: float = 0.2  # CV rule: largest weight within 0.01 of the best top-1
+    folds: int = 5
     seed: int = 0
 
 
@@ -58,13 +69,13 @@ def _towers(cfg: TrainConfig):
     return tower(384), tower(768)
 
 
-def _export(obj_tower, place_tower) -> dict[str, np.ndarray]:
+def _export(obj_tower, place_tower, prefix: str = "") -> dict[str, np.ndarray]:
     out = {}
-    for prefix, tw in (("obj", obj_tower), ("place", place_tower)):
-        out[f"{prefix}.w1"] = tw[1].weight.detach().numpy().copy()
-        out[f"{prefix}.b1"] = tw[1].bias.detach().numpy().copy()
-        out[f"{prefix}.w2"] = tw[3].weight.detach().numpy().copy()
-        out[f"{prefix}.b2"] = tw[3].bias.detach().numpy().copy()
+    for name, tw in (("obj", obj_tower), ("place", place_tower)):
+        out[f"{prefix}{name}.w1"] = tw[1].weight.detach().numpy().copy()
+        out[f"{prefix}{name}.b1"] = tw[1].bias.detach().numpy().copy()
+        out[f"{prefix}{name}.w2"] = tw[3].weight.detach().numpy().copy()
+        out[f"{prefix}{name}.b2"] = tw[3].bias.detach().numpy().copy()
     return out
 
 
@@ -92,67 +103,110 @@ def platt(
     return float(w[0]), float(w[1])
 
 
-def fit_calibration(model: PriorModel, data: PriorData) -> tuple[float, float]:
-    """Platt map fitted on the train-split objects x every annotated room|receptacle pair,
-    target "place is correct" (>= 6 of 10 votes, Housekeep's and the benchmark's truth)."""
-    from tidyscene.bench.metrics import CORRECT_VOTES
+def head_noun(obj: str) -> str:
+    """The CV group of an object: its last word (``tomato_soup_can`` -> ``can``)."""
+    return obj.replace("-", "_").split("_")[-1]
 
-    rows = data.split_rows["train"]
-    z = model.logit_matrix(data.e_obj[rows], data.e_room, data.e_rec)
-    return platt(z, data.ann.positive_votes[rows] >= CORRECT_VOTES)
+
+def object_folds(objects: list[str], k: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Grouped k-fold over object positions: no head noun on both sides of a split."""
+    from sklearn.model_selection import GroupKFold
+
+    groups = np.array([head_noun(o) for o in objects])
+    return [(a, b) for a, b in GroupKFold(n_splits=k).split(objects, groups=groups)]
+
+
+def _fit_member(data: PriorData, rows: np.ndarray, cfg: TrainConfig, seed: int, prefix: str):
+    """One pair of towers on the votes of ``rows`` (train objects only), full batch."""
+    import torch
+
+    torch.manual_seed(seed)
+    obj_tower, place_tower = _towers(cfg)
+    params = list(obj_tower.parameters()) + list(place_tower.parameters())
+    opt = torch.optim.AdamW(params, lr=cfg.lr, weight_decay=cfg.weight_decay)
+    e_obj = torch.from_numpy(np.ascontiguousarray(data.e_obj[rows]))
+    e_place = torch.from_numpy(np.concatenate([data.e_room, data.e_rec], axis=1))
+    target = torch.from_numpy(np.ascontiguousarray(data.vote_frac[rows]))
+    for _ in range(cfg.epochs):
+        obj_tower.train()
+        place_tower.train()
+        opt.zero_grad()
+        logits = obj_tower(e_obj) @ place_tower(e_place).T
+        loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, target)
+        loss.backward()
+        opt.step()
+    return _export(obj_tower, place_tower, prefix)
+
+
+def _fit_ensemble(data: PriorData, rows: np.ndarray, cfg: TrainConfig) -> dict[str, np.ndarray]:
+    arrays: dict[str, np.ndarray] = {}
+    for m in range(cfg.members):
+        arrays.update(_fit_member(data, rows, cfg, cfg.seed + m, f"m{m}."))
+    return arrays
+
+
+def _scores(model: PriorModel, data: PriorData, rows: np.ndarray) -> np.ndarray:
+    cos = data.cosines(rows) if model.uses_zeroshot else None
+    return model.logit_matrix(data.e_obj[rows], data.e_room, data.e_rec, cos)
 
 
 def evaluate_split(model: PriorModel, data: PriorData, split: str) -> float:
+    """Within-room ORR mAP of the model's blended scores on one object split."""
     rows = data.split_rows[split]
-    scores = model.logit_matrix(data.e_obj[rows], data.e_room, data.e_rec)
-    return orr_map(data.ann, data.split_objects[split], scores).map
+    return orr_map(data.ann, data.split_objects[split], _scores(model, data, rows)).map
 
 
 def train(
     data: PriorData,
     cfg: TrainConfig = TrainConfig(),
-    progress: Callable[[int, int, float], None] | None = None,
+    progress: Callable[[int, int, str], None] | None = None,
 ) -> TrainResult:
-    """Fit the two towers; keep the epoch with the best val ORR mAP (first one on ties)."""
+    """Out-of-fold scores -> blend statistics and calibration -> the shipped ensemble."""
     import torch
+
+    from tidyscene.bench.metrics import CORRECT_VOTES
 
     t0 = time.perf_counter()
     threads = torch.get_num_threads()
     torch.set_num_threads(1)
+    steps = cfg.folds + 1
     try:
-        torch.manual_seed(cfg.seed)
-        obj_tower, place_tower = _towers(cfg)
-        params = list(obj_tower.parameters()) + list(place_tower.parameters())
-        opt = torch.optim.AdamW(params, lr=cfg.lr, weight_decay=cfg.weight_decay)
+        objs = data.split_objects["train"]
         tr = data.split_rows["train"]
-        e_obj = torch.from_numpy(np.ascontiguousarray(data.e_obj[tr]))
-        e_place = torch.from_numpy(np.concatenate([data.e_room, data.e_rec], axis=1))
-        target = torch.from_numpy(np.ascontiguousarray(data.vote_frac[tr]))
-        best_map, best_epoch, best_arrays = -1.0, 0, None
-        for epoch in range(1, cfg.epochs + 1):
-            obj_tower.train()
-            place_tower.train()
-            opt.zero_grad()
-            logits = obj_tower(e_obj) @ place_tower(e_place).T
-            loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, target)
-            loss.backward()
-            opt.step()
-            if epoch % cfg.eval_every == 0:
-                arrays = _export(obj_tower, place_tower)
-                val = evaluate_split(PriorModel(_as64(arrays), {}), data, "val")
-                if val > best_map:
-                    best_map, best_epoch, best_arrays = val, epoch, arrays
-                if progress:
-                    progress(epoch, cfg.epochs, val)
+        oof = np.zeros((len(tr), len(data.ann.places)))
+        for k, (a, b) in enumerate(object_folds(objs, cfg.folds)):
+            if progress:
+                progress(k, steps, f"cross-validation fold {k + 1}/{cfg.folds}")
+            fold = PriorModel(
+                {k2: v.astype(np.float64) for k2, v in _fit_ensemble(data, tr[a], cfg).items()}, {}
+            )
+            oof[b] = fold.tower_matrix(data.e_obj[tr[b]], data.e_room, data.e_rec)
+        cos = data.cosines(tr)
+        blend = np.array(
+            [oof.mean(), oof.std(), cfg.zeroshot_weight, cos.mean(), cos.std()], dtype=np.float64
+        )
+        scores_oof = PriorModel({BLEND: blend}, {}).blend(oof, cos)
+        correct = data.ann.positive_votes[tr] >= CORRECT_VOTES
+        a_cal, b_cal = platt(scores_oof, correct)
+        cv_map = orr_map(data.ann, objs, scores_oof).map
+        if progress:
+            progress(cfg.folds, steps, "final ensemble")
+        arrays = _fit_ensemble(data, tr, cfg)
     finally:
         torch.set_num_threads(threads)
-    assert best_arrays is not None
+    arrays = {
+        **arrays,
+        BLEND: blend.astype(np.float32),
+        CALIBRATION: np.array([a_cal, b_cal], dtype=np.float32),
+    }
     seconds = time.perf_counter() - t0
-    model = PriorModel(_as64(best_arrays), {})
+    model = PriorModel({k: v.astype(np.float64) for k, v in arrays.items()}, {})
     metrics = {s: round(evaluate_split(model, data, s), 6) for s in ("train", "val", "test")}
-    a, b = fit_calibration(model, data)
-    best_arrays = {**best_arrays, CALIBRATION: np.array([a, b], dtype=np.float32)}
-    config = {"arch": "two-tower-mlp", "embedding": "all-MiniLM-L6-v2", **asdict(cfg)}
+    config = {
+        "arch": "two-tower-mlp-ensemble+zeroshot",
+        "embedding": "all-MiniLM-L6-v2",
+        **asdict(cfg),
+    }
     record = {
         "model": config,
         "data": {
@@ -162,17 +216,26 @@ def train(
             "test_objects": len(data.split_objects["test"]),
             "excluded_objects": ["guitar"],
             "target": "positive votes / 10 for every (train object, room|receptacle) pair",
-            "selection": "epoch with the best val within-room ORR mAP (>= 6 votes)",
+            "selection": "every setting by 5-fold CV over train objects grouped by head noun; "
+            "val and test objects never steer anything",
         },
-        "best_epoch": best_epoch,
+        "blend": {
+            "score": "(tower - t_mu) / t_sd + w * (cos - c_mu) / c_sd",
+            "t_mu": round(float(blend[0]), 6),
+            "t_sd": round(float(blend[1]), 6),
+            "w": cfg.zeroshot_weight,
+            "c_mu": round(float(blend[3]), 6),
+            "c_sd": round(float(blend[4]), 6),
+            "fitted_on": "out-of-fold tower logits and cosines of the train objects",
+        },
         "calibration": {
-            "map": "P(correct) = sigmoid(a * logit + b)",
-            "a": round(a, 6),
-            "b": round(b, 6),
-            "fitted_on": "train-split objects x every annotated room|receptacle pair, target "
-            ">= 6 of 10 votes, classes weighted equally (balanced Platt)",
+            "map": "P(correct) = sigmoid(a * score + b)",
+            "a": round(a_cal, 6),
+            "b": round(b_cal, 6),
+            "fitted_on": "out-of-fold scores of the train objects x every annotated "
+            "room|receptacle pair, target >= 6 of 10 votes, classes weighted equally",
         },
-        "orr_map": metrics,
+        "orr_map": {**metrics, "train_out_of_fold": round(cv_map, 6)},
         "train_seconds": round(seconds, 1),
         "environment": {
             "torch": torch.__version__,
@@ -181,8 +244,4 @@ def train(
             "python": platform.python_version(),
         },
     }
-    return TrainResult(arrays=best_arrays, config=config, record=record)
-
-
-def _as64(arrays: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    return {k: v.astype(np.float64) for k, v in arrays.items()}
+    return TrainResult(arrays=arrays, config=config, record=record)

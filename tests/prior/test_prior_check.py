@@ -1,0 +1,54 @@
+"""The commonsense check set and its scoring (logic with deterministic judges; no model)."""
+
+from __future__ import annotations
+
+import pytest
+
+from tidyscene.aeg.judging import Judgement
+from tidyscene.errors import InputError
+from tidyscene.prior.check import load_check, run_check
+
+
+class TableJudge:
+    """Scores 100 where ``good(object, (room, rec))`` holds, else 0."""
+
+    name = "table"
+
+    def __init__(self, good):
+        self.good = good
+
+    def rate(self, requests):
+        return [
+            Judgement(
+                score=100.0 if self.good(r.subject_category, tuple(r.place_id.split("/"))) else 0.0
+            )
+            for r in requests
+        ]
+
+
+def test_check_set_is_a_plain_five_room_house_of_100_plus_objects():
+    c = load_check()
+    assert len(c.objects) >= 100
+    rooms = {r for r, _ in c.places}
+    assert rooms == {"kitchen", "bathroom", "bedroom", "living_room", "home_office"}
+    kitchen = {rec for r, rec in c.places if r == "kitchen"}
+    assert {"fridge", "counter", "sink", "stove", "dishwasher"} <= kitchen
+    assert all(ok and ok <= set(c.places) for ok in c.objects.values())
+
+
+def test_scoring_counts_top_place_only():
+    c = load_check()
+    oracle = run_check(TableJudge(lambda o, p: p in c.objects[o]), c)
+    assert (oracle.top1, oracle.passed, oracle.misses) == (1.0, len(c.objects), {})
+    wrong = run_check(TableJudge(lambda o, p: p not in c.objects[o]), c)
+    assert wrong.passed == 0 and set(wrong.misses) == set(c.objects)
+    # a tie between an acceptable and an unacceptable place is broken by place name, not luck
+    tied = run_check(TableJudge(lambda o, p: True), c)
+    assert tied.passed == sum(1 for ok in c.objects.values() if min(c.places, key="/".join) in ok)
+
+
+def test_bad_check_file_is_an_input_error(tmp_path):
+    bad = tmp_path / "c.yaml"
+    bad.write_text("house: {kitchen: [fridge]}\nobjects: {milk: [kitchen/oven]}\n")
+    with pytest.raises(InputError, match="unknown place"):
+        load_check(bad)
