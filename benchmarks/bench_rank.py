@@ -17,8 +17,8 @@ import statistics
 import time
 
 from tidyscene.aeg.rank import rank
-from tidyscene.bench.housekeep import Unit, import_unit
 from tidyscene.bench.episodes import scene_name
+from tidyscene.bench.housekeep import Unit, import_unit
 from tidyscene.paths import HOUSEKEEP_DIR
 
 
