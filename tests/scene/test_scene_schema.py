@@ -16,9 +16,9 @@ def test_demo_validates_against_schema():
     demo = json.loads((Path(__file__).resolve().parents[2] / "examples" /
                        "merom_1_ep0.json").read_text())
     jsonschema.validate(demo, schema)
-    demo["version"] = 2
+    demo["version"] = 3
     try:
         jsonschema.validate(demo, schema)
     except jsonschema.ValidationError:
         return
-    raise AssertionError("schema accepted version 2")
+    raise AssertionError("schema accepted version 3")

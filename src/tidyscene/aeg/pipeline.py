@@ -92,6 +92,9 @@ def tidy(
             aeg = enhance(scene, lm, context=s.context, progress=progress)
     wall["enhance"] = time.perf_counter() - t0
     t1 = time.perf_counter()
+    from tidyscene.prefs.judge import with_preferences
+
+    judge = with_preferences(judge, aeg)  # unchanged when the scene has no preferences
     if objects is None and not detect:
         raise ValueError("detect=False plans nothing unless objects are given")
     judgements: list[Misplacement] = []

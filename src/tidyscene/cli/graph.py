@@ -149,6 +149,16 @@ def import_(
         from tidyscene.scene.hierarchy import build_areas
 
         g = build_areas(g)
+    if out.exists():  # a re-import: what the user taught that file is kept
+        from tidyscene.prefs.store import carry_corrections
+        from tidyscene.scene.io import load_scene
+
+        try:
+            old = load_scene(out)
+        except InputError as e:
+            raise InputError(f"exists and is not a readable scene file ({e.problem}); remove "
+                             "it or choose another output", file=str(out)) from None
+        g = carry_corrections(old, g, str(out))
     save_scene(g, out)
     if truth is not None and t is not None:
         save_truth(t, truth)

@@ -39,6 +39,20 @@ FastOpt = typer.Option(
     "read; a language-model judge reads digit likelihoods on compact prompts with prefix "
     "reuse; short decisions.",
 )
+PreferencesOpt = typer.Option(
+    None,
+    "--preferences",
+    help="The household's own way (YAML or JSON): example placements {object, receptacle id} "
+    "and rules, added to the scene's own preferences (see the README).",
+)
+
+
+def _with_preferences(g, path: Path | None):
+    if path is None:
+        return g
+    from tidyscene.prefs.store import add_preferences, load_preferences
+
+    return add_preferences(g, load_preferences(path), str(path))
 
 
 def _configure(fast: bool, **given: Any):
@@ -226,6 +240,7 @@ def plan_cmd(
     retrieval: str = RetrievalOpt,
     cache: bool = CacheOpt,
     fast: bool = FastOpt,
+    preferences: Path | None = PreferencesOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
@@ -238,7 +253,7 @@ def plan_cmd(
         retrieval=retrieval,
     )
     _run(
-        _load_aeg(aeg_file),
+        _with_preferences(_load_aeg(aeg_file), preferences),
         llm,
         choice,
         s,
@@ -269,6 +284,7 @@ def tidy_cmd(
     report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
     plot: Path | None = typer.Option(None, "--plot", help="Also draw the plan (PNG)."),
     fast: bool = FastOpt,
+    preferences: Path | None = PreferencesOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Tidy the house: enhance, detect misplaced objects, plan where each should go."""
@@ -284,7 +300,7 @@ def tidy_cmd(
         context=context,
     )
     _run(
-        load_scene(scene),
+        _with_preferences(load_scene(scene), preferences),
         llm,
         choice,
         s,

@@ -109,6 +109,9 @@ def scene_from_data(data: Any, file: str | None = None) -> SceneGraph:
     fmt = data.get("format")
     if fmt != FORMAT:
         raise InputError(f"'format' must be {FORMAT!r} (got {fmt!r})", file=file, path="$.format")
+    from tidyscene.scene.migrate import migrate
+
+    data = migrate(data, VERSION)
     ver = data.get("version")
     if ver != VERSION:
         raise InputError(
@@ -161,6 +164,41 @@ def check_references(g: SceneGraph, file: str | None = None) -> None:
         for j, m in enumerate(a.members):
             if m not in ids:
                 bad(f"area member is not an object id: {m!r}", f"$.areas[{i}].members[{j}]")
+    if not found:  # preferences name objects: check them once the ids are known to be sound
+        found.extend(preference_problems(g, file))
+    if found:
+        raise InputError.combine(found)
+
+
+def preference_problems(g: SceneGraph, file: str | None = None, base: str = "$.preferences"
+                        ) -> list[InputError]:
+    """Every example names a receptacle of the scene, and its object (if any) is a carriable.
+
+    ``base`` is where the section sits in ``file`` (``$`` for a separate preferences file).
+    """
+    found: list[InputError] = []
+    index = g.index()
+    recs = sorted(o.id for o in g.objects if o.type == "receptacle")
+    for i, ex in enumerate(g.preferences.examples):
+        r = index.get(ex.receptacle)
+        if r is None or r.type != "receptacle":
+            known = ", ".join(recs[:8]) + (", ..." if len(recs) > 8 else "")
+            what = "not a receptacle" if r is not None else "unknown receptacle"
+            found.append(InputError(f"{what} {ex.receptacle!r} (receptacles: {known or 'none'})",
+                                    file=file, path=f"{base}.examples[{i}].receptacle"))
+        if ex.object_id is not None:
+            o = index.get(ex.object_id)
+            if o is None or o.type != "carriable":
+                what = "not a carriable" if o is not None else "unknown object"
+                found.append(InputError(f"{what} {ex.object_id!r}", file=file,
+                                        path=f"{base}.examples[{i}].object_id"))
+    return found
+
+
+def check_preferences(g: SceneGraph, file: str | None = None, base: str = "$.preferences"
+                      ) -> None:
+    """:func:`preference_problems`, raised together as one InputError."""
+    found = preference_problems(g, file, base)
     if found:
         raise InputError.combine(found)
 

@@ -17,7 +17,8 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 FORMAT = "tidyscene.scene"
-VERSION = 1
+#: 2 added ``preferences``; version 1 files are migrated on load (scene/migrate.py)
+VERSION = 2
 
 RearrangementType = Literal["carriable", "receptacle", "other"]
 REARRANGEMENT_TYPES: tuple[str, ...] = ("carriable", "receptacle", "other")
@@ -159,6 +160,53 @@ class Provenance(_Model):
     reply: str | None = None
 
 
+PreferenceSource = Literal["example", "correction"]
+
+
+class Placement(_Model):
+    """One thing the user said: this object (and objects like it) belongs on that receptacle.
+
+    ``object`` is the object in words -- what judges compare other objects with -- so an example
+    need not be an object of the scene ("toy car" -> ``storage_box``). When it *is* one,
+    ``object_id`` names it: that object is then context, never a candidate to move, unless it
+    lies somewhere else than the user said (then it is moved there).
+    """
+
+    object: str = Field(min_length=1, description="the object in words, e.g. 'toy car'")
+    receptacle: str = Field(min_length=1, description="id of a receptacle of this scene")
+    object_id: str | None = Field(None, description="the scene object this example is, if any")
+    source: PreferenceSource = Field(
+        "example",
+        description="'example' (given with the scene, e.g. TidyBot's seen placements) or "
+        "'correction' (taught with `tidyscene prefer`; kept across re-imports)",
+    )
+
+    @field_validator("object")
+    @classmethod
+    def _words(cls, v: str) -> str:
+        if not v.strip():
+            raise ValueError("must name the object in words")
+        return v.strip()
+
+
+class Preferences(_Model):
+    """The household's own way: example placements and, optionally, rules in words."""
+
+    examples: list[Placement] = Field(default_factory=list)
+    rules: list[str] = Field(default_factory=list, description="e.g. 'toys go in the box'")
+
+    @field_validator("rules")
+    @classmethod
+    def _rules(cls, v: list[str]) -> list[str]:
+        for r in v:
+            if not r.strip():
+                raise ValueError("a rule must not be empty")
+        return [r.strip() for r in v]
+
+    def __bool__(self) -> bool:
+        return bool(self.examples or self.rules)
+
+
 class SceneGraph(_Model):
     format: Literal["tidyscene.scene"] = FORMAT
     version: int = VERSION
@@ -169,6 +217,7 @@ class SceneGraph(_Model):
     relations: list[Relation] = Field(default_factory=list)
     areas: list[Area] = Field(default_factory=list)
     provenance: list[Provenance] = Field(default_factory=list)
+    preferences: Preferences = Field(default_factory=Preferences)
     meta: dict[str, Any] = Field(default_factory=dict)
 
     # ---- read-only views; stages build new graphs instead of mutating -------------------

@@ -5,8 +5,9 @@ examples) and *unseen* objects whose placements are the test. The scene graph ho
 
 * one room (``living room`` -> ``living_room_0``, category ``living_room``);
 * the receptacles (type receptacle);
-* every seen object, carriable, ``on`` the receptacle the user put it on: the context a method
-  may learn the user's preference from;
+* every seen object, carriable, ``on`` the receptacle the user put it on, and the same placement
+  as an example in the graph's ``preferences``: context a method learns the user's way from,
+  never an object to move;
 * every unseen object, carriable, ``on`` a neutral ``floor`` object of type "other". Putting the
   items to place somewhere keeps the graph uniform (every carriable has a current place, so
   detection and planning need no special case) while "other" keeps the floor out of the
@@ -28,7 +29,15 @@ import yaml
 
 from tidyscene.errors import InputError
 from tidyscene.scene.importers.sizes import carriable_size, furniture_size
-from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
+from tidyscene.scene.model import (
+    Box,
+    Placement,
+    Preferences,
+    Relation,
+    Room,
+    SceneGraph,
+    SceneObject,
+)
 from tidyscene.scene.taxonomy import normalise
 from tidyscene.scene.truth import Truth, TruthItem
 
@@ -157,6 +166,7 @@ def import_scenario(path: str | Path, n: int, near_threshold: float = 1.0
 
     relations: list[Relation] = []
     items: list[TruthItem] = []
+    examples: list[Placement] = []
     stack: dict[str, int] = {}
     for names, placed, role in ((seen, seen_at, "seen"), (unseen, unseen_at, "unseen")):
         for o in names:
@@ -173,7 +183,9 @@ def import_scenario(path: str | Path, n: int, near_threshold: float = 1.0
                                        attributes={"name": o, "tidybot": role}))
             relations.append(Relation(kind="on", source=oid, target=under))
             relations.append(Relation(kind="support", source=under, target=oid))
-            if role == "unseen":
+            if role == "seen":
+                examples.append(Placement(object=o, receptacle=under, object_id=oid))
+            else:
                 items.append(TruthItem(object=oid, start=FLOOR_ID,
                                        correct=[ids[unseen_at[o]]], misplaced=True))
     tags = s.get("tags") if isinstance(s.get("tags"), list) else []
@@ -182,6 +194,6 @@ def import_scenario(path: str | Path, n: int, near_threshold: float = 1.0
            "unseen_on": FLOOR_ID, "boxes": "synthetic layout; see each Box.source"}
     meta = {"annotator_notes": s.get("annotator_notes")} if s.get("annotator_notes") else {}
     g = SceneGraph(name=name, source=src, rooms=[room], objects=objects, relations=relations,
-                   meta=meta)
+                   preferences=Preferences(examples=examples), meta=meta)
     truth = Truth(scene=name, source=src, items=items)
     return g, truth

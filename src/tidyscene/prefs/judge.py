@@ -1,0 +1,199 @@
+"""A judge that follows the household's examples and falls back to commonsense.
+
+:class:`PreferenceJudge` wraps any judge (the commonsense one: the learned prior by default)
+for one scene with preferences:
+
+* **pinned objects** -- an example that *is* a scene object (``object_id``: TidyBot's seen
+  placements, a ``tidyscene prefer`` correction of an object) scores 100 on its receptacle and 0
+  elsewhere, so it is never moved away from where the user put it, and is moved back if it lies
+  elsewhere;
+* **objects like the examples** -- for every other carriable the examples' evidence
+  (:mod:`tidyscene.prefs.similarity`) gives a distribution ``Q`` over the receptacles that have
+  examples and a weight ``g``: how much the examples speak for this object at all (an example
+  must be about as like it as its closest objects in play are). On a receptacle with examples
+  the score is::
+
+      g * (50 + 50 * (Q(r) - max_{r' != r} Q(r')))  +  (1 - g) * commonsense(r)
+
+  The first term puts the examples' best receptacle above the 50 threshold and every other one
+  below it, by how much it is preferred -- detection and placement read the same number, so a
+  planned target is never a place the same run would flag. Where no example speaks (``g`` near
+  0: nothing like it was shown) the commonsense judge decides alone. A receptacle *without*
+  examples keeps the commonsense score: one correction ("the mug goes on this shelf") says
+  nothing against the cupboard the plates are in.
+
+Places that are not receptacles (the floor pile, "other" objects) and activity requests go to
+the commonsense judge unchanged. A scene without preferences never gets this wrapper, so its
+results are exactly the commonsense judge's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tidyscene.aeg.judging import Judge, Judgement, JudgeRequest
+from tidyscene.prefs.similarity import Params, closest_aspect, evidence, load_params
+from tidyscene.scene.model import SceneGraph
+
+PINNED = 100.0
+#: below this weight the explanation credits commonsense, not the examples
+SPEAKS = 0.5
+
+
+def words(o) -> str:
+    """An object in words, as examples name objects (the importer's name, else the category)."""
+    return str(o.attributes.get("name") or o.category.replace("_", " "))
+
+
+@dataclass
+class _Said:
+    probs: np.ndarray  # Q over the scene's receptacles (0 where no example)
+    weight: float  # g: how much the examples speak for this subject
+    nearest: list[list[int]]
+    covered: np.ndarray  # bool per receptacle: it has examples
+
+
+class PreferenceJudge:
+    """Examples first, commonsense where they are silent (see the module docstring)."""
+
+    def __init__(
+        self,
+        base: Judge,
+        scene: SceneGraph,
+        params: Params | None = None,
+        *,
+        similarity: bool = True,
+    ):
+        self.base = base
+        #: False: pins only -- for a language-model judge, which reads the examples in its
+        #: prompt instead of having them scored by similarity
+        self.similarity = similarity
+        self.params = params or load_params()
+        self.name = f"preferences+{getattr(base, 'name', type(base).__name__)}"
+        index = scene.index()
+        self._words = {o.id: words(o) for o in scene.objects}
+        self.receptacles = tuple(o.id for o in scene.receptacles)
+        # later statements about the same object win (a correction replaces an example)
+        latest: dict[str, tuple[str, str]] = {}
+        self.pins: dict[str, str] = {}
+        for e in scene.preferences.examples:
+            if e.receptacle not in index:
+                continue
+            latest[e.object_id or e.object.lower()] = (e.object, e.receptacle)
+            if e.object_id:
+                self.pins[e.object_id] = e.receptacle
+        self.examples = list(latest.values())
+        self.context = [self._words[o.id] for o in scene.carriables]
+        self._said: dict[str, _Said] = {}
+        self._whys: dict[tuple[str, int], str] = {}
+
+    # -- what the examples say -------------------------------------------------------------
+
+    def _evidence_for(self, subjects: list[str]) -> None:
+        new = [s for s in dict.fromkeys(subjects) if s not in self._said]
+        if not new:
+            return
+        ev = evidence(new, self.examples, self.receptacles, self.context, self.params)
+        probs = ev.probabilities(self.params)
+        weights = ev.speaks(self.params)
+        for i, s in enumerate(new):
+            self._said[s] = _Said(probs[i], float(weights[i]), ev.nearest[i] if ev.nearest else [],
+                                  ~np.isnan(ev.sims[i]))
+
+    def said(self, subject_words: str) -> tuple[dict[str, float], float]:
+        """``(Q per receptacle id, g)`` for an object in words."""
+        self._evidence_for([subject_words])
+        s = self._said[subject_words]
+        return dict(zip(self.receptacles, map(float, s.probs), strict=True)), s.weight
+
+    def _example_score(self, s: _Said, k: int) -> float:
+        q = s.probs
+        other = np.delete(q[s.covered], int(s.covered[:k].sum()))
+        rival = float(other.max()) if other.size else 0.0
+        return 50.0 + 50.0 * (float(q[k]) - rival)
+
+    def _why(self, subject: str, s: _Said, k: int) -> str:
+        if (subject, k) not in self._whys:
+            self._whys[(subject, k)] = self._explain(subject, s, k)
+        return self._whys[(subject, k)]
+
+    def _explain(self, subject: str, s: _Said, k: int) -> str:
+        rec_words = self._words.get(self.receptacles[k], self.receptacles[k])
+        group = [self.examples[j][0] for j in s.nearest[k][:2]] if s.nearest else []
+        if not group:
+            return f"no example like the {subject} is on the {rec_words}"
+        others = [o for o, r in self.examples if r != self.receptacles[k]]
+        aspect = closest_aspect(subject, group, others)
+        like = " and ".join(group)
+        by = f", most alike by {aspect}" if aspect else ""
+        return f"like the {like}, which you keep on the {rec_words}{by}"
+
+    # -- the Judge protocol ----------------------------------------------------------------
+
+    def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
+        base_out = self.base.rate(requests)
+        rec_pos = {r: k for k, r in enumerate(self.receptacles)}
+        todo = [
+            self._words.get(r.subject_id, r.subject_category.replace("_", " "))
+            for r in requests
+            if r.wording != "activity" and r.subject_id not in self.pins
+        ]
+        if self.similarity:
+            self._evidence_for(todo)
+        out: list[Judgement] = []
+        for r, b in zip(requests, base_out, strict=True):
+            if r.wording == "activity":
+                out.append(b)
+                continue
+            pinned = self.pins.get(r.subject_id)
+            if pinned is not None:
+                here = r.place_id == pinned
+                where = self._words.get(pinned, pinned)
+                out.append(Judgement(
+                    score=PINNED if here else 0.0,
+                    analysis=f"you said it belongs on the {where}",
+                    extra={"preference": 1.0},
+                ))
+                continue
+            k = rec_pos.get(r.place_id)
+            subject = self._words.get(r.subject_id, r.subject_category.replace("_", " "))
+            said = self._said.get(subject) if self.similarity else None
+            if k is None or said is None or not said.covered[k]:
+                # not a receptacle (floor pile, "other"), or no example is on it
+                out.append(b)
+                continue
+            s = said
+            ex = self._example_score(s, k)
+            score = s.weight * ex + (1.0 - s.weight) * b.score
+            best = int(np.argmax(s.probs))
+            analysis = b.analysis
+            if s.weight >= SPEAKS:
+                analysis = self._why(subject, s, best)
+                if k != best:
+                    best_words = self._words.get(self.receptacles[best], self.receptacles[best])
+                    analysis = f"the {best_words} suits it better: {analysis}"
+            out.append(Judgement(
+                score=float(score),
+                analysis=analysis,
+                prompt_id=b.prompt_id,
+                cache_key=b.cache_key,
+                extra={**b.extra, "preference": round(s.weight, 4),
+                       "examples_score": round(ex, 2), "commonsense_score": round(b.score, 2)},
+            ))
+        return out
+
+
+def with_preferences(judge: Judge, scene: SceneGraph) -> Judge:
+    """The judge to use on ``scene``: unchanged without preferences (exactly today's results),
+    else wrapped so the household's examples lead and commonsense fills in.
+
+    A language-model judge keeps its own reading of objects (the examples go into its
+    prompts); only the pinned objects are fixed for it.
+    """
+    if not scene.preferences.examples:
+        return judge
+    from tidyscene.aeg.scoring import LMJudge
+
+    return PreferenceJudge(judge, scene, similarity=not isinstance(judge, LMJudge))

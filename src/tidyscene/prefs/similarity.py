@@ -1,0 +1,178 @@
+"""What a household's examples say about an object: per-receptacle prototypes in a centred space.
+
+The user's examples are few (TidyBot: 1-3 per receptacle) and their sorting criterion is
+personal -- by category, by attribute (metal vs plastic), by function, by subcategory (winter
+clothes vs shirts). Plain MiniLM cosine to the nearest example (the nearest-neighbour baseline)
+is dominated by what *all* the objects of a room share ("they are all clothes"). Two steps make
+the evidence about what *distinguishes* the user's groups:
+
+* **centring**: subtract the mean embedding of every object in play (the examples and the
+  scene's carriables, i.e. unlabelled objects too) before taking cosines, so the shared
+  component cancels;
+* **prototypes**: compare with the normalised mean of each receptacle's examples rather than
+  with single examples, so one odd example does not decide.
+
+The receptacles with examples get ``Q = softmax(tau * cos(object, prototype))``. Whether the
+examples speak for the object at all is a separate question, answered with plain cosines (no
+centring, which makes similarities relative): its most alike example must be at least as like
+it as (a) two household objects with no correct place in common typically are (``speaks_at``,
+the median over Housekeep train-split pairs) and (b) its ``speaks_rank``-th most alike object
+in play. ``g = sigmoid((likeness - bar) / speaks_width)``; where it is low the commonsense
+judge decides (see :mod:`tidyscene.prefs.judge`). (b) is what keeps one correction in a house
+from pulling every object: MiniLM rates many unrelated short phrases 0.3-0.4 alike, so an
+absolute bar alone lets "laptop" follow an "apple" example. The design and ``tau`` are chosen
+on the even TidyBot scenarios (:mod:`tidyscene.prefs.fit`); they ship in
+``weights/prefs-v1.json``.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+WEIGHTS = Path(__file__).resolve().parent / "weights" / "prefs-v1.json"
+#: the aspects an explanation can name: the phrasing under which the object is most alike
+ASPECTS: dict[str, str] = {
+    "kind": "{} is a kind of",
+    "material": "{} is made of",
+    "use": "{} is used for",
+}
+
+
+@dataclass(frozen=True)
+class Params:
+    """The design of the example evidence (what :mod:`tidyscene.prefs.fit` chooses)."""
+
+    phrasings: tuple[str, ...] = ("{}",)
+    center: bool = True
+    prototype: bool = True  # False: nearest single example (the baseline's rule)
+    tau: float = 10.0
+    speaks_at: float = 0.2
+    speaks_width: float = 0.02
+    speaks_rank: int = 5
+    notes: dict[str, object] = field(default_factory=dict, compare=False)
+
+    def to_json(self) -> dict[str, object]:
+        d = asdict(self)
+        d["phrasings"] = list(self.phrasings)
+        return d
+
+
+def load_params(path: str | Path = WEIGHTS) -> Params:
+    d = json.loads(Path(path).read_text(encoding="utf-8"))
+    d["phrasings"] = tuple(d["phrasings"])
+    return Params(**d)
+
+
+def _unit(x: np.ndarray) -> np.ndarray:
+    n = np.linalg.norm(x, axis=-1, keepdims=True)
+    return x / np.maximum(n, 1e-9)
+
+
+def _vectors(texts: Sequence[str], phrasing: str) -> np.ndarray:
+    from tidyscene.llm.embeddings import embed
+
+    return embed([phrasing.format(t) for t in texts])
+
+
+@dataclass
+class Evidence:
+    """Similarities of each subject to each receptacle's examples (NaN: no example there)."""
+
+    receptacles: tuple[str, ...]
+    sims: np.ndarray  # (subjects, receptacles): cosine to the prototype, centred
+    nearest: list[list[int]]  # per subject, per receptacle: example indices, most alike first
+    likeness: np.ndarray  # (subjects,): plain cosine to the most alike example
+    reference: np.ndarray  # (subjects,): plain cosine to the k-th most alike object in play
+
+    def probabilities(self, p: Params) -> np.ndarray:
+        """``Q``: (subjects, receptacles), 0 where a receptacle has no example."""
+        if not self.sims.size or np.isnan(self.sims).all():
+            return np.zeros_like(self.sims)
+        z = np.where(np.isnan(self.sims), -np.inf, p.tau * np.nan_to_num(self.sims))
+        z = z - z.max(axis=1, keepdims=True)
+        e = np.exp(z)
+        return e / e.sum(axis=1, keepdims=True)
+
+    def speaks(self, p: Params) -> np.ndarray:
+        """``g`` per subject: how much the examples speak for it (0..1)."""
+        bar = np.maximum(self.reference, p.speaks_at)
+        return 1.0 / (1.0 + np.exp(-(self.likeness - bar) / p.speaks_width))
+
+
+def evidence(
+    subjects: Sequence[str],
+    examples: Sequence[tuple[str, str]],
+    receptacles: Sequence[str],
+    context: Sequence[str] = (),
+    p: Params | None = None,
+) -> Evidence:
+    """The examples' evidence for placing each subject on each receptacle.
+
+    ``examples`` are ``(object words, receptacle)``; ``context`` are further unlabelled
+    objects of the scene (they shape the centring).
+    """
+    p = p or Params()
+    recs = tuple(receptacles)
+    n, r = len(subjects), len(recs)
+    sims = np.zeros((n, r))
+    ex_objs = [o for o, _ in examples]
+    ex_recs = np.array([recs.index(x) if x in recs else -1 for _, x in examples], dtype=int)
+    covered = [k for k in range(r) if (ex_recs == k).any()]
+    nearest: list[list[int]] = [[[] for _ in range(r)] for _ in range(n)]  # type: ignore[misc]
+    if not n:
+        return Evidence(recs, np.zeros((0, r)), [], np.zeros(0), np.zeros(0))
+    if not covered:
+        return Evidence(recs, np.full((n, r), np.nan), nearest, np.full(n, -1.0), np.zeros(n))
+    pool = list(dict.fromkeys([*ex_objs, *subjects, *context]))
+    plain = _vectors(pool, "{}")
+    at = {t: i for i, t in enumerate(pool)}
+    to_pool = plain[[at[t] for t in subjects]] @ plain.T  # (subjects, pool)
+    for i, t in enumerate(subjects):
+        to_pool[i, at[t]] = -np.inf  # not itself
+    likeness = to_pool[:, [at[t] for t in ex_objs]].max(axis=1)
+    likeness = np.where([t in at and t in ex_objs for t in subjects], 1.0, likeness)
+    k = min(p.speaks_rank, max(1, to_pool.shape[1] - 1))
+    reference = np.sort(to_pool, axis=1)[:, ::-1][:, k - 1]
+    per_phrase = []
+    for phrasing in p.phrasings:
+        pv = _vectors(pool, phrasing)
+        if p.center:
+            pv = _unit(pv - pv.mean(axis=0))
+        ev = pv[[at[t] for t in ex_objs]]
+        sv = pv[[at[t] for t in subjects]]
+        cos = sv @ ev.T  # (subjects, examples)
+        s = np.full((n, r), np.nan)
+        if p.prototype:
+            for k in covered:
+                s[:, k] = sv @ _unit(ev[ex_recs == k].mean(axis=0))
+        else:
+            for k in covered:
+                s[:, k] = cos[:, ex_recs == k].max(axis=1)
+        per_phrase.append((s, cos))
+    sims = np.mean([s for s, _ in per_phrase], axis=0)
+    cos = np.mean([c for _, c in per_phrase], axis=0)
+    for i in range(n):
+        for k in covered:
+            idx = np.flatnonzero(ex_recs == k)
+            nearest[i][k] = [int(j) for j in idx[np.argsort(-cos[i, idx], kind="stable")]]
+    return Evidence(recs, sims, nearest, likeness, reference)
+
+
+def closest_aspect(subject: str, group: Sequence[str], others: Sequence[str]) -> str | None:
+    """The aspect (``kind``, ``material``, ``use``) under which ``subject`` is most like
+    ``group`` relative to ``others`` -- what an explanation may say the likeness is in."""
+    if not group or not others:
+        return None
+    best, best_margin = None, -np.inf
+    for name, phrasing in ASPECTS.items():
+        v = _vectors([subject, *group, *others], phrasing)
+        s, g, o = v[0], v[1 : 1 + len(group)], v[1 + len(group) :]
+        margin = float((g @ s).max() - (o @ s).max())
+        if margin > best_margin:
+            best, best_margin = name, margin
+    return best if best_margin > 0 else None

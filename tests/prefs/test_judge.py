@@ -1,0 +1,86 @@
+"""The preference judge: pins, objects like the examples, commonsense where they are silent."""
+
+import numpy as np
+import pytest
+
+from tidyscene.aeg.judging import Judgement
+from tidyscene.aeg.requests import Context
+from tidyscene.paths import TIDYBOT_SCENARIOS
+from tidyscene.prefs.judge import PreferenceJudge, with_preferences
+from tidyscene.prefs.store import prefer
+from tidyscene.scene.importers.tidybot import import_scenario
+from tidyscene.scene.model import Preferences
+
+pytestmark = pytest.mark.model  # MiniLM
+
+
+class Flat:
+    """A commonsense judge that has no opinion (30 everywhere): what the examples add shows."""
+
+    name = "flat"
+
+    def rate(self, requests):
+        return [Judgement(score=30.0) for _ in requests]
+
+
+@pytest.fixture(scope="module")
+def scene():
+    g, truth = import_scenario(TIDYBOT_SCENARIOS, 0)  # toys -> storage box, fruit -> table
+    return g, truth
+
+
+def _place(j, g, oid):
+    ctx = Context(g)
+    recs = g.receptacles
+    out = j.rate([ctx.request("place", ctx.index[oid], r) for r in recs])
+    return {r.id: o.score for r, o in zip(recs, out, strict=True)}
+
+
+def test_no_preferences_is_the_same_judge(scene):
+    g, _ = scene
+    base = Flat()
+    bare = g.model_copy(update={"preferences": Preferences()})
+    assert with_preferences(base, bare) is base
+
+
+def test_unseen_objects_follow_the_examples_and_seen_ones_are_pinned(scene):
+    g, truth = scene
+    j = with_preferences(Flat(), g)
+    assert isinstance(j, PreferenceJudge)
+    for t in truth.items:
+        s = _place(j, g, t.object)
+        assert max(s, key=s.get) == t.correct[0], t.object
+        assert s[t.correct[0]] > 50 > min(s.values())
+    for e in g.preferences.examples:
+        s = _place(j, g, e.object_id)
+        assert s[e.receptacle] == 100 and min(s.values()) == 0
+    ctx = Context(g)
+    det = j.rate([ctx.request("detect", c, ctx.index[g.support_of(c.id)]) for c in g.carriables])
+    flagged = {c.id for c, d in zip(g.carriables, det, strict=True) if d.score <= 50}
+    assert flagged == {t.object for t in truth.items}  # the pile on the floor, not the examples
+
+
+def test_a_correction_in_words_moves_objects_like_it(scene):
+    g, _ = scene
+    taught = prefer(g, "peach", "storage_box")  # words, and unlike the rule the examples show
+    s = _place(with_preferences(Flat(), taught), taught, "peach")
+    assert max(s, key=s.get) == "storage_box"
+
+
+def test_commonsense_decides_where_no_example_is_alike(scene):
+    g, _ = scene
+    j = PreferenceJudge(Flat(), g)
+    q, weight = j.said("circular saw blade")
+    assert weight < 0.5  # nothing like it was shown: commonsense weighs more
+    q, weight = j.said("teddy bear")
+    assert weight > 0.9 and max(q, key=q.get) == "storage_box"
+    assert np.isclose(sum(q.values()), 1.0)
+
+
+def test_explanations_name_the_alike_examples(scene):
+    g, truth = scene
+    j = with_preferences(Flat(), g)
+    ctx = Context(g)
+    orange = ctx.index["orange"]
+    [out] = j.rate([ctx.request("place", orange, ctx.index["coffee_table"])])
+    assert "coffee table" in out.analysis and ("banana" in out.analysis or "apple" in out.analysis)
