@@ -64,6 +64,10 @@ def test_preferences_file_adds_examples(scene, capsys):
     prefs = scene.with_name("mine.yml")
     prefs.write_text("examples:\n  - {object: candle, receptacle: fridge}\n")
     assert moves(capsys, scene, "--preferences", prefs)["candle"] == "fridge"
+    out = run(capsys, "rank", scene, "--preferences", prefs, "--json").out
+    ranked = {o["object"]: o for o in json.loads(out)["objects"]}
+    assert next(iter(ranked["candle"]["scores"])) == "fridge"
+    assert not ranked["vase"]["misplaced"] and ranked["candle"]["misplaced"]
 
 
 @pytest.mark.parametrize(
@@ -78,7 +82,8 @@ def test_preferences_file_adds_examples(scene, capsys):
 def test_bad_preference_files_one_line_exit_2(scene, capsys, text, message):
     bad = scene.with_name("bad.yml")
     bad.write_text(text)
-    for cmd in (["tidy", scene, "-o", scene.with_name("p.json")], ["plan", scene]):
+    for cmd in (["tidy", scene, "-o", scene.with_name("p.json")], ["plan", scene],
+                ["rank", scene]):
         err = run(capsys, *cmd, "--llm", "prior", "--preferences", bad, code=2).err
         lines = err.strip().splitlines()
         assert len(lines) == 1 and str(bad) in lines[0] and message in lines[0], err

@@ -37,7 +37,11 @@ class ObjectRanking:
 def rank(
     aeg: SceneGraph, judge: Judge, threshold: float = THRESHOLD, *, task: str = "tidy the house"
 ) -> list[ObjectRanking]:
-    """Rankings in detect's order (worst-placed first)."""
+    """Rankings in detect's order (worst-placed first). A scene with preferences is judged as
+    ``tidy`` judges it (:func:`tidyscene.prefs.judge.with_preferences`)."""
+    from tidyscene.prefs.judge import with_preferences
+
+    judge = with_preferences(judge, aeg)
     found = detect(aeg, judge, threshold, task=task)
     ctx = Context(aeg, task)
     receptacles = aeg.receptacles

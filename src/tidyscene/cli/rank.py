@@ -12,9 +12,11 @@ from tidyscene.cli.method import (
     CacheOpt,
     ConcurrencyOpt,
     ModeOpt,
+    PreferencesOpt,
     ThresholdOpt,
     _configure,
     _profile,
+    _with_preferences,
 )
 
 TOP = 3
@@ -32,6 +34,7 @@ def rank_cmd(
     mode: str = ModeOpt,
     threshold: float = ThresholdOpt,
     cache: bool = CacheOpt,
+    preferences: Path | None = PreferencesOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Score every receptacle of the house for every carriable; flag misplaced ones as
@@ -41,7 +44,7 @@ def rank_cmd(
     from tidyscene.scene.io import load_scene
 
     choice, s = _configure(False, mode=mode, threshold=threshold)
-    g = load_scene(scene)
+    g = _with_preferences(load_scene(scene), preferences)
     usage = Usage()
     prof = _profile(llm, choice, base_url, concurrency, cache, usage)
     res = rank(g, prof.judge, s.threshold, task=s.task)
