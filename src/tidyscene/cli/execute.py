@@ -20,6 +20,9 @@ def execute(
     video: bool = typer.Option(False, "--video", help="Record run.mp4: top-down and follow views."),
     keep_order: bool = typer.Option(
         False, "--keep-order", help="Do the moves in the plan's order (no route optimisation)."),
+    fallback: bool = typer.Option(
+        True, "--fallback/--no-fallback", help="When a target has no reachable free space, put "
+        "the object on the plan's next choice (the move's ranking) and say so."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Carry out every move in MuJoCo with our mobile manipulator and verify where things end.
@@ -37,7 +40,7 @@ def execute(
     from tidyscene.sim.execute import execute_plan
 
     run = execute_plan(p, video=(output / VIDEO) if video and output else None,
-                       optimise=not keep_order, file=str(plan))
+                       optimise=not keep_order, fallback=fallback, file=str(plan))
     if output is not None:
         output.mkdir(parents=True, exist_ok=True)
         dump_json(run.as_dict(), output / RESULT)
@@ -48,6 +51,8 @@ def execute(
         return
     for o in run.outcomes:
         mark = "[green]done[/]" if o.status == "done" else f"[red]failed[/]: {o.reason}"
+        if o.fallback and o.status == "done":
+            mark += f" ({o.fallback})"
         console.print(f"{o.object} -> {o.target}: {mark}")
     s = run.summary()
     err_console.print(

@@ -31,7 +31,6 @@ import numpy as np
 
 from tidyscene.errors import InputError
 from tidyscene.scene.model import Box, Relation, SceneGraph
-from tidyscene.scene.relations import BoxArrays, footprint_distance
 from tidyscene.sim.grid import Grid, polyline_length
 from tidyscene.sim.robot import WRIST_ANGLES, Envelope, envelope, use_egl
 from tidyscene.sim.route import solve_order
@@ -41,12 +40,15 @@ from tidyscene.sim.world import Placed, World, build_world
 GRASP_TOL = 0.03
 #: Height (m) above the target's top at which the object's bottom is released.
 RELEASE_GAP = 0.02
-#: Height (m) the gripper travels above what it passes over before lowering.
-APPROACH = 0.12
+#: Height (m) above the grasp or release height at which the hand travels out and back, and
+#: the lowest it may skim when something hangs above (a wall cabinet over a counter).
+APPROACH, LOW_APPROACH = 0.12, 0.04
 #: At rest: linear (m/s) and angular (rad/s) speed limits of a settled object.
 REST_SPEED, REST_SPIN = 0.02, 0.3
 #: Servo speed limits: base (m/s), yaw (rad/s), lift and arm (m/s), fingers (m/s).
 DRIVE_SPEED, TURN_SPEED, LIFT_SPEED, ARM_SPEED, FINGER_SPEED = 0.8, 1.5, 0.5, 0.5, 0.25
+#: How many of the plan's next-ranked receptacles a move may fall back to.
+FALLBACK_CHOICES = 2
 #: Control period (s): servo targets are updated this often.
 CONTROL_DT = 0.02
 #: Video: one frame per this much simulated time, played at FPS (so 3x real time).
@@ -65,6 +67,8 @@ class MoveOutcome:
     sim_seconds: float = 0.0
     position: list[float] | None = None  # where the object ended (x, y, z)
     on: str | None = None  # what it rests on at the end, by contact
+    placed_on: str | None = None  # the receptacle it was put on (the target, or a fallback)
+    fallback: str | None = None  # why it went to the plan's next choice instead of the target
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -72,7 +76,7 @@ class MoveOutcome:
             "reason": self.reason, "path_m": round(self.path_m, 3),
             "sim_seconds": round(self.sim_seconds, 2),
             "position": [round(x, 4) for x in self.position] if self.position else None,
-            "on": self.on,
+            "on": self.on, "placed_on": self.placed_on, "fallback": self.fallback,
         }
 
 
@@ -167,6 +171,27 @@ class Reach:
     point: np.ndarray  # the gripper's target (x, y)
     clear_z: float  # the grip site's height while the arm travels out and back
     wrist: float  # wrist angle (0: fingers close along the arm)
+    load_yaw: float = 0.0  # the object's yaw relative to the arm's line (fixed once grasped)
+
+
+@dataclass(frozen=True)
+class Load:
+    """The object in the hand, for the arm's swept volumes.
+
+    ``half``: half sizes of its footprint; ``yaw``: its world yaw (``world``: at a pick, where
+    the arm's line depends on the base pose) or its yaw relative to the arm's line (once held);
+    ``depth``: how far its bottom hangs below the grip site; ``descends``: it is lowered with
+    the hand (a place) rather than waiting below it (a pick); ``height``: its height; ``id``:
+    which carriable it is (it is no obstacle to itself).
+    """
+
+    half: tuple[float, float]
+    yaw: float
+    depth: float
+    world: bool
+    descends: bool
+    height: float = 0.0
+    id: str = ""
 
 
 class Planner:
@@ -185,42 +210,48 @@ class Planner:
             for c, h in (p.panels or [(p.center, p.half)]):
                 solids.append((np.asarray(c, float), np.asarray(h, float), p.yaw))
         self.solids = solids
+        #: other carriables (centre, half, yaw, id): obstacles for the object in the hand
+        self.others: list[tuple[np.ndarray, np.ndarray, float, str]] = []
+
+    def see(self, ctl: Controller, reserved: list[tuple[np.ndarray, np.ndarray, float]] = ()
+            ) -> None:
+        """Take the carriables where the simulation has them now (plus ``reserved`` boxes:
+        (centre (3,), half (3,), id) of spots promised to objects not yet there)."""
+        self.others = [(ctl.obj_pos(o), p.half, ctl.obj_yaw(o), o)
+                       for o, p in self.w.carriables.items()]
+        self.others += [(c, h, 0.0, oid) for c, h, oid in reserved]
 
     def _clear(self, rects: tuple[np.ndarray, np.ndarray, np.ndarray], z_lo: float,
-               z_hi: float) -> np.ndarray:
+               z_hi: float, solids: list | None = None) -> np.ndarray:
         """For rectangles (centres (k, 2), half sizes (k, 2), yaws (k,)): does none overlap
-        the footprint of a solid that reaches into [z_lo, z_hi]? Exact separating-axis test
-        (the project's :func:`~tidyscene.scene.relations.footprint_distance`)."""
+        the footprint of a solid that reaches into [z_lo, z_hi]? (Separating-axis test.)
+        ``solids`` default to the house's."""
         centre, half, yaw = rects
         k = len(centre)
-        solids = [(c, h, y) for c, h, y in self.solids if c[2] + h[2] >= z_lo and
-                  c[2] - h[2] <= z_hi]
-        if not solids or k == 0:
-            return np.ones(k, bool)
-        m = len(solids)
-        cen = np.zeros((k + m, 3))
-        ext = np.zeros((k + m, 3))
-        yw = np.zeros(k + m)
-        cen[:k, :2], ext[:k, :2], yw[:k] = centre, 2 * half, yaw
-        for i, (c, h, y) in enumerate(solids):
-            cen[k + i], ext[k + i], yw[k + i] = c, 2 * h, y
-        boxes = BoxArrays([str(i) for i in range(k + m)], cen, ext, yw)
-        ii = np.repeat(np.arange(k), m)
-        jj = np.tile(np.arange(k, k + m), k)
-        hit = footprint_distance(boxes, ii, jj) <= 1e-9
-        return ~hit.reshape(k, m).any(axis=1)
+        ok = np.ones(k, bool)
+        if k == 0:
+            return ok
+        reach = float(np.hypot(half[:, 0], half[:, 1]).max())
+        lo, hi = centre.min(axis=0) - reach, centre.max(axis=0) + reach
+        for c0, h, y, *_ in self.solids if solids is None else solids:
+            if c0[2] + h[2] < z_lo or c0[2] - h[2] > z_hi:
+                continue
+            r = float(np.hypot(h[0], h[1]))
+            if (c0[:2] + r < lo).any() or (c0[:2] - r > hi).any():
+                continue
+            ok &= ~_overlap(centre, half, yaw, c0[:2], h[:2], y)
+        return ok
 
     def arm_clear(self, base: np.ndarray, point: np.ndarray, grip_z: float,
-                  clear_z: float, wrist: float, load: tuple[float, float] = (0.0, 0.0)
-                  ) -> np.ndarray:
+                  clear_z: float, wrist: float, load: Load | None = None) -> np.ndarray:
         """For bases (k, 2): can the arm reach over ``point`` at ``clear_z`` and lower the grip
         site to ``grip_z`` without touching the house, the hand turned by ``wrist``?
 
         Two swept volumes are tested against every solid: the hand's travel (a rectangle from
         the retracted arm to ``point``, as long and wide as the hand turned by the wrist) from
         the fingertips to the top of the arm, and the hand's descent at ``point`` from
-        ``clear_z`` down to ``grip_z``. ``load`` = (radius, depth below the grip site) of the
-        object in the hand, which travels the same way (out to a place, back from a pick).
+        ``clear_z`` down to ``grip_z``. ``load``: the object in the hand, which travels the
+        same way (back from a pick, out to a place) and at a place descends too.
         """
         env = self.env
         along = point[None, :] - base
@@ -228,29 +259,41 @@ class Planner:
         u = along / dist[:, None]
         yaw = np.arctan2(u[:, 1], u[:, 0])
         c, s = abs(math.cos(wrist)), abs(math.sin(wrist))
-        along_h = max(c * env.palm_half_along + s * env.palm_half_across, load[0])
-        across_h = max(s * env.palm_half_along + c * env.palm_half_across, load[0])
-        # the load's bottom meets its surface at the end of the descent: 1 cm of slack there
-        below = max(env.finger_below_grip, load[1] - 0.01)
+        hand_along = np.full(len(base), c * env.palm_half_along + s * env.palm_half_across)
+        hand_across = np.full(len(base), s * env.palm_half_along + c * env.palm_half_across)
+        fingers = env.finger_below_grip
         start = base + env.reach_min * u
-        travel = ((start + point[None, :]) / 2,
-                  np.stack([(dist - env.reach_min) / 2 + along_h,
-                            np.full(len(base), across_h)], -1), yaw)
-        descent = (np.repeat(point[None, :], len(base), 0),
-                   np.tile([along_h, across_h], (len(base), 1)), yaw)
+        mid, length = (start + point[None, :]) / 2, (dist - env.reach_min) / 2
+        at = np.repeat(point[None, :], len(base), 0)
         top = clear_z + env.arm_above_grip
-        ok = self._clear(travel, clear_z - below, top)
-        ok &= self._clear(descent, grip_z - below, top)
+        # the hand passes through objects (the robot does not touch them), not the house
+        ok = self._clear((mid, np.stack([length + hand_along, hand_across], -1), yaw),
+                         clear_z - fingers, top)
+        ok &= self._clear((at, np.stack([hand_along, hand_across], -1), yaw),
+                          grip_z - fingers, top)
+        if load is not None:  # the object in the hand touches the house and other objects
+            rel = (load.yaw - yaw) if load.world else np.full(len(base), load.yaw)
+            hx, hy = load.half
+            l_along = np.abs(np.cos(rel)) * hx + np.abs(np.sin(rel)) * hy
+            l_across = np.abs(np.sin(rel)) * hx + np.abs(np.cos(rel)) * hy
+            solids = self.solids + [o for o in self.others if o[3] != load.id]
+            bottom = clear_z - load.depth
+            ok &= self._clear((mid, np.stack([length + l_along, l_across], -1), yaw),
+                              bottom, bottom + load.height, solids)
+            if load.descends:  # its bottom meets the surface at the end: 1 cm of slack there
+                ok &= self._clear((at, np.stack([l_along, l_across], -1), yaw),
+                                  grip_z - load.depth + 0.01, bottom + load.height, solids)
         return ok
 
     def reach(self, point: np.ndarray, grip_z: float, clear_z: float,
               front: Placed | None = None, ceiling: float = math.inf,
-              wrists: tuple[float, ...] = WRIST_ANGLES, load: tuple[float, float] = (0.0, 0.0)
+              wrists: tuple[float, ...] = WRIST_ANGLES, load: Load | None = None
               ) -> Reach | None:
         """The free pose nearest ``point`` from which the arm reaches it with nothing in the way.
 
         ``grip_z`` must be within the lift's range; the gripper travels at ``clear_z`` or, if
-        something is in the way there, up to 0.4 m higher (below ``ceiling`` for the arm). With
+        something is in the way there, just above ``grip_z`` (``LOW_APPROACH``) or up to 0.4 m
+        higher (the arm below ``ceiling``). With
         ``front`` (an open container) the base must stand before its opening. ``wrists``:
         the wrist angles allowed, in order of preference; ``load`` as for :meth:`arm_clear`.
         """
@@ -270,38 +313,43 @@ class Planner:
         if len(cand) == 0:
             return None
         cand = cand[np.argsort(dist[cand], kind="stable")][:600]
-        for extra in (0.0, 0.1, 0.2, 0.3, 0.4):
-            cz = clear_z + extra
-            if cz > env.grip_z_max or cz + env.arm_above_grip > ceiling:
-                break
+        # the usual approach, then skimming low (under wall cabinets), then higher and higher
+        low = grip_z + LOW_APPROACH
+        for cz in (clear_z, low, *(clear_z + x for x in (0.1, 0.2, 0.3, 0.4))):
+            if cz < low - 1e-9 or cz > env.grip_z_max or cz + env.arm_above_grip > ceiling:
+                continue
             for wrist in wrists:
                 ok = self.arm_clear(self.cell_xy[cand], point, grip_z, cz, wrist, load)
                 if ok.any():
                     k = cand[np.flatnonzero(ok)[0]]
                     xy = self.cell_xy[k]
                     yaw = math.atan2(point[1] - xy[1], point[0] - xy[0])
+                    rel = 0.0
+                    if load is not None:
+                        rel = load.yaw - yaw if load.world else load.yaw
                     return Reach(int(self.cells[k]), xy.copy(), yaw,
-                                 np.asarray(point, float).copy(), float(cz), wrist)
+                                 np.asarray(point, float).copy(), float(cz), wrist, rel)
         return None
 
     def spot(self, target: Placed, size: np.ndarray, occupied: list[tuple[np.ndarray,
-             np.ndarray]], grip_offset: float, wrist: float) -> tuple[np.ndarray, Reach] | None:
+             np.ndarray]], grip_offset: float, pick: Reach, height: float = 0.0,
+             oid: str = "") -> tuple[np.ndarray, Reach] | None:
         """A free spot on ``target``'s top for an object of footprint ``size`` (x, y) and the
         pose that reaches it: on an empty top the reachable spot nearest its centre, else the
         one snug beside what is already there (so later objects still find room).
 
         ``occupied``: (centre xy, half sizes xy) of what already rests on the target.
         """
-        margin = float(np.max(size)) / 2 + 0.02
-        hx, hy = target.half[0] - margin, target.half[1] - margin
-        if hx < 0 or hy < 0:
-            hx, hy = max(hx, 0.0), max(hy, 0.0)  # smaller than the object: only the centre
-        def axis(h: float) -> np.ndarray:  # 2.5 cm steps out from the middle, both ways
-            k = np.arange(0.0, h + 1e-9, 0.025)
-            return np.concatenate([-k[:0:-1], k])
+        margin = float(np.max(size)) / 2 + 0.01
+        u0, u1, v0, v1 = target.inner
+        um, vm = (u0 + u1) / 2, (v0 + v1) / 2
+        hx, hy = max((u1 - u0) / 2 - margin, 0.0), max((v1 - v0) / 2 - margin, 0.0)
 
-        us, vs = axis(hx), axis(hy)
-        uu, vv = np.meshgrid(us, vs)
+        def axis(mid: float, h: float) -> np.ndarray:  # 2.5 cm steps out from the middle
+            k = np.arange(0.0, h + 1e-9, 0.025)
+            return mid + np.concatenate([-k[:0:-1], k])
+
+        uu, vv = np.meshgrid(axis(um, hx), axis(vm, hy))
         c, s = math.cos(target.yaw), math.sin(target.yaw)
         local = np.stack([uu.ravel(), vv.ravel()], -1)
         spots = target.center[:2] + local @ np.array([[c, s], [-s, c]])
@@ -314,7 +362,8 @@ class Planner:
             return None
         spots = spots[free]
         # an empty top: nearest its centre; else snug beside what is there, leaving room
-        ref = np.array([oc for oc, _ in occupied]) if occupied else target.center[None, :2]
+        middle = target.center[:2] + np.array([[c, -s], [s, c]]) @ np.array([um, vm])
+        ref = np.array([oc for oc, _ in occupied]) if occupied else middle[None, :]
         near = np.linalg.norm(spots[:, None, :] - ref[None, :, :], axis=2).min(axis=1)
         spots = spots[np.argsort(near, kind="stable")]
         grip_z = target.put_z + RELEASE_GAP + grip_offset
@@ -323,11 +372,32 @@ class Planner:
             return None
         ceiling = target.ceiling - 0.01
         for p in spots[:60]:
-            r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling, wrists=(wrist,),
-                           load=(float(np.hypot(*size)) / 2, grip_offset))
-            if r is not None:
-                return p, r
+            for wrist in WRIST_ANGLES:  # turning the wrist while carrying turns the object
+                load = Load((float(size[0]) / 2, float(size[1]) / 2),
+                            pick.load_yaw + wrist - pick.wrist, grip_offset, world=False,
+                            descends=True, height=height, id=oid)
+                r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling,
+                               wrists=(wrist,), load=load)
+                if r is not None:
+                    return p, r
         return None
+
+
+def _overlap(centre: np.ndarray, half: np.ndarray, yaw: np.ndarray, c2: np.ndarray,
+             h2: np.ndarray, yaw2: float) -> np.ndarray:
+    """Do rectangles (k of them) overlap one rectangle ``c2, h2, yaw2``? Separating axes:
+    they are disjoint exactly when, on one of the four edge normals, the projections part."""
+    a1 = np.stack([np.cos(yaw), np.sin(yaw)], -1)
+    b1 = np.stack([-np.sin(yaw), np.cos(yaw)], -1)
+    a2 = np.array([math.cos(yaw2), math.sin(yaw2)])
+    b2 = np.array([-math.sin(yaw2), math.cos(yaw2)])
+    d = c2[None, :] - centre
+    apart = np.zeros(len(centre), bool)
+    for n in (a1, b1, np.broadcast_to(a2, a1.shape), np.broadcast_to(b2, a1.shape)):
+        r1 = half[:, 0] * np.abs((a1 * n).sum(1)) + half[:, 1] * np.abs((b1 * n).sum(1))
+        r2 = h2[0] * np.abs(n @ a2) + h2[1] * np.abs(n @ b2)
+        apart |= np.abs((d * n).sum(1)) >= r1 + r2
+    return ~apart
 
 
 def approach_height(env: Envelope, target: Placed, grip_z: float) -> float | None:
@@ -549,9 +619,15 @@ def execute_plan(
     *,
     video: str | Path | None = None,
     optimise: bool = True,
+    fallback: bool = True,
     file: str | None = None,
 ) -> RunResult:
-    """Carry out ``plan`` (a :class:`tidyscene.aeg.results.Plan`) in MuJoCo and verify it."""
+    """Carry out ``plan`` (a :class:`tidyscene.aeg.results.Plan`) in MuJoCo and verify it.
+
+    ``optimise``: order the moves to minimise driving (else the plan's order). ``fallback``:
+    when the target has no reachable free space, use the plan's next choices from the move's
+    ``ranking`` (at most ``FALLBACK_CHOICES``); the outcome says so in ``fallback``.
+    """
     check_plan(plan, file)
     use_egl()
     t_wall = time.perf_counter()
@@ -582,7 +658,10 @@ def execute_plan(
     picks: dict[int, Reach] = {}
     places: dict[int, tuple[np.ndarray, Reach]] = {}
     leaving = {mv.object for mv in plan.moves}
+    reserved: list[tuple[np.ndarray, np.ndarray, str]] = []
+    index = g.index()
     for k, mv in enumerate(plan.moves):
+        planner.see(ctl, reserved)
         half = halves[mv.object]
         pos = ctl.obj_pos(mv.object)
         gz = pos[2] - half[2] + grip_offset(half)
@@ -594,38 +673,53 @@ def execute_plan(
             outcomes[k].status, outcomes[k].reason = "failed", (
                 "too wide to grasp: wider than the open fingers whichever way the wrist turns")
             continue
-        tgt = world.static[mv.to]
-        if tgt.put_z + RELEASE_GAP + grip_offset(half) + APPROACH > env.grip_z_max:
-            outcomes[k].status, outcomes[k].reason = "failed", (
-                f"unreachable: the target's top ({tgt.put_z:.2f} m) is above the lift's reach")
-            continue
-        here = occupants.get(mv.to, [])
-        occ_all = [(c, h) for _, c, h in here]
-        occ_stay = [(c, h) for o, c, h in here if o not in leaving]
-        pick = found = None
-        for wrist in graspable:  # the wrist is fixed from grasp to release: both must work
-            pick_w = planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH,
-                                   front=below, ceiling=below.ceiling - 0.01 if below else math.inf,
-                                   wrists=(wrist,),
-                                   load=(float(np.hypot(*half[:2])), grip_offset(half)))
-            if pick_w is None:
-                continue
-            pick = pick_w
-            # room beside what is there now, else once the objects leaving it have gone
-            found = (planner.spot(tgt, 2 * half[:2], occ_all, grip_offset(half), wrist)
-                     or planner.spot(tgt, 2 * half[:2], occ_stay, grip_offset(half), wrist))
-            if found is not None:
-                break
+        pick = planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH, front=below,
+                             ceiling=below.ceiling - 0.01 if below else math.inf,
+                             wrists=graspable,
+                             load=Load((float(half[0]), float(half[1])), yaw_o, grip_offset(half),
+                                       world=True, descends=False, height=2 * float(half[2]),
+                                       id=mv.object))
         if pick is None:
             outcomes[k].status, outcomes[k].reason = "failed", (
                 "unreachable: no free base pose from which the arm reaches the object")
             continue
-        if found is None:
-            outcomes[k].status, outcomes[k].reason = "failed", (
-                "no free space on the target within the arm's reach")
-            continue
-        picks[k], places[k] = pick, found
-        occupants.setdefault(mv.to, []).append((f"reserved:{k}", found[0], half[:2]))
+        # the planned target, then (with fallback) the plan's own next choices, best first
+        choices = [mv.to]
+        if fallback:
+            choices += [r for r in mv.ranking if r != mv.to and r in world.static
+                        and index[r].type == "receptacle"][:FALLBACK_CHOICES]
+        first_reason = None
+        for to in choices:
+            tgt = world.static[to]
+            reason = None
+            found = None
+            if tgt.put_z + RELEASE_GAP + grip_offset(half) + LOW_APPROACH > env.grip_z_max:
+                reason = f"unreachable: the target's top ({tgt.put_z:.2f} m) is above the lift"
+            else:
+                here = occupants.get(to, [])
+                occ_all = [(c, h) for _, c, h in here]
+                occ_stay = [(c, h) for o, c, h in here if o not in leaving]
+                # room beside what is there now, else once the objects leaving it have gone
+                found = (planner.spot(tgt, 2 * half[:2], occ_all, grip_offset(half), pick,
+                                      2 * float(half[2]), mv.object)
+                         or planner.spot(tgt, 2 * half[:2], occ_stay, grip_offset(half), pick,
+                                         2 * float(half[2]), mv.object))
+                if found is None:
+                    reason = "no free space on the target within the arm's reach"
+            if found is not None:
+                picks[k], places[k] = pick, found
+                outcomes[k].placed_on = to
+                if to != mv.to:
+                    rank = mv.ranking.index(to) + 1
+                    outcomes[k].fallback = (f"placed on the plan's choice #{rank} ({to}): "
+                                            f"{mv.to}: {first_reason}")
+                occupants.setdefault(to, []).append((f"reserved:{k}", found[0], half[:2]))
+                centre = np.array([found[0][0], found[0][1], tgt.put_z + half[2]])
+                reserved.append((centre, half, mv.object))
+                break
+            first_reason = first_reason or reason
+        if k not in picks:
+            outcomes[k].status, outcomes[k].reason = "failed", first_reason
 
     # ---- order: distances between the stops over the grid ---------------------------------
     todo = [k for k in range(len(plan.moves)) if k in picks]
@@ -684,7 +778,8 @@ def execute_plan(
         routes.append({"object": mv.object, "kind": "to_pick",
                        "points": np.round(path, 3).tolist()})
         out.path_m += polyline_length(path)
-        _do_move(ctl, planner, world, mv.object, mv.to, pick, places[k], path, leg, k, out, routes)
+        _do_move(ctl, planner, world, mv.object, out.placed_on or mv.to, pick, places[k], path,
+                 leg, k, out, routes)
         prev = ("place", k)
         out.sim_seconds = ctl.time - t0
     done = sum(1 for o in outcomes if o.status == "done")
@@ -744,19 +839,38 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     ctl.servo({"finger_l": close, "finger_r": close}, tol=0.01, timeout=0.5)
     ctl.grasp(oid)
     _stow(ctl, env, clear)
-    # carry to the place pose
+    # carry to the place pose; first check the spot is still free and reachable with the
+    # objects where they are now (they may have been moved or knocked since planning)
     spot, reach = place
-    path2 = leg(("pick", k), reach.cell)
+    path2 = None
+    planner.see(ctl)
+    tgt = world.static[to]
+    load = Load((float(half[0]), float(half[1])), pick.load_yaw + reach.wrist - pick.wrist,
+                off, world=False, descends=True, height=2 * float(half[2]), id=oid)
+    grip_z = tgt.put_z + RELEASE_GAP + off
+    if not planner.arm_clear(reach.xy[None, :], spot, grip_z, reach.clear_z, reach.wrist,
+                             load)[0]:
+        occ = [(ctl.obj_pos(o)[:2], world.carriables[o].half[:2]) for o in world.carriables
+               if o != oid and ctl.resting_on(o)[0] == to]
+        found = planner.spot(tgt, 2 * half[:2], occ, off, pick, 2 * float(half[2]), oid)
+    else:
+        found = None
+    if found is not None:  # a better spot now; else the planned one, and physics decides
+        spot, reach = found
+        here = ctl.w.grid.flat(ctl.w.grid.cell(ctl.base_xy()))
+        _, pred = ctl.w.grid.distances([here])
+        pts = ctl.w.grid.path(pred[0], here, reach.cell)
+        path2 = ctl.w.grid.shorten(pts) if pts is not None else None
+    if path2 is None:
+        path2 = leg(("pick", k), reach.cell)
     routes.append({"object": oid, "kind": "to_place", "points": np.round(path2, 3).tolist()})
     out.path_m += polyline_length(path2)
     if not ctl.drive(path2, reach.yaw):
         ctl.release(oid)
         out.status, out.reason = "failed", "blocked: the base could not reach the place pose"
         return
-    tgt = world.static[to]
-    grip_z = tgt.put_z + RELEASE_GAP + off
     clear = reach.clear_z
-    arrived = _reach_to(ctl, env, spot, clear, open_to=None, wrist=pick.wrist)
+    arrived = _reach_to(ctl, env, spot, clear, open_to=None, wrist=reach.wrist)
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
     wide = float(env.finger_range[0])
     ctl.release(oid)

@@ -43,6 +43,8 @@ WALL_THICKNESS = 0.05
 WALL_MARGIN = 0.05
 #: Extra free space kept between the robot (base or stowed hand) and furniture.
 CLEARANCE = 0.04
+#: Boxes whose top is below this (m) are flat (carpets, mats): the base drives over them.
+FLAT = 0.06
 #: A receptacle whose top is within this of the gripper's highest point (or above) cannot take
 #: things on its top; it is built as an open-fronted container (top cabinets, fridges).
 TOP_OUT_OF_REACH = 0.3
@@ -83,6 +85,23 @@ class Placed:
     @property
     def put_z(self) -> float:
         return self.top if self.surface is None else self.surface
+
+    @property
+    def inner(self) -> tuple[float, float, float, float]:
+        """Where things can stand, in the box's own frame (u0, u1, v0, v1): its whole top, or
+        a container's floor inside its back and side panels."""
+        hx, hy = float(self.half[0]), float(self.half[1])
+        if self.opening is None:
+            return -hx, hx, -hy, hy
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        fx = c * self.opening[0] + s * self.opening[1]
+        fy = -s * self.opening[0] + c * self.opening[1]
+        t = WALL_THICKNESS
+        if abs(fx) > abs(fy):  # open on local +-x: the back panel is at the other x end
+            u = (-hx + t, hx) if fx > 0 else (-hx, hx - t)
+            return u[0], u[1], -hy + t, hy - t
+        v = (-hy + t, hy) if fy > 0 else (-hy, hy - t)
+        return -hx + t, hx - t, v[0], v[1]
 
     @property
     def ceiling(self) -> float:
@@ -260,7 +279,8 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
         half = np.maximum(np.array(b.extent) / 2, 0.005)
         center = np.array(b.center, float)
         static[o.id] = Placed(o.id, f"static:{o.id}", center, half, float(b.yaw))
-        if center[2] - half[2] < env.robot_height:
+        # the base drives over flat things (carpets) and under things above the robot
+        if center[2] - half[2] < env.robot_height and center[2] + half[2] > FLAT:
             obstacles.append(Obstacle((center[0], center[1]), (half[0], half[1]), b.yaw))
     grid = build_grid(obstacles, bounds, inflate=env.footprint_radius + CLEARANCE)
     for o in boxes:

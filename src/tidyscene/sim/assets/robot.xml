@@ -43,7 +43,7 @@
       <geom name="mast" class="shell" type="box" size="0.04 0.05 1.1" pos="-0.18 0 1.34" mass="4"/>
       <!-- a camera that follows the base from behind and above, keeping its world heading -->
       <camera name="follow" mode="track" pos="0 -1.9 3.3" xyaxes="1 0 0 0 0.866 0.5" fovy="55"/>
-      <body name="carriage" pos="-0.18 0 0.2" gravcomp="1">
+      <body name="carriage" pos="-0.18 0 0.12" gravcomp="1">
         <joint name="lift" type="slide" axis="0 0 1" range="0 2.0" damping="20"/>
         <geom name="carriage" class="accent" type="box" size="0.07 0.07 0.05" mass="2"/>
         <body name="arm" pos="0.07 0 0" gravcomp="1">
@@ -51,25 +51,24 @@
           <geom name="arm" class="shell" type="box" size="0.1 0.03 0.025" pos="0.1 0 0"
                 mass="1"/>
           <body name="wrist" pos="0.2 0 0" gravcomp="1">
-            <geom name="wrist" class="accent" type="cylinder" size="0.03 0.045" pos="0 0 -0.045"
+            <geom name="wrist" class="accent" type="cylinder" size="0.03 0.025" pos="0 0 -0.025"
                   mass="0.3"/>
-            <body name="palm" pos="0 0 -0.1" gravcomp="1">
-              <!-- wrist: 0 = fingers close along the arm (a narrow hand that slips between
-                   furniture), pi/2 = across it (a short hand for shallow cabinets) -->
+            <body name="palm" pos="0 0 -0.055" gravcomp="1">
+              <!-- wrist: 0 = fingers close along the arm (a hand 6 cm wide sideways, that slips
+                   between neighbouring furniture), pi/2 = across it (a hand 6 cm deep, for
+                   shallow cabinets) -->
               <joint name="wrist" type="hinge" axis="0 0 1" range="-0.1 1.671" damping="1"/>
               <geom name="palm" class="shell" type="box" size="0.17 0.03 0.012" mass="0.3"/>
-              <site name="grip" pos="0 0 -0.11" size="0.012" rgba="1 0.3 0.2 0.6"/>
-              <!-- the fingers close along the arm, so the hand is only 6 cm wide sideways and
-                   slips between neighbouring furniture -->
+              <site name="grip" pos="0 0 -0.08" size="0.012" rgba="1 0.3 0.2 0.6"/>
               <body name="finger_l" pos="0.16 0 0" gravcomp="1">
                 <joint name="finger_l" type="slide" axis="-1 0 0" range="0 0.15" damping="2"/>
-                <geom name="finger_l" class="finger" type="box" size="0.008 0.02 0.06"
-                      pos="0 0 -0.07" mass="0.05"/>
+                <geom name="finger_l" class="finger" type="box" size="0.008 0.02 0.045"
+                      pos="0 0 -0.05" mass="0.05"/>
               </body>
               <body name="finger_r" pos="-0.16 0 0" gravcomp="1">
                 <joint name="finger_r" type="slide" axis="1 0 0" range="0 0.15" damping="2"/>
-                <geom name="finger_r" class="finger" type="box" size="0.008 0.02 0.06"
-                      pos="0 0 -0.07" mass="0.05"/>
+                <geom name="finger_r" class="finger" type="box" size="0.008 0.02 0.045"
+                      pos="0 0 -0.05" mass="0.05"/>
               </body>
             </body>
           </body>

@@ -1,0 +1,80 @@
+"""Carry out plans in the simulator: per house, moves done, failure reasons, route vs plan order,
+simulated time against wall time (median over runs, no video).
+
+    .venv/bin/python benchmarks/bench_execute.py PLAN.json [PLAN.json ...] [--repeat 3]
+        [--json out.json]
+
+Plans come from ``tidyscene tidy`` (see docs/sim.md for the commands that made the ones in
+the notes). Each plan is executed ``--repeat`` times; the physics and the plan are
+deterministic, so outcomes and distances are the same every run and only wall time varies
+(the table shows its median and the ratio simulated / wall). "done" counts moves verified on
+a receptacle, "as planned" those on the plan's own target (the others went to the plan's next
+choice because the target had no reachable free space). The last lines are the totals: share
+of moves done, and the median over houses of the route's saving against the plan's order.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+from collections import Counter
+from pathlib import Path
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+
+def main() -> None:
+    from tidyscene.aeg.results import load_plan
+    from tidyscene.sim.execute import execute_plan
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("plans", nargs="+", type=Path)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--json", type=Path, default=None, help="also write the rows here")
+    a = ap.parse_args()
+
+    rows = []
+    head = (f"{'house':<34} {'moves':>5} {'done':>4} {'as planned':>10} {'route m':>8} "
+            f"{'plan m':>7} {'saved':>6} {'sim s':>6} {'wall s':>6} {'sim/wall':>8}  failures")
+    print(head)
+    for path in a.plans:
+        plan = load_plan(path)
+        walls, run = [], None
+        for _ in range(a.repeat):
+            run = execute_plan(plan, file=str(path))
+            walls.append(run.wall_seconds)
+        s = run.summary()
+        wall = statistics.median(walls)
+        saved = 1 - s["travel_m"] / s["baseline_travel_m"] if s["baseline_travel_m"] else 0.0
+        reasons = Counter(f["reason"].split(":")[0] for f in s["failed"])
+        planned = sum(1 for o in run.outcomes if o.status == "done" and not o.fallback)
+        row = {"plan": str(path), **s, "wall_seconds": wall, "wall_runs": walls,
+               "saved": saved, "reasons": dict(reasons), "as_planned": planned,
+               "fallbacks": [o.fallback for o in run.outcomes if o.fallback]}
+        rows.append(row)
+        why = ", ".join(f"{k} x{v}" for k, v in reasons.items()) or "-"
+        print(f"{path.stem[:34]:<34} {s['moves']:>5} {s['succeeded']:>4} {planned:>10} "
+              f"{s['travel_m']:>8.1f} {s['baseline_travel_m']:>7.1f} {100 * saved:>5.1f}% "
+              f"{s['sim_seconds']:>6.0f} {wall:>6.1f} {s['sim_seconds'] / wall:>8.1f}  {why}",
+              flush=True)
+    moves = sum(r["moves"] for r in rows)
+    done = sum(r["succeeded"] for r in rows)
+    planned = sum(r["as_planned"] for r in rows)
+    ratio = statistics.median(r["sim_seconds"] / r["wall_seconds"] for r in rows)
+    print(f"\nmoves done: {done}/{moves} ({100 * done / max(moves, 1):.1f} %), on the planned "
+          f"target itself {planned}/{moves} ({100 * planned / max(moves, 1):.1f} %), the rest on "
+          f"the plan's next choice")
+    print(f"route vs the plan's order: median saving "
+          f"{100 * statistics.median(r['saved'] for r in rows):.1f} % "
+          f"(min {100 * min(r['saved'] for r in rows):.1f} %, "
+          f"max {100 * max(r['saved'] for r in rows):.1f} %)")
+    print(f"wall time per house: median {statistics.median(r['wall_seconds'] for r in rows):.1f} s "
+          f"(max {max(r['wall_seconds'] for r in rows):.1f} s); simulated/wall median {ratio:.1f}")
+    if a.json:
+        a.json.write_text(json.dumps(rows, indent=1))
+
+
+if __name__ == "__main__":
+    main()
