@@ -4,7 +4,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.setup-done
 DEMO_SCENE := examples/merom_1_ep0.json
 
-.PHONY: setup demo test lint bench clean
+.PHONY: setup demo video test lint bench clean
 
 $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh
@@ -13,6 +13,10 @@ setup: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/tidyscene tidy $(DEMO_SCENE) --fast -o out/demo_plan.json --report out/demo_report.html --plot out/demo_plan.png
+
+# The demo plan carried out by the simulated robot: out/demo_run/ with run.mp4 and report.html.
+video: demo
+	$(BIN)/tidyscene execute out/demo_plan.json -o out/demo_run --video
 
 test: $(STAMP)
 	$(BIN)/ruff check src tests scripts

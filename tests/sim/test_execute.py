@@ -67,3 +67,13 @@ def test_into_an_open_container_and_impossible_moves_are_reported():
     assert by["cup"].position[2] < 1.9  # inside, on its inner floor, not on its roof
     assert by["book"].status == "failed" and by["book"].reason.startswith("unreachable")
     assert r.summary()["failed"] == [{"object": "book", "reason": by["book"].reason}]
+
+
+def test_report_shows_the_run(two_moves):
+    from tidyscene.viz.report import render_report
+
+    page = render_report(plan_for([("cup", "table_b"), ("book", "counter")]),
+                         run=two_moves.as_dict(), video_href="run.mp4")
+    assert 'id="run"' in page and 'src="run.mp4"' in page
+    assert page.count('class="leg"') == 4  # two drives to a pick, two carrying
+    assert "2 of 2 moves done in the simulator" in page

@@ -35,6 +35,7 @@ def test_execute_writes_run_dir_and_video(tmp_path):
     tidied = json.loads((out / "tidied.json").read_text())
     assert {"kind": "on", "source": "cup", "target": "table_b"} in tidied["relations"]
     assert (out / "world.xml").read_text().startswith("<mujoco")
+    assert 'src="run.mp4"' in (out / "report.html").read_text()
 
 
 @pytest.mark.parametrize("moves, problem", [

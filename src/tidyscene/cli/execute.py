@@ -9,14 +9,15 @@ import typer
 from tidyscene.cli.common import JsonOpt, console, err_console, print_json
 
 #: Files written into RUN_DIR.
-RESULT, SCENE, VIDEO, WORLD = "result.json", "tidied.json", "run.mp4", "world.xml"
+RESULT, SCENE, VIDEO, WORLD, REPORT = ("result.json", "tidied.json", "run.mp4", "world.xml",
+                                       "report.html")
 
 
 def execute(
     plan: Path = typer.Argument(..., help="A plan JSON file (from `tidyscene tidy`)."),
     output: Path = typer.Option(
         None, "-o", "--output", help="RUN_DIR: result.json, tidied.json (the scene as the "
-        "simulator left it), world.xml (the MJCF) and with --video run.mp4."),
+        "simulator left it), world.xml (the MJCF), report.html and with --video run.mp4."),
     video: bool = typer.Option(False, "--video", help="Record run.mp4: top-down and follow views."),
     keep_order: bool = typer.Option(
         False, "--keep-order", help="Do the moves in the plan's order (no route optimisation)."),
@@ -46,6 +47,10 @@ def execute(
         dump_json(run.as_dict(), output / RESULT)
         save_scene(run.scene, output / SCENE)
         (output / WORLD).write_text(run.world_xml, encoding="utf-8")
+        from tidyscene.viz.report import write_report
+
+        write_report(p, output / REPORT, run=run.as_dict(),
+                     video_href=VIDEO if run.video else None)
     if json_out:
         print_json(run.summary())
         return

@@ -40,6 +40,9 @@ def report(
     truth: Path | None = typer.Option(
         None, "--truth", help="Truth file of the plan's scene: also show the plan against it."
     ),
+    run: Path | None = typer.Option(
+        None, "--run", help="A `tidyscene execute` RUN_DIR: also show the simulated run (route, "
+        "outcomes, video)."),
     json_out: bool = JsonOpt,
 ) -> None:
     """One self-contained HTML page: clickable floor plan, moves, scores, usage, settings."""
@@ -53,7 +56,12 @@ def report(
 
         t = load_truth(truth)
         check_against(t, {o.id for o in p.aeg.objects}, str(truth))
-    out = write_report(p, output, t)
+    run_data, video_href = None, None
+    if run is not None:
+        from tidyscene.viz.run import load_run
+
+        run_data, video_href = load_run(run, output)
+    out = write_report(p, output, t, run_data, video_href)
     size = out.stat().st_size
     if json_out:
         print_json({"output": str(out), "bytes": size, "objects": len(p.aeg.objects),

@@ -218,7 +218,7 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
     vis = ET.SubElement(root, "visual")
     ET.SubElement(vis, "global", offwidth=str(render_size[0]), offheight=str(render_size[1]))
     ET.SubElement(vis, "quality", shadowsize="0")
-    ET.SubElement(vis, "headlight", ambient="0.45 0.45 0.45", diffuse="0.5 0.5 0.5")
+    ET.SubElement(vis, "headlight", ambient="0.35 0.35 0.35", diffuse="0.35 0.35 0.35")
     asset = ET.SubElement(root, "asset")
     ET.SubElement(asset, "texture", name="grid", type="2d", builtin="checker", width="256",
                   height="256", rgb1="0.62 0.62 0.64", rgb2="0.55 0.55 0.58")
@@ -244,8 +244,8 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
     size = max(x1 - x0, y1 - y0)
 
-    ET.SubElement(world, "light", pos=_f((cx, cy, 6)), dir="0 0 -1", directional="true",
-                  diffuse="0.5 0.5 0.5", castshadow="false")
+    ET.SubElement(world, "light", pos=_f((cx, cy, 6)), dir="0.3 0.2 -1", directional="true",
+                  diffuse="0.35 0.35 0.35", castshadow="false")
     ET.SubElement(world, "geom", name="floor", type="plane", material="floor",
                   size=_f((size, size, 0.1)), pos=_f((cx, cy, 0)),
                   contype=str(HOUSE), conaffinity=str(CARRIABLE | ROBOT))

@@ -343,9 +343,11 @@ def _truth_section(score: Any, names: dict[str, str | None]) -> str:
             f'{_esc(summary)}</p>{_grid("truth", heads, rows)}</section>')
 
 
-def render_report(plan: Plan, truth: Any = None) -> str:
+def render_report(plan: Plan, truth: Any = None, run: dict[str, Any] | None = None,
+                  video_href: str | None = None) -> str:
     """The page; ``truth`` (a :class:`~tidyscene.scene.truth.Truth`) adds how the plan scores
-    against it."""
+    against it, ``run`` (a ``tidyscene execute`` result.json) the simulated robot's run, with
+    its video linked at ``video_href``."""
     view = L.build_view(plan)
     data = page_data(plan, view)
     g = plan.aeg
@@ -360,6 +362,11 @@ def render_report(plan: Plan, truth: Any = None) -> str:
         from tidyscene.bench.plan_score import score_plan
 
         truth_html = _truth_section(score_plan(plan, truth), data["names"])
+    run_html = ""
+    if run is not None:
+        from tidyscene.viz.run import run_section
+
+        run_html = run_section(view, run, video_href)
     css = (_ASSETS / "report.css").read_text(encoding="utf-8")
     js = (_ASSETS / "report.js").read_text(encoding="utf-8")
     legend = (
@@ -378,7 +385,7 @@ def render_report(plan: Plan, truth: Any = None) -> str:
 <header><h1>Plan for {_esc(title)}</h1><p class="summary">{_esc(summary)}</p></header>
 <section id="map">{floorplan_svg(view)}{legend}</section>
 <section><h2>Moves</h2>{_moves_table(plan, data["names"])}</section>
-{_unsure_table(plan, data["names"])}{truth_html}
+{_unsure_table(plan, data["names"])}{truth_html}{run_html}
 <section class="cols"><div><h2>Detection scores</h2>{_judgement_table(plan, data["names"])}</div>
 <div><h2>Usage</h2>{_kv_table(plan.usage, "usage")}<h2>Settings</h2>{_kv_table(plan.settings,
 "settings")}</div></section>
@@ -394,12 +401,14 @@ plan, or a row in the tables, to see what the model said about it.</p></aside>
 """
 
 
-def write_report(plan: Plan, path: str | Path, truth: Any = None) -> Path:
-    """Write the report (with the plan's score against ``truth`` when given); returns the
-    path. The file needs nothing but a browser."""
+def write_report(plan: Plan, path: str | Path, truth: Any = None,
+                 run: dict[str, Any] | None = None, video_href: str | None = None) -> Path:
+    """Write the report (with the plan's score against ``truth`` and a simulated ``run`` when
+    given); returns the path. The file needs nothing but a browser (and the run's video file
+    beside it, if any)."""
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(render_report(plan, truth), encoding="utf-8")
+    tmp.write_text(render_report(plan, truth, run, video_href), encoding="utf-8")
     tmp.replace(out)
     return out
