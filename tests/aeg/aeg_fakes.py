@@ -12,7 +12,7 @@ import math
 import re
 from dataclasses import dataclass, field
 
-from tidyscene.llm.base import Message, Reply
+from tidyscene.llm.base import LanguageModel, Message, Reply, Scored
 
 
 def _h(*parts: object) -> int:
@@ -20,7 +20,7 @@ def _h(*parts: object) -> int:
 
 
 @dataclass
-class FakeLM:
+class FakeLM(LanguageModel):
     backend: str = "fake"
     model: str = "fake-1"
     can_generate: bool = True
@@ -109,12 +109,13 @@ class FakeLM:
             return "Example: cup on the shelf -> Score: 90. Analysis: cups go on shelves."
         return "ok"
 
-    def score(self, messages: list[Message], candidates: list[str]) -> list[float]:
+    def score_detailed(self, messages: list[Message], candidates: list[str]) -> Scored:
         self.calls.append("score")
         text = " ".join(m.content for m in messages)
-        return [-(_h(text, c) % 1000) / 100.0 for c in candidates]
+        vals = tuple(-(_h(text, c) % 1000) / 100.0 for c in candidates)
+        return Scored(vals, self.backend, self.model)
 
-    def next_token_logprobs(self, messages: list[Message], options: list[str]) -> dict[str, float]:
+    def next_token_logprobs_detailed(self, messages: list[Message], options: list[str]) -> Scored:
         vals = self.score(messages, options)
         z = math.log(sum(math.exp(v) for v in vals))
-        return {o: v - z for o, v in zip(options, vals, strict=True)}
+        return Scored(tuple(v - z for v in vals), self.backend, self.model)

@@ -21,7 +21,7 @@ from tidyscene.aeg.requests import Context
 from tidyscene.aeg.scoring import LMJudge, RandomJudge
 from tidyscene.aeg.settings import Settings, configure
 from tidyscene.errors import InputError
-from tidyscene.llm.base import Message
+from tidyscene.llm.base import LanguageModel, Message, Scored
 from tidyscene.scene.io import load_scene
 
 
@@ -146,7 +146,7 @@ def test_hierarchical_retrieval_needs_a_judge_that_rates_rooms(scene):
 
 # ---------------------------------------------------------------------------- retrieval
 @dataclass
-class RoomLM:
+class RoomLM(LanguageModel):
     """Puts all probability on one digit read from the prompt's place line: rooms by a table,
     receptacles by their category (so every score is known in advance)."""
 
@@ -158,7 +158,7 @@ class RoomLM:
     supports_scoring: bool = True
     places: list[str] = field(default_factory=list)
 
-    def next_token_logprobs(self, messages: list[Message], options: list[str]):
+    def score_detailed(self, messages: list[Message], options: list[str]) -> Scored:
         line = messages[-1].content.splitlines()[-1]
         self.places.append(line)
         if "somewhere in the" in line:
@@ -166,11 +166,10 @@ class RoomLM:
             d = self.room_digit.get(room, 0)
         else:
             d = sum(map(ord, line)) % 10
-        return {o: (0.0 if int(o) == d else -50.0) for o in options}
+        return Scored(tuple(0.0 if int(o) == d else -50.0 for o in options), "room", "room-1")
 
-    def score(self, messages, candidates):
-        got = self.next_token_logprobs(messages, candidates)
-        return [got[c] for c in candidates]
+    def generate(self, messages, **kw):
+        raise AssertionError("retrieval never asks the judge model to write")
 
 
 def _rooms(scene):

@@ -7,7 +7,7 @@ import sys
 from tidyscene.aeg.judging import Judgement
 from tidyscene.bench import tidybot
 from tidyscene.bench.scenarios import load_scenarios
-from tidyscene.llm.base import Reply
+from tidyscene.llm.base import LanguageModel, Reply, Scored
 
 S = load_scenarios()
 
@@ -36,7 +36,7 @@ def test_commonsense_takes_the_best_scored_receptacle_ties_to_the_first():
     assert pred["orange"] == "storage box"  # a tie (both 10) goes to the first receptacle
 
 
-class FakeLM:
+class FakeLM(LanguageModel):
     backend, model = "fake", "fake"
     can_generate = supports_scoring = True
     supports_images = False
@@ -52,10 +52,11 @@ class FakeLM:
             model="fake",
         )
 
-    def score(self, messages, candidates):
+    def score_detailed(self, messages, candidates):
         obj = messages[-1].content.split("where does the ")[1].split(" go?")[0]
         fruit = obj in ("orange", "peach")
-        return [(-1.0 if ("table" in c) == fruit else -9.0) * len(c) for c in candidates]
+        vals = [(-1.0 if ("table" in c) == fruit else -9.0) * len(c) for c in candidates]
+        return Scored(tuple(vals), self.backend, self.model)
 
 
 def test_summarisation_uses_the_seen_placements_then_places():
@@ -101,12 +102,15 @@ def test_cli_tidybot_real_run(tmp_path):
     assert (tmp_path / "accuracy.png").exists() and (tmp_path / "report.md").exists()
 
 
-class GarbageLM:
+class GarbageLM(LanguageModel):
     backend, model = "garbage", "garbage"
     can_generate, supports_scoring, supports_images = True, False, False
 
     def generate(self, messages, **kw):
         return Reply(text="I like turtles.", backend="garbage", model="garbage")
+
+    def score_detailed(self, messages, candidates):
+        raise AssertionError("a judge that cannot score is never asked to")
 
 
 class GivingUpLM(GarbageLM):

@@ -10,12 +10,12 @@ import threading
 
 import pytest
 
-from tidyscene.llm import Message, Reply, Usage
+from tidyscene.llm import LanguageModel, Message, Reply, Scored, Usage
 from tidyscene.llm.batch import generate_all, run_all
 from tidyscene.llm.cache import CachedModel, ReplyCache, key_of, request_of, stage
 
 
-class Echo:
+class Echo(LanguageModel):
     """Replies with the last message reversed; counts calls."""
 
     backend = "echo"
@@ -42,10 +42,10 @@ class Echo:
             seconds=0.01,
         )
 
-    def score(self, messages, candidates):
+    def score_detailed(self, messages, candidates):
         with self._lock:
             self.calls += 1
-        return [-float(len(c)) for c in candidates]
+        return Scored(tuple(-float(len(c)) for c in candidates), self.backend, self.model)
 
 
 def msgs(text, images=()):

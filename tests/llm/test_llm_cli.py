@@ -8,6 +8,8 @@ import sys
 
 import pytest
 
+from tidyscene.llm import LanguageModel, Scored
+
 
 def run(*args, env=None):
     return subprocess.run(
@@ -45,19 +47,32 @@ def test_llm_check_bad_spec_is_one_line(spec, code, words):
 def test_llm_check_judge_only_backend():
     p = run("llm", "check", "--llm", "random:3", "--json")
     assert p.returncode == 0, p.stderr
-    assert json.loads(p.stdout)["backend"] == "random"
+    out = json.loads(p.stdout)
+    assert out["backend"] == "random" and out["model"] == "random:3"
+    assert out["reply"].startswith("score(")
+
+
+class Lengths(LanguageModel):
+    """Scores a candidate by minus its length (cache bookkeeping only)."""
+
+    backend, model = "lengths", "l1"
+
+    def generate(self, messages, **kw):
+        raise AssertionError("not asked to write")
+
+    def score_detailed(self, messages, candidates):
+        return Scored(tuple(-float(len(c)) for c in candidates), self.backend, self.model)
 
 
 def test_cache_stats_and_clear(tmp_path):
     from tidyscene.llm import Message
     from tidyscene.llm.cache import CachedModel, ReplyCache
-    from tidyscene.llm.similarity import RandomModel
 
     path = tmp_path / "c.sqlite"
-    lm = CachedModel(RandomModel(1), ReplyCache(path))
+    lm = CachedModel(Lengths(), ReplyCache(path))
     lm.score([Message("user", "q")], ["a", "b"])
     st = json.loads(run("cache", "stats", "--cache", str(path), "--json").stdout)
-    assert st["entries"] == 1 and st["by_model"][0]["backend"] == "random"
+    assert st["entries"] == 1 and st["by_model"][0]["backend"] == "lengths"
     cl = json.loads(run("cache", "clear", "--cache", str(path), "--json").stdout)
     assert cl["removed"] == 1
     assert json.loads(run("cache", "stats", "--cache", str(path), "--json").stdout)["entries"] == 0

@@ -68,18 +68,21 @@ def test_resolve_prior_is_left_to_the_method_layer():
         resolve("prior", cache=False)
 
 
-def test_random_backend_is_seeded_and_order_independent():
-    from tidyscene.llm import Message
+def test_judge_only_kinds_are_judges_built_from_the_table():
+    from tidyscene.aeg.profiles import make_judge
+    from tidyscene.llm.spec import BACKENDS
 
-    m = [Message("user", "where does the mug go?")]
-    a = resolve("random:1", cache=False)
-    b = resolve("random:1", cache=False)
-    c = resolve("random:2", cache=False)
-    assert a.score(m, ["x", "y", "z"]) == b.score(m, ["x", "y", "z"])
-    assert a.score(m, ["z", "x"]) == [a.score(m, ["z"])[0], a.score(m, ["x"])[0]]
-    assert a.score(m, ["x", "y"]) != c.score(m, ["x", "y"])
-    probs = a.next_token_logprobs(m, ["1", "2", "3"])
-    assert sum(2.718281828459045**v for v in probs.values()) == pytest.approx(1.0)
-    assert not a.can_generate
-    with pytest.raises(ModelUnavailable, match="cannot write text"):
-        a.generate(m)
+    judges = {k for k, b in BACKENDS.items() if b.judge_only}
+    assert judges == {"embedding", "random", "prior"}
+    for kind in judges:
+        with pytest.raises(InputError, match="judge, not a language model"):
+            resolve(kind, cache=False)
+    assert make_judge("random:7", None).name == "random:7"
+    assert not any(b.cacheable for b in BACKENDS.values() if b.judge_only)
+
+
+def test_llm_help_lists_every_kind_of_the_table():
+    from tidyscene.llm.spec import BACKENDS, llm_help
+
+    text = llm_help()
+    assert all(k in text for k in BACKENDS) and "JUDGE+WRITER" in text

@@ -1,6 +1,6 @@
 """``--llm`` profiles: which language model writes, and which judge scores.
 
-Syntax (on top of :mod:`tidyscene.llm.spec`)::
+Syntax (on top of :mod:`tidyscene.llm.spec`, whose table of kinds says which are judges only)::
 
     SPEC            one backend does everything it can
                       embedded | openai:MODEL | llamacpp:PATH.gguf -> the model writes the
@@ -29,12 +29,12 @@ from dataclasses import dataclass
 from typing import Any
 
 from tidyscene.aeg.judging import Judge
-from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
+from tidyscene.aeg.scoring import LMJudge
 from tidyscene.aeg.settings import JudgeChoice, configure
 from tidyscene.errors import InputError, ModelUnavailable
-from tidyscene.llm.base import LanguageModel, Message, Reply
+from tidyscene.llm.base import LanguageModel, Message, Reply, Scored
+from tidyscene.llm.spec import BACKENDS, Spec, parse_spec, short_name, split_combination
 
-JUDGE_ONLY = ("embedding", "random", "prior")
 #: What ``--llm embedded --mode auto`` (the default) runs; chosen by measurement (README).
 EMBEDDED_DEFAULT = "prior+embedded"
 
@@ -47,7 +47,7 @@ def effective(spec: str, mode: str, auto_mode: str = "generate") -> tuple[str, s
     return (EMBEDDED_DEFAULT if spec.strip() == "embedded" else spec), auto_mode
 
 
-class NoTextModel:
+class NoTextModel(LanguageModel):
     """The writer of a profile without a language model: it cannot generate or score."""
 
     can_generate = False
@@ -63,12 +63,14 @@ class NoTextModel:
             f"--llm {self.backend} has no text model; add one, e.g. {self.backend}+embedded"
         )
 
-    def score(self, messages: list[Message], candidates: list[str]) -> list[float]:
+    def score_detailed(self, messages: list[Message], candidates: list[str]) -> Scored:
         raise ModelUnavailable(f"--llm {self.backend} has no text model to score with")
 
 
 @dataclass
 class Profile:
+    """What a run's models are: ``tidy(scene, profile, settings)`` takes one."""
+
     spec: str
     lm: LanguageModel  # the writer (affordances, decisions)
     judge: Judge  # the scorer (detection, retrieval, heatmap)
@@ -82,22 +84,11 @@ def make_judge(
     *,
     progress: bool = True,
 ) -> Judge:
-    """The judge a single spec names; language-model specs use ``lm`` (already resolved)."""
-    from tidyscene.llm.spec import parse_spec
-
+    """The judge a single spec names: a judge-only kind of the backend table is built from
+    its row; a language-model spec makes ``lm`` (already resolved) the judge."""
     s = parse_spec(spec)
-    if s.kind == "embedding":
-        return EmbeddingJudge()
-    if s.kind == "random":
-        return RandomJudge(int(s.arg) if s.arg else 0)
-    if s.kind == "prior":
-        try:
-            from tidyscene.prior.judge import PriorJudge
-        except ModuleNotFoundError as e:
-            raise ModelUnavailable(
-                "the learned prior (tidyscene.prior.judge) is not available"
-            ) from e
-        return PriorJudge(s.arg) if s.arg else PriorJudge()
+    if s.backend.judge_only:
+        return s.backend.build(s.arg)
     if lm is None:
         raise ValueError(f"spec {spec!r} needs a language model")
     return LMJudge(lm, mode=mode, prompting=prompting, progress=progress)
@@ -122,7 +113,6 @@ def resolve_profile(
     :func:`tidyscene.aeg.settings.configure`), or as an already made ``choice`` says.
     """
     from tidyscene.llm import resolve
-    from tidyscene.llm.spec import split_combination
 
     if choice is None:
         choice, _ = configure(preset, mode=mode, prompting=prompting)
@@ -134,8 +124,8 @@ def resolve_profile(
     if len(parts) > 2:
         raise InputError(f"--llm {spec!r}: at most two parts, JUDGE+WRITER")
 
-    def writer(part) -> LanguageModel:
-        if part.kind in ("prior",):
+    def writer(part: Spec) -> LanguageModel:
+        if part.backend.judge_only:
             return NoTextModel(part.kind)
         return resolve(
             str(part), base_url=base_url, concurrency=concurrency, cache=cache, usage=usage
@@ -146,12 +136,13 @@ def resolve_profile(
         judge = make_judge(str(parts[0]), lm, mode, prompting, progress=progress)
         return Profile(spec, lm, judge)
     jpart, wpart = parts
-    if wpart.kind in JUDGE_ONLY:
+    if wpart.backend.judge_only:
+        models = ", ".join(short_name(b) for b in BACKENDS.values() if not b.judge_only)
         raise InputError(
             f"--llm {spec!r}: the part after '+' must be a language model "
-            f"(embedded, openai:MODEL, llamacpp:PATH), not {wpart.kind}"
+            f"({models}), not {wpart.kind}"
         )
     lm = writer(wpart)
-    jlm = None if jpart.kind in JUDGE_ONLY else writer(jpart)
+    jlm = None if jpart.backend.judge_only else writer(jpart)
     judge = make_judge(str(jpart), jlm, mode, prompting, progress=progress)
     return Profile(spec, lm, judge)

@@ -14,9 +14,9 @@ import re
 from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
-from tidyscene.aeg.progress import track
 from tidyscene.errors import ModelReplyError
 from tidyscene.llm.base import LanguageModel, Message, Reply
+from tidyscene.llm.batch import generate_all
 from tidyscene.prompts import parsing
 
 T = TypeVar("T")
@@ -130,21 +130,7 @@ def parse_choice(text: str, ids: Sequence[str], labels: dict[str, str]) -> tuple
 def _generate_all(
     lm: LanguageModel, batch: list[list[Message]], max_tokens: int, desc: str, progress: bool
 ) -> list[Reply]:
-    try:
-        from tidyscene.llm.batch import generate_all
-    except ModuleNotFoundError:
-        generate_all = None
-    if generate_all is not None and len(batch) > 1:
-        try:
-            return list(
-                generate_all(lm, batch, max_tokens=max_tokens, desc=desc, progress=progress)
-            )
-        except TypeError:  # an older signature without progress / desc
-            return list(generate_all(lm, batch, max_tokens=max_tokens))
-    return [
-        lm.generate(m, max_tokens=max_tokens)
-        for m in track(batch, total=len(batch), desc=desc, enabled=progress)
-    ]
+    return list(generate_all(lm, batch, max_tokens=max_tokens, desc=desc, progress=progress))
 
 
 def generate_text(lm: LanguageModel, messages: list[Message], max_tokens: int = 128) -> str:

@@ -360,9 +360,9 @@ class EmbeddingJudge:
 class RandomJudge:
     """The random baseline: a uniform 0-100 draw seeded by (seed, wording, subject, place)."""
 
-    def __init__(self, seed: int = 0):
-        self.seed = seed
-        self.name = f"random:{seed}"
+    def __init__(self, seed: int | str = 0):
+        self.seed = int(seed)
+        self.name = f"random:{self.seed}"
 
     def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
         return [

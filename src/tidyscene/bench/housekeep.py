@@ -70,16 +70,8 @@ def _annotations() -> Annotations:
     return _ann[0]
 
 
-def prior_available() -> bool:
-    try:
-        import tidyscene.prior.judge  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 def default_methods() -> tuple[str, ...]:
-    return tuple(m for m in METHODS if m != "prior" or prior_available())
+    return METHODS
 
 
 @dataclass(frozen=True)
@@ -238,21 +230,17 @@ def reseat(g: SceneGraph, placement: dict[str, str]) -> SceneGraph:
 
 
 # ---------------------------------------------------------------------------- methods
-def baseline_judge(spec: MethodSpec, seed: int) -> Judge:
-    from tidyscene.aeg.scoring import EmbeddingJudge, RandomJudge
+#: baselines that are judge-only kinds of the ``--llm`` table, by method name
+JUDGE_SPECS = {"random": "random:{seed}", "similarity": "embedding", "prior": "prior"}
 
-    if spec.name == "random":
-        return RandomJudge(seed)
-    if spec.name == "similarity":
-        return EmbeddingJudge()
+
+def baseline_judge(spec: MethodSpec, seed: int) -> Judge:
+    from tidyscene.aeg.profiles import make_judge
+
     if spec.name in HOUSEKEEP_METHODS:
         return HousekeepJudge.named(spec.name)
-    if spec.name == "prior":
-        if not prior_available():
-            raise ModelUnavailable("the learned prior (tidyscene.prior.judge) is not installed")
-        from tidyscene.prior.judge import PriorJudge
-
-        return PriorJudge()
+    if spec.name in JUDGE_SPECS:
+        return make_judge(JUDGE_SPECS[spec.name].format(seed=seed), None)
     raise ValueError(spec.name)
 
 

@@ -131,7 +131,7 @@ def choose(lm: Any, messages: list, options: tuple[str, ...]) -> str | None:
     Normalising by characters is lm-evaluation-harness's ``acc_norm``: without it the shorter
     receptacle names win for being short.
     """
-    if getattr(lm, "supports_scoring", False):
+    if lm.supports_scoring:
         cands = [" " + o for o in options]
         ll = lm.score(messages, cands)
         best = max(range(len(options)), key=lambda k: (ll[k] / max(1, len(cands[k])), -k))
@@ -141,7 +141,7 @@ def choose(lm: Any, messages: list, options: tuple[str, ...]) -> str | None:
 
 
 def predict_summarisation(s: Scenario, lm: Any) -> tuple[dict[str, str | None], str]:
-    if not getattr(lm, "can_generate", False):
+    if not lm.can_generate:
         raise ModelUnavailable(f"summarisation needs a model that writes text, not {lm.backend}")
     rules = lm.generate(summarise_messages(s), max_tokens=160).text.strip()
     return {o: choose(lm, place_messages(s, o, rules), s.receptacles) for o, _ in s.unseen}, rules

@@ -37,14 +37,7 @@ def _register() -> None:
     if _registered:
         return
     for name in COMMAND_MODULES:
-        full = f"tidyscene.cli.{name}"
-        try:
-            mod = importlib.import_module(full)
-        except ModuleNotFoundError as e:  # a group not written yet; any other import error is loud
-            if e.name != full:
-                raise
-            continue
-        mod.register(app)
+        importlib.import_module(f"tidyscene.cli.{name}").register(app)
     _registered = True
 
 

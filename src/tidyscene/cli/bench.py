@@ -8,18 +8,14 @@ from typing import Any
 import typer
 
 from tidyscene.cli.common import JsonOpt, err_console, print_json
+from tidyscene.llm.spec import llm_help
 
 bench_app = typer.Typer(
     help="Benchmarks: TidyBot placement accuracy, Housekeep NDCG@k and misplacement F1.",
     no_args_is_help=True,
 )
 
-LlmOpt = typer.Option(
-    "embedded",
-    "--llm",
-    help="Model profile: embedded, embedding, random, "
-    "prior, openai:MODEL, llamacpp:PATH, or JUDGE+WRITER.",
-)
+LlmOpt = typer.Option("embedded", "--llm", help=llm_help())
 OutOpt = typer.Option(
     None,
     "--out",

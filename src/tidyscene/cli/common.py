@@ -9,6 +9,8 @@ from typing import Any
 import typer
 from rich.console import Console
 
+from tidyscene.llm.spec import llm_help
+
 #: Tables and progress go to stderr-free stdout; errors and notes to stderr.
 console = Console(highlight=False)
 err_console = Console(stderr=True, highlight=False)
@@ -25,9 +27,7 @@ def print_json(data: Any) -> None:
 # ---------------------------------------------------------------------------- model options
 # Shared by every command that talks to a model (added by the llm engineer).
 LlmOpt = typer.Option(
-    "embedded",
-    "--llm",
-    help="Model: embedded | openai:MODEL | llamacpp:PATH.gguf | embedding | random[:SEED].",
+    "embedded", "--llm", help=llm_help("Model (a judge-only kind is checked as a judge)")
 )
 BaseUrlOpt = typer.Option(
     None, "--base-url", help="OpenAI-compatible server URL for openai: (else $OPENAI_BASE_URL)."

@@ -31,21 +31,40 @@ def check(
     json_out: bool = JsonOpt,
 ) -> None:
     """Send one tiny prompt (never cached) and show the reply and how long it took."""
-    from tidyscene.llm import Message, resolve
+    from tidyscene.llm import Message, parse_spec, resolve
 
     t0 = time.perf_counter()
-    lm = resolve(llm, base_url=base_url, timeout=timeout, cache=False, concurrency=1)
-    messages = [Message("user", CHECK_PROMPT)]
-    if lm.can_generate:
-        reply = lm.generate(messages, max_tokens=8).text
-    else:  # judge-only backends: show that they score
-        vals = lm.score(messages, ["ready", "not ready"])
-        reply = f"score(ready)={vals[0]:.4f} score(not ready)={vals[1]:.4f}"
+    s = parse_spec(llm)
+    if s.backend.judge_only:  # not a language model: show that the judge rates
+        backend, model, reply = s.kind, *_rate_once(s)
+    else:
+        lm = resolve(llm, base_url=base_url, timeout=timeout, cache=False, concurrency=1)
+        backend, model = lm.backend, lm.model
+        reply = lm.generate([Message("user", CHECK_PROMPT)], max_tokens=8).text
     seconds = round(time.perf_counter() - t0, 3)
     if json_out:
-        print_json({"backend": lm.backend, "model": lm.model, "reply": reply, "seconds": seconds})
+        print_json({"backend": backend, "model": model, "reply": reply, "seconds": seconds})
         return
-    console.print(f"[bold]{lm.backend}[/] {lm.model}: {reply!r}  ({seconds:.2f} s)")
+    console.print(f"[bold]{backend}[/] {model}: {reply!r}  ({seconds:.2f} s)")
+
+
+def _rate_once(spec) -> tuple[str, str]:
+    """``(judge name, what it said)`` for one placement question to a judge-only kind."""
+    from tidyscene.aeg.judging import JudgeRequest
+
+    judge = spec.backend.build(spec.arg)
+    req = JudgeRequest(
+        wording="place",
+        subject_id="cup",
+        subject_category="cup",
+        subject_text="a cup",
+        place_id="cabinet",
+        place_category="cabinet",
+        room_category="kitchen",
+        place_text="a cabinet in the kitchen",
+    )
+    [j] = judge.rate([req])
+    return judge.name, f"score(cup on a kitchen cabinet)={j.score:.1f}"
 
 
 def _store(cache: Path | None):

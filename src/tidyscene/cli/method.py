@@ -14,13 +14,9 @@ import typer
 
 from tidyscene.aeg.settings import OPTIONS
 from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+from tidyscene.llm.spec import llm_help
 
-LlmOpt = typer.Option(
-    "embedded",
-    "--llm",
-    help="Model profile: embedded | openai:MODEL | llamacpp:PATH | embedding | random[:SEED] | "
-    "prior, or JUDGE+WRITER such as prior+embedded (see tidyscene.aeg.profiles).",
-)
+LlmOpt = typer.Option("embedded", "--llm", help=llm_help())
 BaseUrlOpt = typer.Option(None, "--base-url", help="OpenAI-compatible server URL (openai:).")
 ConcurrencyOpt = typer.Option(4, "--concurrency", help="Requests in flight (servers).")
 # the method's options: values and help from the one table (tidyscene.aeg.settings.OPTIONS);

@@ -12,9 +12,11 @@ from pathlib import Path
 
 from tidyscene.errors import InputError
 from tidyscene.llm.base import LanguageModel, Message, Reply, Scored, Usage
-from tidyscene.llm.spec import Spec, parse_spec, split_combination
+from tidyscene.llm.spec import BACKENDS, Backend, Spec, parse_spec, split_combination
 
 __all__ = [
+    "BACKENDS",
+    "Backend",
     "LanguageModel",
     "Message",
     "Reply",
@@ -22,7 +24,6 @@ __all__ = [
     "Spec",
     "Usage",
     "backend_of",
-    "next_token_logprobs",
     "parse_spec",
     "resolve",
     "split_combination",
@@ -37,35 +38,16 @@ def backend_of(
     concurrency: int = 4,
     timeout: float = 60.0,
 ) -> LanguageModel:
-    """The bare backend for one spec, without cache or accounting."""
+    """The bare backend for one spec, without cache or accounting (built from the table)."""
     s = parse_spec(spec) if isinstance(spec, str) else spec
-    if s.kind == "embedded":
-        from tidyscene.llm.llamacpp import LlamaCppModel
-
-        return LlamaCppModel()
-    if s.kind == "llamacpp":
-        from tidyscene.llm.llamacpp import LlamaCppModel
-
-        return LlamaCppModel(s.arg)
-    if s.kind == "openai":
-        from tidyscene.llm.openai_compat import OpenAIModel
-
-        return OpenAIModel(
-            s.arg or "",
-            base_url=base_url,
-            api_key=api_key,
-            concurrency=concurrency,
-            timeout=timeout,
+    if s.backend.judge_only:
+        raise InputError(
+            f"--llm {s} is a judge, not a language model; it is resolved by the method layer "
+            "(tidyscene.aeg.profiles)"
         )
-    if s.kind == "embedding":
-        from tidyscene.llm.similarity import EmbeddingModel
-
-        return EmbeddingModel()
-    if s.kind == "random":
-        from tidyscene.llm.similarity import RandomModel
-
-        return RandomModel(int(s.arg or 0))
-    raise InputError(f"--llm {s}: resolved by the method layer, not by tidyscene.llm.resolve")
+    options = {"base_url": base_url, "api_key": api_key}
+    options.update(concurrency=concurrency, timeout=timeout)
+    return s.backend.build(s.arg, **options)
 
 
 def default_timeout() -> float:
@@ -101,9 +83,8 @@ def resolve(
     ``timeout`` None = :func:`default_timeout`.
 
     ``cache``: True = the default file (``paths.cache_dir()/replies.sqlite``), a path = that
-    file, False = no cache (accounting still counts). ``embedding`` and ``random`` are never
-    cached: computing them is cheaper than a database row. Pass one ``usage`` to several
-    resolves to count a whole command.
+    file, False = no cache (accounting still counts); a kind the table marks not cacheable is
+    never cached. Pass one ``usage`` to several resolves to count a whole command.
     """
     from tidyscene.llm.cache import CachedModel, ReplyCache
 
@@ -116,20 +97,6 @@ def resolve(
         timeout=default_timeout() if timeout is None else timeout,
     )
     store = None
-    if cache is not False and s.kind not in ("embedding", "random"):
+    if cache is not False and s.backend.cacheable:
         store = ReplyCache(None if cache is True else Path(cache))
     return CachedModel(inner, store, usage)
-
-
-def next_token_logprobs(
-    lm: LanguageModel, messages: list[Message], options: list[str]
-) -> dict[str, float]:
-    """Log-probability of each option as the reply's first token, for any model.
-
-    Uses the backend's one-decode helper where it has one, else ``score`` (same numbers for
-    single-token options, one candidate pass each).
-    """
-    fn = getattr(lm, "next_token_logprobs", None)
-    if fn is not None:
-        return fn(messages, options)
-    return dict(zip(options, lm.score(messages, options), strict=True))

@@ -21,8 +21,8 @@ T = TypeVar("T")
 R = TypeVar("R")
 
 
-def concurrency_of(lm: Any) -> int:
-    return max(1, int(getattr(lm, "concurrency", 1) or 1))
+def concurrency_of(lm: LanguageModel) -> int:
+    return max(1, int(lm.concurrency or 1))
 
 
 def run_all(

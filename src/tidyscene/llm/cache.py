@@ -235,7 +235,7 @@ def record(
 
 
 # ---------------------------------------------------------------------------- the wrapper
-class CachedModel:
+class CachedModel(LanguageModel):
     """Any backend with the reply cache (optional) and the accounting in front of it.
 
     ``cache=None`` keeps accounting only (``--no-cache``). Identical calls made at the same
@@ -272,7 +272,7 @@ class CachedModel:
 
     @property
     def concurrency(self) -> int:
-        return int(getattr(self.inner, "concurrency", 1))
+        return self.inner.concurrency
 
     def __getattr__(self, name: str) -> Any:  # prompt_text, count_tokens, ... of the backend
         if name == "inner":
@@ -360,10 +360,7 @@ class CachedModel:
                     cache_key=key,
                 )
             t0 = time.perf_counter()
-            if verb == "score":
-                res = detailed(self.inner, "score", messages, items)
-            else:
-                res = detailed(self.inner, "next_token_logprobs", messages, items)
+            res = detailed(self.inner, verb, messages, items)
             secs = res.seconds or (time.perf_counter() - t0)
             record(self.usage, hit=False, prompt_tokens=res.prompt_tokens, seconds=secs)
             if self.cache:
@@ -380,35 +377,14 @@ class CachedModel:
     def score_detailed(self, messages: list[Message], candidates: list[str]) -> Scored:
         return self._scored("score", messages, candidates)
 
-    def score(self, messages: list[Message], candidates: list[str]) -> list[float]:
-        return list(self.score_detailed(messages, candidates).values)
-
     def next_token_logprobs_detailed(self, messages: list[Message], options: list[str]) -> Scored:
         return self._scored("next_token_logprobs", messages, options)
 
-    def next_token_logprobs(self, messages: list[Message], options: list[str]) -> dict[str, float]:
-        vals = self.next_token_logprobs_detailed(messages, options).values
-        return dict(zip(options, vals, strict=True))
 
-
-def detailed(lm: Any, verb: str, messages: list[Message], items: list[str]) -> Scored:
-    """Call a backend's ``*_detailed`` verb, or build a Scored from its plain verb."""
-    fn = getattr(lm, f"{verb}_detailed", None)
-    if fn is not None:
-        return fn(messages, items)
-    t0 = time.perf_counter()
+def detailed(lm: LanguageModel, verb: str, messages: list[Message], items: list[str]) -> Scored:
+    """``lm.score_detailed`` or ``lm.next_token_logprobs_detailed`` (``verb`` names which)."""
     if verb == "score":
-        vals = list(lm.score(messages, items))
-    else:
-        plain = getattr(lm, "next_token_logprobs", None)
-        if plain is not None:
-            got = plain(messages, items)
-            vals = [got[o] for o in items]
-        else:
-            vals = list(lm.score(messages, items))
-    return Scored(
-        values=tuple(float(v) for v in vals),
-        backend=lm.backend,
-        model=lm.model,
-        seconds=time.perf_counter() - t0,
-    )
+        return lm.score_detailed(messages, items)
+    if verb == "next_token_logprobs":
+        return lm.next_token_logprobs_detailed(messages, items)
+    raise ValueError(f"unknown scoring verb {verb!r}")

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from tidyscene.errors import InputError, ModelUnavailable
-from tidyscene.llm.base import Message, Reply, Scored
+from tidyscene.llm.base import LanguageModel, Message, Reply, Scored
 
 EMBEDDED_FILE = "SmolLM2-135M-Instruct.Q4_1.gguf"
 EMBEDDED_NAME = "SmolLM2-135M-Instruct-Q4_1"
@@ -93,7 +93,7 @@ def _load(path: Path):
         return _loaded[key]
 
 
-class LlamaCppModel:
+class LlamaCppModel(LanguageModel):
     """A GGUF chat model run in this process. Greedy generation; exact candidate likelihoods."""
 
     can_generate = True
@@ -285,9 +285,6 @@ class LlamaCppModel:
             seconds=time.perf_counter() - t0,
         )
 
-    def score(self, messages: list[Message], candidates: list[str]) -> list[float]:
-        return list(self.score_detailed(messages, candidates).values)
-
     def next_token_logprobs_detailed(self, messages: list[Message], options: list[str]) -> Scored:
         """Log-probability of each option as the whole first token(s) of the reply.
 
@@ -310,10 +307,6 @@ class LlamaCppModel:
             prompt_tokens=len(ptoks),
             seconds=time.perf_counter() - t0,
         )
-
-    def next_token_logprobs(self, messages: list[Message], options: list[str]) -> dict[str, float]:
-        vals = self.next_token_logprobs_detailed(messages, options).values
-        return dict(zip(options, vals, strict=True))
 
     def count_tokens(self, text: str) -> int:
         return len(self._tokens(text))

@@ -24,7 +24,7 @@ from typing import Any
 from urllib.parse import urlparse
 
 from tidyscene.errors import InputError, ModelUnavailable
-from tidyscene.llm.base import Message, Reply, Scored
+from tidyscene.llm.base import LanguageModel, Message, Reply, Scored
 
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
 LOCAL_HOSTS = {"localhost", "127.0.0.1", "::1", "0.0.0.0", "host.docker.internal"}
@@ -56,10 +56,14 @@ def to_openai_messages(messages: list[Message]) -> list[dict[str, Any]]:
     return out
 
 
-class OpenAIModel:
+class OpenAIModel(LanguageModel):
     backend = "openai"
     can_generate = True
     supports_images = True  # the server decides; a text-only server answers with an error
+
+    @classmethod
+    def from_spec(cls, arg: str | None, **options: Any) -> OpenAIModel:
+        return cls(arg or "", **options)
 
     def __init__(
         self,
@@ -262,16 +266,9 @@ class OpenAIModel:
             seconds=time.perf_counter() - t0,
         )
 
-    def next_token_logprobs(self, messages: list[Message], options: list[str]) -> dict[str, float]:
-        vals = self.next_token_logprobs_detailed(messages, options).values
-        return dict(zip(options, vals, strict=True))
-
     def score_detailed(self, messages: list[Message], candidates: list[str]) -> Scored:
         """Chat servers give no likelihood of a given continuation; first-token logprobs it is."""
         return self.next_token_logprobs_detailed(messages, candidates)
-
-    def score(self, messages: list[Message], candidates: list[str]) -> list[float]:
-        return list(self.score_detailed(messages, candidates).values)
 
     def list_models(self) -> list[str]:
         """Model ids the server offers (used by ``llm check`` to explain a wrong model name)."""
