@@ -74,7 +74,7 @@ def test_benchmarks_never_import_the_cli():
 
 def test_shared_types_sit_below_the_stages():
     imports = _imports()
-    for base in ("tidyscene.aeg.judging", "tidyscene.aeg.results"):
+    for base in ("tidyscene.judging", "tidyscene.aeg.results"):
         above = [d for d in imports[base] if d.startswith("tidyscene.aeg")]
         assert not above, f"{base} imports {above}"
     # one composition: only the pipeline takes all three stage functions

@@ -1,7 +1,6 @@
 import pytest
 from aeg_fakes import FakeLM
 
-from tidyscene.aeg.judging import JudgeRequest
 from tidyscene.aeg.scoring import (
     PROMPTINGS,
     SCORE_CANDIDATES,
@@ -12,6 +11,7 @@ from tidyscene.aeg.scoring import (
     judge_messages,
 )
 from tidyscene.errors import ModelReplyError, ModelUnavailable
+from tidyscene.judging import JudgeRequest
 
 
 def req(subject="plate", place="shelf", room="kitchen", wording="detect", pid="shelf_1"):

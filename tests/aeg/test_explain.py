@@ -13,7 +13,7 @@ from tidyscene.aeg.explain import (
     echoes_prompt,
     names,
 )
-from tidyscene.aeg.judging import Judgement
+from tidyscene.judging import Judgement
 from tidyscene.scene.io import load_scene
 from tidyscene.scene.model import Affordance
 from tidyscene.scene.relations import relate

@@ -1,8 +1,8 @@
 """The safe-move rules: clearly better, not flagged there, disposal only for rubbish, the
 judge's lead."""
 
-from tidyscene.aeg.judging import Judgement
 from tidyscene.aeg.safety import Rules, decision_set, eligible_places, is_disposal, rubbish_score
+from tidyscene.judging import Judgement
 
 CATS = {"cab": "bottom_cabinet", "shelf": "shelf", "bin": "trash_can", "sofa": "sofa"}
 

@@ -7,13 +7,13 @@ from dataclasses import dataclass
 
 import pytest
 
-from tidyscene.aeg.judging import Judgement
 from tidyscene.aeg.profiles import NoTextModel, Profile
 from tidyscene.bench import housekeep
 from tidyscene.bench.annotations import load_annotations
 from tidyscene.bench.baselines import HousekeepJudge, orr_check
 from tidyscene.bench.episodes import bundled_episode_files, votes_at
 from tidyscene.bench.methods import ModelEnv, parse_methods
+from tidyscene.judging import Judgement
 
 VAL = [p for p in bundled_episode_files(("val",)) if "Merom" in p.name]
 ANN = load_annotations()

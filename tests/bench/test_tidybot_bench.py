@@ -4,9 +4,9 @@ import json
 import subprocess
 import sys
 
-from tidyscene.aeg.judging import Judgement
 from tidyscene.bench import tidybot
 from tidyscene.bench.scenarios import load_scenarios
+from tidyscene.judging import Judgement
 from tidyscene.llm.base import LanguageModel, Reply, Scored
 
 S = load_scenarios()

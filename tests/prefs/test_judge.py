@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from tidyscene.aeg.judging import Judgement
 from tidyscene.aeg.requests import Context
+from tidyscene.judging import Judgement
 from tidyscene.paths import TIDYBOT_SCENARIOS
 from tidyscene.prefs.judge import PreferenceJudge, with_preferences
 from tidyscene.prefs.store import prefer

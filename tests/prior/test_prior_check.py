@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from tidyscene.aeg.judging import Judgement
 from tidyscene.errors import InputError
+from tidyscene.judging import Judgement
 from tidyscene.prior.check import load_check, run_check
 
 

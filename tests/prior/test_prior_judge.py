@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from tidyscene.aeg.judging import Judge, JudgeRequest
+from tidyscene.judging import Judge, JudgeRequest
 from tidyscene.prior.judge import PriorJudge
 from tidyscene.prior.texts import phrase
 

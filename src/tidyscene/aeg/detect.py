@@ -7,9 +7,9 @@ the result is in ascending score order because planning handles the worst-placed
 
 from __future__ import annotations
 
-from tidyscene.aeg.judging import TASK, Judge
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import Misplacement
+from tidyscene.judging import TASK, Judge
 from tidyscene.scene.model import SceneGraph
 
 THRESHOLD = 50.0

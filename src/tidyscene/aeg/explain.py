@@ -28,7 +28,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cache
 
-from tidyscene.aeg.judging import Judge, JudgeRequest
+from tidyscene.judging import Judge, JudgeRequest
 from tidyscene.scene.model import Affordance, SceneGraph, SceneObject
 
 #: a copied run of this many template words is an echo whatever the rest says

@@ -7,8 +7,8 @@ place of the carriable and every object of the house is the "place". The picture
 
 from __future__ import annotations
 
-from tidyscene.aeg.judging import Judge
 from tidyscene.aeg.requests import Context
+from tidyscene.judging import Judge
 from tidyscene.scene.model import SceneGraph
 
 

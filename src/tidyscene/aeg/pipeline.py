@@ -27,15 +27,16 @@ from typing import Any
 
 from tidyscene.aeg.detect import detect as find_misplaced
 from tidyscene.aeg.enhance import enhance
-from tidyscene.aeg.judging import Judge
 from tidyscene.aeg.plan import UNREADABLE_DECISION, plan, rates_rooms
 from tidyscene.aeg.profiles import Profile
 from tidyscene.aeg.results import Misplacement, Plan
 from tidyscene.aeg.scoring import LMJudge
 from tidyscene.aeg.settings import Settings
 from tidyscene.errors import InputError
+from tidyscene.judging import Judge
 from tidyscene.llm.base import LanguageModel, Usage
 from tidyscene.llm.cache import stage
+from tidyscene.prefs.judge import with_preferences
 from tidyscene.scene.model import SceneGraph
 
 Models = Profile | tuple[LanguageModel, Judge]
@@ -92,9 +93,8 @@ def tidy(
             aeg = enhance(scene, lm, context=s.context, progress=progress)
     wall["enhance"] = time.perf_counter() - t0
     t1 = time.perf_counter()
-    from tidyscene.prefs.judge import with_preferences
-
-    judge = with_preferences(judge, aeg)  # unchanged when the scene has no preferences
+    # unchanged when the scene has no preferences
+    judge = with_preferences(judge, aeg, language_model=isinstance(judge, LMJudge))
     if objects is None and not detect:
         raise ValueError("detect=False plans nothing unless objects are given")
     judgements: list[Misplacement] = []

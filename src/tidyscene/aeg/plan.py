@@ -25,12 +25,12 @@ from dataclasses import dataclass
 
 from tidyscene.aeg import replies
 from tidyscene.aeg.enhance import analyse_lazily
-from tidyscene.aeg.judging import TASK, Judge
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import Candidate, Misplacement, Move
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.errors import ModelReplyError
+from tidyscene.judging import TASK, Judge
 from tidyscene.llm.base import LanguageModel
 from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates

@@ -28,10 +28,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from tidyscene.aeg.judging import Judge
 from tidyscene.aeg.scoring import LMJudge
 from tidyscene.aeg.settings import JudgeChoice, configure
 from tidyscene.errors import InputError, ModelUnavailable
+from tidyscene.judging import Judge
 from tidyscene.llm.base import LanguageModel, Message, Reply, Scored
 from tidyscene.llm.spec import BACKENDS, Spec, parse_spec, short_name, split_combination
 

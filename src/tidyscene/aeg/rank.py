@@ -11,8 +11,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from tidyscene.aeg.detect import THRESHOLD, detect
-from tidyscene.aeg.judging import Judge
 from tidyscene.aeg.requests import Context
+from tidyscene.aeg.scoring import LMJudge
+from tidyscene.judging import Judge
+from tidyscene.prefs.judge import with_preferences
 from tidyscene.scene.model import SceneGraph
 
 
@@ -39,9 +41,7 @@ def rank(
 ) -> list[ObjectRanking]:
     """Rankings in detect's order (worst-placed first). A scene with preferences is judged as
     ``tidy`` judges it (:func:`tidyscene.prefs.judge.with_preferences`)."""
-    from tidyscene.prefs.judge import with_preferences
-
-    judge = with_preferences(judge, aeg)
+    judge = with_preferences(judge, aeg, language_model=isinstance(judge, LMJudge))
     found = detect(aeg, judge, threshold, task=task)
     ctx = Context(aeg, task)
     receptacles = aeg.receptacles

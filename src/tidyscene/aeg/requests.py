@@ -8,7 +8,7 @@ look things up or embed short phrases.
 
 from __future__ import annotations
 
-from tidyscene.aeg.judging import TASK, JudgeRequest, Wording
+from tidyscene.judging import TASK, JudgeRequest, Wording
 from tidyscene.scene.model import SceneGraph, SceneObject
 
 FLOOR = "floor"

@@ -23,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from tidyscene.aeg.judging import Judge, JudgeRequest
+from tidyscene.judging import Judge, JudgeRequest
 
 #: the activity whose relevance says how much an object is rubbish
 RUBBISH = "rubbish to throw away"

@@ -1,6 +1,6 @@
 """Judges: the scorers behind detection, planning and the activity heatmap.
 
-Every judge rates :class:`~tidyscene.aeg.judging.JudgeRequest` s on the method's 0-100 scale.
+Every judge rates :class:`~tidyscene.judging.JudgeRequest` s on the method's 0-100 scale.
 
 * :class:`LMJudge` asks a language model. ``generate`` is the paper's way: the model writes a
   score and a short analysis, which are parsed. ``likelihood`` reads the model's probabilities
@@ -36,9 +36,9 @@ from collections.abc import Sequence
 from typing import Any
 
 from tidyscene.aeg import replies
-from tidyscene.aeg.judging import Judgement, JudgeRequest
 from tidyscene.aeg.requests import ROOM_PLACE
 from tidyscene.errors import ModelUnavailable
+from tidyscene.judging import Judgement, JudgeRequest
 from tidyscene.llm.base import LanguageModel, Message
 from tidyscene.llm.batch import score_all
 from tidyscene.prompts import templates

@@ -27,10 +27,10 @@ from typing import Any
 
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.enhance import CONTEXTS, LAZY_TOKENS
-from tidyscene.aeg.judging import TASK
 from tidyscene.aeg.plan import DECIDE_TOKENS, RANKING_SIZE, RETRIEVALS, TOP_K
 from tidyscene.aeg.scoring import MODES, PROMPTINGS
 from tidyscene.errors import InputError
+from tidyscene.judging import TASK
 
 #: ``--mode``: ``auto`` lets the profile pick (see :func:`tidyscene.aeg.profiles.effective`).
 MODE_CHOICES = ("auto", *MODES)

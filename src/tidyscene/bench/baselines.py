@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import math
 
-from tidyscene.aeg.judging import Judgement, JudgeRequest
 from tidyscene.bench.annotations import (
     BASELINE_NAMES,
     BaselineScores,
@@ -28,6 +27,7 @@ from tidyscene.bench.annotations import (
     load_baseline,
     norm_name,
 )
+from tidyscene.judging import Judgement, JudgeRequest
 
 HOUSEKEEP_METHODS = tuple(f"housekeep-{n}" for n in BASELINE_NAMES)
 TAU = {"roberta-cm": 0.2, "glove-cm": 0.02, "zs-mlm": 0.5}

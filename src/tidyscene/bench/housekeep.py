@@ -31,7 +31,6 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from tidyscene.aeg.judging import Judge
 from tidyscene.aeg.plan import RANKING_SIZE
 from tidyscene.bench.annotations import Annotations, load_annotations, norm_name
 from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
@@ -54,6 +53,7 @@ from tidyscene.bench.metrics import (
 )
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.errors import InputError, ModelUnavailable
+from tidyscene.judging import Judge
 from tidyscene.scene.model import Relation, SceneGraph
 
 METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")

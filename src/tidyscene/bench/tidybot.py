@@ -23,12 +23,12 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from tidyscene.aeg.judging import JudgeRequest
 from tidyscene.bench.methods import MethodSpec, ModelEnv, no_text_note, run_ours, usage_delta
 from tidyscene.bench.metrics import ScenarioOutcome, tidybot_accuracy
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.bench.scenarios import Scenario, load_scenarios
 from tidyscene.errors import ModelUnavailable
+from tidyscene.judging import JudgeRequest
 from tidyscene.paths import TIDYBOT_SCENARIOS
 
 METHODS = ("ours", "summarisation", "commonsense", "nearest-neighbour", "random")

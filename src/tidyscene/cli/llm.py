@@ -50,7 +50,7 @@ def check(
 
 def _rate_once(spec) -> tuple[str, str]:
     """``(judge name, what it said)`` for one placement question to a judge-only kind."""
-    from tidyscene.aeg.judging import JudgeRequest
+    from tidyscene.judging import JudgeRequest
 
     judge = spec.backend.build(spec.arg)
     req = JudgeRequest(

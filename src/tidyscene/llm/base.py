@@ -9,7 +9,7 @@ single-token options (one decode, or a server's top logprobs) overrides
 
 Which backends exist, and how a ``--llm`` spec builds one, is the table in :mod:`.spec`.
 Judge-only kinds there (``embedding``, ``random``, ``prior``) are not language models at all:
-they are judges (:mod:`tidyscene.aeg.judging`), and a profile without a text model writes
+they are judges (:mod:`tidyscene.judging`), and a profile without a text model writes
 nothing (:class:`tidyscene.aeg.profiles.NoTextModel`).
 """
 

@@ -4,5 +4,5 @@
 * :mod:`~tidyscene.prefs.similarity` -- what the examples say about an object;
 * :mod:`~tidyscene.prefs.judge` -- the judge that follows them, commonsense where they are
   silent;
-* :mod:`~tidyscene.prefs.fit` -- how the design was chosen (even TidyBot scenarios).
+* :mod:`~tidyscene.bench.prefs_fit` -- how the design was chosen (even TidyBot scenarios).
 """

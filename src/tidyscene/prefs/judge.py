@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tidyscene.aeg.judging import Judge, Judgement, JudgeRequest
+from tidyscene.judging import Judge, Judgement, JudgeRequest
 from tidyscene.prefs.similarity import Params, closest_aspect, evidence, load_params
 from tidyscene.scene.model import SceneGraph
 
@@ -185,15 +185,13 @@ class PreferenceJudge:
         return out
 
 
-def with_preferences(judge: Judge, scene: SceneGraph) -> Judge:
+def with_preferences(judge: Judge, scene: SceneGraph, *, language_model: bool = False) -> Judge:
     """The judge to use on ``scene``: unchanged without preferences (exactly today's results),
     else wrapped so the household's examples lead and commonsense fills in.
 
-    A language-model judge keeps its own reading of objects (the examples go into its
-    prompts); only the pinned objects are fixed for it.
+    A language-model judge (``language_model=True``, the caller knows) keeps its own reading of
+    objects (the examples go into its prompts); only the pinned objects are fixed for it.
     """
     if not scene.preferences.examples:
         return judge
-    from tidyscene.aeg.scoring import LMJudge
-
-    return PreferenceJudge(judge, scene, similarity=not isinstance(judge, LMJudge))
+    return PreferenceJudge(judge, scene, similarity=not language_model)

@@ -21,7 +21,7 @@ in play. ``g = sigmoid((likeness - bar) / speaks_width)``; where it is low the c
 judge decides (see :mod:`tidyscene.prefs.judge`). (b) is what keeps one correction in a house
 from pulling every object: MiniLM rates many unrelated short phrases 0.3-0.4 alike, so an
 absolute bar alone lets "laptop" follow an "apple" example. The design and ``tau`` are chosen
-on the even TidyBot scenarios (:mod:`tidyscene.prefs.fit`); they ship in
+on the even TidyBot scenarios (:mod:`tidyscene.bench.prefs_fit`); they ship in
 ``weights/prefs-v1.json``.
 """
 
@@ -45,7 +45,7 @@ ASPECTS: dict[str, str] = {
 
 @dataclass(frozen=True)
 class Params:
-    """The design of the example evidence (what :mod:`tidyscene.prefs.fit` chooses)."""
+    """The design of the example evidence (what :mod:`tidyscene.bench.prefs_fit` chooses)."""
 
     phrasings: tuple[str, ...] = ("{}",)
     center: bool = True

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import yaml
 
-from tidyscene.aeg.judging import Judge, JudgeRequest
 from tidyscene.errors import InputError
+from tidyscene.judging import Judge, JudgeRequest
 from tidyscene.prior.texts import phrase
 
 CHECK_FILE = Path(__file__).resolve().parent / "data" / "commonsense_check.yaml"

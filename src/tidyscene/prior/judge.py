@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tidyscene.aeg.judging import Judgement, JudgeRequest
+from tidyscene.judging import Judgement, JudgeRequest
 from tidyscene.prior.model import DEFAULT_WEIGHTS, PriorModel, load_model
 from tidyscene.prior.texts import answer, phrase, query
 

@@ -8,6 +8,9 @@ all implement it; the pipeline never knows which one it has.
 
 The calibration points are the method's: 100 perfect, 50 hard to judge / only under special
 conditions, 0 wrong and must move / unsuitable. Detection flags score <= threshold (50).
+
+This module sits below every package that judges or asks a judge (``aeg``, ``prior``,
+``prefs``, ``bench``) and imports none of them: the one place the judge types are defined.
 """
 
 from __future__ import annotations

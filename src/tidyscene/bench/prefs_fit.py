@@ -1,6 +1,7 @@
 """Choosing the example-evidence design on the even TidyBot scenarios, by cross-validation.
 
-Run ``python -m tidyscene.prefs.fit`` to redo the choice and rewrite ``weights/prefs-v1.json``
+Run ``python -m tidyscene.bench.prefs_fit`` to redo the choice and rewrite
+``tidyscene/prefs/weights/prefs-v1.json``
 (``--check`` only prints). The odd scenarios are never read here: they are the report's
 held-out half (``bench tidybot`` scores them once, through the real ``tidy``).
 
