@@ -155,3 +155,61 @@ def test_a_method_that_gives_up_costs_one_object_not_the_scene():
     g, todo = _scenario()
     moves, failed, _ = _ours(g, todo, FirstLetterJudge(), GivingUpLM(), top_k=2)
     assert failed == ["stuffed_animal"] and len(moves) == len(todo) - 1
+
+
+OTHER = """\
+- room: garage
+  receptacles: [tool box, paint shelf]
+  seen_objects: [hammer, paint can]
+  seen_placements: [[hammer, tool box], [paint can, paint shelf]]
+  unseen_objects: [screwdriver, spray paint]
+  unseen_placements: [[screwdriver, tool box], [spray paint, paint shelf]]
+  tags: [category]
+- room: garage
+  receptacles: [tool box, paint shelf]
+  seen_objects: [wrench, paint roller]
+  seen_placements: [[wrench, tool box], [paint roller, paint shelf]]
+  unseen_objects: [pliers, paintbrush]
+  unseen_placements: [[pliers, tool box], [paintbrush, paint shelf]]
+  tags: [category]
+"""
+
+
+class GarageLM(FakeLM):
+    """Scores the paint things onto the shelf; any decision it writes names no candidate."""
+
+    def score(self, messages, candidates):
+        obj = messages[-1].content.split("where does the ")[1].split(" go?")[0]
+        paint = "paint" in obj
+        return [(-1.0 if ("shelf" in c) == paint else -9.0) * len(c) for c in candidates]
+
+
+def test_every_method_reads_the_scenarios_file_given(tmp_path):
+    from tidyscene.aeg.profiles import Profile
+    from tidyscene.aeg.settings import JudgeChoice
+    from tidyscene.bench.methods import ModelEnv, parse_methods
+
+    other = tmp_path / "garage.yml"
+    other.write_text(OTHER)
+    env = ModelEnv("fake", progress=False)
+    env._profiles[JudgeChoice()] = Profile("fake", GarageLM(), FirstLetterJudge())
+    labels = ["ours:context=vanilla", "summarisation", "commonsense", "nearest-neighbour",
+              "random"]
+    methods = parse_methods(labels, tidybot.METHODS, tidybot.METHODS)
+    out = tmp_path / "run"
+    res = tidybot.run_tidybot(methods=methods, llm="fake", out=out, scenarios_path=other,
+                              progress=False, env=env)
+    assert set(res["methods"]) == set(labels)
+    records = [json.loads(x) for x in (out / "items.jsonl").read_text().splitlines()]
+    tag = tidybot.file_tag(other)
+    assert {r["item"] for r in records} == {f"{tag}/scenario/000", f"{tag}/scenario/001"}
+    unseen = {"screwdriver", "spray paint", "pliers", "paintbrush"}
+    for r in records:
+        assert set(r["predictions"]) <= unseen and r["predictions"], r
+        assert set(r["predictions"].values()) <= {"tool box", "paint shelf"}, r
+    ours = res["methods"]["ours:context=vanilla"]
+    assert ours["objects"] == 4 and ours["accuracy"] == 1.0  # the examples decide
+    # the same --out with the bundled file: its records never mix with the garage ones
+    res2 = tidybot.run_tidybot(methods=methods[3:], llm="fake", out=out, limit=2,
+                               progress=False, env=env)
+    assert res2["methods"]["random"]["objects"] == sum(len(s.unseen) for s in S[:2])

@@ -2,10 +2,10 @@
 
 Methods (``--methods``):
 
-* ``ours`` -- :func:`tidyscene.aeg.pipeline.tidy` on the scenario imported as a scene graph:
-  the seen objects sit on their receptacles and are only *scene context* (what each receptacle
-  already holds), the unseen objects are planned (the paper's setting; no detection is run,
-  as nothing measures it here).
+* ``ours`` -- :func:`tidyscene.aeg.pipeline.tidy` on the scenario imported (from the scenarios
+  file given) as a scene graph: the seen placements are the scene's preferences (pinned
+  examples: context, never moved), the unseen objects are planned (the paper's setting; no
+  detection is run, as nothing measures it here).
 * ``summarisation`` -- TidyBot's recipe with our prompts: the model summarises rules from the
   seen placements, then picks a receptacle for each unseen object under those rules (by the
   likelihood of each receptacle name where the backend scores, else by a generated answer).
@@ -148,13 +148,14 @@ def predict_summarisation(s: Scenario, lm: Any) -> tuple[dict[str, str | None], 
 
 
 def predict_ours(
-    s: Scenario, env: ModelEnv, spec: MethodSpec
+    s: Scenario, env: ModelEnv, spec: MethodSpec, scenarios_path: Path = TIDYBOT_SCENARIOS
 ) -> tuple[dict[str, str | None], list]:
-    """The pipeline on the imported scenario: predictions by receptacle *name*, and the objects
-    whose decision the model never answered readably (they count as wrong)."""
+    """The pipeline on the scenario imported from ``scenarios_path``: predictions by receptacle
+    *name*, and the objects whose decision the model never answered readably (they count as
+    wrong)."""
     from tidyscene.scene.importers.tidybot import import_scenario
 
-    g, truth = import_scenario(TIDYBOT_SCENARIOS, s.index)
+    g, truth = import_scenario(scenarios_path, s.index)
     p, _, failed, fallbacks = run_ours(g, env, spec, [t.object for t in truth.items], detect=False)
     aeg = p.aeg
     index = aeg.index()
@@ -179,6 +180,15 @@ def evaluate(s: Scenario, predictions: dict[str, str | None]) -> ScenarioOutcome
     truth = dict(s.unseen)
     correct = sum(1 for o, r in truth.items() if predictions.get(o) == r)
     return ScenarioOutcome(correct=correct, total=len(truth), tags=s.tags)
+
+
+def file_tag(path: Path) -> str:
+    """``NAME@HASH`` of a scenarios file: result records are keyed by file *and* scenario, so a
+    run resumed (or merged) with another file never mixes their results."""
+    import hashlib
+
+    digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()[:10]
+    return f"{Path(path).name}@{digest}"
 
 
 def method_settings(spec: MethodSpec, llm: str, seed: int) -> dict[str, Any]:
@@ -212,6 +222,8 @@ def run_tidybot(
         "methods": [m.label for m in methods],
         "shard": f"{shard[0]}/{shard[1]}",
     }
+    tag = file_tag(scenarios_path)
+    settings["scenarios_file"] = tag
     run = Run.open(out, "tidybot", settings)
     env = env or ModelEnv(llm, seed=seed, progress=progress)
     notes: list[str] = []
@@ -226,7 +238,7 @@ def run_tidybot(
                 if note.startswith("skipped"):
                     continue
         for s in track(mine, total=len(mine), desc=f"tidybot {spec.label}", enabled=progress):
-            item = f"scenario/{s.index:03d}"
+            item = f"{tag}/scenario/{s.index:03d}"
             if run.get(mkey, item):
                 continue
             before = env.usage()
@@ -240,7 +252,9 @@ def run_tidybot(
             elif spec.name == "summarisation":
                 pred, extra["rules"] = predict_summarisation(s, env.lm)
             else:
-                pred, extra["failed"], extra["fallbacks"] = predict_ours(s, env, spec)
+                pred, extra["failed"], extra["fallbacks"] = predict_ours(
+                    s, env, spec, scenarios_path
+                )
             o = evaluate(s, pred)
             run.put(
                 {
@@ -255,9 +269,15 @@ def run_tidybot(
                     **extra,
                 }
             )
-    result = aggregate_tidybot(latest(run.done.values()), [m.label for m in methods])
+    mine_items = {f"{tag}/scenario/{s.index:03d}" for s in scenarios}
+    records = [r for r in latest(run.done.values()) if r["item"] in mine_items]
+    result = aggregate_tidybot(records, [m.label for m in methods])
     result["notes"] = notes
     return result
+
+
+def _scenario_index(item: str) -> int:
+    return int(item.rsplit("/", 1)[1])
 
 
 def _capability_note(spec: MethodSpec, env: ModelEnv) -> str | None:
@@ -270,13 +290,24 @@ def _capability_note(spec: MethodSpec, env: ModelEnv) -> str | None:
 
 def aggregate_tidybot(records: list[dict[str, Any]], order: list[str]) -> dict[str, Any]:
     methods: dict[str, Any] = {}
-    for name, recs in by_method(records, order):
-        acc = tidybot_accuracy(
+    def accuracy_of(recs: list[dict[str, Any]]) -> dict[str, Any]:
+        return tidybot_accuracy(
             [ScenarioOutcome(r["correct"], r["total"], tuple(r["tags"])) for r in recs]
         )
+
+    for name, recs in by_method(records, order):
+        acc = accuracy_of(recs)
+        halves = {}
+        for half, rest in (("even", 0), ("odd", 1)):
+            part = [r for r in recs if _scenario_index(r["item"]) % 2 == rest]
+            if part:
+                a = accuracy_of(part)
+                halves[half] = {k: a[k] for k in ("accuracy", "by_criterion", "scenarios")}
         methods[name] = {
             "accuracy": acc["accuracy"],
             "by_criterion": acc["by_criterion"],
+            # designs are chosen on even-numbered scenarios; odd ones are the held-out half
+            "by_half": halves,
             "scenarios": acc["scenarios"],
             "objects": acc["objects"],
             "unreadable_decisions": sum(len(r.get("failed", [])) for r in recs),
