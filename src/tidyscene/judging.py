@@ -43,6 +43,9 @@ class JudgeRequest:
     place_holds: tuple[str, ...] = ()  # categories of the carriables already on it
     area_name: str | None = None
     task: str = TASK
+    # the household's preferences, for judges that read prompts (empty: none given)
+    kept_here: tuple[str, ...] = ()  # example objects the person keeps on this place, in words
+    rules: tuple[str, ...] = ()  # the person's rules in words
 
 
 @dataclass

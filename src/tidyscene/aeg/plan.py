@@ -202,17 +202,26 @@ def plan(
 
 
 def decision_messages(ctx: Context, subject, cands: list[str], task: str):
+    """The decision prompt; the household's preferences (if any) are in it: what the person
+    keeps on each candidate, and their rules (:mod:`tidyscene.prefs.prompting`)."""
+    from tidyscene.prefs.prompting import kept_here, kept_sentence, rules_block
+
+    kept = kept_here(ctx.g)
     lines = []
     for i, cid in enumerate(cands, 1):
         o = ctx.index[cid]
         room = ctx.room_category(o).replace("_", " ")
-        lines.append(f"{i}. {cid} (the {o.name} in the {room}): {ctx.text(cid)}")
+        extra = (" " + kept_sentence(kept[cid])) if cid in kept else ""
+        lines.append(f"{i}. {cid} (the {o.name} in the {room}): {ctx.text(cid)}{extra}")
+    subject_text = ctx.text(subject.id)
+    if ctx.g.preferences.rules:
+        subject_text += "\n\n" + rules_block(ctx.g.preferences.rules)
     return templates.render(
         "decide",
         task=task,
         subject_name=subject.name,
         subject_id=subject.id,
-        subject_text=ctx.text(subject.id),
+        subject_text=subject_text,
         candidates="\n".join(lines),
         example_id=cands[min(1, len(cands) - 1)],
     )

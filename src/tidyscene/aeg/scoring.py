@@ -41,6 +41,8 @@ from tidyscene.errors import ModelUnavailable
 from tidyscene.judging import Judgement, JudgeRequest
 from tidyscene.llm.base import LanguageModel, Message
 from tidyscene.llm.batch import score_all
+from tidyscene.prefs.prompting import digest as prefs_digest
+from tidyscene.prefs.prompting import kept_sentence, rules_block
 from tidyscene.prompts import templates
 
 MODES = ("generate", "likelihood")
@@ -81,13 +83,16 @@ def judge_messages(
     if req.place_holds:
         holds = " It holds: " + ", ".join(_name(c) for c in req.place_holds) + "."
     area = f" It is in the {req.area_name}." if req.area_name else ""
+    kept = (" " + kept_sentence(req.kept_here)) if req.kept_here else ""
     fields = {
         "subject_name": _name(req.subject_category),
         "subject_text": subject_text,
         "place_name": _name(req.place_category),
         "room": _name(req.room_category),
-        "place_text": (req.place_text or "") + area + holds,
+        "place_text": (req.place_text or "") + area + holds + kept,
     }
+    if req.rules:  # before the subject, where a worked example would go
+        example = rules_block(req.rules) + ("\n" + example if example else "")
     pid, msgs = templates.render(
         "judge",
         task=req.task,
@@ -98,7 +103,12 @@ def judge_messages(
         answer_format=p["answer"][mode],
     )
     variant = f"{mode}.{prompting}.{w}@{templates.parts_digest()}"
-    return f"{pid}/{variant}", msgs
+    return f"{pid}/{variant}{_prefs_variant(req)}", msgs
+
+
+def _prefs_variant(req: JudgeRequest) -> str:
+    """The prompt id's mark of the household's preferences (none: no mark, ids as before)."""
+    return f"+prefs@{prefs_digest()}" if req.kept_here or req.rules else ""
 
 
 def compact_messages(req: JudgeRequest) -> tuple[str, list[Message]]:
@@ -117,10 +127,15 @@ def compact_messages(req: JudgeRequest) -> tuple[str, list[Message]]:
         task=req.task,
         calibration=p["calibration"][w],
         answer=c["answer"],
-        subject_line=templates.fill(c["subject"][w], **fields),
-        place_line=templates.fill(where[w], **fields),
+        # the rules (if any) go before the subject line, the examples after the place
+        subject_line="\n\n".join(
+            x for x in (rules_block(req.rules), templates.fill(c["subject"][w], **fields)) if x
+        ),
+        place_line=" ".join(
+            x for x in (templates.fill(where[w], **fields), kept_sentence(req.kept_here)) if x
+        ),
     )
-    return f"{pid}/likelihood.compact.{w}@{templates.parts_digest()}", msgs
+    return f"{pid}/likelihood.compact.{w}@{templates.parts_digest()}{_prefs_variant(req)}", msgs
 
 
 def _example_text(entry: dict[str, Any]) -> str:

@@ -22,6 +22,11 @@ for one scene with preferences:
   examples keeps the commonsense score: one correction ("the mug goes on this shelf") says
   nothing against the cupboard the plates are in.
 
+A language-model judge does not get the similarity evidence: like the paper, it reads the
+examples in its prompts -- what the person keeps on each place, and the rules in words
+(:mod:`tidyscene.prefs.prompting`); only the pins are fixed for it. The decision prompt of
+``plan`` carries the same text for any writer.
+
 Places that are not receptacles (the floor pile, "other" objects) and activity requests go to
 the commonsense judge unchanged. A scene without preferences never gets this wrapper, so its
 results are exactly the commonsense judge's.
@@ -29,11 +34,12 @@ results are exactly the commonsense judge's.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from tidyscene.judging import Judge, Judgement, JudgeRequest
+from tidyscene.prefs.prompting import kept_here
 from tidyscene.prefs.similarity import Params, closest_aspect, evidence, load_params
 from tidyscene.scene.model import SceneGraph
 
@@ -85,6 +91,8 @@ class PreferenceJudge:
             if e.object_id:
                 self.pins[e.object_id] = e.receptacle
         self.examples = list(latest.values())
+        self.kept = kept_here(scene)
+        self.rules = tuple(scene.preferences.rules)
         self.context = [self._words[o.id] for o in scene.carriables]
         self._said: dict[str, _Said] = {}
         self._whys: dict[tuple[str, int], str] = {}
@@ -132,8 +140,19 @@ class PreferenceJudge:
 
     # -- the Judge protocol ----------------------------------------------------------------
 
+    def _prompted(self, r: JudgeRequest) -> JudgeRequest:
+        """A language-model judge reads the preferences in its prompt (prefs.prompting)."""
+        if self.similarity or r.wording == "activity":
+            return r
+        return replace(r, kept_here=self.kept.get(r.place_id, ()), rules=self.rules)
+
     def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
-        base_out = self.base.rate(requests)
+        ask = [i for i, r in enumerate(requests)
+               if r.wording == "activity" or r.subject_id not in self.pins]
+        asked = self.base.rate([self._prompted(requests[i]) for i in ask]) if ask else []
+        base_out: list[Judgement | None] = [None] * len(requests)
+        for i, j in zip(ask, asked, strict=True):
+            base_out[i] = j
         rec_pos = {r: k for k, r in enumerate(self.receptacles)}
         todo = [
             self._words.get(r.subject_id, r.subject_category.replace("_", " "))
@@ -192,6 +211,7 @@ def with_preferences(judge: Judge, scene: SceneGraph, *, language_model: bool = 
     A language-model judge (``language_model=True``, the caller knows) keeps its own reading of
     objects (the examples go into its prompts); only the pinned objects are fixed for it.
     """
-    if not scene.preferences.examples:
-        return judge
+    prefs = scene.preferences
+    if not prefs.examples and not (language_model and prefs.rules):
+        return judge  # the offline judge reads examples only; rules are for language models
     return PreferenceJudge(judge, scene, similarity=not language_model)
