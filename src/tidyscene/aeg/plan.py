@@ -27,7 +27,7 @@ from tidyscene.aeg import replies
 from tidyscene.aeg.enhance import analyse_lazily
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
-from tidyscene.aeg.results import Candidate, Misplacement, Move
+from tidyscene.aeg.results import RANKING_SIZE, Candidate, Misplacement, Move
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.errors import ModelReplyError
 from tidyscene.judging import TASK, Judge
@@ -37,8 +37,6 @@ from tidyscene.prompts import templates
 from tidyscene.scene.model import Provenance, SceneGraph, SceneObject
 
 RETRIEVALS = ("score", "similarity", "random", "hierarchical")
-#: receptacles kept in a move's ranking (what NDCG@1..8 reads)
-RANKING_SIZE = 8
 #: receptacles given to the decision prompt
 TOP_K = 3
 #: generation cap of the decision reply

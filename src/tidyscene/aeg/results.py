@@ -14,6 +14,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from tidyscene.scene.model import SceneGraph
 
 PLAN_FORMAT = "tidyscene.plan"
+#: receptacles kept in a move's ranking (what NDCG@1..8 reads)
+RANKING_SIZE = 8
 PLAN_VERSION = 1
 
 
@@ -100,7 +102,7 @@ class Plan(_Model):
                     "object": m.object,
                     "from": m.from_,
                     "to": m.to,
-                    "ranking": m.ranking[:8],
+                    "ranking": m.ranking[:RANKING_SIZE],
                     "analysis": m.analysis,
                 }
                 for m in self.moves

@@ -31,6 +31,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.plan import RANKING_SIZE
 from tidyscene.bench.annotations import Annotations, load_annotations, norm_name
 from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
@@ -374,7 +375,7 @@ def run_housekeep(
     seed: int = 0,
     shard: tuple[int, int] = (1, 1),
     gain: str = "binary",
-    threshold: float = 50.0,
+    threshold: float = THRESHOLD,
     progress: bool = True,
     env: ModelEnv | None = None,
     objects: str = "all",

@@ -11,17 +11,8 @@ import json
 from pathlib import Path
 from typing import Any
 
+from tidyscene.bench.registry import benchmark
 from tidyscene.bench.runs import ITEMS_FILE, RUN_FILE, load_parts, write_json
-
-
-def aggregate(bench: str, records: list[dict[str, Any]], order: list[str]) -> dict[str, Any]:
-    if bench == "housekeep":
-        from tidyscene.bench.housekeep import aggregate_housekeep
-
-        return aggregate_housekeep(records, order)
-    from tidyscene.bench.tidybot import aggregate_tidybot
-
-    return aggregate_tidybot(records, order)
 
 
 def merge(dirs: list[str | Path], out: str | Path) -> tuple[str, dict[str, Any], dict[str, Any]]:
@@ -33,9 +24,7 @@ def merge(dirs: list[str | Path], out: str | Path) -> tuple[str, dict[str, Any],
     with open(out / ITEMS_FILE, "w", encoding="utf-8") as f:
         for r in records:
             f.write(json.dumps(r, ensure_ascii=False, sort_keys=True) + "\n")
-    result = aggregate(bench, records, list(settings.get("methods", [])))
-    if bench == "housekeep":
-        from tidyscene.bench.baselines import orr_check
-
-        result["orr_check"] = orr_check()
+    b = benchmark(bench)
+    result = b.aggregate(records, list(settings.get("methods", [])))
+    result.update(b.extras())
     return bench, merged, result

@@ -1,4 +1,5 @@
-"""Benchmark reports: a Markdown table, the JSON and a PNG plot in the results directory.
+"""Benchmark reports: the Markdown tables and PNG plots of each benchmark's results
+(:func:`tidyscene.bench.registry.write_report` writes them with the JSON).
 
 The paper's own numbers are printed beside ours (attributed, with the model they used) so a
 reader never mistakes one for the other.
@@ -10,7 +11,6 @@ import math
 from pathlib import Path
 from typing import Any
 
-from tidyscene.bench.runs import write_json
 from tidyscene.bench.scenarios import CRITERIA
 
 #: Li, Yu, She et al. 2024, "LLM-enhanced Scene Graph Learning for Household Rearrangement"
@@ -228,19 +228,6 @@ def plot_tidybot(result: dict[str, Any], path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
-
-
-def write_report(out: Path, bench: str, result: dict[str, Any], settings: dict[str, Any]) -> dict:
-    """Write ``results.json``, ``report.md`` and the plot; returns the paths written."""
-    out.mkdir(parents=True, exist_ok=True)
-    write_json(out / "results.json", clean({"bench": bench, "settings": settings, **result}))
-    if bench == "housekeep":
-        md, plot, png = housekeep_markdown(result, settings), plot_housekeep, "ndcg.png"
-    else:
-        md, plot, png = tidybot_markdown(result, settings), plot_tidybot, "accuracy.png"
-    (out / "report.md").write_text(md, encoding="utf-8")
-    plot(result, out / png)
-    return {"json": out / "results.json", "markdown": out / "report.md", "plot": out / png}
 
 
 def clean(x: Any) -> Any:

@@ -7,6 +7,8 @@ from typing import Any
 
 import typer
 
+from tidyscene.aeg.detect import THRESHOLD
+from tidyscene.aeg.settings import OPTIONS
 from tidyscene.cli.common import JsonOpt, err_console, print_json
 from tidyscene.llm.spec import llm_help
 
@@ -31,7 +33,8 @@ QuietOpt = typer.Option(False, "--quiet", help="No progress bars.")
 
 
 def _finish(bench: str, out: Path, result: dict, settings: dict, as_json: bool) -> None:
-    from tidyscene.bench.report import clean, write_report
+    from tidyscene.bench.registry import write_report
+    from tidyscene.bench.report import clean
 
     paths = write_report(out, bench, result, settings)
     if as_json:
@@ -105,7 +108,9 @@ def housekeep_cmd(
     gain: str = typer.Option(
         "binary", "--gain", help="NDCG gain: binary (1 when >= 6 of 10 votes) or votes (graded)."
     ),
-    threshold: float = typer.Option(50.0, "--threshold", help="Misplaced when score <= this."),
+    threshold: float = typer.Option(
+        THRESHOLD, "--threshold", help=OPTIONS["threshold"].help
+    ),
     objects: str = typer.Option(
         "all",
         "--objects",
@@ -120,9 +125,9 @@ def housekeep_cmd(
 ) -> None:
     """Housekeep: NDCG@1..8 of the 8-best receptacles and misplacement accuracy / P / R / F1."""
     from tidyscene.bench import housekeep
-    from tidyscene.bench.baselines import orr_check
     from tidyscene.bench.episodes import bundled_episode_files
     from tidyscene.bench.methods import parse_methods
+    from tidyscene.bench.registry import benchmark
     from tidyscene.bench.runs import default_out, parse_shard
     from tidyscene.errors import InputError
 
@@ -148,7 +153,7 @@ def housekeep_cmd(
         progress=not quiet,
         objects=objects,
     )
-    result["orr_check"] = orr_check()
+    result.update(benchmark("housekeep").extras())
     _finish("housekeep", out, result, _settings(out), as_json)
 
 

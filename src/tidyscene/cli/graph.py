@@ -9,6 +9,7 @@ import typer
 from rich.markup import escape
 
 from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+from tidyscene.scene.relations import NEAR_DISTANCE
 
 graph_app = typer.Typer(
     help="Scene-graph files: validate, summarise, import from datasets.",
@@ -60,7 +61,7 @@ def check(
 def relate_cmd(
     file: Path = typer.Argument(..., help="Scene graph with boxes (.json or .json.gz)."),
     out: Path = typer.Option(..., "-o", "--output", help="Scene graph to write."),
-    near: float = typer.Option(1.0, "--near", help="near when boxes are closer (metres)."),
+    near: float = typer.Option(NEAR_DISTANCE, "--near", help="near when boxes are closer (m)."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Derive near / on / support relations from the objects' boxes (semantic edges kept)."""
@@ -119,7 +120,7 @@ def import_(
                                         help="tidybot: scenario index (0-based)."),
     areas: bool = typer.Option(True, "--areas/--no-areas",
                                help="Compute areas by spectral clustering."),
-    near: float = typer.Option(1.0, "--near", help="near when boxes are closer (metres)."),
+    near: float = typer.Option(NEAR_DISTANCE, "--near", help="near when boxes are closer (m)."),
 ) -> None:
     """Convert a dataset scene into a tidyscene scene graph."""
     from tidyscene.errors import InputError

@@ -12,6 +12,8 @@ from typing import Any
 
 import typer
 
+from tidyscene.aeg.detect import THRESHOLD
+from tidyscene.aeg.plan import TOP_K
 from tidyscene.aeg.settings import OPTIONS
 from tidyscene.cli.common import JsonOpt, console, err_console, print_json
 from tidyscene.llm.spec import llm_help
@@ -22,8 +24,10 @@ ConcurrencyOpt = typer.Option(4, "--concurrency", help="Requests in flight (serv
 # the method's options: values and help from the one table (tidyscene.aeg.settings.OPTIONS);
 # None = not given, so a preset can tell a given option from its own default
 ModeOpt = typer.Option("auto", "--mode", help=OPTIONS["mode"].help)
-ThresholdOpt = typer.Option(None, "--threshold", help=OPTIONS["threshold"].help + " Default 50.")
-TopKOpt = typer.Option(None, "--top-k", help=OPTIONS["top_k"].help + " Default 3.")
+ThresholdOpt = typer.Option(
+    None, "--threshold", help=OPTIONS["threshold"].help + f" Default {THRESHOLD:g}."
+)
+TopKOpt = typer.Option(None, "--top-k", help=OPTIONS["top_k"].help + f" Default {TOP_K}.")
 ContextOpt = typer.Option(None, "--context", help=OPTIONS["context"].help)
 PromptingOpt = typer.Option(None, "--prompting", help=OPTIONS["prompting"].help)
 RetrievalOpt = typer.Option(None, "--retrieval", help=OPTIONS["retrieval"].help + " Default score.")

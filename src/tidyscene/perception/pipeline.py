@@ -34,6 +34,7 @@ from tidyscene.perception.geometry import backproject, flying_pixels
 from tidyscene.perception.merge import Associator, MergeRule, merge_fragments
 from tidyscene.perception.segmenter import Segmenter, masks_to_instances
 from tidyscene.scene.model import Room, SceneGraph, SceneObject
+from tidyscene.scene.relations import NEAR_DISTANCE
 
 #: Labels a simulator's semantic sensor gives to the building itself, not to objects.
 STRUCTURE_LABELS = frozenset({
@@ -50,7 +51,7 @@ class BuildOptions:
     max_depth: float = 10.0        # readings beyond are ignored (m)
     edge_jump: float = 0.1         # relative depth jump that marks flying pixels (0: off)
     trim: float = 1.0              # percent of points ignored on each side of a box
-    near: float = 1.0              # "near" threshold between boxes (m)
+    near: float = NEAR_DISTANCE    # "near" threshold between boxes (m)
     stride: int = 1                # use every n-th frame
     pixel_step: int = 0            # fuse every n-th pixel per axis (0: auto, width // 320)
     contact_tol: float = 0.02      # vertical overlaps up to this are sensor noise (m)

@@ -39,6 +39,9 @@ import numpy as np
 
 from tidyscene.scene.model import Relation, SceneGraph, SceneObject
 
+#: metres between two boxes below which they are ``near`` (every importer and command)
+NEAR_DISTANCE = 1.0
+
 _EPS = 1e-9
 #: How far boxes may interpenetrate vertically (metres) and still count as touching. Only
 #: absorbs floating-point noise; real interpenetration breaks the paper's "3D IoU == 0".
@@ -319,7 +322,7 @@ def _reduce(edges: set[tuple[int, int]]) -> list[tuple[int, int]]:
 
 def infer_relations(
     objects: Sequence[SceneObject],
-    near_threshold: float = 1.0,
+    near_threshold: float = NEAR_DISTANCE,
     *,
     on_overlap: float = 0.8,
     on_gap: float = 0.2,
@@ -346,7 +349,7 @@ def infer_relations(
     return rels
 
 
-def relate(g: SceneGraph, near_threshold: float = 1.0) -> SceneGraph:
+def relate(g: SceneGraph, near_threshold: float = NEAR_DISTANCE) -> SceneGraph:
     """``g`` with its near / on / support relations derived from the boxes.
 
     The geometric relations between objects that both have a box are replaced by the inferred

@@ -27,7 +27,7 @@ from typing import Any
 from tidyscene.errors import InputError
 from tidyscene.scene.io import complete_relations, read_json
 from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
-from tidyscene.scene.relations import infer_relations
+from tidyscene.scene.relations import NEAR_DISTANCE, infer_relations
 from tidyscene.scene.taxonomy import normalise, rearrangement_type
 
 _ON = {"a on b": (0, 1), "a in b": (0, 1), "b on a": (1, 0), "b in a": (1, 0)}
@@ -52,7 +52,7 @@ def _ref(v: Any) -> str | None:
     return str(v)
 
 
-def import_file(path: str | Path, near_threshold: float = 1.0) -> SceneGraph:
+def import_file(path: str | Path, near_threshold: float = NEAR_DISTANCE) -> SceneGraph:
     file = str(path)
     data = read_json(path)
     if not isinstance(data, dict):

@@ -32,7 +32,7 @@ from tidyscene.errors import InputError
 from tidyscene.scene.importers.sizes import carriable_size, furniture_size
 from tidyscene.scene.io import read_json
 from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
-from tidyscene.scene.relations import BoxArrays, near_pairs
+from tidyscene.scene.relations import NEAR_DISTANCE, BoxArrays, near_pairs
 from tidyscene.scene.taxonomy import rearrangement_type
 from tidyscene.scene.truth import Truth, TruthItem
 
@@ -134,7 +134,7 @@ def _matrix(ep: dict, key: str, n_recs: int, n_objs: int, file: str, base: str) 
 
 
 def import_episode(
-    path: str | Path, episode: int, near_threshold: float = 1.0
+    path: str | Path, episode: int, near_threshold: float = NEAR_DISTANCE
 ) -> tuple[SceneGraph, Truth]:
     """Read episode ``episode`` (0-based index into ``episodes``) of a Housekeep file."""
     file = str(path)

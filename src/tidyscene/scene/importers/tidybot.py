@@ -38,6 +38,7 @@ from tidyscene.scene.model import (
     SceneGraph,
     SceneObject,
 )
+from tidyscene.scene.relations import NEAR_DISTANCE
 from tidyscene.scene.taxonomy import normalise
 from tidyscene.scene.truth import Truth, TruthItem
 
@@ -106,7 +107,7 @@ def _placements(s: dict, key: str, objs: list[str], recs: list[str], file: str,
     return out
 
 
-def import_scenario(path: str | Path, n: int, near_threshold: float = 1.0
+def import_scenario(path: str | Path, n: int, near_threshold: float = NEAR_DISTANCE
                     ) -> tuple[SceneGraph, Truth]:
     """Scenario ``n`` (0-based) of a TidyBot ``scenarios.yml``. ``near_threshold`` is unused
     (no geometry to measure) and accepted only so every importer has the same call shape."""
