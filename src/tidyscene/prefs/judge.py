@@ -84,12 +84,14 @@ class PreferenceJudge:
         # later statements about the same object win (a correction replaces an example)
         latest: dict[str, tuple[str, str]] = {}
         self.pins: dict[str, str] = {}
+        self._pin_source: dict[str, str] = {}
         for e in scene.preferences.examples:
             if e.receptacle not in index:
                 continue
             latest[e.object_id or e.object.lower()] = (e.object, e.receptacle)
             if e.object_id:
                 self.pins[e.object_id] = e.receptacle
+                self._pin_source[e.object_id] = e.source
         self.examples = list(latest.values())
         self.kept = kept_here(scene)
         self.rules = tuple(scene.preferences.rules)
@@ -170,9 +172,11 @@ class PreferenceJudge:
             if pinned is not None:
                 here = r.place_id == pinned
                 where = self._words.get(pinned, pinned)
+                said = ("you said it belongs on" if self._pin_source[r.subject_id] ==
+                        "correction" else "you keep it on")
                 out.append(Judgement(
                     score=PINNED if here else 0.0,
-                    analysis=f"you said it belongs on the {where}",
+                    analysis=f"{said} the {where}",
                     extra={"preference": 1.0},
                 ))
                 continue
