@@ -3,21 +3,31 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 from sim_fixtures import plan_for
 
 from tidyscene.aeg.results import save_plan
+from tidyscene.cli import main
 
 
-def _run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "tidyscene", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd, timeout=300)
+class _Result:
+    def __init__(self, code, out, err):
+        self.returncode, self.stdout, self.stderr = code, out, err
 
 
-def test_execute_writes_run_dir_and_video(tmp_path):
+@pytest.fixture
+def _run(capsys):
+    def run(*args):
+        with pytest.raises(SystemExit) as e:
+            main([str(a) for a in args])
+        out, err = capsys.readouterr()
+        return _Result(e.value.code, out, err)
+
+    return run
+
+
+def test_execute_writes_run_dir_and_video(tmp_path, _run):
     plan = tmp_path / "plan.json"
     save_plan(plan_for([("cup", "table_b")]), plan)
     out = tmp_path / "run"
@@ -44,7 +54,7 @@ def test_execute_writes_run_dir_and_video(tmp_path):
     ([("cup", "table_b"), ("cup", "counter")], "'cup' is moved twice"),
     ([("table_a", "table_b")], "'table_a' is a receptacle, not a carriable"),
 ])
-def test_bad_plans_exit_2_with_one_line(tmp_path, moves, problem):
+def test_bad_plans_exit_2_with_one_line(tmp_path, _run, moves, problem):
     plan = tmp_path / "plan.json"
     save_plan(plan_for(moves), plan)
     r = _run("execute", plan)
@@ -53,7 +63,7 @@ def test_bad_plans_exit_2_with_one_line(tmp_path, moves, problem):
     assert len(lines) == 1 and problem in lines[0] and str(plan) in lines[0], r.stderr
 
 
-def test_not_a_plan_exits_2(tmp_path):
+def test_not_a_plan_exits_2(tmp_path, _run):
     bad = tmp_path / "x.json"
     bad.write_text('{"format": "tidyscene.scene"}')
     r = _run("execute", bad)
