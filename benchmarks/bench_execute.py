@@ -6,11 +6,13 @@ simulated time against wall time (median over runs, no video).
 
 Plans come from ``tidyscene tidy`` (see docs/sim.md for the commands that made the ones in
 the notes). Each plan is executed ``--repeat`` times; the physics and the plan are
-deterministic, so outcomes and distances are the same every run and only wall time varies
-(the table shows its median and the ratio simulated / wall). "done" counts moves verified on
-a receptacle, "as planned" those on the plan's own target (the others went to the plan's next
-choice because the target had no reachable free space). The last lines are the totals: share
-of moves done, and the median over houses of the route's saving against the plan's order.
+deterministic, so outcomes and distances are the same every run and only time varies (the
+table shows the median wall time, the median CPU time of this one-threaded process -- what a
+house costs when the machine is shared -- and the ratio simulated / wall). "done" counts
+moves verified on a receptacle, "as planned" those on the plan's own target (the others went
+to the plan's next choice because the target had no reachable free space). The last lines are
+the totals: share of moves done, and the median over houses of the route's saving against the
+plan's order.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import argparse
 import json
 import os
 import statistics
+import time
 from collections import Counter
 from pathlib import Path
 
@@ -37,27 +40,32 @@ def main() -> None:
 
     rows = []
     head = (f"{'house':<34} {'moves':>5} {'done':>4} {'as planned':>10} {'route m':>8} "
-            f"{'plan m':>7} {'saved':>6} {'sim s':>6} {'wall s':>6} {'sim/wall':>8}  failures")
+            f"{'plan m':>7} {'saved':>6} {'sim s':>6} {'wall s':>6} {'cpu s':>6} {'sim/wall':>8}  "
+            "failures")
     print(head)
     for path in a.plans:
         plan = load_plan(path)
-        walls, run = [], None
+        walls, cpus, run = [], [], None
         for _ in range(a.repeat):
+            c0 = time.process_time()
             run = execute_plan(plan, file=str(path))
+            cpus.append(time.process_time() - c0)
             walls.append(run.wall_seconds)
         s = run.summary()
-        wall = statistics.median(walls)
+        wall, cpu = statistics.median(walls), statistics.median(cpus)
         saved = 1 - s["travel_m"] / s["baseline_travel_m"] if s["baseline_travel_m"] else 0.0
         reasons = Counter(f["reason"].split(":")[0] for f in s["failed"])
         planned = sum(1 for o in run.outcomes if o.status == "done" and not o.fallback)
         row = {"plan": str(path), **s, "wall_seconds": wall, "wall_runs": walls,
+               "cpu_seconds": cpu, "cpu_runs": cpus,
                "saved": saved, "reasons": dict(reasons), "as_planned": planned,
                "fallbacks": [o.fallback for o in run.outcomes if o.fallback]}
         rows.append(row)
         why = ", ".join(f"{k} x{v}" for k, v in reasons.items()) or "-"
         print(f"{path.stem[:34]:<34} {s['moves']:>5} {s['succeeded']:>4} {planned:>10} "
               f"{s['travel_m']:>8.1f} {s['baseline_travel_m']:>7.1f} {100 * saved:>5.1f}% "
-              f"{s['sim_seconds']:>6.0f} {wall:>6.1f} {s['sim_seconds'] / wall:>8.1f}  {why}",
+              f"{s['sim_seconds']:>6.0f} {wall:>6.1f} {cpu:>6.1f} {s['sim_seconds'] / wall:>8.1f}  "
+              f"{why}",
               flush=True)
     moves = sum(r["moves"] for r in rows)
     done = sum(r["succeeded"] for r in rows)
@@ -71,7 +79,10 @@ def main() -> None:
           f"(min {100 * min(r['saved'] for r in rows):.1f} %, "
           f"max {100 * max(r['saved'] for r in rows):.1f} %)")
     print(f"wall time per house: median {statistics.median(r['wall_seconds'] for r in rows):.1f} s "
-          f"(max {max(r['wall_seconds'] for r in rows):.1f} s); simulated/wall median {ratio:.1f}")
+          f"(max {max(r['wall_seconds'] for r in rows):.1f} s); CPU time median "
+          f"{statistics.median(r['cpu_seconds'] for r in rows):.1f} s (max "
+          f"{max(r['cpu_seconds'] for r in rows):.1f} s); simulated/wall median {ratio:.1f}; "
+          f"load average during the run {os.getloadavg()[0]:.1f}")
     if a.json:
         a.json.write_text(json.dumps(rows, indent=1))
 

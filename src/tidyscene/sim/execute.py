@@ -233,14 +233,18 @@ class Planner:
             return ok
         reach = float(np.hypot(half[:, 0], half[:, 1]).max())
         lo, hi = centre.min(axis=0) - reach, centre.max(axis=0) + reach
+        keep = []
         for c0, h, y, *_ in self.solids if solids is None else solids:
             if c0[2] + h[2] < z_lo or c0[2] - h[2] > z_hi:
                 continue
             r = float(np.hypot(h[0], h[1]))
             if (c0[:2] + r < lo).any() or (c0[:2] - r > hi).any():
                 continue
-            ok &= ~_overlap(centre, half, yaw, c0[:2], h[:2], y)
-        return ok
+            keep.append((c0[0], c0[1], h[0], h[1], y))
+        if not keep:
+            return ok
+        other = np.array(keep)
+        return ~_overlap(centre, half, yaw, other[:, :2], other[:, 2:4], other[:, 4]).any(1)
 
     def arm_clear(self, base: np.ndarray, point: np.ndarray, grip_z: float,
                   clear_z: float, wrist: float, load: Load | None = None) -> np.ndarray:
@@ -312,7 +316,12 @@ class Planner:
         cand = np.flatnonzero(ok)
         if len(cand) == 0:
             return None
-        cand = cand[np.argsort(dist[cand], kind="stable")][:600]
+        cand = cand[np.argsort(dist[cand], kind="stable")]
+        # the 60 nearest cells, then every other cell each way (10 cm), at most 250 in all
+        rows, cols = np.divmod(self.cells[cand], self.w.grid.shape[1])
+        coarse = (rows % 2 == 0) & (cols % 2 == 0)
+        coarse[:60] = True
+        cand = cand[coarse][:250]
         # the usual approach, then skimming low (under wall cabinets), then higher and higher
         low = grip_z + LOW_APPROACH
         for cz in (clear_z, low, *(clear_z + x for x in (0.1, 0.2, 0.3, 0.4))):
@@ -384,19 +393,22 @@ class Planner:
 
 
 def _overlap(centre: np.ndarray, half: np.ndarray, yaw: np.ndarray, c2: np.ndarray,
-             h2: np.ndarray, yaw2: float) -> np.ndarray:
-    """Do rectangles (k of them) overlap one rectangle ``c2, h2, yaw2``? Separating axes:
-    they are disjoint exactly when, on one of the four edge normals, the projections part."""
-    a1 = np.stack([np.cos(yaw), np.sin(yaw)], -1)
-    b1 = np.stack([-np.sin(yaw), np.cos(yaw)], -1)
-    a2 = np.array([math.cos(yaw2), math.sin(yaw2)])
-    b2 = np.array([-math.sin(yaw2), math.cos(yaw2)])
-    d = c2[None, :] - centre
-    apart = np.zeros(len(centre), bool)
-    for n in (a1, b1, np.broadcast_to(a2, a1.shape), np.broadcast_to(b2, a1.shape)):
-        r1 = half[:, 0] * np.abs((a1 * n).sum(1)) + half[:, 1] * np.abs((b1 * n).sum(1))
-        r2 = h2[0] * np.abs(n @ a2) + h2[1] * np.abs(n @ b2)
-        apart |= np.abs((d * n).sum(1)) >= r1 + r2
+             h2: np.ndarray, yaw2: np.ndarray) -> np.ndarray:
+    """(k, m): does rectangle i of the first set overlap rectangle j of the second? Separating
+    axes: two rectangles are disjoint exactly when, on one of the four edge normals, their
+    projections part."""
+    a1 = np.stack([np.cos(yaw), np.sin(yaw)], -1)[:, None, :]  # (k, 1, 2)
+    b1 = np.stack([-np.sin(yaw), np.cos(yaw)], -1)[:, None, :]
+    a2 = np.stack([np.cos(yaw2), np.sin(yaw2)], -1)[None, :, :]  # (1, m, 2)
+    b2 = np.stack([-np.sin(yaw2), np.cos(yaw2)], -1)[None, :, :]
+    d = c2[None, :, :] - centre[:, None, :]  # (k, m, 2)
+    h1x, h1y = half[:, 0][:, None], half[:, 1][:, None]
+    h2x, h2y = h2[:, 0][None, :], h2[:, 1][None, :]
+    apart = np.zeros(d.shape[:2], bool)
+    for n in (a1, b1, a2, b2):
+        r1 = h1x * np.abs((a1 * n).sum(-1)) + h1y * np.abs((b1 * n).sum(-1))
+        r2 = h2x * np.abs((a2 * n).sum(-1)) + h2y * np.abs((b2 * n).sum(-1))
+        apart |= np.abs((d * n).sum(-1)) >= r1 + r2
     return ~apart
 
 
