@@ -12,7 +12,7 @@ $(STAMP): pyproject.toml scripts/setup.sh
 setup: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/tidyscene tidy $(DEMO_SCENE) --fast -o out/demo_plan.json --report out/demo_report.html --plot out/demo_plan.png
+	$(BIN)/tidyscene tidy $(DEMO_SCENE) -o out/demo_plan.json --report out/demo_report.html --plot out/demo_plan.png
 
 # The demo plan carried out by the simulated robot: out/demo_run/ with run.mp4 and report.html.
 video: demo

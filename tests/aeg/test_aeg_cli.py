@@ -29,7 +29,8 @@ def run(*args, tmp_path, check=True):
 def tidied(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("cli")
     plan = tmp / "plan.json"
-    p = run("tidy", DEMO, "-o", plan, "--llm", "embedding", "--json", tmp_path=tmp)
+    # --unsafe: the paper's planner moves every flagged object (safe moves: tests/aeg/test_trust)
+    p = run("tidy", DEMO, "-o", plan, "--llm", "embedding", "--unsafe", "--json", tmp_path=tmp)
     return tmp, plan, json.loads(p.stdout)
 
 
@@ -40,12 +41,13 @@ def test_tidy_json_contract(tidied):
     assert out["misplaced"] and all(
         set(m) == {"object", "receptacle", "score"} for m in out["misplaced"]
     )
-    assert all(set(mv) == {"object", "from", "to", "ranking", "analysis"} for mv in out["moves"])
+    assert all(set(mv) >= {"object", "from", "to", "ranking", "analysis"} for mv in out["moves"])
     assert all(len(mv["ranking"]) <= 8 and mv["ranking"][0] == mv["to"] for mv in out["moves"])
     scene = json.loads(DEMO.read_text())
     recs = {o["id"] for o in scene["objects"] if o["type"] == "receptacle"}
     assert all(mv["to"] in recs for mv in out["moves"])
     assert {m["object"] for m in out["misplaced"]} == {mv["object"] for mv in out["moves"]}
+    assert out["unsure"] == []
     assert json.loads(plan.read_text())["format"] == "tidyscene.plan"
 
 

@@ -1,5 +1,6 @@
 """The method's stages on the bundled real Housekeep scene, driven by a deterministic fake LM."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -17,6 +18,8 @@ from tidyscene.aeg.settings import Settings
 from tidyscene.scene.io import load_scene, save_scene
 
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
+#: the paper's planner (every flagged object moves; safe moves are tests/aeg/test_trust.py's)
+PAPER = Settings(threshold=60, margin=None, decision_margin=None)
 
 
 @pytest.fixture(scope="module")
@@ -155,11 +158,11 @@ def test_retrieval_ablations_keep_the_invariants(aeg, retrieval):
 
 def test_tidy_apply_roundtrip(scene, tmp_path):
     lm = FakeLM()
-    p = tidy(scene, (lm, LMJudge(lm, "generate", progress=False)), Settings(threshold=60))
+    p = tidy(scene, (lm, LMJudge(lm, "generate", progress=False)), PAPER)
     s = p.summary()
     assert set(s) == {"misplaced", "moves", "unsure", "usage"}
     assert {m["object"] for m in s["misplaced"]} == {mv["object"] for mv in s["moves"]}
-    assert all(set(mv) == {"object", "from", "to", "ranking", "analysis"} for mv in s["moves"])
+    assert all(set(mv) >= {"object", "from", "to", "ranking", "analysis"} for mv in s["moves"])
     assert "wall_seconds" in p.usage
     save_plan(p, tmp_path / "plan.json")
     p2 = load_plan(tmp_path / "plan.json")
@@ -186,7 +189,7 @@ def test_a_decision_that_stays_unreadable_takes_the_top_scored_and_says_so(aeg, 
     assert moves and lm.calls.count("decide:retry") == len(moves)
     for mv in moves:
         assert mv.to == mv.candidates[0].receptacle and mv.analysis == UNREADABLE_DECISION
-    p = tidy(aeg, (lm, RandomJudge(6)), Settings(threshold=70), progress=False)
+    p = tidy(aeg, (lm, RandomJudge(6)), replace(PAPER, threshold=70), progress=False)
     assert p.usage["unreadable_decisions"] == len(p.moves)
 
 

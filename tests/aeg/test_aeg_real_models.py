@@ -1,9 +1,9 @@
 """End to end with real models on small real Housekeep scenes cut from the demo house.
 
 Bounded for 2 shared cores: the paper-faithful full-context run (every node analysed, areas,
-semantic edges, updates) on a three-node cut of the dining room; the fast mode of the default
-offline profile and the openai backend on the whole dining room without its pictures and plants
-(2 carriables, 5 receptacles).
+semantic edges, updates) on a three-node cut of the dining room; the fast mode of the prior
+judge with SmolLM2 writing and the openai backend on the whole dining room without its pictures
+and plants (2 carriables, 5 receptacles).
 """
 
 import json
@@ -79,7 +79,8 @@ def tidy_cli(scene, out, *args, cache):
 def check_invariants(out, g: SceneGraph, plan_file: Path):
     recs = {r.id for r in g.receptacles}
     misplaced = {m["object"] for m in out["misplaced"]}
-    assert {mv["object"] for mv in out["moves"]} == misplaced  # only detected objects move
+    moved, unsure = {mv["object"] for mv in out["moves"]}, {u["object"] for u in out["unsure"]}
+    assert moved | unsure == misplaced and not moved & unsure  # only detected objects move
     for mv in out["moves"]:
         assert mv["to"] in recs and mv["to"] != mv["from"]
         assert len(mv["ranking"]) <= 8 and mv["ranking"][0] == mv["to"]
@@ -114,11 +115,12 @@ def test_tidy_embedded_full_context_offline(tiny_scene, tmp_path):
 @pytest.mark.slow
 @pytest.mark.model
 @pytest.mark.timeout(1800)
-def test_tidy_default_profile_fast_offline(small_scene, tmp_path):
-    """What ``make demo`` runs: --llm embedded (prior judge, SmolLM2 writer) in fast mode."""
+def test_tidy_prior_judge_smollm2_writer_fast_offline(small_scene, tmp_path):
+    """--llm embedded (prior judge, SmolLM2 writer) in fast mode, the paper's planner (every
+    flagged object moves, SmolLM2 decides among the top k)."""
     scene, g = small_scene
     plan = tmp_path / "plan.json"
-    out = tidy_cli(scene, plan, "--fast", cache=tmp_path)
+    out = tidy_cli(scene, plan, "--llm", "embedded", "--fast", "--unsafe", cache=tmp_path)
     check_invariants(out, g, plan)
     saved = json.loads(plan.read_text())
     assert saved["settings"]["judge"] == "prior"
@@ -144,6 +146,7 @@ def test_tidy_through_openai_backend_against_loopback_server(small_scene, tmp_pa
             "--base-url",
             server.base_url,
             "--fast",
+            "--unsafe",
             "--concurrency",
             "2",
             cache=tmp_path,

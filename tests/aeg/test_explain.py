@@ -85,24 +85,28 @@ def test_grounded_analysis_passes_its_own_check(scene):
     idx = scene.index()
     judge = TableJudge({("plate", "bottom_cabinet"): 90.0, ("mug", "bottom_cabinet"): 85.0,
                         ("book", "coffee_table"): 80.0})
-    g = Grounding(scene, judge, vocabulary=("plate", "mug", "book", "pillow"))
+    g = Grounding(scene, judge, vocabulary=("plate", "mug", "book", "pillow"),
+                  vocabulary_words="the known object categories")
     text = g.move_analysis(idx["plate_0"], idx["sofa_0"], idx["bottom_cabinet_0"], 12.0, 90.0,
                            "judge")
     assert text.startswith("The plate goes from the sofa in the living room (score 12) to the "
                            "bottom cabinet in the kitchen (score 90), the judge's best place")
-    assert "the judge rates the plate, the mug" in text
+    assert ("Of the known object categories, the judge puts the plate and the mug best on a "
+            "bottom cabinet in a kitchen.") in text
     assert check_analysis(text, scene, idx["plate_0"], idx["bottom_cabinet_0"]) == []
     writer = g.move_analysis(idx["plate_0"], None, idx["bottom_cabinet_0"], None, 90.0, "writer",
                              margin=10)
     assert "from the floor" in writer and "within 10 points of the judge's best" in writer
 
 
-def test_typical_objects_use_lift_not_raw_score(scene):
-    # the pillow scores high everywhere; the mug stands out on the cabinet only
-    table = {("pillow", c): 70.0 for c in ("counter", "bottom_cabinet", "sofa", "coffee_table")}
+def test_typical_objects_are_those_whose_best_place_it_is(scene):
+    # the pillow scores high on every receptacle but best on the sofa; the mug best on the cabinet
+    table = {("pillow", c): 70.0 for c in ("counter", "bottom_cabinet", "coffee_table")}
+    table[("pillow", "sofa")] = 75.0
     table[("mug", "bottom_cabinet")] = 60.0
     g = Grounding(scene, TableJudge(table), vocabulary=("mug", "pillow"))
-    assert g.typical(scene.obj("bottom_cabinet_0"), k=1) == ["mug"]
+    assert g.typical(scene.obj("bottom_cabinet_0")) == ["mug"]
+    assert g.typical(scene.obj("sofa_0")) == ["pillow"]
     assert Grounding(scene, TableJudge({})).typical(scene.obj("sofa_0")) == []
 
 

@@ -7,7 +7,7 @@ import math
 import os
 import subprocess
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import pytest
@@ -41,6 +41,8 @@ def fast_plan(scene):
     lm = FakeLM()
     choice, settings = configure("fast")
     assert (choice.auto_mode, choice.prompting) == ("likelihood", "compact")
+    # the paper's planner: every flagged object moves (safe moves: tests/aeg/test_trust.py)
+    settings = replace(settings, margin=None, decision_margin=None)
     p = tidy(scene, (lm, compact(lm)), settings, progress=False)
     return p, lm
 

@@ -12,7 +12,7 @@ def order(scores):
 
 
 def test_clearly_better_and_not_flagged():
-    rules = Rules(margin=20, threshold=50)
+    rules = Rules(margin=20, threshold=50, bar=50)
     s = {"cab": 80.0, "shelf": 65.0, "sofa": 45.0}
     el = eligible_places(order(s), s, 50.0, CATS, lambda: False, rules)
     assert el.places == ["cab"] and el.reason is None  # shelf: only 15 above
@@ -25,7 +25,7 @@ def test_clearly_better_and_not_flagged():
 
 
 def test_disposal_only_for_rubbish_and_asked_once():
-    rules = Rules(margin=10, threshold=50)
+    rules = Rules(margin=10, threshold=50, bar=50)
     s = {"bin": 90.0, "cab": 70.0}
     asked = []
 
@@ -41,6 +41,14 @@ def test_disposal_only_for_rubbish_and_asked_once():
     # no disposal receptacle in reach: the judge is never asked
     eligible_places(["cab"], {"cab": 90.0}, 10.0, CATS, lambda: 1 / 0, rules)
     assert is_disposal("recycling_bin") and is_disposal("Trash Can") and not is_disposal("basket")
+
+
+def test_target_bar():
+    s = {"cab": 75.0, "shelf": 90.0}
+    el = eligible_places(order(s), s, 10.0, CATS, lambda: False, Rules(margin=10, bar=80))
+    assert el.places == ["shelf"]
+    el = eligible_places(["cab"], s, 10.0, CATS, lambda: False, Rules(margin=10, bar=80))
+    assert el.places == [] and "scores 80 or more" in el.reason
 
 
 def test_decision_set_keeps_only_close_candidates():

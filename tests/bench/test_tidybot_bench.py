@@ -133,12 +133,13 @@ def _scenario():
 def _ours(g, todo, judge, lm, top_k):
     """``ours`` as the benchmark runs it: tidy on the benchmark's objects, no detection."""
     from tidyscene.aeg.pipeline import tidy
-    from tidyscene.aeg.plan import UNREADABLE_DECISION
     from tidyscene.aeg.settings import Settings
 
-    s = Settings(context="vanilla", top_k=top_k)  # the plan step alone: no model analysis
+    # the plan step alone: no model analysis; the writer decides among all top-k (the fake
+    # judge's 100-vs-10 lead would otherwise stand without asking it)
+    s = Settings(context="vanilla", top_k=top_k, decision_margin=None)
     p = tidy(g, (lm, judge), s, objects=todo, detect=False, progress=False)
-    fallbacks = [m.object for m in p.moves if m.analysis == UNREADABLE_DECISION]
+    fallbacks = [m.object for m in p.moves if m.decided_by == "fallback"]
     return p.moves, p.usage.get("failed_objects", []), fallbacks
 
 

@@ -117,6 +117,10 @@ def _echo_grams(fills: tuple[tuple[str, str], ...]) -> frozenset[tuple[str, ...]
     """4-grams of the templates with ``fills`` put in; unknown placeholders break runs."""
     grams: set[tuple[str, ...]] = set()
     fill = _Break(fills)
+    own = set()  # 4-grams inside a filled-in value (a name) are the text's own words
+    for v in dict(fills).values():
+        ws = tuple(words(v))
+        own.update(ws[i : i + _N] for i in range(len(ws) - _N + 1))
     for piece in _template_pieces():
         try:
             text = piece.format_map(fill)
@@ -125,7 +129,7 @@ def _echo_grams(fills: tuple[tuple[str, str], ...]) -> frozenset[tuple[str, ...]
         for part in text.split("\x00"):
             ws = tuple(words(part))
             grams.update(ws[i : i + _N] for i in range(len(ws) - _N + 1))
-    return frozenset(grams)
+    return frozenset(grams - own)
 
 
 def echoes_prompt(text: str, fills: dict[str, str] | None = None) -> bool:
@@ -186,9 +190,11 @@ def check_text(
 def check_analysis(text: str | None, g: SceneGraph, obj: SceneObject, target: SceneObject,
                    ids: set[str] | None = None) -> list[str]:
     """Problems of a move's analysis: it must name the object and the target and say why."""
+    if ids is None:
+        ids = {o.id for o in g.objects} | {r.id for r in g.rooms} | {a.id for a in g.areas}
     return check_text(
         text,
-        scene_ids=ids if ids is not None else {o.id for o in g.objects},
+        scene_ids=ids,
         must_name=(obj.category, target.category),
         fills={"subject_name": obj.name, "name": obj.name, "subject_id": obj.id},
         reason=True,
@@ -235,12 +241,13 @@ class Grounding:
     #: categories the judge's typical objects are drawn from, and how the text names them
     vocabulary: tuple[str, ...] = ()
     vocabulary_words: str = "the known object categories"
-    _lifts: dict[tuple[str, str], list[tuple[float, str]]] | None = None
+    _best: dict[tuple[str, str], list[tuple[float, str]]] | None = None
 
     def __post_init__(self) -> None:
         self.index = self.g.index()
         self.rooms = self.g.room_index()
-        self.ids = set(self.index)
+        # what a text may name: objects, rooms and areas
+        self.ids = set(self.index) | set(self.rooms) | {a.id for a in self.g.areas}
         self.holds: dict[str, list[str]] = {}
         self.near: dict[str, list[str]] = {}
         for r in self.g.relations:
@@ -264,11 +271,12 @@ class Grounding:
         rcat = self.rooms[o.room].category if o.room in self.rooms else (o.room or "house")
         return rcat, o.category
 
-    def _lift(self) -> dict[tuple[str, str], list[tuple[float, str]]]:
-        """Per (room, receptacle) category pair of the scene: each vocabulary category's score
-        there minus its mean over all the pairs -- how much this place stands out for it. Raw
-        scores would crown the categories the judge rates well everywhere."""
-        if self._lifts is None:
+    def _best_places(self) -> dict[tuple[str, str], list[tuple[float, str]]]:
+        """Per (room, receptacle) category pair of the scene: the vocabulary categories whose
+        best place in this house, by the judge, is that pair, with their scores. Raw scores
+        would crown the categories the judge rates well everywhere; "its best place is here"
+        is what typical means."""
+        if self._best is None:
             import numpy as np
 
             places = sorted({self._place_key(r) for r in self.g.receptacles})
@@ -284,20 +292,23 @@ class Grounding:
             ]
             rated = self.judge.rate(reqs) if reqs else []
             m = np.array([j.score for j in rated]).reshape(len(places), len(vocab))
-            lift = m - m.mean(axis=0, keepdims=True) if len(places) else m
-            self._lifts = {
-                pl: sorted((float(-lift[i, k]), vocab[k]) for k in range(len(vocab)))
-                for i, pl in enumerate(places)
-            }
-        return self._lifts
+            self._best = {pl: [] for pl in places}
+            if len(places):
+                top2 = np.sort(m, axis=0)[-2:] if len(places) > 1 else None
+                for k, i in enumerate(m.argmax(axis=0)):
+                    if top2 is not None and top2[1, k] <= top2[0, k]:
+                        continue  # no single best place: not typical anywhere
+                    self._best[places[int(i)]].append((float(m[i, k]), vocab[k]))
+                for v in self._best.values():
+                    v.sort(key=lambda sc: (-sc[0], sc[1]))
+        return self._best
 
     def typical(self, receptacle: SceneObject, k: int = 3) -> list[str]:
-        """The ``k`` vocabulary categories for which the judge rates this receptacle most above
-        their average place in this house (empty without a vocabulary)."""
+        """Up to ``k`` vocabulary categories whose best place in this house is this kind of
+        receptacle in this room, best-scored first (empty without a vocabulary)."""
         if not self.vocabulary:
             return []
-        ranked = self._lift().get(self._place_key(receptacle), [])
-        return [c for _, c in ranked[:k]]
+        return [c for _, c in self._best_places().get(self._place_key(receptacle), [])[:k]]
 
     def facts(self, rec: SceneObject, skip: Iterable[str] = ()) -> dict[str, str]:
         """Sentences about a receptacle: what it ``holds``, what it is ``near`` (furniture and
@@ -315,9 +326,9 @@ class Grounding:
         typical = self.typical(rec) if rec.type == "receptacle" else []
         if typical:
             out["typical"] = (
-                f"Of {self.vocabulary_words}, the judge rates "
-                f"{_list([spaced(c) for c in typical])} as most typical for "
-                f"{_a(rec.name)} in {_a(self.room(rec))}."
+                f"Of {self.vocabulary_words}, the judge puts "
+                f"{_list([spaced(c) for c in typical])} best on {_a(rec.name)} in "
+                f"{_a(self.room(rec))}."
             )
         return out
 
@@ -330,6 +341,10 @@ class Grounding:
         if decided_by == "writer" and margin is not None:
             how = (f"the writer's choice among the places within {margin:g} points of the "
                    "judge's best")
+        elif decided_by == "writer":
+            how = "the writer's choice among the judge's best places"
+        elif decided_by == "fallback":
+            how = "the judge's best place for it (the writer's reply named no candidate)"
         else:
             how = "the judge's best place for it"
         first = (f"The {obj.name} goes from {self.place(src)}{here} to {self.place(dst)} "
@@ -380,3 +395,68 @@ def check_affordances(g: SceneGraph, grounding: Grounding) -> Checked:
             o.affordance = grounding.affordance(o)
             out.replaced[o.id] = problems
     return out
+
+
+def vocabulary_for(judge: Judge) -> tuple[tuple[str, ...], str]:
+    """The categories the grounded texts draw "typical objects" from, and how they say so.
+
+    A judge that is cheap to ask (the prior, similarity, tensors) rates the published carriable
+    vocabulary; a language-model judge (it has an ``lm``) would spend one call per category
+    and receptacle, so none is asked and the texts leave typical objects out."""
+    if getattr(judge, "lm", None) is not None:
+        return (), ""
+    from tidyscene.scene.taxonomy import known_categories
+
+    return known_categories()["carriable"], "the known object categories"
+
+
+def explain_plan(plan, judge: Judge, *, task: str = "tidy the house",
+                 decision_margin: float | None = None) -> dict[str, int]:
+    """Check every text of ``plan`` shown to people and ground the ones that fail, in place.
+
+    Move analyses must name the object and the target, name only ids of the scene, end at a
+    sentence end and give a reason; detection analyses must name the object; affordances are
+    checked field by field (:func:`check_affordance`). A move with no analysis from a model
+    (the judge decided) gets the grounded one. Returns the counts ``usage["texts"]`` keeps;
+    ``plan.aeg.meta["aeg"]["replaced_texts"]`` says per node and move what was wrong."""
+    g = plan.aeg
+    vocab, vocab_words = vocabulary_for(judge)
+    grounding = Grounding(g, judge, task=task, vocabulary=vocab, vocabulary_words=vocab_words)
+    idx, ids = grounding.index, grounding.ids
+    why: dict[str, list[str]] = {}
+    n = {"analyses": len(plan.moves), "analyses_replaced": 0, "analyses_grounded": 0,
+         "detections_replaced": 0}
+    for m in plan.moves:
+        obj, dst = idx[m.object], idx[m.to]
+        from_model = m.decided_by == "writer" and m.analysis is not None
+        problems = check_analysis(m.analysis, g, obj, dst, ids) if from_model else []
+        if from_model and not problems:
+            continue
+        if from_model:
+            n["analyses_replaced"] += 1
+            why[f"move:{m.object}"] = problems
+        else:
+            n["analyses_grounded"] += 1
+        m.analysis = grounding.move_analysis(
+            obj, idx.get(m.from_) if m.from_ else None, dst, m.from_score, m.scores[m.to],
+            m.decided_by, decision_margin)
+    for j in plan.judgements:
+        if j.analysis is None:
+            continue
+        obj = idx[j.object]
+        problems = check_text(j.analysis, scene_ids=ids, must_name=(obj.category,),
+                              fills={"subject_name": obj.name})
+        if problems:
+            n["detections_replaced"] += 1
+            why[f"detect:{j.object}"] = problems
+            place = grounding.place(idx.get(j.receptacle) if j.receptacle else None)
+            verdict = "flagged as misplaced" if j.misplaced else "it may stay"
+            j.analysis = f"The {obj.name} scores {j.score:.0f} on {place}: {verdict}."
+    checked = check_affordances(g, grounding)
+    n["affordances"] = sum(1 for o in g.objects if o.affordance is not None)
+    n["affordances_replaced"] = len(checked.replaced)
+    why.update(checked.replaced)
+    meta = dict(g.meta.get("aeg") or {})
+    meta["replaced_texts"] = why
+    g.meta["aeg"] = meta
+    return n

@@ -27,9 +27,12 @@ from typing import Any
 
 from tidyscene.aeg.detect import detect as find_misplaced
 from tidyscene.aeg.enhance import enhance
-from tidyscene.aeg.plan import UNREADABLE_DECISION, plan, rates_rooms
+from tidyscene.aeg.explain import explain_plan
+from tidyscene.aeg.plan import plan, rates_rooms
 from tidyscene.aeg.profiles import Profile
-from tidyscene.aeg.results import Misplacement, Plan
+from tidyscene.aeg.progress import stage_progress
+from tidyscene.aeg.results import Misplacement, Plan, Unsure
+from tidyscene.aeg.safety import Rules, unflagged
 from tidyscene.aeg.scoring import LMJudge
 from tidyscene.aeg.settings import Settings
 from tidyscene.errors import InputError
@@ -84,22 +87,33 @@ def tidy(
             "--retrieval hierarchical rates rooms, which only the compact likelihood judge does "
             f"(--fast or --mode likelihood --prompting compact); the judge is {judge.name}"
         )
+    if objects is None and not detect:
+        raise ValueError("detect=False plans nothing unless objects are given")
     wall: dict[str, float] = {}
     t0 = time.perf_counter()
-    if scene.is_enhanced or scene.meta.get("aeg"):
+    enhanced = scene.is_enhanced or bool(scene.meta.get("aeg"))
+    steps = (["enhance"] if not enhanced else []) + (["detect"] if detect else []) + ["plan"]
+    if s.margin is not None and objects is None:
+        steps.append("verify")
+    steps.append("explain")
+
+    def announce(name: str, estimate: str = ""):
+        return stage_progress(steps.index(name) + 1, len(steps), name, estimate,
+                              enabled=progress)
+
+    if enhanced:
         aeg = scene.model_copy(deep=True)
     else:
-        with stage("enhance"):
+        with announce("enhance", _enhance_estimate(scene, lm, s.context)), stage("enhance"):
             aeg = enhance(scene, lm, context=s.context, progress=progress)
     wall["enhance"] = time.perf_counter() - t0
     t1 = time.perf_counter()
     # unchanged when the scene has no preferences
     judge = with_preferences(judge, aeg, language_model=isinstance(judge, LMJudge))
-    if objects is None and not detect:
-        raise ValueError("detect=False plans nothing unless objects are given")
     judgements: list[Misplacement] = []
     if detect:
-        with stage("detect"):
+        with announce("detect", f"{len(aeg.carriables)} carriables, judge {judge.name}"), \
+                stage("detect"):
             judgements = find_misplaced(aeg, judge, s.threshold, task=s.task)
     wall["detect"] = time.perf_counter() - t1
     t2 = time.perf_counter()
@@ -111,7 +125,14 @@ def tidy(
             Misplacement(object=o, receptacle=aeg.support_of(o), score=0.0, misplaced=True)
             for o in sorted(dict.fromkeys(objects))
         ]
-    with stage("plan"):
+    # safe moves judge the detected objects; a benchmark's own objects are all ranked
+    rules = (Rules(margin=s.margin, threshold=s.threshold, decision_margin=s.decision_margin,
+                   bar=s.target_bar)
+             if s.margin is not None and objects is None else None)
+    unsure: list[Unsure] = []
+    flagged = sum(1 for m in to_plan if m.misplaced)
+    with announce("plan", f"{flagged} objects x {len(aeg.receptacles)} receptacles, "
+                          f"{_decide_estimate(lm, s)}"), stage("plan"):
         moves = plan(
             aeg,
             to_plan,
@@ -127,16 +148,62 @@ def tidy(
             min_scored=s.min_scored,
             lazy=s.lazy_tokens if s.context == "lazy" else None,
             failed=failed,
+            rules=rules,
+            decision_margin=s.decision_margin,
+            unsure=unsure,
         )
     wall["plan"] = time.perf_counter() - t2
-    wall["total"] = time.perf_counter() - t0
-    return Plan(
+    if rules is not None:
+        t3 = time.perf_counter()
+        with announce("verify", f"detect on the applied plan ({len(moves)} moves)"), \
+                stage("detect"):
+            moves, dropped = unflagged(aeg, moves, judge, s.threshold, s.task)
+        unsure += dropped
+        wall["verify"] = time.perf_counter() - t3
+    p = Plan(
         aeg=aeg,
         judgements=judgements,
         moves=moves,
+        unsure=unsure,
         settings=recorded(s, lm, judge, models),
-        usage=_usage(usage, wall, moves, judge, failed),
     )
+    used = _usage(usage, wall, moves, judge, failed)  # before explain grounds the markers
+    t4 = time.perf_counter()
+    with announce("explain", "check every text shown; ground the ones that fail"):
+        texts = explain_plan(p, judge, task=s.task, decision_margin=s.decision_margin)
+    wall["explain"] = time.perf_counter() - t4
+    wall["total"] = time.perf_counter() - t0
+    used["wall_seconds"] = {k: round(v, 3) for k, v in wall.items()}
+    p.usage = used
+    p.usage["texts"] = texts
+    if unsure:
+        p.usage["unsure"] = len(unsure)
+    return p
+
+
+def _enhance_estimate(scene: SceneGraph, lm: LanguageModel, context: str) -> str:
+    """What the enhance stage is about to do, in model calls (first attempts; a re-ask of an
+    unreadable reply adds one)."""
+    if not lm.can_generate:
+        return "template affordances, no model calls"
+    n = len(scene.objects)
+    if context == "lazy":
+        return "lazy: only the nodes the decisions read, after retrieval"
+    if context == "vanilla":
+        return "templated sentences, no model calls"
+    if context != "full":
+        return f"about {n} model calls (one local analysis per node)"
+    others = sum(1 for o in scene.objects if o.type != "carriable")
+    return (f"about {n + 2 * others} model calls plus one per area (local analysis of {n} "
+            f"nodes, semantic edges and an update for {others})")
+
+
+def _decide_estimate(lm: LanguageModel, s: Settings) -> str:
+    if not lm.can_generate:
+        return "the judge decides (no writer)"
+    margin = ("any of the top k" if s.decision_margin is None
+              else f"candidates within {s.decision_margin:g} points of the best")
+    return f"up to one writer call per object ({margin})"
 
 
 def recorded(s: Settings, lm: LanguageModel, judge: Judge, models: Models) -> dict[str, Any]:
@@ -155,7 +222,7 @@ def recorded(s: Settings, lm: LanguageModel, judge: Judge, models: Models) -> di
 
 def _usage(usage, wall, moves, judge, failed) -> dict[str, Any]:
     used = usage_dict(usage, wall)
-    undecided = sum(1 for m in moves if m.analysis == UNREADABLE_DECISION)
+    undecided = sum(1 for m in moves if m.decided_by == "fallback")
     if undecided:
         used["unreadable_decisions"] = undecided  # took the top-scored candidate, see plan
     if isinstance(judge, LMJudge) and judge.fallbacks:

@@ -16,6 +16,13 @@ needs a judge that can rate a room as a whole: the compact likelihood judge.
 Every misplaced object is retrieved first, then decided. With ``lazy`` caps (the ``lazy``
 context of the fast preset) the nodes the decision prompts read -- the object and its top-k --
 are analysed between the two (:func:`tidyscene.aeg.enhance.analyse_lazily`).
+
+Safe moves (:mod:`tidyscene.aeg.safety`) sit between retrieval and decision: the current place
+is scored with placement wording too, and only clearly better places that the run would not
+flag stay candidates; an object left with none is *unsure* and stays. The decision then goes to
+the writer only among candidates within the decision margin of the best -- so a model that
+cannot tell a cupboard from a bookshelf never overrules a clear lead of the judge -- and each
+move records who decided (``decided_by``) and its current place's score (``from_score``).
 """
 
 from __future__ import annotations
@@ -27,7 +34,8 @@ from tidyscene.aeg import replies
 from tidyscene.aeg.enhance import analyse_lazily
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
-from tidyscene.aeg.results import RANKING_SIZE, Candidate, Misplacement, Move
+from tidyscene.aeg.results import RANKING_SIZE, Candidate, Misplacement, Move, Unsure
+from tidyscene.aeg.safety import Rules, decision_set, eligible_places, rubbish_score
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.errors import ModelReplyError
 from tidyscene.judging import TASK, Judge
@@ -127,6 +135,9 @@ def plan(
     min_scored: int = RANKING_SIZE,
     lazy: tuple[int, int] | None = None,
     failed: list[str] | None = None,
+    rules: Rules | None = None,
+    decision_margin: float | None = None,
+    unsure: list[Unsure] | None = None,
 ) -> list[Move]:
     """One Move per misplaced carriable, worst-placed first; decisions are recorded in
     ``aeg.provenance`` (the AEG is updated in place with the decision replies).
@@ -135,6 +146,11 @@ def plan(
     (the lazy context). ``failed``: when given, an object whose scoring or decision fails
     (ModelReplyError) is listed there and skipped instead of stopping the plan -- the
     benchmarks count it as a failure and go on.
+
+    ``rules`` (:mod:`tidyscene.aeg.safety`): move only to a clearly better, unflagged place
+    (disposal receptacles only for rubbish); an object with none is appended to ``unsure`` and
+    not moved. ``decision_margin``: the writer chooses only among the candidates this close to
+    the best score; otherwise the judge's best is the decision (``Move.decided_by``).
     """
     if top_k < 1:
         raise ValueError("top_k must be >= 1")
@@ -143,37 +159,61 @@ def plan(
     receptacles = aeg.receptacles
     labels = {r.id: r.name for r in receptacles}
     todo = sorted((j for j in judgements if j.misplaced), key=lambda m: (m.score, m.object))
-    found: list[tuple[Misplacement, Retrieved]] = []
+    found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
     for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
         places = [r for r in receptacles if r.id != m.receptacle]
         if not places:
             continue
+        subject = ctx.index[m.object]
+        here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
         try:
             got = retrieve(
                 ctx,
                 scorer,
-                ctx.index[m.object],
+                subject,
                 places,
                 hierarchical=retrieval == "hierarchical",
                 rooms=rooms,
                 min_scored=min_scored,
             )
+            # the current place with placement wording: what a target must beat
+            here = round(scorer.rate([ctx.request("place", subject, here_obj)])[0].score, 2)
         except ModelReplyError:
             if failed is None:
                 raise
             failed.append(m.object)
             continue
-        found.append((m, got))
+        order = got.order
+        if rules is not None:
+            el = eligible_places(
+                got.order,
+                got.scores,
+                here,
+                {p.id: p.category for p in places},
+                lambda s=subject: rubbish_score(
+                    scorer, s.category, ctx.room_category(s), task) > rules.rubbish,
+                rules,
+                here_name=f"the {here_obj.name}" if here_obj else "the floor",
+            )
+            if not el.places:
+                if unsure is not None:
+                    best = next((x for x in got.order if x in got.scores), None)
+                    unsure.append(Unsure(object=m.object, receptacle=m.receptacle, score=here,
+                                         best=best,
+                                         best_score=got.scores.get(best) if best else None,
+                                         reason=el.reason or "no eligible place"))
+                continue
+            order = el.places
+        cands = decision_set(order, got.scores, top_k, decision_margin)
+        found.append((m, got, here, cands))
     if lazy is not None and lm.can_generate:
-        needed = [
-            x for m, r in found if len(r.order[:top_k]) > 1 for x in (m.object, *r.order[:top_k])
-        ]
+        needed = [x for m, r, _, cands in found if len(cands) > 1 for x in (m.object, *cands)]
         with stage("enhance"):
             analyse_lazily(aeg, lm, needed, max_tokens=lazy, progress=progress)
         ctx = Context(aeg, task)  # the new affordances are what the decisions read
     moves: list[Move] = []
-    for m, r in track(found, total=len(found), desc="plan: decide", enabled=progress):
-        cands = r.order[:top_k]
+    for m, r, here, cands in track(found, total=len(found), desc="plan: decide",
+                                   enabled=progress):
         scores = {c: r.scores.get(c, 0.0) for c in cands}
         try:
             chosen, analysis = _decide(
@@ -194,6 +234,12 @@ def plan(
                 candidates=[Candidate(receptacle=c, score=scores[c]) for c in cands],
                 scores=r.scores,
                 analysis=analysis,
+                from_score=here,
+                decided_by=(
+                    "fallback"
+                    if analysis == UNREADABLE_DECISION
+                    else "writer" if len(cands) > 1 and lm.can_generate else "judge"
+                ),
             )
         )
     return moves

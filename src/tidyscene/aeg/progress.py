@@ -1,12 +1,22 @@
-"""Progress bars for the stages that call a model, on stderr so ``--json`` stdout stays clean."""
+"""Progress for the stages that call a model, on stderr so ``--json`` stdout stays clean.
+
+A whole ``tidy`` announces each stage as ``[n/m] name: what it will do`` with an estimate of
+the work (items, model calls), and every progress bar inside a stage carries the same
+``[n/m]`` prefix, so a person always sees which stage runs, how many remain, and (from the
+bar) how long this one will take.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import sys
 from collections.abc import Iterable, Iterator
+from contextvars import ContextVar
 from typing import TypeVar
 
 T = TypeVar("T")
+
+_PREFIX: ContextVar[str] = ContextVar("tidyscene_stage_prefix", default="")
 
 
 def track(
@@ -17,4 +27,18 @@ def track(
         return
     from tqdm import tqdm
 
-    yield from tqdm(items, total=total, desc=desc, file=sys.stderr, leave=False, dynamic_ncols=True)
+    yield from tqdm(items, total=total, desc=_PREFIX.get() + desc, file=sys.stderr, leave=False,
+                    dynamic_ncols=True)
+
+
+@contextlib.contextmanager
+def stage_progress(n: int, m: int, name: str, estimate: str = "", *, enabled: bool = True):
+    """Announce stage ``n`` of ``m`` (with ``estimate``) and prefix the bars inside it."""
+    if enabled:
+        print(f"[{n}/{m}] {name}" + (f": {estimate}" if estimate else ""), file=sys.stderr,
+              flush=True)
+    token = _PREFIX.set(f"[{n}/{m}] ")
+    try:
+        yield
+    finally:
+        _PREFIX.reset(token)

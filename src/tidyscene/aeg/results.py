@@ -55,8 +55,9 @@ class Move(_Model):
     )
     decided_by: str | None = Field(
         None,
-        description="'judge' (its best stood: no other candidate within the decision margin) "
-        "or 'writer' (the language model chose among the candidates within the margin)",
+        description="'judge' (its best stood: no other candidate within the decision margin), "
+        "'writer' (the language model chose among the candidates within the margin) or "
+        "'fallback' (the writer's reply named no candidate, twice: the judge's best taken)",
     )
 
     model_config = ConfigDict(extra="forbid", populate_by_name=True)
@@ -104,6 +105,9 @@ class Plan(_Model):
                     "to": m.to,
                     "ranking": m.ranking[:RANKING_SIZE],
                     "analysis": m.analysis,
+                    "from_score": m.from_score,
+                    "to_score": m.scores.get(m.to),
+                    "decided_by": m.decided_by,
                 }
                 for m in self.moves
             ],

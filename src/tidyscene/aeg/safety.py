@@ -6,7 +6,7 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
 * **clearly better**: a target must score at least ``margin`` points above the object's current
   place (its placement score there; the floor of its room when it rests on nothing);
 * **not flagged there**: a target must score above the detection threshold -- otherwise the same
-  run would flag the object again on its new place;
+  run would flag the object again on its new place -- and at least ``bar``;
 * **disposal only for rubbish**: trash cans, recycling bins and the like are targets only for an
   object the judge rates as rubbish (the activity question "rubbish to throw away", above
   ``rubbish`` on the 0-100 scale);
@@ -14,8 +14,9 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
   ``decision_margin`` points of the best; when no other candidate is that close, the judge's best
   is the decision and no model is asked.
 
-An object with no eligible place is *unsure, left in place*, with the reason. The margins are
-chosen by cross-validation on the Housekeep train houses (``benchmarks/bench_trust.py --cv``).
+An object with no eligible place is *unsure, left in place*, with the reason. The margin and the
+bar are chosen by cross-validation on the Housekeep train houses (``benchmarks/bench_trust.py
+cv``).
 """
 
 from __future__ import annotations
@@ -37,12 +38,28 @@ def is_disposal(category: str) -> bool:
     return any(w in c for w in DISPOSAL_WORDS)
 
 
+#: points a target must beat the current place by, and the score it must reach at least: the
+#: train-house cross-validation's choice (``benchmarks/bench_trust.py cv``: best F0.5 of move
+#: precision and fix recall at the method's detection threshold 50; every leave-one-house-out
+#: fold chose the same pair)
+SAFE_MARGIN = 40.0
+TARGET_BAR = 80.0
+#: the writer chooses only among candidates this close to the judge's best. Not chosen by the
+#: cross-validation: the one writer it could run (SmolLM2-135M) lost to the judge's best at
+#: every margin it was given a choice, so the default profile has no writer at all; 10 points
+#: keeps a capable writer (GPT-4o ...) to near-ties of the judge.
+DECISION_MARGIN = 10.0
+#: the method's calibration midpoint: above it, the judge rates the object as rubbish
+RUBBISH_THRESHOLD = 50.0
+
+
 @dataclass(frozen=True)
 class Rules:
-    margin: float = 10.0
+    margin: float = SAFE_MARGIN
     threshold: float = 50.0
-    decision_margin: float | None = 10.0
-    rubbish: float = 50.0
+    decision_margin: float | None = DECISION_MARGIN
+    rubbish: float = RUBBISH_THRESHOLD
+    bar: float = TARGET_BAR
 
 
 @dataclass
@@ -86,6 +103,11 @@ def eligible_places(
         return Eligible([], (
             f"every clearly better place would still be flagged: the best, the "
             f"{_name(category[best])}, scores {scores[best]:.0f} (<= {rules.threshold:g})"))
+    unflagged = [r for r in unflagged if scores[r] >= rules.bar]
+    if not unflagged:
+        return Eligible([], (
+            f"no clearly better place scores {rules.bar:g} or more: the best, the "
+            f"{_name(category[best])}, scores {scores[best]:.0f}"))
     out: list[str] = []
     rubbish: bool | None = None
     for r in unflagged:
@@ -122,3 +144,37 @@ def rubbish_score(judge: Judge, subject_category: str, room_category: str, task:
         room_category=room_category, place_text="", task=task,
     )
     return float(judge.rate([req])[0].score)
+
+
+def unflagged(aeg, moves: list, judge: Judge, threshold: float, task: str) -> tuple[list, list]:
+    """``(moves, unsure)``: the moves ``detect`` would not flag once the plan is applied, and
+    an :class:`~tidyscene.aeg.results.Unsure` for each move it would.
+
+    The rules already keep targets above the threshold by the placement score; this runs the
+    run's own detection on the applied plan, so a judge whose detection wording differs from
+    its placement wording (a language model), or a detection that looks beyond one score,
+    cannot leave a moved object flagged. Dropping a move changes what the targets hold, so it
+    is repeated until none is flagged (each round drops at least one move)."""
+    from tidyscene.aeg.apply import apply_plan
+    from tidyscene.aeg.detect import detect
+    from tidyscene.aeg.results import Plan, Unsure
+
+    moves = list(moves)
+    dropped: list = []
+    idx = aeg.index()
+    while moves:
+        applied = apply_plan(Plan(aeg=aeg, judgements=[], moves=moves))
+        moved = {m.object: m for m in moves}
+        flagged = {j.object: j.score for j in detect(applied, judge, threshold, task=task)
+                   if j.misplaced and j.object in moved}
+        if not flagged:
+            break
+        for oid, score in flagged.items():
+            m = moved[oid]
+            dropped.append(Unsure(
+                object=oid, receptacle=m.from_, score=m.from_score or 0.0, best=m.to,
+                best_score=m.scores.get(m.to),
+                reason=f"detection would flag it on the {_name(idx[m.to].category)} too "
+                       f"(score {score:.0f} <= {threshold:g})"))
+        moves = [m for m in moves if m.object not in flagged]
+    return moves, dropped

@@ -28,10 +28,13 @@ from typing import Any
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.enhance import CONTEXTS, LAZY_TOKENS
 from tidyscene.aeg.plan import DECIDE_TOKENS, RANKING_SIZE, RETRIEVALS, TOP_K
+from tidyscene.aeg.safety import DECISION_MARGIN, SAFE_MARGIN, TARGET_BAR
 from tidyscene.aeg.scoring import MODES, PROMPTINGS
 from tidyscene.errors import InputError
 from tidyscene.judging import TASK
 
+#: the preset a run uses unless told otherwise (the CLI's ``--fast`` picks ``fast``)
+DEFAULT_PRESET = "full"
 #: ``--mode``: ``auto`` lets the profile pick (see :func:`tidyscene.aeg.profiles.effective`).
 MODE_CHOICES = ("auto", *MODES)
 
@@ -57,6 +60,15 @@ class Settings:
     #: until at least ``min_scored`` receptacles are
     rooms: int = 2
     min_scored: int = RANKING_SIZE
+    #: safe moves (tidyscene.aeg.safety): a target must score this many points above the
+    #: object's current place, else it is left in place as unsure; None = the paper's planner
+    #: (every flagged object moves). Chosen by cross-validation on the train houses.
+    margin: float | None = SAFE_MARGIN
+    #: ... and at least this score (absolute), also chosen on the train houses
+    target_bar: float = TARGET_BAR
+    #: the writer chooses only among the candidates within this many points of the judge's
+    #: best (None: among all top-k, the paper's decision)
+    decision_margin: float | None = DECISION_MARGIN
 
     @classmethod
     def full(cls) -> Settings:
@@ -81,6 +93,10 @@ class Settings:
                 raise InputError(
                     f"--{name.replace('_', '-')} must be >= 1 (got {getattr(self, name)})"
                 )
+        for name in ("margin", "decision_margin", "target_bar"):
+            v = getattr(self, name)
+            if v is not None and not v >= 0:
+                raise InputError(f"--{name.replace('_', '-')} must be >= 0 (got {v})")
         if min(self.lazy_tokens) < 1:
             raise InputError(f"lazy_tokens must be >= 1 (got {self.lazy_tokens})")
         default = Settings()
@@ -99,6 +115,7 @@ class Settings:
 
 #: options that only one value of another option reads
 _USED_BY = {
+    "target_bar": "unless margin is set (safe moves)",
     "seed": "unless retrieval=random",
     "lazy_tokens": "unless context=lazy",
     "rooms": "unless retrieval=hierarchical",
@@ -114,6 +131,8 @@ def _unused(s: Settings) -> list[str]:
         out.append("lazy_tokens")
     if s.retrieval != "hierarchical":
         out += ["rooms", "min_scored"]
+    if s.margin is None:
+        out.append("target_bar")
     return out
 
 
@@ -256,5 +275,25 @@ OPTIONS: dict[str, Option] = {
         Option("top_k", int, None, "Receptacles given to the decision prompt."),
         Option("threshold", float, None, "Misplaced when score <= this."),
         Option("fast", bool, None, "The fast preset (docs/fast.md)."),
+        Option(
+            "margin",
+            float,
+            None,
+            "Safe moves: a target must score this many points above the object's current "
+            "place, else it stays (unsure). Default 40 (chosen on the train houses).",
+        ),
+        Option(
+            "target_bar",
+            float,
+            None,
+            "Safe moves: a target must also score at least this (chosen on the train houses).",
+        ),
+        Option(
+            "decision_margin",
+            float,
+            None,
+            "The writer chooses only among candidates within this many points of the judge's "
+            "best; otherwise the judge's best stands. Default 10.",
+        ),
     )
 }

@@ -195,10 +195,9 @@ def run_ours(
     TidyBot: wrong) and the rest of the scene is still planned.
     """
     from tidyscene.aeg.pipeline import tidy
-    from tidyscene.aeg.plan import UNREADABLE_DECISION
 
     choice, settings = ours_config(spec, threshold)
     prof = env.profile(choice)
     p = tidy(g, prof, settings, objects=objects, detect=detect, progress=env.progress)
-    fallbacks = [m.object for m in p.moves if m.analysis == UNREADABLE_DECISION]
+    fallbacks = [m.object for m in p.moves if m.decided_by == "fallback"]
     return p, prof.judge, list(p.usage.get("failed_objects", [])), fallbacks

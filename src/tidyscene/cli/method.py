@@ -14,11 +14,28 @@ import typer
 
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.plan import TOP_K
+from tidyscene.aeg.profiles import DEFAULT_LLM
 from tidyscene.aeg.settings import OPTIONS
 from tidyscene.cli.common import JsonOpt, console, err_console, print_json
 from tidyscene.llm.spec import llm_help
 
-LlmOpt = typer.Option("embedded", "--llm", help=llm_help())
+LlmOpt = typer.Option(
+    DEFAULT_LLM,
+    "--llm",
+    help=llm_help() + " Default prior: the learned prior judges and decides, no language "
+    "model (the measured best); --llm embedded adds SmolLM2 writing the AEG.",
+)
+#: enhance exists to have a language model write the AEG: its default is one
+EnhanceLlmOpt = typer.Option("embedded", "--llm", help=llm_help())
+MarginOpt = typer.Option(None, "--margin", help=OPTIONS["margin"].help)
+TargetBarOpt = typer.Option(None, "--target-bar", help=OPTIONS["target_bar"].help)
+DecisionMarginOpt = typer.Option(None, "--decision-margin", help=OPTIONS["decision_margin"].help)
+UnsafeOpt = typer.Option(
+    False,
+    "--unsafe",
+    help="The paper's planner: every flagged object moves to the decision's choice (no safe-move "
+    "margin, no decision margin).",
+)
 BaseUrlOpt = typer.Option(None, "--base-url", help="OpenAI-compatible server URL (openai:).")
 ConcurrencyOpt = typer.Option(4, "--concurrency", help="Requests in flight (servers).")
 # the method's options: values and help from the one table (tidyscene.aeg.settings.OPTIONS);
@@ -56,9 +73,21 @@ def _with_preferences(g, path: Path | None):
 
 
 def _configure(fast: bool, **given: Any):
+    """The preset's judge choice and settings with the options given; ``unsafe=True`` turns
+    the safe-move and decision margins off (the paper's planner)."""
+    from dataclasses import replace
+
     from tidyscene.aeg.settings import configure
 
-    return configure("fast" if fast else "full", **given)
+    unsafe = given.pop("unsafe", False)
+    margins = ("margin", "target_bar", "decision_margin")
+    if unsafe and any(given.get(k) is not None for k in margins):
+        from tidyscene.errors import InputError
+
+        raise InputError("--unsafe turns the safe moves off: drop --margin, --target-bar and "
+                         "--decision-margin")
+    choice, s = configure("fast" if fast else "full", **given)
+    return choice, (replace(s, margin=None, decision_margin=None) if unsafe else s)
 
 
 def _profile(llm: str, choice, base_url, concurrency: int, cache: bool, usage):
@@ -89,6 +118,17 @@ def _load_aeg(path: Path):
     return load_scene(path)
 
 
+def first_sentence(text: str | None) -> str:
+    """The table shows whole sentences only (a cut one would say something untrue); the full
+    text is in the plan file, the report and ``--json``."""
+    import re
+
+    if not text:
+        return ""
+    m = re.match(r"(.+?[.!?])(\s|$)", text.strip(), re.S)
+    return m.group(1) if m else text.strip()
+
+
 def _names(g) -> dict[str, str]:
     return {o.id: o.name for o in g.objects}
 
@@ -112,7 +152,7 @@ def _misplaced_table(judgements, g, title: str):
             names.get(m.receptacle, "floor") if m.receptacle else "floor",
             f"{m.score:.0f}",
             "[red]yes[/red]" if m.misplaced else "no",
-            (m.analysis or "")[:100],
+            first_sentence(m.analysis),
         )
     return t
 
@@ -130,7 +170,23 @@ def _moves_table(moves, g, title: str = "moves"):
             names.get(mv.from_, "floor") if mv.from_ else "floor",
             f"[green]{names.get(mv.to, mv.to)}[/green] [dim]{mv.to}[/dim]",
             ", ".join(names.get(r, r) for r in mv.ranking[1:4]),
-            (mv.analysis or "")[:120],
+            first_sentence(mv.analysis),
+        )
+    return t
+
+
+def _unsure_table(unsure, g):
+    from rich.table import Table
+
+    names = _names(g)
+    t = Table(title="unsure, left in place", title_justify="left")
+    for col in ("object", "stays on", "why"):
+        t.add_column(col, overflow="fold")
+    for u in unsure:
+        t.add_row(
+            f"{names.get(u.object, u.object)} [dim]{u.object}[/dim]",
+            names.get(u.receptacle, "floor") if u.receptacle else "floor",
+            u.reason,
         )
     return t
 
@@ -138,7 +194,7 @@ def _moves_table(moves, g, title: str = "moves"):
 def enhance_cmd(
     scene: Path = typer.Argument(..., help="Scene graph (.json[.gz])."),
     out: Path = typer.Option(..., "-o", "--output", help="AEG file to write."),
-    llm: str = LlmOpt,
+    llm: str = EnhanceLlmOpt,
     base_url: str | None = BaseUrlOpt,
     concurrency: int = ConcurrencyOpt,
     context: str = ContextOpt,
@@ -238,6 +294,10 @@ def plan_cmd(
     top_k: int = TopKOpt,
     prompting: str = PromptingOpt,
     retrieval: str = RetrievalOpt,
+    margin: float | None = MarginOpt,
+    target_bar: float | None = TargetBarOpt,
+    decision_margin: float | None = DecisionMarginOpt,
+    unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     fast: bool = FastOpt,
     preferences: Path | None = PreferencesOpt,
@@ -251,6 +311,10 @@ def plan_cmd(
         threshold=threshold,
         top_k=top_k,
         retrieval=retrieval,
+        margin=margin,
+        target_bar=target_bar,
+        decision_margin=decision_margin,
+        unsafe=unsafe,
     )
     _run(
         _with_preferences(_load_aeg(aeg_file), preferences),
@@ -280,6 +344,10 @@ def tidy_cmd(
     context: str = ContextOpt,
     prompting: str = PromptingOpt,
     retrieval: str = RetrievalOpt,
+    margin: float | None = MarginOpt,
+    target_bar: float | None = TargetBarOpt,
+    decision_margin: float | None = DecisionMarginOpt,
+    unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
     plot: Path | None = typer.Option(None, "--plot", help="Also draw the plan (PNG)."),
@@ -287,7 +355,8 @@ def tidy_cmd(
     preferences: Path | None = PreferencesOpt,
     json_out: bool = JsonOpt,
 ) -> None:
-    """Tidy the house: enhance, detect misplaced objects, plan where each should go."""
+    """Tidy the house: enhance, detect misplaced objects, plan where each should go. Objects
+    with no clearly better place stay where they are (unsure); every text shown is checked."""
     from tidyscene.scene.io import load_scene
 
     choice, s = _configure(
@@ -298,6 +367,10 @@ def tidy_cmd(
         top_k=top_k,
         retrieval=retrieval,
         context=context,
+        margin=margin,
+        target_bar=target_bar,
+        decision_margin=decision_margin,
+        unsafe=unsafe,
     )
     _run(
         _with_preferences(load_scene(scene), preferences),
@@ -349,6 +422,8 @@ def _run(
         )
     )
     console.print(_moves_table(p.moves, p.aeg))
+    if p.unsure:
+        console.print(_unsure_table(p.unsure, p.aeg))
     if out is not None:
         console.print(f"wrote {out}")
     for k, v in extras.items():

@@ -1,0 +1,100 @@
+"""Plans a person can trust, through the one composition (``tidy``): safe moves, the judge's
+lead, checked texts. Logic on the two-room example with a table judge; the default profile
+end to end on a real Housekeep episode."""
+
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+from aeg_fakes import FakeLM
+from test_explain import TableJudge
+
+from tidyscene.aeg.apply import apply_plan
+from tidyscene.aeg.detect import detect
+from tidyscene.aeg.explain import named_ids, names
+from tidyscene.aeg.pipeline import tidy
+from tidyscene.aeg.profiles import NoTextModel
+from tidyscene.aeg.settings import Settings
+from tidyscene.scene.io import load_scene
+from tidyscene.scene.model import SceneObject
+from tidyscene.scene.relations import relate
+
+ROOT = Path(__file__).resolve().parents[2]
+SAFE = Settings(margin=20, target_bar=60, decision_margin=10)
+
+
+@pytest.fixture(scope="module")
+def scene():
+    g = relate(load_scene(ROOT / "examples" / "two_rooms.json"))
+    bin_ = SceneObject(id="trash_can_0", category="trash_can", room="kitchen_0",
+                       type="receptacle")
+    return g.model_copy(update={"objects": [*g.objects, bin_]})
+
+
+def judge_for(extra=None):
+    table = {
+        ("plate", "sofa"): 10.0, ("plate", "bottom_cabinet"): 95.0, ("plate", "counter"): 90.0,
+        ("remote_control", "counter"): 20.0, ("remote_control", "coffee_table"): 35.0,
+        ("remote_control", "trash_can"): 90.0,
+        ("book", "coffee_table"): 30.0, ("book", "sofa"): 70.0,
+    }
+    table.update(extra or {})
+    return TableJudge(table, default=5.0)
+
+
+def test_only_clearly_better_unflagged_non_disposal_places(scene):
+    p = tidy(scene, (NoTextModel("table"), judge_for()), SAFE, progress=False)
+    assert {m.object: m.to for m in p.moves} == {"plate_0": "bottom_cabinet_0",
+                                                 "book_0": "sofa_0"}
+    u = {x.object: x for x in p.unsure}
+    # the remote's only clearly better place is a trash can, and it is not rubbish (5)
+    assert set(u) == {"remote_control_0"} and "rubbish" in u["remote_control_0"].reason
+    assert {j.object for j in p.misplaced} == {m.object for m in p.moves} | set(u)
+    for m in p.moves:
+        assert m.scores[m.to] >= m.from_score + 20 and m.decided_by == "judge"
+    assert p.usage["unsure"] == 1
+    # rated as rubbish, the trash can is a target like any other
+    rub = judge_for({("rubbish to throw away", "remote_control"): 90.0})
+    p = tidy(scene, (NoTextModel("table"), rub), SAFE, progress=False)
+    assert {m.object: m.to for m in p.moves}["remote_control_0"] == "trash_can_0"
+
+
+def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
+    lm = FakeLM()
+    p = tidy(scene, (lm, judge_for()), replace(SAFE, context="vanilla"), progress=False)
+    by = {m.object: m for m in p.moves}
+    # plate: cabinet 95 and counter 90 are within 10 points -> the writer chose
+    assert by["plate_0"].decided_by == "writer" and len(by["plate_0"].candidates) == 2
+    assert by["book_0"].decided_by == "judge" and len(by["book_0"].candidates) == 1
+    assert lm.calls.count("decide") == 1
+    # the fake's "it fits." names neither object nor place: replaced, counted, and said why
+    t = p.usage["texts"]
+    assert t["analyses_replaced"] == 1 and t["analyses_grounded"] == 1
+    assert by["plate_0"].analysis.startswith("The plate goes from the sofa")
+    assert "writer's choice among the places within 10 points" in by["plate_0"].analysis
+    assert "does not name the plate" in p.aeg.meta["aeg"]["replaced_texts"]["move:plate_0"]
+    # the paper's planner: every flagged object moves, the writer picks among the top k
+    paper = Settings(context="vanilla", margin=None, decision_margin=None)
+    p = tidy(scene, (FakeLM(), judge_for()), paper, progress=False)
+    assert {m.object for m in p.moves} == {j.object for j in p.misplaced} and not p.unsure
+
+
+@pytest.mark.model
+def test_default_profile_on_a_real_house(tmp_path):
+    from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
+    from tidyscene.paths import HOUSEKEEP_DIR
+    from tidyscene.scene.importers.housekeep import import_episode
+
+    g, _ = import_episode(HOUSEKEEP_DIR / "episodes" / "val__Ihlen_1_int.json.gz", 3)
+    prof = resolve_profile(DEFAULT_LLM, cache=tmp_path / "c.sqlite", progress=False)
+    p = tidy(g, prof, Settings(), progress=False)
+    assert p.moves, "this episode has clearly better places for some objects"
+    idx = p.aeg.index()
+    for m in p.moves:
+        assert m.scores[m.to] >= m.from_score + Settings().margin
+        a = m.analysis
+        assert names(a, idx[m.object].category) and names(a, idx[m.to].category)
+        assert all(i in idx for i in named_ids(a))
+    flagged = {j.object for j in detect(apply_plan(p), prof.judge) if j.misplaced}
+    assert not flagged & {m.object for m in p.moves}
+    assert p.usage["texts"]["analyses_grounded"] == len(p.moves)
