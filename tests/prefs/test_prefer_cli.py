@@ -41,8 +41,10 @@ def scene(imported, tmp_path, monkeypatch):
 
 
 def moves(capsys, scene, *extra):
+    # --unsafe: every flagged object moves, so each one shows where the preferences send it
+    # (safe moves would leave the ones with no clearly better place where they are)
     out = run(capsys, "tidy", scene, "-o", scene.with_name("plan.json"), "--llm", "prior",
-              "--json", *extra)
+              "--unsafe", "--json", *extra)
     return {m["object"]: m["to"] for m in json.loads(out.out)["moves"]}
 
 
