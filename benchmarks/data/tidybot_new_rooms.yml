@@ -1,0 +1,73 @@
+# Ten TidyBot-format scenarios in rooms and with objects the bundled file does not have, written
+# for issue 13 before any method was run on them and never tuned on: a small check that a design
+# chosen on the bundled even scenarios carries over (`tidyscene bench tidybot --scenarios THIS`).
+- room: garage
+  receptacles: [tool chest, paint shelf, sports rack]
+  seen_objects: [claw hammer, socket wrench, paint roller, primer can, basketball, tennis racket]
+  seen_placements: [[claw hammer, tool chest], [socket wrench, tool chest], [paint roller, paint shelf], [primer can, paint shelf], [basketball, sports rack], [tennis racket, sports rack]]
+  unseen_objects: [screwdriver, pliers, paint tray, spray paint, soccer ball, baseball glove]
+  unseen_placements: [[screwdriver, tool chest], [pliers, tool chest], [paint tray, paint shelf], [spray paint, paint shelf], [soccer ball, sports rack], [baseball glove, sports rack]]
+  tags: [category]
+- room: bathroom
+  receptacles: [medicine cabinet, under-sink cupboard, vanity counter]
+  seen_objects: [ibuprofen, bandages, toilet bowl cleaner, sponge, toothbrush, hand soap]
+  seen_placements: [[ibuprofen, medicine cabinet], [bandages, medicine cabinet], [toilet bowl cleaner, under-sink cupboard], [sponge, under-sink cupboard], [toothbrush, vanity counter], [hand soap, vanity counter]]
+  unseen_objects: [cough syrup, thermometer, bleach spray, scrub brush, toothpaste, dental floss]
+  unseen_placements: [[cough syrup, medicine cabinet], [thermometer, medicine cabinet], [bleach spray, under-sink cupboard], [scrub brush, under-sink cupboard], [toothpaste, vanity counter], [dental floss, vanity counter]]
+  tags: [category, function]
+- room: home office
+  receptacles: [desk drawer, filing cabinet, charging station]
+  seen_objects: [stapler, paper clips, tax return, bank statement, phone charger, tablet]
+  seen_placements: [[stapler, desk drawer], [paper clips, desk drawer], [tax return, filing cabinet], [bank statement, filing cabinet], [phone charger, charging station], [tablet, charging station]]
+  unseen_objects: [tape dispenser, rubber bands, insurance policy, pay stub, wireless earbuds, smartwatch]
+  unseen_placements: [[tape dispenser, desk drawer], [rubber bands, desk drawer], [insurance policy, filing cabinet], [pay stub, filing cabinet], [wireless earbuds, charging station], [smartwatch, charging station]]
+  tags: [category]
+- room: laundry room
+  receptacles: [whites basket, colors basket, folding table]
+  seen_objects: [white socks, white undershirt, red hoodie, blue jeans, folded towel, folded pajamas]
+  seen_placements: [[white socks, whites basket], [white undershirt, whites basket], [red hoodie, colors basket], [blue jeans, colors basket], [folded towel, folding table], [folded pajamas, folding table]]
+  unseen_objects: [white pillowcase, white tank top, green sweater, black leggings, folded bed sheet, folded t-shirt]
+  unseen_placements: [[white pillowcase, whites basket], [white tank top, whites basket], [green sweater, colors basket], [black leggings, colors basket], [folded bed sheet, folding table], [folded t-shirt, folding table]]
+  tags: [attribute]
+- room: nursery
+  receptacles: [changing table, toy chest, dresser]
+  seen_objects: [diapers, baby wipes, rattle, stacking rings, onesie, baby socks]
+  seen_placements: [[diapers, changing table], [baby wipes, changing table], [rattle, toy chest], [stacking rings, toy chest], [onesie, dresser], [baby socks, dresser]]
+  unseen_objects: [diaper cream, changing pad, teething toy, board book, sleep sack, baby hat]
+  unseen_placements: [[diaper cream, changing table], [changing pad, changing table], [teething toy, toy chest], [board book, toy chest], [sleep sack, dresser], [baby hat, dresser]]
+  tags: [category, function]
+- room: craft room
+  receptacles: [yarn bin, paint caddy, paper shelf]
+  seen_objects: [wool yarn, knitting needles, acrylic paint, paintbrush, cardstock, origami paper]
+  seen_placements: [[wool yarn, yarn bin], [knitting needles, yarn bin], [acrylic paint, paint caddy], [paintbrush, paint caddy], [cardstock, paper shelf], [origami paper, paper shelf]]
+  unseen_objects: [crochet hook, cotton yarn, watercolor set, palette knife, construction paper, sketch pad]
+  unseen_placements: [[crochet hook, yarn bin], [cotton yarn, yarn bin], [watercolor set, paint caddy], [palette knife, paint caddy], [construction paper, paper shelf], [sketch pad, paper shelf]]
+  tags: [category, function]
+- room: garden shed
+  receptacles: [pegboard, seed box, bench]
+  seen_objects: [rake, hedge shears, tomato seeds, sunflower seeds, potting soil, fertilizer]
+  seen_placements: [[rake, pegboard], [hedge shears, pegboard], [tomato seeds, seed box], [sunflower seeds, seed box], [potting soil, bench], [fertilizer, bench]]
+  unseen_objects: [hoe, pruning saw, basil seeds, carrot seeds, mulch bag, compost]
+  unseen_placements: [[hoe, pegboard], [pruning saw, pegboard], [basil seeds, seed box], [carrot seeds, seed box], [mulch bag, bench], [compost, bench]]
+  tags: [category]
+- room: home bar
+  receptacles: [glass rack, bottle shelf, mixer drawer]
+  seen_objects: [martini glass, whiskey tumbler, bourbon, gin, cocktail shaker, bar spoon]
+  seen_placements: [[martini glass, glass rack], [whiskey tumbler, glass rack], [bourbon, bottle shelf], [gin, bottle shelf], [cocktail shaker, mixer drawer], [bar spoon, mixer drawer]]
+  unseen_objects: [champagne flute, highball glass, tequila, rum, muddler, jigger]
+  unseen_placements: [[champagne flute, glass rack], [highball glass, glass rack], [tequila, bottle shelf], [rum, bottle shelf], [muddler, mixer drawer], [jigger, mixer drawer]]
+  tags: [category, subcategory]
+- room: mudroom
+  receptacles: [boot tray, coat hooks, basket]
+  seen_objects: [snow boots, rain boots, parka, raincoat, winter gloves, wool scarf]
+  seen_placements: [[snow boots, boot tray], [rain boots, boot tray], [parka, coat hooks], [raincoat, coat hooks], [winter gloves, basket], [wool scarf, basket]]
+  unseen_objects: [hiking boots, galoshes, windbreaker, fleece jacket, mittens, beanie]
+  unseen_placements: [[hiking boots, boot tray], [galoshes, boot tray], [windbreaker, coat hooks], [fleece jacket, coat hooks], [mittens, basket], [beanie, basket]]
+  tags: [category]
+- room: game room
+  receptacles: [card drawer, board game shelf, console cabinet]
+  seen_objects: [poker chips, deck of cards, Scrabble, Catan, PlayStation controller, Nintendo Switch]
+  seen_placements: [[poker chips, card drawer], [deck of cards, card drawer], [Scrabble, board game shelf], [Catan, board game shelf], [PlayStation controller, console cabinet], [Nintendo Switch, console cabinet]]
+  unseen_objects: [Uno cards, dice, chess set, Monopoly, Xbox controller, video game cartridge]
+  unseen_placements: [[Uno cards, card drawer], [dice, card drawer], [chess set, board game shelf], [Monopoly, board game shelf], [Xbox controller, console cabinet], [video game cartridge, console cabinet]]
+  tags: [category, subcategory]
