@@ -1,8 +1,9 @@
-"""Model backends behind one protocol, the ``--llm`` spec parser, the reply cache and accounting.
+"""Model backends on one base class, the ``--llm`` spec table, the reply cache and accounting.
 
-Entry point: :func:`resolve` turns a spec into a ready model, wrapped with the cache and the
-usage counters. Heavy libraries (llama_cpp, openai, sentence_transformers) are imported only
-when a backend that needs them is resolved.
+Entry point: :func:`resolve` turns a spec into a ready model (built from the row of
+:data:`BACKENDS` for its kind), wrapped with the cache and the usage counters. Heavy libraries
+(llama_cpp, openai, sentence_transformers) are imported only when a backend that needs them is
+resolved.
 """
 
 from __future__ import annotations
