@@ -117,3 +117,39 @@ def test_context_term_off_by_default_and_boosts_when_on(judge):
     assert sa > sb  # similar held objects raise the score
     one = req("stapler", "home_office", "shelf", holds=("pen",))
     assert on.rate([one])[0].score == pytest.approx(sb)  # gate: fewer than 2 held -> no term
+
+
+def test_knowledge_term_is_gated_by_the_nearest_train_object(judge):
+    """An object far from every train object gets the table's credit in full; a train object
+    (cosine 1 to itself) gets none, so the annotations speak for it alone."""
+    import numpy as np
+
+    from tidyscene.llm.embeddings import embed
+    from tidyscene.prior.knowledge import knowledge
+    from tidyscene.prior.model import KNOWLEDGE
+
+    assert judge.model.uses_knowledge
+    g = judge.model.knowledge_gate(embed(["spatula", "herring fillets"]))
+    assert g[0] == 0.0  # a train object
+    reqs = [req("toothpaste", "bathroom", "bathroom_cabinet"), req("toothpaste", "kitchen", "sink")]
+    w = float(judge.model.arrays[KNOWLEDGE][0])
+    gt = judge.model.knowledge_gate(embed(["toothpaste"]))[0]
+    k = knowledge().terms([("toothpaste", "bathroom", "bathroom_cabinet")])[0]
+    off = PriorJudge(judge.model)
+    off_model = type(judge.model)({**judge.model.arrays, KNOWLEDGE: np.zeros(3)}, {})
+    off = PriorJudge(off_model)
+    diff = judge.prior_logits(reqs[:1])[0] - off.prior_logits(reqs[:1])[0]
+    assert diff == pytest.approx(w * gt * k)
+
+
+def test_rubbish_question_is_answered_from_the_table(judge):
+    from tidyscene.aeg.safety import RUBBISH, rubbish_score
+
+    assert rubbish_score(judge, "empty_soda_can", "kitchen", "tidy") == 100.0
+    assert rubbish_score(judge, "milk_carton", "kitchen", "tidy") == 0.0
+    # unknown to the table: the similarity fallback still answers
+    j = judge.rate([JudgeRequest(
+        wording="activity", subject_id=RUBBISH, subject_category=RUBBISH, subject_text=RUBBISH,
+        place_id="xq", place_category="zzqx_blorp", room_category="kitchen", place_text="",
+    )])[0]
+    assert "cosine" in j.extra

@@ -1,6 +1,6 @@
 """Retraining reproduces the shipped weights; training sees only train-split objects.
 
-Tolerance: 1e-5 absolute on every weight (the prior-v2 ensemble: 5 cross-validation folds and
+Tolerance: 1e-5 absolute on every weight (the prior-v3 ensemble: 5 cross-validation folds and
 the final ensemble, about a minute on one thread). On the machine that trained them the rerun is
 bit-for-bit (one thread, seeded, full batch); the slack covers float32 round-off differences
 of MiniLM or torch kernels on another x86-64 CPU, far below anything that moves a ranking.
@@ -41,6 +41,7 @@ def test_retraining_reproduces_shipped_weights(data, shipped_record):
     for k, v in result.arrays.items():
         np.testing.assert_allclose(v, shipped.arrays[k], rtol=0, atol=1e-5, err_msg=k)
     assert result.record["blend"] == shipped_record["blend"]
+    assert result.record["knowledge"] == shipped_record["knowledge"]
     for split in ("train", "val", "test", "train_out_of_fold"):
         assert result.record["orr_map"][split] == pytest.approx(
             shipped_record["orr_map"][split], abs=1e-4
@@ -49,11 +50,13 @@ def test_retraining_reproduces_shipped_weights(data, shipped_record):
 
 def test_record_names_the_data_it_was_trained_on(data, shipped_record):
     from tidyscene.bench.annotations import ANNOTATIONS_FILE, SPLITS_FILE
+    from tidyscene.prior.knowledge import KNOWLEDGE_FILE
 
     assert shipped_record["data"]["sha256"] == data.hashes
     assert data.hashes == {
         "annotations.json": sha256(ANNOTATIONS_FILE),
         "annotation_splits.yaml": sha256(SPLITS_FILE),
+        "household_knowledge.yaml": sha256(KNOWLEDGE_FILE),
     }
 
 

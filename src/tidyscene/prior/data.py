@@ -1,4 +1,5 @@
-"""The prior's training data: Housekeep annotations as embedding matrices and vote targets."""
+"""The prior's training data: Housekeep annotations as embedding matrices and vote targets,
+plus the household knowledge table's credit for every (object, place) pair."""
 
 from __future__ import annotations
 
@@ -16,6 +17,8 @@ from tidyscene.bench.annotations import (
     load_splits,
 )
 from tidyscene.bench.orr import split_objects
+from tidyscene.prior.knowledge import KNOWLEDGE_FILE, knowledge
+from tidyscene.prior.model import PriorModel
 from tidyscene.prior.texts import answer, phrase, query
 
 
@@ -35,11 +38,19 @@ class PriorData:
     hashes: dict[str, str]
     e_query: np.ndarray | None = None  # (n_objects, 384) "Where do you keep the X?"
     e_answer: np.ndarray | None = None  # (n_places, 384) "In the ROOM, in the RECEPTACLE."
+    know: np.ndarray | None = None  # (n_objects, n_places) knowledge-table credits K
 
     def cosines(self, rows: np.ndarray) -> np.ndarray:
         """(len(rows), n_places) zero-shot cosines of those objects against every place."""
         assert self.e_query is not None and self.e_answer is not None
         return self.e_query[rows].astype(np.float64) @ self.e_answer.T.astype(np.float64)
+
+    def prior_scores(self, model: PriorModel, rows: np.ndarray) -> np.ndarray:
+        """(len(rows), n_places) blended scores of a model (zero-shot and knowledge terms
+        included when it uses them), before calibration."""
+        cos = self.cosines(rows) if model.uses_zeroshot else None
+        know = self.know[rows] if model.uses_knowledge and self.know is not None else None
+        return model.logit_matrix(self.e_obj[rows], self.e_room, self.e_rec, cos, know)
 
 
 def load_prior_data(
@@ -50,6 +61,8 @@ def load_prior_data(
     ann = load_annotations(annotations)
     sp = load_splits(splits)
     objs = {k: split_objects(sp.objects[k]) for k in ("train", "val", "test")}
+    kn = knowledge()
+    places = list(zip(ann.place_rooms, ann.place_receptacles, strict=True))
     return PriorData(
         ann=ann,
         split_objects=objs,
@@ -58,9 +71,14 @@ def load_prior_data(
         e_room=embed([phrase(r) for r in ann.place_rooms]),
         e_rec=embed([phrase(c) for c in ann.place_receptacles]),
         vote_frac=ann.positive_votes.astype(np.float32) / 10.0,
-        hashes={"annotations.json": sha256(annotations), "annotation_splits.yaml": sha256(splits)},
+        hashes={
+            "annotations.json": sha256(annotations),
+            "annotation_splits.yaml": sha256(splits),
+            "household_knowledge.yaml": sha256(KNOWLEDGE_FILE),
+        },
         e_query=embed([query(o) for o in ann.objects]),
         e_answer=embed(
             [answer(r, c) for r, c in zip(ann.place_rooms, ann.place_receptacles, strict=True)]
         ),
+        know=np.array([[kn.term(o, r, c) for r, c in places] for o in ann.objects]),
     )

@@ -34,8 +34,7 @@ def evaluate(weights: str | Path = DEFAULT_WEIGHTS, data: PriorData | None = Non
     pairs = {}
     for split in ("val", "test"):
         objs, rows = data.split_objects[split], data.split_rows[split]
-        cos = data.cosines(rows) if model.uses_zeroshot else None
-        scores = {"prior": model.logit_matrix(data.e_obj[rows], data.e_room, data.e_rec, cos)}
+        scores = {"prior": data.prior_scores(model, rows)}
         for name in BASELINE_NAMES:
             scores[name] = load_baseline(name).for_places(data.ann, objs)
         scores["minilm-cosine"] = cosine_scores(data, rows)

@@ -21,7 +21,14 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 (32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
 ``place_text`` stay unused: nothing in the annotations teaches them.
 
-"activity" (how relevant is object X to "make coffee"?) is not what the prior was trained on;
+Knowledge (prior-v3): the household knowledge table's credit for the place is added to the
+blended score, gated off for objects like the train objects (:mod:`tidyscene.prior.model`,
+``weights/prior-v3.md``). The safe-move rule's question "is this object rubbish?" (an activity
+request, :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the table's ``rubbish`` flags
+where the table knows the object.
+
+Other "activity" questions (how relevant is object X to "make coffee"?) are not what the prior
+was trained on;
 it falls back to MiniLM cosine between the activity text and the object's phrase (plus its
 description when given), ``score = 100 * max(cos, 0)``.
 """
@@ -94,7 +101,8 @@ class PriorJudge:
         return np.stack([self._place[p] for p in pairs])
 
     def prior_logits(self, requests: list[JudgeRequest]) -> np.ndarray:
-        """The prior's blended scores (towers plus the zero-shot term; before calibration)."""
+        """The prior's blended scores (towers, the zero-shot term and, for prior-v3, the gated
+        knowledge term; before calibration)."""
         if not requests:
             return np.zeros(0)
         o = self._object_vectors([phrase(r.subject_category) for r in requests])
@@ -109,7 +117,17 @@ class PriorJudge:
             q = embed([query(r.subject_category) for r in requests])
             a = embed([answer(r.room_category, r.place_category) for r in requests])
             cos = np.einsum("nd,nd->n", q, a)
-        return self.model.blend(tower, cos)
+        out = self.model.blend(tower, cos)
+        if self.model.uses_knowledge:
+            from tidyscene.llm.embeddings import embed
+            from tidyscene.prior.knowledge import knowledge
+
+            k = knowledge().terms(
+                [(r.subject_category, r.room_category, r.place_category) for r in requests]
+            )
+            g = self.model.knowledge_gate(embed([phrase(r.subject_category) for r in requests]))
+            out = self.model.add_knowledge(out, k, g)
+        return out
 
     def context_similarity(self, requests: list[JudgeRequest]) -> np.ndarray:
         """Max MiniLM cosine of the subject vs each category the place holds; NaN if empty."""
@@ -154,6 +172,7 @@ class PriorJudge:
             probs = self.probabilities([requests[i] for i in placing])
             for i, pr in zip(placing, probs, strict=True):
                 out[i] = Judgement(score=float(100.0 * pr), extra={"p_correct": float(pr)})
+        activity = self._rate_rubbish(requests, activity, out)
         if activity:
             from tidyscene.llm.embeddings import embed
 
@@ -164,6 +183,32 @@ class PriorJudge:
             for i, c in zip(activity, cos, strict=True):
                 out[i] = Judgement(score=float(100.0 * max(c, 0.0)), extra={"cosine": float(c)})
         return [j for j in out if j is not None]
+
+
+    def _rate_rubbish(
+        self, requests: list[JudgeRequest], rows: list[int], out: list[Judgement | None]
+    ) -> list[int]:
+        """The safe-move question "is this object rubbish?" answered from the knowledge table
+        where it knows the object (matched at strength >= 0.8): 100 for a rubbish entry, 0
+        otherwise. Returns the rows left for the cosine fallback."""
+        from tidyscene.aeg.safety import RUBBISH
+        from tidyscene.prior.knowledge import knowledge
+
+        left = []
+        for i in rows:
+            r = requests[i]
+            verdict = None
+            if r.subject_category.strip() == RUBBISH:
+                verdict = knowledge().is_rubbish(r.place_category)
+            if verdict is None:
+                left.append(i)
+                continue
+            kind = knowledge().match(r.place_category).entry
+            out[i] = Judgement(
+                score=100.0 if verdict else 0.0,
+                extra={"knowledge": kind.kind if kind else "", "rubbish": verdict},
+            )
+        return left
 
 
 def _object_text(r: JudgeRequest) -> str:

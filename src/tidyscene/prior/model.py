@@ -10,8 +10,13 @@ prior-v2 files hold an *ensemble* (members ``m0.``, ``m1.``, ... each a pair of 
 tower logit is the members' mean, computed as one dot product of concatenated vectors) and a
 *blend* with a zero-shot term: ``score = (tower - t_mu) / t_sd + w * (cos - c_mu) / c_sd``, where
 ``cos`` is the MiniLM cosine of "Where do you keep the OBJECT?" and "In the ROOM, in the
-RECEPTACLE." (:mod:`tidyscene.prior.texts`). The calibration then maps ``score`` to the logit of
-P(correct). prior-v1 files (one unprefixed member, no blend) load unchanged.
+RECEPTACLE." (:mod:`tidyscene.prior.texts`). prior-v3 files add a *knowledge* term:
+``score += w_k * gate(nn) * K``, where ``K`` in [0, 1] is the household knowledge table's credit
+for the place (:mod:`tidyscene.prior.knowledge`) and ``gate(nn) = clip((g_hi - nn) / (g_hi -
+g_lo), 0, 1)`` of ``nn``, the object's largest MiniLM cosine to a train object (stored in the
+file): the table leads where the annotations have seen nothing like the object. The
+calibration then maps ``score`` to the logit of P(correct). prior-v1 and prior-v2 files load
+unchanged.
 """
 
 from __future__ import annotations
@@ -26,11 +31,15 @@ from scipy.special import erf
 from tidyscene.errors import InputError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
-DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v2.npz"
+DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v3.npz"
 #: ``[a, b]`` of the Platt map ``a * logit + b`` (a > 0, so rankings never change).
 CALIBRATION = "calibration"
 #: ``[t_mu, t_sd, w, c_mu, c_sd]`` of the zero-shot blend (module docstring).
 BLEND = "blend"
+#: ``[w_k, g_lo, g_hi]`` of the knowledge term (module docstring).
+KNOWLEDGE = "knowledge"
+#: (n_train_objects, 384) MiniLM vectors of the train objects' phrases (the gate's ``nn``).
+KNOWLEDGE_TRAIN = "knowledge.train_obj"
 #: Array names (after a member's prefix), in the order the towers use them.
 TOWERS = {
     "obj": ("obj.w1", "obj.b1", "obj.w2", "obj.b2"),
@@ -45,6 +54,11 @@ def gelu(x: np.ndarray) -> np.ndarray:
 
 def _mlp(x: np.ndarray, w1: np.ndarray, b1: np.ndarray, w2: np.ndarray, b2: np.ndarray):
     return gelu(x @ w1.T + b1) @ w2.T + b2
+
+
+def gate(nn: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """``clip((hi - nn) / (hi - lo), 0, 1)``: how far an object is from every train object."""
+    return np.clip((hi - np.asarray(nn, dtype=np.float64)) / (hi - lo), 0.0, 1.0)
 
 
 def member_prefixes(arrays: dict[str, np.ndarray]) -> list[str]:
@@ -66,6 +80,21 @@ class PriorModel:
     def uses_zeroshot(self) -> bool:
         b = self.arrays.get(BLEND)
         return b is not None and float(b[2]) != 0.0
+
+    @property
+    def uses_knowledge(self) -> bool:
+        k = self.arrays.get(KNOWLEDGE)
+        return k is not None and float(k[0]) != 0.0
+
+    def knowledge_gate(self, e_obj: np.ndarray) -> np.ndarray:
+        """Per object: 1 where no train object is similar (cosine <= g_lo), 0 from g_hi up."""
+        _, lo, hi = (float(x) for x in self.arrays[KNOWLEDGE])
+        nn = (np.asarray(e_obj, dtype=np.float64) @ self.arrays[KNOWLEDGE_TRAIN].T).max(axis=1)
+        return gate(nn, lo, hi)
+
+    def add_knowledge(self, score: np.ndarray, k: np.ndarray, gate_: np.ndarray) -> np.ndarray:
+        """``score + w_k * gate * K`` (``gate`` broadcasts against ``K``)."""
+        return np.asarray(score, dtype=np.float64) + float(self.arrays[KNOWLEDGE][0]) * gate_ * k
 
     def object_vectors(self, e_obj: np.ndarray) -> np.ndarray:
         """Members' object vectors side by side, scaled by 1/K (so a dot product with
@@ -111,10 +140,17 @@ class PriorModel:
         e_room: np.ndarray,
         e_rec: np.ndarray,
         cos: np.ndarray | None = None,
+        know: np.ndarray | None = None,
     ) -> np.ndarray:
         """(n_objects, n_places) blended scores (before calibration); ``cos`` is the
-        (n_objects, n_places) zero-shot cosine matrix, needed when the model blends one."""
-        return self.blend(self.tower_matrix(e_obj, e_room, e_rec), cos)
+        (n_objects, n_places) zero-shot cosine matrix, needed when the model blends one;
+        ``know`` the knowledge credits ``K`` of the same shape, needed when it uses them."""
+        out = self.blend(self.tower_matrix(e_obj, e_room, e_rec), cos)
+        if self.uses_knowledge:
+            if know is None:
+                raise ValueError("this prior adds a knowledge term: credits are needed")
+            out = self.add_knowledge(out, know, self.knowledge_gate(e_obj)[:, None])
+        return out
 
 
 def save_model(path: str | Path, arrays: dict[str, np.ndarray], config: dict) -> None:

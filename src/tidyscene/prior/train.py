@@ -1,16 +1,18 @@
-"""Training the placement prior (prior-v2): deterministic, CPU, about a minute.
+"""Training the placement prior (prior-v3): deterministic, CPU, about a minute.
 
 Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
 standardisation and by the calibration. Every design choice (epochs, ensemble size, the
 zero-shot weight and phrasing, the loss) was made by 5-fold cross-validation over the train
 objects, grouped by head noun (``master_chef_can`` and ``tomato_soup_can`` on the same side), and
 is a constant of :class:`TrainConfig`; val and test objects are scored once at the end, for the
-record (``weights/prior-v2.md`` has the table of what was tried).
+record (``weights/prior-v2.md`` and ``weights/prior-v3.md`` have the tables of what was
+tried).
 
 Steps:
 
 1. out-of-fold tower logits for every train object (the ensemble trained without its fold);
-2. the blend's statistics and the Platt calibration fitted on those out-of-fold scores, so the
+2. the blend's statistics and the Platt calibration fitted on those out-of-fold scores (with the
+   knowledge term gated by each object's nearest *other-fold* train object), so the
    0-100 score is calibrated for objects the towers have *not* seen (what a judge meets);
 3. the ensemble (``members`` seeds) trained on all train objects: the shipped towers.
 
@@ -31,7 +33,14 @@ import numpy as np
 
 from tidyscene.bench.orr import orr_map
 from tidyscene.prior.data import PriorData
-from tidyscene.prior.model import BLEND, CALIBRATION, PriorModel
+from tidyscene.prior.model import (
+    BLEND,
+    CALIBRATION,
+    KNOWLEDGE,
+    KNOWLEDGE_TRAIN,
+    PriorModel,
+    gate,
+)
 
 
 @dataclass(frozen=True)
@@ -44,6 +53,9 @@ class TrainConfig:
     epochs: int = 75  # CV: best of 25..300 for every seed
     members: int = 5  # seeds seed .. seed + members - 1, logits averaged
     zeroshot_weight: float = 0.2  # CV rule: largest weight within 0.01 of the best top-1
+    knowledge_weight: float = 0.75  # same rule over weights x gates (prior-v3.md)
+    knowledge_gate_lo: float = 0.5  # knowledge term full where nearest train object cos <= lo
+    knowledge_gate_hi: float = 0.8  # ... and off from hi up
     folds: int = 5
     seed: int = 0
 
@@ -145,15 +157,10 @@ def _fit_ensemble(data: PriorData, rows: np.ndarray, cfg: TrainConfig) -> dict[s
     return arrays
 
 
-def _scores(model: PriorModel, data: PriorData, rows: np.ndarray) -> np.ndarray:
-    cos = data.cosines(rows) if model.uses_zeroshot else None
-    return model.logit_matrix(data.e_obj[rows], data.e_room, data.e_rec, cos)
-
-
 def evaluate_split(model: PriorModel, data: PriorData, split: str) -> float:
     """Within-room ORR mAP of the model's blended scores on one object split."""
     rows = data.split_rows[split]
-    return orr_map(data.ann, data.split_objects[split], _scores(model, data, rows)).map
+    return orr_map(data.ann, data.split_objects[split], data.prior_scores(model, rows)).map
 
 
 def train(
@@ -174,7 +181,10 @@ def train(
         objs = data.split_objects["train"]
         tr = data.split_rows["train"]
         oof = np.zeros((len(tr), len(data.ann.places)))
+        nn_oof = np.zeros(len(tr))  # nearest train-fold object: what an unseen object meets
+        e_tr = data.e_obj[tr].astype(np.float64)
         for k, (a, b) in enumerate(object_folds(objs, cfg.folds)):
+            nn_oof[b] = (e_tr[b] @ e_tr[a].T).max(axis=1)
             if progress:
                 progress(k, steps, f"cross-validation fold {k + 1}/{cfg.folds}")
             fold = PriorModel(
@@ -186,6 +196,13 @@ def train(
             [oof.mean(), oof.std(), cfg.zeroshot_weight, cos.mean(), cos.std()], dtype=np.float64
         )
         scores_oof = PriorModel({BLEND: blend}, {}).blend(oof, cos)
+        know = np.array(
+            [cfg.knowledge_weight, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi], dtype=np.float64
+        )
+        if cfg.knowledge_weight:
+            assert data.know is not None
+            g = gate(nn_oof, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi)
+            scores_oof = scores_oof + cfg.knowledge_weight * g[:, None] * data.know[tr]
         correct = data.ann.positive_votes[tr] >= CORRECT_VOTES
         a_cal, b_cal = platt(scores_oof, correct)
         cv_map = orr_map(data.ann, objs, scores_oof).map
@@ -197,13 +214,15 @@ def train(
     arrays = {
         **arrays,
         BLEND: blend.astype(np.float32),
+        KNOWLEDGE: know.astype(np.float32),
+        KNOWLEDGE_TRAIN: data.e_obj[tr].astype(np.float32),
         CALIBRATION: np.array([a_cal, b_cal], dtype=np.float32),
     }
     seconds = time.perf_counter() - t0
     model = PriorModel({k: v.astype(np.float64) for k, v in arrays.items()}, {})
     metrics = {s: round(evaluate_split(model, data, s), 6) for s in ("train", "val", "test")}
     config = {
-        "arch": "two-tower-mlp-ensemble+zeroshot",
+        "arch": "two-tower-mlp-ensemble+zeroshot+knowledge",
         "embedding": "all-MiniLM-L6-v2",
         **asdict(cfg),
     }
@@ -227,6 +246,15 @@ def train(
             "c_mu": round(float(blend[3]), 6),
             "c_sd": round(float(blend[4]), 6),
             "fitted_on": "out-of-fold tower logits and cosines of the train objects",
+        },
+        "knowledge": {
+            "score": "+= w_k * clip((g_hi - nn) / (g_hi - g_lo), 0, 1) * K",
+            "w_k": cfg.knowledge_weight,
+            "g_lo": cfg.knowledge_gate_lo,
+            "g_hi": cfg.knowledge_gate_hi,
+            "K": "household_knowledge.yaml credit of the place (match strength x place rank)",
+            "nn": "largest MiniLM cosine of the object's phrase to a train object "
+            "(out of fold for the calibration)",
         },
         "calibration": {
             "map": "P(correct) = sigmoid(a * score + b)",
