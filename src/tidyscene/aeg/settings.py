@@ -286,7 +286,8 @@ OPTIONS: dict[str, Option] = {
             "target_bar",
             float,
             None,
-            "Safe moves: a target must also score at least this (chosen on the train houses).",
+            "Safe moves: a target must also score at least this. Default 90 (chosen on the train "
+            "houses).",
         ),
         Option(
             "decision_margin",
