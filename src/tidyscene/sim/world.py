@@ -2,17 +2,18 @@
 
 Choices (docs/sim.md says why in more words):
 
-* **Static house.** Every receptacle and "other" object with a box becomes one static box geom
+* **Static house.** Every receptacle and "other" object with a box becomes a static box geom
   in the world body, at its box. A receptacle's top face is where things are put: inner volumes
-  (a fridge's shelves, a cabinet's drawers) are not in the data, so a container is its top,
-  which the tall lift reaches for every category the bundled data has. Static geoms never touch
-  each other (MuJoCo skips pairs within one body), so boxes that overlap because their heights
-  are estimates do no harm.
+  (drawers, shelves) are not in the data. A receptacle whose top is beyond the gripper's reach
+  (wall cabinets, fridges) is built instead as an open-fronted container -- floor, roof, back
+  and sides -- facing the most free floor, and things go on its inner floor. Static geoms never
+  touch each other (MuJoCo skips pairs within one body), so boxes that overlap because their
+  heights are estimates do no harm.
 * **Carriables** are free bodies (box geoms, mass from volume at a household density) resting
-  on what the graph says they are on: each is dropped onto the highest top under its footprint
-  (its ``on`` target's top when it has one), stacked on any carriable placed there before it,
-  so no object starts inside another. The world then settles under gravity before the robot
-  moves.
+  on what the graph says they are on: each is dropped onto its ``on`` target's surface (else
+  the highest top under it, else the floor); one overlapping a carriable placed there before
+  it moves to the nearest free spot of that surface, or is stacked when there is none, so no
+  object starts inside another. The world then settles under gravity before the robot moves.
 * **Floor and walls.** A floor plane, and outer walls around the bounding rectangle of every
   box (the data have no room outlines, so there are no inner walls; room labels stay labels).
 * **Robot.** ``assets/robot.xml`` is merged in as written; one weld constraint per carriable
