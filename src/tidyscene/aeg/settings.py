@@ -286,7 +286,7 @@ OPTIONS: dict[str, Option] = {
             "target_bar",
             float,
             None,
-            "Safe moves: a target must also score at least this. Default 90 (chosen on the train "
+            "Safe moves: a target must also score at least this. Default 80 (chosen on the train "
             "houses).",
         ),
         Option(
