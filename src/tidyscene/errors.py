@@ -50,13 +50,17 @@ class InputError(TidysceneError):
         where = ": ".join(parts)
         return f"{where}: {self.problem}" if where else self.problem
 
-    def render(self) -> str:
+    def lines(self) -> list[str]:
+        """One line per problem (at most MAX_LINES and a count of the rest)."""
         lines = [e.line() for e in self.problems]
         if len(lines) > self.MAX_LINES:
             more = len(lines) - self.MAX_LINES
             where = f"{self.file}: " if self.file else ""
             lines = [*lines[: self.MAX_LINES], f"{where}... and {more} more problems"]
-        return "\n".join(lines)
+        return lines
+
+    def render(self) -> str:
+        return "\n".join(self.lines())
 
     @classmethod
     def combine(cls, errors: list[InputError]) -> InputError:

@@ -27,14 +27,16 @@ def track(
         return
     from tqdm import tqdm
 
+    # disable=None: drawn on a terminal only; in a pipe or a log, bars are noise around the
+    # lines that matter (an error, the usage line)
     yield from tqdm(items, total=total, desc=_PREFIX.get() + desc, file=sys.stderr, leave=False,
-                    dynamic_ncols=True)
+                    dynamic_ncols=True, disable=None)
 
 
 @contextlib.contextmanager
 def stage_progress(n: int, m: int, name: str, estimate: str = "", *, enabled: bool = True):
     """Announce stage ``n`` of ``m`` (with ``estimate``) and prefix the bars inside it."""
-    if enabled:
+    if enabled and sys.stderr.isatty():  # like the bars: a terminal's, not a log's
         print(f"[{n}/{m}] {name}" + (f": {estimate}" if estimate else ""), file=sys.stderr,
               flush=True)
     token = _PREFIX.set(f"[{n}/{m}] ")

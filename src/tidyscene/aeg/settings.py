@@ -22,6 +22,7 @@ plan records only the settings that ran (:meth:`Settings.record`).
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
@@ -97,6 +98,11 @@ class Settings:
             v = getattr(self, name)
             if v is not None and not v >= 0:
                 raise InputError(f"--{name.replace('_', '-')} must be >= 0 (got {v})")
+        if not (math.isfinite(self.threshold) and 0 <= self.threshold <= 100):
+            # NaN compares false with every score: it would flag nothing, silently
+            raise InputError(
+                f"--threshold must be a finite number from 0 to 100 (got {self.threshold})"
+            )
         if min(self.lazy_tokens) < 1:
             raise InputError(f"lazy_tokens must be >= 1 (got {self.lazy_tokens})")
         default = Settings()

@@ -16,8 +16,6 @@ Two kinds of truth come from it:
 
 from __future__ import annotations
 
-import gzip
-import json
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -93,14 +91,9 @@ def read_episode_file(path: str | Path) -> list[dict]:
     file = str(p)
     if not p.exists():
         raise InputError("no such episode file", file=file)
-    try:
-        opener = gzip.open if p.name.endswith(".gz") else open
-        with opener(p, "rt", encoding="utf-8") as f:
-            data = json.load(f)
-    except (OSError, EOFError, UnicodeDecodeError) as e:
-        raise InputError(f"cannot read ({e})", file=file) from None
-    except json.JSONDecodeError as e:
-        raise InputError(f"invalid JSON: {e.msg} at line {e.lineno}", file=file) from None
+    from tidyscene.scene.io import read_json
+
+    data = read_json(p)  # gzip or not; depth, NaN and syntax errors as one line naming p
     if not isinstance(data, dict) or not isinstance(data.get("episodes"), list):
         raise InputError("expected an object with a list 'episodes'", file=file, path="$.episodes")
     if not data["episodes"]:

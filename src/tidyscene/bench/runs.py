@@ -66,18 +66,39 @@ class Run:
 
     @classmethod
     def open(cls, out: str | Path, bench: str, settings: dict[str, Any]) -> Run:
-        """Create ``out`` or resume it; items of the same method keys are kept, others ignored."""
-        path = Path(out)
-        path.mkdir(parents=True, exist_ok=True)
+        """Create ``out`` or resume the same run in it; a different run is refused.
+
+        A folder holds one run: resuming it with another setting (another ``--llm``, seed,
+        shard, method list...) would add the new items to the old ones and report their mean
+        as if it were one method's result, so only identical settings resume.
+        """
+        from tidyscene.outputs import check_output
+
+        path = check_output(out, "--out", "dir")
+        try:
+            path.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise InputError(f"cannot create: {e.strerror or e}", file=str(path)) from None
         run = cls(path, bench, settings)
         old = path / RUN_FILE
         if old.exists():
-            prev = json.loads(old.read_text(encoding="utf-8"))
-            if prev.get("bench") != bench:
+            prev = read_run(old)
+            if prev["bench"] != bench:
                 raise InputError(
-                    f"{path} holds a {prev.get('bench')!r} run, not {bench!r}; use another --out"
+                    f"this folder holds a {prev['bench']!r} run, not {bench!r}; use another --out",
+                    file=str(old),
                 )
-        _write_json(old, {"bench": bench, "settings": settings})
+            now = json.loads(json.dumps(settings, default=str))  # as it would be stored
+            for key in sorted(set(prev["settings"]) | set(now)):
+                a, b = prev["settings"].get(key), now.get(key)
+                if a != b:
+                    raise InputError(
+                        f"this folder holds a run with {key}={a!r}, this run has {key}={b!r}; "
+                        "only the same settings resume: use another --out",
+                        file=str(old),
+                    )
+        else:
+            _write_json(old, {"bench": bench, "settings": settings})
         for rec in read_items(path):
             run.done[(rec["method_key"], rec["item"])] = rec
         return run
@@ -102,15 +123,22 @@ def read_items(directory: str | Path) -> Iterator[dict[str, Any]]:
         return
     with open(path, encoding="utf-8") as f:
         lines = f.read().splitlines()
+    from tidyscene.scene.io import parse_json_text
+
     for n, line in enumerate(lines):
         if not line.strip():
             continue
         try:
-            yield json.loads(line)
-        except json.JSONDecodeError:
+            rec = parse_json_text(line)
+        except InputError:
             if n == len(lines) - 1:
                 continue
             raise InputError("corrupt record", file=str(path), path=f"line {n + 1}") from None
+        if not (isinstance(rec, dict) and isinstance(rec.get("method_key"), str)
+                and isinstance(rec.get("item"), str)):
+            raise InputError("not a result record (needs method_key and item)",
+                             file=str(path), path=f"line {n + 1}")
+        yield rec
 
 
 def latest(records: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -130,8 +158,8 @@ def by_method(
     same records in the same order.
     """
     by: dict[str, list[dict[str, Any]]] = {}
-    for r in records:
-        by.setdefault(r["method"], []).append(r)
+    for r in records:  # method_key is "<method label>#<hash of its settings>"
+        by.setdefault(r.get("method") or r["method_key"].split("#")[0], []).append(r)
     for name in [m for m in order if m in by] + sorted(set(by) - set(order)):
         yield name, sorted(by[name], key=lambda r: r["item"])
 
@@ -147,7 +175,7 @@ def load_parts(dirs: list[str | Path]) -> tuple[str, dict[str, Any], list[dict[s
         f = Path(d) / RUN_FILE
         if not f.exists():
             raise InputError("not a benchmark results directory (no run.json)", file=str(f))
-        meta = json.loads(f.read_text(encoding="utf-8"))
+        meta = read_run(f)
         s = {k: v for k, v in meta["settings"].items() if k != "shard"}
         if bench is None:
             bench, settings = meta["bench"], s
@@ -160,10 +188,27 @@ def load_parts(dirs: list[str | Path]) -> tuple[str, dict[str, Any], list[dict[s
     return bench, settings, latest(records)
 
 
+def read_run(path: str | Path) -> dict[str, Any]:
+    """A ``run.json``: ``{"bench": name, "settings": {...}}``, else one InputError naming it."""
+    from tidyscene.scene.io import read_json
+
+    meta = read_json(path)
+    if not (
+        isinstance(meta, dict)
+        and isinstance(meta.get("bench"), str)
+        and isinstance(meta.get("settings"), dict)
+    ):
+        raise InputError(
+            'not a benchmark run record (expected {"bench": NAME, "settings": {...}})',
+            file=str(path),
+        )
+    return meta
+
+
 def _write_json(path: Path, data: Any) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, ensure_ascii=False, default=str) + "\n", "utf-8")
-    os.replace(tmp, path)
+    from tidyscene.outputs import write_text
+
+    write_text(path, json.dumps(data, indent=2, ensure_ascii=False, default=str) + "\n")
 
 
 def write_json(path: str | Path, data: Any) -> None:

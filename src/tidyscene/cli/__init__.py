@@ -7,14 +7,18 @@ them together and turns library errors into one line on stderr and a documented 
 
 from __future__ import annotations
 
+import errno
 import importlib
+import os
+import signal
 import subprocess
 import sys
+import threading
+from typing import Any
 
-import click
 import typer
 
-from tidyscene.errors import TidysceneError
+from tidyscene.errors import InputError, TidysceneError
 
 app = typer.Typer(
     name="tidyscene",
@@ -41,25 +45,106 @@ def _register() -> None:
     _registered = True
 
 
+def _kind(e: BaseException) -> str | None:
+    """Which click exception ``e`` is, by class name, for click and for typer's own copy.
+
+    typer 0.29 vendors click as ``typer._click`` and older typers use the ``click`` package:
+    their exception classes differ but keep click's names, so matching names along the MRO
+    serves both (and needs neither to be importable).
+    """
+    for cls in type(e).__mro__:
+        root = cls.__module__.split(".")[0]
+        if root in ("click", "typer") and cls.__name__ in (
+            "NoArgsIsHelpError", "UsageError", "Abort", "Exit", "ClickException"
+        ):
+            return cls.__name__
+    return None
+
+
+def _say(line: str) -> None:
+    from tidyscene.cli.common import one_line
+
+    try:
+        sys.stderr.write(one_line(line) + "\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):  # stderr closed too: nothing left to tell
+        pass
+
+
+INTERRUPTED = (
+    "tidyscene: interrupted; finished work is kept (model replies in the cache, benchmark items "
+    "in --out), so a rerun resumes"
+)
+
+
+_interrupted: list[bool] = []
+
+
+def _on_sigint(signum: int, frame: Any) -> None:
+    """Remember the Ctrl-C, then raise KeyboardInterrupt as Python would.
+
+    typer turns a KeyboardInterrupt into a bare exit code 130 (newer versions) or an Abort
+    (older ones and click), so the flag is what tells :func:`main` to say what happened.
+    """
+    _interrupted.append(True)
+    signal.default_int_handler(signum, frame)
+
+
+def _install_sigint() -> None:
+    if threading.current_thread() is threading.main_thread() and \
+            signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        signal.signal(signal.SIGINT, _on_sigint)
+
+
 def main(argv: list[str] | None = None) -> None:
     _register()
+    _install_sigint()
     try:
+        _check_environment()
         rv = app(args=argv, prog_name="tidyscene", standalone_mode=False)
-    except click.exceptions.UsageError as e:
-        e.show()
-        sys.exit(2)
-    except click.exceptions.Abort:
-        print("tidyscene: interrupted", file=sys.stderr)
-        sys.exit(130)
+    except SystemExit as e:
+        # typer and click answer a closed stdout with exit 1 after swapping in this wrapper
+        if e.code == 1 and type(sys.stdout).__name__ == "PacifyFlushWrapper":
+            _quiet_stdout()
+            sys.exit(0)
+        raise
     except KeyboardInterrupt:
-        print("tidyscene: interrupted; finished work is kept in the cache", file=sys.stderr)
+        _say(INTERRUPTED)
         sys.exit(130)
     except TidysceneError as e:
-        for line in str(e).splitlines() or [""]:  # several problems of one file: one line each
-            print(f"tidyscene: error: {line}", file=sys.stderr)
+        # several problems of one file: one line each; a newline inside data stays escaped
+        for line in (e.lines() if isinstance(e, InputError) else [str(e)]):
+            _say(f"tidyscene: error: {line}")
         sys.exit(e.exit_code)
-    except BrokenPipeError:
+    except OSError as e:
+        if e.errno != errno.EPIPE:
+            raise
+        # ``tidyscene ... | head``: the reader stopped reading; that is not a failure
+        _quiet_stdout()
         sys.exit(0)
+    except Exception as e:
+        kind = _kind(e)
+        if kind is None:
+            raise
+        if kind == "Exit":
+            sys.exit(getattr(e, "exit_code", 0))
+        if kind == "Abort":  # click's name for Ctrl-C (and EOF at a prompt)
+            _say(INTERRUPTED)
+            sys.exit(130)
+        if kind == "NoArgsIsHelpError":  # bare ``tidyscene`` or ``tidyscene graph``: the help
+            ctx = getattr(e, "ctx", None)
+            if ctx is not None:
+                sys.stderr.write(ctx.get_help() + "\n")
+            sys.exit(2)
+        ctx = getattr(e, "ctx", None)
+        where = ctx.command_path if ctx is not None else "tidyscene"
+        msg = e.format_message() if hasattr(e, "format_message") else str(e)
+        hint = f" (see: {where} --help)" if kind == "UsageError" else ""
+        _say(f"{where}: error: {msg}{hint}")
+        sys.exit(2)
+    if _interrupted:
+        _say(INTERRUPTED)
+        sys.exit(130)
     sys.exit(rv if isinstance(rv, int) else 0)
 
 
@@ -83,6 +168,24 @@ def run_captured(argv: list[str]) -> subprocess.CompletedProcess:
             err.write("Traceback (most recent call last):\n" + traceback.format_exc())
             code = 1
     return subprocess.CompletedProcess(argv, code, out.getvalue(), err.getvalue())
+
+
+def _check_environment() -> None:
+    """Settings read from the environment are checked at start, whichever backend runs."""
+    from tidyscene.llm import default_timeout
+    from tidyscene.llm.llamacpp import threads_setting
+
+    threads_setting()
+    default_timeout()
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe (``tidyscene ... | head``), keep the exit flush from failing again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -9,7 +9,7 @@ import typer
 
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.settings import OPTIONS
-from tidyscene.cli.common import JsonOpt, err_console, print_json
+from tidyscene.cli.common import JsonOpt, err_console, print_json, safe
 from tidyscene.llm.spec import llm_help
 
 bench_app = typer.Typer(
@@ -47,7 +47,8 @@ def _finish(bench: str, out: Path, result: dict, settings: dict, as_json: bool) 
     sys.stdout.write(paths["markdown"].read_text(encoding="utf-8"))
     sys.stdout.flush()
     err_console.print(
-        f"results: {out} (report.md, results.json, {paths['plot'].name}, items.jsonl)"
+        f"results: {safe(out)} (report.md, results.json, {safe(paths['plot'].name)}, "
+        "items.jsonl)"
     )
 
 
@@ -85,9 +86,9 @@ def tidybot_cmd(
 
 
 def _settings(out: Path) -> dict:
-    import json
+    from tidyscene.bench.runs import RUN_FILE, read_run
 
-    return json.loads((out / "run.json").read_text(encoding="utf-8"))["settings"]
+    return read_run(out / RUN_FILE)["settings"]
 
 
 @bench_app.command("housekeep")
@@ -129,8 +130,10 @@ def housekeep_cmd(
     from tidyscene.bench.methods import parse_methods
     from tidyscene.bench.registry import benchmark
     from tidyscene.bench.runs import default_out, parse_shard
+    from tidyscene.cli.common import check_finite
     from tidyscene.errors import InputError
 
+    check_finite("--threshold", threshold, low=0.0, high=100.0)
     if gain not in ("votes", "binary"):
         raise InputError(f"--gain {gain!r}: use votes or binary")
     specs = parse_methods(methods, housekeep.METHODS, housekeep.default_methods())
@@ -165,7 +168,9 @@ def merge_cmd(
 ) -> None:
     """Join the results of ``--shard i/n`` runs into one report (same numbers as one run)."""
     from tidyscene.bench.merge import merge
+    from tidyscene.outputs import check_outputs
 
+    check_outputs({"-o": (output, "dir")}, inputs=dirs)
     bench, settings, result = merge([str(d) for d in dirs], output)
     _finish(bench, output, result, settings, as_json)
 

@@ -6,7 +6,15 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+from tidyscene.cli.common import (
+    JsonOpt,
+    check_finite,
+    check_positive,
+    console,
+    err_console,
+    print_json,
+    safe,
+)
 
 
 def build(
@@ -39,12 +47,17 @@ def build(
 ) -> None:
     """Build a scene graph from RGB-D frames with poses, instance masks and room labels."""
     from tidyscene.errors import InputError
+    from tidyscene.outputs import check_outputs
     from tidyscene.perception.pipeline import BuildOptions, build_scene
     from tidyscene.scene.io import save_scene
 
-    for name, v in (("--voxel", voxel), ("--max-depth", max_depth)):
-        if v <= 0:
-            raise InputError(f"{name} must be > 0 (got {v})")
+    for name, v in (("--voxel", voxel), ("--max-depth", max_depth), ("--near", near)):
+        check_positive(name, v)
+    for name, v in (("--edge-jump", edge_jump), ("--trim", trim), ("--contact-tol", contact_tol),
+                    ("--min-score", min_score)):
+        check_finite(name, v, low=0.0)
+    check_outputs({"-o": (output, "file"), "--keyframes": (keyframes, "dir")},
+                  inputs=[frames_dir])
     if stride < 1 or min_points < 1 or min_frames < 1:
         raise InputError("--stride, --min-points and --min-frames must be >= 1")
     from tidyscene.scene.keyframes import STRATEGIES
@@ -86,7 +99,7 @@ def build(
         return
     from rich.table import Table
 
-    t = Table(title=f"{output}: {len(g.objects)} objects in {len(g.rooms)} rooms",
+    t = Table(title=f"{safe(output)}: {len(g.objects)} objects in {len(g.rooms)} rooms",
               title_justify="left")
     t.add_column("what")
     t.add_column("count", justify="right")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import sys
 from typing import Any
 
@@ -11,9 +12,23 @@ from rich.console import Console
 
 from tidyscene.llm.spec import llm_help
 
+
+class _Console(Console):
+    def on_broken_pipe(self) -> None:
+        """``tidyscene ... | head``: the reader left. rich would exit 1; that is no failure."""
+        import contextlib
+        import os
+
+        self.quiet = True
+        with contextlib.suppress(OSError, ValueError):
+            stream = sys.stderr if self.stderr else sys.stdout
+            os.dup2(os.open(os.devnull, os.O_WRONLY), stream.fileno())
+        raise SystemExit(0)
+
+
 #: Tables and progress go to stderr-free stdout; errors and notes to stderr.
-console = Console(highlight=False)
-err_console = Console(stderr=True, highlight=False)
+console = _Console(highlight=False)
+err_console = _Console(stderr=True, highlight=False)
 
 JsonOpt = typer.Option(False, "--json", help="Print a machine-readable JSON result.")
 
@@ -33,7 +48,9 @@ BaseUrlOpt = typer.Option(
     None, "--base-url", help="OpenAI-compatible server URL for openai: (else $OPENAI_BASE_URL)."
 )
 ConcurrencyOpt = typer.Option(4, "--concurrency", min=1, help="Model requests in flight (servers).")
-TimeoutOpt = typer.Option(60.0, "--timeout", min=0.1, help="Seconds per model request.")
+TimeoutOpt = typer.Option(
+    None, "--timeout", min=0.1, help="Seconds per model request (default $TIDYSCENE_TIMEOUT, 60)."
+)
 CachePathOpt = typer.Option(
     None, "--cache", help="Reply cache file (default: the user cache folder's replies.sqlite)."
 )
@@ -61,3 +78,60 @@ def print_usage(usage: Any, *, json_mode: bool = False) -> None:
         f"{d['prompt_tokens']} prompt tokens, {d['generated_tokens']} generated tokens, "
         f"{d['seconds']:.1f} s"
     )
+
+
+# ---------------------------------------------------------------------------- safe text
+# Ids, categories, file names and model replies are data: they may hold rich markup ("[/]"),
+# ANSI escapes or newlines. Everything printed from data goes through these two helpers.
+_ANSI = re.compile(r"\x1b(?:\[[0-?]*[ -/]*[@-~]|\][^\x07\x1b]*(?:\x07|\x1b\\)?|[@-Z\\-_])")
+_BIDI = {0x202A, 0x202B, 0x202C, 0x202D, 0x202E, 0x2066, 0x2067, 0x2068, 0x2069}
+
+
+def _escape_char(ch: str) -> str:
+    return {"\n": "\\n", "\r": "\\r", "\t": "\\t"}.get(ch, f"\\x{ord(ch):02x}" if ord(ch) < 256
+                                                       else f"\\u{ord(ch):04x}")
+
+
+def _is_control(ch: str) -> bool:
+    o = ord(ch)
+    return o < 32 or 0x7F <= o < 0xA0 or o in _BIDI or o in (0x2028, 0x2029)
+
+
+def one_line(text: str) -> str:
+    """``text`` with ANSI sequences removed and control characters written as escapes."""
+    text = _ANSI.sub("", str(text))
+    return "".join(_escape_char(c) if _is_control(c) else c for c in text)
+
+
+def safe(text: object) -> str:
+    """Data for a rich console string: one line, no terminal escapes, markup escaped."""
+    from rich.markup import escape
+
+    return escape(one_line(str(text)))
+
+
+# ---------------------------------------------------------------------------- number options
+def check_finite(
+    flag: str, value: float, *, low: float | None = None, high: float | None = None
+) -> float:
+    """A numeric option is a finite number within [low, high]; else one InputError line."""
+    import math
+
+    from tidyscene.errors import InputError
+
+    if not math.isfinite(value):
+        raise InputError(f"{flag} must be a finite number (got {value})")
+    if low is not None and value < low:
+        raise InputError(f"{flag} must be >= {low:g} (got {value:g})")
+    if high is not None and value > high:
+        raise InputError(f"{flag} must be <= {high:g} (got {value:g})")
+    return value
+
+
+def check_positive(flag: str, value: float) -> float:
+    from tidyscene.errors import InputError
+
+    check_finite(flag, value)
+    if value <= 0:
+        raise InputError(f"{flag} must be > 0 (got {value:g})")
+    return value

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+from tidyscene.cli.common import JsonOpt, console, err_console, print_json, safe
 
 #: Files written into RUN_DIR.
 RESULT, SCENE, VIDEO, WORLD, REPORT = ("result.json", "tidied.json", "run.mp4", "world.xml",
@@ -33,9 +33,11 @@ def execute(
     """
     from tidyscene.aeg.results import load_plan
     from tidyscene.errors import InputError
+    from tidyscene.outputs import check_outputs, write_text
 
     if video and output is None:
         raise InputError("--video needs -o RUN_DIR to write the video into", path="--video")
+    check_outputs({"-o": (output, "dir")}, inputs=[plan])
     p = load_plan(plan)
     from tidyscene.scene.io import dump_json, save_scene
     from tidyscene.sim.execute import execute_plan
@@ -43,10 +45,9 @@ def execute(
     run = execute_plan(p, video=(output / VIDEO) if video and output else None,
                        optimise=not keep_order, fallback=fallback, file=str(plan))
     if output is not None:
-        output.mkdir(parents=True, exist_ok=True)
         dump_json(run.as_dict(), output / RESULT)
         save_scene(run.scene, output / SCENE)
-        (output / WORLD).write_text(run.world_xml, encoding="utf-8")
+        write_text(output / WORLD, run.world_xml)
         from tidyscene.viz.report import write_report
 
         write_report(p, output / REPORT, run=run.as_dict(),
@@ -55,15 +56,15 @@ def execute(
         print_json(run.summary())
         return
     for o in run.outcomes:
-        mark = "[green]done[/]" if o.status == "done" else f"[red]failed[/]: {o.reason}"
+        mark = "[green]done[/]" if o.status == "done" else f"[red]failed[/]: {safe(o.reason)}"
         if o.fallback and o.status == "done":
-            mark += f" ({o.fallback})"
-        console.print(f"{o.object} -> {o.target}: {mark}")
+            mark += f" ({safe(o.fallback)})"
+        console.print(f"{safe(o.object)} -> {safe(o.target)}: {mark}")
     s = run.summary()
     err_console.print(
         f"{s['succeeded']}/{s['moves']} moves done; route {s['travel_m']:.1f} m "
         f"(plan's order {s['baseline_travel_m']:.1f} m); {s['sim_seconds']:.0f} s simulated "
-        f"in {s['wall_seconds']:.1f} s" + (f"; wrote {output}" if output else ""))
+        f"in {s['wall_seconds']:.1f} s" + (f"; wrote {safe(output)}" if output else ""))
 
 
 def register(app: typer.Typer) -> None:

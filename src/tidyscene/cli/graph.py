@@ -6,9 +6,8 @@ from enum import StrEnum
 from pathlib import Path
 
 import typer
-from rich.markup import escape
 
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+from tidyscene.cli.common import JsonOpt, check_positive, console, err_console, print_json, safe
 from tidyscene.scene.relations import NEAR_DISTANCE
 
 graph_app = typer.Typer(
@@ -40,7 +39,7 @@ def check(
         return
     from rich.table import Table
 
-    t = Table(title=f"{file} ({g.name or 'unnamed'}): valid", title_justify="left")
+    t = Table(title=f"{safe(file)} ({safe(g.name or 'unnamed')}): valid", title_justify="left")
     t.add_column("what")
     t.add_column("count", justify="right")
     t.add_row("rooms", str(counts["rooms"]))
@@ -54,7 +53,7 @@ def check(
     t.add_row("areas", str(counts["areas"]))
     console.print(t)
     for w in warnings:
-        err_console.print("[yellow]warning:[/yellow] " + escape(w.line(str(file))), soft_wrap=True)
+        err_console.print("[yellow]warning:[/yellow] " + safe(w.line(str(file))), soft_wrap=True)
 
 
 @graph_app.command("relate")
@@ -65,13 +64,13 @@ def relate_cmd(
     json_out: bool = JsonOpt,
 ) -> None:
     """Derive near / on / support relations from the objects' boxes (semantic edges kept)."""
-    from tidyscene.errors import InputError
+    from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import load_scene, save_scene
     from tidyscene.scene.lint import scene_warnings
     from tidyscene.scene.relations import relate
 
-    if not near > 0:
-        raise InputError(f"--near must be > 0 metres (got {near})")
+    check_positive("--near", near)
+    check_outputs({"-o": (out, "file")}, inputs=[file])
     g = relate(load_scene(file), near_threshold=near)
     save_scene(g, out)
     counts = g.counts()
@@ -80,9 +79,11 @@ def relate_cmd(
         print_json({"output": str(out), **counts, "warnings": [w.as_dict() for w in warnings]})
         return
     r = counts["relations"]
-    console.print(f"wrote {out}: {r['on']} on, {r['support']} support, {r['near']} near relations")
+    console.print(
+        f"wrote {safe(out)}: {r['on']} on, {r['support']} support, {r['near']} near relations"
+    )
     for w in warnings:
-        err_console.print("[yellow]warning:[/yellow] " + escape(w.line(str(out))), soft_wrap=True)
+        err_console.print("[yellow]warning:[/yellow] " + safe(w.line(str(out))), soft_wrap=True)
 
 
 @graph_app.command("categories")
@@ -104,7 +105,8 @@ def categories_cmd(
         print_json(shown)
         return
     for k, names in shown.items():
-        console.print(f"[bold]{k}[/bold] ({len(names)}): " + ", ".join(names), soft_wrap=True)
+        console.print(f"[bold]{k}[/bold] ({len(names)}): " + safe(", ".join(names)),
+                      soft_wrap=True)
 
 
 @graph_app.command("import")
@@ -124,9 +126,12 @@ def import_(
 ) -> None:
     """Convert a dataset scene into a tidyscene scene graph."""
     from tidyscene.errors import InputError
+    from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import save_scene
     from tidyscene.scene.truth import save_truth
 
+    check_positive("--near", near)
+    check_outputs({"-o": (out, "file"), "--truth": (truth, "file")}, inputs=[src])
     t = None
     if kind is ImportKind.housekeep:
         if episode is None:
@@ -165,9 +170,9 @@ def import_(
         save_truth(t, truth)
     c = g.counts()
     err_console.print(
-        f"wrote {out}: {c['rooms']} rooms, {sum(c['objects'].values())} objects "
+        f"wrote {safe(out)}: {c['rooms']} rooms, {sum(c['objects'].values())} objects "
         f"({c['objects']['carriable']} carriable), {len(g.relations)} relations, "
-        f"{c['areas']} areas" + (f"; truth -> {truth}" if truth else "")
+        f"{c['areas']} areas" + (f"; truth -> {safe(truth)}" if truth else "")
     )
 
 

@@ -15,6 +15,7 @@ from tidyscene.cli.common import (
     TimeoutOpt,
     console,
     print_json,
+    safe,
 )
 
 llm_app = typer.Typer(help="Language-model backends.", no_args_is_help=True)
@@ -27,12 +28,13 @@ CHECK_PROMPT = "Reply with one word: ready"
 def check(
     llm: str = LlmOpt,
     base_url: str | None = BaseUrlOpt,
-    timeout: float = TimeoutOpt,
+    timeout: float | None = TimeoutOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Send one tiny prompt (never cached) and show the reply and how long it took."""
-    from tidyscene.llm import Message, parse_spec, resolve
+    from tidyscene.llm import Message, check_timeout, default_timeout, parse_spec, resolve
 
+    timeout = default_timeout() if timeout is None else check_timeout(timeout)
     t0 = time.perf_counter()
     s = parse_spec(llm)
     if s.backend.judge_only:  # not a language model: show that the judge rates
@@ -45,7 +47,8 @@ def check(
     if json_out:
         print_json({"backend": backend, "model": model, "reply": reply, "seconds": seconds})
         return
-    console.print(f"[bold]{backend}[/] {model}: {reply!r}  ({seconds:.2f} s)")
+    console.print(f"[bold]{safe(backend)}[/] {safe(model)}: {safe(repr(reply))}  "
+                  f"({seconds:.2f} s)")
 
 
 def _rate_once(spec) -> tuple[str, str]:
@@ -85,28 +88,39 @@ def stats(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
     from rich.table import Table
 
     console.print(
-        f"{st['path']}: {st['entries']} replies, {st['prompt_tokens']} prompt tokens, "
+        f"{safe(st['path'])}: {st['entries']} replies, {st['prompt_tokens']} prompt tokens, "
         f"{st['completion_tokens']} generated tokens, {st['model_seconds']:.1f} s of model "
         f"time, {st['bytes'] / 1e6:.2f} MB"
     )
     if st["by_model"]:
         table = Table("backend", "model", "verb", "entries")
         for row in st["by_model"]:
-            table.add_row(row["backend"], row["model"], row["verb"], str(row["entries"]))
+            table.add_row(safe(row["backend"]), safe(row["model"]), safe(row["verb"]),
+                          str(row["entries"]))
         console.print(table)
 
 
 @cache_app.command("clear")
 def clear(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
     """Delete every kept reply."""
+    from tidyscene.llm.cache import CacheCorrupt, ReplyCache
+
     if cache is not None and not cache.exists():
         raise _missing(cache)
-    store = _store(cache)
-    n = store.clear()
+    try:
+        store = _store(cache)
+        store.check()
+        n, path, reset = store.clear(), store.path, False
+    except CacheCorrupt:  # a damaged file cannot be emptied row by row: remove it
+        n, path, reset = 0, ReplyCache.reset(cache), True
+        _store(path).close()  # a fresh, empty cache in its place
     if json_out:
-        print_json({"path": str(store.path), "removed": n})
+        print_json({"path": str(path), "removed": n, "reset": reset})
         return
-    console.print(f"removed {n} replies from {store.path}")
+    if reset:
+        console.print(f"removed the damaged cache file {safe(path)}; it starts empty")
+    else:
+        console.print(f"removed {n} replies from {safe(path)}")
 
 
 def _missing(path: Path):

@@ -16,7 +16,7 @@ from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.plan import TOP_K
 from tidyscene.aeg.profiles import DEFAULT_LLM
 from tidyscene.aeg.settings import OPTIONS
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+from tidyscene.cli.common import JsonOpt, console, err_console, print_json, safe
 from tidyscene.llm.spec import llm_help
 
 LlmOpt = typer.Option(
@@ -37,7 +37,7 @@ UnsafeOpt = typer.Option(
     "margin, no decision margin).",
 )
 BaseUrlOpt = typer.Option(None, "--base-url", help="OpenAI-compatible server URL (openai:).")
-ConcurrencyOpt = typer.Option(4, "--concurrency", help="Requests in flight (servers).")
+ConcurrencyOpt = typer.Option(4, "--concurrency", min=1, help="Requests in flight (servers).")
 # the method's options: values and help from the one table (tidyscene.aeg.settings.OPTIONS);
 # None = not given, so a preset can tell a given option from its own default
 ModeOpt = typer.Option("auto", "--mode", help=OPTIONS["mode"].help)
@@ -148,11 +148,11 @@ def _misplaced_table(judgements, g, title: str):
         t.add_column(col, justify=j, overflow="fold")
     for m in judgements:
         t.add_row(
-            f"{names.get(m.object, m.object)} [dim]{m.object}[/dim]",
-            names.get(m.receptacle, "floor") if m.receptacle else "floor",
+            f"{safe(names.get(m.object, m.object))} [dim]{safe(m.object)}[/dim]",
+            safe(names.get(m.receptacle, "floor") if m.receptacle else "floor"),
             f"{m.score:.0f}",
             "[red]yes[/red]" if m.misplaced else "no",
-            first_sentence(m.analysis),
+            safe(first_sentence(m.analysis)),
         )
     return t
 
@@ -166,11 +166,11 @@ def _moves_table(moves, g, title: str = "moves"):
         t.add_column(col, overflow="fold")
     for mv in moves:
         t.add_row(
-            f"{names.get(mv.object, mv.object)} [dim]{mv.object}[/dim]",
-            names.get(mv.from_, "floor") if mv.from_ else "floor",
-            f"[green]{names.get(mv.to, mv.to)}[/green] [dim]{mv.to}[/dim]",
-            ", ".join(names.get(r, r) for r in mv.ranking[1:4]),
-            first_sentence(mv.analysis),
+            f"{safe(names.get(mv.object, mv.object))} [dim]{safe(mv.object)}[/dim]",
+            safe(names.get(mv.from_, "floor") if mv.from_ else "floor"),
+            f"[green]{safe(names.get(mv.to, mv.to))}[/green] [dim]{safe(mv.to)}[/dim]",
+            safe(", ".join(names.get(r, r) for r in mv.ranking[1:4])),
+            safe(first_sentence(mv.analysis)),
         )
     return t
 
@@ -184,9 +184,9 @@ def _unsure_table(unsure, g):
         t.add_column(col, overflow="fold")
     for u in unsure:
         t.add_row(
-            f"{names.get(u.object, u.object)} [dim]{u.object}[/dim]",
-            names.get(u.receptacle, "floor") if u.receptacle else "floor",
-            u.reason,
+            f"{safe(names.get(u.object, u.object))} [dim]{safe(u.object)}[/dim]",
+            safe(names.get(u.receptacle, "floor") if u.receptacle else "floor"),
+            safe(u.reason),
         )
     return t
 
@@ -206,9 +206,11 @@ def enhance_cmd(
     from tidyscene.aeg.enhance import analyse_lazily, enhance
     from tidyscene.llm.base import Usage
     from tidyscene.llm.cache import stage
+    from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import load_scene, save_scene
 
     choice, s = _configure(fast, context=context)
+    check_outputs({"-o": (out, "file")}, inputs=[scene])
     g = load_scene(scene)
     usage = Usage()
     prof = _profile(llm, choice, base_url, concurrency, cache, usage)
@@ -231,8 +233,8 @@ def enhance_cmd(
         print_json(info)
         return
     console.print(
-        f"wrote {out}: {info['affordances']} affordances, {info['areas_named']} named "
-        f"areas, {info['semantic_edges']} semantic edges ({info['aeg'].get('affordances')})"
+        f"wrote {safe(out)}: {info['affordances']} affordances, {info['areas_named']} named "
+        f"areas, {info['semantic_edges']} semantic edges ({safe(info['aeg'].get('affordances'))})"
     )
     _usage_line(usage)
 
@@ -277,7 +279,8 @@ def detect_cmd(
         _misplaced_table(
             res,
             g,
-            f"{aeg_file}: {sum(m.misplaced for m in res)} of {len(res)} carriables misplaced",
+            f"{safe(aeg_file)}: {sum(m.misplaced for m in res)} of {len(res)} carriables "
+            "misplaced",
         )
     )
     _usage_line(usage)
@@ -304,6 +307,8 @@ def plan_cmd(
     json_out: bool = JsonOpt,
 ) -> None:
     """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
+    from tidyscene.outputs import check_outputs
+
     choice, s = _configure(
         fast,
         mode=mode,
@@ -316,6 +321,7 @@ def plan_cmd(
         decision_margin=decision_margin,
         unsafe=unsafe,
     )
+    check_outputs({"-o": (out, "file")}, inputs=[aeg_file])
     _run(
         _with_preferences(_load_aeg(aeg_file), preferences),
         llm,
@@ -357,6 +363,7 @@ def tidy_cmd(
 ) -> None:
     """Tidy the house: enhance, detect misplaced objects, plan where each should go. Objects
     with no clearly better place stay where they are (unsure); every text shown is checked."""
+    from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import load_scene
 
     choice, s = _configure(
@@ -371,6 +378,10 @@ def tidy_cmd(
         target_bar=target_bar,
         decision_margin=decision_margin,
         unsafe=unsafe,
+    )
+    check_outputs(
+        {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png")},
+        inputs=[scene],
     )
     _run(
         _with_preferences(load_scene(scene), preferences),
@@ -418,16 +429,16 @@ def _run(
             p.judgements,
             p.aeg,
             f"{len(p.misplaced)} of {n} carriables misplaced "
-            f"(score <= {s.threshold:g}, judge {p.settings['judge']})",
+            f"(score <= {s.threshold:g}, judge {safe(p.settings['judge'])})",
         )
     )
     console.print(_moves_table(p.moves, p.aeg))
     if p.unsure:
         console.print(_unsure_table(p.unsure, p.aeg))
     if out is not None:
-        console.print(f"wrote {out}")
+        console.print(f"wrote {safe(out)}")
     for k, v in extras.items():
-        console.print(f"wrote {v} ({k})")
+        console.print(f"wrote {safe(v)} ({k})")
     _usage_line(usage)
     wall = p.usage.get("wall_seconds", {})
     err_console.print(f"[dim]wall time {wall.get('total', 0):.1f} s[/dim]")
@@ -452,16 +463,18 @@ def apply_cmd(
 ) -> None:
     """Write the tidied scene graph: every planned move done."""
     from tidyscene.aeg.apply import apply_plan
-    from tidyscene.aeg.results import load_plan
+    from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import save_scene
+    from tidyscene.viz.inputs import load_plan  # the strict loader: what apply can carry out
 
+    check_outputs({"-o": (out, "file")}, inputs=[plan_file])
     p = load_plan(plan_file)
     g = apply_plan(p)
     save_scene(g, out)
     if json_out:
         print_json({"output": str(out), "moves": len(p.moves)})
         return
-    console.print(f"wrote {out}: {len(p.moves)} objects moved")
+    console.print(f"wrote {safe(out)}: {len(p.moves)} objects moved")
 
 
 def heatmap_cmd(
@@ -474,7 +487,7 @@ def heatmap_cmd(
     mode: str = ModeOpt,
     prompting: str = PromptingOpt,
     cache: bool = CacheOpt,
-    top: int = typer.Option(10, "--top", help="Rows of the table."),
+    top: int = typer.Option(10, "--top", min=1, help="Rows of the table."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Relevance of every object of the house to an activity, as a floor-plan heatmap."""
@@ -486,7 +499,10 @@ def heatmap_cmd(
 
     if not activity.strip():
         raise InputError("--activity is empty")
+    from tidyscene.outputs import check_outputs
+
     choice, _ = _configure(False, mode=mode, prompting=prompting)
+    check_outputs({"-o": (out, "png")}, inputs=[aeg_file])
     g = _load_aeg(aeg_file)
     usage = Usage()
     prof = _profile(llm, choice, base_url, concurrency, cache, usage)
@@ -507,13 +523,13 @@ def heatmap_cmd(
     from rich.table import Table
 
     names = _names(g)
-    t = Table(title=f"most relevant to {activity!r}", title_justify="left")
+    t = Table(title=f"most relevant to {safe(repr(activity))}", title_justify="left")
     t.add_column("object")
     t.add_column("score", justify="right")
     for oid, sc in ranked[:top]:
-        t.add_row(f"{names.get(oid, oid)} [dim]{oid}[/dim]", f"{sc:.0f}")
+        t.add_row(f"{safe(names.get(oid, oid))} [dim]{safe(oid)}[/dim]", f"{sc:.0f}")
     console.print(t)
-    console.print(f"wrote {path}")
+    console.print(f"wrote {safe(path)}")
     _usage_line(usage)
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json
+from tidyscene.cli.common import JsonOpt, console, err_console, print_json, safe
 
 prior_app = typer.Typer(
     help="The learned placement prior: small towers on MiniLM embeddings, Housekeep votes.",
@@ -56,7 +56,7 @@ def train_cmd(
         return
     m = record["orr_map"]
     console.print(
-        f"wrote {out} ({out.stat().st_size / 1024:.0f} KB) and {record_path(out)}: "
+        f"wrote {safe(out)} ({out.stat().st_size / 1024:.0f} KB) and {safe(record_path(out))}: "
         f"ORR mAP train {m['train']:.4f}  val {m['val']:.4f}  test {m['test']:.4f}  "
         f"(train out-of-fold {m['train_out_of_fold']:.4f}; {record['train_seconds']} s)"
     )

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, console, print_json
+from tidyscene.cli.common import JsonOpt, console, print_json, safe
 from tidyscene.cli.method import (
     BaseUrlOpt,
     CacheOpt,
@@ -58,10 +58,10 @@ def rank_cmd(
 
     def where(rid: str) -> str:
         room = rooms.get(idx[rid].room) if idx[rid].room else None
-        return f"{rid} [dim]({room.category if room else 'no room'})[/dim]"
+        return f"{safe(rid)} [dim]({safe(room.category) if room else 'no room'})[/dim]"
 
     t = Table(
-        title=f"{scene}: {sum(r.misplaced for r in res)} of {len(res)} carriables misplaced; "
+        title=f"{safe(scene)}: {sum(r.misplaced for r in res)} of {len(res)} carriables misplaced; "
         f"best {TOP} places each (score 0-100)",
         title_justify="left",
     )
@@ -70,7 +70,7 @@ def rank_cmd(
     for r in res:
         best = list(r.scores.items())[:TOP]
         t.add_row(
-            r.object,
+            safe(r.object),
             f"{where(r.current) if r.current else 'floor'} {r.score:.0f}",
             "[red]yes[/red]" if r.misplaced else "no",
             *(f"{where(rid)} {sc:.0f}" for rid, sc in best),

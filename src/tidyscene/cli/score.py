@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, console, print_json
+from tidyscene.cli.common import JsonOpt, console, print_json, safe
 
 
 def score_cmd(
@@ -32,18 +32,18 @@ def score_cmd(
     names = {o.id: o.name for o in p.aeg.objects}
 
     def name(oid: str | None) -> str:
-        return names.get(oid, oid) if oid else "floor"
+        return safe(names.get(oid, oid)) if oid else "floor"
 
-    t = Table(title=f"{plan_file} against {truth}", title_justify="left")
+    t = Table(title=f"{safe(plan_file)} against {safe(truth)}", title_justify="left")
     for col in ("object", "on", "moved to", "correct places", "verdict"):
         t.add_column(col, overflow="fold")
     for r in s.objects:
         t.add_row(
-            f"{name(r.object)} [dim]{r.object}[/dim]",
+            f"{name(r.object)} [dim]{safe(r.object)}[/dim]",
             name(r.start),
             name(r.to) if r.to else "-",
             ", ".join(dict.fromkeys(name(c) for c in r.correct)) or "(none)",
-            r.verdict,
+            safe(r.verdict),
         )
     console.print(t)
     d = s.as_dict()["rates"]

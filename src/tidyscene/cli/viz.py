@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, err_console, print_json
+from tidyscene.cli.common import JsonOpt, err_console, print_json, safe
 
 
 def plot(
@@ -17,9 +17,11 @@ def plot(
 ) -> None:
     """Draw the house from above; for a plan, misplaced objects in red with arrows to targets."""
     from tidyscene.aeg.results import Plan
+    from tidyscene.outputs import check_outputs
     from tidyscene.viz.floorplan import plot_plan
     from tidyscene.viz.inputs import load_drawable
 
+    check_outputs({"-o": (output, "png")}, inputs=[source])
     thing = load_drawable(source)
     out = plot_plan(thing, output, title=title)
     kind = "plan" if isinstance(thing, Plan) else "scene"
@@ -31,7 +33,9 @@ def plot(
     if json_out:
         print_json(result)
     else:
-        err_console.print(f"wrote {out} ({kind}: {len(g.rooms)} rooms, {len(g.objects)} objects)")
+        err_console.print(
+            f"wrote {safe(out)} ({kind}: {len(g.rooms)} rooms, {len(g.objects)} objects)"
+        )
 
 
 def report(
@@ -46,9 +50,11 @@ def report(
     json_out: bool = JsonOpt,
 ) -> None:
     """One self-contained HTML page: clickable floor plan, moves, scores, usage, settings."""
+    from tidyscene.outputs import check_outputs
     from tidyscene.viz.inputs import load_plan
     from tidyscene.viz.report import write_report
 
+    check_outputs({"-o": (output, "file")}, inputs=[plan, truth])
     p = load_plan(plan)
     t = None
     if truth is not None:
@@ -67,7 +73,7 @@ def report(
         print_json({"output": str(out), "bytes": size, "objects": len(p.aeg.objects),
                     "moves": len(p.moves)})
     else:
-        err_console.print(f"wrote {out} ({size / 1024:.0f} KiB, {len(p.moves)} moves)")
+        err_console.print(f"wrote {safe(out)} ({size / 1024:.0f} KiB, {len(p.moves)} moves)")
 
 
 def register(app: typer.Typer) -> None:

@@ -64,8 +64,19 @@ def default_timeout() -> float:
         value = float(raw)
     except ValueError:
         raise InputError(f"TIDYSCENE_TIMEOUT={raw!r}: expected seconds, e.g. 120") from None
-    if not value > 0:
-        raise InputError(f"TIDYSCENE_TIMEOUT={raw!r}: must be > 0")
+    return check_timeout(value, f"TIDYSCENE_TIMEOUT={raw!r}")
+
+
+#: A day: longer than any single model request should take; beyond it a number is a mistake.
+MAX_TIMEOUT = 86_400.0
+
+
+def check_timeout(value: float, what: str = "--timeout") -> float:
+    """Seconds per request must be finite, > 0 and at most a day (``inf`` would hang forever)."""
+    import math
+
+    if not math.isfinite(value) or not value > 0 or value > MAX_TIMEOUT:
+        raise InputError(f"{what}: seconds per request must be > 0 and <= {MAX_TIMEOUT:g}")
     return value
 
 

@@ -35,11 +35,12 @@ def run_all(
 ) -> list[R]:
     """``[fn(x) for x in items]`` on up to ``concurrency`` threads, with a progress bar on stderr.
 
-    ``progress=None`` shows the bar only when stderr is a terminal.
+    The bar is drawn only when stderr is a terminal (and ``progress`` is not False): in a pipe
+    or a log it would only be noise around the lines that matter.
     """
     from tqdm import tqdm
 
-    disable = (not sys.stderr.isatty()) if progress is None else not progress
+    disable = progress is False or not sys.stderr.isatty()
     bar = tqdm(total=len(items), desc=desc, file=sys.stderr, disable=disable, leave=False)
     try:
         if concurrency <= 1 or len(items) <= 1:

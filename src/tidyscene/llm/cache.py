@@ -80,8 +80,32 @@ def key_of(request: dict[str, Any]) -> str:
 
 
 # ---------------------------------------------------------------------------- the store
+class CacheCorrupt(InputError):
+    """The cache file is damaged (a torn disk page, not a database); ``cache clear`` resets it."""
+
+    def __init__(self, path: Path, detail: object):
+        super().__init__(
+            f"the reply cache is damaged ({detail}); `tidyscene cache clear` resets it",
+            file=str(path),
+        )
+
+
+_checked: set[str] = set()
+_checked_lock = threading.Lock()
+
+
+def _files(path: Path) -> list[Path]:
+    return [path, Path(f"{path}-wal"), Path(f"{path}-shm"), Path(f"{path}-journal")]
+
+
 class ReplyCache:
-    """SQLite store of replies; safe for many threads and processes."""
+    """SQLite store of replies; safe for many threads and processes.
+
+    A damaged file (a page overwritten, a file that is not SQLite) is reported as
+    :class:`CacheCorrupt` -- one line naming the file -- when it is first opened in a process
+    (``PRAGMA quick_check`` reads every page once) and by any later operation, and
+    :meth:`reset` removes it whatever state it is in, so the user can always start afresh.
+    """
 
     def __init__(self, path: str | Path | None = None, *, busy_timeout_ms: int = 60_000):
         self.path = Path(path) if path is not None else default_cache_path()
@@ -89,9 +113,53 @@ class ReplyCache:
         self._local = threading.local()
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise InputError(f"cannot open the reply cache: {e.strerror or e}",
+                             file=str(self.path)) from None
+        with self._guard():
             self._conn()
-        except (OSError, sqlite3.DatabaseError) as e:
-            raise InputError(f"cannot open the reply cache: {e}", file=str(self.path)) from None
+        key = str(self.path.resolve())
+        with _checked_lock:
+            fresh = key not in _checked
+            _checked.add(key)
+        if fresh:  # once per file and process: a damaged page is found before it is needed
+            try:
+                self.check()
+            except CacheCorrupt:
+                with _checked_lock:
+                    _checked.discard(key)
+                raise
+
+    @contextlib.contextmanager
+    def _guard(self) -> Iterator[None]:
+        """SQLite's errors as one-line InputErrors naming the cache file."""
+        try:
+            yield
+        except sqlite3.DatabaseError as e:
+            msg = str(e)
+            if isinstance(e, sqlite3.OperationalError) and "malformed" not in msg:
+                raise InputError(f"cannot use the reply cache: {msg}", file=str(self.path)) \
+                    from None
+            raise CacheCorrupt(self.path, msg) from None
+
+    @staticmethod
+    def reset(path: str | Path | None = None) -> Path:
+        """Delete the cache file and its journals, however damaged; the next use recreates it."""
+        p = Path(path) if path is not None else default_cache_path()
+        for f in _files(p):
+            try:
+                f.unlink(missing_ok=True)
+            except OSError as e:
+                raise InputError(f"cannot remove: {e.strerror or e}", file=str(f)) from None
+        return p
+
+    def check(self) -> None:
+        """Read every page (``PRAGMA quick_check``); CacheCorrupt when any is damaged."""
+        with self._guard():
+            rows = self._conn().execute("PRAGMA quick_check").fetchall()
+        problems = [r[0] for r in rows if r and r[0] != "ok"]
+        if problems:
+            raise CacheCorrupt(self.path, problems[0])
 
     def _conn(self) -> sqlite3.Connection:
         conn = getattr(self._local, "conn", None)
@@ -107,18 +175,24 @@ class ReplyCache:
         return conn
 
     def get(self, key: str) -> dict[str, Any] | None:
-        row = (
-            self._conn()
-            .execute(
-                "SELECT reply, prompt_tokens, completion_tokens, seconds FROM replies WHERE key=?",
-                (key,),
+        with self._guard():
+            row = (
+                self._conn()
+                .execute(
+                    "SELECT reply, prompt_tokens, completion_tokens, seconds FROM replies "
+                    "WHERE key=?",
+                    (key,),
+                )
+                .fetchone()
             )
-            .fetchone()
-        )
         if row is None:
             return None
+        try:
+            reply = json.loads(row[0])
+        except (TypeError, ValueError, RecursionError):
+            raise CacheCorrupt(self.path, f"an unreadable reply under key {key[:12]}") from None
         return {
-            "reply": json.loads(row[0]),
+            "reply": reply,
             "prompt_tokens": row[1],
             "completion_tokens": row[2],
             "seconds": row[3],
@@ -135,6 +209,10 @@ class ReplyCache:
         seconds: float,
     ) -> None:
         # autocommit (isolation_level=None): the row is durable when execute() returns
+        with self._guard():
+            self._put(key, request, reply, prompt_tokens, completion_tokens, seconds)
+
+    def _put(self, key, request, reply, prompt_tokens, completion_tokens, seconds) -> None:
         self._conn().execute(
             "INSERT OR REPLACE INTO replies VALUES (?,?,?,?,?,?,?,?,?,?)",
             (
@@ -152,6 +230,11 @@ class ReplyCache:
         )
 
     def stats(self) -> dict[str, Any]:
+        self.check()
+        with self._guard():
+            return self._stats()
+
+    def _stats(self) -> dict[str, Any]:
         c = self._conn()
         n, pt, ct, secs = c.execute(
             "SELECT COUNT(*), COALESCE(SUM(prompt_tokens),0), COALESCE(SUM(completion_tokens),0),"
@@ -177,6 +260,10 @@ class ReplyCache:
         }
 
     def clear(self) -> int:
+        with self._guard():
+            return self._clear()
+
+    def _clear(self) -> int:
         c = self._conn()
         n = c.execute("SELECT COUNT(*) FROM replies").fetchone()[0]
         c.execute("DELETE FROM replies")

@@ -42,7 +42,10 @@ def _encoder():
     os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
     os.environ.setdefault("TOKENIZERS_PARALLELISM", "false")
     from sentence_transformers import SentenceTransformer
+    from transformers.utils import logging as hf_logging
 
+    # transformers draws a "Loading weights" bar on stderr: noise before our own lines
+    hf_logging.disable_progress_bar()
     return SentenceTransformer(str(model_dir()), device="cpu")
 
 

@@ -50,6 +50,27 @@ def embedded_model_path() -> Path:
     return path
 
 
+#: More threads than this only contend: llama.cpp stalls on its slowest thread, and thousands
+#: of them exhaust the process (measured: 5000 hung, 99999 crashed the interpreter).
+MAX_THREADS = 256
+
+
+def threads_setting() -> int | None:
+    """``TIDYSCENE_THREADS`` as a checked whole number (1..MAX_THREADS); None: unset or 0."""
+    raw = os.environ.get("TIDYSCENE_THREADS", "").strip()
+    if not raw:
+        return None
+    try:
+        n = int(raw)
+    except ValueError:
+        raise InputError(f"TIDYSCENE_THREADS={raw!r}: expected a whole number of threads, "
+                         f"e.g. 1") from None
+    if not 0 <= n <= MAX_THREADS:
+        raise InputError(f"TIDYSCENE_THREADS={raw!r}: must be between 1 and {MAX_THREADS} "
+                         "(0: as many as there are free cores)")
+    return n or None
+
+
 def _threads() -> int:
     """``TIDYSCENE_THREADS`` if set, else the cores that are free now (1 to 4).
 
@@ -60,8 +81,8 @@ def _threads() -> int:
     which must not talk it down to one thread on an idle machine (measured: 35.7 s vs 19.6 s
     median for the demo's fast tidy with one vs two threads on free cores).
     """
-    env = int(os.environ.get("TIDYSCENE_THREADS") or 0)
-    if env > 0:
+    env = threads_setting()
+    if env is not None:
         return env
     cores = os.cpu_count() or 1
     try:

@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import urlparse
 
-from tidyscene.errors import InputError, ModelUnavailable
+from tidyscene.errors import InputError, ModelReplyError, ModelUnavailable
 from tidyscene.llm.base import LanguageModel, Message, Reply, Scored
 
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
@@ -124,9 +124,14 @@ class OpenAIModel(LanguageModel):
                 break
             attempts += 1
             try:
-                return self._client.chat.completions.create(
+                resp = self._client.chat.completions.create(
                     model=self.model, timeout=left, **kwargs
                 )
+            except (ValueError, openai.APIResponseValidationError) as e:  # JSONDecodeError too
+                raise ModelUnavailable(
+                    f"{self.base_url} answered the {what} request with a body that is not an "
+                    f"OpenAI chat reply ({type(e).__name__}); is --base-url the API's /v1 URL?"
+                ) from None
             except openai.AuthenticationError:
                 raise ModelUnavailable(
                     f"{self.base_url} rejected the API key (HTTP 401); check OPENAI_API_KEY"
@@ -155,10 +160,36 @@ class OpenAIModel(LanguageModel):
                 ) from None
             except (openai.APITimeoutError, openai.APIConnectionError) as e:
                 last = e
+            else:
+                return self._checked(resp, what)
         raise ModelUnavailable(
             f"{self.base_url} failed after {attempts} attempt(s) within {self.timeout:g} s: "
             f"{_describe(last)}"
         )
+
+    def _checked(self, resp: Any, what: str) -> Any:
+        """The reply has the shape of a chat completion: a list of choices with a message.
+
+        The SDK builds its objects without validating them, so an HTML page or ``{"foo": 1}``
+        served with status 200 would otherwise read as an empty answer.
+        """
+        choices = getattr(resp, "choices", None)
+        problem = None
+        if isinstance(resp, str | bytes):
+            problem = f"text ({str(resp)[:40]!r}...)"
+        elif not isinstance(choices, list) or not choices:
+            problem = "a JSON body without choices"
+        else:
+            msg = getattr(choices[0], "message", None)
+            content = getattr(msg, "content", None)
+            if msg is None or not (content is None or isinstance(content, str)):
+                problem = "a choice without a text message"
+        if problem is not None:
+            raise ModelUnavailable(
+                f"{self.base_url} answered the {what} request with {problem}, not an OpenAI "
+                "chat reply; is --base-url the API's /v1 URL?"
+            )
+        return resp
 
     # ----------------------------------------------------------------- protocol
     def generate(
@@ -180,8 +211,8 @@ class OpenAIModel(LanguageModel):
         if temperature == 0:
             kw["seed"] = 0
         resp = self._call("chat", **kw)
-        text = (resp.choices[0].message.content or "") if resp.choices else ""
-        usage = resp.usage
+        text = resp.choices[0].message.content or ""
+        usage = getattr(resp, "usage", None)
         return Reply(
             text=text.strip(),
             backend=self.backend,
@@ -200,16 +231,23 @@ class OpenAIModel(LanguageModel):
             logprobs=True,
             top_logprobs=TOP_LOGPROBS,
         )
-        choice = resp.choices[0] if resp.choices else None
+        choice = resp.choices[0]
         content = getattr(getattr(choice, "logprobs", None), "content", None)
         if not content:
             return None
-        first = content[0]
         table: dict[str, float] = {}
-        for alt in getattr(first, "top_logprobs", None) or []:
-            table[alt.token] = max(table.get(alt.token, -math.inf), float(alt.logprob))
-        table.setdefault(first.token, float(first.logprob))
-        prompt_tokens = int(getattr(resp.usage, "prompt_tokens", 0) or 0)
+        try:
+            first = content[0]
+            for alt in [*(getattr(first, "top_logprobs", None) or []), first]:
+                tok, lp = alt.token, float(alt.logprob)
+                if not isinstance(tok, str) or math.isnan(lp) or lp > 1e-6:
+                    raise ValueError(f"token {tok!r} with log-probability {lp}")
+                table[tok] = max(table.get(tok, -math.inf), lp)
+        except (AttributeError, TypeError, ValueError, IndexError) as e:
+            raise ModelUnavailable(
+                f"{self.base_url} sent logprobs that are not OpenAI's shape ({e})"
+            ) from None
+        prompt_tokens = int(getattr(getattr(resp, "usage", None), "prompt_tokens", 0) or 0)
         return table, prompt_tokens
 
     @property
@@ -251,6 +289,14 @@ class OpenAIModel(LanguageModel):
             k = tok.strip()
             norm[k] = _logaddexp(norm.get(k, -math.inf), lp)
         found = {o: norm[o.strip()] for o in options if o.strip() in norm}
+        if not found:
+            # the reply starts with none of the options ("banana"): scores read from it would
+            # be the same guess for every option, so it is an unreadable reply, not a score
+            seen = ", ".join(repr(t) for t in sorted(table, key=lambda t: -table[t])[:3])
+            raise ModelReplyError(
+                f"{self.model!r} at {self.base_url} starts its reply with none of the "
+                f"{len(options)} options (its likeliest first tokens: {seen})"
+            )
         missing = [o for o in options if o not in found]
         if missing:
             listed = sum(math.exp(v) for v in table.values())

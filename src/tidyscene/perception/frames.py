@@ -259,7 +259,8 @@ def read_pose(f: FrameRef) -> np.ndarray | None:
     """The 4x4 camera-to-world matrix, or None when missing or marked invalid.
 
     ScanNet writes ``-inf`` poses where tracking was lost; those, and matrices whose rotation
-    part is not a rotation, count as "no pose" rather than as an error.
+    part is not a rotation, count as "no pose" rather than as an error. NaN is no such marker:
+    it is refused (one line naming the file) rather than silently dropping the frame.
     """
     if f.pose is None:
         return None
@@ -273,6 +274,9 @@ def read_pose(f: FrameRef) -> np.ndarray | None:
         raise InputError(f"pose must be 16 numbers (a 4x4 camera-to-world matrix), got "
                          f"{len(vals)}", file=str(f.pose))
     m = np.array(vals, dtype=np.float64).reshape(4, 4)
+    if np.isnan(m).any():  # not a tracking-lost marker (that is -inf): a broken file
+        raise InputError("pose holds NaN; a lost pose is written as 16 times -inf",
+                         file=str(f.pose))
     if not np.all(np.isfinite(m)):
         return None
     r = m[:3, :3]

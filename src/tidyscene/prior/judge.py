@@ -164,6 +164,32 @@ class PriorJudge:
         """P(correct place) for placement requests, in order."""
         return _sigmoid(self.logits(requests))
 
+    def place_table(self, places: list[tuple[str, str]]):
+        """``subject category -> 100 * P(correct)`` over many (room, receptacle category) places.
+
+        The same numbers as :meth:`rate` on "place" requests, computed as one small matrix
+        product per subject over the distinct places: planning rates every receptacle of the
+        house for every misplaced object, and building one request per pair made a 10k-object
+        house spend most of its time there. None when the context term is on (it reads what
+        each place holds, so places are no longer interchangeable).
+        """
+        if self.context is not None and self.context.weight:
+            return None
+        keys = [(phrase(room), phrase(cat)) for room, cat in places]
+        uniq = list(dict.fromkeys(keys))
+        pos = {k: i for i, k in enumerate(uniq)}
+        idx = np.array([pos[k] for k in keys], dtype=np.int64)
+        mat = self._place_vectors(uniq) if uniq else np.zeros((0, 1))
+
+        def scores(subject_category: str) -> np.ndarray:
+            if not len(idx):
+                return np.zeros(0)
+            o = self._object_vectors([phrase(subject_category)])[0]
+            z = self.model.calibrate(np.einsum("nd,d->n", mat, o))
+            return (100.0 * _sigmoid(z))[idx]
+
+        return scores
+
     def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
         out: list[Judgement | None] = [None] * len(requests)
         placing = [i for i, r in enumerate(requests) if r.wording != "activity"]

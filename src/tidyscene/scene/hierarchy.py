@@ -15,22 +15,48 @@ Choices the paper leaves open, fixed here so results are reproducible:
 * areas are numbered by their first member in the room's object order, so the same graph
   always gives the same ids (``kitchen_0/area_0``, ``kitchen_0/area_1``, ...);
 * objects without a box or a room take no part (no geometry to cluster by).
+
+Big rooms (a warehouse, a scan of a hall: more than :data:`DENSE_MAX` objects) are bounded so
+they cannot cost n^2 memory or n^3 time: adjacency comes from the k-d-tree pair search as a
+sparse matrix (never an all-pairs distance matrix), each connected component is clustered on
+its own (components are areas of their own anyway, see above), and a component above
+``DENSE_MAX`` gets only its :data:`MAX_K` + 1 smallest eigenpairs (sparse shift-invert Lanczos),
+so it splits into at most ``MAX_K`` areas. Rooms up to ``DENSE_MAX`` objects are clustered
+exactly as described first, with the same results as before.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from scipy import sparse
 from scipy.linalg import eigh
 from scipy.sparse.csgraph import connected_components
 
 from tidyscene.scene.model import Area, SceneGraph, SceneObject
-from tidyscene.scene.relations import BoxArrays, distance_matrix
+from tidyscene.scene.relations import BoxArrays, near_pairs
 
 ADJACENCY_DISTANCE = 2.0
+#: Rooms (and, in bigger rooms, components) up to this size use the exact dense eigensolver.
+DENSE_MAX = 400
+#: The most areas a component larger than DENSE_MAX is split into.
+MAX_K = 32
 
 
-def normalised_laplacian(adj: np.ndarray) -> np.ndarray:
-    """I - D^-1/2 A D^-1/2; isolated nodes get a 0 row so each component adds a 0 eigenvalue."""
+def _dense(adj) -> np.ndarray:
+    return adj.toarray() if sparse.issparse(adj) else np.asarray(adj, dtype=float)
+
+
+def normalised_laplacian(adj):
+    """I - D^-1/2 A D^-1/2; isolated nodes get a 0 row so each component adds a 0 eigenvalue.
+
+    Sparse in, sparse out (CSR); dense in, dense out.
+    """
+    if sparse.issparse(adj):
+        a = sparse.csr_matrix(adj, dtype=float)
+        deg = np.asarray(a.sum(1)).ravel()
+        inv = np.where(deg > 0, 1.0 / np.sqrt(np.where(deg > 0, deg, 1.0)), 0.0)
+        d = sparse.diags(inv)
+        return (sparse.diags((deg > 0).astype(float)) - d @ a @ d).tocsr()
     deg = adj.sum(1)
     inv = np.where(deg > 0, 1.0 / np.sqrt(np.where(deg > 0, deg, 1.0)), 0.0)
     lap = -inv[:, None] * adj * inv[None, :]
@@ -38,23 +64,100 @@ def normalised_laplacian(adj: np.ndarray) -> np.ndarray:
     return lap
 
 
-def eigengap_count(adj: np.ndarray) -> int:
+def eigengap_count(adj) -> int:
     """Number of clusters: argmax eigengap of the normalised Laplacian, >= #components."""
-    n = len(adj)
+    n = adj.shape[0]
     if n <= 1:
         return n
-    vals = np.sort(eigh(normalised_laplacian(adj), eigvals_only=True))
+    if n > DENSE_MAX:
+        return int(_sparse_labels(adj, k=None, seed=0).max()) + 1
+    vals = np.sort(eigh(normalised_laplacian(_dense(adj)), eigvals_only=True))
     gaps = np.diff(vals)
     k = int(np.argmax(gaps)) + 1  # gap after the k-th eigenvalue
-    ncomp, _ = connected_components(adj > 0, directed=False)
+    ncomp, _ = connected_components(sparse.csr_matrix(_dense(adj) > 0), directed=False)
     return max(k, int(ncomp))
 
 
-def spectral_labels(adj: np.ndarray, k: int | None = None, seed: int = 0) -> np.ndarray:
-    """Cluster labels 0..k-1, numbered by first appearance."""
-    n = len(adj)
+def _first_appearance(raw) -> np.ndarray:
+    mapping: dict[int, int] = {}
+    for lab in np.asarray(raw).tolist():
+        mapping.setdefault(lab, len(mapping))
+    return np.array([mapping[lab] for lab in np.asarray(raw).tolist()], dtype=int)
+
+
+#: k-means restarts (best inertia kept) and Lloyd iterations per restart
+N_INIT = 10
+KMEANS_ITER = 100
+
+
+def _kmeans(emb: np.ndarray, k: int, seed: int) -> np.ndarray:
+    """k-means on the row-normalised embedding: k-means++ starts, the lowest inertia wins.
+
+    A few lines of numpy rather than scikit-learn's KMeans (the same algorithm): its fixed
+    per-call cost, paid once per room, was most of a 10k-object house's time; rooms have
+    tens of objects, where these loops take microseconds.
+    """
+    norm = np.linalg.norm(emb, axis=1, keepdims=True)
+    x = emb / np.where(norm > 0, norm, 1.0)
+    rng = np.random.default_rng(seed)
+    best, best_inertia = None, np.inf
+    for _ in range(N_INIT):
+        lab, inertia = _lloyd(x, _plusplus(x, k, rng))
+        if inertia < best_inertia - 1e-12:
+            best, best_inertia = lab, inertia
+    return best
+
+
+def _sq_dist(x: np.ndarray, c: np.ndarray) -> np.ndarray:
+    return np.maximum((x * x).sum(1)[:, None] - 2 * x @ c.T + (c * c).sum(1)[None, :], 0.0)
+
+
+def _plusplus(x: np.ndarray, k: int, rng: np.random.Generator) -> np.ndarray:
+    """k-means++ seeding (Arthur & Vassilvitskii 2007)."""
+    centres = [x[rng.integers(len(x))]]
+    d = _sq_dist(x, centres[0][None, :])[:, 0]
+    for _ in range(1, k):
+        total = d.sum()
+        i = rng.choice(len(x), p=d / total) if total > 0 else rng.integers(len(x))
+        centres.append(x[i])
+        d = np.minimum(d, _sq_dist(x, x[i][None, :])[:, 0])
+    return np.array(centres)
+
+
+def _lloyd(x: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
+    lab = None
+    for _ in range(KMEANS_ITER):
+        new = _sq_dist(x, c).argmin(1)
+        if lab is not None and np.array_equal(new, lab):
+            break
+        lab = new
+        for j in range(len(c)):
+            pts = x[lab == j]
+            if len(pts):  # an empty cluster keeps its centre
+                c[j] = pts.mean(0)
+    return lab, float(_sq_dist(x, c)[np.arange(len(x)), lab].sum())
+
+
+def _components_or_kmeans(emb: np.ndarray, adj: np.ndarray, k: int, seed: int) -> np.ndarray:
+    """k areas: the connected components themselves when there are exactly k of them.
+
+    Then the first k eigenvectors span the components' indicators, so k-means could only
+    return the components; reading them off is exact and costs nothing.
+    """
+    ncomp, comp = connected_components(sparse.csr_matrix(adj > 0), directed=False)
+    if ncomp == k:
+        return comp
+    return _kmeans(emb, k, seed)
+
+
+def spectral_labels(adj, k: int | None = None, seed: int = 0) -> np.ndarray:
+    """Cluster labels 0..k-1, numbered by first appearance (dense or sparse adjacency)."""
+    n = adj.shape[0]
     if n == 0:
         return np.zeros(0, dtype=int)
+    if n > DENSE_MAX:
+        return _sparse_labels(adj, k, seed)
+    adj = _dense(adj)
     if k is None:
         k = eigengap_count(adj)
     if k <= 1:
@@ -62,35 +165,70 @@ def spectral_labels(adj: np.ndarray, k: int | None = None, seed: int = 0) -> np.
     if k >= n:
         return np.arange(n)
     _, vecs = eigh(normalised_laplacian(adj))
-    emb = vecs[:, :k]
-    norm = np.linalg.norm(emb, axis=1, keepdims=True)
-    emb = emb / np.where(norm > 0, norm, 1.0)
-    from sklearn.cluster import KMeans
-
-    raw = KMeans(n_clusters=k, n_init=10, random_state=seed).fit_predict(emb)
-    # renumber by first appearance for stable ids
-    mapping: dict[int, int] = {}
-    for lab in raw.tolist():
-        mapping.setdefault(lab, len(mapping))
-    return np.array([mapping[lab] for lab in raw.tolist()])
+    return _first_appearance(_components_or_kmeans(vecs[:, :k], adj, k, seed))
 
 
-def adjacency(objects: list[SceneObject], distance: float = ADJACENCY_DISTANCE) -> np.ndarray:
-    d = distance_matrix(BoxArrays.from_objects(objects))
-    adj = (d < distance).astype(float)
-    np.fill_diagonal(adj, 0.0)
-    return adj
+def _sparse_labels(adj, k: int | None, seed: int) -> np.ndarray:
+    """Big rooms: each connected component on its own, bounded eigenproblems (module doc)."""
+    a = sparse.csr_matrix(adj, dtype=float)
+    a.setdiag(0)
+    a.eliminate_zeros()
+    ncomp, comp = connected_components(a, directed=False)
+    labels = np.zeros(a.shape[0], dtype=int)
+    next_label = 0
+    for c in range(ncomp):
+        idx = np.flatnonzero(comp == c)
+        sub = a[idx][:, idx]
+        if len(idx) <= DENSE_MAX:
+            got = spectral_labels(sub, None, seed)
+        else:
+            got = _big_component(sub, seed)
+        labels[idx] = got + next_label
+        next_label += int(got.max()) + 1
+    return _first_appearance(labels)
+
+
+def _big_component(a, seed: int) -> np.ndarray:
+    """One connected component above DENSE_MAX: eigengap among its MAX_K + 1 smallest."""
+    from scipy.sparse.linalg import eigsh
+
+    n = a.shape[0]
+    lap = normalised_laplacian(a)
+    m = min(n - 1, MAX_K + 1)
+    # shift-invert just below 0 finds the smallest eigenvalues in a few Lanczos steps
+    vals, vecs = eigsh(lap, k=m, sigma=-1e-3, which="LM", v0=np.ones(n) / np.sqrt(n))
+    order = np.argsort(vals)
+    vals, vecs = vals[order], vecs[:, order]
+    k = int(np.argmax(np.diff(vals))) + 1
+    if k <= 1:
+        return np.zeros(n, dtype=int)
+    return _first_appearance(_kmeans(vecs[:, :k], k, seed))
+
+
+def adjacency(objects: list[SceneObject], distance: float = ADJACENCY_DISTANCE):
+    """1 where two boxes come closer than ``distance``: sparse (CSR), from the pair search."""
+    b = BoxArrays.from_objects(objects)
+    n = len(b)
+    i, j = near_pairs(b, distance) if n > 1 else (np.zeros(0, int), np.zeros(0, int))
+    rows, cols = np.concatenate([i, j]), np.concatenate([j, i])
+    return sparse.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
 
 
 def build_areas(g: SceneGraph, distance: float = ADJACENCY_DISTANCE, seed: int = 0) -> SceneGraph:
     """A copy of ``g`` whose ``areas`` are recomputed per room (previous areas are replaced)."""
+    by_room: dict[str, list[SceneObject]] = {}
+    for o in g.objects:
+        if o.room is not None and o.box is not None:
+            by_room.setdefault(o.room, []).append(o)
     areas: list[Area] = []
     for room in g.rooms:
-        members = [o for o in g.objects if o.room == room.id and o.box is not None]
+        members = by_room.get(room.id, [])
         if not members:
             continue
         labels = spectral_labels(adjacency(members, distance), seed=seed)
+        groups: dict[int, list[str]] = {}
+        for o, lab in zip(members, labels.tolist(), strict=True):
+            groups.setdefault(lab, []).append(o.id)
         for a in range(int(labels.max()) + 1 if len(labels) else 0):
-            ids = [o.id for o, lab in zip(members, labels.tolist(), strict=True) if lab == a]
-            areas.append(Area(id=f"{room.id}/area_{a}", room=room.id, members=ids))
+            areas.append(Area(id=f"{room.id}/area_{a}", room=room.id, members=groups[a]))
     return g.model_copy(update={"areas": areas})

@@ -8,11 +8,13 @@ the CLI prints one line per problem and exits 2. Files may be gzipped (``.json.g
 
 from __future__ import annotations
 
+import contextlib
 import gzip
 import json
-import os
-import tempfile
+import math
+import re
 import zlib
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -52,16 +54,62 @@ def read_json(path: str | Path) -> Any:
         raise InputError(f"not UTF-8 text (byte {e.start})", file=str(p)) from None
     if not text.strip():
         raise InputError("empty file", file=str(p))
+    return parse_json_text(text, str(p))
+
+
+#: Deeper nesting than any scene, plan or result file needs; deeper input is refused before it
+#: can exhaust Python's recursion limit in a parser, validator or writer.
+MAX_DEPTH = 64
+
+
+def parse_json_text(text: str, file: str | None = None) -> Any:
+    """``json.loads`` that refuses NaN, infinities (also ``1e999``) and absurd nesting."""
+    depth = _nesting(text)
+    if depth > MAX_DEPTH:
+        raise InputError(f"JSON nested {depth} levels deep (at most {MAX_DEPTH} allowed)",
+                         file=file)
     try:
-        return json.loads(text, parse_constant=_reject_constant)
+        return json.loads(text, parse_constant=_reject_constant, parse_float=_finite_float)
     except _NonFinite as e:
-        raise InputError(f"{e} is not allowed in JSON", file=str(p)) from None
+        raise InputError(f"{e} is not allowed in JSON", file=file) from None
+    except RecursionError:
+        raise InputError("JSON nested too deeply", file=file) from None
     except json.JSONDecodeError as e:
         # the decoder reports "Unterminated string" only when it reached the end of the text
         at_end = e.pos >= len(text.rstrip()) or e.msg.startswith("Unterminated string")
         what = "truncated JSON" if at_end else "invalid JSON"
         raise InputError(f"{what}: {e.msg} at line {e.lineno} column {e.colno}",
-                         file=str(p)) from None
+                         file=file) from None
+
+
+def _nesting(text: str) -> int:
+    """Deepest bracket nesting outside strings, without recursion and in C-speed passes.
+
+    Counting brackets over the raw bytes is exact unless strings hold brackets, so only when
+    that count says "too deep" are the strings cut out and the count repeated.
+    """
+    depth = _bracket_depth(text)
+    if depth > MAX_DEPTH:
+        depth = _bracket_depth(_STRING.sub('""', text))
+    return depth
+
+
+_STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.S)
+
+
+def _bracket_depth(text: str) -> int:
+    import numpy as np
+
+    b = np.frombuffer(text.encode("utf-8", "replace"), dtype=np.uint8)
+    step = np.isin(b, (91, 123)).astype(np.int32) - np.isin(b, (93, 125)).astype(np.int32)
+    return int(np.cumsum(step).max()) if len(step) else 0
+
+
+def _finite_float(raw: str) -> float:
+    v = float(raw)
+    if not math.isfinite(v):
+        raise _NonFinite(f"the number {raw[:40]} (too large for a float)")
+    return v
 
 
 class _NonFinite(ValueError):
@@ -102,6 +150,22 @@ def validate_model(model: type[BaseModel], data: Any, file: str | None) -> Any:
         raise InputError.combine(found) from None
 
 
+@contextlib.contextmanager
+def model_errors(file: str | None, path: str = "$") -> Iterator[None]:
+    """Models built in code from a file's values (importers): a ValidationError -> InputError.
+
+    The error's own location is relative to the model being built, so it is appended to
+    ``path``, the place in the file the values came from.
+    """
+    try:
+        yield
+    except ValidationError as e:
+        err = e.errors(include_url=False)[0]
+        where = path + json_path(err["loc"])[1:]
+        raise InputError(err["msg"].removeprefix("Value error, "), file=file, path=where) \
+            from None
+
+
 def scene_from_data(data: Any, file: str | None = None) -> SceneGraph:
     """Check the envelope, validate fields, check cross-references, complete relations."""
     if not isinstance(data, dict):
@@ -113,7 +177,7 @@ def scene_from_data(data: Any, file: str | None = None) -> SceneGraph:
 
     data = migrate(data, VERSION)
     ver = data.get("version")
-    if ver != VERSION:
+    if type(ver) is not int or ver != VERSION:  # ``true == 1`` in Python: check the type
         raise InputError(
             f"unsupported schema version {ver!r}; this tidyscene reads version {VERSION}",
             file=file,
@@ -233,25 +297,9 @@ def load_scene(path: str | Path) -> SceneGraph:
 
 def dump_json(data: Any, path: str | Path) -> None:
     """Write JSON atomically (temp file + rename) so a crash never leaves half a file."""
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(data, indent=1, ensure_ascii=False, allow_nan=False)
-    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            raw = text.encode("utf-8")
-            f.write(gzip.compress(raw) if p.suffix == ".gz" else raw)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual permissions
-        os.replace(tmp, p)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    from tidyscene.outputs import dump_json as dump
 
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+    dump(data, path)
 
 
 def save_scene(g: SceneGraph, path: str | Path) -> None:

@@ -25,6 +25,11 @@ REARRANGEMENT_TYPES: tuple[str, ...] = ("carriable", "receptacle", "other")
 GeometricKind = Literal["near", "on", "support"]
 RelationKind = Literal["near", "on", "support", "semantic"]
 RELATION_KINDS: tuple[str, ...] = ("near", "on", "support", "semantic")
+#: Coordinates and sizes beyond 100 km are unit mistakes (or hostile), and would overflow
+#: the float arithmetic of layouts and pictures; ids and categories beyond 256 characters
+#: are not names (a 1M-character category took a plot 105 s).
+MAX_METRES = 1e5
+MAX_NAME = 256
 
 
 class _Model(BaseModel):
@@ -49,6 +54,8 @@ class Box(_Model):
         for x in v:
             if not math.isfinite(x):
                 raise ValueError(f"must be finite numbers (got {x})")
+            if abs(x) > MAX_METRES:
+                raise ValueError(f"must be within +-{MAX_METRES:g} m (got {x:g})")
         return v
 
     @field_validator("extent")
@@ -103,14 +110,15 @@ class Affordance(_Model):
 
 
 class Room(_Model):
-    id: str = Field(min_length=1)
-    category: str = Field(min_length=1, description="e.g. 'kitchen', 'living_room'")
+    id: str = Field(min_length=1, max_length=MAX_NAME)
+    category: str = Field(min_length=1, max_length=MAX_NAME,
+                          description="e.g. 'kitchen', 'living_room'")
     context: str | None = Field(None, description="global context: the room's areas, in words")
 
 
 class SceneObject(_Model):
-    id: str = Field(min_length=1)
-    category: str = Field(min_length=1)
+    id: str = Field(min_length=1, max_length=MAX_NAME)
+    category: str = Field(min_length=1, max_length=MAX_NAME)
     room: str | None = None
     type: RearrangementType
     box: Box | None = None

@@ -96,6 +96,10 @@ def load_overrides(path: str | Path) -> dict[str, str]:
         raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=str(p)) from None
     except UnicodeDecodeError:
         raise InputError("not UTF-8 text", file=str(p)) from None
+    except OSError as e:
+        raise InputError(f"cannot read: {e.strerror or e}", file=str(p)) from None
+    except RecursionError:
+        raise InputError("YAML nested too deeply", file=str(p)) from None
     if data is None:
         return {}
     if not isinstance(data, dict):

@@ -132,7 +132,17 @@ def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, 
     styles: dict[str, dict] = {}
     targets = view.targets()
 
+    sizes: dict[tuple, tuple[float, float]] = {}
+
     def measure(text: str, **kw) -> tuple[float, float]:
+        # the same words in the same style have the same size: houses repeat categories, and
+        # a text extent costs a layout pass (thousands of receptacles, a dozen categories)
+        key = (text, tuple(sorted(kw.items())))
+        if key not in sizes:
+            sizes[key] = _measure(text, **kw)
+        return sizes[key]
+
+    def _measure(text: str, **kw) -> tuple[float, float]:
         t = ax.text(0, 0, text, **kw)
         bb = t.get_window_extent(renderer)
         t.remove()
@@ -222,14 +232,15 @@ def _title(view: L.View, title: str | None) -> str:
 
 
 def _save(fig: Figure, path: str | Path, view: L.View) -> Path:
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    from tidyscene.outputs import save_png
+
     if view.missing:
         fig.text(0.01, 0.005, f"{len(view.missing)} object(s) without a box or support not drawn",
                  fontsize=6, color="#777777")
-    fig.savefig(out, dpi=DPI, bbox_inches="tight", facecolor="white")
-    _pyplot().close(fig)
-    return out
+    try:
+        return save_png(fig, path, dpi=DPI, bbox_inches="tight", facecolor="white")
+    finally:
+        _pyplot().close(fig)
 
 
 def render(source: SceneGraph | Plan, path: str | Path, title: str | None = None) -> Path:

@@ -18,10 +18,15 @@ from tidyscene.scene.model import FORMAT, SceneGraph
 
 
 def plan_from_data(data: Any, file: str | None = None) -> Plan:
-    """Validate a plan: fields, its AEG's references, and that moves name existing objects."""
+    """Validate a plan: fields, its AEG's references, and moves that can be carried out.
+
+    Every move names existing objects, targets a receptacle, never an object onto itself, and
+    no object is moved twice -- what ``apply`` needs to write a scene ``graph check`` accepts.
+    """
     if not isinstance(data, dict):
         raise InputError(f"expected a JSON object, got {type(data).__name__}", file=file, path="$")
-    if data.get("version") != PLAN_VERSION:
+    ver = data.get("version")
+    if type(ver) is not int or ver != PLAN_VERSION:  # ``true == 1`` in Python
         raise InputError(f"unsupported plan version {data.get('version')!r}; this tidyscene "
                          f"reads version {PLAN_VERSION}", file=file, path="$.version")
     aeg = data.get("aeg")
@@ -41,11 +46,21 @@ def plan_from_data(data: Any, file: str | None = None) -> Plan:
         if j.object not in ids:
             raise InputError(f"unknown object id {j.object!r}", file=file,
                              path=f"$.judgements[{i}].object")
+    moved: dict[str, int] = {}
     for i, m in enumerate(plan.moves):
         for field, oid in (("object", m.object), ("to", m.to)):
             if oid not in ids:
                 raise InputError(f"unknown object id {oid!r}", file=file,
                                  path=f"$.moves[{i}].{field}")
+        if m.object == m.to:
+            raise InputError(f"moves {m.object!r} onto itself", file=file, path=f"$.moves[{i}]")
+        if m.object in moved:  # done twice, the object would end up on two receptacles
+            raise InputError(f"moves {m.object!r} twice (first at $.moves[{moved[m.object]}])",
+                             file=file, path=f"$.moves[{i}]")
+        moved[m.object] = i
+        if ids[m.to].type != "receptacle":
+            raise InputError(f"target {m.to!r} is not a receptacle ({ids[m.to].type})",
+                             file=file, path=f"$.moves[{i}].to")
     return plan.model_copy(update={"aeg": complete_relations(plan.aeg)})
 
 

@@ -233,18 +233,61 @@ def place_labels(
     is unreadable, and the object is still drawn (and named in the report's detail panel).
     Returns key -> label centre.
     """
-    taken: list[tuple[float, float, float, float]] = list(blocked or [])
+    reqs = sorted(requests, key=lambda r: -r.priority)
+    sizes = sorted(max(r.width, r.height) for r in reqs) or [1.0]
+    taken = _BoxGrid(max(sizes[len(sizes) // 2], 1e-6))
+    for b in blocked or []:
+        taken.add(b)
     out: dict[str, tuple[float, float]] = {}
-    for r in sorted(requests, key=lambda r: -r.priority):
+    for r in reqs:
         for dx, dy in offsets:
             cx = r.anchor[0] + dx * r.width / 2
             cy = r.anchor[1] + dy * r.height
             box = (cx - r.width / 2, cy - r.height / 2, cx + r.width / 2, cy + r.height / 2)
-            if not any(_overlap(box, t) for t in taken):
-                taken.append(box)
+            if not taken.hits(box):
+                taken.add(box)
                 out[r.key] = (cx, cy)
                 break
     return out
+
+
+class _BoxGrid:
+    """Placed label boxes bucketed on a uniform grid, so an overlap test looks only at the
+    boxes in the cells it covers (linear in the labels, where a list was quadratic: 4,000
+    receptacle labels took the floor plan of a 10k-object house tens of seconds). Boxes
+    spanning very many cells (a title) are kept apart and always tested."""
+
+    MAX_CELLS = 4096
+
+    def __init__(self, cell: float):
+        self.cell = cell
+        self.cells: dict[tuple[int, int], list[tuple[float, float, float, float]]] = {}
+        self.big: list[tuple[float, float, float, float]] = []
+        self.all: list[tuple[float, float, float, float]] = []
+
+    def _keys(self, box: tuple[float, float, float, float]) -> list[tuple[int, int]] | None:
+        c = self.cell
+        x0, y0, x1, y1 = (int(v // c) for v in box)
+        if (x1 - x0 + 1) * (y1 - y0 + 1) > self.MAX_CELLS:
+            return None
+        return [(i, j) for i in range(x0, x1 + 1) for j in range(y0, y1 + 1)]
+
+    def add(self, box: tuple[float, float, float, float]) -> None:
+        self.all.append(box)
+        keys = self._keys(box)
+        if keys is None:
+            self.big.append(box)
+            return
+        for k in keys:
+            self.cells.setdefault(k, []).append(box)
+
+    def hits(self, box: tuple[float, float, float, float]) -> bool:
+        keys = self._keys(box)
+        if keys is None:
+            return any(_overlap(box, t) for t in self.all)
+        if any(_overlap(box, t) for t in self.big):
+            return True
+        return any(_overlap(box, t) for k in keys for t in self.cells.get(k, ()))
 
 
 def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> bool:

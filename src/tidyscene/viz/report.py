@@ -406,9 +406,6 @@ def write_report(plan: Plan, path: str | Path, truth: Any = None,
     """Write the report (with the plan's score against ``truth`` and a simulated ``run`` when
     given); returns the path. The file needs nothing but a browser (and the run's video file
     beside it, if any)."""
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(render_report(plan, truth, run, video_href), encoding="utf-8")
-    tmp.replace(out)
-    return out
+    from tidyscene.outputs import write_text
+
+    return write_text(path, render_report(plan, truth, run, video_href))

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.errors import InputError
-from tidyscene.scene.io import complete_relations, read_json
+from tidyscene.scene.io import complete_relations, model_errors, read_json
 from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
 from tidyscene.scene.relations import NEAR_DISTANCE, infer_relations
 from tidyscene.scene.taxonomy import normalise, rearrangement_type
@@ -94,13 +94,15 @@ def import_file(path: str | Path, near_threshold: float = NEAR_DISTANCE) -> Scen
         room = room or "room_0"
         if room not in rooms:
             head, _, tail = room.rpartition("_")
-            rooms[room] = Room(id=room, category=head if tail.isdigit() and head else room)
+            with model_errors(file, f"{p}.room"):
+                rooms[room] = Room(id=room, category=head if tail.isdigit() and head else room)
         attrs = {k: v for k, v in o.items()
                  if k not in ("id", "object_tag", "class_name", "bbox_center", "bbox_extent",
                               "room") and isinstance(v, str | int | float | bool)}
-        objects.append(SceneObject(id=oid, category=normalise(cat), room=room,
-                                   type=rearrangement_type(cat),
-                                   box=Box(center=center, extent=extent), attributes=attrs))
+        with model_errors(file, p):
+            objects.append(SceneObject(id=oid, category=normalise(cat), room=room,
+                                       type=rearrangement_type(cat),
+                                       box=Box(center=center, extent=extent), attributes=attrs))
 
     relations = list(infer_relations(objects, near_threshold))
     edges = data.get("edges", data.get("relations", []))

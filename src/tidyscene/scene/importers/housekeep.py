@@ -89,8 +89,10 @@ def _episode(data: Any, episode: int, file: str) -> dict[str, Any]:
     if not 0 <= episode < len(eps):
         raise InputError(f"episode {episode} is out of range (the file has episodes "
                          f"0..{len(eps) - 1})", file=file, path="$.episodes")
-    ep = eps[episode]
-    base = f"$.episodes[{episode}]"
+    return eps[episode]
+
+
+def _check_episode(ep: Any, base: str, file: str) -> dict[str, Any]:
     if not isinstance(ep, dict):
         raise InputError(f"expected an object, got {type(ep).__name__}", file=file, path=base)
     for k in REQUIRED:
@@ -139,7 +141,27 @@ def import_episode(
     """Read episode ``episode`` (0-based index into ``episodes``) of a Housekeep file."""
     file = str(path)
     ep = _episode(read_episodes(path), episode, file)
+    return import_episode_data(ep, episode, file, near_threshold)
+
+
+def import_episode_data(
+    ep: Any, episode: int, file: str, near_threshold: float = 1.0
+) -> tuple[SceneGraph, Truth]:
+    """One already-parsed episode dict; errors name ``file`` and ``$.episodes[episode]``.
+
+    Benchmarks parse a file once and import its episodes one by one through this, so a broken
+    episode is reported in the user's file, at its own index.
+    """
+    from tidyscene.scene.io import model_errors
+
     base = f"$.episodes[{episode}]"
+    with model_errors(file, base):
+        return _import(_check_episode(ep, base, file), episode, file, near_threshold, base)
+
+
+def _import(
+    ep: dict[str, Any], episode: int, file: str, near_threshold: float, base: str
+) -> tuple[SceneGraph, Truth]:
     recs_keys = ep["recs_keys"]
     if not isinstance(recs_keys, list):
         raise InputError("expected a list", file=file, path=f"{base}.recs_keys")

@@ -70,6 +70,10 @@ def _load_cached(file: str, mtime_ns: int, size: int) -> list[dict[str, Any]]:
         raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=file) from None
     except UnicodeDecodeError:
         raise InputError("not UTF-8 text", file=file) from None
+    except OSError as e:
+        raise InputError(f"cannot read: {e.strerror or e}", file=file) from None
+    except RecursionError:
+        raise InputError("YAML nested too deeply", file=file) from None
     if not isinstance(data, list) or not data:
         raise InputError("expected a non-empty list of scenarios", file=file, path="$")
     return data
@@ -111,6 +115,13 @@ def import_scenario(path: str | Path, n: int, near_threshold: float = NEAR_DISTA
                     ) -> tuple[SceneGraph, Truth]:
     """Scenario ``n`` (0-based) of a TidyBot ``scenarios.yml``. ``near_threshold`` is unused
     (no geometry to measure) and accepted only so every importer has the same call shape."""
+    from tidyscene.scene.io import model_errors
+
+    with model_errors(str(path), f"$[{n}]"):
+        return _import_scenario(path, n)
+
+
+def _import_scenario(path: str | Path, n: int) -> tuple[SceneGraph, Truth]:
     file = str(path)
     data = load_scenarios(path)
     if not 0 <= n < len(data):

@@ -1,0 +1,178 @@
+"""How ``tidyscene tidy --llm prior`` scales with the size of the house (issue #16).
+
+Synthetic houses, generated here so the run needs no data: rooms of furniture on a grid with
+carriables resting on it (real Housekeep categories, so the learned prior meets the words it
+knows), relations computed by the library as an importer would, and no areas (tidy clusters
+them). Two shapes:
+
+About 10% of the carriables are put anywhere, the rest where such things usually go.
+
+* ``house``: N objects over rooms of about 60 objects each (1k, 3k, 10k objects);
+* ``room``: all N objects in one big room (1k, 3k) -- the case that made area clustering and
+  the dense all-pairs distance matrix blow up.
+
+Each size is tidied by the installed console script (``tidyscene tidy --llm prior --plot``
+and ``--report``), cold processes, ``--repeats`` times; the table shows the median wall time,
+the ratio to the 1k house, and the plan, report and picture sizes per object (flat per-object
+sizes = linear growth).
+
+    PYTHONPATH=src TIDYSCENE_THREADS=1 OMP_NUM_THREADS=1 python benchmarks/bench_scale.py
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+EXE = Path(sys.executable).parent / "tidyscene"
+
+RECEPTACLES = [
+    ("table", (1.6, 0.9, 0.75)), ("counter", (2.4, 0.6, 0.9)), ("shelf", (1.0, 0.4, 1.8)),
+    ("bottom_cabinet", (0.8, 0.6, 0.9)), ("sofa", (2.0, 0.9, 0.8)), ("bed", (2.0, 1.6, 0.6)),
+    ("desk", (1.4, 0.7, 0.75)), ("sink", (0.6, 0.5, 0.9)), ("fridge", (0.8, 0.7, 1.8)),
+    ("chair", (0.5, 0.5, 0.9)), ("coffee_table", (1.0, 0.6, 0.45)),
+    ("dishwasher", (0.6, 0.6, 0.85)),
+]
+CARRIABLES = [
+    "plate", "bowl", "cup", "mug", "fork", "spoon", "book", "pillow", "towel", "shoe",
+    "lamp", "laptop", "remote_control", "toothbrush", "soap_dispenser", "vase", "candle",
+    "toy_car", "teddy_bear", "basket", "frying_pan", "kettle", "blanket", "notebook",
+]
+ROOM_KINDS = ["kitchen", "living_room", "bedroom", "bathroom", "office", "dining_room"]
+#: where each carriable usually goes; a house is mostly tidy: MESSY of them go anywhere
+HOME = {
+    "counter": ["plate", "bowl", "cup", "mug", "kettle", "frying_pan"],
+    "bottom_cabinet": ["plate", "bowl", "frying_pan", "basket"],
+    "sink": ["toothbrush", "soap_dispenser", "towel"],
+    "dishwasher": ["plate", "bowl", "fork", "spoon"],
+    "table": ["plate", "cup", "vase", "candle", "notebook"],
+    "desk": ["laptop", "lamp", "notebook", "book", "mug"],
+    "shelf": ["book", "vase", "candle", "toy_car", "basket", "shoe"],
+    "coffee_table": ["remote_control", "book", "candle", "mug"],
+    "sofa": ["pillow", "blanket", "teddy_bear", "remote_control"],
+    "bed": ["pillow", "blanket", "teddy_bear"],
+    "chair": ["pillow", "towel"],
+    "fridge": ["bowl", "plate"],
+}
+MESSY = 0.1
+
+
+def synthetic_scene(n: int, *, one_room: bool, seed: int = 0) -> dict:
+    """A scene graph file of about ``n`` objects: 40% furniture, 60% carriables on it."""
+    from tidyscene.scene.io import complete_relations
+    from tidyscene.scene.model import Box, Room, SceneGraph, SceneObject
+    from tidyscene.scene.relations import infer_relations
+
+    rng = random.Random(seed)
+    per_room = n if one_room else 60
+    n_rooms = max(1, round(n / per_room))
+    rooms, objects = [], []
+    k = 0
+    for r in range(n_rooms):
+        kind = ROOM_KINDS[r % len(ROOM_KINDS)]
+        rid = f"{kind}_{r}"
+        rooms.append(Room(id=rid, category=kind))
+        count = n - k if r == n_rooms - 1 else per_room
+        n_rec = max(1, int(count * 0.4))
+        side = max(1, int(n_rec ** 0.5 + 0.999))
+        ox, oy = (r % 10) * (side * 3.0 + 4), (r // 10) * (side * 3.0 + 4)
+        recs = []
+        for i in range(n_rec):
+            cat, ext = RECEPTACLES[rng.randrange(len(RECEPTACLES))]
+            cx, cy = ox + (i % side) * 3.0, oy + (i // side) * 3.0
+            box = Box(center=(cx, cy, ext[2] / 2), extent=ext, yaw=0.0)
+            o = SceneObject(id=f"{cat}_{k}", category=cat, room=rid, type="receptacle", box=box)
+            objects.append(o)
+            recs.append(o)
+            k += 1
+        for _ in range(count - n_rec):
+            rec = recs[rng.randrange(len(recs))]
+            on = rec.box
+            home = HOME.get(rec.category, CARRIABLES)
+            cat = rng.choice(CARRIABLES) if rng.random() < MESSY else rng.choice(home)
+            dx = rng.uniform(-0.3, 0.3) * on.extent[0]
+            dy = rng.uniform(-0.3, 0.3) * on.extent[1]
+            box = Box(center=(on.center[0] + dx, on.center[1] + dy, on.top + 0.05),
+                      extent=(0.1, 0.1, 0.1))
+            objects.append(SceneObject(id=f"{cat}_{k}", category=cat, room=rid,
+                                       type="carriable", box=box))
+            k += 1
+    g = SceneGraph(name=f"synthetic_{'room' if one_room else 'house'}_{n}", rooms=rooms,
+                   objects=objects, relations=infer_relations(objects, 1.0))
+    # no areas in the file: tidy builds them (spectral clustering per room), as for a scene
+    # written by hand or imported with --no-areas
+    return complete_relations(g).model_dump(mode="json", exclude_none=True)
+
+
+def tidy_once(scene: Path, work: Path, all_scores: bool = False) -> dict:
+    plan, report, plot = work / "plan.json", work / "report.html", work / "plan.png"
+    env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(work / "cache"), "HF_HUB_OFFLINE": "1"}
+    cmd = [str(EXE), "tidy", str(scene), "--llm", "prior", "-o", str(plan), "--report",
+           str(report), "--plot", str(plot), "--json"]
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    wall = time.perf_counter() - t0
+    if p.returncode != 0:
+        raise SystemExit(f"tidy failed on {scene} (exit {p.returncode}): {p.stderr[-2000:]}")
+    usage = json.loads(p.stdout).get("usage", {})
+    areas = len(json.loads(plan.read_text())["aeg"].get("areas", []))
+    return {"wall": wall, "pipeline": usage.get("wall_seconds", {}).get("total"), "areas": areas,
+            "plan": plan.stat().st_size, "report": report.stat().st_size,
+            "png": plot.stat().st_size}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--house", default="1000,3000,10000", help="sizes of multi-room houses")
+    ap.add_argument("--room", default="1000,3000", help="sizes of one-room houses")
+    ap.add_argument("--json", type=Path, help="also write the measurements here")
+    args = ap.parse_args()
+    shapes = [("house", int(s)) for s in args.house.split(",") if s] + \
+             [("room", int(s)) for s in args.room.split(",") if s]
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="tidyscene-scale-") as tmp:
+        tmpd = Path(tmp)
+        for shape, n in shapes:
+            t0 = time.perf_counter()
+            data = synthetic_scene(n, one_room=shape == "room")
+            scene = tmpd / f"{shape}_{n}.json"
+            scene.write_text(json.dumps(data))
+            gen = time.perf_counter() - t0
+            runs = []
+            for r in range(args.repeats):
+                work = tmpd / f"{shape}_{n}_{r}"
+                work.mkdir()
+                runs.append(tidy_once(scene, work))
+                print(f"{shape} {n}: run {r + 1}: {runs[-1]['wall']:.1f} s", file=sys.stderr)
+            rows.append({"shape": shape, "objects": len(data["objects"]),
+                         "areas": runs[-1]["areas"], "generate_s": round(gen, 1),
+                         "wall_s": statistics.median(x["wall"] for x in runs),
+                         "walls": [round(x["wall"], 2) for x in runs],
+                         "pipeline_s": statistics.median(x["pipeline"] or 0 for x in runs),
+                         **{k: runs[-1][k] for k in ("plan", "report", "png")}})
+    base = next((r["wall_s"] for r in rows if r["shape"] == "house"), None)
+    print("| shape | objects | areas | tidy wall s (median) | x 1k house | pipeline s | "
+          "plan KB | plan B/object | report KB | report B/object | PNG KB |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        ratio = f"{r['wall_s'] / base:.2f}" if base else "-"
+        print(f"| {r['shape']} | {r['objects']} | {r['areas']} | {r['wall_s']:.1f} | {ratio} | "
+              f"{r['pipeline_s']:.1f} | {r['plan'] / 1024:.0f} | {r['plan'] / r['objects']:.0f} "
+              f"| {r['report'] / 1024:.0f} | {r['report'] / r['objects']:.0f} | "
+              f"{r['png'] / 1024:.0f} |")
+    if args.json:
+        args.json.write_text(json.dumps(rows, indent=2))
+
+
+if __name__ == "__main__":
+    main()
