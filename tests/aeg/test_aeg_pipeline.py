@@ -125,10 +125,19 @@ def test_plan_invariants(aeg, top_k):
         assert len(mv.candidates) == min(top_k, len(recs) - 1)
         assert len(mv.ranking) <= 8 and mv.ranking[0] == mv.to
         assert len(set(mv.ranking)) == len(mv.ranking)
-        assert set(mv.scores) == recs - {mv.from_}
+        # a move keeps the scores of its ranking and candidates (all with all_scores=True)
+        assert set(mv.scores) == set(mv.ranking) | {c.receptacle for c in mv.candidates}
+        assert all(mv.scores[c.receptacle] == c.score for c in mv.candidates)
         if top_k > 1:
             assert mv.analysis == "it fits."
     assert lm.calls.count("decide") == (len(moves) if top_k > 1 else 0)
+
+
+def test_all_scores_on_request(aeg):
+    judgements = detect(aeg, RandomJudge(1), threshold=70)
+    moves = plan(aeg, judgements, RandomJudge(1), FakeLM(), progress=False, all_scores=True)
+    recs = {r.id for r in aeg.receptacles}
+    assert moves and all(set(mv.scores) == recs - {mv.from_} for mv in moves)
 
 
 def test_a_decision_naming_only_the_category_is_repaired(aeg):

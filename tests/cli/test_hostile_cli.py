@@ -38,8 +38,6 @@ from PIL import Image
 pytestmark = pytest.mark.timeout(600)
 
 OLD = b"previous output, must survive\n"
-#: bench/housekeep.py is being restructured (#12); its temp-copy fix lands after that merge
-PENDING_12 = True
 
 
 # ---------------------------------------------------------------------------- input builders
@@ -197,9 +195,8 @@ def cases() -> list[Case]:
     S = "scene.json"
     c: list[Case] = []
 
-    def add(name, cause, prepare, code=2, needles=(), skip=False, **kw):
-        if not skip:
-            c.append(Case(name, cause, prepare, code, tuple(needles), **kw))
+    def add(name, cause, prepare, code=2, needles=(), **kw):
+        c.append(Case(name, cause, prepare, code, tuple(needles), **kw))
 
     # 1. usage errors: exit 2, one line, whatever the typer/click version
     add("usage_missing_argument", "1", lambda d, b: ["tidy"], needles=("missing", "scene"))
@@ -402,7 +399,7 @@ def cases() -> list[Case]:
         lambda d, b: ["bench", "housekeep", "--episodes", bench_episode_file(d), "--llm",
                       "random", "--methods", "ours", "--episodes-per-scene", "1", "--out",
                       d / "o", "--quiet"],
-        needles=("broken_episodes.json.gz", "$.episodes[0].recs_pos"), skip=PENDING_12)
+        needles=("broken_episodes.json.gz", "$.episodes[0].recs_pos"))
 
     # 9. apply validates the plan
     def move(p, obj, to, frm=None):

@@ -151,6 +151,7 @@ def tidy(
             rules=rules,
             decision_margin=s.decision_margin,
             unsure=unsure,
+            all_scores=s.all_scores,
         )
     wall["plan"] = time.perf_counter() - t2
     if rules is not None:

@@ -76,7 +76,55 @@ def rates_rooms(judge: Judge) -> bool:
 @dataclass
 class Retrieved:
     scores: dict[str, float]  # receptacle id -> score, the scored ones
-    order: list[str]  # every place, best first (scored ones, then the rest by room score)
+    #: every place, best first (scored ones, then the rest by room score); from a PlaceTable
+    #: without all_scores only the best ones the plan reads (see PlaceTable.retrieve)
+    order: list[str]
+
+
+class PlaceTable:
+    """Every receptacle's score for a subject in one vectorised call, for judges that offer
+    it (``judge.place_table``: the learned prior). Planning rates every receptacle of the house
+    for every misplaced object; one request object per pair made that quadratic in Python
+    (a 10k-object house spent most of its time there). Same numbers, same order."""
+
+    def __init__(self, fn, receptacles: Sequence[SceneObject], keep: int):
+        import numpy as np
+
+        self.fn = fn
+        self.ids = [r.id for r in receptacles]
+        self.rank = np.argsort(np.argsort(np.array(self.ids, dtype=object), kind="stable"))
+        self.pos = {rid: i for i, rid in enumerate(self.ids)}
+        self.every = np.arange(len(self.ids), dtype=np.int64)
+        self.keep = keep  # places kept per subject (ranking and candidates); 0: all
+
+    @classmethod
+    def of(cls, judge: Judge, ctx: Context, receptacles: Sequence[SceneObject], keep: int):
+        make = getattr(judge, "place_table", None)
+        fn = make([(ctx.room_category(r), r.category) for r in receptacles]) if make else None
+        return cls(fn, receptacles, keep) if fn is not None else None
+
+    def retrieve(self, subject: SceneObject, exclude: str | None,
+                 at_least: float | None = None) -> Retrieved:
+        """The best places for ``subject``: the ``keep`` best, and every place scoring at
+        least ``at_least`` (what the safe-move rules can still find eligible), best first."""
+        import numpy as np
+
+        vals = np.round(np.asarray(self.fn(subject.category), dtype=float), 2)
+        idx = np.delete(self.every, self.pos[exclude]) if exclude in self.pos else self.every
+        n = self.keep
+        if n and at_least is not None:
+            n = max(n, int((vals[idx] >= at_least).sum()))
+        if n and len(idx) > n:
+            # select the n best, then sort only those, by (score descending, id) as one
+            # integer key (scores have two decimals)
+            v100 = np.rint(vals[idx] * 100).astype(np.int64)
+            key = (v100.max() - v100) * len(self.ids) + self.rank[idx]
+            part = np.argpartition(key, n - 1)[:n]
+            idx = idx[part[np.argsort(key[part])]]
+        else:
+            idx = idx[np.lexsort((self.rank[idx], -vals[idx]))]
+        return Retrieved({self.ids[i]: round(float(vals[i]), 2) for i in idx},
+                         [self.ids[i] for i in idx])
 
 
 def retrieve(
@@ -138,9 +186,13 @@ def plan(
     rules: Rules | None = None,
     decision_margin: float | None = None,
     unsure: list[Unsure] | None = None,
+    all_scores: bool = False,
 ) -> list[Move]:
     """One Move per misplaced carriable, worst-placed first; decisions are recorded in
     ``aeg.provenance`` (the AEG is updated in place with the decision replies).
+
+    A move stores the scores of its ranking and candidates; ``all_scores`` stores every
+    receptacle's (a plan then grows with moves x receptacles: 57 MB for a 10k-object house).
 
     ``lazy`` (carriable, other) generation caps: analyse the nodes the decisions read first
     (the lazy context). ``failed``: when given, an object whose scoring or decision fails
@@ -159,25 +211,33 @@ def plan(
     receptacles = aeg.receptacles
     labels = {r.id: r.name for r in receptacles}
     todo = sorted((j for j in judgements if j.misplaced), key=lambda m: (m.score, m.object))
+    kept = max(RANKING_SIZE, top_k) + 1  # the ranking and the candidates, whatever is chosen
+    table = None
+    if retrieval != "hierarchical" and todo:
+        table = PlaceTable.of(scorer, ctx, receptacles, 0 if all_scores else kept)
+    categories = {p.id: p.category for p in receptacles}
     found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
     for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
-        places = [r for r in receptacles if r.id != m.receptacle]
-        if not places:
+        if not any(r.id != m.receptacle for r in receptacles):
             continue
         subject = ctx.index[m.object]
         here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
         try:
-            got = retrieve(
-                ctx,
-                scorer,
-                subject,
-                places,
-                hierarchical=retrieval == "hierarchical",
-                rooms=rooms,
-                min_scored=min_scored,
-            )
             # the current place with placement wording: what a target must beat
             here = round(scorer.rate([ctx.request("place", subject, here_obj)])[0].score, 2)
+            if table is not None:
+                cut = None if rules is None else max(here + rules.margin, rules.bar)
+                got = table.retrieve(subject, m.receptacle, at_least=cut)
+            else:
+                got = retrieve(
+                    ctx,
+                    scorer,
+                    subject,
+                    [r for r in receptacles if r.id != m.receptacle],
+                    hierarchical=retrieval == "hierarchical",
+                    rooms=rooms,
+                    min_scored=min_scored,
+                )
         except ModelReplyError:
             if failed is None:
                 raise
@@ -189,7 +249,7 @@ def plan(
                 got.order,
                 got.scores,
                 here,
-                {p.id: p.category for p in places},
+                categories,
                 lambda s=subject: rubbish_score(
                     scorer, s.category, ctx.room_category(s), task) > rules.rubbish,
                 rules,
@@ -224,7 +284,11 @@ def plan(
                 raise
             failed.append(m.object)
             continue
-        ranking = [chosen] + [x for x in r.order if x != chosen]
+        ranking = [chosen] + [x for x in r.order[: kept + len(cands)] if x != chosen]
+        stored = r.scores if all_scores else {
+            x: r.scores[x] for x in dict.fromkeys([*ranking[:RANKING_SIZE], *cands])
+            if x in r.scores
+        }
         moves.append(
             Move(
                 object=m.object,
@@ -232,7 +296,7 @@ def plan(
                 to=chosen,
                 ranking=ranking[:RANKING_SIZE],
                 candidates=[Candidate(receptacle=c, score=scores[c]) for c in cands],
-                scores=r.scores,
+                scores=stored,
                 analysis=analysis,
                 from_score=here,
                 decided_by=(

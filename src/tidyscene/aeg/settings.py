@@ -70,6 +70,9 @@ class Settings:
     #: the writer chooses only among the candidates within this many points of the judge's
     #: best (None: among all top-k, the paper's decision)
     decision_margin: float | None = DECISION_MARGIN
+    #: store every receptacle's score in each move, not only its ranking's and candidates'
+    #: (a plan then grows with moves x receptacles)
+    all_scores: bool = False
 
     @classmethod
     def full(cls) -> Settings:

@@ -147,21 +147,12 @@ def episodes_of(path: Path) -> list[dict]:
 
 
 def import_unit(unit: Unit) -> tuple[SceneGraph, Any]:
-    """The scene importer on one episode, without re-parsing the whole file for each episode.
-
-    The importer reads a file path, so the one episode is written to a small temporary file of
-    the same format; the graph's ``source`` then names the real file and episode again.
-    """
-    import json
-    import tempfile
-
-    from tidyscene.scene.importers.housekeep import import_episode
+    """The scene importer on one already-parsed episode (files are parsed once per run);
+    errors name the user's file and the episode's own index."""
+    from tidyscene.scene.importers.housekeep import import_episode_data
 
     ep = episodes_of(unit.file)[unit.episode]
-    with tempfile.TemporaryDirectory() as d:
-        tmp = Path(d) / unit.file.name.removesuffix(".gz")
-        tmp.write_text(json.dumps({"episodes": [ep]}), encoding="utf-8")
-        g, truth = import_episode(tmp, 0)
+    g, truth = import_episode_data(ep, unit.episode, str(unit.file))
     src = {**g.source, "file": unit.file.name, "episode": unit.episode}
     name = f"{unit.scene}_ep{unit.episode}"
     return g.model_copy(update={"source": src, "name": name}), truth

@@ -49,6 +49,10 @@ ContextOpt = typer.Option(None, "--context", help=OPTIONS["context"].help)
 PromptingOpt = typer.Option(None, "--prompting", help=OPTIONS["prompting"].help)
 RetrievalOpt = typer.Option(None, "--retrieval", help=OPTIONS["retrieval"].help + " Default score.")
 CacheOpt = typer.Option(True, "--cache/--no-cache", help="Reuse and keep model replies.")
+AllScoresOpt = typer.Option(
+    False, "--all-scores", help="Keep every receptacle's score in each move (a bigger plan); "
+    "by default a move keeps the scores of its ranking and candidates."
+)
 FastOpt = typer.Option(
     False,
     "--fast",
@@ -304,6 +308,7 @@ def plan_cmd(
     cache: bool = CacheOpt,
     fast: bool = FastOpt,
     preferences: Path | None = PreferencesOpt,
+    all_scores: bool = AllScoresOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
@@ -320,6 +325,7 @@ def plan_cmd(
         target_bar=target_bar,
         decision_margin=decision_margin,
         unsafe=unsafe,
+        all_scores=all_scores or None,
     )
     check_outputs({"-o": (out, "file")}, inputs=[aeg_file])
     _run(
@@ -359,6 +365,7 @@ def tidy_cmd(
     plot: Path | None = typer.Option(None, "--plot", help="Also draw the plan (PNG)."),
     fast: bool = FastOpt,
     preferences: Path | None = PreferencesOpt,
+    all_scores: bool = AllScoresOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Tidy the house: enhance, detect misplaced objects, plan where each should go. Objects
@@ -378,6 +385,7 @@ def tidy_cmd(
         target_bar=target_bar,
         decision_margin=decision_margin,
         unsafe=unsafe,
+        all_scores=all_scores or None,
     )
     check_outputs(
         {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png")},
