@@ -64,6 +64,15 @@ HOME = {
     "fridge": ["bowl", "plate"],
 }
 MESSY = 0.1
+#: the furniture each kind of room has
+FURNITURE = {
+    "kitchen": ["counter", "bottom_cabinet", "sink", "fridge", "dishwasher", "table"],
+    "living_room": ["sofa", "coffee_table", "shelf", "chair", "table"],
+    "bedroom": ["bed", "shelf", "desk", "chair"],
+    "bathroom": ["sink", "bottom_cabinet", "shelf"],
+    "office": ["desk", "shelf", "chair"],
+    "dining_room": ["table", "chair", "bottom_cabinet"],
+}
 
 
 def synthetic_scene(n: int, *, one_room: bool, seed: int = 0) -> dict:
@@ -86,8 +95,10 @@ def synthetic_scene(n: int, *, one_room: bool, seed: int = 0) -> dict:
         side = max(1, int(n_rec ** 0.5 + 0.999))
         ox, oy = (r % 10) * (side * 3.0 + 4), (r // 10) * (side * 3.0 + 4)
         recs = []
+        sizes = dict(RECEPTACLES)
         for i in range(n_rec):
-            cat, ext = RECEPTACLES[rng.randrange(len(RECEPTACLES))]
+            cat = rng.choice(FURNITURE[kind])
+            ext = sizes[cat]
             cx, cy = ox + (i % side) * 3.0, oy + (i // side) * 3.0
             box = Box(center=(cx, cy, ext[2] / 2), extent=ext, yaw=0.0)
             o = SceneObject(id=f"{cat}_{k}", category=cat, room=rid, type="receptacle", box=box)

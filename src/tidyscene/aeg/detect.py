@@ -20,16 +20,20 @@ def detect(
 ) -> list[Misplacement]:
     ctx = Context(aeg, task)
     carriables = aeg.carriables
+    support: dict[str, str] = {}  # what aeg.support_of gives, for all at once (it scans)
+    for r in aeg.relations:
+        if r.kind == "on":
+            support.setdefault(r.source, r.target)
     reqs = []
     for c in carriables:
-        sup = aeg.support_of(c.id)
+        sup = support.get(c.id)
         place = ctx.index.get(sup) if sup else None
         reqs.append(ctx.request("detect", c, place))
     judged = judge.rate(reqs)
     out = [
         Misplacement(
             object=c.id,
-            receptacle=aeg.support_of(c.id),
+            receptacle=support.get(c.id),
             score=round(j.score, 2),
             misplaced=j.score <= threshold,
             analysis=j.analysis,

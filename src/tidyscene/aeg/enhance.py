@@ -38,7 +38,7 @@ from tidyscene.scene.model import (
     SceneGraph,
     SceneObject,
 )
-from tidyscene.scene.text import node_sentence
+from tidyscene.scene.text import Sentences
 
 CONTEXTS = ("vanilla", "visual", "textual", "visual+textual", "full", "lazy")
 #: The fields each prompt asks for, as the templates number them.
@@ -191,7 +191,8 @@ def analyse_lazily(
     meta.setdefault("backend", lm.backend)
     meta.setdefault("model", lm.model)
     done = list(meta.get("lazy", []))
-    sentences = {o.id: node_sentence(g, o.id) for o in todo}
+    sentence = Sentences(g)  # lookups once: per-node scans were quadratic
+    sentences = {o.id: sentence(o.id) for o in todo}
     if todo and lm.can_generate:
         local_analysis(
             g,
@@ -239,7 +240,8 @@ def enhance(
     if context == "full":
         g = _with_areas(g)
     meta: dict[str, Any] = {"context": context, "backend": lm.backend, "model": lm.model}
-    sentences = {o.id: node_sentence(g, o.id) for o in g.objects}
+    sentence = Sentences(g)  # lookups once: per-node scans were quadratic
+    sentences = {o.id: sentence(o.id) for o in g.objects}
 
     if context == "vanilla":
         meta["affordances"] = "none (vanilla: judges read the templated sentences)"

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from tidyscene.judging import TASK, JudgeRequest, Wording
 from tidyscene.scene.model import SceneGraph, SceneObject
+from tidyscene.scene.text import Sentences
 
 FLOOR = "floor"
 #: ``place_category`` of a request about a room as a whole (hierarchical retrieval)
@@ -20,13 +21,11 @@ class Context:
     """Per-graph lookups the request builders need, computed once per stage."""
 
     def __init__(self, g: SceneGraph, task: str = TASK):
-        from tidyscene.scene.text import node_sentence
-
         self.g = g
         self.task = task
         self.index = g.index()
         self.rooms = g.room_index()
-        self._sentence = node_sentence
+        self._sentences: Sentences | None = None  # built on first use (lookups once)
         self._texts: dict[str, str] = {}
         self.holds: dict[str, list[str]] = {}
         for r in g.relations:
@@ -48,7 +47,9 @@ class Context:
             if o.affordance is not None and o.affordance.text():
                 self._texts[oid] = o.affordance.text()
             else:
-                self._texts[oid] = self._sentence(self.g, oid)
+                if self._sentences is None:
+                    self._sentences = Sentences(self.g)
+                self._texts[oid] = self._sentences(oid)
         return self._texts[oid]
 
     def request(

@@ -36,31 +36,66 @@ def object_phrase(o: SceneObject) -> str:
     return f"the {o.name} ({o.id})"
 
 
+class Sentences:
+    """:func:`node_sentence` for many nodes of one graph, with its lookups built once.
+
+    One sentence reads the node's room and its near / on / support edges; finding those by
+    scanning the graph for every node made sentences for a whole house quadratic (a 10k-object
+    house spent most of its enhancement there). Build one per graph state and reuse it.
+    """
+
+    def __init__(self, g: SceneGraph):
+        self.g = g
+        self.idx = g.index()
+        self.rooms = g.room_index()
+        self.twins: dict[str, int] = {}
+        for r in g.rooms:
+            self.twins[r.category] = self.twins.get(r.category, 0) + 1
+        self.edges: dict[tuple[str, str], list[str]] = {}
+        for r in g.relations:
+            self.edges.setdefault((r.kind, r.source), []).append(r.target)
+
+    def room_phrase(self, room_id: str | None) -> str | None:
+        if room_id is None:
+            return None
+        room = self.rooms.get(room_id)
+        if room is None:
+            return f"the {_spaced(room_id)}"
+        twins = self.twins.get(room.category, 0)
+        return f"the {_spaced(room.category)}" + (f" ({room.id})" if twins > 1 else "")
+
+    def __call__(self, oid: str, max_items: int | None = None) -> str:
+        idx = self.idx
+        o = idx[oid]
+        room = self.room_phrase(o.room)
+        parts = [f"The {o.name} ({o.id}) is a {o.type}"
+                 + (f" in {room}." if room else ", not assigned to a room.")]
+
+        def listed(kind: str) -> list[str]:
+            ts = [t for t in dict.fromkeys(self.edges.get((kind, oid), ())) if t in idx]
+            more = 0
+            if max_items is not None and len(ts) > max_items:
+                more = len(ts) - max_items
+                ts = ts[:max_items]
+            words = [object_phrase(idx[t]) for t in ts]
+            if more:
+                words.append(f"{more} more")
+            return words
+
+        for kind, lead in (("near", "It is near"), ("support", "It supports"),
+                           ("on", "It is supported by")):
+            words = listed(kind)
+            if words:
+                parts.append(f"{lead} {_join(words)}.")
+        return " ".join(parts)
+
+
 def node_sentence(g: SceneGraph, oid: str, max_items: int | None = None) -> str:
-    """One paragraph about ``oid``: what and where it is, what is near, on and under it."""
-    idx = g.index()
-    o = idx[oid]
-    room = room_phrase(g, o.room)
-    parts = [f"The {o.name} ({o.id}) is a {o.type}"
-             + (f" in {room}." if room else ", not assigned to a room.")]
+    """One paragraph about ``oid``: what and where it is, what is near, on and under it.
 
-    def listed(kind: str) -> list[str]:
-        ts = [t for t in dict.fromkeys(g.targets(oid, kind)) if t in idx]
-        more = 0
-        if max_items is not None and len(ts) > max_items:
-            more = len(ts) - max_items
-            ts = ts[:max_items]
-        words = [object_phrase(idx[t]) for t in ts]
-        if more:
-            words.append(f"{more} more")
-        return words
-
-    for kind, lead in (("near", "It is near"), ("support", "It supports"),
-                       ("on", "It is supported by")):
-        words = listed(kind)
-        if words:
-            parts.append(f"{lead} {_join(words)}.")
-    return " ".join(parts)
+    For many nodes of one graph use :class:`Sentences` (the same text, lookups built once).
+    """
+    return Sentences(g)(oid, max_items)
 
 
 def _join(words: list[str]) -> str:

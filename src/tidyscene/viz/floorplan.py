@@ -60,10 +60,13 @@ def _draw_rooms(ax: Axes, view: L.View) -> None:
 
 def _draw_furniture(ax: Axes, view: L.View, colours: dict[str, tuple] | None = None) -> None:
     """Receptacles and 'other' objects as oriented rectangles (filled by ``colours`` if given)."""
-    from matplotlib.patches import Polygon
+    from matplotlib.collections import PolyCollection
+    from matplotlib.colors import to_rgba
 
     targets = view.targets()
-    # Largest first, so a table is drawn over the carpet it stands on.
+    polys, fcs, ecs, lws, lss = [], [], [], [], []
+    # Largest first, so a table is drawn over the carpet it stands on. One collection, not a
+    # patch per object: thousands of patches made a big house's picture take minutes.
     for p in sorted(view.placed.values(), key=lambda p: -_area(p)):
         o = p.obj
         if o.type == "carriable" or p.corners is None:
@@ -78,8 +81,15 @@ def _draw_furniture(ax: Axes, view: L.View, colours: dict[str, tuple] | None = N
             ec, lw, ls = L.RECEPTACLE_EDGE, 0.6, "-"
         else:
             ec, lw, ls = L.OTHER_EDGE, 0.5, (0, (2, 1.5))
-        ax.add_patch(Polygon(p.corners, closed=True, fc=fc, ec=ec, lw=lw, ls=ls,
-                             alpha=0.95 if o.type == "receptacle" else 0.7, zorder=3))
+        alpha = 0.95 if o.type == "receptacle" else 0.7
+        polys.append(p.corners)
+        fcs.append(to_rgba(fc, alpha))
+        ecs.append(to_rgba(ec, alpha))
+        lws.append(lw)
+        lss.append(ls)
+    if polys:
+        ax.add_collection(PolyCollection(polys, closed=True, facecolors=fcs, edgecolors=ecs,
+                                         linewidths=lws, linestyles=lss, zorder=3))
 
 
 def _area(p: L.Placed) -> float:

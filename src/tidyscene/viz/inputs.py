@@ -85,6 +85,6 @@ def load_plan(path: str | Path) -> Plan:
     fmt = data.get("format") if isinstance(data, dict) else None
     if fmt != PLAN_FORMAT:
         hint = " (a scene graph: make a plan with `tidyscene tidy` first)" if fmt == FORMAT else ""
-        raise InputError(f"'format' must be {PLAN_FORMAT!r} (got {fmt!r}){hint}",
+        raise InputError(f"not a plan file: 'format' must be {PLAN_FORMAT!r} (got {fmt!r}){hint}",
                          file=file, path="$.format")
     return plan_from_data(data, file)

@@ -167,10 +167,14 @@ def build_view(source: SceneGraph | Plan) -> View:
         if o.box is not None:
             placed[o.id] = Placed(o, (o.box.center[0], o.box.center[1]), footprint(o.box), True)
     missing: list[str] = []
+    support: dict[str, str] = {}
+    for r in g.relations:  # g.support_of per object would scan every relation each time
+        if r.kind == "on":
+            support.setdefault(r.source, r.target)
     for o in g.objects:
         if o.box is not None:
             continue
-        sup = g.support_of(o.id)
+        sup = support.get(o.id)
         if sup is not None and sup in index and index[sup].box is not None:
             b = index[sup].box
             placed[o.id] = Placed(o, (b.center[0], b.center[1]), None, False)
@@ -191,14 +195,23 @@ def _spread_stacked(placed: dict[str, Placed], near: float = 0.1, radius: float 
     centre); stacked markers would hide one and make it unclickable in the report.
     """
     groups: list[list[Placed]] = []
+    # groups by the grid cell of their first member: a point can only join a group whose
+    # first member is in its own or a neighbouring cell (linear, where scanning every group
+    # for every carriable was quadratic); the earliest such group wins, as in a full scan
+    cells: dict[tuple[int, int], list[int]] = {}
     for p in placed.values():
         if p.obj.type != "carriable":
             continue
-        for grp in groups:
-            if np.hypot(grp[0].xy[0] - p.xy[0], grp[0].xy[1] - p.xy[1]) < near:
-                grp.append(p)
+        cx, cy = int(np.floor(p.xy[0] / near)), int(np.floor(p.xy[1] / near))
+        near_groups = sorted(g for i in (-1, 0, 1) for j in (-1, 0, 1)
+                             for g in cells.get((cx + i, cy + j), ()))
+        for gi in near_groups:
+            first = groups[gi][0]
+            if np.hypot(first.xy[0] - p.xy[0], first.xy[1] - p.xy[1]) < near:
+                groups[gi].append(p)
                 break
         else:
+            cells.setdefault((cx, cy), []).append(len(groups))
             groups.append([p])
     for grp in groups:
         if len(grp) < 2:

@@ -45,6 +45,10 @@ def page_data(plan: Plan, view: L.View) -> dict[str, Any]:
     g = plan.aeg
     idx = g.index()
     rooms = {r.id: L.room_label(view, r.id) for r in g.rooms}
+    area_of: dict = {}  # g.area_of per object would scan every area each time
+    for a in g.areas:
+        for m in a.members:
+            area_of.setdefault(m, a)
     sem: dict[str, list[dict]] = {}
     supports: dict[str, list[str]] = {}
     on: dict[str, str] = {}
@@ -72,7 +76,7 @@ def page_data(plan: Plan, view: L.View) -> dict[str, Any]:
                                           ("Relationships", a.relationship),
                                           ("Usage", a.usage),
                                           ("With room context", a.updated)) if v}
-        area = g.area_of(o.id)
+        area = area_of.get(o.id)
         if area is not None and (area.name or area.description):
             d["area"] = " \u2014 ".join(x for x in (area.name, area.description) if x)
         if o.id in on:
