@@ -147,12 +147,23 @@ def write_text(path: str | Path, text: str) -> Path:
     return write_bytes(path, text.encode("utf-8"))
 
 
+#: Above this size a JSON file is written without indentation: Python's indenting encoder is
+#: pure Python (the compact one is C), and a 10k-object plan spent seconds on the spaces.
+INDENT_MAX_BYTES = 2_000_000
+
+
 def dump_json(data: Any, path: str | Path, *, indent: int | None = 1, default: Any = None) -> Path:
-    """JSON (gzipped when the name ends in ``.gz``), atomically; NaN and infinities refused."""
+    """JSON (gzipped when the name ends in ``.gz``), atomically; NaN and infinities refused.
+
+    Indented for reading when the result is small (:data:`INDENT_MAX_BYTES`), compact above.
+    """
     p = Path(path)
     try:
-        text = json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False,
-                          default=default)
+        text = json.dumps(data, ensure_ascii=False, allow_nan=False, default=default,
+                          separators=(",", ":"))
+        if indent is not None and len(text) <= INDENT_MAX_BYTES:
+            text = json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False,
+                              default=default)
     except ValueError as e:  # a non-finite number would make a file no JSON reader accepts
         raise InputError(f"cannot write: {e}", file=str(p)) from None
     raw = text.encode("utf-8")

@@ -167,26 +167,27 @@ class PriorJudge:
     def place_table(self, places: list[tuple[str, str]]):
         """``subject category -> 100 * P(correct)`` over many (room, receptacle category) places.
 
-        The same numbers as :meth:`rate` on "place" requests, computed as one small matrix
-        product per subject over the distinct places: planning rates every receptacle of the
-        house for every misplaced object, and building one request per pair made a 10k-object
-        house spend most of its time there. None when the context term is on (it reads what
-        each place holds, so places are no longer interchangeable).
+        Planning rates every receptacle of the house for every misplaced object, and one
+        request per (object, receptacle) pair made a 10k-object house spend most of its time
+        building requests. The prior reads only the categories, so each distinct place is
+        asked once per subject -- through :meth:`probabilities`, the very computation
+        :meth:`rate` does -- and the answers are spread over the places. None when the context
+        term is on (it reads what each place holds, so places are no longer interchangeable).
         """
         if self.context is not None and self.context.weight:
             return None
-        keys = [(phrase(room), phrase(cat)) for room, cat in places]
-        uniq = list(dict.fromkeys(keys))
+        uniq = list(dict.fromkeys(places))
         pos = {k: i for i, k in enumerate(uniq)}
-        idx = np.array([pos[k] for k in keys], dtype=np.int64)
-        mat = self._place_vectors(uniq) if uniq else np.zeros((0, 1))
+        idx = np.array([pos[k] for k in places], dtype=np.int64)
 
         def scores(subject_category: str) -> np.ndarray:
-            if not len(idx):
-                return np.zeros(0)
-            o = self._object_vectors([phrase(subject_category)])[0]
-            z = self.model.calibrate(np.einsum("nd,d->n", mat, o))
-            return (100.0 * _sigmoid(z))[idx]
+            reqs = [
+                JudgeRequest(wording="place", subject_id="", subject_category=subject_category,
+                             subject_text="", place_id="", place_category=cat,
+                             room_category=room, place_text="")
+                for room, cat in uniq
+            ]
+            return (100.0 * self.probabilities(reqs))[idx] if reqs else np.zeros(0)
 
         return scores
 

@@ -121,21 +121,37 @@ def _draw_carriables(ax: Axes, view: L.View, colours: dict[str, tuple] | None = 
                    linewidths=0.5, zorder=7)
 
 
+#: Up to this many moves get curved arrow patches; more are drawn as one quiver of straight
+#: arrows (one artist: thousands of patches made a big house's picture take minutes).
+MAX_ARROW_PATCHES = 200
+#: Labels drawn at most (by priority: rooms, targets, misplaced objects, big receptacles);
+#: past a few hundred a floor plan's words are unreadable and only cost drawing time.
+MAX_LABELS = 400
+
+
 def _draw_moves(ax: Axes, view: L.View) -> None:
     from matplotlib.patches import FancyArrowPatch
 
-    for oid, m in view.moves.items():
-        src, dst = view.placed.get(oid), view.placed.get(m.to)
-        if src is None or dst is None:
-            continue
-        ax.add_patch(FancyArrowPatch(src.xy, dst.xy, arrowstyle="-|>", mutation_scale=11,
+    pairs = [(view.placed[oid].xy, view.placed[m.to].xy) for oid, m in view.moves.items()
+             if oid in view.placed and m.to in view.placed]
+    if len(pairs) > MAX_ARROW_PATCHES:
+        import numpy as np
+
+        a = np.array([p for p, _ in pairs])
+        d = np.array([q for _, q in pairs]) - a
+        ax.quiver(a[:, 0], a[:, 1], d[:, 0], d[:, 1], angles="xy", scale_units="xy", scale=1,
+                  color=L.MISPLACED, width=0.0015, headwidth=4, headlength=5, alpha=0.8,
+                  zorder=8)
+        return
+    for src, dst in pairs:
+        ax.add_patch(FancyArrowPatch(src, dst, arrowstyle="-|>", mutation_scale=11,
                                      connectionstyle="arc3,rad=0.18", color=L.MISPLACED, lw=1.4,
                                      shrinkA=4, shrinkB=4, zorder=8, alpha=0.9))
 
 
 def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, str]) -> None:
     """Receptacle categories (small) and chosen carriable names, placed without overlap."""
-    fig.canvas.draw()
+    ax.apply_aspect()  # the axes box as drawing will fix it, without drawing everything
     renderer = fig.canvas.get_renderer()
     inv = ax.transData.inverted()
     requests: list[L.LabelRequest] = []
@@ -193,6 +209,7 @@ def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, 
         prio = (50 if o.id in targets else 0) + (10 if o.type == "receptacle" else 0) + area
         requests.append(L.LabelRequest(o.id, p.xy, w, h, priority=prio))
         styles[o.id] = {"text": text, **kw}
+    requests = sorted(requests, key=lambda r: -r.priority)[:MAX_LABELS]
     for key, (x, y) in L.place_labels(requests).items():
         st = dict(styles[key])
         text = st.pop("text")
