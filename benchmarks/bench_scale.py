@@ -25,6 +25,7 @@ import argparse
 import json
 import os
 import random
+import resource
 import statistics
 import subprocess
 import sys
@@ -129,14 +130,18 @@ def tidy_once(scene: Path, work: Path, all_scores: bool = False) -> dict:
     env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(work / "cache"), "HF_HUB_OFFLINE": "1"}
     cmd = [str(EXE), "tidy", str(scene), "--llm", "prior", "-o", str(plan), "--report",
            str(report), "--plot", str(plot), "--json"]
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
     if p.returncode != 0:
         raise SystemExit(f"tidy failed on {scene} (exit {p.returncode}): {p.stderr[-2000:]}")
     usage = json.loads(p.stdout).get("usage", {})
     areas = len(json.loads(plan.read_text())["aeg"].get("areas", []))
-    return {"wall": wall, "pipeline": usage.get("wall_seconds", {}).get("total"), "areas": areas,
+    return {"wall": wall, "cpu": cpu, "pipeline": usage.get("wall_seconds", {}).get("total"),
+            "areas": areas, "moves": len(json.loads(p.stdout).get("moves", [])),
             "plan": plan.stat().st_size, "report": report.stat().st_size,
             "png": plot.stat().st_size}
 
@@ -168,18 +173,27 @@ def main() -> None:
             rows.append({"shape": shape, "objects": len(data["objects"]),
                          "areas": runs[-1]["areas"], "generate_s": round(gen, 1),
                          "wall_s": statistics.median(x["wall"] for x in runs),
+                         "cpu_s": statistics.median(x["cpu"] for x in runs),
+                         "moves": runs[-1]["moves"],
                          "walls": [round(x["wall"], 2) for x in runs],
                          "pipeline_s": statistics.median(x["pipeline"] or 0 for x in runs),
                          **{k: runs[-1][k] for k in ("plan", "report", "png")}})
-    base = next((r["wall_s"] for r in rows if r["shape"] == "house"), None)
-    print("| shape | objects | areas | tidy wall s (median) | x 1k house | pipeline s | "
-          "plan KB | plan B/object | report KB | report B/object | PNG KB |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    base = next((r for r in rows if r["shape"] == "house"), None)
+    try:
+        load = f"{os.getloadavg()[0]:.1f}"
+    except OSError:
+        load = "?"
+    print(f"{os.cpu_count()} cores, load average {load} at the end")
+    print("| shape | objects | moves | areas | wall s (median) | x 1k | CPU s (median) | x 1k "
+          "| pipeline s | plan KB | plan B/object | report KB | report B/object | PNG KB |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        ratio = f"{r['wall_s'] / base:.2f}" if base else "-"
-        print(f"| {r['shape']} | {r['objects']} | {r['areas']} | {r['wall_s']:.1f} | {ratio} | "
-              f"{r['pipeline_s']:.1f} | {r['plan'] / 1024:.0f} | {r['plan'] / r['objects']:.0f} "
-              f"| {r['report'] / 1024:.0f} | {r['report'] / r['objects']:.0f} | "
+        wr = f"{r['wall_s'] / base['wall_s']:.2f}" if base else "-"
+        cr = f"{r['cpu_s'] / base['cpu_s']:.2f}" if base else "-"
+        print(f"| {r['shape']} | {r['objects']} | {r['moves']} | {r['areas']} | "
+              f"{r['wall_s']:.1f} | {wr} | {r['cpu_s']:.1f} | {cr} | {r['pipeline_s']:.1f} | "
+              f"{r['plan'] / 1024:.0f} | {r['plan'] / r['objects']:.0f} | "
+              f"{r['report'] / 1024:.0f} | {r['report'] / r['objects']:.0f} | "
               f"{r['png'] / 1024:.0f} |")
     if args.json:
         args.json.write_text(json.dumps(rows, indent=2))
