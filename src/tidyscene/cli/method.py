@@ -327,7 +327,7 @@ def plan_cmd(
         unsafe=unsafe,
         all_scores=all_scores or None,
     )
-    check_outputs({"-o": (out, "file")}, inputs=[aeg_file])
+    check_outputs({"-o": (out, "file")}, inputs=[aeg_file, preferences])
     _run(
         _with_preferences(_load_aeg(aeg_file), preferences),
         llm,
@@ -389,7 +389,7 @@ def tidy_cmd(
     )
     check_outputs(
         {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png")},
-        inputs=[scene],
+        inputs=[scene, preferences],
     )
     _run(
         _with_preferences(load_scene(scene), preferences),
