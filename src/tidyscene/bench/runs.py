@@ -23,6 +23,8 @@ from tidyscene.errors import InputError
 
 ITEMS_FILE = "items.jsonl"
 RUN_FILE = "run.json"
+#: run settings that change what a method computes (a resume must keep them)
+METHOD_SETTINGS = ("llm", "seed", "gain", "threshold", "objects")
 
 
 def parse_shard(text: str | None) -> tuple[int, int]:
@@ -66,11 +68,14 @@ class Run:
 
     @classmethod
     def open(cls, out: str | Path, bench: str, settings: dict[str, Any]) -> Run:
-        """Create ``out`` or resume the same run in it; a different run is refused.
+        """Create ``out`` or resume the same run in it; another method setting is refused.
 
-        A folder holds one run: resuming it with another setting (another ``--llm``, seed,
-        shard, method list...) would add the new items to the old ones and report their mean
-        as if it were one method's result, so only identical settings resume.
+        Records are keyed by method and item, and a method's numbers are the mean of its
+        records in the folder, so resuming with another value of a setting that changes what
+        a method computes (:data:`METHOD_SETTINGS`: another ``--llm``, seed, gain, threshold,
+        object split) would average two methods' items as if they were one (measured: NDCG@1
+        0.50 = mean of prior 0.75 and random 0.25). Settings that only choose items or methods
+        (limit, files, shard, method list) may differ.
         """
         from tidyscene.outputs import check_output
 
@@ -89,16 +94,15 @@ class Run:
                     file=str(old),
                 )
             now = json.loads(json.dumps(settings, default=str))  # as it would be stored
-            for key in sorted(set(prev["settings"]) | set(now)):
+            for key in METHOD_SETTINGS:
                 a, b = prev["settings"].get(key), now.get(key)
                 if a != b:
                     raise InputError(
                         f"this folder holds a run with {key}={a!r}, this run has {key}={b!r}; "
-                        "only the same settings resume: use another --out",
+                        "its results would be averaged with the old ones: use another --out",
                         file=str(old),
                     )
-        else:
-            _write_json(old, {"bench": bench, "settings": settings})
+        _write_json(old, {"bench": bench, "settings": settings})
         for rec in read_items(path):
             run.done[(rec["method_key"], rec["item"])] = rec
         return run
