@@ -47,7 +47,9 @@ class Move(_Model):
         default_factory=list, description="the top-k given to the decision"
     )
     scores: dict[str, float] = Field(
-        default_factory=dict, description="placement score of every receptacle"
+        default_factory=dict,
+        description="placement scores of the ranking and candidates (of every receptacle with "
+        "--all-scores)",
     )
     analysis: str | None = None
     from_score: float | None = Field(
