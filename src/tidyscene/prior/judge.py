@@ -179,15 +179,21 @@ class PriorJudge:
         uniq = list(dict.fromkeys(places))
         pos = {k: i for i, k in enumerate(uniq)}
         idx = np.array([pos[k] for k in places], dtype=np.int64)
+        memo: dict[str, np.ndarray] = {}  # houses repeat categories: one row per category
 
         def scores(subject_category: str) -> np.ndarray:
-            reqs = [
-                JudgeRequest(wording="place", subject_id="", subject_category=subject_category,
-                             subject_text="", place_id="", place_category=cat,
-                             room_category=room, place_text="")
-                for room, cat in uniq
-            ]
-            return (100.0 * self.probabilities(reqs))[idx] if reqs else np.zeros(0)
+            if subject_category not in memo:
+                reqs = [
+                    JudgeRequest(wording="place", subject_id="",
+                                 subject_category=subject_category, subject_text="",
+                                 place_id="", place_category=cat, room_category=room,
+                                 place_text="")
+                    for room, cat in uniq
+                ]
+                memo[subject_category] = (
+                    (100.0 * self.probabilities(reqs))[idx] if reqs else np.zeros(0)
+                )
+            return memo[subject_category]
 
         return scores
 
