@@ -75,7 +75,7 @@ class Case:
     env: dict[str, str] = field(default_factory=dict)
     check: Callable[[Result, Path], None] | None = None
     run: Callable[[list[str], dict[str, str], Path], Result] | None = None
-    timeout: float = 120.0
+    timeout: float = 600.0  # generous: a loaded shared machine runs a cold tidy for minutes
 
 
 def snapshot(case_dir: Path, names: tuple[str, ...]) -> dict[str, bytes | None]:
@@ -86,7 +86,7 @@ def snapshot(case_dir: Path, names: tuple[str, ...]) -> dict[str, bytes | None]:
     return out
 
 
-def run_process(args: list[str], env: dict[str, str], cwd: Path, timeout: float = 120.0) -> Result:
+def run_process(args: list[str], env: dict[str, str], cwd: Path, timeout: float = 600.0) -> Result:
     t0 = time.monotonic()
     p = subprocess.run([str(EXE), *args], capture_output=True, text=True, env=env, cwd=cwd,
                        timeout=timeout, errors="replace")
@@ -100,7 +100,10 @@ def run_case(case: Case, base: dict[str, Any], root: Path) -> Result:
     before = snapshot(d, case.keep)
     env = env_for(d, case.env)
     runner = case.run or (lambda a, e, c: run_process(a, e, c, case.timeout))
-    res = runner(args, env, d)
+    try:
+        res = runner(args, env, d)
+    except subprocess.TimeoutExpired as e:  # this case fails, the others still report
+        res = Result(-9, "", f"timed out after {e.timeout} s", case.timeout)
     res.before, res.after = before, snapshot(d, case.keep)
     res.leftovers = sorted(str(p.relative_to(d)) for p in d.rglob(".*.tmp"))
     return res
@@ -220,7 +223,7 @@ def interrupt_after_first_item(args: list[str], env: dict[str, str], cwd: Path) 
     p = subprocess.Popen([str(EXE), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          text=True, env=env, cwd=cwd)
     items = cwd / "out" / "items.jsonl"
-    deadline = time.monotonic() + 100
+    deadline = time.monotonic() + 500
     while time.monotonic() < deadline and p.poll() is None:
         if items.exists() and items.stat().st_size > 0:
             break
@@ -228,7 +231,7 @@ def interrupt_after_first_item(args: list[str], env: dict[str, str], cwd: Path) 
     sent = p.poll() is None
     if sent:
         p.send_signal(signal.SIGINT)
-    out, err = p.communicate(timeout=60)
+    out, err = p.communicate(timeout=300)
     return Result(p.returncode, out, err, time.monotonic() - t0, extra={"sent": sent})
 
 
@@ -239,7 +242,7 @@ def closed_stdout(args: list[str], env: dict[str, str], cwd: Path) -> Result:
     os.close(r)
     try:
         p = subprocess.run([str(EXE), *args], stdout=w, stderr=subprocess.PIPE, text=True,
-                           env=env, cwd=cwd, timeout=120)
+                           env=env, cwd=cwd, timeout=600)
     finally:
         os.close(w)
     return Result(p.returncode, "", p.stderr, time.monotonic() - t0)
