@@ -132,6 +132,11 @@ def tidybot_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
             + " | ".join(_f(m["by_criterion"].get(c)) for c in CRITERIA)
             + f" | {m['scenarios']} | {u.get('calls', 0)} | {tokens} |"
         )
+    halves = ["| method | even | odd |", "|---|---|---|"]
+    for name, m in result["methods"].items():
+        h = m.get("by_half") or {}
+        halves.append(f"| {name} | " + " | ".join(
+            _f(h[k]["accuracy"]) if k in h else "-" for k in ("even", "odd")) + " |")
     paper = [f"- {k}: {v:.3f}" for k, v in PAPER_TIDYBOT.items()]
     return "\n".join(
         [
@@ -143,6 +148,10 @@ def tidybot_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
             "criterion the objects of the scenarios with that tag are pooled.",
             "",
             *rows,
+            "",
+            "By half (designs are chosen on the even-numbered scenarios; odd ones are held out):",
+            "",
+            *halves,
             "",
             *_notes(result),
             "The paper's averages over criteria (Li, Yu, She et al. 2024, GPT-4V):",
