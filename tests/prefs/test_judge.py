@@ -84,3 +84,11 @@ def test_explanations_name_the_alike_examples(scene):
     orange = ctx.index["orange"]
     [out] = j.rate([ctx.request("place", orange, ctx.index["coffee_table"])])
     assert "coffee table" in out.analysis and ("banana" in out.analysis or "apple" in out.analysis)
+
+
+def test_a_correction_in_words_that_names_a_scene_object_pins_it(scene):
+    g, _ = scene
+    taught = prefer(g, "Orange", "storage_box")  # words, not the id "orange"
+    assert taught.preferences.examples[-1].object_id is None
+    s = _place(with_preferences(Flat(), taught), taught, "orange")
+    assert s == {"storage_box": 100.0, "coffee_table": 0.0}

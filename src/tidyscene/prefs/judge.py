@@ -4,9 +4,9 @@
 for one scene with preferences:
 
 * **pinned objects** -- an example that *is* a scene object (``object_id``: TidyBot's seen
-  placements, a ``tidyscene prefer`` correction of an object) scores 100 on its receptacle and 0
-  elsewhere, so it is never moved away from where the user put it, and is moved back if it lies
-  elsewhere;
+  placements, a ``tidyscene prefer`` correction of an object; or an example in words that names
+  it exactly) scores 100 on its receptacle and 0 elsewhere, so it is never moved away from where
+  the user put it, and is moved back if it lies elsewhere;
 * **objects like the examples** -- for every other carriable the examples' evidence
   (:mod:`tidyscene.prefs.similarity`) gives a distribution ``Q`` over the receptacles that have
   examples and a weight ``g``: how much the examples speak for this object at all (an example
@@ -93,6 +93,15 @@ class PreferenceJudge:
                 self.pins[e.object_id] = e.receptacle
                 self._pin_source[e.object_id] = e.source
         self.examples = list(latest.values())
+        # an example in words that names a scene object exactly is about that object too:
+        # "prefer kitchen.json 'paper towels' counter" pins every "paper towels" of the scene
+        named = {k: v for k, v in latest.items() if k not in self.pins}
+        src = {(e.object_id or e.object.lower()): e.source for e in scene.preferences.examples}
+        for o in scene.carriables:
+            hit = named.get(self._words[o.id].lower())
+            if o.id not in self.pins and hit is not None:
+                self.pins[o.id] = hit[1]
+                self._pin_source[o.id] = src[self._words[o.id].lower()]
         self.kept = kept_here(scene)
         self.rules = tuple(scene.preferences.rules)
         self.context = [self._words[o.id] for o in scene.carriables]
