@@ -27,7 +27,7 @@ class TableJudge:
 
 
 def test_check_set_is_a_plain_five_room_house_of_100_plus_objects():
-    c = load_check()
+    (c,) = load_check().houses
     assert len(c.objects) >= 100
     rooms = {r for r, _ in c.places}
     assert rooms == {"kitchen", "bathroom", "bedroom", "living_room", "home_office"}
@@ -37,13 +37,14 @@ def test_check_set_is_a_plain_five_room_house_of_100_plus_objects():
 
 
 def test_scoring_counts_top_place_only():
-    c = load_check()
-    oracle = run_check(TableJudge(lambda o, p: p in c.objects[o]), c)
+    cs = load_check()
+    (c,) = cs.houses
+    oracle = run_check(TableJudge(lambda o, p: p in c.objects[o]), cs)
     assert (oracle.top1, oracle.passed, oracle.misses) == (1.0, len(c.objects), {})
-    wrong = run_check(TableJudge(lambda o, p: p not in c.objects[o]), c)
+    wrong = run_check(TableJudge(lambda o, p: p not in c.objects[o]), cs)
     assert wrong.passed == 0 and set(wrong.misses) == set(c.objects)
     # a tie between an acceptable and an unacceptable place is broken by place name, not luck
-    tied = run_check(TableJudge(lambda o, p: True), c)
+    tied = run_check(TableJudge(lambda o, p: True), cs)
     assert tied.passed == sum(1 for ok in c.objects.values() if min(c.places, key="/".join) in ok)
 
 
@@ -52,3 +53,32 @@ def test_bad_check_file_is_an_input_error(tmp_path):
     bad.write_text("house: {kitchen: [fridge]}\nobjects: {milk: [kitchen/oven]}\n")
     with pytest.raises(InputError, match="unknown place"):
         load_check(bad)
+
+
+def test_multi_house_format_scores_each_object_in_its_own_house(tmp_path):
+    f = tmp_path / "d.yaml"
+    f.write_text(
+        "houses:\n"
+        "  - {name: a, rooms: {kitchen: [fridge, oven]}, objects: {milk: [kitchen/fridge]}}\n"
+        "  - {name: b, rooms: {galley: [cooler, range]}, objects: {milk: [galley/cooler],"
+        " pan: [galley/range]}}\n"
+    )
+    cs = load_check(f)
+    assert [h.name for h in cs.houses] == ["a", "b"] and cs.total == 3
+    # a judge that only likes fridges: right in house a; in house b every place ties, so the
+    # first place id (galley/cooler) is the top place: right for milk, wrong for the pan
+    res = run_check(TableJudge(lambda o, p: p[1] == "fridge"), cs)
+    assert (res.passed, res.total) == (2, 3)
+    assert res.misses == {"b/pan": "galley/cooler"}
+
+
+def test_dev_set_resolves_by_name_and_loads():
+    cs = load_check("dev")
+    assert len(cs.houses) == 3 and cs.total == 201
+
+
+def test_multi_house_bad_place_names_the_house(tmp_path):
+    f = tmp_path / "d.yaml"
+    f.write_text("houses:\n  - {name: a, rooms: {kitchen: [fridge]}, objects: {milk: [x/y]}}\n")
+    with pytest.raises(InputError, match="unknown place"):
+        load_check(f)

@@ -23,10 +23,10 @@ def record_path(weights: Path) -> Path:
 @prior_app.command("train")
 def train_cmd(
     out: Path = typer.Option(
-        Path("prior-v3.npz"),
+        Path("prior-v4.npz"),
         "--out",
         help="Weights file to write (its record goes beside it as .json). The shipped file is "
-        "src/tidyscene/prior/weights/prior-v3.npz.",
+        "src/tidyscene/prior/weights/prior-v4.npz.",
     ),
     seed: int = typer.Option(0, "--seed", help="Seed of initialisation and dropout."),
     as_json: bool = JsonOpt,
@@ -94,16 +94,23 @@ def check_cmd(
     llm: str = typer.Option(
         "prior", "--llm", help="Judge to check: prior[:WEIGHTS], embedding, random[:SEED]."
     ),
+    check_set: str = typer.Option(
+        "check",
+        "--set",
+        help="check (113 objects, evaluation; never tuned on), dev (201 objects in 3 houses, "
+        "the development set that chose the knowledge weight) or a PATH in either format.",
+    ),
     as_json: bool = JsonOpt,
 ) -> None:
-    """Commonsense check: top-1 of the whole house for 113 everyday objects in a plain
-    five-room house (data/commonsense_check.yaml; never tuned on)."""
+    """Commonsense check: top-1 of the whole house for everyday objects
+    (data/commonsense_check.yaml by default)."""
     from tidyscene.aeg.profiles import make_judge
-    from tidyscene.prior.check import run_check
+    from tidyscene.prior.check import load_check, run_check
 
-    res = run_check(make_judge(llm, None, progress=False))
+    check = load_check(check_set)
+    res = run_check(make_judge(llm, None, progress=False), check)
     if as_json:
-        print_json({"llm": llm, **res.as_dict()})
+        print_json({"llm": llm, "set": check_set, **res.as_dict()})
         return
     console.print(
         f"{llm}: top place acceptable for {res.passed} of {res.total} everyday objects "

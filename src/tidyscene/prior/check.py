@@ -1,16 +1,25 @@
 """The commonsense check: does a judge put everyday things where people keep them?
 
-``data/commonsense_check.yaml`` is a plain five-room house (kitchen with fridge, counter,
-cabinets, sink, stove and dishwasher; bathroom; bedroom; living room; home office) and 113
-everyday objects, each with the places where it is acceptable. For each object the judge rates
-every receptacle of the house (placement wording); the object passes when its top-rated place is
-acceptable (ties broken by place id, as the planner breaks them). The file was written before
-any prior-v2 design was chosen and steers nothing: designs are chosen by cross-validation on
-Housekeep's train objects.
+Two files share one scorer:
+
+- ``data/commonsense_check.yaml`` (the *evaluation* set, ``--set check``): a plain five-room
+  house and 113 everyday objects, each with the places where it is acceptable. It was written
+  before any prior-v2 design was chosen and steers nothing; it is reported once per shipped
+  prior.
+- ``data/commonsense_dev.yaml`` (the *development* set, ``--set dev``): 201 everyday objects in
+  3 houses with different layouts and spellings, written independently of the check set and of
+  the knowledge table. It is one of the two criteria that chose the knowledge term's weight
+  (prior-v3.md); it must not be used for final evaluation.
+
+Formats: the check set's single house, ``{house: {room: [recs]}, objects: {obj: [room/rec]}}``,
+or several, ``{houses: [{name, rooms: {room: [recs]}, objects: {obj: [room/rec]}}]}``. For each
+object the judge rates every receptacle of its house (placement wording); the object passes when
+its top-rated place is acceptable (ties broken by place id, as the planner breaks them).
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -20,13 +29,27 @@ from tidyscene.errors import InputError
 from tidyscene.judging import Judge, JudgeRequest
 from tidyscene.prior.texts import phrase
 
-CHECK_FILE = Path(__file__).resolve().parent / "data" / "commonsense_check.yaml"
+DATA = Path(__file__).resolve().parent / "data"
+CHECK_FILE = DATA / "commonsense_check.yaml"
+DEV_FILE = DATA / "commonsense_dev.yaml"
+#: ``--set`` names of the bundled files.
+SETS = {"check": CHECK_FILE, "dev": DEV_FILE}
+
+
+@dataclass(frozen=True)
+class CheckHouse:
+    name: str
+    places: tuple[tuple[str, str], ...]  # (room, receptacle)
+    objects: dict[str, frozenset[tuple[str, str]]]  # object -> acceptable places
 
 
 @dataclass(frozen=True)
 class CheckSet:
-    places: tuple[tuple[str, str], ...]  # (room, receptacle)
-    objects: dict[str, frozenset[tuple[str, str]]]  # object -> acceptable places
+    houses: tuple[CheckHouse, ...]
+
+    @property
+    def total(self) -> int:
+        return sum(len(h.objects) for h in self.houses)
 
 
 @dataclass
@@ -34,7 +57,7 @@ class CheckResult:
     top1: float
     passed: int
     total: int
-    misses: dict[str, str] = field(default_factory=dict)  # object -> its wrong top place
+    misses: dict[str, str] = field(default_factory=dict)  # [house/]object -> its wrong top place
 
     def as_dict(self) -> dict:
         return {
@@ -45,58 +68,104 @@ class CheckResult:
         }
 
 
+def resolve_set(name_or_path: str | Path) -> Path:
+    """``dev``/``check`` name the bundled files; anything else is a path."""
+    return SETS.get(str(name_or_path), Path(name_or_path))
+
+
+def _house(name: str, rooms: object, objs: object, file: str, at: str, objs_at: str) -> CheckHouse:
+    if not isinstance(rooms, dict) or not rooms:
+        raise InputError("expected a mapping of rooms to receptacles", file=file, path=at)
+    places = []
+    for r, recs in rooms.items():
+        if not isinstance(recs, list) or not recs:
+            raise InputError("expected a list of receptacles", file=file, path=f"{at}.{r}")
+        places += [(str(r), str(c)) for c in recs]
+    places = tuple(places)
+    if not isinstance(objs, dict) or not objs:
+        raise InputError("expected a mapping of objects", file=file, path=objs_at)
+    known = set(places)
+    objects = {}
+    for obj, acc in objs.items():
+        ok = set()
+        for p in acc or []:
+            room, _, rec = str(p).partition("/")
+            if (room, rec) not in known:
+                raise InputError(f"unknown place {p!r}", file=file, path=f"{objs_at}.{obj}")
+            ok.add((room, rec))
+        if not ok:
+            raise InputError("no acceptable place", file=file, path=f"{objs_at}.{obj}")
+        objects[str(obj)] = frozenset(ok)
+    return CheckHouse(name=name, places=places, objects=objects)
+
+
 def load_check(path: str | Path = CHECK_FILE) -> CheckSet:
+    """Read either file format (module docstring); bad input is an :class:`InputError`."""
+    path = resolve_set(path)
     file = str(path)
     try:
         data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError) as e:
         raise InputError(f"cannot read the check set ({e})".splitlines()[0], file=file) from None
+    if isinstance(data, dict) and isinstance(data.get("houses"), list) and data["houses"]:
+        houses = []
+        for i, h in enumerate(data["houses"]):
+            at = f"$.houses[{i}]"
+            if not isinstance(h, dict):
+                raise InputError("expected a mapping with 'rooms'", file=file, path=at)
+            name = str(h.get("name") or f"house{i}")
+            houses.append(
+                _house(name, h.get("rooms"), h.get("objects"), file, f"{at}.rooms", f"{at}.objects")
+            )
+        return CheckSet(houses=tuple(houses))
     if not isinstance(data, dict) or not isinstance(data.get("house"), dict):
-        raise InputError("expected a mapping with 'house'", file=file, path="$.house")
+        raise InputError("expected a mapping with 'house' or 'houses'", file=file, path="$.house")
     if not isinstance(data.get("objects"), dict) or not data["objects"]:
         raise InputError("expected a mapping of objects", file=file, path="$.objects")
-    places = tuple((str(r), str(c)) for r, recs in data["house"].items() for c in recs)
-    known = set(places)
-    objects = {}
-    for obj, acc in data["objects"].items():
-        ok = set()
-        for p in acc or []:
-            room, _, rec = str(p).partition("/")
-            if (room, rec) not in known:
-                raise InputError(f"unknown place {p!r}", file=file, path=f"$.objects.{obj}")
-            ok.add((room, rec))
-        if not ok:
-            raise InputError("no acceptable place", file=file, path=f"$.objects.{obj}")
-        objects[str(obj)] = frozenset(ok)
-    return CheckSet(places=places, objects=objects)
+    return CheckSet(
+        houses=(_house("house", data["house"], data["objects"], file, "$.house", "$.objects"),)
+    )
+
+
+def house_requests(house: CheckHouse) -> list[JudgeRequest]:
+    """Placement requests for every object x every place of ``house`` (object-major)."""
+    return [
+        JudgeRequest(
+            wording="place",
+            subject_id=obj,
+            subject_category=obj,
+            subject_text=phrase(obj),
+            place_id=f"{room}/{rec}",
+            place_category=rec,
+            room_category=room,
+            place_text=f"{phrase(rec)} in the {phrase(room)}",
+        )
+        for obj in house.objects
+        for room, rec in house.places
+    ]
+
+
+def score_house(house: CheckHouse, scores: Sequence[float]) -> dict[str, str | None]:
+    """Object -> its top place ``room/rec`` when that is wrong, else None (scores object-major,
+    as :func:`house_requests` lays them out; ties broken by place id)."""
+    n = len(house.places)
+    out: dict[str, str | None] = {}
+    for k, (obj, ok) in enumerate(house.objects.items()):
+        row = scores[k * n : (k + 1) * n]
+        best = min(range(n), key=lambda i: (-round(float(row[i]), 2), "/".join(house.places[i])))
+        out[obj] = None if house.places[best] in ok else "/".join(house.places[best])
+    return out
 
 
 def run_check(judge: Judge, check: CheckSet | None = None) -> CheckResult:
     check = check or load_check()
-    reqs = []
-    for obj in check.objects:
-        for room, rec in check.places:
-            reqs.append(
-                JudgeRequest(
-                    wording="place",
-                    subject_id=obj,
-                    subject_category=obj,
-                    subject_text=phrase(obj),
-                    place_id=f"{room}/{rec}",
-                    place_category=rec,
-                    room_category=room,
-                    place_text=f"{phrase(rec)} in the {phrase(room)}",
-                )
-            )
-    scores = [j.score for j in judge.rate(reqs)]
-    n = len(check.places)
     passed, misses = 0, {}
-    for k, (obj, ok) in enumerate(check.objects.items()):
-        row = scores[k * n : (k + 1) * n]
-        best = min(range(n), key=lambda i: (-round(row[i], 2), "/".join(check.places[i])))
-        if check.places[best] in ok:
-            passed += 1
-        else:
-            misses[obj] = "/".join(check.places[best])
-    total = len(check.objects)
+    for house in check.houses:
+        scores = [j.score for j in judge.rate(house_requests(house))]
+        for obj, miss in score_house(house, scores).items():
+            if miss is None:
+                passed += 1
+            else:
+                misses[obj if len(check.houses) == 1 else f"{house.name}/{obj}"] = miss
+    total = check.total
     return CheckResult(top1=passed / total, passed=passed, total=total, misses=misses)

@@ -21,9 +21,9 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 (32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
 ``place_text`` stay unused: nothing in the annotations teaches them.
 
-Knowledge (prior-v3): the household knowledge table's credit for the place is added to the
-blended score, gated off for objects like the train objects (:mod:`tidyscene.prior.model`,
-``weights/prior-v3.md``). The safe-move rule's question "is this object rubbish?" (an activity
+Knowledge (prior-v3, prior-v4): the household knowledge table's credit for the place is added
+to the blended score, gated off for objects like the train objects (:mod:`tidyscene.prior.model`,
+``weights/prior-v3.md``, ``weights/prior-v4.md``). The safe-move rule's question "is this object rubbish?" (an activity
 request, :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the table's ``rubbish`` flags
 where the table knows the object.
 

@@ -31,7 +31,7 @@ from scipy.special import erf
 from tidyscene.errors import InputError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
-DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v3.npz"
+DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v4.npz"
 #: ``[a, b]`` of the Platt map ``a * logit + b`` (a > 0, so rankings never change).
 CALIBRATION = "calibration"
 #: ``[t_mu, t_sd, w, c_mu, c_sd]`` of the zero-shot blend (module docstring).

@@ -1,4 +1,4 @@
-"""Training the placement prior (prior-v3): deterministic, CPU, about a minute.
+"""Training the placement prior (prior-v4): deterministic, CPU, about a minute.
 
 Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
 standardisation and by the calibration. Every design choice (epochs, ensemble size, the
@@ -6,7 +6,9 @@ zero-shot weight and phrasing, the loss) was made by 5-fold cross-validation ove
 objects, grouped by head noun (``master_chef_can`` and ``tomato_soup_can`` on the same side), and
 is a constant of :class:`TrainConfig`; val and test objects are scored once at the end, for the
 record (``weights/prior-v2.md`` and ``weights/prior-v3.md`` have the tables of what was
-tried).
+tried). The knowledge term's weight and gate alone were chosen by two criteria: Housekeep CV
+within 0.03 of the best, then the commonsense *development* set (``data/commonsense_dev.yaml``;
+``weights/prior-v4.md``).
 
 Steps:
 
@@ -53,9 +55,11 @@ class TrainConfig:
     epochs: int = 75  # CV: best of 25..300 for every seed
     members: int = 5  # seeds seed .. seed + members - 1, logits averaged
     zeroshot_weight: float = 0.2  # CV rule: largest weight within 0.01 of the best top-1
-    knowledge_weight: float = 0.75  # same rule over weights x gates (prior-v3.md)
-    knowledge_gate_lo: float = 0.5  # knowledge term full where nearest train object cos <= lo
-    knowledge_gate_hi: float = 0.8  # ... and off from hi up
+    # prior-v4: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1
+    # (prior-v4.md); the gate is a hard one, on below nearest-train-object cos 0.6
+    knowledge_weight: float = 6.0
+    knowledge_gate_lo: float = 0.6 - 1e-6  # term full where nearest train object cos <= lo
+    knowledge_gate_hi: float = 0.6  # ... and off from hi up
     folds: int = 5
     seed: int = 0
 
