@@ -47,6 +47,19 @@ def test_check_json_contract(app):
     r = CliRunner().invoke(app, ["prior", "check", "--llm", "random:0", "--json"])
     assert r.exit_code == 0, r.output
     out = json.loads(r.stdout)
-    assert set(out) == {"llm", "top1", "passed", "total", "misses"}
+    assert set(out) == {"llm", "set", "top1", "passed", "total", "misses"}
     assert out["total"] >= 100 and 0 <= out["top1"] <= 1
     assert out["passed"] + len(out["misses"]) == out["total"]
+
+
+def test_check_dev_set_and_bad_path(app, tmp_path):
+    r = CliRunner().invoke(app, ["prior", "check", "--llm", "random:0", "--set", "dev", "--json"])
+    assert r.exit_code == 0, r.output
+    out = json.loads(r.stdout)
+    assert (out["set"], out["total"]) == ("dev", 201)
+    assert all("/" in k for k in out["misses"])  # house/object keys in a multi-house set
+    from tidyscene.errors import InputError
+
+    # the CLI's entry point turns an InputError into one line and exit 2
+    r = CliRunner().invoke(app, ["prior", "check", "--set", str(tmp_path / "none.yaml")])
+    assert isinstance(r.exception, InputError) and "none.yaml" in str(r.exception)

@@ -23,9 +23,9 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 
 Knowledge (prior-v3, prior-v4): the household knowledge table's credit for the place is added
 to the blended score, gated off for objects like the train objects (:mod:`tidyscene.prior.model`,
-``weights/prior-v3.md``, ``weights/prior-v4.md``). The safe-move rule's question "is this object rubbish?" (an activity
-request, :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the table's ``rubbish`` flags
-where the table knows the object.
+``weights/prior-v3.md``, ``weights/prior-v4.md``). The safe-move rule's question "is this object
+rubbish?" (an activity request, :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the
+table's ``rubbish`` flags where the table knows the object.
 
 Other "activity" questions (how relevant is object X to "make coffee"?) are not what the prior
 was trained on;
