@@ -39,12 +39,13 @@ def is_disposal(category: str) -> bool:
 
 
 #: points a target must beat the current place by, and the score it must reach at least: the
-#: train-house cross-validation's choice for the default judge, prior-v3
+#: train-house cross-validation's choice for the default judge, prior-v4
 #: (``benchmarks/bench_trust.py cv``: best F0.5 of move precision and fix recall at the method's
-#: detection threshold 50 over 300 train episodes; the leave-one-house-out folds chose 40/80,
-#: 40/60 and 40/80). Another judge wants its own run of the cross-validation.
-SAFE_MARGIN = 40.0
-TARGET_BAR = 80.0
+#: detection threshold 50 over 300 train episodes, ties to the larger margin and bar; the
+#: leave-one-house-out folds chose 30/70 three times). Another judge wants its own run of the
+#: cross-validation (prior-v3 chose 40/80, prior-v2 40/90).
+SAFE_MARGIN = 30.0
+TARGET_BAR = 70.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
 #: cross-validation: the one writer it could run (SmolLM2-135M) lost to the judge's best at
 #: every margin it was given a choice, so the default profile has no writer at all; 10 points

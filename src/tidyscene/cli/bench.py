@@ -8,6 +8,7 @@ from typing import Any
 import typer
 
 from tidyscene.aeg.detect import THRESHOLD
+from tidyscene.aeg.profiles import DEFAULT_LLM
 from tidyscene.aeg.settings import OPTIONS
 from tidyscene.cli.common import JsonOpt, err_console, print_json, safe
 from tidyscene.llm.spec import llm_help
@@ -17,7 +18,10 @@ bench_app = typer.Typer(
     no_args_is_help=True,
 )
 
-LlmOpt = typer.Option("embedded", "--llm", help=llm_help())
+#: the benchmarks' "ours" is exactly what ``tidyscene tidy`` runs by default
+LlmOpt = typer.Option(DEFAULT_LLM, "--llm", help=llm_help())
+#: the cost study compares two ways of spending a language model's tokens: it needs one
+CostLlmOpt = typer.Option("embedded", "--llm", help=llm_help())
 OutOpt = typer.Option(
     None,
     "--out",
@@ -198,7 +202,7 @@ def orr_cmd(
 def cost_cmd(
     episodes: Path = typer.Option(..., "--episodes", help="A Housekeep episode file (.json.gz)."),
     episode: int = typer.Option(0, "--episode", min=0, help="Episode number in the file."),
-    llm: str = LlmOpt,
+    llm: str = CostLlmOpt,
     fast_llm: str = typer.Option(
         None, "--fast-llm", help="Profile of the fast arm (default: --llm), e.g. prior+embedded."
     ),
