@@ -24,6 +24,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.judging import Judge, JudgeRequest
 
 #: the activity whose relevance says how much an object is rubbish
@@ -58,7 +59,7 @@ RUBBISH_THRESHOLD = 50.0
 @dataclass(frozen=True)
 class Rules:
     margin: float = SAFE_MARGIN
-    threshold: float = 50.0
+    threshold: float = THRESHOLD
     decision_margin: float | None = DECISION_MARGIN
     rubbish: float = RUBBISH_THRESHOLD
     bar: float = TARGET_BAR

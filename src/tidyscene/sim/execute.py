@@ -955,7 +955,7 @@ def measured_scene(g: SceneGraph, ctl: Controller, world: World,
     :func:`tidyscene.scene.relations.infer_relations` (same near threshold as the source);
     relations among furniture, which did not move, and semantic edges are kept as they were.
     """
-    from tidyscene.scene.relations import infer_relations
+    from tidyscene.scene.relations import NEAR_DISTANCE, infer_relations
 
     out = g.model_copy(deep=True)
     index = out.index()
@@ -970,7 +970,8 @@ def measured_scene(g: SceneGraph, ctl: Controller, world: World,
         oc = outcomes.get(oid)
         if oc is not None and oc.status == "done":
             o.room = index[oc.target].room
-    near = float(g.source.get("near_threshold", 1.0)) if isinstance(g.source, dict) else 1.0
+    near = (float(g.source.get("near_threshold", NEAR_DISTANCE)) if isinstance(g.source, dict)
+            else NEAR_DISTANCE)
     fresh = [r for r in infer_relations(out.objects, near_threshold=near)
              if r.source in carriable or r.target in carriable]
     kept = [r for r in out.relations
