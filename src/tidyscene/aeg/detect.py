@@ -7,6 +7,8 @@ the result is in ascending score order because planning handles the worst-placed
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import Misplacement
 from tidyscene.judging import TASK, Judge
@@ -16,10 +18,23 @@ THRESHOLD = 50.0
 
 
 def detect(
-    aeg: SceneGraph, judge: Judge, threshold: float = THRESHOLD, *, task: str = TASK
+    aeg: SceneGraph,
+    judge: Judge,
+    threshold: float = THRESHOLD,
+    *,
+    task: str = TASK,
+    objects: Collection[str] | None = None,
 ) -> list[Misplacement]:
+    """Every carriable's judgement (or only those in ``objects``), ascending by score.
+
+    ``objects`` lets a caller that needs a few verdicts (the verify stage asks only about the
+    moved objects) avoid asking the judge about the whole house again: each request stands
+    alone, so a subset's verdicts equal the same objects' verdicts in a full run."""
     ctx = Context(aeg, task)
     carriables = aeg.carriables
+    if objects is not None:
+        wanted = set(objects)
+        carriables = [c for c in carriables if c.id in wanted]
     support: dict[str, str] = {}  # what aeg.support_of gives, for all at once (it scans)
     for r in aeg.relations:
         if r.kind == "on":

@@ -168,8 +168,9 @@ def unflagged(aeg, moves: list, judge: Judge, threshold: float, task: str) -> tu
     while moves:
         applied = apply_plan(Plan(aeg=aeg, judgements=[], moves=moves))
         moved = {m.object: m for m in moves}
-        flagged = {j.object: j.score for j in detect(applied, judge, threshold, task=task)
-                   if j.misplaced and j.object in moved}
+        flagged = {j.object: j.score
+                   for j in detect(applied, judge, threshold, task=task, objects=moved)
+                   if j.misplaced}
         if not flagged:
             break
         for oid, score in flagged.items():
