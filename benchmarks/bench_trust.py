@@ -38,8 +38,11 @@ from pathlib import Path
 from tidyscene.paths import HOUSEKEEP_DIR
 
 EPISODES = HOUSEKEEP_DIR / "episodes"
-MARGINS = (0.0, 5.0, 10.0, 15.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0)
-BARS = (50.0, 60.0, 70.0, 80.0, 90.0, 95.0)
+MARGINS = (0.0, 10.0, 20.0, 30.0, 40.0, 50.0)
+BARS = (50.0, 60.0, 70.0, 80.0, 90.0)
+LEADS = (5.0, 10.0, 15.0, 20.0, 30.0)
+#: the issue's targets; the selection rule prefers settings that meet them on the training houses
+TARGETS = {"moved_misplaced": 0.85, "moved_correct": 0.60}
 
 
 def houses(split: str) -> list[Path]:
@@ -56,21 +59,72 @@ def sample(path: Path, n: int, seed: int = 0) -> list[int]:
     return sorted(idx[:n])
 
 
-def default_judge():
-    """The judge of the default profile (whatever ``--llm embedded`` resolves to)."""
-    from tidyscene.aeg.profiles import effective, make_judge
-    from tidyscene.llm.spec import split_combination
+def spec_judge(llm: str | None):
+    """The judge ``llm`` (default: the CLI's default profile) scores with, as ``tidy`` makes it."""
+    from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
+    from tidyscene.aeg.settings import DEFAULT_PRESET, configure
 
-    spec, mode = effective("embedded", "auto")
-    part = str(split_combination(spec)[0])
-    return make_judge(part, None, mode, progress=False), part
+    llm = llm or DEFAULT_LLM
+    choice, _ = configure(DEFAULT_PRESET)
+    return resolve_profile(llm, choice=choice, progress=False).judge, llm
 
 
 # ---------------------------------------------------------------------------- cv
-def table(path: Path, episode: int, judge) -> list[dict]:
-    """Per carriable: detection score, current-place placement score, every receptacle's score
-    and category, the truth."""
+def fold_judges(judge) -> dict[str, object]:
+    """Train-object category -> a prior trained *without* it: the prior's own folds of the train
+    objects (grouped by head noun), each model trained by the shipped recipe
+    (:func:`tidyscene.prior.train.train`, with the settings the judge's weights file records)
+    on the other folds only.
+
+    The train houses hold only train objects, which the shipped prior was trained on: scored by
+    it, the train-house tables are in-sample, and the rules chosen on them trust the judge more
+    than it deserves on unseen objects (the val houses are mostly val objects). Each fold's
+    weights are cached (``cache_dir()/bench_trust``, keyed by data hashes, config and fold)."""
+    import hashlib
+    from dataclasses import asdict, fields
+
+    from tidyscene.paths import cache_dir
+    from tidyscene.prior.data import load_prior_data
+    from tidyscene.prior.judge import PriorJudge
+    from tidyscene.prior.model import load_model, save_model
+    from tidyscene.prior.train import TrainConfig, object_folds, train
+
+    known = {f.name for f in fields(TrainConfig)}
+    recorded = {k: v for k, v in judge.model.config.items() if k in known}
+    # older files record no setting for a term they lack
+    if not judge.model.uses_knowledge:
+        recorded["knowledge_weight"] = 0.0
+    if not judge.model.uses_zeroshot:
+        recorded["zeroshot_weight"] = 0.0
+    cfg = TrainConfig(**recorded)  # the judge's own recipe, as its weights file records it
+    data = load_prior_data()
+    objs = data.split_objects["train"]
+    out: dict[str, object] = {}
+    for k, (a, b) in enumerate(object_folds(objs, cfg.folds)):
+        keep = [objs[i] for i in a]
+        key = hashlib.sha256(json.dumps([data.hashes, asdict(cfg), keep], sort_keys=True)
+                             .encode()).hexdigest()[:16]
+        path = cache_dir() / "bench_trust" / f"prior-fold{k}-{key}.npz"
+        if not path.exists():
+            t0 = time.perf_counter()
+            d = replace(data, split_objects={**data.split_objects, "train": keep},
+                        split_rows={**data.split_rows, "train": data.ann.rows(keep)})
+            res = train(d, cfg)
+            save_model(path, res.arrays, res.config)
+            print(f"trained fold {k + 1}/{cfg.folds} without {len(b)} objects "
+                  f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
+        j = PriorJudge(load_model(path), context=judge.context)
+        for i in b:
+            out[objs[i]] = j
+    return out
+
+
+def table(path: Path, episode: int, judge, folds: dict | None = None) -> list[dict]:
+    """Per carriable: detection score, current-place placement score, every receptacle's score,
+    category and room category, the truth; scored by the carriable's fold judge when ``folds``
+    is given (``oof`` says whether it was)."""
     from tidyscene.aeg.requests import Context
+    from tidyscene.bench.annotations import norm_name
     from tidyscene.scene.importers.housekeep import import_episode
 
     g, truth = import_episode(path, episode)
@@ -79,40 +133,44 @@ def table(path: Path, episode: int, judge) -> list[dict]:
     by = truth.by_object()
     rows = []
     for c in g.carriables:
+        j = (folds or {}).get(norm_name(c.category))
         here = g.support_of(c.id)
         place = ctx.index.get(here) if here else None
         others = [r for r in recs if r.id != here]
         reqs = [ctx.request("detect", c, place), ctx.request("place", c, place)]
         reqs += [ctx.request("place", c, r) for r in others]
-        js = judge.rate(reqs)
+        js = (j or judge).rate(reqs)
         t = by[c.id]
         rows.append({
-            "object": c.id, "category": c.category,
+            "object": c.id, "category": c.category, "oof": j is not None,
             "room": ctx.room_category(c),
             "detect": js[0].score, "here": js[1].score,
-            "scores": {r.id: round(j.score, 3) for r, j in zip(others, js[2:], strict=True)},
+            "scores": {r.id: round(x.score, 2) for r, x in zip(others, js[2:], strict=True)},
             "cats": {r.id: r.category for r in others},
+            "rooms": {r.id: ctx.room_category(r) for r in others},
             "misplaced": t.misplaced, "correct": list(t.correct),
         })
     return rows
 
 
-def replay(rows: list[dict], threshold: float, margin: float | None, bar: float) -> dict[str, int]:
-    """The safe-move rules on tabulated scores (``margin=None``: no rules, every flagged object
-    goes to the judge's best): counts of moves, correct moves, fixes, moves to a worse place."""
-    from tidyscene.aeg.safety import Rules, eligible_places
+def replay(rows: list[dict], threshold: float, rules) -> dict[str, int]:
+    """The safe-move rules (``None``: no rules, every flagged object goes to the judge's best)
+    on tabulated scores, through the planner's own :func:`~tidyscene.aeg.safety.eligible_places`:
+    counts of moves, correct moves, fixes, moves to a worse place."""
+    from tidyscene.aeg.safety import eligible_places
 
-    rules = Rules(margin=margin, threshold=threshold, bar=bar) if margin is not None else None
     n = {"moved": 0, "moved_misplaced": 0, "moved_correct": 0, "misplaced": 0, "fixed": 0,
          "worse": 0}
     for r in rows:
         n["misplaced"] += r["misplaced"]
         if r["detect"] > threshold or not r["scores"]:
             continue
-        order = sorted(r["scores"], key=lambda k: (-r["scores"][k], k))
+        order = r.get("_order")
+        if order is None:
+            order = r["_order"] = sorted(r["scores"], key=lambda k: (-r["scores"][k], k))
         if rules is not None:
             order = eligible_places(order, r["scores"], r["here"], r["cats"], lambda: False,
-                                    rules).places
+                                    rules, room=r["rooms"]).places
             if not order:
                 continue
         to = order[0]
@@ -142,57 +200,126 @@ def _sum(ns: list[dict[str, int]]) -> dict[str, int]:
     return {k: sum(n[k] for n in ns) for k in ns[0]}
 
 
-def rates(n: dict[str, int]) -> dict[str, float | None]:
+def rates(n: dict[str, int]) -> dict[str, float | int | None]:
     def r(a: str, b: str) -> float | None:
         return round(n[a] / n[b], 3) if n[b] else None
 
-    return {"moved_misplaced": r("moved_misplaced", "moved"),
+    return {"moved": n["moved"], "moved_misplaced": r("moved_misplaced", "moved"),
             "moved_correct": r("moved_correct", "moved"), "fixed": r("fixed", "misplaced"),
             "f": round(fbeta(n), 3), "worse": n["worse"]}
 
 
-def cv(per_house: int) -> dict:
-    judge, name = default_judge()
+def meets(n: dict[str, int]) -> bool:
+    rt = rates(n)
+    return all((rt[k] or 0.0) >= v for k, v in TARGETS.items())
+
+
+def grid() -> list[tuple[float, float, str, float]]:
+    """(margin, bar, lead kind, lead); lead 0 is the rule off (kind "none")."""
+    from tidyscene.aeg.safety import LEAD_KINDS
+
+    kinds = [("none", 0.0)] + [(k, x) for k in LEAD_KINDS for x in LEADS]
+    return [(m, b, k, x) for m in MARGINS for b in BARS for k, x in kinds]
+
+
+#: tie order of the kinds, broader kind first (written down before the grid was run)
+_KIND_RANK = {"none": 0, "place": 1, "receptacle": 2, "room": 3}
+
+
+def rules_of(setting: tuple[float, float, str, float]):
+    from tidyscene.aeg.safety import Rules
+
+    m, b, k, x = setting
+    return Rules(margin=m, bar=b, lead=x, lead_kind="place" if k == "none" else k)
+
+
+def choose(settings: list, counts) -> tuple:
+    """The pre-declared rule: among the settings whose rates meet :data:`TARGETS`, the highest
+    F0.5; if none does, the highest F0.5. Ties: larger lead, margin, bar, then broader kind."""
+    ok = [st for st in settings if meets(counts(st))] or settings
+    return max(ok, key=lambda st: (round(fbeta(counts(st)), 6), st[3], st[0], st[1],
+                                   _KIND_RANK[st[2]]))
+
+
+def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) -> dict:
+    """The train-house tables (loaded from ``tables`` when it exists, else made and saved)."""
+    import gzip
+
+    if tables is not None and tables.exists():
+        with gzip.open(tables, "rt") as f:
+            return json.load(f)
+    judge, llm = spec_judge(llm)
+    from tidyscene.prior.judge import PriorJudge
+
+    folds = fold_judges(judge) if oof and isinstance(judge, PriorJudge) else None
     data: dict[str, list[list[dict]]] = {}
     t0 = time.perf_counter()
     for h in houses("train"):
-        data[h.name] = [table(h, e, judge) for e in sample(h, per_house)]
+        data[h.name] = [table(h, e, judge, folds) for e in sample(h, per_house)]
         print(f"tabulated {h.name}: {len(data[h.name])} episodes "
               f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
+    res = {"llm": llm, "judge": judge.name, "out_of_fold": folds is not None,
+           "episodes_per_house": per_house, "houses": data}
+    if tables is not None:
+        tables.parent.mkdir(parents=True, exist_ok=True)
+        with gzip.open(tables, "wt") as f:
+            json.dump(res, f)
+    return res
+
+
+def cv(per_house: int, llm: str | None = None, oof: bool = True,
+       tables: Path | None = None) -> dict:
     from tidyscene.aeg.detect import THRESHOLD
+    from tidyscene.aeg.safety import LEAD, LEAD_KIND, SAFE_MARGIN, TARGET_BAR, Rules
 
+    tab = tabulate(llm, per_house, oof, tables)
+    data = tab["houses"]
+    t0 = time.perf_counter()
+    settings = grid()
     # the detection threshold is the method's calibrated 50 (other benchmarks measure detection
-    # with it); the margin and the target bar are chosen here
-    grid = [(m, b) for m in MARGINS for b in BARS]
+    # with it); the margin, the bar and the lead are chosen here. One pass per house and setting.
+    per: dict[str, dict[tuple, dict[str, int]]] = {
+        h: {st: _sum([replay(rows, THRESHOLD, rules_of(st)) for rows in eps])
+            for st in settings}
+        for h, eps in data.items()
+    }
 
-    def counts(names: list[str], m: float, b: float) -> dict[str, int]:
-        return _sum([replay(rows, THRESHOLD, m, b) for h in names for rows in data[h]])
-
-    def best(names: list[str]) -> tuple[float, float]:
-        # ties: the larger margin and bar (the safer setting)
-        return max(grid, key=lambda mb: (round(fbeta(counts(names, *mb)), 6), mb))
+    def counts(names: list[str]):
+        return lambda st: _sum([per[h][st] for h in names])
 
     folds = []
-    held_counts = []
+    held = []
     for h in data:
         rest = [x for x in data if x != h]
-        m, b = best(rest)
-        n = counts([h], m, b)
-        held_counts.append(n)
-        folds.append({"held_out": h, "margin": m, "bar": b, **rates(n)})
-    m, b = best(list(data))
-    table_all = [{"margin": mm, "bar": bb, **rates(counts(list(data), mm, bb))}
-                 for mm, bb in grid]
+        st = choose(settings, counts(rest))
+        n = per[h][st]
+        held.append(n)
+        folds.append({"held_out": h, **_setting(st), "met_targets_on_rest": meets(counts(rest)(st)),
+                      **rates(n)})
+    allh = list(data)
+    st = choose(settings, counts(allh))
+    shipped = Rules(margin=SAFE_MARGIN, bar=TARGET_BAR, lead=LEAD, lead_kind=LEAD_KIND)
     return {
-        "judge": name,
-        "episodes_per_house": per_house,
+        "llm": tab["llm"], "judge": tab["judge"], "out_of_fold": tab["out_of_fold"],
+        "episodes_per_house": tab["episodes_per_house"],
+        "rows": sum(len(rows) for eps in data.values() for rows in eps),
         "folds": folds,
-        "cv_pooled": rates(_sum(held_counts)),
-        "unsafe": rates(_sum([replay(rows, THRESHOLD, None, 0.0) for h in data
-                              for rows in data[h]])),
-        "chosen": {"margin": m, "bar": b, **rates(counts(list(data), m, b))},
-        "grid": table_all,
+        "cv_pooled": rates(_sum(held)),
+        "unsafe": rates(_sum([replay(rows, THRESHOLD, None) for eps in data.values()
+                              for rows in eps])),
+        "on_main": {"margin": SAFE_MARGIN, "bar": TARGET_BAR, "lead": LEAD,
+                    "lead_kind": LEAD_KIND,
+                    **rates(_sum([replay(rows, THRESHOLD, shipped) for eps in data.values()
+                                  for rows in eps]))},
+        "chosen": {**_setting(st), "met_targets": meets(counts(allh)(st)),
+                   **rates(counts(allh)(st))},
+        "grid_seconds": round(time.perf_counter() - t0, 1),
+        "grid": [{**_setting(x), **rates(counts(allh)(x))} for x in settings],
     }
+
+
+def _setting(st: tuple) -> dict:
+    return {"margin": st[0], "bar": st[1], "lead_kind": st[2], "lead": st[3]}
 
 
 # ---------------------------------------------------------------------------- writer
@@ -210,7 +337,8 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
 
     choice, s = configure("fast")
     prof = resolve_profile(llm, choice=choice, progress=False)
-    rules = Rules(margin=s.margin, threshold=s.threshold, bar=s.target_bar)
+    rules = Rules(margin=s.margin, threshold=s.threshold, bar=s.target_bar, lead=s.lead,
+                  lead_kind=s.lead_kind)
     rows = []
     for h in houses("train"):
         for e in sample(h, per_house, seed=1):
@@ -230,7 +358,8 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
                 sc = {r.id: round(j.score, 2) for r, j in zip(others, js, strict=True)}
                 order = sorted(sc, key=lambda k: (-sc[k], k))
                 el = eligible_places(order, sc, cur.score, {r.id: r.category for r in others},
-                                     lambda: False, rules)
+                                     lambda: False, rules,
+                                     room={r.id: ctx.room_category(r) for r in others})
                 cands = decision_set(el.places, sc, 3, None)
                 if len(cands) < 2:
                     continue
@@ -286,7 +415,8 @@ def flagged_after_apply(plan, judge, threshold: float) -> list[str]:
             if j.misplaced and j.object in moved]
 
 
-def val(per_house: int, llm: str | None, safe: bool) -> dict:
+def val(per_house: int, llm: str | None, safe: bool, rule: dict | None = None) -> dict:
+    """``rule``: margin, bar, lead, lead_kind to plan with (default: the shipped settings)."""
     from tidyscene.aeg.pipeline import tidy
     from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
     from tidyscene.aeg.settings import DEFAULT_PRESET, configure
@@ -297,6 +427,9 @@ def val(per_house: int, llm: str | None, safe: bool) -> dict:
 
     llm = llm or DEFAULT_LLM
     choice, settings = configure(DEFAULT_PRESET)
+    if rule is not None:
+        settings = replace(settings, margin=rule["margin"], target_bar=rule["bar"],
+                           lead=rule["lead"], lead_kind=rule["lead_kind"])
     if not safe:  # the paper's planner: every flagged object moves
         settings = replace(settings, margin=None, decision_margin=None)
     scores, walls, calls, prompt, gen, bad, flagged, quotes = [], [], [], [], [], [], [], []
@@ -343,11 +476,35 @@ def val(per_house: int, llm: str | None, safe: bool) -> dict:
     }
 
 
+def _cv_args(a) -> None:
+    a.add_argument("--per-house", type=int, default=100)
+    a.add_argument("--llm", default=None, help="judge spec; default: the CLI's default profile")
+    a.add_argument("--in-sample", action="store_true",
+                   help="score the train houses with the judge itself, not out-of-fold priors")
+    a.add_argument("--tables", type=Path, help="train-house tables (.json.gz): read if it "
+                   "exists, else written")
+
+
+def print_cv(res: dict) -> None:
+    print(f"judge {res['judge']} ({res['llm']}), out of fold: {res['out_of_fold']}, "
+          f"{res['episodes_per_house']} episodes per train house, {res['rows']} carriables")
+    for f in res["folds"]:
+        print(f"  held out {f['held_out']}: chose margin={f['margin']:g} bar={f['bar']:g} "
+              f"lead={f['lead_kind']}:{f['lead']:g} (targets met on the rest: "
+              f"{f['met_targets_on_rest']}) -> moved {f['moved']} moved_misplaced "
+              f"{f['moved_misplaced']} moved_correct {f['moved_correct']} fixed {f['fixed']} "
+              f"F0.5 {f['f']} worse {f['worse']}")
+    print(f"  pooled CV: {res['cv_pooled']}")
+    print(f"  no rules (every flagged object to the judge's best): {res['unsafe']}")
+    print(f"  the rule on main: {res['on_main']}")
+    print(f"  chosen on all train houses: {res['chosen']}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
     a = sub.add_parser("cv")
-    a.add_argument("--per-house", type=int, default=100)
+    _cv_args(a)
     a.add_argument("--json", action="store_true")
     a.add_argument("--out", type=Path)
     a = sub.add_parser("val")
@@ -355,6 +512,10 @@ def main() -> None:
     a.add_argument("--llm", default=None, help="default: the CLI's default profile")
     a.add_argument("--unsafe", action="store_true", help="safe moves off (the old planner)")
     a.add_argument("--json", action="store_true")
+    a.add_argument("--out", type=Path)
+    a = sub.add_parser("all", help="cv, then val with the rule cv chose for this judge")
+    _cv_args(a)
+    a.add_argument("--val-per-house", type=int, default=100)
     a.add_argument("--out", type=Path)
     a = sub.add_parser("writer")
     a.add_argument("--per-house", type=int, default=15)
@@ -364,36 +525,40 @@ def main() -> None:
     if args.cmd == "writer":
         print(json.dumps(writer(args.per_house, args.llm, args.out), indent=1))
         return
-    if args.cmd == "val":
-        res = val(args.per_house, args.llm, safe=not args.unsafe)
+    if args.cmd in ("cv", "all"):
+        res = cv(args.per_house, args.llm, oof=not args.in_sample, tables=args.tables)
+        if args.cmd == "all":
+            print_cv(res)
+            c = res["chosen"]
+            v = val(args.val_per_house, args.llm, safe=True,
+                    rule={k: c[k] for k in ("margin", "bar", "lead", "lead_kind")})
+            res = {"cv": res, "val": v}
+            print_val(v)
         if args.out:
             args.out.write_text(json.dumps(res, indent=1))
-        if args.json:
-            print(json.dumps(res, indent=1))
-            return
-        keys = ("llm", "judge", "safe", "plans", "carriables", "misplaced", "moved",
-                "moved_misplaced", "moved_correct", "fixed", "unsure", "worse_moves",
-                "misplaced_after", "rates", "analysis_problems", "moved_flagged_after_apply",
-                "median_wall_seconds", "max_wall_seconds", "profile_load_seconds",
-                "median_calls", "median_prompt_tokens", "median_generated_tokens")
-        for k in keys:
-            print(f"{k}: {res[k]}")
+        if args.cmd == "cv":
+            if args.json:
+                print(json.dumps(res, indent=1))
+            else:
+                print_cv(res)
         return
-    if args.cmd == "cv":
-        res = cv(args.per_house)
-        if args.out:
-            args.out.write_text(json.dumps(res, indent=1))
-        if args.json:
-            print(json.dumps(res, indent=1))
-            return
-        print(f"judge {res['judge']}, {res['episodes_per_house']} episodes per train house")
-        for f in res["folds"]:
-            print(f"  held out {f['held_out']}: chosen margin={f['margin']:g} bar={f['bar']:g} "
-                  f"-> moved_misplaced {f['moved_misplaced']} moved_correct "
-                  f"{f['moved_correct']} fixed {f['fixed']} F0.5 {f['f']}")
-        print(f"  pooled CV: {res['cv_pooled']}")
-        print(f"  no rules (every flagged object to the judge's best): {res['unsafe']}")
-        print(f"  chosen on all train houses: {res['chosen']}")
+    res = val(args.per_house, args.llm, safe=not args.unsafe)
+    if args.out:
+        args.out.write_text(json.dumps(res, indent=1))
+    if args.json:
+        print(json.dumps(res, indent=1))
+    else:
+        print_val(res)
+
+
+def print_val(res: dict) -> None:
+    keys = ("llm", "judge", "safe", "settings", "plans", "carriables", "misplaced", "moved",
+            "moved_misplaced", "moved_correct", "fixed", "unsure", "worse_moves",
+            "misplaced_after", "rates", "analysis_problems", "moved_flagged_after_apply",
+            "median_wall_seconds", "max_wall_seconds", "profile_load_seconds",
+            "median_calls", "median_prompt_tokens", "median_generated_tokens")
+    for k in keys:
+        print(f"{k}: {res[k]}")
 
 
 if __name__ == "__main__":

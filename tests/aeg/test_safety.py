@@ -74,3 +74,32 @@ def test_rubbish_question_is_an_activity_on_the_category():
     assert rubbish_score(j, "banana_peel", "kitchen", "tidy the house") == 73.0
     [r] = j.requests
     assert r.wording == "activity" and r.place_category == "banana_peel" and r.place_text == ""
+
+
+def test_lead_over_another_kind_of_place():
+    cats = {"cab": "bottom_cabinet", "cab2": "bottom_cabinet", "shelf": "shelf",
+            "lshelf": "shelf"}
+    room = {"cab": "kitchen", "cab2": "kitchen", "shelf": "kitchen", "lshelf": "living_room"}
+    s = {"cab": 90.0, "cab2": 90.0, "shelf": 84.0, "lshelf": 70.0}
+
+    def el(kind, lead, scores=s):
+        return eligible_places(order(scores), scores, 10.0, cats, lambda: False,
+                               Rules(margin=10, bar=50, lead=lead, lead_kind=kind), room=room)
+
+    # the twin cabinet is the same kind of place: no rival; the kitchen shelf is 6 behind
+    assert el("place", 5).places == ["cab", "cab2", "shelf", "lshelf"]
+    r = el("place", 10)
+    assert r.places == [] and r.reason == (
+        "the judge cannot tell the bottom cabinet in the kitchen (score 90) from the shelf in "
+        "the kitchen (score 84), another kind of place: a move needs a lead of 10 points")
+    # by room, the rival is the living-room shelf, 20 behind
+    assert el("room", 20).places[0] == "cab" and not el("room", 21).places
+    assert el("receptacle", 6).places and not el("receptacle", 7).places
+    # off, and a house of one kind of place: nothing to be unsure between
+    assert el("place", 0).places[0] == "cab"
+    assert el("place", 50, {"cab": 90.0, "cab2": 90.0}).places == ["cab", "cab2"]
+    # the kind is checked
+    import pytest
+
+    with pytest.raises(ValueError, match="lead_kind"):
+        Rules(lead_kind="house")

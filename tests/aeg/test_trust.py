@@ -59,6 +59,20 @@ def test_only_clearly_better_unflagged_non_disposal_places(scene):
     assert {m.object: m.to for m in p.moves}["remote_control_0"] == "trash_can_0"
 
 
+def test_an_unsure_ranking_leaves_the_object_with_the_reason(scene):
+    # plate: the bottom cabinet (95) leads the counter (90) by 5 points only
+    p = tidy(scene, (NoTextModel("table"), judge_for()), replace(SAFE, lead=10), progress=False)
+    u = {x.object: x for x in p.unsure}
+    assert "plate_0" not in {m.object for m in p.moves}
+    assert u["plate_0"].reason.startswith("the judge cannot tell the bottom cabinet in the "
+                                          "kitchen (score 95) from the counter in the kitchen")
+    assert p.settings["lead"] == 10 and p.settings["lead_kind"] == "place"
+    # by room the counter is no rival (same room): the plate moves
+    p = tidy(scene, (NoTextModel("table"), judge_for()),
+             replace(SAFE, lead=10, lead_kind="room"), progress=False)
+    assert {m.object: m.to for m in p.moves}["plate_0"] == "bottom_cabinet_0"
+
+
 def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
     lm = FakeLM()
     p = tidy(scene, (lm, judge_for()), replace(SAFE, context="vanilla"), progress=False)

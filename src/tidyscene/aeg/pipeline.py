@@ -127,7 +127,7 @@ def tidy(
         ]
     # safe moves judge the detected objects; a benchmark's own objects are all ranked
     rules = (Rules(margin=s.margin, threshold=s.threshold, decision_margin=s.decision_margin,
-                   bar=s.target_bar)
+                   bar=s.target_bar, lead=s.lead, lead_kind=s.lead_kind)
              if s.margin is not None and objects is None else None)
     unsure: list[Unsure] = []
     flagged = sum(1 for m in to_plan if m.misplaced)

@@ -35,7 +35,7 @@ from tidyscene.aeg.enhance import analyse_lazily
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import RANKING_SIZE, Candidate, Misplacement, Move, Unsure
-from tidyscene.aeg.safety import Rules, decision_set, eligible_places, rubbish_score
+from tidyscene.aeg.safety import Rules, decision_set, eligible_places, lead_cut, rubbish_score
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.errors import ModelReplyError
 from tidyscene.judging import TASK, Judge
@@ -216,6 +216,7 @@ def plan(
     if retrieval != "hierarchical" and todo:
         table = PlaceTable.of(scorer, ctx, receptacles, 0 if all_scores else kept)
     categories = {p.id: p.category for p in receptacles}
+    room_of = {p.id: ctx.room_category(p) for p in receptacles}
     found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
     for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
         if not any(r.id != m.receptacle for r in receptacles):
@@ -226,7 +227,7 @@ def plan(
             # the current place with placement wording: what a target must beat
             here = round(scorer.rate([ctx.request("place", subject, here_obj)])[0].score, 2)
             if table is not None:
-                cut = None if rules is None else max(here + rules.margin, rules.bar)
+                cut = None if rules is None else lead_cut(rules, here)
                 got = table.retrieve(subject, m.receptacle, at_least=cut)
             else:
                 got = retrieve(
@@ -254,6 +255,7 @@ def plan(
                     scorer, s.category, ctx.room_category(s), task) > rules.rubbish,
                 rules,
                 here_name=f"the {here_obj.name}" if here_obj else "the floor",
+                room=room_of,
             )
             if not el.places:
                 if unsure is not None:

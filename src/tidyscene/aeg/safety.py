@@ -10,13 +10,18 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
 * **disposal only for rubbish**: trash cans, recycling bins and the like are targets only for an
   object the judge rates as rubbish (the activity question "rubbish to throw away", above
   ``rubbish`` on the 0-100 scale);
+* **a ranking the judge is sure of** (``lead``): the chosen target must beat the best place of
+  a different *kind* by ``lead`` points -- kind ``place`` (room category and receptacle
+  category: the finest a categorical judge tells apart), ``receptacle`` (receptacle category)
+  or ``room`` (room category). A near tie between, say, the kitchen cabinet and the living-room
+  shelf means the judge does not know where the object belongs, only that it is not here;
 * **the judge's lead stands**: the writer model chooses only among the candidates within
   ``decision_margin`` points of the best; when no other candidate is that close, the judge's best
   is the decision and no model is asked.
 
-An object with no eligible place is *unsure, left in place*, with the reason. The margin and the
-bar are chosen by cross-validation on the Housekeep train houses (``benchmarks/bench_trust.py
-cv``).
+An object with no eligible place is *unsure, left in place*, with the reason. The margin, the
+bar and the lead are chosen by cross-validation on the Housekeep train houses
+(``benchmarks/bench_trust.py cv``).
 """
 
 from __future__ import annotations
@@ -52,6 +57,10 @@ TARGET_BAR = 70.0
 #: every margin it was given a choice, so the default profile has no writer at all; 10 points
 #: keeps a capable writer (GPT-4o ...) to near-ties of the judge.
 DECISION_MARGIN = 10.0
+#: the lead rule (module docstring): kinds, and the default kind and points
+LEAD_KINDS = ("place", "receptacle", "room")
+LEAD_KIND = "place"
+LEAD = 0.0
 #: the method's calibration midpoint: above it, the judge rates the object as rubbish
 RUBBISH_THRESHOLD = 50.0
 
@@ -63,6 +72,20 @@ class Rules:
     decision_margin: float | None = DECISION_MARGIN
     rubbish: float = RUBBISH_THRESHOLD
     bar: float = TARGET_BAR
+    lead: float = LEAD
+    lead_kind: str = LEAD_KIND
+
+    def __post_init__(self) -> None:
+        if self.lead_kind not in LEAD_KINDS:
+            raise ValueError(f"lead_kind must be one of {LEAD_KINDS}, got {self.lead_kind!r}")
+
+
+def kind_of(lead_kind: str, room: str, category: str) -> tuple[str, ...]:
+    """What "a different kind of place" means for the lead rule."""
+    return {"place": (room, category), "receptacle": (category,), "room": (room,)}[lead_kind]
+
+
+_KIND_WORDS = {"place": "kind of place", "receptacle": "kind of receptacle", "room": "room"}
 
 
 @dataclass
@@ -86,11 +109,15 @@ def eligible_places(
     rules: Rules,
     *,
     here_name: str = "its current place",
+    room: dict[str, str] | None = None,
 ) -> Eligible:
     """Filter ``order`` (receptacle ids, best first; only the scored ones count) by the rules.
 
-    ``is_rubbish`` is called at most once, and only when a disposal receptacle would otherwise
-    be eligible (it may cost a judge call)."""
+    ``room``: each receptacle's room category (the lead rule reads it; without it every place
+    counts as one room). ``is_rubbish`` is called at most once, and only when a disposal
+    receptacle would otherwise be eligible (it may cost a judge call). The lead is measured
+    against the scored places only: a caller that scores a subset must include every place
+    within ``lead`` of the eligible ones (:func:`lead_cut`)."""
     scored = [r for r in order if r in scores]
     if not scored:
         return Eligible([], "no other place was scored")
@@ -124,7 +151,30 @@ def eligible_places(
         return Eligible([], (
             "only disposal receptacles score clearly higher, and the judge does not rate it "
             "as rubbish"))
+    if rules.lead > 0:
+        rooms = room or {}
+
+        def kind(r: str) -> tuple[str, ...]:
+            return kind_of(rules.lead_kind, rooms.get(r, ""), category[r])
+
+        top = out[0]
+        rival = next((r for r in scored if kind(r) != kind(top)), None)
+        if rival is not None and scores[top] - scores[rival] < rules.lead:
+            def where(r: str) -> str:
+                return f"the {_name(category[r])}" + (
+                    f" in the {_name(rooms[r])}" if r in rooms else "")
+
+            return Eligible([], (
+                f"the judge cannot tell {where(top)} (score {scores[top]:.0f}) from "
+                f"{where(rival)} (score {scores[rival]:.0f}), another "
+                f"{_KIND_WORDS[rules.lead_kind]}: a move needs a lead of {rules.lead:g} points"))
     return Eligible(out)
+
+
+def lead_cut(rules: Rules, here: float) -> float:
+    """Every place scoring at least this must be scored for the rules to be exact: the
+    eligible ones (>= here + margin and >= bar) and their rivals within the lead."""
+    return max(here + rules.margin, rules.bar) - rules.lead
 
 
 def decision_set(places: Sequence[str], scores: dict[str, float], top_k: int,

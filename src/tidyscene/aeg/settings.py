@@ -29,7 +29,14 @@ from typing import Any
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.enhance import CONTEXTS, LAZY_TOKENS
 from tidyscene.aeg.plan import DECIDE_TOKENS, RANKING_SIZE, RETRIEVALS, TOP_K
-from tidyscene.aeg.safety import DECISION_MARGIN, SAFE_MARGIN, TARGET_BAR
+from tidyscene.aeg.safety import (
+    DECISION_MARGIN,
+    LEAD,
+    LEAD_KIND,
+    LEAD_KINDS,
+    SAFE_MARGIN,
+    TARGET_BAR,
+)
 from tidyscene.aeg.scoring import MODES, PROMPTINGS
 from tidyscene.errors import InputError
 from tidyscene.judging import TASK
@@ -67,6 +74,10 @@ class Settings:
     margin: float | None = SAFE_MARGIN
     #: ... and at least this score (absolute), also chosen on the train houses
     target_bar: float = TARGET_BAR
+    #: ... and beat the best place of another kind (lead_kind: place | receptacle | room) by
+    #: this many points, else the judge is unsure where it goes (0: off); chosen the same way
+    lead: float = LEAD
+    lead_kind: str = LEAD_KIND
     #: the writer chooses only among the candidates within this many points of the judge's
     #: best (None: among all top-k, the paper's decision)
     decision_margin: float | None = DECISION_MARGIN
@@ -89,6 +100,7 @@ class Settings:
         for name, value, allowed in (
             ("context", self.context, CONTEXTS),
             ("retrieval", self.retrieval, RETRIEVALS),
+            ("lead_kind", self.lead_kind, LEAD_KINDS),
         ):
             if value not in allowed:
                 raise InputError(f"--{name} {value!r}: choose one of {', '.join(allowed)}")
@@ -97,7 +109,7 @@ class Settings:
                 raise InputError(
                     f"--{name.replace('_', '-')} must be >= 1 (got {getattr(self, name)})"
                 )
-        for name in ("margin", "decision_margin", "target_bar"):
+        for name in ("margin", "decision_margin", "target_bar", "lead"):
             v = getattr(self, name)
             if v is not None and not v >= 0:
                 raise InputError(f"--{name.replace('_', '-')} must be >= 0 (got {v})")
@@ -125,6 +137,8 @@ class Settings:
 #: options that only one value of another option reads
 _USED_BY = {
     "target_bar": "unless margin is set (safe moves)",
+    "lead": "unless margin is set (safe moves)",
+    "lead_kind": "unless margin is set and lead > 0",
     "seed": "unless retrieval=random",
     "lazy_tokens": "unless context=lazy",
     "rooms": "unless retrieval=hierarchical",
@@ -141,7 +155,9 @@ def _unused(s: Settings) -> list[str]:
     if s.retrieval != "hierarchical":
         out += ["rooms", "min_scored"]
     if s.margin is None:
-        out.append("target_bar")
+        out += ["target_bar", "lead"]
+    if s.margin is None or not s.lead:
+        out.append("lead_kind")
     return out
 
 
@@ -289,14 +305,30 @@ OPTIONS: dict[str, Option] = {
             float,
             None,
             "Safe moves: a target must score this many points above the object's current "
-            "place, else it stays (unsure). Default 40 (chosen on the train houses).",
+            f"place, else it stays (unsure). Default {SAFE_MARGIN:g} (chosen on the train "
+            "houses).",
         ),
         Option(
             "target_bar",
             float,
             None,
-            "Safe moves: a target must also score at least this. Default 80 (chosen on the train "
-            "houses).",
+            f"Safe moves: a target must also score at least this. Default {TARGET_BAR:g} (chosen "
+            "on the train houses).",
+        ),
+        Option(
+            "lead",
+            float,
+            None,
+            "Safe moves: the target must beat the best place of another kind (--lead-kind) by "
+            f"this many points, else the judge is unsure (0: off). Default {LEAD:g} (chosen on "
+            "the train houses).",
+        ),
+        Option(
+            "lead_kind",
+            str,
+            LEAD_KINDS,
+            "What --lead compares with: the best place of another " + " | ".join(LEAD_KINDS)
+            + f" (place: room and receptacle category). Default {LEAD_KIND}.",
         ),
         Option(
             "decision_margin",

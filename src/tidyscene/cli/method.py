@@ -30,6 +30,8 @@ EnhanceLlmOpt = typer.Option("embedded", "--llm", help=llm_help())
 MarginOpt = typer.Option(None, "--margin", help=OPTIONS["margin"].help)
 TargetBarOpt = typer.Option(None, "--target-bar", help=OPTIONS["target_bar"].help)
 DecisionMarginOpt = typer.Option(None, "--decision-margin", help=OPTIONS["decision_margin"].help)
+LeadOpt = typer.Option(None, "--lead", help=OPTIONS["lead"].help)
+LeadKindOpt = typer.Option(None, "--lead-kind", help=OPTIONS["lead_kind"].help)
 UnsafeOpt = typer.Option(
     False,
     "--unsafe",
@@ -84,12 +86,12 @@ def _configure(fast: bool, **given: Any):
     from tidyscene.aeg.settings import configure
 
     unsafe = given.pop("unsafe", False)
-    margins = ("margin", "target_bar", "decision_margin")
+    margins = ("margin", "target_bar", "decision_margin", "lead", "lead_kind")
     if unsafe and any(given.get(k) is not None for k in margins):
         from tidyscene.errors import InputError
 
-        raise InputError("--unsafe turns the safe moves off: drop --margin, --target-bar and "
-                         "--decision-margin")
+        raise InputError("--unsafe turns the safe moves off: drop --margin, --target-bar, "
+                         "--lead, --lead-kind and --decision-margin")
     choice, s = configure("fast" if fast else "full", **given)
     return choice, (replace(s, margin=None, decision_margin=None) if unsafe else s)
 
@@ -304,6 +306,8 @@ def plan_cmd(
     margin: float | None = MarginOpt,
     target_bar: float | None = TargetBarOpt,
     decision_margin: float | None = DecisionMarginOpt,
+    lead: float | None = LeadOpt,
+    lead_kind: str | None = LeadKindOpt,
     unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     fast: bool = FastOpt,
@@ -324,6 +328,8 @@ def plan_cmd(
         margin=margin,
         target_bar=target_bar,
         decision_margin=decision_margin,
+        lead=lead,
+        lead_kind=lead_kind,
         unsafe=unsafe,
         all_scores=all_scores or None,
     )
@@ -359,6 +365,8 @@ def tidy_cmd(
     margin: float | None = MarginOpt,
     target_bar: float | None = TargetBarOpt,
     decision_margin: float | None = DecisionMarginOpt,
+    lead: float | None = LeadOpt,
+    lead_kind: str | None = LeadKindOpt,
     unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
@@ -384,6 +392,8 @@ def tidy_cmd(
         margin=margin,
         target_bar=target_bar,
         decision_margin=decision_margin,
+        lead=lead,
+        lead_kind=lead_kind,
         unsafe=unsafe,
         all_scores=all_scores or None,
     )
