@@ -56,3 +56,129 @@ def test_term_prefers_the_obvious_place(kn):
 def test_is_rubbish(kn):
     assert kn.is_rubbish("empty_soda_can") is True
     assert kn.is_rubbish("milk_carton") is False
+
+
+def test_camel_case_scene_spellings_split(kn):
+    assert kn.receptacle_kind("DiningTable") == "dining_table"
+    assert kn.receptacle_kind("TVStand") == "tv_stand"
+    assert kn.room("LivingRoom") == "living_room"
+    assert kn.match("AlarmClock").entry.kind == "alarm_clock"
+
+
+def test_generic_head_yields_to_a_distinctive_qualifier(kn):
+    assert kn.receptacle_kind("media_shelf") == "tv_stand"  # a TV/media place, not a shelf
+    assert kn.receptacle_kind("media_storage_unit") == "tv_stand"  # qualifier alone
+    assert kn.receptacle_kind("broom_cupboard") == "cleaning_cabinet"
+    assert kn.receptacle_kind("shoe_cupboard") == "shoe_rack"
+    # no distinctive qualifier: the generic kind, never the kitchen cabinet of bare "cupboard"
+    assert kn.receptacle_kind("cupboard") == "kitchen_cabinet"
+    assert kn.receptacle_kind("hall_cupboard") == "cabinet"
+    assert kn.receptacle_kind("sink_cabinet") == "cabinet"  # "sink" names several kinds
+    assert kn.receptacle_kind("top_cabinet") == "kitchen_cabinet"  # exact spelling still wins
+    assert kn.receptacle_kind("wooden_bookshelf") == "bookshelf"  # a specific head stays
+
+
+def test_new_receptacle_kinds_and_related_credit(kn):
+    for spelling, kind in [
+        ("linen_closet", "linen_cabinet"),
+        ("key_hooks", "key_rack"),
+        ("potting_bench", "potting_bench"),
+        ("wine_fridge", "wine_rack"),
+        ("printer_stand", "printer_stand"),
+        ("pegboard", "tool_cabinet"),
+        ("chest_freezer", "freezer"),
+        ("storage_cubbies", "shelf"),
+    ]:
+        assert kn.receptacle_kind(spelling) == kind, spelling
+    towel = kn.match("bath_towel").entry
+    assert kn.place_credit(towel, "corridor", "linen_cabinet") == pytest.approx(STAR * DECAY)
+    # a related kind stands in at GENERIC credit: a spare towel's linen place vs a vanity
+    wine = kn.match("wine_bottle").entry
+    assert kn.place_credit(wine, "dining_room", "wine_rack") == STAR
+    assert (
+        0.0
+        < kn.place_credit(
+            Entry("z", (("*", "linen_cabinet"),), False), "bathroom", "bathroom_cabinet"
+        )
+        < STAR
+    )
+
+
+def test_room_synonyms_and_head_sub_phrase(kn):
+    for name, room in [
+        ("ensuite", "bathroom"),
+        ("ensuite_bathroom", "bathroom"),
+        ("master_bathroom", "bathroom"),
+        ("powder_room", "bathroom"),
+        ("mudroom", "lobby"),
+        ("scullery", "utility_room"),
+        ("nursery", "childs_room"),
+        ("family_room", "living_room"),
+        ("attic", "storage_room"),
+        ("basement_1", "storage_room"),
+        ("workshop", "garage"),
+        ("shed", "garden_shed"),
+        ("garden_shed", "garden_shed"),
+        ("upstairs_bathroom", "bathroom"),  # rightmost sub-phrase
+        ("kids_bedroom", "childs_room"),  # whole-phrase synonym before the head
+    ]:
+        assert kn.room(name) == room, name
+
+
+def test_garden_things_go_to_the_shed(kn):
+    shed = kn.term("trowel", "garden_shed", "potting_bench")
+    assert shed == 1.0
+    assert kn.term("trowel", "garage", "garage_shelf") < shed
+
+
+def test_dirty_modifier_puts_the_washing_place_first(kn):
+    m = kn.match("dirty_socks")
+    assert m.entry.kind == "socks" and m.strength == 1.0 and m.modifiers == ("dirty",)
+    assert m.entry.places[0] == ("laundry_room", "laundry_basket")
+    assert kn.term("dirty_socks", "bathroom", "hamper") > kn.term(
+        "dirty_socks", "bedroom", "dresser"
+    )
+    assert kn.term("socks", "bedroom", "dresser") > kn.term("socks", "bathroom", "hamper")
+    plate = kn.match("dirty_plate").entry
+    assert plate.kind == "plate" and plate.places[0] == ("kitchen", "dishwasher")
+    assert kn.match("used_frying_pan").entry.places[:2] == (
+        ("kitchen", "dishwasher"),
+        ("kitchen", "sink"),
+    )
+    # a family without washing places is left alone: muddy boots stay boots on the shoe rack
+    assert kn.match("muddy_boots").entry.places == kn.match("boots").entry.places
+
+
+def test_spare_modifier_prefers_storage_over_the_in_use_spot(kn):
+    roll = kn.match("spare_toilet_roll").entry
+    assert roll.kind == "toilet_paper" and ("bathroom", "toilet") not in roll.places
+    assert kn.term("spare_toilet_roll", "bathroom", "bathroom_cabinet") > kn.term(
+        "spare_toilet_roll", "bathroom", "toilet"
+    )
+    assert kn.term("toilet_roll", "bathroom", "toilet") == 1.0  # in use: on the toilet
+    cover = kn.match("spare_duvet_cover").entry
+    assert cover.places[0] == ("*", "linen_cabinet") and ("bedroom", "bed") not in cover.places
+
+
+def test_frozen_opened_and_clean_modifiers(kn):
+    assert kn.match("frozen_croissants").entry.places[0] == ("kitchen", "freezer")
+    assert kn.match("frozen_socks").entry.places == kn.match("socks").entry.places  # not food
+    assert kn.match("opened_jam").entry.places[0] == ("kitchen", "fridge")
+    clean = kn.match("clean_plate").entry
+    assert ("kitchen", "dishwasher") not in clean.places
+
+
+def test_empty_containers_are_rubbish_but_empty_dishes_are_not(kn):
+    assert kn.is_rubbish("empty_ketchup_bottle") is True
+    assert kn.match("empty_ketchup_bottle").entry.kind == "empty_bottle"
+    assert kn.match("empty_jam_jar").entry.kind == "empty_jar"
+    assert kn.is_rubbish("empty_mug") is False
+    assert kn.is_rubbish("empty_vase") is False
+    assert kn.is_rubbish("ketchup_bottle") is False
+
+
+def test_train_style_names_match(kn):
+    assert kn.match("master_chef_can").entry is not None
+    assert kn.match("master_chef_can").strength == 1.0
+    assert kn.match("fondant").entry is not None
+    assert kn.match("virtual_reality_viewer").entry.kind == "vr_headset"

@@ -3,29 +3,54 @@
 Housekeep's annotations are permissive (a place is correct when 6 of 10 annotators accept it;
 ``kitchen|top_cabinet`` is correct for 118 of 269 objects), so a prior learned from them alone
 puts most everyday things in the kitchen top cabinet. ``data/household_knowledge.yaml`` says,
-for 675 everyday object kinds, which places are *the* places, best first ("room/receptacle_kind",
-``*`` = any room), and which things are rubbish. This module turns it into a number per
-(object, room, receptacle) that the prior adds to its blended score (``weights/prior-v3.md``).
+for about a thousand everyday object kinds, which places are *the* places, best first
+("room/receptacle_kind", ``*`` = any room), and which things are rubbish. This module turns it
+into a number per (object, room, receptacle) that the prior adds to its blended score
+(``weights/prior-v3.md``).
 
-Matching an object category (``herring_fillets``, ``mustard_bottle``) to an entry, strongest
+Matching an object category (``herring_fillets``, ``dirty_socks``) to an entry, strongest
 first:
 
 1. exact kind or alias (also with a plural ``s``/``es`` dropped): strength 1;
-2. the longest contiguous sub-phrase that is a kind or alias (``mustard`` of ``mustard_bottle``;
+2. a *state modifier* (the table's ``modifiers:``; ``dirty``, ``spare``, ``frozen``,
+   ``empty`` ...) taken out, the rest matched by 1, 3 or 4 at that strength, and the entry's
+   places rewritten by the modifier's first rule whose family fits (below);
+3. the longest contiguous sub-phrase that is a kind or alias (``mustard`` of ``mustard_bottle``;
    ties broken by MiniLM cosine to the whole phrase): strength ``0.6 + 0.4 * covered words``;
-3. MiniLM cosine of the phrase to every kind/alias: strength ``(cos - 0.6) / 0.4`` clipped to
+4. MiniLM cosine of the phrase to every kind/alias: strength ``(cos - 0.6) / 0.4`` clipped to
    [0, 1] (below 0.6 nothing matches).
 
-A receptacle category maps to a canonical kind through the table's spellings (then its longest
-sub-phrase, then the MiniLM-nearest spelling at cosine >= 0.7); a room through its phrase with
-instance suffixes dropped (``kitchen_0``), then a few synonyms, then the MiniLM-nearest room at
+Modifiers. The *family* of an entry is read from its own places: a rule's ``family`` is a list
+of ``room/kind`` patterns (``*`` = any) and fits when one of the entry's places matches one of
+them (clothes and linen are the entries with a ``laundry_basket`` place, dishes and cookware
+those with a dishwasher, dish rack, stove, oven, utensil holder or knife block place, food
+those with a fridge, freezer, bread bin or pantry place). A fitting rule then, in this order,
+drops the places of its ``drop`` kinds (a spare toilet roll is not kept on the toilet), puts its
+``first`` places in front (dirty clothes: laundry basket, washer), appends its ``last`` places,
+and may replace the entry: ``containers`` maps a word of the rest (``bottle``, ``can``, ``jar``)
+to a rubbish entry (``empty_bottle``), ``replace`` names one unconditionally; ``keep: true``
+leaves the entry as it is (an empty mug is a mug). A modifier whose rules do not fit changes
+nothing; the modifier word never stops the rest from matching (``dirty_socks`` is ``socks``).
+
+A receptacle category maps to a canonical kind through the table's spellings (also with a
+plural dropped); then the longest sub-phrase, rightmost (the English head) first, except that
+a *generic head* (the table's ``generic_heads``: ``cupboard``, ``shelf``, ``rack``, ``unit``
+...) yields to a *distinctive qualifier* among the other words (a word that occurs in the
+spellings of exactly one kind and is no room name or stop word: ``media`` of ``media_shelf``
+is the TV/media kind, ``broom`` of ``broom_cupboard`` the cleaning cupboard) and otherwise falls
+back to its own generic kind (``hall_cupboard`` is a ``cabinet``, not a kitchen cabinet); then a
+distinctive qualifier alone; then the MiniLM-nearest spelling at cosine >= 0.7. A room maps
+through its phrase with instance suffixes dropped (``kitchen_0``), then the table's
+``room_synonyms`` (``ensuite`` -> bathroom, ``workshop`` -> garage), then its rightmost
+sub-phrase that is a room or synonym (``upstairs_bathroom``), then the MiniLM-nearest room at
 cosine >= 0.7.
 
 The place credit: the entry's places are tried best first, place ``i`` worth ``DECAY ** i``
 times 1 (room and kind match), ``STAR`` (``*/kind``), ``OTHER_ROOM`` (kind matches, another
 room) or ``GENERIC`` (the scene's receptacle is a generic ``cabinet``/``shelf`` and the place is
-a specific one of that family, or the reverse; times ``OTHER_ROOM`` in another room); the best
-is taken and multiplied by the match strength. These constants were fixed before any
+a specific one of that family, or the reverse, or the two kinds are declared ``related`` in the
+table, e.g. a linen cupboard and a bathroom cabinet; times ``OTHER_ROOM`` in another room); the
+best is taken and multiplied by the match strength. These constants were fixed before any
 measurement; only the term's weight and gate are chosen by cross-validation.
 
 MiniLM vectors of the table's names are computed once per process and cached on disk
@@ -35,7 +60,8 @@ MiniLM vectors of the table's names are computed once per process and cached on 
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -56,32 +82,6 @@ OBJ_COS_FLOOR = 0.6
 NEAR_COS = 0.7
 #: Generic receptacle kinds and the family word a specific kind must contain to be "of" them.
 GENERIC_FAMILY = {"cabinet": "cabinet", "shelf": "shelf"}
-ROOM_SYNONYMS = {
-    "office": "home_office",
-    "study": "home_office",
-    "tv_room": "television_room",
-    "den": "television_room",
-    "hallway": "corridor",
-    "hall": "corridor",
-    "entryway": "lobby",
-    "entrance": "lobby",
-    "foyer": "lobby",
-    "laundry": "laundry_room",
-    "pantry": "pantry_room",
-    "kids_room": "childs_room",
-    "child_room": "childs_room",
-    "nursery": "childs_room",
-    "lounge": "living_room",
-    "family_room": "living_room",
-    "gym": "exercise_room",
-    "storage": "storage_room",
-    "utility": "utility_room",
-    "bath": "bathroom",
-    "washroom": "bathroom",
-    "master_bedroom": "bedroom",
-    "guest_bedroom": "bedroom",
-    "walk_in_closet": "closet",
-}
 
 
 @dataclass(frozen=True)
@@ -96,10 +96,34 @@ class Match:
     entry: Entry | None
     strength: float
     how: str  # "exact", "sub-phrase", "embedding" or "none"
+    modifiers: tuple[str, ...] = ()  # state modifiers applied to the entry ("dirty", ...)
+
+
+@dataclass(frozen=True)
+class Rule:
+    family: tuple[tuple[str, str], ...]  # (room or "*", kind or "*") patterns
+    drop: frozenset[str]
+    first: tuple[tuple[str, str], ...]
+    last: tuple[tuple[str, str], ...]
+    containers: dict[str, str]
+    replace: str | None
+    keep: bool
+
+    def fits(self, entry: Entry) -> bool:
+        return any(
+            (fr == "*" or fr == r) and (fk == "*" or fk == k)
+            for r, k in entry.places
+            for fr, fk in self.family
+        )
+
+
+_CAMEL = re.compile(r"(?<=[a-z0-9]{2})(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")
 
 
 def _snake(category: str) -> str:
-    return phrase(category).replace(" ", "_")
+    """``DiningTable`` / ``dining table`` / ``dining_table_2`` -> ``dining_table``: CamelCase
+    (AI2-THOR, ProcTHOR spellings) split here only, the embedded phrases are left alone."""
+    return phrase(_CAMEL.sub("_", str(category))).replace(" ", "_")
 
 
 def _singulars(word: str) -> list[str]:
@@ -111,6 +135,11 @@ def _singulars(word: str) -> list[str]:
     return out
 
 
+def _place(text: str) -> tuple[str, str]:
+    room, _, rec = str(text).partition("/")
+    return room, rec
+
+
 class Knowledge:
     """The table, indexed for matching; one instance per process (:func:`knowledge`)."""
 
@@ -119,22 +148,58 @@ class Knowledge:
         self.sha = hashlib.sha256(raw).hexdigest()
         data = yaml.safe_load(raw)
         self.rooms: list[str] = list(data["rooms"])
+        self.room_synonyms: dict[str, str] = dict(data.get("room_synonyms") or {})
         self.rec_kind: dict[str, str] = {
             s: kind for kind, spellings in data["receptacles"].items() for s in spellings
         }
+        self.generic_heads: dict[str, str] = dict(data.get("generic_heads") or {})
+        self.related: set[frozenset[str]] = {
+            frozenset((a, b)) for a, bs in (data.get("related") or {}).items() for b in bs
+        }
+        self.qualifiers = self._qualifier_index(set(data.get("qualifier_stopwords") or ()))
         self.entries: dict[str, Entry] = {}
         self.names: dict[str, str] = {}  # kind or alias -> kind
         for kind, e in data["objects"].items():
-            places = []
-            for p in e["places"]:
-                room, _, rec = str(p).partition("/")
-                places.append((room, rec))
-            self.entries[kind] = Entry(kind, tuple(places), bool(e.get("rubbish", False)))
+            places = tuple(_place(p) for p in e["places"])
+            self.entries[kind] = Entry(kind, places, bool(e.get("rubbish", False)))
             for n in (kind, *e.get("aliases", [])):
                 self.names.setdefault(n, kind)
+        self.modifiers: dict[str, tuple[Rule, ...]] = {}
+        self.modifier_of: dict[tuple[str, ...], str] = {}  # word tokens -> modifier name
+        for name, spec in (data.get("modifiers") or {}).items():
+            self.modifiers[name] = tuple(self._rule(r) for r in spec["rules"])
+            for w in spec["words"]:
+                self.modifier_of[tuple(str(w).split("_"))] = name
         self._name_list = sorted(self.names)
         self._vecs: np.ndarray | None = None
         self._memo: dict[str, Match] = {}
+
+    @staticmethod
+    def _rule(r: dict) -> Rule:
+        return Rule(
+            family=tuple(_place(p) for p in r["family"]),
+            drop=frozenset(r.get("drop", ())),
+            first=tuple(_place(p) for p in r.get("first", ())),
+            last=tuple(_place(p) for p in r.get("last", ())),
+            containers=dict(r.get("containers") or {}),
+            replace=r.get("replace"),
+            keep=bool(r.get("keep", False)),
+        )
+
+    def _qualifier_index(self, stop: set[str]) -> dict[str, str]:
+        """Distinctive qualifier words: in the spellings of exactly one kind, not a generic
+        head, not a word of a room name nor a one-word room synonym, not a stop word."""
+        roomish = {w for r in self.rooms for w in r.split("_")}
+        roomish |= {r for r in self.room_synonyms if "_" not in r}
+        kinds: dict[str, set[str]] = {}
+        for spelling, kind in self.rec_kind.items():
+            for w in spelling.split("_"):
+                kinds.setdefault(w, set()).add(kind)
+        return {
+            w: next(iter(ks))
+            for w, ks in kinds.items()
+            if len(ks) == 1 and w not in self.generic_heads and w not in roomish and w not in stop
+        }
 
     # ------------------------------------------------------------------ embeddings
     def _name_vectors(self) -> np.ndarray:
@@ -183,6 +248,24 @@ class Knowledge:
         self._memo[snake] = m
         return m
 
+    def _split_modifiers(self, words: list[str]) -> tuple[list[str], list[str]]:
+        """(modifier names in order, the remaining words); longest modifier phrase first."""
+        mods: list[str] = []
+        rest: list[str] = []
+        i = 0
+        longest = max((len(k) for k in self.modifier_of), default=0)
+        while i < len(words):
+            for size in range(min(longest, len(words) - i), 0, -1):
+                name = self.modifier_of.get(tuple(words[i : i + size]))
+                if name is not None:
+                    mods.append(name)
+                    i += size
+                    break
+            else:
+                rest.append(words[i])
+                i += 1
+        return mods, rest
+
     def _match(self, snake: str) -> Match:
         if not snake:
             return Match(None, 0.0, "none")
@@ -190,6 +273,15 @@ class Knowledge:
         if kind is not None:
             return Match(self.entries[kind], 1.0, "exact")
         words = snake.split("_")
+        mods, rest = self._split_modifiers(words)
+        if mods and rest:
+            base = self._match("_".join(rest))
+            if base.entry is None:
+                return base
+            entry = base.entry
+            for name in mods:
+                entry = self._modify(name, entry, rest)
+            return Match(entry, base.strength, base.how, tuple(mods))
         n = len(words)
         for size in range(n - 1, 0, -1):
             cands = {
@@ -216,21 +308,48 @@ class Knowledge:
             return Match(None, 0.0, "none")
         return Match(self.entries[self.names[self._name_list[j]]], s, "embedding")
 
+    def _modify(self, name: str, entry: Entry, rest: list[str]) -> Entry:
+        """The entry as the state modifier ``name`` changes it (module docstring)."""
+        for rule in self.modifiers[name]:
+            if not rule.fits(entry):
+                continue
+            if rule.keep:
+                return entry
+            if rule.containers:
+                word = next((w for w in reversed(rest) if w in rule.containers), None)
+                if word is None:
+                    continue
+                return self.entries[rule.containers[word]]
+            if rule.replace is not None:
+                return self.entries[rule.replace]
+            kept = [p for p in entry.places if p[1] not in rule.drop]
+            places = [*rule.first, *(p for p in kept if p not in rule.first)]
+            places += [p for p in rule.last if p not in places]
+            return replace(entry, places=tuple(places)) if places else entry
+        return entry
+
     @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
     def receptacle_kind(self, category: str) -> str | None:
         """Canonical receptacle kind of a scene receptacle category (None: no kind)."""
         snake = _snake(category)
-        if snake in self.rec_kind:
-            return self.rec_kind[snake]
+        if not snake:
+            return None
         words = snake.split("_")
+        for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
+            if cand in self.rec_kind:
+                return self.rec_kind[cand]
         n = len(words)
         for size in range(n - 1, 0, -1):
             for i in range(n - size, -1, -1):  # rightmost (head) sub-phrase first
                 sub = "_".join(words[i : i + size])
-                if sub in self.rec_kind:
-                    return self.rec_kind[sub]
-        if not snake:
-            return None
+                if sub not in self.rec_kind:
+                    continue
+                if sub in self.generic_heads:
+                    other = words[:i] + words[i + size :]
+                    return self._qualified(other) or self.generic_heads[sub]
+                return self.rec_kind[sub]
+        if (k := self._qualified(words)) is not None:
+            return k
         from tidyscene.llm.embeddings import embed
 
         spellings = sorted(self.rec_kind)
@@ -238,23 +357,46 @@ class Knowledge:
         j = int(np.argmax(sims))
         return self.rec_kind[spellings[j]] if sims[j] >= NEAR_COS else None
 
+    def _qualified(self, words: list[str]) -> str | None:
+        """The kind a distinctive qualifier among ``words`` names, rightmost first."""
+        for w in reversed(words):
+            for cand in (w, *_singulars(w)):
+                if cand in self.qualifiers:
+                    return self.qualifiers[cand]
+        return None
+
     @lru_cache(maxsize=1024)  # noqa: B019 - one instance per process
     def room(self, category: str) -> str | None:
         """The table's room name for a scene room (``kitchen_0`` -> ``kitchen``)."""
         snake = _snake(category)
-        if snake in self.rooms:
-            return snake
-        if snake in ROOM_SYNONYMS:
-            return ROOM_SYNONYMS[snake]
-        if snake.replace("_", "") in {r.replace("_", "") for r in self.rooms}:
-            return next(r for r in self.rooms if r.replace("_", "") == snake.replace("_", ""))
         if not snake:
             return None
+        known = self._room_exact(snake)
+        if known is not None:
+            return known
+        words = snake.split("_")
+        n = len(words)
+        for size in range(n - 1, 0, -1):
+            for i in range(n - size, -1, -1):  # rightmost (head) sub-phrase first
+                known = self._room_exact("_".join(words[i : i + size]))
+                if known is not None:
+                    return known
         from tidyscene.llm.embeddings import embed
 
         sims = embed([phrase(r) for r in self.rooms]) @ embed([phrase(snake)])[0]
         j = int(np.argmax(sims))
         return self.rooms[j] if sims[j] >= NEAR_COS else None
+
+    def _room_exact(self, snake: str) -> str | None:
+        if snake in self.rooms:
+            return snake
+        if snake in self.room_synonyms:
+            return self.room_synonyms[snake]
+        flat = snake.replace("_", "")
+        for r in (*self.rooms, *self.room_synonyms):
+            if r.replace("_", "") == flat:
+                return self.room_synonyms.get(r, r)
+        return None
 
     # ------------------------------------------------------------------ the term
     def place_credit(self, entry: Entry, room: str | None, kind: str | None) -> float:
@@ -265,7 +407,7 @@ class Knowledge:
         for i, (p_room, p_kind) in enumerate(entry.places):
             if p_kind == kind:
                 c = 1.0 if p_room == room else STAR if p_room == "*" else OTHER_ROOM
-            elif _same_family(p_kind, kind):
+            elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
                 c = GENERIC * (1.0 if p_room in (room, "*") else OTHER_ROOM)
             else:
                 continue

@@ -5,101 +5,357 @@
 # put the object away or keep it ("*" = any room). `rubbish: true` marks things that belong in the
 # trash / recycling / compost. `receptacles` maps canonical receptacle kinds to the snake_case
 # spellings scene graphs use for them (each spelling belongs to exactly one kind).
+# `room_synonyms` names the rooms other ways (ensuite, mudroom, workshop, shed); `generic_heads`,
+# `qualifier_stopwords` and `related` steer how compound receptacle names fall back; `modifiers`
+# says how state words (dirty, spare, frozen, empty ...) change an object's places. How each is
+# read: the module docstring of tidyscene/prior/knowledge.py.
 #
 # How it was written: authored by the tidyscene developers from general household commonsense,
 # LLM-assisted, organised by everyday object categories. It is NOT derived from any benchmark's
-# annotations, object lists or evaluation data.
+# annotations, object lists or evaluation data. Every place is commonsense, written by hand.
+# Spellings only (names, not places) were checked against public scene-dataset vocabularies so
+# that real scene graphs' names are covered: AI2-THOR / ProcTHOR object types
+# (https://ai2thor.allenai.org/ithor/documentation/objects/object-types: CounterTop, ShelvingUnit,
+# SinkBasin, BathtubBasin, StoveBurner, GarbageCan, LaundryHamper, HandTowelHolder,
+# ToiletPaperHanger, TVStand ...; CamelCase is split by the matcher), and the receptacle names of
+# the HSSD / ReplicaCAD receptacle configs (https://huggingface.co/datasets/ai-habitat).
 #
 # Licence: MIT (same as the tidyscene project).
 version: 1
-rooms: [kitchen, bathroom, bedroom, living_room, dining_room, home_office, childs_room, playroom, closet, corridor, lobby, garage, utility_room, laundry_room, pantry_room, storage_room, exercise_room, television_room]
+rooms: [kitchen, bathroom, bedroom, living_room, dining_room, home_office, childs_room, playroom, closet, corridor, lobby, garage, utility_room, laundry_room, pantry_room, storage_room, exercise_room, television_room, garden_shed, patio]
+
+# Other names of the rooms above (a scene's room phrase, instance suffix dropped; a room is also
+# found by its rightmost sub-phrase: upstairs_bathroom -> bathroom).
+room_synonyms:
+  # kitchen, dining, living
+  kitchenette: kitchen
+  galley: kitchen
+  galley_kitchen: kitchen
+  open_plan_kitchen: kitchen
+  kitchen_diner: kitchen
+  scullery: utility_room
+  back_kitchen: utility_room
+  dining: dining_room
+  dining_area: dining_room
+  dinning_room: dining_room
+  breakfast_room: dining_room
+  living: living_room
+  living_area: living_room
+  lounge: living_room
+  sitting_room: living_room
+  drawing_room: living_room
+  parlor: living_room
+  parlour: living_room
+  front_room: living_room
+  family_room: living_room
+  great_room: living_room
+  sunroom: living_room
+  sun_room: living_room
+  conservatory: living_room
+  reading_room: living_room
+  library: living_room
+  music_room: living_room
+  tv_room: television_room
+  den: television_room
+  media_room: television_room
+  home_theater: television_room
+  home_theatre: television_room
+  home_cinema: television_room
+  cinema_room: television_room
+  games_room: playroom
+  game_room: playroom
+  rumpus_room: playroom
+  # bedrooms, children
+  master_bedroom: bedroom
+  primary_bedroom: bedroom
+  main_bedroom: bedroom
+  guest_bedroom: bedroom
+  guest_room: bedroom
+  spare_room: bedroom
+  spare_bedroom: bedroom
+  teen_room: bedroom
+  bed_room: bedroom
+  kids_room: childs_room
+  kids_bedroom: childs_room
+  child_room: childs_room
+  children_room: childs_room
+  childrens_room: childs_room
+  childrens_bedroom: childs_room
+  boys_room: childs_room
+  girls_room: childs_room
+  nursery: childs_room
+  baby_room: childs_room
+  play_room: playroom
+  dressing_room: closet
+  walk_in_closet: closet
+  walk_in_wardrobe: closet
+  wardrobe_room: closet
+  # bathrooms
+  bath: bathroom
+  washroom: bathroom
+  ensuite: bathroom
+  en_suite: bathroom
+  ensuite_bathroom: bathroom
+  master_bathroom: bathroom
+  primary_bathroom: bathroom
+  main_bathroom: bathroom
+  family_bathroom: bathroom
+  guest_bathroom: bathroom
+  shower_room: bathroom
+  wet_room: bathroom
+  powder_room: bathroom
+  half_bath: bathroom
+  half_bathroom: bathroom
+  toilet: bathroom
+  toilet_room: bathroom
+  restroom: bathroom
+  lavatory: bathroom
+  wc: bathroom
+  water_closet: bathroom
+  # work and study
+  office: home_office
+  study: home_office
+  study_room: home_office
+  office_room: home_office
+  workroom: home_office
+  work_room: home_office
+  computer_room: home_office
+  studio: home_office
+  art_studio: home_office
+  craft_room: home_office
+  sewing_room: home_office
+  # circulation and entrance
+  hallway: corridor
+  hall: corridor
+  passage: corridor
+  passageway: corridor
+  landing: corridor
+  stairs: corridor
+  staircase: corridor
+  stairway: corridor
+  stairwell: corridor
+  entryway: lobby
+  entrance: lobby
+  entrance_hall: lobby
+  entry: lobby
+  foyer: lobby
+  vestibule: lobby
+  porch: lobby
+  mudroom: lobby
+  mud_room: lobby
+  boot_room: lobby
+  cloakroom: lobby
+  # utility, laundry, storage
+  laundry: laundry_room
+  laundry_area: laundry_room
+  laundry_closet: laundry_room
+  utility: utility_room
+  utility_area: utility_room
+  utility_closet: utility_room
+  pantry: pantry_room
+  larder: pantry_room
+  walk_in_pantry: pantry_room
+  storage: storage_room
+  storeroom: storage_room
+  store_room: storage_room
+  storage_closet: storage_room
+  box_room: storage_room
+  junk_room: storage_room
+  attic: storage_room
+  loft: storage_room
+  basement: storage_room
+  cellar: storage_room
+  crawl_space: storage_room
+  # garage, workshop, garden, exercise
+  carport: garage
+  workshop: garage
+  work_shop: garage
+  shed: garden_shed
+  tool_shed: garden_shed
+  potting_shed: garden_shed
+  outbuilding: garden_shed
+  greenhouse: garden_shed
+  garden: patio
+  yard: patio
+  backyard: patio
+  back_yard: patio
+  front_yard: patio
+  deck: patio
+  terrace: patio
+  balcony: patio
+  veranda: patio
+  verandah: patio
+  courtyard: patio
+  outdoor: patio
+  outdoors: patio
+  gym: exercise_room
+  home_gym: exercise_room
+  fitness_room: exercise_room
+  workout_room: exercise_room
+
+# Receptacle head words that say little alone: in a compound they yield to a distinctive
+# qualifier (media_shelf -> tv_stand) or else mean this generic kind (hall_cupboard -> cabinet).
+generic_heads: {cupboard: cabinet, cupboards: cabinet, cabinet: cabinet, cabinets: cabinet, drawer: cabinet, shelf: shelf, shelves: shelf, shelving: shelf, storage_unit: cabinet, storage_cabinet: cabinet, storage_box: storage_box, box: storage_box, bin: storage_box, basket: storage_box, crate: storage_box, locker: cabinet, wall_unit: cabinet, shelving_unit: shelf, shelf_unit: shelf, chest: storage_box, storage_container: storage_box}
+
+# Words that never identify a receptacle kind on their own (sizes, positions, materials).
+qualifier_stopwords: [small, large, big, tall, low, high, short, long, wide, narrow, top, bottom, upper, lower, left, right, middle, center, centre, corner, wall, wooden, wood, metal, glass, plastic, white, black, grey, gray, brown, open, built, in, under, over, on, of, the, and, with, double, single, mini, old, new, modern, antique, vintage, round, square, little, main, side, front, back, wicker, folding, portable, standing, floating, hanging, mounted, free, style, set]
+
+# Kinds that stand in for each other at GENERIC credit (a linen cupboard is not a bathroom
+# cabinet, but it is near one).
+related:
+  linen_cabinet: [bathroom_cabinet, wardrobe]
+  cleaning_cabinet: [cabinet, garage_shelf]
+  wine_rack: [bar_cabinet, sideboard]
+  key_rack: [coat_rack, console_table]
+  potting_bench: [workbench, garden_storage]
+  garden_storage: [garage_shelf, storage_box]
+  printer_stand: [desk]
+  craft_table: [desk, table]
+  barbecue: [garden_storage]
+
+# State modifiers (module docstring of tidyscene/prior/knowledge.py): the word is taken out of
+# the category, the rest is matched, and the first rule whose family (patterns over the entry's
+# own places) fits rewrites the entry's places.
+modifiers:
+  dirty:
+    words: [dirty, used, worn, soiled, muddy, sweaty, stained, smelly, unwashed, greasy, filthy, grubby, mucky, grimy, sticky]
+    rules:
+      - family: ["*/laundry_basket"]  # clothes and linen
+        first: [laundry_room/laundry_basket, "*/laundry_basket", laundry_room/washer, "*/washer"]
+      - family: ["*/dishwasher", "*/dish_rack", kitchen/stove, kitchen/oven, kitchen/utensil_holder, kitchen/knife_block]  # dishes, cutlery, cookware
+        first: [kitchen/dishwasher, kitchen/sink, "*/dishwasher", "*/sink"]
+  clean:
+    words: [clean, washed, laundered, folded, ironed, freshly_washed]
+    rules:
+      - family: ["*/laundry_basket"]
+        drop: [laundry_basket, washer, dryer]
+      - family: ["*/dishwasher", "*/dish_rack"]
+        drop: [dishwasher, sink, dish_rack]
+  spare:
+    words: [spare, extra, new, unopened, backup, replacement, sealed, unused, boxed, reserve, stockpiled, refill]
+    rules:
+      - family: ["*/bed", "*/towel_rack"]  # bedding and towels: the linen cupboard, not the bed or rail
+        drop: [bed, towel_rack, laundry_basket, washer, sofa, armchair]
+        first: ["*/linen_cabinet"]
+        last: [closet/shelf, storage_room/shelf]
+      - family: ["*/*"]  # everything else: not the in-use spot
+        drop: [toilet, sink, bathtub, bed, towel_rack, coffee_machine, stove, dish_rack, dishwasher, laundry_basket, washer, sofa, armchair, carpet]
+        last: [storage_room/shelf, storage_room/storage_box]
+  frozen:
+    words: [frozen, deep_frozen]
+    rules:
+      - family: ["*/fridge", "*/freezer", "*/bread_bin", "pantry_room/*"]  # food
+        first: [kitchen/freezer, "*/freezer"]
+  opened:
+    words: [opened, half_eaten, partly_eaten, partially_eaten, leftover, unfinished, half_full, half_empty]
+    rules:
+      - family: ["*/fridge"]  # food that keeps in the fridge once open
+        first: [kitchen/fridge]
+  empty:
+    words: [empty, emptied, used_up, finished]
+    rules:
+      - family: ["*/dishwasher", "*/dish_rack"]  # reusable containers: an empty mug is a mug
+        keep: true
+      - family: ["*/*"]  # packaging, by its container word
+        containers: {bottle: empty_bottle, bottles: empty_bottle, jug: empty_bottle, can: empty_can, cans: empty_can, tin: empty_can, tins: empty_can, carton: empty_carton, cartons: empty_carton, box: empty_carton, boxes: empty_carton, packet: food_wrapper, bag: food_wrapper, wrapper: food_wrapper, pouch: food_wrapper, sachet: food_wrapper, jar: empty_jar, jars: empty_jar, tub: empty_jar, pot: empty_jar, container: empty_jar, tube: empty_jar}
+      - family: ["*/fridge", "*/freezer", "*/bread_bin", "pantry_room/*", "*/spice_rack", bathroom/bathtub]  # a used-up consumable
+        replace: empty_carton
 
 receptacles:
   # --- kitchen ---
-  fridge: [fridge, refrigerator, mini_fridge, wine_fridge, beverage_fridge, drinks_fridge, fridge_door, fridge_shelf, fridge_drawer, crisper_drawer]
-  freezer: [freezer, chest_freezer, deep_freezer, freezer_drawer, freezer_compartment, upright_freezer]
-  kitchen_cabinet: [kitchen_cabinet, top_cabinet, bottom_cabinet, bottom_cabinet_no_top, upper_cabinet, lower_cabinet, wall_cabinet, base_cabinet, cupboard, kitchen_cupboard, kitchen_drawer, cutlery_drawer, pantry, pantry_shelf, pantry_cabinet, larder, food_cupboard, corner_cabinet, under_sink_kitchen_cabinet]
-  counter: [counter, countertop, counter_top, kitchen_counter, kitchen_countertop, island, kitchen_island, worktop, breakfast_bar, bar_counter, kitchen_worktop]
-  sink: [sink, kitchen_sink, bathroom_sink, basin, washbasin, wash_basin, hand_basin, utility_sink, laundry_sink, sink_basin]
-  stove: [stove, stovetop, stove_top, cooktop, range, cooker, hob, oven_top, gas_stove, electric_stove, induction_hob, burner]
-  oven: [oven, wall_oven, convection_oven, built_in_oven]
-  microwave: [microwave, microwave_oven]
-  dishwasher: [dishwasher, dish_washer, dishwasher_rack]
-  coffee_machine: [coffee_machine, coffee_maker, espresso_machine, coffee_station]
-  dish_rack: [dish_rack, dish_drainer, dish_drying_rack, draining_board, drainboard]
-  bread_bin: [bread_bin, bread_box, breadbox]
-  spice_rack: [spice_rack, spice_drawer, spice_shelf, spice_carousel]
+  fridge: [fridge, refrigerator, mini_fridge, beverage_fridge, drinks_fridge, fridge_door, fridge_shelf, fridge_drawer, crisper_drawer, refrigerators, fridges, fridge_freezer, refrigerator_freezer, french_door_refrigerator, side_by_side_refrigerator, refrigerator_shelf, refrigerator_drawer, refrigerator_door, fridge_compartment, icebox, ice_box, under_counter_fridge, undercounter_fridge, larder_fridge, built_in_fridge]
+  freezer: [freezer, chest_freezer, deep_freezer, freezer_drawer, freezer_compartment, upright_freezer, freezers, garage_freezer, freezer_chest, basement_freezer, freezer_section, freezer_shelf, freezer_door, ice_cream_freezer, upright_freezer_drawer]
+  kitchen_cabinet: [kitchen_cabinet, top_cabinet, bottom_cabinet, bottom_cabinet_no_top, upper_cabinet, lower_cabinet, wall_cabinet, base_cabinet, cupboard, kitchen_cupboard, kitchen_drawer, cutlery_drawer, pantry, pantry_shelf, pantry_cabinet, larder, food_cupboard, corner_cabinet, under_sink_kitchen_cabinet, kitchen_cabinets, kitchen_cupboards, cupboards, upper_cabinets, lower_cabinets, wall_cabinets, base_cabinets, top_cabinets, bottom_cabinets, kitchen_unit, kitchen_units, base_unit, wall_cupboard, tall_kitchen_cabinet, larder_cupboard, larder_unit, pull_out_pantry, pantry_cupboard, pantry_unit, pantry_closet, walk_in_pantry, pantry_drawer, utensil_drawer, pot_drawer, pan_drawer, kitchen_drawers, kitchen_storage, dish_cabinet, crockery_cupboard, glassware_cabinet, baking_cabinet, cereal_cupboard, tin_cupboard]
+  counter: [counter, countertop, counter_top, kitchen_counter, kitchen_countertop, island, kitchen_island, worktop, breakfast_bar, bar_counter, kitchen_worktop, counters, countertops, kitchen_counters, counter_tops, peninsula, kitchen_peninsula, prep_counter, butcher_block, kitchen_cart, kitchen_trolley, island_counter, work_surface, kitchenette_counter]
+  sink: [sink, kitchen_sink, bathroom_sink, basin, washbasin, wash_basin, hand_basin, utility_sink, laundry_sink, sink_basin, sinks, double_sink, farmhouse_sink, bar_sink, prep_sink, pedestal_sink, vanity_sink, kitchen_sink_basin, bathroom_sink_basin, wash_basin_unit]
+  stove: [stove, stovetop, stove_top, cooktop, range, cooker, hob, oven_top, gas_stove, electric_stove, induction_hob, burner, stove_burner, stove_burners, range_top, rangetop, gas_range, electric_range, kitchen_range, aga, range_cooker, stoves, cooker_hob]
+  oven: [oven, wall_oven, convection_oven, built_in_oven, ovens, double_oven, steam_oven, range_oven, oven_drawer]
+  microwave: [microwave, microwave_oven, microwave_drawer, countertop_microwave, over_range_microwave, microwaves]
+  dishwasher: [dishwasher, dish_washer, dishwasher_rack, dishwashers, dishwasher_drawer, dishwasher_basket]
+  coffee_machine: [coffee_machine, coffee_maker, espresso_machine, coffee_station, coffee_bar, coffee_corner, espresso_maker, coffeemaker, coffee_station_counter]
+  dish_rack: [dish_rack, dish_drainer, dish_drying_rack, draining_board, drainboard, dish_racks, drying_board, dish_drainer_rack, plate_rack_kitchen]
+  bread_bin: [bread_bin, bread_box, breadbox, bread_drawer, bread_crock]
+  spice_rack: [spice_rack, spice_drawer, spice_shelf, spice_carousel, spice_cabinet, spice_organizer, spice_organiser, spice_tray, spice_cupboard, herb_rack]
   knife_block: [knife_block, knife_rack, knife_holder, magnetic_knife_strip, knife_strip]
-  utensil_holder: [utensil_holder, utensil_crock, utensil_jar, utensil_pot]
-  compost_bin: [compost_bin, compost_caddy, food_waste_bin, compost_pail]
+  utensil_holder: [utensil_holder, utensil_crock, utensil_jar, utensil_pot, utensil_rack, utensil_caddy, cooking_utensil_holder, utensil_container, spoon_holder]
+  compost_bin: [compost_bin, compost_caddy, food_waste_bin, compost_pail, compost_container, kitchen_compost, food_recycling_bin, compost_crock]
+  wine_rack: [wine_rack, wine_racks, wine_shelf, wine_cabinet, wine_storage, wine_cellar_rack, bottle_rack, wine_holder, wine_fridge, wine_cooler, wine_chiller, wine_cellar, wine_cupboard]
   # --- dining / living ---
-  dining_table: [dining_table, dinner_table, dining_room_table]
-  kitchen_table: [kitchen_table, breakfast_table, breakfast_nook]
-  table: [table, round_table, folding_table, center_table, centre_table, low_table]
-  sideboard: [sideboard, buffet, buffet_table, credenza, china_cabinet, hutch, display_cabinet, curio_cabinet, vitrine]
-  bar_cabinet: [bar_cabinet, bar_cart, drinks_cabinet, liquor_cabinet, drinks_trolley, wine_rack, wine_cabinet, home_bar]
-  sofa: [sofa, couch, settee, loveseat, love_seat, sectional, sectional_sofa, futon, chaise_longue, chaise, divan]
-  armchair: [armchair, arm_chair, sofa_chair, recliner, reclining_chair, lounge_chair, easy_chair, accent_chair, rocking_chair, wingback_chair, club_chair, bean_bag, beanbag]
-  coffee_table: [coffee_table, cocktail_table, living_room_table]
-  side_table: [side_table, end_table, accent_table, lamp_table, nesting_table, nest_of_tables, sofa_side_table]
-  tv_stand: [tv_stand, tv_unit, tv_cabinet, tv_console, tv_table, television_stand, media_console, media_cabinet, media_unit, media_stand, entertainment_center, entertainment_centre, entertainment_unit, av_cabinet]
+  dining_table: [dining_table, dinner_table, dining_room_table, dining_tables, extendable_dining_table, dining_room_tables]
+  kitchen_table: [kitchen_table, breakfast_table, breakfast_nook, kitchen_tables, eat_in_table]
+  table: [table, round_table, folding_table, center_table, centre_table, low_table, tables, patio_table, garden_table, outdoor_table, picnic_table, trestle_table, occasional_table_large]
+  sideboard: [sideboard, buffet, buffet_table, credenza, china_cabinet, hutch, display_cabinet, curio_cabinet, vitrine, sideboards, buffet_cabinet, welsh_dresser, display_cupboard, glass_cabinet, china_hutch, server_table]
+  bar_cabinet: [bar_cabinet, bar_cart, drinks_cabinet, liquor_cabinet, drinks_trolley, home_bar, bar_cart_trolley, drinks_cupboard, drinks_cart, liquor_cupboard, bar_unit, cocktail_cabinet, mini_bar, minibar]
+  sofa: [sofa, couch, settee, loveseat, love_seat, sectional, sectional_sofa, futon, chaise_longue, chaise, divan, sofas, couches, chesterfield, sleeper_sofa, l_shaped_sofa, corner_sofa, two_seater_sofa, three_seater_sofa, modular_sofa, sofa_bed_couch, daybed_sofa]
+  armchair: [armchair, arm_chair, sofa_chair, recliner, reclining_chair, lounge_chair, easy_chair, accent_chair, rocking_chair, wingback_chair, club_chair, bean_bag, beanbag, armchairs, wing_chair, papasan, glider, nursing_chair, reading_chair, tub_chair, swivel_armchair, egg_chair]
+  coffee_table: [coffee_table, cocktail_table, living_room_table, coffee_tables, lift_top_coffee_table]
+  side_table: [side_table, end_table, accent_table, lamp_table, nesting_table, nest_of_tables, sofa_side_table, side_tables, end_tables, c_table, drinks_table, occasional_table, pedestal_table]
+  tv_stand: [tv_stand, tv_unit, tv_cabinet, tv_console, tv_table, television_stand, media_console, media_cabinet, media_unit, media_stand, entertainment_center, entertainment_centre, entertainment_unit, av_cabinet, tv_stands, media_shelf, media_center, media_centre, media_storage, media_cupboard, av_unit, av_rack, tv_shelf, tv_cupboard, tv_bench, tv_sideboard, tv_credenza, television_cabinet, television_unit, television_console, tv_wall_unit, entertainment_cabinet, entertainment_console, entertainment_stand, dvd_shelf, dvd_rack, cd_rack, game_console_stand, television_table]
   speaker_system: [speaker_system, loudspeaker, speaker, speakers, sound_system, stereo, stereo_system, hifi, hi_fi, soundbar]
-  mantelpiece: [mantelpiece, mantel, mantle, mantel_shelf, fireplace_mantel, fireplace]
+  mantelpiece: [mantelpiece, mantel, mantle, mantel_shelf, fireplace_mantel, fireplace, mantlepiece, mantel_piece, mantle_shelf, fireplace_shelf, chimney_piece]
   piano: [piano, upright_piano, grand_piano, digital_piano, piano_top]
   instrument_stand: [instrument_stand, guitar_stand, guitar_hanger, music_stand, keyboard_stand]
-  plant_stand: [plant_stand, plant_shelf, planter_stand, flower_stand, plant_table]
-  windowsill: [windowsill, window_sill, window_ledge, window_seat]
+  plant_stand: [plant_stand, plant_shelf, planter_stand, flower_stand, plant_table, plant_stands, plant_ladder, plant_rack, planter_box, indoor_planter]
+  windowsill: [windowsill, window_sill, window_ledge, window_seat, window_sills, windowsills, bay_window]
   # --- shelves & generic storage ---
-  bookshelf: [bookshelf, bookcase, book_shelf, book_case, bookshelves, library_shelf]
-  shelf: [shelf, shelves, shelving, shelving_unit, shelf_unit, wall_shelf, floating_shelf, open_shelf, display_shelf, ledge, etagere, cubby, cubbies, cube_storage, kitchen_shelf, bathroom_shelf, closet_shelf, shelf_rack]
+  bookshelf: [bookshelf, bookcase, book_shelf, book_case, bookshelves, library_shelf, bookshelves_unit, bookcases, book_rack, library_bookcase, barrister_bookcase, kids_bookshelf, childrens_bookshelf, bookshelf_cabinet, book_nook, wall_bookshelf]
+  shelf: [shelf, shelves, shelving, shelving_unit, shelf_unit, wall_shelf, floating_shelf, open_shelf, display_shelf, ledge, etagere, cubby, cubbies, cube_storage, kitchen_shelf, bathroom_shelf, closet_shelf, shelf_rack, wall_shelves, corner_shelf, ladder_shelf, cube_shelf, cubby_shelf, cubby_storage, cube_organizer, cube_organiser, kallax, storage_cubes, cubbyhole, cubby_hole, storage_cubby, cubby_unit, picture_ledge, display_unit, glass_shelf, shelves_unit, open_shelving, bracket_shelf, wall_rack]
   # `cabinet` alone is ambiguous (kitchen, bathroom or storage): its own generic kind, listed as a place next to specific cabinets.
-  cabinet: [cabinet, storage_cabinet, utility_cabinet, tall_cabinet, wall_unit, cabinet_drawer, drawer, drawer_unit, locker]
-  storage_box: [storage_box, bin, storage_bin, box, plastic_bin, plastic_box, tote, storage_tote, crate, storage_crate, cardboard_box, trunk, storage_trunk, file_box, archive_box, underbed_storage, under_bed_box]
-  safe: [safe, lockbox, lock_box, strongbox, cash_box]
+  cabinet: [cabinet, storage_cabinet, tall_cabinet, wall_unit, cabinet_drawer, drawer, drawer_unit, locker, cabinets, storage_cupboard, tall_cupboard, cabinet_unit, storage_unit, accent_cabinet, storage_drawers, plastic_drawers, drawer_cabinet, cupboard_unit, multi_drawer_unit]
+  cleaning_cabinet: [cleaning_cabinet, cleaning_cupboard, cleaning_closet, broom_cupboard, broom_closet, utility_cupboard, utility_closet, utility_cabinet, janitor_closet, janitorial_closet, mop_cupboard, mop_closet, cleaning_supplies_cabinet, cleaning_storage, housekeeping_closet, supply_closet, under_stairs_cupboard, understairs_cupboard, under_stairs_storage, vacuum_cupboard, hoover_cupboard]
+  storage_box: [storage_box, bin, storage_bin, box, plastic_bin, plastic_box, tote, storage_tote, crate, storage_crate, cardboard_box, trunk, storage_trunk, file_box, archive_box, underbed_storage, under_bed_box, storage_boxes, storage_basket, storage_baskets, blanket_box, blanket_chest, hope_chest, storage_ottoman, ottoman_storage, underbed_drawer, under_bed_drawer, storage_container, storage_bag, vacuum_storage_bag]
+  safe: [safe, lockbox, lock_box, strongbox, cash_box, wall_safe, gun_safe, document_safe]
   # --- bathroom ---
-  bathroom_cabinet: [bathroom_cabinet, medicine_cabinet, vanity, vanity_unit, vanity_cabinet, bathroom_vanity, mirror_cabinet, mirrored_cabinet, under_sink_cabinet, bathroom_drawer, bathroom_cupboard, linen_cupboard, linen_closet, airing_cupboard]
-  bathtub: [bathtub, bath_tub, tub, bath, shower, shower_stall, shower_cubicle, shower_tray, shower_caddy, shower_shelf, shower_niche, bathtub_ledge]
-  toilet: [toilet, toilet_tank, toilet_cistern, cistern, toilet_top, wc]
-  towel_rack: [towel_rack, towel_rail, towel_bar, towel_hook, towel_holder, towel_ring, heated_towel_rail, towel_ladder]
+  bathroom_cabinet: [bathroom_cabinet, medicine_cabinet, vanity, vanity_unit, vanity_cabinet, bathroom_vanity, mirror_cabinet, mirrored_cabinet, under_sink_cabinet, bathroom_drawer, bathroom_cupboard, bathroom_cabinets, vanity_sink_cabinet, sink_vanity, double_vanity, vanity_drawer, bathroom_vanity_unit, bathroom_mirror_cabinet, medicine_chest, medicine_cupboard, bathroom_storage, bathroom_storage_unit, bathroom_tall_cabinet, bathroom_wall_cabinet, over_toilet_storage, over_toilet_cabinet, first_aid_cabinet, wash_stand, washstand]
+  linen_cabinet: [linen_cabinet, linen_cupboard, linen_closet, airing_cupboard, linen_press, linen_tower, towel_cabinet, towel_cupboard, towel_closet, towel_shelf, linen_shelf, linen_storage, bedding_closet, bedding_cupboard]
+  bathtub: [bathtub, bath_tub, tub, bath, shower, shower_stall, shower_cubicle, shower_tray, shower_caddy, shower_shelf, shower_niche, bathtub_ledge, bathtubs, bathtub_basin, bath_basin, soaking_tub, clawfoot_tub, bath_shower, walk_in_shower, shower_enclosure, shower_area, wet_room, shower_bench, shower_seat, bath_caddy, bath_rack, bath_shelf, tub_ledge, shower_ledge, shower_organizer, shower_basket, shower_rack]
+  toilet: [toilet, toilet_tank, toilet_cistern, cistern, toilet_top, wc, toilets, water_closet, toilet_seat, toilet_lid, toilet_bowl, toilet_paper_hanger, toilet_paper_holder, toilet_roll_holder, loo]
+  towel_rack: [towel_rack, towel_rail, towel_bar, towel_hook, towel_holder, towel_ring, heated_towel_rail, towel_ladder, towel_bars, towel_rails, towel_stand, towel_tree, robe_hook, towel_hooks, towel_warmer, towel_radiator, hand_towel_holder, towel_holders]
   # --- bedroom / clothes ---
-  bed: [bed, double_bed, single_bed, twin_bed, queen_bed, king_bed, bunk_bed, loft_bed, daybed, guest_bed, sofa_bed, mattress, crib, cot, bassinet, kids_bed, toddler_bed]
-  nightstand: [nightstand, night_stand, bedside_table, bedside_cabinet, night_table, bedside, bedside_drawer]
-  wardrobe: [wardrobe, closet, armoire, clothes_closet, walk_in_closet, built_in_wardrobe, clothes_rail, clothes_rack, clothing_rack, garment_rack, hanging_rail, coat_closet, hall_closet]
-  dresser: [dresser, chest_of_drawers, chest, drawers, bureau, tallboy, lowboy, dressing_table, makeup_table, makeup_vanity, vanity_table]
-  jewelry_box: [jewelry_box, jewellery_box, jewelry_tray, jewellery_tray, jewelry_stand, jewelry_organizer, trinket_box, ring_dish]
-  changing_table: [changing_table, changing_unit, baby_changer, changing_station, diaper_station]
+  bed: [bed, double_bed, single_bed, twin_bed, queen_bed, king_bed, bunk_bed, loft_bed, daybed, guest_bed, sofa_bed, mattress, crib, cot, bassinet, kids_bed, toddler_bed, beds, bed_frame, four_poster_bed, canopy_bed, platform_bed, divan_bed, cabin_bed, trundle_bed, murphy_bed, waterbed, cradle, moses_basket, travel_cot, double_beds]
+  nightstand: [nightstand, night_stand, bedside_table, bedside_cabinet, night_table, bedside, bedside_drawer, nightstands, bedside_tables, night_tables, bedside_shelf, bedside_chest, bedside_unit, nightstands_drawer, headboard_shelf]
+  wardrobe: [wardrobe, closet, armoire, clothes_closet, walk_in_closet, built_in_wardrobe, clothes_rail, clothes_rack, clothing_rack, garment_rack, hanging_rail, coat_closet, hall_closet, wardrobes, closets, closet_rod, closet_rail, hanging_closet, reach_in_closet, built_in_closet, closet_system, closet_organizer, fitted_wardrobe, double_wardrobe, wardrobe_closet, clothes_cupboard, garment_closet, hanging_wardrobe, clothes_wardrobe, hall_wardrobe, coat_cupboard, coat_cabinet, cloakroom_cupboard, closet_shelving, clothes_storage]
+  dresser: [dresser, chest_of_drawers, chest, drawers, bureau, tallboy, lowboy, dressing_table, makeup_table, makeup_vanity, vanity_table, dressers, chest_of_drawer, drawer_chest, dresser_drawer, bedroom_dresser, highboy, dressing_chest, clothes_drawer, clothes_drawers, sock_drawer, underwear_drawer]
+  jewelry_box: [jewelry_box, jewellery_box, jewelry_tray, jewellery_tray, jewelry_stand, jewelry_organizer, trinket_box, ring_dish, jewelry_armoire, jewellery_cabinet, jewellery_stand, ring_holder, earring_holder, jewelry_dish, jewellery_dish, jewelry_drawer, jewelry_holder]
+  changing_table: [changing_table, changing_unit, baby_changer, changing_station, diaper_station, changing_tables, baby_changing_table, nappy_changing_unit, changing_dresser]
   # --- office ---
-  desk: [desk, writing_desk, computer_desk, office_desk, study_desk, standing_desk, desk_drawer, secretary_desk, study_table, writing_table]
-  office_chair: [office_chair, desk_chair, computer_chair, swivel_chair, gaming_chair, task_chair]
-  filing_cabinet: [filing_cabinet, file_cabinet, file_drawer, filing_drawer, pedestal_drawer, file_organizer]
+  desk: [desk, writing_desk, computer_desk, office_desk, study_desk, standing_desk, desk_drawer, secretary_desk, study_table, writing_table, desks, work_desk, home_office_desk, corner_desk, l_shaped_desk, gaming_desk, kids_desk, childs_desk, laptop_desk, desk_hutch, roll_top_desk, bureau_desk, writing_bureau, workstation, desk_return, computer_table, homework_desk]
+  office_chair: [office_chair, desk_chair, computer_chair, swivel_chair, gaming_chair, task_chair, office_chairs, ergonomic_chair]
+  filing_cabinet: [filing_cabinet, file_cabinet, file_drawer, filing_drawer, pedestal_drawer, file_organizer, file_cabinets, filing_cabinets, lateral_file, file_pedestal, mobile_pedestal, document_cabinet, filing_drawers, office_cabinet, office_drawer]
+  printer_stand: [printer_stand, printer_table, printer_cart, printer_shelf, printer_cabinet, printer_station]
+  craft_table: [craft_table, craft_desk, hobby_table, hobby_bench, art_table, sewing_table, craft_station, drawing_table, drafting_table, art_desk, crafting_table, kids_table, activity_table, play_table, childrens_table]
   # --- seating & misc furniture ---
-  chair: [chair, dining_chair, kitchen_chair, side_chair, folding_chair, wooden_chair, plastic_chair]
-  stool: [stool, bar_stool, counter_stool, step_stool, footstool, foot_stool, ottoman, pouf, pouffe, footrest]
-  bench: [bench, storage_bench, entryway_bench, hall_bench, bed_bench, bench_seat]
-  console_table: [console_table, hall_table, hallway_table, entry_table, entryway_table, sofa_table, hall_console]
+  chair: [chair, dining_chair, kitchen_chair, side_chair, folding_chair, wooden_chair, plastic_chair, chairs, dining_chairs, high_back_chair]
+  stool: [stool, bar_stool, counter_stool, step_stool, footstool, foot_stool, ottoman, pouf, pouffe, footrest, stools, bar_stools, ottomans, poufs]
+  bench: [bench, storage_bench, entryway_bench, hall_bench, bed_bench, bench_seat, benches, hallway_bench, window_bench, entry_bench, bench_with_storage, bedroom_bench]
+  console_table: [console_table, hall_table, hallway_table, entry_table, entryway_table, sofa_table, hall_console, console_tables, hallway_console, entrance_table, foyer_table, telephone_table]
   # --- entrance ---
-  shoe_rack: [shoe_rack, shoe_shelf, shoe_cabinet, shoe_bench, shoe_organizer, shoe_stand, shoe_storage, boot_tray, boot_rack]
-  coat_rack: [coat_rack, coat_stand, coat_hook, hook, hooks, wall_hook, hat_rack, hat_stand, hall_tree, coat_hanger_rack, key_hook, key_rack, key_holder]
-  umbrella_stand: [umbrella_stand, umbrella_holder, umbrella_bin]
+  shoe_rack: [shoe_rack, shoe_shelf, shoe_cabinet, shoe_bench, shoe_organizer, shoe_stand, shoe_storage, boot_tray, boot_rack, shoe_racks, shoe_shelves, shoe_cupboard, shoe_storage_bench, boot_bench, mudroom_bench, shoe_tray, shoe_tower, shoe_organiser, sneaker_rack, shoe_bin, shoe_basket, shoe_closet, shoe_cubby]
+  coat_rack: [coat_rack, coat_stand, coat_hook, hook, hooks, wall_hook, hat_rack, hat_stand, hall_tree, coat_hanger_rack, coat_racks, coat_hooks, coat_pegs, peg_rail, hook_rail, hat_and_coat_rack, coat_tree, hallstand, hall_stand, entryway_hooks, wall_hooks, wall_pegs, over_door_hooks, door_hooks, door_hook, clothes_hook, hook_rack, hanging_hooks, coat_peg]
+  key_rack: [key_rack, key_hook, key_hooks, key_holder, key_box, key_cabinet, key_bowl, key_tray, key_board, key_dish]
+  umbrella_stand: [umbrella_stand, umbrella_holder, umbrella_bin, umbrella_rack, umbrella_basket, umbrella_pot]
   # --- laundry / utility ---
-  washer: [washer, washing_machine, clothes_washer, washer_dryer, laundry_machine]
-  dryer: [dryer, tumble_dryer, clothes_dryer, drying_rack, clothes_drying_rack, clothes_horse, airer, clothes_airer, clothesline]
-  laundry_basket: [laundry_basket, hamper, laundry_hamper, clothes_hamper, laundry_bin, laundry_bag, dirty_clothes_basket, basket, wicker_basket]
-  ironing_board: [ironing_board, ironing_table]
+  washer: [washer, washing_machine, clothes_washer, washer_dryer, laundry_machine, washing_machines, front_loader, top_loader, washer_machine, laundry_washer, washers]
+  dryer: [dryer, tumble_dryer, clothes_dryer, drying_rack, clothes_drying_rack, clothes_horse, airer, clothes_airer, clothesline, dryers, tumble_drier, dryer_machine, drying_cabinet, heated_airer, clothes_line, washing_line, drying_line, rotary_dryer, laundry_drying_rack, wall_drying_rack, ceiling_airer]
+  laundry_basket: [laundry_basket, hamper, laundry_hamper, clothes_hamper, laundry_bin, laundry_bag, dirty_clothes_basket, basket, wicker_basket, laundry_baskets, dirty_laundry_basket, laundry_tub, clothes_basket, washing_basket, linen_basket, hamper_basket, laundry_sorter, laundry_cart, hampers, laundry_hampers, laundry_box]
+  ironing_board: [ironing_board, ironing_table, ironing_station, iron_board]
   # --- children ---
-  toy_box: [toy_box, toy_chest, toy_bin, toy_basket, toy_storage, toy_organizer, toy_shelf, toy_crate]
+  toy_box: [toy_box, toy_chest, toy_bin, toy_basket, toy_storage, toy_organizer, toy_shelf, toy_crate, toy_boxes, toy_cabinet, toy_cubby, toy_rack, toy_cupboard, toy_drawer, toy_drawers, toy_trunk, toy_storage_unit, toy_organiser, toy_bins, toy_shelves, toy_baskets]
   # --- waste ---
-  trash_can: [trash_can, garbage_can, waste_bin, wastebasket, waste_basket, trash_bin, garbage_bin, rubbish_bin, dustbin, pedal_bin, trash, garbage, kitchen_bin, wastepaper_basket]
-  recycling_bin: [recycling_bin, recycle_bin, recycling_box, recycling_can, recycling, recycling_crate, paper_recycling]
+  trash_can: [trash_can, garbage_can, waste_bin, wastebasket, waste_basket, trash_bin, garbage_bin, rubbish_bin, dustbin, pedal_bin, trash, garbage, kitchen_bin, wastepaper_basket, trashcan, trash_cans, garbage_pail, waste_can, rubbish_can, swing_bin, sensor_bin, bathroom_bin, office_bin, paper_bin, litter_bin, wheelie_bin, outdoor_bin, garbage_bins, waste_container, trash_container, garbage_container, bin_kitchen]
+  recycling_bin: [recycling_bin, recycle_bin, recycling_box, recycling_can, recycling, recycling_crate, paper_recycling, recycling_bins, recycling_container, recycling_basket, recycling_bag, glass_recycling, recycling_station, sorting_bin, recycle_box]
   # --- garage / tools / exercise ---
-  workbench: [workbench, work_bench, tool_bench, work_table, garage_workbench, potting_bench, hobby_bench]
-  tool_cabinet: [tool_cabinet, tool_chest, toolbox, tool_box, tool_drawer, tool_drawers, pegboard, tool_wall, tool_rack, tool_board]
-  garage_shelf: [garage_shelf, garage_shelving, garage_cabinet, utility_shelf, metal_shelf, wire_shelf, storage_rack, storage_shelf, heavy_duty_shelf]
-  bike_rack: [bike_rack, bicycle_rack, bike_hook, bike_stand]
-  treadmill: [treadmill, running_machine]
-  exercise_machine: [exercise_machine, exercise_bike, stationary_bike, spin_bike, elliptical, elliptical_trainer, rowing_machine, rower, home_gym, weight_bench, workout_bench]
-  weight_rack: [weight_rack, dumbbell_rack, kettlebell_rack, gym_rack, gym_shelf, exercise_rack, plate_rack]
-  carpet: [carpet, rug, area_rug, floor_mat, mat, doormat, door_mat, runner_rug, floor, play_mat]
+  workbench: [workbench, work_bench, tool_bench, work_table, garage_workbench, workbenches, work_benches, workshop_bench, carpentry_bench, woodworking_bench]
+  potting_bench: [potting_bench, potting_table, potting_station, planting_table, gardening_table, seed_bench, greenhouse_bench, greenhouse_shelf]
+  tool_cabinet: [tool_cabinet, tool_chest, toolbox, tool_box, tool_drawer, tool_drawers, pegboard, tool_wall, tool_rack, tool_board, tool_shelf, tool_storage, tool_hooks, tool_organizer, tool_organiser, tool_pegboard, peg_board, garage_pegboard, tool_cart, tool_trolley, tool_locker, slatwall, tool_cupboard, tool_chests, toolboxes]
+  garage_shelf: [garage_shelf, garage_shelving, garage_cabinet, utility_shelf, metal_shelf, wire_shelf, storage_rack, storage_shelf, heavy_duty_shelf, garage_rack, garage_storage, overhead_storage, ceiling_rack, garage_shelves, storage_shelves, basement_shelf, shelving_rack, metal_rack, utility_rack, boltless_shelving, storage_shelving, garage_shelving_unit]
+  garden_storage: [garden_storage, garden_storage_box, garden_box, deck_box, outdoor_storage_box, outdoor_storage, garden_chest, patio_storage, cushion_box, garden_cabinet, shed_shelf, shed_storage, garden_shed, tool_shed, storage_shed]
+  barbecue: [barbecue, bbq, bbq_grill, barbecue_grill, outdoor_grill, smoker_grill, outdoor_kitchen]
+  bike_rack: [bike_rack, bicycle_rack, bike_hook, bike_stand, bike_storage, bicycle_stand, bike_wall_mount, bicycle_hook, bike_hanger, bike_shelter]
+  treadmill: [treadmill, running_machine, treadmills, walking_pad]
+  exercise_machine: [exercise_machine, exercise_bike, stationary_bike, spin_bike, elliptical, elliptical_trainer, rowing_machine, rower, home_gym, weight_bench, workout_bench, gym_machine, cross_trainer, multi_gym, peloton, bench_press, rowing_machine_gym, exercise_bench]
+  weight_rack: [weight_rack, dumbbell_rack, kettlebell_rack, gym_rack, gym_shelf, exercise_rack, plate_rack, weights_rack, barbell_rack, weight_tree, squat_rack, power_rack, weight_stand, dumbbell_stand, weight_storage, gym_storage]
+  carpet: [carpet, rug, area_rug, floor_mat, mat, doormat, door_mat, runner_rug, floor, play_mat, rugs, carpets, floor_rug, playmat, kitchen_mat, entrance_mat, floor_space, ground, tatami]
 
 objects:
   # ===== dairy, eggs and chilled food =====
@@ -182,7 +438,7 @@ objects:
   sugar: {aliases: [sugar_bag, granulated_sugar, brown_sugar, caster_sugar, icing_sugar, powdered_sugar, sugar_cubes, sugar_bowl, sweetener], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, kitchen/counter]}
   flour: {aliases: [flour_bag, plain_flour, all_purpose_flour, self_raising_flour, bread_flour, whole_wheat_flour, cornstarch, cornflour], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   baking_powder: {aliases: [baking_soda, bicarbonate_of_soda, bicarb, yeast, dried_yeast, cream_of_tartar], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
-  baking_chocolate: {aliases: [chocolate_chips, cocoa_powder, cooking_chocolate, sprinkles, food_coloring, vanilla_extract, almond_extract, cake_decorations], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  baking_chocolate: {aliases: [chocolate_chips, cocoa_powder, cooking_chocolate, sprinkles, food_coloring, vanilla_extract, almond_extract, cake_decorations, fondant, marzipan, icing, royal_icing, frosting, ready_to_roll_icing], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   cake_mix: {aliases: [brownie_mix, pancake_mix, muffin_mix, bread_mix, waffle_mix], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   nuts: {aliases: [almonds, walnuts, cashews, peanuts, pistachios, mixed_nuts, pecans, hazelnuts, trail_mix], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   dried_fruit: {aliases: [raisins, sultanas, dates, dried_apricots, prunes, dried_cranberries, dried_mango], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
@@ -221,10 +477,10 @@ objects:
   sparkling_water: {aliases: [seltzer, soda_water, club_soda, mineral_water, tonic_water, fizzy_water], places: [kitchen/fridge, pantry_room/shelf]}
   bottled_water: {aliases: [water_bottles_pack, plastic_water_bottle, spring_water, case_of_water], places: [pantry_room/shelf, kitchen/fridge, storage_room/shelf]}
   beer: {aliases: [beer_can, beer_bottle, can_of_beer, lager, ale, cider, six_pack], places: [kitchen/fridge, pantry_room/shelf]}
-  wine: {aliases: [wine_bottle, bottle_of_wine, red_wine, white_wine, rose_wine, champagne, prosecco, sparkling_wine], places: [dining_room/bar_cabinet, kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  wine: {aliases: [wine_bottle, bottle_of_wine, red_wine, white_wine, rose_wine, champagne, prosecco, sparkling_wine], places: ["*/wine_rack", dining_room/bar_cabinet, kitchen/fridge, kitchen/kitchen_cabinet, pantry_room/shelf]}
   spirits: {aliases: [liquor, whiskey, whisky, vodka, gin, rum, tequila, brandy, liqueur, liquor_bottle], places: [dining_room/bar_cabinet, living_room/bar_cabinet, kitchen/kitchen_cabinet, kitchen/cabinet]}
   iced_tea: {aliases: [bottled_tea, cold_brew, iced_coffee, energy_drink, sports_drink, kombucha, protein_shake], places: [kitchen/fridge]}
-  coffee_beans: {aliases: [coffee_bag, ground_coffee, coffee, coffee_tin, coffee_jar, bag_of_coffee], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, pantry_room/shelf]}
+  coffee_beans: {aliases: [coffee_bag, ground_coffee, coffee, coffee_tin, coffee_jar, bag_of_coffee, master_chef_can, coffee_can, can_of_coffee], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, pantry_room/shelf]}
   instant_coffee: {aliases: [instant_coffee_jar, coffee_granules], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
   coffee_pods: {aliases: [coffee_capsules, k_cups, nespresso_pods, coffee_pod], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, kitchen/coffee_machine]}
   tea_bags: {aliases: [tea, tea_box, box_of_tea, loose_leaf_tea, green_tea, herbal_tea, black_tea, tea_caddy, tea_tin, chai], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, pantry_room/shelf]}
@@ -317,7 +573,7 @@ objects:
   egg_cup: {aliases: [egg_cups, butter_dish_ceramic, sugar_pot, condiment_dish, dipping_bowl], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard]}
   tray: {aliases: [serving_tray, tea_tray, breakfast_tray, lap_tray], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard, kitchen/counter]}
   placemat: {aliases: [placemats, place_mat, table_mat, coaster, coasters, table_runner], places: [dining_room/sideboard, dining_room/dining_table, kitchen/kitchen_cabinet, kitchen/cabinet, living_room/coffee_table]}
-  tablecloth: {aliases: [table_cloth, table_linen, cloth_napkin, cloth_napkins, napkin_ring, napkin_rings], places: [dining_room/sideboard, kitchen/kitchen_cabinet, kitchen/cabinet, bathroom/bathroom_cabinet, storage_room/shelf]}
+  tablecloth: {aliases: [table_cloth, table_linen, cloth_napkin, cloth_napkins, napkin_ring, napkin_rings], places: [dining_room/sideboard, kitchen/kitchen_cabinet, "*/linen_cabinet", kitchen/cabinet, laundry_room/laundry_basket]}
   napkin_holder: {aliases: [serviette_holder, napkin_dispenser], places: [dining_room/dining_table, kitchen/kitchen_table, kitchen/counter]}
   cake_stand: {aliases: [cake_plate, tiered_stand, cake_dome], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard]}
   # ===== small kitchen appliances =====
@@ -345,7 +601,7 @@ objects:
   paper_towels: {aliases: [paper_towel, paper_towel_roll, kitchen_roll, kitchen_paper, paper_towel_holder], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   paper_napkins: {aliases: [napkins, napkin, serviettes, serviette, paper_serviettes], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard, kitchen/counter]}
   paper_plates: {aliases: [disposable_plates, paper_cups, plastic_cutlery, disposable_cups, plastic_forks, party_plates, straws, drinking_straws], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, storage_room/shelf]}
-  trash_bags: {aliases: [bin_bags, garbage_bags, bin_liners, rubbish_bags, trash_bag_roll, bin_liner], places: [kitchen/kitchen_cabinet, kitchen/cabinet, utility_room/shelf, pantry_room/shelf]}
+  trash_bags: {aliases: [bin_bags, garbage_bags, bin_liners, rubbish_bags, trash_bag_roll, bin_liner], places: [kitchen/kitchen_cabinet, kitchen/cabinet, "*/cleaning_cabinet", utility_room/shelf, pantry_room/shelf]}
   shopping_bag: {aliases: [tote_bag, reusable_bag, grocery_bag, carrier_bag, bag_for_life, string_bag], places: [kitchen/kitchen_cabinet, kitchen/cabinet, corridor/coat_rack, pantry_room/shelf, utility_room/shelf]}
   # ===== kitchen cleaning =====
   dish_soap: {aliases: [dishwashing_liquid, washing_up_liquid, dish_detergent, dish_liquid, fairy_liquid], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
@@ -354,27 +610,27 @@ objects:
   dish_brush: {aliases: [washing_up_brush, bottle_brush, pot_brush, scrub_brush], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
   dish_towel: {aliases: [tea_towel, dishcloth, dish_cloth, kitchen_towel, dish_rag, drying_towel], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/towel_rack, laundry_room/laundry_basket]}
   sink_strainer: {aliases: [drying_mat, dish_drying_mat, sink_mat, plug_strainer], places: [kitchen/sink, kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  surface_spray: {aliases: [all_purpose_cleaner, multi_surface_cleaner, kitchen_cleaner, antibacterial_spray, degreaser, countertop_spray, cleaning_spray, spray_bottle], places: [kitchen/kitchen_cabinet, kitchen/cabinet, utility_room/shelf, storage_room/shelf]}
-  oven_cleaner: {aliases: [hob_cleaner, stainless_steel_cleaner, descaler, limescale_remover], places: [kitchen/kitchen_cabinet, kitchen/cabinet, utility_room/shelf]}
-  disinfectant_wipes: {aliases: [cleaning_wipes, antibacterial_wipes, clorox_wipes, disinfecting_wipes, surface_wipes], places: [kitchen/kitchen_cabinet, kitchen/cabinet, utility_room/shelf, bathroom/bathroom_cabinet]}
-  rubber_gloves: {aliases: [cleaning_gloves, washing_up_gloves, dish_gloves, marigolds], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/sink, utility_room/shelf]}
-  microfiber_cloth: {aliases: [cleaning_cloth, microfibre_cloth, dust_cloth, duster_cloth, rag, rags, cleaning_rag, chamois], places: [utility_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet, storage_room/shelf]}
+  surface_spray: {aliases: [all_purpose_cleaner, multi_surface_cleaner, kitchen_cleaner, antibacterial_spray, degreaser, countertop_spray, cleaning_spray, spray_bottle], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf, storage_room/shelf]}
+  oven_cleaner: {aliases: [hob_cleaner, stainless_steel_cleaner, descaler, limescale_remover], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf]}
+  disinfectant_wipes: {aliases: [cleaning_wipes, antibacterial_wipes, clorox_wipes, disinfecting_wipes, surface_wipes], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf, bathroom/bathroom_cabinet]}
+  rubber_gloves: {aliases: [cleaning_gloves, washing_up_gloves, dish_gloves, marigolds], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/sink, "*/cleaning_cabinet", utility_room/shelf]}
+  microfiber_cloth: {aliases: [cleaning_cloth, microfibre_cloth, dust_cloth, duster_cloth, rag, rags, cleaning_rag, chamois], places: ["*/cleaning_cabinet", utility_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet, storage_room/shelf]}
   # ===== bathroom cleaning =====
   toilet_brush: {aliases: [toilet_brush_holder, toilet_plunger, plunger, loo_brush], places: [bathroom/toilet, bathroom/bathroom_cabinet, bathroom/cabinet]}
-  toilet_cleaner: {aliases: [bleach, toilet_bowl_cleaner, toilet_duck, toilet_gel], places: [bathroom/bathroom_cabinet, bathroom/cabinet, utility_room/shelf]}
-  bathroom_cleaner: {aliases: [shower_cleaner, tile_cleaner, mould_remover, mold_spray, bathroom_spray, glass_cleaner, window_cleaner, windex, mirror_cleaner], places: [bathroom/bathroom_cabinet, bathroom/cabinet, utility_room/shelf, storage_room/shelf]}
-  squeegee: {aliases: [shower_squeegee, window_squeegee], places: [bathroom/bathtub, utility_room/shelf]}
+  toilet_cleaner: {aliases: [bleach, toilet_bowl_cleaner, toilet_duck, toilet_gel], places: [bathroom/bathroom_cabinet, bathroom/cabinet, "*/cleaning_cabinet", utility_room/shelf]}
+  bathroom_cleaner: {aliases: [shower_cleaner, tile_cleaner, mould_remover, mold_spray, bathroom_spray, glass_cleaner, window_cleaner, windex, mirror_cleaner], places: [bathroom/bathroom_cabinet, "*/cleaning_cabinet", bathroom/cabinet, utility_room/shelf, storage_room/shelf]}
+  squeegee: {aliases: [shower_squeegee, window_squeegee], places: [bathroom/bathtub, "*/cleaning_cabinet", utility_room/shelf]}
   air_freshener: {aliases: [room_spray, air_freshener_spray, reed_diffuser, plug_in_freshener, odour_eliminator, febreze], places: [bathroom/shelf, bathroom/bathroom_cabinet, bathroom/cabinet, utility_room/shelf, living_room/shelf]}
   # ===== floor cleaning =====
-  vacuum_cleaner: {aliases: [vacuum, hoover, stick_vacuum, cordless_vacuum, upright_vacuum, handheld_vacuum, dustbuster, vacuum_attachments], places: [utility_room/cabinet, storage_room/cabinet, corridor/wardrobe, storage_room/shelf]}
+  vacuum_cleaner: {aliases: [vacuum, hoover, stick_vacuum, cordless_vacuum, upright_vacuum, handheld_vacuum, dustbuster, vacuum_attachments], places: ["*/cleaning_cabinet", utility_room/cabinet, storage_room/cabinet, corridor/wardrobe, storage_room/shelf]}
   robot_vacuum: {aliases: [roomba, robotic_vacuum, robot_hoover, robot_mop], places: [living_room/carpet, corridor/carpet, "*/carpet"]}
-  mop: {aliases: [mop_bucket, floor_mop, spin_mop, steam_mop, swiffer, mop_head], places: [utility_room/cabinet, storage_room/cabinet, laundry_room/cabinet, garage/garage_shelf]}
-  broom: {aliases: [sweeping_brush, push_broom, dustpan, dust_pan, dustpan_and_brush, hand_brush], places: [utility_room/cabinet, storage_room/cabinet, kitchen/kitchen_cabinet, kitchen/cabinet, garage/garage_shelf]}
-  bucket: {aliases: [cleaning_bucket, pail, plastic_bucket], places: [utility_room/shelf, storage_room/shelf, garage/garage_shelf, laundry_room/shelf]}
-  floor_cleaner: {aliases: [floor_polish, wood_floor_cleaner, carpet_cleaner, carpet_shampoo, stain_remover_carpet], places: [utility_room/shelf, storage_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  duster: {aliases: [feather_duster, lint_roller, dusting_wand, lint_brush], places: [utility_room/shelf, storage_room/shelf, closet/shelf]}
-  furniture_polish: {aliases: [wood_polish, pledge, leather_cleaner, silver_polish, metal_polish], places: [utility_room/shelf, storage_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  cleaning_caddy: {aliases: [cleaning_supplies, cleaning_kit, cleaning_bucket_caddy], places: [utility_room/shelf, storage_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  mop: {aliases: [mop_bucket, floor_mop, spin_mop, steam_mop, swiffer, mop_head], places: ["*/cleaning_cabinet", utility_room/cabinet, storage_room/cabinet, laundry_room/cabinet, garage/garage_shelf]}
+  broom: {aliases: [sweeping_brush, push_broom, dustpan, dust_pan, dustpan_and_brush, hand_brush], places: ["*/cleaning_cabinet", utility_room/cabinet, storage_room/cabinet, kitchen/kitchen_cabinet, garage/garage_shelf]}
+  bucket: {aliases: [cleaning_bucket, pail, plastic_bucket], places: ["*/cleaning_cabinet", utility_room/shelf, storage_room/shelf, garage/garage_shelf, laundry_room/shelf]}
+  floor_cleaner: {aliases: [floor_polish, wood_floor_cleaner, carpet_cleaner, carpet_shampoo, stain_remover_carpet], places: ["*/cleaning_cabinet", utility_room/shelf, storage_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  duster: {aliases: [feather_duster, lint_roller, dusting_wand, lint_brush], places: ["*/cleaning_cabinet", utility_room/shelf, storage_room/shelf, closet/shelf]}
+  furniture_polish: {aliases: [wood_polish, pledge, leather_cleaner, silver_polish, metal_polish], places: ["*/cleaning_cabinet", utility_room/shelf, storage_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  cleaning_caddy: {aliases: [cleaning_supplies, cleaning_kit, cleaning_bucket_caddy], places: ["*/cleaning_cabinet", utility_room/shelf, storage_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet]}
   # ===== laundry supplies =====
   laundry_detergent: {aliases: [washing_powder, washing_liquid, laundry_pods, laundry_liquid, detergent, laundry_soap, tide_pods, washing_capsules], places: [laundry_room/shelf, laundry_room/washer, utility_room/shelf, laundry_room/cabinet]}
   fabric_softener: {aliases: [fabric_conditioner, softener, dryer_sheets, laundry_scent_beads, dryer_balls], places: [laundry_room/shelf, utility_room/shelf, laundry_room/cabinet]}
@@ -451,22 +707,22 @@ objects:
   condoms: {aliases: [condom, lubricant, contraceptives, pregnancy_test], places: [bedroom/nightstand, bathroom/bathroom_cabinet, bathroom/cabinet]}
   walking_aid: {aliases: [walking_stick, cane, crutches, crutch, walker_frame, zimmer_frame], places: [corridor/coat_rack, corridor/umbrella_stand, bedroom/nightstand, lobby/coat_rack]}
   # ===== towels and bath linens =====
-  bath_towel: {aliases: [towel, towels, large_towel, shower_towel, bath_sheet, beach_towel_bath], places: [bathroom/towel_rack, bathroom/bathroom_cabinet, bathroom/cabinet, bathroom/shelf, laundry_room/laundry_basket]}
-  hand_towel: {aliases: [hand_towels, guest_towel, face_cloth, facecloth, washcloth, flannel_cloth, wash_cloth], places: [bathroom/towel_rack, bathroom/bathroom_cabinet, bathroom/cabinet, bathroom/shelf]}
+  bath_towel: {aliases: [towel, towels, large_towel, shower_towel, bath_sheet, beach_towel_bath], places: [bathroom/towel_rack, "*/linen_cabinet", bathroom/bathroom_cabinet, bathroom/shelf, laundry_room/laundry_basket]}
+  hand_towel: {aliases: [hand_towels, guest_towel, face_cloth, facecloth, washcloth, flannel_cloth, wash_cloth], places: [bathroom/towel_rack, "*/linen_cabinet", bathroom/bathroom_cabinet, bathroom/shelf, laundry_room/laundry_basket]}
   bath_mat: {aliases: [bathmat, shower_mat, bath_rug, non_slip_bath_mat], places: [bathroom/carpet, bathroom/bathtub, bathroom/towel_rack]}
-  bathrobe: {aliases: [robe, dressing_gown, bath_robe, housecoat, kimono_robe], places: [bathroom/towel_rack, bedroom/wardrobe, bathroom/coat_rack, bedroom/coat_rack]}
-  beach_towel: {aliases: [pool_towel, swim_towel, microfibre_towel, gym_towel, sports_towel], places: [bathroom/bathroom_cabinet, bathroom/cabinet, closet/shelf, storage_room/shelf, utility_room/shelf]}
+  bathrobe: {aliases: [robe, dressing_gown, bath_robe, housecoat, kimono_robe], places: [bathroom/towel_rack, bedroom/wardrobe, bathroom/coat_rack, bedroom/coat_rack, laundry_room/laundry_basket]}
+  beach_towel: {aliases: [pool_towel, swim_towel, microfibre_towel, gym_towel, sports_towel], places: ["*/linen_cabinet", bathroom/bathroom_cabinet, closet/shelf, storage_room/shelf, laundry_room/laundry_basket]}
   shower_curtain: {aliases: [shower_liner, shower_curtain_rings], places: [bathroom/bathtub, bathroom/bathroom_cabinet, bathroom/cabinet]}
   # ===== bedding =====
-  pillow: {aliases: [bed_pillow, pillows, memory_foam_pillow, body_pillow, neck_pillow, travel_pillow, pregnancy_pillow], places: [bedroom/bed, bedroom/wardrobe, closet/shelf]}
-  pillowcase: {aliases: [pillow_case, pillowcases, pillow_slip, pillow_sham, pillow_protector], places: [bedroom/bed, bedroom/wardrobe, bathroom/bathroom_cabinet, bathroom/cabinet, bedroom/dresser]}
-  bed_sheet: {aliases: [sheet, sheets, bedsheet, fitted_sheet, flat_sheet, sheet_set, bed_linen, bedding, mattress_protector, mattress_topper], places: [bedroom/bed, bedroom/wardrobe, bathroom/bathroom_cabinet, bathroom/cabinet, bedroom/dresser]}
-  duvet: {aliases: [comforter, quilt, duvet_cover, doona, eiderdown, bedspread, coverlet, duvet_insert], places: [bedroom/bed, bedroom/wardrobe, storage_room/storage_box, closet/shelf]}
-  blanket: {aliases: [fleece_blanket, wool_blanket, electric_blanket, weighted_blanket, bed_blanket, spare_blanket], places: [bedroom/bed, bedroom/wardrobe, bedroom/storage_box, closet/shelf]}
+  pillow: {aliases: [bed_pillow, pillows, memory_foam_pillow, body_pillow, neck_pillow, travel_pillow, pregnancy_pillow], places: [bedroom/bed, "*/linen_cabinet", bedroom/wardrobe, closet/shelf]}
+  pillowcase: {aliases: [pillow_case, pillowcases, pillow_slip, pillow_sham, pillow_protector], places: [bedroom/bed, "*/linen_cabinet", bedroom/wardrobe, bedroom/dresser, laundry_room/laundry_basket]}
+  bed_sheet: {aliases: [sheet, sheets, bedsheet, fitted_sheet, flat_sheet, sheet_set, bed_linen, bedding, mattress_protector, mattress_topper], places: [bedroom/bed, "*/linen_cabinet", bedroom/wardrobe, bathroom/bathroom_cabinet, laundry_room/laundry_basket]}
+  duvet: {aliases: [comforter, quilt, duvet_cover, doona, eiderdown, bedspread, coverlet, duvet_insert], places: [bedroom/bed, "*/linen_cabinet", bedroom/wardrobe, storage_room/storage_box, closet/shelf]}
+  blanket: {aliases: [fleece_blanket, wool_blanket, electric_blanket, weighted_blanket, bed_blanket, spare_blanket], places: [bedroom/bed, "*/linen_cabinet", bedroom/wardrobe, bedroom/storage_box, closet/shelf]}
   throw_blanket: {aliases: [throw, sofa_throw, couch_blanket, knitted_throw, afghan, lap_blanket], places: [living_room/sofa, living_room/armchair, bedroom/bed, living_room/storage_box, television_room/sofa]}
   cushion: {aliases: [throw_pillow, sofa_cushion, decorative_pillow, scatter_cushion, cushions, accent_pillow, bolster], places: [living_room/sofa, living_room/armchair, bedroom/bed, television_room/sofa]}
-  sleeping_bag: {aliases: [camping_mat, sleeping_mat, inflatable_mattress, air_mattress, air_bed], places: [storage_room/shelf, garage/garage_shelf, closet/shelf, storage_room/storage_box]}
-  baby_blanket: {aliases: [swaddle, swaddle_blanket, receiving_blanket, muslin_cloth, muslin, cot_sheet, crib_sheet, sleep_sack, baby_sleeping_bag], places: [childs_room/bed, childs_room/dresser, childs_room/changing_table, childs_room/wardrobe]}
+  sleeping_bag: {aliases: [camping_mat, sleeping_mat, inflatable_mattress, air_mattress, air_bed], places: [storage_room/shelf, garage/garage_shelf, closet/shelf, storage_room/storage_box, laundry_room/laundry_basket]}
+  baby_blanket: {aliases: [swaddle, swaddle_blanket, receiving_blanket, muslin_cloth, muslin, cot_sheet, crib_sheet, sleep_sack, baby_sleeping_bag], places: [childs_room/bed, childs_room/dresser, childs_room/changing_table, childs_room/wardrobe, laundry_room/laundry_basket]}
   eye_mask: {aliases: [sleep_mask, sleeping_mask, earplugs, ear_plugs, sleep_aid], places: [bedroom/nightstand, bedroom/bed]}
   # ===== clothing =====
   t_shirt: {aliases: [tshirt, tee, tee_shirt, t_shirts, tank_top, vest_top, camisole, crop_top, polo_shirt], places: [bedroom/dresser, bedroom/wardrobe, closet/wardrobe, laundry_room/laundry_basket]}
@@ -488,9 +744,9 @@ objects:
   dirty_clothes: {aliases: [dirty_laundry, worn_clothes, used_clothes, laundry, pile_of_clothes, sweaty_clothes], places: [laundry_room/laundry_basket, bedroom/laundry_basket, bathroom/laundry_basket, laundry_room/washer]}
   clean_laundry: {aliases: [folded_clothes, folded_laundry, clean_clothes, washed_clothes], places: [bedroom/dresser, bedroom/wardrobe, closet/shelf, bedroom/bed]}
   work_uniform: {aliases: [uniform, school_uniform, scrubs, overalls, coveralls, chef_whites, work_clothes], places: [bedroom/wardrobe, closet/wardrobe, laundry_room/laundry_basket]}
-  apron: {aliases: [kitchen_apron, cooking_apron, bbq_apron, pinafore], places: [kitchen/coat_rack, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/towel_rack]}
+  apron: {aliases: [kitchen_apron, cooking_apron, bbq_apron, pinafore], places: [kitchen/coat_rack, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/towel_rack, laundry_room/laundry_basket]}
   # ===== winter wear and headwear =====
-  scarf: {aliases: [scarves, wool_scarf, shawl, pashmina, snood, neck_warmer, wrap_shawl], places: [corridor/coat_rack, bedroom/wardrobe, bedroom/dresser, closet/shelf]}
+  scarf: {aliases: [scarves, wool_scarf, shawl, pashmina, snood, neck_warmer, wrap_shawl], places: [corridor/coat_rack, bedroom/wardrobe, bedroom/dresser, closet/shelf, laundry_room/laundry_basket]}
   gloves: {aliases: [glove, mittens, mitten, winter_gloves, leather_gloves, knitted_gloves], places: [corridor/console_table, corridor/coat_rack, bedroom/dresser, closet/shelf]}
   winter_hat: {aliases: [beanie, woolly_hat, bobble_hat, knit_hat, toque, earmuffs, balaclava], places: [corridor/coat_rack, closet/shelf, bedroom/dresser, corridor/console_table]}
   hat: {aliases: [sun_hat, fedora, panama_hat, bucket_hat, straw_hat, cowboy_hat, trilby, hats], places: [corridor/coat_rack, closet/shelf, bedroom/wardrobe, lobby/coat_rack]}
@@ -526,7 +782,7 @@ objects:
   gym_bag: {aliases: [duffel_bag, duffle_bag, sports_bag, holdall, kit_bag, weekend_bag], places: [closet/shelf, exercise_room/shelf, corridor/coat_rack, bedroom/wardrobe]}
   fanny_pack: {aliases: [bum_bag, waist_bag, belt_bag, sling_bag], places: [corridor/coat_rack, bedroom/wardrobe, closet/shelf]}
   # ===== keys, wallets, everyday carry =====
-  keys: {aliases: [key, house_keys, keyring, key_ring, keychain, car_keys, key_fob, car_key, bunch_of_keys, spare_key], places: [corridor/coat_rack, corridor/console_table, lobby/console_table, lobby/coat_rack]}
+  keys: {aliases: [key, house_keys, keyring, key_ring, keychain, car_keys, key_fob, car_key, bunch_of_keys, spare_key], places: ["*/key_rack", corridor/coat_rack, corridor/console_table, lobby/console_table, lobby/coat_rack]}
   wallet: {aliases: [billfold, card_holder, coin_purse, cardholder, money_clip], places: [corridor/console_table, bedroom/nightstand, lobby/console_table, bedroom/dresser]}
   id_card: {aliases: [passport, drivers_license, driving_licence, identity_card, id_badge, work_badge, lanyard, passport_holder], places: [home_office/filing_cabinet, home_office/cabinet, home_office/desk, bedroom/nightstand, corridor/console_table]}
   bank_card: {aliases: [credit_card, debit_card, gift_card, loyalty_card, travel_card, transit_card], places: [corridor/console_table, home_office/desk, bedroom/nightstand]}
@@ -590,7 +846,7 @@ objects:
   headphones: {aliases: [headphone, earphones, earbuds, airpods, headset, gaming_headset, wireless_earbuds, earbud_case, noise_cancelling_headphones], places: [home_office/desk, bedroom/nightstand, living_room/side_table, bedroom/desk]}
   usb_drive: {aliases: [flash_drive, memory_stick, thumb_drive, usb_stick, pen_drive, sd_card, memory_card, card_reader], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet]}
   external_hard_drive: {aliases: [hard_drive, external_drive, portable_ssd, backup_drive, nas_drive], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet, home_office/shelf]}
-  printer: {aliases: [inkjet_printer, laser_printer, scanner, all_in_one_printer, photo_printer, three_d_printer, 3d_printer], places: [home_office/desk, home_office/shelf, home_office/filing_cabinet, home_office/cabinet]}
+  printer: {aliases: [inkjet_printer, laser_printer, scanner, all_in_one_printer, photo_printer, three_d_printer, 3d_printer], places: ["*/printer_stand", home_office/desk, home_office/shelf, home_office/filing_cabinet, home_office/cabinet]}
   router: {aliases: [wifi_router, modem, wifi_extender, mesh_wifi, network_switch, broadband_router], places: [home_office/shelf, living_room/tv_stand, corridor/console_table, home_office/desk]}
   usb_hub: {aliases: [docking_station, dock, usb_adapter, dongle, hdmi_adapter, kvm_switch], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet]}
   desk_fan: {aliases: [usb_fan, table_fan, small_fan, handheld_fan], places: [home_office/desk, bedroom/nightstand, storage_room/shelf]}
@@ -606,7 +862,7 @@ objects:
   camera: {aliases: [digital_camera, dslr, mirrorless_camera, compact_camera, action_camera, gopro, camcorder, film_camera, polaroid_camera, instant_camera], places: [home_office/shelf, living_room/shelf, home_office/desk, bedroom/dresser]}
   camera_accessories: {aliases: [camera_lens, lens, tripod, camera_bag, camera_strap, camera_battery, lens_cap, selfie_stick, gimbal], places: [home_office/shelf, storage_room/shelf, home_office/filing_cabinet, home_office/cabinet, closet/shelf]}
   drone: {aliases: [quadcopter, camera_drone, rc_drone], places: [home_office/shelf, storage_room/shelf, garage/garage_shelf]}
-  vr_headset: {aliases: [virtual_reality_headset, oculus, meta_quest, vr_goggles], places: [living_room/tv_stand, television_room/tv_stand, home_office/shelf, home_office/desk]}
+  vr_headset: {aliases: [virtual_reality_headset, oculus, meta_quest, vr_goggles, virtual_reality_viewer, vr_viewer, cardboard_viewer, virtual_reality_goggles], places: [living_room/tv_stand, television_room/tv_stand, home_office/shelf, home_office/desk]}
   binoculars: {aliases: [field_glasses, opera_glasses, telescope, monocular, spotting_scope], places: [living_room/shelf, home_office/shelf, storage_room/shelf, corridor/console_table]}
   smart_home_device: {aliases: [smart_plug, smart_bulb_hub, smart_thermostat, doorbell_camera, security_camera, baby_monitor_camera, motion_sensor, smart_display], places: [home_office/shelf, living_room/shelf, home_office/desk]}
   television_accessories: {aliases: [tv_antenna, tv_aerial, wall_mount_bracket, tv_bracket, hdmi_switch], places: [living_room/tv_stand, storage_room/storage_box, home_office/filing_cabinet, home_office/cabinet]}
@@ -638,7 +894,7 @@ objects:
   remote_control_car: {aliases: [rc_car, remote_control_toy, rc_truck, rc_helicopter, rc_boat], places: [playroom/shelf, childs_room/shelf, playroom/toy_box, garage/garage_shelf]}
   toy_ball: {aliases: [ball, bouncy_ball, rubber_ball, beach_ball, play_ball, stress_ball, ball_pit_balls], places: [playroom/toy_box, childs_room/toy_box, garage/storage_box]}
   puzzle_toy: {aliases: [wooden_puzzle, peg_puzzle, floor_puzzle, kids_puzzle], places: [playroom/shelf, childs_room/shelf, playroom/toy_box]}
-  art_supplies: {aliases: [crayons, crayon, colored_pencils, coloured_pencils, felt_tips, felt_tip_pens, paints, watercolours, watercolors, poster_paint, finger_paint, paintbrush_kids, chalk, sidewalk_chalk, colouring_pens], places: [playroom/shelf, childs_room/desk, playroom/storage_box, childs_room/shelf]}
+  art_supplies: {aliases: [crayons, crayon, colored_pencils, coloured_pencils, felt_tips, felt_tip_pens, paints, watercolours, watercolors, poster_paint, finger_paint, paintbrush_kids, chalk, sidewalk_chalk, colouring_pens], places: [playroom/shelf, "*/craft_table", childs_room/desk, playroom/storage_box, childs_room/shelf]}
   play_dough: {aliases: [playdough, play_doh, modelling_clay, plasticine, kinetic_sand, slime, putty], places: [playroom/shelf, playroom/storage_box, childs_room/shelf]}
   toy_kitchen_set: {aliases: [play_food, toy_food, tea_party_set, toy_tea_set, play_kitchen, toy_cash_register, doctor_kit_toy, toy_tools], places: [playroom/toy_box, playroom/shelf, childs_room/toy_box]}
   dress_up_costume: {aliases: [costume, dress_up_clothes, fancy_dress, princess_dress, superhero_costume, halloween_costume, face_paint], places: [playroom/storage_box, childs_room/wardrobe, playroom/toy_box, storage_room/storage_box]}
@@ -716,18 +972,18 @@ objects:
   emergency_kit: {aliases: [emergency_supplies, survival_kit, emergency_radio, go_bag, candles_emergency, emergency_blanket, space_blanket, water_purification_tablets], places: [utility_room/shelf, storage_room/shelf, garage/garage_shelf, corridor/wardrobe]}
   padlock: {aliases: [lock, combination_lock, bike_lock, cable_lock, chain_lock, door_wedge, door_stop, doorstop, child_safety_lock, cabinet_lock, baby_gate], places: [garage/tool_cabinet, garage/cabinet, storage_room/shelf, utility_room/shelf, garage/garage_shelf]}
   # ===== garden and outdoor =====
-  garden_hose: {aliases: [hose, hosepipe, hose_reel, hose_nozzle, spray_nozzle, sprinkler, garden_sprinkler], places: [garage/garage_shelf, garage/carpet, storage_room/shelf]}
-  watering_can: {aliases: [plant_mister, spray_mister, watering_globe, indoor_watering_can], places: [garage/garage_shelf, utility_room/shelf, kitchen/sink, living_room/plant_stand]}
-  garden_tools: {aliases: [trowel, hand_trowel, garden_fork, hand_fork, spade, shovel, rake, leaf_rake, hoe, garden_hoe, dibber, weeder, cultivator], places: [garage/garage_shelf, garage/tool_cabinet, garage/cabinet, storage_room/shelf, garage/workbench]}
-  pruning_shears: {aliases: [secateurs, pruners, garden_shears, hedge_shears, loppers, hedge_trimmer, pruning_saw], places: [garage/tool_cabinet, garage/cabinet, garage/garage_shelf, garage/workbench]}
-  lawn_mower: {aliases: [lawnmower, mower, strimmer, grass_trimmer, weed_whacker, leaf_blower, edger, lawn_edger, garden_vacuum], places: [garage/carpet, garage/garage_shelf, storage_room/carpet]}
-  plant_pot: {aliases: [flower_pot, planter, terracotta_pot, empty_pot, pot_saucer, plant_saucer, seed_tray, propagator, hanging_basket], places: [garage/garage_shelf, storage_room/shelf, garage/workbench]}
-  potting_soil: {aliases: [compost_bag, potting_compost, soil, potting_mix, fertilizer, fertiliser, plant_food, plant_feed, seeds_packet, seed_packets, flower_bulbs, bone_meal, slug_pellets, weed_killer, pesticide], places: [garage/garage_shelf, storage_room/shelf, garage/workbench, utility_room/shelf]}
-  bbq_tools: {aliases: [barbecue_tools, grill_brush, bbq_brush, bbq_spatula, charcoal, charcoal_bag, briquettes, lighter_fluid, firelighters, bbq_cover, grill_cover], places: [garage/garage_shelf, storage_room/shelf, utility_room/shelf]}
-  patio_cushion: {aliases: [garden_cushion, outdoor_cushion, seat_pad, deck_chair_cushion, parasol, garden_umbrella, patio_umbrella, hammock], places: [storage_room/shelf, garage/garage_shelf, storage_room/storage_box]}
+  garden_hose: {aliases: [hose, hosepipe, hose_reel, hose_nozzle, spray_nozzle, sprinkler, garden_sprinkler], places: [garden_shed/shelf, "*/garden_storage", garage/garage_shelf, garage/carpet, storage_room/shelf]}
+  watering_can: {aliases: [plant_mister, spray_mister, watering_globe, indoor_watering_can], places: [garden_shed/shelf, garden_shed/potting_bench, garage/garage_shelf, utility_room/shelf, kitchen/sink]}
+  garden_tools: {aliases: [trowel, hand_trowel, garden_fork, hand_fork, spade, shovel, rake, leaf_rake, hoe, garden_hoe, dibber, weeder, cultivator], places: [garden_shed/potting_bench, garden_shed/shelf, garage/garage_shelf, garage/tool_cabinet, "*/garden_storage"]}
+  pruning_shears: {aliases: [secateurs, pruners, garden_shears, hedge_shears, loppers, hedge_trimmer, pruning_saw], places: [garden_shed/potting_bench, garden_shed/shelf, garage/tool_cabinet, garage/garage_shelf, garage/workbench]}
+  lawn_mower: {aliases: [lawnmower, mower, strimmer, grass_trimmer, weed_whacker, leaf_blower, edger, lawn_edger, garden_vacuum], places: [garden_shed/carpet, garage/carpet, garage/garage_shelf, storage_room/carpet]}
+  plant_pot: {aliases: [flower_pot, planter, terracotta_pot, empty_pot, pot_saucer, plant_saucer, seed_tray, propagator, hanging_basket], places: [garden_shed/potting_bench, garden_shed/shelf, garage/garage_shelf, storage_room/shelf, garage/workbench]}
+  potting_soil: {aliases: [compost_bag, potting_compost, soil, potting_mix, fertilizer, fertiliser, plant_food, plant_feed, seeds_packet, seed_packets, flower_bulbs, bone_meal, slug_pellets, weed_killer, pesticide], places: [garden_shed/potting_bench, garden_shed/shelf, garage/garage_shelf, "*/garden_storage", storage_room/shelf]}
+  bbq_tools: {aliases: [barbecue_tools, grill_brush, bbq_brush, bbq_spatula, charcoal, charcoal_bag, briquettes, lighter_fluid, firelighters, bbq_cover, grill_cover], places: ["*/barbecue", "*/garden_storage", garage/garage_shelf, garden_shed/shelf, storage_room/shelf]}
+  patio_cushion: {aliases: [garden_cushion, outdoor_cushion, seat_pad, deck_chair_cushion, parasol, garden_umbrella, patio_umbrella, hammock], places: ["*/garden_storage", garden_shed/shelf, storage_room/shelf, garage/garage_shelf, storage_room/storage_box]}
   camping_gear: {aliases: [tent, camping_tent, camping_stove, camping_chair, folding_camp_chair, cool_box, cooler, cool_bag, picnic_blanket, picnic_basket, camp_cookware, gas_canister], places: [garage/garage_shelf, storage_room/shelf, storage_room/storage_box, closet/shelf]}
-  bird_feeder: {aliases: [bird_table, bird_bath, bird_box, nest_box, squirrel_feeder, suet_balls], places: [garage/garage_shelf, storage_room/shelf]}
-  outdoor_decor: {aliases: [garden_gnome, solar_lights, solar_lantern, garden_ornament, wind_chime, wind_chimes, outdoor_lights, citronella_candle, garden_statue], places: [garage/garage_shelf, storage_room/shelf, storage_room/storage_box]}
+  bird_feeder: {aliases: [bird_table, bird_bath, bird_box, nest_box, squirrel_feeder, suet_balls], places: [garden_shed/shelf, "*/garden_storage", garage/garage_shelf, storage_room/shelf]}
+  outdoor_decor: {aliases: [garden_gnome, solar_lights, solar_lantern, garden_ornament, wind_chime, wind_chimes, outdoor_lights, citronella_candle, garden_statue], places: ["*/garden_storage", garden_shed/shelf, garage/garage_shelf, storage_room/shelf, storage_room/storage_box]}
   snow_shovel: {aliases: [ice_scraper_shovel, snow_brush, rock_salt, grit, de_icing_salt, ice_melt, sledge, sled, toboggan], places: [garage/garage_shelf, garage/carpet, storage_room/shelf]}
   insect_repellent: {aliases: [bug_spray, mosquito_repellent, fly_spray, insect_spray, ant_bait, mouse_trap, mousetrap, fly_swatter, wasp_trap, mosquito_net], places: [utility_room/shelf, garage/garage_shelf, bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
   # ===== car items =====
@@ -758,14 +1014,14 @@ objects:
   gymnastics_mat: {aliases: [crash_mat, folding_exercise_mat, interlocking_floor_mats], places: [exercise_room/carpet, exercise_room/shelf, storage_room/carpet]}
   # ===== hobby, craft and sewing =====
   sewing_kit: {aliases: [sewing_box, needle_and_thread, needles, sewing_needles, thread, spool_of_thread, pins, pin_cushion, pincushion, thimble, seam_ripper, bobbins, safety_pins], places: [storage_room/shelf, living_room/shelf, home_office/shelf, bedroom/dresser, closet/shelf]}
-  sewing_machine: {aliases: [overlocker, serger, embroidery_machine], places: [home_office/desk, storage_room/shelf, home_office/shelf, home_office/table]}
+  sewing_machine: {aliases: [overlocker, serger, embroidery_machine], places: ["*/craft_table", home_office/desk, storage_room/shelf, home_office/shelf, home_office/table]}
   fabric: {aliases: [fabric_scraps, cloth_fabric, material, felt, fabric_roll, fat_quarters, quilting_fabric, buttons, button_jar, zips, zippers, velcro, elastic, patches, iron_on_patches], places: [storage_room/storage_box, home_office/shelf, storage_room/shelf]}
   fabric_scissors: {aliases: [dressmaking_scissors, pinking_shears, rotary_cutter, cutting_mat, tailors_chalk, measuring_tape_sewing, tape_measure_sewing, dress_form, mannequin], places: [home_office/shelf, storage_room/shelf, home_office/desk, storage_room/storage_box]}
   knitting: {aliases: [yarn, wool, ball_of_yarn, ball_of_wool, knitting_needles, crochet_hook, crochet_hooks, knitting_bag, knitting_project, embroidery_hoop, embroidery_thread, cross_stitch], places: [living_room/storage_box, living_room/shelf, storage_room/storage_box, living_room/side_table]}
-  painting_supplies: {aliases: [acrylic_paint, oil_paint, artist_paint, canvas, canvases, easel, paint_palette, artist_brushes, sketchbook, sketch_pad, drawing_pad, charcoal_pencils, pastels, art_pencils, drawing_pencils], places: [home_office/shelf, storage_room/shelf, playroom/shelf, home_office/desk]}
-  craft_supplies: {aliases: [craft_kit, pipe_cleaners, pom_poms, googly_eyes, craft_paper, construction_paper, origami_paper, glitter, stickers, sequins, craft_beads, beads, stamps_ink, ink_pad, stencils, craft_foam], places: [playroom/shelf, playroom/storage_box, storage_room/storage_box, home_office/shelf]}
-  model_kit: {aliases: [model_airplane, model_car_kit, model_ship, airfix_kit, model_paints, miniatures, wargaming_figures, model_railway], places: [home_office/shelf, storage_room/shelf, home_office/desk, playroom/shelf]}
-  scrapbooking: {aliases: [scrapbook_supplies, cricut, cutting_machine, card_making_supplies, hole_punch_craft, paper_trimmer_craft, embossing_tool], places: [home_office/shelf, storage_room/storage_box, home_office/desk]}
+  painting_supplies: {aliases: [acrylic_paint, oil_paint, artist_paint, canvas, canvases, easel, paint_palette, artist_brushes, sketchbook, sketch_pad, drawing_pad, charcoal_pencils, pastels, art_pencils, drawing_pencils], places: ["*/craft_table", home_office/shelf, storage_room/shelf, playroom/shelf, home_office/desk]}
+  craft_supplies: {aliases: [craft_kit, pipe_cleaners, pom_poms, googly_eyes, craft_paper, construction_paper, origami_paper, glitter, stickers, sequins, craft_beads, beads, stamps_ink, ink_pad, stencils, craft_foam], places: [playroom/shelf, "*/craft_table", playroom/storage_box, storage_room/storage_box, home_office/shelf]}
+  model_kit: {aliases: [model_airplane, model_car_kit, model_ship, airfix_kit, model_paints, miniatures, wargaming_figures, model_railway], places: [home_office/shelf, "*/craft_table", storage_room/shelf, home_office/desk, playroom/shelf]}
+  scrapbooking: {aliases: [scrapbook_supplies, cricut, cutting_machine, card_making_supplies, hole_punch_craft, paper_trimmer_craft, embossing_tool], places: ["*/craft_table", home_office/shelf, storage_room/storage_box, home_office/desk]}
   collection: {aliases: [stamp_collection, coin_collection, stamp_album, coin_album, collectibles, memorabilia, trophy, trophies, medal, medals, award, plaque], places: [living_room/shelf, home_office/shelf, living_room/bookshelf, bedroom/shelf, living_room/mantelpiece]}
   # ===== musical instruments and accessories =====
   guitar: {aliases: [acoustic_guitar, electric_guitar, bass_guitar, classical_guitar, ukulele, banjo, mandolin, guitar_case], places: [living_room/instrument_stand, bedroom/instrument_stand, home_office/instrument_stand, living_room/carpet, bedroom/wardrobe]}
