@@ -21,7 +21,9 @@ and profile) on episodes of the **val** houses, each plan scored by
 
     .venv/bin/python benchmarks/bench_trust.py cv [--per-house 100] [--json]
     .venv/bin/python benchmarks/bench_trust.py val [--per-house 40] [--json] [--out FILE]
+    .venv/bin/python benchmarks/bench_trust.py all [--llm SPEC] [--tables FILE]  # cv, then val
     .venv/bin/python benchmarks/bench_trust.py writer [--per-house 15] [--llm prior+embedded]
+    .venv/bin/python benchmarks/bench_trust.py wall [--runs 5] [--llm SPEC] [--fast]
 """
 
 from __future__ import annotations
@@ -389,6 +391,46 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
     }
 
 
+# ---------------------------------------------------------------------------- wall
+def wall(runs: int, llm: str | None, fast: bool, house: str, out_dir: Path) -> dict:
+    """The default ``tidy`` as a person runs it: ``graph import housekeep`` of a val episode
+    (not timed), then ``tidyscene tidy SCENE -o PLAN --json --no-cache`` in a fresh process
+    (timed: model loading included), ``runs`` seeded episodes; median wall time, and the
+    plan's model calls and tokens (the reply cache is off, so every call is paid)."""
+    import subprocess
+
+    path = EPISODES / house
+    exe = [sys.executable, "-m", "tidyscene"]
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for e in sample(path, runs, seed=2):
+        scene, plan = out_dir / f"{path.stem}_{e}.json", out_dir / f"{path.stem}_{e}_plan.json"
+        subprocess.run([*exe, "graph", "import", "housekeep", str(path), "--episode", str(e),
+                        "-o", str(scene)], check=True, capture_output=True)
+        cmd = [*exe, "tidy", str(scene), "-o", str(plan), "--json", "--no-cache"]
+        cmd += ["--llm", llm] if llm else []
+        cmd += ["--fast"] if fast else []
+        t0 = time.perf_counter()
+        done = subprocess.run(cmd, check=True, capture_output=True, text=True)
+        seconds = time.perf_counter() - t0
+        res = json.loads(done.stdout)
+        u = res["usage"]
+        rows.append({"episode": e, "seconds": round(seconds, 2),
+                     "calls": u.get("calls", 0), "prompt_tokens": u.get("prompt_tokens", 0),
+                     "generated_tokens": u.get("generated_tokens", 0),
+                     "moves": len(res["moves"]), "unsure": len(res["unsure"]),
+                     "stages": u.get("wall_seconds", {})})
+        print(json.dumps(rows[-1]), file=sys.stderr)
+
+    def med(k: str) -> float:
+        return statistics.median(r[k] for r in rows)
+
+    return {"house": house, "llm": llm or "default", "fast": fast, "runs": len(rows),
+            "median_seconds": med("seconds"), "max_seconds": max(r["seconds"] for r in rows),
+            "median_calls": med("calls"), "median_prompt_tokens": med("prompt_tokens"),
+            "median_generated_tokens": med("generated_tokens"), "rows": rows}
+
+
 # ---------------------------------------------------------------------------- val
 def analysis_problems(plan) -> list[str]:
     """Moves whose analysis does not name the object's and the target's category, or names an
@@ -496,7 +538,7 @@ def print_cv(res: dict) -> None:
               f"F0.5 {f['f']} worse {f['worse']}")
     print(f"  pooled CV: {res['cv_pooled']}")
     print(f"  no rules (every flagged object to the judge's best): {res['unsafe']}")
-    print(f"  the rule on main: {res['on_main']}")
+    print(f"  the rule in aeg/safety.py now: {res['on_main']}")
     print(f"  chosen on all train houses: {res['chosen']}")
 
 
@@ -517,11 +559,20 @@ def main() -> None:
     _cv_args(a)
     a.add_argument("--val-per-house", type=int, default=100)
     a.add_argument("--out", type=Path)
+    a = sub.add_parser("wall", help="cold CLI tidy of val episodes: wall time, calls, tokens")
+    a.add_argument("--runs", type=int, default=5)
+    a.add_argument("--llm", default=None, help="default: the CLI's default profile")
+    a.add_argument("--fast", action="store_true")
+    a.add_argument("--house", default="val__Merom_1_int.json.gz")
+    a.add_argument("--dir", type=Path, default=Path("/tmp/bench_trust_wall"))
     a = sub.add_parser("writer")
     a.add_argument("--per-house", type=int, default=15)
     a.add_argument("--llm", default="prior+embedded")
     a.add_argument("--out", type=Path, help="one JSON line per decision (appended)")
     args = ap.parse_args()
+    if args.cmd == "wall":
+        print(json.dumps(wall(args.runs, args.llm, args.fast, args.house, args.dir), indent=1))
+        return
     if args.cmd == "writer":
         print(json.dumps(writer(args.per_house, args.llm, args.out), indent=1))
         return
@@ -530,8 +581,10 @@ def main() -> None:
         if args.cmd == "all":
             print_cv(res)
             c = res["chosen"]
+            r = rules_of((c["margin"], c["bar"], c["lead_kind"], c["lead"]))
             v = val(args.val_per_house, args.llm, safe=True,
-                    rule={k: c[k] for k in ("margin", "bar", "lead", "lead_kind")})
+                    rule={"margin": r.margin, "bar": r.bar, "lead": r.lead,
+                          "lead_kind": r.lead_kind})
             res = {"cv": res, "val": v}
             print_val(v)
         if args.out:

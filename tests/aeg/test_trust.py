@@ -93,29 +93,40 @@ def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
     assert {m.object for m in p.moves} == {j.object for j in p.misplaced} and not p.unsure
 
 
+#: val episodes whose default plans move objects (checked with prior-v4 and the margins of
+#: both the previous and the current default): every move must stay a safe, true one
+REAL = (("val__Ihlen_1_int.json.gz", 5), ("val__Ihlen_1_int.json.gz", 6),
+        ("val__Merom_1_int.json.gz", 4))
+
+
 @pytest.mark.model
 def test_default_profile_on_a_real_house(tmp_path):
+    """The default ``tidy`` on real Housekeep episodes, against each episode's truth: it moves
+    something, never an object the truth says is already in a correct place, never to a place
+    the judge scores lower (or less than the margin higher), every analysis names both
+    categories and only ids of the scene, and ``detect`` on the applied plan flags no moved
+    object."""
     from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
     from tidyscene.paths import HOUSEKEEP_DIR
     from tidyscene.scene.importers.housekeep import import_episode
 
     prof = resolve_profile(DEFAULT_LLM, cache=tmp_path / "c.sqlite", progress=False)
-    moved = unsure = 0
-    # val episodes: every move keeps the safe-move invariants. With prior-v4 (the knowledge
-    # table leading for unfamiliar objects) the safe planner moves nothing in these raw episodes
-    # and reports the flagged objects as unsure instead; either way it must say something.
-    for ep in range(3, 5):
-        g, _ = import_episode(HOUSEKEEP_DIR / "episodes" / "val__Ihlen_1_int.json.gz", ep)
-        p = tidy(g, prof, Settings(), progress=False)
-        moved += len(p.moves)
-        unsure += p.usage["unsure"]
+    s = Settings()
+    for house, ep in REAL:
+        g, truth = import_episode(HOUSEKEEP_DIR / "episodes" / house, ep)
+        by = truth.by_object()
+        p = tidy(g, prof, s, progress=False)
         idx = p.aeg.index()
+        assert p.moves, f"{house} {ep}: the default plan moves nothing"
         for m in p.moves:
-            assert m.scores[m.to] >= m.from_score + Settings().margin
+            assert by[m.object].misplaced, f"{house} {ep}: moved {m.object}, already correct"
+            assert m.from_score is not None
+            assert m.scores[m.to] >= m.from_score + s.margin, f"{m.object}: not clearly better"
             a = m.analysis
-            assert names(a, idx[m.object].category) and names(a, idx[m.to].category)
-            assert all(i in idx for i in named_ids(a))
+            assert names(a, idx[m.object].category) and names(a, idx[m.to].category), a
+            assert all(i in idx for i in named_ids(a)), a
+        for u in p.unsure:
+            assert u.reason and u.object not in {m.object for m in p.moves}
         flagged = {j.object for j in detect(apply_plan(p), prof.judge) if j.misplaced}
         assert not flagged & {m.object for m in p.moves}
         assert p.usage["texts"]["analyses_grounded"] == len(p.moves)
-    assert moved or unsure, "flagged objects are either moved or reported unsure"

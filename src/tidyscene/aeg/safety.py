@@ -44,14 +44,16 @@ def is_disposal(category: str) -> bool:
     return any(w in c for w in DISPOSAL_WORDS)
 
 
-#: points a target must beat the current place by, and the score it must reach at least: the
-#: train-house cross-validation's choice for the default judge, prior-v4
-#: (``benchmarks/bench_trust.py cv``: best F0.5 of move precision and fix recall at the method's
-#: detection threshold 50 over 300 train episodes, ties to the larger margin and bar; the
-#: leave-one-house-out folds chose 30/70 three times). Another judge wants its own run of the
-#: cross-validation (prior-v3 chose 40/80, prior-v2 40/90).
-SAFE_MARGIN = 30.0
-TARGET_BAR = 70.0
+#: points a target must beat the current place by, and the score it must reach at least; the
+#: lead rule is off. The train-house cross-validation's choice for the default judge, prior-v4
+#: (``benchmarks/bench_trust.py cv``: the train houses scored by out-of-fold priors -- the
+#: shipped prior saw every train object --, grid margin x bar x lead, the pre-declared rule:
+#: among the settings meeting the issue's rates on the training houses the best F0.5 of move
+#: precision and fix recall, ties to the larger lead, margin and bar). Scored in-sample, as
+#: before, the same run chose 30/70; prior-v3 chose 40/80, prior-v2 40/90. Another judge wants
+#: its own run of the cross-validation.
+SAFE_MARGIN = 20.0
+TARGET_BAR = 50.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
 #: cross-validation: the one writer it could run (SmolLM2-135M) lost to the judge's best at
 #: every margin it was given a choice, so the default profile has no writer at all; 10 points
