@@ -32,9 +32,9 @@ import numpy as np
 from tidyscene.errors import InputError
 from tidyscene.scene.model import Box, Relation, SceneGraph
 from tidyscene.sim.grid import Grid, polyline_length
-from tidyscene.sim.robot import WRIST_ANGLES, Envelope, envelope, use_egl
+from tidyscene.sim.robot import Envelope, envelope, use_egl
 from tidyscene.sim.route import solve_order
-from tidyscene.sim.world import Placed, World, build_world
+from tidyscene.sim.world import Placed, World, build_world, rects_overlap
 
 #: Grip site must be this close (m) to the object's grasp point for the weld to switch on.
 GRASP_TOL = 0.03
@@ -43,6 +43,9 @@ RELEASE_GAP = 0.02
 #: Height (m) above the grasp or release height at which the hand travels out and back, and
 #: the lowest it may skim when something hangs above (a wall cabinet over a counter).
 APPROACH, LOW_APPROACH = 0.12, 0.04
+#: How much lower (m) than planned a carried object may hang (lift servo tolerance, the grasp
+#: offset within GRASP_TOL): the swept volumes keep this much more room below it.
+CARRY_SAG = 0.02
 #: At rest: linear (m/s) and angular (rad/s) speed limits of a settled object.
 REST_SPEED, REST_SPIN = 0.02, 0.3
 #: Servo speed limits: base (m/s), yaw (rad/s), lift and arm (m/s), fingers (m/s).
@@ -171,7 +174,14 @@ class Reach:
     point: np.ndarray  # the gripper's target (x, y)
     clear_z: float  # the grip site's height while the arm travels out and back
     wrist: float  # wrist angle (0: fingers close along the arm)
-    load_yaw: float = 0.0  # the object's yaw relative to the arm's line (fixed once grasped)
+    load_yaw: float = 0.0  # the object's yaw relative to the hand (fixed once grasped)
+    hand_yaw: float | None = None  # the hand's world yaw asked for (mod pi), if one was
+
+
+def wrap_half_turn(a: np.ndarray | float) -> np.ndarray | float:
+    """An angle taken modulo pi into [-pi/2, pi/2): a box's footprint and the two-finger hand
+    look the same turned by half a turn, and the wrist reaches this whole range."""
+    return (np.asarray(a) + math.pi / 2) % math.pi - math.pi / 2
 
 
 @dataclass(frozen=True)
@@ -179,7 +189,8 @@ class Load:
     """The object in the hand, for the arm's swept volumes.
 
     ``half``: half sizes of its footprint; ``yaw``: its world yaw (``world``: at a pick, where
-    the arm's line depends on the base pose) or its yaw relative to the arm's line (once held);
+    the arm's line depends on the base pose) or its yaw relative to the hand (once held: the
+    wrist turns it with the hand);
     ``depth``: how far its bottom hangs below the grip site; ``descends``: it is lowered with
     the hand (a place) rather than waiting below it (a pick); ``height``: its height; ``id``:
     which carriable it is (it is no obstacle to itself).
@@ -213,13 +224,13 @@ class Planner:
         #: other carriables (centre, half, yaw, id): obstacles for the object in the hand
         self.others: list[tuple[np.ndarray, np.ndarray, float, str]] = []
 
-    def see(self, ctl: Controller, reserved: list[tuple[np.ndarray, np.ndarray, float]] = ()
-            ) -> None:
+    def see(self, ctl: Controller,
+            reserved: list[tuple[np.ndarray, np.ndarray, float, str]] = ()) -> None:
         """Take the carriables where the simulation has them now (plus ``reserved`` boxes:
-        (centre (3,), half (3,), id) of spots promised to objects not yet there)."""
+        (centre (3,), half (3,), yaw, id) of spots promised to objects not yet there)."""
         self.others = [(ctl.obj_pos(o), p.half, ctl.obj_yaw(o), o)
                        for o, p in self.w.carriables.items()]
-        self.others += [(c, h, 0.0, oid) for c, h, oid in reserved]
+        self.others += [(c, h, y, oid) for c, h, y, oid in reserved]
 
     def _clear(self, rects: tuple[np.ndarray, np.ndarray, np.ndarray], z_lo: float,
                z_hi: float, solids: list | None = None) -> np.ndarray:
@@ -244,12 +255,14 @@ class Planner:
         if not keep:
             return ok
         other = np.array(keep)
-        return ~_overlap(centre, half, yaw, other[:, :2], other[:, 2:4], other[:, 4]).any(1)
+        return ~rects_overlap(centre, half, yaw, other[:, :2], other[:, 2:4], other[:, 4]).any(1)
 
     def arm_clear(self, base: np.ndarray, point: np.ndarray, grip_z: float,
-                  clear_z: float, wrist: float, load: Load | None = None) -> np.ndarray:
+                  clear_z: float, wrist: float | np.ndarray, load: Load | None = None
+                  ) -> np.ndarray:
         """For bases (k, 2): can the arm reach over ``point`` at ``clear_z`` and lower the grip
-        site to ``grip_z`` without touching the house, the hand turned by ``wrist``?
+        site to ``grip_z`` without touching the house, the hand turned by ``wrist`` (one angle,
+        or one per base)?
 
         Two swept volumes are tested against every solid: the hand's travel (a rectangle from
         the retracted arm to ``point``, as long and wide as the hand turned by the wrist) from
@@ -262,9 +275,10 @@ class Planner:
         dist = np.maximum(np.linalg.norm(along, axis=1), 1e-9)
         u = along / dist[:, None]
         yaw = np.arctan2(u[:, 1], u[:, 0])
-        c, s = abs(math.cos(wrist)), abs(math.sin(wrist))
-        hand_along = np.full(len(base), c * env.palm_half_along + s * env.palm_half_across)
-        hand_across = np.full(len(base), s * env.palm_half_along + c * env.palm_half_across)
+        wrist = np.broadcast_to(np.asarray(wrist, float), (len(base),))
+        c, s = np.abs(np.cos(wrist)), np.abs(np.sin(wrist))
+        hand_along = c * env.palm_half_along + s * env.palm_half_across
+        hand_across = s * env.palm_half_along + c * env.palm_half_across
         fingers = env.finger_below_grip
         start = base + env.reach_min * u
         mid, length = (start + point[None, :]) / 2, (dist - env.reach_min) / 2
@@ -276,30 +290,45 @@ class Planner:
         ok &= self._clear((at, np.stack([hand_along, hand_across], -1), yaw),
                           grip_z - fingers, top)
         if load is not None:  # the object in the hand touches the house and other objects
-            rel = (load.yaw - yaw) if load.world else np.full(len(base), load.yaw)
+            rel = (load.yaw - yaw) if load.world else load.yaw + wrist
             hx, hy = load.half
+            if not load.descends:  # lifted straight up along a face it touches: 5 mm slack
+                hx, hy = max(hx - 0.005, 0.0), max(hy - 0.005, 0.0)
             l_along = np.abs(np.cos(rel)) * hx + np.abs(np.sin(rel)) * hy
             l_across = np.abs(np.sin(rel)) * hx + np.abs(np.cos(rel)) * hy
             solids = self.solids + [o for o in self.others if o[3] != load.id]
-            bottom = clear_z - load.depth
-            ok &= self._clear((mid, np.stack([length + l_along, l_across], -1), yaw),
-                              bottom, bottom + load.height, solids)
-            if load.descends:  # its bottom meets the surface at the end: 1 cm of slack there
-                ok &= self._clear((at, np.stack([l_along, l_across], -1), yaw),
-                                  grip_z - load.depth + 0.01, bottom + load.height, solids)
+            bottom = clear_z - load.depth - CARRY_SAG
+            # carried between the retracted arm and the point: the box along the arm's line
+            # from behind the retracted hand to the point itself (past the point it is the
+            # object's own footprint, tested exactly below)
+            tail = start - l_along[:, None] * u
+            ok &= self._clear(((tail + point[None, :]) / 2,
+                               np.stack([(dist - env.reach_min + l_along) / 2, l_across], -1),
+                               yaw), bottom, bottom + load.height, solids)
+            # at the point, its own footprint (square to its yaw), from 1 cm above the surface
+            # it stands on (a pick) or is put on (a place) up to where it is carried
+            ok &= self._clear((at, np.repeat([[hx, hy]], len(base), 0), yaw + rel),
+                              grip_z - load.depth + 0.01, bottom + load.height, solids)
         return ok
 
     def reach(self, point: np.ndarray, grip_z: float, clear_z: float,
               front: Placed | None = None, ceiling: float = math.inf,
-              wrists: tuple[float, ...] = WRIST_ANGLES, load: Load | None = None
+              hands: tuple[float, ...] = (0.0, math.pi / 2), load: Load | None = None,
+              wrists: tuple[float, ...] = (), grasp: tuple[float, float, float] | None = None
               ) -> Reach | None:
         """The free pose nearest ``point`` from which the arm reaches it with nothing in the way.
 
         ``grip_z`` must be within the lift's range; the gripper travels at ``clear_z`` or, if
         something is in the way there, just above ``grip_z`` (``LOW_APPROACH``) or up to 0.4 m
         higher (the arm below ``ceiling``). With
-        ``front`` (an open container) the base must stand before its opening. ``wrists``:
-        the wrist angles allowed, in order of preference; ``load`` as for :meth:`arm_clear`.
+        ``front`` (an open container) the base must stand before its opening. ``hands``: the
+        world yaws (mod pi) the hand may have over the point, in order of preference -- at a
+        pick the fingers close on a pair of the object's faces, at a place the object comes
+        down square to the target -- the wrist turns to it from wherever the base stands;
+        ``load`` as for :meth:`arm_clear`. ``wrists``: wrist angles (relative to the arm: the
+        hand along or across it, which slips between furniture better) tried after ``hands``;
+        at a pick ``grasp`` (the object's yaw and half sizes) keeps the bases from which the
+        fingers, closing along the hand, span the object.
         """
         env = self.env
         if not (env.grip_z_min <= grip_z <= env.grip_z_max):
@@ -322,94 +351,141 @@ class Planner:
         coarse = (rows % 2 == 0) & (cols % 2 == 0)
         coarse[:60] = True
         cand = cand[coarse][:250]
+        arm_yaw = np.arctan2(point[1] - self.cell_xy[cand, 1], point[0] - self.cell_xy[cand, 0])
         # the usual approach, then skimming low (under wall cabinets), then higher and higher
         low = grip_z + LOW_APPROACH
         for cz in (clear_z, low, *(clear_z + x for x in (0.1, 0.2, 0.3, 0.4))):
             if cz < low - 1e-9 or cz > env.grip_z_max or cz + env.arm_above_grip > ceiling:
                 continue
-            for wrist in wrists:
-                ok = self.arm_clear(self.cell_xy[cand], point, grip_z, cz, wrist, load)
+            for kind, a in [("hand", h) for h in hands] + [("wrist", w) for w in wrists]:
+                wrist = wrap_half_turn(a - arm_yaw) if kind == "hand" else np.full(len(cand), a)
+                ok = np.ones(len(cand), bool)
+                if kind == "wrist" and grasp is not None:
+                    r = grasp[0] - arm_yaw - wrist
+                    width = np.abs(np.cos(r)) * grasp[1] + np.abs(np.sin(r)) * grasp[2]
+                    ok &= width <= env.finger_open - 0.005
+                hand = a if kind == "hand" else None
+                if not ok.any():
+                    continue
+                ok[ok] = self.arm_clear(self.cell_xy[cand[ok]], point, grip_z, cz, wrist[ok],
+                                        load)
                 if ok.any():
-                    k = cand[np.flatnonzero(ok)[0]]
+                    i = int(np.flatnonzero(ok)[0])
+                    k = cand[i]
                     xy = self.cell_xy[k]
-                    yaw = math.atan2(point[1] - xy[1], point[0] - xy[0])
+                    yaw, w = float(arm_yaw[i]), float(wrist[i])
                     rel = 0.0
                     if load is not None:
-                        rel = load.yaw - yaw if load.world else load.yaw
+                        rel = float(load.yaw - yaw - w) if load.world else load.yaw
                     return Reach(int(self.cells[k]), xy.copy(), yaw,
-                                 np.asarray(point, float).copy(), float(cz), wrist, rel)
+                                 np.asarray(point, float).copy(), float(cz), w, rel,
+                                 hand if hand is not None else yaw + w)
         return None
 
-    def spot(self, target: Placed, size: np.ndarray, occupied: list[tuple[np.ndarray,
-             np.ndarray]], grip_offset: float, pick: Reach, height: float = 0.0,
-             oid: str = "") -> tuple[np.ndarray, Reach] | None:
-        """A free spot on ``target``'s top for an object of footprint ``size`` (x, y) and the
-        pose that reaches it: on an empty top the reachable spot nearest its centre, else the
-        one snug beside what is already there (so later objects still find room).
+    def spot(self, target: Placed, half: np.ndarray,
+             occupied: list[tuple[np.ndarray, np.ndarray, float]], grip_offset: float,
+             held_yaw: float, height: float = 0.0, oid: str = ""
+             ) -> tuple[np.ndarray, Reach] | None:
+        """A free spot on ``target``'s top (or a container's floor) for an object of footprint
+        half sizes ``half``, and the pose that reaches it.
 
-        ``occupied``: (centre xy, half sizes xy) of what already rests on the target.
+        Candidates come from :func:`free_spots` (the object square to the target, either way
+        round, clear of ``occupied``: (centre xy, half sizes xy, yaw) of what is there), snug
+        ones first; each is tried with the wrist turning the object (held at ``held_yaw`` to
+        the hand) to that orientation, from any free side.
         """
-        margin = float(np.max(size)) / 2 + 0.01
-        u0, u1, v0, v1 = target.inner
-        um, vm = (u0 + u1) / 2, (v0 + v1) / 2
-        hx, hy = max((u1 - u0) / 2 - margin, 0.0), max((v1 - v0) / 2 - margin, 0.0)
-
-        def axis(mid: float, h: float) -> np.ndarray:  # 2.5 cm steps out from the middle
-            k = np.arange(0.0, h + 1e-9, 0.025)
-            return mid + np.concatenate([-k[:0:-1], k])
-
-        uu, vv = np.meshgrid(axis(um, hx), axis(vm, hy))
-        c, s = math.cos(target.yaw), math.sin(target.yaw)
-        local = np.stack([uu.ravel(), vv.ravel()], -1)
-        spots = target.center[:2] + local @ np.array([[c, s], [-s, c]])
-        free = np.ones(len(spots), bool)
-        half = np.asarray(size, float) / 2 + 0.01
-        for oc, oh in occupied:
-            free &= ~((np.abs(spots[:, 0] - oc[0]) < half[0] + oh[0])
-                      & (np.abs(spots[:, 1] - oc[1]) < half[1] + oh[1]))
-        if not free.any():
-            return None
-        spots = spots[free]
-        # an empty top: nearest its centre; else snug beside what is there, leaving room
-        middle = target.center[:2] + np.array([[c, -s], [s, c]]) @ np.array([um, vm])
-        ref = np.array([oc for oc, _ in occupied]) if occupied else middle[None, :]
-        near = np.linalg.norm(spots[:, None, :] - ref[None, :, :], axis=2).min(axis=1)
-        spots = spots[np.argsort(near, kind="stable")]
         grip_z = target.put_z + RELEASE_GAP + grip_offset
         clear = approach_height(self.env, target, grip_z)
         if clear is None:
             return None
         ceiling = target.ceiling - 0.01
-        for p in spots[:60]:
-            for wrist in WRIST_ANGLES:  # turning the wrist while carrying turns the object
-                load = Load((float(size[0]) / 2, float(size[1]) / 2),
-                            pick.load_yaw + wrist - pick.wrist, grip_offset, world=False,
-                            descends=True, height=height, id=oid)
-                r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling,
-                               wrists=(wrist,), load=load)
-                if r is not None:
-                    return p, r
+        load = Load((float(half[0]), float(half[1])), held_yaw, grip_offset, world=False,
+                    descends=True, height=height, id=oid)
+        for p, turn in free_spots(target, half, occupied):
+            hand = float(wrap_half_turn(target.yaw + turn - held_yaw))
+            r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling, hands=(hand,),
+                           load=load)
+            if r is not None:
+                return p, r
         return None
 
 
-def _overlap(centre: np.ndarray, half: np.ndarray, yaw: np.ndarray, c2: np.ndarray,
-             h2: np.ndarray, yaw2: np.ndarray) -> np.ndarray:
-    """(k, m): does rectangle i of the first set overlap rectangle j of the second? Separating
-    axes: two rectangles are disjoint exactly when, on one of the four edge normals, their
-    projections part."""
-    a1 = np.stack([np.cos(yaw), np.sin(yaw)], -1)[:, None, :]  # (k, 1, 2)
-    b1 = np.stack([-np.sin(yaw), np.cos(yaw)], -1)[:, None, :]
-    a2 = np.stack([np.cos(yaw2), np.sin(yaw2)], -1)[None, :, :]  # (1, m, 2)
-    b2 = np.stack([-np.sin(yaw2), np.cos(yaw2)], -1)[None, :, :]
-    d = c2[None, :, :] - centre[:, None, :]  # (k, m, 2)
-    h1x, h1y = half[:, 0][:, None], half[:, 1][:, None]
-    h2x, h2y = h2[:, 0][None, :], h2[:, 1][None, :]
-    apart = np.zeros(d.shape[:2], bool)
-    for n in (a1, b1, a2, b2):
-        r1 = h1x * np.abs((a1 * n).sum(-1)) + h1y * np.abs((b1 * n).sum(-1))
-        r2 = h2x * np.abs((a2 * n).sum(-1)) + h2y * np.abs((b2 * n).sum(-1))
-        apart |= np.abs((d * n).sum(-1)) >= r1 + r2
-    return ~apart
+#: Free-space raster on a target's surface (m per cell), gap kept to what is already there and
+#: to an open top's edges, and how many candidate spots :func:`free_spots` offers at most.
+PACK_RES, PACK_GAP, EDGE_GAP, PACK_SPOTS = 0.01, 0.01, 0.02, 40
+
+
+def free_spots(target: Placed, half: np.ndarray,
+               occupied: list[tuple[np.ndarray, np.ndarray, float]],
+               limit: int = PACK_SPOTS) -> list[tuple[np.ndarray, float]]:
+    """Where on ``target`` an object of footprint half sizes ``half`` fits, best first:
+    (centre xy, yaw relative to the target: 0 or pi/2).
+
+    The surface (a top, or a container's floor inside its panels; an open top keeps
+    ``EDGE_GAP`` from its edges) is rasterised at ``PACK_RES``; every footprint in ``occupied``
+    (rotated rectangles, grown by ``PACK_GAP``) blocks its cells. A centre is free for one of
+    the two orientations square to the target when the object's whole rectangle covers free
+    cells only (summed-area table). Free centres are ranked by how much of the rectangle's
+    rim touches something -- an edge, a panel or a neighbour -- so objects pack against one
+    another and leave the open area in one piece (the classic touching-perimeter rule of
+    rectangle packing), then by nearness to the middle; near-duplicates within 5 cm are
+    dropped, so the list spreads over the surface.
+    """
+    u0, u1, v0, v1 = target.inner
+    nu, nv = int((u1 - u0) / PACK_RES), int((v1 - v0) / PACK_RES)
+    if nu < 1 or nv < 1:
+        return []
+    us = u0 + (np.arange(nu) + 0.5) * PACK_RES
+    vs = v0 + (np.arange(nv) + 0.5) * PACK_RES
+    uu, vv = np.meshgrid(us, vs)  # (nv, nu)
+    blocked = np.zeros((nv, nu), bool)
+    if target.opening is None:
+        e = int(math.ceil(EDGE_GAP / PACK_RES))
+        blocked[:e], blocked[-e:], blocked[:, :e], blocked[:, -e:] = True, True, True, True
+    c, s = math.cos(target.yaw), math.sin(target.yaw)
+    for oc, oh, oyaw in occupied:
+        d = np.asarray(oc, float)[:2] - target.center[:2]
+        lu, lv = c * d[0] + s * d[1], -s * d[0] + c * d[1]
+        cr, sr = math.cos(oyaw - target.yaw), math.sin(oyaw - target.yaw)
+        du, dv = uu - lu, vv - lv
+        blocked |= ((np.abs(du * cr + dv * sr) <= oh[0] + PACK_GAP + PACK_RES / 2)
+                    & (np.abs(-du * sr + dv * cr) <= oh[1] + PACK_GAP + PACK_RES / 2))
+    padded = np.pad(blocked, 1, constant_values=True).astype(np.int32)
+    table = np.pad(padded.cumsum(0).cumsum(1), ((1, 0), (1, 0)))
+
+    def window(r0: np.ndarray, c0: np.ndarray, h: int, w: int) -> np.ndarray:
+        return table[r0 + h, c0 + w] - table[r0, c0 + w] - table[r0 + h, c0] + table[r0, c0]
+
+    found = []  # (score, distance from the middle, u, v, turn)
+    for turn, (eu, ev) in ((0.0, (half[0], half[1])), (math.pi / 2, (half[1], half[0]))):
+        ku, kv = int(math.ceil(2 * eu / PACK_RES)), int(math.ceil(2 * ev / PACK_RES))
+        if ku > nu or kv > nv:
+            continue
+        r0, c0 = np.meshgrid(np.arange(1, nv - kv + 2), np.arange(1, nu - ku + 2),
+                             indexing="ij")
+        r0, c0 = r0.ravel(), c0.ravel()
+        free = window(r0, c0, kv, ku) == 0
+        r0, c0 = r0[free], c0[free]
+        if len(r0) == 0:
+            continue
+        rim = window(r0 - 1, c0 - 1, kv + 2, ku + 2) / (2 * (ku + kv) + 4)
+        u = u0 + (c0 - 1 + ku / 2) * PACK_RES
+        v = v0 + (r0 - 1 + kv / 2) * PACK_RES
+        mid = np.hypot(u - (u0 + u1) / 2, v - (v0 + v1) / 2)
+        found.append(np.stack([rim, mid, u, v, np.full(len(u), turn)], -1))
+    if not found:
+        return []
+    cand = np.concatenate(found)
+    cand = cand[np.lexsort((cand[:, 1], -np.round(cand[:, 0], 3)))]
+    kept: list[np.ndarray] = []
+    while len(cand) and len(kept) < limit:  # the best left, then drop its near-duplicates
+        best = cand[0]
+        kept.append(best)
+        near = (np.hypot(cand[:, 2] - best[2], cand[:, 3] - best[3]) < 0.05) \
+            & (cand[:, 4] == best[4])
+        cand = cand[~near]
+    rot = np.array([[c, -s], [s, c]])
+    return [(target.center[:2] + rot @ k[2:4], float(k[4])) for k in kept]
 
 
 def approach_height(env: Envelope, target: Placed, grip_z: float) -> float | None:
@@ -594,6 +670,22 @@ class Controller:
             return None, -1.0
         return min(cs, key=lambda t: t[1])
 
+    def occupants(self, target: str) -> list[tuple[str, np.ndarray, np.ndarray, float]]:
+        """What takes room on ``target``'s surface now: (id, centre xy, half sizes xy, yaw) of
+        every carriable whose footprint overlaps the target's and whose bottom is on or above
+        the surface (below a container's roof) -- standing on it, or on something on it."""
+        t = self.w.static[target]
+        out = []
+        for oid, p in self.w.carriables.items():
+            pos, yaw = self.obj_pos(oid), self.obj_yaw(oid)
+            bottom = pos[2] - p.half[2]
+            if not (t.put_z - 0.03 <= bottom < min(t.ceiling, t.put_z + 1.0)):
+                continue
+            if rects_overlap(pos[None, :2], p.half[None, :2], np.array([yaw]),
+                             t.center[None, :2], t.half[None, :2], np.array([t.yaw]))[0, 0]:
+                out.append((oid, pos[:2], p.half[:2].copy(), yaw))
+        return out
+
     def settle(self, oids: list[str], timeout: float = 3.0, calm: float = 0.4) -> None:
         """Step until the objects have been at rest for ``calm`` seconds (or ``timeout``)."""
         t_end, still = self.time + timeout, 0.0
@@ -654,6 +746,19 @@ def execute_plan(
         from tidyscene.sim.video import Recorder
 
         recorder = Recorder(world, video, fps=FPS)
+    try:
+        return _run(plan, world, env, recorder, optimise=optimise, fallback=fallback,
+                    t_wall=t_wall)
+    except BaseException:
+        if recorder is not None:  # no torn video: the partial file goes, an old one stays
+            recorder.abort()
+        raise
+
+
+def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimise: bool,
+         fallback: bool, t_wall: float) -> RunResult:
+    """``execute_plan`` once the world is built: plan the stops, order, carry out, measure."""
+    g: SceneGraph = plan.aeg
     ctl = Controller(world, recorder)
     ctl.wait(0.6)  # the house settles before the robot moves
     planner = Planner(world, env)
@@ -662,15 +767,13 @@ def execute_plan(
     halves = {oid: p.half for oid, p in world.carriables.items()}
 
     # ---- the stops: a pick pose per object, a spot + place pose per target --------------------
-    occupants: dict[str, list[tuple[str, np.ndarray, np.ndarray]]] = {}
-    for oid in world.carriables:
-        on, _ = ctl.resting_on(oid)
-        if on in world.static:
-            occupants.setdefault(on, []).append((oid, ctl.obj_pos(oid)[:2], halves[oid][:2]))
+    occupants: dict[str, list[tuple[str, np.ndarray, np.ndarray, float]]] = {
+        to: ctl.occupants(to) for to in {mv.to for mv in plan.moves} | {
+            r for mv in plan.moves for r in mv.ranking} if to in world.static}
     picks: dict[int, Reach] = {}
     places: dict[int, tuple[np.ndarray, Reach]] = {}
     leaving = {mv.object for mv in plan.moves}
-    reserved: list[tuple[np.ndarray, np.ndarray, str]] = []
+    reserved: list[tuple[np.ndarray, np.ndarray, float, str]] = []
     index = g.index()
     for k, mv in enumerate(plan.moves):
         planner.see(ctl, reserved)
@@ -679,15 +782,18 @@ def execute_plan(
         gz = pos[2] - half[2] + grip_offset(half)
         below = world.static.get(ctl.resting_on(mv.object)[0] or "")
         yaw_o = ctl.obj_yaw(mv.object)
-        graspable = tuple(a for a in WRIST_ANGLES if 2 * _width(half, yaw_o, a, 0.0)
-                          <= 2 * env.finger_open - 0.01)
+        # the fingers close on a pair of opposite faces: the narrower pair first
+        graspable = tuple(yaw_o + turn for turn, w in sorted(
+            ((0.0, half[0]), (math.pi / 2, half[1])), key=lambda t: t[1])
+            if 2 * w <= 2 * env.finger_open - 0.01)
         if not graspable:
             outcomes[k].status, outcomes[k].reason = "failed", (
-                "too wide to grasp: wider than the open fingers whichever way the wrist turns")
+                "too wide to grasp: wider than the open fingers either way round")
             continue
         pick = planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH, front=below,
                              ceiling=below.ceiling - 0.01 if below else math.inf,
-                             wrists=graspable,
+                             hands=graspable, wrists=(0.0, math.pi / 2),
+                             grasp=(yaw_o, float(half[0]), float(half[1])),
                              load=Load((float(half[0]), float(half[1])), yaw_o, grip_offset(half),
                                        world=True, descends=False, height=2 * float(half[2]),
                                        id=mv.object))
@@ -709,13 +815,14 @@ def execute_plan(
                 reason = f"unreachable: the target's top ({tgt.put_z:.2f} m) is above the lift"
             else:
                 here = occupants.get(to, [])
-                occ_all = [(c, h) for _, c, h in here]
-                occ_stay = [(c, h) for o, c, h in here if o not in leaving]
+                occ_all = [(c, h, y) for _, c, h, y in here]
+                occ_stay = [(c, h, y) for o, c, h, y in here if o not in leaving]
                 # room beside what is there now, else once the objects leaving it have gone
-                found = (planner.spot(tgt, 2 * half[:2], occ_all, grip_offset(half), pick,
+                found = (planner.spot(tgt, half[:2], occ_all, grip_offset(half), pick.load_yaw,
                                       2 * float(half[2]), mv.object)
-                         or planner.spot(tgt, 2 * half[:2], occ_stay, grip_offset(half), pick,
-                                         2 * float(half[2]), mv.object))
+                         or (planner.spot(tgt, half[:2], occ_stay, grip_offset(half),
+                                          pick.load_yaw, 2 * float(half[2]), mv.object)
+                             if len(occ_stay) < len(occ_all) else None))
                 if found is None:
                     reason = "no free space on the target within the arm's reach"
             if found is not None:
@@ -725,9 +832,11 @@ def execute_plan(
                     rank = mv.ranking.index(to) + 1
                     outcomes[k].fallback = (f"placed on the plan's choice #{rank} ({to}): "
                                             f"{mv.to}: {first_reason}")
-                occupants.setdefault(to, []).append((f"reserved:{k}", found[0], half[:2]))
+                yaw_put = float(found[1].hand_yaw or 0.0) + pick.load_yaw
+                occupants.setdefault(to, []).append((f"reserved:{k}", found[0], half[:2],
+                                                     yaw_put))
                 centre = np.array([found[0][0], found[0][1], tgt.put_z + half[2]])
-                reserved.append((centre, half, mv.object))
+                reserved.append((centre, half, yaw_put, mv.object))
                 break
             first_reason = first_reason or reason
         if k not in picks:
@@ -838,7 +947,8 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     grip_z = pos[2] - half[2] + off
     clear = pick.clear_z
     ok = _reach_to(ctl, env, pos[:2], clear, open_to=float(max(half[0], half[1]) + 0.04),
-                   wrist=pick.wrist)
+                   hand_yaw=pick.hand_yaw if pick.hand_yaw is not None
+                   else pick.yaw + pick.wrist)
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
     err = float(np.linalg.norm(ctl.d.site_xpos[ctl.grip] - np.array([pos[0], pos[1], grip_z])))
     if not ok or err > GRASP_TOL:
@@ -846,25 +956,35 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
             f"grasp failed: the gripper stopped {err * 100:.0f} cm from the object")
         _stow(ctl, env, clear)
         return
-    width = _width(half, ctl.obj_yaw(oid), pick.wrist, ctl.q("base_yaw"))
+    width = _width(half, ctl.obj_yaw(oid), ctl.q("wrist"), ctl.q("base_yaw"))
     close = float(np.clip(env.finger_open - width - 0.004, *env.finger_range))
     ctl.servo({"finger_l": close, "finger_r": close}, tol=0.01, timeout=0.5)
     ctl.grasp(oid)
+    # how the object sits in the hand as grasped: its yaw to the hand (the plan assumed
+    # pick.load_yaw), its centre's offset from the grip site in the hand's frame (within
+    # GRASP_TOL) and its bottom's depth below the grip site; the place aims the object itself
+    hand_now = ctl.q("base_yaw") + ctl.q("wrist")
+    held = float(wrap_half_turn(ctl.obj_yaw(oid) - hand_now))
+    d = ctl.obj_pos(oid) - ctl.d.site_xpos[ctl.grip]
+    in_hand = _rot(-hand_now) @ d[:2]
+    depth = float(-d[2] + half[2])
     _stow(ctl, env, clear)
     # carry to the place pose; first check the spot is still free and reachable with the
     # objects where they are now (they may have been moved or knocked since planning)
     spot, reach = place
+    put_yaw = float(reach.hand_yaw or 0.0) + pick.load_yaw  # the object's yaw when put down
     path2 = None
     planner.see(ctl)
     tgt = world.static[to]
-    load = Load((float(half[0]), float(half[1])), pick.load_yaw + reach.wrist - pick.wrist,
-                off, world=False, descends=True, height=2 * float(half[2]), id=oid)
+    load = Load((float(half[0]), float(half[1])), held, off, world=False, descends=True,
+                height=2 * float(half[2]), id=oid)
     grip_z = tgt.put_z + RELEASE_GAP + off
-    if not planner.arm_clear(reach.xy[None, :], spot, grip_z, reach.clear_z, reach.wrist,
-                             load)[0]:
-        occ = [(ctl.obj_pos(o)[:2], world.carriables[o].half[:2]) for o in world.carriables
-               if o != oid and ctl.resting_on(o)[0] == to]
-        found = planner.spot(tgt, 2 * half[:2], occ, off, pick, 2 * float(half[2]), oid)
+    if not planner.arm_clear(reach.xy[None, :], spot, grip_z, reach.clear_z,
+                             wrap_half_turn(put_yaw - held - reach.yaw), load)[0]:
+        occ = [(c, h, y) for o, c, h, y in ctl.occupants(to) if o != oid]
+        found = planner.spot(tgt, half[:2], occ, off, held, 2 * float(half[2]), oid)
+        if found is not None:
+            put_yaw = float(found[1].hand_yaw or 0.0) + held
     else:
         found = None
     if found is not None:  # a better spot now; else the planned one, and physics decides
@@ -882,7 +1002,9 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
         out.status, out.reason = "failed", "blocked: the base could not reach the place pose"
         return
     clear = reach.clear_z
-    arrived = _reach_to(ctl, env, spot, clear, open_to=None, wrist=reach.wrist)
+    aim = spot - _rot(put_yaw - held) @ in_hand
+    arrived = _reach_to(ctl, env, aim, clear, open_to=None, hand_yaw=put_yaw - held)
+    grip_z = tgt.put_z + RELEASE_GAP + depth
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
     wide = float(env.finger_range[0])
     ctl.release(oid)
@@ -906,6 +1028,12 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     ctl.say(f"{oid} -> {to}: {out.status}" + (f" ({out.reason})" if out.reason else ""))
 
 
+def _rot(a: float) -> np.ndarray:
+    """The 2-D rotation by ``a``."""
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s], [s, c]])
+
+
 def _width(half: np.ndarray, obj_yaw: float, wrist: float, base_yaw: float) -> float:
     """Half the object's width along the line the fingers close on."""
     r = obj_yaw - (base_yaw + wrist)
@@ -918,12 +1046,14 @@ def _lift_for(ctl: Controller, env: Envelope, grip_z: float) -> float:
 
 
 def _reach_to(ctl: Controller, env: Envelope, point: np.ndarray, clear_z: float,
-              open_to: float | None, wrist: float) -> bool:
-    """Raise to ``clear_z``, face ``point``, turn the wrist and extend the arm over it."""
-    ctl.servo({"lift": _lift_for(ctl, env, clear_z), "wrist": wrist}, timeout=1.5)
+              open_to: float | None, hand_yaw: float) -> bool:
+    """Raise to ``clear_z``, face ``point``, turn the wrist so the hand has world yaw
+    ``hand_yaw`` (mod pi) and extend the arm over it."""
     base = ctl.base_xy()
-    yaw_now = ctl.q("base_yaw")
     want = math.atan2(point[1] - base[1], point[0] - base[0])
+    wrist = float(wrap_half_turn(hand_yaw - want))
+    ctl.servo({"lift": _lift_for(ctl, env, clear_z), "wrist": wrist}, timeout=1.5)
+    yaw_now = ctl.q("base_yaw")
     dy = (want - yaw_now + math.pi) % (2 * math.pi) - math.pi
     ctl.servo({"base_yaw": yaw_now + dy}, tol=0.01, timeout=1.0)
     # the grip site's horizontal distance from the base centre grows one to one with arm_ext

@@ -18,8 +18,6 @@ ROBOT_XML = Path(__file__).resolve().parent / "assets" / "robot.xml"
 #: Joints the controller drives, each with a position servo of the same name.
 BASE_JOINTS = ("base_x", "base_y", "base_yaw")
 ARM_JOINTS = ("lift", "arm_ext", "wrist", "finger_l", "finger_r")
-#: Wrist angles the planner tries: fingers closing along the arm, then across it.
-WRIST_ANGLES = (0.0, 1.5708)
 
 
 def use_egl() -> None:

@@ -160,15 +160,37 @@ def _overlaps(o: SceneObject, xy: np.ndarray, others: list[tuple[SceneObject, np
     return bool((footprint_intersection(arr, np.zeros(len(j), dtype=np.int64), j) > 1e-9).any())
 
 
+def rects_overlap(centre: np.ndarray, half: np.ndarray, yaw: np.ndarray, c2: np.ndarray,
+             h2: np.ndarray, yaw2: np.ndarray) -> np.ndarray:
+    """(k, m): does rectangle i of the first set overlap rectangle j of the second? Separating
+    axes: two rectangles are disjoint exactly when, on one of the four edge normals, their
+    projections part."""
+    a1 = np.stack([np.cos(yaw), np.sin(yaw)], -1)[:, None, :]  # (k, 1, 2)
+    b1 = np.stack([-np.sin(yaw), np.cos(yaw)], -1)[:, None, :]
+    a2 = np.stack([np.cos(yaw2), np.sin(yaw2)], -1)[None, :, :]  # (1, m, 2)
+    b2 = np.stack([-np.sin(yaw2), np.cos(yaw2)], -1)[None, :, :]
+    d = c2[None, :, :] - centre[:, None, :]  # (k, m, 2)
+    h1x, h1y = half[:, 0][:, None], half[:, 1][:, None]
+    h2x, h2y = h2[:, 0][None, :], h2[:, 1][None, :]
+    apart = np.zeros(d.shape[:2], bool)
+    for n in (a1, b1, a2, b2):
+        r1 = h1x * np.abs((a1 * n).sum(-1)) + h1y * np.abs((b1 * n).sum(-1))
+        r2 = h2x * np.abs((a2 * n).sum(-1)) + h2y * np.abs((b2 * n).sum(-1))
+        apart |= np.abs((d * n).sum(-1)) >= r1 + r2
+    return ~apart
+
+
 def _rest_poses(scene: SceneGraph, static: dict[str, Placed]) -> dict[str, tuple[float, float,
                                                                                    float]]:
     """Where each carriable rests at the start: (x, y, bottom height).
 
     On its support's top (its ``on`` target), else on the highest static top under its centre
     that is not above it, else the floor. Two carriables whose boxes overlap on one surface
-    (sizes are estimates) cannot both be there: the later one in file order moves to the
-    nearest free spot of that surface (a spiral of 5 cm steps), or is stacked, centred, on the
-    highest one it overlaps when the surface has no room.
+    (sizes are estimates) cannot both be there, and one cannot start inside another static box
+    (a dishwasher's top under an estimated counter box: physics would throw it out): the later
+    one in file order moves to the nearest spot of that surface free of both (a spiral of 5 cm
+    steps), or, when there is none, is stacked, centred, on the highest carriable it overlaps
+    (if it overlaps one; else it stays, and the house settling shows what comes of it).
     """
     out: dict[str, tuple[float, float, float]] = {}
     on_surface: dict[str | None, list[tuple[SceneObject, np.ndarray]]] = {}
@@ -186,7 +208,11 @@ def _rest_poses(scene: SceneGraph, static: dict[str, Placed]) -> dict[str, tuple
         surface = static[support] if support is not None else None
         bottom = surface.put_z if surface is not None else 0.0
         others = on_surface.setdefault(support, [])
-        if _overlaps(o, xy, others):
+
+        def clash(at: np.ndarray, o=o, others=others, bottom=bottom, support=support) -> bool:
+            return _overlaps(o, at, others) or _inside_solid(o, at, bottom, static, support)
+
+        if clash(xy):
             spot = None
             for r in np.arange(0.05, 1.01, 0.05):
                 for a in np.linspace(0, 2 * np.pi, max(8, int(2 * np.pi * r / 0.05)),
@@ -195,20 +221,36 @@ def _rest_poses(scene: SceneGraph, static: dict[str, Placed]) -> dict[str, tuple
                     margin = max(o.box.extent[:2]) / 2
                     if surface is not None and not surface.inside(cand, margin):
                         continue
-                    if not _overlaps(o, cand, others):
+                    if not clash(cand):
                         spot = cand
                         break
                 if spot is not None:
                     break
             if spot is not None:
                 xy = spot
-            else:  # centred on the highest object it overlaps
+            elif _overlaps(o, xy, others):  # centred on the highest object it overlaps
                 other, oxy = max(others, key=lambda t: out[t[0].id][2] + t[0].box.extent[2])
                 xy = oxy
                 bottom = out[other.id][2] + other.box.extent[2]
         others.append((o, xy))
         out[o.id] = (float(xy[0]), float(xy[1]), float(bottom))
     return out
+
+
+def _inside_solid(o: SceneObject, xy: np.ndarray, bottom: float, static: dict[str, Placed],
+                  support: str | None) -> bool:
+    """Would ``o``, centred at ``xy`` with its bottom at ``bottom``, be inside a static box
+    other than its support?"""
+    b = o.box
+    half = np.array([[b.extent[0] / 2, b.extent[1] / 2]])
+    for p in static.values():
+        if (p.id != support and p.center[2] - p.half[2] < bottom + b.extent[2] - 1e-3
+                and p.top > bottom + 1e-3
+                and rects_overlap(np.asarray(xy, float)[None, :2], half, np.array([b.yaw]),
+                                  p.center[None, :2], p.half[None, :2],
+                                  np.array([p.yaw]))[0, 0]):
+            return True
+    return False
 
 
 def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240)) -> World:

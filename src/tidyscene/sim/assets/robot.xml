@@ -55,9 +55,10 @@
                   mass="0.3"/>
             <body name="palm" pos="0 0 -0.055" gravcomp="1">
               <!-- wrist: 0 = fingers close along the arm (a hand 6 cm wide sideways, that slips
-                   between neighbouring furniture), pi/2 = across it (a hand 6 cm deep, for
-                   shallow cabinets) -->
-              <joint name="wrist" type="hinge" axis="0 0 1" range="-0.1 1.671" damping="1"/>
+                   between neighbouring furniture), +-pi/2 = across it (a hand 6 cm deep, for
+                   shallow cabinets); the half turn between lets the fingers close square on
+                   an object's faces and put it down square to a shelf from any side -->
+              <joint name="wrist" type="hinge" axis="0 0 1" range="-1.671 1.671" damping="1"/>
               <geom name="palm" class="shell" type="box" size="0.17 0.03 0.012" mass="0.3"/>
               <site name="grip" pos="0 0 -0.08" size="0.012" rgba="1 0.3 0.2 0.6"/>
               <body name="finger_l" pos="0.16 0 0" gravcomp="1">
@@ -84,7 +85,7 @@
     <position name="base_yaw" joint="base_yaw" kp="3000" kv="300" ctrlrange="-1000 1000"/>
     <position name="lift" joint="lift" kp="6000" kv="400" ctrlrange="0 2.0"/>
     <position name="arm_ext" joint="arm_ext" kp="3000" kv="150" ctrlrange="0 0.95"/>
-    <position name="wrist" joint="wrist" kp="200" kv="20" ctrlrange="-0.1 1.671"/>
+    <position name="wrist" joint="wrist" kp="200" kv="20" ctrlrange="-1.671 1.671"/>
     <position name="finger_l" joint="finger_l" kp="300" kv="10" ctrlrange="0 0.15"/>
     <position name="finger_r" joint="finger_r" kp="300" kv="10" ctrlrange="0 0.15"/>
   </actuator>
