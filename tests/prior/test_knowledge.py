@@ -182,3 +182,9 @@ def test_train_style_names_match(kn):
     assert kn.match("master_chef_can").strength == 1.0
     assert kn.match("fondant").entry is not None
     assert kn.match("virtual_reality_viewer").entry.kind == "vr_headset"
+
+
+def test_leftover_food_goes_to_the_fridge(kn):
+    assert kn.match("rice").entry.places[0] != ("kitchen", "fridge")
+    assert kn.match("leftover_rice").entry.places[0] == ("kitchen", "fridge")
+    assert kn.match("half_eaten_sandwich").modifiers == ("leftover",)

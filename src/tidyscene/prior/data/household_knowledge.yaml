@@ -247,9 +247,14 @@ modifiers:
       - family: ["*/fridge", "*/freezer", "*/bread_bin", "pantry_room/*"]  # food
         first: [kitchen/freezer, "*/freezer"]
   opened:
-    words: [opened, half_eaten, partly_eaten, partially_eaten, leftover, unfinished, half_full, half_empty]
+    words: [opened, unfinished, half_full, half_empty, unsealed]
     rules:
       - family: ["*/fridge"]  # food that keeps in the fridge once open
+        first: [kitchen/fridge]
+  leftover:
+    words: [leftover, leftovers, half_eaten, partly_eaten, partially_eaten, uneaten, cooked]
+    rules:
+      - family: ["*/fridge", "*/freezer", "*/bread_bin", "pantry_room/*", "*/spice_rack"]  # food
         first: [kitchen/fridge]
   empty:
     words: [empty, emptied, used_up, finished]
@@ -808,13 +813,13 @@ objects:
   desk_organizer: {aliases: [desk_tidy, letter_tray, in_tray, paper_tray, desk_caddy, magazine_file, file_sorter], places: [home_office/desk, home_office/shelf]}
   folder: {aliases: [file_folder, ring_binder, binder, lever_arch_file, document_wallet, plastic_wallet, expanding_file, hanging_file, manila_folder, presentation_folder], places: [home_office/filing_cabinet, home_office/cabinet, home_office/shelf, home_office/bookshelf, home_office/desk]}
   envelopes: {aliases: [envelope, padded_envelope, jiffy_bag, stamps, postage_stamps, address_labels, mailing_labels], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet, home_office/shelf]}
-  printer_paper: {aliases: [a4_paper, copy_paper, ream_of_paper, paper_ream, printing_paper, letter_paper, cardstock, photo_paper], places: [home_office/shelf, home_office/filing_cabinet, home_office/cabinet, home_office/desk, storage_room/shelf]}
-  printer_ink: {aliases: [ink_cartridge, toner_cartridge, printer_cartridge, toner, ink_refill], places: [home_office/filing_cabinet, home_office/cabinet, home_office/shelf, home_office/desk]}
+  printer_paper: {aliases: [a4_paper, copy_paper, ream_of_paper, paper_ream, printing_paper, letter_paper, cardstock, photo_paper], places: ["*/printer_stand", home_office/shelf, home_office/filing_cabinet, home_office/cabinet, storage_room/shelf]}
+  printer_ink: {aliases: [ink_cartridge, toner_cartridge, printer_cartridge, toner, ink_refill], places: ["*/printer_stand", home_office/filing_cabinet, home_office/cabinet, home_office/shelf, home_office/desk]}
   stationery_set: {aliases: [writing_paper, letter_set, greeting_cards, thank_you_cards, blank_cards, postcards, notecards], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet, home_office/shelf]}
   planner: {aliases: [diary, agenda, day_planner, calendar, desk_calendar, wall_calendar, organiser_book], places: [home_office/desk, kitchen/counter, bedroom/nightstand, home_office/shelf]}
   whiteboard: {aliases: [dry_erase_board, cork_board, corkboard, pinboard, notice_board, bulletin_board, chalkboard, memo_board], places: [home_office/desk, home_office/shelf, kitchen/counter]}
   label_maker: {aliases: [label_printer, labeller, price_gun], places: [home_office/filing_cabinet, home_office/cabinet, home_office/shelf, home_office/desk]}
-  shredder: {aliases: [paper_shredder, laminator, binding_machine, guillotine_paper, paper_trimmer], places: [home_office/desk, home_office/shelf, home_office/filing_cabinet, home_office/cabinet]}
+  shredder: {aliases: [paper_shredder, laminator, binding_machine, guillotine_paper, paper_trimmer], places: [home_office/desk, "*/printer_stand", home_office/shelf, home_office/filing_cabinet, home_office/cabinet]}
   desk_lamp: {aliases: [table_lamp, reading_lamp, study_lamp, task_lamp, clip_lamp, led_desk_lamp], places: [home_office/desk, bedroom/nightstand, living_room/side_table]}
   # ===== documents, mail and paperwork =====
   mail: {aliases: [letters, letter, post, unopened_mail, parcel_slip, postcard_received, junk_mail_unread], places: [corridor/console_table, lobby/console_table, home_office/desk, kitchen/counter]}
@@ -1092,3 +1097,319 @@ objects:
   cigarette_butt: {aliases: [cigarette_end, ash, ashes, used_match, burnt_match, spent_match], rubbish: true, places: ["*/trash_can", garage/trash_can]}
   garden_waste: {aliases: [dead_leaves, grass_clippings, dead_flowers, wilted_flowers, weeds, pruned_branches, twigs, dead_plant], rubbish: true, places: [kitchen/compost_bin, garage/compost_bin, garage/trash_can, "*/trash_can"]}
   donation_clothes: {aliases: [clothes_to_donate, donation_bag, charity_bag, outgrown_clothes, worn_out_clothes], places: [storage_room/storage_box, closet/storage_box, garage/storage_box]}
+  # ===== more food and drink =====
+  miso: {aliases: [miso_paste, white_miso, red_miso], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  tahini: {aliases: [tahini_jar, sesame_paste], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, kitchen/fridge]}
+  ghee: {aliases: [clarified_butter], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, kitchen/fridge]}
+  lard: {aliases: [suet, shortening, beef_dripping, vegetable_shortening], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  buttermilk: {aliases: [kefir, cultured_milk], places: [kitchen/fridge]}
+  coconut_water: {aliases: [coconut_water_carton], places: [pantry_room/shelf, kitchen/fridge, kitchen/kitchen_cabinet]}
+  protein_powder: {aliases: [whey_protein, protein_tub, protein_powder_tub, mass_gainer], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, exercise_room/shelf]}
+  sushi: {aliases: [sushi_roll, sashimi, sushi_box, onigiri], places: [kitchen/fridge]}
+  pizza: {aliases: [pizza_slice, whole_pizza, takeaway_pizza, slice_of_pizza], places: [kitchen/fridge]}
+  quiche: {aliases: [savoury_pie, pasty, pork_pie, sausage_roll, meat_pie], places: [kitchen/fridge]}
+  pate: {aliases: [liver_pate, terrine, foie_gras], places: [kitchen/fridge]}
+  fruit_salad: {aliases: [cut_fruit, fruit_platter, chopped_fruit, sliced_fruit], places: [kitchen/fridge]}
+  corn: {aliases: [sweetcorn, corn_cob, ear_of_corn], places: [kitchen/fridge, kitchen/counter]}
+  bean_sprouts: {aliases: [alfalfa_sprouts, microgreens, cress], places: [kitchen/fridge]}
+  artichoke: {aliases: [artichokes, fennel, okra, kohlrabi], places: [kitchen/fridge]}
+  edamame: {aliases: [frozen_edamame, soy_beans], places: [kitchen/freezer, kitchen/fridge]}
+  coconut: {aliases: [whole_coconut], places: [kitchen/counter, pantry_room/shelf]}
+  exotic_fruit: {aliases: [pomegranate, figs, fig, passion_fruit, lychee, lychees, dragon_fruit, persimmon, guava, plantain, star_fruit], places: [kitchen/counter, kitchen/fridge, kitchen/kitchen_table]}
+  rhubarb: {aliases: [rhubarb_stalks], places: [kitchen/fridge]}
+  crumpets: {aliases: [crumpet, pikelets, scones, scone, teacakes, hot_cross_buns], places: [kitchen/bread_bin, kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  pancakes: {aliases: [pancake, crepes, waffles, cooked_pancakes], places: [kitchen/fridge, kitchen/kitchen_cabinet]}
+  jerky: {aliases: [beef_jerky, biltong, meat_snack, meat_sticks], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  seaweed: {aliases: [nori, seaweed_snack, nori_sheets, kelp], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  antipasti: {aliases: [sun_dried_tomatoes, sundried_tomatoes, roasted_peppers, artichoke_hearts, marinated_olives], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  gelatin: {aliases: [gelatine, jelly_crystals, custard_powder, agar, jello_mix], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  ice_cream_cones: {aliases: [wafer_cones, waffle_cones, ice_cream_wafers], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  cordial: {aliases: [squash_drink, fruit_squash, juice_concentrate, drink_concentrate], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, kitchen/fridge]}
+  milkshake: {aliases: [milkshake_bottle, chocolate_milk, flavoured_milk, strawberry_milk], places: [kitchen/fridge]}
+  condiment_sauces: {aliases: [horseradish, horseradish_sauce, wasabi, mint_sauce, cranberry_sauce, tartare_sauce], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  yeast_extract: {aliases: [marmite, vegemite, bovril], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  lemon_curd: {aliases: [curd, fruit_curd], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  frozen_dessert: {aliases: [frozen_cheesecake, frozen_pie, frozen_pastry, frozen_puff_pastry, frozen_cake], places: [kitchen/freezer, kitchen/fridge]}
+  asian_spirits: {aliases: [sake, soju, baijiu, mead], places: [dining_room/bar_cabinet, kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  egg_substitute: {aliases: [egg_replacer, liquid_egg, egg_whites_carton], places: [kitchen/fridge]}
+  plant_based_meat: {aliases: [veggie_burgers, vegan_sausages, meat_substitute, quorn, seitan], places: [kitchen/fridge, kitchen/freezer]}
+  chilled_dough: {aliases: [croissant_dough, pizza_base, crescent_rolls], places: [kitchen/fridge]}
+  prepared_meal: {aliases: [meal_kit, ready_salad, soup_pot_chilled, pasta_salad], places: [kitchen/fridge]}
+  snack_pack: {aliases: [lunchbox_snacks, yogurt_tube, cheese_strings, cheese_sticks], places: [kitchen/fridge]}
+  rice_pudding: {aliases: [tapioca, semolina_pudding], places: [kitchen/fridge, kitchen/kitchen_cabinet]}
+  cooking_wine: {aliases: [mirin, sherry_cooking, marsala], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  flavouring_syrup: {aliases: [coffee_syrup, vanilla_syrup, cocktail_syrup, grenadine, bitters], places: [dining_room/bar_cabinet, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/coffee_machine]}
+  breakfast_pastries: {aliases: [pop_tarts, toaster_pastries, breakfast_biscuits], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  soup_mix: {aliases: [packet_soup, instant_soup, cup_a_soup], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  sauce_mix: {aliases: [gravy_packet, sauce_sachet, cheese_sauce_mix], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  baking_nuts: {aliases: [ground_almonds, desiccated_coconut, flaked_almonds], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  sweet_spreads: {aliases: [dulce_de_leche, caramel_sauce, chocolate_sauce], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/fridge]}
+  crisp_bread_snacks: {aliases: [rice_crackers, puffed_rice_cakes, corn_cakes], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  pickled_eggs: {aliases: [pickled_onions, pickled_beetroot, pickled_cucumbers], places: [kitchen/fridge, kitchen/kitchen_cabinet]}
+  fresh_pesto: {aliases: [fresh_sauce, chilled_sauce, fresh_salsa], places: [kitchen/fridge]}
+  # ===== kitchen gear =====
+  salad_spinner_bowl: {aliases: [salad_spinner_lid], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  mandoline: {aliases: [mandoline_slicer, vegetable_slicer, egg_slicer, apple_corer], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  kitchen_utensil_set: {aliases: [utensil_set, cooking_utensils, kitchen_tools], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  serving_spoon_set: {aliases: [salad_server_set, ladle_set], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard]}
+  oven_thermometer: {aliases: [fridge_thermometer], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  spice_grinder_electric: {aliases: [electric_pepper_mill, electric_salt_grinder], places: [kitchen/spice_rack, kitchen/counter, kitchen/kitchen_cabinet]}
+  butter_dish_lid: {aliases: [butter_keeper, butter_bell], places: [kitchen/fridge, kitchen/counter, kitchen/kitchen_cabinet]}
+  bread_knife_board: {aliases: [bread_slicer, bread_crate], places: [kitchen/bread_bin, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  lunch_box_kids: {aliases: [bento_lunchbox, snack_box, kids_snack_container], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
+  egg_poacher: {aliases: [egg_cooker, egg_ring, egg_separator], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  sushi_mat: {aliases: [sushi_kit, rice_paddle], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  cocktail_shaker_set: {aliases: [boston_shaker, bar_spoon], places: [dining_room/bar_cabinet, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  wine_rack_small: {aliases: [countertop_wine_rack], places: [kitchen/counter, dining_room/sideboard]}
+  fondue_set: {aliases: [raclette, raclette_grill, fondue_pot], places: [kitchen/kitchen_cabinet, kitchen/cabinet, storage_room/shelf]}
+  tagine: {aliases: [paella_pan, clay_pot], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  popsicle_molds: {aliases: [ice_lolly_moulds, ice_molds], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/freezer]}
+  jelly_mold: {aliases: [cake_mould, silicone_mould, chocolate_mould], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  cheese_slicer: {aliases: [cheese_plane, cheese_knives_set], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  nutcracker: {aliases: [nut_cracker, lobster_cracker, seafood_tools], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  pastry_blender: {aliases: [dough_scraper, bench_scraper, bowl_scraper], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  cake_tester: {aliases: [cake_leveller, cake_turntable, icing_spatula], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  kitchen_brush: {aliases: [vegetable_brush, mushroom_brush], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  sink_caddy: {aliases: [sponge_holder, sink_organiser, sink_tidy], places: [kitchen/sink, kitchen/counter]}
+  dish_soap_dispenser: {aliases: [soap_pump_kitchen], places: [kitchen/sink, kitchen/counter]}
+  paper_towel_stand: {aliases: [kitchen_roll_holder], places: [kitchen/counter, kitchen/kitchen_cabinet]}
+  produce_bag: {aliases: [vegetable_bag, mesh_produce_bag], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  food_cover: {aliases: [mesh_food_cover, plate_cover, splatter_guard, microwave_cover], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  oil_sprayer: {aliases: [oil_mister, oil_dispenser, vinegar_cruet], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  herb_keeper: {aliases: [herb_saver, produce_saver], places: [kitchen/fridge]}
+  egg_holder: {aliases: [egg_rack, egg_tray_fridge], places: [kitchen/fridge, kitchen/counter]}
+  ice_bucket_tongs: {aliases: [ice_tongs, ice_scoop], places: [dining_room/bar_cabinet, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  cocktail_napkins: {aliases: [beverage_napkins, party_napkins], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard]}
+  # ===== bathroom =====
+  toilet_roll_storage: {aliases: [toilet_roll_basket, toilet_paper_stand, spare_roll_holder], places: [bathroom/shelf, bathroom/bathroom_cabinet, bathroom/cabinet]}
+  bath_pillow: {aliases: [bath_tray, bath_caddy_tray, bath_bridge], places: [bathroom/bathtub, bathroom/shelf, bathroom/bathroom_cabinet]}
+  shower_head: {aliases: [hand_shower, shower_hose], places: [bathroom/bathtub, bathroom/bathroom_cabinet]}
+  foot_spa: {aliases: [foot_bath, foot_massager], places: [bathroom/bathroom_cabinet, bathroom/cabinet, storage_room/shelf]}
+  pumice_stone: {aliases: [pumice, foot_scrubber, callus_remover], places: [bathroom/bathtub, bathroom/shelf, bathroom/bathroom_cabinet]}
+  hair_removal: {aliases: [wax_strips, epilator, depilatory_cream, hair_removal_cream, ipl_device], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bedroom/dresser]}
+  beard_comb: {aliases: [moustache_comb, beard_brush, moustache_wax], places: [bathroom/bathroom_cabinet, bathroom/shelf, bedroom/dresser]}
+  hair_clipper: {aliases: [hair_clippers, clippers_hair], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bedroom/dresser]}
+  dental_care_kit: {aliases: [whitening_strips, teeth_whitening_kit], places: [bathroom/bathroom_cabinet, bathroom/cabinet]}
+  bath_caddy: {aliases: [shower_caddy_basket], places: [bathroom/bathtub, bathroom/shelf]}
+  bathroom_bin_liners: {aliases: [small_bin_bags], places: [bathroom/bathroom_cabinet, bathroom/cabinet, utility_room/shelf]}
+  soap_refill_pouch: {aliases: [hand_wash_refill, shower_gel_refill], places: [bathroom/bathroom_cabinet, bathroom/cabinet, storage_room/shelf]}
+  cotton_bud_holder: {aliases: [qtip_holder, apothecary_jar], places: [bathroom/shelf, bathroom/bathroom_cabinet]}
+  toothpaste_dispenser: {aliases: [toothbrush_stand], places: [bathroom/sink, bathroom/shelf]}
+  shower_toys: {aliases: [bath_crayons, bath_letters, foam_bath_letters], places: [bathroom/bathtub, bathroom/shelf]}
+  razor_stand: {aliases: [razor_holder], places: [bathroom/shelf, bathroom/sink, bathroom/bathroom_cabinet]}
+  tissue_holder: {aliases: [tissue_box_cover], places: [bathroom/shelf, bedroom/nightstand]}
+  sanitary_bin: {aliases: [feminine_hygiene_bin], places: [bathroom/trash_can]}
+  # ===== bedroom and clothing =====
+  underwear_organiser: {aliases: [drawer_divider, sock_organiser, drawer_organizer], places: [bedroom/dresser, bedroom/wardrobe]}
+  mattress_pad: {aliases: [mattress_cover, mattress_encasement], places: ["*/linen_cabinet", bedroom/wardrobe, bedroom/bed]}
+  bedskirt: {aliases: [bed_skirt, valance, dust_ruffle], places: ["*/linen_cabinet", bedroom/wardrobe, bedroom/bed]}
+  nightwear_robe: {aliases: [silk_robe, kimono], places: [bedroom/wardrobe, bathroom/towel_rack, bedroom/coat_rack, laundry_room/laundry_basket]}
+  thermal_underwear: {aliases: [long_johns, base_layer, thermals], places: [bedroom/dresser, bedroom/wardrobe, laundry_room/laundry_basket]}
+  hosiery_pack: {aliases: [tights_pack, stockings_pack], places: [bedroom/dresser, bedroom/wardrobe]}
+  vest: {aliases: [waistcoat_casual, gilet, body_warmer, sleeveless_jacket], places: [bedroom/wardrobe, corridor/coat_rack, closet/wardrobe, laundry_room/laundry_basket]}
+  hoodie_zip: {aliases: [zip_up_hoodie, fleece_jacket], places: [bedroom/dresser, bedroom/wardrobe, corridor/coat_rack, laundry_room/laundry_basket]}
+  sari: {aliases: [kurta, salwar, kameez, dirndl, traditional_dress], places: [bedroom/wardrobe, closet/wardrobe, laundry_room/laundry_basket]}
+  lingerie_set: {aliases: [nightie_set, negligee], places: [bedroom/dresser, bedroom/wardrobe, laundry_room/laundry_basket]}
+  maternity_clothes: {aliases: [nursing_bra, maternity_jeans], places: [bedroom/dresser, bedroom/wardrobe, laundry_room/laundry_basket]}
+  rain_poncho: {aliases: [poncho, rain_cape, waterproof_trousers], places: [corridor/coat_rack, lobby/coat_rack, closet/shelf]}
+  wetsuit_gear: {aliases: [dry_robe, changing_robe, surf_poncho], places: [closet/shelf, garage/garage_shelf, storage_room/shelf]}
+  formal_wear: {aliases: [wedding_dress, bridesmaid_dress, prom_dress, suit_bag, garment_bag], places: [bedroom/wardrobe, closet/wardrobe]}
+  clothing_accessories: {aliases: [handkerchief, handkerchiefs, pocket_square, bandana, arm_warmers, leg_warmers], places: [bedroom/dresser, bedroom/wardrobe]}
+  hat_box: {aliases: [shoe_box_storage, boot_box], places: [closet/shelf, bedroom/wardrobe, storage_room/shelf]}
+  clothes_brush: {aliases: [suit_brush, lint_comb], places: [bedroom/wardrobe, bedroom/dresser, closet/shelf]}
+  sewing_patches: {aliases: [iron_on_transfer, name_labels, clothing_labels], places: [storage_room/shelf, home_office/shelf]}
+  mending_kit: {aliases: [travel_sewing_kit, button_kit], places: [bedroom/dresser, storage_room/shelf]}
+  # ===== shoes & entrance =====
+  house_slippers_kids: {aliases: [kids_slippers, childrens_slippers], places: [childs_room/carpet, corridor/shoe_rack, childs_room/wardrobe]}
+  shoe_bag: {aliases: [boot_bag, shoe_pouch], places: [closet/shelf, corridor/shoe_rack, bedroom/wardrobe]}
+  doormat_small: {aliases: [boot_scraper], places: [lobby/carpet, corridor/carpet]}
+  dog_walking_bag: {aliases: [walkies_bag, treat_pouch], places: [corridor/coat_rack, lobby/coat_rack, corridor/console_table]}
+  post_tray: {aliases: [mail_tray, letter_rack, mail_organizer, incoming_mail], places: [corridor/console_table, home_office/desk, lobby/console_table]}
+  parcel: {aliases: [package, delivery_parcel, mail_package], places: [corridor/console_table, home_office/desk, lobby/console_table]}
+  car_documents: {aliases: [car_registration, vehicle_log, insurance_documents], places: [home_office/filing_cabinet, home_office/cabinet, home_office/desk]}
+  # ===== kids and toys =====
+  stacking_toy: {aliases: [nesting_cups, stacking_tower, pyramid_rings], places: [playroom/toy_box, childs_room/toy_box, playroom/shelf]}
+  baby_toy: {aliases: [rattle, rattles, baby_rattle, activity_cube, sensory_ball, soft_blocks], places: [playroom/toy_box, childs_room/toy_box, childs_room/bed]}
+  play_mat_toys: {aliases: [activity_gym, baby_gym], places: [playroom/carpet, childs_room/carpet]}
+  marble_run: {aliases: [ball_run, gear_set, toy_construction], places: [playroom/shelf, playroom/toy_box, childs_room/shelf]}
+  toy_robot: {aliases: [robot_toy, transformer_toy, interactive_pet, tamagotchi], places: [playroom/toy_box, childs_room/toy_box, childs_room/shelf]}
+  board_book_set: {aliases: [touch_and_feel_book, bath_book, cloth_book], places: [childs_room/bookshelf, childs_room/shelf, playroom/toy_box]}
+  doll_accessories: {aliases: [doll_pram, doll_stroller, doll_bed, dollhouse_furniture], places: [playroom/toy_box, childs_room/toy_box, playroom/shelf]}
+  toy_vehicle_large: {aliases: [toy_garage, car_garage_toy, toy_parking_garage, toy_airport], places: [playroom/shelf, playroom/carpet, playroom/toy_box]}
+  train_track: {aliases: [wooden_railway, brio_track, train_tracks], places: [playroom/toy_box, playroom/storage_box, playroom/shelf]}
+  sand_pit_toys: {aliases: [sandbox_toys, water_table_toys], places: ["*/garden_storage", garage/storage_box, playroom/toy_box]}
+  pool_toys: {aliases: [inflatable_pool, paddling_pool, pool_noodle, water_toys], places: ["*/garden_storage", garage/garage_shelf, storage_room/shelf]}
+  swing: {aliases: [garden_swing, tire_swing, baby_swing_seat], places: ["*/garden_storage", garage/garage_shelf, storage_room/shelf]}
+  trampoline_parts: {aliases: [mini_trampoline, rebounder], places: [playroom/carpet, exercise_room/carpet, garage/carpet]}
+  walkie_talkie: {aliases: [walkie_talkies, two_way_radio, kids_walkie_talkie], places: [childs_room/shelf, playroom/toy_box, playroom/shelf]}
+  kids_camera: {aliases: [toy_camera, kids_tablet_case], places: [childs_room/shelf, childs_room/desk]}
+  school_supplies: {aliases: [homework_folder, school_books, spelling_book, reading_folder], places: [childs_room/desk, childs_room/bookshelf, home_office/desk]}
+  lunch_money: {aliases: [pocket_money, allowance_jar], places: [childs_room/shelf, childs_room/dresser]}
+  kids_art: {aliases: [childrens_drawings, kids_artwork, drawings], places: [childs_room/desk, kitchen/fridge, childs_room/shelf]}
+  sticker_chart: {aliases: [reward_chart, chore_chart], places: [kitchen/fridge, childs_room/desk]}
+  bath_seat_baby: {aliases: [baby_bath_support, bath_ring], places: [bathroom/bathtub, bathroom/bathroom_cabinet]}
+  baby_gate_parts: {aliases: [stair_gate, safety_gate], places: [storage_room/shelf, garage/garage_shelf]}
+  nursing_pillow: {aliases: [feeding_pillow, breastfeeding_pillow], places: [childs_room/armchair, childs_room/bed, childs_room/wardrobe]}
+  baby_sling_bag: {aliases: [baby_wrap_carrier], places: [childs_room/wardrobe, corridor/coat_rack]}
+  baby_nail_clipper: {aliases: [baby_grooming_kit, baby_brush, baby_thermometer], places: [childs_room/changing_table, bathroom/bathroom_cabinet]}
+  bottle_drying_rack: {aliases: [bottle_drainer], places: [kitchen/dish_rack, kitchen/counter, kitchen/kitchen_cabinet]}
+  formula_dispenser: {aliases: [milk_powder_dispenser], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
+  toddler_utensils: {aliases: [kids_cutlery, baby_spoon, baby_fork], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
+  # ===== office and tech =====
+  desk_lamp_office: {aliases: [], places: [home_office/desk, bedroom/nightstand, childs_room/desk]}
+  cable_organizer: {aliases: [cable_management, cable_clips, cable_sleeve], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet]}
+  charging_station: {aliases: [charging_dock, charging_hub], places: [home_office/desk, bedroom/nightstand, corridor/console_table]}
+  phone_stand: {aliases: [tablet_stand, phone_holder_desk], places: [home_office/desk, bedroom/nightstand]}
+  laptop_cooling_pad: {aliases: [laptop_riser], places: [home_office/desk, home_office/shelf]}
+  spare_cables_box: {aliases: [cable_drawer_box, old_cables], places: [home_office/filing_cabinet, home_office/cabinet, storage_room/shelf, storage_room/storage_box]}
+  graphics_tablet: {aliases: [drawing_tablet, stylus, stylus_pen, apple_pencil], places: [home_office/desk, home_office/shelf]}
+  webcam_cover: {aliases: [privacy_screen, screen_cleaner, screen_wipes], places: [home_office/desk, home_office/filing_cabinet]}
+  old_phone: {aliases: [old_phones, broken_phone, spare_phone], places: [home_office/filing_cabinet, home_office/cabinet, storage_room/storage_box]}
+  smart_glasses: {aliases: [ar_glasses], places: [home_office/desk, bedroom/nightstand]}
+  e_ink_notebook: {aliases: [remarkable, digital_notepad], places: [home_office/desk, bedroom/nightstand]}
+  fax_machine: {aliases: [desk_phone, voip_phone], places: [home_office/desk, home_office/shelf]}
+  calculator_charger: {aliases: [charging_cable_kids], places: [home_office/desk]}
+  portable_monitor: {aliases: [projector, mini_projector, projector_screen], places: [home_office/shelf, living_room/tv_stand, storage_room/shelf]}
+  gaming_pc_parts: {aliases: [graphics_card, computer_parts, ram_sticks, motherboard, hard_disk], places: [home_office/filing_cabinet, home_office/cabinet, home_office/shelf, storage_room/shelf]}
+  # ===== tools / garage / garden =====
+  toolbox_portable: {aliases: [tool_bag, tool_roll, tool_case], places: [garage/tool_cabinet, garage/garage_shelf, garage/workbench, utility_room/shelf]}
+  stud_wall_tools: {aliases: [drywall_saw, plaster_trowel, tile_cutter, grout_float], places: [garage/garage_shelf, garage/tool_cabinet, garage/workbench]}
+  extension_reel: {aliases: [cable_reel, extension_cable_reel], places: [garage/garage_shelf, garage/tool_cabinet, utility_room/shelf]}
+  workshop_vacuum: {aliases: [shop_vac, wet_dry_vacuum], places: [garage/carpet, garage/garage_shelf]}
+  pressure_washer: {aliases: [jet_washer, power_washer], places: [garage/carpet, garage/garage_shelf, garden_shed/carpet]}
+  wheelbarrow: {aliases: [garden_cart, garden_trolley], places: [garden_shed/carpet, garage/carpet, patio/carpet]}
+  garden_kneeler: {aliases: [kneeling_pad, kneeler], places: [garden_shed/potting_bench, garden_shed/shelf, garage/garage_shelf]}
+  plant_labels: {aliases: [plant_markers, plant_ties, garden_twine, plant_supports, bamboo_canes, garden_wire], places: [garden_shed/potting_bench, garden_shed/shelf, garage/garage_shelf]}
+  seed_storage: {aliases: [seed_box, seed_tin, seed_organiser], places: [garden_shed/potting_bench, garden_shed/shelf, garage/garage_shelf, storage_room/shelf]}
+  compost_bin_garden: {aliases: [garden_compost_bin, compost_tumbler], places: [patio/compost_bin, garden_shed/carpet]}
+  garden_furniture_cover: {aliases: [furniture_cover, patio_cover], places: ["*/garden_storage", garden_shed/shelf, garage/garage_shelf]}
+  outdoor_lighting: {aliases: [garden_lights, festoon_lights, patio_lights], places: ["*/garden_storage", garden_shed/shelf, garage/garage_shelf, storage_room/shelf]}
+  pool_supplies: {aliases: [pool_chlorine, pool_test_kit, pool_skimmer, pool_cover, hot_tub_chemicals], places: [garden_shed/shelf, garage/garage_shelf, utility_room/shelf]}
+  firewood: {aliases: [logs, log_basket, kindling, fire_logs], places: [living_room/mantelpiece, patio/garden_storage, garage/garage_shelf]}
+  fireplace_tools: {aliases: [fire_poker, poker, fire_tongs, fireguard, fire_screen, coal_scuttle], places: [living_room/mantelpiece, living_room/carpet]}
+  leaf_bags: {aliases: [garden_waste_bags, garden_sacks], places: [garden_shed/shelf, garage/garage_shelf, "*/garden_storage"]}
+  pest_control: {aliases: [rat_trap, slug_trap, insect_trap, ant_powder], places: [garden_shed/shelf, garage/garage_shelf, utility_room/shelf]}
+  ladder_stool: {aliases: [folding_step, step_platform_ladder], places: [utility_room/carpet, "*/cleaning_cabinet", garage/carpet]}
+  tarp: {aliases: [tarpaulin, ground_sheet, dust_cover], places: [garage/garage_shelf, garden_shed/shelf, storage_room/shelf]}
+  bungee_cords: {aliases: [ratchet_straps, tie_down_straps, rope, bungee_cord], places: [garage/garage_shelf, garage/tool_cabinet, garden_shed/shelf]}
+  painting_tape_roll: {aliases: [masking_tape_roll], places: [garage/garage_shelf, garage/tool_cabinet, utility_room/shelf]}
+  car_seat_covers: {aliases: [car_cushions, boot_liner, trunk_organizer], places: [garage/garage_shelf, storage_room/shelf]}
+  motorcycle_gear: {aliases: [motorbike_helmet, motorcycle_helmet, motorcycle_jacket, riding_gloves], places: [garage/garage_shelf, corridor/coat_rack, closet/shelf]}
+  electric_scooter: {aliases: [e_scooter, hoverboard, segway], places: [garage/carpet, corridor/shoe_rack, corridor/carpet]}
+  ev_charger_cable: {aliases: [charging_cable_car, type_2_cable], places: [garage/garage_shelf, garage/tool_cabinet]}
+  # ===== pets =====
+  fish_tank_accessories: {aliases: [aquarium_heater, air_pump, aquarium_decor, aquarium_plants], places: [utility_room/shelf, storage_room/shelf, living_room/shelf]}
+  bird_cage_accessories: {aliases: [bird_perch, cuttlefish_bone, bird_bath_indoor], places: [utility_room/shelf, storage_room/shelf]}
+  dog_clothes: {aliases: [dog_coat, dog_jumper, dog_raincoat, dog_boots], places: [corridor/coat_rack, utility_room/shelf, lobby/coat_rack]}
+  pet_gate: {aliases: [dog_gate, pet_playpen, puppy_pen], places: [storage_room/shelf, garage/garage_shelf]}
+  pet_stairs: {aliases: [dog_ramp, pet_steps], places: [living_room/carpet, bedroom/carpet]}
+  cat_scratcher: {aliases: [scratching_post, scratching_pad, cat_tree, cat_tower], places: [living_room/carpet, utility_room/carpet]}
+  pet_training: {aliases: [clicker_training, training_treats, puppy_pads, training_pads], places: [utility_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  poop_scooper: {aliases: [pooper_scooper, litter_picker], places: [garage/garage_shelf, garden_shed/shelf, utility_room/shelf]}
+  pet_id: {aliases: [pet_tag, microchip_card, pet_passport, vaccination_record], places: [home_office/filing_cabinet, home_office/cabinet, corridor/console_table]}
+  horse_tack: {aliases: [saddle, bridle, riding_helmet, jodhpurs], places: [garage/garage_shelf, storage_room/shelf, closet/shelf]}
+  # ===== sports and exercise =====
+  yoga_wheel: {aliases: [yoga_blocks_set, pilates_ring], places: [exercise_room/shelf, exercise_room/carpet]}
+  gym_equipment_small: {aliases: [battle_ropes, suspension_trainer, trx, push_up_board, dip_bars], places: [exercise_room/shelf, exercise_room/weight_rack, garage/garage_shelf]}
+  running_gear: {aliases: [running_belt, running_vest, hydration_vest, arm_band, armband, reflective_vest], places: [exercise_room/shelf, bedroom/dresser, closet/shelf]}
+  cycling_gear: {aliases: [cycling_jersey, bib_shorts, cycling_gloves, bike_computer], places: [bedroom/dresser, exercise_room/shelf, garage/garage_shelf]}
+  climbing_gear: {aliases: [chalk_bag, belay_device, quickdraws, climbing_chalk], places: [storage_room/shelf, garage/garage_shelf, closet/shelf]}
+  darts: {aliases: [dartboard, dart_set, darts_case], places: [living_room/shelf, playroom/shelf, garage/garage_shelf]}
+  billiards: {aliases: [pool_cue, snooker_cue, pool_balls, cue_chalk], places: [playroom/shelf, living_room/shelf, garage/garage_shelf]}
+  table_tennis_set: {aliases: [ping_pong_set, ping_pong_net], places: [playroom/shelf, garage/garage_shelf, storage_room/shelf]}
+  badminton_set: {aliases: [volleyball_net, croquet_set, garden_games, boules, petanque, cornhole], places: ["*/garden_storage", garage/garage_shelf, storage_room/shelf]}
+  football_goal: {aliases: [pop_up_goal, goal_net], places: ["*/garden_storage", garage/garage_shelf, garage/carpet]}
+  water_sports: {aliases: [paddle_board, kayak_paddle, life_jacket, buoyancy_aid, bodyboard, surfboard], places: [garage/garage_shelf, storage_room/shelf, garage/carpet]}
+  ice_hockey: {aliases: [hockey_puck, hockey_skates, hockey_pads, goalie_mask], places: [garage/garage_shelf, storage_room/shelf, closet/shelf]}
+  gym_mat_cleaner: {aliases: [mat_spray, equipment_wipes], places: [exercise_room/shelf, "*/cleaning_cabinet"]}
+  sports_trophy_kids: {aliases: [participation_medal], places: [childs_room/shelf, living_room/shelf]}
+  fitness_tracker_charger: {aliases: [watch_charger], places: [bedroom/nightstand, home_office/desk]}
+  # ===== cleaning and laundry =====
+  lint_roller_refill: {aliases: [sticky_roller_refill], places: ["*/cleaning_cabinet", utility_room/shelf, closet/shelf]}
+  scrub_brush_floor: {aliases: [deck_brush, yard_brush, stiff_brush], places: ["*/cleaning_cabinet", garage/garage_shelf, garden_shed/shelf]}
+  window_vac: {aliases: [window_vacuum, window_cleaning_kit], places: ["*/cleaning_cabinet", utility_room/shelf, storage_room/shelf]}
+  steam_cleaner: {aliases: [carpet_cleaner_machine, carpet_shampooer, upholstery_cleaner], places: ["*/cleaning_cabinet", utility_room/shelf, storage_room/shelf]}
+  laundry_supplies: {aliases: [laundry_scoop, measuring_scoop, laundry_sheets, colour_catcher], places: [laundry_room/shelf, laundry_room/cabinet, utility_room/shelf]}
+  drying_rack_portable: {aliases: [sock_dryer, hanging_sock_dryer, peg_hanger], places: [laundry_room/shelf, utility_room/shelf, laundry_room/dryer]}
+  sewing_repairs: {aliases: [mending_basket, darning_egg], places: [storage_room/shelf, laundry_room/shelf, home_office/shelf]}
+  shoe_cleaning_kit: {aliases: [sneaker_cleaner, suede_brush], places: [corridor/shoe_rack, utility_room/shelf, closet/shelf]}
+  drain_cleaner: {aliases: [drain_unblocker, caustic_soda, plunger_sink, drain_snake], places: ["*/cleaning_cabinet", kitchen/kitchen_cabinet, bathroom/bathroom_cabinet, utility_room/shelf]}
+  bin_cleaner: {aliases: [bin_deodoriser, bin_freshener], places: ["*/cleaning_cabinet", utility_room/shelf, kitchen/kitchen_cabinet]}
+  oven_liner: {aliases: [bbq_mat, hob_protector], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  dehumidifier_crystals: {aliases: [moisture_absorber, damp_trap], places: [utility_room/shelf, storage_room/shelf, closet/shelf]}
+  moth_balls: {aliases: [moth_repellent, cedar_blocks, lavender_sachets], places: [closet/shelf, bedroom/wardrobe, bedroom/dresser]}
+  laundry_net_shoes: {aliases: [shoe_wash_bag], places: [laundry_room/shelf]}
+  # ===== decor and home =====
+  throw_pillow_cover: {aliases: [cushion_cover, cushion_covers, pillow_cover], places: ["*/linen_cabinet", living_room/storage_box, living_room/sofa, laundry_room/laundry_basket]}
+  table_runner_seasonal: {aliases: [seasonal_tablecloth, christmas_tablecloth], places: ["*/linen_cabinet", dining_room/sideboard, storage_room/storage_box]}
+  decorative_plates: {aliases: [display_plate, commemorative_plate, plate_stand], places: [dining_room/sideboard, living_room/shelf, living_room/mantelpiece]}
+  globe_decor: {aliases: [decorative_globe, world_globe], places: [home_office/shelf, living_room/shelf, living_room/bookshelf]}
+  terrarium: {aliases: [glass_terrarium, moss_terrarium], places: [living_room/shelf, living_room/windowsill, home_office/desk]}
+  hourglass: {aliases: [sand_timer, desk_toy, newtons_cradle], places: [home_office/desk, home_office/shelf, living_room/shelf]}
+  wind_spinner: {aliases: [suncatcher, dreamcatcher, mobile_hanging], places: [living_room/windowsill, living_room/shelf, childs_room/shelf]}
+  door_wreath: {aliases: [front_door_wreath, seasonal_wreath], places: [storage_room/storage_box, storage_room/shelf]}
+  cushion_insert: {aliases: [pillow_insert, cushion_pad], places: ["*/linen_cabinet", storage_room/storage_box, closet/shelf]}
+  rug_pad: {aliases: [rug_gripper, rug_underlay], places: [storage_room/shelf, storage_room/storage_box]}
+  doorstop_decor: {aliases: [draught_excluder, draft_stopper], places: [corridor/carpet, storage_room/shelf]}
+  photo_prints: {aliases: [loose_photos, polaroids, photo_negatives], places: [living_room/bookshelf, storage_room/storage_box, home_office/filing_cabinet]}
+  artwork_kids_frame: {aliases: [art_display_frame], places: [living_room/shelf, childs_room/shelf]}
+  light_fixture_spare: {aliases: [lampshade_spare, ceiling_light_fitting], places: [storage_room/shelf, utility_room/shelf]}
+  frame_hanging_kit: {aliases: [picture_hanging_kit, command_strips, adhesive_hooks], places: [garage/tool_cabinet, utility_room/shelf, home_office/filing_cabinet]}
+  wallpaper_roll: {aliases: [wallpaper, wallpaper_paste], places: [storage_room/shelf, garage/garage_shelf]}
+  tile_samples: {aliases: [paint_samples, swatches, fabric_swatches], places: [storage_room/shelf, home_office/shelf]}
+  # ===== medicine and care =====
+  allergy_kit: {aliases: [allergy_tablets, hay_fever_tablets, antihistamine_cream], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
+  sleep_medicine: {aliases: [melatonin, sleeping_pills, sleep_tablets], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bedroom/nightstand]}
+  cold_sore_cream: {aliases: [lip_cream_medical], places: [bathroom/bathroom_cabinet, bathroom/cabinet]}
+  muscle_rub: {aliases: [deep_heat, heat_rub, tiger_balm, muscle_gel], places: [bathroom/bathroom_cabinet, bathroom/cabinet, exercise_room/shelf]}
+  wound_care: {aliases: [steri_strips, wound_dressing, burn_gel], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
+  medical_device: {aliases: [tens_machine, nebuliser, cpap_machine, cpap_mask], places: [bedroom/nightstand, bathroom/bathroom_cabinet, storage_room/shelf]}
+  hearing_aid: {aliases: [hearing_aids, hearing_aid_batteries, hearing_aid_case], places: [bedroom/nightstand, bathroom/bathroom_cabinet]}
+  mobility_aid: {aliases: [rollator, walking_frame, shower_chair, grab_rail], places: [corridor/carpet, bathroom/carpet, storage_room/shelf]}
+  pill_cutter: {aliases: [pill_crusher, pill_splitter], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
+  syringes: {aliases: [oral_syringe, medicine_spoon, medicine_cup, dosing_cup], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
+  pregnancy_supplies: {aliases: [ovulation_tests, prenatal_vitamins], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bedroom/nightstand]}
+  first_aid_refills: {aliases: [bandage_refill, plaster_refill], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
+  ice_pack_reusable: {aliases: [hot_cold_pack, gel_ice_pack], places: [kitchen/freezer, bathroom/bathroom_cabinet]}
+  orthotic: {aliases: [knee_brace, wrist_brace, ankle_support, back_brace, posture_corrector, splint], places: [bathroom/bathroom_cabinet, bedroom/wardrobe, bedroom/dresser, storage_room/shelf]}
+  glasses_repair_kit: {aliases: [lens_cleaner, lens_cloth], places: [bedroom/nightstand, home_office/desk, bedroom/dresser]}
+  # ===== more everyday things =====
+  bread_crumbs_fresh: {aliases: [fresh_breadcrumbs], places: [kitchen/freezer, kitchen/fridge]}
+  hot_dog_buns: {aliases: [burger_buns, brioche_buns, slider_buns], places: [kitchen/bread_bin, kitchen/counter, kitchen/kitchen_cabinet, kitchen/freezer]}
+  wraps_pack: {aliases: [flatbread, flatbreads, lavash, chapati, roti], places: [kitchen/bread_bin, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
+  sauerkraut_jar: {aliases: [fermented_vegetables], places: [kitchen/fridge]}
+  pasta_fresh_sauce: {aliases: [carbonara_sauce, alfredo_sauce], places: [kitchen/fridge]}
+  oat_bar: {aliases: [oat_bars, breakfast_bar], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  rice_noodles: {aliases: [glass_noodles, udon, soba, vermicelli], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  tortellini: {aliases: [fresh_tortellini, filled_pasta], places: [kitchen/fridge, kitchen/freezer]}
+  dumpling_wrappers: {aliases: [wonton_wrappers, spring_roll_wrappers, filo_pastry, phyllo], places: [kitchen/fridge, kitchen/freezer]}
+  nut_milk: {aliases: [cashew_milk, hazelnut_milk, rice_milk, coconut_drink], places: [kitchen/fridge, pantry_room/shelf]}
+  sparkling_juice: {aliases: [fizzy_juice, elderflower_presse], places: [kitchen/fridge, pantry_room/shelf]}
+  canned_cocktail: {aliases: [hard_seltzer, alcopop, premixed_drink], places: [kitchen/fridge, pantry_room/shelf]}
+  non_alcoholic_beer: {aliases: [alcohol_free_beer, zero_beer], places: [kitchen/fridge, pantry_room/shelf]}
+  water_jug_fridge: {aliases: [fridge_water_bottle, glass_water_bottle], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  ice_cream_toppings: {aliases: [sprinkle_jar, waffle_sauce, ice_cream_sauce], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  dessert_mix: {aliases: [mousse_mix, instant_pudding, cheesecake_mix], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  sports_nutrition: {aliases: [energy_gels, electrolyte_tablets, bcaa, creatine, pre_workout], places: [kitchen/kitchen_cabinet, kitchen/cabinet, exercise_room/shelf]}
+  herbal_remedy: {aliases: [herbal_tea_medicinal, echinacea, arnica_cream, tea_tree_oil], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
+  phone_accessories: {aliases: [pop_socket, phone_grip, phone_ring, screen_protector, phone_lanyard], places: [home_office/desk, bedroom/nightstand, bedroom/dresser]}
+  smart_speaker_accessories: {aliases: [speaker_stand, speaker_mount], places: [living_room/shelf, living_room/tv_stand]}
+  tv_wall_mount_spare: {aliases: [tv_legs, tv_feet], places: [storage_room/storage_box, storage_room/shelf]}
+  game_storage: {aliases: [game_case_holder, cartridge_case, controller_stand], places: [living_room/tv_stand, television_room/tv_stand, playroom/shelf]}
+  vr_accessories: {aliases: [vr_controllers, vr_charging_dock], places: [living_room/tv_stand, home_office/shelf, home_office/desk]}
+  kindle_case: {aliases: [e_reader_cover], places: [bedroom/nightstand, home_office/desk]}
+  electric_toothbrush_charger: {aliases: [toothbrush_charger, shaver_charger], places: [bathroom/shelf, bathroom/bathroom_cabinet, bathroom/sink]}
+  camera_film: {aliases: [film_roll, film_canister], places: [home_office/shelf, home_office/filing_cabinet]}
+  memory_card_case: {aliases: [sd_card_holder], places: [home_office/desk, home_office/filing_cabinet]}
+  walkman: {aliases: [mp3_player, ipod, portable_cd_player], places: [bedroom/nightstand, home_office/desk, living_room/shelf]}
+  keyboard_instrument_accessories: {aliases: [sustain_pedal, piano_stool_cushion], places: [living_room/piano, living_room/instrument_stand]}
+  music_stand_portable: {aliases: [folding_music_stand], places: [living_room/instrument_stand, storage_room/shelf]}
+  sewing_thread_box: {aliases: [thread_box, bobbin_box], places: [home_office/shelf, storage_room/shelf, "*/craft_table"]}
+  craft_tools: {aliases: [craft_punch, cutting_blade, scoring_tool, bone_folder], places: ["*/craft_table", home_office/shelf, storage_room/shelf]}
+  glue_sticks_refill: {aliases: [glue_gun_sticks], places: ["*/craft_table", home_office/shelf, utility_room/shelf]}
+  easel_kids: {aliases: [art_easel, chalkboard_easel], places: [playroom/carpet, childs_room/carpet, playroom/shelf]}
+  pen_refills: {aliases: [ink_refills, pen_ink, fountain_pen_ink], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet]}
+  desk_mat: {aliases: [desk_pad, blotter], places: [home_office/desk, home_office/shelf]}
+  bookmark: {aliases: [bookmarks, book_light, reading_light_clip], places: [bedroom/nightstand, living_room/bookshelf, home_office/desk]}
+  library_card: {aliases: [membership_card], places: [corridor/console_table, home_office/desk, bedroom/nightstand]}
+  religious_items: {aliases: [rosary, prayer_beads, prayer_mat, menorah], places: [living_room/shelf, bedroom/nightstand, bedroom/dresser]}
