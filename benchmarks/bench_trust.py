@@ -1,17 +1,28 @@
-"""Can a person trust the default ``tidy``? Safe-move margins by cross-validation on the train
+"""Can a person trust the default ``tidy``? Safe-move rules by cross-validation on the train
 houses, then the default ``tidy`` scored on held-out (val) houses against each episode's truth.
 
-Three sub-commands (``writer``: does a language model deciding among the safe candidates beat
-the judge's best, on the train houses -- the measurement behind the default profile):
+``cv``: for 100 seeded episodes of each Housekeep **train** house, the judge's scores of every
+carriable on its current place and on every receptacle are tabulated once (``--tables`` keeps
+them); the safe-move rules of :mod:`tidyscene.aeg.safety` (the function the planner calls) are
+then replayed over a grid of margin x target bar x lead (the unsure-ranking rule: the target
+must beat the best place of another kind by ``lead``). A learned prior judge saw every train
+object in training, so by default each carriable is scored by a prior trained without it
+(:func:`fold_judges`; ``--in-sample``: the judge itself). Selection, written down before the
+grid was first run: among settings whose rates on the training houses meet the issue's targets
+(:data:`TARGETS`), the best F0.5 of "moves that go to a correct place" (precision) and
+"misplaced objects fixed" (recall) -- a wrong move costs a person more than a missed one --;
+ties to the larger lead, margin, bar. Leave-one-house-out: each train house is scored with the
+setting chosen on the other two; the setting chosen on all three is the one to ship. The
+detection threshold stays the method's calibrated 50.
 
-``cv``: for many episodes of the Housekeep **train** houses, the default judge's scores of every
-carriable on its current place and on every receptacle are tabulated once; the safe-move rules
-of :mod:`tidyscene.aeg.safety` (the same function the planner calls) are then replayed for a grid
-of (safety margin, target bar). Leave-one-house-out: each train house is scored with
-the setting chosen on the other two, and the setting chosen on all three is the one to ship.
-The detection threshold stays the method's calibrated 50. The objective is the F0.5 of "moves
-that go to a correct place" (precision over moves) and "misplaced objects fixed" (recall over
-the truly misplaced): a wrong move costs a person more than a missed one.
+``all``: ``cv``, then ``val`` with the rule it chose: one command when the judge changes
+(``--llm SPEC``).
+
+``writer``: does a language model deciding among the safe candidates beat the judge's best, on
+the train houses -- the measurement behind the default profile.
+
+``wall``: the default ``tidy`` as a person runs it (a fresh CLI process per val episode):
+median wall time, model calls and tokens.
 
 ``val``: the default ``tidy`` (library call, the same composition as the CLI, default settings
 and profile) on episodes of the **val** houses, each plan scored by
@@ -19,7 +30,7 @@ and profile) on episodes of the **val** houses, each plan scored by
 (category names, ids), ``detect`` on the applied plan, and wall time, calls and tokens
 (medians).
 
-    .venv/bin/python benchmarks/bench_trust.py cv [--per-house 100] [--json]
+    .venv/bin/python benchmarks/bench_trust.py cv [--per-house 100] [--llm SPEC] [--json]
     .venv/bin/python benchmarks/bench_trust.py val [--per-house 40] [--json] [--out FILE]
     .venv/bin/python benchmarks/bench_trust.py all [--llm SPEC] [--tables FILE]  # cv, then val
     .venv/bin/python benchmarks/bench_trust.py writer [--per-house 15] [--llm prior+embedded]
@@ -243,25 +254,50 @@ def choose(settings: list, counts) -> tuple:
                                    _KIND_RANK[st[2]]))
 
 
+def fingerprint(judge) -> str:
+    """What the tables depend on: a prior's weights and knowledge table, else the judge's name."""
+    import hashlib
+
+    model = getattr(judge, "model", None)
+    if model is None:
+        return judge.name
+    from tidyscene.prior.data import sha256
+    from tidyscene.prior.knowledge import KNOWLEDGE_FILE
+
+    h = hashlib.sha256()
+    for k in sorted(model.arrays):
+        h.update(k.encode())
+        h.update(model.arrays[k].tobytes())
+    h.update(sha256(KNOWLEDGE_FILE).encode())
+    return h.hexdigest()[:16]
+
+
 def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) -> dict:
-    """The train-house tables (loaded from ``tables`` when it exists, else made and saved)."""
+    """The train-house tables: read from ``tables`` when it holds this judge's (same spec,
+    weights, knowledge table, scoring and episodes), else made (and saved there)."""
     import gzip
 
-    if tables is not None and tables.exists():
-        with gzip.open(tables, "rt") as f:
-            return json.load(f)
     judge, llm = spec_judge(llm)
     from tidyscene.prior.judge import PriorJudge
 
-    folds = fold_judges(judge) if oof and isinstance(judge, PriorJudge) else None
+    oof = oof and isinstance(judge, PriorJudge)
+    key = {"llm": llm, "judge": judge.name, "fingerprint": fingerprint(judge),
+           "out_of_fold": oof, "episodes_per_house": per_house}
+    if tables is not None and tables.exists():
+        with gzip.open(tables, "rt") as f:
+            res = json.load(f)
+        if {k: res.get(k) for k in key} == key:
+            return res
+        print(f"{tables} holds other tables ({ {k: res.get(k) for k in key} }); remaking",
+              file=sys.stderr)
+    folds = fold_judges(judge) if oof else None
     data: dict[str, list[list[dict]]] = {}
     t0 = time.perf_counter()
     for h in houses("train"):
         data[h.name] = [table(h, e, judge, folds) for e in sample(h, per_house)]
         print(f"tabulated {h.name}: {len(data[h.name])} episodes "
               f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
-    res = {"llm": llm, "judge": judge.name, "out_of_fold": folds is not None,
-           "episodes_per_house": per_house, "houses": data}
+    res = {**key, "houses": data}
     if tables is not None:
         tables.parent.mkdir(parents=True, exist_ok=True)
         with gzip.open(tables, "wt") as f:
