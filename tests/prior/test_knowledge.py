@@ -188,3 +188,14 @@ def test_leftover_food_goes_to_the_fridge(kn):
     assert kn.match("rice").entry.places[0] != ("kitchen", "fridge")
     assert kn.match("leftover_rice").entry.places[0] == ("kitchen", "fridge")
     assert kn.match("half_eaten_sandwich").modifiers == ("leftover",)
+
+
+def test_wall_hangings_and_screens_are_no_receptacle_kind(kn):
+    """A picture or mirror is a scene 'receptacle' nothing is put away on: its word being a
+    qualifier of a real kind (mirror of mirror_cabinet) must not give it that kind's credit."""
+    for c in ("mirror", "picture", "wall_mounted_tv", "standing_tv", "floor_lamp", "monitor",
+              "bathroom_mirror", "range_hood", "pictures"):
+        assert kn.receptacle_kind(c) is None, c
+    assert kn.term("hair_dryer", "bathroom", "mirror") == 0.0
+    assert kn.receptacle_kind("mirror_cabinet") == "bathroom_cabinet"  # a real cabinet stays
+    assert kn.receptacle_kind("tv_stand") == "tv_stand"

@@ -39,7 +39,10 @@ a *generic head* (the table's ``generic_heads``: ``cupboard``, ``shelf``, ``rack
 spellings of exactly one kind and is no room name or stop word: ``media`` of ``media_shelf``
 is the TV/media kind, ``broom`` of ``broom_cupboard`` the cleaning cupboard) and otherwise falls
 back to its own generic kind (``hall_cupboard`` is a ``cabinet``, not a kitchen cabinet); then a
-distinctive qualifier alone; then the MiniLM-nearest spelling at cosine >= 0.7. A room maps
+distinctive qualifier alone when a generic head word is among its words; then the MiniLM-nearest
+spelling at cosine >= 0.7. A category whose whole name or head is one of the table's
+``not_receptacles`` (mirror, picture, wall-mounted TV, floor lamp: nothing is put away there) has
+no kind, so no credit. A room maps
 through its phrase with instance suffixes dropped (``kitchen_0``), then the table's
 ``room_synonyms`` (``ensuite`` -> bathroom, ``workshop`` -> garage), then its rightmost
 sub-phrase that is a room or synonym (``upstairs_bathroom``), then the MiniLM-nearest room at
@@ -157,6 +160,7 @@ class Knowledge:
             frozenset((a, b)) for a, bs in (data.get("related") or {}).items() for b in bs
         }
         self.qualifiers = self._qualifier_index(set(data.get("qualifier_stopwords") or ()))
+        self.not_receptacles: frozenset[str] = frozenset(data.get("not_receptacles") or ())
         self.entries: dict[str, Entry] = {}
         self.names: dict[str, str] = {}  # kind or alias -> kind
         for kind, e in data["objects"].items():
@@ -338,6 +342,8 @@ class Knowledge:
         for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
             if cand in self.rec_kind:
                 return self.rec_kind[cand]
+        if self._not_a_receptacle(words):
+            return None
         n = len(words)
         for size in range(n - 1, 0, -1):
             for i in range(n - size, -1, -1):  # rightmost (head) sub-phrase first
@@ -348,14 +354,21 @@ class Knowledge:
                     other = words[:i] + words[i + size :]
                     return self._qualified(other) or self.generic_heads[sub]
                 return self.rec_kind[sub]
-        if (k := self._qualified(words)) is not None:
-            return k
+        if any(w in self.generic_heads for w in words) and (k := self._qualified(words)):
+            return k  # a qualifier names the kind only beside a receptacle word
         from tidyscene.llm.embeddings import embed
 
         spellings = sorted(self.rec_kind)
         sims = embed([phrase(s) for s in spellings]) @ embed([phrase(snake)])[0]
         j = int(np.argmax(sims))
         return self.rec_kind[spellings[j]] if sims[j] >= NEAR_COS else None
+
+    def _not_a_receptacle(self, words: list[str]) -> bool:
+        """The category, or its last one or two words (its head: ``bathroom_mirror``,
+        ``wall_mounted_tv``), is one of the table's ``not_receptacles``."""
+        tails = {"_".join(words), "_".join(words[-2:]), words[-1]}
+        return any(t in self.not_receptacles or any(
+            s in self.not_receptacles for s in _singulars(t)) for t in tails)
 
     def _qualified(self, words: list[str]) -> str | None:
         """The kind a distinctive qualifier among ``words`` names, rightmost first."""

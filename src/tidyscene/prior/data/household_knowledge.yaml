@@ -198,6 +198,10 @@ room_synonyms:
 generic_heads: {cupboard: cabinet, cupboards: cabinet, cabinet: cabinet, cabinets: cabinet, drawer: cabinet, shelf: shelf, shelves: shelf, shelving: shelf, storage_unit: cabinet, storage_cabinet: cabinet, storage_box: storage_box, box: storage_box, bin: storage_box, basket: storage_box, crate: storage_box, locker: cabinet, wall_unit: cabinet, shelving_unit: shelf, shelf_unit: shelf, chest: storage_box, storage_container: storage_box}
 
 # Words that never identify a receptacle kind on their own (sizes, positions, materials).
+# Scene "receptacles" nothing is put away on or in (wall hangings, screens, lamps, fixtures):
+# they have no kind, so the table gives them no credit, also when a word of theirs is a
+# distinctive qualifier of a real kind (mirror of mirror_cabinet, tv of tv_stand).
+not_receptacles: [mirror, wall_mirror, picture, picture_frame, painting, poster, artwork, wall_art, photo, photograph, tv, television, standing_tv, wall_mounted_tv, wall_tv, tv_screen, monitor, computer_monitor, screen, projector_screen, floor_lamp, table_lamp, lamp, desk_lamp, standing_lamp, ceiling_lamp, chandelier, light, ceiling_light, range_hood, extractor_hood, window, door, curtain, curtains, blinds, radiator, heater, ceiling_fan, fan, thermostat, clock, wall_clock, plant, potted_plant, houseplant, rug, carpet, doormat]
 qualifier_stopwords: [small, large, big, tall, low, high, short, long, wide, narrow, top, bottom, upper, lower, left, right, middle, center, centre, corner, wall, wooden, wood, metal, glass, plastic, white, black, grey, gray, brown, open, built, in, under, over, on, of, the, and, with, double, single, mini, old, new, modern, antique, vintage, round, square, little, main, side, front, back, wicker, folding, portable, standing, floating, hanging, mounted, free, style, set]
 
 # Kinds that stand in for each other at GENERIC credit (a linen cupboard is not a bathroom
