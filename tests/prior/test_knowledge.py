@@ -199,3 +199,19 @@ def test_wall_hangings_and_screens_are_no_receptacle_kind(kn):
     assert kn.term("hair_dryer", "bathroom", "mirror") == 0.0
     assert kn.receptacle_kind("mirror_cabinet") == "bathroom_cabinet"  # a real cabinet stays
     assert kn.receptacle_kind("tv_stand") == "tv_stand"
+
+
+def test_receptacle_fallback_vectors_are_cached_on_disk(kn, tmp_path, monkeypatch):
+    from tidyscene.prior.knowledge import Knowledge
+
+    monkeypatch.setenv("TIDYSCENE_CACHE_DIR", str(tmp_path))
+    fresh = Knowledge()
+    # no spelling, sub-phrase or qualifier matches: the MiniLM-nearest spelling decides
+    assert fresh.receptacle_kind("frigidaire") == kn.receptacle_kind("frigidaire")
+    assert (tmp_path / f"knowledge-{fresh.sha[:16]}-receptacles.npy").exists()
+
+
+def test_frozen_food_counts_any_freezer(kn):
+    garage = kn.term("ice_cream", "garage", "chest_freezer")
+    assert garage >= kn.term("ice_cream", "kitchen", "fridge")
+    assert kn.term("ice_cream", "kitchen", "freezer") == 1.0

@@ -56,8 +56,9 @@ table, e.g. a linen cupboard and a bathroom cabinet; times ``OTHER_ROOM`` in ano
 best is taken and multiplied by the match strength. These constants were fixed before any
 measurement; only the term's weight and gate are chosen by cross-validation.
 
-MiniLM vectors of the table's names are computed once per process and cached on disk
-(``paths.cache_dir()``, keyed by the table's sha256), so a judge loads them in milliseconds.
+MiniLM vectors of the table's object names and receptacle spellings are computed once and
+cached on disk (``paths.cache_dir()``, keyed by the table's sha256), so a judge loads them in
+milliseconds.
 """
 
 from __future__ import annotations
@@ -175,7 +176,9 @@ class Knowledge:
             for w in spec["words"]:
                 self.modifier_of[tuple(str(w).split("_"))] = name
         self._name_list = sorted(self.names)
+        self._spellings = sorted(self.rec_kind)
         self._vecs: np.ndarray | None = None
+        self._rec_vecs: np.ndarray | None = None
         self._memo: dict[str, Match] = {}
 
     @staticmethod
@@ -208,29 +211,36 @@ class Knowledge:
     # ------------------------------------------------------------------ embeddings
     def _name_vectors(self) -> np.ndarray:
         if self._vecs is None:
-            from tidyscene.llm.embeddings import embed
-            from tidyscene.paths import cache_dir
-
-            file = cache_dir() / f"knowledge-{self.sha[:16]}.npy"
-            vecs = None
-            if file.exists():
-                try:
-                    vecs = np.load(file)
-                    if vecs.shape[0] != len(self._name_list):
-                        vecs = None
-                except (OSError, ValueError):
-                    vecs = None
-            if vecs is None:
-                vecs = embed([phrase(n) for n in self._name_list])
-                try:
-                    file.parent.mkdir(parents=True, exist_ok=True)
-                    tmp = file.with_name(file.name + ".tmp.npy")
-                    np.save(tmp, vecs)
-                    tmp.replace(file)
-                except OSError:
-                    pass  # read-only home: keep it in memory
-            self._vecs = vecs
+            self._vecs = self._cached_vectors("", self._name_list)
         return self._vecs
+
+    def _spelling_vectors(self) -> np.ndarray:
+        if self._rec_vecs is None:
+            self._rec_vecs = self._cached_vectors("-receptacles", self._spellings)
+        return self._rec_vecs
+
+    def _cached_vectors(self, tag: str, names: list[str]) -> np.ndarray:
+        """MiniLM vectors of ``names``, from the disk cache keyed by the table's sha."""
+        from tidyscene.llm.embeddings import embed
+        from tidyscene.paths import cache_dir
+
+        file = cache_dir() / f"knowledge-{self.sha[:16]}{tag}.npy"
+        if file.exists():
+            try:
+                vecs = np.load(file)
+                if vecs.shape[0] == len(names):
+                    return vecs
+            except (OSError, ValueError):
+                pass
+        vecs = embed([phrase(n) for n in names])
+        try:
+            file.parent.mkdir(parents=True, exist_ok=True)
+            tmp = file.with_name(file.name + ".tmp.npy")
+            np.save(tmp, vecs)
+            tmp.replace(file)
+        except OSError:
+            pass  # read-only home: keep it in memory
+        return vecs
 
     # ------------------------------------------------------------------ matching
     def _exact(self, snake: str) -> str | None:
@@ -358,10 +368,9 @@ class Knowledge:
             return k  # a qualifier names the kind only beside a receptacle word
         from tidyscene.llm.embeddings import embed
 
-        spellings = sorted(self.rec_kind)
-        sims = embed([phrase(s) for s in spellings]) @ embed([phrase(snake)])[0]
+        sims = self._spelling_vectors() @ embed([phrase(snake)])[0]
         j = int(np.argmax(sims))
-        return self.rec_kind[spellings[j]] if sims[j] >= NEAR_COS else None
+        return self.rec_kind[self._spellings[j]] if sims[j] >= NEAR_COS else None
 
     def _not_a_receptacle(self, words: list[str]) -> bool:
         """The category, or its last one or two words (its head: ``bathroom_mirror``,

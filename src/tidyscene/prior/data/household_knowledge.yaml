@@ -194,8 +194,10 @@ room_synonyms:
   workout_room: exercise_room
 
 # Receptacle head words that say little alone: in a compound they yield to a distinctive
-# qualifier (media_shelf -> tv_stand) or else mean this generic kind (hall_cupboard -> cabinet).
-generic_heads: {cupboard: cabinet, cupboards: cabinet, cabinet: cabinet, cabinets: cabinet, drawer: cabinet, shelf: shelf, shelves: shelf, shelving: shelf, storage_unit: cabinet, storage_cabinet: cabinet, storage_box: storage_box, box: storage_box, bin: storage_box, basket: storage_box, crate: storage_box, locker: cabinet, wall_unit: cabinet, shelving_unit: shelf, shelf_unit: shelf, chest: storage_box, storage_container: storage_box}
+# qualifier (media_shelf -> tv_stand) or else mean this generic kind (hall_cupboard -> cabinet);
+# they are also the receptacle words beside which a qualifier alone names a kind
+# (media_storage_unit -> tv_stand, but a bare mirror is no bathroom cabinet).
+generic_heads: {cupboard: cabinet, cupboards: cabinet, cabinet: cabinet, cabinets: cabinet, drawer: cabinet, shelf: shelf, shelves: shelf, shelving: shelf, storage_unit: cabinet, storage_cabinet: cabinet, storage_box: storage_box, box: storage_box, bin: storage_box, basket: storage_box, crate: storage_box, locker: cabinet, wall_unit: cabinet, shelving_unit: shelf, shelf_unit: shelf, chest: storage_box, storage_container: storage_box, unit: cabinet, storage: storage_box, rack: shelf, stand: table, holder: storage_box, organizer: storage_box, organiser: storage_box, cart: table, trolley: table, caddy: storage_box, tray: storage_box, station: table, center: cabinet, centre: cabinet, cubby: shelf, cubbies: shelf, hooks: coat_rack, hook: coat_rack, closet: wardrobe}
 
 # Words that never identify a receptacle kind on their own (sizes, positions, materials).
 # Scene "receptacles" nothing is put away on or in (wall hangings, screens, lamps, fixtures):
@@ -222,7 +224,7 @@ related:
 # own places) fits rewrites the entry's places.
 modifiers:
   dirty:
-    words: [dirty, used, worn, soiled, muddy, sweaty, stained, smelly, unwashed, greasy, filthy, grubby, mucky, grimy, sticky]
+    words: [dirty, used, worn, soiled, muddy, sweaty, stained, smelly, unwashed, greasy, filthy, grubby, mucky, grimy]
     rules:
       - family: ["*/laundry_basket"]  # clothes and linen
         first: [laundry_room/laundry_basket, "*/laundry_basket", laundry_room/washer, "*/washer"]
@@ -240,7 +242,7 @@ modifiers:
     rules:
       - family: ["*/bed", "*/towel_rack"]  # bedding and towels: the linen cupboard, not the bed or rail
         drop: [bed, towel_rack, laundry_basket, washer, sofa, armchair]
-        first: ["*/linen_cabinet"]
+        first: ["*/linen_cabinet", corridor/linen_cabinet, bathroom/linen_cabinet]
         last: [closet/shelf, storage_room/shelf]
       - family: ["*/*"]  # everything else: not the in-use spot
         drop: [toilet, sink, bathtub, bed, towel_rack, coffee_machine, stove, dish_rack, dishwasher, laundry_basket, washer, sofa, armchair, carpet]
@@ -266,7 +268,7 @@ modifiers:
       - family: ["*/dishwasher", "*/dish_rack"]  # reusable containers: an empty mug is a mug
         keep: true
       - family: ["*/*"]  # packaging, by its container word
-        containers: {bottle: empty_bottle, bottles: empty_bottle, jug: empty_bottle, can: empty_can, cans: empty_can, tin: empty_can, tins: empty_can, carton: empty_carton, cartons: empty_carton, box: empty_carton, boxes: empty_carton, packet: food_wrapper, bag: food_wrapper, wrapper: food_wrapper, pouch: food_wrapper, sachet: food_wrapper, jar: empty_jar, jars: empty_jar, tub: empty_jar, pot: empty_jar, container: empty_jar, tube: empty_jar}
+        containers: {bottle: empty_bottle, bottles: empty_bottle, jug: empty_bottle, can: empty_can, cans: empty_can, tin: empty_can, tins: empty_can, carton: empty_carton, cartons: empty_carton, box: empty_carton, boxes: empty_carton, packet: food_wrapper, bag: food_wrapper, wrapper: food_wrapper, pouch: food_wrapper, sachet: food_wrapper, jar: empty_jar, jars: empty_jar, tub: empty_jar, pot: empty_jar, container: empty_jar, tube: empty_jar, roll: cardboard_waste, tubes: empty_jar}
       - family: ["*/fridge", "*/freezer", "*/bread_bin", "pantry_room/*", "*/spice_rack", bathroom/bathtub]  # a used-up consumable
         replace: empty_carton
 
@@ -308,7 +310,7 @@ receptacles:
   windowsill: [windowsill, window_sill, window_ledge, window_seat, window_sills, windowsills, bay_window]
   # --- shelves & generic storage ---
   bookshelf: [bookshelf, bookcase, book_shelf, book_case, bookshelves, library_shelf, bookshelves_unit, bookcases, book_rack, library_bookcase, barrister_bookcase, kids_bookshelf, childrens_bookshelf, bookshelf_cabinet, book_nook, wall_bookshelf]
-  shelf: [shelf, shelves, shelving, shelving_unit, shelf_unit, wall_shelf, floating_shelf, open_shelf, display_shelf, ledge, etagere, cubby, cubbies, cube_storage, kitchen_shelf, bathroom_shelf, closet_shelf, shelf_rack, wall_shelves, corner_shelf, ladder_shelf, cube_shelf, cubby_shelf, cubby_storage, cube_organizer, cube_organiser, kallax, storage_cubes, cubbyhole, cubby_hole, storage_cubby, cubby_unit, picture_ledge, display_unit, glass_shelf, shelves_unit, open_shelving, bracket_shelf, wall_rack]
+  shelf: [shelf, shelves, shelving, shelving_unit, shelf_unit, wall_shelf, floating_shelf, open_shelf, display_shelf, ledge, etagere, cubby, cubbies, cube_storage, kitchen_shelf, bathroom_shelf, closet_shelf, shelf_rack, wall_shelves, corner_shelf, ladder_shelf, cube_shelf, cubby_shelf, cubby_storage, cube_organizer, cube_organiser, kallax, storage_cubes, cubbyhole, cubby_hole, storage_cubby, cubby_unit, picture_ledge, display_unit, glass_shelf, shelves_unit, open_shelving, bracket_shelf, wall_rack, gym_shelf, gym_storage]
   # `cabinet` alone is ambiguous (kitchen, bathroom or storage): its own generic kind, listed as a place next to specific cabinets.
   cabinet: [cabinet, storage_cabinet, tall_cabinet, wall_unit, cabinet_drawer, drawer, drawer_unit, locker, cabinets, storage_cupboard, tall_cupboard, cabinet_unit, storage_unit, accent_cabinet, storage_drawers, plastic_drawers, drawer_cabinet, cupboard_unit, multi_drawer_unit]
   cleaning_cabinet: [cleaning_cabinet, cleaning_cupboard, cleaning_closet, broom_cupboard, broom_closet, utility_cupboard, utility_closet, utility_cabinet, janitor_closet, janitorial_closet, mop_cupboard, mop_closet, cleaning_supplies_cabinet, cleaning_storage, housekeeping_closet, supply_closet, under_stairs_cupboard, understairs_cupboard, under_stairs_storage, vacuum_cupboard, hoover_cupboard]
@@ -363,7 +365,7 @@ receptacles:
   bike_rack: [bike_rack, bicycle_rack, bike_hook, bike_stand, bike_storage, bicycle_stand, bike_wall_mount, bicycle_hook, bike_hanger, bike_shelter]
   treadmill: [treadmill, running_machine, treadmills, walking_pad]
   exercise_machine: [exercise_machine, exercise_bike, stationary_bike, spin_bike, elliptical, elliptical_trainer, rowing_machine, rower, home_gym, weight_bench, workout_bench, gym_machine, cross_trainer, multi_gym, peloton, bench_press, rowing_machine_gym, exercise_bench]
-  weight_rack: [weight_rack, dumbbell_rack, kettlebell_rack, gym_rack, gym_shelf, exercise_rack, plate_rack, weights_rack, barbell_rack, weight_tree, squat_rack, power_rack, weight_stand, dumbbell_stand, weight_storage, gym_storage]
+  weight_rack: [weight_rack, dumbbell_rack, kettlebell_rack, gym_rack, exercise_rack, plate_rack, weights_rack, barbell_rack, weight_tree, squat_rack, power_rack, weight_stand, dumbbell_stand, weight_storage]
   carpet: [carpet, rug, area_rug, floor_mat, mat, doormat, door_mat, runner_rug, floor, play_mat, rugs, carpets, floor_rug, playmat, kitchen_mat, entrance_mat, floor_space, ground, tatami]
 
 objects:
@@ -496,18 +498,18 @@ objects:
   hot_chocolate: {aliases: [cocoa_mix, drinking_chocolate, malted_drink, hot_cocoa], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   uht_milk: {aliases: [long_life_milk, shelf_stable_milk, powdered_milk, condensed_milk, evaporated_milk], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   # ===== frozen food =====
-  ice_cream: {aliases: [ice_cream_tub, gelato, sorbet, frozen_yogurt, ice_lolly, popsicle, ice_pop, ice_cream_bar], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_pizza: {aliases: [pizza_box_frozen, frozen_pizzas], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_vegetables: {aliases: [frozen_peas, frozen_corn, frozen_spinach, frozen_mixed_vegetables, frozen_veg, bag_of_frozen_peas], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_fruit: {aliases: [frozen_berries, frozen_mango, frozen_smoothie_mix], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_meal: {aliases: [tv_dinner, ready_meal, frozen_dinner, frozen_lasagna, microwave_meal, frozen_burrito], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_fish: {aliases: [fish_fingers, fish_sticks, frozen_prawns, frozen_shrimp, frozen_salmon], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_chicken: {aliases: [chicken_nuggets, chicken_tenders, frozen_chicken_breast, frozen_wings], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_potatoes: {aliases: [french_fries, frozen_fries, oven_chips, hash_browns, potato_wedges, tater_tots], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_waffles: {aliases: [frozen_pancakes, frozen_bagels, frozen_bread], places: [kitchen/freezer, kitchen/fridge]}
-  frozen_dumplings: {aliases: [dumplings, potstickers, gyoza, spring_rolls, samosas, pierogi], places: [kitchen/freezer, kitchen/fridge]}
-  ice_cubes: {aliases: [ice, ice_tray, ice_cube_tray, bag_of_ice, ice_pack_kitchen], places: [kitchen/freezer]}
-  ice_pack: {aliases: [cold_pack, gel_pack, freezer_pack, cool_pack], places: [kitchen/freezer, bathroom/bathroom_cabinet, bathroom/cabinet]}
+  ice_cream: {aliases: [ice_cream_tub, gelato, sorbet, frozen_yogurt, ice_lolly, popsicle, ice_pop, ice_cream_bar], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_pizza: {aliases: [pizza_box_frozen, frozen_pizzas], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_vegetables: {aliases: [frozen_peas, frozen_corn, frozen_spinach, frozen_mixed_vegetables, frozen_veg, bag_of_frozen_peas], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_fruit: {aliases: [frozen_berries, frozen_mango, frozen_smoothie_mix], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_meal: {aliases: [tv_dinner, ready_meal, frozen_dinner, frozen_lasagna, microwave_meal, frozen_burrito], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_fish: {aliases: [fish_fingers, fish_sticks, frozen_prawns, frozen_shrimp, frozen_salmon], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_chicken: {aliases: [chicken_nuggets, chicken_tenders, frozen_chicken_breast, frozen_wings], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_potatoes: {aliases: [french_fries, frozen_fries, oven_chips, hash_browns, potato_wedges, tater_tots], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_waffles: {aliases: [frozen_pancakes, frozen_bagels, frozen_bread], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  frozen_dumplings: {aliases: [dumplings, potstickers, gyoza, spring_rolls, samosas, pierogi], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
+  ice_cubes: {aliases: [ice, ice_tray, ice_cube_tray, bag_of_ice, ice_pack_kitchen], places: [kitchen/freezer, "*/freezer"]}
+  ice_pack: {aliases: [cold_pack, gel_pack, freezer_pack, cool_pack], places: [kitchen/freezer, "*/freezer", bathroom/bathroom_cabinet, bathroom/cabinet]}
   # ===== cookware =====
   frying_pan: {aliases: [pan, skillet, fry_pan, non_stick_pan, cast_iron_skillet, omelette_pan, crepe_pan], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove, kitchen/dish_rack]}
   saucepan: {aliases: [sauce_pan, pot, cooking_pot, small_pot, milk_pan], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove, kitchen/dish_rack]}
@@ -791,7 +793,7 @@ objects:
   gym_bag: {aliases: [duffel_bag, duffle_bag, sports_bag, holdall, kit_bag, weekend_bag], places: [closet/shelf, exercise_room/shelf, corridor/coat_rack, bedroom/wardrobe]}
   fanny_pack: {aliases: [bum_bag, waist_bag, belt_bag, sling_bag], places: [corridor/coat_rack, bedroom/wardrobe, closet/shelf]}
   # ===== keys, wallets, everyday carry =====
-  keys: {aliases: [key, house_keys, keyring, key_ring, keychain, car_keys, key_fob, car_key, bunch_of_keys, spare_key], places: ["*/key_rack", corridor/coat_rack, corridor/console_table, lobby/console_table, lobby/coat_rack]}
+  keys: {aliases: [key, house_keys, keyring, key_ring, keychain, car_keys, key_fob, car_key, bunch_of_keys, spare_key, key_chain, keychains], places: ["*/key_rack", corridor/coat_rack, corridor/console_table, lobby/console_table, lobby/coat_rack]}
   wallet: {aliases: [billfold, card_holder, coin_purse, cardholder, money_clip], places: [corridor/console_table, bedroom/nightstand, lobby/console_table, bedroom/dresser]}
   id_card: {aliases: [passport, drivers_license, driving_licence, identity_card, id_badge, work_badge, lanyard, passport_holder], places: [home_office/filing_cabinet, home_office/cabinet, home_office/desk, bedroom/nightstand, corridor/console_table]}
   bank_card: {aliases: [credit_card, debit_card, gift_card, loyalty_card, travel_card, transit_card], places: [corridor/console_table, home_office/desk, bedroom/nightstand]}
@@ -1117,7 +1119,7 @@ objects:
   corn: {aliases: [sweetcorn, corn_cob, ear_of_corn], places: [kitchen/fridge, kitchen/counter]}
   bean_sprouts: {aliases: [alfalfa_sprouts, microgreens, cress], places: [kitchen/fridge]}
   artichoke: {aliases: [artichokes, fennel, okra, kohlrabi], places: [kitchen/fridge]}
-  edamame: {aliases: [frozen_edamame, soy_beans], places: [kitchen/freezer, kitchen/fridge]}
+  edamame: {aliases: [frozen_edamame, soy_beans], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
   coconut: {aliases: [whole_coconut], places: [kitchen/counter, pantry_room/shelf]}
   exotic_fruit: {aliases: [pomegranate, figs, fig, passion_fruit, lychee, lychees, dragon_fruit, persimmon, guava, plantain, star_fruit], places: [kitchen/counter, kitchen/fridge, kitchen/kitchen_table]}
   rhubarb: {aliases: [rhubarb_stalks], places: [kitchen/fridge]}
@@ -1132,8 +1134,8 @@ objects:
   milkshake: {aliases: [milkshake_bottle, chocolate_milk, flavoured_milk, strawberry_milk], places: [kitchen/fridge]}
   condiment_sauces: {aliases: [horseradish, horseradish_sauce, wasabi, mint_sauce, cranberry_sauce, tartare_sauce], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
   yeast_extract: {aliases: [marmite, vegemite, bovril], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
-  lemon_curd: {aliases: [curd, fruit_curd], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  frozen_dessert: {aliases: [frozen_cheesecake, frozen_pie, frozen_pastry, frozen_puff_pastry, frozen_cake], places: [kitchen/freezer, kitchen/fridge]}
+  lemon_curd: {aliases: [fruit_curd], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  frozen_dessert: {aliases: [frozen_cheesecake, frozen_pie, frozen_pastry, frozen_puff_pastry, frozen_cake], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
   asian_spirits: {aliases: [sake, soju, baijiu, mead], places: [dining_room/bar_cabinet, kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
   egg_substitute: {aliases: [egg_replacer, liquid_egg, egg_whites_carton], places: [kitchen/fridge]}
   plant_based_meat: {aliases: [veggie_burgers, vegan_sausages, meat_substitute, quorn, seitan], places: [kitchen/fridge, kitchen/freezer]}
@@ -1229,7 +1231,7 @@ objects:
   doormat_small: {aliases: [boot_scraper], places: [lobby/carpet, corridor/carpet]}
   dog_walking_bag: {aliases: [walkies_bag, treat_pouch], places: [corridor/coat_rack, lobby/coat_rack, corridor/console_table]}
   post_tray: {aliases: [mail_tray, letter_rack, mail_organizer, incoming_mail], places: [corridor/console_table, home_office/desk, lobby/console_table]}
-  parcel: {aliases: [package, delivery_parcel, mail_package], places: [corridor/console_table, home_office/desk, lobby/console_table]}
+  parcel: {aliases: [delivery_parcel, mail_package], places: [corridor/console_table, home_office/desk, lobby/console_table]}
   car_documents: {aliases: [car_registration, vehicle_log, insurance_documents], places: [home_office/filing_cabinet, home_office/cabinet, home_office/desk]}
   # ===== kids and toys =====
   stacking_toy: {aliases: [nesting_cups, stacking_tower, pyramid_rings], places: [playroom/toy_box, childs_room/toy_box, playroom/shelf]}
@@ -1270,7 +1272,7 @@ objects:
   webcam_cover: {aliases: [privacy_screen, screen_cleaner, screen_wipes], places: [home_office/desk, home_office/filing_cabinet]}
   old_phone: {aliases: [old_phones, broken_phone, spare_phone], places: [home_office/filing_cabinet, home_office/cabinet, storage_room/storage_box]}
   smart_glasses: {aliases: [ar_glasses], places: [home_office/desk, bedroom/nightstand]}
-  e_ink_notebook: {aliases: [remarkable, digital_notepad], places: [home_office/desk, bedroom/nightstand]}
+  e_ink_notebook: {aliases: [digital_notepad], places: [home_office/desk, bedroom/nightstand]}
   fax_machine: {aliases: [desk_phone, voip_phone], places: [home_office/desk, home_office/shelf]}
   calculator_charger: {aliases: [charging_cable_kids], places: [home_office/desk]}
   portable_monitor: {aliases: [projector, mini_projector, projector_screen], places: [home_office/shelf, living_room/tv_stand, storage_room/shelf]}
@@ -1290,7 +1292,7 @@ objects:
   outdoor_lighting: {aliases: [garden_lights, festoon_lights, patio_lights], places: ["*/garden_storage", garden_shed/shelf, garage/garage_shelf, storage_room/shelf]}
   pool_supplies: {aliases: [pool_chlorine, pool_test_kit, pool_skimmer, pool_cover, hot_tub_chemicals], places: [garden_shed/shelf, garage/garage_shelf, utility_room/shelf]}
   firewood: {aliases: [logs, log_basket, kindling, fire_logs], places: [living_room/mantelpiece, patio/garden_storage, garage/garage_shelf]}
-  fireplace_tools: {aliases: [fire_poker, poker, fire_tongs, fireguard, fire_screen, coal_scuttle], places: [living_room/mantelpiece, living_room/carpet]}
+  fireplace_tools: {aliases: [fire_poker, fire_tongs, fireguard, fire_screen, coal_scuttle], places: [living_room/mantelpiece, living_room/carpet]}
   leaf_bags: {aliases: [garden_waste_bags, garden_sacks], places: [garden_shed/shelf, garage/garage_shelf, "*/garden_storage"]}
   pest_control: {aliases: [rat_trap, slug_trap, insect_trap, ant_powder], places: [garden_shed/shelf, garage/garage_shelf, utility_room/shelf]}
   ladder_stool: {aliases: [folding_step, step_platform_ladder], places: [utility_room/carpet, "*/cleaning_cabinet", garage/carpet]}
@@ -1374,11 +1376,11 @@ objects:
   syringes: {aliases: [oral_syringe, medicine_spoon, medicine_cup, dosing_cup], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
   pregnancy_supplies: {aliases: [ovulation_tests, prenatal_vitamins], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bedroom/nightstand]}
   first_aid_refills: {aliases: [bandage_refill, plaster_refill], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
-  ice_pack_reusable: {aliases: [hot_cold_pack, gel_ice_pack], places: [kitchen/freezer, bathroom/bathroom_cabinet]}
+  ice_pack_reusable: {aliases: [hot_cold_pack, gel_ice_pack], places: [kitchen/freezer, "*/freezer", bathroom/bathroom_cabinet]}
   orthotic: {aliases: [knee_brace, wrist_brace, ankle_support, back_brace, posture_corrector, splint], places: [bathroom/bathroom_cabinet, bedroom/wardrobe, bedroom/dresser, storage_room/shelf]}
   glasses_repair_kit: {aliases: [lens_cleaner, lens_cloth], places: [bedroom/nightstand, home_office/desk, bedroom/dresser]}
   # ===== more everyday things =====
-  bread_crumbs_fresh: {aliases: [fresh_breadcrumbs], places: [kitchen/freezer, kitchen/fridge]}
+  bread_crumbs_fresh: {aliases: [fresh_breadcrumbs], places: [kitchen/freezer, "*/freezer", kitchen/fridge]}
   hot_dog_buns: {aliases: [burger_buns, brioche_buns, slider_buns], places: [kitchen/bread_bin, kitchen/counter, kitchen/kitchen_cabinet, kitchen/freezer]}
   wraps_pack: {aliases: [flatbread, flatbreads, lavash, chapati, roti], places: [kitchen/bread_bin, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
   sauerkraut_jar: {aliases: [fermented_vegetables], places: [kitchen/fridge]}
