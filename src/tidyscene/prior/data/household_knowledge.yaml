@@ -426,7 +426,7 @@ objects:
   # ===== bread and bakery =====
   bread: {aliases: [loaf, loaf_of_bread, sliced_bread, bread_loaf, baguette, sourdough, bread_roll, rolls, bun, buns, pita, tortilla, tortillas, naan], places: [kitchen/bread_bin, kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
   bagel: {aliases: [bagels, english_muffin, croissant, croissants, muffin, muffins, pastry, danish_pastry, doughnut, donut], places: [kitchen/bread_bin, kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  crackers: {aliases: [cracker, rice_cakes, crispbread, water_crackers, breadsticks], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  crackers: {aliases: [cracker, rice_cakes, crispbread, water_crackers, breadsticks, cracker_box, box_of_crackers], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   # ===== dry goods / pantry =====
   cereal: {aliases: [cereal_box, breakfast_cereal, cornflakes, corn_flakes, granola, muesli, bran_flakes, box_of_cereal], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, pantry_room/kitchen_cabinet]}
   oatmeal: {aliases: [oats, rolled_oats, porridge_oats, instant_oatmeal, porridge], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
@@ -437,8 +437,9 @@ objects:
   dried_beans: {aliases: [lentils, chickpeas_dried, split_peas, dried_pulses, dry_beans], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   canned_beans: {aliases: [can_of_beans, baked_beans, kidney_beans, black_beans, chickpeas, canned_chickpeas, tin_of_beans], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, pantry_room/kitchen_cabinet]}
   canned_tomatoes: {aliases: [tinned_tomatoes, chopped_tomatoes, tomato_paste, tomato_puree, passata, crushed_tomatoes], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
-  canned_tuna: {aliases: [tuna_can, tin_of_tuna, tinned_tuna, canned_fish, sardines, canned_salmon, anchovies], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, pantry_room/kitchen_cabinet]}
-  canned_soup: {aliases: [soup_can, tin_of_soup, tinned_soup, canned_chili], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  canned_tuna: {aliases: [tuna_can, tin_of_tuna, tinned_tuna, canned_fish, sardines, canned_salmon, anchovies, tuna_fish_can, tuna_fish, tuna_tin], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, pantry_room/kitchen_cabinet]}
+  canned_meat: {aliases: [potted_meat_can, potted_meat, spam, corned_beef, canned_ham, luncheon_meat_can, canned_chicken], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, pantry_room/kitchen_cabinet]}
+  canned_soup: {aliases: [soup_can, tin_of_soup, tinned_soup, canned_chili, tomato_soup_can, soup_tin], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   canned_vegetables: {aliases: [canned_corn, sweetcorn_tin, canned_peas, canned_mushrooms, tinned_vegetables, canned_food, tin_can_food], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   canned_fruit: {aliases: [tinned_fruit, fruit_cup, canned_peaches, canned_pineapple, applesauce], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   coconut_milk: {aliases: [coconut_cream, canned_coconut_milk], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
@@ -446,7 +447,7 @@ objects:
   peanut_butter: {aliases: [peanut_butter_jar, nut_butter, almond_butter, nutella, chocolate_spread, hazelnut_spread], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   jam: {aliases: [jelly_jar, jam_jar, jelly, preserves, marmalade, fruit_spread], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
   honey: {aliases: [honey_jar, honey_bottle, maple_syrup, golden_syrup, agave_syrup, syrup], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
-  sugar: {aliases: [sugar_bag, granulated_sugar, brown_sugar, caster_sugar, icing_sugar, powdered_sugar, sugar_cubes, sugar_bowl, sweetener], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, kitchen/counter]}
+  sugar: {aliases: [sugar_bag, granulated_sugar, brown_sugar, caster_sugar, icing_sugar, powdered_sugar, sugar_cubes, sugar_bowl, sweetener, sugar_box, box_of_sugar], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, kitchen/counter]}
   flour: {aliases: [flour_bag, plain_flour, all_purpose_flour, self_raising_flour, bread_flour, whole_wheat_flour, cornstarch, cornflour], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   baking_powder: {aliases: [baking_soda, bicarbonate_of_soda, bicarb, yeast, dried_yeast, cream_of_tartar], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   baking_chocolate: {aliases: [chocolate_chips, cocoa_powder, cooking_chocolate, sprinkles, food_coloring, vanilla_extract, almond_extract, cake_decorations, fondant, marzipan, icing, royal_icing, frosting, ready_to_roll_icing], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
@@ -612,12 +613,12 @@ objects:
   paper_towels: {aliases: [paper_towel, paper_towel_roll, kitchen_roll, kitchen_paper, paper_towel_holder], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   paper_napkins: {aliases: [napkins, napkin, serviettes, serviette, paper_serviettes], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard, kitchen/counter]}
   paper_plates: {aliases: [disposable_plates, paper_cups, plastic_cutlery, disposable_cups, plastic_forks, party_plates, straws, drinking_straws], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, storage_room/shelf]}
-  trash_bags: {aliases: [bin_bags, garbage_bags, bin_liners, rubbish_bags, trash_bag_roll, bin_liner], places: [kitchen/kitchen_cabinet, kitchen/cabinet, "*/cleaning_cabinet", utility_room/shelf, pantry_room/shelf]}
+  trash_bags: {aliases: [bin_bags, garbage_bags, bin_liners, rubbish_bags, trash_bag_roll, bin_liner, garbage_bag, trash_bag, bin_bag, rubbish_bag], places: [kitchen/kitchen_cabinet, kitchen/cabinet, "*/cleaning_cabinet", utility_room/shelf, pantry_room/shelf]}
   shopping_bag: {aliases: [tote_bag, reusable_bag, grocery_bag, carrier_bag, bag_for_life, string_bag], places: [kitchen/kitchen_cabinet, kitchen/cabinet, corridor/coat_rack, pantry_room/shelf, utility_room/shelf]}
   # ===== kitchen cleaning =====
   dish_soap: {aliases: [dishwashing_liquid, washing_up_liquid, dish_detergent, dish_liquid, fairy_liquid], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
   dishwasher_tablets: {aliases: [dishwasher_detergent, dishwasher_pods, dishwasher_powder, rinse_aid, dishwasher_salt], places: [kitchen/kitchen_cabinet, kitchen/cabinet, utility_room/shelf]}
-  sponge: {aliases: [kitchen_sponge, scrubber, scouring_pad, scrub_sponge, steel_wool, brillo_pad], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  sponge: {aliases: [kitchen_sponge, scrubber, scouring_pad, scrub_sponge, steel_wool, brillo_pad, dish_sponge, sponges, washing_up_sponge], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
   dish_brush: {aliases: [washing_up_brush, bottle_brush, pot_brush, scrub_brush], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
   dish_towel: {aliases: [tea_towel, dishcloth, dish_cloth, kitchen_towel, dish_rag, drying_towel], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/towel_rack, laundry_room/laundry_basket]}
   sink_strainer: {aliases: [drying_mat, dish_drying_mat, sink_mat, plug_strainer], places: [kitchen/sink, kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
@@ -625,7 +626,7 @@ objects:
   oven_cleaner: {aliases: [hob_cleaner, stainless_steel_cleaner, descaler, limescale_remover], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf]}
   disinfectant_wipes: {aliases: [cleaning_wipes, antibacterial_wipes, clorox_wipes, disinfecting_wipes, surface_wipes], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf, bathroom/bathroom_cabinet]}
   rubber_gloves: {aliases: [cleaning_gloves, washing_up_gloves, dish_gloves, marigolds], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/sink, "*/cleaning_cabinet", utility_room/shelf]}
-  microfiber_cloth: {aliases: [cleaning_cloth, microfibre_cloth, dust_cloth, duster_cloth, rag, rags, cleaning_rag, chamois], places: ["*/cleaning_cabinet", utility_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet, storage_room/shelf]}
+  microfiber_cloth: {aliases: [cleaning_cloth, microfibre_cloth, dust_cloth, duster_cloth, rag, rags, cleaning_rag, chamois, cloth, cloths, cleaning_cloths, wiping_cloth], places: ["*/cleaning_cabinet", utility_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet, storage_room/shelf]}
   # ===== bathroom cleaning =====
   toilet_brush: {aliases: [toilet_brush_holder, toilet_plunger, plunger, loo_brush], places: [bathroom/toilet, bathroom/bathroom_cabinet, bathroom/cabinet]}
   toilet_cleaner: {aliases: [bleach, toilet_bowl_cleaner, toilet_duck, toilet_gel], places: [bathroom/bathroom_cabinet, bathroom/cabinet, "*/cleaning_cabinet", utility_room/shelf]}
@@ -659,7 +660,7 @@ objects:
   dental_floss: {aliases: [floss, floss_picks, interdental_brushes, water_flosser, waterpik, tongue_scraper], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bathroom/sink, bathroom/shelf]}
   denture_case: {aliases: [retainer_case, mouth_guard, night_guard, denture_cleaner, retainer], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bathroom/sink, bedroom/nightstand]}
   # ===== toiletries: bathing and hair =====
-  hand_soap: {aliases: [soap, bar_of_soap, liquid_soap, soap_dispenser, hand_wash, soap_dish, soap_bar, hand_sanitizer_pump], places: [bathroom/sink, kitchen/sink, bathroom/bathroom_cabinet, bathroom/cabinet]}
+  hand_soap: {aliases: [soap, bar_of_soap, liquid_soap, soap_dispenser, hand_wash, soap_dish, soap_bar, hand_sanitizer_pump, soap_bottle, hand_soap_bottle, liquid_soap_bottle, soap_pump], places: [bathroom/sink, kitchen/sink, bathroom/bathroom_cabinet, bathroom/cabinet]}
   body_wash: {aliases: [shower_gel, bath_soap, body_soap, shower_cream], places: [bathroom/bathtub, bathroom/shelf, bathroom/bathroom_cabinet, bathroom/cabinet]}
   shampoo: {aliases: [shampoo_bottle, dry_shampoo, anti_dandruff_shampoo, kids_shampoo, shampoo_bar], places: [bathroom/bathtub, bathroom/shelf, bathroom/bathroom_cabinet, bathroom/cabinet]}
   conditioner: {aliases: [hair_conditioner, conditioner_bottle, hair_mask, leave_in_conditioner, hair_treatment], places: [bathroom/bathtub, bathroom/shelf, bathroom/bathroom_cabinet, bathroom/cabinet]}
@@ -852,7 +853,7 @@ objects:
   computer_mouse: {aliases: [mouse, wireless_mouse, gaming_mouse, trackpad, mouse_pad, mousepad, mouse_mat], places: [home_office/desk, bedroom/desk]}
   keyboard: {aliases: [computer_keyboard, wireless_keyboard, mechanical_keyboard, keyboard_cover], places: [home_office/desk, bedroom/desk]}
   computer_monitor: {aliases: [monitor, computer_screen, display_monitor, external_monitor, monitor_stand, laptop_stand], places: [home_office/desk, bedroom/desk]}
-  desktop_computer: {aliases: [pc, computer, desktop_pc, computer_tower, imac, mini_pc], places: [home_office/desk, bedroom/desk]}
+  desktop_computer: {aliases: [pc, computer, desktop_pc, computer_tower, imac, mini_pc, desktop, desktop_computer_tower], places: [home_office/desk, bedroom/desk]}
   webcam: {aliases: [web_camera, ring_light, microphone, usb_microphone, mic, podcast_mic], places: [home_office/desk, home_office/shelf, home_office/filing_cabinet, home_office/cabinet]}
   headphones: {aliases: [headphone, earphones, earbuds, airpods, headset, gaming_headset, wireless_earbuds, earbud_case, noise_cancelling_headphones], places: [home_office/desk, bedroom/nightstand, living_room/side_table, bedroom/desk]}
   usb_drive: {aliases: [flash_drive, memory_stick, thumb_drive, usb_stick, pen_drive, sd_card, memory_card, card_reader], places: [home_office/desk, home_office/filing_cabinet, home_office/cabinet]}
@@ -900,8 +901,8 @@ objects:
   doll: {aliases: [dolls, barbie, baby_doll, rag_doll, fashion_doll, doll_clothes, dollhouse, dolls_house, doll_house], places: [childs_room/toy_box, playroom/toy_box, childs_room/shelf, playroom/shelf]}
   action_figure: {aliases: [action_figures, superhero_figure, figurine_toy, toy_soldier, toy_figures, lego_minifigure, collectible_figure], places: [childs_room/toy_box, playroom/toy_box, childs_room/shelf, playroom/shelf]}
   lego: {aliases: [legos, lego_bricks, lego_set, building_blocks, duplo, construction_toy, megablocks, k_nex, magnetic_tiles, magna_tiles], places: [playroom/toy_box, childs_room/toy_box, playroom/storage_box, childs_room/shelf]}
-  toy_blocks: {aliases: [wooden_blocks, alphabet_blocks, stacking_blocks, stacking_cups, stacking_rings, shape_sorter], places: [playroom/toy_box, childs_room/toy_box, playroom/shelf]}
-  toy_car: {aliases: [toy_cars, toy_truck, toy_vehicle, matchbox_car, hot_wheels, toy_train, train_set, toy_bus, toy_tractor, race_track], places: [playroom/toy_box, childs_room/toy_box, childs_room/shelf, playroom/shelf]}
+  toy_blocks: {aliases: [wooden_blocks, alphabet_blocks, stacking_blocks, stacking_cups, stacking_rings, shape_sorter, wood_block, wood_blocks, colored_wood_blocks, foam_brick, foam_blocks, toy_bricks], places: [playroom/toy_box, childs_room/toy_box, playroom/shelf]}
+  toy_car: {aliases: [toy_cars, toy_truck, toy_vehicle, matchbox_car, hot_wheels, toy_train, train_set, toy_bus, toy_tractor, race_track, toy_airplane, toy_plane, toy_aeroplane, toy_boat, toy_helicopter], places: [playroom/toy_box, childs_room/toy_box, childs_room/shelf, playroom/shelf]}
   remote_control_car: {aliases: [rc_car, remote_control_toy, rc_truck, rc_helicopter, rc_boat], places: [playroom/shelf, childs_room/shelf, playroom/toy_box, garage/garage_shelf]}
   toy_ball: {aliases: [ball, bouncy_ball, rubber_ball, beach_ball, play_ball, stress_ball, ball_pit_balls], places: [playroom/toy_box, childs_room/toy_box, garage/storage_box]}
   puzzle_toy: {aliases: [wooden_puzzle, peg_puzzle, floor_puzzle, kids_puzzle], places: [playroom/shelf, childs_room/shelf, playroom/toy_box]}
@@ -1009,10 +1010,10 @@ objects:
   resistance_bands: {aliases: [resistance_band, exercise_bands, loop_bands, pull_up_bar, ab_roller, ab_wheel, push_up_bars, grip_strengthener, hand_gripper, jump_rope_fitness], places: [exercise_room/shelf, exercise_room/storage_box, bedroom/wardrobe, closet/shelf]}
   foam_roller: {aliases: [massage_ball, massage_gun, massage_roller, trigger_point_ball, stretching_strap], places: [exercise_room/shelf, exercise_room/carpet, bedroom/wardrobe, living_room/storage_box]}
   exercise_ball: {aliases: [swiss_ball, stability_ball, gym_ball, balance_ball, bosu_ball, balance_board, step_platform, aerobic_step], places: [exercise_room/carpet, exercise_room/shelf, home_office/carpet]}
-  sports_ball: {aliases: [football, soccer_ball, basketball, volleyball, rugby_ball, netball, american_football], places: [garage/storage_box, garage/garage_shelf, childs_room/toy_box, storage_room/storage_box]}
-  tennis_racket: {aliases: [tennis_racquet, badminton_racket, squash_racket, tennis_balls, shuttlecock, shuttlecocks, table_tennis_bat, ping_pong_paddle, ping_pong_balls, pickleball_paddle], places: [garage/garage_shelf, storage_room/shelf, closet/shelf, exercise_room/shelf]}
+  sports_ball: {aliases: [football, soccer_ball, basketball, volleyball, rugby_ball, netball, american_football, basket_ball, foot_ball, soccer_balls, basketballs, footballs], places: [garage/storage_box, garage/garage_shelf, childs_room/toy_box, storage_room/storage_box]}
+  tennis_racket: {aliases: [tennis_racquet, badminton_racket, squash_racket, tennis_balls, shuttlecock, shuttlecocks, table_tennis_bat, ping_pong_paddle, ping_pong_balls, pickleball_paddle, racquetball, squash_ball, tennis_ball], places: [garage/garage_shelf, storage_room/shelf, closet/shelf, exercise_room/shelf]}
   baseball_bat: {aliases: [baseball_glove, baseball_mitt, softball, cricket_bat, cricket_ball, hockey_stick, field_hockey_stick, lacrosse_stick, rounders_bat], places: [garage/garage_shelf, storage_room/shelf, garage/storage_box, closet/shelf]}
-  golf_clubs: {aliases: [golf_bag, golf_club, golf_balls, golf_tees, putter, golf_glove], places: [garage/garage_shelf, storage_room/carpet, closet/carpet, garage/carpet]}
+  golf_clubs: {aliases: [golf_bag, golf_club, golf_balls, golf_tees, putter, golf_glove, golf_ball, golf_bag_trolley], places: [garage/garage_shelf, storage_room/carpet, closet/carpet, garage/carpet]}
   bicycle: {aliases: [bike, mountain_bike, road_bike, kids_bike, e_bike, electric_bike, folding_bike], places: [garage/bike_rack, garage/carpet, storage_room/carpet, corridor/carpet]}
   bike_accessories: {aliases: [bike_helmet, cycling_helmet, helmet, bike_pump, bicycle_pump, bike_lights, bike_bell, panniers, bike_tools, inner_tube, puncture_repair_kit], places: [garage/garage_shelf, garage/bike_rack, garage/tool_cabinet, garage/cabinet, corridor/coat_rack]}
   skateboard: {aliases: [longboard, penny_board, roller_skates, rollerblades, inline_skates, ice_skates, skate_helmet, skate_pads], places: [garage/garage_shelf, storage_room/shelf, childs_room/wardrobe, garage/carpet]}
@@ -1053,7 +1054,7 @@ objects:
   incense: {aliases: [incense_sticks, incense_holder, incense_burner, oil_burner, essential_oil_diffuser, aroma_diffuser, essential_oils, room_diffuser], places: [living_room/shelf, bedroom/dresser, living_room/side_table, bathroom/shelf]}
   picture_frame: {aliases: [photo_frame, framed_photo, frame, photo_in_frame, digital_photo_frame, family_photo], places: [living_room/shelf, living_room/mantelpiece, bedroom/nightstand, living_room/console_table, home_office/desk]}
   wall_art: {aliases: [painting, framed_picture, poster, art_print, canvas_print, wall_hanging, tapestry, framed_print, mirror, wall_mirror], places: [storage_room/shelf, living_room/console_table, storage_room/storage_box, corridor/console_table]}
-  figurine: {aliases: [statue, statuette, sculpture, ornament, ornaments, knick_knack, trinket, decorative_object, porcelain_figure, buddha_statue, snow_globe], places: [living_room/shelf, living_room/mantelpiece, living_room/bookshelf, living_room/sideboard, bedroom/dresser]}
+  figurine: {aliases: [statue, statuette, sculpture, ornament, ornaments, knick_knack, trinket, decorative_object, porcelain_figure, buddha_statue, snow_globe, room_decor, table_top_decor, tabletop_decor, decor_piece, decorative_item, shelf_decor], places: [living_room/shelf, living_room/mantelpiece, living_room/bookshelf, living_room/sideboard, bedroom/dresser]}
   decorative_bowl: {aliases: [decorative_tray, catchall_tray, ornamental_bowl, potpourri, potpourri_bowl, centerpiece, centrepiece], places: [living_room/coffee_table, dining_room/dining_table, corridor/console_table, living_room/console_table, living_room/sideboard]}
   table_lamp_decor: {aliases: [lamp, bedside_lamp, lava_lamp, salt_lamp, himalayan_salt_lamp, accent_lamp, lamp_shade, lampshade], places: [living_room/side_table, bedroom/nightstand, living_room/console_table, home_office/desk]}
   floor_lamp: {aliases: [standing_lamp, standard_lamp, arc_lamp, uplighter, torchiere], places: [living_room/carpet, bedroom/carpet, home_office/carpet]}
@@ -1395,7 +1396,7 @@ objects:
   non_alcoholic_beer: {aliases: [alcohol_free_beer, zero_beer], places: [kitchen/fridge, pantry_room/shelf]}
   water_jug_fridge: {aliases: [fridge_water_bottle, glass_water_bottle], places: [kitchen/fridge, kitchen/kitchen_cabinet, kitchen/cabinet]}
   ice_cream_toppings: {aliases: [sprinkle_jar, waffle_sauce, ice_cream_sauce], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
-  dessert_mix: {aliases: [mousse_mix, instant_pudding, cheesecake_mix], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  dessert_mix: {aliases: [mousse_mix, instant_pudding, cheesecake_mix, pudding_box, pudding_mix, jello_box], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   sports_nutrition: {aliases: [energy_gels, electrolyte_tablets, bcaa, creatine, pre_workout], places: [kitchen/kitchen_cabinet, kitchen/cabinet, exercise_room/shelf]}
   herbal_remedy: {aliases: [herbal_tea_medicinal, echinacea, arnica_cream, tea_tree_oil], places: [bathroom/bathroom_cabinet, bathroom/cabinet, kitchen/kitchen_cabinet]}
   phone_accessories: {aliases: [pop_socket, phone_grip, phone_ring, screen_protector, phone_lanyard], places: [home_office/desk, bedroom/nightstand, bedroom/dresser]}
