@@ -410,9 +410,10 @@ class Planner:
         return None
 
 
-#: Free-space raster on a target's surface (m per cell), gap kept to what is already there and
-#: to an open top's edges, and how many candidate spots :func:`free_spots` offers at most.
-PACK_RES, PACK_GAP, EDGE_GAP, PACK_SPOTS = 0.01, 0.01, 0.02, 40
+#: Free-space raster on a target's surface (m per cell), gaps kept to what is already there, to
+#: an open top's edges and to a container's panels, and how many candidate spots
+#: :func:`free_spots` offers at most.
+PACK_RES, PACK_GAP, EDGE_GAP, PANEL_GAP, PACK_SPOTS = 0.01, 0.01, 0.02, 0.02, 40
 
 
 def free_spots(target: Placed, half: np.ndarray,
@@ -421,8 +422,8 @@ def free_spots(target: Placed, half: np.ndarray,
     """Where on ``target`` an object of footprint half sizes ``half`` fits, best first:
     (centre xy, yaw relative to the target: 0 or pi/2).
 
-    The surface (a top, or a container's floor inside its panels; an open top keeps
-    ``EDGE_GAP`` from its edges) is rasterised at ``PACK_RES``; every footprint in ``occupied``
+    The surface (a top, or a container's floor inside its panels; ``EDGE_GAP`` is kept from an
+    open top's edges, ``PANEL_GAP`` from a container's sides) is rasterised at ``PACK_RES``; every footprint in ``occupied``
     (rotated rectangles, grown by ``PACK_GAP``) blocks its cells. A centre is free for one of
     the two orientations square to the target when the object's whole rectangle covers free
     cells only (summed-area table). Free centres are ranked by how much of the rectangle's
@@ -432,17 +433,24 @@ def free_spots(target: Placed, half: np.ndarray,
     dropped, so the list spreads over the surface.
     """
     u0, u1, v0, v1 = target.inner
-    nu, nv = int((u1 - u0) / PACK_RES), int((v1 - v0) / PACK_RES)
+    nu, nv = int((u1 - u0) / PACK_RES + 1e-6), int((v1 - v0) / PACK_RES + 1e-6)
     if nu < 1 or nv < 1:
         return []
     us = u0 + (np.arange(nu) + 0.5) * PACK_RES
     vs = v0 + (np.arange(nv) + 0.5) * PACK_RES
     uu, vv = np.meshgrid(us, vs)  # (nv, nu)
     blocked = np.zeros((nv, nu), bool)
-    if target.opening is None:
-        e = int(math.ceil(EDGE_GAP / PACK_RES))
-        blocked[:e], blocked[-e:], blocked[:, :e], blocked[:, -e:] = True, True, True, True
+    # an open top's edges, a container's panels (not its open front)
+    e = int(math.ceil((EDGE_GAP if target.opening is None else PANEL_GAP) / PACK_RES))
     c, s = math.cos(target.yaw), math.sin(target.yaw)
+    sides = {"-v": blocked[:e], "+v": blocked[-e:], "-u": blocked[:, :e], "+u": blocked[:, -e:]}
+    if target.opening is not None:
+        fu = c * target.opening[0] + s * target.opening[1]
+        fv = -s * target.opening[0] + c * target.opening[1]
+        sides.pop(("+" if (fu if abs(fu) > abs(fv) else fv) > 0 else "-")
+                  + ("u" if abs(fu) > abs(fv) else "v"))
+    for side in sides.values():
+        side[...] = True
     for oc, oh, oyaw in occupied:
         d = np.asarray(oc, float)[:2] - target.center[:2]
         lu, lv = c * d[0] + s * d[1], -s * d[0] + c * d[1]
@@ -960,14 +968,9 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     close = float(np.clip(env.finger_open - width - 0.004, *env.finger_range))
     ctl.servo({"finger_l": close, "finger_r": close}, tol=0.01, timeout=0.5)
     ctl.grasp(oid)
-    # how the object sits in the hand as grasped: its yaw to the hand (the plan assumed
-    # pick.load_yaw), its centre's offset from the grip site in the hand's frame (within
-    # GRASP_TOL) and its bottom's depth below the grip site; the place aims the object itself
-    hand_now = ctl.q("base_yaw") + ctl.q("wrist")
-    held = float(wrap_half_turn(ctl.obj_yaw(oid) - hand_now))
-    d = ctl.obj_pos(oid) - ctl.d.site_xpos[ctl.grip]
-    in_hand = _rot(-hand_now) @ d[:2]
-    depth = float(-d[2] + half[2])
+    # its yaw in the hand as grasped (the plan assumed pick.load_yaw); the place measures the
+    # grip again and aims the object itself, not the grip site
+    held, _, depth = _in_hand(ctl, oid, half)
     _stow(ctl, env, clear)
     # carry to the place pose; first check the spot is still free and reachable with the
     # objects where they are now (they may have been moved or knocked since planning)
@@ -997,12 +1000,28 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
         path2 = leg(("pick", k), reach.cell)
     routes.append({"object": oid, "kind": "to_place", "points": np.round(path2, 3).tolist()})
     out.path_m += polyline_length(path2)
+    # turn the object in the hand now, with the arm in: held this close it stays inside the
+    # base's clearance circle, which the grid keeps free of furniture; turned beside the
+    # target it could sweep into it
+    ctl.servo({"wrist": float(wrap_half_turn(put_yaw - held - reach.yaw))}, timeout=1.5)
+    # the object sits off the grip site (within GRASP_TOL, and it sags in the hand): the base
+    # stops that much to the side, so the object itself travels the line that was checked
+    held, in_hand, depth = _in_hand(ctl, oid, half)
+    # the hand's yaw there: the wrist turns at most a quarter turn, so it may end half a turn
+    # from put_yaw - held, which turns the offset with it
+    hand_at = reach.yaw + float(wrap_half_turn(put_yaw - held - reach.yaw))
+    off_world = _rot(hand_at) @ in_hand
+    side = np.array([-math.sin(reach.yaw), math.cos(reach.yaw)])
+    path2 = np.vstack([path2, path2[-1:] - (off_world @ side) * side])
     if not ctl.drive(path2, reach.yaw):
         ctl.release(oid)
         out.status, out.reason = "failed", "blocked: the base could not reach the place pose"
         return
     clear = reach.clear_z
-    aim = spot - _rot(put_yaw - held) @ in_hand
+    held, in_hand, depth = _in_hand(ctl, oid, half)  # again, as it hangs now
+    base = ctl.base_xy()
+    face = math.atan2(spot[1] - base[1], spot[0] - base[0])
+    aim = spot - _rot(face + float(wrap_half_turn(put_yaw - held - face))) @ in_hand
     arrived = _reach_to(ctl, env, aim, clear, open_to=None, hand_yaw=put_yaw - held)
     grip_z = tgt.put_z + RELEASE_GAP + depth
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
@@ -1026,6 +1045,15 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     else:
         out.status = "done"
     ctl.say(f"{oid} -> {to}: {out.status}" + (f" ({out.reason})" if out.reason else ""))
+
+
+def _in_hand(ctl: Controller, oid: str, half: np.ndarray) -> tuple[float, np.ndarray, float]:
+    """How ``oid`` sits in the hand: its yaw to the hand, its centre's offset (x, y) from the
+    grip site in the hand's frame and its bottom's depth below the grip site."""
+    hand = ctl.q("base_yaw") + ctl.q("wrist")
+    d = ctl.obj_pos(oid) - ctl.d.site_xpos[ctl.grip]
+    return (float(wrap_half_turn(ctl.obj_yaw(oid) - hand)), _rot(-hand) @ d[:2],
+            float(-d[2] + half[2]))
 
 
 def _rot(a: float) -> np.ndarray:

@@ -40,6 +40,8 @@ DENSITY = 250.0
 MASS_RANGE = (0.05, 3.0)
 WALL_HEIGHT = 0.6
 WALL_THICKNESS = 0.05
+#: Thickness (m) of an open container's floor, roof, back and sides: cabinet board.
+PANEL = 0.02
 #: How far the walls stand outside the outermost box.
 WALL_MARGIN = 0.05
 #: Extra free space kept between the robot (base or stowed hand) and furniture.
@@ -97,7 +99,7 @@ class Placed:
         c, s = math.cos(self.yaw), math.sin(self.yaw)
         fx = c * self.opening[0] + s * self.opening[1]
         fy = -s * self.opening[0] + c * self.opening[1]
-        t = WALL_THICKNESS
+        t = PANEL
         if abs(fx) > abs(fy):  # open on local +-x: the back panel is at the other x end
             u = (-hx + t, hx) if fx > 0 else (-hx, hx - t)
             return u[0], u[1], -hy + t, hy - t
@@ -107,7 +109,7 @@ class Placed:
     @property
     def ceiling(self) -> float:
         """How high something put here may reach: unlimited on a top, the roof inside."""
-        return math.inf if self.opening is None else self.top - WALL_THICKNESS
+        return math.inf if self.opening is None else self.top - PANEL
 
     def inside(self, xy: np.ndarray, margin: float = 0.0) -> bool:
         """Is ``xy`` inside the footprint shrunk by ``margin``?"""
@@ -334,7 +336,7 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
                      friction="1 0.02 0.001")
         if o.type == "receptacle" and p.top > env.grip_z_max - TOP_OUT_OF_REACH:
             p.opening = _open_side(p, grid)
-            p.surface = p.center[2] - p.half[2] + WALL_THICKNESS
+            p.surface = p.center[2] - p.half[2] + PANEL
             p.panels = _shell(p)
             for k, (pc, ph) in enumerate(p.panels):
                 ET.SubElement(world, "geom", name=f"{p.geom}/{k}", type="box", pos=_f(pc),
@@ -397,7 +399,7 @@ def _open_side(p: Placed, grid: Grid) -> np.ndarray:
 
 def _shell(p: Placed) -> list[tuple[np.ndarray, np.ndarray]]:
     """Panels (centre, half size) of an open-fronted box: floor, roof, back and two sides."""
-    t = WALL_THICKNESS / 2
+    t = PANEL / 2
     hx, hy, hz = p.half
     c, s = math.cos(p.yaw), math.sin(p.yaw)
     local_front = np.array([c * p.opening[0] + s * p.opening[1],
