@@ -413,7 +413,12 @@ class Planner:
 #: Free-space raster on a target's surface (m per cell), gaps kept to what is already there, to
 #: an open top's edges and to a container's panels, and how many candidate spots
 #: :func:`free_spots` offers at most.
-PACK_RES, PACK_GAP, EDGE_GAP, PANEL_GAP, PACK_SPOTS = 0.01, 0.01, 0.02, 0.02, 40
+PACK_RES, PACK_GAP, EDGE_GAP, PANEL_GAP, PACK_SPOTS = 0.01, 0.01, 0.02, 0.01, 40
+
+
+def _cells(length: float) -> int:
+    """How many raster cells cover ``length`` (rounding error aside)."""
+    return int(math.ceil(length / PACK_RES - 1e-3))
 
 
 def free_spots(target: Placed, half: np.ndarray,
@@ -423,8 +428,9 @@ def free_spots(target: Placed, half: np.ndarray,
     (centre xy, yaw relative to the target: 0 or pi/2).
 
     The surface (a top, or a container's floor inside its panels; ``EDGE_GAP`` is kept from an
-    open top's edges, ``PANEL_GAP`` from a container's sides) is rasterised at ``PACK_RES``; every footprint in ``occupied``
-    (rotated rectangles, grown by ``PACK_GAP``) blocks its cells. A centre is free for one of
+    open top's edges, ``PANEL_GAP`` from a container's sides) is rasterised at ``PACK_RES``;
+    every footprint in ``occupied`` (rotated rectangles, grown by ``PACK_GAP``) blocks its
+    cells. A centre is free for one of
     the two orientations square to the target when the object's whole rectangle covers free
     cells only (summed-area table). Free centres are ranked by how much of the rectangle's
     rim touches something -- an edge, a panel or a neighbour -- so objects pack against one
@@ -433,7 +439,7 @@ def free_spots(target: Placed, half: np.ndarray,
     dropped, so the list spreads over the surface.
     """
     u0, u1, v0, v1 = target.inner
-    nu, nv = int((u1 - u0) / PACK_RES + 1e-6), int((v1 - v0) / PACK_RES + 1e-6)
+    nu, nv = int((u1 - u0) / PACK_RES + 1e-3), int((v1 - v0) / PACK_RES + 1e-3)
     if nu < 1 or nv < 1:
         return []
     us = u0 + (np.arange(nu) + 0.5) * PACK_RES
@@ -441,7 +447,7 @@ def free_spots(target: Placed, half: np.ndarray,
     uu, vv = np.meshgrid(us, vs)  # (nv, nu)
     blocked = np.zeros((nv, nu), bool)
     # an open top's edges, a container's panels (not its open front)
-    e = int(math.ceil((EDGE_GAP if target.opening is None else PANEL_GAP) / PACK_RES))
+    e = _cells(EDGE_GAP if target.opening is None else PANEL_GAP)
     c, s = math.cos(target.yaw), math.sin(target.yaw)
     sides = {"-v": blocked[:e], "+v": blocked[-e:], "-u": blocked[:, :e], "+u": blocked[:, -e:]}
     if target.opening is not None:
@@ -466,7 +472,7 @@ def free_spots(target: Placed, half: np.ndarray,
 
     found = []  # (score, distance from the middle, u, v, turn)
     for turn, (eu, ev) in ((0.0, (half[0], half[1])), (math.pi / 2, (half[1], half[0]))):
-        ku, kv = int(math.ceil(2 * eu / PACK_RES)), int(math.ceil(2 * ev / PACK_RES))
+        ku, kv = _cells(2 * eu), _cells(2 * ev)
         if ku > nu or kv > nv:
             continue
         r0, c0 = np.meshgrid(np.arange(1, nv - kv + 2), np.arange(1, nu - ku + 2),
@@ -798,13 +804,18 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
             outcomes[k].status, outcomes[k].reason = "failed", (
                 "too wide to grasp: wider than the open fingers either way round")
             continue
-        pick = planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH, front=below,
-                             ceiling=below.ceiling - 0.01 if below else math.inf,
-                             hands=graspable, wrists=(0.0, math.pi / 2),
-                             grasp=(yaw_o, float(half[0]), float(half[1])),
-                             load=Load((float(half[0]), float(half[1])), yaw_o, grip_offset(half),
-                                       world=True, descends=False, height=2 * float(half[2]),
-                                       id=mv.object))
+        load = Load((float(half[0]), float(half[1])), yaw_o, grip_offset(half), world=True,
+                    descends=False, height=2 * float(half[2]), id=mv.object)
+
+        def pick_with(hands: tuple[float, ...], wrists: tuple[float, ...], pos=pos, gz=gz,
+                      below=below, yaw_o=yaw_o, half=half, load=load) -> Reach | None:
+            return planner.reach(pos[:2], gz, max(gz, pos[2] + half[2]) + APPROACH,
+                                 front=below,
+                                 ceiling=below.ceiling - 0.01 if below else math.inf,
+                                 hands=hands, wrists=wrists,
+                                 grasp=(yaw_o, float(half[0]), float(half[1])), load=load)
+
+        pick = pick_with(graspable, (0.0, math.pi / 2))
         if pick is None:
             outcomes[k].status, outcomes[k].reason = "failed", (
                 "unreachable: no free base pose from which the arm reaches the object")
@@ -825,12 +836,24 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
                 here = occupants.get(to, [])
                 occ_all = [(c, h, y) for _, c, h, y in here]
                 occ_stay = [(c, h, y) for o, c, h, y in here if o not in leaving]
-                # room beside what is there now, else once the objects leaving it have gone
-                found = (planner.spot(tgt, half[:2], occ_all, grip_offset(half), pick.load_yaw,
-                                      2 * float(half[2]), mv.object)
-                         or (planner.spot(tgt, half[:2], occ_stay, grip_offset(half),
-                                          pick.load_yaw, 2 * float(half[2]), mv.object)
-                             if len(occ_stay) < len(occ_all) else None))
+                # the grasp decides how the object can turn in the hand: on the planned target
+                # every other way of grasping it is tried before giving up on it
+                grasps = [pick]
+                if to == mv.to:
+                    grasps += [g for g in (pick_with((h,), ()) for h in graspable)
+                               if g is not None]
+                    grasps += [g for g in (pick_with((), (w,)) for w in (0.0, math.pi / 2))
+                               if g is not None]
+                for grip in grasps:
+                    # room beside what is there now, else once the objects leaving have gone
+                    found = (planner.spot(tgt, half[:2], occ_all, grip_offset(half),
+                                          grip.load_yaw, 2 * float(half[2]), mv.object)
+                             or (planner.spot(tgt, half[:2], occ_stay, grip_offset(half),
+                                              grip.load_yaw, 2 * float(half[2]), mv.object)
+                                 if len(occ_stay) < len(occ_all) else None))
+                    if found is not None:
+                        pick = grip
+                        break
                 if found is None:
                     reason = "no free space on the target within the arm's reach"
             if found is not None:
