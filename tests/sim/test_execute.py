@@ -10,8 +10,8 @@ from sim_fixtures import plan_for, small_scene
 
 from tidyscene.sim.execute import execute_plan
 
-SUMMARY_KEYS = {"moves", "succeeded", "failed", "order", "travel_m", "baseline_travel_m",
-                "sim_seconds", "wall_seconds", "video"}
+SUMMARY_KEYS = ["moves", "succeeded", "failed", "order", "travel_m", "baseline_travel_m",
+                "sim_seconds", "wall_seconds", "video"]
 
 
 @pytest.fixture(scope="module")
@@ -22,8 +22,9 @@ def two_moves():
 def test_moves_are_done_and_verified(two_moves):
     r = two_moves
     s = r.summary()
-    assert set(s) == SUMMARY_KEYS
+    assert list(s)[:9] == SUMMARY_KEYS and list(s)[9:] == ["placed_on_alternative"]
     assert s["moves"] == 2 and s["succeeded"] == 2, s["failed"]
+    assert s["placed_on_alternative"] == []
     assert sorted(s["order"]) == ["book", "cup"]
     assert s["travel_m"] <= s["baseline_travel_m"] + 1e-9
     assert s["sim_seconds"] > 5  # it drove and manipulated, step by step
@@ -77,3 +78,25 @@ def test_report_shows_the_run(two_moves):
     assert 'id="run"' in page and 'src="run.mp4"' in page
     assert page.count('class="leg"') == 4  # two drives to a pick, two carrying
     assert "2 of 2 moves done in the simulator" in page
+
+
+def test_a_full_target_sends_the_object_to_the_plans_next_choice_not_counted_as_success():
+    from tidyscene.aeg.results import Move, Plan
+
+    g = small_scene()
+    # a stool whose top is smaller than the cup: no room on it
+    g.objects.append(g.obj("table_b").model_copy(update={
+        "id": "stool", "box": g.obj("table_b").box.model_copy(
+            update={"center": (2.5, 3.3, 0.25), "extent": (0.06, 0.06, 0.5)})}))
+    plan = Plan(aeg=g, judgements=[], moves=[Move(object="cup", to="stool",
+                                                  ranking=["stool", "table_b"],
+                                                  **{"from": "table_a"})])
+    r = execute_plan(plan)
+    cup = r.outcomes[0]
+    assert cup.status == "alternative" and cup.placed_on == "table_b" and cup.on == "table_b"
+    s = r.summary()
+    assert s["succeeded"] == 0
+    assert s["failed"][0]["reason"].startswith("placed on alternative: table_b")
+    assert s["placed_on_alternative"] == [{"object": "cup", "on": "table_b",
+                                           "reason": cup.fallback}]
+    assert "no free space" in cup.fallback

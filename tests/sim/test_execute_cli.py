@@ -35,7 +35,7 @@ def test_execute_writes_run_dir_and_video(tmp_path, _run):
     assert r.returncode == 0, r.stderr
     s = json.loads(r.stdout)
     assert list(s) == ["moves", "succeeded", "failed", "order", "travel_m", "baseline_travel_m",
-                       "sim_seconds", "wall_seconds", "video"]
+                       "sim_seconds", "wall_seconds", "video", "placed_on_alternative"]
     assert s["succeeded"] == 1 and s["order"] == ["cup"]
     video = out / "run.mp4"
     assert s["video"] == str(video) and video.stat().st_size > 10_000

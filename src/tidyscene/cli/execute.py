@@ -23,7 +23,8 @@ def execute(
         False, "--keep-order", help="Do the moves in the plan's order (no route optimisation)."),
     fallback: bool = typer.Option(
         True, "--fallback/--no-fallback", help="When a target has no reachable free space, put "
-        "the object on the plan's next choice (the move's ranking) and say so."),
+        "the object on the plan's next choice (the move's ranking) and say so; such a move is "
+        "not counted as succeeded (it is in failed and placed_on_alternative)."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Carry out every move in MuJoCo with our mobile manipulator and verify where things end.
@@ -56,13 +57,16 @@ def execute(
         print_json(run.summary())
         return
     for o in run.outcomes:
-        mark = "[green]done[/]" if o.status == "done" else f"[red]failed[/]: {safe(o.reason)}"
-        if o.fallback and o.status == "done":
-            mark += f" ({safe(o.fallback)})"
+        mark = ("[green]done[/]" if o.status == "done" else
+                f"[yellow]placed on alternative[/]: {safe(o.fallback)}"
+                if o.status == "alternative" else f"[red]failed[/]: {safe(o.reason)}")
         console.print(f"{safe(o.object)} -> {safe(o.target)}: {mark}")
     s = run.summary()
+    alt = len(s["placed_on_alternative"])
     err_console.print(
-        f"{s['succeeded']}/{s['moves']} moves done; route {s['travel_m']:.1f} m "
+        f"{s['succeeded']}/{s['moves']} moves done on the planned target"
+        + (f" ({alt} more placed on an alternative)" if alt else "")
+        + f"; route {s['travel_m']:.1f} m "
         f"(plan's order {s['baseline_travel_m']:.1f} m); {s['sim_seconds']:.0f} s simulated "
         f"in {s['wall_seconds']:.1f} s" + (f"; wrote {safe(output)}" if output else ""))
 

@@ -64,7 +64,7 @@ class MoveOutcome:
 
     object: str
     target: str
-    status: str = "pending"  # done | failed
+    status: str = "pending"  # done (on the planned target) | alternative | failed
     reason: str | None = None
     path_m: float = 0.0  # driving for this move: to the pick pose, then to the place pose
     sim_seconds: float = 0.0
@@ -102,9 +102,13 @@ class RunResult:
 
     @property
     def succeeded(self) -> int:
+        """Moves verified on the plan's own target (an alternative does not count)."""
         return sum(1 for o in self.outcomes if o.status == "done")
 
     def summary(self) -> dict[str, Any]:
+        """The ``execute --json`` result: the issue's keys in their order, then
+        ``placed_on_alternative`` (moves verified on the plan's next choice instead, which
+        are listed in ``failed`` too, since they did not reach the planned target)."""
         return {
             "moves": len(self.outcomes),
             "succeeded": self.succeeded,
@@ -116,6 +120,9 @@ class RunResult:
             "sim_seconds": round(self.sim_seconds, 2),
             "wall_seconds": round(self.wall_seconds, 2),
             "video": self.video,
+            "placed_on_alternative": [
+                {"object": o.object, "on": o.placed_on, "reason": o.fallback}
+                for o in self.outcomes if o.status == "alternative"],
         }
 
     def as_dict(self) -> dict[str, Any]:
@@ -861,7 +868,7 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
                 outcomes[k].placed_on = to
                 if to != mv.to:
                     rank = mv.ranking.index(to) + 1
-                    outcomes[k].fallback = (f"placed on the plan's choice #{rank} ({to}): "
+                    outcomes[k].fallback = (f"{to} (the plan's choice #{rank}); "
                                             f"{mv.to}: {first_reason}")
                 yaw_put = float(found[1].hand_yaw or 0.0) + pick.load_yaw
                 occupants.setdefault(to, []).append((f"reserved:{k}", found[0], half[:2],
@@ -935,7 +942,9 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
         prev = ("place", k)
         out.sim_seconds = ctl.time - t0
     done = sum(1 for o in outcomes if o.status == "done")
-    ctl.say(f"finished: {done}/{len(outcomes)} moves done")
+    alt = sum(1 for o in outcomes if o.status == "alternative")
+    ctl.say(f"finished: {done}/{len(outcomes)} moves done"
+            + (f", {alt} placed on an alternative" if alt else ""))
     ctl.wait(1.0)
 
     # ---- the tidied scene as measured -------------------------------------------------------
@@ -1065,6 +1074,9 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
         out.status, out.reason = "failed", "fell off: its centre is outside the target's top"
     elif v >= REST_SPEED or w >= REST_SPIN:
         out.status, out.reason = "failed", f"not at rest after settling ({v:.2f} m/s)"
+    elif to != out.target:
+        out.status = "alternative"
+        out.reason = f"placed on alternative: {out.fallback}"
     else:
         out.status = "done"
     ctl.say(f"{oid} -> {to}: {out.status}" + (f" ({out.reason})" if out.reason else ""))
@@ -1149,8 +1161,8 @@ def measured_scene(g: SceneGraph, ctl: Controller, world: World,
         o.box = Box(center=(float(p[0]), float(p[1]), float(p[2])), extent=o.box.extent,
                     yaw=ctl.obj_yaw(oid), source="measured: tidyscene execute (MuJoCo)")
         oc = outcomes.get(oid)
-        if oc is not None and oc.status == "done":
-            o.room = index[oc.target].room
+        if oc is not None and oc.status in ("done", "alternative"):
+            o.room = index[oc.placed_on or oc.target].room
     near = (float(g.source.get("near_threshold", NEAR_DISTANCE)) if isinstance(g.source, dict)
             else NEAR_DISTANCE)
     fresh = [r for r in infer_relations(out.objects, near_threshold=near)
@@ -1162,5 +1174,6 @@ def measured_scene(g: SceneGraph, ctl: Controller, world: World,
     out.meta = {**out.meta, "executed": {
         "moves": len(outcomes),
         "succeeded": sum(1 for o in outcomes.values() if o.status == "done"),
+        "placed_on_alternative": sum(1 for o in outcomes.values() if o.status == "alternative"),
     }}
     return out

@@ -88,7 +88,9 @@ def run_section(view: L.View, run: dict[str, Any], video_href: str | None = None
     """``<section>`` with the run's summary, route map, per-move outcomes and video."""
     names = {pl.obj.id: L.pretty(pl.obj.category) for pl in view.placed.values()}
     done = run.get("succeeded", 0)
-    summary = (f"{done} of {run.get('moves', 0)} moves done in the simulator \u00b7 route "
+    alt = len(run.get("placed_on_alternative") or [])
+    summary = (f"{done} of {run.get('moves', 0)} moves done in the simulator"
+               + (f" ({alt} more placed on an alternative)" if alt else "") + " \u00b7 route "
                f"{run.get('travel_m', 0):.1f} m (the plan's order: "
                f"{run.get('baseline_travel_m', 0):.1f} m) \u00b7 {run.get('sim_seconds', 0):.0f} s "
                f"simulated in {run.get('wall_seconds', 0):.1f} s")
@@ -96,13 +98,14 @@ def run_section(view: L.View, run: dict[str, Any], video_href: str | None = None
     order = {oid: k + 1 for k, oid in enumerate(run.get("order", []))}
     for o in run.get("outcomes", []):
         status = o.get("status", "")
-        why = o.get("reason") or o.get("fallback") or ""
+        why = o.get("fallback") if status == "alternative" else o.get("reason") or ""
         rows.append(
             f'<tr data-id="{_esc(o["object"])}"><td>{order.get(o["object"], "")}</td>'
             f'<td>{_esc(names.get(o["object"], o["object"]))}</td>'
             f'<td>{_esc(names.get(o.get("target"), o.get("target")))}</td>'
             f'<td>{_esc(names.get(o.get("on"), o.get("on") or ""))}</td>'
-            f'<td class="{"ok" if status == "done" else "bad"}">{_esc(status)}</td>'
+            f'<td class="{"ok" if status == "done" else "bad"}">'
+            f'{_esc("placed on alternative" if status == "alternative" else status)}</td>'
             f'<td>{_esc(why)}</td><td>{o.get("path_m", 0):.1f}</td>'
             f'<td>{o.get("sim_seconds", 0):.0f}</td></tr>')
     heads = ["#", "object", "target", "rests on", "outcome", "why", "path m", "sim s"]
@@ -111,7 +114,8 @@ def run_section(view: L.View, run: dict[str, Any], video_href: str | None = None
     video = (f'<video id="run-video" controls preload="metadata" src="{_esc(video_href)}" '
              'style="max-width:100%"></video>' if video_href else "")
     legend = ('<p class="muted">blue: driving to a pick \u00b7 orange: carrying \u00b7 dots: '
-              'where each moved object came to rest (green done, red failed) \u00b7 ring: start'
+              "where each moved object came to rest (green: on the planned target, red: not)"
+              " \u00b7 ring: start"
               '</p>')
     return (f'<section id="run"><h2>Simulated robot run</h2><p class="summary" '
             f'id="run-summary">{_esc(summary)}</p>{route_svg(view, run)}{legend}{video}'

@@ -1,0 +1,53 @@
+"""Free-space packing on a target's surface (pure geometry, no simulation)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tidyscene.sim.execute import EDGE_GAP, PACK_GAP, free_spots
+from tidyscene.sim.world import Placed, rects_overlap
+
+
+def _table(yaw: float = 0.0) -> Placed:
+    return Placed("t", "static:t", np.array([1.0, 2.0, 0.375]), np.array([0.5, 0.3, 0.375]), yaw)
+
+
+def _inside(t: Placed, xy: np.ndarray, half: np.ndarray, turn: float) -> bool:
+    c, s = math.cos(t.yaw), math.sin(t.yaw)
+    d = xy - t.center[:2]
+    u, v = c * d[0] + s * d[1], -s * d[0] + c * d[1]
+    hu, hv = (half[0], half[1]) if turn == 0 else (half[1], half[0])
+    return (abs(u) + hu <= t.half[0] - EDGE_GAP + 1e-9
+            and abs(v) + hv <= t.half[1] - EDGE_GAP + 1e-9)
+
+
+def test_spots_are_on_the_top_clear_of_what_is_there_and_snug():
+    t = _table(yaw=0.4)
+    half = np.array([0.12, 0.05])
+    there = [(t.center[:2] + np.array([0.05, -0.02]), np.array([0.2, 0.1]), 1.0)]
+    spots = free_spots(t, half, there)
+    assert len(spots) >= 10
+    for xy, turn in spots:
+        assert turn in (0.0, math.pi / 2)
+        assert _inside(t, xy, half, turn)
+        hit = rects_overlap(xy[None], half[None] + PACK_GAP / 2, np.array([t.yaw + turn]),
+                            there[0][0][None], there[0][1][None], np.array([there[0][2]]))
+        assert not hit.any()
+    # the best spot touches something: an edge of the top (corners first) or the neighbour
+    xy, turn = spots[0]
+    c, s = math.cos(t.yaw), math.sin(t.yaw)
+    d = xy - t.center[:2]
+    u, v = c * d[0] + s * d[1], -s * d[0] + c * d[1]
+    hu, hv = (half[0], half[1]) if turn == 0 else (half[1], half[0])
+    assert (abs(abs(u) + hu - (t.half[0] - EDGE_GAP)) < 0.011
+            or abs(abs(v) + hv - (t.half[1] - EDGE_GAP)) < 0.011)
+
+
+def test_an_object_that_fits_only_turned_is_offered_turned_and_a_full_top_offers_nothing():
+    t = Placed("s", "static:s", np.zeros(3), np.array([0.25, 0.08, 0.4]), 0.0)
+    half = np.array([0.06, 0.2])  # 0.4 long in y: fits the 0.5 x 0.16 top only along x
+    spots = free_spots(t, half, [])
+    assert spots and all(turn == math.pi / 2 for _, turn in spots)
+    assert free_spots(t, half, [(np.zeros(2), np.array([0.25, 0.08]), 0.0)]) == []
