@@ -51,3 +51,34 @@ def test_an_object_that_fits_only_turned_is_offered_turned_and_a_full_top_offers
     spots = free_spots(t, half, [])
     assert spots and all(turn == math.pi / 2 for _, turn in spots)
     assert free_spots(t, half, [(np.zeros(2), np.array([0.25, 0.08]), 0.0)]) == []
+
+
+def test_a_tall_container_gets_a_half_width_shelf_the_robot_can_reach():
+    from sim_fixtures import small_scene
+
+    from tidyscene.sim.robot import envelope
+    from tidyscene.sim.world import build_world
+
+    w = build_world(small_scene())
+    cab = w.static["wall_cabinet"]
+    floor, board = cab.surfaces()
+    assert floor.put_z < board.put_z < envelope().grip_z_max
+    assert board.put_z - floor.put_z >= 0.25 and cab.ceiling - board.put_z >= 0.25
+    u0, u1, v0, v1 = board.inner  # half the floor's width, the whole depth
+    f0, f1, g0, g1 = floor.inner
+    du, dv = (u1 - u0) / (f1 - f0), (v1 - v0) / (g1 - g0)
+    assert sorted([round(du, 6), round(dv, 6)]) == [0.5, 1.0]
+    assert len(cab.panels) == 6  # floor, roof, back, two sides and the board
+    # under the board only what is low enough to fit below it
+    small = np.array([0.05, 0.05])
+    tall = free_spots(floor, small, [], headroom=board.put_z - floor.put_z)
+    short = free_spots(floor, small, [], headroom=0.05)
+    c, s = math.cos(cab.yaw), math.sin(cab.yaw)
+
+    def under(xy):
+        d = xy - cab.center[:2]
+        u, v = c * d[0] + s * d[1], -s * d[0] + c * d[1]
+        return u0 <= u <= u1 and v0 <= v <= v1
+
+    assert tall and not any(under(xy) for xy, _ in tall)
+    assert any(under(xy) for xy, _ in short)

@@ -408,7 +408,8 @@ class Planner:
         ceiling = target.ceiling - 0.01
         load = Load((float(half[0]), float(half[1])), held_yaw, grip_offset, world=False,
                     descends=True, height=height, id=oid)
-        for p, turn in free_spots(target, half, occupied):
+        headroom = RELEASE_GAP + max(height, grip_offset + self.env.arm_above_grip) + 0.02
+        for p, turn in free_spots(target, half, occupied, headroom=headroom):
             hand = float(wrap_half_turn(target.yaw + turn - held_yaw))
             r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling, hands=(hand,),
                            load=load)
@@ -430,7 +431,7 @@ def _cells(length: float) -> int:
 
 def free_spots(target: Placed, half: np.ndarray,
                occupied: list[tuple[np.ndarray, np.ndarray, float]],
-               limit: int = PACK_SPOTS) -> list[tuple[np.ndarray, float]]:
+               limit: int = PACK_SPOTS, headroom: float = 0.0) -> list[tuple[np.ndarray, float]]:
     """Where on ``target`` an object of footprint half sizes ``half`` fits, best first:
     (centre xy, yaw relative to the target: 0 or pi/2).
 
@@ -443,7 +444,9 @@ def free_spots(target: Placed, half: np.ndarray,
     rim touches something -- an edge, a panel or a neighbour -- so objects pack against one
     another and leave the open area in one piece (the classic touching-perimeter rule of
     rectangle packing), then by nearness to the middle; near-duplicates within 5 cm are
-    dropped, so the list spreads over the surface.
+    dropped, so the list spreads over the surface. Parts of the surface under a lower ceiling
+    (``target.low``: under a shelf board) are blocked when they have less than ``headroom``
+    above the surface (the object and the hand over it).
     """
     u0, u1, v0, v1 = target.inner
     nu, nv = int((u1 - u0) / PACK_RES + 1e-3), int((v1 - v0) / PACK_RES + 1e-3)
@@ -464,6 +467,10 @@ def free_spots(target: Placed, half: np.ndarray,
                   + ("u" if abs(fu) > abs(fv) else "v"))
     for side in sides.values():
         side[...] = True
+    for (a0, a1, b0, b1), ceiling in target.low:
+        if ceiling - target.put_z < headroom:
+            blocked |= (uu > a0 - PACK_RES) & (uu < a1 + PACK_RES) & (vv > b0 - PACK_RES) \
+                & (vv < b1 + PACK_RES)
     for oc, oh, oyaw in occupied:
         d = np.asarray(oc, float)[:2] - target.center[:2]
         lu, lv = c * d[0] + s * d[1], -s * d[0] + c * d[1]
@@ -691,16 +698,16 @@ class Controller:
             return None, -1.0
         return min(cs, key=lambda t: t[1])
 
-    def occupants(self, target: str) -> list[tuple[str, np.ndarray, np.ndarray, float]]:
-        """What takes room on ``target``'s surface now: (id, centre xy, half sizes xy, yaw) of
-        every carriable whose footprint overlaps the target's and whose bottom is on or above
-        the surface (below a container's roof) -- standing on it, or on something on it."""
-        t = self.w.static[target]
+    def occupants(self, t: Placed) -> list[tuple[str, np.ndarray, np.ndarray, float]]:
+        """What takes room on the level ``t`` now: (id, centre xy, half sizes xy, yaw) of every
+        carriable whose footprint overlaps the box's and whose bottom is on or above the
+        level's surface (within its ``band``, below its roof) -- standing on it, or on
+        something on it."""
         out = []
         for oid, p in self.w.carriables.items():
             pos, yaw = self.obj_pos(oid), self.obj_yaw(oid)
             bottom = pos[2] - p.half[2]
-            if not (t.put_z - 0.03 <= bottom < min(t.ceiling, t.put_z + 1.0)):
+            if not (t.put_z - 0.03 <= bottom < min(t.ceiling, t.put_z + t.band)):
                 continue
             if rects_overlap(pos[None, :2], p.half[None, :2], np.array([yaw]),
                              t.center[None, :2], t.half[None, :2], np.array([t.yaw]))[0, 0]:
@@ -788,15 +795,23 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
     halves = {oid: p.half for oid, p in world.carriables.items()}
 
     # ---- the stops: a pick pose per object, a spot + place pose per target --------------------
-    occupants: dict[str, list[tuple[str, np.ndarray, np.ndarray, float]]] = {
-        to: ctl.occupants(to) for to in {mv.to for mv in plan.moves} | {
-            r for mv in plan.moves for r in mv.ranking} if to in world.static}
+    # what stands on each level of every receptacle a move may use: (target id, level) ->
+    occupants: dict[tuple[str, int], list[tuple[str, np.ndarray, np.ndarray, float]]] = {
+        (to, lv.level): ctl.occupants(lv)
+        for to in {mv.to for mv in plan.moves} | {r for mv in plan.moves for r in mv.ranking}
+        if to in world.static for lv in world.static[to].surfaces()}
+    views: dict[int, Placed] = {}  # the level each move puts its object on
     picks: dict[int, Reach] = {}
     places: dict[int, tuple[np.ndarray, Reach]] = {}
     leaving = {mv.object for mv in plan.moves}
     reserved: list[tuple[np.ndarray, np.ndarray, float, str]] = []
     index = g.index()
-    for k, mv in enumerate(plan.moves):
+    # spots are handed out biggest footprint first (the usual order for packing rectangles:
+    # small things fit in the gaps big ones leave); the moves keep their plan index
+    by_size = sorted(range(len(plan.moves)),
+                     key=lambda k: -float(np.prod(halves[plan.moves[k].object][:2])))
+    for k in by_size:
+        mv = plan.moves[k]
         planner.see(ctl, reserved)
         half = halves[mv.object]
         pos = ctl.obj_pos(mv.object)
@@ -834,15 +849,15 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
                         and index[r].type == "receptacle"][:FALLBACK_CHOICES]
         first_reason = None
         for to in choices:
-            tgt = world.static[to]
             reason = None
             found = None
-            if tgt.put_z + RELEASE_GAP + grip_offset(half) + LOW_APPROACH > env.grip_z_max:
-                reason = f"unreachable: the target's top ({tgt.put_z:.2f} m) is above the lift"
+            levels = [lv for lv in world.static[to].surfaces()
+                      if lv.put_z + RELEASE_GAP + grip_offset(half) + LOW_APPROACH
+                      <= env.grip_z_max]
+            if not levels:
+                reason = ("unreachable: the target's top "
+                          f"({world.static[to].put_z:.2f} m) is above the lift")
             else:
-                here = occupants.get(to, [])
-                occ_all = [(c, h, y) for _, c, h, y in here]
-                occ_stay = [(c, h, y) for o, c, h, y in here if o not in leaving]
                 # the grasp decides how the object can turn in the hand: on the planned target
                 # every other way of grasping it is tried before giving up on it
                 grasps = [pick]
@@ -851,7 +866,10 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
                                if g is not None]
                     grasps += [g for g in (pick_with((), (w,)) for w in (0.0, math.pi / 2))
                                if g is not None]
-                for grip in grasps:
+                for grip, tgt in ((g_, lv) for g_ in grasps for lv in levels):
+                    here = occupants.get((to, tgt.level), [])
+                    occ_all = [(c, h, y) for _, c, h, y in here]
+                    occ_stay = [(c, h, y) for o, c, h, y in here if o not in leaving]
                     # room beside what is there now, else once the objects leaving have gone
                     found = (planner.spot(tgt, half[:2], occ_all, grip_offset(half),
                                           grip.load_yaw, 2 * float(half[2]), mv.object)
@@ -864,15 +882,15 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
                 if found is None:
                     reason = "no free space on the target within the arm's reach"
             if found is not None:
-                picks[k], places[k] = pick, found
+                picks[k], places[k], views[k] = pick, found, tgt
                 outcomes[k].placed_on = to
                 if to != mv.to:
                     rank = mv.ranking.index(to) + 1
                     outcomes[k].fallback = (f"{to} (the plan's choice #{rank}); "
                                             f"{mv.to}: {first_reason}")
                 yaw_put = float(found[1].hand_yaw or 0.0) + pick.load_yaw
-                occupants.setdefault(to, []).append((f"reserved:{k}", found[0], half[:2],
-                                                     yaw_put))
+                occupants.setdefault((to, tgt.level), []).append(
+                    (f"reserved:{k}", found[0], half[:2], yaw_put))
                 centre = np.array([found[0][0], found[0][1], tgt.put_z + half[2]])
                 reserved.append((centre, half, yaw_put, mv.object))
                 break
@@ -937,7 +955,7 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
         routes.append({"object": mv.object, "kind": "to_pick",
                        "points": np.round(path, 3).tolist()})
         out.path_m += polyline_length(path)
-        _do_move(ctl, planner, world, mv.object, out.placed_on or mv.to, pick, places[k], path,
+        _do_move(ctl, planner, world, mv.object, views[k], pick, places[k], path,
                  leg, k, out, routes)
         prev = ("place", k)
         out.sim_seconds = ctl.time - t0
@@ -972,10 +990,10 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
     )
 
 
-def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str, pick: Reach,
-             place: tuple[np.ndarray, Reach], path: np.ndarray, leg, k: int, out: MoveOutcome,
-             routes: list) -> None:
-    """Drive, pick, carry, place and verify one move, filling ``out``."""
+def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, tgt: Placed,
+             pick: Reach, place: tuple[np.ndarray, Reach], path: np.ndarray, leg, k: int,
+             out: MoveOutcome, routes: list) -> None:
+    """Drive, pick, carry, place on the level ``tgt`` and verify one move, filling ``out``."""
     env = planner.env
     half = world.carriables[oid].half
     if not ctl.drive(path, pick.yaw):
@@ -1010,13 +1028,13 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, to: str,
     put_yaw = float(reach.hand_yaw or 0.0) + pick.load_yaw  # the object's yaw when put down
     path2 = None
     planner.see(ctl)
-    tgt = world.static[to]
+    to = tgt.id
     load = Load((float(half[0]), float(half[1])), held, off, world=False, descends=True,
                 height=2 * float(half[2]), id=oid)
     grip_z = tgt.put_z + RELEASE_GAP + off
     if not planner.arm_clear(reach.xy[None, :], spot, grip_z, reach.clear_z,
                              wrap_half_turn(put_yaw - held - reach.yaw), load)[0]:
-        occ = [(c, h, y) for o, c, h, y in ctl.occupants(to) if o != oid]
+        occ = [(c, h, y) for o, c, h, y in ctl.occupants(tgt) if o != oid]
         found = planner.spot(tgt, half[:2], occ, off, held, 2 * float(half[2]), oid)
         if found is not None:
             put_yaw = float(found[1].hand_yaw or 0.0) + held

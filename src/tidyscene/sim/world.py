@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -51,6 +51,11 @@ FLAT = 0.06
 #: A receptacle whose top is within this of the gripper's highest point (or above) cannot take
 #: things on its top; it is built as an open-fronted container (top cabinets, fridges).
 TOP_OUT_OF_REACH = 0.3
+#: A container this tall inside (m) twice over gets a half-width shelf halfway up.
+LEVEL_MIN = 0.25
+#: How far below the gripper's highest point a shelf board's top may be at most (m): the
+#: release gap, the highest grasp point (8 cm) and the lowest approach above it.
+SHELF_REACH = 0.02 + 0.08 + 0.04
 
 _RGBA = {
     "receptacle": "0.78 0.74 0.68 1",
@@ -70,6 +75,13 @@ class Placed:
 
     ``surface`` is the height things are put at: the top, or for an open container the top of
     its inner floor; ``opening`` is then the unit vector (x, y) out of its open front.
+
+    A tall container has a half-width shelf (see :func:`build_world`); each surface things can
+    be put on is a *level*, a copy of the box with its own ``surface``, ``area`` (the part of
+    the footprint, in the box's frame, that level offers), ``roof`` (how high things put there
+    may reach), ``band`` (how far above the surface an object's bottom may be to count as
+    taking room there) and ``low`` (parts of the area under a lower ceiling: (area, height)).
+    ``levels`` lists them, lowest first; a plain top is its own single level.
     """
 
     id: str
@@ -80,6 +92,16 @@ class Placed:
     surface: float | None = None
     opening: np.ndarray | None = None
     panels: list[tuple[np.ndarray, np.ndarray]] | None = None  # a container's (centre, half)
+    area: tuple[float, float, float, float] | None = None
+    roof: float | None = None
+    band: float = 1.0
+    low: list[tuple[tuple[float, float, float, float], float]] = field(default_factory=list)
+    level: int = 0
+    levels: list[Placed] = field(default_factory=list, repr=False)
+
+    def surfaces(self) -> list[Placed]:
+        """The levels things can be put on, lowest first."""
+        return self.levels or [self]
 
     @property
     def top(self) -> float:
@@ -93,6 +115,8 @@ class Placed:
     def inner(self) -> tuple[float, float, float, float]:
         """Where things can stand, in the box's own frame (u0, u1, v0, v1): its whole top, or
         a container's floor inside its back and side panels."""
+        if self.area is not None:
+            return self.area
         hx, hy = float(self.half[0]), float(self.half[1])
         if self.opening is None:
             return -hx, hx, -hy, hy
@@ -109,6 +133,8 @@ class Placed:
     @property
     def ceiling(self) -> float:
         """How high something put here may reach: unlimited on a top, the roof inside."""
+        if self.roof is not None:
+            return self.roof
         return math.inf if self.opening is None else self.top - PANEL
 
     def inside(self, xy: np.ndarray, margin: float = 0.0) -> bool:
@@ -338,6 +364,8 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
             p.opening = _open_side(p, grid)
             p.surface = p.center[2] - p.half[2] + PANEL
             p.panels = _shell(p)
+            # a surface is usable when the hand can skim over an object's grasp point there
+            _add_shelf(p, env.grip_z_max - SHELF_REACH)
             for k, (pc, ph) in enumerate(p.panels):
                 ET.SubElement(world, "geom", name=f"{p.geom}/{k}", type="box", pos=_f(pc),
                               size=_f(ph), euler=_f((0, 0, p.yaw)), **attrs)
@@ -418,6 +446,33 @@ def _shell(p: Placed) -> list[tuple[np.ndarray, np.ndarray]]:
         panels += [(np.array([k * (hx - t), 0, 0]), np.array([t, hy, hz])) for k in (1, -1)]
     rot = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
     return [(p.center + rot @ lc, h) for lc, h in panels]
+
+
+def _add_shelf(p: Placed, highest: float) -> None:
+    """Give a container tall enough for two levels of ``LEVEL_MIN`` a shelf board halfway up
+    (lower when halfway is above ``highest``, the highest surface the robot can put things
+    on), over the half of its width on its local +side: the data have no inner shelves, real
+    cabinets and fridges do, and half a width leaves room below for tall things. Sets
+    ``p.levels``: the floor (under the board it is only as high as the board) and the board."""
+    u0, u1, v0, v1 = p.inner
+    floor, roof = float(p.surface), p.ceiling
+    board_lo = min(floor + (roof - floor - PANEL) / 2, highest - PANEL)
+    if board_lo - floor < LEVEL_MIN or roof - board_lo - PANEL < LEVEL_MIN:
+        return
+    c, s = math.cos(p.yaw), math.sin(p.yaw)
+    fu = c * p.opening[0] + s * p.opening[1]
+    fv = -s * p.opening[0] + c * p.opening[1]
+    # open along u: the board spans the depth (u) and half the width (v); else the other way
+    area = ((u0, u1, (v0 + v1) / 2, v1) if abs(fu) > abs(fv)
+            else ((u0 + u1) / 2, u1, v0, v1))
+    lc = np.array([(area[0] + area[1]) / 2, (area[2] + area[3]) / 2])
+    centre = np.array([p.center[0] + c * lc[0] - s * lc[1], p.center[1] + s * lc[0] + c * lc[1],
+                       board_lo + PANEL / 2])
+    p.panels.append((centre, np.array([(area[1] - area[0]) / 2, (area[3] - area[2]) / 2,
+                                       PANEL / 2])))
+    top = board_lo + PANEL
+    p.levels = [replace(p, band=top - floor - 0.03, low=[(area, board_lo)], levels=[]),
+                replace(p, surface=top, area=area, level=1, levels=[])]
 
 
 def _start_cell(grid: Grid, centre: np.ndarray) -> np.ndarray | None:
