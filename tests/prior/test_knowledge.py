@@ -215,3 +215,13 @@ def test_frozen_food_counts_any_freezer(kn):
     garage = kn.term("ice_cream", "garage", "chest_freezer")
     assert garage >= kn.term("ice_cream", "kitchen", "fridge")
     assert kn.term("ice_cream", "kitchen", "freezer") == 1.0
+
+
+def test_a_modifier_naming_an_unknown_entry_is_refused_at_load(tmp_path):
+    from tidyscene.prior.knowledge import KNOWLEDGE_FILE, Knowledge
+
+    text = KNOWLEDGE_FILE.read_text(encoding="utf-8")
+    bad = tmp_path / "table.yaml"
+    bad.write_text(text.replace("replace: empty_carton", "replace: no_such_entry"), "utf-8")
+    with pytest.raises(ValueError, match="no_such_entry"):
+        Knowledge(bad)

@@ -175,6 +175,7 @@ class Knowledge:
             self.modifiers[name] = tuple(self._rule(r) for r in spec["rules"])
             for w in spec["words"]:
                 self.modifier_of[tuple(str(w).split("_"))] = name
+        self._check_modifiers(set(data["receptacles"]))
         self._name_list = sorted(self.names)
         self._spellings = sorted(self.rec_kind)
         self._vecs: np.ndarray | None = None
@@ -192,6 +193,21 @@ class Knowledge:
             replace=r.get("replace"),
             keep=bool(r.get("keep", False)),
         )
+
+    def _check_modifiers(self, kinds: set[str]) -> None:
+        """A modifier naming an unknown room, kind or entry is a table error, found at load."""
+        rooms = {*self.rooms, "*"}
+        for name, rules in self.modifiers.items():
+            for rule in rules:
+                for room, kind in (*rule.first, *rule.last):
+                    if room not in rooms or kind not in kinds:
+                        raise ValueError(f"modifier {name!r}: unknown place {room}/{kind}")
+                for kind in rule.drop:
+                    if kind not in kinds:
+                        raise ValueError(f"modifier {name!r}: unknown kind {kind!r} in drop")
+                for target in (*rule.containers.values(), *filter(None, [rule.replace])):
+                    if target not in self.entries:
+                        raise ValueError(f"modifier {name!r}: unknown entry {target!r}")
 
     def _qualifier_index(self, stop: set[str]) -> dict[str, str]:
         """Distinctive qualifier words: in the spellings of exactly one kind, not a generic
