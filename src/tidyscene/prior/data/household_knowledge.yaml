@@ -360,7 +360,7 @@ receptacles:
   potting_bench: [potting_bench, potting_table, potting_station, planting_table, gardening_table, seed_bench, greenhouse_bench, greenhouse_shelf]
   tool_cabinet: [tool_cabinet, tool_chest, toolbox, tool_box, tool_drawer, tool_drawers, pegboard, tool_wall, tool_rack, tool_board, tool_shelf, tool_storage, tool_hooks, tool_organizer, tool_organiser, tool_pegboard, peg_board, garage_pegboard, tool_cart, tool_trolley, tool_locker, slatwall, tool_cupboard, tool_chests, toolboxes]
   garage_shelf: [garage_shelf, garage_shelving, garage_cabinet, utility_shelf, metal_shelf, wire_shelf, storage_rack, storage_shelf, heavy_duty_shelf, garage_rack, garage_storage, overhead_storage, ceiling_rack, garage_shelves, storage_shelves, basement_shelf, shelving_rack, metal_rack, utility_rack, boltless_shelving, storage_shelving, garage_shelving_unit]
-  garden_storage: [garden_storage, garden_storage_box, garden_box, deck_box, outdoor_storage_box, outdoor_storage, garden_chest, patio_storage, cushion_box, garden_cabinet, shed_shelf, shed_storage, garden_shed, tool_shed, storage_shed]
+  garden_storage: [garden_storage, garden_storage_box, garden_box, deck_box, outdoor_storage_box, outdoor_storage, garden_chest, patio_storage, cushion_box, garden_cabinet, shed_storage, garden_shed, tool_shed, storage_shed]
   barbecue: [barbecue, bbq, bbq_grill, barbecue_grill, outdoor_grill, smoker_grill, outdoor_kitchen]
   bike_rack: [bike_rack, bicycle_rack, bike_hook, bike_stand, bike_storage, bicycle_stand, bike_wall_mount, bicycle_hook, bike_hanger, bike_shelter]
   treadmill: [treadmill, running_machine, treadmills, walking_pad]
