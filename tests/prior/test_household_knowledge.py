@@ -58,6 +58,7 @@ def test_object_aliases_unique(table: dict) -> None:
 def test_places_valid(table: dict) -> None:
     rooms = set(table["rooms"])
     kinds = set(table["receptacles"])
+    parts = {k: v["spellings"] for k, v in (table.get("receptacle_parts") or {}).items()}
     for kind, entry in table["objects"].items():
         assert set(entry) <= {"aliases", "places", "rubbish"}, kind
         places = entry["places"]
@@ -65,8 +66,11 @@ def test_places_valid(table: dict) -> None:
         assert len(set(places)) == len(places), kind
         for place in places:
             room, _, receptacle = place.partition("/")
+            receptacle, _, part = receptacle.partition(":")
             assert room == "*" or room in rooms, (kind, place)
             assert receptacle in kinds, (kind, place)
+            if part:
+                assert part in parts.get(receptacle, {}), (kind, place)
         if "rubbish" in entry:
             assert entry["rubbish"] is True, kind
 

@@ -193,8 +193,17 @@ def test_leftover_food_goes_to_the_fridge(kn):
 def test_wall_hangings_and_screens_are_no_receptacle_kind(kn):
     """A picture or mirror is a scene 'receptacle' nothing is put away on: its word being a
     qualifier of a real kind (mirror of mirror_cabinet) must not give it that kind's credit."""
-    for c in ("mirror", "picture", "wall_mounted_tv", "standing_tv", "floor_lamp", "monitor",
-              "bathroom_mirror", "range_hood", "pictures"):
+    for c in (
+        "mirror",
+        "picture",
+        "wall_mounted_tv",
+        "standing_tv",
+        "floor_lamp",
+        "monitor",
+        "bathroom_mirror",
+        "range_hood",
+        "pictures",
+    ):
         assert kn.receptacle_kind(c) is None, c
     assert kn.term("hair_dryer", "bathroom", "mirror") == 0.0
     assert kn.receptacle_kind("mirror_cabinet") == "bathroom_cabinet"  # a real cabinet stays
@@ -225,3 +234,20 @@ def test_a_modifier_naming_an_unknown_entry_is_refused_at_load(tmp_path):
     bad.write_text(text.replace("replace: empty_carton", "replace: no_such_entry"), "utf-8")
     with pytest.raises(ValueError, match="no_such_entry"):
         Knowledge(bad)
+
+
+def test_parts_of_a_kind_prefer_the_named_part(kn):
+    """Pans go low and cutlery in a drawer; plates may go in any kitchen cabinet."""
+    assert kn.receptacle_kind("top_cabinet") == kn.receptacle_kind("bottom_cabinet")
+    assert kn.receptacle_part("top_cabinet") == "upper"
+    assert kn.receptacle_part("bottom_cabinet") == "lower"
+    assert kn.receptacle_part("cutlery_drawer") == "drawer"
+    assert kn.receptacle_part("lower_kitchen_cupboard") == "lower"  # by its words
+    assert kn.receptacle_part("cupboard") is None  # not told: full credit
+    assert kn.receptacle_part("bathroom_cabinet") is None  # a kind without parts
+    pan = kn.term("saucepan", "kitchen", "bottom_cabinet")
+    assert pan > kn.term("saucepan", "kitchen", "top_cabinet") > 0
+    assert pan == kn.term("saucepan", "kitchen", "cupboard")
+    assert kn.term("fork", "kitchen", "cutlery_drawer") > kn.term("fork", "kitchen", "top_cabinet")
+    plate = kn.term("plate", "kitchen", "top_cabinet")
+    assert plate == kn.term("plate", "kitchen", "bottom_cabinet")

@@ -48,6 +48,14 @@ through its phrase with instance suffixes dropped (``kitchen_0``), then the tabl
 sub-phrase that is a room or synonym (``upstairs_bathroom``), then the MiniLM-nearest room at
 cosine >= 0.7.
 
+Parts of a kind. A kitchen has upper and lower cabinets and drawers, all of kind
+``kitchen_cabinet``; most things may go in any of them (the entry says ``kitchen_cabinet`` and
+every part gets full credit), but pans go low and cutlery in a drawer: an entry's place
+``kitchen/kitchen_cabinet:lower`` names a part, and a scene receptacle known to be another part
+of the kind (the table's ``receptacle_parts``: its spellings, then its words, ``top`` -> upper)
+gets ``DECAY`` times the credit, as if the place came one rank later. A receptacle whose part is
+not known (a plain ``cupboard``) gets full credit.
+
 The place credit: the entry's places are tried best first, place ``i`` worth ``DECAY ** i``
 times 1 (room and kind match), ``STAR`` (``*/kind``), ``OTHER_ROOM`` (kind matches, another
 room) or ``GENERIC`` (the scene's receptacle is a generic ``cabinet``/``shelf`` and the place is
@@ -115,7 +123,7 @@ class Rule:
 
     def fits(self, entry: Entry) -> bool:
         return any(
-            (fr == "*" or fr == r) and (fk == "*" or fk == k)
+            (fr == "*" or fr == r) and (fk == "*" or fk == _base(k))
             for r, k in entry.places
             for fr, fk in self.family
         )
@@ -137,6 +145,11 @@ def _singulars(word: str) -> list[str]:
     if word.endswith("s") and len(word) > 3:
         out.append(word[:-1])
     return out
+
+
+def _base(kind: str) -> str:
+    """``kitchen_cabinet:lower`` -> ``kitchen_cabinet`` (an entry place may name a part)."""
+    return kind.partition(":")[0]
 
 
 def _place(text: str) -> tuple[str, str]:
@@ -162,6 +175,16 @@ class Knowledge:
         }
         self.qualifiers = self._qualifier_index(set(data.get("qualifier_stopwords") or ()))
         self.not_receptacles: frozenset[str] = frozenset(data.get("not_receptacles") or ())
+        parts = data.get("receptacle_parts") or {}
+        self.part_spelling: dict[str, str] = {
+            sp: part
+            for kind in parts.values()
+            for part, sps in kind["spellings"].items()
+            for sp in sps
+        }
+        self.part_words: dict[str, dict[str, str]] = {
+            k: {w: part for part, ws in v["words"].items() for w in ws} for k, v in parts.items()
+        }
         self.entries: dict[str, Entry] = {}
         self.names: dict[str, str] = {}  # kind or alias -> kind
         for kind, e in data["objects"].items():
@@ -200,7 +223,7 @@ class Knowledge:
         for name, rules in self.modifiers.items():
             for rule in rules:
                 for room, kind in (*rule.first, *rule.last):
-                    if room not in rooms or kind not in kinds:
+                    if room not in rooms or _base(kind) not in kinds:
                         raise ValueError(f"modifier {name!r}: unknown place {room}/{kind}")
                 for kind in rule.drop:
                     if kind not in kinds:
@@ -352,7 +375,7 @@ class Knowledge:
                 return self.entries[rule.containers[word]]
             if rule.replace is not None:
                 return self.entries[rule.replace]
-            kept = [p for p in entry.places if p[1] not in rule.drop]
+            kept = [p for p in entry.places if _base(p[1]) not in rule.drop]
             places = [*rule.first, *(p for p in kept if p not in rule.first)]
             places += [p for p in rule.last if p not in places]
             return replace(entry, places=tuple(places)) if places else entry
@@ -392,8 +415,10 @@ class Knowledge:
         """The category, or its last one or two words (its head: ``bathroom_mirror``,
         ``wall_mounted_tv``), is one of the table's ``not_receptacles``."""
         tails = {"_".join(words), "_".join(words[-2:]), words[-1]}
-        return any(t in self.not_receptacles or any(
-            s in self.not_receptacles for s in _singulars(t)) for t in tails)
+        return any(
+            t in self.not_receptacles or any(s in self.not_receptacles for s in _singulars(t))
+            for t in tails
+        )
 
     def _qualified(self, words: list[str]) -> str | None:
         """The kind a distinctive qualifier among ``words`` names, rightmost first."""
@@ -437,14 +462,32 @@ class Knowledge:
         return None
 
     # ------------------------------------------------------------------ the term
-    def place_credit(self, entry: Entry, room: str | None, kind: str | None) -> float:
-        """How well (room, kind) matches the entry's places, 0..1 (module docstring)."""
+    @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
+    def receptacle_part(self, category: str) -> str | None:
+        """The part of its kind a scene receptacle is (``top_cabinet`` -> ``upper``), or None
+        when its kind has no parts or its spelling and words do not tell."""
+        kind = self.receptacle_kind(category)
+        if kind not in self.part_words:
+            return None
+        snake = _snake(category)
+        if snake in self.part_spelling:
+            return self.part_spelling[snake]
+        words = self.part_words[kind]
+        return next((words[w] for w in reversed(snake.split("_")) if w in words), None)
+
+    def place_credit(
+        self, entry: Entry, room: str | None, kind: str | None, part: str | None = None
+    ) -> float:
+        """How well (room, kind[, part]) matches the entry's places, 0..1 (module docstring)."""
         if kind is None:
             return 0.0
         best = 0.0
-        for i, (p_room, p_kind) in enumerate(entry.places):
+        for i, (p_room, p_full) in enumerate(entry.places):
+            p_kind, _, p_part = p_full.partition(":")
             if p_kind == kind:
                 c = 1.0 if p_room == room else STAR if p_room == "*" else OTHER_ROOM
+                if p_part and part and p_part != part:
+                    c *= DECAY
             elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
                 c = GENERIC * (1.0 if p_room in (room, "*") else OTHER_ROOM)
             else:
@@ -458,7 +501,10 @@ class Knowledge:
         if m.entry is None:
             return 0.0
         return m.strength * self.place_credit(
-            m.entry, self.room(room), self.receptacle_kind(receptacle)
+            m.entry,
+            self.room(room),
+            self.receptacle_kind(receptacle),
+            self.receptacle_part(receptacle),
         )
 
     def terms(self, triples: list[tuple[str, str, str]]) -> np.ndarray:

@@ -203,6 +203,19 @@ generic_heads: {cupboard: cabinet, cupboards: cabinet, cabinet: cabinet, cabinet
 # Scene "receptacles" nothing is put away on or in (wall hangings, screens, lamps, fixtures):
 # they have no kind, so the table gives them no credit, also when a word of theirs is a
 # distinctive qualifier of a real kind (mirror of mirror_cabinet, tv of tv_stand).
+# Parts of a kind (knowledge.py: "Parts of a kind"): a place "kitchen/kitchen_cabinet:lower"
+# prefers that part; every other part of the kind gets DECAY times its credit. A scene
+# receptacle's part comes from its spelling, else its words (last word first).
+receptacle_parts:
+  kitchen_cabinet:
+    spellings:
+      upper: [top_cabinet, upper_cabinet, wall_cabinet, top_cabinets, upper_cabinets, wall_cabinets, wall_cupboard, glassware_cabinet, dish_cabinet, crockery_cupboard]
+      lower: [bottom_cabinet, bottom_cabinet_no_top, lower_cabinet, base_cabinet, under_sink_kitchen_cabinet, lower_cabinets, base_cabinets, bottom_cabinets, base_unit, pot_drawer, pan_drawer]
+      drawer: [kitchen_drawer, cutlery_drawer, utensil_drawer, kitchen_drawers]
+    words:
+      upper: [top, upper, wall, overhead]
+      lower: [bottom, lower, base, under, floor]
+      drawer: [drawer, drawers]
 not_receptacles: [mirror, wall_mirror, picture, picture_frame, painting, poster, artwork, wall_art, photo, photograph, tv, television, standing_tv, wall_mounted_tv, wall_tv, tv_screen, monitor, computer_monitor, screen, projector_screen, floor_lamp, table_lamp, lamp, desk_lamp, standing_lamp, ceiling_lamp, chandelier, light, ceiling_light, range_hood, extractor_hood, window, door, curtain, curtains, blinds, radiator, heater, ceiling_fan, fan, thermostat, clock, wall_clock, plant, potted_plant, houseplant, rug, carpet, doormat]
 qualifier_stopwords: [small, large, big, tall, low, high, short, long, wide, narrow, top, bottom, upper, lower, left, right, middle, center, centre, corner, wall, wooden, wood, metal, glass, plastic, white, black, grey, gray, brown, open, built, in, under, over, on, of, the, and, with, double, single, mini, old, new, modern, antique, vintage, round, square, little, main, side, front, back, wicker, folding, portable, standing, floating, hanging, mounted, free, style, set]
 
@@ -512,64 +525,64 @@ objects:
   ice_cubes: {aliases: [ice, ice_tray, ice_cube_tray, bag_of_ice, ice_pack_kitchen], places: [kitchen/freezer, "*/freezer"]}
   ice_pack: {aliases: [cold_pack, gel_pack, freezer_pack, cool_pack], places: [kitchen/freezer, "*/freezer", bathroom/bathroom_cabinet, bathroom/cabinet]}
   # ===== cookware =====
-  frying_pan: {aliases: [pan, skillet, fry_pan, non_stick_pan, cast_iron_skillet, omelette_pan, crepe_pan], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove, kitchen/dish_rack]}
-  saucepan: {aliases: [sauce_pan, pot, cooking_pot, small_pot, milk_pan], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove, kitchen/dish_rack]}
-  stockpot: {aliases: [stock_pot_large, large_pot, soup_pot, pasta_pot], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove]}
-  dutch_oven: {aliases: [casserole_dish, casserole_pot, cast_iron_pot, braiser, cocotte], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove, kitchen/oven]}
-  wok: {aliases: [stir_fry_pan, wok_pan], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove]}
-  grill_pan: {aliases: [griddle, griddle_pan, grill_plate], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove]}
-  pressure_cooker: {aliases: [instant_pot, instapot, multicooker, multi_cooker], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  slow_cooker: {aliases: [crock_pot, crockpot], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, pantry_room/shelf]}
-  steamer: {aliases: [steamer_basket, bamboo_steamer, vegetable_steamer], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  pot_lid: {aliases: [lid, pan_lid, saucepan_lid, glass_lid], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/stove]}
+  frying_pan: {aliases: [pan, skillet, fry_pan, non_stick_pan, cast_iron_skillet, omelette_pan, crepe_pan], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/stove, kitchen/dish_rack]}
+  saucepan: {aliases: [sauce_pan, pot, cooking_pot, small_pot, milk_pan], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/stove, kitchen/dish_rack]}
+  stockpot: {aliases: [stock_pot_large, large_pot, soup_pot, pasta_pot], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/stove]}
+  dutch_oven: {aliases: [casserole_dish, casserole_pot, cast_iron_pot, braiser, cocotte], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/stove, kitchen/oven]}
+  wok: {aliases: [stir_fry_pan, wok_pan], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/stove]}
+  grill_pan: {aliases: [griddle, griddle_pan, grill_plate], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/stove]}
+  pressure_cooker: {aliases: [instant_pot, instapot, multicooker, multi_cooker], places: [kitchen/counter, kitchen/kitchen_cabinet:lower, kitchen/cabinet]}
+  slow_cooker: {aliases: [crock_pot, crockpot], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/counter, pantry_room/shelf]}
+  steamer: {aliases: [steamer_basket, bamboo_steamer, vegetable_steamer], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet]}
+  pot_lid: {aliases: [lid, pan_lid, saucepan_lid, glass_lid], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/stove]}
   stovetop_kettle: {aliases: [whistling_kettle, tea_kettle], places: [kitchen/stove, kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
   # ===== bakeware =====
-  baking_sheet: {aliases: [baking_tray, cookie_sheet, sheet_pan, oven_tray, roasting_tray], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/oven]}
-  roasting_pan: {aliases: [roasting_tin, roaster], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/oven]}
-  baking_dish: {aliases: [oven_dish, gratin_dish, lasagna_dish, pyrex_dish, ovenproof_dish], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/oven]}
-  cake_pan: {aliases: [cake_tin, springform_pan, bundt_pan, loaf_pan, loaf_tin, pie_dish, tart_tin, pie_tin], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  muffin_tin: {aliases: [muffin_pan, cupcake_tray, cupcake_pan, bun_tin], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  mixing_bowl: {aliases: [mixing_bowls, large_bowl, prep_bowl, batter_bowl], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
-  rolling_pin: {aliases: [pastry_roller], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  cooling_rack: {aliases: [wire_rack, cake_rack, baking_rack], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  cookie_cutter: {aliases: [cookie_cutters, pastry_cutter, biscuit_cutter], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  piping_bag: {aliases: [icing_bag, piping_nozzles, pastry_bag, cake_decorating_kit], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  parchment_paper: {aliases: [baking_paper, greaseproof_paper, wax_paper, silicone_baking_mat], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  oven_mitt: {aliases: [oven_glove, oven_gloves, pot_holder, potholder, oven_mitts, trivet, hot_pad], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, kitchen/coat_rack]}
+  baking_sheet: {aliases: [baking_tray, cookie_sheet, sheet_pan, oven_tray, roasting_tray], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/oven]}
+  roasting_pan: {aliases: [roasting_tin, roaster], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/oven]}
+  baking_dish: {aliases: [oven_dish, gratin_dish, lasagna_dish, pyrex_dish, ovenproof_dish], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/oven]}
+  cake_pan: {aliases: [cake_tin, springform_pan, bundt_pan, loaf_pan, loaf_tin, pie_dish, tart_tin, pie_tin], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet]}
+  muffin_tin: {aliases: [muffin_pan, cupcake_tray, cupcake_pan, bun_tin], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet]}
+  mixing_bowl: {aliases: [mixing_bowls, large_bowl, prep_bowl, batter_bowl], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/counter]}
+  rolling_pin: {aliases: [pastry_roller], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  cooling_rack: {aliases: [wire_rack, cake_rack, baking_rack], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet]}
+  cookie_cutter: {aliases: [cookie_cutters, pastry_cutter, biscuit_cutter], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  piping_bag: {aliases: [icing_bag, piping_nozzles, pastry_bag, cake_decorating_kit], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  parchment_paper: {aliases: [baking_paper, greaseproof_paper, wax_paper, silicone_baking_mat], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  oven_mitt: {aliases: [oven_glove, oven_gloves, pot_holder, potholder, oven_mitts, trivet, hot_pad], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/counter, kitchen/coat_rack]}
   # ===== kitchen utensils =====
-  spatula: {aliases: [turner, fish_slice, flipper, egg_flipper, silicone_spatula], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
-  wooden_spoon: {aliases: [cooking_spoon, mixing_spoon, wooden_spatula, stirring_spoon], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  ladle: {aliases: [soup_ladle, serving_ladle], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
-  whisk: {aliases: [balloon_whisk, egg_whisk, egg_beater], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
-  tongs: {aliases: [kitchen_tongs, salad_tongs, bbq_tongs, serving_tongs], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  slotted_spoon: {aliases: [skimmer, spider_strainer, serving_spoon, pasta_server, pasta_spoon], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
-  potato_masher: {aliases: [masher, ricer, potato_ricer], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/utensil_holder]}
-  peeler: {aliases: [vegetable_peeler, potato_peeler, julienne_peeler], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/utensil_holder]}
-  grater: {aliases: [cheese_grater, box_grater, microplane, zester], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  can_opener: {aliases: [tin_opener, bottle_opener, corkscrew, wine_opener, jar_opener], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  kitchen_scissors: {aliases: [kitchen_shears, poultry_shears, herb_scissors], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/knife_block, kitchen/utensil_holder]}
+  spatula: {aliases: [turner, fish_slice, flipper, egg_flipper, silicone_spatula], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/dishwasher]}
+  wooden_spoon: {aliases: [cooking_spoon, mixing_spoon, wooden_spatula, stirring_spoon], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  ladle: {aliases: [soup_ladle, serving_ladle], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/dishwasher]}
+  whisk: {aliases: [balloon_whisk, egg_whisk, egg_beater], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/dishwasher]}
+  tongs: {aliases: [kitchen_tongs, salad_tongs, bbq_tongs, serving_tongs], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  slotted_spoon: {aliases: [skimmer, spider_strainer, serving_spoon, pasta_server, pasta_spoon], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/dishwasher]}
+  potato_masher: {aliases: [masher, ricer, potato_ricer], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/utensil_holder]}
+  peeler: {aliases: [vegetable_peeler, potato_peeler, julienne_peeler], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/utensil_holder]}
+  grater: {aliases: [cheese_grater, box_grater, microplane, zester], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  can_opener: {aliases: [tin_opener, bottle_opener, corkscrew, wine_opener, jar_opener], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  kitchen_scissors: {aliases: [kitchen_shears, poultry_shears, herb_scissors], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/knife_block, kitchen/utensil_holder]}
   chef_knife: {aliases: [kitchen_knife, chefs_knife, bread_knife, paring_knife, carving_knife, santoku, utility_knife_kitchen, cleaver, knife_set], places: [kitchen/knife_block, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
-  knife_sharpener: {aliases: [sharpening_steel, honing_rod, whetstone, sharpening_stone], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/knife_block]}
-  cutting_board: {aliases: [chopping_board, chopping_block, bread_board, carving_board, cheese_board, serving_board], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, kitchen/dish_rack]}
-  colander: {aliases: [strainer, sieve, pasta_strainer, salad_spinner, sifter, flour_sifter], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dish_rack]}
-  measuring_cup: {aliases: [measuring_cups, measuring_jug, measuring_spoons, measuring_spoon, jug_measure], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  knife_sharpener: {aliases: [sharpening_steel, honing_rod, whetstone, sharpening_stone], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/knife_block]}
+  cutting_board: {aliases: [chopping_board, chopping_block, bread_board, carving_board, cheese_board, serving_board], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/counter, kitchen/dish_rack]}
+  colander: {aliases: [strainer, sieve, pasta_strainer, salad_spinner, sifter, flour_sifter], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/dish_rack]}
+  measuring_cup: {aliases: [measuring_cups, measuring_jug, measuring_spoons, measuring_spoon, jug_measure], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   kitchen_scale: {aliases: [food_scale, weighing_scales, digital_kitchen_scale], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
   kitchen_timer: {aliases: [egg_timer, cooking_timer], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  meat_thermometer: {aliases: [cooking_thermometer, food_thermometer, candy_thermometer], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  garlic_press: {aliases: [garlic_crusher, citrus_press, lemon_squeezer, juicer_manual, reamer], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  meat_thermometer: {aliases: [cooking_thermometer, food_thermometer, candy_thermometer], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  garlic_press: {aliases: [garlic_crusher, citrus_press, lemon_squeezer, juicer_manual, reamer], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   mortar_and_pestle: {aliases: [mortar, pestle, spice_grinder_manual], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
   funnel: {aliases: [kitchen_funnel], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  basting_brush: {aliases: [pastry_brush, baster, turkey_baster], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  pizza_cutter: {aliases: [pizza_wheel, pizza_slicer, pizza_stone, pizza_peel], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  ice_cream_scoop: {aliases: [scoop, melon_baller, cookie_scoop], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  skewers: {aliases: [skewer, kebab_skewers, bamboo_skewers, toothpicks, cocktail_sticks], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  chopsticks: {aliases: [chopstick, chopstick_set, chopstick_rest], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/utensil_holder, kitchen/dishwasher]}
+  basting_brush: {aliases: [pastry_brush, baster, turkey_baster], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  pizza_cutter: {aliases: [pizza_wheel, pizza_slicer, pizza_stone, pizza_peel], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  ice_cream_scoop: {aliases: [scoop, melon_baller, cookie_scoop], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  skewers: {aliases: [skewer, kebab_skewers, bamboo_skewers, toothpicks, cocktail_sticks], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  chopsticks: {aliases: [chopstick, chopstick_set, chopstick_rest], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/utensil_holder, kitchen/dishwasher]}
   # ===== cutlery =====
-  fork: {aliases: [forks, dinner_fork, salad_fork, dessert_fork, cake_fork], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher, dining_room/sideboard]}
-  table_knife: {aliases: [knife, knives, dinner_knife, butter_knife, steak_knife, cheese_knife], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher, dining_room/sideboard]}
-  spoon: {aliases: [spoons, tablespoon, teaspoon, soup_spoon, dessert_spoon], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher, dining_room/sideboard]}
-  cutlery_set: {aliases: [cutlery, silverware, flatware, cutlery_tray, cutlery_organizer, cutlery_basket], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard, kitchen/dishwasher]}
-  serving_utensils: {aliases: [serving_fork, cake_server, cake_slice_server, salad_servers, carving_fork, gravy_ladle], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard]}
+  fork: {aliases: [forks, dinner_fork, salad_fork, dessert_fork, cake_fork], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/dishwasher, dining_room/sideboard]}
+  table_knife: {aliases: [knife, knives, dinner_knife, butter_knife, steak_knife, cheese_knife], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/dishwasher, dining_room/sideboard]}
+  spoon: {aliases: [spoons, tablespoon, teaspoon, soup_spoon, dessert_spoon], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/dishwasher, dining_room/sideboard]}
+  cutlery_set: {aliases: [cutlery, silverware, flatware, cutlery_tray, cutlery_organizer, cutlery_basket], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, dining_room/sideboard, kitchen/dishwasher]}
+  serving_utensils: {aliases: [serving_fork, cake_server, cake_slice_server, salad_servers, carving_fork, gravy_ladle], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, dining_room/sideboard]}
   # ===== dishes and glassware =====
   plate: {aliases: [plates, dinner_plate, side_plate, dessert_plate, dish, salad_plate, plastic_plate], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher, dining_room/sideboard, kitchen/dish_rack]}
   bowl: {aliases: [bowls, cereal_bowl, soup_bowl, pasta_bowl, rice_bowl, dessert_bowl, ramekin], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher, kitchen/dish_rack]}
@@ -592,40 +605,40 @@ objects:
   toaster: {aliases: [pop_up_toaster, bread_toaster, toaster_oven, mini_oven, sandwich_toaster, panini_press], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
   electric_kettle: {aliases: [kettle, water_kettle, electric_jug], places: [kitchen/counter]}
   blender: {aliases: [smoothie_maker, nutribullet, blender_jug, stick_blender, immersion_blender, hand_blender], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  food_processor: {aliases: [chopper, mini_chopper, food_chopper, spiralizer], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
+  food_processor: {aliases: [chopper, mini_chopper, food_chopper, spiralizer], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/counter]}
   stand_mixer: {aliases: [mixer, kitchen_mixer, hand_mixer, electric_whisk, kitchenaid], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  juicer: {aliases: [electric_juicer, juice_extractor, citrus_juicer], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter]}
+  juicer: {aliases: [electric_juicer, juice_extractor, citrus_juicer], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/counter]}
   rice_cooker: {aliases: [rice_steamer, electric_rice_cooker], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
   air_fryer: {aliases: [airfryer, deep_fryer, fryer], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  waffle_maker: {aliases: [waffle_iron, pancake_maker, crepe_maker, sandwich_maker], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
+  waffle_maker: {aliases: [waffle_iron, pancake_maker, crepe_maker, sandwich_maker], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, pantry_room/shelf]}
   coffee_grinder: {aliases: [grinder, spice_grinder, burr_grinder, milk_frother, frother], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
   bread_maker: {aliases: [bread_machine, breadmaker], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
-  ice_cream_maker: {aliases: [yogurt_maker, soda_maker, sodastream, popcorn_maker, dehydrator, food_dehydrator], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, storage_room/shelf]}
+  ice_cream_maker: {aliases: [yogurt_maker, soda_maker, sodastream, popcorn_maker, dehydrator, food_dehydrator], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, pantry_room/shelf, storage_room/shelf]}
   water_filter_jug: {aliases: [brita, filter_jug, water_filter_pitcher, filter_cartridge], places: [kitchen/fridge, kitchen/counter]}
   # ===== food storage =====
   food_container: {aliases: [tupperware, plastic_container, storage_container, lunch_box, lunchbox, bento_box, glass_container, takeout_container, food_storage_container], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
   storage_jar: {aliases: [jar, mason_jar, glass_jar, kilner_jar, canister, flour_canister, sugar_canister, airtight_container], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, pantry_room/shelf]}
-  aluminum_foil: {aliases: [aluminium_foil, tin_foil, foil, foil_roll], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  plastic_wrap: {aliases: [cling_film, cling_wrap, saran_wrap, food_wrap, beeswax_wrap], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  zip_bags: {aliases: [ziploc_bags, ziplock_bag, sandwich_bags, freezer_bags, food_bags, reusable_bags_food], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  bag_clip: {aliases: [chip_clip, food_clip, bag_clips, twist_ties], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  aluminum_foil: {aliases: [aluminium_foil, tin_foil, foil, foil_roll], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  plastic_wrap: {aliases: [cling_film, cling_wrap, saran_wrap, food_wrap, beeswax_wrap], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  zip_bags: {aliases: [ziploc_bags, ziplock_bag, sandwich_bags, freezer_bags, food_bags, reusable_bags_food], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  bag_clip: {aliases: [chip_clip, food_clip, bag_clips, twist_ties], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   water_bottle: {aliases: [reusable_water_bottle, drink_bottle, sports_bottle, flask, thermos, vacuum_flask, hydro_flask], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/counter, kitchen/dish_rack]}
   paper_towels: {aliases: [paper_towel, paper_towel_roll, kitchen_roll, kitchen_paper, paper_towel_holder], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf]}
   paper_napkins: {aliases: [napkins, napkin, serviettes, serviette, paper_serviettes], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard, kitchen/counter]}
   paper_plates: {aliases: [disposable_plates, paper_cups, plastic_cutlery, disposable_cups, plastic_forks, party_plates, straws, drinking_straws], places: [kitchen/kitchen_cabinet, kitchen/cabinet, pantry_room/shelf, storage_room/shelf]}
-  trash_bags: {aliases: [bin_bags, garbage_bags, bin_liners, rubbish_bags, trash_bag_roll, bin_liner, garbage_bag, trash_bag, bin_bag, rubbish_bag], places: [kitchen/kitchen_cabinet, kitchen/cabinet, "*/cleaning_cabinet", utility_room/shelf, pantry_room/shelf]}
+  trash_bags: {aliases: [bin_bags, garbage_bags, bin_liners, rubbish_bags, trash_bag_roll, bin_liner, garbage_bag, trash_bag, bin_bag, rubbish_bag], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, "*/cleaning_cabinet", utility_room/shelf, pantry_room/shelf]}
   shopping_bag: {aliases: [tote_bag, reusable_bag, grocery_bag, carrier_bag, bag_for_life, string_bag], places: [kitchen/kitchen_cabinet, kitchen/cabinet, corridor/coat_rack, pantry_room/shelf, utility_room/shelf]}
   # ===== kitchen cleaning =====
   dish_soap: {aliases: [dishwashing_liquid, washing_up_liquid, dish_detergent, dish_liquid, fairy_liquid], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  dishwasher_tablets: {aliases: [dishwasher_detergent, dishwasher_pods, dishwasher_powder, rinse_aid, dishwasher_salt], places: [kitchen/kitchen_cabinet, kitchen/cabinet, utility_room/shelf]}
+  dishwasher_tablets: {aliases: [dishwasher_detergent, dishwasher_pods, dishwasher_powder, rinse_aid, dishwasher_salt], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, utility_room/shelf]}
   sponge: {aliases: [kitchen_sponge, scrubber, scouring_pad, scrub_sponge, steel_wool, brillo_pad, dish_sponge, sponges, washing_up_sponge], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
   dish_brush: {aliases: [washing_up_brush, bottle_brush, pot_brush, scrub_brush], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  dish_towel: {aliases: [tea_towel, dishcloth, dish_cloth, kitchen_towel, dish_rag, drying_towel], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/towel_rack, laundry_room/laundry_basket]}
+  dish_towel: {aliases: [tea_towel, dishcloth, dish_cloth, kitchen_towel, dish_rag, drying_towel], places: [kitchen/counter, kitchen/kitchen_cabinet:drawer, kitchen/cabinet, kitchen/towel_rack, laundry_room/laundry_basket]}
   sink_strainer: {aliases: [drying_mat, dish_drying_mat, sink_mat, plug_strainer], places: [kitchen/sink, kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  surface_spray: {aliases: [all_purpose_cleaner, multi_surface_cleaner, kitchen_cleaner, antibacterial_spray, degreaser, countertop_spray, cleaning_spray, spray_bottle], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf, storage_room/shelf]}
-  oven_cleaner: {aliases: [hob_cleaner, stainless_steel_cleaner, descaler, limescale_remover], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf]}
-  disinfectant_wipes: {aliases: [cleaning_wipes, antibacterial_wipes, clorox_wipes, disinfecting_wipes, surface_wipes], places: [kitchen/kitchen_cabinet, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf, bathroom/bathroom_cabinet]}
-  rubber_gloves: {aliases: [cleaning_gloves, washing_up_gloves, dish_gloves, marigolds], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/sink, "*/cleaning_cabinet", utility_room/shelf]}
+  surface_spray: {aliases: [all_purpose_cleaner, multi_surface_cleaner, kitchen_cleaner, antibacterial_spray, degreaser, countertop_spray, cleaning_spray, spray_bottle], places: [kitchen/kitchen_cabinet:lower, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf, storage_room/shelf]}
+  oven_cleaner: {aliases: [hob_cleaner, stainless_steel_cleaner, descaler, limescale_remover], places: [kitchen/kitchen_cabinet:lower, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf]}
+  disinfectant_wipes: {aliases: [cleaning_wipes, antibacterial_wipes, clorox_wipes, disinfecting_wipes, surface_wipes], places: [kitchen/kitchen_cabinet:lower, "*/cleaning_cabinet", kitchen/cabinet, utility_room/shelf, bathroom/bathroom_cabinet]}
+  rubber_gloves: {aliases: [cleaning_gloves, washing_up_gloves, dish_gloves, marigolds], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, kitchen/sink, "*/cleaning_cabinet", utility_room/shelf]}
   microfiber_cloth: {aliases: [cleaning_cloth, microfibre_cloth, dust_cloth, duster_cloth, rag, rags, cleaning_rag, chamois, cloth, cloths, cleaning_cloths, wiping_cloth], places: ["*/cleaning_cabinet", utility_room/shelf, kitchen/kitchen_cabinet, kitchen/cabinet, storage_room/shelf]}
   # ===== bathroom cleaning =====
   toilet_brush: {aliases: [toilet_brush_holder, toilet_plunger, plunger, loo_brush], places: [bathroom/toilet, bathroom/bathroom_cabinet, bathroom/cabinet]}
@@ -1155,37 +1168,37 @@ objects:
   pickled_eggs: {aliases: [pickled_onions, pickled_beetroot, pickled_cucumbers], places: [kitchen/fridge, kitchen/kitchen_cabinet]}
   fresh_pesto: {aliases: [fresh_sauce, chilled_sauce, fresh_salsa], places: [kitchen/fridge]}
   # ===== kitchen gear =====
-  salad_spinner_bowl: {aliases: [salad_spinner_lid], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  salad_spinner_bowl: {aliases: [salad_spinner_lid], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet]}
   mandoline: {aliases: [mandoline_slicer, vegetable_slicer, egg_slicer, apple_corer], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  kitchen_utensil_set: {aliases: [utensil_set, cooking_utensils, kitchen_tools], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet, kitchen/cabinet]}
-  serving_spoon_set: {aliases: [salad_server_set, ladle_set], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard]}
-  oven_thermometer: {aliases: [fridge_thermometer], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  kitchen_utensil_set: {aliases: [utensil_set, cooking_utensils, kitchen_tools], places: [kitchen/utensil_holder, kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  serving_spoon_set: {aliases: [salad_server_set, ladle_set], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet, dining_room/sideboard]}
+  oven_thermometer: {aliases: [fridge_thermometer], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   spice_grinder_electric: {aliases: [electric_pepper_mill, electric_salt_grinder], places: [kitchen/spice_rack, kitchen/counter, kitchen/kitchen_cabinet]}
   butter_dish_lid: {aliases: [butter_keeper, butter_bell], places: [kitchen/fridge, kitchen/counter, kitchen/kitchen_cabinet]}
   bread_knife_board: {aliases: [bread_slicer, bread_crate], places: [kitchen/bread_bin, kitchen/kitchen_cabinet, kitchen/cabinet]}
   lunch_box_kids: {aliases: [bento_lunchbox, snack_box, kids_snack_container], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/dishwasher]}
   egg_poacher: {aliases: [egg_cooker, egg_ring, egg_separator], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  sushi_mat: {aliases: [sushi_kit, rice_paddle], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  sushi_mat: {aliases: [sushi_kit, rice_paddle], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   cocktail_shaker_set: {aliases: [boston_shaker, bar_spoon], places: [dining_room/bar_cabinet, kitchen/kitchen_cabinet, kitchen/cabinet]}
   wine_rack_small: {aliases: [countertop_wine_rack], places: [kitchen/counter, dining_room/sideboard]}
-  fondue_set: {aliases: [raclette, raclette_grill, fondue_pot], places: [kitchen/kitchen_cabinet, kitchen/cabinet, storage_room/shelf]}
-  tagine: {aliases: [paella_pan, clay_pot], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  fondue_set: {aliases: [raclette, raclette_grill, fondue_pot], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet, storage_room/shelf]}
+  tagine: {aliases: [paella_pan, clay_pot], places: [kitchen/kitchen_cabinet:lower, kitchen/cabinet]}
   popsicle_molds: {aliases: [ice_lolly_moulds, ice_molds], places: [kitchen/kitchen_cabinet, kitchen/cabinet, kitchen/freezer]}
   jelly_mold: {aliases: [cake_mould, silicone_mould, chocolate_mould], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  cheese_slicer: {aliases: [cheese_plane, cheese_knives_set], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  nutcracker: {aliases: [nut_cracker, lobster_cracker, seafood_tools], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  pastry_blender: {aliases: [dough_scraper, bench_scraper, bowl_scraper], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
-  cake_tester: {aliases: [cake_leveller, cake_turntable, icing_spatula], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  cheese_slicer: {aliases: [cheese_plane, cheese_knives_set], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  nutcracker: {aliases: [nut_cracker, lobster_cracker, seafood_tools], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  pastry_blender: {aliases: [dough_scraper, bench_scraper, bowl_scraper], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
+  cake_tester: {aliases: [cake_leveller, cake_turntable, icing_spatula], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   kitchen_brush: {aliases: [vegetable_brush, mushroom_brush], places: [kitchen/sink, kitchen/kitchen_cabinet, kitchen/cabinet]}
   sink_caddy: {aliases: [sponge_holder, sink_organiser, sink_tidy], places: [kitchen/sink, kitchen/counter]}
   dish_soap_dispenser: {aliases: [soap_pump_kitchen], places: [kitchen/sink, kitchen/counter]}
   paper_towel_stand: {aliases: [kitchen_roll_holder], places: [kitchen/counter, kitchen/kitchen_cabinet]}
-  produce_bag: {aliases: [vegetable_bag, mesh_produce_bag], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
+  produce_bag: {aliases: [vegetable_bag, mesh_produce_bag], places: [kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   food_cover: {aliases: [mesh_food_cover, plate_cover, splatter_guard, microwave_cover], places: [kitchen/kitchen_cabinet, kitchen/cabinet]}
   oil_sprayer: {aliases: [oil_mister, oil_dispenser, vinegar_cruet], places: [kitchen/counter, kitchen/kitchen_cabinet, kitchen/cabinet]}
   herb_keeper: {aliases: [herb_saver, produce_saver], places: [kitchen/fridge]}
   egg_holder: {aliases: [egg_rack, egg_tray_fridge], places: [kitchen/fridge, kitchen/counter]}
-  ice_bucket_tongs: {aliases: [ice_tongs, ice_scoop], places: [dining_room/bar_cabinet, kitchen/kitchen_cabinet, kitchen/cabinet]}
+  ice_bucket_tongs: {aliases: [ice_tongs, ice_scoop], places: [dining_room/bar_cabinet, kitchen/kitchen_cabinet:drawer, kitchen/cabinet]}
   cocktail_napkins: {aliases: [beverage_napkins, party_napkins], places: [kitchen/kitchen_cabinet, kitchen/cabinet, dining_room/sideboard]}
   # ===== bathroom =====
   toilet_roll_storage: {aliases: [toilet_roll_basket, toilet_paper_stand, spare_roll_holder], places: [bathroom/shelf, bathroom/bathroom_cabinet, bathroom/cabinet]}
