@@ -12,10 +12,16 @@ About 10% of the carriables are put anywhere, the rest where such things usually
   the dense all-pairs distance matrix blow up.
 
 Each size is tidied by the installed console script (``tidyscene tidy --llm prior --plot``
-and ``--report``), cold processes, ``--repeats`` times; the table shows the median wall time,
-the ratio to the 1k house, and the plan, report and picture sizes per object (flat per-object
+and ``--report``), cold processes, sharing one cache folder as runs on one machine do. The
+folder is first filled with what every house reads (the knowledge table's and the
+vocabulary's MiniLM vectors, a tiny house's run). Then per size one *first* run (this house's
+own texts are not on disk yet: the embedding model is loaded) and ``--repeats`` runs after it
+(the model is not loaded). The tables show medians of the repeats -- wall and CPU seconds
+side by side with the ratios to the 1k house, and per stage -- the first run's, the model's
+load time on its own, and the plan, report and picture sizes per object (flat per-object
 sizes = linear growth).
 
+    PYTHONPATH=src python benchmarks/bench_scale.py            # default threads
     PYTHONPATH=src TIDYSCENE_THREADS=1 OMP_NUM_THREADS=1 python benchmarks/bench_scale.py
 """
 
@@ -125,9 +131,12 @@ def synthetic_scene(n: int, *, one_room: bool, seed: int = 0) -> dict:
     return complete_relations(g).model_dump(mode="json", exclude_none=True)
 
 
-def tidy_once(scene: Path, work: Path, all_scores: bool = False) -> dict:
+STAGES = ("load", "enhance", "detect", "plan", "verify", "explain", "write", "report", "plot")
+
+
+def tidy_once(scene: Path, work: Path, cache: Path) -> dict:
     plan, report, plot = work / "plan.json", work / "report.html", work / "plan.png"
-    env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(work / "cache"), "HF_HUB_OFFLINE": "1"}
+    env = {**os.environ, "TIDYSCENE_CACHE_DIR": str(cache), "HF_HUB_OFFLINE": "1"}
     cmd = [str(EXE), "tidy", str(scene), "--llm", "prior", "-o", str(plan), "--report",
            str(report), "--plot", str(plot), "--json"]
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -138,12 +147,36 @@ def tidy_once(scene: Path, work: Path, all_scores: bool = False) -> dict:
     cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
     if p.returncode != 0:
         raise SystemExit(f"tidy failed on {scene} (exit {p.returncode}): {p.stderr[-2000:]}")
-    usage = json.loads(p.stdout).get("usage", {})
+    out = json.loads(p.stdout)
+    stages = dict(out.get("usage", {}).get("wall_seconds", {}))
+    outs = out.get("output_seconds", {})
+    stages.update(load=outs.get("load"), write=outs.get("plan"), report=outs.get("report"),
+                  plot=outs.get("plot"))
+    # the rest of the process: interpreter and imports (and the model, when it is loaded)
+    stages["start"] = wall - sum(v or 0 for k, v in stages.items() if k != "total")
     areas = len(json.loads(plan.read_text())["aeg"].get("areas", []))
-    return {"wall": wall, "cpu": cpu, "pipeline": usage.get("wall_seconds", {}).get("total"),
-            "areas": areas, "moves": len(json.loads(p.stdout).get("moves", [])),
-            "plan": plan.stat().st_size, "report": report.stat().st_size,
-            "png": plot.stat().st_size}
+    return {"wall": wall, "cpu": cpu, "stages": stages, "areas": areas,
+            "moves": len(out.get("moves", [])), "plan": plan.stat().st_size,
+            "report": report.stat().st_size, "png": plot.stat().st_size}
+
+
+def model_load(repeats: int) -> tuple[float, float]:
+    """Median wall and CPU seconds of a process that imports and loads MiniLM and embeds one
+    text (what a run pays when a text is not on disk), minus a bare interpreter's."""
+    code = ("from tidyscene.llm.embeddings import embed; embed(['a coffee mug'])", "pass")
+    got = []
+    for c in code:
+        walls, cpus = [], []
+        for _ in range(repeats):
+            r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-c", c], check=True, env={**os.environ,
+                           "HF_HUB_OFFLINE": "1"})
+            walls.append(time.perf_counter() - t0)
+            r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpus.append(r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime)
+        got.append((statistics.median(walls), statistics.median(cpus)))
+    return got[0][0] - got[1][0], got[0][1] - got[1][1]
 
 
 def main() -> None:
@@ -156,8 +189,17 @@ def main() -> None:
     shapes = [("house", int(s)) for s in args.house.split(",") if s] + \
              [("room", int(s)) for s in args.room.split(",") if s]
     rows = []
+    threads = {k: os.environ.get(k, "default") for k in ("TIDYSCENE_THREADS", "OMP_NUM_THREADS")}
     with tempfile.TemporaryDirectory(prefix="tidyscene-scale-") as tmp:
         tmpd = Path(tmp)
+        cache = tmpd / "cache"
+        t0 = time.perf_counter()
+        warm = tmpd / "warm.json"
+        warm.write_text(json.dumps(synthetic_scene(100, one_room=False)))
+        (tmpd / "warm").mkdir()
+        tidy_once(warm, tmpd / "warm", cache)
+        print(f"cache filled in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+        load_wall, load_cpu = model_load(args.repeats)
         for shape, n in shapes:
             t0 = time.perf_counter()
             data = synthetic_scene(n, one_room=shape == "room")
@@ -165,38 +207,50 @@ def main() -> None:
             scene.write_text(json.dumps(data))
             gen = time.perf_counter() - t0
             runs = []
-            for r in range(args.repeats):
+            for r in range(args.repeats + 1):
                 work = tmpd / f"{shape}_{n}_{r}"
                 work.mkdir()
-                runs.append(tidy_once(scene, work))
-                print(f"{shape} {n}: run {r + 1}: {runs[-1]['wall']:.1f} s", file=sys.stderr)
+                runs.append(tidy_once(scene, work, cache))
+                print(f"{shape} {n}: run {r}: {runs[-1]['wall']:.1f} s wall, "
+                      f"{runs[-1]['cpu']:.1f} s CPU", file=sys.stderr)
+            first, runs = runs[0], runs[1:]
             rows.append({"shape": shape, "objects": len(data["objects"]),
                          "areas": runs[-1]["areas"], "generate_s": round(gen, 1),
                          "wall_s": statistics.median(x["wall"] for x in runs),
                          "cpu_s": statistics.median(x["cpu"] for x in runs),
+                         "first_wall_s": first["wall"], "first_cpu_s": first["cpu"],
                          "moves": runs[-1]["moves"],
                          "walls": [round(x["wall"], 2) for x in runs],
-                         "pipeline_s": statistics.median(x["pipeline"] or 0 for x in runs),
+                         "stages": {k: statistics.median(x["stages"].get(k) or 0 for x in runs)
+                                    for k in ("start", *STAGES)},
                          **{k: runs[-1][k] for k in ("plan", "report", "png")}})
     base = next((r for r in rows if r["shape"] == "house"), None)
     try:
         load = f"{os.getloadavg()[0]:.1f}"
     except OSError:
         load = "?"
-    print(f"{os.cpu_count()} cores, load average {load} at the end")
-    print("| shape | objects | moves | areas | wall s (median) | x 1k | CPU s (median) | x 1k "
-          "| pipeline s | plan KB | plan B/object | report KB | report B/object | PNG KB |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print(f"{os.cpu_count()} cores, load average {load} at the end; threads {threads}; "
+          f"model load (import + MiniLM, one text) {load_wall:.1f} s wall, {load_cpu:.1f} s CPU")
+    print("| shape | objects | moves | areas | wall s | x 1k | CPU s | x 1k | first run wall s "
+          "| first run CPU s | plan KB | plan B/object | report KB | report B/object | PNG KB |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         wr = f"{r['wall_s'] / base['wall_s']:.2f}" if base else "-"
         cr = f"{r['cpu_s'] / base['cpu_s']:.2f}" if base else "-"
         print(f"| {r['shape']} | {r['objects']} | {r['moves']} | {r['areas']} | "
-              f"{r['wall_s']:.1f} | {wr} | {r['cpu_s']:.1f} | {cr} | {r['pipeline_s']:.1f} | "
-              f"{r['plan'] / 1024:.0f} | {r['plan'] / r['objects']:.0f} | "
+              f"{r['wall_s']:.1f} | {wr} | {r['cpu_s']:.1f} | {cr} | {r['first_wall_s']:.1f} | "
+              f"{r['first_cpu_s']:.1f} | {r['plan'] / 1024:.0f} | {r['plan'] / r['objects']:.0f} | "
               f"{r['report'] / 1024:.0f} | {r['report'] / r['objects']:.0f} | "
               f"{r['png'] / 1024:.0f} |")
+    print()
+    print("| shape | objects | " + " | ".join(("start", *STAGES)) + " |  (median wall s)")
+    print("|---|---|" + "---|" * (len(STAGES) + 1))
+    for r in rows:
+        print(f"| {r['shape']} | {r['objects']} | "
+              + " | ".join(f"{r['stages'][k]:.2f}" for k in ("start", *STAGES)) + " |")
     if args.json:
-        args.json.write_text(json.dumps(rows, indent=2))
+        args.json.write_text(json.dumps({"rows": rows, "threads": threads, "load": load,
+                                         "model_load_s": [load_wall, load_cpu]}, indent=2))
 
 
 if __name__ == "__main__":

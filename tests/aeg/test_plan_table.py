@@ -7,6 +7,7 @@ import pytest
 from tidyscene.aeg.detect import detect
 from tidyscene.aeg.plan import plan
 from tidyscene.aeg.profiles import NoTextModel
+from tidyscene.aeg.safety import Rules
 from tidyscene.scene.io import load_scene
 
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
@@ -41,3 +42,24 @@ def test_table_and_per_pair_plans_agree(prior, all_scores):
     recs = {r.id for r in g.receptacles}
     for m in fast:
         assert (set(m.scores) == recs - {m.from_}) if all_scores else len(m.scores) <= 9
+
+
+@pytest.mark.parametrize("rules", [
+    Rules(), Rules(margin=5.0, bar=40.0, threshold=60.0), Rules(margin=5.0, bar=40.0, lead=3.0),
+    Rules(margin=5.0, bar=40.0, lead=3.0, lead_kind="room"),
+])
+def test_table_and_per_pair_agree_under_safe_moves(prior, rules):
+    """The table hands the safe-move rules only the eligible places up to the top-k-th
+    non-disposal one; the moves and the unsure objects (with their reasons) are those of the
+    whole list. The later rule sets make many places eligible, and the lead rule reads the
+    best place of another kind."""
+    g = load_scene(DEMO)
+    judgements = detect(g, prior, threshold=70)
+    lm = NoTextModel("prior")
+    runs = []
+    for judge in (prior, PerPair(prior)):
+        unsure = []
+        moves = plan(g, judgements, judge, lm, progress=False, rules=rules, unsure=unsure)
+        runs.append(([m.model_dump() for m in moves], [u.model_dump() for u in unsure]))
+    assert runs[0] == runs[1]
+    assert runs[0][0]  # something was moved

@@ -16,7 +16,7 @@ from tidyscene.scene.model import Box, Relation, SceneGraph
 
 
 def apply_plan(plan: Plan, scene: SceneGraph | None = None) -> SceneGraph:
-    g = (scene or plan.aeg).model_copy(deep=True)
+    g = (scene or plan.aeg).deep_copy()
     index = g.index()
     for i, mv in enumerate(plan.moves):
         for oid, what in ((mv.object, "object"), (mv.to, "target")):

@@ -232,7 +232,7 @@ def enhance(
     """
     if context not in CONTEXTS:
         raise ValueError(f"context must be one of {CONTEXTS}, got {context!r}")
-    g = g.model_copy(deep=True)
+    g = g.deep_copy()
     if context == "lazy":
         if not g.meta.get("aeg"):
             g.meta["aeg"] = {"context": "lazy", "backend": lm.backend, "model": lm.model}

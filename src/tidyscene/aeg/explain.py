@@ -290,7 +290,12 @@ class Grounding:
                 for room, cat in places
                 for c in vocab
             ]
-            rated = self.judge.rate(reqs) if reqs else []
+            from tidyscene.llm.embeddings import disk_key, kept_on_disk
+
+            # the vocabulary's texts are the same for every house: an embedding judge (the
+            # prior) would otherwise run MiniLM over all of them in every process
+            with kept_on_disk(f"vocabulary-{disk_key(self.judge.name, *vocab)}"):
+                rated = self.judge.rate(reqs) if reqs else []
             m = np.array([j.score for j in rated]).reshape(len(places), len(vocab))
             self._best = {pl: [] for pl in places}
             if len(places):

@@ -102,7 +102,7 @@ def tidy(
                               enabled=progress)
 
     if enhanced:
-        aeg = scene.model_copy(deep=True)
+        aeg = scene.deep_copy()
     else:
         with announce("enhance", _enhance_estimate(scene, lm, s.context)), stage("enhance"):
             aeg = enhance(scene, lm, context=s.context, progress=progress)

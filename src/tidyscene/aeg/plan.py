@@ -27,15 +27,24 @@ move records who decided (``decided_by``) and its current place's score (``from_
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 from tidyscene.aeg import replies
 from tidyscene.aeg.enhance import analyse_lazily
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import RANKING_SIZE, Candidate, Misplacement, Move, Unsure
-from tidyscene.aeg.safety import Rules, decision_set, eligible_places, lead_cut, rubbish_score
+from tidyscene.aeg.safety import (
+    Rules,
+    decision_set,
+    eligible_places,
+    is_disposal,
+    lead_cut,
+    rubbish_score,
+)
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.errors import ModelReplyError
 from tidyscene.judging import TASK, Judge
@@ -88,8 +97,6 @@ class PlaceTable:
     (a 10k-object house spent most of its time there). Same numbers, same order."""
 
     def __init__(self, fn, receptacles: Sequence[SceneObject], keep: int):
-        import numpy as np
-
         self.fn = fn
         self.ids = [r.id for r in receptacles]
         self.rank = np.argsort(np.argsort(np.array(self.ids, dtype=object), kind="stable"))
@@ -104,25 +111,34 @@ class PlaceTable:
         return cls(fn, receptacles, keep) if fn is not None else None
 
     def retrieve(self, subject: SceneObject, exclude: str | None,
-                 at_least: float | None = None) -> Retrieved:
-        """The best places for ``subject``: the ``keep`` best, and every place scoring at
-        least ``at_least`` (what the safe-move rules can still find eligible), best first."""
-        import numpy as np
-
+                 eligible: Callable[[np.ndarray], np.ndarray] | None = None, need: int = 0,
+                 skip: np.ndarray | None = None, at_least: float | None = None) -> Retrieved:
+        """The ``keep`` best places for ``subject``, best first; with ``eligible`` (which
+        scores the safe-move rules can still accept -- a threshold, so the eligible places
+        are a prefix of the order) also the eligible places up to the ``need``-th one not
+        marked in ``skip`` (disposal receptacles, which only rubbish may take), and every
+        place scoring at least ``at_least`` (the lead rule's rivals). The rules then find the
+        same first ``need`` places as in the whole order, without a house of thousands of
+        receptacles handing every eligible one to them per object."""
         vals = np.round(np.asarray(self.fn(subject.category), dtype=float), 2)
         idx = np.delete(self.every, self.pos[exclude]) if exclude in self.pos else self.every
+        # (score descending, id) as one integer key (scores have two decimals)
+        v100 = np.rint(vals[idx] * 100).astype(np.int64)
+        key = (v100.max(initial=0) - v100) * len(self.ids) + self.rank[idx]
         n = self.keep
+        if n and eligible is not None:
+            ok = np.flatnonzero(eligible(vals[idx]))
+            if len(ok):
+                counted = (np.cumsum(~skip[idx[ok[np.argsort(key[ok])]]]) if skip is not None
+                           else np.arange(1, len(ok) + 1))
+                n = max(n, min(len(ok), int(np.searchsorted(counted, need)) + 1))
         if n and at_least is not None:
             n = max(n, int((vals[idx] >= at_least).sum()))
         if n and len(idx) > n:
-            # select the n best, then sort only those, by (score descending, id) as one
-            # integer key (scores have two decimals)
-            v100 = np.rint(vals[idx] * 100).astype(np.int64)
-            key = (v100.max() - v100) * len(self.ids) + self.rank[idx]
             part = np.argpartition(key, n - 1)[:n]
             idx = idx[part[np.argsort(key[part])]]
         else:
-            idx = idx[np.lexsort((self.rank[idx], -vals[idx]))]
+            idx = idx[np.argsort(key)]
         return Retrieved({self.ids[i]: round(float(vals[i]), 2) for i in idx},
                          [self.ids[i] for i in idx])
 
@@ -217,18 +233,34 @@ def plan(
         table = PlaceTable.of(scorer, ctx, receptacles, 0 if all_scores else kept)
     categories = {p.id: p.category for p in receptacles}
     room_of = {p.id: ctx.room_category(p) for p in receptacles}
+    skip = (np.array([is_disposal(p.category) for p in receptacles], dtype=bool)
+            if rules is not None else None)
+    todo = [m for m in todo if any(r.id != m.receptacle for r in receptacles)]
+
+    def here_request(m: Misplacement):
+        return ctx.request("place", ctx.index[m.object],
+                           ctx.index.get(m.receptacle) if m.receptacle else None)
+
+    # the current place with placement wording: what a target must beat. A judge with a
+    # place table (the prior: vectorised, no model replies to fail) is asked once for all
+    heres = ({m.object: round(j.score, 2)
+              for m, j in zip(todo, scorer.rate([here_request(m) for m in todo]), strict=True)}
+             if table is not None else {})
     found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
     for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
-        if not any(r.id != m.receptacle for r in receptacles):
-            continue
         subject = ctx.index[m.object]
         here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
         try:
-            # the current place with placement wording: what a target must beat
-            here = round(scorer.rate([ctx.request("place", subject, here_obj)])[0].score, 2)
+            here = (heres[m.object] if m.object in heres
+                    else round(scorer.rate([here_request(m)])[0].score, 2))
             if table is not None:
-                cut = None if rules is None else lead_cut(rules, here)
-                got = table.retrieve(subject, m.receptacle, at_least=cut)
+                got = table.retrieve(
+                    subject, m.receptacle,
+                    eligible=None if rules is None else (
+                        lambda v, h=here: rules.accepts(v, h)),
+                    need=top_k, skip=skip,
+                    at_least=(lead_cut(rules, here)
+                              if rules is not None and rules.lead > 0 else None))
             else:
                 got = retrieve(
                     ctx,

@@ -36,6 +36,25 @@ class Context:
             ):
                 self.holds.setdefault(r.target, []).append(r.source)
         self.area_name = {m: a.name for a in g.areas if a.name for m in a.members}
+        self._held_by: dict[str, tuple[tuple[str, ...], dict[str, list[int]]]] = {}
+
+    def _held(self, place_id: str, subject_id: str) -> tuple[str, ...]:
+        """Categories of the carriables on ``place_id`` but ``subject_id``, in edge order.
+        Kept per place: the verify stage asks about hundreds of objects moved onto the same
+        counter, and rebuilding its list per request was quadratic."""
+        if place_id not in self._held_by:
+            ids = self.holds.get(place_id, [])
+            at: dict[str, list[int]] = {}
+            for i, h in enumerate(ids):
+                at.setdefault(h, []).append(i)
+            self._held_by[place_id] = (tuple(self.index[h].category for h in ids), at)
+        cats, at = self._held_by[place_id]
+        pos = at.get(subject_id)
+        if not pos:
+            return cats
+        if len(pos) == 1:
+            return cats[: pos[0]] + cats[pos[0] + 1 :]
+        return tuple(c for i, c in enumerate(cats) if i not in pos)
 
     def room_category(self, o: SceneObject) -> str:
         room = self.rooms.get(o.room) if o.room else None
@@ -56,11 +75,7 @@ class Context:
         self, wording: Wording, subject: SceneObject, place: SceneObject | None
     ) -> JudgeRequest:
         """A (carriable, receptacle) question; ``place=None`` is the floor of its room."""
-        holds = ()
-        if place is not None:
-            holds = tuple(
-                self.index[h].category for h in self.holds.get(place.id, []) if h != subject.id
-            )
+        holds = self._held(place.id, subject.id) if place is not None else ()
         return JudgeRequest(
             wording=wording,
             subject_id=subject.id,

@@ -81,6 +81,12 @@ class Rules:
         if self.lead_kind not in LEAD_KINDS:
             raise ValueError(f"lead_kind must be one of {LEAD_KINDS}, got {self.lead_kind!r}")
 
+    def accepts(self, score, here: float):
+        """The score rules of :func:`eligible_places` at once (clearly better than ``here``,
+        not flagged, at least the bar), for a score or an array of them: planning selects
+        with it the places worth handing to :func:`eligible_places`."""
+        return (score >= here + self.margin) & (score > self.threshold) & (score >= self.bar)
+
 
 def kind_of(lead_kind: str, room: str, category: str) -> tuple[str, ...]:
     """What "a different kind of place" means for the lead rule."""

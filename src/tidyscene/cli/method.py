@@ -7,6 +7,7 @@ reply cache keeps every finished call, so an interrupted run resumes where it st
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Any
 
@@ -401,8 +402,10 @@ def tidy_cmd(
         {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png")},
         inputs=[scene, preferences],
     )
+    t0 = time.perf_counter()
+    g = _with_preferences(load_scene(scene), preferences)
     _run(
-        _with_preferences(load_scene(scene), preferences),
+        g,
         llm,
         choice,
         s,
@@ -414,15 +417,20 @@ def tidy_cmd(
         report,
         plot,
         enhance_first=True,
+        seconds={"load": time.perf_counter() - t0},
     )
 
 
 def _run(
-    g, llm, choice, s, out, base_url, concurrency, cache, json_out, report, plot, enhance_first
+    g, llm, choice, s, out, base_url, concurrency, cache, json_out, report, plot, enhance_first,
+    seconds: dict[str, float] | None = None,
 ):
+    """``seconds``: wall times measured before (loading the scene); ``--json`` prints them
+    with those of writing the outputs (``output_seconds``; the stages' are in ``usage``)."""
     from tidyscene.aeg.pipeline import tidy
     from tidyscene.aeg.results import save_plan
     from tidyscene.llm.base import Usage
+    from tidyscene.llm.embeddings import disk_key, kept_on_disk
 
     usage = Usage()
     prof = _profile(llm, choice, base_url, concurrency, cache, usage)
@@ -432,14 +440,22 @@ def _run(
             "templated sentences (run `tidyscene enhance` first for the AEG)"
         )
         g = g.model_copy(update={"meta": {**g.meta, "aeg": {"context": "vanilla"}}})
-    p = tidy(g, prof, s, usage=usage)
+    # the house's own texts (categories, places) are embedded again by every run of the same
+    # house: kept on disk, a re-run need not load the embedding model at all
+    cats = sorted({o.category for o in g.objects} | {r.category for r in g.rooms})
+    with kept_on_disk(f"house-{disk_key(prof.judge.name, *cats)}"):
+        p = tidy(g, prof, s, usage=usage)
+    seconds = dict(seconds or {})
+    t0 = time.perf_counter()
     if out is not None:
         save_plan(p, out)
+        seconds["plan"] = time.perf_counter() - t0
     extras = {}
     if report is not None or plot is not None:
-        extras = _pictures(p, report, plot)
+        extras = _pictures(p, report, plot, seconds)
     if json_out:
-        print_json({**p.summary(), **extras})
+        print_json({**p.summary(), **extras,
+                    "output_seconds": {k: round(v, 3) for k, v in seconds.items()}})
         return
     n = len(p.judgements)
     console.print(
@@ -462,15 +478,21 @@ def _run(
     err_console.print(f"[dim]wall time {wall.get('total', 0):.1f} s[/dim]")
 
 
-def _pictures(p, report: Path | None, plot: Path | None) -> dict[str, str]:
+def _pictures(p, report: Path | None, plot: Path | None,
+              seconds: dict[str, float] | None = None) -> dict[str, str]:
     from tidyscene.viz.floorplan import plot_plan
     from tidyscene.viz.report import write_report
 
+    seconds = {} if seconds is None else seconds
     got: dict[str, str] = {}
     if report is not None:
+        t0 = time.perf_counter()
         got["report"] = str(write_report(p, report))
+        seconds["report"] = time.perf_counter() - t0
     if plot is not None:
+        t0 = time.perf_counter()
         got["plot"] = str(plot_plan(p, plot))
+        seconds["plot"] = time.perf_counter() - t0
     return got
 
 

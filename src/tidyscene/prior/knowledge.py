@@ -65,8 +65,8 @@ best is taken and multiplied by the match strength. These constants were fixed b
 measurement; only the term's weight and gate are chosen by cross-validation.
 
 MiniLM vectors of the table's object names and receptacle spellings are computed once and
-cached on disk (``paths.cache_dir()``, keyed by the table's sha256), so a judge loads them in
-milliseconds.
+kept on disk (:func:`tidyscene.llm.embeddings.kept_on_disk`, keyed by the table's sha256), so a
+judge loads them in milliseconds.
 """
 
 from __future__ import annotations
@@ -163,7 +163,9 @@ class Knowledge:
     def __init__(self, path: str | Path = KNOWLEDGE_FILE):
         raw = Path(path).read_bytes()
         self.sha = hashlib.sha256(raw).hexdigest()
-        data = yaml.safe_load(raw)
+        # libyaml's safe loader when installed (same data, 5x faster than pure Python's:
+        # the table is read by every process that judges)
+        data = yaml.load(raw, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506
         self.rooms: list[str] = list(data["rooms"])
         self.room_synonyms: dict[str, str] = dict(data.get("room_synonyms") or {})
         self.rec_kind: dict[str, str] = {
@@ -259,27 +261,11 @@ class Knowledge:
         return self._rec_vecs
 
     def _cached_vectors(self, tag: str, names: list[str]) -> np.ndarray:
-        """MiniLM vectors of ``names``, from the disk cache keyed by the table's sha."""
-        from tidyscene.llm.embeddings import embed
-        from tidyscene.paths import cache_dir
+        """MiniLM vectors of ``names``, kept on disk under the table's sha."""
+        from tidyscene.llm.embeddings import embed, kept_on_disk
 
-        file = cache_dir() / f"knowledge-{self.sha[:16]}{tag}.npy"
-        if file.exists():
-            try:
-                vecs = np.load(file)
-                if vecs.shape[0] == len(names):
-                    return vecs
-            except (OSError, ValueError):
-                pass
-        vecs = embed([phrase(n) for n in names])
-        try:
-            file.parent.mkdir(parents=True, exist_ok=True)
-            tmp = file.with_name(file.name + ".tmp.npy")
-            np.save(tmp, vecs)
-            tmp.replace(file)
-        except OSError:
-            pass  # read-only home: keep it in memory
-        return vecs
+        with kept_on_disk(f"knowledge-{self.sha[:16]}{tag}"):
+            return embed([phrase(n) for n in names])
 
     # ------------------------------------------------------------------ matching
     def _exact(self, snake: str) -> str | None:

@@ -11,6 +11,7 @@ furniture and objects resting on it need.
 
 from __future__ import annotations
 
+import copy
 import math
 from typing import Any, Literal
 
@@ -228,6 +229,14 @@ class SceneGraph(_Model):
     preferences: Preferences = Field(default_factory=Preferences)
     meta: dict[str, Any] = Field(default_factory=dict)
 
+    def deep_copy(self) -> SceneGraph:
+        """What ``model_copy(deep=True)`` gives, about 5x faster: the stages copy the whole
+        graph once each (enhance, apply), and ``copy.deepcopy``'s memo bookkeeping over
+        every string and float of a 10k-object house took seconds. Models are copied field by
+        field; strings, numbers and tuples of them are shared (immutable), anything else is
+        deep-copied."""
+        return _deep(self)
+
     # ---- read-only views; stages build new graphs instead of mutating -------------------
 
     # Views are rebuilt on each call (graphs hold hundreds of nodes); callers in loops keep
@@ -284,3 +293,33 @@ class SceneGraph(_Model):
             },
             "areas": len(self.areas),
         }
+
+
+_ATOMS = (str, int, float, bool, type(None))
+
+
+def _deep(x: Any) -> Any:
+    """A deep copy of a model tree (see :meth:`SceneGraph.deep_copy`)."""
+    t = type(x)
+    if t in _ATOMS:
+        return x
+    if t is list:
+        return [v if type(v) in _ATOMS else _deep(v) for v in x]
+    if t is tuple and all(type(v) in _ATOMS for v in x):
+        return x
+    if t is dict:
+        return {k: v if type(v) in _ATOMS else _deep(v) for k, v in x.items()}
+    if isinstance(x, BaseModel):
+        # what pydantic's __copy__ sets, without copy.copy's dispatch per attribute
+        c = object.__new__(t)
+        d = dict(x.__dict__)
+        for k, v in d.items():
+            if type(v) not in _ATOMS:
+                d[k] = _deep(v)
+        object.__setattr__(c, "__dict__", d)
+        object.__setattr__(c, "__pydantic_fields_set__", set(x.__pydantic_fields_set__))
+        for attr in ("__pydantic_extra__", "__pydantic_private__"):
+            v = getattr(x, attr)
+            object.__setattr__(c, attr, None if v is None else copy.deepcopy(v))
+        return c
+    return copy.deepcopy(x)

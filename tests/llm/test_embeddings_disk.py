@@ -1,0 +1,70 @@
+"""Embeddings kept on disk: a later process reads them back and need not load MiniLM."""
+
+import numpy as np
+import pytest
+
+from tidyscene.llm import embeddings
+
+pytestmark = pytest.mark.model
+
+
+@pytest.fixture()
+def fresh(tmp_path, monkeypatch):
+    """An empty cache folder and an empty per-process memo (a new process, as far as the
+    module can tell)."""
+    monkeypatch.setenv("TIDYSCENE_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(embeddings, "_memo", {})
+    return tmp_path
+
+
+def _no_model(monkeypatch):
+    def fail():
+        raise AssertionError("the model was loaded")
+
+    monkeypatch.setattr(embeddings, "_encoder", fail)
+
+
+def test_a_later_process_reads_them_back_without_the_model(fresh, monkeypatch):
+    texts = ["coffee mug", "Where do you keep the coffee mug?"]
+    with embeddings.kept_on_disk("unit"):
+        first = embeddings.embed(texts)
+    [file] = fresh.glob("unit-*.npz")
+    monkeypatch.setattr(embeddings, "_memo", {})
+    _no_model(monkeypatch)
+    with embeddings.kept_on_disk("unit"):
+        again = embeddings.embed(texts)
+    assert np.array_equal(first, again)
+    before = file.stat().st_mtime_ns
+    with embeddings.kept_on_disk("unit"):
+        embeddings.embed(texts[:1])
+    assert file.stat().st_mtime_ns == before  # nothing new: not rewritten
+
+
+def test_new_texts_are_added_and_nested_blocks_keep_their_own(fresh, monkeypatch):
+    with embeddings.kept_on_disk("outer"):
+        embeddings.embed(["kitchen"])
+        with embeddings.kept_on_disk("inner"):
+            embeddings.embed(["bathroom"])
+        embeddings.embed(["bedroom"])
+    with embeddings.kept_on_disk("outer"):
+        embeddings.embed(["kitchen", "garage"])
+
+    def texts(name):
+        [f] = fresh.glob(f"{name}-*.npz")
+        with np.load(f) as z:
+            return list(z["texts"])
+
+    assert texts("outer") == ["kitchen", "bedroom", "garage"]
+    assert texts("inner") == ["bathroom"]
+
+
+def test_a_damaged_file_is_ignored_and_rewritten(fresh):
+    with embeddings.kept_on_disk("unit"):
+        good = embeddings.embed(["sofa"])
+    [file] = fresh.glob("unit-*.npz")
+    file.write_bytes(b"not a numpy file")
+    embeddings._memo.clear()
+    with embeddings.kept_on_disk("unit"):
+        assert np.array_equal(embeddings.embed(["sofa"]), good)
+    with np.load(file) as z:
+        assert list(z["texts"]) == ["sofa"]
