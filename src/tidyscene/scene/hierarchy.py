@@ -108,34 +108,51 @@ def _kmeans(emb: np.ndarray, k: int, seed: int) -> np.ndarray:
     return best
 
 
-def _sq_dist(x: np.ndarray, c: np.ndarray) -> np.ndarray:
-    return np.maximum((x * x).sum(1)[:, None] - 2 * x @ c.T + (c * c).sum(1)[None, :], 0.0)
+def _sq_dist(x: np.ndarray, c: np.ndarray, xx: np.ndarray | None = None) -> np.ndarray:
+    """Squared distances of the rows of ``x`` to the centres ``c`` (``xx``: the rows' squared
+    norms, when the caller has them)."""
+    xx = (x * x).sum(1) if xx is None else xx
+    return np.maximum(xx[:, None] - 2 * x @ c.T + (c * c).sum(1)[None, :], 0.0)
 
 
 def _plusplus(x: np.ndarray, k: int, rng: np.random.Generator) -> np.ndarray:
-    """k-means++ seeding (Arthur & Vassilvitskii 2007)."""
+    """k-means++ seeding (Arthur & Vassilvitskii 2007).
+
+    The draw is ``rng.choice(len(x), p=d / d.sum())`` done as numpy does it (cumulative sum,
+    normalised, one uniform, ``searchsorted`` right): the same index from the same stream,
+    without the argument checks that cost more than the draw, k times per start."""
+    xx = (x * x).sum(1)
     centres = [x[rng.integers(len(x))]]
-    d = _sq_dist(x, centres[0][None, :])[:, 0]
+    d = _sq_dist(x, centres[0][None, :], xx)[:, 0]
     for _ in range(1, k):
         total = d.sum()
-        i = rng.choice(len(x), p=d / total) if total > 0 else rng.integers(len(x))
+        if total > 0:
+            cdf = np.cumsum(d / total)
+            cdf /= cdf[-1]
+            i = int(cdf.searchsorted(rng.random(), side="right"))
+        else:
+            i = rng.integers(len(x))
         centres.append(x[i])
-        d = np.minimum(d, _sq_dist(x, x[i][None, :])[:, 0])
+        d = np.minimum(d, _sq_dist(x, x[i][None, :], xx)[:, 0])
     return np.array(centres)
 
 
 def _lloyd(x: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
     lab = None
+    xx = (x * x).sum(1)
     for _ in range(KMEANS_ITER):
-        new = _sq_dist(x, c).argmin(1)
+        new = _sq_dist(x, c, xx).argmin(1)
         if lab is not None and np.array_equal(new, lab):
             break
         lab = new
-        for j in range(len(c)):
-            pts = x[lab == j]
-            if len(pts):  # an empty cluster keeps its centre
-                c[j] = pts.mean(0)
-    return lab, float(_sq_dist(x, c)[np.arange(len(x)), lab].sum())
+        # every cluster's mean at once: np.add.at adds the rows in order, as x[lab == j]
+        # .mean(0) does, so the centres are bit-identical to the per-cluster loop's
+        sums = np.zeros_like(c)
+        np.add.at(sums, lab, x)
+        count = np.bincount(lab, minlength=len(c))
+        kept = count > 0  # an empty cluster keeps its centre
+        c[kept] = sums[kept] / count[kept][:, None]
+    return lab, float(_sq_dist(x, c, xx)[np.arange(len(x)), lab].sum())
 
 
 def _components_or_kmeans(emb: np.ndarray, adj: np.ndarray, k: int, seed: int) -> np.ndarray:
