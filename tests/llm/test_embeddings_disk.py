@@ -68,3 +68,12 @@ def test_a_damaged_file_is_ignored_and_rewritten(fresh):
         assert np.array_equal(embeddings.embed(["sofa"]), good)
     with np.load(file) as z:
         assert list(z["texts"]) == ["sofa"]
+
+
+def test_a_fixed_list_is_written_even_when_already_in_memory(fresh):
+    first = embeddings.embed(["lamp", "rug"])  # in this process's memo, outside any block
+    got = embeddings.embed_kept("table", ["lamp", "rug"])
+    assert np.array_equal(got, first)
+    [f] = fresh.glob("table-*.npz")
+    with np.load(f) as z:
+        assert list(z["texts"]) == ["lamp", "rug"]

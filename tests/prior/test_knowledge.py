@@ -217,7 +217,7 @@ def test_receptacle_fallback_vectors_are_cached_on_disk(kn, tmp_path, monkeypatc
     fresh = Knowledge()
     # no spelling, sub-phrase or qualifier matches: the MiniLM-nearest spelling decides
     assert fresh.receptacle_kind("frigidaire") == kn.receptacle_kind("frigidaire")
-    assert (tmp_path / f"knowledge-{fresh.sha[:16]}-receptacles.npy").exists()
+    assert list(tmp_path.glob(f"knowledge-{fresh.sha[:16]}-receptacles-*.npz"))
 
 
 def test_frozen_food_counts_any_freezer(kn):

@@ -16,7 +16,7 @@ import hashlib
 import importlib.util
 import os
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
@@ -104,27 +104,34 @@ def disk_key(*parts: str) -> str:
     return hashlib.sha256("\x00".join(parts).encode()).hexdigest()[:16]
 
 
+def embed_kept(name: str, texts: list[str] | tuple[str, ...]) -> np.ndarray:
+    """``embed(texts)`` for a fixed list (a table's names), kept on disk under ``name``
+    (:func:`kept_on_disk`) even when this process had them in memory already."""
+    with kept_on_disk(name, texts):
+        return embed(texts)
+
+
 @contextmanager
-def kept_on_disk(name: str) -> Iterator[None]:
-    """Embeddings computed inside the block are kept in ``cache_dir()/<name>.npz`` (with the
-    model's name in the key), and the texts found there are put in the memo on entry.
+def kept_on_disk(name: str, texts: Iterable[str] = ()) -> Iterator[None]:
+    """Embeddings computed inside the block (and ``texts``) are kept in
+    ``cache_dir()/<name>-<model>.npz``; the texts found there are put in the memo on entry.
 
     ``name`` only chooses which texts are read back (a table's sha, a vocabulary): a vector
     belongs to its text, so a file never gives a wrong one, at worst one that is not needed.
     A file is rewritten (atomically, with what it held) only when the block computed a text
-    it lacked; an unreadable or foreign file is ignored and a read-only cache folder keeps
-    the vectors in memory."""
+    it lacked (or ``texts`` holds one); an unreadable or foreign file is ignored and a
+    read-only cache folder keeps the vectors in memory."""
     from tidyscene.paths import cache_dir
 
     file = cache_dir() / f"{name}-{disk_key(_model_tag())[:8]}.npz"
     held: list[str] = []
     try:
         with np.load(file, allow_pickle=False) as z:
-            texts, vecs = [str(t) for t in z["texts"]], z["vectors"]
-        if vecs.shape == (len(texts), DIM):
-            held = texts
+            on_disk, vecs = [str(t) for t in z["texts"]], z["vectors"]
+        if vecs.shape == (len(on_disk), DIM):
+            held = on_disk
             with _lock:
-                for t, v in zip(texts, vecs, strict=True):
+                for t, v in zip(on_disk, vecs, strict=True):
                     _memo.setdefault(t, v.astype(np.float32))
     except (OSError, ValueError, KeyError):
         pass  # none yet, or not one of ours: computed again and rewritten
@@ -137,14 +144,14 @@ def kept_on_disk(name: str) -> Iterator[None]:
         with _lock:
             del _recording[next(i for i, r in enumerate(_recording) if r is new)]
     known = set(held)
-    new = [t for t in dict.fromkeys(new) if t not in known]
+    new = [t for t in dict.fromkeys([*texts, *new]) if t not in known]
     if not new:
         return
-    texts = held + new
+    every = held + new
     try:
         file.parent.mkdir(parents=True, exist_ok=True)
         tmp = file.with_name(f"{file.stem}.{os.getpid()}.tmp.npz")
-        np.savez(tmp, texts=np.array(texts), vectors=np.stack([_memo[t] for t in texts]))
+        np.savez(tmp, texts=np.array(every), vectors=np.stack([_memo[t] for t in every]))
         tmp.replace(file)
     except OSError:
         pass  # read-only home: keep them in memory

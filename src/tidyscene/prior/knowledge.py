@@ -262,10 +262,9 @@ class Knowledge:
 
     def _cached_vectors(self, tag: str, names: list[str]) -> np.ndarray:
         """MiniLM vectors of ``names``, kept on disk under the table's sha."""
-        from tidyscene.llm.embeddings import embed, kept_on_disk
+        from tidyscene.llm.embeddings import embed_kept
 
-        with kept_on_disk(f"knowledge-{self.sha[:16]}{tag}"):
-            return embed([phrase(n) for n in names])
+        return embed_kept(f"knowledge-{self.sha[:16]}{tag}", [phrase(n) for n in names])
 
     # ------------------------------------------------------------------ matching
     def _exact(self, snake: str) -> str | None:
@@ -494,7 +493,9 @@ class Knowledge:
         )
 
     def terms(self, triples: list[tuple[str, str, str]]) -> np.ndarray:
-        return np.array([self.term(o, r, c) for o, r, c in triples], dtype=np.float64)
+        # a house asks about few distinct triples many times: each is worked out once
+        got = {t: self.term(*t) for t in dict.fromkeys(triples)}
+        return np.array([got[t] for t in triples], dtype=np.float64)
 
     def is_rubbish(self, category: str, min_strength: float = 0.8) -> bool | None:
         """True/False when the category matches an entry at least ``min_strength``; None when

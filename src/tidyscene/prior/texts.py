@@ -18,6 +18,7 @@ _SUFFIX = re.compile(r"[_\s]\d+$")
 PHRASINGS_FILE = Path(__file__).resolve().parent / "data" / "phrasings.yaml"
 
 
+@lru_cache(maxsize=65536)  # pure, and called per request: houses repeat words
 def phrase(category: str) -> str:
     """``"bottom_cabinet"`` -> ``"bottom cabinet"``; instance suffixes (``kitchen_0``) dropped."""
     text = _SUFFIX.sub("", str(category).strip())
@@ -29,11 +30,13 @@ def _phrasings() -> dict[str, str]:
     return yaml.safe_load(PHRASINGS_FILE.read_text(encoding="utf-8"))
 
 
+@lru_cache(maxsize=65536)  # pure, and called per request: houses repeat words
 def query(obj: str) -> str:
     """The zero-shot question about an object: ``Where do you keep the coffee mug?``."""
     return _phrasings()["query"].format(object=phrase(obj))
 
 
+@lru_cache(maxsize=65536)  # pure, and called per request: houses repeat words
 def answer(room: str, receptacle: str) -> str:
     """The zero-shot answer naming a place: ``In the kitchen, in the top cabinet.``."""
     return _phrasings()["answer"].format(room=phrase(room), receptacle=phrase(receptacle))
