@@ -189,6 +189,19 @@ def test_tidy_apply_roundtrip(scene, tmp_path):
         assert g.support_of(oid) == scene.support_of(oid)
 
 
+def test_apply_sharing_unmoved_objects_gives_the_same_graph_and_leaves_the_input(scene):
+    lm = FakeLM()
+    p = tidy(scene, (lm, LMJudge(lm, "generate", progress=False)), PAPER)
+    assert p.moves
+    before = p.aeg.model_dump()
+    shared = apply_plan(p, share_unmoved=True)
+    assert shared.model_dump() == apply_plan(p).model_dump()
+    assert p.aeg.model_dump() == before  # the moved objects were copies
+    moved = {mv.object for mv in p.moves}
+    idx = p.aeg.index()
+    assert all((o is idx[o.id]) != (o.id in moved) for o in shared.objects)
+
+
 def test_a_decision_that_stays_unreadable_takes_the_top_scored_and_says_so(aeg, scene):
     from tidyscene.aeg.plan import UNREADABLE_DECISION
 

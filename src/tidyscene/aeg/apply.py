@@ -15,8 +15,16 @@ from tidyscene.errors import InputError
 from tidyscene.scene.model import Box, Relation, SceneGraph
 
 
-def apply_plan(plan: Plan, scene: SceneGraph | None = None) -> SceneGraph:
-    g = (scene or plan.aeg).deep_copy()
+def apply_plan(plan: Plan, scene: SceneGraph | None = None, *,
+               share_unmoved: bool = False) -> SceneGraph:
+    """The graph with every move of ``plan`` done (a new graph; the input is unchanged).
+
+    ``share_unmoved``: only the moved objects are copied, everything else is the input's own
+    -- for a caller that reads the result and drops it (the verify stage: a deep copy of a
+    10k-object house per round was most of its time); writing to it would change the input.
+    """
+    src = scene or plan.aeg
+    g = src.model_copy() if share_unmoved else src.deep_copy()
     index = g.index()
     for i, mv in enumerate(plan.moves):
         for oid, what in ((mv.object, "object"), (mv.to, "target")):
@@ -25,6 +33,9 @@ def apply_plan(plan: Plan, scene: SceneGraph | None = None) -> SceneGraph:
         if index[mv.to].type != "receptacle":
             raise InputError(f"plan target {mv.to!r} is not a receptacle", path=f"$.moves[{i}].to")
     moved = {mv.object: mv.to for mv in plan.moves}
+    if share_unmoved:  # the moved objects are changed below: their own copies
+        index.update({oid: index[oid].model_copy() for oid in moved})
+        g.objects = [index[o.id] if o.id in moved else o for o in g.objects]
     relations = [
         r
         for r in g.relations

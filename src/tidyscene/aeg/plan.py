@@ -101,8 +101,19 @@ class PlaceTable:
         self.ids = [r.id for r in receptacles]
         self.rank = np.argsort(np.argsort(np.array(self.ids, dtype=object), kind="stable"))
         self.pos = {rid: i for i, rid in enumerate(self.ids)}
-        self.every = np.arange(len(self.ids), dtype=np.int64)
         self.keep = keep  # places kept per subject (ranking and candidates); 0: all
+        self._by_category: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+
+    def _sorted(self, category: str) -> tuple[np.ndarray, np.ndarray]:
+        """Every place's score for a subject category (two decimals) and the places best
+        first (score descending, then id): once per category, houses repeat them."""
+        if category not in self._by_category:
+            vals = np.round(np.asarray(self.fn(category), dtype=float), 2)
+            # one integer key (scores have two decimals)
+            v100 = np.rint(vals * 100).astype(np.int64)
+            key = (v100.max(initial=0) - v100) * len(self.ids) + self.rank
+            self._by_category[category] = (vals, np.argsort(key))
+        return self._by_category[category]
 
     @classmethod
     def of(cls, judge: Judge, ctx: Context, receptacles: Sequence[SceneObject], keep: int):
@@ -120,25 +131,20 @@ class PlaceTable:
         place scoring at least ``at_least`` (the lead rule's rivals). The rules then find the
         same first ``need`` places as in the whole order, without a house of thousands of
         receptacles handing every eligible one to them per object."""
-        vals = np.round(np.asarray(self.fn(subject.category), dtype=float), 2)
-        idx = np.delete(self.every, self.pos[exclude]) if exclude in self.pos else self.every
-        # (score descending, id) as one integer key (scores have two decimals)
-        v100 = np.rint(vals[idx] * 100).astype(np.int64)
-        key = (v100.max(initial=0) - v100) * len(self.ids) + self.rank[idx]
+        vals, order = self._sorted(subject.category)
+        if exclude in self.pos:
+            order = order[order != self.pos[exclude]]
         n = self.keep
         if n and eligible is not None:
-            ok = np.flatnonzero(eligible(vals[idx]))
-            if len(ok):
-                counted = (np.cumsum(~skip[idx[ok[np.argsort(key[ok])]]]) if skip is not None
-                           else np.arange(1, len(ok) + 1))
-                n = max(n, min(len(ok), int(np.searchsorted(counted, need)) + 1))
+            at = np.flatnonzero(eligible(vals[order]))  # positions in the order
+            if len(at):
+                counted = (np.cumsum(~skip[order[at]]) if skip is not None
+                           else np.arange(1, len(at) + 1))
+                j = min(int(np.searchsorted(counted, need)), len(at) - 1)
+                n = max(n, int(at[j]) + 1)
         if n and at_least is not None:
-            n = max(n, int((vals[idx] >= at_least).sum()))
-        if n and len(idx) > n:
-            part = np.argpartition(key, n - 1)[:n]
-            idx = idx[part[np.argsort(key[part])]]
-        else:
-            idx = idx[np.argsort(key)]
+            n = max(n, int((vals[order] >= at_least).sum()))
+        idx = order[:n] if n else order
         return Retrieved({self.ids[i]: round(float(vals[i]), 2) for i in idx},
                          [self.ids[i] for i in idx])
 

@@ -63,8 +63,9 @@ class Context:
     def text(self, oid: str) -> str:
         if oid not in self._texts:
             o = self.index[oid]
-            if o.affordance is not None and o.affordance.text():
-                self._texts[oid] = o.affordance.text()
+            text = o.affordance.text() if o.affordance is not None else ""
+            if text:
+                self._texts[oid] = text
             else:
                 if self._sentences is None:
                     self._sentences = Sentences(self.g)

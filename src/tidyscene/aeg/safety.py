@@ -224,7 +224,7 @@ def unflagged(aeg, moves: list, judge: Judge, threshold: float, task: str) -> tu
     dropped: list = []
     idx = aeg.index()
     while moves:
-        applied = apply_plan(Plan(aeg=aeg, judgements=[], moves=moves))
+        applied = apply_plan(Plan(aeg=aeg, judgements=[], moves=moves), share_unmoved=True)
         moved = {m.object: m for m in moves}
         flagged = {j.object: j.score
                    for j in detect(applied, judge, threshold, task=task, objects=moved)
