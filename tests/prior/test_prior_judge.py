@@ -121,25 +121,35 @@ def test_context_term_off_by_default_and_boosts_when_on(judge):
 
 def test_knowledge_term_is_gated_by_the_nearest_train_object(judge):
     """An object far from every train object gets the table's credit in full; a train object
-    (cosine 1 to itself) gets none, so the annotations speak for it alone."""
+    (cosine 1 to itself) gets none unless the table knows it by name (prior-v5), so the
+    annotations speak alone only for objects the table cannot name."""
     import numpy as np
 
     from tidyscene.llm.embeddings import embed
     from tidyscene.prior.knowledge import knowledge
     from tidyscene.prior.model import KNOWLEDGE
 
-    assert judge.model.uses_knowledge
-    g = judge.model.knowledge_gate(embed(["spatula", "herring fillets"]))
-    assert g[0] == 0.0  # a train object
-    reqs = [req("toothpaste", "bathroom", "bathroom_cabinet"), req("toothpaste", "kitchen", "sink")]
+    assert judge.model.uses_knowledge and judge.model.knowledge_exact
+    e = embed(["spatula", "herring fillets"])
+    assert judge.model.knowledge_gate(e, np.array([False, False]))[0] == 0.0  # a train object
+    assert judge.model.knowledge_gate(e, np.array([True, False]))[0] == 1.0  # ... named exactly
+    with pytest.raises(ValueError, match="exact"):
+        judge.model.knowledge_gate(e)
     w = float(judge.model.arrays[KNOWLEDGE][0])
-    gt = judge.model.knowledge_gate(embed(["toothpaste"]))[0]
-    k = knowledge().terms([("toothpaste", "bathroom", "bathroom_cabinet")])[0]
-    off = PriorJudge(judge.model)
-    off_model = type(judge.model)({**judge.model.arrays, KNOWLEDGE: np.zeros(3)}, {})
+    off_model = type(judge.model)({**judge.model.arrays, KNOWLEDGE: np.zeros(4)}, {})
     off = PriorJudge(off_model)
-    diff = judge.prior_logits(reqs[:1])[0] - off.prior_logits(reqs[:1])[0]
-    assert diff == pytest.approx(w * gt * k)
+    for obj, room, rec in [
+        ("toothpaste", "bathroom", "bathroom_cabinet"),
+        ("milk", "kitchen", "fridge"),
+    ]:
+        m = knowledge().match(obj)
+        g = judge.model.knowledge_gate(embed([obj]), np.array([m.how == "exact"]))[0]
+        k = knowledge().terms([(obj, room, rec)])[0]
+        r = [req(obj, room, rec)]
+        assert judge.prior_logits(r)[0] - off.prior_logits(r)[0] == pytest.approx(w * g * k)
+    # milk is near a train object (cosine >= 0.6) yet the table names it: the term is on
+    assert knowledge().match("milk").how == "exact"
+    assert judge.model.knowledge_gate(embed(["milk"]), np.array([True]))[0] == 1.0
 
 
 def test_rubbish_question_is_answered_from_the_table(judge):
@@ -148,8 +158,18 @@ def test_rubbish_question_is_answered_from_the_table(judge):
     assert rubbish_score(judge, "empty_soda_can", "kitchen", "tidy") == 100.0
     assert rubbish_score(judge, "milk_carton", "kitchen", "tidy") == 0.0
     # unknown to the table: the similarity fallback still answers
-    j = judge.rate([JudgeRequest(
-        wording="activity", subject_id=RUBBISH, subject_category=RUBBISH, subject_text=RUBBISH,
-        place_id="xq", place_category="zzqx_blorp", room_category="kitchen", place_text="",
-    )])[0]
+    j = judge.rate(
+        [
+            JudgeRequest(
+                wording="activity",
+                subject_id=RUBBISH,
+                subject_category=RUBBISH,
+                subject_text=RUBBISH,
+                place_id="xq",
+                place_category="zzqx_blorp",
+                room_category="kitchen",
+                place_text="",
+            )
+        ]
+    )[0]
     assert "cosine" in j.extra

@@ -97,3 +97,20 @@ def test_cv_folds_keep_head_nouns_apart(data):
 def test_splits_are_disjoint_in_training_data(data):
     tr, va, te = (set(data.split_rows[k].tolist()) for k in ("train", "val", "test"))
     assert not (tr & va) and not (tr & te) and not (va & te)
+
+
+def test_platt_converges_when_scores_span_many_logits():
+    """Scores spread over 20+ logits (a heavy knowledge term) still give a finite, well-fitting
+    map: an undamped Newton step from (1, 0) overshot to a = 9e12, a step function."""
+    from tidyscene.prior.train import platt
+
+    rng = np.random.default_rng(0)
+    x = np.concatenate(
+        [rng.normal(0, 1, 4000), rng.normal(1, 1, 1000) + 12.0 * (rng.random(1000) < 0.5)]
+    )
+    y = np.concatenate([np.zeros(4000), np.ones(1000)]).astype(bool)
+    y[:300] = True  # not separable
+    a, b = platt(x, y)
+    assert 0.01 < a < 10 and abs(b) < 20
+    p = 1 / (1 + np.exp(-(a * x + b)))
+    assert p[y].mean() > p[~y].mean()

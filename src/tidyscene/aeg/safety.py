@@ -45,9 +45,10 @@ def is_disposal(category: str) -> bool:
 
 
 #: points a target must beat the current place by, and the score it must reach at least; the
-#: lead rule is off. The train-house cross-validation's choice for the default judge, prior-v4
-#: (``benchmarks/bench_trust.py cv``: the train houses scored by out-of-fold priors -- the
-#: shipped prior saw every train object --, grid margin x bar x lead, the pre-declared rule:
+#: lead rule is off. The train-house cross-validation's choice for the default judge, prior-v5,
+#: as it was for prior-v4 (``benchmarks/bench_trust.py cv``: the train houses scored by
+#: out-of-fold priors -- the shipped prior saw every train object --, grid margin x bar x lead,
+#: the pre-declared rule:
 #: among the settings meeting the issue's rates on the training houses the best F0.5 of move
 #: precision and fix recall, ties to the larger lead, margin and bar). Scored in-sample, as
 #: before, the same run chose 30/70; prior-v3 chose 40/80, prior-v2 40/90. Another judge wants

@@ -39,6 +39,7 @@ class PriorData:
     e_query: np.ndarray | None = None  # (n_objects, 384) "Where do you keep the X?"
     e_answer: np.ndarray | None = None  # (n_places, 384) "In the ROOM, in the RECEPTACLE."
     know: np.ndarray | None = None  # (n_objects, n_places) knowledge-table credits K
+    exact: np.ndarray | None = None  # (n_objects,) the table knows the object by name
 
     def cosines(self, rows: np.ndarray) -> np.ndarray:
         """(len(rows), n_places) zero-shot cosines of those objects against every place."""
@@ -50,7 +51,8 @@ class PriorData:
         included when it uses them), before calibration."""
         cos = self.cosines(rows) if model.uses_zeroshot else None
         know = self.know[rows] if model.uses_knowledge and self.know is not None else None
-        return model.logit_matrix(self.e_obj[rows], self.e_room, self.e_rec, cos, know)
+        exact = self.exact[rows] if self.exact is not None else None
+        return model.logit_matrix(self.e_obj[rows], self.e_room, self.e_rec, cos, know, exact)
 
 
 def load_prior_data(
@@ -81,4 +83,5 @@ def load_prior_data(
             [answer(r, c) for r, c in zip(ann.place_rooms, ann.place_receptacles, strict=True)]
         ),
         know=np.array([[kn.term(o, r, c) for r, c in places] for o in ann.objects]),
+        exact=np.array([kn.match(o).how == "exact" for o in ann.objects]),
     )

@@ -21,9 +21,10 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 (32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
 ``place_text`` stay unused: nothing in the annotations teaches them.
 
-Knowledge (prior-v3, prior-v4): the household knowledge table's credit for the place is added
-to the blended score, gated off for objects like the train objects (:mod:`tidyscene.prior.model`,
-``weights/prior-v3.md``, ``weights/prior-v4.md``). The safe-move rule's question "is this object
+Knowledge (prior-v3 to v5): the household knowledge table's credit for the place is added
+to the blended score, gated off for objects like the train objects unless (prior-v5) the table
+knows the object by name (:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to
+``weights/prior-v5.md``). The safe-move rule's question "is this object
 rubbish?" (an activity request, :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the
 table's ``rubbish`` flags where the table knows the object.
 
@@ -122,10 +123,16 @@ class PriorJudge:
             from tidyscene.llm.embeddings import embed
             from tidyscene.prior.knowledge import knowledge
 
-            k = knowledge().terms(
+            kn = knowledge()
+            k = kn.terms(
                 [(r.subject_category, r.room_category, r.place_category) for r in requests]
             )
-            g = self.model.knowledge_gate(embed([phrase(r.subject_category) for r in requests]))
+            exact = None
+            if self.model.knowledge_exact:
+                exact = np.array([kn.match(r.subject_category).how == "exact" for r in requests])
+            g = self.model.knowledge_gate(
+                embed([phrase(r.subject_category) for r in requests]), exact
+            )
             out = self.model.add_knowledge(out, k, g)
         return out
 
@@ -184,10 +191,16 @@ class PriorJudge:
         def scores(subject_category: str) -> np.ndarray:
             if subject_category not in memo:
                 reqs = [
-                    JudgeRequest(wording="place", subject_id="",
-                                 subject_category=subject_category, subject_text="",
-                                 place_id="", place_category=cat, room_category=room,
-                                 place_text="")
+                    JudgeRequest(
+                        wording="place",
+                        subject_id="",
+                        subject_category=subject_category,
+                        subject_text="",
+                        place_id="",
+                        place_category=cat,
+                        room_category=room,
+                        place_text="",
+                    )
                     for room, cat in uniq
                 ]
                 memo[subject_category] = (
@@ -216,7 +229,6 @@ class PriorJudge:
             for i, c in zip(activity, cos, strict=True):
                 out[i] = Judgement(score=float(100.0 * max(c, 0.0)), extra={"cosine": float(c)})
         return [j for j in out if j is not None]
-
 
     def _rate_rubbish(
         self, requests: list[JudgeRequest], rows: list[int], out: list[Judgement | None]

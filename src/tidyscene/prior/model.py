@@ -14,7 +14,11 @@ RECEPTACLE." (:mod:`tidyscene.prior.texts`). prior-v3 files add a *knowledge* te
 ``score += w_k * gate(nn) * K``, where ``K`` in [0, 1] is the household knowledge table's credit
 for the place (:mod:`tidyscene.prior.knowledge`) and ``gate(nn) = clip((g_hi - nn) / (g_hi -
 g_lo), 0, 1)`` of ``nn``, the object's largest MiniLM cosine to a train object (stored in the
-file): the table leads where the annotations have seen nothing like the object. The
+file): the table leads where the annotations have seen nothing like the object. prior-v5 files
+add a fourth number, ``exact``: when it is 1 the gate is also fully open for an object whose
+category the table knows by name (an exact kind or alias match, :meth:`Knowledge.match`), however
+close it is to a train object: "oat milk" is within cosine 0.61 of a train object, and with the
+term shut the towers put it on a garage shelf (``weights/prior-v5.md``). The
 calibration then maps ``score`` to the logit of P(correct). prior-v1 and prior-v2 files load
 unchanged.
 """
@@ -31,12 +35,12 @@ from scipy.special import erf
 from tidyscene.errors import InputError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
-DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v4.npz"
+DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v5.npz"
 #: ``[a, b]`` of the Platt map ``a * logit + b`` (a > 0, so rankings never change).
 CALIBRATION = "calibration"
 #: ``[t_mu, t_sd, w, c_mu, c_sd]`` of the zero-shot blend (module docstring).
 BLEND = "blend"
-#: ``[w_k, g_lo, g_hi]`` of the knowledge term (module docstring).
+#: ``[w_k, g_lo, g_hi]`` or ``[w_k, g_lo, g_hi, exact]`` of the knowledge term (module docstring).
 KNOWLEDGE = "knowledge"
 #: (n_train_objects, 384) MiniLM vectors of the train objects' phrases (the gate's ``nn``).
 KNOWLEDGE_TRAIN = "knowledge.train_obj"
@@ -86,11 +90,23 @@ class PriorModel:
         k = self.arrays.get(KNOWLEDGE)
         return k is not None and float(k[0]) != 0.0
 
-    def knowledge_gate(self, e_obj: np.ndarray) -> np.ndarray:
-        """Per object: 1 where no train object is similar (cosine <= g_lo), 0 from g_hi up."""
-        _, lo, hi = (float(x) for x in self.arrays[KNOWLEDGE])
+    @property
+    def knowledge_exact(self) -> bool:
+        """Whether an exact table match opens the gate (prior-v5 files)."""
+        k = self.arrays.get(KNOWLEDGE)
+        return k is not None and len(k) > 3 and float(k[3]) != 0.0
+
+    def knowledge_gate(self, e_obj: np.ndarray, exact: np.ndarray | None = None) -> np.ndarray:
+        """Per object: 1 where no train object is similar (cosine <= g_lo), 0 from g_hi up; with
+        :attr:`knowledge_exact`, also 1 where ``exact`` (the table knows the object by name)."""
+        lo, hi = (float(x) for x in self.arrays[KNOWLEDGE][1:3])
         nn = (np.asarray(e_obj, dtype=np.float64) @ self.arrays[KNOWLEDGE_TRAIN].T).max(axis=1)
-        return gate(nn, lo, hi)
+        g = gate(nn, lo, hi)
+        if self.knowledge_exact:
+            if exact is None:
+                raise ValueError("this prior's gate opens on exact table matches: flags needed")
+            g = np.maximum(g, np.asarray(exact, dtype=np.float64))
+        return g
 
     def add_knowledge(self, score: np.ndarray, k: np.ndarray, gate_: np.ndarray) -> np.ndarray:
         """``score + w_k * gate * K`` (``gate`` broadcasts against ``K``)."""
@@ -141,15 +157,17 @@ class PriorModel:
         e_rec: np.ndarray,
         cos: np.ndarray | None = None,
         know: np.ndarray | None = None,
+        exact: np.ndarray | None = None,
     ) -> np.ndarray:
         """(n_objects, n_places) blended scores (before calibration); ``cos`` is the
         (n_objects, n_places) zero-shot cosine matrix, needed when the model blends one;
-        ``know`` the knowledge credits ``K`` of the same shape, needed when it uses them."""
+        ``know`` the knowledge credits ``K`` of the same shape, needed when it uses them;
+        ``exact`` per object, whether the table knows it by name (prior-v5 gates)."""
         out = self.blend(self.tower_matrix(e_obj, e_room, e_rec), cos)
         if self.uses_knowledge:
             if know is None:
                 raise ValueError("this prior adds a knowledge term: credits are needed")
-            out = self.add_knowledge(out, know, self.knowledge_gate(e_obj)[:, None])
+            out = self.add_knowledge(out, know, self.knowledge_gate(e_obj, exact)[:, None])
         return out
 
 

@@ -1,4 +1,4 @@
-"""Training the placement prior (prior-v4): deterministic, CPU, about a minute.
+"""Training the placement prior (prior-v5): deterministic, CPU, about a minute.
 
 Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
 standardisation and by the calibration. Every design choice (epochs, ensemble size, the
@@ -8,7 +8,7 @@ is a constant of :class:`TrainConfig`; val and test objects are scored once at t
 record (``weights/prior-v2.md`` and ``weights/prior-v3.md`` have the tables of what was
 tried). The knowledge term's weight and gate alone were chosen by two criteria: Housekeep CV
 within 0.03 of the best, then the commonsense *development* set (``data/commonsense_dev.yaml``;
-``weights/prior-v4.md``).
+``weights/prior-v4.md``, ``weights/prior-v5.md``).
 
 Steps:
 
@@ -55,11 +55,14 @@ class TrainConfig:
     epochs: int = 75  # CV: best of 25..300 for every seed
     members: int = 5  # seeds seed .. seed + members - 1, logits averaged
     zeroshot_weight: float = 0.2  # CV rule: largest weight within 0.01 of the best top-1
-    # prior-v4: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1
-    # (prior-v4.md); the gate is a hard one, on below nearest-train-object cos 0.6
-    knowledge_weight: float = 6.0
+    # prior-v4/v5: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1
+    # (prior-v5.md); the gate is a hard one, on below nearest-train-object cos 0.6
+    knowledge_weight: float = 12.0
     knowledge_gate_lo: float = 0.6 - 1e-6  # term full where nearest train object cos <= lo
     knowledge_gate_hi: float = 0.6  # ... and off from hi up
+    # prior-v5: the gate also opens for objects the table knows by name (same rule, wider grid,
+    # prior-v5.md)
+    knowledge_exact: bool = True
     folds: int = 5
     seed: int = 0
 
@@ -100,21 +103,35 @@ def platt(
 ) -> tuple[float, float]:
     """Logistic regression of ``correct`` on ``logits`` (Newton steps, deterministic):
     ``(a, b)`` with ``P(correct) = sigmoid(a * logit + b)``. ``balanced`` weights the two
-    classes equally, i.e. the map assumes an even prior of correct and wrong places."""
+    classes equally, i.e. the map assumes an even prior of correct and wrong places.
+
+    Each Newton step is halved until the weighted log-loss does not rise: a full step from
+    ``(1, 0)`` overshoots when the scores span many logits (a knowledge weight of 12 sent an
+    undamped fit to ``a = 9e12``, a step function that ties every credited place at 100)."""
     x = np.asarray(logits, dtype=np.float64).ravel()
     y = np.asarray(correct, dtype=np.float64).ravel()
     sw = np.ones_like(y)
     if balanced:
         sw = np.where(y > 0, 0.5 / max(y.mean(), 1e-12), 0.5 / max(1 - y.mean(), 1e-12))
     X = np.stack([x, np.ones_like(x)], axis=1)
+
+    def loss(w: np.ndarray) -> float:
+        z = X @ w
+        return float(np.sum(sw * (np.logaddexp(0.0, z) - y * z)))
+
     w = np.array([1.0, 0.0])
+    cur = loss(w)
     for _ in range(iters):
         p = 0.5 * (1.0 + np.tanh(0.5 * (X @ w)))
         grad = X.T @ (sw * (p - y))
         hess = (X * (sw * p * (1.0 - p))[:, None]).T @ X + 1e-9 * np.eye(2)
         step = np.linalg.solve(hess, grad)
-        w = w - step
-        if np.abs(step).max() < 1e-12:
+        t = 1.0
+        while t > 1e-6 and loss(w - t * step) > cur:
+            t *= 0.5
+        w = w - t * step
+        cur = loss(w)
+        if np.abs(t * step).max() < 1e-12:
             break
     return float(w[0]), float(w[1])
 
@@ -201,11 +218,20 @@ def train(
         )
         scores_oof = PriorModel({BLEND: blend}, {}).blend(oof, cos)
         know = np.array(
-            [cfg.knowledge_weight, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi], dtype=np.float64
+            [
+                cfg.knowledge_weight,
+                cfg.knowledge_gate_lo,
+                cfg.knowledge_gate_hi,
+                float(cfg.knowledge_exact),
+            ],
+            dtype=np.float64,
         )
         if cfg.knowledge_weight:
             assert data.know is not None
             g = gate(nn_oof, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi)
+            if cfg.knowledge_exact:
+                assert data.exact is not None
+                g = np.maximum(g, data.exact[tr].astype(np.float64))
             scores_oof = scores_oof + cfg.knowledge_weight * g[:, None] * data.know[tr]
         correct = data.ann.positive_votes[tr] >= CORRECT_VOTES
         a_cal, b_cal = platt(scores_oof, correct)
@@ -256,6 +282,7 @@ def train(
             "w_k": cfg.knowledge_weight,
             "g_lo": cfg.knowledge_gate_lo,
             "g_hi": cfg.knowledge_gate_hi,
+            "exact": cfg.knowledge_exact,
             "K": "household_knowledge.yaml credit of the place (match strength x place rank)",
             "nn": "largest MiniLM cosine of the object's phrase to a train object "
             "(out of fold for the calibration)",
