@@ -1,9 +1,10 @@
 """Carry out a plan in the physics simulator and check what came of it.
 
 ``execute_plan`` builds the world (:mod:`tidyscene.sim.world`), works out for every move a base
-pose from which the arm reaches the object and a free spot on the target's top with a pose that
-reaches it, orders the moves to minimise driving (:mod:`tidyscene.sim.route`, against the
-plan's own order), then drives and manipulates with position servos, step by step in MuJoCo:
+pose from which the arm reaches the object and a free spot on the target's top (free-space
+packing: :func:`free_spots`) with a pose that reaches it, orders the moves to minimise
+driving (:mod:`tidyscene.sim.route`, against the plan's own order), then drives and
+manipulates with position servos, step by step in MuJoCo:
 
 1. drive the base along the shortest free path to the pick pose, turning to face the object;
 2. raise the lift above the object, extend the arm, open the fingers, lower to the object;
@@ -11,8 +12,9 @@ plan's own order), then drives and manipulates with position servos, step by ste
    and switch on the weld that holds it (Habitat-style grasp); otherwise the move fails;
 4. lift, retract, drive to the place pose carrying it, raise above the target's top, extend,
    lower to ``RELEASE_GAP`` above the surface, open and release: it falls and settles;
-5. verify after settling: touching the target's top face, centre inside the target's
-   footprint, at rest. Anything else is a failure with its reason.
+5. verify after settling: touching the target's surface it was put on, centre inside the
+   target's footprint, at rest. On the plan's next choice instead (the target had no room) it
+   is an ``alternative``, not a success; anything else is a failure with its reason.
 
 A move that cannot be done (nowhere to stand, no free space on the target, top out of the
 lift's reach, grasp missed, fell off) is reported, never raised. Bad plans (unknown objects, a

@@ -6,14 +6,16 @@ Choices (docs/sim.md says why in more words):
   in the world body, at its box. A receptacle's top face is where things are put: inner volumes
   (drawers, shelves) are not in the data. A receptacle whose top is beyond the gripper's reach
   (wall cabinets, fridges) is built instead as an open-fronted container -- floor, roof, back
-  and sides -- facing the most free floor, and things go on its inner floor. Static geoms never
+  and sides of 2 cm board -- facing the most free floor, and things go on its inner floor or,
+  in one tall enough for two levels, on a half-width shelf board halfway up. Static geoms never
   touch each other (MuJoCo skips pairs within one body), so boxes that overlap because their
   heights are estimates do no harm.
 * **Carriables** are free bodies (box geoms, mass from volume at a household density) resting
   on what the graph says they are on: each is dropped onto its ``on`` target's surface (else
   the highest top under it, else the floor); one overlapping a carriable placed there before
-  it moves to the nearest free spot of that surface, or is stacked when there is none, so no
-  object starts inside another. The world then settles under gravity before the robot moves.
+  it, or inside another static box, moves to the nearest free spot of that surface, or is
+  stacked when there is none, so no object starts inside another. The world then settles
+  under gravity before the robot moves.
 * **Floor and walls.** A floor plane, and outer walls around the bounding rectangle of every
   box (the data have no room outlines, so there are no inner walls; room labels stay labels).
 * **Robot.** ``assets/robot.xml`` is merged in as written; one weld constraint per carriable
