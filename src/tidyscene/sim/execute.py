@@ -1087,7 +1087,8 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, tgt: Pla
     touching = [z for owner, z in ctl.contacts(oid) if owner == to]
     if not touching or max(touching) < tgt.put_z - 0.02:
         on = ctl.resting_on(oid)[0]
-        where = "on the floor" if on == "floor" else f"on {on}" if on else "in the air"
+        where = ("on the floor" if on == "floor" else f"lower down in {on}" if on == to
+                 else f"on {on}" if on else "in the air")
         why = "the arm was blocked before the spot; " if not arrived else ""
         out.status, out.reason = "failed", f"fell off: {why}it came to rest {where}"
     elif not tgt.inside(pos[:2]):
