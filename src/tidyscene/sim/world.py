@@ -364,6 +364,11 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
                      friction="1 0.02 0.001")
         if o.type == "receptacle" and p.top > env.grip_z_max - TOP_OUT_OF_REACH:
             p.opening = _open_side(p, grid)
+            bottom = p.center[2] - p.half[2]
+            if bottom < 0:  # an estimated box reaching below the floor: its floor is the floor
+                top = p.top
+                p.center = np.array([p.center[0], p.center[1], top / 2])
+                p.half = np.array([p.half[0], p.half[1], top / 2])
             p.surface = p.center[2] - p.half[2] + PANEL
             p.panels = _shell(p)
             # a surface is usable when the hand can skim over an object's grasp point there
