@@ -127,3 +127,14 @@ def test_check_affordances_replaces_echoes_and_counts(scene):
     assert new.relationship.startswith("The sofa holds the plate.")
     assert check_affordance(new, idx["sofa_0"], set(idx)) == []
     assert idx["counter_0"].affordance.usage == "People prepare food on it."
+
+
+@pytest.mark.parametrize("name,plural", [
+    ("herring fillets", True), ("scissors", True), ("plate", False), ("glass", False),
+    ("canvas", False), ("bus", False), ("tennis racket", False), ("dirty socks", True),
+])
+def test_grounded_sentences_agree_with_plural_names(name, plural):
+    from tidyscene.aeg.explain import _plural, _verb
+
+    assert _plural(name) is plural
+    assert _verb(name, "goes", "go") == ("go" if plural else "goes")

@@ -221,6 +221,22 @@ def check_affordance(a: Affordance, o: SceneObject, ids: set[str]) -> list[str]:
 
 
 # ---------------------------------------------------------------------------- grounding
+
+#: last words that end in "s" and are one thing (a glass, a bus, a canvas)
+_SINGULAR_S = ("ss", "us", "is", "as", "os", "ys")
+
+
+def _plural(name: str) -> bool:
+    """Whether a category name reads as plural ("herring fillets", "scissors"), so a sentence
+    about it takes "go", not "goes"."""
+    last = name.strip().split(" ")[-1].lower() if name.strip() else ""
+    return len(last) > 3 and last.endswith("s") and not last.endswith(_SINGULAR_S)
+
+
+def _verb(name: str, singular: str, plural: str) -> str:
+    return plural if _plural(name) else singular
+
+
 def _list(items: Sequence[str], limit: int = 3) -> str:
     items = list(dict.fromkeys(items))
     shown = [f"the {x}" for x in items[:limit]]
@@ -324,8 +340,9 @@ class Grounding:
                 if self.index[n].type != "carriable" and n not in skip]
         out = {}
         if rec.type == "receptacle":
-            out["holds"] = (f"The {rec.name} holds {_list(held)}." if held
-                            else f"The {rec.name} holds nothing else yet.")
+            holds = _verb(rec.name, "holds", "hold")
+            out["holds"] = (f"The {rec.name} {holds} {_list(held)}." if held
+                            else f"The {rec.name} {holds} nothing else yet.")
         if near:
             out["near"] = f"It is near {_list(near)}."
         typical = self.typical(rec) if rec.type == "receptacle" else []
@@ -352,7 +369,8 @@ class Grounding:
             how = "the judge's best place for it (the writer's reply named no candidate)"
         else:
             how = "the judge's best place for it"
-        first = (f"The {obj.name} goes from {self.place(src)}{here} to {self.place(dst)} "
+        goes = _verb(obj.name, "goes", "go")
+        first = (f"The {obj.name} {goes} from {self.place(src)}{here} to {self.place(dst)} "
                  f"(score {dst_score:.0f}), {how}.")
         return " ".join([first, *self.facts(dst, skip=[obj.id]).values()])
 
@@ -363,13 +381,14 @@ class Grounding:
             on = [t for t in self.g.targets(o.id, "on") if t in self.index]
             where = self.place(self.index[on[0]]) if on else f"the floor of the {self.room(o)}"
             return Affordance(
-                geometry=f"The {o.name} is a carriable object, now on {where}.",
+                geometry=(f"The {o.name} is a carriable object, now on {where}." if not
+                          _plural(o.name) else f"The {o.name} are carriable, now on {where}."),
                 fine_category=o.name,
             )
         f = self.facts(o)
         rel = " ".join(x for x in (f.get("holds"), f.get("near")) if x)
         return Affordance(
-            geometry=f"The {o.name} stands in the {self.room(o)}.",
+            geometry=f"The {o.name} {_verb(o.name, 'stands', 'stand')} in the {self.room(o)}.",
             relationship=rel or None,
             usage=f.get("typical"),
             fine_category=o.name,
@@ -456,7 +475,8 @@ def explain_plan(plan, judge: Judge, *, task: str = "tidy the house",
             why[f"detect:{j.object}"] = problems
             place = grounding.place(idx.get(j.receptacle) if j.receptacle else None)
             verdict = "flagged as misplaced" if j.misplaced else "it may stay"
-            j.analysis = f"The {obj.name} scores {j.score:.0f} on {place}: {verdict}."
+            scores = _verb(obj.name, "scores", "score")
+            j.analysis = f"The {obj.name} {scores} {j.score:.0f} on {place}: {verdict}."
     checked = check_affordances(g, grounding)
     n["affordances"] = sum(1 for o in g.objects if o.affordance is not None)
     n["affordances_replaced"] = len(checked.replaced)
