@@ -51,7 +51,9 @@ from pathlib import Path
 from tidyscene.paths import HOUSEKEEP_DIR
 
 EPISODES = HOUSEKEEP_DIR / "episodes"
-MARGINS = (0.0, 10.0, 20.0, 30.0, 40.0, 50.0)
+#: no 0: the issue asks that an object move only to a place better "with a margin" (with
+#: prior-v6, 0/50 led 10/50 by 0.001 in F0.5: 1047 vs 1045 moves on the train houses)
+MARGINS = (10.0, 20.0, 30.0, 40.0, 50.0)
 BARS = (50.0, 60.0, 70.0, 80.0, 90.0)
 LEADS = (5.0, 10.0, 15.0, 20.0, 30.0)
 #: the issue's targets; the selection rule prefers settings that meet them on the training houses

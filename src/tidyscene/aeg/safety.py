@@ -45,15 +45,16 @@ def is_disposal(category: str) -> bool:
 
 
 #: points a target must beat the current place by, and the score it must reach at least; the
-#: lead rule is off. The train-house cross-validation's choice for the default judge, prior-v5,
-#: as it was for prior-v4 (``benchmarks/bench_trust.py cv``: the train houses scored by
+#: lead rule is off. The train-house cross-validation's choice for the default judge, prior-v6
+#: (prior-v4 and v5: 20/50; ``benchmarks/bench_trust.py cv``, margins from 10: the train houses
+#: scored by
 #: out-of-fold priors -- the shipped prior saw every train object --, grid margin x bar x lead,
 #: the pre-declared rule:
 #: among the settings meeting the issue's rates on the training houses the best F0.5 of move
 #: precision and fix recall, ties to the larger lead, margin and bar). Scored in-sample, as
 #: before, the same run chose 30/70; prior-v3 chose 40/80, prior-v2 40/90. Another judge wants
 #: its own run of the cross-validation.
-SAFE_MARGIN = 20.0
+SAFE_MARGIN = 10.0
 TARGET_BAR = 50.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
 #: cross-validation: the one writer it could run (SmolLM2-135M) lost to the judge's best at

@@ -1,4 +1,4 @@
-"""Training the placement prior (prior-v5): deterministic, CPU, about a minute.
+"""Training the placement prior (prior-v6): deterministic, CPU, about a minute.
 
 Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
 standardisation and by the calibration. Every design choice (epochs, ensemble size, the
@@ -8,7 +8,7 @@ is a constant of :class:`TrainConfig`; val and test objects are scored once at t
 record (``weights/prior-v2.md`` and ``weights/prior-v3.md`` have the tables of what was
 tried). The knowledge term's weight and gate alone were chosen by two criteria: Housekeep CV
 within 0.03 of the best, then the commonsense *development* set (``data/commonsense_dev.yaml``;
-``weights/prior-v4.md``, ``weights/prior-v5.md``).
+``weights/prior-v4.md``, ``weights/prior-v5.md``, ``weights/prior-v6.md``).
 
 Steps:
 
@@ -55,12 +55,13 @@ class TrainConfig:
     epochs: int = 75  # CV: best of 25..300 for every seed
     members: int = 5  # seeds seed .. seed + members - 1, logits averaged
     zeroshot_weight: float = 0.2  # CV rule: largest weight within 0.01 of the best top-1
-    # prior-v4/v5: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1
-    # (prior-v5.md); the gate is a hard one, on below nearest-train-object cos 0.6
-    knowledge_weight: float = 12.0
+    # prior-v4..v6: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1, both
+    # through the judge's calibrated scores (prior-v6.md); the gate is a hard one, on below
+    # nearest-train-object cos 0.6
+    knowledge_weight: float = 6.0
     knowledge_gate_lo: float = 0.6 - 1e-6  # term full where nearest train object cos <= lo
     knowledge_gate_hi: float = 0.6  # ... and off from hi up
-    # prior-v5: the gate also opens for objects the table knows by name (same rule, wider grid,
+    # prior-v5/v6: the gate also opens for objects the table knows by name (same rule, wider grid,
     # prior-v5.md)
     knowledge_exact: bool = True
     folds: int = 5
