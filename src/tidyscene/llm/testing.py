@@ -143,13 +143,13 @@ def flaky_front(upstream: str, *, failures: int = 2, status: int = 500) -> Itera
                     code, data = r.status, r.read()
             except urllib.error.HTTPError as e:
                 code, data = e.code, e.read()
+            with lock:  # before the reply: the client may read ``seen`` as soon as it has it
+                front.seen.append(code)
             self.send_response(code)
             self.send_header("Content-Type", "application/json")
             self.send_header("Content-Length", str(len(data)))
             self.end_headers()
             self.wfile.write(data)
-            with lock:
-                front.seen.append(code)
 
         def do_GET(self) -> None:
             self._forward(None)
