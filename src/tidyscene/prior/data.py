@@ -83,5 +83,5 @@ def load_prior_data(
             [answer(r, c) for r, c in zip(ann.place_rooms, ann.place_receptacles, strict=True)]
         ),
         know=np.array([[kn.term(o, r, c) for r, c in places] for o in ann.objects]),
-        exact=np.array([kn.match(o).how == "exact" for o in ann.objects]),
+        exact=np.array([kn.named(o) for o in ann.objects]),
     )

@@ -21,10 +21,10 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 (32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
 ``place_text`` stay unused: nothing in the annotations teaches them.
 
-Knowledge (prior-v3 to v5): the household knowledge table's credit for the place is added
-to the blended score, gated off for objects like the train objects unless (prior-v5) the table
-knows the object by name (:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to
-``weights/prior-v5.md``). The safe-move rule's question "is this object
+Knowledge (prior-v3 to v6): the household knowledge table's credit for the place is added
+to the blended score, gated off for objects like the train objects unless (prior-v5, v6) the
+table knows the object by name (:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to
+``weights/prior-v6.md``). The safe-move rule's question "is this object
 rubbish?" (an activity request, :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the
 table's ``rubbish`` flags where the table knows the object.
 
@@ -102,8 +102,8 @@ class PriorJudge:
         return np.stack([self._place[p] for p in pairs])
 
     def prior_logits(self, requests: list[JudgeRequest]) -> np.ndarray:
-        """The prior's blended scores (towers, the zero-shot term and, for prior-v3, the gated
-        knowledge term; before calibration)."""
+        """The prior's blended scores (towers, the zero-shot term and, from prior-v3 on, the
+        gated knowledge term; before calibration)."""
         if not requests:
             return np.zeros(0)
         o = self._object_vectors([phrase(r.subject_category) for r in requests])
@@ -129,7 +129,7 @@ class PriorJudge:
             )
             exact = None
             if self.model.knowledge_exact:
-                exact = np.array([kn.match(r.subject_category).how == "exact" for r in requests])
+                exact = np.array([kn.named(r.subject_category) for r in requests])
             g = self.model.knowledge_gate(
                 embed([phrase(r.subject_category) for r in requests]), exact
             )

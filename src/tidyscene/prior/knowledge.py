@@ -378,12 +378,8 @@ class Knowledge:
                 return self.rec_kind[cand]
         if self._not_a_receptacle(words):
             return None
-        n = len(words)
-        for size in range(n - 1, 0, -1):
-            for i in range(n - size, -1, -1):  # rightmost (head) sub-phrase first
-                sub = "_".join(words[i : i + size])
-                if sub not in self.rec_kind:
-                    continue
+        for i, size, sub in _head_sub_phrases(words):
+            if sub in self.rec_kind:
                 if sub in self.generic_heads:
                     other = words[:i] + words[i + size :]
                     return self._qualified(other) or self.generic_heads[sub]
@@ -422,13 +418,10 @@ class Knowledge:
         known = self._room_exact(snake)
         if known is not None:
             return known
-        words = snake.split("_")
-        n = len(words)
-        for size in range(n - 1, 0, -1):
-            for i in range(n - size, -1, -1):  # rightmost (head) sub-phrase first
-                known = self._room_exact("_".join(words[i : i + size]))
-                if known is not None:
-                    return known
+        for _, _, sub in _head_sub_phrases(snake.split("_")):
+            known = self._room_exact(sub)
+            if known is not None:
+                return known
         from tidyscene.llm.embeddings import embed
 
         sims = embed([phrase(r) for r in self.rooms]) @ embed([phrase(snake)])[0]
@@ -497,6 +490,11 @@ class Knowledge:
         got = {t: self.term(*t) for t in dict.fromkeys(triples)}
         return np.array([got[t] for t in triples], dtype=np.float64)
 
+    def named(self, category: str) -> bool:
+        """Whether the table knows ``category`` by name (an exact kind or alias): the
+        prior-v5/v6 knowledge gate opens for such objects however close a train object is."""
+        return self.match(category).how == "exact"
+
     def is_rubbish(self, category: str, min_strength: float = 0.8) -> bool | None:
         """True/False when the category matches an entry at least ``min_strength``; None when
         the table does not know it."""
@@ -504,6 +502,15 @@ class Knowledge:
         if m.entry is None or m.strength < min_strength:
             return None
         return m.entry.rubbish
+
+
+def _head_sub_phrases(words: list[str]):
+    """``(start, size, phrase)`` of every proper contiguous sub-phrase, longest first and, within
+    one length, rightmost (the English head) first."""
+    n = len(words)
+    for size in range(n - 1, 0, -1):
+        for i in range(n - size, -1, -1):
+            yield i, size, "_".join(words[i : i + size])
 
 
 def _same_family(a: str, b: str) -> bool:

@@ -127,11 +127,11 @@ def platt(
         grad = X.T @ (sw * (p - y))
         hess = (X * (sw * p * (1.0 - p))[:, None]).T @ X + 1e-9 * np.eye(2)
         step = np.linalg.solve(hess, grad)
-        t = 1.0
-        while t > 1e-6 and loss(w - t * step) > cur:
+        t, new = 1.0, loss(w - step)
+        while t > 1e-6 and new > cur:
             t *= 0.5
-        w = w - t * step
-        cur = loss(w)
+            new = loss(w - t * step)
+        w, cur = w - t * step, new
         if np.abs(t * step).max() < 1e-12:
             break
     return float(w[0]), float(w[1])
