@@ -160,7 +160,7 @@ def table(path: Path, episode: int, judge, folds: dict | None = None) -> list[di
             "object": c.id, "category": c.category, "oof": j is not None,
             "room": ctx.room_category(c),
             "detect": js[0].score, "here": js[1].score,
-            "scores": {r.id: round(x.score, 2) for r, x in zip(others, js[2:], strict=True)},
+            "scores": {r.id: x.score for r, x in zip(others, js[2:], strict=True)},
             "cats": {r.id: r.category for r in others},
             "rooms": {r.id: ctx.room_category(r) for r in others},
             "misplaced": t.misplaced, "correct": list(t.correct),
@@ -395,7 +395,7 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
                     continue
                 others = [r for r in g.receptacles if r.id != here_id]
                 js = prof.judge.rate([ctx.request("place", c, r) for r in others])
-                sc = {r.id: round(j.score, 2) for r, j in zip(others, js, strict=True)}
+                sc = {r.id: j.score for r, j in zip(others, js, strict=True)}
                 order = sorted(sc, key=lambda k: (-sc[k], k))
                 el = eligible_places(order, sc, cur.score, {r.id: r.category for r in others},
                                      lambda: False, rules,

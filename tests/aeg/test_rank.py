@@ -28,3 +28,51 @@ def test_rank_of_a_house_without_carriables_is_empty():
     g = load_scene(DEMO)
     g = g.model_copy(update={"objects": [o for o in g.objects if o.type != "carriable"]})
     assert rank(g, RandomJudge(0)) == []
+
+
+def _steep_prior():
+    """The shipped prior with a steeper calibration (a = 3): credited places reach 100 at two
+    decimals, the saturation that once let ties fall to place ids."""
+    import numpy as np
+
+    from tidyscene.prior.judge import PriorJudge
+    from tidyscene.prior.model import CALIBRATION, PriorModel, load_model
+
+    m = load_model()
+    arrays = {**m.arrays, CALIBRATION: np.array([3.0, float(m.arrays[CALIBRATION][1])])}
+    return PriorJudge(PriorModel(arrays=arrays, config=m.config))
+
+
+def test_rank_and_printed_scores_follow_the_blended_score():
+    """What ``rank --json`` prints orders every object's receptacles exactly as the judge's
+    blended score does (ties only where the blended score ties, then by id), and the plan's
+    target is the blended score's best place, even where rounded scores would saturate."""
+    import json
+
+    from tidyscene.aeg.plan import plan
+    from tidyscene.aeg.profiles import NoTextModel
+    from tidyscene.aeg.requests import Context
+
+    g = load_scene(DEMO)
+    judge = _steep_prior()
+    ctx = Context(g)
+    res = rank(g, judge)
+    printed = json.loads(json.dumps([r.as_dict() for r in res]))
+    saturated = 0
+    for r, p in zip(res, printed, strict=True):
+        subject = ctx.index[r.object]
+        logit = dict(zip(r.scores, judge.prior_logits(
+            [ctx.request("place", subject, ctx.index[rid]) for rid in r.scores]), strict=True))
+        assert list(p["scores"]) == sorted(logit, key=lambda k: (-logit[k], k))
+        vals = list(p["scores"].items())
+        for (a, sa), (b, sb) in zip(vals, vals[1:], strict=False):
+            assert sa > sb or logit[a] == logit[b], (r.object, a, b)
+        saturated += sum(round(v, 2) == 100.0 for v in p["scores"].values()) > 1
+    assert saturated  # the case the test is about: rounding would have tied places at 100
+    found = detect(g, judge, threshold=70)
+    for m in plan(g, found, judge, NoTextModel("prior"), progress=False):
+        subject = ctx.index[m.object]
+        others = [o for o in g.receptacles if o.id != m.from_]
+        logit = judge.prior_logits([ctx.request("place", subject, o) for o in others])
+        by = dict(zip((o.id for o in others), logit, strict=True))
+        assert m.to == min(by, key=lambda k: (-by[k], k))

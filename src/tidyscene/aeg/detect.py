@@ -49,7 +49,7 @@ def detect(
         Misplacement(
             object=c.id,
             receptacle=support.get(c.id),
-            score=round(j.score, 2),
+            score=j.score,
             misplaced=j.score <= threshold,
             analysis=j.analysis,
         )

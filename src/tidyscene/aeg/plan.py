@@ -105,14 +105,12 @@ class PlaceTable:
         self._by_category: dict[str, tuple[np.ndarray, np.ndarray]] = {}
 
     def _sorted(self, category: str) -> tuple[np.ndarray, np.ndarray]:
-        """Every place's score for a subject category (two decimals) and the places best
+        """Every place's score for a subject category (unrounded) and the places best
         first (score descending, then id): once per category, houses repeat them."""
         if category not in self._by_category:
-            vals = np.round(np.asarray(self.fn(category), dtype=float), 2)
-            # one integer key (scores have two decimals)
-            v100 = np.rint(vals * 100).astype(np.int64)
-            key = (v100.max(initial=0) - v100) * len(self.ids) + self.rank
-            self._by_category[category] = (vals, np.argsort(key))
+            vals = np.asarray(self.fn(category), dtype=float)
+            # score descending, then id (lexsort: the last key is the primary one)
+            self._by_category[category] = (vals, np.lexsort((self.rank, -vals)))
         return self._by_category[category]
 
     @classmethod
@@ -145,7 +143,7 @@ class PlaceTable:
         if n and at_least is not None:
             n = max(n, int((vals[order] >= at_least).sum()))
         idx = order[:n] if n else order
-        return Retrieved({self.ids[i]: round(float(vals[i]), 2) for i in idx},
+        return Retrieved({self.ids[i]: float(vals[i]) for i in idx},
                          [self.ids[i] for i in idx])
 
 
@@ -163,7 +161,7 @@ def retrieve(
 
     def score(ps) -> dict[str, float]:
         rated = judge.rate([ctx.request("place", subject, p) for p in ps])
-        return {p.id: round(j.score, 2) for p, j in zip(ps, rated, strict=True)}
+        return {p.id: j.score for p, j in zip(ps, rated, strict=True)}
 
     if not hierarchical:
         s = score(list(places))
@@ -173,7 +171,7 @@ def retrieve(
         by_room.setdefault(p.room or "house", []).append(p)
     room_ids = sorted(by_room)
     rated = judge.rate([ctx.room_request(subject, rid) for rid in room_ids])
-    rs = {rid: round(j.score, 2) for rid, j in zip(room_ids, rated, strict=True)}
+    rs = {rid: j.score for rid, j in zip(room_ids, rated, strict=True)}
     room_order = sorted(room_ids, key=lambda r: (-rs[r], r))
     kept: list = []
     n_rooms = 0
@@ -249,7 +247,7 @@ def plan(
 
     # the current place with placement wording: what a target must beat. A judge with a
     # place table (the prior: vectorised, no model replies to fail) is asked once for all
-    heres = ({m.object: round(j.score, 2)
+    heres = ({m.object: j.score
               for m, j in zip(todo, scorer.rate([here_request(m) for m in todo]), strict=True)}
              if table is not None else {})
     found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
@@ -258,7 +256,7 @@ def plan(
         here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
         try:
             here = (heres[m.object] if m.object in heres
-                    else round(scorer.rate([here_request(m)])[0].score, 2))
+                    else scorer.rate([here_request(m)])[0].score)
             if table is not None:
                 got = table.retrieve(
                     subject, m.receptacle,

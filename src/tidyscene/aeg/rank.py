@@ -51,8 +51,7 @@ def rank(
     n = len(receptacles)
     for k, m in enumerate(found):
         row = {
-            r.id: round(j.score, 2)
-            for r, j in zip(receptacles, judged[k * n : (k + 1) * n], strict=True)
+            r.id: j.score for r, j in zip(receptacles, judged[k * n : (k + 1) * n], strict=True)
         }
         order = sorted(row, key=lambda rid: (-row[rid], rid))
         out.append(

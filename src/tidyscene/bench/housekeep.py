@@ -242,7 +242,7 @@ def rank_by_judge(ctx: Any, judge: Judge, obj: str, candidates: list[str], exclu
     places = [ctx.index[r] for r in candidates if r != exclude]
     rated = judge.rate([ctx.request("place", subject, p) for p in places])
     scores = {p.id: j.score for p, j in zip(places, rated, strict=True)}
-    return sorted(scores, key=lambda r: (-round(scores[r], 2), r))[:RANKING_SIZE]
+    return sorted(scores, key=lambda r: (-scores[r], r))[:RANKING_SIZE]
 
 
 def _detect_confusion(g: SceneGraph, judge: Judge, truth: dict[str, bool], threshold: float):

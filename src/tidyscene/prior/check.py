@@ -152,7 +152,7 @@ def score_house(house: CheckHouse, scores: Sequence[float]) -> dict[str, str | N
     out: dict[str, str | None] = {}
     for k, (obj, ok) in enumerate(house.objects.items()):
         row = scores[k * n : (k + 1) * n]
-        best = min(range(n), key=lambda i: (-round(float(row[i]), 2), "/".join(house.places[i])))
+        best = min(range(n), key=lambda i: (-float(row[i]), "/".join(house.places[i])))
         out[obj] = None if house.places[best] in ok else "/".join(house.places[best])
     return out
 
