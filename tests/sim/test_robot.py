@@ -39,3 +39,31 @@ def test_the_robot_drives_through_a_passage_narrower_than_half_a_metre_plus_clea
     to_pick = np.array(r.routes[0]["points"])
     assert (to_pick[:, 0] < 2.0).any()  # it drove through the gap to table_a
     assert (np.abs(to_pick[:, 1] - 2.0) < 0.3).any()
+
+
+def test_the_hand_is_only_as_long_as_its_fingers_are_open():
+    from tidyscene.sim.execute import OPEN_MARGIN, hand_half
+
+    env = envelope()
+    small, wide = hand_half(env, (0.04, 0.03)), hand_half(env, None)
+    assert small == 0.04 + OPEN_MARGIN + 2 * env.finger_pad
+    assert wide == env.finger_open + 2 * env.finger_pad and small < wide / 2
+
+
+def test_a_cup_in_a_wall_cabinets_corner_comes_out():
+    from tidyscene.scene.model import Relation
+
+    g = small_scene()
+    # a wall cabinet 0.8 m wide, too low inside for a shelf board; the cup stands in its back
+    # corner, 7 cm from a side panel and 6 cm from the back: fingers wide open (0.34 m) would
+    # strike a panel whichever way they close
+    g.objects.append(SceneObject(id="cabinet2", category="top_cabinet", room="kitchen_0",
+                                 type="receptacle",
+                                 box=Box(center=(2.5, 3.75, 1.85), extent=(0.8, 0.4, 0.5))))
+    cup = g.obj("cup")
+    cup.box = cup.box.model_copy(update={"center": (2.23, 3.82, 1.67)})
+    g.relations = [r for r in g.relations if "cup" not in (r.source, r.target)]
+    g.relations += [Relation(kind="on", source="cup", target="cabinet2"),
+                    Relation(kind="support", source="cabinet2", target="cup")]
+    r = execute_plan(plan_for([("cup", "table_b")], g))
+    assert r.outcomes[0].status == "done", r.outcomes[0].reason

@@ -48,6 +48,11 @@ APPROACH, LOW_APPROACH = 0.12, 0.04
 #: How much lower (m) than planned a carried object may hang (lift servo tolerance, the grasp
 #: offset within GRASP_TOL): the swept volumes keep this much more room below it.
 CARRY_SAG = 0.02
+#: How much wider (m, each side) than the object the fingers open to take it and let it go.
+OPEN_MARGIN = 0.025
+#: Room (m) planning keeps around the hand's footprint and above the arm for the servos'
+#: errors: the base's yaw settles within 0.01 rad, a centimetre at the arm's full reach.
+HAND_MARGIN = 0.01
 #: At rest: linear (m/s) and angular (rad/s) speed limits of a settled object.
 REST_SPEED, REST_SPIN = 0.02, 0.3
 #: Servo speed limits: base (m/s), yaw (rad/s), lift and arm (m/s), fingers (m/s).
@@ -184,7 +189,8 @@ class Reach:
     clear_z: float  # the grip site's height while the arm travels out and back
     wrist: float  # wrist angle (0: fingers close along the arm)
     load_yaw: float = 0.0  # the object's yaw relative to the hand (fixed once grasped)
-    hand_yaw: float | None = None  # the hand's world yaw asked for (mod pi), if one was
+    hand_yaw: float | None = None  # the hand's world yaw asked for (mod pi); None: ``wrist``
+    # relative to the arm, as the base finds itself (the hand along or across the arm)
 
 
 def wrap_half_turn(a: np.ndarray | float) -> np.ndarray | float:
@@ -286,13 +292,15 @@ class Planner:
         yaw = np.arctan2(u[:, 1], u[:, 0])
         wrist = np.broadcast_to(np.asarray(wrist, float), (len(base),))
         c, s = np.abs(np.cos(wrist)), np.abs(np.sin(wrist))
-        hand_along = c * env.palm_half_along + s * env.palm_half_across
-        hand_across = s * env.palm_half_along + c * env.palm_half_across
+        # the fingers open OPEN_MARGIN wider than the object: the hand is that long
+        span = hand_half(env, None if load is None else load.half)
+        hand_along = c * span + s * env.palm_half_across + HAND_MARGIN
+        hand_across = s * span + c * env.palm_half_across + HAND_MARGIN
         fingers = env.finger_below_grip
         start = base + env.reach_min * u
         mid, length = (start + point[None, :]) / 2, (dist - env.reach_min) / 2
         at = np.repeat(point[None, :], len(base), 0)
-        top = clear_z + env.arm_above_grip
+        top = clear_z + env.arm_above_grip + HAND_MARGIN
         # the hand passes through objects (the robot does not touch them), not the house
         ok = self._clear((mid, np.stack([length + hand_along, hand_across], -1), yaw),
                          clear_z - fingers, top)
@@ -387,8 +395,7 @@ class Planner:
                     if load is not None:
                         rel = float(load.yaw - yaw - w) if load.world else load.yaw
                     return Reach(int(self.cells[k]), xy.copy(), yaw,
-                                 np.asarray(point, float).copy(), float(cz), w, rel,
-                                 hand if hand is not None else yaw + w)
+                                 np.asarray(point, float).copy(), float(cz), w, rel, hand)
         return None
 
     def spot(self, target: Placed, half: np.ndarray,
@@ -525,6 +532,20 @@ def approach_height(env: Envelope, target: Placed, grip_z: float) -> float | Non
     if room < 0.03:
         return None
     return grip_z + min(APPROACH, room)
+
+
+def open_gap(env: Envelope, half: np.ndarray) -> float:
+    """Half the finger gap that takes or lets go of an object of half sizes ``half``: its
+    larger half width plus ``OPEN_MARGIN``, at most the widest the fingers open."""
+    return float(min(env.finger_open, max(half[0], half[1]) + OPEN_MARGIN))
+
+
+def hand_half(env: Envelope, half: np.ndarray | tuple[float, float] | None) -> float:
+    """Half the hand's length along the fingers' line when they are open for an object of
+    half sizes ``half`` (``None``: wide open): the palm, or the fingers' outer faces when
+    their rails stick out of it."""
+    gap = env.finger_open if half is None else open_gap(env, np.asarray(half, float))
+    return float(max(env.palm_half_along, gap + 2 * env.finger_pad))
 
 
 def grip_offset(half: np.ndarray) -> float:
@@ -1006,9 +1027,8 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, tgt: Pla
     off = grip_offset(half)
     grip_z = pos[2] - half[2] + off
     clear = pick.clear_z
-    ok = _reach_to(ctl, env, pos[:2], clear, open_to=float(max(half[0], half[1]) + 0.04),
-                   hand_yaw=pick.hand_yaw if pick.hand_yaw is not None
-                   else pick.yaw + pick.wrist)
+    ok = _reach_to(ctl, env, pos[:2], clear, open_to=open_gap(env, half),
+                   hand_yaw=pick.hand_yaw, wrist=pick.wrist)
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
     err = float(np.linalg.norm(ctl.d.site_xpos[ctl.grip] - np.array([pos[0], pos[1], grip_z])))
     if not ok or err > GRASP_TOL:
@@ -1077,9 +1097,11 @@ def _do_move(ctl: Controller, planner: Planner, world: World, oid: str, tgt: Pla
     arrived = _reach_to(ctl, env, aim, clear, open_to=None, hand_yaw=put_yaw - held)
     grip_z = tgt.put_z + RELEASE_GAP + depth
     ctl.servo({"lift": _lift_for(ctl, env, grip_z)}, timeout=1.5)
-    wide = float(env.finger_range[0])
+    # let go: the fingers open as wide as they were to take it (so the hand stays as long
+    # as planning assumed), not wide open
+    let_go = float(np.clip(env.finger_open - open_gap(env, half), *env.finger_range))
     ctl.release(oid)
-    ctl.servo({"finger_l": wide, "finger_r": wide}, tol=0.02, timeout=0.5)
+    ctl.servo({"finger_l": let_go, "finger_r": let_go}, tol=0.02, timeout=0.5)
     _stow(ctl, env, clear)
     ctl.settle([oid])
     pos = ctl.obj_pos(oid)
@@ -1130,12 +1152,14 @@ def _lift_for(ctl: Controller, env: Envelope, grip_z: float) -> float:
 
 
 def _reach_to(ctl: Controller, env: Envelope, point: np.ndarray, clear_z: float,
-              open_to: float | None, hand_yaw: float) -> bool:
+              open_to: float | None, hand_yaw: float | None, wrist: float = 0.0) -> bool:
     """Raise to ``clear_z``, face ``point``, turn the wrist so the hand has world yaw
-    ``hand_yaw`` (mod pi) and extend the arm over it."""
+    ``hand_yaw`` (mod pi) -- or, without one, to ``wrist`` from the arm as the base finds
+    itself facing -- and extend the arm over it."""
     base = ctl.base_xy()
     want = math.atan2(point[1] - base[1], point[0] - base[0])
-    wrist = float(wrap_half_turn(hand_yaw - want))
+    if hand_yaw is not None:
+        wrist = float(wrap_half_turn(hand_yaw - want))
     ctl.servo({"lift": _lift_for(ctl, env, clear_z), "wrist": wrist}, timeout=1.5)
     yaw_now = ctl.q("base_yaw")
     dy = (want - yaw_now + math.pi) % (2 * math.pi) - math.pi

@@ -37,6 +37,9 @@ class Envelope:
     ``reach_min``/``reach_max``: horizontal distance from the base centre, arm retracted and
     fully out. ``grip_z_min``/``grip_z_max``: height of the grip site, lift down and up.
     ``finger_open``: half the widest finger gap (largest half-width it can close around).
+    ``palm_half_along``: half the palm's length along the fingers' line; the fingers' rails
+    slide out of it, so the hand reaches ``finger half-gap + 2 * finger_pad`` each way when
+    that is longer (:func:`tidyscene.sim.execute.hand_half`).
     """
 
     base_radius: float
@@ -91,8 +94,10 @@ def envelope() -> Envelope:
     grip_at(lift[1], arm[0])
     top = max(float(d.geom_xpos[g][2] + m.geom_rbound[g]) for g in range(m.ngeom))
     grip_at(lift[0], arm[0])
-    palm = d.geom("palm").xpos
-    hand = float(np.hypot(abs(palm[0]) + m.geom("palm").size[0], m.geom("palm").size[1]))
+    # the stowed hand with its fingers wide open: palm, rails and fingers
+    hand = max(float(np.hypot(abs(d.geom(n).xpos[0]) + m.geom(n).size[0],
+                              abs(d.geom(n).xpos[1]) + m.geom(n).size[1]))
+               for n in ("palm", "finger_l", "finger_r", "rail_l", "rail_r"))
     finger_below = float(d.site("grip").xpos[2] - (d.geom("finger_l").xpos[2]
                                                   - m.geom("finger_l").size[2]))
     return Envelope(

@@ -65,19 +65,27 @@
               <!-- wrist: 0 = fingers close along the arm (a hand 6 cm wide sideways, that slips
                    between neighbouring furniture), +-pi/2 = across it (a hand 6 cm deep, for
                    shallow cabinets); the half turn between lets the fingers close square on
-                   an object's faces and put it down square to a shelf from any side -->
+                   an object's faces and put it down square to a shelf from any side.
+                   A long-stroke parallel gripper: each finger rides on a rail that slides out
+                   of a 12 cm palm, so the hand is only as long as its fingers are open (up to
+                   0.34 m across the fingers' outer faces, 0.30 m between them) and fits into
+                   a cabinet's corner beside a small object -->
               <joint name="wrist" type="hinge" axis="0 0 1" range="-1.671 1.671" damping="1"/>
-              <geom name="palm" class="shell" type="box" size="0.17 0.03 0.012" mass="0.3"/>
+              <geom name="palm" class="shell" type="box" size="0.06 0.03 0.012" mass="0.3"/>
               <site name="grip" pos="0 0 -0.08" size="0.012" rgba="1 0.3 0.2 0.6"/>
               <body name="finger_l" pos="0.16 0 0" gravcomp="1">
                 <joint name="finger_l" type="slide" axis="-1 0 0" range="0 0.15" damping="2"/>
                 <geom name="finger_l" class="finger" type="box" size="0.008 0.02 0.045"
                       pos="0 0 -0.05" mass="0.05"/>
+                <geom name="rail_l" class="shell" type="box" size="0.05 0.012 0.008"
+                      pos="-0.05 0 0" mass="0.02"/>
               </body>
               <body name="finger_r" pos="-0.16 0 0" gravcomp="1">
                 <joint name="finger_r" type="slide" axis="1 0 0" range="0 0.15" damping="2"/>
                 <geom name="finger_r" class="finger" type="box" size="0.008 0.02 0.045"
                       pos="0 0 -0.05" mass="0.05"/>
+                <geom name="rail_r" class="shell" type="box" size="0.05 0.012 0.008"
+                      pos="0.05 0 0" mass="0.02"/>
               </body>
             </body>
           </body>
