@@ -84,10 +84,10 @@ def test_a_full_target_sends_the_object_to_the_plans_next_choice_not_counted_as_
     from tidyscene.aeg.results import Move, Plan
 
     g = small_scene()
-    # a stool whose top is smaller than the cup: no room on it
+    # a post whose top is less than half as wide as the cup: no room on it, even sticking out
     g.objects.append(g.obj("table_b").model_copy(update={
         "id": "stool", "box": g.obj("table_b").box.model_copy(
-            update={"center": (2.5, 3.3, 0.25), "extent": (0.06, 0.06, 0.5)})}))
+            update={"center": (2.5, 3.3, 0.25), "extent": (0.04, 0.04, 0.5)})}))
     plan = Plan(aeg=g, judgements=[], moves=[Move(object="cup", to="stool",
                                                   ranking=["stool", "table_b"],
                                                   **{"from": "table_a"})])
@@ -100,3 +100,19 @@ def test_a_full_target_sends_the_object_to_the_plans_next_choice_not_counted_as_
     assert s["placed_on_alternative"] == [{"object": "cup", "on": "table_b",
                                            "reason": cup.fallback}]
     assert "no free space" in cup.fallback
+
+
+def test_a_ball_goes_onto_the_top_of_a_tall_shallow_shelf_sticking_out_and_stays():
+    from tidyscene.scene.model import Box, SceneObject
+
+    g = small_scene()
+    # 1.75 m tall, 16 cm deep: too shallow inside for a 20 cm ball; its top within reach
+    g.objects.append(SceneObject(id="tall_shelf", category="shelf", room="kitchen_0",
+                                 type="receptacle",
+                                 box=Box(center=(2.5, 3.8, 0.875), extent=(0.8, 0.16, 1.75))))
+    g.objects.append(SceneObject(id="ball", category="ball", room="kitchen_0", type="carriable",
+                                 box=Box(center=(1.3, 0.9, 0.85), extent=(0.2, 0.2, 0.2))))
+    r = execute_plan(plan_for([("ball", "tall_shelf")], g))
+    ball = r.outcomes[0]
+    assert ball.status == "done", ball.reason
+    assert ball.on == "tall_shelf" and abs(ball.position[2] - (1.75 + 0.1)) < 0.01

@@ -82,3 +82,45 @@ def test_a_tall_container_gets_a_half_width_shelf_the_robot_can_reach():
 
     assert tall and not any(under(xy) for xy, _ in tall)
     assert any(under(xy) for xy, _ in short)
+
+
+def test_on_a_top_too_shallow_the_object_may_stick_out_by_a_quarter_each_side():
+    from tidyscene.sim.execute import OVERHANG
+
+    shelf = Placed("s", "static:s", np.zeros(3), np.array([0.4, 0.08, 0.4]), 0.0)  # 16 cm deep
+    ball = np.array([0.1, 0.1])  # 20 cm across
+    assert free_spots(shelf, ball, []) == []
+    spots = free_spots(shelf, ball, [], overhang=True)
+    assert spots
+    for xy, _ in spots:
+        # at least half of it stands on the top along each axis; its centre is well inside
+        assert abs(xy[1]) + ball[1] - shelf.half[1] <= OVERHANG * 2 * ball[1] + 1e-9
+        assert abs(xy[0]) + ball[0] - shelf.half[0] <= OVERHANG * 2 * ball[0] + 1e-9
+    # a post less than half as wide as the object takes nothing
+    post = Placed("p", "static:p", np.zeros(3), np.array([0.04, 0.04, 0.4]), 0.0)
+    assert free_spots(post, ball, [], overhang=True) == []
+    # a container's floor never lets things stick out (it has panels)
+    box = Placed("c", "static:c", np.zeros(3), np.array([0.4, 0.08, 0.4]), 0.0,
+                 surface=-0.38, opening=np.array([0.0, 1.0]))
+    assert free_spots(box, ball, [], overhang=True) == []
+
+
+def test_a_container_whose_top_is_within_reach_takes_things_on_its_top_too():
+    from sim_fixtures import small_scene
+
+    from tidyscene.scene.model import Box, SceneObject
+    from tidyscene.sim.world import build_world
+
+    g = small_scene()
+    g.objects.append(SceneObject(id="tall_shelf", category="shelf", room="kitchen_0",
+                                 type="receptacle",
+                                 box=Box(center=(2.5, 3.8, 0.875), extent=(0.8, 0.16, 1.75))))
+    w = build_world(g)
+    shelf = w.static["tall_shelf"]
+    assert shelf.opening is not None  # a 1.75 m shelf is built open-fronted
+    levels = shelf.surfaces()
+    top = levels[-1]
+    assert top.put_z == shelf.top and top.opening is None and top.level == len(levels) - 1
+    assert top.ceiling == math.inf and top.inner == (-0.4, 0.4, -0.08, 0.08)
+    # the wall cabinet's top (2.25 m) is out of reach: no top level
+    assert all(lv.put_z < 2.0 for lv in w.static["wall_cabinet"].surfaces())

@@ -234,7 +234,7 @@ class Planner:
         solids = []
         for p in world.static.values():
             for c, h in (p.panels or [(p.center, p.half)]):
-                solids.append((np.asarray(c, float), np.asarray(h, float), p.yaw))
+                solids.append((np.asarray(c, float), np.asarray(h, float), p.yaw, p.id))
         self.solids = solids
         #: other carriables (centre, half, yaw, id): obstacles for the object in the hand
         self.others: list[tuple[np.ndarray, np.ndarray, float, str]] = []
@@ -418,12 +418,23 @@ class Planner:
         load = Load((float(half[0]), float(half[1])), held_yaw, grip_offset, world=False,
                     descends=True, height=height, id=oid)
         headroom = RELEASE_GAP + max(height, grip_offset + self.env.arm_above_grip) + 0.02
-        for p, turn in free_spots(target, half, occupied, headroom=headroom):
-            hand = float(wrap_half_turn(target.yaw + turn - held_yaw))
-            r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling, hands=(hand,),
-                           load=load)
-            if r is not None:
-                return p, r
+        # wholly on the surface; else (an open top too small or too full for that) sticking
+        # out over an edge as far as OVERHANG lets it
+        for overhang in (False, True) if target.opening is None else (False,):
+            for p, turn in free_spots(target, half, occupied, headroom=headroom,
+                                      overhang=overhang):
+                # what sticks out hangs over air, not on or just above another box (estimated
+                # boxes overlap: a bed beside a cabinet at the same height)
+                if overhang and not self._clear(
+                        (p[None, :], np.asarray(half, float)[None, :2],
+                         np.array([target.yaw + turn])), target.put_z - 0.05,
+                        target.put_z + height, [x for x in self.solids if x[3] != target.id])[0]:
+                    continue
+                hand = float(wrap_half_turn(target.yaw + turn - held_yaw))
+                r = self.reach(p, grip_z, clear, front=target, ceiling=ceiling, hands=(hand,),
+                               load=load)
+                if r is not None:
+                    return p, r
         return None
 
 
@@ -431,6 +442,9 @@ class Planner:
 #: an open top's edges and to a container's panels, and how many candidate spots
 #: :func:`free_spots` offers at most.
 PACK_RES, PACK_GAP, EDGE_GAP, PANEL_GAP, PACK_SPOTS = 0.01, 0.01, 0.02, 0.01, 40
+#: On an open top too shallow for an object, how much of its own length may stick out over an
+#: edge (each side): a quarter, so at least half of it stands on the top.
+OVERHANG = 0.25
 
 
 def _cells(length: float) -> int:
@@ -440,7 +454,8 @@ def _cells(length: float) -> int:
 
 def free_spots(target: Placed, half: np.ndarray,
                occupied: list[tuple[np.ndarray, np.ndarray, float]],
-               limit: int = PACK_SPOTS, headroom: float = 0.0) -> list[tuple[np.ndarray, float]]:
+               limit: int = PACK_SPOTS, headroom: float = 0.0,
+               overhang: bool = False) -> list[tuple[np.ndarray, float]]:
     """Where on ``target`` an object of footprint half sizes ``half`` fits, best first:
     (centre xy, yaw relative to the target: 0 or pi/2).
 
@@ -456,11 +471,20 @@ def free_spots(target: Placed, half: np.ndarray,
     dropped, so the list spreads over the surface. Parts of the surface under a lower ceiling
     (``target.low``: under a shelf board) are blocked when they have less than ``headroom``
     above the surface (the object and the hand over it).
+
+    ``overhang`` (open tops only: a shelf shallower than the object): the object may stick out
+    over an edge by up to ``OVERHANG`` of its own length along that axis, so at least half of
+    it stands on the top and its centre is well inside; no edge gap is kept then.
     """
     u0, u1, v0, v1 = target.inner
     nu, nv = int((u1 - u0) / PACK_RES + 1e-3), int((v1 - v0) / PACK_RES + 1e-3)
     if nu < 1 or nv < 1:
         return []
+    overhang = overhang and target.opening is None
+    mu, mv = (u0 + u1) / 2, (v0 + v1) / 2
+    # overhang: the raster reaches past the edges by the most any orientation may stick out
+    pad = int(OVERHANG * 2 * float(max(half[0], half[1])) / PACK_RES) if overhang else 0
+    u0, v0, nu, nv = u0 - pad * PACK_RES, v0 - pad * PACK_RES, nu + 2 * pad, nv + 2 * pad
     us = u0 + (np.arange(nu) + 0.5) * PACK_RES
     vs = v0 + (np.arange(nv) + 0.5) * PACK_RES
     uu, vv = np.meshgrid(us, vs)  # (nv, nu)
@@ -474,8 +498,9 @@ def free_spots(target: Placed, half: np.ndarray,
         fv = -s * target.opening[0] + c * target.opening[1]
         sides.pop(("+" if (fu if abs(fu) > abs(fv) else fv) > 0 else "-")
                   + ("u" if abs(fu) > abs(fv) else "v"))
-    for side in sides.values():
-        side[...] = True
+    if not overhang:
+        for side in sides.values():
+            side[...] = True
     for (a0, a1, b0, b1), ceiling in target.low:
         if ceiling - target.put_z < headroom:
             blocked |= (uu > a0 - PACK_RES) & (uu < a1 + PACK_RES) & (vv > b0 - PACK_RES) \
@@ -498,17 +523,25 @@ def free_spots(target: Placed, half: np.ndarray,
         ku, kv = _cells(2 * eu), _cells(2 * ev)
         if ku > nu or kv > nv:
             continue
-        r0, c0 = np.meshgrid(np.arange(1, nv - kv + 2), np.arange(1, nu - ku + 2),
-                             indexing="ij")
+        # how far past the edges this orientation may stick out (cells; 0 without overhang)
+        ou = pad - int(OVERHANG * 2 * eu / PACK_RES) if overhang else 0
+        ov = pad - int(OVERHANG * 2 * ev / PACK_RES) if overhang else 0
+        ou, ov = max(ou, 0), max(ov, 0)
+        r0, c0 = np.meshgrid(np.arange(1 + ov, nv - kv + 2 - ov),
+                             np.arange(1 + ou, nu - ku + 2 - ou), indexing="ij")
         r0, c0 = r0.ravel(), c0.ravel()
         free = window(r0, c0, kv, ku) == 0
+        if overhang:  # the ones wholly on the surface (edge gap kept) were offered before
+            inside = ((c0 - 1 >= pad + e) & (c0 - 1 + ku <= nu - pad - e)
+                      & (r0 - 1 >= pad + e) & (r0 - 1 + kv <= nv - pad - e))
+            free &= ~inside
         r0, c0 = r0[free], c0[free]
         if len(r0) == 0:
             continue
         rim = window(r0 - 1, c0 - 1, kv + 2, ku + 2) / (2 * (ku + kv) + 4)
         u = u0 + (c0 - 1 + ku / 2) * PACK_RES
         v = v0 + (r0 - 1 + kv / 2) * PACK_RES
-        mid = np.hypot(u - (u0 + u1) / 2, v - (v0 + v1) / 2)
+        mid = np.hypot(u - mu, v - mv)
         found.append(np.stack([rim, mid, u, v, np.full(len(u), turn)], -1))
     if not found:
         return []

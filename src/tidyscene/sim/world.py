@@ -7,7 +7,8 @@ Choices (docs/sim.md says why in more words):
   (drawers, shelves) are not in the data. A receptacle whose top is beyond the gripper's reach
   (wall cabinets, fridges) is built instead as an open-fronted container -- floor, roof, back
   and sides of 2 cm board -- facing the most free floor, and things go on its inner floor or,
-  in one tall enough for two levels, on a half-width shelf board halfway up. Static geoms never
+  in one tall enough for two levels, on a half-width shelf board halfway up, and on its top when
+  the robot reaches that high (a 1.75 m shelf). Static geoms never
   touch each other (MuJoCo skips pairs within one body), so boxes that overlap because their
   heights are estimates do no harm.
 * **Carriables** are free bodies (box geoms, mass from volume at a household density) resting
@@ -373,6 +374,7 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
             p.panels = _shell(p)
             # a surface is usable when the hand can skim over an object's grasp point there
             _add_shelf(p, env.grip_z_max - SHELF_REACH)
+            _add_top(p, env.grip_z_max - SHELF_REACH)
             for k, (pc, ph) in enumerate(p.panels):
                 ET.SubElement(world, "geom", name=f"{p.geom}/{k}", type="box", pos=_f(pc),
                               size=_f(ph), euler=_f((0, 0, p.yaw)), **attrs)
@@ -480,6 +482,17 @@ def _add_shelf(p: Placed, highest: float) -> None:
     top = board_lo + PANEL
     p.levels = [replace(p, band=top - floor - 0.03, low=[(area, board_lo)], levels=[]),
                 replace(p, surface=top, area=area, level=1, levels=[])]
+
+
+def _add_top(p: Placed, highest: float) -> None:
+    """An open container whose roof is still within the robot's reach (``highest``, as for a
+    shelf board) takes things on its top as well, its last level: a 1.75 m shelf is too tall to
+    be only a top, but its top is where a person puts a small thing too."""
+    if p.top > highest:
+        return
+    levels = p.levels or [replace(p, levels=[])]
+    p.levels = levels + [replace(p, surface=None, opening=None, area=None, roof=None, band=1.0,
+                                 low=[], level=len(levels), levels=[])]
 
 
 def _start_cell(grid: Grid, centre: np.ndarray) -> np.ndarray | None:
