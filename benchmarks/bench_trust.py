@@ -56,6 +56,13 @@ EPISODES = HOUSEKEEP_DIR / "episodes"
 MARGINS = (10.0, 20.0, 30.0, 40.0, 50.0)
 BARS = (50.0, 60.0, 70.0, 80.0, 90.0)
 LEADS = (5.0, 10.0, 15.0, 20.0, 30.0)
+#: session 4: another room needs more; the second opinion of the prior's parts (the score
+#: without the knowledge table) for every target or the knowledge-led ones
+ROOM_MARGINS = (0.0, 10.0, 20.0, 30.0)
+AGREES = (0.0, 10.0, 20.0)
+AGREE_BARS = (0.0, 30.0, 50.0)
+#: the selection's floor: a rule may not fix fewer than this share of what the base rule fixes
+FIXED_SHARE = 0.75
 #: the issue's targets; the selection rule prefers settings that meet them on the training houses
 TARGETS = {"moved_misplaced": 0.85, "moved_correct": 0.60}
 
@@ -137,7 +144,9 @@ def fold_judges(judge) -> dict[str, object]:
 def table(path: Path, episode: int, judge, folds: dict | None = None) -> list[dict]:
     """Per carriable: detection score, current-place placement score, every receptacle's score,
     category and room category, the truth; scored by the carriable's fold judge when ``folds``
-    is given (``oof`` says whether it was)."""
+    is given (``oof`` says whether it was). With a judge made of parts (the prior), also the
+    parts of the current place (``here_parts``) and of every receptacle (``parts``: towers,
+    and credit / gate with a knowledge term)."""
     from tidyscene.aeg.requests import Context
     from tidyscene.bench.annotations import norm_name
     from tidyscene.scene.importers.housekeep import import_episode
@@ -156,6 +165,11 @@ def table(path: Path, episode: int, judge, folds: dict | None = None) -> list[di
         reqs += [ctx.request("place", c, r) for r in others]
         js = (j or judge).rate(reqs)
         t = by[c.id]
+        parts = {}
+        if "towers" in js[1].extra:
+            parts = {"here_parts": _parts(js[1].extra),
+                     "parts": {r.id: _parts(x.extra) for r, x in zip(others, js[2:],
+                                                                      strict=True)}}
         rows.append({
             "object": c.id, "category": c.category, "oof": j is not None,
             "room": ctx.room_category(c),
@@ -163,9 +177,13 @@ def table(path: Path, episode: int, judge, folds: dict | None = None) -> list[di
             "scores": {r.id: x.score for r, x in zip(others, js[2:], strict=True)},
             "cats": {r.id: r.category for r in others},
             "rooms": {r.id: ctx.room_category(r) for r in others},
-            "misplaced": t.misplaced, "correct": list(t.correct),
+            "misplaced": t.misplaced, "correct": list(t.correct), **parts,
         })
     return rows
+
+
+def _parts(extra: dict) -> dict[str, float]:
+    return {k: round(float(extra[k]), 4) for k in ("towers", "credit", "gate") if k in extra}
 
 
 def replay(rows: list[dict], threshold: float, rules) -> dict[str, int]:
@@ -185,7 +203,8 @@ def replay(rows: list[dict], threshold: float, rules) -> dict[str, int]:
             order = r["_order"] = sorted(r["scores"], key=lambda k: (-r["scores"][k], k))
         if rules is not None:
             order = eligible_places(order, r["scores"], r["here"], r["cats"], lambda: False,
-                                    rules, room=r["rooms"]).places
+                                    rules, room=r["rooms"], here_room=r["room"],
+                                    parts=r.get("parts"), here_parts=r.get("here_parts")).places
             if not order:
                 continue
         to = order[0]
@@ -229,31 +248,70 @@ def meets(n: dict[str, int]) -> bool:
     return all((rt[k] or 0.0) >= v for k, v in TARGETS.items())
 
 
-def grid() -> list[tuple[float, float, str, float]]:
-    """(margin, bar, lead kind, lead); lead 0 is the rule off (kind "none")."""
+#: a setting: (margin, bar, lead kind, lead, room margin, second opinion, agree, agree bar)
+Setting = tuple[float, float, str, float, float, str, float, float]
+
+
+def grid() -> list[Setting]:
+    """The sessions 1-3 grid -- margin x bar x lead (lead 0 is the rule off, kind "none") --
+    and, with the lead off, margin x bar x room margin x second opinion (off, or always /
+    knowledge x agree x agree bar)."""
     from tidyscene.aeg.safety import LEAD_KINDS
 
     kinds = [("none", 0.0)] + [(k, x) for k in LEAD_KINDS for x in LEADS]
-    return [(m, b, k, x) for m in MARGINS for b in BARS for k, x in kinds]
+    old = [(m, b, k, x, 0.0, "off", 0.0, 0.0) for m in MARGINS for b in BARS for k, x in kinds]
+    seconds = [("off", 0.0, 0.0)] + [(w, a, ab) for w in ("always", "knowledge")
+                                     for a in AGREES for ab in AGREE_BARS]
+    new = [(m, b, "none", 0.0, rm, w, a, ab) for m in MARGINS for b in BARS
+           for rm in ROOM_MARGINS for w, a, ab in seconds if rm or w != "off"]
+    return old + new
+
+
+def is_base(st: Setting) -> bool:
+    """A setting of the sessions 1-3 grid (no room margin, no second opinion)."""
+    return st[4] == 0 and st[5] == "off"
 
 
 #: tie order of the kinds, broader kind first (written down before the grid was run)
 _KIND_RANK = {"none": 0, "place": 1, "receptacle": 2, "room": 3}
 
 
-def rules_of(setting: tuple[float, float, str, float]):
+def rules_of(setting: Setting):
     from tidyscene.aeg.safety import Rules
 
-    m, b, k, x = setting
-    return Rules(margin=m, bar=b, lead=x, lead_kind="place" if k == "none" else k)
+    m, b, k, x, rm, w, a, ab = setting
+    return Rules(margin=m, bar=b, lead=x, lead_kind="place" if k == "none" else k,
+                 room_margin=rm, second=w, agree=a, agree_bar=ab)
 
 
-def choose(settings: list, counts) -> tuple:
-    """The pre-declared rule: among the settings whose rates meet :data:`TARGETS`, the highest
-    F0.5; if none does, the highest F0.5. Ties: larger lead, margin, bar, then broader kind."""
-    ok = [st for st in settings if meets(counts(st))] or settings
+def choose_base(settings: list, counts) -> Setting:
+    """Sessions 1-3's pre-declared rule over their grid: among the settings whose rates meet
+    :data:`TARGETS`, the highest F0.5; if none does, the highest F0.5. Ties: larger lead,
+    margin, bar, then broader kind."""
+    base = [st for st in settings if is_base(st)]
+    ok = [st for st in base if meets(counts(st))] or base
     return max(ok, key=lambda st: (round(fbeta(counts(st)), 6), st[3], st[0], st[1],
                                    _KIND_RANK[st[2]]))
+
+
+def _rate(n: dict[str, int], k: str) -> float:
+    return n[k] / n["moved"] if n["moved"] else 0.0
+
+
+def choose(settings: list, counts) -> Setting:
+    """Session 4's pre-declared rule (written down before its grid ran): among the settings
+    that fix at least :data:`FIXED_SHARE` of what :func:`choose_base`'s setting fixes and move
+    misplaced objects at least as often, the highest share of moves to a correct receptacle.
+    Ties: more fixed, then the base's tie order (larger lead, margin, bar, broader kind), then
+    no second opinion before one and a smaller room margin. The base setting qualifies, so the
+    rule can choose no change."""
+    nb = counts(choose_base(settings, counts))
+    ok = [st for st in settings
+          if counts(st)["fixed"] >= FIXED_SHARE * nb["fixed"]
+          and _rate(counts(st), "moved_misplaced") >= _rate(nb, "moved_misplaced")]
+    return max(ok, key=lambda st: (round(_rate(counts(st), "moved_correct"), 9),
+                                   counts(st)["fixed"], st[3], st[0], st[1], _KIND_RANK[st[2]],
+                                   st[5] == "off", -st[4], -st[6], -st[7]))
 
 
 def fingerprint(judge) -> str:
@@ -284,7 +342,7 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) ->
 
     oof = oof and isinstance(judge, PriorJudge)
     key = {"llm": llm, "judge": judge.name, "fingerprint": fingerprint(judge),
-           "out_of_fold": oof, "episodes_per_house": per_house}
+           "out_of_fold": oof, "episodes_per_house": per_house, "with_parts": True}
     if tables is not None and tables.exists():
         with gzip.open(tables, "rt") as f:
             res = json.load(f)
@@ -309,8 +367,8 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) ->
 
 def cv(per_house: int, llm: str | None = None, oof: bool = True,
        tables: Path | None = None) -> dict:
+    from tidyscene.aeg import safety
     from tidyscene.aeg.detect import THRESHOLD
-    from tidyscene.aeg.safety import LEAD, LEAD_KIND, SAFE_MARGIN, TARGET_BAR, Rules
 
     tab = tabulate(llm, per_house, oof, tables)
     data = tab["houses"]
@@ -329,37 +387,58 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
 
     folds = []
     held = []
+    base_held = []
     for h in data:
         rest = [x for x in data if x != h]
         st = choose(settings, counts(rest))
         n = per[h][st]
         held.append(n)
+        b = choose_base(settings, counts(rest))
+        base_held.append(per[h][b])
         folds.append({"held_out": h, **_setting(st), "met_targets_on_rest": meets(counts(rest)(st)),
-                      **rates(n)})
+                      **rates(n), "base": {**_setting(b), **rates(per[h][b])}})
     allh = list(data)
     st = choose(settings, counts(allh))
-    shipped = Rules(margin=SAFE_MARGIN, bar=TARGET_BAR, lead=LEAD, lead_kind=LEAD_KIND)
+    b = choose_base(settings, counts(allh))
+    shipped = safety.Rules()
     return {
         "llm": tab["llm"], "judge": tab["judge"], "out_of_fold": tab["out_of_fold"],
         "episodes_per_house": tab["episodes_per_house"],
         "rows": sum(len(rows) for eps in data.values() for rows in eps),
         "folds": folds,
         "cv_pooled": rates(_sum(held)),
+        "cv_pooled_base": rates(_sum(base_held)),
         "unsafe": rates(_sum([replay(rows, THRESHOLD, None) for eps in data.values()
                               for rows in eps])),
-        "on_main": {"margin": SAFE_MARGIN, "bar": TARGET_BAR, "lead": LEAD,
-                    "lead_kind": LEAD_KIND,
+        "on_main": {**_setting(_of_rules(shipped)),
                     **rates(_sum([replay(rows, THRESHOLD, shipped) for eps in data.values()
                                   for rows in eps]))},
         "chosen": {**_setting(st), "met_targets": meets(counts(allh)(st)),
                    **rates(counts(allh)(st))},
+        "base": {**_setting(b), "met_targets": meets(counts(allh)(b)), **rates(counts(allh)(b))},
         "grid_seconds": round(time.perf_counter() - t0, 1),
         "grid": [{**_setting(x), **rates(counts(allh)(x))} for x in settings],
     }
 
 
-def _setting(st: tuple) -> dict:
-    return {"margin": st[0], "bar": st[1], "lead_kind": st[2], "lead": st[3]}
+_KEYS = ("margin", "bar", "lead_kind", "lead", "room_margin", "second", "agree", "agree_bar")
+
+
+def _setting(st: Setting) -> dict:
+    return dict(zip(_KEYS, st, strict=True))
+
+
+def _of_rules(r) -> Setting:
+    return (r.margin, r.bar, r.lead_kind if r.lead else "none", r.lead, r.room_margin, r.second,
+            r.agree, r.agree_bar)
+
+
+def rule_settings(c: dict) -> dict:
+    """A chosen setting as :class:`~tidyscene.aeg.settings.Settings` fields."""
+    r = rules_of(tuple(c[k] for k in _KEYS))
+    return {"margin": r.margin, "target_bar": r.bar, "lead": r.lead, "lead_kind": r.lead_kind,
+            "room_margin": r.room_margin, "second": r.second, "agree": r.agree,
+            "agree_bar": r.agree_bar}
 
 
 # ---------------------------------------------------------------------------- writer
@@ -378,7 +457,8 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
     choice, s = configure("fast")
     prof = resolve_profile(llm, choice=choice, progress=False)
     rules = Rules(margin=s.margin, threshold=s.threshold, bar=s.target_bar, lead=s.lead,
-                  lead_kind=s.lead_kind)
+                  lead_kind=s.lead_kind, room_margin=s.room_margin, second=s.second,
+                  agree=s.agree, agree_bar=s.agree_bar)
     rows = []
     for h in houses("train"):
         for e in sample(h, per_house, seed=1):
@@ -496,7 +576,8 @@ def flagged_after_apply(plan, judge, threshold: float) -> list[str]:
 
 
 def val(per_house: int, llm: str | None, safe: bool, rule: dict | None = None) -> dict:
-    """``rule``: margin, bar, lead, lead_kind to plan with (default: the shipped settings)."""
+    """``rule``: Settings fields of the safe-move rules to plan with (:func:`rule_settings`;
+    default: the shipped settings)."""
     from tidyscene.aeg.pipeline import tidy
     from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
     from tidyscene.aeg.settings import DEFAULT_PRESET, configure
@@ -508,8 +589,7 @@ def val(per_house: int, llm: str | None, safe: bool, rule: dict | None = None) -
     llm = llm or DEFAULT_LLM
     choice, settings = configure(DEFAULT_PRESET)
     if rule is not None:
-        settings = replace(settings, margin=rule["margin"], target_bar=rule["bar"],
-                           lead=rule["lead"], lead_kind=rule["lead_kind"])
+        settings = replace(settings, **rule)
     if not safe:  # the paper's planner: every flagged object moves
         settings = replace(settings, margin=None, decision_margin=None)
     scores, walls, calls, prompt, gen, bad, flagged, quotes = [], [], [], [], [], [], [], []
@@ -570,14 +650,23 @@ def print_cv(res: dict) -> None:
           f"{res['episodes_per_house']} episodes per train house, {res['rows']} carriables")
     for f in res["folds"]:
         print(f"  held out {f['held_out']}: chose margin={f['margin']:g} bar={f['bar']:g} "
-              f"lead={f['lead_kind']}:{f['lead']:g} (targets met on the rest: "
+              f"lead={f['lead_kind']}:{f['lead']:g} room_margin={f['room_margin']:g} "
+              f"second={f['second']} agree={f['agree']:g} agree_bar={f['agree_bar']:g} "
+              f"(base {_brief(f['base'])}; targets met on the rest: "
               f"{f['met_targets_on_rest']}) -> moved {f['moved']} moved_misplaced "
               f"{f['moved_misplaced']} moved_correct {f['moved_correct']} fixed {f['fixed']} "
               f"F0.5 {f['f']} worse {f['worse']}")
     print(f"  pooled CV: {res['cv_pooled']}")
+    print(f"  pooled CV of the base rule (sessions 1-3's choice): {res['cv_pooled_base']}")
     print(f"  no rules (every flagged object to the judge's best): {res['unsafe']}")
     print(f"  the rule in aeg/safety.py now: {res['on_main']}")
+    print(f"  base rule chosen on all train houses: {res['base']}")
     print(f"  chosen on all train houses: {res['chosen']}")
+
+
+def _brief(c: dict) -> str:
+    return " ".join(f"{k}={c[k]}" for k in (*_KEYS, "moved", "moved_misplaced", "moved_correct",
+                                             "fixed"))
 
 
 def main() -> None:
@@ -618,11 +707,8 @@ def main() -> None:
         res = cv(args.per_house, args.llm, oof=not args.in_sample, tables=args.tables)
         if args.cmd == "all":
             print_cv(res)
-            c = res["chosen"]
-            r = rules_of((c["margin"], c["bar"], c["lead_kind"], c["lead"]))
             v = val(args.val_per_house, args.llm, safe=True,
-                    rule={"margin": r.margin, "bar": r.bar, "lead": r.lead,
-                          "lead_kind": r.lead_kind})
+                    rule=rule_settings(res["chosen"]))
             res = {"cv": res, "val": v}
             print_val(v)
         if args.out:

@@ -103,3 +103,67 @@ def test_lead_over_another_kind_of_place():
 
     with pytest.raises(ValueError, match="lead_kind"):
         Rules(lead_kind="house")
+
+
+def test_another_room_needs_the_room_margin():
+    s = {"cab": 80.0, "sofa": 70.0}
+    rooms = {"cab": "kitchen", "sofa": "living_room"}
+    rules = Rules(margin=10, bar=50, room_margin=30)  # no parts given: no second opinion
+    # the object is in the living room: the kitchen cabinet needs 40 + 10 + 30 = 80
+    el = eligible_places(order(s), s, 40.0, CATS, lambda: False, rules, room=rooms,
+                         here_room="living_room")
+    assert el.places == ["cab", "sofa"]
+    el = eligible_places(order(s), s, 45.0, CATS, lambda: False, rules, room=rooms,
+                         here_room="living_room")
+    assert el.places == ["sofa"]  # the cabinet would need 85
+    el = eligible_places(["cab"], s, 45.0, CATS, lambda: False, rules, room=rooms,
+                         here_room="living_room")
+    assert el.places == [] and el.reason == (
+        "every clearly better place is in another room and none scores 85 (45 + 10 + 30 for "
+        "another room): the best, the bottom cabinet in the kitchen, scores 80")
+    # off (0), or the object's room not given: no extra margin
+    for r, here_room in ((Rules(margin=10, bar=50, room_margin=0), "living_room"),
+                         (rules, None)):
+        el = eligible_places(order(s), s, 45.0, CATS, lambda: False, r, room=rooms,
+                             here_room=here_room)
+        assert el.places == ["cab", "sofa"]
+    assert rules.exhaustive and not Rules(second="off").exhaustive
+
+
+def test_second_opinion_of_the_judges_parts():
+    import pytest
+
+    s = {"cab": 95.0, "shelf": 80.0}
+    # the cabinet leads by the table's credit; without the table the shelf is better
+    parts = {"cab": {"towers": 30.0, "credit": 1.0, "gate": 1.0},
+             "shelf": {"towers": 60.0, "credit": 0.0, "gate": 1.0}}
+    here = {"towers": 20.0, "credit": 0.0, "gate": 1.0}
+
+    def R(**kw):  # the defaults spelled out: the second opinion's are the shipped ones
+        return Rules(**{"margin": 10, "bar": 50, "agree": 0, "agree_bar": 0, **kw})
+
+    def places(rules, p=parts, h=here, keys=None):
+        return eligible_places(keys or order(s), s, 10.0, CATS, lambda: False, rules,
+                               parts=p, here_parts=h)
+
+    assert places(R(second="off")).places == ["cab", "shelf"]
+    assert places(R(second="always", agree=0)).places == ["cab", "shelf"]
+    assert places(R(second="always", agree=20)).places == ["shelf"]
+    assert places(R(second="always", agree_bar=50)).places == ["shelf"]
+    # only the knowledge-led places are second-guessed
+    no_table = {k: {**v, "gate": 0.0} for k, v in parts.items()}
+    assert places(R(second="knowledge", agree=20), p=no_table).places == [
+        "cab", "shelf"]
+    assert places(R(second="knowledge", agree=20)).places == ["shelf"]
+    el = places(R(second="always", agree=20), keys=["cab"])
+    assert el.places == [] and el.reason == (
+        "the judge's parts disagree: the bottom cabinet scores 95, but without the household "
+        "knowledge table 30 against 20 for its current place (a move needs 20 points more "
+        "there too)")
+    el = places(R(second="always", agree_bar=50), keys=["cab"])
+    assert el.reason.endswith("(a move needs 0 points more there too, and at least 50)")
+    # a judge that reports no parts is not second-guessed
+    assert places(R(second="always", agree=20), p=None, h=None).places == [
+        "cab", "shelf"]
+    with pytest.raises(ValueError, match="second"):
+        Rules(second="sometimes")

@@ -73,6 +73,51 @@ def test_an_unsure_ranking_leaves_the_object_with_the_reason(scene):
     assert {m.object: m.to for m in p.moves}["plate_0"] == "bottom_cabinet_0"
 
 
+class PartsJudge:
+    """A table judge that also reports a second opinion (``towers``), like the prior."""
+
+    name = "parts"
+    parts = ("towers",)
+
+    def __init__(self, judge, towers):
+        self.judge, self.towers = judge, towers
+
+    def rate(self, requests):
+        from tidyscene.judging import Judgement
+
+        return [Judgement(j.score, extra={"towers": self.towers.get(
+                    (r.subject_category, r.place_category), j.score)})
+                for r, j in zip(requests, self.judge.rate(requests), strict=True)]
+
+
+def test_another_room_and_a_second_opinion_through_tidy(scene):
+    lm = NoTextModel("table")
+    # the plate (living room, sofa 10) may go to the kitchen only 20 + 80 points clearer
+    p = tidy(scene, (lm, judge_for()), replace(SAFE, room_margin=80), progress=False)
+    u = {x.object: x for x in p.unsure}
+    assert {m.object: m.to for m in p.moves} == {"book_0": "sofa_0"}  # the same room
+    assert u["plate_0"].reason.startswith("every clearly better place is in another room")
+    assert p.settings["room_margin"] == 80
+    # without the table's credit the cabinet scores 30 for the plate, the counter 70
+    towers = {("plate", "bottom_cabinet"): 30.0, ("plate", "counter"): 70.0,
+              ("plate", "sofa"): 20.0}
+    rules = replace(SAFE, second="always", agree=20)
+    p = tidy(scene, (lm, PartsJudge(judge_for(), towers)), rules, progress=False)
+    assert {m.object: m.to for m in p.moves}["plate_0"] == "counter_0"
+    assert p.usage["second_opinion"] == "applied"
+    assert p.settings["second"] == "always" and p.settings["agree"] == 20
+    p = tidy(scene, (lm, PartsJudge(judge_for(), {**towers, ("plate", "counter"): 30.0})),
+             rules, progress=False)
+    assert "plate_0" not in {m.object for m in p.moves}
+    assert {x.object: x for x in p.unsure}["plate_0"].reason.startswith(
+        "the judge's parts disagree: the bottom cabinet in the kitchen scores 95, but without "
+        "the household knowledge table 30 against 20 for the sofa")
+    # a judge without parts is not second-guessed, and the plan says so
+    p = tidy(scene, (lm, judge_for()), rules, progress=False)
+    assert {m.object: m.to for m in p.moves}["plate_0"] == "bottom_cabinet_0"
+    assert p.usage["second_opinion"] == "not applied: the judge (table) reports no parts"
+
+
 def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
     lm = FakeLM()
     p = tidy(scene, (lm, judge_for()), replace(SAFE, context="vanilla"), progress=False)
@@ -94,9 +139,11 @@ def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
 
 
 #: the first 8 episodes of each val house, not chosen by outcome. Over all 200 val episodes
-#: about 1 move in 5 is of an object the truth already calls correctly placed
-#: (``benchmarks/bench_trust.py val``); on these 16, prior-v6 with 10/50 moves 59 objects, 45
-#: of them misplaced (76 %). The guard is a share, not "never": a strict check on hand-picked
+#: about 1 move in 5 (10/50) or 10 (the second opinion) is of an object the truth already
+#: calls correctly placed
+#: (``benchmarks/bench_trust.py val``); on these 16, prior-v6 with 10/50 moved 59 objects, 45
+#: of them misplaced (76 %), and with the second opinion (10/60, towers >= 50) 41, 35 of them
+#: misplaced (85 %). The guard is a share, not "never": a strict check on hand-picked
 #: episodes broke on every change of the judge.
 REAL = tuple((h, ep) for h in ("val__Ihlen_1_int.json.gz", "val__Merom_1_int.json.gz")
              for ep in range(8))
@@ -133,5 +180,6 @@ def test_default_profile_on_a_real_house(tmp_path):
         flagged = {j.object for j in detect(apply_plan(p), prof.judge) if j.misplaced}
         assert not flagged & {m.object for m in p.moves}
         assert p.usage["texts"]["analyses_grounded"] == len(p.moves)
+        assert p.usage["second_opinion"] == "applied"  # the prior reports its parts
     assert moved >= 30, f"the default plans moved only {moved} objects in {len(REAL)} episodes"
     assert misplaced >= 0.7 * moved, f"{misplaced} of {moved} moved objects were misplaced"

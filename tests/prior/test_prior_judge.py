@@ -173,3 +173,30 @@ def test_rubbish_question_is_answered_from_the_table(judge):
         ]
     )[0]
     assert "cosine" in j.extra
+
+
+def test_parts_are_reported_and_add_up(judge):
+    """Each placement judgement carries the prior's parts (the safe moves' second opinion):
+    the score without the knowledge term (``towers``), the table's credit and the gate; with
+    the term's own weight they give the score back."""
+    import numpy as np
+
+    from tidyscene.aeg.safety import reports_parts
+    from tidyscene.prior.model import KNOWLEDGE
+
+    assert reports_parts(judge)
+    w = float(judge.model.arrays[KNOWLEDGE][0])
+    rs = [req("hat", "kitchen", "shelf"), req("mug", "kitchen", "top_cabinet"),
+          req("plate", "living_room", "sofa"), req("spatula", "kitchen", "drawer")]
+    for j in judge.rate(rs):
+        e = j.extra
+        assert set(e) == {"p_correct", "towers", "credit", "gate"}
+        z = np.log(e["towers"] / (100 - e["towers"]))  # the calibrated logit without the term
+        a = float(judge.model.arrays["calibration"][0])
+        assert 100 / (1 + np.exp(-(z + a * w * e["gate"] * e["credit"]))) == pytest.approx(
+            j.score, abs=1e-6)
+        if not e["gate"] * e["credit"]:
+            assert e["towers"] == pytest.approx(j.score)
+    # the rubbish question is no placement: no parts
+    assert "towers" not in judge.rate([req("rubbish to throw away", "kitchen", "sofa",
+                                           wording="activity")])[0].extra

@@ -28,11 +28,11 @@ from typing import Any
 from tidyscene.aeg.detect import detect as find_misplaced
 from tidyscene.aeg.enhance import enhance
 from tidyscene.aeg.explain import explain_plan
-from tidyscene.aeg.plan import plan, rates_rooms
+from tidyscene.aeg.plan import plan, rates_rooms, retrieval_judge
 from tidyscene.aeg.profiles import Profile
 from tidyscene.aeg.progress import stage_progress
 from tidyscene.aeg.results import Misplacement, Plan, Unsure
-from tidyscene.aeg.safety import Rules, unflagged
+from tidyscene.aeg.safety import Rules, reports_parts, unflagged
 from tidyscene.aeg.scoring import LMJudge
 from tidyscene.aeg.settings import Settings
 from tidyscene.errors import InputError
@@ -127,7 +127,9 @@ def tidy(
         ]
     # safe moves judge the detected objects; a benchmark's own objects are all ranked
     rules = (Rules(margin=s.margin, threshold=s.threshold, decision_margin=s.decision_margin,
-                   bar=s.target_bar, lead=s.lead, lead_kind=s.lead_kind)
+                   bar=s.target_bar, lead=s.lead, lead_kind=s.lead_kind,
+                   room_margin=s.room_margin, second=s.second, agree=s.agree,
+                   agree_bar=s.agree_bar)
              if s.margin is not None and objects is None else None)
     unsure: list[Unsure] = []
     flagged = sum(1 for m in to_plan if m.misplaced)
@@ -169,6 +171,10 @@ def tidy(
         settings=recorded(s, lm, judge, models),
     )
     used = _usage(usage, wall, moves, judge, failed)  # before explain grounds the markers
+    if rules is not None and rules.second != "off":
+        used["second_opinion"] = (
+            "applied" if reports_parts(retrieval_judge(s.retrieval, judge, s.seed))
+            else f"not applied: the judge ({judge.name}) reports no parts")
     t4 = time.perf_counter()
     with announce("explain", "check every text shown; ground the ones that fail"):
         texts = explain_plan(p, judge, task=s.task, decision_margin=s.decision_margin)

@@ -43,6 +43,7 @@ from tidyscene.aeg.safety import (
     eligible_places,
     is_disposal,
     lead_cut,
+    reports_parts,
     rubbish_score,
 )
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
@@ -240,6 +241,8 @@ def plan(
     skip = (np.array([is_disposal(p.category) for p in receptacles], dtype=bool)
             if rules is not None else None)
     todo = [m for m in todo if any(r.id != m.receptacle for r in receptacles)]
+    second = rules is not None and rules.second != "off" and reports_parts(scorer)
+    need = len(receptacles) if rules is not None and rules.exhaustive else top_k
 
     def here_request(m: Misplacement):
         return ctx.request("place", ctx.index[m.object],
@@ -262,7 +265,7 @@ def plan(
                     subject, m.receptacle,
                     eligible=None if rules is None else (
                         lambda v, h=here: rules.accepts(v, h)),
-                    need=top_k, skip=skip,
+                    need=need, skip=skip,
                     at_least=(lead_cut(rules, here)
                               if rules is not None and rules.lead > 0 else None))
             else:
@@ -282,6 +285,14 @@ def plan(
             continue
         order = got.order
         if rules is not None:
+            parts = here_parts = None
+            if second:  # the judge's parts of its current place and of every accepted place
+                ok = [x for x in got.order if x in got.scores
+                      and rules.accepts(got.scores[x], here)]
+                js = scorer.rate([here_request(m)]
+                                 + [ctx.request("place", subject, ctx.index[x]) for x in ok])
+                here_parts = js[0].extra
+                parts = {x: j.extra for x, j in zip(ok, js[1:], strict=True)}
             el = eligible_places(
                 got.order,
                 got.scores,
@@ -292,6 +303,9 @@ def plan(
                 rules,
                 here_name=f"the {here_obj.name}" if here_obj else "the floor",
                 room=room_of,
+                here_room=ctx.room_category(subject),
+                parts=parts,
+                here_parts=here_parts,
             )
             if not el.places:
                 if unsure is not None:

@@ -15,13 +15,21 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
   category: the finest a categorical judge tells apart), ``receptacle`` (receptacle category)
   or ``room`` (room category). A near tie between, say, the kitchen cabinet and the living-room
   shelf means the judge does not know where the object belongs, only that it is not here;
+* **another room needs more** (``room_margin``): a target in another kind of room than the
+  object's must beat its current place by ``margin + room_margin``;
+* **a second opinion agrees** (``agree``): for a judge made of parts (the learned prior: towers
+  trained on Housekeep's votes, plus a household knowledge table's credit), the score without the
+  knowledge term must also put the target ``agree`` points above the current place and at least
+  at ``agree_bar`` -- for every target (``second="always"``) or only for those the table's
+  credit lifts (``"knowledge"``; ``"off"``: no second opinion). A judge that reports no
+  parts (:func:`reports_parts`) is not second-guessed;
 * **the judge's lead stands**: the writer model chooses only among the candidates within
   ``decision_margin`` points of the best; when no other candidate is that close, the judge's best
   is the decision and no model is asked.
 
 An object with no eligible place is *unsure, left in place*, with the reason. The margin, the
-bar and the lead are chosen by cross-validation on the Housekeep train houses
-(``benchmarks/bench_trust.py cv``).
+bar, the lead, the room margin and the second opinion are chosen by cross-validation on the
+Housekeep train houses (``benchmarks/bench_trust.py cv``).
 """
 
 from __future__ import annotations
@@ -44,18 +52,17 @@ def is_disposal(category: str) -> bool:
     return any(w in c for w in DISPOSAL_WORDS)
 
 
-#: points a target must beat the current place by, and the score it must reach at least; the
-#: lead rule is off. The train-house cross-validation's choice for the default judge, prior-v6
-#: (prior-v4 and v5: 20/50; ``benchmarks/bench_trust.py cv``, margins from 10: the train houses
-#: scored by
-#: out-of-fold priors -- the shipped prior saw every train object --, grid margin x bar x lead,
-#: the pre-declared rule:
-#: among the settings meeting the issue's rates on the training houses the best F0.5 of move
-#: precision and fix recall, ties to the larger lead, margin and bar). Scored in-sample, as
-#: before, the same run chose 30/70; prior-v3 chose 40/80, prior-v2 40/90. Another judge wants
-#: its own run of the cross-validation.
+#: The defaults are the train-house cross-validation's choice for the default judge, prior-v6
+#: (``benchmarks/bench_trust.py cv``: the train houses scored by out-of-fold priors -- the
+#: shipped prior saw every train object --; the grid margin x bar x lead x room margin x second
+#: opinion; session 4's pre-declared rule: among the settings fixing at least 75 % of what the
+#: sessions 1-3 rule's setting fixes (10/50 for prior-v6) and moving misplaced objects at least
+#: as often, the highest share of moves to a correct receptacle). It chose margin 10, bar 60
+#: and the second opinion for every target (the towers' score at least the current place's and
+#: at least 50); the lead rule and the room margin stay off. prior-v4 and v5 had 20/50, in-sample
+#: scoring chose 30/70, prior-v3 40/80, prior-v2 40/90: another judge wants its own run.
 SAFE_MARGIN = 10.0
-TARGET_BAR = 50.0
+TARGET_BAR = 60.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
 #: cross-validation: the one writer it could run (SmolLM2-135M) lost to the judge's best at
 #: every margin it was given a choice, so the default profile has no writer at all; 10 points
@@ -65,6 +72,12 @@ DECISION_MARGIN = 10.0
 LEAD_KINDS = ("place", "receptacle", "room")
 LEAD_KIND = "place"
 LEAD = 0.0
+#: the other-room margin (off) and the second opinion (module docstring; on for every target)
+ROOM_MARGIN = 0.0
+SECONDS = ("off", "always", "knowledge")
+SECOND = "always"
+AGREE = 0.0
+AGREE_BAR = 50.0
 #: the method's calibration midpoint: above it, the judge rates the object as rubbish
 RUBBISH_THRESHOLD = 50.0
 
@@ -78,16 +91,40 @@ class Rules:
     bar: float = TARGET_BAR
     lead: float = LEAD
     lead_kind: str = LEAD_KIND
+    room_margin: float = ROOM_MARGIN
+    second: str = SECOND
+    agree: float = AGREE
+    agree_bar: float = AGREE_BAR
 
     def __post_init__(self) -> None:
         if self.lead_kind not in LEAD_KINDS:
             raise ValueError(f"lead_kind must be one of {LEAD_KINDS}, got {self.lead_kind!r}")
+        if self.second not in SECONDS:
+            raise ValueError(f"second must be one of {SECONDS}, got {self.second!r}")
+
+    @property
+    def exhaustive(self) -> bool:
+        """Whether the rules may reject places the score rules accept for reasons beyond the
+        disposal kind (another room, the second opinion): a caller that scores a prefix of
+        the places must then hand over every accepted one."""
+        return self.room_margin > 0 or self.second != "off"
 
     def accepts(self, score, here: float):
         """The score rules of :func:`eligible_places` at once (clearly better than ``here``,
         not flagged, at least the bar), for a score or an array of them: planning selects
         with it the places worth handing to :func:`eligible_places`."""
         return (score >= here + self.margin) & (score > self.threshold) & (score >= self.bar)
+
+
+def reports_parts(judge) -> bool:
+    """Whether ``judge``'s placement judgements carry the parts the second opinion reads
+    (``extra["towers"]``, and ``"credit"`` / ``"gate"`` with a knowledge term)."""
+    return "towers" in getattr(judge, "parts", ())
+
+
+def knowledge_led(parts: dict[str, float]) -> bool:
+    """The knowledge term lifts this place's score (the gate is open and the table credits it)."""
+    return parts.get("gate", 0.0) > 0 and parts.get("credit", 0.0) > 0
 
 
 def kind_of(lead_kind: str, room: str, category: str) -> tuple[str, ...]:
@@ -120,6 +157,9 @@ def eligible_places(
     *,
     here_name: str = "its current place",
     room: dict[str, str] | None = None,
+    here_room: str | None = None,
+    parts: dict[str, dict[str, float]] | None = None,
+    here_parts: dict[str, float] | None = None,
 ) -> Eligible:
     """Filter ``order`` (receptacle ids, best first; only the scored ones count) by the rules.
 
@@ -127,7 +167,11 @@ def eligible_places(
     counts as one room). ``is_rubbish`` is called at most once, and only when a disposal
     receptacle would otherwise be eligible (it may cost a judge call). The lead is measured
     against the scored places only: a caller that scores a subset must include every place
-    within ``lead`` of the eligible ones (:func:`lead_cut`)."""
+    within ``lead`` of the eligible ones (:func:`lead_cut`).
+
+    ``here_room``: the object's room category (``room_margin`` reads it). ``parts`` /
+    ``here_parts``: the judge's parts per place and of the current place (the second opinion
+    reads them; ``None``: not applied)."""
     scored = [r for r in order if r in scores]
     if not scored:
         return Eligible([], "no other place was scored")
@@ -148,6 +192,31 @@ def eligible_places(
         return Eligible([], (
             f"no clearly better place scores {rules.bar:g} or more: the best, the "
             f"{_name(category[best])}, scores {scores[best]:.0f}"))
+    rooms = room or {}
+
+    def where(r: str) -> str:
+        return f"the {_name(category[r])}" + (f" in the {_name(rooms[r])}" if r in rooms else "")
+
+    if rules.room_margin > 0 and here_room is not None:
+        need = here + rules.margin + rules.room_margin
+        top = unflagged[0]
+        unflagged = [r for r in unflagged if rooms.get(r, here_room) == here_room
+                     or scores[r] >= need]
+        if not unflagged:
+            return Eligible([], (
+                f"every clearly better place is in another room and none scores {need:.0f} "
+                f"({here:.0f} + {rules.margin:g} + {rules.room_margin:g} for another room): "
+                f"the best, {where(top)}, scores {scores[top]:.0f}"))
+    if rules.second != "off" and parts is not None and here_parts is not None:
+        top = unflagged[0]
+        unflagged = [r for r in unflagged if _agrees(parts[r], here_parts, rules)]
+        if not unflagged:
+            t = parts[top]["towers"]
+            return Eligible([], (
+                f"the judge's parts disagree: {where(top)} scores {scores[top]:.0f}, but "
+                f"without the household knowledge table {t:.0f} against {here_parts['towers']:.0f} "
+                f"for {here_name} (a move needs {rules.agree:g} points more there too"
+                + (f", and at least {rules.agree_bar:g})" if rules.agree_bar else ")")))
     out: list[str] = []
     rubbish: bool | None = None
     for r in unflagged:
@@ -162,23 +231,24 @@ def eligible_places(
             "only disposal receptacles score clearly higher, and the judge does not rate it "
             "as rubbish"))
     if rules.lead > 0:
-        rooms = room or {}
-
         def kind(r: str) -> tuple[str, ...]:
             return kind_of(rules.lead_kind, rooms.get(r, ""), category[r])
 
         top = out[0]
         rival = next((r for r in scored if kind(r) != kind(top)), None)
         if rival is not None and scores[top] - scores[rival] < rules.lead:
-            def where(r: str) -> str:
-                return f"the {_name(category[r])}" + (
-                    f" in the {_name(rooms[r])}" if r in rooms else "")
-
             return Eligible([], (
                 f"the judge cannot tell {where(top)} (score {scores[top]:.0f}) from "
                 f"{where(rival)} (score {scores[rival]:.0f}), another "
                 f"{_KIND_WORDS[rules.lead_kind]}: a move needs a lead of {rules.lead:g} points"))
     return Eligible(out)
+
+
+def _agrees(p: dict[str, float], here: dict[str, float], rules: Rules) -> bool:
+    """The second opinion on one place (module docstring)."""
+    if rules.second == "knowledge" and not knowledge_led(p):
+        return True
+    return p["towers"] >= here["towers"] + rules.agree and p["towers"] >= rules.agree_bar
 
 
 def lead_cut(rules: Rules, here: float) -> float:

@@ -30,11 +30,16 @@ from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.enhance import CONTEXTS, LAZY_TOKENS
 from tidyscene.aeg.plan import DECIDE_TOKENS, RANKING_SIZE, RETRIEVALS, TOP_K
 from tidyscene.aeg.safety import (
+    AGREE,
+    AGREE_BAR,
     DECISION_MARGIN,
     LEAD,
     LEAD_KIND,
     LEAD_KINDS,
+    ROOM_MARGIN,
     SAFE_MARGIN,
+    SECOND,
+    SECONDS,
     TARGET_BAR,
 )
 from tidyscene.aeg.scoring import MODES, PROMPTINGS
@@ -78,6 +83,14 @@ class Settings:
     #: this many points, else the judge is unsure where it goes (0: off); chosen the same way
     lead: float = LEAD
     lead_kind: str = LEAD_KIND
+    #: ... and, in another kind of room than the object's, beat its place by margin + this
+    room_margin: float = ROOM_MARGIN
+    #: ... and (a judge made of parts: the prior) have the score without the knowledge table
+    #: agree: ``agree`` points above the current place and at least ``agree_bar``, for every
+    #: target (always), only the ones the table lifts (knowledge), or not asked (off)
+    second: str = SECOND
+    agree: float = AGREE
+    agree_bar: float = AGREE_BAR
     #: the writer chooses only among the candidates within this many points of the judge's
     #: best (None: among all top-k, the paper's decision)
     decision_margin: float | None = DECISION_MARGIN
@@ -101,6 +114,7 @@ class Settings:
             ("context", self.context, CONTEXTS),
             ("retrieval", self.retrieval, RETRIEVALS),
             ("lead_kind", self.lead_kind, LEAD_KINDS),
+            ("second", self.second, SECONDS),
         ):
             if value not in allowed:
                 raise InputError(f"--{name} {value!r}: choose one of {', '.join(allowed)}")
@@ -109,7 +123,8 @@ class Settings:
                 raise InputError(
                     f"--{name.replace('_', '-')} must be >= 1 (got {getattr(self, name)})"
                 )
-        for name in ("margin", "decision_margin", "target_bar", "lead"):
+        for name in ("margin", "decision_margin", "target_bar", "lead", "room_margin", "agree",
+                     "agree_bar"):
             v = getattr(self, name)
             if v is not None and not v >= 0:
                 raise InputError(f"--{name.replace('_', '-')} must be >= 0 (got {v})")
@@ -139,6 +154,10 @@ _USED_BY = {
     "target_bar": "unless margin is set (safe moves)",
     "lead": "unless margin is set (safe moves)",
     "lead_kind": "unless margin is set and lead > 0",
+    "room_margin": "unless margin is set (safe moves)",
+    "second": "unless margin is set (safe moves)",
+    "agree": "unless margin is set and second is not off",
+    "agree_bar": "unless margin is set and second is not off",
     "seed": "unless retrieval=random",
     "lazy_tokens": "unless context=lazy",
     "rooms": "unless retrieval=hierarchical",
@@ -155,9 +174,11 @@ def _unused(s: Settings) -> list[str]:
     if s.retrieval != "hierarchical":
         out += ["rooms", "min_scored"]
     if s.margin is None:
-        out += ["target_bar", "lead"]
+        out += ["target_bar", "lead", "room_margin", "second"]
     if s.margin is None or not s.lead:
         out.append("lead_kind")
+    if s.margin is None or s.second == "off":
+        out += ["agree", "agree_bar"]
     return out
 
 
@@ -329,6 +350,37 @@ OPTIONS: dict[str, Option] = {
             LEAD_KINDS,
             "What --lead compares with: the best place of another " + " | ".join(LEAD_KINDS)
             + f" (place: room and receptacle category). Default {LEAD_KIND}.",
+        ),
+        Option(
+            "room_margin",
+            float,
+            None,
+            "Safe moves: a target in another kind of room than the object's must beat its "
+            f"current place by --margin plus this. Default {ROOM_MARGIN:g} (chosen on the train "
+            "houses).",
+        ),
+        Option(
+            "second",
+            str,
+            SECONDS,
+            "Safe moves, a judge made of parts (the prior): the score without the household "
+            "knowledge table must agree too (--agree, --agree-bar), for " + " | ".join(SECONDS)
+            + f" targets (knowledge: those the table lifts). Default {SECOND} (chosen on the "
+            "train houses).",
+        ),
+        Option(
+            "agree",
+            float,
+            None,
+            "With --second: the score without the knowledge table must put the target this "
+            f"many points above the current place. Default {AGREE:g}.",
+        ),
+        Option(
+            "agree_bar",
+            float,
+            None,
+            "With --second: ... and at least this there. "
+            f"Default {AGREE_BAR:g}.",
         ),
         Option(
             "decision_margin",

@@ -33,6 +33,10 @@ TargetBarOpt = typer.Option(None, "--target-bar", help=OPTIONS["target_bar"].hel
 DecisionMarginOpt = typer.Option(None, "--decision-margin", help=OPTIONS["decision_margin"].help)
 LeadOpt = typer.Option(None, "--lead", help=OPTIONS["lead"].help)
 LeadKindOpt = typer.Option(None, "--lead-kind", help=OPTIONS["lead_kind"].help)
+RoomMarginOpt = typer.Option(None, "--room-margin", help=OPTIONS["room_margin"].help)
+SecondOpt = typer.Option(None, "--second", help=OPTIONS["second"].help)
+AgreeOpt = typer.Option(None, "--agree", help=OPTIONS["agree"].help)
+AgreeBarOpt = typer.Option(None, "--agree-bar", help=OPTIONS["agree_bar"].help)
 UnsafeOpt = typer.Option(
     False,
     "--unsafe",
@@ -87,12 +91,14 @@ def _configure(fast: bool, **given: Any):
     from tidyscene.aeg.settings import configure
 
     unsafe = given.pop("unsafe", False)
-    margins = ("margin", "target_bar", "decision_margin", "lead", "lead_kind")
+    margins = ("margin", "target_bar", "decision_margin", "lead", "lead_kind", "room_margin",
+               "second", "agree", "agree_bar")
     if unsafe and any(given.get(k) is not None for k in margins):
         from tidyscene.errors import InputError
 
         raise InputError("--unsafe turns the safe moves off: drop --margin, --target-bar, "
-                         "--lead, --lead-kind and --decision-margin")
+                         "--lead, --lead-kind, --room-margin, --second, --agree, --agree-bar "
+                         "and --decision-margin")
     choice, s = configure("fast" if fast else "full", **given)
     return choice, (replace(s, margin=None, decision_margin=None) if unsafe else s)
 
@@ -309,6 +315,10 @@ def plan_cmd(
     decision_margin: float | None = DecisionMarginOpt,
     lead: float | None = LeadOpt,
     lead_kind: str | None = LeadKindOpt,
+    room_margin: float | None = RoomMarginOpt,
+    second: str | None = SecondOpt,
+    agree: float | None = AgreeOpt,
+    agree_bar: float | None = AgreeBarOpt,
     unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     fast: bool = FastOpt,
@@ -331,6 +341,10 @@ def plan_cmd(
         decision_margin=decision_margin,
         lead=lead,
         lead_kind=lead_kind,
+        room_margin=room_margin,
+        second=second,
+        agree=agree,
+        agree_bar=agree_bar,
         unsafe=unsafe,
         all_scores=all_scores or None,
     )
@@ -368,6 +382,10 @@ def tidy_cmd(
     decision_margin: float | None = DecisionMarginOpt,
     lead: float | None = LeadOpt,
     lead_kind: str | None = LeadKindOpt,
+    room_margin: float | None = RoomMarginOpt,
+    second: str | None = SecondOpt,
+    agree: float | None = AgreeOpt,
+    agree_bar: float | None = AgreeBarOpt,
     unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
@@ -395,6 +413,10 @@ def tidy_cmd(
         decision_margin=decision_margin,
         lead=lead,
         lead_kind=lead_kind,
+        room_margin=room_margin,
+        second=second,
+        agree=agree,
+        agree_bar=agree_bar,
         unsafe=unsafe,
         all_scores=all_scores or None,
     )

@@ -70,6 +70,9 @@ class PriorJudge:
     """Vectorised over requests; tower outputs memoised per phrase and per (room, receptacle)."""
 
     name = "prior"
+    #: the parts each placement judgement reports in ``extra`` (:func:`_parts`); the safe-move
+    #: rules' second opinion reads them (:func:`tidyscene.aeg.safety.reports_parts`)
+    parts = ("towers", "credit", "gate")
 
     def __init__(
         self,
@@ -101,9 +104,12 @@ class PriorJudge:
                 self._place[p] = v
         return np.stack([self._place[p] for p in pairs])
 
-    def prior_logits(self, requests: list[JudgeRequest]) -> np.ndarray:
+    def prior_logits(self, requests: list[JudgeRequest], parts: dict | None = None) -> np.ndarray:
         """The prior's blended scores (towers, the zero-shot term and, from prior-v3 on, the
-        gated knowledge term; before calibration)."""
+        gated knowledge term; before calibration). ``parts``, when given, receives the score
+        without the knowledge term (``"blend"``) and, when the model has one, the table's
+        credit ``K`` (``"credit"``) and the gate (``"gate"``): the safe-move rules' second
+        opinion (:mod:`tidyscene.aeg.safety`)."""
         if not requests:
             return np.zeros(0)
         o = self._object_vectors([phrase(r.subject_category) for r in requests])
@@ -119,6 +125,8 @@ class PriorJudge:
             a = embed([answer(r.room_category, r.place_category) for r in requests])
             cos = np.einsum("nd,nd->n", q, a)
         out = self.model.blend(tower, cos)
+        if parts is not None:
+            parts["blend"] = out
         if self.model.uses_knowledge:
             from tidyscene.llm.embeddings import embed
             from tidyscene.prior.knowledge import knowledge
@@ -134,6 +142,8 @@ class PriorJudge:
                 embed([phrase(r.subject_category) for r in requests]), exact
             )
             out = self.model.add_knowledge(out, k, g)
+            if parts is not None:
+                parts["credit"], parts["gate"] = np.asarray(k, dtype=float), g
         return out
 
     def context_similarity(self, requests: list[JudgeRequest]) -> np.ndarray:
@@ -153,9 +163,9 @@ class PriorJudge:
             out[i] = max(float(vec[phrase(h)] @ s) for h in r.place_holds)
         return out
 
-    def logits(self, requests: list[JudgeRequest]) -> np.ndarray:
+    def logits(self, requests: list[JudgeRequest], parts: dict | None = None) -> np.ndarray:
         """Calibrated prior logit plus the context term where it applies."""
-        z = self.model.calibrate(self.prior_logits(requests))
+        z = self.model.calibrate(self.prior_logits(requests, parts))
         c = self.context
         if c is not None and c.weight and requests:
             sim = self.context_similarity(requests)
@@ -167,9 +177,9 @@ class PriorJudge:
             z = z + np.where(on, c.weight * t, 0.0)
         return z
 
-    def probabilities(self, requests: list[JudgeRequest]) -> np.ndarray:
+    def probabilities(self, requests: list[JudgeRequest], parts: dict | None = None) -> np.ndarray:
         """P(correct place) for placement requests, in order."""
-        return _sigmoid(self.logits(requests))
+        return _sigmoid(self.logits(requests, parts))
 
     def place_table(self, places: list[tuple[str, str]]):
         """``subject category -> 100 * P(correct)`` over many (room, receptacle category) places.
@@ -215,9 +225,11 @@ class PriorJudge:
         placing = [i for i, r in enumerate(requests) if r.wording != "activity"]
         activity = [i for i, r in enumerate(requests) if r.wording == "activity"]
         if placing:
-            probs = self.probabilities([requests[i] for i in placing])
-            for i, pr in zip(placing, probs, strict=True):
-                out[i] = Judgement(score=float(100.0 * pr), extra={"p_correct": float(pr)})
+            parts: dict = {}
+            probs = self.probabilities([requests[i] for i in placing], parts)
+            for n, (i, pr) in enumerate(zip(placing, probs, strict=True)):
+                out[i] = Judgement(score=float(100.0 * pr),
+                                   extra={"p_correct": float(pr), **_parts(parts, n, self)})
         activity = self._rate_rubbish(requests, activity, out)
         if activity:
             from tidyscene.llm.embeddings import embed
@@ -254,6 +266,18 @@ class PriorJudge:
                 extra={"knowledge": kind.kind if kind else "", "rubbish": verdict},
             )
         return left
+
+
+def _parts(parts: dict, n: int, judge: PriorJudge) -> dict[str, float]:
+    """Row ``n`` of the prior's parts as a judgement reports them: ``towers``, the score the
+    prior gives without the knowledge term (towers and zero-shot, the same calibration, 0-100;
+    the context term is not in it), and with a knowledge term its ``credit`` (0-1) and
+    ``gate`` (0-1; the term adds ``weight * gate * credit`` before calibration)."""
+    out = {"towers": float(100.0 * _sigmoid(judge.model.calibrate(parts["blend"][n])))}
+    if "credit" in parts:
+        out["credit"] = float(parts["credit"][n])
+        out["gate"] = float(np.broadcast_to(parts["gate"], parts["credit"].shape)[n])
+    return out
 
 
 def _object_text(r: JudgeRequest) -> str:
