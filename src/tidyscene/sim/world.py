@@ -221,7 +221,9 @@ def _rest_poses(scene: SceneGraph, static: dict[str, Placed]) -> dict[str, tuple
     (a dishwasher's top under an estimated counter box: physics would throw it out): the later
     one in file order moves to the nearest spot of that surface free of both (a spiral of 5 cm
     steps), or, when there is none, is stacked, centred, on the highest carriable it overlaps
-    (if it overlaps one; else it stays, and the house settling shows what comes of it).
+    if it overlaps one; else, inside a static box wherever it stands on its support, it starts
+    on that box's top (an open container's inside is no solid: there it stays, and the house
+    settling shows what comes of it).
     """
     out: dict[str, tuple[float, float, float]] = {}
     on_surface: dict[str | None, list[tuple[SceneObject, np.ndarray]]] = {}
@@ -263,6 +265,12 @@ def _rest_poses(scene: SceneGraph, static: dict[str, Placed]) -> dict[str, tuple
                 other, oxy = max(others, key=lambda t: out[t[0].id][2] + t[0].box.extent[2])
                 xy = oxy
                 bottom = out[other.id][2] + other.box.extent[2]
+            else:  # inside a static box wherever it goes on its support: on that box's top
+                around = _solid_around(o, xy, bottom, static, support)
+                while around is not None and around.opening is None:
+                    support, bottom = around.id, around.top
+                    around = _solid_around(o, xy, bottom, static, support)
+                others = on_surface.setdefault(support, [])
         others.append((o, xy))
         out[o.id] = (float(xy[0]), float(xy[1]), float(bottom))
     return out
@@ -272,16 +280,21 @@ def _inside_solid(o: SceneObject, xy: np.ndarray, bottom: float, static: dict[st
                   support: str | None) -> bool:
     """Would ``o``, centred at ``xy`` with its bottom at ``bottom``, be inside a static box
     other than its support?"""
+    return _solid_around(o, xy, bottom, static, support) is not None
+
+
+def _solid_around(o: SceneObject, xy: np.ndarray, bottom: float, static: dict[str, Placed],
+                  support: str | None) -> Placed | None:
+    """The static box other than ``support`` that ``o`` (centred at ``xy``, its bottom at
+    ``bottom``) would be inside, the lowest-topped first; None when there is none."""
     b = o.box
     half = np.array([[b.extent[0] / 2, b.extent[1] / 2]])
-    for p in static.values():
-        if (p.id != support and p.center[2] - p.half[2] < bottom + b.extent[2] - 1e-3
-                and p.top > bottom + 1e-3
-                and rects_overlap(np.asarray(xy, float)[None, :2], half, np.array([b.yaw]),
-                                  p.center[None, :2], p.half[None, :2],
-                                  np.array([p.yaw]))[0, 0]):
-            return True
-    return False
+    hits = [p for p in static.values()
+            if p.id != support and p.center[2] - p.half[2] < bottom + b.extent[2] - 1e-3
+            and p.top > bottom + 1e-3
+            and rects_overlap(np.asarray(xy, float)[None, :2], half, np.array([b.yaw]),
+                              p.center[None, :2], p.half[None, :2], np.array([p.yaw]))[0, 0]]
+    return min(hits, key=lambda p: p.top) if hits else None
 
 
 def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240)) -> World:
