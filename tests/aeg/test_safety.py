@@ -158,10 +158,11 @@ def test_second_opinion_of_the_judges_parts():
     el = places(R(second="always", agree=20), keys=["cab"])
     assert el.places == [] and el.reason == (
         "the judge's parts disagree: the bottom cabinet scores 95, but without the household "
-        "knowledge table 30 against 20 for its current place (a move needs 20 points more "
-        "there too)")
+        "knowledge table 30 against 20 for its current place (a move needs, without the table "
+        "too, 20 points more than its current place)")
     el = places(R(second="always", agree_bar=50), keys=["cab"])
-    assert el.reason.endswith("(a move needs 0 points more there too, and at least 50)")
+    assert el.reason.endswith("(a move needs, without the table too, at least 50 and no less "
+                              "than its current place)")
     # a judge that reports no parts is not second-guessed
     assert places(R(second="always", agree=20), p=None, h=None).places == [
         "cab", "shelf"]

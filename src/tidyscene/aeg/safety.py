@@ -212,11 +212,13 @@ def eligible_places(
         unflagged = [r for r in unflagged if _agrees(parts[r], here_parts, rules)]
         if not unflagged:
             t = parts[top]["towers"]
+            needs = ([f"at least {rules.agree_bar:g}"] if rules.agree_bar else []) + [
+                f"{rules.agree:g} points more than {here_name}" if rules.agree
+                else f"no less than {here_name}"]
             return Eligible([], (
                 f"the judge's parts disagree: {where(top)} scores {scores[top]:.0f}, but "
                 f"without the household knowledge table {t:.0f} against {here_parts['towers']:.0f} "
-                f"for {here_name} (a move needs {rules.agree:g} points more there too"
-                + (f", and at least {rules.agree_bar:g})" if rules.agree_bar else ")")))
+                f"for {here_name} (a move needs, without the table too, {' and '.join(needs)})"))
     out: list[str] = []
     rubbish: bool | None = None
     for r in unflagged:
