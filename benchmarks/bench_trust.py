@@ -342,7 +342,8 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) ->
 
     oof = oof and isinstance(judge, PriorJudge)
     key = {"llm": llm, "judge": judge.name, "fingerprint": fingerprint(judge),
-           "out_of_fold": oof, "episodes_per_house": per_house, "with_parts": True}
+           "out_of_fold": oof, "episodes_per_house": per_house,
+           "table": "parts, unrounded scores"}
     if tables is not None and tables.exists():
         with gzip.open(tables, "rt") as f:
             res = json.load(f)
@@ -450,15 +451,13 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
     from tidyscene.aeg.plan import UNREADABLE_DECISION, _decide
     from tidyscene.aeg.profiles import resolve_profile
     from tidyscene.aeg.requests import Context
-    from tidyscene.aeg.safety import Rules, decision_set, eligible_places
+    from tidyscene.aeg.safety import decision_set, eligible_places
     from tidyscene.aeg.settings import configure
     from tidyscene.scene.importers.housekeep import import_episode
 
     choice, s = configure("fast")
     prof = resolve_profile(llm, choice=choice, progress=False)
-    rules = Rules(margin=s.margin, threshold=s.threshold, bar=s.target_bar, lead=s.lead,
-                  lead_kind=s.lead_kind, room_margin=s.room_margin, second=s.second,
-                  agree=s.agree, agree_bar=s.agree_bar)
+    rules = s.rules()
     rows = []
     for h in houses("train"):
         for e in sample(h, per_house, seed=1):

@@ -32,7 +32,7 @@ from tidyscene.aeg.plan import plan, rates_rooms, retrieval_judge
 from tidyscene.aeg.profiles import Profile
 from tidyscene.aeg.progress import stage_progress
 from tidyscene.aeg.results import Misplacement, Plan, Unsure
-from tidyscene.aeg.safety import Rules, reports_parts, unflagged
+from tidyscene.aeg.safety import reports_parts, unflagged
 from tidyscene.aeg.scoring import LMJudge
 from tidyscene.aeg.settings import Settings
 from tidyscene.errors import InputError
@@ -126,11 +126,7 @@ def tidy(
             for o in sorted(dict.fromkeys(objects))
         ]
     # safe moves judge the detected objects; a benchmark's own objects are all ranked
-    rules = (Rules(margin=s.margin, threshold=s.threshold, decision_margin=s.decision_margin,
-                   bar=s.target_bar, lead=s.lead, lead_kind=s.lead_kind,
-                   room_margin=s.room_margin, second=s.second, agree=s.agree,
-                   agree_bar=s.agree_bar)
-             if s.margin is not None and objects is None else None)
+    rules = s.rules() if objects is None else None
     unsure: list[Unsure] = []
     flagged = sum(1 for m in to_plan if m.misplaced)
     with announce("plan", f"{flagged} objects x {len(aeg.receptacles)} receptacles, "

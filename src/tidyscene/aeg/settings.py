@@ -41,6 +41,7 @@ from tidyscene.aeg.safety import (
     SECOND,
     SECONDS,
     TARGET_BAR,
+    Rules,
 )
 from tidyscene.aeg.scoring import MODES, PROMPTINGS
 from tidyscene.errors import InputError
@@ -139,6 +140,15 @@ class Settings:
         for name in _unused(self):
             if getattr(self, name) != getattr(default, name):
                 raise InputError(f"{name}={getattr(self, name)!r} is not used {_USED_BY[name]}")
+
+    def rules(self) -> Rules | None:
+        """The safe-move rules these settings ask for (None: the paper's planner)."""
+        if self.margin is None:
+            return None
+        return Rules(margin=self.margin, threshold=self.threshold,
+                     decision_margin=self.decision_margin, bar=self.target_bar, lead=self.lead,
+                     lead_kind=self.lead_kind, room_margin=self.room_margin, second=self.second,
+                     agree=self.agree, agree_bar=self.agree_bar)
 
     def record(self) -> dict[str, Any]:
         """The settings as a plan records them: only those the run read."""
