@@ -118,6 +118,7 @@ def fold_judges(judge) -> dict[str, object]:
         recorded["knowledge_weight"] = 0.0
     if not judge.model.uses_zeroshot:
         recorded["zeroshot_weight"] = 0.0
+    recorded["knowledge_other_room"] = judge.model.knowledge_other_room  # 0.5 before prior-v7
     cfg = TrainConfig(**recorded)  # the judge's own recipe, as its weights file records it
     data = load_prior_data()
     objs = data.split_objects["train"]

@@ -44,6 +44,14 @@ def test_place_credit_decays_best_first_and_is_partial_elsewhere(kn):
     assert kn.place_credit(e, "kitchen", None) == 0.0
     g = Entry("y", (("bathroom", "bathroom_cabinet"),), False)
     assert 0.0 < kn.place_credit(g, "bathroom", "cabinet") < 1.0  # generic cabinet, partial
+    # a weights file may set the other-room factor (prior-v7: 0): the right kind elsewhere,
+    # and a generic kind elsewhere, earn nothing then; the room's own places are unchanged
+    assert kn.place_credit(e, "dining_room", "counter", other_room=0.0) == 0.0
+    assert kn.place_credit(g, "bedroom", "cabinet", other_room=0.0) == 0.0
+    assert kn.place_credit(g, "bedroom", "cabinet") > 0.0
+    assert kn.place_credit(e, "garage", "freezer", other_room=0.0) == pytest.approx(STAR * DECAY)
+    assert kn.term("milk", "garage", "fridge", other_room=0.0) == 0.0 < kn.term(
+        "milk", "garage", "fridge")
 
 
 def test_term_prefers_the_obvious_place(kn):

@@ -144,12 +144,34 @@ def test_knowledge_term_is_gated_by_the_nearest_train_object(judge):
     ]:
         m = knowledge().match(obj)
         g = judge.model.knowledge_gate(embed([obj]), np.array([m.how == "exact"]))[0]
-        k = knowledge().terms([(obj, room, rec)])[0]
+        k = knowledge().terms([(obj, room, rec)], judge.model.knowledge_other_room)[0]
         r = [req(obj, room, rec)]
         assert judge.prior_logits(r)[0] - off.prior_logits(r)[0] == pytest.approx(w * g * k)
     # milk is near a train object (cosine >= 0.6) yet the table names it: the term is on
     assert knowledge().match("milk").how == "exact"
     assert judge.model.knowledge_gate(embed(["milk"]), np.array([True]))[0] == 1.0
+
+
+def test_other_room_credit_is_the_weights_files_own(judge):
+    """prior-v7 stores the other-room factor (0); older files keep the table's 0.5: milk in a
+    garage fridge gains nothing from the table under prior-v7 and half a fridge's credit under
+    prior-v6, whose judgements are unchanged."""
+    import numpy as np
+
+    from tidyscene.prior.knowledge import OTHER_ROOM
+    from tidyscene.prior.model import KNOWLEDGE, LEGACY_OTHER_ROOM, WEIGHTS_DIR
+
+    assert LEGACY_OTHER_ROOM == OTHER_ROOM
+    v6 = PriorJudge(WEIGHTS_DIR / "prior-v6.npz")
+    assert v6.model.knowledge_other_room == OTHER_ROOM and len(v6.model.arrays[KNOWLEDGE]) == 4
+    assert judge.model.knowledge_other_room == 0.0
+    r = [req("milk", "garage", "fridge"), req("milk", "kitchen", "fridge")]
+    for j in (judge, v6):
+        off = PriorJudge(type(j.model)({**j.model.arrays, KNOWLEDGE: np.zeros(4)}, {}))
+        gain = j.prior_logits(r) - off.prior_logits(r)
+        w = float(j.model.arrays[KNOWLEDGE][0])
+        assert gain[1] == pytest.approx(w)  # the table's first place for milk, full credit
+        assert gain[0] == (0.0 if j is judge else pytest.approx(w * OTHER_ROOM))
 
 
 def test_rubbish_question_is_answered_from_the_table(judge):
@@ -200,3 +222,18 @@ def test_parts_are_reported_and_add_up(judge):
     # the rubbish question is no placement: no parts
     assert "towers" not in judge.rate([req("rubbish to throw away", "kitchen", "sofa",
                                            wording="activity")])[0].extra
+
+
+def test_scores_rise_strictly_and_never_reach_100():
+    """The judge's 0-100 map tells apart logits 1e-3 apart from -30 to 200 in float64 (the
+    plain logistic curve is 100.0 from 37 on) and is the logistic curve up to TAIL."""
+    import numpy as np
+
+    from tidyscene.prior.judge import TAIL, _sigmoid
+
+    z = np.arange(-30.0, 200.0, 1e-3)
+    s = 100.0 * _sigmoid(z)
+    assert np.all(np.diff(s) > 0) and s.max() < 100.0
+    low = z[z <= TAIL]
+    np.testing.assert_array_equal(_sigmoid(low), 0.5 * (1.0 + np.tanh(0.5 * low)))
+    assert 100.0 * (1.0 - float(_sigmoid(np.array(TAIL + 10.0)))) < 2e-7

@@ -4,7 +4,7 @@ plus the household knowledge table's credit for every (object, place) pair."""
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -17,7 +17,7 @@ from tidyscene.bench.annotations import (
     load_splits,
 )
 from tidyscene.bench.orr import split_objects
-from tidyscene.prior.knowledge import KNOWLEDGE_FILE, knowledge
+from tidyscene.prior.knowledge import KNOWLEDGE_FILE, OTHER_ROOM, knowledge
 from tidyscene.prior.model import PriorModel
 from tidyscene.prior.texts import answer, phrase, query
 
@@ -38,8 +38,23 @@ class PriorData:
     hashes: dict[str, str]
     e_query: np.ndarray | None = None  # (n_objects, 384) "Where do you keep the X?"
     e_answer: np.ndarray | None = None  # (n_places, 384) "In the ROOM, in the RECEPTACLE."
-    know: np.ndarray | None = None  # (n_objects, n_places) knowledge-table credits K
+    know: np.ndarray | None = None  # (n_objects, n_places) credits K at the table's OTHER_ROOM
     exact: np.ndarray | None = None  # (n_objects,) the table knows the object by name
+    _credits: dict[float, np.ndarray] = field(default_factory=dict, repr=False, compare=False)
+
+    def credits(self, other_room: float) -> np.ndarray:
+        """(n_objects, n_places) knowledge-table credits ``K`` with ``other_room`` as the
+        factor of the right kind in another room (:meth:`Knowledge.place_credit`)."""
+        assert self.know is not None
+        if other_room == OTHER_ROOM:
+            return self.know
+        if other_room not in self._credits:
+            kn = knowledge()
+            places = list(zip(self.ann.place_rooms, self.ann.place_receptacles, strict=True))
+            self._credits[other_room] = np.array(
+                [[kn.term(o, r, c, other_room) for r, c in places] for o in self.ann.objects]
+            )
+        return self._credits[other_room]
 
     def cosines(self, rows: np.ndarray) -> np.ndarray:
         """(len(rows), n_places) zero-shot cosines of those objects against every place."""
@@ -50,7 +65,11 @@ class PriorData:
         """(len(rows), n_places) blended scores of a model (zero-shot and knowledge terms
         included when it uses them), before calibration."""
         cos = self.cosines(rows) if model.uses_zeroshot else None
-        know = self.know[rows] if model.uses_knowledge and self.know is not None else None
+        know = (
+            self.credits(model.knowledge_other_room)[rows]
+            if model.uses_knowledge and self.know is not None
+            else None
+        )
         exact = self.exact[rows] if self.exact is not None else None
         return model.logit_matrix(self.e_obj[rows], self.e_room, self.e_rec, cos, know, exact)
 

@@ -21,10 +21,10 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 (32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
 ``place_text`` stay unused: nothing in the annotations teaches them.
 
-Knowledge (prior-v3 to v6): the household knowledge table's credit for the place is added
-to the blended score, gated off for objects like the train objects unless (prior-v5, v6) the
+Knowledge (prior-v3 to v7): the household knowledge table's credit for the place is added
+to the blended score, gated off for objects like the train objects unless (prior-v5 to v7) the
 table knows the object by name (:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to
-``weights/prior-v6.md``). The safe-move rule's question "is this object
+``weights/prior-v7.md``; prior-v7 gives the right receptacle kind in another room no credit). The safe-move rule's question "is this object
 rubbish?" (an activity request, :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the
 table's ``rubbish`` flags where the table knows the object.
 
@@ -62,8 +62,27 @@ GATED_CONTEXT = ContextTerm(weight=16.0, offset=0.4, min_holds=2, boost_only=Tru
 CONTEXT: ContextTerm | None = None
 
 
+#: Calibrated logit above which P(correct) leaves the logistic curve for a slower tail.
+TAIL = 20.0
+#: ``1 - sigmoid(TAIL)`` as :func:`_sigmoid` computes it (exact: ``sigmoid(TAIL)`` >= 0.5).
+_GAP = 1.0 - 0.5 * (1.0 + float(np.tanh(0.5 * TAIL)))
+
+
 def _sigmoid(x: np.ndarray) -> np.ndarray:
-    return 0.5 * (1.0 + np.tanh(0.5 * x))
+    """P(correct) of a calibrated logit: the logistic function up to :data:`TAIL`, then
+    ``1 - (1 - sigmoid(TAIL)) * TAIL / x``, continuous there and still rising.
+
+    Why: ``100 * sigmoid(x)`` reaches 100.0 exactly in float64 from x = 37 (and stops telling
+    places apart well before), so a steep calibration tied the places the knowledge table
+    credits and the ranking fell to place ids. Above x = 20 the logistic curve is within 2e-7
+    points of 100, so the tail changes no calibrated score by more than that, and every score
+    a ranking or ``rank --json`` reads stays strictly in the blended score's order (to logit
+    steps of 1e-3 up to x = 200; the shipped priors stay below x = 30)."""
+    x = np.asarray(x, dtype=np.float64)
+    p = 0.5 * (1.0 + np.tanh(0.5 * np.minimum(x, TAIL)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tail = 1.0 - _GAP * (TAIL / x)
+    return np.where(x > TAIL, tail, p)
 
 
 class PriorJudge:
@@ -133,7 +152,8 @@ class PriorJudge:
 
             kn = knowledge()
             k = kn.terms(
-                [(r.subject_category, r.room_category, r.place_category) for r in requests]
+                [(r.subject_category, r.room_category, r.place_category) for r in requests],
+                self.model.knowledge_other_room,
             )
             exact = None
             if self.model.knowledge_exact:

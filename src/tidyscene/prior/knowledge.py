@@ -62,7 +62,10 @@ room) or ``GENERIC`` (the scene's receptacle is a generic ``cabinet``/``shelf`` 
 a specific one of that family, or the reverse, or the two kinds are declared ``related`` in the
 table, e.g. a linen cupboard and a bathroom cabinet; times ``OTHER_ROOM`` in another room); the
 best is taken and multiplied by the match strength. These constants were fixed before any
-measurement; only the term's weight and gate are chosen by cross-validation.
+measurement; only the term's weight and gate are chosen by cross-validation, and (prior-v7) the
+other-room credit: ``OTHER_ROOM`` is the table's constant, and a weights file may store its own
+value (prior-v7: 0, no credit for the right kind in the wrong room: a hat on a kitchen shelf
+gained half a shelf's credit), passed as ``other_room``.
 
 MiniLM vectors of the table's object names and receptacle spellings are computed once and
 kept on disk (:func:`tidyscene.llm.embeddings.kept_on_disk`, keyed by the table's sha256), so a
@@ -454,26 +457,34 @@ class Knowledge:
         return next((words[w] for w in reversed(snake.split("_")) if w in words), None)
 
     def place_credit(
-        self, entry: Entry, room: str | None, kind: str | None, part: str | None = None
+        self,
+        entry: Entry,
+        room: str | None,
+        kind: str | None,
+        part: str | None = None,
+        other_room: float = OTHER_ROOM,
     ) -> float:
-        """How well (room, kind[, part]) matches the entry's places, 0..1 (module docstring)."""
+        """How well (room, kind[, part]) matches the entry's places, 0..1 (module docstring);
+        ``other_room``: the factor of a place of the right kind in another room."""
         if kind is None:
             return 0.0
         best = 0.0
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
             if p_kind == kind:
-                c = 1.0 if p_room == room else STAR if p_room == "*" else OTHER_ROOM
+                c = 1.0 if p_room == room else STAR if p_room == "*" else other_room
                 if p_part and part and p_part != part:
                     c *= DECAY
             elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
-                c = GENERIC * (1.0 if p_room in (room, "*") else OTHER_ROOM)
+                c = GENERIC * (1.0 if p_room in (room, "*") else other_room)
             else:
                 continue
             best = max(best, c * DECAY**i)
         return best
 
-    def term(self, obj: str, room: str, receptacle: str) -> float:
+    def term(
+        self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM
+    ) -> float:
         """Match strength times place credit for one (object, room, receptacle)."""
         m = self.match(obj)
         if m.entry is None:
@@ -483,11 +494,14 @@ class Knowledge:
             self.room(room),
             self.receptacle_kind(receptacle),
             self.receptacle_part(receptacle),
+            other_room,
         )
 
-    def terms(self, triples: list[tuple[str, str, str]]) -> np.ndarray:
+    def terms(
+        self, triples: list[tuple[str, str, str]], other_room: float = OTHER_ROOM
+    ) -> np.ndarray:
         # a house asks about few distinct triples many times: each is worked out once
-        got = {t: self.term(*t) for t in dict.fromkeys(triples)}
+        got = {t: self.term(*t, other_room=other_room) for t in dict.fromkeys(triples)}
         return np.array([got[t] for t in triples], dtype=np.float64)
 
     def named(self, category: str) -> bool:

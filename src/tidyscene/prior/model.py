@@ -18,7 +18,9 @@ file): the table leads where the annotations have seen nothing like the object. 
 files add a fourth number, ``exact``: when it is 1 the gate is also fully open for an object whose
 category the table knows by name (an exact kind or alias match, :meth:`Knowledge.match`), however
 close it is to a train object: "oat milk" is within cosine 0.61 of a train object, and with the
-term shut the towers put it on a garage shelf (``weights/prior-v5.md``). The
+term shut the towers put it on a garage shelf (``weights/prior-v5.md``). prior-v7 files add a
+fifth, ``other_room``: the credit factor of the right receptacle kind in another room (the
+table's constant 0.5 for older files; prior-v7: 0, ``weights/prior-v7.md``). The
 calibration then maps ``score`` to the logit of P(correct). prior-v1 and prior-v2 files load
 unchanged.
 """
@@ -35,13 +37,17 @@ from scipy.special import erf
 from tidyscene.errors import InputError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
-DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v6.npz"
+DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v7.npz"
 #: ``[a, b]`` of the Platt map ``a * logit + b`` (a > 0, so rankings never change).
 CALIBRATION = "calibration"
 #: ``[t_mu, t_sd, w, c_mu, c_sd]`` of the zero-shot blend (module docstring).
 BLEND = "blend"
-#: ``[w_k, g_lo, g_hi]`` or ``[w_k, g_lo, g_hi, exact]`` of the knowledge term (module docstring).
+#: ``[w_k, g_lo, g_hi]``, ``[w_k, g_lo, g_hi, exact]`` or ``[w_k, g_lo, g_hi, exact,
+#: other_room]`` of the knowledge term (module docstring).
 KNOWLEDGE = "knowledge"
+#: ``other_room`` of files that store none: the table's constant when prior-v3..v6 were trained
+#: (:data:`tidyscene.prior.knowledge.OTHER_ROOM`; a test keeps the two equal).
+LEGACY_OTHER_ROOM = 0.5
 #: (n_train_objects, 384) MiniLM vectors of the train objects' phrases (the gate's ``nn``).
 KNOWLEDGE_TRAIN = "knowledge.train_obj"
 #: Array names (after a member's prefix), in the order the towers use them.
@@ -95,6 +101,12 @@ class PriorModel:
         """Whether an exact table match opens the gate (prior-v5 files)."""
         k = self.arrays.get(KNOWLEDGE)
         return k is not None and len(k) > 3 and float(k[3]) != 0.0
+
+    @property
+    def knowledge_other_room(self) -> float:
+        """Credit factor of the right receptacle kind in another room (prior-v7 files)."""
+        k = self.arrays.get(KNOWLEDGE)
+        return float(k[4]) if k is not None and len(k) > 4 else LEGACY_OTHER_ROOM
 
     def knowledge_gate(self, e_obj: np.ndarray, exact: np.ndarray | None = None) -> np.ndarray:
         """Per object: 1 where no train object is similar (cosine <= g_lo), 0 from g_hi up; with

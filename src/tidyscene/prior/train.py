@@ -1,4 +1,4 @@
-"""Training the placement prior (prior-v6): deterministic, CPU, about a minute.
+"""Training the placement prior (prior-v7): deterministic, CPU, about a minute.
 
 Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
 standardisation and by the calibration. Every design choice (epochs, ensemble size, the
@@ -8,7 +8,7 @@ is a constant of :class:`TrainConfig`; val and test objects are scored once at t
 record (``weights/prior-v2.md`` and ``weights/prior-v3.md`` have the tables of what was
 tried). The knowledge term's weight and gate alone were chosen by two criteria: Housekeep CV
 within 0.03 of the best, then the commonsense *development* set (``data/commonsense_dev.yaml``;
-``weights/prior-v4.md``, ``weights/prior-v5.md``, ``weights/prior-v6.md``).
+``weights/prior-v4.md`` to ``weights/prior-v7.md``).
 
 Steps:
 
@@ -55,15 +55,18 @@ class TrainConfig:
     epochs: int = 75  # CV: best of 25..300 for every seed
     members: int = 5  # seeds seed .. seed + members - 1, logits averaged
     zeroshot_weight: float = 0.2  # CV rule: largest weight within 0.01 of the best top-1
-    # prior-v4..v6: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1, both
-    # through the judge's calibrated scores (prior-v6.md); the gate is a hard one, on below
-    # nearest-train-object cos 0.6
-    knowledge_weight: float = 6.0
+    # prior-v4..v7: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1, both
+    # through the judge's calibrated (prior-v7: unrounded) scores (prior-v7.md); the gate is a
+    # hard one, on below nearest-train-object cos 0.6
+    knowledge_weight: float = 12.0
     knowledge_gate_lo: float = 0.6 - 1e-6  # term full where nearest train object cos <= lo
     knowledge_gate_hi: float = 0.6  # ... and off from hi up
     # prior-v5/v6: the gate also opens for objects the table knows by name (same rule, wider grid,
     # prior-v5.md)
     knowledge_exact: bool = True
+    # prior-v7: the right receptacle kind in another room earns no credit (the table's constant
+    # is 0.5; same rule, prior-v7.md)
+    knowledge_other_room: float = 0.0
     folds: int = 5
     seed: int = 0
 
@@ -224,6 +227,7 @@ def train(
                 cfg.knowledge_gate_lo,
                 cfg.knowledge_gate_hi,
                 float(cfg.knowledge_exact),
+                cfg.knowledge_other_room,
             ],
             dtype=np.float64,
         )
@@ -233,7 +237,8 @@ def train(
             if cfg.knowledge_exact:
                 assert data.exact is not None
                 g = np.maximum(g, data.exact[tr].astype(np.float64))
-            scores_oof = scores_oof + cfg.knowledge_weight * g[:, None] * data.know[tr]
+            k_tr = data.credits(cfg.knowledge_other_room)[tr]
+            scores_oof = scores_oof + cfg.knowledge_weight * g[:, None] * k_tr
         correct = data.ann.positive_votes[tr] >= CORRECT_VOTES
         a_cal, b_cal = platt(scores_oof, correct)
         cv_map = orr_map(data.ann, objs, scores_oof).map
@@ -284,6 +289,7 @@ def train(
             "g_lo": cfg.knowledge_gate_lo,
             "g_hi": cfg.knowledge_gate_hi,
             "exact": cfg.knowledge_exact,
+            "other_room": cfg.knowledge_other_room,
             "K": "household_knowledge.yaml credit of the place (match strength x place rank)",
             "nn": "largest MiniLM cosine of the object's phrase to a train object "
             "(out of fold for the calibration)",
