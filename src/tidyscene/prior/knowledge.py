@@ -506,7 +506,7 @@ class Knowledge:
 
     def named(self, category: str) -> bool:
         """Whether the table knows ``category`` by name (an exact kind or alias): the
-        prior-v5/v6 knowledge gate opens for such objects however close a train object is."""
+        prior-v5 to v7 knowledge gate opens for such objects however close a train object is."""
         return self.match(category).how == "exact"
 
     def is_rubbish(self, category: str, min_strength: float = 0.8) -> bool | None:

@@ -14,7 +14,7 @@ RECEPTACLE." (:mod:`tidyscene.prior.texts`). prior-v3 files add a *knowledge* te
 ``score += w_k * gate(nn) * K``, where ``K`` in [0, 1] is the household knowledge table's credit
 for the place (:mod:`tidyscene.prior.knowledge`) and ``gate(nn) = clip((g_hi - nn) / (g_hi -
 g_lo), 0, 1)`` of ``nn``, the object's largest MiniLM cosine to a train object (stored in the
-file): the table leads where the annotations have seen nothing like the object. prior-v5 and v6
+file): the table leads where the annotations have seen nothing like the object. prior-v5 to v7
 files add a fourth number, ``exact``: when it is 1 the gate is also fully open for an object whose
 category the table knows by name (an exact kind or alias match, :meth:`Knowledge.match`), however
 close it is to a train object: "oat milk" is within cosine 0.61 of a train object, and with the

@@ -61,8 +61,8 @@ class TrainConfig:
     knowledge_weight: float = 12.0
     knowledge_gate_lo: float = 0.6 - 1e-6  # term full where nearest train object cos <= lo
     knowledge_gate_hi: float = 0.6  # ... and off from hi up
-    # prior-v5/v6: the gate also opens for objects the table knows by name (same rule, wider grid,
-    # prior-v5.md)
+    # prior-v5 to v7: the gate also opens for objects the table knows by name (same rule, wider
+    # grid, prior-v5.md)
     knowledge_exact: bool = True
     # prior-v7: the right receptacle kind in another room earns no credit (the table's constant
     # is 0.5; same rule, prior-v7.md)
