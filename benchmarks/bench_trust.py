@@ -438,9 +438,11 @@ def _of_rules(r) -> Setting:
 def rule_settings(c: dict) -> dict:
     """A chosen setting as :class:`~tidyscene.aeg.settings.Settings` fields."""
     r = rules_of(tuple(c[k] for k in _KEYS))
-    return {"margin": r.margin, "target_bar": r.bar, "lead": r.lead, "lead_kind": r.lead_kind,
-            "room_margin": r.room_margin, "second": r.second, "agree": r.agree,
-            "agree_bar": r.agree_bar}
+    out = {"margin": r.margin, "target_bar": r.bar, "lead": r.lead, "lead_kind": r.lead_kind,
+           "room_margin": r.room_margin, "second": r.second}
+    if r.second != "off":  # else unused: the settings keep their defaults (Settings.check)
+        out |= {"agree": r.agree, "agree_bar": r.agree_bar}
+    return out
 
 
 # ---------------------------------------------------------------------------- writer

@@ -139,12 +139,12 @@ def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
 
 
 #: the first 8 episodes of each val house, not chosen by outcome. Over all 200 val episodes
-#: about 1 move in 5 (10/50) or 10 (the second opinion) is of an object the truth already
-#: calls correctly placed
+#: about 1 move in 5 (prior-v6, 10/50), 10 (prior-v6, the second opinion) or 6 (prior-v7, 30/70)
+#: is of an object the truth already calls correctly placed
 #: (``benchmarks/bench_trust.py val``); on these 16, prior-v6 with 10/50 moved 59 objects, 45
-#: of them misplaced (76 %), and with the second opinion (10/60, towers >= 50) 41, 35 of them
-#: misplaced (85 %). The guard is a share, not "never": a strict check on hand-picked
-#: episodes broke on every change of the judge.
+#: of them misplaced (76 %), with the second opinion (10/60, towers >= 50) 41, 35 of them
+#: misplaced (85 %); prior-v7 with 30/70 moves 49, 41 of them misplaced (84 %). The guard is a
+#: share, not "never": a strict check on hand-picked episodes broke on every change of the judge.
 REAL = tuple((h, ep) for h in ("val__Ihlen_1_int.json.gz", "val__Merom_1_int.json.gz")
              for ep in range(8))
 
@@ -180,6 +180,7 @@ def test_default_profile_on_a_real_house(tmp_path):
         flagged = {j.object for j in detect(apply_plan(p), prof.judge) if j.misplaced}
         assert not flagged & {m.object for m in p.moves}
         assert p.usage["texts"]["analyses_grounded"] == len(p.moves)
-        assert p.usage["second_opinion"] == "applied"  # the prior reports its parts
+        # the prior reports its parts: a second opinion, when the defaults ask for one, applies
+        assert p.usage.get("second_opinion") == ("applied" if s.second != "off" else None)
     assert moved >= 30, f"the default plans moved only {moved} objects in {len(REAL)} episodes"
     assert misplaced >= 0.7 * moved, f"{misplaced} of {moved} moved objects were misplaced"

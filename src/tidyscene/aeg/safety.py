@@ -52,17 +52,19 @@ def is_disposal(category: str) -> bool:
     return any(w in c for w in DISPOSAL_WORDS)
 
 
-#: The defaults are the train-house cross-validation's choice for the default judge, prior-v6
-#: (``benchmarks/bench_trust.py cv``: the train houses scored by out-of-fold priors -- the
+#: The defaults are the train-house cross-validation's choice for the default judge, prior-v7
+#: (``benchmarks/bench_trust.py all``: the train houses scored by out-of-fold priors -- the
 #: shipped prior saw every train object --; the grid margin x bar x lead x room margin x second
 #: opinion; session 4's pre-declared rule: among the settings fixing at least 75 % of what the
-#: sessions 1-3 rule's setting fixes (10/50 for prior-v6) and moving misplaced objects at least
-#: as often, the highest share of moves to a correct receptacle). It chose margin 10, bar 60
-#: and the second opinion for every target (the towers' score at least the current place's and
-#: at least 50); the lead rule and the room margin stay off. prior-v4 and v5 had 20/50, in-sample
-#: scoring chose 30/70, prior-v3 40/80, prior-v2 40/90: another judge wants its own run.
-SAFE_MARGIN = 10.0
-TARGET_BAR = 60.0
+#: sessions 1-3 rule's setting fixes and moving misplaced objects at least as often, the highest
+#: share of moves to a correct receptacle; ties to more fixes, the larger lead, margin, bar, then
+#: no second opinion). prior-v7: margin 30, bar 70, no second opinion (on the train houses it
+#: changes nothing at bar 70: their objects are train objects, so the knowledge gate is mostly
+#: shut). prior-v6 chose margin 10, bar 60 and the second opinion (``--margin 10 --target-bar
+#: 60 --second always``); prior-v4 and v5 20/50, prior-v3 40/80, prior-v2 40/90. Another judge
+#: wants its own run.
+SAFE_MARGIN = 30.0
+TARGET_BAR = 70.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
 #: cross-validation: the one writer it could run (SmolLM2-135M) lost to the judge's best at
 #: every margin it was given a choice, so the default profile has no writer at all; 10 points
@@ -72,10 +74,11 @@ DECISION_MARGIN = 10.0
 LEAD_KINDS = ("place", "receptacle", "room")
 LEAD_KIND = "place"
 LEAD = 0.0
-#: the other-room margin (off) and the second opinion (module docstring; on for every target)
+#: the other-room margin and the second opinion (module docstring): off; ``agree`` and
+#: ``agree_bar`` are what ``second`` uses when turned on (prior-v6's choice)
 ROOM_MARGIN = 0.0
 SECONDS = ("off", "always", "knowledge")
-SECOND = "always"
+SECOND = "off"
 AGREE = 0.0
 AGREE_BAR = 50.0
 #: the method's calibration midpoint: above it, the judge rates the object as rubbish
