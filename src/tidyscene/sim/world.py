@@ -15,7 +15,8 @@ Choices (docs/sim.md says why in more words):
   on what the graph says they are on: each is dropped onto its ``on`` target's surface (else
   the highest top under it, else the floor); one overlapping a carriable placed there before
   it, or inside another static box, moves to the nearest free spot of that surface, or is
-  stacked when there is none, so no object starts inside another. The world then settles
+  stacked when there is none, or starts on the top of the box it would be inside, so no object
+  starts inside another. The world then settles
   under gravity before the robot moves.
 * **Floor and walls.** A floor plane, and outer walls around the bounding rectangle of every
   box (the data have no room outlines, so there are no inner walls; room labels stay labels).
