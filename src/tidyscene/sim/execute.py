@@ -922,7 +922,13 @@ def _run(plan: Any, world: World, env: Envelope, recorder: Any | None, *, optimi
                                if g is not None]
                     grasps += [g for g in (pick_with((), (w,)) for w in (0.0, math.pi / 2))
                                if g is not None]
-                for grip, tgt in ((g_, lv) for g_ in grasps for lv in levels):
+                # inside a container (every grasp) before its top, which is a last resort
+                on_top = [lv.opening is None and world.static[to].opening is not None
+                          for lv in levels]
+                inside = [lv for lv, t in zip(levels, on_top, strict=True) if not t]
+                tops = [lv for lv, t in zip(levels, on_top, strict=True) if t]
+                for grip, tgt in [(g_, lv) for lvs in (inside, tops) for g_ in grasps
+                                  for lv in lvs]:
                     here = occupants.get((to, tgt.level), [])
                     occ_all = [(c, h, y) for _, c, h, y in here]
                     occ_stay = [(c, h, y) for o, c, h, y in here if o not in leaving]
