@@ -59,10 +59,10 @@ def is_disposal(category: str) -> bool:
 #: sessions 1-3 rule's setting fixes and moving misplaced objects at least as often, the highest
 #: share of moves to a correct receptacle; ties to more fixes, the larger lead, margin, bar, then
 #: no second opinion). prior-v7: margin 30, bar 70, no second opinion (on the train houses it
-#: changes nothing at bar 70: their objects are train objects, so the knowledge gate is mostly
-#: shut). prior-v6 chose margin 10, bar 60 and the second opinion (``--margin 10 --target-bar
-#: 60 --second always``); prior-v4 and v5 20/50, prior-v3 40/80, prior-v2 40/90. Another judge
-#: wants its own run.
+#: changes nothing at bar 70: only 48 of the 863 moves there are led by the table's credit, and
+#: the towers agree with all of them). prior-v6 chose margin 10, bar 60 and the second
+#: opinion (``--margin 10 --target-bar 60 --second always``); prior-v4 and v5 20/50, prior-v3
+#: 40/80, prior-v2 40/90. Another judge wants its own run.
 SAFE_MARGIN = 30.0
 TARGET_BAR = 70.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
