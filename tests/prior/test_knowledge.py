@@ -4,12 +4,27 @@ from __future__ import annotations
 
 import pytest
 
-from tidyscene.prior.knowledge import DECAY, OTHER_ROOM, STAR, Entry, knowledge
+from tidyscene.prior.knowledge import (
+    DECAY,
+    OTHER_ROOM,
+    STAR,
+    WEAK,
+    Entry,
+    Knowledge,
+    _same_head,
+    knowledge,
+)
 
 
 @pytest.fixture(scope="module")
 def kn():
     return knowledge()
+
+
+@pytest.fixture(scope="module")
+def kn2():
+    """Matcher version 2 (head-aware, with the additions file)."""
+    return knowledge(2)
 
 
 def test_exact_alias_and_plural_match_at_full_strength(kn):
@@ -20,10 +35,48 @@ def test_exact_alias_and_plural_match_at_full_strength(kn):
     assert kn.match("apples").entry.kind == "apple"
 
 
-def test_sub_phrase_match_is_weaker_than_exact(kn):
+def test_sub_phrase_match_is_weaker_than_exact(kn, kn2):
     m = kn.match("chocolate_powder")
     assert m.how == "sub-phrase" and m.entry.kind == "chocolate"
     assert m.strength == pytest.approx(0.6 + 0.4 * 1 / 2)
+    m = kn2.match("striped_socks")
+    assert m.how == "sub-phrase" and m.entry.kind == "socks"
+    assert m.strength == pytest.approx(0.6 + 0.4 * 1 / 2)
+
+
+def test_a_modifier_before_another_head_word_is_not_the_thing(kn2):
+    # "spoon" of spoon_rest is a modifier: a spoon rest is no spoon. Before the fix it matched
+    # the spoon entry as a sub-phrase at 0.8; now only the embedding stage can, and weakly.
+    m = kn2.match("spoon_rest")
+    assert m.how != "sub-phrase"
+    assert m.entry is None or m.entry.kind != "spoon" or m.strength <= WEAK
+    # a modifier that names another entry loses to the head: sprinkles, not sugar
+    assert kn2.match("sugar_sprinkles").entry.kind == kn2.match("sprinkles").entry.kind
+    assert kn2.match("sugar_sprinkles").entry.kind != "sugar"
+
+
+def test_packaging_heads_leave_the_contents_matched(kn2):
+    for name, kind in (("chocolate_box", "chocolate"), ("cookie_tin", "cookies")):
+        m = kn2.match(name)
+        assert (m.how, m.entry.kind) == ("sub-phrase", kind), name
+        assert m.strength == pytest.approx(0.8)
+    assert kn2.match("tea_can_pack").entry.kind == kn2.match("tea").entry.kind
+
+
+def test_an_embedding_match_with_another_head_is_weak(kn2):
+    m = kn2.match("spoon_rest")
+    if m.entry is not None:
+        assert m.how == "embedding" and m.strength <= WEAK
+    assert _same_head("racquetball", "ball") and _same_head("herring_fillets", "fish_fillet")
+    assert not _same_head("peppermint", "bell_pepper")
+    assert not _same_head("coffeemaker", "coffee_beans")
+
+
+def test_closed_compounds_match_their_open_spelling(kn2):
+    assert (kn2.match("frypan").entry.kind, kn2.match("frypan").how) == ("frying_pan", "exact")
+    assert kn2.match("coffeemaker").entry.kind == "coffee_maker"
+    assert kn2.match("coffeemakers").entry.kind == "coffee_maker"
+    assert kn2.match("coffeemaker").entry.places[0] == ("kitchen", "counter")
 
 
 def test_receptacle_spellings_and_rooms_normalise(kn):
@@ -183,6 +236,46 @@ def test_empty_containers_are_rubbish_but_empty_dishes_are_not(kn):
     assert kn.is_rubbish("empty_mug") is False
     assert kn.is_rubbish("empty_vase") is False
     assert kn.is_rubbish("ketchup_bottle") is False
+
+
+def test_matcher_1_is_unchanged_and_is_what_prior_v7_reads(kn):
+    from tidyscene.prior.model import DEFAULT_WEIGHTS, WEIGHTS_DIR, load_model
+
+    assert kn.matcher == 1 and knowledge(1) is kn and knowledge(2).matcher == 2
+    assert kn.match("knife_block").entry.kind == "table_knife"  # the legacy behaviour, kept
+    assert kn.match("coffeemaker").how == "embedding"
+    assert load_model(WEIGHTS_DIR / "prior-v7.npz").knowledge_matcher == 1
+    assert load_model(DEFAULT_WEIGHTS).knowledge_matcher in (1, 2)
+    with pytest.raises(ValueError, match="matcher"):
+        knowledge(3)
+
+
+def test_an_addition_naming_a_known_name_is_refused_at_load(tmp_path):
+    bad = tmp_path / "additions.yaml"
+    bad.write_text("aliases:\n  candy: [milk]\n")
+    with pytest.raises(ValueError, match="'milk': already a name of 'milk'"):
+        Knowledge(additions=bad)
+    bad.write_text("aliases:\n  no_such_entry: [thing]\n")
+    with pytest.raises(ValueError, match="unknown entry"):
+        Knowledge(additions=bad)
+
+
+def test_audited_train_names_match_their_own_entry(kn2):
+    # found by auditing Knowledge.match over Housekeep train object names (session 4): each
+    # matched a modifier's or a look-alike's entry before
+    for name, kind in (
+        ("knife_block", "knife_block"),
+        ("coffeemaker", "coffee_maker"),
+        ("blender_jar", "blender"),
+        ("condiment", "condiment_sauces"),
+        ("peppermint", "candy"),
+        ("fruit_snack", "candy"),
+        ("saute_pan", "frying_pan"),
+        ("skillet_lid", "pot_lid"),
+        ("heavy_duty_gloves", "work_gloves"),
+    ):
+        m = kn2.match(name)
+        assert (m.entry.kind, m.how) == (kind, "exact"), name
 
 
 def test_train_style_names_match(kn):

@@ -237,3 +237,26 @@ def test_scores_rise_strictly_and_never_reach_100():
     low = z[z <= TAIL]
     np.testing.assert_array_equal(_sigmoid(low), 0.5 * (1.0 + np.tanh(0.5 * low)))
     assert 100.0 * (1.0 - float(_sigmoid(np.array(TAIL + 10.0)))) < 2e-7
+
+
+def test_the_knowledge_matcher_is_the_weights_files_own(judge):
+    """A file storing matcher 2 (a sixth knowledge number) is judged with the head-aware matcher;
+    prior-v7 stores none and keeps matcher 1: a knife block on the kitchen counter is credited
+    only under matcher 2 (matcher 1 reads it as a table knife, whose places are drawers)."""
+    import numpy as np
+
+    from tidyscene.prior.knowledge import knowledge
+    from tidyscene.prior.model import KNOWLEDGE
+
+    assert judge.model.knowledge_matcher == 1
+    arrays = {**judge.model.arrays, KNOWLEDGE: np.r_[judge.model.arrays[KNOWLEDGE], 2.0]}
+    v2 = PriorJudge(type(judge.model)(arrays, {}))
+    assert v2.model.knowledge_matcher == 2
+    r = [req("knife_block", "kitchen", "counter")]
+    got1, got2 = {}, {}
+    judge.prior_logits(r, got1)
+    v2.prior_logits(r, got2)
+    t = ("knife_block", "kitchen", "counter")
+    assert got1["credit"][0] == knowledge(1).terms([t], 0.0)[0]
+    assert got2["credit"][0] == knowledge(2).terms([t], 0.0)[0] == 1.0
+    assert got1["credit"][0] < got2["credit"][0]

@@ -114,3 +114,17 @@ def test_platt_converges_when_scores_span_many_logits():
     assert 0.01 < a < 10 and abs(b) < 20
     p = 1 / (1 + np.exp(-(a * x + b)))
     assert p[y].mean() > p[~y].mean()
+
+
+def test_a_matcher_2_file_names_its_matcher_and_additions(data):
+    """Training with the head-aware knowledge matcher stores it (a sixth knowledge number) and
+    the additions file's sha; the default (matcher 1, prior-v7's) stores neither."""
+    from tidyscene.prior.knowledge import ADDITIONS_FILE
+    from tidyscene.prior.model import KNOWLEDGE, PriorModel
+
+    result = train(data, TrainConfig(epochs=2, members=1, folds=2, knowledge_matcher=2))
+    assert result.arrays[KNOWLEDGE].tolist()[5] == 2.0
+    assert result.record["knowledge"]["matcher"] == 2
+    assert result.record["data"]["sha256"][ADDITIONS_FILE.name] == sha256(ADDITIONS_FILE)
+    model = PriorModel({k: v.astype(np.float64) for k, v in result.arrays.items()}, {})
+    assert model.knowledge_matcher == 2

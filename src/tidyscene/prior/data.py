@@ -40,21 +40,33 @@ class PriorData:
     e_answer: np.ndarray | None = None  # (n_places, 384) "In the ROOM, in the RECEPTACLE."
     know: np.ndarray | None = None  # (n_objects, n_places) credits K at the table's OTHER_ROOM
     exact: np.ndarray | None = None  # (n_objects,) the table knows the object by name
-    _credits: dict[float, np.ndarray] = field(default_factory=dict, repr=False, compare=False)
+    _credits: dict[tuple[float, int], np.ndarray] = field(
+        default_factory=dict, repr=False, compare=False
+    )
 
-    def credits(self, other_room: float) -> np.ndarray:
+    def credits(self, other_room: float, matcher: int = 1) -> np.ndarray:
         """(n_objects, n_places) knowledge-table credits ``K`` with ``other_room`` as the
-        factor of the right kind in another room (:meth:`Knowledge.place_credit`)."""
+        factor of the right kind in another room (:meth:`Knowledge.place_credit`), as matcher
+        version ``matcher`` matches the objects."""
         assert self.know is not None
-        if other_room == OTHER_ROOM:
+        if other_room == OTHER_ROOM and matcher == 1:
             return self.know
-        if other_room not in self._credits:
-            kn = knowledge()
+        if (other_room, matcher) not in self._credits:
+            kn = knowledge(matcher)
             places = list(zip(self.ann.place_rooms, self.ann.place_receptacles, strict=True))
-            self._credits[other_room] = np.array(
+            self._credits[other_room, matcher] = np.array(
                 [[kn.term(o, r, c, other_room) for r, c in places] for o in self.ann.objects]
             )
-        return self._credits[other_room]
+        return self._credits[other_room, matcher]
+
+    def named(self, matcher: int = 1) -> np.ndarray:
+        """(n_objects,) whether the table knows each object by name, as matcher ``matcher``
+        matches (the knowledge gate's exact flags)."""
+        assert self.exact is not None
+        if matcher == 1:
+            return self.exact
+        kn = knowledge(matcher)
+        return np.array([kn.named(o) for o in self.ann.objects])
 
     def cosines(self, rows: np.ndarray) -> np.ndarray:
         """(len(rows), n_places) zero-shot cosines of those objects against every place."""
@@ -66,11 +78,11 @@ class PriorData:
         included when it uses them), before calibration."""
         cos = self.cosines(rows) if model.uses_zeroshot else None
         know = (
-            self.credits(model.knowledge_other_room)[rows]
+            self.credits(model.knowledge_other_room, model.knowledge_matcher)[rows]
             if model.uses_knowledge and self.know is not None
             else None
         )
-        exact = self.exact[rows] if self.exact is not None else None
+        exact = self.named(model.knowledge_matcher)[rows] if self.exact is not None else None
         return model.logit_matrix(self.e_obj[rows], self.e_room, self.e_rec, cos, know, exact)
 
 

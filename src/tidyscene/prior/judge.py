@@ -151,7 +151,7 @@ class PriorJudge:
             from tidyscene.llm.embeddings import embed
             from tidyscene.prior.knowledge import knowledge
 
-            kn = knowledge()
+            kn = knowledge(self.model.knowledge_matcher)
             k = kn.terms(
                 [(r.subject_category, r.room_category, r.place_category) for r in requests],
                 self.model.knowledge_other_room,
@@ -272,16 +272,17 @@ class PriorJudge:
         from tidyscene.aeg.safety import RUBBISH
         from tidyscene.prior.knowledge import knowledge
 
+        kn = knowledge(self.model.knowledge_matcher)
         left = []
         for i in rows:
             r = requests[i]
             verdict = None
             if r.subject_category.strip() == RUBBISH:
-                verdict = knowledge().is_rubbish(r.place_category)
+                verdict = kn.is_rubbish(r.place_category)
             if verdict is None:
                 left.append(i)
                 continue
-            kind = knowledge().match(r.place_category).entry
+            kind = kn.match(r.place_category).entry
             out[i] = Judgement(
                 score=100.0 if verdict else 0.0,
                 extra={"knowledge": kind.kind if kind else "", "rubbish": verdict},

@@ -20,6 +20,22 @@ first:
 4. MiniLM cosine of the phrase to every kind/alias: strength ``(cos - 0.6) / 0.4`` clipped to
    [0, 1] (below 0.6 nothing matches).
 
+Matcher version 2 (a weights file names its version; prior-v7 and older use 1, so they judge as
+they were trained). Found by auditing :meth:`Knowledge.match` over Housekeep's train object
+names only; it reads ``data/household_knowledge_additions.yaml`` too (nine plain names the audit
+found matched wrongly, and the packaging words) and changes three steps:
+
+- 1 also compares the phrases with their underscores taken out, so a closed compound matches its
+  open spelling (``coffeemaker`` is ``coffee_maker``, ``frypan`` ``fry_pan``);
+- 3 takes only a sub-phrase that ends at the phrase's head (its last word: ``socks`` of
+  ``striped_socks``) or is followed only by packaging words (``packaging_heads``: ``chocolate``
+  of ``chocolate_box``, ``tea`` of ``tea_can_pack``). A modifier is not the thing: a knife block
+  is no knife, a spoon rest no spoon (version 1 matched both to the modifier's entry at 0.8);
+- 4 counts at most ``WEAK`` when the nearest name's head word differs from the phrase's
+  (``peppermint`` is near ``bell_pepper``, ``condiment`` near ``egg_cup``, but neither is one).
+  Heads agree when the last words are equal (a plural dropped) or one ends with the other
+  (``racquetball`` and ``ball``).
+
 Modifiers. The *family* of an entry is read from its own places: a rule's ``family`` is a list
 of ``room/kind`` patterns (``*`` = any) and fits when one of the entry's places matches one of
 them (clothes and linen are the entries with a ``laundry_basket`` place, dishes and cookware
@@ -86,11 +102,17 @@ import yaml
 from tidyscene.prior.texts import phrase
 
 KNOWLEDGE_FILE = Path(__file__).resolve().parent / "data" / "household_knowledge.yaml"
+#: Names and packaging words read by matcher version 2 only (module docstring).
+ADDITIONS_FILE = KNOWLEDGE_FILE.with_name("household_knowledge_additions.yaml")
+#: Matcher versions: 1 (prior-v7 and older), 2 (head-aware, with the additions file).
+MATCHERS = (1, 2)
 
 DECAY = 0.75
 STAR = 0.75
 OTHER_ROOM = 0.5
 GENERIC = 0.5
+#: Matcher 2: the most an embedding match counts when the nearest name's head is another word.
+WEAK = 0.25
 #: MiniLM cosine where a fuzzy object match starts to count, and where it is full.
 OBJ_COS_FLOOR = 0.6
 #: MiniLM cosine needed for a fuzzy receptacle-kind or room match.
@@ -163,12 +185,18 @@ def _place(text: str) -> tuple[str, str]:
 class Knowledge:
     """The table, indexed for matching; one instance per process (:func:`knowledge`)."""
 
-    def __init__(self, path: str | Path = KNOWLEDGE_FILE):
+    def __init__(self, path: str | Path = KNOWLEDGE_FILE, additions: str | Path | None = None):
+        """``additions``: a file of added names (``ADDITIONS_FILE``); given, this is matcher
+        version 2 (module docstring), else version 1."""
         raw = Path(path).read_bytes()
-        self.sha = hashlib.sha256(raw).hexdigest()
+        extra_raw = Path(additions).read_bytes() if additions is not None else b""
+        self.matcher = 2 if additions is not None else 1
+        self.sha = hashlib.sha256(raw + extra_raw).hexdigest()
         # libyaml's safe loader when installed (same data, 5x faster than pure Python's:
         # the table is read by every process that judges)
-        data = yaml.load(raw, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506
+        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+        data = yaml.load(raw, Loader=loader)  # noqa: S506
+        extra = (yaml.load(extra_raw, Loader=loader) if additions is not None else None) or {}  # noqa: S506
         self.rooms: list[str] = list(data["rooms"])
         self.room_synonyms: dict[str, str] = dict(data.get("room_synonyms") or {})
         self.rec_kind: dict[str, str] = {
@@ -190,6 +218,8 @@ class Knowledge:
         self.part_words: dict[str, dict[str, str]] = {
             k: {w: part for part, ws in v["words"].items() for w in ws} for k, v in parts.items()
         }
+        self.packaging: frozenset[str] = frozenset(data.get("packaging_heads") or ())
+        self.packaging: frozenset[str] = frozenset(extra.get("packaging_heads") or ())
         self.entries: dict[str, Entry] = {}
         self.names: dict[str, str] = {}  # kind or alias -> kind
         for kind, e in data["objects"].items():
@@ -197,6 +227,11 @@ class Knowledge:
             self.entries[kind] = Entry(kind, places, bool(e.get("rubbish", False)))
             for n in (kind, *e.get("aliases", [])):
                 self.names.setdefault(n, kind)
+        self._add_names(extra, set(data["receptacles"]))
+        self.flat: dict[str, str] = {}  # matcher 2: kind or alias without underscores -> kind
+        if self.matcher >= 2:
+            for n, kind in self.names.items():
+                self.flat.setdefault(n.replace("_", ""), kind)
         self.modifiers: dict[str, tuple[Rule, ...]] = {}
         self.modifier_of: dict[tuple[str, ...], str] = {}  # word tokens -> modifier name
         for name, spec in (data.get("modifiers") or {}).items():
@@ -209,6 +244,29 @@ class Knowledge:
         self._vecs: np.ndarray | None = None
         self._rec_vecs: np.ndarray | None = None
         self._memo: dict[str, Match] = {}
+
+    def _add_names(self, extra: dict, kinds: set[str]) -> None:
+        """The additions file's entries and aliases; a name the table already has, an alias of
+        an unknown entry or a place of an unknown room or kind is a table error, found at load."""
+        rooms = {*self.rooms, "*"}
+        new = {
+            kind: ((kind, *e.get("aliases", [])), tuple(_place(p) for p in e["places"]))
+            for kind, e in (extra.get("objects") or {}).items()
+        }
+        for kind, (_, places) in new.items():
+            for room, rec in places:
+                if room not in rooms or _base(rec) not in kinds:
+                    raise ValueError(f"addition {kind!r}: unknown place {room}/{rec}")
+            self.entries[kind] = Entry(kind, places, False)
+        named = [(kind, n) for kind, (names, _) in new.items() for n in names]
+        for kind, names in (extra.get("aliases") or {}).items():
+            if kind not in self.entries:
+                raise ValueError(f"addition: aliases of unknown entry {kind!r}")
+            named += [(kind, n) for n in names]
+        for kind, n in named:
+            if n in self.names:
+                raise ValueError(f"addition {n!r}: already a name of {self.names[n]!r}")
+            self.names[n] = kind
 
     @staticmethod
     def _rule(r: dict) -> Rule:
@@ -278,6 +336,10 @@ class Knowledge:
             cand = "_".join([*words[:-1], s])
             if cand in self.names:
                 return self.names[cand]
+        flat = snake.replace("_", "")
+        for cand in (flat, *_singulars(flat)):
+            if cand in self.flat:
+                return self.flat[cand]
         return None
 
     def match(self, category: str) -> Match:
@@ -328,7 +390,8 @@ class Knowledge:
             cands = {
                 k
                 for i in range(n - size + 1)
-                if (k := self._exact("_".join(words[i : i + size]))) is not None
+                if (self.matcher == 1 or all(w in self.packaging for w in words[i + size :]))
+                and (k := self._exact("_".join(words[i : i + size]))) is not None
             }
             if cands:
                 strength = 0.6 + 0.4 * size / n
@@ -347,6 +410,8 @@ class Knowledge:
         s = float(np.clip((sims[j] - OBJ_COS_FLOOR) / (1.0 - OBJ_COS_FLOOR), 0.0, 1.0))
         if s <= 0.0:
             return Match(None, 0.0, "none")
+        if self.matcher >= 2 and not _same_head(snake, self._name_list[j]):
+            s = min(s, WEAK)
         return Match(self.entries[self.names[self._name_list[j]]], s, "embedding")
 
     def _modify(self, name: str, entry: Entry, rest: list[str]) -> Entry:
@@ -527,6 +592,14 @@ def _head_sub_phrases(words: list[str]):
             yield i, size, "_".join(words[i : i + size])
 
 
+def _same_head(a: str, b: str) -> bool:
+    """Whether two snake phrases have the same head word (the last; a plural dropped), or one
+    head ends with the other (a closed compound: ``racquetball`` and ``ball``)."""
+    ha = {h := a.rpartition("_")[2], *_singulars(h)}
+    hb = {h := b.rpartition("_")[2], *_singulars(h)}
+    return bool(ha & hb) or any(x.endswith(y) or y.endswith(x) for x in ha for y in hb)
+
+
 def _same_family(a: str, b: str) -> bool:
     """A generic kind (``cabinet``, ``shelf``) and a specific kind of its family."""
     for g, word in GENERIC_FAMILY.items():
@@ -535,9 +608,16 @@ def _same_family(a: str, b: str) -> bool:
     return False
 
 
-@lru_cache(maxsize=1)
-def knowledge() -> Knowledge:
-    return Knowledge()
+def knowledge(matcher: int = 1) -> Knowledge:
+    """The table as matcher version ``matcher`` reads it (module docstring), one per process."""
+    if matcher not in MATCHERS:
+        raise ValueError(f"unknown knowledge matcher version {matcher!r}")
+    return _knowledge(matcher)
+
+
+@lru_cache(maxsize=len(MATCHERS))
+def _knowledge(matcher: int) -> Knowledge:
+    return Knowledge(additions=ADDITIONS_FILE if matcher >= 2 else None)
 
 
 def is_rubbish(category: str) -> bool | None:

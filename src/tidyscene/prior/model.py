@@ -20,7 +20,9 @@ category the table knows by name (an exact kind or alias match, :meth:`Knowledge
 close it is to a train object: "oat milk" is within cosine 0.61 of a train object, and with the
 term shut the towers put it on a garage shelf (``weights/prior-v5.md``). prior-v7 files add a
 fifth, ``other_room``: the credit factor of the right receptacle kind in another room (the
-table's constant 0.5 for older files; prior-v7: 0, ``weights/prior-v7.md``). The
+table's constant 0.5 for older files; prior-v7: 0, ``weights/prior-v7.md``). A sixth number, when
+present, is the knowledge matcher version the file was trained with (1 when absent, as for
+prior-v7; version 2 is head-aware, :mod:`tidyscene.prior.knowledge`). The
 calibration then maps ``score`` to the logit of P(correct). prior-v1 and prior-v2 files load
 unchanged.
 """
@@ -42,8 +44,8 @@ DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v7.npz"
 CALIBRATION = "calibration"
 #: ``[t_mu, t_sd, w, c_mu, c_sd]`` of the zero-shot blend (module docstring).
 BLEND = "blend"
-#: ``[w_k, g_lo, g_hi]``, ``[w_k, g_lo, g_hi, exact]`` or ``[w_k, g_lo, g_hi, exact,
-#: other_room]`` of the knowledge term (module docstring).
+#: ``[w_k, g_lo, g_hi]``, ``[w_k, g_lo, g_hi, exact]``, ``[w_k, g_lo, g_hi, exact,
+#: other_room]`` or ``[..., other_room, matcher]`` of the knowledge term (module docstring).
 KNOWLEDGE = "knowledge"
 #: ``other_room`` of files that store none: the table's constant when prior-v3..v6 were trained
 #: (:data:`tidyscene.prior.knowledge.OTHER_ROOM`; a test keeps the two equal).
@@ -107,6 +109,13 @@ class PriorModel:
         """Credit factor of the right receptacle kind in another room (prior-v7 files)."""
         k = self.arrays.get(KNOWLEDGE)
         return float(k[4]) if k is not None and len(k) > 4 else LEGACY_OTHER_ROOM
+
+    @property
+    def knowledge_matcher(self) -> int:
+        """The knowledge matcher version the file was trained with (a sixth number of
+        ``knowledge``; 1 when absent: prior-v7 and older; :mod:`tidyscene.prior.knowledge`)."""
+        k = self.arrays.get(KNOWLEDGE)
+        return int(round(float(k[5]))) if k is not None and len(k) > 5 else 1
 
     def knowledge_gate(self, e_obj: np.ndarray, exact: np.ndarray | None = None) -> np.ndarray:
         """Per object: 1 where no train object is similar (cosine <= g_lo), 0 from g_hi up; with

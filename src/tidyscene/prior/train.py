@@ -34,7 +34,8 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from tidyscene.bench.orr import orr_map
-from tidyscene.prior.data import PriorData
+from tidyscene.prior.data import PriorData, sha256
+from tidyscene.prior.knowledge import ADDITIONS_FILE
 from tidyscene.prior.model import (
     BLEND,
     CALIBRATION,
@@ -67,6 +68,9 @@ class TrainConfig:
     # prior-v7: the right receptacle kind in another room earns no credit (the table's constant
     # is 0.5; same rule, prior-v7.md)
     knowledge_other_room: float = 0.0
+    # the knowledge matcher version (prior/knowledge.py); 1 is prior-v7's, and a file trained
+    # with another stores it as a sixth number of ``knowledge``
+    knowledge_matcher: int = 1
     folds: int = 5
     seed: int = 0
 
@@ -188,6 +192,13 @@ def evaluate_split(model: PriorModel, data: PriorData, split: str) -> float:
     return orr_map(data.ann, data.split_objects[split], data.prior_scores(model, rows)).map
 
 
+def _hashes(data: PriorData, matcher: int) -> dict[str, str]:
+    """The data files' sha256, with the knowledge additions file when the matcher reads it."""
+    if matcher == 1:
+        return data.hashes
+    return {**data.hashes, ADDITIONS_FILE.name: sha256(ADDITIONS_FILE)}
+
+
 def train(
     data: PriorData,
     cfg: TrainConfig = TrainConfig(),
@@ -228,6 +239,7 @@ def train(
                 cfg.knowledge_gate_hi,
                 float(cfg.knowledge_exact),
                 cfg.knowledge_other_room,
+                *([float(cfg.knowledge_matcher)] if cfg.knowledge_matcher != 1 else []),
             ],
             dtype=np.float64,
         )
@@ -236,8 +248,8 @@ def train(
             g = gate(nn_oof, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi)
             if cfg.knowledge_exact:
                 assert data.exact is not None
-                g = np.maximum(g, data.exact[tr].astype(np.float64))
-            k_tr = data.credits(cfg.knowledge_other_room)[tr]
+                g = np.maximum(g, data.named(cfg.knowledge_matcher)[tr].astype(np.float64))
+            k_tr = data.credits(cfg.knowledge_other_room, cfg.knowledge_matcher)[tr]
             scores_oof = scores_oof + cfg.knowledge_weight * g[:, None] * k_tr
         correct = data.ann.positive_votes[tr] >= CORRECT_VOTES
         a_cal, b_cal = platt(scores_oof, correct)
@@ -265,7 +277,7 @@ def train(
     record = {
         "model": config,
         "data": {
-            "sha256": data.hashes,
+            "sha256": _hashes(data, cfg.knowledge_matcher),
             "train_objects": len(data.split_objects["train"]),
             "val_objects": len(data.split_objects["val"]),
             "test_objects": len(data.split_objects["test"]),
@@ -290,6 +302,7 @@ def train(
             "g_hi": cfg.knowledge_gate_hi,
             "exact": cfg.knowledge_exact,
             "other_room": cfg.knowledge_other_room,
+            **({"matcher": cfg.knowledge_matcher} if cfg.knowledge_matcher != 1 else {}),
             "K": "household_knowledge.yaml credit of the place (match strength x place rank)",
             "nn": "largest MiniLM cosine of the object's phrase to a train object "
             "(out of fold for the calibration)",
