@@ -16,7 +16,11 @@ setting chosen on the other two; the setting chosen on all three is the one to s
 detection threshold stays the method's calibrated 50.
 
 ``all``: ``cv``, then ``val`` with the rule it chose: one command when the judge changes
-(``--llm SPEC``).
+(``--llm SPEC``). ``--unseen-gate`` (``cv`` and ``all``): the choice is made on the normal
+out-of-fold tables and gate-open ones summed (:func:`fold_judges`): each train object also
+judged as an unseen one. With prior-v7 the gate-open tables equal the normal ones (0 of 2,562
+carriables change a score: the gate is already open for 91 % of them, and the other 9 % have no
+table credit anywhere in their house).
 
 ``writer``: does a language model deciding among the safe candidates beat the judge's best, on
 the train houses -- the measurement behind the default profile.
@@ -32,7 +36,7 @@ and profile) on episodes of the **val** houses, each plan scored by
 
     .venv/bin/python benchmarks/bench_trust.py cv [--per-house 100] [--llm SPEC] [--json]
     .venv/bin/python benchmarks/bench_trust.py val [--per-house 40] [--json] [--out FILE]
-    .venv/bin/python benchmarks/bench_trust.py all [--llm SPEC] [--tables FILE]  # cv, then val
+    .venv/bin/python benchmarks/bench_trust.py all [--llm SPEC] [--tables FILE] [--unseen-gate]
     .venv/bin/python benchmarks/bench_trust.py writer [--per-house 15] [--llm prior+embedded]
     .venv/bin/python benchmarks/bench_trust.py wall [--runs 5] [--llm SPEC] [--fast]
 """
@@ -92,7 +96,26 @@ def spec_judge(llm: str | None):
 
 
 # ---------------------------------------------------------------------------- cv
-def fold_judges(judge) -> dict[str, object]:
+class _OpenGate:
+    """Mixin for :class:`~tidyscene.prior.model.PriorModel`: the knowledge gate fully open for
+    every object, as the model computes it for an object with no train object within its gate's
+    cosine (an unseen object); everything else -- towers, blend, calibration -- the model's."""
+
+    def knowledge_gate(self, e_obj, exact=None):
+        import numpy as np
+
+        return np.ones(len(e_obj))
+
+
+def open_gate(model):
+    """``model`` judging every object as an unseen one (:class:`_OpenGate`)."""
+    from tidyscene.prior.model import PriorModel
+
+    cls = type("OpenGatePriorModel", (_OpenGate, PriorModel), {})
+    return cls(model.arrays, model.config)
+
+
+def fold_judges(judge, unseen_gate: bool = False) -> dict[str, object]:
     """Train-object category -> a prior trained *without* it: the prior's own folds of the train
     objects (grouped by head noun), each model trained by the shipped recipe
     (:func:`tidyscene.prior.train.train`, with the settings the judge's weights file records)
@@ -101,7 +124,11 @@ def fold_judges(judge) -> dict[str, object]:
     The train houses hold only train objects, which the shipped prior was trained on: scored by
     it, the train-house tables are in-sample, and the rules chosen on them trust the judge more
     than it deserves on unseen objects (the val houses are mostly val objects). Each fold's
-    weights are cached (``cache_dir()/bench_trust``, keyed by data hashes, config and fold)."""
+    weights are cached (``cache_dir()/bench_trust``, keyed by data hashes, config and fold).
+
+    ``unseen_gate``: each fold model judges with its knowledge gate open (:func:`open_gate`).
+    Train objects nearly always have a near train neighbour, val and test objects do not: the
+    gate-open tables score train objects as the held-out splits' objects are scored."""
     import hashlib
     from dataclasses import asdict, fields
 
@@ -136,7 +163,8 @@ def fold_judges(judge) -> dict[str, object]:
             save_model(path, res.arrays, res.config)
             print(f"trained fold {k + 1}/{cfg.folds} without {len(b)} objects "
                   f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
-        j = PriorJudge(load_model(path), context=judge.context)
+        m = load_model(path)
+        j = PriorJudge(open_gate(m) if unseen_gate else m, context=judge.context)
         for i in b:
             out[objs[i]] = j
     return out
@@ -333,9 +361,11 @@ def fingerprint(judge) -> str:
     return h.hexdigest()[:16]
 
 
-def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) -> dict:
+def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None,
+             unseen_gate: bool = False) -> dict:
     """The train-house tables: read from ``tables`` when it holds this judge's (same spec,
-    weights, knowledge table, scoring and episodes), else made (and saved there)."""
+    weights, knowledge table, scoring, gate and episodes), else made (and saved there).
+    ``unseen_gate``: the out-of-fold judges with the knowledge gate open (:func:`fold_judges`)."""
     import gzip
 
     judge, llm = spec_judge(llm)
@@ -344,7 +374,9 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) ->
     oof = oof and isinstance(judge, PriorJudge)
     key = {"llm": llm, "judge": judge.name, "fingerprint": fingerprint(judge),
            "out_of_fold": oof, "episodes_per_house": per_house,
-           "table": "parts, unrounded scores"}
+           "table": "parts, unrounded scores", "gate": "open" if unseen_gate else None}
+    if unseen_gate and not oof:
+        raise SystemExit("--unseen-gate needs out-of-fold tables (a prior judge, no --in-sample)")
     if tables is not None and tables.exists():
         with gzip.open(tables, "rt") as f:
             res = json.load(f)
@@ -352,7 +384,7 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) ->
             return res
         print(f"{tables} holds other tables ({ {k: res.get(k) for k in key} }); remaking",
               file=sys.stderr)
-    folds = fold_judges(judge) if oof else None
+    folds = fold_judges(judge, unseen_gate) if oof else None
     data: dict[str, list[list[dict]]] = {}
     t0 = time.perf_counter()
     for h in houses("train"):
@@ -367,59 +399,90 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None) ->
     return res
 
 
+def open_tables(tables: Path | None) -> Path | None:
+    """Where the gate-open tables of ``tables`` are kept (next to it)."""
+    if tables is None:
+        return None
+    name = tables.name.removesuffix(".gz").removesuffix(".json")
+    return tables.with_name(name + "-open-gate.json.gz")
+
+
 def cv(per_house: int, llm: str | None = None, oof: bool = True,
-       tables: Path | None = None) -> dict:
+       tables: Path | None = None, unseen_gate: bool = False) -> dict:
+    """Tabulate, replay the grid per house, choose (:func:`choose`) with leave-one-house-out and
+    on all train houses. ``unseen_gate``: the counts of every house and setting are the sums of
+    the normal out-of-fold tables and the gate-open ones (each train object judged once as
+    itself and once as an unseen object would be, :func:`fold_judges`); both halves are
+    reported."""
     from tidyscene.aeg import safety
     from tidyscene.aeg.detect import THRESHOLD
 
     tab = tabulate(llm, per_house, oof, tables)
-    data = tab["houses"]
+    halves = {"normal": tab["houses"]}
+    if unseen_gate:
+        halves["gate_open"] = tabulate(llm, per_house, oof, open_tables(tables),
+                                       unseen_gate=True)["houses"]
     t0 = time.perf_counter()
     settings = grid()
     # the detection threshold is the method's calibrated 50 (other benchmarks measure detection
     # with it); the margin, the bar and the lead are chosen here. One pass per house and setting.
-    per: dict[str, dict[tuple, dict[str, int]]] = {
-        h: {st: _sum([replay(rows, THRESHOLD, rules_of(st)) for rows in eps])
-            for st in settings}
-        for h, eps in data.items()
+    per_half = {
+        name: {h: {st: _sum([replay(rows, THRESHOLD, rules_of(st)) for rows in eps])
+                   for st in settings}
+               for h, eps in data.items()}
+        for name, data in halves.items()
     }
+    hs = list(tab["houses"])
+    per = {h: {st: _sum([p[h][st] for p in per_half.values()]) for st in settings} for h in hs}
 
     def counts(names: list[str]):
         return lambda st: _sum([per[h][st] for h in names])
 
+    def whole(rules) -> dict:
+        n = {name: _sum([replay(rows, THRESHOLD, rules) for eps in data.values()
+                         for rows in eps]) for name, data in halves.items()}
+        return {"pooled": _sum(list(n.values())), **n}
+
     folds = []
-    held = []
+    held: dict[str, list] = {"pooled": [], **{name: [] for name in halves}}
     base_held = []
-    for h in data:
-        rest = [x for x in data if x != h]
+    for h in hs:
+        rest = [x for x in hs if x != h]
         st = choose(settings, counts(rest))
         n = per[h][st]
-        held.append(n)
+        held["pooled"].append(n)
+        for name in halves:
+            held[name].append(per_half[name][h][st])
         b = choose_base(settings, counts(rest))
         base_held.append(per[h][b])
         folds.append({"held_out": h, **_setting(st), "met_targets_on_rest": meets(counts(rest)(st)),
-                      **rates(n), "base": {**_setting(b), **rates(per[h][b])}})
-    allh = list(data)
-    st = choose(settings, counts(allh))
-    b = choose_base(settings, counts(allh))
+                      **rates(n), "base": {**_setting(b), **rates(per[h][b])},
+                      "halves": {name: rates(per_half[name][h][st]) for name in halves}})
+    st = choose(settings, counts(hs))
+    b = choose_base(settings, counts(hs))
     shipped = safety.Rules()
+    unsafe, on_main = whole(None), whole(shipped)
+
+    def split(st: Setting) -> dict:
+        return {name: rates(_sum([per_half[name][h][st] for h in hs])) for name in halves}
+
     return {
         "llm": tab["llm"], "judge": tab["judge"], "out_of_fold": tab["out_of_fold"],
-        "episodes_per_house": tab["episodes_per_house"],
-        "rows": sum(len(rows) for eps in data.values() for rows in eps),
+        "episodes_per_house": tab["episodes_per_house"], "unseen_gate": unseen_gate,
+        "rows": sum(len(rows) for eps in tab["houses"].values() for rows in eps),
         "folds": folds,
-        "cv_pooled": rates(_sum(held)),
+        "cv_pooled": rates(_sum(held["pooled"])),
+        "cv_pooled_halves": {name: rates(_sum(held[name])) for name in halves},
         "cv_pooled_base": rates(_sum(base_held)),
-        "unsafe": rates(_sum([replay(rows, THRESHOLD, None) for eps in data.values()
-                              for rows in eps])),
-        "on_main": {**_setting(_of_rules(shipped)),
-                    **rates(_sum([replay(rows, THRESHOLD, shipped) for eps in data.values()
-                                  for rows in eps]))},
-        "chosen": {**_setting(st), "met_targets": meets(counts(allh)(st)),
-                   **rates(counts(allh)(st))},
-        "base": {**_setting(b), "met_targets": meets(counts(allh)(b)), **rates(counts(allh)(b))},
+        "unsafe": rates(unsafe["pooled"]),
+        "on_main": {**_setting(_of_rules(shipped)), **rates(on_main["pooled"]),
+                    "halves": {name: rates(on_main[name]) for name in halves}},
+        "chosen": {**_setting(st), "met_targets": meets(counts(hs)(st)),
+                   **rates(counts(hs)(st)), "halves": split(st)},
+        "base": {**_setting(b), "met_targets": meets(counts(hs)(b)), **rates(counts(hs)(b)),
+                 "halves": split(b)},
         "grid_seconds": round(time.perf_counter() - t0, 1),
-        "grid": [{**_setting(x), **rates(counts(allh)(x))} for x in settings],
+        "grid": [{**_setting(x), **rates(counts(hs)(x)), "halves": split(x)} for x in settings],
     }
 
 
@@ -645,6 +708,10 @@ def _cv_args(a) -> None:
                    help="score the train houses with the judge itself, not out-of-fold priors")
     a.add_argument("--tables", type=Path, help="train-house tables (.json.gz): read if it "
                    "exists, else written")
+    a.add_argument("--unseen-gate", action="store_true",
+                   help="choose on the normal out-of-fold tables plus gate-open ones (every "
+                   "train object also judged as an unseen object: knowledge gate open); the "
+                   "gate-open tables are kept next to --tables as NAME-open-gate.json.gz")
 
 
 def print_cv(res: dict) -> None:
@@ -659,11 +726,16 @@ def print_cv(res: dict) -> None:
               f"{f['moved_misplaced']} moved_correct {f['moved_correct']} fixed {f['fixed']} "
               f"F0.5 {f['f']} worse {f['worse']}")
     print(f"  pooled CV: {res['cv_pooled']}")
+    if res.get("unseen_gate"):
+        print(f"  pooled CV, halves (normal / gate open): {res['cv_pooled_halves']}")
     print(f"  pooled CV of the base rule (sessions 1-3's choice): {res['cv_pooled_base']}")
     print(f"  no rules (every flagged object to the judge's best): {res['unsafe']}")
     print(f"  the rule in aeg/safety.py now: {res['on_main']}")
     print(f"  base rule chosen on all train houses: {res['base']}")
     print(f"  chosen on all train houses: {res['chosen']}")
+    if res.get("unseen_gate"):
+        for k in ("on_main", "base", "chosen"):
+            print(f"  {k}, halves: {res[k]['halves']}")
 
 
 def _brief(c: dict) -> str:
@@ -706,7 +778,8 @@ def main() -> None:
         print(json.dumps(writer(args.per_house, args.llm, args.out), indent=1))
         return
     if args.cmd in ("cv", "all"):
-        res = cv(args.per_house, args.llm, oof=not args.in_sample, tables=args.tables)
+        res = cv(args.per_house, args.llm, oof=not args.in_sample, tables=args.tables,
+                 unseen_gate=args.unseen_gate)
         if args.cmd == "all":
             print_cv(res)
             v = val(args.val_per_house, args.llm, safe=True,
