@@ -171,7 +171,8 @@ def test_other_room_credit_is_the_weights_files_own(judge):
         gain = j.prior_logits(r) - off.prior_logits(r)
         w = float(j.model.arrays[KNOWLEDGE][0])
         assert gain[1] == pytest.approx(w)  # the table's first place for milk, full credit
-        assert gain[0] == (0.0 if j is judge else pytest.approx(w * OTHER_ROOM))
+        # approx: the two logits differ by rounding only (a few 1e-16 with another BLAS order)
+        assert gain[0] == pytest.approx(0.0 if j is judge else w * OTHER_ROOM, abs=1e-9)
 
 
 def test_rubbish_question_is_answered_from_the_table(judge):
