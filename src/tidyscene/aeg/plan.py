@@ -250,16 +250,17 @@ def plan(
 
     # the current place with placement wording: what a target must beat. A judge with a
     # place table (the prior: vectorised, no model replies to fail) is asked once for all
-    heres = ({m.object: j.score
-              for m, j in zip(todo, scorer.rate([here_request(m) for m in todo]), strict=True)}
+    heres = (dict(zip((m.object for m in todo), scorer.rate([here_request(m) for m in todo]),
+                      strict=True))
              if table is not None else {})
     found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
     for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
         subject = ctx.index[m.object]
         here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
         try:
-            here = (heres[m.object] if m.object in heres
-                    else scorer.rate([here_request(m)])[0].score)
+            here_j = (heres[m.object] if m.object in heres
+                      else scorer.rate([here_request(m)])[0])
+            here = here_j.score
             if table is not None:
                 got = table.retrieve(
                     subject, m.receptacle,
@@ -289,10 +290,9 @@ def plan(
             if second:  # the judge's parts of its current place and of every accepted place
                 ok = [x for x in got.order if x in got.scores
                       and rules.accepts(got.scores[x], here)]
-                js = scorer.rate([here_request(m)]
-                                 + [ctx.request("place", subject, ctx.index[x]) for x in ok])
-                here_parts = js[0].extra
-                parts = {x: j.extra for x, j in zip(ok, js[1:], strict=True)}
+                js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])
+                here_parts = here_j.extra
+                parts = {x: j.extra for x, j in zip(ok, js, strict=True)}
             el = eligible_places(
                 got.order,
                 got.scores,

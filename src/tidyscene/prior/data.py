@@ -17,7 +17,7 @@ from tidyscene.bench.annotations import (
     load_splits,
 )
 from tidyscene.bench.orr import split_objects
-from tidyscene.prior.knowledge import KNOWLEDGE_FILE, OTHER_ROOM, knowledge
+from tidyscene.prior.knowledge import KNOWLEDGE_FILE, OTHER_ROOM, Knowledge, knowledge
 from tidyscene.prior.model import PriorModel
 from tidyscene.prior.texts import answer, phrase, query
 
@@ -52,10 +52,8 @@ class PriorData:
         if other_room == OTHER_ROOM and matcher == 1:
             return self.know
         if (other_room, matcher) not in self._credits:
-            kn = knowledge(matcher)
-            places = list(zip(self.ann.place_rooms, self.ann.place_receptacles, strict=True))
-            self._credits[other_room, matcher] = np.array(
-                [[kn.term(o, r, c, other_room) for r, c in places] for o in self.ann.objects]
+            self._credits[other_room, matcher] = _credit_matrix(
+                self.ann, knowledge(matcher), other_room
             )
         return self._credits[other_room, matcher]
 
@@ -65,8 +63,7 @@ class PriorData:
         assert self.exact is not None
         if matcher == 1:
             return self.exact
-        kn = knowledge(matcher)
-        return np.array([kn.named(o) for o in self.ann.objects])
+        return _named(self.ann, knowledge(matcher))
 
     def cosines(self, rows: np.ndarray) -> np.ndarray:
         """(len(rows), n_places) zero-shot cosines of those objects against every place."""
@@ -95,7 +92,6 @@ def load_prior_data(
     sp = load_splits(splits)
     objs = {k: split_objects(sp.objects[k]) for k in ("train", "val", "test")}
     kn = knowledge()
-    places = list(zip(ann.place_rooms, ann.place_receptacles, strict=True))
     return PriorData(
         ann=ann,
         split_objects=objs,
@@ -113,6 +109,20 @@ def load_prior_data(
         e_answer=embed(
             [answer(r, c) for r, c in zip(ann.place_rooms, ann.place_receptacles, strict=True)]
         ),
-        know=np.array([[kn.term(o, r, c) for r, c in places] for o in ann.objects]),
-        exact=np.array([kn.named(o) for o in ann.objects]),
+        know=_credit_matrix(ann, kn),
+        exact=_named(ann, kn),
     )
+
+
+def _credit_matrix(
+    ann: Annotations, kn: Knowledge, other_room: float = OTHER_ROOM
+) -> np.ndarray:
+    """(n_objects, n_places) the table's credit ``K`` of every annotated object at every
+    annotated place, as ``kn`` matches the objects."""
+    places = list(zip(ann.place_rooms, ann.place_receptacles, strict=True))
+    return np.array([[kn.term(o, r, c, other_room) for r, c in places] for o in ann.objects])
+
+
+def _named(ann: Annotations, kn: Knowledge) -> np.ndarray:
+    """(n_objects,) whether ``kn`` knows each annotated object by name."""
+    return np.array([kn.named(o) for o in ann.objects])

@@ -218,7 +218,6 @@ class Knowledge:
         self.part_words: dict[str, dict[str, str]] = {
             k: {w: part for part, ws in v["words"].items() for w in ws} for k, v in parts.items()
         }
-        self.packaging: frozenset[str] = frozenset(data.get("packaging_heads") or ())
         self.packaging: frozenset[str] = frozenset(extra.get("packaging_heads") or ())
         self.entries: dict[str, Entry] = {}
         self.names: dict[str, str] = {}  # kind or alias -> kind
