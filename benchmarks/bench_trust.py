@@ -15,6 +15,12 @@ ties to the larger lead, margin, bar. Leave-one-house-out: each train house is s
 setting chosen on the other two; the setting chosen on all three is the one to ship. The
 detection threshold stays the method's calibrated 50.
 
+``--synthetic`` (``cv`` and ``all``): the three shipped train houses have no kitchen, living or
+dining room, so the knowledge table credits a receptacle of the house for about 4 % of their
+carriables (val: 68 %); this adds the five train houses that ship no episodes, as seeded
+episodes built from train objects and their votes only (:mod:`tidyscene.bench.synth`), where
+the table credits 68-76 % of carriables.
+
 ``all``: ``cv``, then ``val`` with the rule it chose: one command when the judge changes
 (``--llm SPEC``). ``--unseen-gate`` (``cv`` and ``all``): the choice is made on the normal
 out-of-fold tables and gate-open ones summed (:func:`fold_judges`): each train object also
@@ -37,6 +43,7 @@ and profile) on episodes of the **val** houses, each plan scored by
     .venv/bin/python benchmarks/bench_trust.py cv [--per-house 100] [--llm SPEC] [--json]
     .venv/bin/python benchmarks/bench_trust.py val [--per-house 40] [--json] [--out FILE]
     .venv/bin/python benchmarks/bench_trust.py all [--llm SPEC] [--tables FILE] [--unseen-gate]
+                                                   [--synthetic]
     .venv/bin/python benchmarks/bench_trust.py writer [--per-house 15] [--llm prior+embedded]
     .venv/bin/python benchmarks/bench_trust.py wall [--runs 5] [--llm SPEC] [--fast]
 """
@@ -73,6 +80,28 @@ TARGETS = {"moved_misplaced": 0.85, "moved_correct": 0.60}
 
 def houses(split: str) -> list[Path]:
     return sorted(EPISODES.glob(f"{split}__*.json.gz"))
+
+
+#: episodes written per synthetic train house (:mod:`tidyscene.bench.synth`)
+SYNTH_EPISODES = 100
+
+
+def train_houses(synthetic: bool) -> list[Path]:
+    """The shipped train houses' episode files, and with ``synthetic`` also the five train
+    houses that ship none (kitchens, living and dining rooms among them), as episodes made
+    from the train objects and their votes only (:func:`tidyscene.bench.synth.write_synthetic`,
+    kept under ``cache_dir()/synth_episodes``)."""
+    out = houses("train")
+    if synthetic:
+        from tidyscene.bench.annotations import load_annotations
+        from tidyscene.bench.synth import write_synthetic
+        from tidyscene.paths import cache_dir
+        from tidyscene.prior.data import load_prior_data
+
+        objs = load_prior_data().split_objects["train"]
+        out += write_synthetic(cache_dir() / "synth_episodes", objs, load_annotations(),
+                               SYNTH_EPISODES)
+    return out
 
 
 def sample(path: Path, n: int, seed: int = 0) -> list[int]:
@@ -362,7 +391,7 @@ def fingerprint(judge) -> str:
 
 
 def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None,
-             unseen_gate: bool = False) -> dict:
+             unseen_gate: bool = False, synthetic: bool = False) -> dict:
     """The train-house tables: read from ``tables`` when it holds this judge's (same spec,
     weights, knowledge table, scoring, gate and episodes), else made (and saved there).
     ``unseen_gate``: the out-of-fold judges with the knowledge gate open (:func:`fold_judges`)."""
@@ -374,7 +403,8 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None,
     oof = oof and isinstance(judge, PriorJudge)
     key = {"llm": llm, "judge": judge.name, "fingerprint": fingerprint(judge),
            "out_of_fold": oof, "episodes_per_house": per_house,
-           "table": "parts, unrounded scores", "gate": "open" if unseen_gate else None}
+           "table": "parts, unrounded scores", "gate": "open" if unseen_gate else None,
+           "synthetic": SYNTH_EPISODES if synthetic else None}
     if unseen_gate and not oof:
         raise SystemExit("--unseen-gate needs out-of-fold tables (a prior judge, no --in-sample)")
     if tables is not None and tables.exists():
@@ -387,7 +417,7 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None,
     folds = fold_judges(judge, unseen_gate) if oof else None
     data: dict[str, list[list[dict]]] = {}
     t0 = time.perf_counter()
-    for h in houses("train"):
+    for h in train_houses(synthetic):
         data[h.name] = [table(h, e, judge, folds) for e in sample(h, per_house)]
         print(f"tabulated {h.name}: {len(data[h.name])} episodes "
               f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
@@ -408,7 +438,7 @@ def open_tables(tables: Path | None) -> Path | None:
 
 
 def cv(per_house: int, llm: str | None = None, oof: bool = True,
-       tables: Path | None = None, unseen_gate: bool = False) -> dict:
+       tables: Path | None = None, unseen_gate: bool = False, synthetic: bool = False) -> dict:
     """Tabulate, replay the grid per house, choose (:func:`choose`) with leave-one-house-out and
     on all train houses. ``unseen_gate``: the counts of every house and setting are the sums of
     the normal out-of-fold tables and the gate-open ones (each train object judged once as
@@ -417,11 +447,11 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
     from tidyscene.aeg import safety
     from tidyscene.aeg.detect import THRESHOLD
 
-    tab = tabulate(llm, per_house, oof, tables)
+    tab = tabulate(llm, per_house, oof, tables, synthetic=synthetic)
     halves = {"normal": tab["houses"]}
     if unseen_gate:
         halves["gate_open"] = tabulate(llm, per_house, oof, open_tables(tables),
-                                       unseen_gate=True)["houses"]
+                                       unseen_gate=True, synthetic=synthetic)["houses"]
     t0 = time.perf_counter()
     settings = grid()
     # the detection threshold is the method's calibrated 50 (other benchmarks measure detection
@@ -712,6 +742,9 @@ def _cv_args(a) -> None:
                    help="choose on the normal out-of-fold tables plus gate-open ones (every "
                    "train object also judged as an unseen object: knowledge gate open); the "
                    "gate-open tables are kept next to --tables as NAME-open-gate.json.gz")
+    a.add_argument("--synthetic", action="store_true",
+                   help="also the five train houses that ship no episodes (kitchens, living "
+                   "and dining rooms), as episodes made from train objects and votes only")
 
 
 def print_cv(res: dict) -> None:
@@ -779,7 +812,7 @@ def main() -> None:
         return
     if args.cmd in ("cv", "all"):
         res = cv(args.per_house, args.llm, oof=not args.in_sample, tables=args.tables,
-                 unseen_gate=args.unseen_gate)
+                 unseen_gate=args.unseen_gate, synthetic=args.synthetic)
         if args.cmd == "all":
             print_cv(res)
             v = val(args.val_per_house, args.llm, safe=True,
