@@ -17,7 +17,8 @@ class PerPair:
     """The same prior, seen without its place table: the plan falls back to per-pair requests."""
 
     def __init__(self, judge):
-        self.judge, self.name = judge, judge.name
+        # the parts too: the second opinion (on by default) reads them on both paths
+        self.judge, self.name, self.parts = judge, judge.name, judge.parts
 
     def rate(self, requests):
         return self.judge.rate(requests)

@@ -53,17 +53,19 @@ def is_disposal(category: str) -> bool:
 
 
 #: The defaults are the train-house cross-validation's choice for the default judge, prior-v7
-#: (``benchmarks/bench_trust.py all``: the train houses scored by out-of-fold priors -- the
-#: shipped prior saw every train object --; the grid margin x bar x lead x room margin x second
-#: opinion; session 4's pre-declared rule: among the settings fixing at least 75 % of what the
-#: sessions 1-3 rule's setting fixes and moving misplaced objects at least as often, the highest
-#: share of moves to a correct receptacle; ties to more fixes, the larger lead, margin, bar, then
-#: no second opinion). prior-v7: margin 30, bar 70, no second opinion (on the train houses it
-#: changes nothing at bar 70: only 48 of the 863 moves there are led by the table's credit, and
-#: the towers agree with all of them). prior-v6 chose margin 10, bar 60 and the second
-#: opinion (``--margin 10 --target-bar 60 --second always``); prior-v4 and v5 20/50, prior-v3
-#: 40/80, prior-v2 40/90. Another judge wants its own run.
-SAFE_MARGIN = 30.0
+#: (``benchmarks/bench_trust.py cv --synthetic``, session 5: the three shipped train houses and
+#: the five that ship no episodes, as episodes built from train objects and votes only
+#: (:mod:`tidyscene.bench.synth`) -- the shipped three have no kitchen, living or dining room,
+#: so the knowledge table credited almost none of their carriables; all scored by out-of-fold
+#: priors; the grid margin x bar x lead x room margin x second opinion; session 4's
+#: pre-declared rule: among the settings meeting the issue's rates on the train houses and
+#: fixing at least 75 % of what the sessions 1-3 rule's setting fixes, the highest share of
+#: moves to a correct receptacle; ties to more fixes, the larger lead, margin, bar). prior-v7:
+#: margin 50, bar 70 and the second opinion for every target, the towers alone at least 30 and
+#: 20 points above the current place. On the three kitchen-less houses alone (session 4) it had
+#: chosen 30/70 without a second opinion; prior-v6 chose 10/60 with the second opinion at 50 /
+#: 0, prior-v4 and v5 20/50, prior-v3 40/80, prior-v2 40/90. Another judge wants its own run.
+SAFE_MARGIN = 50.0
 TARGET_BAR = 70.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
 #: cross-validation: the one writer it could run (SmolLM2-135M) lost to the judge's best at
@@ -74,13 +76,13 @@ DECISION_MARGIN = 10.0
 LEAD_KINDS = ("place", "receptacle", "room")
 LEAD_KIND = "place"
 LEAD = 0.0
-#: the other-room margin and the second opinion (module docstring): off; ``agree`` and
-#: ``agree_bar`` are what ``second`` uses when turned on (prior-v6's choice)
+#: the other-room margin (off) and the second opinion (module docstring): on for every target
+#: (``--second off`` turns it off; prior-v6's own choice was ``agree`` 0, ``agree_bar`` 50)
 ROOM_MARGIN = 0.0
 SECONDS = ("off", "always", "knowledge")
-SECOND = "off"
-AGREE = 0.0
-AGREE_BAR = 50.0
+SECOND = "always"
+AGREE = 20.0
+AGREE_BAR = 30.0
 #: the method's calibration midpoint: above it, the judge rates the object as rubbish
 RUBBISH_THRESHOLD = 50.0
 
