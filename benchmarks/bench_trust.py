@@ -241,7 +241,8 @@ def table(path: Path, episode: int, judge, folds: dict | None = None) -> list[di
 
 
 def _parts(extra: dict) -> dict[str, float]:
-    return {k: round(float(extra[k]), 4) for k in ("towers", "credit", "gate") if k in extra}
+    return {k: round(float(extra[k]), 4) for k in ("towers", "credit", "gate", "named")
+            if k in extra}
 
 
 def replay(rows: list[dict], threshold: float, rules) -> dict[str, int]:
@@ -306,28 +307,33 @@ def meets(n: dict[str, int]) -> bool:
     return all((rt[k] or 0.0) >= v for k, v in TARGETS.items())
 
 
-#: a setting: (margin, bar, lead kind, lead, room margin, second opinion, agree, agree bar)
-Setting = tuple[float, float, str, float, float, str, float, float]
+#: a setting: (margin, bar, lead kind, lead, room margin, second opinion, agree, agree bar,
+#: the table's places)
+Setting = tuple[float, float, str, float, float, str, float, float, bool]
 
 
 def grid() -> list[Setting]:
     """The sessions 1-3 grid -- margin x bar x lead (lead 0 is the rule off, kind "none") --
     and, with the lead off, margin x bar x room margin x second opinion (off, or always /
-    knowledge x agree x agree bar)."""
+    knowledge x agree x agree bar); session 5: with the room margin 0, each of the latter
+    also with the table's places (``known``)."""
     from tidyscene.aeg.safety import LEAD_KINDS
 
     kinds = [("none", 0.0)] + [(k, x) for k in LEAD_KINDS for x in LEADS]
-    old = [(m, b, k, x, 0.0, "off", 0.0, 0.0) for m in MARGINS for b in BARS for k, x in kinds]
+    old = [(m, b, k, x, 0.0, "off", 0.0, 0.0, False) for m in MARGINS for b in BARS
+           for k, x in kinds]
     seconds = [("off", 0.0, 0.0)] + [(w, a, ab) for w in ("always", "knowledge")
                                      for a in AGREES for ab in AGREE_BARS]
-    new = [(m, b, "none", 0.0, rm, w, a, ab) for m in MARGINS for b in BARS
+    new = [(m, b, "none", 0.0, rm, w, a, ab, False) for m in MARGINS for b in BARS
            for rm in ROOM_MARGINS for w, a, ab in seconds if rm or w != "off"]
-    return old + new
+    known = [(m, b, "none", 0.0, 0.0, w, a, ab, True) for m in MARGINS for b in BARS
+             for w, a, ab in seconds]
+    return old + new + known
 
 
 def is_base(st: Setting) -> bool:
     """A setting of the sessions 1-3 grid (no room margin, no second opinion)."""
-    return st[4] == 0 and st[5] == "off"
+    return st[4] == 0 and st[5] == "off" and not st[8]
 
 
 #: tie order of the kinds, broader kind first (written down before the grid was run)
@@ -337,9 +343,9 @@ _KIND_RANK = {"none": 0, "place": 1, "receptacle": 2, "room": 3}
 def rules_of(setting: Setting):
     from tidyscene.aeg.safety import Rules
 
-    m, b, k, x, rm, w, a, ab = setting
+    m, b, k, x, rm, w, a, ab, kn = setting
     return Rules(margin=m, bar=b, lead=x, lead_kind="place" if k == "none" else k,
-                 room_margin=rm, second=w, agree=a, agree_bar=ab)
+                 room_margin=rm, second=w, agree=a, agree_bar=ab, known=kn)
 
 
 def choose_base(settings: list, counts) -> Setting:
@@ -369,7 +375,7 @@ def choose(settings: list, counts) -> Setting:
           and _rate(counts(st), "moved_misplaced") >= _rate(nb, "moved_misplaced")]
     return max(ok, key=lambda st: (round(_rate(counts(st), "moved_correct"), 9),
                                    counts(st)["fixed"], st[3], st[0], st[1], _KIND_RANK[st[2]],
-                                   st[5] == "off", -st[4], -st[6], -st[7]))
+                                   st[5] == "off", -st[4], -st[6], -st[7], not st[8]))
 
 
 def fingerprint(judge) -> str:
@@ -403,7 +409,7 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None,
     oof = oof and isinstance(judge, PriorJudge)
     key = {"llm": llm, "judge": judge.name, "fingerprint": fingerprint(judge),
            "out_of_fold": oof, "episodes_per_house": per_house,
-           "table": "parts, unrounded scores", "gate": "open" if unseen_gate else None,
+           "table": "parts (named too), unrounded scores", "gate": "open" if unseen_gate else None,
            "synthetic": SYNTH_EPISODES if synthetic else None}
     if unseen_gate and not oof:
         raise SystemExit("--unseen-gate needs out-of-fold tables (a prior judge, no --in-sample)")
@@ -516,7 +522,8 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
     }
 
 
-_KEYS = ("margin", "bar", "lead_kind", "lead", "room_margin", "second", "agree", "agree_bar")
+_KEYS = ("margin", "bar", "lead_kind", "lead", "room_margin", "second", "agree", "agree_bar",
+         "known")
 
 
 def _setting(st: Setting) -> dict:
@@ -525,14 +532,14 @@ def _setting(st: Setting) -> dict:
 
 def _of_rules(r) -> Setting:
     return (r.margin, r.bar, r.lead_kind if r.lead else "none", r.lead, r.room_margin, r.second,
-            r.agree, r.agree_bar)
+            r.agree, r.agree_bar, r.known)
 
 
 def rule_settings(c: dict) -> dict:
     """A chosen setting as :class:`~tidyscene.aeg.settings.Settings` fields."""
     r = rules_of(tuple(c[k] for k in _KEYS))
     out = {"margin": r.margin, "target_bar": r.bar, "lead": r.lead, "lead_kind": r.lead_kind,
-           "room_margin": r.room_margin, "second": r.second}
+           "room_margin": r.room_margin, "second": r.second, "known": r.known}
     if r.second != "off":  # else unused: the settings keep their defaults (Settings.check)
         out |= {"agree": r.agree, "agree_bar": r.agree_bar}
     return out
@@ -754,6 +761,7 @@ def print_cv(res: dict) -> None:
         print(f"  held out {f['held_out']}: chose margin={f['margin']:g} bar={f['bar']:g} "
               f"lead={f['lead_kind']}:{f['lead']:g} room_margin={f['room_margin']:g} "
               f"second={f['second']} agree={f['agree']:g} agree_bar={f['agree_bar']:g} "
+              f"known={f['known']} "
               f"(base {_brief(f['base'])}; targets met on the rest: "
               f"{f['met_targets_on_rest']}) -> moved {f['moved']} moved_misplaced "
               f"{f['moved_misplaced']} moved_correct {f['moved_correct']} fixed {f['fixed']} "

@@ -168,3 +168,29 @@ def test_second_opinion_of_the_judges_parts():
         "cab", "shelf"]
     with pytest.raises(ValueError, match="second"):
         Rules(second="sometimes")
+
+
+def test_the_tables_places_for_an_object_it_knows():
+    """``known``: an object the table knows by name goes only to a place the table credits;
+    an object it does not know, or a judge without parts, is not held back."""
+    s = {"cab": 95.0, "shelf": 80.0}
+    parts = {"cab": {"towers": 95.0, "credit": 0.0, "gate": 1.0, "named": 1.0},
+             "shelf": {"towers": 40.0, "credit": 0.5, "gate": 1.0, "named": 1.0}}
+    here = {"towers": 10.0, "credit": 0.0, "gate": 1.0, "named": 1.0}
+    rules = Rules(margin=10, bar=50, second="off", known=True)
+
+    def places(p=parts, h=here, keys=None, r=rules):
+        return eligible_places(keys or order(s), s, 10.0, CATS, lambda: False, r,
+                               parts=p, here_parts=h)
+
+    assert places().places == ["shelf"]
+    assert places(r=Rules(margin=10, bar=50, second="off")).places == ["cab", "shelf"]
+    unknown = {k: {**v, "named": 0.0} for k, v in parts.items()}
+    assert places(p=unknown, h={**here, "named": 0.0}).places == ["cab", "shelf"]
+    assert places(p=None, h=None).places == ["cab", "shelf"]
+    el = places(keys=["cab"])
+    assert el.places == [] and el.reason == (
+        "the household knowledge table knows this object, and none of its places for it is "
+        "among the clearly better ones: the best, the bottom cabinet (score 95), gets no credit "
+        "from the table")
+    assert rules.exhaustive and rules.reads_parts

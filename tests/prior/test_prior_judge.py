@@ -211,9 +211,15 @@ def test_parts_are_reported_and_add_up(judge):
     w = float(judge.model.arrays[KNOWLEDGE][0])
     rs = [req("hat", "kitchen", "shelf"), req("mug", "kitchen", "top_cabinet"),
           req("plate", "living_room", "sofa"), req("spatula", "kitchen", "drawer")]
-    for j in judge.rate(rs):
+    from tidyscene.prior.knowledge import knowledge
+
+    js = judge.rate(rs)
+    j_cat = {id(j): r.subject_category for j, r in zip(js, rs, strict=True)}
+    assert any(j.extra["named"] for j in js)
+    for j in js:
         e = j.extra
-        assert set(e) == {"p_correct", "towers", "credit", "gate"}
+        assert set(e) == {"p_correct", "towers", "credit", "gate", "named"}
+        assert e["named"] == float(knowledge().named(j_cat[id(j)]))
         z = np.log(e["towers"] / (100 - e["towers"]))  # the calibrated logit without the term
         a = float(judge.model.arrays["calibration"][0])
         assert 100 / (1 + np.exp(-(z + a * w * e["gate"] * e["credit"]))) == pytest.approx(

@@ -241,7 +241,7 @@ def plan(
     skip = (np.array([is_disposal(p.category) for p in receptacles], dtype=bool)
             if rules is not None else None)
     todo = [m for m in todo if any(r.id != m.receptacle for r in receptacles)]
-    second = rules is not None and rules.second != "off" and reports_parts(scorer)
+    second = rules is not None and rules.reads_parts and reports_parts(scorer)
     need = len(receptacles) if rules is not None and rules.exhaustive else top_k
 
     def here_request(m: Misplacement):

@@ -23,6 +23,10 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
   at ``agree_bar`` -- for every target (``second="always"``) or only for those the table's
   credit lifts (``"knowledge"``; ``"off"``: no second opinion). A judge that reports no
   parts (:func:`reports_parts`) is not second-guessed;
+* **the table's places** (``known``): for an object the judge's household knowledge table
+  knows by name (the ``named`` part), only a place the table credits may be a target -- the
+  towers alone send such an object, when its places are missing from the house, to their most
+  popular receptacle (a dumbbell to the kitchen top cabinet);
 * **the judge's lead stands**: the writer model chooses only among the candidates within
   ``decision_margin`` points of the best; when no other candidate is that close, the judge's best
   is the decision and no model is asked.
@@ -83,6 +87,8 @@ SECONDS = ("off", "always", "knowledge")
 SECOND = "always"
 AGREE = 20.0
 AGREE_BAR = 30.0
+#: the table's places (module docstring): off
+KNOWN = False
 #: the method's calibration midpoint: above it, the judge rates the object as rubbish
 RUBBISH_THRESHOLD = 50.0
 
@@ -100,6 +106,7 @@ class Rules:
     second: str = SECOND
     agree: float = AGREE
     agree_bar: float = AGREE_BAR
+    known: bool = KNOWN
 
     def __post_init__(self) -> None:
         if self.lead_kind not in LEAD_KINDS:
@@ -112,7 +119,12 @@ class Rules:
         """Whether the rules may reject places the score rules accept for reasons beyond the
         disposal kind (another room, the second opinion): a caller that scores a prefix of
         the places must then hand over every accepted one."""
-        return self.room_margin > 0 or self.second != "off"
+        return self.room_margin > 0 or self.second != "off" or self.known
+
+    @property
+    def reads_parts(self) -> bool:
+        """Whether the rules read the judge's parts (the second opinion, the table's places)."""
+        return self.second != "off" or self.known
 
     def accepts(self, score, here: float):
         """The score rules of :func:`eligible_places` at once (clearly better than ``here``,
@@ -224,6 +236,15 @@ def eligible_places(
                 f"the judge's parts disagree: {where(top)} scores {scores[top]:.0f}, but "
                 f"without the household knowledge table {t:.0f} against {here_parts['towers']:.0f} "
                 f"for {here_name} (a move needs, without the table too, {' and '.join(needs)})"))
+    if rules.known and parts is not None and here_parts is not None \
+            and here_parts.get("named", 0.0) > 0:
+        top = unflagged[0]
+        unflagged = [r for r in unflagged if parts[r].get("credit", 0.0) > 0]
+        if not unflagged:
+            return Eligible([], (
+                "the household knowledge table knows this object, and none of its places for "
+                f"it is among the clearly better ones: the best, {where(top)} (score "
+                f"{scores[top]:.0f}), gets no credit from the table"))
     out: list[str] = []
     rubbish: bool | None = None
     for r in unflagged:

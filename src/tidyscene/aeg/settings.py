@@ -33,6 +33,7 @@ from tidyscene.aeg.safety import (
     AGREE,
     AGREE_BAR,
     DECISION_MARGIN,
+    KNOWN,
     LEAD,
     LEAD_KIND,
     LEAD_KINDS,
@@ -92,6 +93,9 @@ class Settings:
     second: str = SECOND
     agree: float = AGREE
     agree_bar: float = AGREE_BAR
+    #: ... and, for an object the household knowledge table knows by name, be a place the
+    #: table credits (a judge made of parts)
+    known: bool = KNOWN
     #: the writer chooses only among the candidates within this many points of the judge's
     #: best (None: among all top-k, the paper's decision)
     decision_margin: float | None = DECISION_MARGIN
@@ -148,7 +152,7 @@ class Settings:
         return Rules(margin=self.margin, threshold=self.threshold,
                      decision_margin=self.decision_margin, bar=self.target_bar, lead=self.lead,
                      lead_kind=self.lead_kind, room_margin=self.room_margin, second=self.second,
-                     agree=self.agree, agree_bar=self.agree_bar)
+                     agree=self.agree, agree_bar=self.agree_bar, known=self.known)
 
     def record(self) -> dict[str, Any]:
         """The settings as a plan records them: only those the run read."""
@@ -166,6 +170,7 @@ _USED_BY = {
     "lead_kind": "unless margin is set and lead > 0",
     "room_margin": "unless margin is set (safe moves)",
     "second": "unless margin is set (safe moves)",
+    "known": "unless margin is set (safe moves)",
     "agree": "unless margin is set and second is not off",
     "agree_bar": "unless margin is set and second is not off",
     "seed": "unless retrieval=random",
@@ -184,7 +189,7 @@ def _unused(s: Settings) -> list[str]:
     if s.retrieval != "hierarchical":
         out += ["rooms", "min_scored"]
     if s.margin is None:
-        out += ["target_bar", "lead", "room_margin", "second"]
+        out += ["target_bar", "lead", "room_margin", "second", "known"]
     if s.margin is None or not s.lead:
         out.append("lead_kind")
     if s.margin is None or s.second == "off":
@@ -391,6 +396,14 @@ OPTIONS: dict[str, Option] = {
             None,
             "With --second: ... and at least this there. "
             f"Default {AGREE_BAR:g}.",
+        ),
+        Option(
+            "known",
+            bool,
+            None,
+            "Safe moves, a judge made of parts (the prior): an object the household knowledge "
+            "table knows by name goes only to a place the table credits, else it stays "
+            f"(unsure). Default {'on' if KNOWN else 'off'}.",
         ),
         Option(
             "decision_margin",

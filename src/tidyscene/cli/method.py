@@ -37,6 +37,7 @@ RoomMarginOpt = typer.Option(None, "--room-margin", help=OPTIONS["room_margin"].
 SecondOpt = typer.Option(None, "--second", help=OPTIONS["second"].help)
 AgreeOpt = typer.Option(None, "--agree", help=OPTIONS["agree"].help)
 AgreeBarOpt = typer.Option(None, "--agree-bar", help=OPTIONS["agree_bar"].help)
+KnownOpt = typer.Option(None, "--known/--no-known", help=OPTIONS["known"].help)
 UnsafeOpt = typer.Option(
     False,
     "--unsafe",
@@ -92,13 +93,13 @@ def _configure(fast: bool, **given: Any):
 
     unsafe = given.pop("unsafe", False)
     margins = ("margin", "target_bar", "decision_margin", "lead", "lead_kind", "room_margin",
-               "second", "agree", "agree_bar")
+               "second", "agree", "agree_bar", "known")
     if unsafe and any(given.get(k) is not None for k in margins):
         from tidyscene.errors import InputError
 
         raise InputError("--unsafe turns the safe moves off: drop --margin, --target-bar, "
-                         "--lead, --lead-kind, --room-margin, --second, --agree, --agree-bar "
-                         "and --decision-margin")
+                         "--lead, --lead-kind, --room-margin, --second, --agree, --agree-bar, "
+                         "--known and --decision-margin")
     choice, s = configure("fast" if fast else "full", **given)
     return choice, (replace(s, margin=None, decision_margin=None) if unsafe else s)
 
@@ -319,6 +320,7 @@ def plan_cmd(
     second: str | None = SecondOpt,
     agree: float | None = AgreeOpt,
     agree_bar: float | None = AgreeBarOpt,
+    known: bool | None = KnownOpt,
     unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     fast: bool = FastOpt,
@@ -345,6 +347,7 @@ def plan_cmd(
         second=second,
         agree=agree,
         agree_bar=agree_bar,
+        known=known,
         unsafe=unsafe,
         all_scores=all_scores or None,
     )
@@ -386,6 +389,7 @@ def tidy_cmd(
     second: str | None = SecondOpt,
     agree: float | None = AgreeOpt,
     agree_bar: float | None = AgreeBarOpt,
+    known: bool | None = KnownOpt,
     unsafe: bool = UnsafeOpt,
     cache: bool = CacheOpt,
     report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
@@ -417,6 +421,7 @@ def tidy_cmd(
         second=second,
         agree=agree,
         agree_bar=agree_bar,
+        known=known,
         unsafe=unsafe,
         all_scores=all_scores or None,
     )

@@ -92,7 +92,7 @@ class PriorJudge:
     name = "prior"
     #: the parts each placement judgement reports in ``extra`` (:func:`_parts`); the safe-move
     #: rules' second opinion reads them (:func:`tidyscene.aeg.safety.reports_parts`)
-    parts = ("towers", "credit", "gate")
+    parts = ("towers", "credit", "gate", "named")
 
     def __init__(
         self,
@@ -156,15 +156,15 @@ class PriorJudge:
                 [(r.subject_category, r.room_category, r.place_category) for r in requests],
                 self.model.knowledge_other_room,
             )
-            exact = None
-            if self.model.knowledge_exact:
-                exact = np.array([kn.named(r.subject_category) for r in requests])
+            named = np.array([kn.named(r.subject_category) for r in requests], dtype=bool)
             g = self.model.knowledge_gate(
-                embed([phrase(r.subject_category) for r in requests]), exact
+                embed([phrase(r.subject_category) for r in requests]),
+                named if self.model.knowledge_exact else None,
             )
             out = self.model.add_knowledge(out, k, g)
             if parts is not None:
                 parts["credit"], parts["gate"] = np.asarray(k, dtype=float), g
+                parts["named"] = named
         return out
 
     def context_similarity(self, requests: list[JudgeRequest]) -> np.ndarray:
@@ -294,11 +294,13 @@ def _parts(parts: dict, n: int, judge: PriorJudge) -> dict[str, float]:
     """Row ``n`` of the prior's parts as a judgement reports them: ``towers``, the score the
     prior gives without the knowledge term (towers and zero-shot, the same calibration, 0-100;
     the context term is not in it), and with a knowledge term its ``credit`` (0-1) and
-    ``gate`` (0-1; the term adds ``weight * gate * credit`` before calibration)."""
+    ``gate`` (0-1; the term adds ``weight * gate * credit`` before calibration), and ``named``
+    (1.0 when the table knows the object by name: the safe-move rule ``known`` reads it)."""
     out = {"towers": float(100.0 * _sigmoid(judge.model.calibrate(parts["blend"][n])))}
     if "credit" in parts:
         out["credit"] = float(parts["credit"][n])
         out["gate"] = float(np.broadcast_to(parts["gate"], parts["credit"].shape)[n])
+        out["named"] = float(parts["named"][n])
     return out
 
 
