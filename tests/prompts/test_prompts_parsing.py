@@ -115,6 +115,13 @@ def test_fields_by_number_alone(values):
     assert [" ".join(got[f].split()) for f in FIELDS] == [" ".join(v.split()) for v in values]
 
 
+def test_a_numbered_value_like_a_filled_fields_label_is_a_value():
+    """Found by the property test above in a CI run: the fourth value "rela" reads as a
+    misspelled "Relationships" heading, which is already filled."""
+    got = parse_fields("1. a\n2. a\n3. a\n4. rela", FIELDS)
+    assert got["Fine-grained category"] == "rela" and got["Relationships"] == "a"
+
+
 def test_field_values_continue_over_lines_and_allow_hyphens():
     text = (
         "Geometry & position: a tall box\nin the corner\nRelationships: near the sofa\n"

@@ -163,7 +163,9 @@ def _field_start(
     m = _BARE.match(line)  # a heading line ("### Unique usage") with the value below
     if m:
         best = max(fields, key=lambda f: _label_matches(m.group(1), f))
-        if _label_matches(m.group(1), best) >= 0.9:
+        # not a field already filled: "4. rela" is the fourth field's value, not a second
+        # "Relationships" heading (found by the property test below)
+        if _label_matches(m.group(1), best) >= 0.9 and best not in got:
             return best, ""
     m = _NUMBERED_ONLY.match(line)
     if m:
