@@ -23,10 +23,10 @@ def record_path(weights: Path) -> Path:
 @prior_app.command("train")
 def train_cmd(
     out: Path = typer.Option(
-        Path("prior-v7.npz"),
+        Path("prior-v8.npz"),
         "--out",
         help="Weights file to write (its record goes beside it as .json). The shipped file is "
-        "src/tidyscene/prior/weights/prior-v7.npz.",
+        "src/tidyscene/prior/weights/prior-v8.npz.",
     ),
     seed: int = typer.Option(0, "--seed", help="Seed of initialisation and dropout."),
     as_json: bool = JsonOpt,

@@ -65,6 +65,14 @@ class PriorData:
             return self.exact
         return _named(self.ann, knowledge(matcher))
 
+    def opens(self, strength: float, matcher: int = 1) -> np.ndarray:
+        """(n_objects,) whether the table matches each object at least ``strength`` strongly
+        (the knowledge gate's flags; strength 1: :meth:`named`)."""
+        if strength >= 1.0:
+            return self.named(matcher)
+        kn = knowledge(matcher)
+        return np.array([kn.opens(o, strength) for o in self.ann.objects])
+
     def cosines(self, rows: np.ndarray) -> np.ndarray:
         """(len(rows), n_places) zero-shot cosines of those objects against every place."""
         assert self.e_query is not None and self.e_answer is not None

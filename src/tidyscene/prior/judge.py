@@ -21,9 +21,9 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 (32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
 ``place_text`` stay unused: nothing in the annotations teaches them.
 
-Knowledge (prior-v3 to v7): the household knowledge table's credit for the place is added
+Knowledge (prior-v3 to v8): the household knowledge table's credit for the place is added
 to the blended score, gated off for objects like the train objects unless (prior-v5 to v7) the
-table knows the object by name (:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to
+table knows the object by name, or (prior-v8) matches it at least 0.7 strongly (:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to
 ``weights/prior-v7.md``; prior-v7 gives the right receptacle kind in another room no
 credit). The safe-move rule's question "is this object rubbish?" (an activity request,
 :data:`tidyscene.aeg.safety.RUBBISH`) is answered from the table's ``rubbish`` flags where the
@@ -157,9 +157,13 @@ class PriorJudge:
                 self.model.knowledge_other_room,
             )
             named = np.array([kn.named(r.subject_category) for r in requests], dtype=bool)
+            opens = None
+            if self.model.knowledge_exact:
+                s = self.model.knowledge_open
+                opens = (named if s >= 1.0 else
+                         np.array([kn.opens(r.subject_category, s) for r in requests]))
             g = self.model.knowledge_gate(
-                embed([phrase(r.subject_category) for r in requests]),
-                named if self.model.knowledge_exact else None,
+                embed([phrase(r.subject_category) for r in requests]), opens
             )
             out = self.model.add_knowledge(out, k, g)
             if parts is not None:

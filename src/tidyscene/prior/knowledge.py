@@ -573,6 +573,13 @@ class Knowledge:
         prior-v5 to v7 knowledge gate opens for such objects however close a train object is."""
         return self.match(category).how == "exact"
 
+    def opens(self, category: str, strength: float) -> bool:
+        """Whether the table matches ``category`` at least ``strength`` strongly: the prior's
+        knowledge gate opens for it (strength 1: an exact name or alias, the only matches that
+        reach 1; :attr:`tidyscene.prior.model.PriorModel.knowledge_open`)."""
+        m = self.match(category)
+        return strength > 0 and m.entry is not None and m.strength >= strength - 1e-9
+
     def is_rubbish(self, category: str, min_strength: float = 0.8) -> bool | None:
         """True/False when the category matches an entry at least ``min_strength``; None when
         the table does not know it."""

@@ -39,7 +39,7 @@ from scipy.special import erf
 from tidyscene.errors import InputError
 
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
-DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v7.npz"
+DEFAULT_WEIGHTS = WEIGHTS_DIR / "prior-v8.npz"
 #: ``[a, b]`` of the Platt map ``a * logit + b`` (a > 0, so rankings never change).
 CALIBRATION = "calibration"
 #: ``[t_mu, t_sd, w, c_mu, c_sd]`` of the zero-shot blend (module docstring).
@@ -100,9 +100,16 @@ class PriorModel:
 
     @property
     def knowledge_exact(self) -> bool:
-        """Whether an exact table match opens the gate (prior-v5 files)."""
+        """Whether a table match opens the gate (prior-v5 files on; :attr:`knowledge_open`)."""
+        return self.knowledge_open > 0.0
+
+    @property
+    def knowledge_open(self) -> float:
+        """The table's match strength from which the gate opens whatever train object is near
+        (the fourth number of ``knowledge``): 1 in prior-v5 to v7 files, where only an exact
+        name or alias reaches it; 0 (and older files): never."""
         k = self.arrays.get(KNOWLEDGE)
-        return k is not None and len(k) > 3 and float(k[3]) != 0.0
+        return float(k[3]) if k is not None and len(k) > 3 else 0.0
 
     @property
     def knowledge_other_room(self) -> float:
@@ -119,7 +126,8 @@ class PriorModel:
 
     def knowledge_gate(self, e_obj: np.ndarray, exact: np.ndarray | None = None) -> np.ndarray:
         """Per object: 1 where no train object is similar (cosine <= g_lo), 0 from g_hi up; with
-        :attr:`knowledge_exact`, also 1 where ``exact`` (the table knows the object by name)."""
+        :attr:`knowledge_exact`, also 1 where ``exact`` (the table matches the object at least
+        :attr:`knowledge_open` strongly: :meth:`tidyscene.prior.knowledge.Knowledge.opens`)."""
         lo, hi = (float(x) for x in self.arrays[KNOWLEDGE][1:3])
         nn = (np.asarray(e_obj, dtype=np.float64) @ self.arrays[KNOWLEDGE_TRAIN].T).max(axis=1)
         g = gate(nn, lo, hi)

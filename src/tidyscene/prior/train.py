@@ -1,4 +1,4 @@
-"""Training the placement prior (prior-v7): deterministic, CPU, about a minute.
+"""Training the placement prior (prior-v8): deterministic, CPU, about a minute.
 
 Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
 standardisation and by the calibration. Every design choice (epochs, ensemble size, the
@@ -8,7 +8,7 @@ is a constant of :class:`TrainConfig`; val and test objects are scored once at t
 record (``weights/prior-v2.md`` and ``weights/prior-v3.md`` have the tables of what was
 tried). The knowledge term's weight and gate alone were chosen by two criteria: Housekeep CV
 within 0.03 of the best, then the commonsense *development* set (``data/commonsense_dev.yaml``;
-``weights/prior-v4.md`` to ``weights/prior-v7.md``).
+``weights/prior-v4.md`` to ``weights/prior-v8.md``).
 
 Steps:
 
@@ -65,6 +65,10 @@ class TrainConfig:
     # prior-v5 to v7: the gate also opens for objects the table knows by name (same rule, wider
     # grid, prior-v5.md)
     knowledge_exact: bool = True
+    # ... at this table match strength and up (1: exact names and aliases only, prior-v5 to v7;
+    # prior-v8: 0.7, sub-phrase matches such as stick_of_butter -> butter too; the rule of
+    # prior-v7 plus a train detection criterion, prior-v8.md)
+    knowledge_open: float = 0.7
     # prior-v7: the right receptacle kind in another room earns no credit (the table's constant
     # is 0.5; same rule, prior-v7.md)
     knowledge_other_room: float = 0.0
@@ -237,7 +241,7 @@ def train(
                 cfg.knowledge_weight,
                 cfg.knowledge_gate_lo,
                 cfg.knowledge_gate_hi,
-                float(cfg.knowledge_exact),
+                cfg.knowledge_open if cfg.knowledge_exact else 0.0,
                 cfg.knowledge_other_room,
                 *([float(cfg.knowledge_matcher)] if cfg.knowledge_matcher != 1 else []),
             ],
@@ -248,7 +252,8 @@ def train(
             g = gate(nn_oof, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi)
             if cfg.knowledge_exact:
                 assert data.exact is not None
-                g = np.maximum(g, data.named(cfg.knowledge_matcher)[tr].astype(np.float64))
+                g = np.maximum(g, data.opens(cfg.knowledge_open, cfg.knowledge_matcher)[tr]
+                               .astype(np.float64))
             k_tr = data.credits(cfg.knowledge_other_room, cfg.knowledge_matcher)[tr]
             scores_oof = scores_oof + cfg.knowledge_weight * g[:, None] * k_tr
         correct = data.ann.positive_votes[tr] >= CORRECT_VOTES
@@ -301,6 +306,7 @@ def train(
             "g_lo": cfg.knowledge_gate_lo,
             "g_hi": cfg.knowledge_gate_hi,
             "exact": cfg.knowledge_exact,
+            **({"open": cfg.knowledge_open} if cfg.knowledge_open != 1.0 else {}),
             "other_room": cfg.knowledge_other_room,
             **({"matcher": cfg.knowledge_matcher} if cfg.knowledge_matcher != 1 else {}),
             "K": "household_knowledge.yaml credit of the place (match strength x place rank)",
