@@ -23,11 +23,11 @@ to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463
 
 Knowledge (prior-v3 to v8): the household knowledge table's credit for the place is added
 to the blended score, gated off for objects like the train objects unless (prior-v5 to v7) the
-table knows the object by name, or (prior-v8) matches it at least 0.7 strongly (:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to
-``weights/prior-v7.md``; prior-v7 gives the right receptacle kind in another room no
-credit). The safe-move rule's question "is this object rubbish?" (an activity request,
-:data:`tidyscene.aeg.safety.RUBBISH`) is answered from the table's ``rubbish`` flags where the
-table knows the object.
+table knows the object by name, or (prior-v8) matches it at least 0.7 strongly
+(:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to ``weights/prior-v8.md``; prior-v7
+and v8 give the right receptacle kind in another room no credit). The safe-move rule's
+question "is this object rubbish?" (an activity request, :data:`tidyscene.aeg.safety.RUBBISH`)
+is answered from the table's ``rubbish`` flags where the table knows the object.
 
 Other "activity" questions (how relevant is object X to "make coffee"?) are not what the prior
 was trained on;
