@@ -18,6 +18,14 @@ Boxes: the file has positions, no sizes. A receptacle's footprint comes from its
 aligned and centred on the receptacle -- checked on the bundled scenes); its height, and the
 whole box of carriables, come from the per-category table in
 :mod:`tidyscene.scene.importers.sizes`. ``Box.source`` says which, per object.
+
+Where the box sits in height (:data:`POSITION_ANCHOR`), measured on the five shipped episode
+files (docs/sim.md, "Heights"): a receptacle's ``recs_pos`` is the centre of its iGibson model's
+box for every category except counters, whose position is their top surface (the objects that
+start on a counter rest at its y, +1 to +3 cm, for counters from 0.86 to 2.01 m), and chests and
+stools, whose position is their bottom (y 0.00-0.01, the floor). A carriable's ``objs_pos`` is
+its centre (on a carpet a fork's y is 1 cm above the carpet's, a tennis ball's its radius), so
+the carriable's box is centred there.
 """
 
 from __future__ import annotations
@@ -33,8 +41,27 @@ from tidyscene.scene.importers.sizes import carriable_size, furniture_size
 from tidyscene.scene.io import read_json
 from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
 from tidyscene.scene.relations import NEAR_DISTANCE, BoxArrays, near_pairs
-from tidyscene.scene.taxonomy import rearrangement_type
+from tidyscene.scene.taxonomy import normalise, rearrangement_type
 from tidyscene.scene.truth import Truth, TruthItem
+
+#: What the y of a receptacle's ``recs_pos`` marks, by category (then head noun); any other
+#: category: the centre of its box. Measured on the shipped episodes (see the module docstring).
+POSITION_ANCHOR: dict[str, str] = {"counter": "top", "chest": "bottom", "stool": "bottom"}
+
+#: Heights measured on the shipped episodes where the position is the bottom, so the height of
+#: the top is what the objects that start there rest on (median of their y minus their own
+#: half-height from the size table: chests 0.25 m, 148 starts on 3 chests, 0.18-0.30 each;
+#: the one stool 0.20 m, 36 starts); the by-eye table (chest 0.8, stool 0.6) would bury them.
+MEASURED_HEIGHT: dict[str, float] = {"chest": 0.25, "stool": 0.20}
+
+_ANCHOR_WHY = {
+    "top": "its top surface at the episode's position (Housekeep's position of a {c} is its "
+           "top: objects starting on one rest there), the box below it",
+    "bottom": "its bottom at the episode's position (Housekeep's position of a {c} is on the "
+              "floor), the box above it",
+    "centre": "centred at the episode's position (Housekeep's receptacle positions are the "
+              "centres of their models' boxes, measured where objects start on them)",
+}
 
 REQUIRED = ("objs_keys", "objs_cats", "objs_pos", "recs_keys", "recs_cats", "recs_pos",
             "start_matrix", "end_matrix")
@@ -51,6 +78,23 @@ def room_of_key(key: str) -> tuple[str | None, str]:
     if not sep:
         room, rest = "None", key
     return (None if room in ("None", "") else room), rest.removesuffix(".urdf")
+
+
+def position_anchor(category: str) -> str:
+    """``'top'``, ``'bottom'`` or ``'centre'``: what a receptacle's position marks."""
+    c = normalise(category)
+    return POSITION_ANCHOR.get(c) or POSITION_ANCHOR.get(c.rsplit("_", 1)[-1], "centre")
+
+
+def receptacle_center(pos: Any, category: str, height: float) -> tuple[float, float, float]:
+    """The z-up centre of a receptacle's box of ``height`` from its Habitat position."""
+    x, y, z = habitat_to_zup(pos)
+    anchor = position_anchor(category)
+    if anchor == "top":
+        z -= height / 2
+    elif anchor == "bottom":
+        z += height / 2
+    return (x, y, z)
 
 
 def room_category(room_id: str) -> str:
@@ -191,15 +235,23 @@ def _import(
         if room is not None and room not in rooms:
             rooms[room] = Room(id=room, category=room_category(room))
         ext, how = furniture_size(cat)
-        center = habitat_to_zup(pos)
-        source = f"estimated: whole box from the per-category table ({how})"
+        height = f"height from the per-category table ({how})"
+        h = MEASURED_HEIGHT.get(normalise(cat))
+        if h is not None:
+            ext = (ext[0], ext[1], h)
+            height = (f"height {h} m measured on Housekeep's episodes (where the objects that "
+                      f"start on a {normalise(cat)} rest)")
+        center = receptacle_center(pos, cat, ext[2])
+        where = _ANCHOR_WHY[position_anchor(cat)].format(c=normalise(cat))
+        source = (f"estimated: footprint from the per-category table ({how}), {height}, "
+                  f"{where}")
         pk = packers.get(key)
         size = pk.get("size") if isinstance(pk, dict) else None
         if (isinstance(size, list) and len(size) == 2
                 and all(isinstance(s, int | float) and s > 0 for s in size)):
             ext = (float(size[0]), float(size[1]), ext[2])
-            source = ("estimated: footprint from the episode's recs_packers rectangle, height "
-                      f"from the per-category table ({how})")
+            source = (f"estimated: footprint from the episode's recs_packers rectangle, "
+                      f"{height}, {where}")
         typ = rearrangement_type(cat)
         objects.append(SceneObject(
             id=oid, category=cat, room=room,
@@ -227,7 +279,9 @@ def _import(
         objects.append(SceneObject(
             id=key, category=cat, room=room, type="carriable",
             box=Box(center=habitat_to_zup(pos), extent=ext,
-                    source=f"estimated: per-category size table ({how})"),
+                    source=f"estimated: per-category size table ({how}), centred at the "
+                           "episode's position (Housekeep's position of a carriable is its "
+                           "centre)"),
             attributes={"housekeep_key": key},
         ))
         if s is not None:
