@@ -1,6 +1,6 @@
-"""Housekeep importer: where receptacle boxes sit in height (the position's anchor, measured on
-the shipped episodes: counters at their top, chests and stools at their bottom, the rest at their
-box centre) and carriables resting on their start receptacle."""
+"""Housekeep importer: where receptacle boxes sit in height (measured on the shipped episodes:
+positions are box centres, chests and stools stand on theirs, counters are 5 cm boards) and
+carriables resting on their start receptacle."""
 
 import numpy as np
 import pytest
@@ -25,37 +25,44 @@ def _top(box):
 
 
 def test_anchor_by_category():
-    assert position_anchor("counter") == "top"
-    assert position_anchor("Kitchen Counter") == "top"  # head noun
     assert position_anchor("chest") == position_anchor("stool") == "bottom"
-    for c in ("table", "bottom_cabinet", "bottom_cabinet_no_top", "top_cabinet", "shelf", "bed"):
+    assert position_anchor("Step Stool") == "bottom"  # head noun
+    for c in ("counter", "table", "bottom_cabinet", "bottom_cabinet_no_top", "top_cabinet",
+              "shelf", "bed"):
         assert position_anchor(c) == "centre"
-    assert receptacle_center([1.0, 0.9, 2.0], "counter", 0.9) == pytest.approx((1.0, -2.0, 0.45))
+    assert receptacle_center([1.0, 0.9, 2.0], "counter", 0.05) == pytest.approx((1.0, -2.0, 0.9))
     assert receptacle_center([1.0, 0.0, 2.0], "stool", 0.2) == pytest.approx((1.0, -2.0, 0.1))
     assert receptacle_center([1.0, 0.4, 2.0], "table", 0.75) == pytest.approx((1.0, -2.0, 0.4))
 
 
-def test_kitchen_counter_stands_on_the_floor_with_its_top_at_the_position():
-    """Ihlen_1's kitchen counters are at y 0.91: the box is 0.01-0.91 m, not 0.46-1.36 m."""
-    raw = read_episodes(EPISODES / "val__Ihlen_1_int.json.gz")["episodes"][0]
-    g, _ = import_episode(EPISODES / "val__Ihlen_1_int.json.gz", 0)
+def test_counters_are_boards_at_their_position():
+    """Ihlen_1: the kitchen counters at y 0.91 are boards 0.885-0.935 m (the old 0.9 m box
+    centred there spanned 0.46-1.36 m); counters 64/65 (y 2.01 / 1.66) and 81/82 (0.88 / 0.44)
+    share a footprint, so their boxes must not overlap (the old ones did, 82's reached below the
+    floor)."""
+    f = EPISODES / "val__Ihlen_1_int.json.gz"
+    raw = read_episodes(f)["episodes"][0]
+    g, _ = import_episode(f, 0)
     pos = {k.split("-", 1)[1].removesuffix(".urdf"): p
            for k, p in zip(raw["recs_keys"], raw["recs_pos"], strict=True)}
-    counters = [o for o in g.receptacles
-                if o.category == "counter" and o.id.startswith(("counter_78", "counter_79"))]
-    assert len(counters) == 2
-    for o in counters:
-        assert _top(o.box) == pytest.approx(pos[o.id][1])
-        assert abs(_bottom(o.box)) < 0.05
-        assert "top surface at the episode's position" in o.box.source
+    counters = {o.id: o for o in g.receptacles if o.category == "counter"}
+    for cid in ("counter_78_0", "counter_79_0"):
+        box = counters[cid].box
+        assert pos[cid][1] == pytest.approx(0.91, abs=0.005)
+        assert _top(box) == pytest.approx(pos[cid][1] + 0.025)
+        assert _bottom(box) == pytest.approx(pos[cid][1] - 0.025)
+        assert "height 0.05 m measured" in box.source
+    for hi, lo in (("counter_64_0", "counter_65_0"), ("counter_81_0", "counter_82_0")):
+        assert _bottom(counters[hi].box) > _top(counters[lo].box) + 0.25
+    assert _bottom(counters["counter_82_0"].box) > 0.3
     table = next(o for o in g.receptacles if o.category == "table")
     assert table.box.center[2] == pytest.approx(pos[table.id][1])  # tables stay centred
 
 
 def test_carriables_that_start_on_a_counter_rest_on_its_top():
     """Pomaria_0, episodes 0-29: every carriable whose start is the home-office counter has its
-    box bottom within 7 cm of the counter box's top (the spread is the size table's guess of the
-    carriable's own height; a tablet 'is' 15 cm); the old centred box buried them 0.45 m deep."""
+    box bottom within 9 cm of the counter box's top (the spread is the size table's guess of the
+    carriable's own height: a tablet 'is' 15 cm); the old 0.9 m box buried them 0.45 m deep."""
     f = EPISODES / "train__Pomaria_0_int.json.gz"
     gaps = []
     for ep in range(30):
@@ -66,8 +73,8 @@ def test_carriables_that_start_on_a_counter_rest_on_its_top():
             if s is not None and idx[s].category == "counter":
                 gaps.append(_bottom(o.box) - _top(idx[s].box))
     assert len(gaps) >= 10
-    assert max(abs(x) for x in gaps) < 0.07
-    assert abs(float(np.median(gaps))) < 0.03
+    assert max(abs(x) for x in gaps) < 0.09
+    assert abs(float(np.median(gaps))) < 0.05
 
 
 def test_stool_and_chests_stand_on_the_floor():

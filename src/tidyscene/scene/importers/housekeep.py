@@ -19,13 +19,16 @@ aligned and centred on the receptacle -- checked on the bundled scenes); its hei
 whole box of carriables, come from the per-category table in
 :mod:`tidyscene.scene.importers.sizes`. ``Box.source`` says which, per object.
 
-Where the box sits in height (:data:`POSITION_ANCHOR`), measured on the five shipped episode
-files (docs/sim.md, "Heights"): a receptacle's ``recs_pos`` is the centre of its iGibson model's
-box for every category except counters, whose position is their top surface (the objects that
-start on a counter rest at its y, +1 to +3 cm, for counters from 0.86 to 2.01 m), and chests and
-stools, whose position is their bottom (y 0.00-0.01, the floor). A carriable's ``objs_pos`` is
-its centre (on a carpet a fork's y is 1 cm above the carpet's, a tennis ball's its radius), so
-the carriable's box is centred there.
+Where the box sits in height (:data:`POSITION_ANCHOR`, :data:`MEASURED_HEIGHT`), measured on
+the five shipped episode files (docs/sim.md, "Heights"): a receptacle's ``recs_pos`` is the
+centre of its iGibson model's box (objects that start on a table, cabinet, sink, toilet, fridge
+... rest at about twice its y), except for chests and stools, whose position is their bottom (y
+0.00-0.01, the floor). Counters are boards: the objects that start on one rest 2-3 cm above its
+position whatever its height (0.86 to 2.01 m), and some stand 0.35-0.44 m above another counter
+of the same footprint or on a wall over a toilet, so a counter is a 5 cm board centred at its
+position, not a 0.9 m block (which floated 0.45 m too high when centred there). A carriable's
+``objs_pos`` is its centre (on a carpet a fork's y is 1 cm above the carpet's, a tennis ball's
+its radius), so the carriable's box is centred there.
 """
 
 from __future__ import annotations
@@ -46,17 +49,18 @@ from tidyscene.scene.truth import Truth, TruthItem
 
 #: What the y of a receptacle's ``recs_pos`` marks, by category (then head noun); any other
 #: category: the centre of its box. Measured on the shipped episodes (see the module docstring).
-POSITION_ANCHOR: dict[str, str] = {"counter": "top", "chest": "bottom", "stool": "bottom"}
+POSITION_ANCHOR: dict[str, str] = {"chest": "bottom", "stool": "bottom"}
 
-#: Heights measured on the shipped episodes where the position is the bottom, so the height of
-#: the top is what the objects that start there rest on (median of their y minus their own
-#: half-height from the size table: chests 0.25 m, 148 starts on 3 chests, 0.18-0.30 each;
-#: the one stool 0.20 m, 36 starts); the by-eye table (chest 0.8, stool 0.6) would bury them.
-MEASURED_HEIGHT: dict[str, float] = {"chest": 0.25, "stool": 0.20}
+#: Heights measured on the shipped episodes (median of where the objects that start there rest:
+#: their y minus their own half-height, from the size table or, for balls, their radius), used
+#: instead of the by-eye table. Chests 0.25 m (148 starts on 3 chests, 0.18-0.30 each) and the one
+#: stool 0.20 m (36 starts) stand at their position, which is the floor; the table's 0.8 / 0.6
+#: would bury what starts on them. Counters: objects rest 2.5 cm above the position (balls of
+#: known radius: 0.019-0.033 m on the 4 counters that have them; size table: +0.01, 1545 starts),
+#: so the board is 5 cm thick, centred there.
+MEASURED_HEIGHT: dict[str, float] = {"chest": 0.25, "stool": 0.20, "counter": 0.05}
 
 _ANCHOR_WHY = {
-    "top": "its top surface at the episode's position (Housekeep's position of a {c} is its "
-           "top: objects starting on one rest there), the box below it",
     "bottom": "its bottom at the episode's position (Housekeep's position of a {c} is on the "
               "floor), the box above it",
     "centre": "centred at the episode's position (Housekeep's receptacle positions are the "
@@ -81,18 +85,20 @@ def room_of_key(key: str) -> tuple[str | None, str]:
 
 
 def position_anchor(category: str) -> str:
-    """``'top'``, ``'bottom'`` or ``'centre'``: what a receptacle's position marks."""
+    """``'bottom'`` or ``'centre'``: what a receptacle's position marks."""
+    return _by_category(POSITION_ANCHOR, category) or "centre"
+
+
+def _by_category(table: dict[str, Any], category: str) -> Any:
+    """``table``'s entry for the normalised category, else for its head noun, else None."""
     c = normalise(category)
-    return POSITION_ANCHOR.get(c) or POSITION_ANCHOR.get(c.rsplit("_", 1)[-1], "centre")
+    return table.get(c, table.get(c.rsplit("_", 1)[-1]))
 
 
 def receptacle_center(pos: Any, category: str, height: float) -> tuple[float, float, float]:
     """The z-up centre of a receptacle's box of ``height`` from its Habitat position."""
     x, y, z = habitat_to_zup(pos)
-    anchor = position_anchor(category)
-    if anchor == "top":
-        z -= height / 2
-    elif anchor == "bottom":
+    if position_anchor(category) == "bottom":
         z += height / 2
     return (x, y, z)
 
@@ -236,11 +242,11 @@ def _import(
             rooms[room] = Room(id=room, category=room_category(room))
         ext, how = furniture_size(cat)
         height = f"height from the per-category table ({how})"
-        h = MEASURED_HEIGHT.get(normalise(cat))
+        h = _by_category(MEASURED_HEIGHT, cat)
         if h is not None:
             ext = (ext[0], ext[1], h)
-            height = (f"height {h} m measured on Housekeep's episodes (where the objects that "
-                      f"start on a {normalise(cat)} rest)")
+            height = (f"height {h} m measured on Housekeep's episodes (from where the objects "
+                      f"that start on a {normalise(cat)} rest)")
         center = receptacle_center(pos, cat, ext[2])
         where = _ANCHOR_WHY[position_anchor(cat)].format(c=normalise(cat))
         source = (f"estimated: footprint from the per-category table ({how}), {height}, "
