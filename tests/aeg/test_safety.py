@@ -127,7 +127,7 @@ def test_another_room_needs_the_room_margin():
         el = eligible_places(order(s), s, 45.0, CATS, lambda: False, r, room=rooms,
                              here_room=here_room)
         assert el.places == ["cab", "sofa"]
-    assert rules.exhaustive and not Rules(second="off").exhaustive
+    assert rules.exhaustive and not Rules(second="off", room_margin=0).exhaustive
 
 
 def test_second_opinion_of_the_judges_parts():
