@@ -93,12 +93,13 @@ def train_houses(synthetic: bool) -> list[Path]:
     kept under ``cache_dir()/synth_episodes``)."""
     out = houses("train")
     if synthetic:
-        from tidyscene.bench.annotations import load_annotations
+        from tidyscene.bench.annotations import load_annotations, load_splits
+        from tidyscene.bench.orr import split_objects
         from tidyscene.bench.synth import write_synthetic
         from tidyscene.paths import cache_dir
-        from tidyscene.prior.data import load_prior_data
 
-        objs = load_prior_data().split_objects["train"]
+        # the prior's train objects (PriorData.split_objects), without embedding them all
+        objs = split_objects(load_splits().objects["train"])
         out += write_synthetic(cache_dir() / "synth_episodes", objs, load_annotations(),
                                SYNTH_EPISODES)
     return out
@@ -241,8 +242,9 @@ def table(path: Path, episode: int, judge, folds: dict | None = None) -> list[di
 
 
 def _parts(extra: dict) -> dict[str, float]:
-    return {k: round(float(extra[k]), 4) for k in ("towers", "credit", "gate", "named")
-            if k in extra}
+    from tidyscene.prior.judge import PriorJudge
+
+    return {k: round(float(extra[k]), 4) for k in PriorJudge.parts if k in extra}
 
 
 def replay(rows: list[dict], threshold: float, rules) -> dict[str, int]:

@@ -13,7 +13,6 @@ cell's knowledge numbers and calibration.
 
 import json
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +23,6 @@ from tidyscene.bench.synth import SCENE_METADATA, house_receptacles
 from tidyscene.prior.check import DEV_FILE, load_check, run_check
 from tidyscene.prior.data import load_prior_data
 from tidyscene.prior.judge import PriorJudge, _sigmoid
-from tidyscene.prior.knowledge import knowledge
 from tidyscene.prior.model import (
     BLEND,
     CALIBRATION,
@@ -34,7 +32,7 @@ from tidyscene.prior.model import (
     gate,
     load_model,
 )
-from tidyscene.prior.train import TrainConfig, _fit_ensemble, object_folds, platt
+from tidyscene.prior.train import TrainConfig, oof_towers, platt
 from tidyscene.scene.importers.housekeep import room_category
 
 torch.set_num_threads(1)
@@ -46,22 +44,12 @@ data = load_prior_data()
 ann = data.ann
 objs = data.split_objects["train"]
 tr = data.split_rows["train"]
-t0 = time.time()
 cache = OUT / "oof.npz"
 try:
     z = np.load(cache)
     oof, nn_oof = z["oof"], z["nn"]
 except FileNotFoundError:
-    oof = np.zeros((len(tr), len(ann.places)))
-    nn_oof = np.zeros(len(tr))
-    e_tr = data.e_obj[tr].astype(np.float64)
-    for k, (a, b) in enumerate(object_folds(objs, cfg.folds)):
-        nn_oof[b] = (e_tr[b] @ e_tr[a].T).max(axis=1)
-        fold = PriorModel(
-            {k2: v.astype(np.float64) for k2, v in _fit_ensemble(data, tr[a], cfg).items()}, {}
-        )
-        oof[b] = fold.tower_matrix(data.e_obj[tr[b]], data.e_room, data.e_rec)
-        print("fold", k, round(time.time() - t0), file=sys.stderr)
+    oof, nn_oof = oof_towers(data, cfg, lambda k, n, m: print(m, file=sys.stderr))
     np.savez(cache, oof=oof, nn=nn_oof)
 cos = data.cosines(tr)
 blend = np.array([oof.mean(), oof.std(), cfg.zeroshot_weight, cos.mean(), cos.std()])
@@ -92,13 +80,6 @@ for h in houses:
     hcols.append(np.array(sorted(cols)))
 
 
-def strengths(matcher):
-    kn = knowledge(matcher)
-    return np.array(
-        [kn.match(o).strength if kn.match(o).entry is not None else 0.0 for o in ann.objects]
-    ), np.array([kn.match(o).how for o in ann.objects])
-
-
 def measures(p):  # p: calibrated 0-100, (n_train, n_places)
     top = []
     tp = fp = fn = 0.0
@@ -126,10 +107,9 @@ shipped = load_model(DEFAULT_WEIGHTS)
 dev = load_check(DEV_FILE)
 rows = []
 for matcher in (1, 2):
-    st, how = strengths(matcher)
     K = data.credits(0.0, matcher)[tr]
     for s in (1.0, 0.8, 0.7):
-        opens = (st[tr] >= s - 1e-9) & (how[tr] != "none")
+        opens = data.opens(s, matcher)[tr]
         g = np.maximum(
             gate(nn_oof, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi), opens.astype(float)
         )

@@ -241,7 +241,7 @@ def plan(
     skip = (np.array([is_disposal(p.category) for p in receptacles], dtype=bool)
             if rules is not None else None)
     todo = [m for m in todo if any(r.id != m.receptacle for r in receptacles)]
-    second = rules is not None and rules.reads_parts and reports_parts(scorer)
+    read_parts = rules is not None and rules.reads_parts and reports_parts(scorer)
     need = len(receptacles) if rules is not None and rules.exhaustive else top_k
 
     def here_request(m: Misplacement):
@@ -287,7 +287,7 @@ def plan(
         order = got.order
         if rules is not None:
             parts = here_parts = None
-            if second:  # the judge's parts of its current place and of every accepted place
+            if read_parts:  # the judge's parts of its current place and every accepted place
                 ok = [x for x in got.order if x in got.scores
                       and rules.accepts(got.scores[x], here)]
                 js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])

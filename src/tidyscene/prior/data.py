@@ -67,7 +67,8 @@ class PriorData:
 
     def opens(self, strength: float, matcher: int = 1) -> np.ndarray:
         """(n_objects,) whether the table matches each object at least ``strength`` strongly
-        (the knowledge gate's flags; strength 1: :meth:`named`)."""
+        (the knowledge gate's flags, :meth:`Knowledge.opens`; strength 1 reads the cached
+        :meth:`named`)."""
         if strength >= 1.0:
             return self.named(matcher)
         kn = knowledge(matcher)

@@ -160,8 +160,7 @@ class PriorJudge:
             opens = None
             if self.model.knowledge_exact:
                 s = self.model.knowledge_open
-                opens = (named if s >= 1.0 else
-                         np.array([kn.opens(r.subject_category, s) for r in requests]))
+                opens = np.array([kn.opens(r.subject_category, s) for r in requests])
             g = self.model.knowledge_gate(
                 embed([phrase(r.subject_category) for r in requests]), opens
             )

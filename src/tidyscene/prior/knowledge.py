@@ -575,8 +575,12 @@ class Knowledge:
 
     def opens(self, category: str, strength: float) -> bool:
         """Whether the table matches ``category`` at least ``strength`` strongly: the prior's
-        knowledge gate opens for it (strength 1: an exact name or alias, the only matches that
-        reach 1; :attr:`tidyscene.prior.model.PriorModel.knowledge_open`)."""
+        knowledge gate opens for it (:attr:`tidyscene.prior.model.PriorModel.knowledge_open`).
+        Strength 1 means :meth:`named`, an exact name or alias, as prior-v5 to v7 files read it
+        (no other match reaches 1 over the 536 names checked in ``weights/prior-v8.md``); 0
+        never opens."""
+        if strength >= 1.0:
+            return self.named(category)
         m = self.match(category)
         return strength > 0 and m.entry is not None and m.strength >= strength - 1e-9
 

@@ -203,6 +203,33 @@ def _hashes(data: PriorData, matcher: int) -> dict[str, str]:
     return {**data.hashes, ADDITIONS_FILE.name: sha256(ADDITIONS_FILE)}
 
 
+def oof_towers(
+    data: PriorData,
+    cfg: TrainConfig,
+    progress: Callable[[int, int, str], None] | None = None,
+    steps: int | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Out-of-fold tower logits of the train objects (train objects x places; each fold's
+    ensemble trained without it) and each train object's largest cosine to the other folds'
+    objects (what an unseen object meets: the knowledge gate's input). The towers do not
+    depend on the knowledge settings, so a grid over them trains these once
+    (``benchmarks/prior_gate_grid.py``)."""
+    objs = data.split_objects["train"]
+    tr = data.split_rows["train"]
+    oof = np.zeros((len(tr), len(data.ann.places)))
+    nn_oof = np.zeros(len(tr))
+    e_tr = data.e_obj[tr].astype(np.float64)
+    for k, (a, b) in enumerate(object_folds(objs, cfg.folds)):
+        nn_oof[b] = (e_tr[b] @ e_tr[a].T).max(axis=1)
+        if progress:
+            progress(k, steps or cfg.folds, f"cross-validation fold {k + 1}/{cfg.folds}")
+        fold = PriorModel(
+            {k2: v.astype(np.float64) for k2, v in _fit_ensemble(data, tr[a], cfg).items()}, {}
+        )
+        oof[b] = fold.tower_matrix(data.e_obj[tr[b]], data.e_room, data.e_rec)
+    return oof, nn_oof
+
+
 def train(
     data: PriorData,
     cfg: TrainConfig = TrainConfig(),
@@ -220,17 +247,7 @@ def train(
     try:
         objs = data.split_objects["train"]
         tr = data.split_rows["train"]
-        oof = np.zeros((len(tr), len(data.ann.places)))
-        nn_oof = np.zeros(len(tr))  # nearest train-fold object: what an unseen object meets
-        e_tr = data.e_obj[tr].astype(np.float64)
-        for k, (a, b) in enumerate(object_folds(objs, cfg.folds)):
-            nn_oof[b] = (e_tr[b] @ e_tr[a].T).max(axis=1)
-            if progress:
-                progress(k, steps, f"cross-validation fold {k + 1}/{cfg.folds}")
-            fold = PriorModel(
-                {k2: v.astype(np.float64) for k2, v in _fit_ensemble(data, tr[a], cfg).items()}, {}
-            )
-            oof[b] = fold.tower_matrix(data.e_obj[tr[b]], data.e_room, data.e_rec)
+        oof, nn_oof = oof_towers(data, cfg, progress, steps)
         cos = data.cosines(tr)
         blend = np.array(
             [oof.mean(), oof.std(), cfg.zeroshot_weight, cos.mean(), cos.std()], dtype=np.float64
