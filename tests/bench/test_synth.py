@@ -89,3 +89,12 @@ def test_seeded_and_rewritten_only_on_change(tmp_path, ann, train_objects):
 def test_unknown_object_is_an_input_error(ann):
     with pytest.raises(InputError, match="no annotations"):
         synthetic_episodes(SCENE_METADATA / "Rs_int.yaml", ["not_an_object"], ann, 1)
+
+
+def test_malformed_metadata_names_the_field(tmp_path):
+    bad = tmp_path / "House_int.yaml"
+    bad.write_text("urdfs:\n  table_1.urdf: {type: receptacle, category: table, room: kitchen_0, "
+                   "pos: [1, 2]}\n")
+    with pytest.raises(InputError, match="3 numbers") as e:
+        house_receptacles(bad)
+    assert "urdfs.table_1.urdf.pos" in str(e.value) and "House_int.yaml" in str(e.value)

@@ -64,9 +64,14 @@ def house_receptacles(meta_path: str | Path) -> list[dict[str, Any]]:
     for urdf, v in sorted(urdfs.items()):
         if not isinstance(v, dict) or v.get("type") != "receptacle":
             continue
-        room = v.get("room")
-        out.append({"key": f"{room}-{urdf}", "category": str(v["category"]),
-                    "room": room, "pos": [float(x) for x in v["pos"]]})
+        room, cat, pos = v.get("room"), v.get("category"), v.get("pos")
+        if not isinstance(cat, str) or not cat:
+            raise InputError("expected a category name", file=file, path=f"urdfs.{urdf}.category")
+        if not (isinstance(pos, list) and len(pos) == 3
+                and all(isinstance(x, int | float) for x in pos)):
+            raise InputError("expected 3 numbers", file=file, path=f"urdfs.{urdf}.pos")
+        out.append({"key": f"{room}-{urdf}", "category": cat, "room": room,
+                    "pos": [float(x) for x in pos]})
     return out
 
 
