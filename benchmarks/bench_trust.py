@@ -72,8 +72,11 @@ LEADS = (5.0, 10.0, 15.0, 20.0, 30.0)
 ROOM_MARGINS = (0.0, 10.0, 20.0, 30.0)
 AGREES = (0.0, 10.0, 20.0)
 AGREE_BARS = (0.0, 30.0, 50.0)
-#: the selection's floor: a rule may not fix fewer than this share of what the base rule fixes
+#: the selection's floor: a rule may not fix fewer than this share of what the base rule fixes.
+#: Sessions 4-5 used 0.75; session 6 (``docs/rules/s6-safe-moves.md``) chooses it by
+#: leave-one-house-out (:func:`choose_share`) over :data:`SHARES`, and this is its choice.
 FIXED_SHARE = 0.75
+SHARES = (0.75, 0.70, 0.65, 0.60, 0.55, 0.50, 0.45, 0.40, 0.35, 0.30, 0.25)
 #: the issue's targets; the selection rule prefers settings that meet them on the training houses
 TARGETS = {"moved_misplaced": 0.85, "moved_correct": 0.60}
 
@@ -364,20 +367,58 @@ def _rate(n: dict[str, int], k: str) -> float:
     return n[k] / n["moved"] if n["moved"] else 0.0
 
 
-def choose(settings: list, counts) -> Setting:
+def choose(settings: list, counts, share: float = FIXED_SHARE) -> Setting:
     """Session 4's pre-declared rule (written down before its grid ran): among the settings
-    that fix at least :data:`FIXED_SHARE` of what :func:`choose_base`'s setting fixes and move
+    that fix at least ``share`` of what :func:`choose_base`'s setting fixes and move
     misplaced objects at least as often, the highest share of moves to a correct receptacle.
     Ties: more fixed, then the base's tie order (larger lead, margin, bar, broader kind), then
     no second opinion before one and a smaller room margin. The base setting qualifies, so the
     rule can choose no change."""
     nb = counts(choose_base(settings, counts))
     ok = [st for st in settings
-          if counts(st)["fixed"] >= FIXED_SHARE * nb["fixed"]
+          if counts(st)["fixed"] >= share * nb["fixed"]
           and _rate(counts(st), "moved_misplaced") >= _rate(nb, "moved_misplaced")]
     return max(ok, key=lambda st: (round(_rate(counts(st), "moved_correct"), 9),
                                    counts(st)["fixed"], st[3], st[0], st[1], _KIND_RANK[st[2]],
                                    st[5] == "off", -st[4], -st[6], -st[7], not st[8]))
+
+
+def choose_share(settings: list, per: dict, cells: list[tuple[str, int]]
+                 ) -> tuple[float, list[dict]]:
+    """Session 6's rule (``docs/rules/s6-safe-moves.md`` and its addendum): the largest share
+    of :data:`SHARES` whose held-out rates meet :data:`TARGETS`; if none does, the share with
+    the best pooled held-out moved-correct rate (ties to the larger share). Held out means
+    each (house, object fold) cell is scored with :func:`choose` at that share on the cells of
+    the *other* houses and the *other* folds, and the held-out cells' counts are pooled: the
+    train objects are in every train house, so holding out the house alone lets the rule be
+    chosen on the very objects it is scored on. Returns the share and the scan."""
+    def counts(names: list[tuple[str, int]]):
+        return lambda st: _sum([per[c][st] for c in names])
+
+    scan = []
+    for s in SHARES:
+        held = [per[c][choose(settings, counts([x for x in cells
+                                                if x[0] != c[0] and x[1] != c[1]]), s)]
+                for c in cells]
+        n = _sum(held)
+        scan.append({"share": s, "meets": meets(n), **rates(n)})
+    ok = [r for r in scan if r["meets"]]
+    if ok:
+        return ok[0]["share"], scan
+    return max(scan, key=lambda r: (r["moved_correct"] or 0.0, r["share"]))["share"], scan
+
+
+def object_fold_of():
+    """Train-object category -> its fold (the prior's own grouped folds, as
+    :func:`fold_judges` trains them); -1 for any other category."""
+    from tidyscene.bench.annotations import norm_name
+    from tidyscene.prior.data import load_prior_data
+    from tidyscene.prior.train import TrainConfig, object_folds
+
+    objs = load_prior_data().split_objects["train"]
+    fold = {objs[i]: k for k, (_, b) in enumerate(object_folds(objs, TrainConfig().folds))
+            for i in b}
+    return lambda category: fold.get(norm_name(category), -1)
 
 
 def fingerprint(judge) -> str:
@@ -446,9 +487,12 @@ def open_tables(tables: Path | None) -> Path | None:
 
 
 def cv(per_house: int, llm: str | None = None, oof: bool = True,
-       tables: Path | None = None, unseen_gate: bool = False, synthetic: bool = False) -> dict:
+       tables: Path | None = None, unseen_gate: bool = False, synthetic: bool = False,
+       choose_floor: bool = False) -> dict:
     """Tabulate, replay the grid per house, choose (:func:`choose`) with leave-one-house-out and
-    on all train houses. ``unseen_gate``: the counts of every house and setting are the sums of
+    on all train houses. ``choose_floor``: the fixes floor is chosen first, by
+    :func:`choose_share` (else :data:`FIXED_SHARE`). ``unseen_gate``: the counts of every house
+    and setting are the sums of
     the normal out-of-fold tables and the gate-open ones (each train object judged once as
     itself and once as an unseen object would be, :func:`fold_judges`); both halves are
     reported."""
@@ -464,14 +508,25 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
     settings = grid()
     # the detection threshold is the method's calibrated 50 (other benchmarks measure detection
     # with it); the margin, the bar and the lead are chosen here. One pass per house and setting.
-    per_half = {
-        name: {h: {st: _sum([replay(rows, THRESHOLD, rules_of(st)) for rows in eps])
-                   for st in settings}
-               for h, eps in data.items()}
+    # replayed per (house, object fold) cell: a house's counts are its cells' sums, and the
+    # fixes floor is chosen with both the house and the objects held out (choose_share)
+    fold_of = object_fold_of()
+    per_cell = {
+        name: {(h, f): {st: _sum([replay([r for r in rows if fold_of(r["category"]) == f],
+                                         THRESHOLD, rules_of(st)) for rows in eps])
+                        for st in settings}
+               for h, eps in data.items() for f in sorted({fold_of(r["category"]) for rows in eps
+                                                           for r in rows})}
         for name, data in halves.items()
     }
+    per_half = {name: {h: {st: _sum([n[st] for (ch, _), n in per_cell[name].items() if ch == h])
+                           for st in settings} for h in halves[name]}
+                for name in halves}
     hs = list(tab["houses"])
     per = {h: {st: _sum([p[h][st] for p in per_half.values()]) for st in settings} for h in hs}
+    cells = sorted({c for p in per_cell.values() for c in p})
+    per_c = {c: {st: _sum([p[c][st] for p in per_cell.values() if c in p]) for st in settings}
+             for c in cells}
 
     def counts(names: list[str]):
         return lambda st: _sum([per[h][st] for h in names])
@@ -481,12 +536,14 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
                          for rows in eps]) for name, data in halves.items()}
         return {"pooled": _sum(list(n.values())), **n}
 
+    share, share_scan = (choose_share(settings, per_c, cells) if choose_floor
+                         else (FIXED_SHARE, []))
     folds = []
     held: dict[str, list] = {"pooled": [], **{name: [] for name in halves}}
     base_held = []
     for h in hs:
         rest = [x for x in hs if x != h]
-        st = choose(settings, counts(rest))
+        st = choose(settings, counts(rest), share)
         n = per[h][st]
         held["pooled"].append(n)
         for name in halves:
@@ -496,7 +553,7 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
         folds.append({"held_out": h, **_setting(st), "met_targets_on_rest": meets(counts(rest)(st)),
                       **rates(n), "base": {**_setting(b), **rates(per[h][b])},
                       "halves": {name: rates(per_half[name][h][st]) for name in halves}})
-    st = choose(settings, counts(hs))
+    st = choose(settings, counts(hs), share)
     b = choose_base(settings, counts(hs))
     shipped = safety.Rules()
     unsafe, on_main = whole(None), whole(shipped)
@@ -508,6 +565,7 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
         "llm": tab["llm"], "judge": tab["judge"], "out_of_fold": tab["out_of_fold"],
         "episodes_per_house": tab["episodes_per_house"], "unseen_gate": unseen_gate,
         "rows": sum(len(rows) for eps in tab["houses"].values() for rows in eps),
+        "fixed_share": share, "share_scan": share_scan,
         "folds": folds,
         "cv_pooled": rates(_sum(held["pooled"])),
         "cv_pooled_halves": {name: rates(_sum(held[name])) for name in halves},
@@ -751,6 +809,9 @@ def _cv_args(a) -> None:
                    help="choose on the normal out-of-fold tables plus gate-open ones (every "
                    "train object also judged as an unseen object: knowledge gate open); the "
                    "gate-open tables are kept next to --tables as NAME-open-gate.json.gz")
+    a.add_argument("--choose-share", action="store_true",
+                   help="choose the fixes floor by leave-one-house-out first (session 6's "
+                   "rule, docs/rules/s6-safe-moves.md)")
     a.add_argument("--synthetic", action="store_true",
                    help="also the five train houses that ship no episodes (kitchens, living "
                    "and dining rooms), as episodes made from train objects and votes only")
@@ -768,6 +829,9 @@ def print_cv(res: dict) -> None:
               f"{f['met_targets_on_rest']}) -> moved {f['moved']} moved_misplaced "
               f"{f['moved_misplaced']} moved_correct {f['moved_correct']} fixed {f['fixed']} "
               f"F0.5 {f['f']} worse {f['worse']}")
+    for r in res.get("share_scan") or []:
+        print(f"  fixes floor {r['share']:.2f}: held-out pooled {r}")
+    print(f"  fixes floor: {res.get('fixed_share')}")
     print(f"  pooled CV: {res['cv_pooled']}")
     if res.get("unseen_gate"):
         print(f"  pooled CV, halves (normal / gate open): {res['cv_pooled_halves']}")
@@ -822,7 +886,8 @@ def main() -> None:
         return
     if args.cmd in ("cv", "all"):
         res = cv(args.per_house, args.llm, oof=not args.in_sample, tables=args.tables,
-                 unseen_gate=args.unseen_gate, synthetic=args.synthetic)
+                 unseen_gate=args.unseen_gate, synthetic=args.synthetic,
+                 choose_floor=args.choose_share)
         if args.cmd == "all":
             print_cv(res)
             v = val(args.val_per_house, args.llm, safe=True,
