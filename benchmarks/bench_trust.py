@@ -72,9 +72,11 @@ LEADS = (5.0, 10.0, 15.0, 20.0, 30.0)
 ROOM_MARGINS = (0.0, 10.0, 20.0, 30.0)
 AGREES = (0.0, 10.0, 20.0)
 AGREE_BARS = (0.0, 30.0, 50.0)
-#: the selection's floor: a rule may not fix fewer than this share of what the base rule fixes.
-#: Sessions 4-5 used 0.75; session 6 (``docs/rules/s6-safe-moves.md``) chooses it by
-#: leave-one-house-out (:func:`choose_share`) over :data:`SHARES`, and this is its choice.
+#: the selection's floor: a rule may not fix fewer than this share of what the base rule fixes
+#: (sessions 4-6). Session 6 scanned :data:`SHARES` held out by house and object fold
+#: (:func:`choose_share`, ``--choose-share``): precision on unseen objects is flat across the
+#: floors, and which floor first meets the targets flips with the object grouping, so the
+#: floor stays 0.75 (``docs/rules/s6-safe-moves.md``).
 FIXED_SHARE = 0.75
 SHARES = (0.75, 0.70, 0.65, 0.60, 0.55, 0.50, 0.45, 0.40, 0.35, 0.30, 0.25)
 #: the issue's targets; the selection rule prefers settings that meet them on the training houses
@@ -810,8 +812,9 @@ def _cv_args(a) -> None:
                    "train object also judged as an unseen object: knowledge gate open); the "
                    "gate-open tables are kept next to --tables as NAME-open-gate.json.gz")
     a.add_argument("--choose-share", action="store_true",
-                   help="choose the fixes floor by leave-one-house-out first (session 6's "
-                   "rule, docs/rules/s6-safe-moves.md)")
+                   help="choose the fixes floor first, held out by house and object fold "
+                   "(session 6's scan, docs/rules/s6-safe-moves.md; a measurement, not how "
+                   "the default was chosen)")
     a.add_argument("--synthetic", action="store_true",
                    help="also the five train houses that ship no episodes (kitchens, living "
                    "and dining rooms), as episodes made from train objects and votes only")
