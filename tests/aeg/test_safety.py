@@ -121,6 +121,15 @@ def test_another_room_needs_the_room_margin():
     assert el.places == [] and el.reason == (
         "every clearly better place is in another room and none scores 85 (45 + 10 + 30 for "
         "another room): the best, the bottom cabinet in the kitchen, scores 80")
+    # a need above the scale's 100 says so (no place can reach it)
+    el = eligible_places(["cab"], {"cab": 99.0}, 65.0, CATS, lambda: False, rules, room=rooms,
+                         here_room="living_room")
+    assert el.reason == (
+        "every clearly better place is in another room and none scores 105 (65 + 10 + 30 for "
+        "another room, more than any place can score): the best, the bottom cabinet in the "
+        "kitchen, scores 99")
+    el = eligible_places(["cab"], {"cab": 99.0}, 95.0, CATS, lambda: False, rules)
+    assert el.reason.endswith("(a move needs 10 points more, more than any place can score)")
     # off (0), or the object's room not given: no extra margin
     for r, here_room in ((Rules(margin=10, bar=50, room_margin=0), "living_room"),
                          (rules, None)):

@@ -200,7 +200,7 @@ def eligible_places(
         return Eligible([], (
             f"no place is clearly better than {here_name} (score {here:.0f}): the best, the "
             f"{_name(category[best])}, scores {scores[best]:.0f} (a move needs "
-            f"{rules.margin:g} points more)"))
+            f"{rules.margin:g} points more{_beyond(here + rules.margin)})"))
     unflagged = [r for r in better if scores[r] > rules.threshold]
     if not unflagged:
         return Eligible([], (
@@ -224,8 +224,8 @@ def eligible_places(
         if not unflagged:
             return Eligible([], (
                 f"every clearly better place is in another room and none scores {need:.0f} "
-                f"({here:.0f} + {rules.margin:g} + {rules.room_margin:g} for another room): "
-                f"the best, {where(top)}, scores {scores[top]:.0f}"))
+                f"({here:.0f} + {rules.margin:g} + {rules.room_margin:g} for another room"
+                f"{_beyond(need)}): the best, {where(top)}, scores {scores[top]:.0f}"))
     if rules.second != "off" and parts is not None and here_parts is not None:
         top = unflagged[0]
         unflagged = [r for r in unflagged if _agrees(parts[r], here_parts, rules)]
@@ -272,6 +272,12 @@ def eligible_places(
                 f"{where(rival)} (score {scores[rival]:.0f}), another "
                 f"{_KIND_WORDS[rules.lead_kind]}: a move needs a lead of {rules.lead:g} points"))
     return Eligible(out)
+
+
+def _beyond(need: float) -> str:
+    """A reason's note when the score a move needs is above the scale's 100: no place can
+    reach it, which a person should not have to work out from the numbers."""
+    return ", more than any place can score" if need > 100 else ""
 
 
 def _agrees(p: dict[str, float], here: dict[str, float], rules: Rules) -> bool:
