@@ -513,13 +513,21 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
     # replayed per (house, object fold) cell: a house's counts are its cells' sums, and the
     # fixes floor is chosen with both the house and the objects held out (choose_share)
     fold_of = object_fold_of()
+    cell_rows: dict[str, dict[tuple[str, int], list[list[dict]]]] = {}
+    for name, data in halves.items():
+        cell_rows[name] = {}
+        for h, eps in data.items():
+            for rows in eps:
+                by: dict[int, list[dict]] = {}
+                for r in rows:
+                    by.setdefault(fold_of(r["category"]), []).append(r)
+                for f, part in by.items():
+                    cell_rows[name].setdefault((h, f), []).append(part)
     per_cell = {
-        name: {(h, f): {st: _sum([replay([r for r in rows if fold_of(r["category"]) == f],
-                                         THRESHOLD, rules_of(st)) for rows in eps])
-                        for st in settings}
-               for h, eps in data.items() for f in sorted({fold_of(r["category"]) for rows in eps
-                                                           for r in rows})}
-        for name, data in halves.items()
+        name: {c: {st: _sum([replay(rows, THRESHOLD, rules_of(st)) for rows in eps])
+                   for st in settings}
+               for c, eps in by_cell.items()}
+        for name, by_cell in cell_rows.items()
     }
     per_half = {name: {h: {st: _sum([n[st] for (ch, _), n in per_cell[name].items() if ch == h])
                            for st in settings} for h in halves[name]}
