@@ -138,3 +138,27 @@ def test_grounded_sentences_agree_with_plural_names(name, plural):
 
     assert _plural(name) is plural
     assert _verb(name, "goes", "go") == ("go" if plural else "goes")
+
+
+def test_the_table_note_says_what_the_judges_table_says(scene):
+    """A judge with a household knowledge table (the prior, for real): a move the table agrees
+    with says so, and one whose places the house lacks says that the table had no say."""
+    from tidyscene.prior.judge import PriorJudge
+
+    idx = scene.index()
+    g = Grounding(scene, PriorJudge())
+    plate = g.move_analysis(idx["plate_0"], idx["sofa_0"], idx["bottom_cabinet_0"], 12.0, 90.0,
+                            "judge")
+    assert "The household knowledge table agrees: its places for the plate are a " in plate
+    assert check_analysis(plate, scene, idx["plate_0"], idx["bottom_cabinet_0"]) == []
+    # a dumbbell: exercise room and garage places, none of which this two-room house has
+    obj = idx["plate_0"].model_copy(update={"category": "dumbbell", "name": "dumbbell"})
+    text = g.move_analysis(obj, idx["sofa_0"], idx["bottom_cabinet_0"], 12.0, 90.0, "judge")
+    assert ("The household knowledge table's places for the dumbbell are a weight rack in an "
+            "exercise room, a carpet in an exercise room, a shelf in an exercise room, and 1 "
+            "more; this house has none of them, so the table had no say in this choice.") in text
+    # a judge without a table, and an object the table does not know: no note
+    assert "knowledge table" not in Grounding(scene, TableJudge({})).move_analysis(
+        idx["plate_0"], idx["sofa_0"], idx["bottom_cabinet_0"], 12.0, 90.0, "judge")
+    odd = idx["plate_0"].model_copy(update={"category": "zxqv_gizmo", "name": "zxqv gizmo"})
+    assert g.table_note(odd, idx["bottom_cabinet_0"]) is None

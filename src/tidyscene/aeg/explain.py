@@ -237,9 +237,10 @@ def _verb(name: str, singular: str, plural: str) -> str:
     return plural if _plural(name) else singular
 
 
-def _list(items: Sequence[str], limit: int = 3) -> str:
+def _list(items: Sequence[str], limit: int = 3, the: bool = True) -> str:
+    """``the a, the b, and 2 more`` (``the=False``: the items as they are)."""
     items = list(dict.fromkeys(items))
-    shown = [f"the {x}" for x in items[:limit]]
+    shown = [f"the {x}" if the else x for x in items[:limit]]
     if len(items) > limit:
         shown.append(f"{len(items) - limit} more")
     if len(shown) <= 2:
@@ -372,7 +373,34 @@ class Grounding:
         goes = _verb(obj.name, "goes", "go")
         first = (f"The {obj.name} {goes} from {self.place(src)}{here} to {self.place(dst)} "
                  f"(score {dst_score:.0f}), {how}.")
-        return " ".join([first, *self.facts(dst, skip=[obj.id]).values()])
+        table = self.table_note(obj, dst)
+        return " ".join([first, *([table] if table else []),
+                         *self.facts(dst, skip=[obj.id]).values()])
+
+    def table_note(self, obj: SceneObject, dst: SceneObject) -> str | None:
+        """What the judge's household knowledge table says of this move, where the judge has
+        one and it knows the object (``table_places`` / ``table_credit``, an optional part of
+        a judge): the target is one of its places, or this house has none of them, so the
+        choice rests on the judge's other parts. A person can weigh a move by it. None when
+        the table does not speak, or credits another place of the house over the target."""
+        places_of = getattr(self.judge, "table_places", None)
+        credit = getattr(self.judge, "table_credit", None)
+        if places_of is None or credit is None:
+            return None
+        t = places_of(obj.category)
+        if t is None or not t.places:
+            return None
+        whose = (f"the {obj.name}" if t.exact
+                 else f"{_a(spaced(t.kind))} (the nearest kind it knows)")
+        listed = _list([_table_place(room, kind) for room, kind in t.places], limit=3,
+                       the=False)
+        room, cat = self._place_key(dst)
+        if credit(obj.category, room, cat) > 0:
+            return f"The household knowledge table agrees: its places for {whose} are {listed}."
+        if not any(credit(obj.category, *self._place_key(r)) > 0 for r in self.g.receptacles):
+            return (f"The household knowledge table's places for {whose} are {listed}; this "
+                    "house has none of them, so the table had no say in this choice.")
+        return None
 
     def affordance(self, o: SceneObject) -> Affordance:
         """A grounded affordance for ``o``: where it is, what it holds and is near, and (for a
@@ -397,6 +425,14 @@ class Grounding:
 
 def _a(phrase: str) -> str:
     return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
+
+
+def _table_place(room: str, kind: str) -> str:
+    """A table place in words: ``kitchen/kitchen_cabinet:drawer`` -> "a kitchen cabinet
+    (drawer) in a kitchen"; a ``*`` room is any room."""
+    base, _, part = kind.partition(":")
+    what = _a(spaced(base)) + (f" ({spaced(part)})" if part else "")
+    return what + (" in any room" if room == "*" else f" in {_a(spaced(room))}")
 
 
 @dataclass

@@ -86,6 +86,16 @@ def _sigmoid(x: np.ndarray) -> np.ndarray:
     return np.where(x > TAIL, tail, p)
 
 
+@dataclass(frozen=True)
+class TablePlaces:
+    """The knowledge table's entry for an object category: its kind, whether the category is
+    that kind's own name or alias (else the nearest kind it knows), its places, best first."""
+
+    kind: str
+    exact: bool
+    places: tuple[tuple[str, str], ...]  # (room or "*", receptacle kind[:part])
+
+
 class PriorJudge:
     """Vectorised over requests; tower outputs memoised per phrase and per (room, receptacle)."""
 
@@ -265,6 +275,33 @@ class PriorJudge:
             for i, c in zip(activity, cos, strict=True):
                 out[i] = Judgement(score=float(100.0 * max(c, 0.0)), extra={"cosine": float(c)})
         return [j for j in out if j is not None]
+
+    def table_places(self, category: str) -> TablePlaces | None:
+        """What the household knowledge table says of ``category`` where it speaks for the
+        judge -- the match opens the knowledge gate (an exact name, or a match at least
+        ``knowledge_open`` strong) -- else None (no term, or a weaker match the gate need not
+        open for). Explanations quote it (:mod:`tidyscene.aeg.explain`)."""
+        if not self.model.uses_knowledge:
+            return None
+        from tidyscene.prior.knowledge import knowledge
+
+        kn = knowledge(self.model.knowledge_matcher)
+        m = kn.match(category)
+        open_at = self.model.knowledge_open if self.model.knowledge_exact else 1.0
+        if m.entry is None or not kn.opens(category, open_at):
+            return None
+        return TablePlaces(kind=m.entry.kind, exact=m.how == "exact", places=m.entry.places)
+
+    def table_credit(self, category: str, room_category: str, receptacle_category: str
+                     ) -> float:
+        """The table's credit (0-1, match strength included) for one place, as the judge's
+        knowledge term reads it."""
+        if not self.model.uses_knowledge:
+            return 0.0
+        from tidyscene.prior.knowledge import knowledge
+
+        return knowledge(self.model.knowledge_matcher).term(
+            category, room_category, receptacle_category, self.model.knowledge_other_room)
 
     def _rate_rubbish(
         self, requests: list[JudgeRequest], rows: list[int], out: list[Judgement | None]
