@@ -157,6 +157,12 @@ def test_the_table_note_says_what_the_judges_table_says(scene):
     assert ("The household knowledge table's places for the dumbbell are a weight rack in an "
             "exercise room, a carpet in an exercise room, a shelf in an exercise room, and 1 "
             "more; this house has none of them, so the table had no say in this choice.") in text
+    # a sub-phrase match names the kind it matched
+    sweet = idx["plate_0"].model_copy(update={"category": "xylitol_sweetener",
+                                              "name": "xylitol sweetener"})
+    assert ("The household knowledge table agrees: its places for sugar (the nearest kind it "
+            "knows) are a kitchen cabinet in a kitchen") in g.table_note(
+                sweet, idx["bottom_cabinet_0"])
     # a judge without a table, and an object the table does not know: no note
     assert "knowledge table" not in Grounding(scene, TableJudge({})).move_analysis(
         idx["plate_0"], idx["sofa_0"], idx["bottom_cabinet_0"], 12.0, 90.0, "judge")

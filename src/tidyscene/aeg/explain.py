@@ -391,7 +391,7 @@ class Grounding:
         if t is None or not t.places:
             return None
         whose = (f"the {obj.name}" if t.exact
-                 else f"{_a(spaced(t.kind))} (the nearest kind it knows)")
+                 else f"{spaced(t.kind)} (the nearest kind it knows)")
         listed = _list([_table_place(room, kind) for room, kind in t.places], limit=3,
                        the=False)
         room, cat = self._place_key(dst)
