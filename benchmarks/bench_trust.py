@@ -57,6 +57,7 @@ import statistics
 import sys
 import time
 from dataclasses import replace
+from functools import partial
 from pathlib import Path
 
 from tidyscene.paths import HOUSEKEEP_DIR
@@ -98,16 +99,22 @@ def train_houses(synthetic: bool) -> list[Path]:
     kept under ``cache_dir()/synth_episodes``)."""
     out = houses("train")
     if synthetic:
-        from tidyscene.bench.annotations import load_annotations, load_splits
-        from tidyscene.bench.orr import split_objects
+        from tidyscene.bench.annotations import load_annotations
         from tidyscene.bench.synth import write_synthetic
         from tidyscene.paths import cache_dir
 
-        # the prior's train objects (PriorData.split_objects), without embedding them all
-        objs = split_objects(load_splits().objects["train"])
-        out += write_synthetic(cache_dir() / "synth_episodes", objs, load_annotations(),
-                               SYNTH_EPISODES)
+        out += write_synthetic(cache_dir() / "synth_episodes", train_objects(),
+                               load_annotations(), SYNTH_EPISODES)
     return out
+
+
+def train_objects() -> list[str]:
+    """The prior's train objects, in its order (``PriorData.split_objects["train"]``), without
+    loading and embedding the prior's data."""
+    from tidyscene.bench.annotations import load_splits
+    from tidyscene.bench.orr import split_objects
+
+    return split_objects(load_splits().objects["train"])
 
 
 def sample(path: Path, n: int, seed: int = 0) -> list[int]:
@@ -385,6 +392,17 @@ def choose(settings: list, counts, share: float = FIXED_SHARE) -> Setting:
                                    st[5] == "off", -st[4], -st[6], -st[7], not st[8]))
 
 
+def _counts(per: dict, names: list):
+    """The counts of a setting summed over the tables ``per[name]`` of ``names`` (houses or
+    (house, object fold) cells), as :func:`choose` asks for them."""
+    return lambda st: _sum([per[x][st] for x in names])
+
+
+def _merged(tables: list[dict], settings: list) -> dict:
+    """Per setting, the sum of several tables' counts (a house from its cells, ...)."""
+    return {st: _sum([t[st] for t in tables]) for st in settings}
+
+
 def choose_share(settings: list, per: dict, cells: list[tuple[str, int]]
                  ) -> tuple[float, list[dict]]:
     """Session 6's rule (``docs/rules/s6-safe-moves.md`` and its addendum): the largest share
@@ -394,13 +412,10 @@ def choose_share(settings: list, per: dict, cells: list[tuple[str, int]]
     the *other* houses and the *other* folds, and the held-out cells' counts are pooled: the
     train objects are in every train house, so holding out the house alone lets the rule be
     chosen on the very objects it is scored on. Returns the share and the scan."""
-    def counts(names: list[tuple[str, int]]):
-        return lambda st: _sum([per[c][st] for c in names])
-
     scan = []
     for s in SHARES:
-        held = [per[c][choose(settings, counts([x for x in cells
-                                                if x[0] != c[0] and x[1] != c[1]]), s)]
+        held = [per[c][choose(settings, _counts(per, [x for x in cells
+                                                      if x[0] != c[0] and x[1] != c[1]]), s)]
                 for c in cells]
         n = _sum(held)
         scan.append({"share": s, "meets": meets(n), **rates(n)})
@@ -414,10 +429,9 @@ def object_fold_of():
     """Train-object category -> its fold (the prior's own grouped folds, as
     :func:`fold_judges` trains them); -1 for any other category."""
     from tidyscene.bench.annotations import norm_name
-    from tidyscene.prior.data import load_prior_data
     from tidyscene.prior.train import TrainConfig, object_folds
 
-    objs = load_prior_data().split_objects["train"]
+    objs = train_objects()
     fold = {objs[i]: k for k, (_, b) in enumerate(object_folds(objs, TrainConfig().folds))
             for i in b}
     return lambda category: fold.get(norm_name(category), -1)
@@ -529,17 +543,15 @@ def cv(per_house: int, llm: str | None = None, oof: bool = True,
                for c, eps in by_cell.items()}
         for name, by_cell in cell_rows.items()
     }
-    per_half = {name: {h: {st: _sum([n[st] for (ch, _), n in per_cell[name].items() if ch == h])
-                           for st in settings} for h in halves[name]}
+    per_half = {name: {h: _merged([n for c, n in per_cell[name].items() if c[0] == h],
+                                  settings) for h in halves[name]}
                 for name in halves}
     hs = list(tab["houses"])
-    per = {h: {st: _sum([p[h][st] for p in per_half.values()]) for st in settings} for h in hs}
+    per = {h: _merged([p[h] for p in per_half.values()], settings) for h in hs}
     cells = sorted({c for p in per_cell.values() for c in p})
-    per_c = {c: {st: _sum([p[c][st] for p in per_cell.values() if c in p]) for st in settings}
-             for c in cells}
+    per_c = {c: _merged([p[c] for p in per_cell.values() if c in p], settings) for c in cells}
 
-    def counts(names: list[str]):
-        return lambda st: _sum([per[h][st] for h in names])
+    counts = partial(_counts, per)
 
     def whole(rules) -> dict:
         n = {name: _sum([replay(rows, THRESHOLD, rules) for eps in data.values()
