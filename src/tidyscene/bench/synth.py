@@ -39,6 +39,7 @@ import yaml
 
 from tidyscene.bench.annotations import MIN_VOTES, Annotations, norm_name
 from tidyscene.errors import InputError
+from tidyscene.outputs import write_bytes
 from tidyscene.paths import HOUSEKEEP_DIR
 
 SCENE_METADATA = HOUSEKEEP_DIR / "scene_metadata"
@@ -147,8 +148,6 @@ def write_synthetic(out_dir: str | Path, objects: list[str], ann: Annotations, n
         raw = json.dumps(data, sort_keys=True).encode()
         p = out_dir / f"train__{h}.json.gz"
         if not p.exists() or gzip.decompress(p.read_bytes()) != raw:
-            tmp = p.with_suffix(".tmp")
-            tmp.write_bytes(gzip.compress(raw, mtime=0))
-            tmp.replace(p)
+            write_bytes(p, gzip.compress(raw, mtime=0))
         paths.append(p)
     return paths
