@@ -278,17 +278,17 @@ class PriorJudge:
 
     def table_places(self, category: str) -> TablePlaces | None:
         """What the household knowledge table says of ``category`` where it speaks for the
-        judge -- the match opens the knowledge gate (an exact name, or a match at least
-        ``knowledge_open`` strong) -- else None (no term, or a weaker match the gate need not
-        open for). Explanations quote it (:mod:`tidyscene.aeg.explain`)."""
+        judge -- the match opens the knowledge gate (:attr:`PriorModel.knowledge_open`, as
+        :meth:`prior_logits` reads it) -- else None (no term, a weaker match the gate need not
+        open for, or a file whose gate no match opens). Explanations quote it
+        (:mod:`tidyscene.aeg.explain`)."""
         if not self.model.uses_knowledge:
             return None
         from tidyscene.prior.knowledge import knowledge
 
         kn = knowledge(self.model.knowledge_matcher)
         m = kn.match(category)
-        open_at = self.model.knowledge_open if self.model.knowledge_exact else 1.0
-        if m.entry is None or not kn.opens(category, open_at):
+        if m.entry is None or not kn.opens(category, self.model.knowledge_open):
             return None
         return TablePlaces(kind=m.entry.kind, exact=m.how == "exact", places=m.entry.places)
 
