@@ -6,8 +6,11 @@ import math
 
 import numpy as np
 
-from tidyscene.sim.execute import EDGE_GAP, PACK_GAP, free_spots
+from tidyscene.sim.packing import free_spots
+from tidyscene.sim.params import PARAMS
 from tidyscene.sim.world import Placed, rects_overlap
+
+EDGE_GAP, PACK_GAP, OVERHANG = PARAMS.edge_gap, PARAMS.pack_gap, PARAMS.overhang
 
 
 def _table(yaw: float = 0.0) -> Placed:
@@ -85,7 +88,6 @@ def test_a_tall_container_gets_a_half_width_shelf_the_robot_can_reach():
 
 
 def test_on_a_top_too_shallow_the_object_may_stick_out_by_a_quarter_each_side():
-    from tidyscene.sim.execute import OVERHANG
 
     shelf = Placed("s", "static:s", np.zeros(3), np.array([0.4, 0.08, 0.4]), 0.0)  # 16 cm deep
     ball = np.array([0.1, 0.1])  # 20 cm across

@@ -42,11 +42,12 @@ def test_the_robot_drives_through_a_passage_narrower_than_half_a_metre_plus_clea
 
 
 def test_the_hand_is_only_as_long_as_its_fingers_are_open():
-    from tidyscene.sim.execute import OPEN_MARGIN, hand_half
+    from tidyscene.sim.params import PARAMS
+    from tidyscene.sim.planning import hand_half
 
     env = envelope()
     small, wide = hand_half(env, (0.04, 0.03)), hand_half(env, None)
-    assert small == 0.04 + OPEN_MARGIN + 2 * env.finger_pad
+    assert small == 0.04 + PARAMS.open_margin + 2 * env.finger_pad
     assert wide == env.finger_open + 2 * env.finger_pad and small < wide / 2
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from sim_fixtures import small_scene
 
-from tidyscene.sim.execute import Controller
+from tidyscene.sim.control import Controller
 from tidyscene.sim.video import Recorder
 from tidyscene.sim.world import build_world
 

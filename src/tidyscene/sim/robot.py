@@ -39,7 +39,7 @@ class Envelope:
     ``finger_open``: half the widest finger gap (largest half-width it can close around).
     ``palm_half_along``: half the palm's length along the fingers' line; the fingers' rails
     slide out of it, so the hand reaches ``finger half-gap + 2 * finger_pad`` each way when
-    that is longer (:func:`tidyscene.sim.execute.hand_half`).
+    that is longer (:func:`tidyscene.sim.planning.hand_half`).
     """
 
     base_radius: float

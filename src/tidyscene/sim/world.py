@@ -35,7 +35,7 @@ import numpy as np
 from tidyscene.scene.model import SceneGraph, SceneObject
 from tidyscene.scene.relations import BoxArrays, footprint_intersection
 from tidyscene.sim.grid import Grid, Obstacle, build_grid
-from tidyscene.sim.robot import ROBOT_XML, envelope
+from tidyscene.sim.robot import ROBOT_XML, Envelope, envelope
 
 #: Contact classes (bits), as documented in assets/robot.xml.
 HOUSE, CARRIABLE, ROBOT = 1, 2, 4
@@ -301,6 +301,26 @@ def _solid_around(o: SceneObject, xy: np.ndarray, bottom: float, static: dict[st
 def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240)) -> World:
     """The MJCF of the house with the robot, and the occupancy grid for its base."""
     env = envelope()
+    root = _robot_root(scene, render_size)
+    world = root.find("worldbody")
+    assert world is not None
+    boxes = [o for o in scene.objects if o.box is not None]
+    if not boxes:
+        raise ValueError("the scene has no boxes to build a world from")
+    bounds = _bounds(boxes)
+    _add_house(world, bounds, render_size)
+    static, grid = _add_furniture(world, boxes, bounds, env)
+    carriables, welds = _add_carriables(root, world, scene, boxes, static)
+    x0, y0, x1, y1 = bounds
+    start = _start_cell(grid, np.array([(x0 + x1) / 2, (y0 + y1) / 2]))
+    if start is None:
+        raise ValueError("the scene leaves no free floor for the robot's base")
+    xml = ET.tostring(root, encoding="unicode")
+    return World(xml, static, carriables, bounds, grid, start, welds)
+
+
+def _robot_root(scene: SceneGraph, render_size: tuple[int, int]) -> ET.Element:
+    """The robot's MJCF with the visual settings and the floor's material added."""
     root = ET.parse(ROBOT_XML).getroot()
     root.set("model", f"tidyscene:{scene.name or 'scene'}")
     vis = ET.SubElement(root, "visual")
@@ -312,12 +332,11 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
                   height="256", rgb1="0.62 0.62 0.64", rgb2="0.55 0.55 0.58")
     ET.SubElement(asset, "material", name="floor", texture="grid", texrepeat="1 1",
                   texuniform="true")
-    world = root.find("worldbody")
-    assert world is not None
+    return root
 
-    boxes = [o for o in scene.objects if o.box is not None]
-    if not boxes:
-        raise ValueError("the scene has no boxes to build a world from")
+
+def _bounds(boxes: list[SceneObject]) -> tuple[float, float, float, float]:
+    """The house's rectangle (x0, y0, x1, y1): every box's footprint, ``WALL_MARGIN`` around."""
     corners = []
     for o in boxes:
         b = o.box
@@ -328,10 +347,15 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
     a = np.array(corners)
     x0, y0 = a[:, 0].min() - WALL_MARGIN, a[:, 1].min() - WALL_MARGIN
     x1, y1 = a[:, 2].max() + WALL_MARGIN, a[:, 3].max() + WALL_MARGIN
-    bounds = (float(x0), float(y0), float(x1), float(y1))
+    return (float(x0), float(y0), float(x1), float(y1))
+
+
+def _add_house(world: ET.Element, bounds: tuple[float, float, float, float],
+               render_size: tuple[int, int]) -> None:
+    """The light, the floor, the outer walls and the top-down camera."""
+    x0, y0, x1, y1 = bounds
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
     size = max(x1 - x0, y1 - y0)
-
     ET.SubElement(world, "light", pos=_f((cx, cy, 6)), dir="0.3 0.2 -1", directional="true",
                   diffuse="0.35 0.35 0.35", castshadow="false")
     ET.SubElement(world, "geom", name="floor", type="plane", material="floor",
@@ -358,6 +382,12 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
     ET.SubElement(world, "camera", name="top", pos=_f((cx, cy, height)), fovy=str(fovy),
                   xyaxes=axes)
 
+
+def _add_furniture(world: ET.Element, boxes: list[SceneObject],
+                   bounds: tuple[float, float, float, float], env: Envelope
+                   ) -> tuple[dict[str, Placed], Grid]:
+    """Every box that is not a carriable as static geoms (a tall receptacle as an open
+    container with its levels), and the occupancy grid of what blocks the base."""
     static: dict[str, Placed] = {}
     obstacles: list[Obstacle] = []
     for o in boxes:
@@ -395,7 +425,14 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
         else:
             ET.SubElement(world, "geom", name=p.geom, type="box", pos=_f(p.center),
                           size=_f(p.half), euler=_f((0, 0, p.yaw)), **attrs)
+    return static, grid
 
+
+def _add_carriables(root: ET.Element, world: ET.Element, scene: SceneGraph,
+                    boxes: list[SceneObject], static: dict[str, Placed]
+                    ) -> tuple[dict[str, Placed], dict[str, str]]:
+    """Every carriable as a free body where it comes to rest, and a grasp weld for each
+    (off until a grasp)."""
     rest = _rest_poses(scene, static)
     carriables: dict[str, Placed] = {}
     equality = ET.SubElement(root, "equality")
@@ -420,13 +457,7 @@ def build_world(scene: SceneGraph, *, render_size: tuple[int, int] = (320, 240))
         welds[o.id] = name
     if not welds:
         root.remove(equality)
-
-    start = _start_cell(grid, np.array([cx, cy]))
-    if start is None:
-        raise ValueError("the scene leaves no free floor for the robot's base")
-    xml = ET.tostring(root, encoding="unicode")
-    w = World(xml, static, carriables, bounds, grid, start, welds)
-    return w
+    return carriables, welds
 
 
 def _open_side(p: Placed, grid: Grid) -> np.ndarray:
