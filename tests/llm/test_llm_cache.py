@@ -233,3 +233,21 @@ def test_unusable_cache_path_is_an_input_error(tmp_path):
     blocker.write_text("x")
     with pytest.raises(InputError, match="cannot open the reply cache"):
         ReplyCache(blocker / "sub" / "replies.sqlite")
+
+
+def test_rows_of_another_hosts_file_answer_here(tmp_path):
+    """A Ray worker on another host writes its own file; its new rows, added to the driver's
+    file, answer the same calls here with no model call."""
+    import time
+
+    worker = CachedModel(Echo(), ReplyCache(tmp_path / "worker.sqlite"))
+    worker.generate([Message("user", "old")])
+    t0 = time.time()
+    worker.generate([Message("user", "hello")])
+    rows = worker.cache.rows_since(t0)
+    assert len(rows) == 1
+    here = ReplyCache(tmp_path / "driver.sqlite")
+    assert here.add_rows(rows) == 1 and here.add_rows(rows) == 0  # a key already here is kept
+    lm = Echo()
+    reply = CachedModel(lm, here).generate([Message("user", "hello")])
+    assert reply.cached and reply.text == "olleh" and lm.calls == 0

@@ -21,10 +21,12 @@ from __future__ import annotations
 import statistics
 import tempfile
 import time
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 from tidyscene.errors import InputError
+from tidyscene.scale import run_items
 from tidyscene.scene.model import SceneGraph
 
 KEYS = ("calls", "prompt_tokens", "generated_tokens", "seconds", "ndcg3")
@@ -131,6 +133,19 @@ def _arm(arm: str, ut, spec: str, cache_file: Path, progress: bool, hierarchical
     }
 
 
+def _repeat(ut, llm: str, fast_llm: str | None, hierarchical: bool, progress: bool,
+            i: int) -> dict[str, dict[str, Any]]:
+    """Repeat ``i``: both arms one after the other in one process, each with a cold cache, so
+    a Ray task (one per repeat) measures the two arms side by side on one machine as well."""
+    out = {}
+    with tempfile.TemporaryDirectory(prefix="tidyscene-cost-") as d:
+        for arm in ARMS:
+            spec = llm if arm == "generate" or not fast_llm else fast_llm
+            cache = Path(d) / f"{arm}-{i}.sqlite"  # a fresh file: a cold cache
+            out[arm] = _arm(arm, ut, spec, cache, progress, hierarchical)
+    return out
+
+
 def run_cost(
     file: Path,
     episode: int,
@@ -141,20 +156,28 @@ def run_cost(
     rooms: int | None = None,
     hierarchical: bool = False,
     progress: bool = True,
+    ray: str | None = None,
 ) -> dict[str, Any]:
-    """Both arms ``repeats`` times (alternating, each with a cold cache); medians per key."""
+    """Both arms ``repeats`` times (alternating, each with a cold cache); medians per key.
+
+    With ``ray`` each repeat is one Ray task (:mod:`tidyscene.scale`), so repeats run on
+    several workers at once: their seconds then include what the workers of one machine take
+    from each other (run one worker per machine for clean times)."""
     if repeats < 1:
         raise InputError("--repeats must be >= 1")
     if rooms is not None and rooms < 1:
         raise InputError("--rooms must be >= 1")
     ut = _truth(Path(file), episode, rooms)
     runs: dict[str, list[dict[str, Any]]] = {a: [] for a in ARMS}
-    with tempfile.TemporaryDirectory(prefix="tidyscene-cost-") as d:
-        for i in range(repeats):
-            for arm in ARMS:
-                spec = llm if arm == "generate" or not fast_llm else fast_llm
-                cache = Path(d) / f"{arm}-{i}.sqlite"  # a fresh file: a cold cache
-                runs[arm].append(_arm(arm, ut, spec, cache, progress, hierarchical))
+
+    def keep(_, arms: dict[str, dict[str, Any]]) -> None:
+        for arm in ARMS:
+            runs[arm].append(arms[arm])
+
+    run_items(list(range(repeats)), partial(_repeat, ut, llm, fast_llm, hierarchical,
+                                            progress and ray is None),
+              keep, ray=ray, desc="cost", progress=progress and ray is not None,
+              label=lambda i: f"repeat {i + 1}")
     out: dict[str, Any] = {}
     for arm in ARMS:
         rs = runs[arm]

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import lru_cache, partial
 from pathlib import Path
 from typing import Any
 
@@ -42,6 +42,7 @@ from tidyscene.bench.methods import (
     no_text_note,
     run_ours,
     usage_delta,
+    worker_env,
 )
 from tidyscene.bench.metrics import (
     CORRECT_VOTES,
@@ -55,6 +56,7 @@ from tidyscene.bench.metrics import (
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.errors import InputError, ModelUnavailable
 from tidyscene.judging import Judge
+from tidyscene.scale import run_items
 from tidyscene.scene.model import Relation, SceneGraph
 
 METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")
@@ -146,20 +148,21 @@ def episodes_of(path: Path) -> list[dict]:
     return _episodes_memo[key]
 
 
-def import_unit(unit: Unit) -> tuple[SceneGraph, Any]:
-    """The scene importer on one already-parsed episode (files are parsed once per run);
-    errors name the user's file and the episode's own index."""
+def import_unit(unit: Unit, ep: dict | None = None) -> tuple[SceneGraph, Any]:
+    """The scene importer on one already-parsed episode (files are parsed once per run; a Ray
+    task is handed its episode, ``ep``, so no worker reads the file); errors name the user's
+    file and the episode's own index."""
     from tidyscene.scene.importers.housekeep import import_episode_data
 
-    ep = episodes_of(unit.file)[unit.episode]
+    ep = episodes_of(unit.file)[unit.episode] if ep is None else ep
     g, truth = import_episode_data(ep, unit.episode, str(unit.file))
     src = {**g.source, "file": unit.file.name, "episode": unit.episode}
     name = f"{unit.scene}_ep{unit.episode}"
     return g.model_copy(update={"source": src, "name": name}), truth
 
 
-def unit_truth(unit: Unit) -> UnitTruth:
-    g, truth = import_unit(unit)
+def unit_truth(unit: Unit, ep: dict | None = None) -> UnitTruth:
+    g, truth = import_unit(unit, ep)
     rooms = g.room_index()
     cands = [o.id for o in g.receptacles]
     room_cat = {o.id: (rooms[o.room].category if o.room in rooms else None) for o in g.objects}
@@ -370,7 +373,10 @@ def run_housekeep(
     progress: bool = True,
     env: ModelEnv | None = None,
     objects: str = "all",
+    ray: str | None = None,
 ) -> dict[str, Any]:
+    """Run (a shard of) the benchmark into ``out``: in this process, or one Ray task per
+    episode with ``ray`` (an address, :mod:`tidyscene.scale`); returns the aggregate."""
     if not files:
         raise InputError("no episode files given")
     if objects not in OBJECT_SPLITS:
@@ -391,32 +397,80 @@ def run_housekeep(
         "shard": f"{shard[0]}/{shard[1]}",
     }
     run = Run.open(out, "housekeep", settings)
-    env = env or ModelEnv(llm, seed=seed, progress=progress)
-    ann = _annotations()
-    keys = {
-        m.label: method_key(m.label, method_settings(m, llm, seed, gain, threshold, objects))
-        for m in methods
-    }
-    from tidyscene.aeg.progress import track
+    job = UnitJob(tuple(methods), llm, seed, gain, threshold, objects)
+    todo = []
+    for unit in mine:
+        pending = tuple(m.label for m in methods if not run.get(job.key(m), unit.item))
+        if pending:
+            todo.append((unit, pending))
+    if ray is None:
+        env = env or ModelEnv(llm, seed=seed, progress=progress)
+        work = partial(unit_records, job, env=env, put=run.put)
+    else:
+        # the task is handed its episode: workers need neither the file nor its parse
+        todo = [(u, p, episodes_of(u.file)[u.episode]) for u, p in todo]
+        work = partial(unit_records, job)
+        env = env or ModelEnv(llm, seed=seed, progress=False)
 
-    for unit in track(mine, total=len(mine), desc="housekeep", enabled=progress):
-        pending = [m for m in methods if not run.get(keys[m.label], unit.item)]
-        if not pending:
-            continue
-        ut = restrict_objects(unit_truth(unit), objects)
-        for spec in pending:
-            before = env.usage()
-            rec = run_unit(unit, ut, spec, env, ann, seed=seed, gain=gain, threshold=threshold)
-            rec.update(
-                item=unit.item,
-                method=spec.label,
-                method_key=keys[spec.label],
-                usage=usage_delta(before, env.usage()) if spec.name == "ours" else {},
-            )
+    def put(_, records: list[dict[str, Any]]) -> None:
+        for rec in records:
             run.put(rec)
+
+    run_items(todo, work, put, ray=ray, desc="housekeep", progress=progress,
+              label=lambda t: t[0].item)
     result = aggregate_housekeep(latest(run.done.values()), [m.label for m in methods])
     result["notes"] = run_notes(methods, env)
     return result
+
+
+@dataclass(frozen=True)
+class UnitJob:
+    """What every unit of one run shares: methods and the settings that make their keys."""
+
+    methods: tuple[MethodSpec, ...]
+    llm: str
+    seed: int
+    gain: str
+    threshold: float
+    objects: str
+
+    def key(self, spec: MethodSpec) -> str:
+        return method_key(
+            spec.label,
+            method_settings(spec, self.llm, self.seed, self.gain, self.threshold, self.objects),
+        )
+
+
+def unit_records(
+    job: UnitJob, todo: tuple, env: ModelEnv | None = None, put: Any = None
+) -> list[dict[str, Any]]:
+    """The records of one episode for the methods it still lacks: ``todo`` is ``(unit,
+    pending method labels[, parsed episode])``. The same function runs the loop without Ray
+    and every Ray task (which makes its model once per worker process: :func:`worker_env`).
+
+    ``put`` (the loop without Ray) stores each record the moment its method finishes, so a
+    killed run keeps the methods done on its last episode; a task returns its records."""
+    unit, pending, *ep = todo
+    env = env if env is not None else worker_env(job.llm, job.seed)
+    ann = _annotations()
+    ut = restrict_objects(unit_truth(unit, ep[0] if ep else None), job.objects)
+    out = []
+    for spec in (m for m in job.methods if m.label in pending):
+        before = env.usage()
+        rec = run_unit(
+            unit, ut, spec, env, ann, seed=job.seed, gain=job.gain, threshold=job.threshold
+        )
+        rec.update(
+            item=unit.item,
+            method=spec.label,
+            method_key=job.key(spec),
+            usage=usage_delta(before, env.usage()) if spec.name == "ours" else {},
+        )
+        if put is not None:
+            put(rec)
+        else:
+            out.append(rec)
+    return out
 
 
 def run_notes(methods: list[MethodSpec], env: ModelEnv) -> list[str]:

@@ -201,3 +201,15 @@ def run_ours(
     p = tidy(g, prof, settings, objects=objects, detect=detect, progress=env.progress)
     fallbacks = [m.object for m in p.moves if m.decided_by == "fallback"]
     return p, prof.judge, list(p.usage.get("failed_objects", [])), fallbacks
+
+
+_worker_envs: dict[tuple[str, int], ModelEnv] = {}
+
+
+def worker_env(spec: str, seed: int) -> ModelEnv:
+    """The model environment of a Ray worker process: made by its first task and kept for the
+    next ones, so a worker loads its model once, as a run without Ray does."""
+    key = (spec, seed)
+    if key not in _worker_envs:
+        _worker_envs[key] = ModelEnv(spec, seed=seed, progress=False)
+    return _worker_envs[key]

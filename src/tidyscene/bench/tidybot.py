@@ -20,16 +20,26 @@ from __future__ import annotations
 import random
 import re
 from collections.abc import Callable
+from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Any
 
-from tidyscene.bench.methods import MethodSpec, ModelEnv, no_text_note, run_ours, usage_delta
+from tidyscene.bench.methods import (
+    MethodSpec,
+    ModelEnv,
+    no_text_note,
+    run_ours,
+    usage_delta,
+    worker_env,
+)
 from tidyscene.bench.metrics import ScenarioOutcome, tidybot_accuracy
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.bench.scenarios import Scenario, load_scenarios
 from tidyscene.errors import ModelUnavailable
 from tidyscene.judging import JudgeRequest
 from tidyscene.paths import TIDYBOT_SCENARIOS
+from tidyscene.scale import run_items
 
 METHODS = ("ours", "summarisation", "commonsense", "nearest-neighbour", "random")
 PROMPTS = Path(__file__).resolve().parent / "prompts"
@@ -208,8 +218,10 @@ def run_tidybot(
     scenarios_path: Path = TIDYBOT_SCENARIOS,
     progress: bool = True,
     env: ModelEnv | None = None,
+    ray: str | None = None,
 ) -> dict[str, Any]:
-    """Run (a shard of) the benchmark into ``out``; returns the aggregate of what is there."""
+    """Run (a shard of) the benchmark into ``out`` -- in this process, or one Ray task per
+    scenario with ``ray`` (:mod:`tidyscene.scale`); returns the aggregate of what is there."""
     scenarios = load_scenarios(scenarios_path)
     if limit is not None:
         scenarios = scenarios[:limit]
@@ -227,53 +239,94 @@ def run_tidybot(
     run = Run.open(out, "tidybot", settings)
     env = env or ModelEnv(llm, seed=seed, progress=progress)
     notes: list[str] = []
-    from tidyscene.aeg.progress import track
-
+    active: list[MethodSpec] = []
     for spec in methods:
-        mkey = method_key(spec.label, method_settings(spec, llm, seed))
         if spec.name in ("ours", "summarisation", "commonsense"):
             note = _capability_note(spec, env)
             if note:
                 notes.append(note)
                 if note.startswith("skipped"):
                     continue
-        for s in track(mine, total=len(mine), desc=f"tidybot {spec.label}", enabled=progress):
-            item = f"{tag}/scenario/{s.index:03d}"
-            if run.get(mkey, item):
-                continue
-            before = env.usage()
-            extra: dict[str, Any] = {}
-            if spec.name == "random":
-                pred = predict_random(s, seed)
-            elif spec.name == "nearest-neighbour":
-                pred = predict_nearest(s)
-            elif spec.name == "commonsense":
-                pred = predict_commonsense(s, env.judge())
-            elif spec.name == "summarisation":
-                pred, extra["rules"] = predict_summarisation(s, env.lm)
-            else:
-                pred, extra["failed"], extra["fallbacks"] = predict_ours(
-                    s, env, spec, scenarios_path
-                )
-            o = evaluate(s, pred)
-            run.put(
-                {
-                    "item": item,
-                    "method": spec.label,
-                    "method_key": mkey,
-                    "correct": o.correct,
-                    "total": o.total,
-                    "tags": list(o.tags),
-                    "predictions": pred,
-                    "usage": usage_delta(before, env.usage()),
-                    **extra,
-                }
-            )
+        active.append(spec)
+    bundled = Path(scenarios_path).resolve() == TIDYBOT_SCENARIOS.resolve()
+    job = ScenarioJob(tuple(active), llm, seed, tag, None if bundled else Path(scenarios_path))
+
+    def put(_, records: list[dict[str, Any]]) -> None:
+        for rec in records:
+            run.put(rec)
+
+    def pending(s: Scenario, specs: list[MethodSpec]) -> tuple[str, ...]:
+        return tuple(m.label for m in specs if not run.get(job.key(m), job.item(s)))
+
+    if ray is None:  # method by method, as before Ray: one bar per method
+        for spec in active:
+            todo = [(s, (spec.label,)) for s in mine if pending(s, [spec])]
+            run_items(todo, partial(scenario_records, job, env=env), put,
+                      desc=f"tidybot {spec.label}", progress=progress)
+    else:  # one task per scenario, doing every method it lacks
+        todo = [(s, p) for s in mine if (p := pending(s, active))]
+        run_items(todo, partial(scenario_records, job), put, ray=ray, desc="tidybot",
+                  progress=progress, label=lambda t: job.item(t[0]))
     mine_items = {f"{tag}/scenario/{s.index:03d}" for s in scenarios}
     records = [r for r in latest(run.done.values()) if r["item"] in mine_items]
     result = aggregate_tidybot(records, [m.label for m in methods])
     result["notes"] = notes
     return result
+
+
+@dataclass(frozen=True)
+class ScenarioJob:
+    """What every scenario of one run shares: methods, model, seed and the file's tag and path
+    (None: the bundled file, which a worker finds in its own installation)."""
+
+    methods: tuple[MethodSpec, ...]
+    llm: str
+    seed: int
+    tag: str
+    scenarios_path: Path | None
+
+    def key(self, spec: MethodSpec) -> str:
+        return method_key(spec.label, method_settings(spec, self.llm, self.seed))
+
+    def item(self, s: Scenario) -> str:
+        return f"{self.tag}/scenario/{s.index:03d}"
+
+
+def scenario_records(job: ScenarioJob, todo: tuple, env: ModelEnv | None = None) -> list[dict]:
+    """The records of one scenario for the methods it lacks (``todo``: scenario, labels): the
+    function of the loop without Ray and of every Ray task alike."""
+    s, labels = todo
+    env = env if env is not None else worker_env(job.llm, job.seed)
+    path = job.scenarios_path or TIDYBOT_SCENARIOS
+    out = []
+    for spec in (m for m in job.methods if m.label in labels):
+        before = env.usage()
+        extra: dict[str, Any] = {}
+        if spec.name == "random":
+            pred = predict_random(s, job.seed)
+        elif spec.name == "nearest-neighbour":
+            pred = predict_nearest(s)
+        elif spec.name == "commonsense":
+            pred = predict_commonsense(s, env.judge())
+        elif spec.name == "summarisation":
+            pred, extra["rules"] = predict_summarisation(s, env.lm)
+        else:
+            pred, extra["failed"], extra["fallbacks"] = predict_ours(s, env, spec, path)
+        o = evaluate(s, pred)
+        out.append(
+            {
+                "item": job.item(s),
+                "method": spec.label,
+                "method_key": job.key(spec),
+                "correct": o.correct,
+                "total": o.total,
+                "tags": list(o.tags),
+                "predictions": pred,
+                "usage": usage_delta(before, env.usage()),
+                **extra,
+            }
+        )
+    return out
 
 
 def _scenario_index(item: str) -> int:

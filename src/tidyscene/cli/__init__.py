@@ -101,7 +101,10 @@ def main(argv: list[str] | None = None) -> None:
     _install_sigint()
     try:
         _check_environment()
-        rv = app(args=argv, prog_name="tidyscene", standalone_mode=False)
+        from tidyscene.scale import expand_ray_flag
+
+        args = expand_ray_flag(list(sys.argv[1:] if argv is None else argv))
+        rv = app(args=args, prog_name="tidyscene", standalone_mode=False)
     except SystemExit as e:
         # typer and click answer a closed stdout with exit 1 after swapping in this wrapper
         if e.code == 1 and type(sys.stdout).__name__ == "PacifyFlushWrapper":

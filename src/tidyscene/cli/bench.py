@@ -10,7 +10,7 @@ import typer
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.profiles import DEFAULT_LLM
 from tidyscene.aeg.settings import OPTIONS
-from tidyscene.cli.common import JsonOpt, err_console, print_json, safe
+from tidyscene.cli.common import JsonOpt, RayOpt, err_console, print_json, safe
 from tidyscene.llm.spec import llm_help
 
 bench_app = typer.Typer(
@@ -66,6 +66,7 @@ def tidybot_cmd(
     out: Path = OutOpt,
     shard: str = ShardOpt,
     quiet: bool = QuietOpt,
+    ray: str | None = RayOpt,
     as_json: bool = JsonOpt,
 ) -> None:
     """TidyBot: place the unseen objects of each scenario; accuracy overall and per criterion."""
@@ -85,6 +86,7 @@ def tidybot_cmd(
         seed=seed,
         scenarios_path=scenarios or TIDYBOT_SCENARIOS,
         progress=not quiet,
+        ray=ray,
     )
     _finish("tidybot", out, result, _settings(out), as_json)
 
@@ -125,6 +127,7 @@ def housekeep_cmd(
     out: Path = OutOpt,
     shard: str = ShardOpt,
     quiet: bool = QuietOpt,
+    ray: str | None = RayOpt,
     as_json: bool = JsonOpt,
     more: list[Path] = typer.Argument(None, help="More episode files (``--episodes A B C``)."),
 ) -> None:
@@ -159,6 +162,7 @@ def housekeep_cmd(
         threshold=threshold,
         progress=not quiet,
         objects=objects,
+        ray=ray,
     )
     result.update(benchmark("housekeep").extras())
     _finish("housekeep", out, result, _settings(out), as_json)
@@ -212,6 +216,7 @@ def cost_cmd(
         False, "--hierarchical", help="Fast arm scores rooms first (measured: worse NDCG)."
     ),
     quiet: bool = QuietOpt,
+    ray: str | None = RayOpt,
     as_json: bool = JsonOpt,
 ) -> None:
     """Cost of tidying one house: paper-faithful generate vs fast mode, cold caches, NDCG@3."""
@@ -226,6 +231,7 @@ def cost_cmd(
         rooms=rooms,
         hierarchical=hierarchical,
         progress=not quiet,
+        ray=ray,
     )
     if as_json:
         print_json(res["result"])

@@ -135,3 +135,12 @@ def check_positive(flag: str, value: float) -> float:
     if value <= 0:
         raise InputError(f"{flag} must be > 0 (got {value:g})")
     return value
+
+
+#: ``--ray [ADDRESS]`` on every command that runs many items (benchmarks, batch tidy/execute):
+#: a bare ``--ray`` is spelled ``--ray=local`` before parsing (:func:`tidyscene.scale.
+#: expand_ray_flag`), since click has no option with an optional value
+RayOpt = typer.Option(None, "--ray", metavar="[ADDRESS]", help=(
+    "Run one Ray task per item: without ADDRESS on a Ray instance started here with the "
+    "machine's cores; with auto, ray://HOST:PORT or HOST:PORT on that cluster (docs/scale.md)."
+))

@@ -229,6 +229,25 @@ class ReplyCache:
             ),
         )
 
+    def rows_since(self, created: float) -> list[tuple]:
+        """Every row written at or after ``created`` (a ``time.time()``), as stored.
+
+        How a Ray worker on another host hands the replies it added to the driver's cache
+        (their files cannot be one: WAL needs shared memory, see :mod:`tidyscene.scale`)."""
+        with self._guard():
+            return self._conn().execute(
+                "SELECT * FROM replies WHERE created >= ? ORDER BY key", (created,)
+            ).fetchall()
+
+    def add_rows(self, rows: list[tuple]) -> int:
+        """Store rows from :meth:`rows_since` of another file; a key already here is kept."""
+        with self._guard():
+            c = self._conn()
+            before = c.total_changes
+            c.executemany("INSERT OR IGNORE INTO replies VALUES (?,?,?,?,?,?,?,?,?,?)",
+                          [tuple(r) for r in rows])
+            return c.total_changes - before
+
     def stats(self) -> dict[str, Any]:
         self.check()
         with self._guard():

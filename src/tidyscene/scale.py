@@ -1,0 +1,360 @@
+"""Spreading a run's items over Ray workers: one task per item, on this machine or a cluster.
+
+Why Ray: the only way to spread a benchmark before was ``--shard i/n`` by hand on several
+machines and ``bench merge`` afterwards, with no retries and no view of progress. Ray is the
+scheduler robotics and ML labs already run; a local instance starts inside this process, and
+``ray start`` joins machines into a cluster.
+
+How a run is spread (:func:`run_items`):
+
+* one Ray task per item (an episode, a scenario, a scene, a plan). The task computes exactly
+  what the loop without Ray computes for that item, with the same function, and *returns* it;
+  this process (the driver) writes each result as it arrives through the writers a run without
+  Ray uses (``Run.put`` for benchmark records, :mod:`tidyscene.outputs` for files). So
+  ``--out`` holds the same folder a sequential or sharded run leaves, a killed run resumes from
+  it, and ``bench merge`` and the reports are the existing ones. The driver writing, not the
+  task, is why the workers need no filesystem shared with the driver;
+* a task whose worker process dies (killed, out of memory, its node lost) is retried by Ray, at
+  most :data:`MAX_RETRIES` times; an error of the work itself (a bad input file) is not retried
+  -- it would fail the same way -- and ends the run as it does without Ray, with what finished
+  kept;
+* Ray is imported only here, and only when ``--ray`` is given: without it nothing changes.
+
+The reply cache across workers: one shared SQLite file under WAL, where the workers run on the
+driver's host. :class:`tidyscene.llm.cache.ReplyCache` already opens its file in WAL mode with a
+busy timeout and commits each reply at once, so the worker processes of one host read each
+other's replies as soon as they are written (a house's receptacle analysis is paid once, not
+once per worker) and nothing is merged afterwards. WAL keeps its index in shared memory, which
+processes of one host share and a network filesystem does not (SQLite's documentation: WAL
+does not work over a network filesystem), so a worker on *another* host writes its own
+host's cache file and sends the replies it added back with its result; the driver adds them to
+its file (:func:`tidyscene.llm.cache.ReplyCache.add_rows`), so after the run the driver's cache
+answers every call of the run, as after a run without Ray.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+import socket
+import sys
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from typing import Any, TypeVar
+
+from tidyscene.errors import InputError, TidysceneError
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+#: ``--ray`` without an address: start a Ray instance in this process with the machine's cores
+LOCAL = "local"
+#: how often Ray re-runs a task whose worker process died (its node lost, killed, OOM)
+MAX_RETRIES = 3
+#: seconds to wait for a cluster's address to answer before saying it does not
+CONNECT_TIMEOUT = 5.0
+#: the version range of Ray this is tested with (pyproject's ``tidyscene[ray]``)
+RAY_REQUIREMENT = "ray>=2.40,<3"
+
+_ADDRESS = re.compile(r"^(ray://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.\-]+):\d{1,5}$")
+
+
+class RayMissing(TidysceneError):
+    """``--ray`` was given and Ray is not installed."""
+
+    exit_code = 2
+
+
+class ClusterUnreachable(TidysceneError):
+    """The Ray cluster named by ``--ray ADDRESS`` cannot be joined."""
+
+    exit_code = 3
+
+
+class TasksFailed(TidysceneError):
+    """Tasks whose workers kept dying; the finished items are kept and a rerun retries these."""
+
+    exit_code = 1
+
+
+def is_address(text: str) -> bool:
+    """What ``--ray`` takes as its value: ``local``, ``auto``, ``ray://host:port``,
+    ``host:port``. Anything else after a bare ``--ray`` is the command's next argument."""
+    return text in (LOCAL, "auto") or bool(_ADDRESS.match(text))
+
+
+def expand_ray_flag(argv: list[str]) -> list[str]:
+    """``--ray`` alone (no address after it) becomes ``--ray=local``.
+
+    click has no option with an optional value, so a bare ``--ray`` before a scene file or
+    another option is spelled out here: the next word is its address only when it looks like
+    one (:func:`is_address`).
+    """
+    out: list[str] = []
+    for i, a in enumerate(argv):
+        if a == "--":
+            return out + argv[i:]
+        if a == "--ray" and not (i + 1 < len(argv) and is_address(argv[i + 1])):
+            out.append(f"--ray={LOCAL}")
+        else:
+            out.append(a)
+    return out
+
+
+def import_ray() -> Any:
+    try:
+        import ray
+    except ImportError:
+        raise RayMissing(
+            f"--ray needs Ray, which is not installed here: pip install 'tidyscene[ray]' "
+            f"({RAY_REQUIREMENT})"
+        ) from None
+    return ray
+
+
+def _check_reachable(address: str) -> None:
+    """A ``host:port`` that does not answer is one line at once, not Ray's minute of retries."""
+    m = _ADDRESS.match(address)
+    if not m:
+        raise ClusterUnreachable(
+            f"--ray {address!r}: not a Ray address (use auto, ray://HOST:PORT or HOST:PORT)"
+        )
+    host = m.group(2).strip("[]")
+    port = int(address.rsplit(":", 1)[1])
+    try:
+        with socket.create_connection((host, port), timeout=CONNECT_TIMEOUT):
+            pass
+    except OSError as e:
+        raise ClusterUnreachable(
+            f"--ray {address}: no Ray cluster answers there ({e.strerror or e})"
+        ) from None
+
+
+@dataclass
+class Cluster:
+    """What the driver knows of the Ray instance it uses."""
+
+    address: str
+    started_here: bool
+    cpus: int
+    nodes: int
+    host: str = field(default_factory=socket.gethostname)
+
+    def describe(self) -> str:
+        where = "a local Ray instance" if self.started_here else f"the Ray cluster {self.address}"
+        return f"{where}: {self.nodes} node(s), {self.cpus} CPU(s)"
+
+
+@contextlib.contextmanager
+def session(address: str | None = LOCAL, *, cpus: int | None = None) -> Iterator[Cluster]:
+    """Ray, started here (``local``: ``cpus`` or the machine's cores) or joined at ``address``.
+
+    When this process already runs Ray (a program or a test that called ``ray.init``), that
+    instance is used and left running.
+    """
+    ray = import_ray()
+    address = address or LOCAL
+    own = not ray.is_initialized()
+    if own:
+        kw: dict[str, Any] = {"include_dashboard": False, "logging_level": "ERROR"}
+        env = {k: os.environ[k] for k in ("TIDYSCENE_CACHE_DIR",) if k in os.environ}
+        if env:
+            kw["runtime_env"] = {"env_vars": env}
+        try:
+            if address == LOCAL:
+                ray.init(num_cpus=cpus or os.cpu_count() or 1, **kw)
+            else:
+                if address != "auto":
+                    _check_reachable(address)
+                ray.init(address=address, **kw)
+        except ClusterUnreachable:
+            raise
+        except Exception as e:  # ConnectionError, RuntimeError, ValueError: Ray's own words
+            raise ClusterUnreachable(
+                f"--ray {address}: cannot join the Ray cluster: {_first_line(e)}"
+            ) from None
+    try:
+        res = ray.cluster_resources()
+        nodes = sum(1 for n in ray.nodes() if n.get("Alive"))
+        yield Cluster(address, own and address == LOCAL, int(res.get("CPU", 0)), nodes)
+    finally:
+        if own:
+            ray.shutdown()
+
+
+def _first_line(e: BaseException) -> str:
+    text = str(e).strip() or type(e).__name__
+    return text.splitlines()[0][:300]
+
+
+# ---------------------------------------------------------------------------- running items
+@dataclass
+class Tally:
+    """What a run of items did: shown at the end and in ``--json``."""
+
+    total: int
+    done: int = 0
+    failed: list[tuple[str, str]] = field(default_factory=list)
+    seconds: float = 0.0
+    where: str = "this process"
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "tasks": self.total,
+            "done": self.done,
+            "failed": [{"item": i, "reason": r} for i, r in self.failed],
+            "seconds": round(self.seconds, 3),
+            "where": self.where,
+        }
+
+
+def run_items(
+    items: Sequence[T],
+    work: Callable[[T], R],
+    on_result: Callable[[T, R], None],
+    *,
+    ray: str | None = None,
+    desc: str = "",
+    progress: bool = True,
+    label: Callable[[T], str] = str,
+    max_retries: int = MAX_RETRIES,
+    cpus: int | None = None,
+) -> Tally:
+    """``on_result(item, work(item))`` for every item: here, or one Ray task per item.
+
+    ``ray=None``: in this process, in order (what every command did before). Otherwise
+    ``work`` (a module-level function or a ``functools.partial`` of one, so workers can import
+    it) runs in Ray tasks at ``ray`` (:data:`LOCAL` or a cluster address) and ``on_result``
+    runs here as each task finishes, in completion order. A task whose worker died more than
+    ``max_retries`` times is counted in ``failed`` and the others go on; then
+    :class:`TasksFailed` says which. An error raised by ``work`` stops the run (as without Ray).
+    """
+    t0 = time.perf_counter()
+    tally = Tally(len(items))
+    if ray is None:
+        from tidyscene.aeg.progress import track
+
+        for item in track(items, total=len(items), desc=desc, enabled=progress):
+            on_result(item, work(item))
+            tally.done += 1
+        tally.seconds = time.perf_counter() - t0
+        return tally
+    with session(ray, cpus=cpus) as cluster:
+        tally.where = cluster.describe()
+        if progress:
+            _say(f"{desc}: {len(items)} task(s) on {tally.where}")
+        _run_on_ray(items, work, on_result, tally, cluster, desc, progress, label, max_retries)
+    tally.seconds = time.perf_counter() - t0
+    if progress:
+        _say(
+            f"{desc}: {tally.done} of {tally.total} task(s) done, {len(tally.failed)} failed, "
+            f"in {tally.seconds:.1f} s on {tally.where}"
+        )
+    if tally.failed:
+        item, reason = tally.failed[0]
+        raise TasksFailed(
+            f"{len(tally.failed)} of {tally.total} task(s) failed after {max_retries} "
+            f"retries (first: {item}: {reason}); the finished ones are kept, a rerun with the "
+            "same output folder does the rest"
+        )
+    return tally
+
+
+def _say(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
+
+
+def _run_on_ray(items, work, on_result, tally, cluster, desc, progress, label, max_retries):
+    ray = import_ray()
+    from ray import exceptions as rex
+
+    task = ray.remote(num_cpus=1, max_retries=max_retries, retry_exceptions=False)(_call)
+    work_ref = ray.put(work)
+    host = cluster.host
+    pending = {task.remote(work_ref, item, host): item for item in items}
+    bar = _bar(len(items), desc, progress)
+    try:
+        while pending:
+            ready, _ = ray.wait(list(pending), num_returns=1, timeout=1.0)
+            for ref in ready:
+                item = pending.pop(ref)
+                try:
+                    value, rows = ray.get(ref)
+                except rex.RayTaskError as e:
+                    cause = getattr(e, "cause", None)
+                    if isinstance(cause, TidysceneError):
+                        raise cause from None
+                    if isinstance(cause, BaseException) and not isinstance(cause, Exception):
+                        raise cause from None
+                    raise TidysceneError(
+                        f"{label(item)}: the task raised {type(cause).__name__}: "
+                        f"{_first_line(cause or e)}"
+                    ) from None
+                except (rex.WorkerCrashedError, rex.NodeDiedError, rex.RayError) as e:
+                    tally.failed.append((label(item), _first_line(e)))
+                else:
+                    if rows:
+                        _merge_rows(rows)
+                    on_result(item, value)
+                    tally.done += 1
+                if bar is not None:
+                    bar.set_postfix_str(f"failed {len(tally.failed)}", refresh=False)
+                    bar.update(1)
+    except BaseException:
+        for ref in pending:
+            with contextlib.suppress(Exception):
+                ray.cancel(ref, force=True)
+        raise
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+def _bar(total: int, desc: str, progress: bool):
+    if not progress:
+        return None
+    from tqdm import tqdm
+
+    # done of total, rate and the estimate to the end from tqdm; failures in the postfix
+    return tqdm(total=total, desc=f"{desc} (ray)", file=sys.stderr, dynamic_ncols=True,
+                unit="task", disable=None)
+
+
+def _call(work: Callable[[Any], Any], item: Any, driver_host: str) -> tuple[Any, list]:
+    """The body of every task: the item's work, and the reply-cache rows it added when this
+    worker's host is not the driver's (their caches are two files; see the module's text)."""
+    if socket.gethostname() == driver_host:
+        return work(item), []
+    t0 = time.time()
+    value = work(item)
+    return value, _new_rows(t0)
+
+
+def _new_rows(since: float) -> list:
+    from tidyscene.llm.cache import ReplyCache, default_cache_path
+
+    path = default_cache_path()
+    if not path.exists():
+        return []
+    return ReplyCache(path).rows_since(since)
+
+
+def _merge_rows(rows: list) -> None:
+    from tidyscene.llm.cache import ReplyCache
+
+    ReplyCache().add_rows(rows)
+
+
+def check_distinct(names: dict[str, str], what: str) -> None:
+    """Batch outputs are named after their inputs: two inputs of one name would overwrite."""
+    seen: dict[str, str] = {}
+    for path, name in names.items():
+        if name in seen:
+            raise InputError(
+                f"two {what} would write the same output {name!r} (also {seen[name]}); "
+                "rename one or run them into two folders",
+                file=path,
+            )
+        seen[name] = path
