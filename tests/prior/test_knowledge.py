@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from tidyscene.prior.knowledge import (
@@ -14,6 +16,9 @@ from tidyscene.prior.knowledge import (
     _same_head,
     knowledge,
 )
+
+#: Older weights files kept as test data (no longer shipped; docs/history.md).
+TEST_DATA = Path(__file__).resolve().parents[1] / "data" / "prior"
 
 
 @pytest.fixture(scope="module")
@@ -239,12 +244,12 @@ def test_empty_containers_are_rubbish_but_empty_dishes_are_not(kn):
 
 
 def test_matcher_1_is_unchanged_and_is_what_prior_v7_reads(kn):
-    from tidyscene.prior.model import DEFAULT_WEIGHTS, WEIGHTS_DIR, load_model
+    from tidyscene.prior.model import DEFAULT_WEIGHTS, load_model
 
     assert kn.matcher == 1 and knowledge(1) is kn and knowledge(2).matcher == 2
     assert kn.match("knife_block").entry.kind == "table_knife"  # the legacy behaviour, kept
     assert kn.match("coffeemaker").how == "embedding"
-    assert load_model(WEIGHTS_DIR / "prior-v7.npz").knowledge_matcher == 1
+    assert load_model(TEST_DATA / "prior-v7.npz").knowledge_matcher == 1
     assert load_model(DEFAULT_WEIGHTS).knowledge_matcher in (1, 2)
     with pytest.raises(ValueError, match="matcher"):
         knowledge(3)

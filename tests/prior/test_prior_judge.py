@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from tidyscene.judging import Judge, JudgeRequest
 from tidyscene.prior.judge import PriorJudge
 from tidyscene.prior.texts import phrase
+
+#: Older weights files kept as test data (no longer shipped; docs/history.md).
+TEST_DATA = Path(__file__).resolve().parents[1] / "data" / "prior"
 
 pytestmark = pytest.mark.model
 
@@ -153,16 +158,17 @@ def test_knowledge_term_is_gated_by_the_nearest_train_object(judge):
 
 
 def test_other_room_credit_is_the_weights_files_own(judge):
-    """prior-v7 stores the other-room factor (0); older files keep the table's 0.5: milk in a
-    garage fridge gains nothing from the table under prior-v7 and half a fridge's credit under
-    prior-v6, whose judgements are unchanged."""
+    """The default file stores the other-room factor (0); a file that stores none (prior-v6,
+    kept as test data) keeps the table's 0.5: milk in a garage fridge gains nothing from the
+    table under the default and half a fridge's credit under prior-v6, whose judgements are
+    unchanged."""
     import numpy as np
 
     from tidyscene.prior.knowledge import OTHER_ROOM
-    from tidyscene.prior.model import KNOWLEDGE, LEGACY_OTHER_ROOM, WEIGHTS_DIR
+    from tidyscene.prior.model import KNOWLEDGE, LEGACY_OTHER_ROOM
 
     assert LEGACY_OTHER_ROOM == OTHER_ROOM
-    v6 = PriorJudge(WEIGHTS_DIR / "prior-v6.npz")
+    v6 = PriorJudge(TEST_DATA / "prior-v6.npz")
     assert v6.model.knowledge_other_room == OTHER_ROOM and len(v6.model.arrays[KNOWLEDGE]) == 4
     assert judge.model.knowledge_other_room == 0.0
     r = [req("milk", "garage", "fridge"), req("milk", "kitchen", "fridge")]

@@ -38,7 +38,7 @@ from tidyscene.llm.spec import BACKENDS, Spec, parse_spec, short_name, split_com
 #: The profile ``tidy`` (and ``detect``, ``plan``, ``heatmap``) use without ``--llm``: the
 #: learned prior judges and decides, no language model writes. Chosen by measurement: it
 #: ranks best on Housekeep (README), SmolLM2 as the writer choosing among the prior's top
-#: candidates was right less often than the prior's own best (train houses, issue 14 note) and
+#: candidates was right less often than the prior's own best (train houses, docs/history.md) and
 #: took ~25 s per decision, and the full SmolLM2 enhancement took ~25 minutes per house. A
 #: language model is one flag away: ``--llm embedded`` (the prior judges, SmolLM2 writes the
 #: full AEG and decides near-ties), ``--llm embedded --mode generate`` (SmolLM2 does all).

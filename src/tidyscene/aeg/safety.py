@@ -56,21 +56,8 @@ def is_disposal(category: str) -> bool:
     return any(w in c for w in DISPOSAL_WORDS)
 
 
-#: The defaults are the train-house cross-validation's choice for the default judge, prior-v8
-#: (``benchmarks/bench_trust.py cv --synthetic``, session 5: the three shipped train houses and
-#: the five that ship no episodes, as episodes built from train objects and votes only
-#: (:mod:`tidyscene.bench.synth`) -- the shipped three have no kitchen, living or dining room,
-#: so the knowledge table credited almost none of their carriables; all scored by out-of-fold
-#: priors; the grid margin x bar x lead x room margin x second opinion x the table's places;
-#: session 4's pre-declared rule: among the settings meeting the issue's rates on the train
-#: houses and fixing at least 75 % of what the sessions 1-3 rule's setting fixes, the highest
-#: share of moves to a correct receptacle; ties to more fixes, the larger lead, margin, bar).
-#: prior-v8: margin 50, bar 70, 10 points more for a target in another kind of room, and the
-#: second opinion for every target (the towers alone at least 30 and 20 points above the
-#: current place). prior-v7 chose the same without the room margin, and 30/70 without a second
-#: opinion on the three kitchen-less houses alone (session 4); prior-v6 10/60 with the second
-#: opinion at 50 / 0, prior-v4 and v5 20/50, prior-v3 40/80, prior-v2 40/90. Another judge
-#: wants its own run.
+#: Safe-move defaults for the default judge (prior-v8): chosen by cross-validation on train
+#: houses only (``benchmarks/bench_trust.py cv --synthetic``); docs/history.md records how.
 SAFE_MARGIN = 50.0
 TARGET_BAR = 70.0
 #: the writer chooses only among candidates this close to the judge's best. Not chosen by the
@@ -83,7 +70,7 @@ LEAD_KINDS = ("place", "receptacle", "room")
 LEAD_KIND = "place"
 LEAD = 0.0
 #: the other-room margin and the second opinion (module docstring): on for every target
-#: (``--second off`` turns it off; prior-v6's own choice was ``agree`` 0, ``agree_bar`` 50)
+#: (``--second off`` turns it off)
 ROOM_MARGIN = 10.0
 SECONDS = ("off", "always", "knowledge")
 SECOND = "always"

@@ -200,8 +200,3 @@ def relevance(
 ) -> dict[str, float]:
     """Gain of every receptacle of the house for one object (the NDCG truth)."""
     return {r.key: gain_of(positive_votes(ann, obj_category, r), gain) for r in receptacles}
-
-
-def annotated_correct(ann: Annotations, obj_category: str, rec: Receptacle) -> bool:
-    """Housekeep's correctness of a place from the votes (>= 6), used for generated messy scenes."""
-    return gain_of(positive_votes(ann, obj_category, rec), "binary") > 0

@@ -3,7 +3,7 @@
 Housekeep ships episodes for only three of its eight train houses (Benevolence_2, Pomaria_0,
 Pomaria_2), and none of the three has a kitchen, a living room or a dining room. A rule or a
 judge setting chosen on them never meets the rooms where most household knowledge applies,
-while the val houses are full of them (session 4: the knowledge table credits some receptacle
+while the val houses are full of them (the knowledge table credits some receptacle
 of the house for 4.4 % of train carriables against 67.6 % of val ones). The other five train
 houses (Beechwood_0, Pomaria_1, Rs, Wainscott_0, Wainscott_1) do have these rooms, and their
 ``scene_metadata`` files list every receptacle with its room and position.

@@ -4,12 +4,12 @@ Two files share one scorer:
 
 - ``data/commonsense_check.yaml`` (the *evaluation* set, ``--set check``): a plain five-room
   house and 113 everyday objects, each with the places where it is acceptable. It was written
-  before any prior-v2 design was chosen and steers nothing; it is reported once per shipped
+  before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
 - ``data/commonsense_dev.yaml`` (the *development* set, ``--set dev``): 201 everyday objects in
   3 houses with different layouts and spellings, written independently of the check set and of
   the knowledge table. It is one of the two criteria that chose the knowledge term's weight
-  (prior-v3.md); it must not be used for final evaluation.
+  (docs/history.md); it must not be used for final evaluation.
 
 Formats: the check set's single house, ``{house: {room: [recs]}, objects: {obj: [room/rec]}}``,
 or several, ``{houses: [{name, rooms: {room: [recs]}, objects: {obj: [room/rec]}}]}``. For each

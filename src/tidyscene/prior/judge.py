@@ -6,26 +6,27 @@ receptacle in this room a correct place for this object?), so both return
 ensemble and the zero-shot term (:mod:`tidyscene.prior.model`) through the Platt map stored in
 the weights file (fitted on out-of-fold scores of train-split objects only, both classes weighted
 equally, so 50 is where a correct and a wrong place are equally likely for an object the towers
-have not seen). See ``weights/prior-v2.md``.
+have not seen). docs/history.md records how the design was chosen.
 
 Detection stays pointwise (the current place's own probability): deciding relative to the
 object's best places in the house (the gap to the best other place, its softmax share, its rank)
 was measured by cross-validation on train objects in train houses and did not beat it (F1 0.884
 vs 0.885), so :func:`tidyscene.aeg.detect.detect` is unchanged.
 
-Receptacle context (``place_holds``, measured with prior-v1): :class:`ContextTerm` adds
-``weight * (max cosine(subject, held category) - offset)`` to the logit. It is **off by
-default** (``CONTEXT = None``): the best setting chosen on even TidyBot scenarios and gated so the
-Housekeep *train* scenes lose nothing (16, 0.4, >= 2 held, boosts only) raised TidyBot from 0.319
-to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1 from 0.537 to 0.463; ungated
-(32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep everywhere. ``area_name`` and
-``place_text`` stay unused: nothing in the annotations teaches them.
+Receptacle context (``place_holds``, measured with a single pair of towers):
+:class:`ContextTerm` adds ``weight * (max cosine(subject, held category) - offset)`` to the
+logit. It is **off by default** (``CONTEXT = None``): the best setting chosen on even TidyBot
+scenarios and gated so the Housekeep *train* scenes lose nothing (16, 0.4, >= 2 held, boosts
+only) raised TidyBot from 0.319 to 0.527 on the odd scenarios but cut Housekeep *val* NDCG@1
+from 0.537 to 0.463; ungated (32, 0.4) it reached 0.772 on odd TidyBot and hurt Housekeep
+everywhere. ``area_name`` and ``place_text`` stay unused: nothing in the annotations teaches
+them.
 
-Knowledge (prior-v3 to v8): the household knowledge table's credit for the place is added
-to the blended score, gated off for objects like the train objects unless (prior-v5 to v7) the
-table knows the object by name, or (prior-v8) matches it at least 0.7 strongly
-(:mod:`tidyscene.prior.model`, ``weights/prior-v3.md`` to ``weights/prior-v8.md``; prior-v7
-and v8 give the right receptacle kind in another room no credit). The safe-move rule's
+Knowledge: the household knowledge table's credit for the place is added to the blended
+score, gated off for objects like the train objects unless the table matches the object at
+least as strongly as the weights file says (0.7 for the default file: exact names, aliases and
+sub-phrases such as ``stick_of_butter`` -> butter; :mod:`tidyscene.prior.model`); the default
+file gives the right receptacle kind in another room no credit. The safe-move rule's
 question "is this object rubbish?" (an activity request, :data:`tidyscene.aeg.safety.RUBBISH`)
 is answered from the table's ``rubbish`` flags where the table knows the object.
 
@@ -135,8 +136,8 @@ class PriorJudge:
         return np.stack([self._place[p] for p in pairs])
 
     def prior_logits(self, requests: list[JudgeRequest], parts: dict | None = None) -> np.ndarray:
-        """The prior's blended scores (towers, the zero-shot term and, from prior-v3 on, the
-        gated knowledge term; before calibration). ``parts``, when given, receives the score
+        """The prior's blended scores (towers, the zero-shot term and, when the file has one,
+        the gated knowledge term; before calibration). ``parts``, when given, receives the score
         without the knowledge term (``"blend"``) and, when the model has one, the table's
         credit ``K`` (``"credit"``) and the gate (``"gate"``): the safe-move rules' second
         opinion (:mod:`tidyscene.aeg.safety`)."""

@@ -6,7 +6,7 @@ puts most everyday things in the kitchen top cabinet. ``data/household_knowledge
 for about a thousand everyday object kinds, which places are *the* places, best first
 ("room/receptacle_kind", ``*`` = any room), and which things are rubbish. This module turns it
 into a number per (object, room, receptacle) that the prior adds to its blended score
-(``weights/prior-v3.md``).
+(docs/history.md records how the term was chosen).
 
 Matching an object category (``herring_fillets``, ``dirty_socks``) to an entry, strongest
 first:
@@ -20,10 +20,11 @@ first:
 4. MiniLM cosine of the phrase to every kind/alias: strength ``(cos - 0.6) / 0.4`` clipped to
    [0, 1] (below 0.6 nothing matches).
 
-Matcher version 2 (a weights file names its version; prior-v7 and older use 1, so they judge as
-they were trained). Found by auditing :meth:`Knowledge.match` over Housekeep's train object
-names only; it reads ``data/household_knowledge_additions.yaml`` too (nine plain names the audit
-found matched wrongly, and the packaging words) and changes three steps:
+Matcher version 2 (a weights file names its version; files that name none, the default among
+them, use 1, so they judge as they were trained). Found by auditing :meth:`Knowledge.match` over
+Housekeep's train object names only; it reads ``data/household_knowledge_additions.yaml`` too
+(nine plain names the audit found matched wrongly, and the packaging words) and changes three
+steps:
 
 - 1 also compares the phrases with their underscores taken out, so a closed compound matches its
   open spelling (``coffeemaker`` is ``coffee_maker``, ``frypan`` ``fry_pan``);
@@ -78,10 +79,10 @@ room) or ``GENERIC`` (the scene's receptacle is a generic ``cabinet``/``shelf`` 
 a specific one of that family, or the reverse, or the two kinds are declared ``related`` in the
 table, e.g. a linen cupboard and a bathroom cabinet; times ``OTHER_ROOM`` in another room); the
 best is taken and multiplied by the match strength. These constants were fixed before any
-measurement; only the term's weight and gate are chosen by cross-validation, and (prior-v7) the
+measurement; only the term's weight and gate are chosen by cross-validation, and so is the
 other-room credit: ``OTHER_ROOM`` is the table's constant, and a weights file may store its own
-value (prior-v7: 0, no credit for the right kind in the wrong room: a hat on a kitchen shelf
-gained half a shelf's credit), passed as ``other_room``.
+value (the default file: 0, no credit for the right kind in the wrong room, since at 0.5 a hat
+on a kitchen shelf gained half a shelf's credit), passed as ``other_room``.
 
 MiniLM vectors of the table's object names and receptacle spellings are computed once and
 kept on disk (:func:`tidyscene.llm.embeddings.kept_on_disk`, keyed by the table's sha256), so a
@@ -104,7 +105,7 @@ from tidyscene.prior.texts import phrase
 KNOWLEDGE_FILE = Path(__file__).resolve().parent / "data" / "household_knowledge.yaml"
 #: Names and packaging words read by matcher version 2 only (module docstring).
 ADDITIONS_FILE = KNOWLEDGE_FILE.with_name("household_knowledge_additions.yaml")
-#: Matcher versions: 1 (prior-v7 and older), 2 (head-aware, with the additions file).
+#: Matcher versions: 1 (the default file's), 2 (head-aware, with the additions file).
 MATCHERS = (1, 2)
 
 DECAY = 0.75
@@ -570,15 +571,15 @@ class Knowledge:
 
     def named(self, category: str) -> bool:
         """Whether the table knows ``category`` by name (an exact kind or alias): the
-        prior-v5 to v7 knowledge gate opens for such objects however close a train object is."""
+        knowledge gate of a file whose ``open`` is 1 opens for such objects however close a
+        train object is."""
         return self.match(category).how == "exact"
 
     def opens(self, category: str, strength: float) -> bool:
         """Whether the table matches ``category`` at least ``strength`` strongly: the prior's
         knowledge gate opens for it (:attr:`tidyscene.prior.model.PriorModel.knowledge_open`).
-        Strength 1 means :meth:`named`, an exact name or alias, as prior-v5 to v7 files read it
-        (no other match reaches 1 over the 536 names checked in ``weights/prior-v8.md``); 0
-        never opens."""
+        Strength 1 means :meth:`named`, an exact name or alias (no other match reaches 1 over
+        the 536 names checked in docs/history.md); 0 never opens."""
         if strength >= 1.0:
             return self.named(category)
         m = self.match(category)

@@ -6,25 +6,25 @@ rather than one network over the pair: the place tower runs once per place and t
 once per object, so rating every receptacle of a house for every carriable is one matrix
 product. Inference needs numpy only (torch is for training).
 
-prior-v2 files hold an *ensemble* (members ``m0.``, ``m1.``, ... each a pair of towers; the
-tower logit is the members' mean, computed as one dot product of concatenated vectors) and a
-*blend* with a zero-shot term: ``score = (tower - t_mu) / t_sd + w * (cos - c_mu) / c_sd``, where
-``cos`` is the MiniLM cosine of "Where do you keep the OBJECT?" and "In the ROOM, in the
-RECEPTACLE." (:mod:`tidyscene.prior.texts`). prior-v3 files add a *knowledge* term:
-``score += w_k * gate(nn) * K``, where ``K`` in [0, 1] is the household knowledge table's credit
-for the place (:mod:`tidyscene.prior.knowledge`) and ``gate(nn) = clip((g_hi - nn) / (g_hi -
-g_lo), 0, 1)`` of ``nn``, the object's largest MiniLM cosine to a train object (stored in the
-file): the table leads where the annotations have seen nothing like the object. prior-v5 to v7
-files add a fourth number, ``exact``: when it is 1 the gate is also fully open for an object whose
-category the table knows by name (an exact kind or alias match, :meth:`Knowledge.match`), however
-close it is to a train object: "oat milk" is within cosine 0.61 of a train object, and with the
-term shut the towers put it on a garage shelf (``weights/prior-v5.md``). prior-v7 files add a
-fifth, ``other_room``: the credit factor of the right receptacle kind in another room (the
-table's constant 0.5 for older files; prior-v7: 0, ``weights/prior-v7.md``). A sixth number, when
-present, is the knowledge matcher version the file was trained with (1 when absent, as for
-prior-v7; version 2 is head-aware, :mod:`tidyscene.prior.knowledge`). The
-calibration then maps ``score`` to the logit of P(correct). prior-v1 and prior-v2 files load
-unchanged.
+A weights file holds an *ensemble* (members ``m0.``, ``m1.``, ... each a pair of towers; the
+tower logit is the members' mean, computed as one dot product of concatenated vectors; a file
+with one unprefixed pair loads too) and a *blend* with a zero-shot term: ``score = (tower -
+t_mu) / t_sd + w * (cos - c_mu) / c_sd``, where ``cos`` is the MiniLM cosine of "Where do you
+keep the OBJECT?" and "In the ROOM, in the RECEPTACLE." (:mod:`tidyscene.prior.texts`). A
+*knowledge* term follows: ``score += w_k * gate(nn) * K``, where ``K`` in [0, 1] is the
+household knowledge table's credit for the place (:mod:`tidyscene.prior.knowledge`) and
+``gate(nn) = clip((g_hi - nn) / (g_hi - g_lo), 0, 1)`` of ``nn``, the object's largest MiniLM
+cosine to a train object (stored in the file): the table leads where the annotations have seen
+nothing like the object. ``knowledge`` holds three to six numbers: ``[w_k, g_lo, g_hi]``; a
+fourth, ``open``, the table match strength from which the gate is fully open however close a
+train object is ("oat milk" is within cosine 0.61 of a train object, and with the term shut the
+towers put it on a garage shelf; 1 means exact names and aliases only, the default file's is
+0.7); a fifth, ``other_room``, the credit factor of the right receptacle kind in another room
+(the table's constant 0.5 when absent; the default file's is 0); a sixth, the knowledge matcher
+version the file was trained with (1 when absent; version 2 is head-aware,
+:mod:`tidyscene.prior.knowledge`). The calibration then maps ``score`` to the logit of
+P(correct). Files without the blend or the knowledge term load unchanged. docs/history.md
+records which file version added which part and why.
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ BLEND = "blend"
 #: ``[w_k, g_lo, g_hi]``, ``[w_k, g_lo, g_hi, exact]``, ``[w_k, g_lo, g_hi, exact,
 #: other_room]`` or ``[..., other_room, matcher]`` of the knowledge term (module docstring).
 KNOWLEDGE = "knowledge"
-#: ``other_room`` of files that store none: the table's constant when prior-v3..v6 were trained
+#: ``other_room`` of files that store none: the table's constant when they were trained
 #: (:data:`tidyscene.prior.knowledge.OTHER_ROOM`; a test keeps the two equal).
 LEGACY_OTHER_ROOM = 0.5
 #: (n_train_objects, 384) MiniLM vectors of the train objects' phrases (the gate's ``nn``).
@@ -100,27 +100,28 @@ class PriorModel:
 
     @property
     def knowledge_exact(self) -> bool:
-        """Whether a table match opens the gate (prior-v5 files on; :attr:`knowledge_open`)."""
+        """Whether a table match opens the gate (:attr:`knowledge_open` above 0)."""
         return self.knowledge_open > 0.0
 
     @property
     def knowledge_open(self) -> float:
         """The table's match strength from which the gate opens whatever train object is near
-        (the fourth number of ``knowledge``): 1 in prior-v5 to v7 files, where only an exact
-        name or alias reaches it; 0 (and older files): never."""
+        (the fourth number of ``knowledge``): 1, where only an exact name or alias reaches it;
+        0 (or no fourth number): never."""
         k = self.arrays.get(KNOWLEDGE)
         return float(k[3]) if k is not None and len(k) > 3 else 0.0
 
     @property
     def knowledge_other_room(self) -> float:
-        """Credit factor of the right receptacle kind in another room (prior-v7 files)."""
+        """Credit factor of the right receptacle kind in another room (the fifth number of
+        ``knowledge``; :data:`LEGACY_OTHER_ROOM` when absent)."""
         k = self.arrays.get(KNOWLEDGE)
         return float(k[4]) if k is not None and len(k) > 4 else LEGACY_OTHER_ROOM
 
     @property
     def knowledge_matcher(self) -> int:
         """The knowledge matcher version the file was trained with (a sixth number of
-        ``knowledge``; 1 when absent: prior-v7 and older; :mod:`tidyscene.prior.knowledge`)."""
+        ``knowledge``; 1 when absent; :mod:`tidyscene.prior.knowledge`)."""
         k = self.arrays.get(KNOWLEDGE)
         return int(round(float(k[5]))) if k is not None and len(k) > 5 else 1
 
@@ -191,7 +192,8 @@ class PriorModel:
         """(n_objects, n_places) blended scores (before calibration); ``cos`` is the
         (n_objects, n_places) zero-shot cosine matrix, needed when the model blends one;
         ``know`` the knowledge credits ``K`` of the same shape, needed when it uses them;
-        ``exact`` per object, whether the table knows it by name (prior-v5 gates)."""
+        ``exact`` per object, whether the table matches it at least :attr:`knowledge_open`
+        strongly."""
         out = self.blend(self.tower_matrix(e_obj, e_room, e_rec), cos)
         if self.uses_knowledge:
             if know is None:

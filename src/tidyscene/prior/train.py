@@ -1,14 +1,13 @@
-"""Training the placement prior (prior-v8): deterministic, CPU, about a minute.
+"""Training the placement prior (the shipped prior-v8): deterministic, CPU, about a minute.
 
 Only the **train**-split objects' votes are ever seen: by the optimiser, by the blend's
 standardisation and by the calibration. Every design choice (epochs, ensemble size, the
 zero-shot weight and phrasing, the loss) was made by 5-fold cross-validation over the train
 objects, grouped by head noun (``master_chef_can`` and ``tomato_soup_can`` on the same side), and
 is a constant of :class:`TrainConfig`; val and test objects are scored once at the end, for the
-record (``weights/prior-v2.md`` and ``weights/prior-v3.md`` have the tables of what was
-tried). The knowledge term's weight and gate alone were chosen by two criteria: Housekeep CV
-within 0.03 of the best, then the commonsense *development* set (``data/commonsense_dev.yaml``;
-``weights/prior-v4.md`` to ``weights/prior-v8.md``).
+record (docs/history.md has the tables of what was tried). The knowledge term's weight and
+gate alone were chosen by two criteria: Housekeep CV within 0.03 of the best, then the
+commonsense *development* set (``data/commonsense_dev.yaml``).
 
 Steps:
 
@@ -56,23 +55,22 @@ class TrainConfig:
     epochs: int = 75  # CV: best of 25..300 for every seed
     members: int = 5  # seeds seed .. seed + members - 1, logits averaged
     zeroshot_weight: float = 0.2  # CV rule: largest weight within 0.01 of the best top-1
-    # prior-v4..v7: Housekeep CV within 0.03 of the best, then best commonsense-dev top-1, both
-    # through the judge's calibrated (prior-v7: unrounded) scores (prior-v7.md); the gate is a
-    # hard one, on below nearest-train-object cos 0.6
+    # Housekeep CV within 0.03 of the best, then best commonsense-dev top-1, both through the
+    # judge's calibrated, unrounded scores; the gate is a hard one, on below nearest-train-object
+    # cos 0.6
     knowledge_weight: float = 12.0
     knowledge_gate_lo: float = 0.6 - 1e-6  # term full where nearest train object cos <= lo
     knowledge_gate_hi: float = 0.6  # ... and off from hi up
-    # prior-v5 to v7: the gate also opens for objects the table knows by name (same rule, wider
-    # grid, prior-v5.md)
+    # the gate also opens for objects the table knows well (same rule, wider grid)
     knowledge_exact: bool = True
-    # ... at this table match strength and up (1: exact names and aliases only, prior-v5 to v7;
-    # prior-v8: 0.7, sub-phrase matches such as stick_of_butter -> butter too; the rule of
-    # prior-v7 plus a train detection criterion, prior-v8.md)
+    # ... at this table match strength and up (1: exact names and aliases only; 0.7: sub-phrase
+    # matches such as stick_of_butter -> butter too; the same rule plus a train detection
+    # criterion)
     knowledge_open: float = 0.7
-    # prior-v7: the right receptacle kind in another room earns no credit (the table's constant
-    # is 0.5; same rule, prior-v7.md)
+    # the right receptacle kind in another room earns no credit (the table's constant is 0.5;
+    # same rule)
     knowledge_other_room: float = 0.0
-    # the knowledge matcher version (prior/knowledge.py); 1 is prior-v7's, and a file trained
+    # the knowledge matcher version (prior/knowledge.py); 1 is the default's, and a file trained
     # with another stores it as a sixth number of ``knowledge``
     knowledge_matcher: int = 1
     folds: int = 5

@@ -57,7 +57,7 @@ class RunResult:
         return sum(1 for o in self.outcomes if o.status == "done")
 
     def summary(self) -> dict[str, Any]:
-        """The ``execute --json`` result: the issue's keys in their order, then
+        """The ``execute --json`` result: its documented keys in their order, then
         ``placed_on_alternative`` (moves verified on the plan's next choice instead, which
         are listed in ``failed`` too, since they did not reach the planned target)."""
         return {

@@ -1,6 +1,6 @@
 # Commonsense check: where everyday things go in a plain five-room house.
 #
-# Written before any prior-v2 design was tuned, and never tuned on: no weight, phrasing, feature
+# Written before any design of the prior was tuned, and never tuned on: no weight, phrasing, feature
 # or epoch of the prior is chosen by this file (cross-validation over the Housekeep train objects
 # chooses them). `tidyscene prior check` reports the share of objects whose top-ranked receptacle
 # of the whole house is one of the acceptable ones.

@@ -1,8 +1,8 @@
 # Additions to household_knowledge.yaml, read only by the knowledge matcher version 2
-# (tidyscene/prior/knowledge.py; a weights file names its matcher, prior-v7 and older use 1 and
+# (tidyscene/prior/knowledge.py; a weights file names its matcher, files naming none use 1 and
 # so judge exactly as they were trained).
 #
-# How it was written (session 4): Knowledge.match was audited over the object NAMES of
+# How it was written: Knowledge.match was audited over the object NAMES of
 # Housekeep's train split only (no annotations read, no val or test names, no commonsense-set
 # object). Causes fixed in the matcher itself: a sub-phrase before another head word matched
 # (knife_block -> table_knife), an embedding match to a name with another head counted in full

@@ -325,12 +325,3 @@ def _scene_name(ep: dict, file: str) -> str:
     if isinstance(sid, str) and sid:
         return Path(sid).name.removesuffix(".glb")
     return Path(file).name.split(".")[0].split("__")[-1]
-
-
-def episode_count(path: str | Path) -> int:
-    data = read_episodes(path)
-    eps = data.get("episodes") if isinstance(data, dict) else None
-    if not isinstance(eps, list):
-        raise InputError("required field 'episodes' (a list) is missing", file=str(path),
-                         path="$.episodes")
-    return len(eps)
