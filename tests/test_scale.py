@@ -140,3 +140,22 @@ def test_without_the_flag_ray_is_not_imported(tmp_path):
              prelude=prelude)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip().splitlines()[-1] == "False"
+
+
+def test_batch_execute_on_ray_writes_what_it_writes_without(tmp_path, local_ray):
+    examples = Path(__file__).resolve().parents[1] / "examples"
+    r = run_captured(["tidy", examples / "two_rooms.json", examples / "merom_1_ep0.json",
+                      "--out", tmp_path / "plans", "--ray", "--json"])
+    assert r.returncode == 0, r.stderr
+    plans = sorted((tmp_path / "plans").glob("*.plan.json"))
+    assert len(plans) == 2
+    for d, extra in (("plain", []), ("ray", ["--ray"])):
+        r = run_captured(["execute", *plans, "--out", tmp_path / d, "--json", *extra])
+        assert r.returncode == 0, r.stderr
+    for name in ("two_rooms", "merom_1_ep0"):
+        a, b = (json.loads((tmp_path / d / name / "result.json").read_text())
+                for d in ("plain", "ray"))
+        a.pop("wall_seconds"), b.pop("wall_seconds")
+        assert a == b
+        assert (tmp_path / "plain" / name / "tidied.json").read_bytes() == (
+            tmp_path / "ray" / name / "tidied.json").read_bytes()

@@ -159,8 +159,9 @@ def session(address: str | None = LOCAL, *, cpus: int | None = None) -> Iterator
     own = not ray.is_initialized()
     if own:
         kw: dict[str, Any] = {"include_dashboard": False, "logging_level": "ERROR"}
-        env = {k: os.environ[k] for k in ("TIDYSCENE_CACHE_DIR",) if k in os.environ}
-        if env:
+        # a local instance's workers inherit this environment; a cluster's get our settings
+        env = {k: v for k, v in os.environ.items() if k.startswith("TIDYSCENE_")}
+        if env and address != LOCAL:
             kw["runtime_env"] = {"env_vars": env}
         try:
             if address == LOCAL:

@@ -144,3 +144,8 @@ RayOpt = typer.Option(None, "--ray", metavar="[ADDRESS]", help=(
     "Run one Ray task per item: without ADDRESS on a Ray instance started here with the "
     "machine's cores; with auto, ray://HOST:PORT or HOST:PORT on that cluster (docs/scale.md)."
 ))
+#: the batch form's results folder (``tidy SCENE... --out DIR``, ``execute PLAN... --out DIR``)
+BatchOutOpt = typer.Option(
+    None, "--out", help="Batch: one output per input in DIR (with run.json and items.jsonl); "
+    "a rerun into the same DIR skips the inputs already done."
+)

@@ -6,7 +6,15 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json, safe
+from tidyscene.cli.common import (
+    BatchOutOpt,
+    JsonOpt,
+    RayOpt,
+    console,
+    err_console,
+    print_json,
+    safe,
+)
 
 #: Files written into RUN_DIR.
 RESULT, SCENE, VIDEO, WORLD, REPORT = ("result.json", "tidied.json", "run.mp4", "world.xml",
@@ -14,7 +22,8 @@ RESULT, SCENE, VIDEO, WORLD, REPORT = ("result.json", "tidied.json", "run.mp4", 
 
 
 def execute(
-    plan: Path = typer.Argument(..., help="A plan JSON file (from `tidyscene tidy`)."),
+    plan: list[Path] = typer.Argument(
+        ..., help="A plan JSON file (from `tidyscene tidy`); several with --out DIR."),
     output: Path = typer.Option(
         None, "-o", "--output", help="RUN_DIR: result.json, tidied.json (the scene as the "
         "simulator left it), world.xml (the MJCF), report.html and with --video run.mp4."),
@@ -25,13 +34,23 @@ def execute(
         True, "--fallback/--no-fallback", help="When a target has no reachable free space, put "
         "the object on the plan's next choice (the move's ranking) and say so; such a move is "
         "not counted as succeeded (it is in failed and placed_on_alternative)."),
+    batch_out: Path | None = BatchOutOpt,
+    ray: str | None = RayOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Carry out every move in MuJoCo with our mobile manipulator and verify where things end.
 
     Moves are reordered to minimise driving (OR-Tools), compared with the plan's own order.
-    A move that cannot be done is reported with its reason, not raised.
+    A move that cannot be done is reported with its reason, not raised. Many plans:
+    ``execute PLAN... --out DIR [--ray]`` writes the run folder DIR/NAME/ for each.
     """
+    if batch_out is not None or len(plan) > 1 or ray is not None:
+        from tidyscene.cli.batch import execute_batch, single_options
+
+        single_options("plan", len(plan), batch_out, ray, output=output, video=video)
+        return execute_batch(plan, batch_out, optimise=not keep_order, fallback=fallback,
+                             ray=ray, json_out=json_out)
+    plan = plan[0]
     from tidyscene.aeg.results import load_plan
     from tidyscene.errors import InputError
     from tidyscene.outputs import check_outputs, write_text

@@ -17,7 +17,15 @@ from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.plan import TOP_K
 from tidyscene.aeg.profiles import DEFAULT_LLM
 from tidyscene.aeg.settings import OPTIONS
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json, safe
+from tidyscene.cli.common import (
+    BatchOutOpt,
+    JsonOpt,
+    RayOpt,
+    console,
+    err_console,
+    print_json,
+    safe,
+)
 from tidyscene.llm.spec import llm_help
 
 LlmOpt = typer.Option(
@@ -369,8 +377,9 @@ def plan_cmd(
 
 
 def tidy_cmd(
-    scene: Path = typer.Argument(..., help="Scene graph (.json[.gz])."),
-    out: Path = typer.Option(..., "-o", "--output", help="Plan file to write."),
+    scene: list[Path] = typer.Argument(
+        ..., help="Scene graph (.json[.gz]); several with --out DIR."),
+    out: Path = typer.Option(None, "-o", "--output", help="Plan file to write."),
     llm: str = LlmOpt,
     base_url: str | None = BaseUrlOpt,
     concurrency: int = ConcurrencyOpt,
@@ -397,10 +406,13 @@ def tidy_cmd(
     fast: bool = FastOpt,
     preferences: Path | None = PreferencesOpt,
     all_scores: bool = AllScoresOpt,
+    batch_out: Path | None = BatchOutOpt,
+    ray: str | None = RayOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Tidy the house: enhance, detect misplaced objects, plan where each should go. Objects
-    with no clearly better place stay where they are (unsure); every text shown is checked."""
+    with no clearly better place stay where they are (unsure); every text shown is checked.
+    Many houses: ``tidy SCENE... --out DIR [--ray]`` writes DIR/NAME.plan.json for each."""
     from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import load_scene
 
@@ -425,6 +437,19 @@ def tidy_cmd(
         unsafe=unsafe,
         all_scores=all_scores or None,
     )
+    if batch_out is not None or len(scene) > 1 or ray is not None:
+        from tidyscene.cli.batch import single_options, tidy_batch
+
+        single_options("scene", len(scene), batch_out, ray, output=out, report=report,
+                       plot=plot)
+        return tidy_batch(scene, batch_out, llm=llm, choice=choice, settings=s,
+                          base_url=base_url, concurrency=concurrency, cache=cache,
+                          preferences=preferences, ray=ray, json_out=json_out)
+    if out is None:
+        from tidyscene.errors import InputError
+
+        raise InputError("give -o FILE for the plan (or --out DIR for several scenes)")
+    scene = scene[0]
     check_outputs(
         {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png")},
         inputs=[scene, preferences],
