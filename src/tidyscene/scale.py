@@ -114,6 +114,16 @@ def import_ray() -> Any:
     return ray
 
 
+def preflight(address: str | None) -> None:
+    """Before any work: Ray is installed (else exit 2) and a ``host:port`` answers (else exit
+    3), so a wrong ``--ray`` is one line at once, not after the inputs are read."""
+    if address is None:
+        return
+    import_ray()
+    if address not in (LOCAL, "auto"):
+        _check_reachable(address)
+
+
 def _check_reachable(address: str) -> None:
     """A ``host:port`` that does not answer is one line at once, not Ray's minute of retries."""
     m = _ADDRESS.match(address)

@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.errors import InputError
-from tidyscene.scale import run_items
+from tidyscene.scale import preflight, run_items
 from tidyscene.scene.model import SceneGraph
 
 KEYS = ("calls", "prompt_tokens", "generated_tokens", "seconds", "ndcg3")
@@ -163,6 +163,7 @@ def run_cost(
     With ``ray`` each repeat is one Ray task (:mod:`tidyscene.scale`), so repeats run on
     several workers at once: their seconds then include what the workers of one machine take
     from each other (run one worker per machine for clean times)."""
+    preflight(ray)
     if repeats < 1:
         raise InputError("--repeats must be >= 1")
     if rooms is not None and rooms < 1:

@@ -56,7 +56,7 @@ from tidyscene.bench.metrics import (
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.errors import InputError, ModelUnavailable
 from tidyscene.judging import Judge
-from tidyscene.scale import run_items
+from tidyscene.scale import preflight, run_items
 from tidyscene.scene.model import Relation, SceneGraph
 
 METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")
@@ -377,6 +377,7 @@ def run_housekeep(
 ) -> dict[str, Any]:
     """Run (a shard of) the benchmark into ``out``: in this process, or one Ray task per
     episode with ``ray`` (an address, :mod:`tidyscene.scale`); returns the aggregate."""
+    preflight(ray)
     if not files:
         raise InputError("no episode files given")
     if objects not in OBJECT_SPLITS:

@@ -39,7 +39,7 @@ from tidyscene.bench.scenarios import Scenario, load_scenarios
 from tidyscene.errors import ModelUnavailable
 from tidyscene.judging import JudgeRequest
 from tidyscene.paths import TIDYBOT_SCENARIOS
-from tidyscene.scale import run_items
+from tidyscene.scale import preflight, run_items
 
 METHODS = ("ours", "summarisation", "commonsense", "nearest-neighbour", "random")
 PROMPTS = Path(__file__).resolve().parent / "prompts"
@@ -222,6 +222,7 @@ def run_tidybot(
 ) -> dict[str, Any]:
     """Run (a shard of) the benchmark into ``out`` -- in this process, or one Ray task per
     scenario with ``ray`` (:mod:`tidyscene.scale`); returns the aggregate of what is there."""
+    preflight(ray)
     scenarios = load_scenarios(scenarios_path)
     if limit is not None:
         scenarios = scenarios[:limit]

@@ -22,8 +22,18 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from tidyscene.cli.common import console, err_console, print_json, safe
+from tidyscene.cli.common import (
+    RUN_REPORT,
+    RUN_RESULT,
+    RUN_SCENE,
+    RUN_WORLD,
+    console,
+    err_console,
+    print_json,
+    safe,
+)
 from tidyscene.errors import InputError
+from tidyscene.scale import preflight
 
 PLAN_SUFFIX = ".plan.json"
 
@@ -145,6 +155,7 @@ def tidy_batch(
     from tidyscene.scale import run_items
     from tidyscene.scene.io import load_scene
 
+    preflight(ray)
     names = _names(scenes, "scene")
     job = TidyJob(llm, choice, settings, base_url, concurrency, cache)
     run, key = _open(out, "tidy", {**job.as_settings(), "preferences": str(preferences)
@@ -206,13 +217,13 @@ def execute_batch(
 ) -> None:
     """``execute PLAN... --out DIR``: each plan's run folder as ``DIR/NAME/``."""
     from tidyscene.aeg.results import load_plan
-    from tidyscene.cli.execute import REPORT, RESULT, SCENE, WORLD
     from tidyscene.outputs import write_text
     from tidyscene.scale import run_items
     from tidyscene.scene.io import dump_json, save_scene
     from tidyscene.sim.checks import check_simulable
     from tidyscene.viz.report import write_report
 
+    preflight(ray)
     names = _names(plans, "plan")
     job = ExecuteJob(optimise, fallback)
     run, key = _open(out, "execute", dataclasses.asdict(job), plans)
@@ -228,10 +239,10 @@ def execute_batch(
     def land(item: tuple[str, Any, str], res: Any) -> None:
         name = item[0]
         d = out / name
-        dump_json(res.as_dict(), d / RESULT)
-        save_scene(res.scene, d / SCENE)
-        write_text(d / WORLD, res.world_xml)
-        write_report(loaded.pop(name), d / REPORT, run=res.as_dict())
+        dump_json(res.as_dict(), d / RUN_RESULT)
+        save_scene(res.scene, d / RUN_SCENE)
+        write_text(d / RUN_WORLD, res.world_xml)
+        write_report(loaded.pop(name), d / RUN_REPORT, run=res.as_dict())
         s = res.summary()
         run.put({"item": name, "method_key": key, "input": str(names[name]),
                  "output": f"{name}/", **{k: v for k, v in s.items() if k != "video"}})

@@ -149,3 +149,7 @@ BatchOutOpt = typer.Option(
     None, "--out", help="Batch: one output per input in DIR (with run.json and items.jsonl); "
     "a rerun into the same DIR skips the inputs already done."
 )
+#: The files of a run folder: ``execute -o RUN_DIR``, and each plan's folder of a batch.
+RUN_RESULT, RUN_SCENE, RUN_VIDEO, RUN_WORLD, RUN_REPORT = (
+    "result.json", "tidied.json", "run.mp4", "world.xml", "report.html"
+)

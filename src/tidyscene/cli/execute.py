@@ -7,6 +7,11 @@ from pathlib import Path
 import typer
 
 from tidyscene.cli.common import (
+    RUN_REPORT,
+    RUN_RESULT,
+    RUN_SCENE,
+    RUN_VIDEO,
+    RUN_WORLD,
     BatchOutOpt,
     JsonOpt,
     RayOpt,
@@ -16,9 +21,8 @@ from tidyscene.cli.common import (
     safe,
 )
 
-#: Files written into RUN_DIR.
-RESULT, SCENE, VIDEO, WORLD, REPORT = ("result.json", "tidied.json", "run.mp4", "world.xml",
-                                       "report.html")
+#: Files written into RUN_DIR (a batch's run folders have the same).
+RESULT, SCENE, VIDEO, WORLD, REPORT = RUN_RESULT, RUN_SCENE, RUN_VIDEO, RUN_WORLD, RUN_REPORT
 
 
 def execute(
