@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 from tidyscene.aeg.results import Move, Plan
 from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
 
@@ -35,3 +40,30 @@ def plan_for(moves: list[tuple[str, str]], scene: SceneGraph | None = None) -> P
     g = scene or small_scene()
     return Plan(aeg=g, judgements=[], moves=[
         Move(object=o, to=t, ranking=[t], **{"from": g.support_of(o)}) for o, t in moves])
+
+
+ROOT = Path(__file__).resolve().parents[2]
+#: The installed console script, next to the test interpreter; PYTHONPATH puts this checkout's
+#: src first, so it runs the code under test.
+EXE = Path(sys.executable).parent / "tidyscene"
+
+
+def cli_env(**extra: str | None) -> dict[str, str]:
+    """The environment of a console-script run: this checkout's code, EGL, one thread; a None
+    value removes a variable."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src") + os.pathsep
+           + os.environ.get("PYTHONPATH", ""), "MUJOCO_GL": "egl", "PYOPENGL_PLATFORM": "egl",
+           "TIDYSCENE_THREADS": "1", "OMP_NUM_THREADS": "1", "COLUMNS": "200"}
+    for k, v in extra.items():
+        if v is None:
+            env.pop(k, None)
+        else:
+            env[k] = v
+    return env
+
+
+def run_cli(*args, env: dict[str, str] | None = None, timeout: float = 900,
+            **popen) -> subprocess.CompletedProcess:
+    """``tidyscene ARGS`` through the installed console script, output captured."""
+    return subprocess.run([str(EXE), *map(str, args)], capture_output=True, text=True,
+                          env=env or cli_env(), timeout=timeout, **popen)

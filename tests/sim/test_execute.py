@@ -22,7 +22,7 @@ def two_moves():
 def test_moves_are_done_and_verified(two_moves):
     r = two_moves
     s = r.summary()
-    assert list(s)[:9] == SUMMARY_KEYS and list(s)[9:] == ["placed_on_alternative"]
+    assert list(s)[:9] == SUMMARY_KEYS and list(s)[9:] == ["placed_on_alternative", "no_op"]
     assert s["moves"] == 2 and s["succeeded"] == 2, s["failed"]
     assert s["placed_on_alternative"] == []
     assert sorted(s["order"]) == ["book", "cup"]

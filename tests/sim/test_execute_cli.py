@@ -35,7 +35,7 @@ def test_execute_writes_run_dir_and_video(tmp_path, _run):
     assert r.returncode == 0, r.stderr
     s = json.loads(r.stdout)
     assert list(s) == ["moves", "succeeded", "failed", "order", "travel_m", "baseline_travel_m",
-                       "sim_seconds", "wall_seconds", "video", "placed_on_alternative"]
+                       "sim_seconds", "wall_seconds", "video", "placed_on_alternative", "no_op"]
     assert s["succeeded"] == 1 and s["order"] == ["cup"]
     video = out / "run.mp4"
     assert s["video"] == str(video) and video.stat().st_size > 10_000
@@ -49,9 +49,9 @@ def test_execute_writes_run_dir_and_video(tmp_path, _run):
 
 
 @pytest.mark.parametrize("moves, problem", [
-    ([("ghost", "table_b")], "'ghost' is not in the plan's scene"),
-    ([("cup", "plant")], "'plant' is a other, not a receptacle"),
-    ([("cup", "table_b"), ("cup", "counter")], "'cup' is moved twice"),
+    ([("ghost", "table_b")], "unknown object id 'ghost'"),
+    ([("cup", "plant")], "target 'plant' is not a receptacle (other)"),
+    ([("cup", "table_b"), ("cup", "counter")], "moves 'cup' twice"),
     ([("table_a", "table_b")], "'table_a' is a receptacle, not a carriable"),
 ])
 def test_bad_plans_exit_2_with_one_line(tmp_path, _run, moves, problem):

@@ -32,7 +32,7 @@ def test_abort_keeps_the_previous_video_and_leaves_no_partial(world, tmp_path):
     assert path.read_bytes() == old  # frames go to a temporary file, not over the old video
     rec.abort()
     assert path.read_bytes() == old
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.mp4"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.mp4", "run.vtt"]
 
 
 def test_close_replaces_the_previous_video(world, tmp_path):
@@ -40,4 +40,4 @@ def test_close_replaces_the_previous_video(world, tmp_path):
     path.write_bytes(b"an older run")
     _record(world, path, 3).close()
     assert path.read_bytes()[4:8] == b"ftyp"
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.mp4"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.mp4", "run.vtt"]

@@ -125,13 +125,86 @@ def save_plan(plan: Plan, path: str | Path) -> None:
 
 
 def load_plan(path: str | Path) -> Plan:
-    """A plan file, with errors that name the file and the JSON path (exit 2 in the CLI)."""
+    """The plan file at ``path``, checked (:func:`plan_from_data`); every command that reads a
+    plan (``apply``, ``score``, ``plot``/``report``, ``execute``) reads it here. Errors name the
+    file and the JSON path (exit 2 in the CLI)."""
     from tidyscene.errors import InputError
-    from tidyscene.scene.io import read_json, validate_model
+    from tidyscene.scene.io import read_json
+    from tidyscene.scene.model import FORMAT
 
+    file = str(path)
     data = read_json(path)
-    if not isinstance(data, dict) or data.get("format") != PLAN_FORMAT:
-        raise InputError(
-            f'not a plan file (expected "format": "{PLAN_FORMAT}")', file=str(path), path="$.format"
-        )
-    return validate_model(Plan, data, str(path))
+    fmt = data.get("format") if isinstance(data, dict) else None
+    if fmt != PLAN_FORMAT:
+        hint = " (a scene graph: make a plan with `tidyscene tidy` first)" if fmt == FORMAT else ""
+        raise InputError(f"not a plan file: 'format' must be {PLAN_FORMAT!r} (got {fmt!r}){hint}",
+                         file=file, path="$.format")
+    return plan_from_data(data, file)
+
+
+def plan_from_data(data: Any, file: str | None = None) -> Plan:
+    """Validate a plan read from JSON: its version, its fields, then :func:`check_plan`."""
+    from tidyscene.errors import InputError
+    from tidyscene.scene.io import validate_model
+    from tidyscene.scene.model import FORMAT
+
+    if not isinstance(data, dict):
+        raise InputError(f"expected a JSON object, got {type(data).__name__}", file=file, path="$")
+    ver = data.get("version")
+    if type(ver) is not int or ver != PLAN_VERSION:  # ``true == 1`` in Python
+        raise InputError(f"unsupported plan version {data.get('version')!r}; this tidyscene "
+                         f"reads version {PLAN_VERSION}", file=file, path="$.version")
+    aeg = data.get("aeg")
+    if isinstance(aeg, dict) and aeg.get("format") != FORMAT:
+        raise InputError(f"'format' must be {FORMAT!r} (got {aeg.get('format')!r})",
+                         file=file, path="$.aeg.format")
+    return check_plan(validate_model(Plan, data, file), file)
+
+
+def check_plan(plan: Plan, file: str | None = None) -> Plan:
+    """The one set of checks of a plan, the same for a file and for a plan made in code; the
+    plan with its scene's relations completed (both halves of every on/support pair).
+
+    Its AEG's references hold; every judgement and move names existing objects; a move targets
+    a receptacle, never moves an object onto itself nor an object twice (it would end up on two
+    receptacles), and its ``from`` (when given) is where the plan's scene has the object -- what
+    ``apply`` needs to write a scene ``graph check`` accepts, and what ``execute`` needs to know
+    which moves are real.
+    """
+    from tidyscene.errors import InputError
+    from tidyscene.scene.io import check_references, complete_relations
+
+    try:
+        check_references(plan.aeg, file)
+    except InputError as e:  # re-anchor the paths inside the plan
+        raise InputError.combine([
+            InputError(x.problem, file=file, path="$.aeg" + (x.path or "$")[1:])
+            for x in e.problems
+        ]) from None
+    aeg = complete_relations(plan.aeg)
+    ids = aeg.index()
+    for i, j in enumerate(plan.judgements):
+        if j.object not in ids:
+            raise InputError(f"unknown object id {j.object!r}", file=file,
+                             path=f"$.judgements[{i}].object")
+    moved: dict[str, int] = {}
+    for i, m in enumerate(plan.moves):
+        for field, oid in (("object", m.object), ("to", m.to)):
+            if oid not in ids:
+                raise InputError(f"unknown object id {oid!r}", file=file,
+                                 path=f"$.moves[{i}].{field}")
+        if m.object == m.to:
+            raise InputError(f"moves {m.object!r} onto itself", file=file, path=f"$.moves[{i}]")
+        if m.object in moved:  # done twice, the object would end up on two receptacles
+            raise InputError(f"moves {m.object!r} twice (first at $.moves[{moved[m.object]}])",
+                             file=file, path=f"$.moves[{i}]")
+        moved[m.object] = i
+        if ids[m.to].type != "receptacle":
+            raise InputError(f"target {m.to!r} is not a receptacle ({ids[m.to].type})",
+                             file=file, path=f"$.moves[{i}].to")
+        now = aeg.support_of(m.object)
+        if m.from_ is not None and m.from_ != now:
+            where = f"on {now!r}" if now else "on nothing"
+            raise InputError(f"says {m.object!r} is on {m.from_!r}, but the plan's scene has it "
+                             f"{where}", file=file, path=f"$.moves[{i}].from")
+    return plan.model_copy(update={"aeg": aeg})

@@ -555,9 +555,9 @@ def apply_cmd(
 ) -> None:
     """Write the tidied scene graph: every planned move done."""
     from tidyscene.aeg.apply import apply_plan
+    from tidyscene.aeg.results import load_plan
     from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import save_scene
-    from tidyscene.viz.inputs import load_plan  # the strict loader: what apply can carry out
 
     check_outputs({"-o": (out, "file")}, inputs=[plan_file])
     p = load_plan(plan_file)

@@ -18,9 +18,9 @@ def score_cmd(
 ) -> None:
     """Score a plan: moved objects that were misplaced, correct targets, objects left
     misplaced, and moves to a place the plan's own judge scored lower."""
+    from tidyscene.aeg.results import load_plan
     from tidyscene.bench.plan_score import score_plan
     from tidyscene.scene.truth import load_truth
-    from tidyscene.viz.inputs import load_plan
 
     p = load_plan(plan_file)
     s = score_plan(p, load_truth(truth), str(truth))

@@ -46,12 +46,12 @@ def report(
     ),
     run: Path | None = typer.Option(
         None, "--run", help="A `tidyscene execute` RUN_DIR: also show the simulated run (route, "
-        "outcomes, video)."),
+        "outcomes, video). It must be a run of this plan's scene (exit 2 otherwise)."),
     json_out: bool = JsonOpt,
 ) -> None:
     """One self-contained HTML page: clickable floor plan, moves, scores, usage, settings."""
+    from tidyscene.aeg.results import load_plan
     from tidyscene.outputs import check_outputs
-    from tidyscene.viz.inputs import load_plan
     from tidyscene.viz.report import write_report
 
     check_outputs({"-o": (output, "file")}, inputs=[plan, truth])
@@ -66,7 +66,7 @@ def report(
     if run is not None:
         from tidyscene.viz.run import load_run
 
-        run_data, video_href = load_run(run, output)
+        run_data, video_href = load_run(run, output, p)
     out = write_report(p, output, t, run_data, video_href)
     size = out.stat().st_size
     if json_out:

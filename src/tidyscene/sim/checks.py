@@ -1,42 +1,106 @@
-"""What the simulator needs of a plan beyond what every plan reader checks.
+"""What the simulator needs of a plan beyond the checks every plan gets.
 
-The plan loader checks a plan file for every command that reads one (its version, its scene's
-references, moves that name existing objects and receptacles). The simulator needs more:
-geometry for everything a move touches, and carriables as the things it picks up.
+:func:`tidyscene.aeg.results.check_plan` is the one set of checks of a plan, for every command
+that reads one (``load_plan``) and for a plan made in code: its scene's references, moves that
+name existing objects, target receptacles, move nothing twice and agree with the scene about
+where each object is. The simulator needs more of the scene: geometry (a box) for everything a
+move touches, carriables as the things it picks up, a house of a plausible size (boxes in
+metres) and a GL it can render with.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from tidyscene.errors import InputError
 from tidyscene.scene.model import SceneGraph
 
 
 def check_simulable(plan: Any, file: str | None = None) -> None:
-    """Raise InputError (one line, exit 2) for a plan the simulator cannot carry out at all."""
-    g: SceneGraph = plan.aeg
-    index = g.index()
-    seen: set[str] = set()
+    """Raise InputError (one line, exit 2) for a checked plan the simulator cannot carry out
+    at all."""
+    index = plan.aeg.index()
     for i, mv in enumerate(plan.moves):
         where = f"$.moves[{i}]"
-        o = index.get(mv.object)
-        if o is None:
-            raise InputError(f"object {mv.object!r} is not in the plan's scene", file,
-                             f"{where}.object")
+        o, t = index[mv.object], index[mv.to]
         if o.type != "carriable":
             raise InputError(f"object {mv.object!r} is a {o.type}, not a carriable", file,
                              f"{where}.object")
-        if mv.object in seen:
-            raise InputError(f"object {mv.object!r} is moved twice", file, f"{where}.object")
-        seen.add(mv.object)
-        t = index.get(mv.to)
-        if t is None:
-            raise InputError(f"target {mv.to!r} is not in the plan's scene", file, f"{where}.to")
-        if t.type != "receptacle":
-            raise InputError(f"target {mv.to!r} is a {t.type}, not a receptacle", file,
-                             f"{where}.to")
-        for what, x in (("object", o), ("target", t)):
+        for field, x in (("object", o), ("to", t)):
             if x.box is None:
+                what = "object" if field == "object" else "target"
                 raise InputError(f"{what} {x.id!r} has no box; the simulator needs its geometry",
-                                 file, f"{where}.{'object' if what == 'object' else 'to'}")
+                                 file, f"{where}.{field}")
+    check_extent(plan.aeg, file, prefix="$.aeg")
+
+
+#: Widest plausible house (m). A box in millimetres lies kilometres from the rest, and the
+#: occupancy grid over such a "house" (5 cm cells) would take gigabytes.
+MAX_HOUSE_M = 200.0
+
+
+def check_extent(g: SceneGraph, file: str | None = None, prefix: str = "$") -> None:
+    """Raise InputError when the scene's boxes span more than ``MAX_HOUSE_M`` either way, or
+    one box is itself that big, naming the object that lies farthest out (most often one whose
+    numbers are in millimetres or centimetres rather than metres). ``prefix``: the JSON path
+    of the scene within ``file``."""
+    placed = [(i, o) for i, o in enumerate(g.objects) if o.box is not None]
+    if not placed:
+        return
+    for i, o in placed:
+        big = max(o.box.extent)
+        if big > MAX_HOUSE_M:
+            raise InputError(
+                f"object {o.id!r} is {big:g} m across, more than a house ({MAX_HOUSE_M:g} m); "
+                "are its numbers in millimetres? Boxes are in metres",
+                file, f"{prefix}.objects[{i}].box.extent")
+    centres = np.array([o.box.center[:2] for _, o in placed], float)
+    span = centres.max(axis=0) - centres.min(axis=0)
+    if float(span.max()) <= MAX_HOUSE_M:
+        return
+    middle = np.median(centres, axis=0)
+    far = int(np.argmax(np.abs(centres - middle).max(axis=1)))
+    i, o = placed[far]
+    x, y, z = o.box.center
+    raise InputError(
+        f"the house would be {float(span.max()):.0f} m wide (at most {MAX_HOUSE_M:g} m): object "
+        f"{o.id!r} at ({x:g}, {y:g}, {z:g}) is {float(np.abs(centres[far] - middle).max()):.0f} m "
+        "from the middle of the others; are its numbers in millimetres? Boxes are in metres",
+        file, f"{prefix}.objects[{i}].box.center")
+
+
+def check_gl(video: bool) -> None:
+    """MuJoCo starts under the chosen ``MUJOCO_GL`` (egl unless set), and with ``video`` it can
+    render offscreen: one InputError (exit 2) before any work or any output, rather than a
+    traceback after the run has made its folder."""
+    import os
+    import warnings
+
+    from tidyscene.sim.robot import use_egl
+
+    use_egl()
+    gl = os.environ.get("MUJOCO_GL", "")
+    hint = "unset it, or set MUJOCO_GL=egl (offscreen through EGL, no display needed)"
+    with warnings.catch_warnings():  # glfw warns on stderr before it fails; the error says it
+        warnings.simplefilter("ignore")
+        try:
+            import mujoco
+        except Exception as e:  # an invalid value, or a GL library missing
+            raise InputError(f"MuJoCo cannot start with MUJOCO_GL={gl!r} ({_first_line(e)}); "
+                             f"{hint}", path="MUJOCO_GL") from None
+        if not video:
+            return
+        try:
+            model = mujoco.MjModel.from_xml_string(
+                '<mujoco><worldbody><geom size="1"/></worldbody></mujoco>')
+            mujoco.Renderer(model, 8, 8).close()
+        except Exception as e:  # no display for glfw, no OSMesa library, no EGL device
+            raise InputError(f"cannot render the video offscreen with MUJOCO_GL={gl!r} "
+                             f"({_first_line(e)}); {hint}", path="--video") from None
+
+
+def _first_line(e: BaseException) -> str:
+    text = str(e).strip().splitlines()
+    return f"{type(e).__name__}: {text[0]}" if text else type(e).__name__

@@ -60,6 +60,16 @@ class Controller:
         if self.rec is not None:
             self.rec.caption = text
 
+    def show(self, text: str, seconds: float) -> None:
+        """Hold the video on the present state, captioned ``text``, for ``seconds`` of video:
+        frames of the same state, without stepping, so the run is the same with or without a
+        video."""
+        if self.rec is None:
+            return
+        self.rec.caption = text
+        for _ in range(max(1, round(seconds / self.p.frame_dt))):
+            self.rec.frame(self.m, self.d)
+
     def set_joint(self, name: str, value: float) -> None:
         self.d.qpos[self.qadr[name]] = value
         self.d.ctrl[self.act[name]] = value

@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 
+from tidyscene.aeg.results import check_plan
 from tidyscene.errors import InputError
 from tidyscene.scene.model import Box, Relation, SceneGraph
 from tidyscene.sim.checks import check_simulable
@@ -45,7 +46,7 @@ from tidyscene.sim.grid import polyline_length
 from tidyscene.sim.moves import Session, Stop, do_move
 from tidyscene.sim.params import PARAMS, SimParams
 from tidyscene.sim.planning import Planner
-from tidyscene.sim.results import MoveOutcome, RunResult
+from tidyscene.sim.results import MoveOutcome, RunResult, scene_digest
 from tidyscene.sim.robot import envelope, use_egl
 from tidyscene.sim.route import Legs
 from tidyscene.sim.stops import StopPlanner
@@ -67,6 +68,7 @@ def execute_plan(
     when the target has no reachable free space, use the plan's next choices from the move's
     ``ranking`` (at most ``params.fallback_choices``); the outcome says so in ``fallback``.
     """
+    plan = check_plan(plan, file)
     check_simulable(plan, file)
     use_egl()
     t_wall = time.perf_counter()
@@ -84,7 +86,8 @@ def execute_plan(
         ctl.wait(0.6)  # the house settles before the robot moves
         run = Session(ctl, Planner(world, envelope(), params), world, params)
         outcomes = [MoveOutcome(mv.object, mv.to) for mv in plan.moves]
-        stops = StopPlanner(run, plan, fallback).plan_all(outcomes)
+        no_ops = _no_ops(plan, outcomes)
+        stops = StopPlanner(run, plan, fallback, no_ops).plan_all(outcomes)
         route = _order(run, stops, outcomes, optimise)
         _carry_out(run, plan, route, outcomes)
         scene = _measure(run, plan.aeg, outcomes)
@@ -106,7 +109,20 @@ def execute_plan(
         start=[float(x) for x in world.start_xy],
         video=video_path,
         world_xml=world.xml,
+        house=scene_digest(plan.aeg),
     )
+
+
+def _no_ops(plan: Any, outcomes: list[MoveOutcome]) -> frozenset[int]:
+    """The moves whose object the plan's scene has on the target already: nothing to carry
+    out, so neither done nor failed (``no-op``)."""
+    skip = set()
+    for k, mv in enumerate(plan.moves):
+        if plan.aeg.support_of(mv.object) == mv.to:
+            outcomes[k].status, outcomes[k].reason = "no-op", f"already on {mv.to}"
+            outcomes[k].placed_on = mv.to
+            skip.add(k)
+    return frozenset(skip)
 
 
 @dataclass
@@ -139,13 +155,16 @@ def _order(run: Session, stops: list[Stop], outcomes: list[MoveOutcome], optimis
 
 
 def _carry_out(run: Session, plan: Any, route: _Route, outcomes: list[MoveOutcome]) -> None:
-    """Drive and manipulate, stop by stop, filling each move's outcome."""
+    """Drive and manipulate, stop by stop, filling each move's outcome. The video's captions
+    count every planned move: the ones carried out in their order, then those that were not
+    (failed before the robot set off, or no-ops), each shown with its reason."""
     ctl = run.ctl
     prev = None
+    total = len(plan.moves)
     for j, stop in enumerate(route.order):
         mv, out = plan.moves[stop.index], outcomes[stop.index]
         t0 = ctl.time
-        ctl.say(f"move {j + 1}/{len(route.order)}: {mv.object} -> {mv.to}")
+        ctl.say(f"move {j + 1}/{total}: {mv.object} -> {mv.to}")
         path = route.legs.to_pick(prev, stop.leg)
         run.routes.append({"object": mv.object, "kind": "to_pick",
                            "points": np.round(path, 3).tolist()})
@@ -153,6 +172,11 @@ def _carry_out(run: Session, plan: Any, route: _Route, outcomes: list[MoveOutcom
         do_move(run, stop, path, route.legs, out)
         prev = stop.leg
         out.sim_seconds = ctl.time - t0
+    carried = {s.index for s in route.order}
+    rest = [k for k in range(total) if k not in carried]
+    for j, k in enumerate(rest, start=len(route.order) + 1):
+        o = outcomes[k]
+        ctl.show(f"move {j}/{total}: {o.object} -> {o.target}: {o.status} ({o.reason})", 1.0)
     done = sum(1 for o in outcomes if o.status == "done")
     alt = sum(1 for o in outcomes if o.status == "alternative")
     ctl.say(f"finished: {done}/{len(outcomes)} moves done"

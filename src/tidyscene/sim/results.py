@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import hashlib
+import json
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -15,7 +17,7 @@ class MoveOutcome:
 
     object: str
     target: str
-    status: str = "pending"  # done (on the planned target) | alternative | failed
+    status: str = "pending"  # done (on the planned target) | alternative | failed | no-op
     reason: str | None = None
     path_m: float = 0.0  # driving for this move: to the pick pose, then to the place pose
     sim_seconds: float = 0.0
@@ -50,21 +52,30 @@ class RunResult:
     start: list[float] = field(default_factory=list)
     video: str | None = None
     world_xml: str = ""
+    house: dict[str, Any] = field(default_factory=dict)  # the plan's scene: name, digest
 
     @property
     def succeeded(self) -> int:
         """Moves verified on the plan's own target (an alternative does not count)."""
         return sum(1 for o in self.outcomes if o.status == "done")
 
+    @property
+    def all_done(self) -> bool:
+        """Every move verified on its planned target or a no-op (the exit code's 0)."""
+        return all(o.status in ("done", "no-op") for o in self.outcomes)
+
     def summary(self) -> dict[str, Any]:
-        """The ``execute --json`` result: its documented keys in their order, then
+        """The ``execute --json`` result: the moves, how many were verified on the planned
+        target, the ones that were not (with their reasons), the order and driving, then
         ``placed_on_alternative`` (moves verified on the plan's next choice instead, which
-        are listed in ``failed`` too, since they did not reach the planned target)."""
+        are listed in ``failed`` too, since they did not reach the planned target) and
+        ``no_op`` (moves whose object was on its target already: nothing to do, neither a
+        success nor a failure). ``moves == succeeded + len(failed) + len(no_op)``."""
         return {
             "moves": len(self.outcomes),
             "succeeded": self.succeeded,
             "failed": [{"object": o.object, "reason": o.reason}
-                       for o in self.outcomes if o.status != "done"],
+                       for o in self.outcomes if o.status not in ("done", "no-op")],
             "order": self.order,
             "travel_m": round(self.travel_m, 3),
             "baseline_travel_m": round(self.baseline_travel_m, 3),
@@ -74,6 +85,8 @@ class RunResult:
             "placed_on_alternative": [
                 {"object": o.object, "on": o.placed_on, "reason": o.fallback}
                 for o in self.outcomes if o.status == "alternative"],
+            "no_op": [{"object": o.object, "on": o.target}
+                      for o in self.outcomes if o.status == "no-op"],
         }
 
     def as_dict(self) -> dict[str, Any]:
@@ -84,4 +97,17 @@ class RunResult:
             "outcomes": [o.as_dict() for o in self.outcomes],
             "start": [round(x, 3) for x in self.start],
             "routes": self.routes,
+            "scene": self.house,
         }
+
+
+def scene_digest(g: SceneGraph) -> dict[str, Any]:
+    """Which house a run was made in: the scene's name and a digest of every object's id, type,
+    room and box as the plan had them (before the robot moved anything). ``report --run``
+    compares it with the plan's, so a report never shows another house's run."""
+    rows = sorted(
+        [o.id, o.type, o.room] + ([list(o.box.center), list(o.box.extent), o.box.yaw]
+                                  if o.box is not None else [])
+        for o in g.objects)
+    text = json.dumps(rows, separators=(",", ":"), ensure_ascii=False)
+    return {"name": g.name, "digest": hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]}

@@ -60,17 +60,18 @@ class _Pickup:
 
 
 class StopPlanner:
-    """Plans the stops of ``plan``'s moves in one simulation, as the objects stand now."""
+    """Plans the stops of ``plan``'s moves in one simulation, as the objects stand now; the
+    moves in ``skip`` (no-ops: the object is on its target already) are left out."""
 
-    def __init__(self, run: Session, plan: Any, fallback: bool):
-        self.run, self.plan, self.fallback = run, plan, fallback
+    def __init__(self, run: Session, plan: Any, fallback: bool, skip: frozenset[int] = frozenset()):
+        self.run, self.plan, self.fallback, self.skip = run, plan, fallback, skip
         ctl, static = run.ctl, run.world.static
         targets = {mv.to for mv in plan.moves} | {r for mv in plan.moves for r in mv.ranking}
         #: what stands on each level of every receptacle a move may use: id -> level ->
         self.occupants: dict[str, dict[int, Occupants]] = {
             to: {lv.level: ctl.occupants(lv) for lv in static[to].surfaces()}
             for to in targets if to in static}
-        self.leaving = {mv.object for mv in plan.moves}
+        self.leaving = {mv.object for k, mv in enumerate(plan.moves) if k not in skip}
         self.reserved: list[Reserved] = []
         self.index = plan.aeg.index()
 
@@ -83,6 +84,8 @@ class StopPlanner:
                          key=lambda k: -float(np.prod(halves[moves[k].object].half[:2])))
         stops = {}
         for k in by_size:
+            if k in self.skip:
+                continue
             stop = self.plan_one(k, outcomes[k])
             if stop is not None:
                 stops[k] = stop

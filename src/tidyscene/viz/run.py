@@ -23,8 +23,10 @@ def _esc(s: object) -> str:
     return html.escape(str(s), quote=True)
 
 
-def load_run(run_dir: str | Path, report: str | Path) -> tuple[dict[str, Any], str | None]:
-    """``result.json`` of a run directory, and its video's path relative to ``report``."""
+def load_run(run_dir: str | Path, report: str | Path, plan: Any = None
+             ) -> tuple[dict[str, Any], str | None]:
+    """``result.json`` of a run directory, and its video's path relative to ``report``. With
+    ``plan``, the run must have been made in the plan's scene (:func:`check_same_scene`)."""
     from tidyscene.errors import InputError
     from tidyscene.scene.io import read_json
 
@@ -33,11 +35,45 @@ def load_run(run_dir: str | Path, report: str | Path) -> tuple[dict[str, Any], s
     if not isinstance(data, dict) or data.get("format") != "tidyscene.run":
         raise InputError('not a run result (expected "format": "tidyscene.run")',
                          file=str(d / "result.json"), path="$.format")
+    if plan is not None:
+        check_same_scene(data, plan, d)
     video = d / "run.mp4"
     href = None
     if video.exists():
         href = os.path.relpath(video.resolve(), Path(report).resolve().parent)
     return data, href
+
+
+def check_same_scene(run: dict[str, Any], plan: Any, run_dir: Path) -> None:
+    """InputError (exit 2) unless the run in ``run_dir`` was made in ``plan``'s scene: the
+    digest ``execute`` records (:func:`tidyscene.sim.results.scene_digest`), or for a run
+    without one, the objects its moves and its ``tidied.json`` name."""
+    from tidyscene.errors import InputError
+    from tidyscene.sim.results import scene_digest
+
+    file = str(run_dir / "result.json")
+    want = scene_digest(plan.aeg)
+    got = run.get("scene")
+    if isinstance(got, dict) and got.get("digest"):
+        if got.get("digest") != want["digest"]:
+            raise InputError(
+                f"a run in another scene ({got.get('name')!r}, digest {got.get('digest')}), not "
+                f"this plan's ({want['name']!r}, digest {want['digest']}); make the run with "
+                "`tidyscene execute` on this plan", file=file, path="$.scene")
+        return
+    ids = {o.id for o in plan.aeg.objects}
+    stray = [o.get("object") for o in run.get("outcomes", []) if o.get("object") not in ids]
+    tidied = run_dir / "tidied.json"
+    if not stray and tidied.is_file():
+        from tidyscene.scene.io import read_json
+
+        scene = read_json(tidied)
+        objs = scene.get("objects", []) if isinstance(scene, dict) else []
+        theirs = {o.get("id") for o in objs if isinstance(o, dict)}
+        stray = sorted(str(x) for x in theirs ^ ids)
+    if stray:
+        raise InputError(f"a run in another scene: {len(stray)} of its objects are not this "
+                         f"plan's (e.g. {stray[0]!r})", file=file, path="$.outcomes")
 
 
 def route_svg(view: L.View, run: dict[str, Any]) -> str:
