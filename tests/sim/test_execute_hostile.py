@@ -75,9 +75,9 @@ def good_run(tmp_path_factory):
     out.mkdir()
     dead = subprocess.Popen(["true"])
     dead.wait()
-    stale_pid = out / f".run.mp4.{dead.pid}.abcd1234.tmp.mp4"
+    stale_pid = out / f".run.mp4.abcd1234.{dead.pid}.tmp.mp4"
     stale_old = out / ".run.mp4.k2j3h4.tmp.mp4"
-    live = out / f".run.mp4.{os.getpid()}.efgh5678.tmp.mp4"
+    live = out / f".run.mp4.efgh5678.{os.getpid()}.tmp.mp4"
     for f in (stale_pid, stale_old, live):
         f.write_bytes(b"\0" * 4096)
     two_hours_ago = time.time() - 7200

@@ -37,8 +37,9 @@ STALE_SECONDS = 3600.0
 
 
 def _temp_pattern(name: str) -> re.Pattern[str]:
-    return re.compile(rf"^\.{re.escape(name)}\.(\d+)\.[^.]+\.tmp\.mp4$|"
-                      rf"^\.{re.escape(name)}\.[^.]+\.tmp\.mp4$")
+    """Temporary videos for ``name``: ``.NAME.RANDOM.PID.tmp.mp4`` (this writer's) or
+    ``.NAME.RANDOM.tmp.mp4`` (no process id: older runs)."""
+    return re.compile(rf"^\.{re.escape(name)}\.[^.]+(?:\.(\d+))?\.tmp\.mp4$")
 
 
 def _alive(pid: int) -> bool:
@@ -105,21 +106,20 @@ class FfmpegWriter:
     def __init__(self, path: str | Path, size: tuple[int, int], fps: int):
         import imageio_ffmpeg
 
+        from tidyscene.outputs import atomic_path
+
         self.path = Path(path)
         self.size = size
-        try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            fd, name = tempfile.mkstemp(dir=self.path.parent, suffix=".tmp.mp4",
-                                        prefix=f".{self.path.name}.{os.getpid()}.")
-            os.close(fd)
-        except OSError as e:
-            raise InputError(f"cannot write: {e.strerror or e}", file=str(self.path)) from None
-        self.tmp = Path(name)
+        # the shared atomic writer: a temporary file beside ``path`` (named with this process's
+        # id, for :func:`sweep_stale`), renamed over it on success, deleted on any failure
+        self._stack = contextlib.ExitStack()
+        self.tmp = self._stack.enter_context(
+            atomic_path(self.path, suffix=f".{os.getpid()}.tmp.mp4"))
         try:
             # ffmpeg's messages: kept for the error line; it lives as long as the writer
             self._log: IO[bytes] = tempfile.TemporaryFile()  # noqa: SIM115
         except OSError as e:
-            self.tmp.unlink(missing_ok=True)
+            self._discard()
             raise InputError(f"cannot write: {e.strerror or e}", file=str(self.path)) from None
         w, h = size
         cmd = [imageio_ffmpeg.get_ffmpeg_exe(), "-y", "-hide_banner", "-nostdin",
@@ -143,9 +143,12 @@ class FfmpegWriter:
         assert self._proc is not None and self._proc.stdin is not None
         try:
             self._proc.stdin.write(np.ascontiguousarray(frame, np.uint8).tobytes())
-        except (BrokenPipeError, OSError):  # ffmpeg is gone: say why
+        except OSError:  # ffmpeg is gone (a full disk, killed): say why
+            with contextlib.suppress(Exception):
+                self._proc.wait(timeout=10)
+            err = self._failure()
             self.abort()
-            raise self._failure() from None
+            raise err from None
 
     def close(self) -> Path:
         """Finish: wait for ffmpeg, check it succeeded, rename the file into place."""
@@ -163,13 +166,8 @@ class FfmpegWriter:
             err = self._failure(code)
             self._discard()
             raise err
-        try:
-            os.chmod(self.tmp, 0o666 & ~_umask())
-            os.replace(self.tmp, self.path)
-        except OSError as e:
-            self._discard()
-            raise InputError(f"cannot write: {e.strerror or e}", file=str(self.path)) from None
         self._log.close()
+        self._stack.close()  # the rename (an OS error there is an InputError naming path)
         return self.path
 
     def abort(self) -> None:
@@ -186,10 +184,12 @@ class FfmpegWriter:
         self._discard()
 
     def _discard(self) -> None:
-        with contextlib.suppress(OSError):
-            self.tmp.unlink(missing_ok=True)
-        with contextlib.suppress(OSError):
-            self._log.close()
+        """The temporary file goes (the atomic writer's failure path), ``path`` stays."""
+        with contextlib.suppress(Exception):
+            self._stack.__exit__(RuntimeError, RuntimeError("video discarded"), None)
+        if hasattr(self, "_log"):
+            with contextlib.suppress(OSError):
+                self._log.close()
 
     def _failure(self, code: int | None = None) -> InputError:
         """ffmpeg's last message (its log is kept from the terminal) as one error line."""
@@ -204,12 +204,6 @@ class FfmpegWriter:
                else f"exit status {code}" if code is not None else "it stopped reading")
         return InputError(f"cannot write the video: ffmpeg failed ({how})"
                           + (f": {last}" if last else ""), file=str(self.path))
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 class Recorder:
