@@ -9,13 +9,22 @@ of MiniLM or torch kernels on another x86-64 CPU, far below anything that moves 
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from tidyscene.errors import InputError
 from tidyscene.prior.data import load_prior_data, sha256
-from tidyscene.prior.model import DEFAULT_WEIGHTS, load_model
-from tidyscene.prior.train import TrainConfig, train
+from tidyscene.prior.model import DEFAULT_WEIGHTS, LEGACY_OTHER_ROOM, load_model
+from tidyscene.prior.train import TrainConfig, check_data, recipe, train
+
+#: The training records of the priors that no longer ship (docs/history.md).
+RECORDS = Path(__file__).resolve().parents[2] / "docs" / "history" / "records"
+
+
+def older(version: int) -> dict:
+    return json.loads((RECORDS / f"prior-v{version}.json").read_text())
 
 pytestmark = pytest.mark.model
 
@@ -118,7 +127,7 @@ def test_platt_converges_when_scores_span_many_logits():
 
 def test_a_matcher_2_file_names_its_matcher_and_additions(data):
     """Training with the head-aware knowledge matcher stores it (a sixth knowledge number) and
-    the additions file's sha; the default (matcher 1, prior-v7's) stores neither."""
+    the additions file's sha; the default (matcher 1) stores neither."""
     from tidyscene.prior.knowledge import ADDITIONS_FILE
     from tidyscene.prior.model import KNOWLEDGE, PriorModel
 
@@ -128,3 +137,49 @@ def test_a_matcher_2_file_names_its_matcher_and_additions(data):
     assert result.record["data"]["sha256"][ADDITIONS_FILE.name] == sha256(ADDITIONS_FILE)
     model = PriorModel({k: v.astype(np.float64) for k, v in result.arrays.items()}, {})
     assert model.knowledge_matcher == 2
+
+
+def test_the_shipped_record_is_the_default_recipe(shipped_record):
+    """``prior train`` and ``prior train --recipe`` the shipped record train the same file."""
+    assert recipe(shipped_record) == TrainConfig()
+
+
+def test_an_older_record_gets_the_settings_it_was_trained_with(data):
+    """A record names only the settings that existed when it was written; the rest take the
+    values they had then, so the recipe retrains that file and not today's default."""
+    v7, v6, v3 = recipe(older(7)), recipe(older(6)), recipe(older(3))
+    assert (v7.knowledge_weight, v7.knowledge_open, v7.knowledge_other_room) == (12.0, 1.0, 0.0)
+    assert (v6.knowledge_weight, v6.knowledge_open) == (6.0, 1.0)
+    assert v6.knowledge_other_room == LEGACY_OTHER_ROOM
+    assert not v3.knowledge_exact and (v3.knowledge_gate_lo, v3.knowledge_gate_hi) == (0.5, 0.8)
+    assert v7.knowledge_matcher == v6.knowledge_matcher == 1
+    check_data(older(7), data)  # trained on the data bundled now
+    check_data(older(5), data)
+
+
+def test_a_record_this_trainer_cannot_reproduce_is_refused(data):
+    with pytest.raises(InputError, match=r"\$\.model\.arch: trained as 'two-tower-mlp',"):
+        recipe(older(1), "prior-v1.json")
+    with pytest.raises(InputError, match=r"another household_knowledge\.yaml"):
+        check_data(older(3), data, "prior-v3.json")  # an earlier knowledge table
+    with pytest.raises(InputError, match=r"names no 'hidden'"):
+        recipe({"model": {"arch": older(7)["model"]["arch"]}})
+
+
+def test_prior_train_with_a_bad_recipe_is_one_line_exit_2(tmp_path):
+    import subprocess
+    import sys
+
+    bad = tmp_path / "bad.json"
+    bad.write_text("{")
+    for arg, said in ((bad, "bad.json"), (RECORDS / "prior-v1.json", "model.arch")):
+        p = subprocess.run(
+            [sys.executable, "-m", "tidyscene", "prior", "train", "--recipe", str(arg),
+             "--out", str(tmp_path / "x.npz")],
+            capture_output=True,
+            text=True,
+        )
+        assert p.returncode == 2, p.stderr
+        assert said in p.stderr and "Traceback" not in p.stderr
+        assert len(p.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "x.npz").exists()

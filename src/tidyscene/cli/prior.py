@@ -20,6 +20,18 @@ def record_path(weights: Path) -> Path:
     return weights.with_suffix(".json")
 
 
+def read_record(path: Path) -> dict:
+    """A training record, or a one-line error naming the file."""
+    from tidyscene.errors import InputError
+
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise InputError("no such training record", file=str(path)) from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise InputError(f"not a JSON training record ({e})", file=str(path)) from None
+
+
 @prior_app.command("train")
 def train_cmd(
     out: Path = typer.Option(
@@ -28,19 +40,37 @@ def train_cmd(
         help="Weights file to write (its record goes beside it as .json). The shipped file is "
         "src/tidyscene/prior/weights/prior-v8.npz.",
     ),
-    seed: int = typer.Option(0, "--seed", help="Seed of initialisation and dropout."),
+    seed: int = typer.Option(
+        None, "--seed", help="Seed of initialisation and dropout (default 0, or the recipe's)."
+    ),
+    recipe_file: Path = typer.Option(
+        None,
+        "--recipe",
+        help="A training record (.json) whose settings to train with, to retrain that file: "
+        "an older prior's is in docs/history/records/ (docs/history.md). Default: the "
+        "shipped prior's recipe.",
+    ),
     as_json: bool = JsonOpt,
 ) -> None:
     """Train on the train-split objects only (settings chosen by cross-validation over them);
     val and test are scored once for the record."""
+    from dataclasses import replace
+
     from rich.progress import Progress
 
     from tidyscene.prior.data import load_prior_data
     from tidyscene.prior.model import save_model
-    from tidyscene.prior.train import TrainConfig, train
+    from tidyscene.prior.train import TrainConfig, check_data, recipe, train
 
+    cfg = TrainConfig()
+    if recipe_file is not None:
+        record = read_record(recipe_file)
+        cfg = recipe(record, str(recipe_file))
     data = load_prior_data()
-    cfg = TrainConfig(seed=seed)
+    if recipe_file is not None:
+        check_data(record, data, str(recipe_file))
+    if seed is not None:
+        cfg = replace(cfg, seed=seed)
     with Progress(console=err_console, transient=True) as bar:
         task = bar.add_task("training", total=cfg.folds + 1)
 

@@ -28,11 +28,12 @@ from __future__ import annotations
 import platform
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 
 import numpy as np
 
 from tidyscene.bench.orr import orr_map
+from tidyscene.errors import InputError
 from tidyscene.prior.data import PriorData, sha256
 from tidyscene.prior.knowledge import ADDITIONS_FILE
 from tidyscene.prior.model import (
@@ -40,6 +41,7 @@ from tidyscene.prior.model import (
     CALIBRATION,
     KNOWLEDGE,
     KNOWLEDGE_TRAIN,
+    LEGACY_OTHER_ROOM,
     PriorModel,
     gate,
 )
@@ -75,6 +77,56 @@ class TrainConfig:
     knowledge_matcher: int = 1
     folds: int = 5
     seed: int = 0
+
+
+#: The architecture :func:`train` builds (the ``model.arch`` of the records it writes).
+ARCH = "two-tower-mlp-ensemble+zeroshot+knowledge"
+#: Settings a record written before they existed does not name, and the value they had then:
+#: the gate opened on exact names only, the other-room credit was the table's constant, and the
+#: matcher was version 1.
+UNNAMED = {
+    "knowledge_exact": False,
+    "knowledge_open": 1.0,
+    "knowledge_other_room": LEGACY_OTHER_ROOM,
+    "knowledge_matcher": 1,
+}
+
+
+def recipe(record: dict, file: str = "record") -> TrainConfig:
+    """The settings a weights file was trained with, from its training record (the ``.json``
+    beside it, ``model`` section), so that ``tidyscene prior train --recipe RECORD`` retrains it.
+    A record of another architecture than :data:`ARCH` is refused: this trainer cannot make it."""
+    model = record.get("model") if isinstance(record, dict) else None
+    if not isinstance(model, dict):
+        raise InputError("not a prior training record: no 'model' section", file=file,
+                         path="$.model")
+    if model.get("arch") != ARCH:
+        raise InputError(
+            f"trained as {model.get('arch')!r}, which this trainer does not build ({ARCH!r}); "
+            "get the file from git (docs/history.md)", file=file, path="$.model.arch")
+    given = {}
+    for f in fields(TrainConfig):
+        if f.name in model:
+            given[f.name] = model[f.name]
+        elif f.name in UNNAMED:
+            given[f.name] = UNNAMED[f.name]
+        else:
+            raise InputError(f"the record names no {f.name!r}", file=file,
+                             path=f"$.model.{f.name}")
+    return TrainConfig(**given)
+
+
+def check_data(record: dict, data: PriorData, file: str = "record") -> None:
+    """Refuse to retrain a record on other data than it names: the result would be another
+    file under the same name. Each data file the record hashes must hash the same here."""
+    want = (record.get("data") or {}).get("sha256") or {}
+    have = _hashes(data, recipe(record, file).knowledge_matcher)
+    for name, sha in sorted(want.items()):
+        if have.get(name) != sha:
+            raise InputError(
+                f"trained on another {name} (sha256 {str(sha)[:12]}..., here "
+                f"{str(have.get(name))[:12]}...); retrain in the commit that shipped it "
+                "(docs/history.md)", file=file, path=f"$.data.sha256.{name}")
 
 
 @dataclass
@@ -290,7 +342,7 @@ def train(
     model = PriorModel({k: v.astype(np.float64) for k, v in arrays.items()}, {})
     metrics = {s: round(evaluate_split(model, data, s), 6) for s in ("train", "val", "test")}
     config = {
-        "arch": "two-tower-mlp-ensemble+zeroshot+knowledge",
+        "arch": ARCH,
         "embedding": "all-MiniLM-L6-v2",
         **asdict(cfg),
     }
