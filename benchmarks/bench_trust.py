@@ -77,7 +77,7 @@ AGREE_BARS = (0.0, 30.0, 50.0)
 #: (sessions 4-6). Session 6 scanned :data:`SHARES` held out by house and object fold
 #: (:func:`choose_share`, ``--choose-share``): precision on unseen objects is flat across the
 #: floors, and which floor first meets the targets flips with the object grouping, so the
-#: floor stays 0.75 (``docs/rules/s6-safe-moves.md``).
+#: floor stays 0.75 (``docs/history/rules/s6-safe-moves.md``).
 FIXED_SHARE = 0.75
 SHARES = (0.75, 0.70, 0.65, 0.60, 0.55, 0.50, 0.45, 0.40, 0.35, 0.30, 0.25)
 #: the issue's targets; the selection rule prefers settings that meet them on the training houses
@@ -405,7 +405,7 @@ def _merged(tables: list[dict], settings: list) -> dict:
 
 def choose_share(settings: list, per: dict, cells: list[tuple[str, int]]
                  ) -> tuple[float, list[dict]]:
-    """Session 6's rule (``docs/rules/s6-safe-moves.md`` and its addendum): the largest share
+    """The declared rule (``docs/history/rules/s6-safe-moves.md``, its addendum): the largest share
     of :data:`SHARES` whose held-out rates meet :data:`TARGETS`; if none does, the share with
     the best pooled held-out moved-correct rate (ties to the larger share). Held out means
     each (house, object fold) cell is scored with :func:`choose` at that share on the cells of
@@ -833,8 +833,8 @@ def _cv_args(a) -> None:
                    "gate-open tables are kept next to --tables as NAME-open-gate.json.gz")
     a.add_argument("--choose-share", action="store_true",
                    help="choose the fixes floor first, held out by house and object fold "
-                   "(session 6's scan, docs/rules/s6-safe-moves.md; a measurement, not how "
-                   "the default was chosen)")
+                   "(the declared scan, docs/history/rules/s6-safe-moves.md: a measurement, "
+                   "not how the default was chosen)")
     a.add_argument("--synthetic", action="store_true",
                    help="also the five train houses that ship no episodes (kitchens, living "
                    "and dining rooms), as episodes made from train objects and votes only")
