@@ -200,6 +200,18 @@ def test_a_gl_that_cannot_work_is_one_line_and_leaves_no_run_folder(tmp_path, gl
     assert not out.exists()
 
 
+def test_a_bad_gl_in_a_batch_is_one_line_before_the_batch_folder_exists(tmp_path):
+    plans = []
+    for name in ("a", "b"):
+        plans.append(tmp_path / f"{name}.json")
+        save_plan(plan_for([("cup", "table_b")]), plans[-1])
+    p = run_cli("execute", *plans, "--out", tmp_path / "batch",
+                env=cli_env(MUJOCO_GL="bogus"), timeout=300)
+    line = _one_error_line(p)
+    assert p.returncode == 2 and "MUJOCO_GL='bogus'" in line, p.stderr
+    assert not (tmp_path / "batch").exists()
+
+
 @pytest.mark.parametrize("name", ["tidied.json", "result.json"])
 def test_a_plan_inside_run_dir_named_like_its_output_is_refused_before_any_work(tmp_path, name):
     out = tmp_path / "run"

@@ -220,10 +220,11 @@ def execute_batch(
     from tidyscene.outputs import write_text
     from tidyscene.scale import run_items
     from tidyscene.scene.io import dump_json, save_scene
-    from tidyscene.sim.checks import check_simulable
+    from tidyscene.sim.checks import check_gl, check_simulable
     from tidyscene.viz.report import write_report
 
     preflight(ray)
+    check_gl(video=False)  # a MUJOCO_GL MuJoCo cannot start with: one line, before DIR exists
     names = _names(plans, "plan")
     job = ExecuteJob(optimise, fallback)
     run, key = _open(out, "execute", dataclasses.asdict(job), plans)
