@@ -262,6 +262,8 @@ def test_a_no_op_move_is_reported_as_a_no_op_not_a_success(tmp_path):
     result = json.loads((tmp_path / "run" / "result.json").read_text())
     assert result["outcomes"][0]["status"] == "no-op"
     assert result["outcomes"][0]["path_m"] == 0
+    report = (tmp_path / "run" / "report.html").read_text()
+    assert "0 of 1 moves done in the simulator; 1 no-op (already on the target)" in report
 
 
 def test_report_refuses_a_run_of_another_house(good_run, tmp_path):

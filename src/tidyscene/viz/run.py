@@ -110,7 +110,7 @@ def route_svg(view: L.View, run: dict[str, Any]) -> str:
         if not pos:
             continue
         cx, cy = p(pos[0], pos[1]).split(",")
-        ok = o.get("status") == "done"
+        ok = o.get("status") in ("done", "no-op")  # a no-op's object is where it should be
         colour = L.OKABE_ITO["bluish_green"] if ok else L.MISPLACED
         tip = f"{o['object']}: {o.get('status')}" + (f" ({o['reason']})" if o.get("reason")
                                                       else "")
@@ -125,8 +125,10 @@ def run_section(view: L.View, run: dict[str, Any], video_href: str | None = None
     names = {pl.obj.id: L.pretty(pl.obj.category) for pl in view.placed.values()}
     done = run.get("succeeded", 0)
     alt = len(run.get("placed_on_alternative") or [])
+    noop = len(run.get("no_op") or [])
     summary = (f"{done} of {run.get('moves', 0)} moves done in the simulator"
-               + (f" ({alt} more placed on an alternative)" if alt else "") + " \u00b7 route "
+               + (f" ({alt} more placed on an alternative)" if alt else "")
+               + (f"; {noop} no-op (already on the target)" if noop else "") + " \u00b7 route "
                f"{run.get('travel_m', 0):.1f} m (the plan's order: "
                f"{run.get('baseline_travel_m', 0):.1f} m) \u00b7 {run.get('sim_seconds', 0):.0f} s "
                f"simulated in {run.get('wall_seconds', 0):.1f} s")
@@ -140,7 +142,7 @@ def run_section(view: L.View, run: dict[str, Any], video_href: str | None = None
             f'<td>{_esc(names.get(o["object"], o["object"]))}</td>'
             f'<td>{_esc(names.get(o.get("target"), o.get("target")))}</td>'
             f'<td>{_esc(names.get(o.get("on"), o.get("on") or ""))}</td>'
-            f'<td class="{"ok" if status == "done" else "bad"}">'
+            f'<td class="{"ok" if status in ("done", "no-op") else "bad"}">'
             f'{_esc("placed on alternative" if status == "alternative" else status)}</td>'
             f'<td>{_esc(why)}</td><td>{o.get("path_m", 0):.1f}</td>'
             f'<td>{o.get("sim_seconds", 0):.0f}</td></tr>')
