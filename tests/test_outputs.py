@@ -89,3 +89,85 @@ def test_non_finite_numbers_are_refused_not_written(tmp_path):
     with pytest.raises(InputError, match="cannot write"):
         dump_json({"x": float("nan")}, tmp_path / "x.json")
     assert not (tmp_path / "x.json").exists()
+
+
+# ---------------------------------------------------------------------------- what is at the path
+def test_a_symlink_is_written_through_and_the_target_keeps_its_mode(tmp_path):
+    from tidyscene.outputs import write_bytes
+
+    real = tmp_path / "store" / "scene.json"
+    real.parent.mkdir()
+    real.write_text("old")
+    real.chmod(0o600)
+    link = tmp_path / "scene.json"
+    link.symlink_to(real)
+    write_bytes(link, b"new")
+    assert link.is_symlink() and real.read_bytes() == b"new"
+    assert real.stat().st_mode & 0o777 == 0o600
+    assert sorted(p.name for p in real.parent.iterdir()) == ["scene.json"]
+
+
+def test_a_fifo_is_written_into_and_stays_a_fifo(tmp_path):
+    import stat
+    import threading
+
+    from tidyscene.outputs import write_bytes
+
+    fifo = tmp_path / "out"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    t = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
+    t.start()
+    write_bytes(fifo, b"every byte")
+    t.join(timeout=20)
+    assert got == [b"every byte"]
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_descriptor_names_are_written_into(tmp_path):
+    from tidyscene.outputs import write_target
+
+    link = tmp_path / "stdout"
+    link.symlink_to("/proc/self/fd/1")
+    assert write_target(link).straight
+    assert not write_target(tmp_path / "x.json").straight
+
+
+def _bump_many(path: str, n: int) -> None:
+    from tidyscene.outputs import locked_update
+
+    for _ in range(n):
+        locked_update(path, lambda b: str(int(b or b"0") + 1).encode())
+
+
+def test_locked_update_loses_no_update_across_processes(tmp_path):
+    import multiprocessing
+
+    from tidyscene.outputs import lock_path
+
+    counter = tmp_path / "counter"
+    ctx = multiprocessing.get_context("spawn")
+    procs = [ctx.Process(target=_bump_many, args=(str(counter), 25)) for _ in range(4)]
+    for p in procs:
+        p.start()
+    for p in procs:
+        p.join(timeout=300)
+    assert [p.exitcode for p in procs] == [0, 0, 0, 0]
+    assert counter.read_text() == "100"
+    assert lock_path(counter).name == ".counter.lock"
+
+
+def test_locked_update_that_raises_changes_nothing(tmp_path):
+    from tidyscene.outputs import locked_update
+
+    f = tmp_path / "f"
+    f.write_bytes(b"kept")
+
+    def fail(old):
+        raise ValueError("no")
+
+    with pytest.raises(ValueError):
+        locked_update(f, fail)
+    assert f.read_bytes() == b"kept"
+    assert locked_update(f, lambda old: None) is None and f.read_bytes() == b"kept"

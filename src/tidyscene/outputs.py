@@ -9,16 +9,42 @@ disk mid-write leaves the previous file as it was, never a torn or empty one.
 written (its parent is a file, it is a folder, the folder is read-only) or that names one of the
 command's own inputs (``tidy S -o S``, ``-o X --report X``) is one :class:`InputError` line and
 exit 2 instead of a traceback after minutes of work, or a silently destroyed input.
+
+What is at the path is respected (:func:`write_target`):
+
+* a **symlink** is written through: its target gets the new bytes and the link stays a link
+  (``prefer`` on a linked scene teaches the linked file);
+* an existing regular file keeps its **mode** (a private ``0600`` scene stays private) and, when
+  the writer may, its owner;
+* a **FIFO, character device or file descriptor** (``/dev/null``, ``/dev/stdout``,
+  ``/proc/self/fd/N``) is never renamed over -- that replaced the system's ``/dev/null`` with a
+  regular file when run as root. It is written straight into, opened for appending as a shell's
+  ``>>`` does, once the whole output is ready in a temporary file elsewhere: a reader of the
+  FIFO gets every byte, ``-o /dev/stdout`` pipes the file on, ``-o /dev/null`` discards it.
+  Writing rather than refusing with exit 2 is chosen because these names are how people say
+  "send it down this pipe" or "throw it away", and every such target can take the bytes
+  without anything at the path being replaced. Since the bytes are complete before the special
+  file is opened, a failed command sends nothing (a waiting FIFO reader just sees the end).
+
+Read-modify-write of a file another process may be changing at the same time (a scene that
+``prefer`` teaches, a household file, a cache) holds :func:`locked` around the read and the
+write, or calls :func:`locked_update`; six parallel ``prefer`` runs on one scene then keep all
+six corrections instead of the last writer's copy of an old read.
 """
 
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import gzip
 import json
 import os
+import re
+import shutil
+import stat
 import tempfile
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -49,7 +75,18 @@ def check_output(path: str | Path, flag: str | None = None, kind: str = "file") 
         if kind == "png" and p.suffix.lower() not in PNG_SUFFIXES:
             raise InputError(f"a PNG picture is written here; use a .png name (got {p.suffix!r})",
                              file=where)
-    parent = p if kind == "dir" else p.parent
+    if kind != "dir":
+        target = write_target(p)
+        if target.straight:  # a FIFO, device or descriptor: written into, never replaced
+            if not os.access(target.path, os.W_OK):
+                raise InputError("cannot be written (no permission)", file=where)
+            return p
+        if target.path != Path(os.path.abspath(p)):  # through a symlink: its target's folder
+            parent = target.path.parent
+        else:
+            parent = p.parent
+    else:
+        parent = p
     existing = parent
     while not existing.exists():
         if existing.is_symlink():
@@ -106,32 +143,172 @@ def _umask() -> int:
     return mask
 
 
+@dataclass(frozen=True)
+class Target:
+    """Where the bytes for a named output really go.
+
+    ``path`` is the file to replace (a symlink's final target) or, when ``straight``, the name
+    to open and write into (a FIFO, device or file descriptor: never renamed over). ``mode``
+    and ``owner`` are those of the regular file being replaced, kept by the writer.
+    """
+
+    path: Path
+    straight: bool = False
+    mode: int | None = None
+    owner: tuple[int, int] | None = None
+
+
+def write_target(path: str | Path) -> Target:
+    """What writing ``path`` means, given what is there now (see the module docstring)."""
+    p = Path(path)
+    if _through_descriptor(p):
+        return Target(p, straight=True)
+    real = Path(os.path.realpath(p))
+    try:
+        st = os.stat(real)
+    except FileNotFoundError:
+        return Target(real)
+    except OSError:
+        return Target(real)  # the write itself reports what is wrong
+    if stat.S_ISREG(st.st_mode):
+        return Target(real, mode=stat.S_IMODE(st.st_mode), owner=(st.st_uid, st.st_gid))
+    if stat.S_ISDIR(st.st_mode):
+        return Target(real)  # check_output refuses it; a rename onto a folder fails anyway
+    return Target(real, straight=True)
+
+
+_FD_DIR = re.compile(r"^/proc/[^/]+/fd$")
+
+
+def _through_descriptor(p: Path) -> bool:
+    """Whether ``p`` or a link on its way names an open file descriptor (``/dev/stdout``,
+    ``/dev/fd/N``, ``/proc/self/fd/N``). Such a name may end at a regular file -- the one the
+    shell opened for ``> out.json`` -- and replacing that file would cut the shell's
+    redirection off from what is written, so it is written into instead."""
+    hop = os.path.abspath(p)
+    for _ in range(40):  # the kernel's own limit on links followed
+        if _FD_DIR.match(os.path.realpath(os.path.dirname(hop))):
+            return True
+        if not os.path.islink(hop):
+            return False
+        hop = os.path.normpath(os.path.join(os.path.dirname(hop), os.readlink(hop)))
+    return False
+
+
+def _write_straight(tmp: Path, target: Path) -> None:
+    """Copy the finished ``tmp`` into a FIFO, device or descriptor, never replacing it."""
+    fd = os.open(target, os.O_WRONLY | os.O_APPEND)
+    with open(fd, "wb") as out, open(tmp, "rb") as src:
+        shutil.copyfileobj(src, out, 1 << 20)
+
+
+def _end_fifo(target: Path) -> None:
+    """After a failure, a reader already waiting on a FIFO sees the end instead of hanging
+    (without a reader there is nothing to tell, and a non-blocking open says so)."""
+    with contextlib.suppress(OSError):
+        if stat.S_ISFIFO(os.stat(target).st_mode):
+            os.close(os.open(target, os.O_WRONLY | os.O_NONBLOCK))
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | Path, suffix: str = ".tmp") -> Iterator[Path]:
-    """A temporary path next to ``path``; on success it replaces ``path`` in one rename.
+    """A temporary path next to ``path``'s real target; on success it replaces the target in
+    one rename (a symlink's target, keeping its mode), or for a FIFO, device or descriptor is
+    copied straight into it.
 
     On any failure the temporary file is removed and ``path`` is untouched; operating-system
     errors (disk full, permissions) become an InputError naming ``path``. ``suffix`` ends the
     temporary name, for writers that pick a format by extension (``.tmp.mp4`` for ffmpeg).
     """
     p = Path(path)
+    target = write_target(p)
     try:
-        p.parent.mkdir(parents=True, exist_ok=True)
-        fd, name = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=suffix)
+        if target.straight:  # the folder of /dev/null is no place for a temporary file
+            fd, name = tempfile.mkstemp(prefix=f".{p.name}.", suffix=suffix)
+        else:
+            target.path.parent.mkdir(parents=True, exist_ok=True)
+            fd, name = tempfile.mkstemp(dir=target.path.parent, prefix=f".{target.path.name}.",
+                                        suffix=suffix)
     except OSError as e:
         raise InputError(f"cannot write: {e.strerror or e}", file=str(p)) from None
     os.close(fd)
     tmp = Path(name)
     try:
         yield tmp
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual permissions
-        os.replace(tmp, p)
+        if target.straight:
+            _write_straight(tmp, target.path)
+            tmp.unlink(missing_ok=True)
+            return
+        if target.mode is None:
+            os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual permissions
+        else:
+            if target.owner is not None and hasattr(os, "chown"):
+                with contextlib.suppress(OSError):  # only root (or the owner) may
+                    os.chown(tmp, *target.owner)
+            os.chmod(tmp, target.mode)
+        os.replace(tmp, target.path)
     except OSError as e:
         tmp.unlink(missing_ok=True)
+        if target.straight:
+            _end_fifo(target.path)
         raise InputError(f"cannot write: {e.strerror or e}", file=str(p)) from None
     except BaseException:
         tmp.unlink(missing_ok=True)
+        if target.straight:
+            _end_fifo(target.path)
         raise
+
+
+def lock_path(path: str | Path) -> Path:
+    """The lock file of ``path``: beside its real target, so two names of one file (a symlink
+    and its target) share one lock; hidden, and left in place (removing a lock file another
+    process may be about to take is itself a race)."""
+    real = Path(os.path.realpath(path))
+    return real.parent / f".{real.name}.lock"
+
+
+@contextlib.contextmanager
+def locked(path: str | Path) -> Iterator[Path]:
+    """An exclusive lock (``fcntl.flock``) for one read-modify-write of ``path``.
+
+    Every process that changes ``path`` by reading it, changing what it read and writing it
+    back holds this around both, so no update is lost to a write based on an older read.
+    Writes stay atomic (readers that do not lock still see a whole old or a whole new file).
+    Not re-entrant: a process holding the lock must not take it again for the same file. A
+    FIFO, device or descriptor is not locked (there is nothing there to read back).
+    """
+    p = Path(path)
+    if write_target(p).straight:
+        yield p
+        return
+    lock = lock_path(p)
+    try:
+        lock.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o666 & ~_umask())
+    except OSError as e:
+        raise InputError(f"cannot lock for update ({lock.name}): {e.strerror or e}",
+                         file=str(p)) from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield p
+    finally:
+        os.close(fd)  # closing the only descriptor releases the lock
+
+
+def locked_update(path: str | Path, fn: Callable[[bytes | None], bytes | None]) -> bytes | None:
+    """Under :func:`locked`: ``fn(current bytes, or None when there is no file)`` and, unless
+    it returns None (nothing to change), its bytes written atomically. Returns what ``fn``
+    returned. ``fn`` may raise to leave the file as it was."""
+    with locked(path):
+        p = Path(path)
+        try:
+            old = p.read_bytes() if p.exists() else None
+        except OSError as e:
+            raise InputError(f"cannot read: {e.strerror or e}", file=str(p)) from None
+        new = fn(old)
+        if new is not None:
+            write_bytes(p, new)
+        return new
 
 
 def write_bytes(path: str | Path, data: bytes) -> Path:

@@ -126,7 +126,7 @@ def import_(
 ) -> None:
     """Convert a dataset scene into a tidyscene scene graph."""
     from tidyscene.errors import InputError
-    from tidyscene.outputs import check_outputs
+    from tidyscene.outputs import check_outputs, locked
     from tidyscene.scene.io import save_scene
     from tidyscene.scene.truth import save_truth
 
@@ -155,17 +155,18 @@ def import_(
         from tidyscene.scene.hierarchy import build_areas
 
         g = build_areas(g)
-    if out.exists():  # a re-import: what the user taught that file is kept
-        from tidyscene.prefs.store import carry_corrections
-        from tidyscene.scene.io import load_scene
+    with locked(out):  # a re-import reads the file it replaces: one process at a time
+        if out.is_file():  # a re-import: what the user taught that file is kept
+            from tidyscene.prefs.store import carry_corrections
+            from tidyscene.scene.io import load_scene
 
-        try:
-            old = load_scene(out)
-        except InputError as e:
-            raise InputError(f"exists and is not a readable scene file ({e.problem}); remove "
-                             "it or choose another output", file=str(out)) from None
-        g = carry_corrections(old, g, str(out))
-    save_scene(g, out)
+            try:
+                old = load_scene(out)
+            except InputError as e:
+                raise InputError(f"exists and is not a readable scene file ({e.problem}); "
+                                 "remove it or choose another output", file=str(out)) from None
+            g = carry_corrections(old, g, str(out))
+        save_scene(g, out)
     if truth is not None and t is not None:
         save_truth(t, truth)
     c = g.counts()

@@ -14,7 +14,8 @@ one :class:`~tidyscene.errors.InputError` naming the file and the field.
 
 A correction (``tidyscene prefer``) is a :class:`Placement` with ``source="correction"``: it
 replaces any earlier statement about the same object, and the scene file is rewritten
-atomically, so an interrupted write never loses what the user taught before.
+atomically under its lock, so an interrupted write never loses what the user taught before and
+two corrections taught at once are both kept.
 """
 
 from __future__ import annotations
@@ -147,11 +148,16 @@ def prefer(g: SceneGraph, obj: str, receptacle: str) -> SceneGraph:
 
 
 def prefer_file(path: str | Path, obj: str, receptacle: str) -> SceneGraph:
-    """:func:`prefer` on a scene file, written back atomically; returns the new graph."""
+    """:func:`prefer` on a scene file, written back atomically; returns the new graph.
+
+    The read and the write hold the file's lock (:func:`tidyscene.outputs.locked`), so
+    corrections taught at the same time by several processes are all kept."""
+    from tidyscene.outputs import locked
     from tidyscene.scene.io import load_scene, save_scene
 
-    g = prefer(load_scene(path), obj, receptacle)
-    save_scene(g, path)
+    with locked(path):
+        g = prefer(load_scene(path), obj, receptacle)
+        save_scene(g, path)
     return g
 
 
