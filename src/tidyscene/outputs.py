@@ -42,6 +42,7 @@ import os
 import re
 import shutil
 import stat
+import sys
 import tempfile
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
@@ -161,7 +162,7 @@ class Target:
 def write_target(path: str | Path) -> Target:
     """What writing ``path`` means, given what is there now (see the module docstring)."""
     p = Path(path)
-    if _through_descriptor(p):
+    if _descriptor(p)[0]:
         return Target(p, straight=True)
     real = Path(os.path.realpath(p))
     try:
@@ -177,27 +178,43 @@ def write_target(path: str | Path) -> Target:
     return Target(real, straight=True)
 
 
-_FD_DIR = re.compile(r"^/proc/[^/]+/fd$")
+_FD = re.compile(r"^/proc/([^/]+)/fd/(\d+)$")
 
 
-def _through_descriptor(p: Path) -> bool:
+def _descriptor(p: Path) -> tuple[bool, int | None]:
     """Whether ``p`` or a link on its way names an open file descriptor (``/dev/stdout``,
-    ``/dev/fd/N``, ``/proc/self/fd/N``). Such a name may end at a regular file -- the one the
-    shell opened for ``> out.json`` -- and replacing that file would cut the shell's
-    redirection off from what is written, so it is written into instead."""
+    ``/dev/fd/N``, ``/proc/self/fd/N``), and which of this process's own, if it is one.
+
+    Such a name may end at a regular file -- the one the shell opened for ``> out.txt`` --
+    and replacing that file would cut the shell's redirection off from what is written.
+    """
     hop = os.path.abspath(p)
     for _ in range(40):  # the kernel's own limit on links followed
-        if _FD_DIR.match(os.path.realpath(os.path.dirname(hop))):
-            return True
+        where = os.path.join(os.path.realpath(os.path.dirname(hop)), os.path.basename(hop))
+        m = _FD.match(where)
+        if m:
+            own = m.group(1) in ("self", "thread-self", str(os.getpid()))
+            return True, int(m.group(2)) if own else None
         if not os.path.islink(hop):
-            return False
+            return False, None
         hop = os.path.normpath(os.path.join(os.path.dirname(hop), os.readlink(hop)))
-    return False
+    return False, None
 
 
 def _write_straight(tmp: Path, target: Path) -> None:
-    """Copy the finished ``tmp`` into a FIFO, device or descriptor, never replacing it."""
-    fd = os.open(target, os.O_WRONLY | os.O_APPEND)
+    """Copy the finished ``tmp`` into a FIFO, device or descriptor, never replacing it.
+
+    One of this process's own descriptors (``-o /dev/stdout``) is written through a copy of
+    that descriptor, so the bytes land where the stream is now, in order with what the command
+    prints on it; anything else is opened for appending."""
+    _, own = _descriptor(target)
+    if own is not None:
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(Exception):
+                stream.flush()
+        fd = os.dup(own)
+    else:
+        fd = os.open(target, os.O_WRONLY | os.O_APPEND)
     with open(fd, "wb") as out, open(tmp, "rb") as src:
         shutil.copyfileobj(src, out, 1 << 20)
 
