@@ -82,10 +82,9 @@ def check_output(path: str | Path, flag: str | None = None, kind: str = "file") 
             if not os.access(target.path, os.W_OK):
                 raise InputError("cannot be written (no permission)", file=where)
             return p
-        if target.path != Path(os.path.abspath(p)):  # through a symlink: its target's folder
-            parent = target.path.parent
-        else:
-            parent = p.parent
+        # through a symlink, the rename happens in its target's folder
+        through_link = target.path != Path(os.path.abspath(p))
+        parent = target.path.parent if through_link else p.parent
     else:
         parent = p
     existing = parent
