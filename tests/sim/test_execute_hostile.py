@@ -100,7 +100,8 @@ def test_a_failed_move_exits_1_and_is_documented_in_help(good_run):
 def test_the_captions_count_every_planned_move_and_show_the_failed_one(good_run):
     vtt = (good_run["out"] / "run.vtt").read_text()
     assert vtt.startswith("WEBVTT")
-    assert "move 1/2: cup -> table_b" in vtt
+    assert "move 1/2: cup -> table_b\n" in vtt
+    assert "move 1/2: cup -> table_b: done\n" in vtt  # its outcome, on a still frame
     assert "move 2/2: book -> high_shelf: failed (unreachable" in vtt
     assert "/1:" not in vtt
 

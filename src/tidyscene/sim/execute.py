@@ -156,8 +156,9 @@ def _order(run: Session, stops: list[Stop], outcomes: list[MoveOutcome], optimis
 
 def _carry_out(run: Session, plan: Any, route: _Route, outcomes: list[MoveOutcome]) -> None:
     """Drive and manipulate, stop by stop, filling each move's outcome. The video's captions
-    count every planned move: the ones carried out in their order, then those that were not
-    (failed before the robot set off, or no-ops), each shown with its reason."""
+    count every planned move: the ones carried out in their order, each followed by its outcome
+    on a still frame, then those that were not (failed before the robot set off, or no-ops),
+    each shown with its reason."""
     ctl = run.ctl
     prev = None
     total = len(plan.moves)
@@ -172,6 +173,8 @@ def _carry_out(run: Session, plan: Any, route: _Route, outcomes: list[MoveOutcom
         do_move(run, stop, path, route.legs, out)
         prev = stop.leg
         out.sim_seconds = ctl.time - t0
+        ctl.show(f"move {j + 1}/{total}: {mv.object} -> {mv.to}: {out.status}"
+                 + (f" ({out.reason})" if out.reason else ""), 1.0)
     carried = {s.index for s in route.order}
     rest = [k for k in range(total) if k not in carried]
     for j, k in enumerate(rest, start=len(route.order) + 1):

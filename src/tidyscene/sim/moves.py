@@ -207,7 +207,6 @@ def _verify(run: Session, stop: Stop, arrived: bool, out: MoveOutcome) -> None:
         out.reason = f"placed on alternative: {out.fallback}"
     else:
         out.status = "done"
-    ctl.say(f"{oid} -> {to}: {out.status}" + (f" ({out.reason})" if out.reason else ""))
 
 
 def _in_hand(ctl: Controller, oid: str, half: np.ndarray) -> tuple[float, np.ndarray, float]:
