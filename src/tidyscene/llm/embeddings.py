@@ -7,7 +7,8 @@ over and over.
 Texts that every run embeds again -- the knowledge table's names, the vocabulary the grounded
 explanations rate, a house's own categories -- are also kept on disk (:func:`kept_on_disk`):
 a later process reads them back in milliseconds and, when every text it needs is there, never
-loads the model (which costs seconds: torch and sentence-transformers are imported then).
+loads the model. The model runs in numpy (:mod:`tidyscene.llm.minilm`): torch and
+sentence-transformers are not imported to embed a house's new names.
 """
 
 from __future__ import annotations
@@ -48,15 +49,11 @@ def model_dir() -> Path:
 
 @lru_cache(maxsize=1)
 def _encoder():
-    os.environ.setdefault("HF_HUB_OFFLINE", "1")
-    os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
-    os.environ.setdefault("TOKENIZERS_PARALLELISM", "false")
-    from sentence_transformers import SentenceTransformer
-    from transformers.utils import logging as hf_logging
+    """The numpy MiniLM (:mod:`tidyscene.llm.minilm`): the same vectors as
+    sentence-transformers' within float rounding, without importing torch."""
+    from tidyscene.llm.minilm import MiniLM
 
-    # transformers draws a "Loading weights" bar on stderr: noise before our own lines
-    hf_logging.disable_progress_bar()
-    return SentenceTransformer(str(model_dir()), device="cpu")
+    return MiniLM(model_dir())
 
 
 def embed(texts: list[str] | tuple[str, ...], batch_size: int = 64) -> np.ndarray:
@@ -66,13 +63,7 @@ def embed(texts: list[str] | tuple[str, ...], batch_size: int = 64) -> np.ndarra
         with _lock:
             missing = [t for t in missing if t not in _memo]
             if missing:
-                vecs = _encoder().encode(
-                    missing,
-                    batch_size=batch_size,
-                    normalize_embeddings=True,
-                    convert_to_numpy=True,
-                    show_progress_bar=False,
-                )
+                vecs = _encoder().encode(missing, batch_size=batch_size)
                 for t, v in zip(missing, vecs, strict=True):
                     _memo[t] = v.astype(np.float32)
                 if _recording:

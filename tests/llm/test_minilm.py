@@ -1,0 +1,72 @@
+"""The numpy MiniLM gives sentence-transformers' vectors within float rounding."""
+
+import random
+
+import numpy as np
+import pytest
+
+from tidyscene.llm import embeddings
+from tidyscene.llm.minilm import MiniLM
+from tidyscene.prior.texts import answer, phrase, query
+from tidyscene.scene.taxonomy import known_categories
+
+pytestmark = pytest.mark.model
+
+
+def _texts() -> list[str]:
+    """A few hundred texts of the kinds the package embeds (names, the zero-shot question and
+    answer) and a few that exercise the tokenizer (case, accents, spaces, punctuation, empty,
+    longer than the 256 tokens sentence-transformers keeps)."""
+    known = known_categories()
+    rng = random.Random(0)
+    objs = rng.sample(known["carriable"], 250)
+    recs = list(known["receptacle"])
+    rooms = list(known["room"])
+    out = [phrase(c) for c in objs + recs + rooms]
+    out += [query(c) for c in objs[:80]]
+    out += [answer(rng.choice(rooms), r) for r in recs[:40]]
+    out += ["", "  Coffee   MUG  ", "crème brûlée", "Señor's café-au-lait!", "x" * 120,
+            "tidy the house", " ".join(["kitchen drawer"] * 200)]
+    return out
+
+
+@pytest.fixture(scope="module")
+def both():
+    pytest.importorskip("torch")
+    st = pytest.importorskip("sentence_transformers")
+    texts = _texts()
+    ref = st.SentenceTransformer(str(embeddings.model_dir()), device="cpu").encode(
+        texts, batch_size=64, normalize_embeddings=True, convert_to_numpy=True,
+        show_progress_bar=False)
+    return texts, ref, MiniLM(embeddings.model_dir()).encode(texts)
+
+
+def test_same_vectors_as_sentence_transformers(both):
+    texts, ref, got = both
+    assert len(texts) > 300
+    assert got.shape == ref.shape == (len(texts), embeddings.DIM)
+    assert got.dtype == np.float32
+    err = np.abs(got - ref).max(axis=1)
+    assert err.max() < 2e-6, f"{texts[int(err.argmax())]!r} differs by {err.max():.2e}"
+    np.testing.assert_allclose(np.linalg.norm(got, axis=1), 1.0, atol=1e-6)
+
+
+def test_nearest_neighbours_agree(both):
+    """What the judge reads off the vectors: every text's nearest other text is the same."""
+    _, ref, got = both
+    s_ref, s_got = ref @ ref.T, got @ got.T
+    np.fill_diagonal(s_ref, -2)
+    np.fill_diagonal(s_got, -2)
+    assert np.abs(s_ref - s_got).max() < 4e-6
+    top2 = np.sort(s_ref, axis=1)[:, -2:]
+    clear = (top2[:, 1] - top2[:, 0]) > 1e-5  # ties within rounding may go either way
+    assert (s_ref.argmax(1) == s_got.argmax(1))[clear].all()
+
+
+def test_order_and_batching_do_not_change_a_vector():
+    enc = MiniLM(embeddings.model_dir())
+    texts = ["coffee mug", "Where do you keep the coffee mug?", "rug", "a very long " * 20]
+    alone = np.stack([enc.encode([t])[0] for t in texts])
+    together = enc.encode(texts[::-1], batch_size=3)[::-1]
+    np.testing.assert_allclose(alone, together, atol=1e-6)
+    assert enc.encode([]).shape == (0, embeddings.DIM)
