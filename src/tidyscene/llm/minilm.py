@@ -115,6 +115,16 @@ class MiniLM:
         out = np.zeros((len(texts), self.dim), dtype=np.float32)
         if not texts:
             return out
+        from threadpoolctl import threadpool_limits
+
+        # one BLAS thread: the matrices of a batch of short names are small, and on a busy
+        # machine OpenBLAS's threads spin waiting for each other (measured under load 40 on
+        # 2 cores: 100 names took 1.2 s of CPU on one thread, over 300 s on the default two)
+        with threadpool_limits(limits=1, user_api="blas"):
+            self._encode(texts, batch_size, out)
+        return out
+
+    def _encode(self, texts, batch_size: int, out: np.ndarray) -> None:
         enc = self.tokenizer.encode_batch([str(t).strip() for t in texts])
         order = sorted(range(len(texts)), key=lambda i: -len(enc[i].ids))
         for s in range(0, len(order), batch_size):
@@ -133,4 +143,3 @@ class MiniLM:
                 norm = np.sqrt(np.square(pooled).sum(-1, keepdims=True))
                 pooled = pooled / np.maximum(norm, np.float32(1e-12))
             out[rows] = pooled
-        return out
