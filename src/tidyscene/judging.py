@@ -46,6 +46,10 @@ class JudgeRequest:
     # the household's preferences, for judges that read prompts (empty: none given)
     kept_here: tuple[str, ...] = ()  # example objects the person keeps on this place, in words
     rules: tuple[str, ...] = ()  # the person's rules in words
+    # the room categories of the house the place is in (empty: not known); the prior's
+    # household knowledge reads them to send an object whose usual room the house lacks to
+    # its usual kind of receptacle wherever that stands
+    house_rooms: tuple[str, ...] = ()
 
 
 @dataclass

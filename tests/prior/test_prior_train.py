@@ -60,8 +60,10 @@ def test_retraining_reproduces_shipped_weights(data, shipped_record):
 def test_record_names_the_data_it_was_trained_on(data, shipped_record):
     from tidyscene.bench.annotations import ANNOTATIONS_FILE, SPLITS_FILE
     from tidyscene.prior.knowledge import KNOWLEDGE_FILE
+    from tidyscene.prior.train import hashes
 
-    assert shipped_record["data"]["sha256"] == data.hashes
+    matcher = shipped_record["model"].get("knowledge_matcher", 1)
+    assert shipped_record["data"]["sha256"] == hashes(data, matcher)
     assert data.hashes == {
         "annotations.json": sha256(ANNOTATIONS_FILE),
         "annotation_splits.yaml": sha256(SPLITS_FILE),

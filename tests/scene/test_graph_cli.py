@@ -23,9 +23,9 @@ def test_check_json_exact_keys():
     warnings = got.pop("warnings")
     assert got == load_scene(ROOT / "examples" / "merom_1_ep0.json").counts()
     assert list(got) == ["rooms", "objects", "relations", "areas"]
-    # the house's trash cans are a category the judge never saw: said, with its path
-    assert [w["code"] for w in warnings] == ["unknown-category"] * 2
-    assert all("'trash_can'" in w["problem"] for w in warnings)
+    # the house's trash cans: Housekeep's annotations never name them, but the judge's
+    # household knowledge table does, so they are no unknown category
+    assert warnings == []
     assert list(got["objects"]) == ["carriable", "receptacle", "other"]
     assert list(got["relations"]) == ["near", "on", "support"]
     assert got["objects"]["carriable"] == 9 and got["relations"]["on"] == 9

@@ -49,7 +49,7 @@ def test_relate_keeps_semantic_and_boxless_edges():
 
 def test_unknown_category_names_nearest_known_and_empty_room():
     g = relate(load_scene(EXAMPLE))
-    objs = [o.model_copy(update={"category": "bookshelf"}) if o.id == "sofa_0" else o
+    objs = [o.model_copy(update={"category": "shelfx"}) if o.id == "sofa_0" else o
             for o in g.objects]
     g = g.model_copy(update={"objects": objs,
                              "rooms": [*g.rooms, Room(id="attic_0", category="attic")]})
@@ -58,6 +58,17 @@ def test_unknown_category_names_nearest_known_and_empty_room():
     assert ws["unknown-category"].path == "$.objects[2].category"
     assert ws["empty-room"].path == "$.rooms[2]"
     assert "'attic'" in ws["unknown-room-category"].problem
+
+
+def test_names_the_knowledge_table_knows_are_not_unknown():
+    """Importer and simulator spellings the judge's table reads (``shower``,
+    ``bottom_cabinet_no_top``, CamelCase ``SideTable``) draw no unknown-category warning."""
+    g = relate(load_scene(EXAMPLE))
+    for cat in ("shower", "bottom_cabinet_no_top", "SideTable", "GarbageCan", "bookshelf"):
+        objs = [o.model_copy(update={"category": cat}) if o.id == "sofa_0" else o
+                for o in g.objects]
+        ws = scene_warnings(g.model_copy(update={"objects": objs}))
+        assert not [w for w in ws if w.code == "unknown-category"], cat
 
 
 def test_known_categories_published():

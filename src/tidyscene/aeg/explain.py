@@ -24,12 +24,14 @@ composition) decide where the results go and count the replacements in ``usage``
 from __future__ import annotations
 
 import re
+import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cache
 
 from tidyscene.judging import Judge, JudgeRequest
 from tidyscene.scene.model import Affordance, SceneGraph, SceneObject
+from tidyscene.scene.text import room_words
 
 #: a copied run of this many template words is an echo whatever the rest says
 ECHO_RUN = 8
@@ -277,7 +279,7 @@ class Grounding:
         if o is None or o.room is None:
             return "house"
         r = self.rooms.get(o.room)
-        return spaced(r.category if r else o.room)
+        return room_words(r.category if r else o.room)
 
     def place(self, o: SceneObject | None) -> str:
         if o is None:
@@ -298,22 +300,29 @@ class Grounding:
 
             places = sorted({self._place_key(r) for r in self.g.receptacles})
             vocab = list(self.vocabulary)
-            reqs = [
-                JudgeRequest(
-                    wording="place", subject_id=c, subject_category=c, subject_text="",
-                    place_id=f"{room}|{cat}", place_category=cat, room_category=room,
-                    place_text="", task=self.task,
-                )
-                for room, cat in places
-                for c in vocab
-            ]
+            house = tuple(sorted({r.category for r in self.g.rooms}))
             from tidyscene.llm.embeddings import disk_key, kept_on_disk
 
-            # the vocabulary's texts are the same for every house: an embedding judge (the
-            # prior) would otherwise run MiniLM over all of them in every process
-            with kept_on_disk(f"vocabulary-{disk_key(self.judge.name, *vocab)}"):
-                rated = self.judge.rate(reqs) if reqs else []
-            m = np.array([j.score for j in rated]).reshape(len(places), len(vocab))
+            # one judge rates the same house's places alike in every plan of a process (200
+            # episodes of one house share them): asked once per judge and place set
+            key = (tuple(places), tuple(vocab), house, self.task)
+            memo = _TYPICAL.setdefault(self.judge, {}) if _weakable(self.judge) else {}
+            if key not in memo:
+                reqs = [
+                    JudgeRequest(
+                        wording="place", subject_id=c, subject_category=c, subject_text="",
+                        place_id=f"{room}|{cat}", place_category=cat, room_category=room,
+                        place_text="", task=self.task, house_rooms=house,
+                    )
+                    for room, cat in places
+                    for c in vocab
+                ]
+                # the vocabulary's texts are the same for every house: an embedding judge
+                # (the prior) would otherwise run MiniLM over all of them in every process
+                with kept_on_disk(f"vocabulary-{disk_key(self.judge.name, *vocab)}"):
+                    rated = self.judge.rate(reqs) if reqs else []
+                memo[key] = np.array([j.score for j in rated]).reshape(len(places), len(vocab))
+            m = memo[key]
             self._best = {pl: [] for pl in places}
             if len(places):
                 top2 = np.sort(m, axis=0)[-2:] if len(places) > 1 else None
@@ -357,17 +366,33 @@ class Grounding:
 
     def move_analysis(self, obj: SceneObject, src: SceneObject | None, dst: SceneObject,
                       src_score: float | None, dst_score: float, decided_by: str | None,
-                      margin: float | None = None) -> str:
-        """The grounded analysis of a move: scores, rooms, what the target holds and is near,
-        and what the judge rates as typical for it."""
+                      margin: float | None = None, passed_over: Sequence = (),
+                      preference: str | None = None) -> str:
+        """The grounded analysis of a move: the real reason for the target (the judge's best;
+        the best that passed the safe-move rules, and why the better ones did not; the
+        writer's choice; or the household's preference), the scores and rooms, what the
+        judge's knowledge table says, what the target holds and is near, and what the judge
+        rates as typical for it. ``passed_over``: the plan's :class:`PassedOver` records;
+        ``preference``: the preference judge's reason for the target, where it leads."""
         here = f" (score {src_score:.0f})" if src_score is not None else ""
-        if decided_by == "writer" and margin is not None:
+        if preference:
+            how = f"where the household's preferences put it: {preference}"
+        elif decided_by == "writer" and margin is not None:
             how = (f"the writer's choice among the places within {margin:g} points of the "
                    "judge's best")
         elif decided_by == "writer":
             how = "the writer's choice among the judge's best places"
         elif decided_by == "fallback":
             how = "the judge's best place for it (the writer's reply named no candidate)"
+        elif passed_over:
+            shown = []
+            for p in list(passed_over)[:2]:
+                o = self.index.get(p.receptacle)
+                where = self.place(o) if o is not None else p.receptacle
+                shown.append(f"{where} (score {p.score:.0f}): {p.rule}")
+            more = len(passed_over) - len(shown)
+            how = ("the best place that passed the safe-move rules; the judge ranked higher "
+                   + "; and ".join(shown) + (f"; and {more} more" if more > 0 else ""))
         else:
             how = "the judge's best place for it"
         goes = _verb(obj.name, "goes", "go")
@@ -377,12 +402,17 @@ class Grounding:
         return " ".join([first, *([table] if table else []),
                          *self.facts(dst, skip=[obj.id]).values()])
 
+    def _house(self) -> tuple[str, ...]:
+        return tuple(sorted({r.category for r in self.g.rooms}))
+
     def table_note(self, obj: SceneObject, dst: SceneObject) -> str | None:
         """What the judge's household knowledge table says of this move, where the judge has
-        one and it knows the object (``table_places`` / ``table_credit``, an optional part of
-        a judge): the target is one of its places, or this house has none of them, so the
-        choice rests on the judge's other parts. A person can weigh a move by it. None when
-        the table does not speak, or credits another place of the house over the target."""
+        one and it knows the object (``table_places`` / ``table_credit`` / ``table_match``,
+        optional parts of a judge): it *agrees* only when the target is one of its places (its
+        room and kind, or its kind in any room); otherwise it says how the target relates to
+        its places (the same kind in a room that serves as theirs, or in a house without their
+        rooms; a related kind) or that this house has none of them. A person can weigh a move
+        by it. None when the table does not speak, or credits another place over the target."""
         places_of = getattr(self.judge, "table_places", None)
         credit = getattr(self.judge, "table_credit", None)
         if places_of is None or credit is None:
@@ -394,10 +424,36 @@ class Grounding:
                  else f"{spaced(t.kind)} (the nearest kind it knows)")
         listed = _list([_table_place(room, kind) for room, kind in t.places], limit=3,
                        the=False)
+        house = self._house()
         room, cat = self._place_key(dst)
-        if credit(obj.category, room, cat) > 0:
-            return f"The household knowledge table agrees: its places for {whose} are {listed}."
-        if not any(credit(obj.category, *self._place_key(r)) > 0 for r in self.g.receptacles):
+        match = getattr(self.judge, "table_match", None)
+        fit = match(obj.category, room, cat, house) if match is not None else None
+        if fit is None and credit(obj.category, room, cat, house) > 0:
+            fit = (None, "place")  # a judge without table_match: credited, fit unknown
+        if fit is not None:
+            i, how = fit
+            agrees = "The household knowledge table agrees"
+            if how in ("place", "any room"):
+                if i is None or i < 3:
+                    return f"{agrees}: its places for {whose} are {listed}."
+                before = _list([_table_place(*p) for p in t.places[:i]], 3, the=False)
+                return (f"{agrees}: {_table_place(*t.places[i])} is one of its places for "
+                        f"{whose} (number {i + 1}, after {before}).")
+            p_room, p_kind = t.places[i]
+            kind = _table_kind(p_kind)
+            where = f"the {dst.name} in {_a(self.room(dst))}"
+            rel = {
+                "part": f"{where} is {kind}, though perhaps not the part it names",
+                "serves": (f"{where} is {kind} in a room that serves as "
+                           f"{_a(room_words(p_room))}"),
+                "absent room": (f"this house has none of their rooms, so {kind} counts "
+                                f"wherever it stands, and {where} is one"),
+                "related": f"{where} is a kind related to {kind}",
+                "other room": f"{where} is {kind}, in another room than its place's",
+            }[how]
+            return f"The household knowledge table's places for {whose} are {listed}; {rel}."
+        if not any(credit(obj.category, *self._place_key(r), house) > 0
+                   for r in self.g.receptacles):
             return (f"The household knowledge table's places for {whose} are {listed}; this "
                     "house has none of them, so the table had no say in this choice.")
         return None
@@ -423,16 +479,33 @@ class Grounding:
         )
 
 
+#: judge -> the vocabulary's scores per place set (:meth:`Grounding._best_places`)
+_TYPICAL: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _weakable(judge) -> bool:
+    try:
+        weakref.ref(judge)
+    except TypeError:
+        return False
+    return True
+
+
 def _a(phrase: str) -> str:
     return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
+
+
+def _table_kind(kind: str) -> str:
+    """A table receptacle kind in words: ``kitchen_cabinet:drawer`` -> "a kitchen cabinet
+    (drawer)"."""
+    base, _, part = kind.partition(":")
+    return _a(spaced(base)) + (f" ({spaced(part)})" if part else "")
 
 
 def _table_place(room: str, kind: str) -> str:
     """A table place in words: ``kitchen/kitchen_cabinet:drawer`` -> "a kitchen cabinet
     (drawer) in a kitchen"; a ``*`` room is any room."""
-    base, _, part = kind.partition(":")
-    what = _a(spaced(base)) + (f" ({spaced(part)})" if part else "")
-    return what + (" in any room" if room == "*" else f" in {_a(spaced(room))}")
+    return _table_kind(kind) + (" in any room" if room == "*" else f" in {_a(room_words(room))}")
 
 
 @dataclass
@@ -485,7 +558,9 @@ def explain_plan(plan, judge: Judge, *, task: str = "tidy the house",
     idx, ids = grounding.index, grounding.ids
     why: dict[str, list[str]] = {}
     n = {"analyses": len(plan.moves), "analyses_replaced": 0, "analyses_grounded": 0,
-         "detections_replaced": 0}
+         "detections_replaced": 0, "detections_grounded": 0}
+    # a preference judge (prefs.judge) says where the household's preferences led a move
+    reason_for = getattr(judge, "reason_for", None)
     for m in plan.moves:
         obj, dst = idx[m.object], idx[m.to]
         from_model = m.decided_by == "writer" and m.analysis is not None
@@ -497,18 +572,21 @@ def explain_plan(plan, judge: Judge, *, task: str = "tidy the house",
             why[f"move:{m.object}"] = problems
         else:
             n["analyses_grounded"] += 1
+        pref = reason_for(obj.id, obj.category, dst.id) if reason_for is not None else None
         m.analysis = grounding.move_analysis(
             obj, idx.get(m.from_) if m.from_ else None, dst, m.from_score, m.scores[m.to],
-            m.decided_by, decision_margin)
+            m.decided_by, decision_margin, passed_over=m.passed_over, preference=pref)
     for j in plan.judgements:
-        if j.analysis is None:
-            continue
         obj = idx[j.object]
-        problems = check_text(j.analysis, scene_ids=ids, must_name=(obj.category,),
-                              fills={"subject_name": obj.name})
-        if problems:
-            n["detections_replaced"] += 1
-            why[f"detect:{j.object}"] = problems
+        problems = (check_text(j.analysis, scene_ids=ids, must_name=(obj.category,),
+                               fills={"subject_name": obj.name})
+                    if j.analysis is not None else [])
+        if j.analysis is None or problems:
+            if problems:
+                n["detections_replaced"] += 1
+                why[f"detect:{j.object}"] = problems
+            else:  # the judge gave no words (the prior): the grounded sentence, not a blank
+                n["detections_grounded"] += 1
             place = grounding.place(idx.get(j.receptacle) if j.receptacle else None)
             verdict = "flagged as misplaced" if j.misplaced else "it may stay"
             scores = _verb(obj.name, "scores", "score")

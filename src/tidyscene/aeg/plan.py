@@ -36,7 +36,14 @@ from tidyscene.aeg import replies
 from tidyscene.aeg.enhance import analyse_lazily
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
-from tidyscene.aeg.results import RANKING_SIZE, Candidate, Misplacement, Move, Unsure
+from tidyscene.aeg.results import (
+    RANKING_SIZE,
+    Candidate,
+    Misplacement,
+    Move,
+    PassedOver,
+    Unsure,
+)
 from tidyscene.aeg.safety import (
     Rules,
     decision_set,
@@ -254,6 +261,7 @@ def plan(
                       strict=True))
              if table is not None else {})
     found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
+    passed: dict[str, dict[str, str]] = {}  # object -> places the rules took out, and why
     for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
         subject = ctx.index[m.object]
         here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
@@ -316,6 +324,7 @@ def plan(
                                          reason=el.reason or "no eligible place"))
                 continue
             order = el.places
+            passed[m.object] = el.passed
         cands = decision_set(order, got.scores, top_k, decision_margin)
         found.append((m, got, here, cands))
     if lazy is not None and lm.can_generate:
@@ -337,6 +346,13 @@ def plan(
             failed.append(m.object)
             continue
         ranking = [chosen] + [x for x in r.order[: kept + len(cands)] if x != chosen]
+        rules_out = passed.get(m.object, {})
+        above = []
+        for x in r.order:  # the judge's order: every place it ranked above the target
+            if x == chosen:
+                break
+            if x in rules_out and x in r.scores:
+                above.append(PassedOver(receptacle=x, score=r.scores[x], rule=rules_out[x]))
         stored = r.scores if all_scores else {
             x: r.scores[x] for x in dict.fromkeys([*ranking[:RANKING_SIZE], *cands])
             if x in r.scores
@@ -351,6 +367,7 @@ def plan(
                 scores=stored,
                 analysis=analysis,
                 from_score=here,
+                passed_over=above,
                 decided_by=(
                     "fallback"
                     if analysis == UNREADABLE_DECISION

@@ -36,6 +36,8 @@ class Context:
             ):
                 self.holds.setdefault(r.target, []).append(r.source)
         self.area_name = {m: a.name for a in g.areas if a.name for m in a.members}
+        #: the house's room categories, as every placement request carries them
+        self.house_rooms = tuple(sorted({r.category for r in g.rooms}))
         self._held_by: dict[str, tuple[tuple[str, ...], dict[str, list[int]]]] = {}
 
     def _held(self, place_id: str, subject_id: str) -> tuple[str, ...]:
@@ -89,6 +91,7 @@ class Context:
             place_holds=holds,
             area_name=self.area_name.get(place.id) if place is not None else None,
             task=self.task,
+            house_rooms=self.house_rooms,
         )
 
     def room_request(self, subject: SceneObject, room_id: str) -> JudgeRequest:
@@ -104,6 +107,7 @@ class Context:
             room_category=room.category if room else room_id,
             place_text="",
             task=self.task,
+            house_rooms=self.house_rooms,
         )
 
     def activity_request(self, activity: str, obj: SceneObject) -> JudgeRequest:

@@ -38,6 +38,14 @@ class Candidate(_Model):
     score: float
 
 
+class PassedOver(_Model):
+    """A place the judge ranked above a move's target that the safe-move rules took out."""
+
+    receptacle: str
+    score: float
+    rule: str = Field(description="why the safe-move rules did not take it, in words")
+
+
 class Move(_Model):
     object: str
     from_: str | None = Field(None, alias="from")
@@ -54,6 +62,11 @@ class Move(_Model):
     analysis: str | None = None
     from_score: float | None = Field(
         None, description="placement score of the place it is moved from (safe moves)"
+    )
+    passed_over: list[PassedOver] = Field(
+        default_factory=list,
+        description="places the judge ranked above the target that the safe-move rules took "
+        "out, best first, each with the rule's reason (empty: the target is the judge's best)",
     )
     decided_by: str | None = Field(
         None,

@@ -39,7 +39,7 @@ Housekeep train houses (``benchmarks/bench_trust.py cv``).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.judging import Judge, JudgeRequest
@@ -143,10 +143,13 @@ _KIND_WORDS = {"place": "kind of place", "receptacle": "kind of receptacle", "ro
 
 @dataclass
 class Eligible:
-    """The places a move may go to (best first), or why there are none."""
+    """The places a move may go to (best first), or why there are none; ``passed``: the
+    places the score rules accepted that a later rule took out, with that rule's reason
+    (an explanation names the ones ranked above the chosen target)."""
 
     places: list[str]
     reason: str | None = None
+    passed: dict[str, str] = field(default_factory=dict)
 
 
 def _name(c: str) -> str:
@@ -203,11 +206,22 @@ def eligible_places(
     def where(r: str) -> str:
         return f"the {_name(category[r])}" + (f" in the {_name(rooms[r])}" if r in rooms else "")
 
+    passed: dict[str, str] = {}
+
+    def keep(rs: list[str], ok: Callable[[str], bool], why: Callable[[str], str]) -> list[str]:
+        for r in rs:
+            if not ok(r):
+                passed.setdefault(r, why(r))
+        return [r for r in rs if ok(r)]
+
     if rules.room_margin > 0 and here_room is not None:
         need = here + rules.margin + rules.room_margin
         top = unflagged[0]
-        unflagged = [r for r in unflagged if rooms.get(r, here_room) == here_room
-                     or scores[r] >= need]
+        unflagged = keep(
+            unflagged, lambda r: rooms.get(r, here_room) == here_room or scores[r] >= need,
+            lambda r: (f"it is in another room, where a move needs {need:.0f} ({here:.0f} + "
+                       f"{rules.margin:g} + {rules.room_margin:g} for another room"
+                       f"{_beyond(need)})"))
         if not unflagged:
             return Eligible([], (
                 f"every clearly better place is in another room and none scores {need:.0f} "
@@ -215,12 +229,17 @@ def eligible_places(
                 f"{_beyond(need)}): the best, {where(top)}, scores {scores[top]:.0f}"))
     if rules.second != "off" and parts is not None and here_parts is not None:
         top = unflagged[0]
-        unflagged = [r for r in unflagged if _agrees(parts[r], here_parts, rules)]
+        needs = ([f"at least {rules.agree_bar:g}"] if rules.agree_bar else []) + [
+            f"{rules.agree:g} points more than {here_name}" if rules.agree
+            else f"no less than {here_name}"]
+        unflagged = keep(
+            unflagged, lambda r: _agrees(parts[r], here_parts, rules),
+            lambda r: (f"the judge's parts disagree: without the household knowledge table it "
+                       f"scores {parts[r]['towers']:.0f} against {here_parts['towers']:.0f} "
+                       f"for {here_name} (a move needs, without the table too, "
+                       f"{' and '.join(needs)})"))
         if not unflagged:
             t = parts[top]["towers"]
-            needs = ([f"at least {rules.agree_bar:g}"] if rules.agree_bar else []) + [
-                f"{rules.agree:g} points more than {here_name}" if rules.agree
-                else f"no less than {here_name}"]
             return Eligible([], (
                 f"the judge's parts disagree: {where(top)} scores {scores[top]:.0f}, but "
                 f"without the household knowledge table {t:.0f} against {here_parts['towers']:.0f} "
@@ -228,7 +247,9 @@ def eligible_places(
     if rules.known and parts is not None and here_parts is not None \
             and here_parts.get("named", 0.0) > 0:
         top = unflagged[0]
-        unflagged = [r for r in unflagged if parts[r].get("credit", 0.0) > 0]
+        unflagged = keep(unflagged, lambda r: parts[r].get("credit", 0.0) > 0,
+                         lambda r: "the household knowledge table, which knows this object, "
+                                   "gives it no credit")
         if not unflagged:
             return Eligible([], (
                 "the household knowledge table knows this object, and none of its places for "
@@ -241,6 +262,8 @@ def eligible_places(
             if rubbish is None:
                 rubbish = is_rubbish()
             if not rubbish:
+                passed.setdefault(r, "it is a disposal receptacle, and the judge does not rate "
+                                     "the object as rubbish")
                 continue
         out.append(r)
     if not out:
@@ -258,7 +281,7 @@ def eligible_places(
                 f"the judge cannot tell {where(top)} (score {scores[top]:.0f}) from "
                 f"{where(rival)} (score {scores[rival]:.0f}), another "
                 f"{_KIND_WORDS[rules.lead_kind]}: a move needs a lead of {rules.lead:g} points"))
-    return Eligible(out)
+    return Eligible(out, passed=passed)
 
 
 def _beyond(need: float) -> str:

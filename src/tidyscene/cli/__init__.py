@@ -22,7 +22,8 @@ from tidyscene.errors import InputError, TidysceneError
 
 app = typer.Typer(
     name="tidyscene",
-    help="Tidy a house from its 3D scene graph with a language model.",
+    help="Tidy a house from its 3D scene graph: a learned placement prior judges (offline, no "
+    "language model by default); --llm adds a language model.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,

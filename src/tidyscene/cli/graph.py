@@ -91,11 +91,20 @@ def categories_cmd(
     kind: str | None = typer.Option(
         None, "--type", help="Only this kind: carriable | receptacle | other | room."
     ),
+    check_file: Path | None = typer.Option(
+        None, "--check", help="A scene graph: how the judge's household knowledge table reads "
+        "each of its names (exact, alias, sub-phrase, embedding, none), to which kind, how "
+        "strongly."),
     json_out: bool = JsonOpt,
 ) -> None:
-    """The known categories (the taxonomy's and the learned prior's vocabulary), by kind."""
+    """The known categories (the taxonomy's and the learned prior's vocabulary), by kind; with
+    --check SCENE, what the default judge's household knowledge makes of that scene's names."""
     from tidyscene.errors import InputError
     from tidyscene.scene.taxonomy import known_categories
+
+    if check_file is not None:
+        _check_names(check_file, kind, json_out)
+        return
 
     known = known_categories()
     if kind is not None and kind not in known:
@@ -107,6 +116,43 @@ def categories_cmd(
     for k, names in shown.items():
         console.print(f"[bold]{k}[/bold] ({len(names)}): " + safe(", ".join(names)),
                       soft_wrap=True)
+
+
+def _check_names(file: Path, kind: str | None, json_out: bool) -> None:
+    """``graph categories --check``: one row per room, carriable and receptacle."""
+    from tidyscene.errors import InputError
+    from tidyscene.prior.knowledge import knowledge
+    from tidyscene.prior.model import DEFAULT_WEIGHTS, load_model
+    from tidyscene.prior.names import scene_names, summary
+    from tidyscene.scene.io import load_scene
+
+    types = ("room", "carriable", "receptacle")
+    if kind is not None and kind not in types:
+        raise InputError(f"--type {kind!r} with --check: choose one of {', '.join(types)}")
+    g = load_scene(file)
+    matcher = load_model(DEFAULT_WEIGHTS).knowledge_matcher
+    rows = [m for m in scene_names(g, knowledge(matcher)) if kind is None or m.type == kind]
+    counts = summary(rows)
+    if json_out:
+        print_json({"file": str(file), "matcher": matcher, "names": [m.as_dict() for m in rows],
+                    "summary": counts})
+        return
+    from rich.table import Table
+
+    t = Table(title=f"{safe(file)}: the household knowledge table (matcher {matcher})",
+              title_justify="left")
+    for col in ("id", "type", "category", "room", "matched", "kind", "strength"):
+        t.add_column(col, justify="right" if col == "strength" else "left", overflow="fold")
+    for m in rows:
+        how = m.how + (f" ({', '.join(m.modifiers)})" if m.modifiers else "")
+        t.add_row(safe(m.id), m.type, safe(m.category), safe(m.room), how, m.kind or "-",
+                  f"{m.strength:.2f}")
+    console.print(t)
+    for typ, c in counts.items():
+        weak = c["names"] - c["full"]
+        console.print(f"{typ}: {c['full']} of {c['names']} names at full strength"
+                      + (f"; {weak} weaker or unknown (judged by their meaning alone where "
+                         "nothing matches)" if weak else ""))
 
 
 @graph_app.command("import")

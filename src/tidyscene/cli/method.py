@@ -169,20 +169,36 @@ def _misplaced_table(judgements, g, title: str):
     ):
         t.add_column(col, justify=j, overflow="fold")
     for m in judgements:
+        on = names.get(m.receptacle, "floor") if m.receptacle else "floor"
+        # a judge without words (the prior) still gets its reason: the score and the verdict
+        why = m.analysis or (f"scores {m.score:.0f} on the {on}: "
+                             + ("flagged as misplaced." if m.misplaced else "it may stay."))
         t.add_row(
             f"{safe(names.get(m.object, m.object))} [dim]{safe(m.object)}[/dim]",
-            safe(names.get(m.receptacle, "floor") if m.receptacle else "floor"),
+            safe(on),
             f"{m.score:.0f}",
             "[red]yes[/red]" if m.misplaced else "no",
-            safe(first_sentence(m.analysis)),
+            safe(first_sentence(why)),
         )
     return t
+
+
+def _place_words(idx: dict, rooms: dict[str, str], rid: str) -> str:
+    """A receptacle for a table cell: its name, its room and its id (two shelves differ)."""
+    from tidyscene.scene.text import room_words
+
+    o = idx.get(rid)
+    if o is None:
+        return safe(rid)
+    room = f" in the {room_words(rooms[o.room])}" if o.room in rooms else ""
+    return f"{safe(o.name + room)} [dim]{safe(rid)}[/dim]"
 
 
 def _moves_table(moves, g, title: str = "moves"):
     from rich.table import Table
 
     names = _names(g)
+    idx, rooms = g.index(), {r.id: r.category for r in g.rooms}
     t = Table(title=title, title_justify="left")
     for col in ("object", "from", "to", "next best", "analysis"):
         t.add_column(col, overflow="fold")
@@ -191,7 +207,8 @@ def _moves_table(moves, g, title: str = "moves"):
             f"{safe(names.get(mv.object, mv.object))} [dim]{safe(mv.object)}[/dim]",
             safe(names.get(mv.from_, "floor") if mv.from_ else "floor"),
             f"[green]{safe(names.get(mv.to, mv.to))}[/green] [dim]{safe(mv.to)}[/dim]",
-            safe(", ".join(names.get(r, r) for r in mv.ranking[1:4])),
+            "; ".join(f"{_place_words(idx, rooms, r)} ({mv.scores[r]:.0f})" if r in mv.scores
+                      else _place_words(idx, rooms, r) for r in mv.ranking[1:4]),
             safe(first_sentence(mv.analysis)),
         )
     return t

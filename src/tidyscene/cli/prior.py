@@ -50,6 +50,10 @@ def train_cmd(
         "an older prior's is in docs/history/records/ (docs/history.md). Default: the "
         "shipped prior's recipe.",
     ),
+    matcher: int | None = typer.Option(
+        None, "--matcher", help="Knowledge matcher version to train with (default: the "
+        "recipe's): 1 (the default file's), 2, or 3 (the public vocabularies' names, rooms, the "
+        "absent-room rule; docs/names.md)."),
     as_json: bool = JsonOpt,
 ) -> None:
     """Train on the train-split objects only (settings chosen by cross-validation over them);
@@ -58,7 +62,9 @@ def train_cmd(
 
     from rich.progress import Progress
 
+    from tidyscene.errors import InputError
     from tidyscene.prior.data import load_prior_data
+    from tidyscene.prior.knowledge import MATCHERS
     from tidyscene.prior.model import save_model
     from tidyscene.prior.train import TrainConfig, check_data, recipe, train
 
@@ -71,6 +77,11 @@ def train_cmd(
         check_data(record, data, str(recipe_file))
     if seed is not None:
         cfg = replace(cfg, seed=seed)
+    if matcher is not None:
+        if matcher not in MATCHERS:
+            raise InputError(f"--matcher {matcher}: choose one of "
+                             f"{', '.join(map(str, MATCHERS))}")
+        cfg = replace(cfg, knowledge_matcher=matcher)
     with Progress(console=err_console, transient=True) as bar:
         task = bar.add_task("training", total=cfg.folds + 1)
 
@@ -128,7 +139,9 @@ def check_cmd(
         "check",
         "--set",
         help="check (113 objects, evaluation; never tuned on), dev (201 objects in 3 houses, "
-        "the development set that chose the knowledge weight) or a PATH in either format.",
+        "the development set that chose the knowledge weight), one of the naming sets "
+        "(camelcase, freetext, scannet, snake_case: a house each, evaluation) or a PATH in "
+        "either format.",
     ),
     as_json: bool = JsonOpt,
 ) -> None:

@@ -52,8 +52,10 @@ def score_cmd(
         return "n/a" if x is None else f"{100 * x:.0f}%"
 
     console.print(
-        f"moved {s.moved} of {s.carriables}: {s.moved_misplaced} were misplaced "
-        f"({pct(d['moved_misplaced'])}), {s.moved_correct} go to a correct place "
+        f"moved {s.moved} of {s.carriables}: {s.moved_misplaced} "
+        f"{'was' if s.moved_misplaced == 1 else 'were'} misplaced "
+        f"({pct(d['moved_misplaced'])}), {s.moved_correct} "
+        f"{'goes' if s.moved_correct == 1 else 'go'} to a correct place "
         f"({pct(d['moved_correct'])}); misplaced {s.misplaced} before, "
         f"{s.misplaced_after} after; left misplaced {s.left_misplaced} "
         f"({s.unsure} flagged unsure); moves to a place scored lower than the current one: "

@@ -149,6 +149,28 @@ class PreferenceJudge:
         by = f", most alike by {aspect}" if aspect else ""
         return f"like the {like}, which you keep on the {rec_words}{by}"
 
+    def reason_for(self, subject_id: str, subject_category: str, place_id: str) -> str | None:
+        """Why the household's preferences put this object on ``place_id``, in words -- the
+        pin (a correction: "you said it belongs on the shelf"; TidyBot's seen placement: "you
+        keep it on ..."), or the examples where they speak for it and this is their best
+        receptacle -- else None (commonsense decided). Explanations quote it."""
+        pinned = self.pins.get(subject_id)
+        if pinned is not None:
+            if pinned != place_id:
+                return None
+            said = ("you said it belongs on" if self._pin_source[subject_id] == "correction"
+                    else "you keep it on")
+            return f"{said} the {self._words.get(pinned, pinned)}"
+        if not self.similarity or place_id not in self.receptacles:
+            return None
+        subject = self._words.get(subject_id, subject_category.replace("_", " "))
+        self._evidence_for([subject])
+        s = self._said[subject]
+        k = self.receptacles.index(place_id)
+        if s.weight < SPEAKS or not s.covered[k] or int(np.argmax(s.probs)) != k:
+            return None
+        return self._why(subject, s, k)
+
     # -- the Judge protocol ----------------------------------------------------------------
 
     def _prompted(self, r: JudgeRequest) -> JudgeRequest:

@@ -6,6 +6,10 @@ Two files share one scorer:
   house and 113 everyday objects, each with the places where it is acceptable. It was written
   before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
+- ``data/naming/*.yaml`` (the *naming* sets, ``--set camelcase|freetext|scannet|snake_case``):
+  one house each, named in one convention (AI2-THOR CamelCase, LVIS-style free text,
+  ScanNet200 labels, snake_case) and lacking some usual rooms, at least 40 objects each;
+  written before any judge ran on them, evaluation only.
 - ``data/commonsense_dev.yaml`` (the *development* set, ``--set dev``): 201 everyday objects in
   3 houses with different layouts and spellings, written independently of the check set and of
   the knowledge table. It is one of the two criteria that chose the knowledge term's weight
@@ -32,8 +36,12 @@ from tidyscene.prior.texts import phrase
 DATA = Path(__file__).resolve().parent / "data"
 CHECK_FILE = DATA / "commonsense_check.yaml"
 DEV_FILE = DATA / "commonsense_dev.yaml"
+#: The naming check sets (``data/naming/``): one house each, named in one convention and
+#: lacking some usual rooms; evaluation sets like ``check`` (module docstring).
+NAMING_SETS = {n: DATA / "naming" / f"{n}.yaml" for n in ("camelcase", "freetext", "scannet",
+                                                          "snake_case")}
 #: ``--set`` names of the bundled files.
-SETS = {"check": CHECK_FILE, "dev": DEV_FILE}
+SETS = {"check": CHECK_FILE, "dev": DEV_FILE, **NAMING_SETS}
 
 
 @dataclass(frozen=True)
@@ -129,6 +137,7 @@ def load_check(path: str | Path = CHECK_FILE) -> CheckSet:
 
 def house_requests(house: CheckHouse) -> list[JudgeRequest]:
     """Placement requests for every object x every place of ``house`` (object-major)."""
+    rooms = tuple(sorted({room for room, _ in house.places}))
     return [
         JudgeRequest(
             wording="place",
@@ -139,6 +148,7 @@ def house_requests(house: CheckHouse) -> list[JudgeRequest]:
             place_category=rec,
             room_category=room,
             place_text=f"{phrase(rec)} in the {phrase(room)}",
+            house_rooms=rooms,
         )
         for obj in house.objects
         for room, rec in house.places

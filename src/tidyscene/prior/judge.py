@@ -164,7 +164,8 @@ class PriorJudge:
 
             kn = knowledge(self.model.knowledge_matcher)
             k = kn.terms(
-                [(r.subject_category, r.room_category, r.place_category) for r in requests],
+                [(r.subject_category, r.room_category, r.place_category, r.house_rooms)
+                 for r in requests],
                 self.model.knowledge_other_room,
             )
             named = np.array([kn.named(r.subject_category) for r in requests], dtype=bool)
@@ -229,6 +230,7 @@ class PriorJudge:
         if self.context is not None and self.context.weight:
             return None
         uniq = list(dict.fromkeys(places))
+        house = tuple(sorted({room for room, _ in uniq}))  # the places are the house's
         pos = {k: i for i, k in enumerate(uniq)}
         idx = np.array([pos[k] for k in places], dtype=np.int64)
         memo: dict[str, np.ndarray] = {}  # houses repeat categories: one row per category
@@ -245,6 +247,7 @@ class PriorJudge:
                         place_category=cat,
                         room_category=room,
                         place_text="",
+                        house_rooms=house,
                     )
                     for room, cat in uniq
                 ]
@@ -293,16 +296,36 @@ class PriorJudge:
             return None
         return TablePlaces(kind=m.entry.kind, exact=m.how == "exact", places=m.entry.places)
 
-    def table_credit(self, category: str, room_category: str, receptacle_category: str
-                     ) -> float:
+    def table_credit(self, category: str, room_category: str, receptacle_category: str,
+                     house_rooms: tuple[str, ...] = ()) -> float:
         """The table's credit (0-1, match strength included) for one place, as the judge's
-        knowledge term reads it."""
+        knowledge term reads it (``house_rooms``: the house's room categories, as the
+        placement requests carry them)."""
         if not self.model.uses_knowledge:
             return 0.0
         from tidyscene.prior.knowledge import knowledge
 
         return knowledge(self.model.knowledge_matcher).term(
-            category, room_category, receptacle_category, self.model.knowledge_other_room)
+            category, room_category, receptacle_category, self.model.knowledge_other_room,
+            house=tuple(house_rooms))
+
+    def table_match(self, category: str, room_category: str, receptacle_category: str,
+                    house_rooms: tuple[str, ...] = ()) -> tuple[int, str] | None:
+        """Which of the table's places for ``category`` credits this place, and how
+        (:meth:`tidyscene.prior.knowledge.Knowledge.place_match`): ``(index into
+        table_places(category).places, how)``, or None where the table gives it no credit."""
+        if self.model.uses_knowledge is False or self.table_places(category) is None:
+            return None
+        from tidyscene.prior.knowledge import knowledge
+
+        kn = knowledge(self.model.knowledge_matcher)
+        entry = kn.match(category).entry
+        r = kn.room(room_category)
+        at = r if kn.matcher >= 3 else None
+        return kn.place_match(entry, r, kn.receptacle_kind(receptacle_category, at),
+                              kn.receptacle_part(receptacle_category, at),
+                              self.model.knowledge_other_room,
+                              kn.house(tuple(house_rooms)) if kn.matcher >= 3 else None)
 
     def _rate_rubbish(
         self, requests: list[JudgeRequest], rows: list[int], out: list[Judgement | None]

@@ -37,6 +37,30 @@ steps:
   Heads agree when the last words are equal (a plural dropped) or one ends with the other
   (``racquetball`` and ``ball``).
 
+Matcher version 3 (``docs/names.md``; ``graph categories --check`` reads a scene with the
+default file's version) is version 2 plus what real scene graphs'
+names and houses need, all data: ``data/household_names.yaml`` and one file per public
+vocabulary in ``data/vocabularies/`` (AI2-THOR, ScanNet200, LVIS, Objects365, HSSD,
+ReplicaCAD, Housekeep train names; each file's header names its source):
+
+- a name is *cleaned* first: a parenthesised sense dropped (LVIS ``stapler_(stapling_machine)``),
+  a leading item number (YCB ``002_master_chef_can``), trailing instance numbers and a dataset
+  prefix (ReplicaCAD ``frl_apartment_``); Objects365's ``pen/pencil`` is its whole name as a
+  vocabulary spells it, else its strongest alternative;
+- after an exact kind or alias, a vocabulary's alias of an entry matches at strength 1
+  (``how == "alias"``; the gate reads it as a name);
+- a receptacle spelling may mean another kind in a room (``receptacles_by_room``: a side table
+  in a bedroom is a nightstand, a ``bottom_cabinet`` in a bathroom a bathroom cabinet), then a
+  vocabulary's receptacle aliases, then version 2's steps;
+- a room may serve as others (``room_serves``: a child's room is a bedroom too): their places
+  credit it at ``ROOM_ALSO``;
+- when a house has none of an entry's rooms (nor one serving as them), its first place credits
+  its kind in any room at ``ABSENT_ROOM`` (``ABSENT_PLACES``): the object goes to its usual kind
+  of receptacle wherever that stands. The house is the requests' ``house_rooms``; without them
+  (training, a place asked about alone) this rule is off;
+- a receptacle of a kind with parts whose part is not known (a kitchen ``Cabinet``) gets
+  ``PART_UNKNOWN`` of a place naming a part (a fork's drawer), no longer full credit.
+
 Modifiers. The *family* of an entry is read from its own places: a rule's ``family`` is a list
 of ``room/kind`` patterns (``*`` = any) and fits when one of the entry's places matches one of
 them (clothes and linen are the entries with a ``laundry_basket`` place, dishes and cookware
@@ -105,8 +129,14 @@ from tidyscene.prior.texts import phrase
 KNOWLEDGE_FILE = Path(__file__).resolve().parent / "data" / "household_knowledge.yaml"
 #: Names and packaging words read by matcher version 2 only (module docstring).
 ADDITIONS_FILE = KNOWLEDGE_FILE.with_name("household_knowledge_additions.yaml")
-#: Matcher versions: 1 (the default file's), 2 (head-aware, with the additions file).
-MATCHERS = (1, 2)
+#: Matcher 3: how room context changes a receptacle's kind, rooms that serve as others, and
+#: entries the public vocabularies needed (module docstring, "Matcher version 3").
+NAMES_FILE = KNOWLEDGE_FILE.with_name("household_names.yaml")
+#: Matcher 3: one file per public vocabulary: its names, as published, and its aliases.
+VOCABULARY_DIR = KNOWLEDGE_FILE.with_name("vocabularies")
+#: Matcher versions: 1 (prior-v8's), 2 (head-aware, with the additions file), 3 (2 with
+#: the public vocabularies' aliases, rooms and room-aware receptacle kinds).
+MATCHERS = (1, 2, 3)
 
 DECAY = 0.75
 STAR = 0.75
@@ -120,6 +150,24 @@ OBJ_COS_FLOOR = 0.6
 NEAR_COS = 0.7
 #: Generic receptacle kinds and the family word a specific kind must contain to be "of" them.
 GENERIC_FAMILY = {"cabinet": "cabinet", "shelf": "shelf"}
+#: Matcher 3: a room that serves as another (a child's room is a bedroom) gets this factor for
+#: the other room's places: as if the place came one rank later.
+ROOM_ALSO = DECAY
+#: Matcher 3: when the house has none of an entry's rooms, its places credit their kinds in
+#: any room at this factor (as a ``*`` place does), so the object goes to its usual kind of
+#: receptacle wherever that stands (a stapler to the bedroom desk in a house without a home
+#: office). A house with one of its rooms keeps the other rooms' places at ``other_room``.
+ABSENT_ROOM = STAR
+#: Matcher 3: which places of such an entry the absent-room rule credits: ``"all"``,
+#: ``"first"`` (its usual place only) or ``"specific"`` (not a generic kind: cabinet, shelf,
+#: box, table, floor -- the towers judge those).
+ABSENT_PLACES = "first"
+#: the generic kinds ``"specific"`` leaves out
+GENERIC_KINDS = frozenset({"cabinet", "shelf", "storage_box", "table", "carpet"})
+#: Matcher 3: a place names a part (``kitchen_cabinet:drawer``) and the scene's receptacle is of
+#: the kind but its part is not known (a plain ``Cabinet`` in a kitchen): halfway, in rank,
+#: between the named part (1) and another part (``DECAY``).
+PART_UNKNOWN = DECAY**0.5
 
 
 @dataclass(frozen=True)
@@ -133,7 +181,7 @@ class Entry:
 class Match:
     entry: Entry | None
     strength: float
-    how: str  # "exact", "sub-phrase", "embedding" or "none"
+    how: str  # "exact", "alias", "sub-phrase", "embedding" or "none"
     modifiers: tuple[str, ...] = ()  # state modifiers applied to the entry ("dirty", ...)
 
 
@@ -186,12 +234,21 @@ def _place(text: str) -> tuple[str, str]:
 class Knowledge:
     """The table, indexed for matching; one instance per process (:func:`knowledge`)."""
 
-    def __init__(self, path: str | Path = KNOWLEDGE_FILE, additions: str | Path | None = None):
+    def __init__(
+        self,
+        path: str | Path = KNOWLEDGE_FILE,
+        additions: str | Path | None = None,
+        names: str | Path | None = None,
+        vocabularies: str | Path | None = None,
+    ):
         """``additions``: a file of added names (``ADDITIONS_FILE``); given, this is matcher
-        version 2 (module docstring), else version 1."""
+        version 2 (module docstring), else version 1. ``names`` and ``vocabularies``
+        (``NAMES_FILE``, ``VOCABULARY_DIR``), given with ``additions``: version 3."""
         raw = Path(path).read_bytes()
         extra_raw = Path(additions).read_bytes() if additions is not None else b""
         self.matcher = 2 if additions is not None else 1
+        if additions is not None and names is not None:
+            self.matcher = 3
         self.sha = hashlib.sha256(raw + extra_raw).hexdigest()
         # libyaml's safe loader when installed (same data, 5x faster than pure Python's:
         # the table is read by every process that judges)
@@ -239,8 +296,19 @@ class Knowledge:
             for w in spec["words"]:
                 self.modifier_of[tuple(str(w).split("_"))] = name
         self._check_modifiers(set(data["receptacles"]))
+        # the embedded names and spellings are matcher 2's in matcher 3 too (the vocabularies'
+        # aliases are whole names, matched before any embedding), so both share one vector cache
         self._name_list = sorted(self.names)
         self._spellings = sorted(self.rec_kind)
+        self.vocab_names: dict[str, str] = {}  # matcher 3: a vocabulary's name -> entry kind
+        self.vocab_recs: dict[str, str] = {}  # matcher 3: a vocabulary's receptacle -> kind
+        self.rec_by_room: dict[str, dict[str, str]] = {}  # spelling -> {room: kind}
+        self.serves: dict[str, tuple[str, ...]] = {}  # room -> the rooms it also serves as
+        self.strip_prefixes: tuple[str, ...] = ()
+        self.vocabularies: dict[str, dict] = {}  # name -> the file's data (coverage, headers)
+        if self.matcher >= 3:
+            self._load_names(Path(names), Path(vocabularies) if vocabularies else None,
+                             set(data["receptacles"]))
         self._vecs: np.ndarray | None = None
         self._rec_vecs: np.ndarray | None = None
         self._memo: dict[str, Match] = {}
@@ -267,6 +335,59 @@ class Knowledge:
             if n in self.names:
                 raise ValueError(f"addition {n!r}: already a name of {self.names[n]!r}")
             self.names[n] = kind
+
+    def _load_names(self, names: Path, vocab_dir: Path | None, kinds: set[str]) -> None:
+        """Matcher 3's files (module docstring): ``household_names.yaml`` (rooms that serve as
+        others, receptacle kinds by room, entries and non-receptacles the vocabularies needed)
+        and each vocabulary's aliases. A name of an unknown kind, room or entry is a table error,
+        found at load."""
+        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+        data = yaml.load(names.read_bytes(), Loader=loader) or {}  # noqa: S506
+        rooms = set(self.rooms)
+        before = set(self.names)
+        self._add_names({"objects": data.get("objects") or {}}, kinds)
+        for n in set(self.names) - before:
+            self.flat.setdefault(n.replace("_", ""), self.names[n])
+        for room, others in (data.get("room_serves") or {}).items():
+            bad = [r for r in (room, *others) if r not in rooms]
+            if bad:
+                raise ValueError(f"room_serves: unknown room {bad[0]!r}")
+            self.serves[room] = tuple(others)
+        for spelling, by_room in (data.get("receptacles_by_room") or {}).items():
+            for room, kind in by_room.items():
+                if room not in rooms or kind not in kinds:
+                    raise ValueError(f"receptacles_by_room {spelling!r}: unknown {room}/{kind}")
+            self.rec_by_room[_snake(spelling)] = dict(by_room)
+        self.not_receptacles = self.not_receptacles | frozenset(data.get("not_receptacles") or ())
+        self.strip_prefixes = tuple(data.get("strip_prefixes") or ())
+        for f in sorted(vocab_dir.glob("*.yaml")) if vocab_dir is not None else ():
+            vocab = yaml.load(f.read_bytes(), Loader=loader) or {}  # noqa: S506
+            self.vocabularies[f.stem] = vocab
+            for name, kind in (vocab.get("objects") or {}).items():
+                if kind not in self.entries:
+                    raise ValueError(f"{f.name}: {name!r} names unknown entry {kind!r}")
+                self.vocab_names.setdefault(self.clean(name), kind)
+            for name, kind in (vocab.get("receptacles") or {}).items():
+                if kind not in kinds:
+                    raise ValueError(f"{f.name}: {name!r} names unknown receptacle {kind!r}")
+                self.vocab_recs.setdefault(self.clean(name), kind)
+
+    def clean(self, category: str) -> str:
+        """The snake phrase of a category as a vocabulary spells it; matcher 3 also drops a
+        parenthesised sense (LVIS ``stapler_(stapling_machine)``), a leading item number
+        (YCB ``002_master_chef_can``), instance numbers and a dataset prefix
+        (ReplicaCAD ``frl_apartment_``)."""
+        text = str(category)
+        if self.matcher >= 3:
+            text = re.sub(r"\([^)]*\)", " ", text)
+            text = re.sub(r"^\s*\d+(-[a-z])?[_\s]", "", text)
+        snake = _snake(text)
+        if self.matcher >= 3:
+            for p in self.strip_prefixes:
+                if snake.startswith(p) and len(snake) > len(p):
+                    snake = snake[len(p):]
+            snake = re.sub(r"(_\d+)+$", "", snake)
+        return snake
 
     @staticmethod
     def _rule(r: dict) -> Rule:
@@ -344,12 +465,27 @@ class Knowledge:
 
     def match(self, category: str) -> Match:
         """The entry an object category matches, and how strongly (module docstring)."""
-        snake = _snake(category)
+        if self.matcher >= 3 and "/" in str(category):
+            return self._alternatives(str(category))
+        snake = self.clean(category)
         if snake in self._memo:
             return self._memo[snake]
         m = self._match(snake)
         self._memo[snake] = m
         return m
+
+    def _alternatives(self, category: str) -> Match:
+        """Matcher 3: ``pen/pencil`` (Objects365's alternatives): the whole name as a
+        vocabulary spells it, else the strongest alternative (the first among equals)."""
+        whole = self.clean(category.replace("/", "_"))
+        if whole in self.vocab_names:
+            return Match(self.entries[self.vocab_names[whole]], 1.0, "alias")
+        best = Match(None, 0.0, "none")
+        for part in filter(None, (p.strip() for p in category.split("/"))):
+            m = self.match(part)
+            if m.entry is not None and m.strength > best.strength:
+                best = m
+        return best
 
     def _split_modifiers(self, words: list[str]) -> tuple[list[str], list[str]]:
         """(modifier names in order, the remaining words); longest modifier phrase first."""
@@ -375,6 +511,8 @@ class Knowledge:
         kind = self._exact(snake)
         if kind is not None:
             return Match(self.entries[kind], 1.0, "exact")
+        if snake in self.vocab_names:
+            return Match(self.entries[self.vocab_names[snake]], 1.0, "alias")
         words = snake.split("_")
         mods, rest = self._split_modifiers(words)
         if mods and rest:
@@ -434,31 +572,71 @@ class Knowledge:
             return replace(entry, places=tuple(places)) if places else entry
         return entry
 
+    def receptacle_kind(self, category: str, room: str | None = None) -> str | None:
+        """Canonical receptacle kind of a scene receptacle category (None: no kind). Matcher 3
+        reads ``room`` (a table room): a spelling may mean another kind there (a side table in
+        a bedroom is a nightstand), and a vocabulary's own spellings come next."""
+        return self.receptacle_match(category, room)[0]
+
     @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
-    def receptacle_kind(self, category: str) -> str | None:
-        """Canonical receptacle kind of a scene receptacle category (None: no kind)."""
-        snake = _snake(category)
+    def receptacle_match(self, category: str, room: str | None = None) -> tuple[str | None, str]:
+        """``(kind, how)``: :meth:`receptacle_kind` and which step found it -- ``"exact"`` (a
+        table spelling), ``"alias"`` (a spelling in this room, or a vocabulary's), ``"sub-phrase"``
+        (a head or qualifier), ``"embedding"``, ``"not a receptacle"`` or ``"none"``."""
+        snake = self.clean(category)
         if not snake:
-            return None
+            return None, "none"
         words = snake.split("_")
+        if self.matcher >= 3:
+            for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
+                by_room = self.rec_by_room.get(cand)
+                if by_room and room in by_room:
+                    return by_room[room], "alias"
+            if snake in self.vocab_recs:
+                return self.vocab_recs[snake], "alias"
         for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
             if cand in self.rec_kind:
-                return self.rec_kind[cand]
+                return self.rec_kind[cand], "exact"
         if self._not_a_receptacle(words):
-            return None
+            return None, "not a receptacle"
         for i, size, sub in _head_sub_phrases(words):
             if sub in self.rec_kind:
                 if sub in self.generic_heads:
                     other = words[:i] + words[i + size :]
-                    return self._qualified(other) or self.generic_heads[sub]
-                return self.rec_kind[sub]
+                    return self._qualified(other) or self.generic_heads[sub], "sub-phrase"
+                return self.rec_kind[sub], "sub-phrase"
         if any(w in self.generic_heads for w in words) and (k := self._qualified(words)):
-            return k  # a qualifier names the kind only beside a receptacle word
+            return k, "sub-phrase"  # a qualifier names the kind only beside a receptacle word
         from tidyscene.llm.embeddings import embed
 
         sims = self._spelling_vectors() @ embed([phrase(snake)])[0]
         j = int(np.argmax(sims))
-        return self.rec_kind[self._spellings[j]] if sims[j] >= NEAR_COS else None
+        if sims[j] >= NEAR_COS:
+            return self.rec_kind[self._spellings[j]], "embedding"
+        return None, "none"
+
+    def full_name(self, category: str) -> str | None:
+        """What the table knows ``category`` as at full strength without any embedding: the
+        object entry of an exact name or alias, else the receptacle kind of a spelling (any
+        room), else None. The coverage of a vocabulary counts these (docs/names.md)."""
+        if self.matcher >= 3 and "/" in str(category):
+            alts = [str(category).replace("/", "_"), *str(category).split("/")]
+            return next((k for a in alts if a.strip() and (k := self.full_name(a.strip()))), None)
+        snake = self.clean(category)
+        if not snake:
+            return None
+        kind = self._exact(snake) or self.vocab_names.get(snake)
+        if kind is not None:
+            return kind
+        words = snake.split("_")
+        for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
+            if cand in self.vocab_recs:
+                return self.vocab_recs[cand]
+            if cand in self.rec_kind:
+                return self.rec_kind[cand]
+            if cand in self.rec_by_room:
+                return next(iter(self.rec_by_room[cand].values()))
+        return None
 
     def _not_a_receptacle(self, words: list[str]) -> bool:
         """The category, or its last one or two words (its head: ``bathroom_mirror``,
@@ -509,13 +687,13 @@ class Knowledge:
 
     # ------------------------------------------------------------------ the term
     @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
-    def receptacle_part(self, category: str) -> str | None:
+    def receptacle_part(self, category: str, room: str | None = None) -> str | None:
         """The part of its kind a scene receptacle is (``top_cabinet`` -> ``upper``), or None
         when its kind has no parts or its spelling and words do not tell."""
-        kind = self.receptacle_kind(category)
+        kind = self.receptacle_kind(category, room)
         if kind not in self.part_words:
             return None
-        snake = _snake(category)
+        snake = self.clean(category)
         if snake in self.part_spelling:
             return self.part_spelling[snake]
         words = self.part_words[kind]
@@ -528,52 +706,143 @@ class Knowledge:
         kind: str | None,
         part: str | None = None,
         other_room: float = OTHER_ROOM,
+        house: frozenset[str] | None = None,
     ) -> float:
         """How well (room, kind[, part]) matches the entry's places, 0..1 (module docstring);
-        ``other_room``: the factor of a place of the right kind in another room."""
+        ``other_room``: the factor of a place of the right kind in another room. Matcher 3 also
+        reads ``house``, the table rooms of the house (None: not known), for the rooms that
+        serve as others and the places of rooms the house lacks."""
+        return max((c for _, c, _ in self._place_credits(entry, room, kind, part, other_room,
+                                                           house)), default=0.0)
+
+    def place_match(
+        self,
+        entry: Entry,
+        room: str | None,
+        kind: str | None,
+        part: str | None = None,
+        other_room: float = OTHER_ROOM,
+        house: frozenset[str] | None = None,
+    ) -> tuple[int, str] | None:
+        """Which of the entry's places gives :meth:`place_credit` its value, and how it fits:
+        ``"place"`` (its room and kind), ``"any room"`` (a ``*`` place), ``"part"`` (its room
+        and kind, another or an unknown part), ``"serves"`` (a room that serves as its room),
+        ``"absent room"`` (its kind; the house lacks its room), ``"other room"`` or
+        ``"related"`` (a kind of its family, or declared related). None: no credit. Explanations
+        say which (:mod:`tidyscene.aeg.explain`)."""
+        best = None
+        for i, c, how in self._place_credits(entry, room, kind, part, other_room, house):
+            if c > 0 and (best is None or c > best[0]):
+                best = (c, i, how)
+        return None if best is None else (best[1], best[2])
+
+    def _place_credits(self, entry, room, kind, part, other_room, house):
+        """``(place index, credit, how)`` of every entry place that fits (:meth:`place_match`)."""
         if kind is None:
-            return 0.0
-        best = 0.0
+            return
+        parts = kind in self.part_words
+        # the absent-room rule speaks only for an object none of whose rooms the house has
+        if house is not None and any(self.present(r, house) for r, _ in entry.places
+                                     if r != "*"):
+            house = None
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
+            at = house if _absent_applies(i, p_kind) else None
             if p_kind == kind:
-                c = 1.0 if p_room == room else STAR if p_room == "*" else other_room
+                how = "place" if p_room == room else "any room" if p_room == "*" else None
+                c = 1.0 if p_room == room else STAR if p_room == "*" else 0.0
+                if how is None:
+                    c, how = self._room_fit(p_room, room, other_room, at)
                 if p_part and part and p_part != part:
                     c *= DECAY
+                    how = "part" if how == "place" else how
+                elif p_part and part is None and parts and self.matcher >= 3:
+                    c *= PART_UNKNOWN
+                    how = "part" if how == "place" else how
             elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
-                c = GENERIC * (1.0 if p_room in (room, "*") else other_room)
+                c = GENERIC * (1.0 if p_room in (room, "*") else (
+                    self._room_factor(p_room, room, other_room, at)))
+                how = "related"
             else:
                 continue
-            best = max(best, c * DECAY**i)
-        return best
+            yield i, c * DECAY**i, how
+
+    def _room_fit(self, p_room, room, other_room, house) -> tuple[float, str]:
+        """:meth:`_room_factor` and which rule gave it."""
+        f = self._room_factor(p_room, room, other_room, house)
+        if self.matcher >= 3 and f > other_room:
+            if room is not None and p_room in self.serves.get(room, ()) and f == ROOM_ALSO:
+                return f, "serves"
+            return f, "absent room"
+        return f, "other room"
+
+    def _room_factor(
+        self, p_room: str, room: str | None, other_room: float, house: frozenset[str] | None
+    ) -> float:
+        """The factor of a place of room ``p_room`` for a receptacle in another room ``room``:
+        ``other_room``, or with matcher 3 ``ROOM_ALSO`` where ``room`` serves as ``p_room``
+        and ``ABSENT_ROOM`` where the house (given only when it has none of the entry's rooms:
+        :meth:`_place_credits`) has no room that is or serves as ``p_room``."""
+        f = other_room
+        if self.matcher < 3:
+            return f
+        if room is not None and p_room in self.serves.get(room, ()):
+            f = max(f, ROOM_ALSO)
+        if house is not None and not self.present(p_room, house):
+            f = max(f, ABSENT_ROOM)
+        return f
+
+    def present(self, room: str, house: frozenset[str]) -> bool:
+        """Whether a house of these table rooms has ``room``, or a room that serves as it."""
+        return room in house or any(room in self.serves.get(h, ()) for h in house)
+
+    @lru_cache(maxsize=1024)  # noqa: B019 - one instance per process
+    def house(self, room_categories: tuple[str, ...]) -> frozenset[str] | None:
+        """The table rooms of a house's room categories (None: none given, not known)."""
+        if not room_categories:
+            return None
+        return frozenset(r for r in map(self.room, room_categories) if r is not None)
 
     def term(
-        self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM
+        self,
+        obj: str,
+        room: str,
+        receptacle: str,
+        other_room: float = OTHER_ROOM,
+        house: tuple[str, ...] = (),
     ) -> float:
-        """Match strength times place credit for one (object, room, receptacle)."""
+        """Match strength times place credit for one (object, room, receptacle); ``house``,
+        the house's room categories (matcher 3 reads them; empty: not known)."""
         m = self.match(obj)
         if m.entry is None:
             return 0.0
+        r = self.room(room)
+        at = r if self.matcher >= 3 else None
         return m.strength * self.place_credit(
             m.entry,
-            self.room(room),
-            self.receptacle_kind(receptacle),
-            self.receptacle_part(receptacle),
+            r,
+            self.receptacle_kind(receptacle, at),
+            self.receptacle_part(receptacle, at),
             other_room,
+            self.house(tuple(house)) if self.matcher >= 3 else None,
         )
 
     def terms(
-        self, triples: list[tuple[str, str, str]], other_room: float = OTHER_ROOM
+        self, triples: list[tuple], other_room: float = OTHER_ROOM
     ) -> np.ndarray:
+        """:meth:`term` of many ``(object, room, receptacle[, house rooms])``."""
         # a house asks about few distinct triples many times: each is worked out once
-        got = {t: self.term(*t, other_room=other_room) for t in dict.fromkeys(triples)}
+        got = {
+            t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
+            for t in dict.fromkeys(triples)
+        }
         return np.array([got[t] for t in triples], dtype=np.float64)
 
     def named(self, category: str) -> bool:
         """Whether the table knows ``category`` by name (an exact kind or alias): the
         knowledge gate of a file whose ``open`` is 1 opens for such objects however close a
-        train object is."""
-        return self.match(category).how == "exact"
+        train object is. Matcher 3: a public vocabulary's alias is a name too."""
+        return self.match(category).how in ("exact", "alias")
 
     def opens(self, category: str, strength: float) -> bool:
         """Whether the table matches ``category`` at least ``strength`` strongly: the prior's
@@ -592,6 +861,16 @@ class Knowledge:
         if m.entry is None or m.strength < min_strength:
             return None
         return m.entry.rubbish
+
+
+def _absent_applies(i: int, kind: str) -> bool:
+    """Whether the absent-room rule credits an entry's place ``i`` of ``kind``
+    (:data:`ABSENT_PLACES`)."""
+    if ABSENT_PLACES == "first":
+        return i == 0
+    if ABSENT_PLACES == "specific":
+        return kind not in GENERIC_KINDS
+    return True
 
 
 def _head_sub_phrases(words: list[str]):
@@ -628,6 +907,8 @@ def knowledge(matcher: int = 1) -> Knowledge:
 
 @lru_cache(maxsize=len(MATCHERS))
 def _knowledge(matcher: int) -> Knowledge:
+    if matcher >= 3:
+        return Knowledge(additions=ADDITIONS_FILE, names=NAMES_FILE, vocabularies=VOCABULARY_DIR)
     return Knowledge(additions=ADDITIONS_FILE if matcher >= 2 else None)
 
 

@@ -35,7 +35,7 @@ import numpy as np
 from tidyscene.bench.orr import orr_map
 from tidyscene.errors import InputError
 from tidyscene.prior.data import PriorData, sha256
-from tidyscene.prior.knowledge import ADDITIONS_FILE
+from tidyscene.prior.knowledge import ADDITIONS_FILE, NAMES_FILE, VOCABULARY_DIR
 from tidyscene.prior.model import (
     BLEND,
     CALIBRATION,
@@ -73,7 +73,8 @@ class TrainConfig:
     # same rule)
     knowledge_other_room: float = 0.0
     # the knowledge matcher version (prior/knowledge.py); 1 is the default's, and a file trained
-    # with another stores it as a sixth number of ``knowledge``
+    # with another stores it as a sixth number of ``knowledge`` (3: the public vocabularies'
+    # names, rooms, the absent-room rule; docs/names.md)
     knowledge_matcher: int = 1
     folds: int = 5
     seed: int = 0
@@ -120,7 +121,7 @@ def check_data(record: dict, data: PriorData, file: str = "record") -> None:
     """Refuse to retrain a record on other data than it names: the result would be another
     file under the same name. Each data file the record hashes must hash the same here."""
     want = (record.get("data") or {}).get("sha256") or {}
-    have = _hashes(data, recipe(record, file).knowledge_matcher)
+    have = hashes(data, recipe(record, file).knowledge_matcher)
     for name, sha in sorted(want.items()):
         if have.get(name) != sha:
             raise InputError(
@@ -246,11 +247,17 @@ def evaluate_split(model: PriorModel, data: PriorData, split: str) -> float:
     return orr_map(data.ann, data.split_objects[split], data.prior_scores(model, rows)).map
 
 
-def _hashes(data: PriorData, matcher: int) -> dict[str, str]:
-    """The data files' sha256, with the knowledge additions file when the matcher reads it."""
+def hashes(data: PriorData, matcher: int) -> dict[str, str]:
+    """The data files' sha256, with the knowledge files the matcher reads beyond the table:
+    the additions (matcher 2 and up), the names file and each vocabulary (matcher 3)."""
     if matcher == 1:
         return data.hashes
-    return {**data.hashes, ADDITIONS_FILE.name: sha256(ADDITIONS_FILE)}
+    out = {**data.hashes, ADDITIONS_FILE.name: sha256(ADDITIONS_FILE)}
+    if matcher >= 3:
+        out[NAMES_FILE.name] = sha256(NAMES_FILE)
+        for f in sorted(VOCABULARY_DIR.glob("*.yaml")):
+            out[f"{VOCABULARY_DIR.name}/{f.name}"] = sha256(f)
+    return out
 
 
 def oof_towers(
@@ -349,7 +356,7 @@ def train(
     record = {
         "model": config,
         "data": {
-            "sha256": _hashes(data, cfg.knowledge_matcher),
+            "sha256": hashes(data, cfg.knowledge_matcher),
             "train_objects": len(data.split_objects["train"]),
             "val_objects": len(data.split_objects["val"]),
             "test_objects": len(data.split_objects["test"]),

@@ -12,7 +12,13 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 from tidyscene.scene.model import SceneGraph
-from tidyscene.scene.taxonomy import known_categories, nearest_known, normalise
+from tidyscene.scene.taxonomy import (
+    known_categories,
+    nearest_known,
+    normalise,
+    spelled,
+    table_spellings,
+)
 
 
 @dataclass(frozen=True)
@@ -40,6 +46,7 @@ def _unknown(category: str, kind: str) -> str:
 def scene_warnings(g: SceneGraph) -> list[SceneWarning]:
     """Everything about ``g`` that is valid but likely wrong, in file order."""
     known = known_categories()
+    table = table_spellings()
     out: list[SceneWarning] = []
     for i, r in enumerate(g.rooms):
         if normalise(r.category) not in known["room"]:
@@ -47,7 +54,8 @@ def scene_warnings(g: SceneGraph) -> list[SceneWarning]:
                                     _unknown(r.category, "room")))
     has_on = {rel.source for rel in g.relations if rel.kind == "on"}
     for i, o in enumerate(g.objects):
-        if normalise(o.category) not in known[o.type]:
+        c = normalise(o.category)
+        if c not in known[o.type] and spelled(o.category) not in table.get(o.type, ()):
             out.append(SceneWarning("unknown-category", f"$.objects[{i}].category",
                                _unknown(o.category, o.type)))
         if o.type == "carriable" and o.id not in has_on:

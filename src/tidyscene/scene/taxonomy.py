@@ -60,6 +60,15 @@ OTHER_WORDS = frozenset({
 })
 
 
+_CAMEL = re.compile(r"(?<=[a-z0-9]{2})(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")
+
+
+def spelled(category: str) -> str:
+    """:func:`normalise` after splitting CamelCase (``SideTable`` -> ``side_table``), as the
+    knowledge table reads AI2-THOR / ProcTHOR types."""
+    return normalise(_CAMEL.sub("_", category))
+
+
 def normalise(category: str) -> str:
     """``'Coffee Table'`` / ``'coffee-table'`` -> ``'coffee_table'``."""
     s = re.sub(r"[\s\-]+", "_", category.strip().lower())
@@ -166,6 +175,43 @@ def known_categories() -> dict[str, tuple[str, ...]]:
     known = {k: tuple(sorted(v)) for k, v in out.items()}
     known["room"] = tuple(sorted(_housekeep_rooms()))
     return known
+
+
+#: the household knowledge table's files (read as data: ``prior`` sits above ``scene``)
+_PRIOR_DATA = Path(__file__).resolve().parents[1] / "prior" / "data"
+
+
+@lru_cache(maxsize=1)
+def table_spellings() -> dict[str, frozenset[str]]:
+    """The names the judge's household knowledge table knows exactly, by kind: ``carriable``
+    (its object kinds and aliases, and the public vocabularies' object aliases) and
+    ``receptacle`` (its receptacle spellings, the spellings it reads by room and the
+    vocabularies' receptacle aliases), normalised. ``graph check`` does not call these unknown:
+    the judge reads them by the table, not by their meaning alone (``shower``,
+    ``bottom_cabinet_no_top``)."""
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+    def load(path: Path) -> dict:
+        try:
+            return yaml.load(path.read_bytes(), Loader=loader) or {}  # noqa: S506
+        except OSError:
+            return {}
+
+    table = load(_PRIOR_DATA / "household_knowledge.yaml")
+    extra = load(_PRIOR_DATA / "household_knowledge_additions.yaml")
+    names = load(_PRIOR_DATA / "household_names.yaml")
+    objs = {k for src in (table, extra, names) for k in (src.get("objects") or {})}
+    objs |= {a for src in (table, extra, names) for e in (src.get("objects") or {}).values()
+             for a in (e.get("aliases") or ())}
+    objs |= {a for v in (extra.get("aliases") or {}).values() for a in v}
+    recs = {s for v in (table.get("receptacles") or {}).values() for s in v}
+    recs |= set(names.get("receptacles_by_room") or {})
+    for f in sorted((_PRIOR_DATA / "vocabularies").glob("*.yaml")):
+        vocab = load(f)
+        objs |= set(vocab.get("objects") or {})
+        recs |= set(vocab.get("receptacles") or {})
+    return {"carriable": frozenset(map(normalise, objs)),
+            "receptacle": frozenset(map(normalise, recs))}
 
 
 def _words(c: str) -> set[str]:

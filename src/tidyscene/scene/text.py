@@ -19,6 +19,17 @@ def _spaced(s: str) -> str:
     return s.replace("_", " ")
 
 
+#: room words whose snake_case spelling drops an apostrophe (texts shown to people restore it)
+_POSSESSIVE = {"childs": "child's", "childrens": "children's", "kids": "kids'", "mens": "men's",
+               "womens": "women's", "guests": "guests'"}
+
+
+def room_words(category: str) -> str:
+    """A room category in words for people: ``childs_room`` -> ``child's room`` (prompts keep
+    :func:`room_phrase`'s plain spacing, which their caches key on)."""
+    return " ".join(_POSSESSIVE.get(w, w) for w in _spaced(category).split())
+
+
 def room_phrase(g: SceneGraph, room_id: str | None) -> str | None:
     """``'the living room'``; with the id when two rooms share a category."""
     if room_id is None:

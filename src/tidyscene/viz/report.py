@@ -338,8 +338,10 @@ def _truth_section(score: Any, names: dict[str, str | None]) -> str:
         )
     heads = ["object", "was on", "moved to", "correct places (truth)", "verdict"]
     summary = (
-        f"moved {score.moved}: {score.moved_misplaced} were misplaced "
-        f"({pct(rates['moved_misplaced'])}), {score.moved_correct} go to a correct place "
+        f"moved {score.moved}: {score.moved_misplaced} "
+        f"{'was' if score.moved_misplaced == 1 else 'were'} misplaced "
+        f"({pct(rates['moved_misplaced'])}), {score.moved_correct} "
+        f"{'goes' if score.moved_correct == 1 else 'go'} to a correct place "
         f"({pct(rates['moved_correct'])}); misplaced {score.misplaced} before, "
         f"{score.misplaced_after} after; moves to a place scored lower: {score.worse_moves}"
     )

@@ -1,0 +1,63 @@
+# Household names for tidyscene's knowledge table, matcher version 3 (tidyscene/prior/knowledge.py,
+# module docstring "Matcher version 3"): how the room changes what a receptacle is, which rooms
+# serve as others, and the few entries the public vocabularies (vocabularies/*.yaml) needed.
+#
+# How it was written: by the tidyscene developers from general household commonsense, the same
+# way as household_knowledge.yaml. Spellings come from the public vocabularies named in each
+# vocabularies/*.yaml file's header; no place comes from any benchmark's annotations, object
+# lists or votes.
+#
+# Licence: MIT (same as the tidyscene project).
+
+# A room that serves as other rooms: the other room's places count here at ROOM_ALSO (a child's
+# room is a bedroom too: a pillow's bed, a nightstand's alarm clock), after the room's own.
+room_serves:
+  childs_room: [bedroom]
+  playroom: [childs_room]
+  television_room: [living_room]
+  laundry_room: [utility_room]
+  utility_room: [laundry_room]
+  garden_shed: [garage]
+  storage_room: [closet]
+
+# Spellings whose kind depends on the room (snake_case; CamelCase is split first: SideTable is
+# side_table). A room not listed keeps the spelling's own kind.
+receptacles_by_room:
+  side_table: {bedroom: nightstand, childs_room: nightstand}
+  end_table: {bedroom: nightstand, childs_room: nightstand}
+  stand: {bedroom: nightstand, childs_room: nightstand, living_room: side_table, television_room: tv_stand}
+  table: {kitchen: kitchen_table, dining_room: dining_table, living_room: coffee_table, television_room: coffee_table, home_office: desk, childs_room: craft_table, playroom: craft_table, garage: workbench}
+  cabinet: {kitchen: kitchen_cabinet, pantry_room: kitchen_cabinet, bathroom: bathroom_cabinet, home_office: filing_cabinet, garage: garage_shelf, laundry_room: cleaning_cabinet, utility_room: cleaning_cabinet, dining_room: sideboard, bedroom: dresser, closet: wardrobe}
+  cabinets: {kitchen: kitchen_cabinet, bathroom: bathroom_cabinet}
+  cupboard: {bathroom: bathroom_cabinet, laundry_room: cleaning_cabinet, utility_room: cleaning_cabinet, bedroom: wardrobe, corridor: cabinet}
+  bottom_cabinet: {bathroom: bathroom_cabinet, bedroom: dresser, childs_room: dresser, garage: garage_shelf, utility_room: cleaning_cabinet, laundry_room: cleaning_cabinet, dining_room: sideboard, living_room: cabinet, home_office: cabinet, corridor: cabinet, lobby: cabinet, closet: wardrobe, television_room: tv_stand, playroom: toy_box, storage_room: cabinet}
+  top_cabinet: {bathroom: bathroom_cabinet, utility_room: cleaning_cabinet, laundry_room: cleaning_cabinet, home_office: cabinet, childs_room: cabinet, bedroom: wardrobe, garage: garage_shelf}
+  drawer: {kitchen: kitchen_cabinet, bathroom: bathroom_cabinet, bedroom: dresser, childs_room: dresser, home_office: desk, garage: tool_cabinet}
+  drawers: {kitchen: kitchen_cabinet, bathroom: bathroom_cabinet, bedroom: dresser, childs_room: dresser, home_office: desk}
+  counter: {bathroom: bathroom_cabinet}
+  counter_top: {bathroom: bathroom_cabinet}
+  countertop: {bathroom: bathroom_cabinet}
+  dresser: {bathroom: bathroom_cabinet}
+  shelf: {garage: garage_shelf, garden_shed: garage_shelf}
+  shelves: {garage: garage_shelf, garden_shed: garage_shelf}
+  shelving_unit: {garage: garage_shelf, garden_shed: garage_shelf}
+  shelving: {garage: garage_shelf, garden_shed: garage_shelf}
+  storage_shelf: {closet: shelf, storage_room: shelf}
+  rack: {garage: garage_shelf, bathroom: towel_rack, laundry_room: dryer, kitchen: dish_rack, corridor: coat_rack, lobby: coat_rack}
+  cart: {kitchen: counter, bathroom: bathroom_cabinet, garage: tool_cabinet}
+  bin: {kitchen: trash_can, bathroom: trash_can, home_office: trash_can, laundry_room: laundry_basket, childs_room: toy_box, playroom: toy_box}
+  basket: {childs_room: toy_box, playroom: toy_box}
+  box: {childs_room: toy_box, playroom: toy_box}
+  chest: {childs_room: toy_box, playroom: toy_box, living_room: storage_box, corridor: storage_box, kitchen: storage_box}
+  storage_box: {childs_room: toy_box, playroom: toy_box}
+  bench: {corridor: shoe_rack, lobby: shoe_rack, garage: workbench}
+
+# Scene names that hold nothing put away (pet beds, fixtures named by simulators).
+not_receptacles: [dog_bed, pet_bed, cat_bed, shower_curtain, shower_door, shower_glass, shower_head, showerhead, light_switch, stove_knob, faucet, doorway, door_frame, doorframe, window_frame, floor_lamp, desk_lamp, room_decor]
+
+# Dataset prefixes dropped from a name before it is matched (ReplicaCAD's frl_apartment_sofa).
+strip_prefixes: [frl_apartment_]
+
+# Entries the public vocabularies needed that household_knowledge.yaml lacks (same format as
+# household_knowledge_additions.yaml: aliases are names, places best first, commonsense).
+objects: {}

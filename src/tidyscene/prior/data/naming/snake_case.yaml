@@ -1,0 +1,80 @@
+# Naming check set, snake_case (as Housekeep / iGibson importers and many scene graphs write).
+#
+# What it is: one house (kitchen, living_room, bedroom, childs_room, bathroom, garage,
+# corridor: no dining room, home office, laundry or utility room), receptacles spelled as
+# importers write them (top_cabinet, bottom_cabinet_no_top, shower, storage_shelf), everyday
+# objects in snake_case, and for each object the places where a tidy person would put it away
+# in THIS house (`tidyscene prior check --set snake_case`).
+#
+# How it was written: by the tidyscene developers from general household commonsense, before
+# any judge was run on it; places from commonsense only, no benchmark's annotations, object
+# lists or votes. It steers nothing: it is reported once per shipped prior.
+#
+# License: MIT (c) the tidyscene developers.
+house:
+  kitchen: [fridge, counter, top_cabinet, bottom_cabinet, bottom_cabinet_no_top, kitchen_drawer, sink, stove, dishwasher, microwave, trash_can]
+  living_room: [sofa, coffee_table, side_table, tv_stand, shelf, carpet]
+  bedroom: [bed, nightstand, chest_of_drawers, wardrobe, desk, laundry_basket]
+  childs_room: [bed, toy_box, shelf, chest]
+  bathroom: [toilet, sink, shower, bottom_cabinet, top_cabinet, towel_rail]
+  garage: [workbench, storage_shelf, tool_cabinet]
+  corridor: [shoe_rack, coat_hooks, console_table]
+objects:
+  milk_carton: [kitchen/fridge]
+  orange_juice: [kitchen/fridge]
+  cheddar_cheese: [kitchen/fridge]
+  frozen_peas: [kitchen/fridge]
+  dish_soap: [kitchen/sink, kitchen/bottom_cabinet, kitchen/bottom_cabinet_no_top, kitchen/counter]
+  frying_pan: [kitchen/stove, kitchen/bottom_cabinet, kitchen/bottom_cabinet_no_top]
+  stock_pot: [kitchen/bottom_cabinet, kitchen/bottom_cabinet_no_top, kitchen/stove]
+  cutting_board: [kitchen/counter, kitchen/bottom_cabinet, kitchen/bottom_cabinet_no_top, kitchen/kitchen_drawer]
+  wooden_spoon: [kitchen/kitchen_drawer, kitchen/counter, kitchen/bottom_cabinet, kitchen/top_cabinet]
+  butter_knife: [kitchen/kitchen_drawer, kitchen/dishwasher]
+  cereal_box: [kitchen/top_cabinet, kitchen/bottom_cabinet, kitchen/bottom_cabinet_no_top, kitchen/counter]
+  pasta_packet: [kitchen/top_cabinet, kitchen/bottom_cabinet, kitchen/bottom_cabinet_no_top]
+  tea_bags: [kitchen/top_cabinet, kitchen/counter, kitchen/bottom_cabinet]
+  bread_loaf: [kitchen/counter, kitchen/top_cabinet, kitchen/bottom_cabinet]
+  dinner_plate: [kitchen/top_cabinet, kitchen/bottom_cabinet, kitchen/dishwasher]
+  wine_glass: [kitchen/top_cabinet, kitchen/bottom_cabinet, living_room/shelf]
+  oven_mitt: [kitchen/kitchen_drawer, kitchen/counter, kitchen/stove, kitchen/bottom_cabinet]
+  tea_towel: [kitchen/counter, kitchen/kitchen_drawer, kitchen/stove, kitchen/bottom_cabinet]
+  tv_remote: [living_room/coffee_table, living_room/tv_stand, living_room/side_table, living_room/sofa]
+  board_game: [living_room/shelf, living_room/tv_stand, childs_room/shelf, childs_room/toy_box]
+  photo_album: [living_room/shelf, living_room/coffee_table, living_room/tv_stand]
+  throw_blanket: [living_room/sofa, bedroom/bed, bedroom/wardrobe]
+  scented_candle: [living_room/coffee_table, living_room/side_table, living_room/shelf, bedroom/nightstand]
+  reading_glasses: [bedroom/nightstand, living_room/side_table, living_room/coffee_table, bedroom/desk]
+  pyjamas: [bedroom/bed, bedroom/chest_of_drawers, bedroom/wardrobe]
+  dirty_socks: [bedroom/laundry_basket]
+  necklace: [bedroom/chest_of_drawers, bedroom/nightstand]
+  perfume_bottle: [bedroom/chest_of_drawers, bathroom/top_cabinet, bathroom/bottom_cabinet]
+  phone_charger: [bedroom/nightstand, bedroom/desk, living_room/side_table]
+  paperback_novel: [bedroom/nightstand, living_room/shelf, childs_room/shelf, living_room/coffee_table]
+  stapler: [bedroom/desk]
+  sticky_notes: [bedroom/desk]
+  printer_paper: [bedroom/desk, bedroom/chest_of_drawers]
+  teddy_bear: [childs_room/bed, childs_room/toy_box, childs_room/shelf]
+  toy_car: [childs_room/toy_box, childs_room/shelf, childs_room/chest]
+  lego_bricks: [childs_room/toy_box, childs_room/chest, childs_room/shelf]
+  crayons: [childs_room/shelf, childs_room/toy_box, childs_room/chest, bedroom/desk]
+  picture_book: [childs_room/shelf, childs_room/bed, childs_room/toy_box]
+  toothbrush: [bathroom/sink, bathroom/top_cabinet]
+  shampoo_bottle: [bathroom/shower, bathroom/bottom_cabinet, bathroom/top_cabinet]
+  shower_gel: [bathroom/shower, bathroom/bottom_cabinet, bathroom/top_cabinet]
+  hair_colour: [bathroom/top_cabinet, bathroom/bottom_cabinet, bathroom/sink]
+  bath_towel: [bathroom/towel_rail, bathroom/bottom_cabinet, bedroom/wardrobe]
+  toilet_roll: [bathroom/toilet, bathroom/bottom_cabinet, bathroom/top_cabinet]
+  razor: [bathroom/top_cabinet, bathroom/sink, bathroom/bottom_cabinet]
+  nail_clippers: [bathroom/top_cabinet, bathroom/bottom_cabinet, bedroom/chest_of_drawers, bedroom/nightstand]
+  screwdriver: [garage/tool_cabinet, garage/workbench, garage/storage_shelf]
+  claw_hammer: [garage/tool_cabinet, garage/workbench, garage/storage_shelf]
+  tape_measure: [garage/tool_cabinet, garage/workbench, garage/storage_shelf, kitchen/kitchen_drawer]
+  paint_brush: [garage/storage_shelf, garage/workbench, garage/tool_cabinet]
+  bicycle_pump: [garage/storage_shelf, garage/workbench, garage/tool_cabinet]
+  garden_gloves: [garage/storage_shelf, garage/workbench]
+  umbrella: [corridor/coat_hooks, corridor/shoe_rack, corridor/console_table]
+  house_keys: [corridor/console_table, corridor/coat_hooks]
+  dog_leash: [corridor/coat_hooks, corridor/console_table, corridor/shoe_rack]
+  winter_gloves: [corridor/console_table, corridor/coat_hooks, bedroom/wardrobe, bedroom/chest_of_drawers]
+  rain_boots: [corridor/shoe_rack]
+  baseball_cap: [corridor/coat_hooks, bedroom/wardrobe, corridor/console_table]

@@ -1,0 +1,165 @@
+# HSSD object and receptacle categories as the OVMM task names them, as published.
+# Source: the OVMM / HomeRobot category map shipped in tidyscene/data/ovmm/
+# (home-robot_example_cat_map.json: obj_category_to_obj_category_id then
+# recep_category_to_recep_category_id). HSSD: Khanna et al. 2023; OVMM / HomeRobot: Yenamandra
+# et al. 2023, Meta, MIT (data/ovmm/LICENSE).
+# Licence of this file: MIT (tidyscene); the names are the upstream list's, credited above.
+#
+# `names` is the list as published (coverage in docs/names.md); `objects` / `receptacles` map
+# the names the table's own spellings miss to its kinds (places come from the table only).
+vocabulary: HSSD (OVMM categories)
+convention: snake_case
+objects:
+  android_figure: action_figure
+  bottle: water_bottle
+  c-clamp: chisel
+  can: canned_soup
+  casserole: dutch_oven
+  electronic_cable: cable
+  gaming_console: game_console
+  laptop_cover: laptop_bag
+  milk_frother_cup: coffee_grinder
+  multiport_hub: cable
+  plant_container: plant_pot
+  spicemill: black_pepper
+  squeezer: juicer
+  toy_animal: toy_animals
+  toy_bee: toy_animals
+  toy_cactus: teddy_bear
+  toy_construction_set: lego
+  toy_fire_truck: toy_car
+  toy_fruits: toy_kitchen_set
+  toy_pineapple: toy_kitchen_set
+  toy_swing: toy_blocks
+receptacles:
+  serving_cart: bar_cabinet
+names:
+- action_figure
+- android_figure
+- apple
+- backpack
+- baseballbat
+- basket
+- basketball
+- bath_towel
+- battery_charger
+- board_game
+- book
+- bottle
+- bowl
+- box
+- bread
+- bundt_pan
+- butter_dish
+- c-clamp
+- cake_pan
+- can
+- can_opener
+- candle
+- candle_holder
+- candy_bar
+- canister
+- carrying_case
+- casserole
+- cellphone
+- clock
+- credit_card
+- cup
+- cushion
+- doll
+- dumbbell
+- egg
+- electric_kettle
+- electronic_cable
+- file_sorter
+- folder
+- fork
+- gaming_console
+- glass
+- hammer
+- hand_towel
+- handbag
+- hard_drive
+- hat
+- helmet
+- jug
+- kettle
+- keychain
+- knife
+- ladle
+- lamp
+- laptop
+- laptop_cover
+- laptop_stand
+- lunch_box
+- milk_frother_cup
+- monitor_stand
+- mouse_pad
+- multiport_hub
+- pan
+- pen
+- pencil_case
+- phone_stand
+- picture_frame
+- pitcher
+- plant_container
+- plant_saucer
+- plate
+- potato
+- ramekin
+- scissors
+- screwdriver
+- shoe
+- soap_dish
+- soap_dispenser
+- spatula
+- spectacles
+- spicemill
+- sponge
+- spoon
+- spray_bottle
+- squeezer
+- statue
+- stuffed toy
+- stuffed_toy
+- sushi_mat
+- tape
+- teapot
+- tennis_racquet
+- tissue_box
+- tomato
+- toy_airplane
+- toy_animal
+- toy_bee
+- toy_cactus
+- toy_construction_set
+- toy_fire_truck
+- toy_food
+- toy_fruits
+- toy_pineapple
+- toy_swing
+- toy_vehicle
+- tray
+- vase
+- watch
+- bathtub
+- bed
+- bench
+- cabinet
+- chair
+- chest_of_drawers
+- couch
+- counter
+- filing_cabinet
+- hamper
+- serving_cart
+- shelves
+- shoe_rack
+- sink
+- stand
+- stool
+- table
+- toilet
+- trunk
+- wardrobe
+- washer_dryer

@@ -1,0 +1,162 @@
+"""Matcher 3: public vocabularies' names, room-aware receptacle kinds, rooms that serve as
+others, the absent-room rule, and what ``graph categories --check`` reports."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tidyscene.prior.knowledge import VOCABULARY_DIR, Knowledge, knowledge
+from tidyscene.prior.names import coverage, scene_names, summary
+from tidyscene.scene.io import load_scene
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def kn():
+    return knowledge(3)
+
+
+@pytest.mark.parametrize(("name", "room", "kind"), [
+    ("SideTable", "bedroom", "nightstand"),
+    ("SideTable", "living_room", "side_table"),
+    ("side_table", "childs_room", "nightstand"),
+    ("Dresser", "bedroom", "dresser"),
+    ("CounterTop", "kitchen", "counter"),
+    ("GarbageCan", "kitchen", "trash_can"),
+    ("ShelvingUnit", "living_room", "shelf"),
+    ("ShelvingUnit", "garage", "garage_shelf"),
+    ("Drawer", "kitchen", "kitchen_cabinet"),
+    ("Cabinet", "bathroom", "bathroom_cabinet"),
+    ("bottom_cabinet", "bathroom", "bathroom_cabinet"),
+    ("bottom_cabinet", "kitchen", "kitchen_cabinet"),
+    ("bottom_cabinet_no_top", "kitchen", "kitchen_cabinet"),
+    ("shower", "bathroom", "bathtub"),
+    ("frl_apartment_tvstand", "living_room", "tv_stand"),
+    ("chestOfDrawers_01", "bedroom", "dresser"),
+    ("Trash bin Can", "kitchen", "trash_can"),
+])
+def test_receptacle_names_resolve_in_their_room(kn, name, room, kind):
+    assert kn.receptacle_kind(name, room) == kind
+
+
+@pytest.mark.parametrize(("name", "kind", "how"), [
+    ("AlarmClock", "alarm_clock", "exact"),
+    ("stapler_(stapling_machine)", "stapler", "exact"),
+    ("mouse_(computer_equipment)", "computer_mouse", None),
+    ("Pen/Pencil", "pen", "exact"),
+    ("002_master_chef_can", None, None),
+    ("021_bleach_cleanser", None, "alias"),
+    ("AppleSliced", "leftovers", "alias"),
+    ("frl_apartment_cushion_01", "cushion", "exact"),
+])
+def test_object_names_from_public_vocabularies_match_at_full_strength(kn, name, kind, how):
+    m = kn.match(name)
+    assert m.entry is not None and m.strength == 1.0
+    if kind is not None:
+        assert m.entry.kind == kind or kn.names.get(kind) == m.entry.kind
+    if how is not None:
+        assert m.how == how
+
+
+def test_matchers_1_and_2_do_not_read_the_new_files():
+    assert knowledge(1).vocab_names == {} and knowledge(2).rec_by_room == {}
+    assert knowledge(1).receptacle_kind("SideTable", "bedroom") == "side_table"
+    assert knowledge(2).match("AppleSliced").how != "alias"
+
+
+def test_a_childs_room_serves_as_a_bedroom(kn):
+    house = ("bathroom", "bedroom", "childs_room", "kitchen")
+    bed = kn.term("pillow", "childs_room", "bed", 0.0, house=house)
+    assert 0 < bed < kn.term("pillow", "bedroom", "bed", 0.0, house=house) == 1.0
+    assert knowledge(1).term("pillow", "childs_room", "bed", 0.0) == 0.0  # the old reading
+    # not the other way: a bedroom is no child's room for a child's things
+    assert kn.term("teddy_bear", "bedroom", "toy_box", 0.0, house=house) < kn.term(
+        "teddy_bear", "childs_room", "toy_box", 0.0, house=house)
+
+
+def test_absent_rooms_send_an_object_to_its_kind_wherever_it_stands(kn):
+    without = ("bathroom", "bedroom", "garage", "kitchen", "living_room")
+    desk = kn.term("stapler", "bedroom", "desk", 0.0, house=without)
+    shelf = kn.term("stapler", "garage", "storage_shelf", 0.0, house=without)
+    assert desk > shelf >= 0 and desk > 0.5
+    with_office = (*without, "home_office")
+    assert kn.term("stapler", "bedroom", "desk", 0.0, house=with_office) == 0.0
+    assert kn.term("stapler", "home_office", "desk", 0.0, house=with_office) == 1.0
+    # an object one of whose rooms the house has keeps its other places at other_room
+    assert kn.term("laptop", "bedroom", "desk", 0.0, house=without) > 0  # bedroom/desk listed
+    assert kn.term("stapler", "bedroom", "desk", 0.0) == 0.0  # no house: the old reading
+
+
+def test_a_named_part_beats_an_unknown_part(kn):
+    drawer = kn.term("fork", "kitchen", "Drawer", 0.0)
+    cabinet = kn.term("fork", "kitchen", "Cabinet", 0.0)
+    top = kn.term("fork", "kitchen", "top_cabinet", 0.0)
+    assert drawer == 1.0 > cabinet > top > 0
+
+
+def test_place_match_says_how_a_place_fits(kn):
+    e = kn.match("pillow").entry
+    assert kn.place_match(e, "bedroom", "bed", None, 0.0) == (0, "place")
+    assert kn.place_match(e, "childs_room", "bed", None, 0.0) == (0, "serves")
+    assert kn.place_match(e, "kitchen", "fridge", None, 0.0) is None
+    e = kn.match("stapler").entry
+    house = frozenset({"bedroom", "kitchen"})
+    assert kn.place_match(e, "bedroom", "desk", None, 0.0, house) == (0, "absent room")
+    # place_credit is the credit of that match
+    assert kn.place_credit(e, "bedroom", "desk", None, 0.0, house) == pytest.approx(0.75)
+
+
+def test_every_vocabulary_names_its_source_and_aliases_known_kinds(kn):
+    files = sorted(VOCABULARY_DIR.glob("*.yaml"))
+    assert {f.stem for f in files} >= {"ai2thor", "scannet200", "lvis", "objects365", "hssd",
+                                       "replicacad", "housekeep"}
+    for f in files:
+        text = f.read_text(encoding="utf-8")
+        assert "Source" in text.split("vocabulary:")[0], f.name
+        data = yaml.safe_load(text)
+        assert data["names"], f.name
+        for name in data.get("objects") or {}:
+            assert name in data["names"], (f.name, name)
+        for name in data.get("receptacles") or {}:
+            assert name in data["names"], (f.name, name)
+    assert len(kn.vocabularies["lvis"]["names"]) == 1203
+    assert len(kn.vocabularies["scannet200"]["names"]) == 200
+    assert len(kn.vocabularies["objects365"]["names"]) == 365
+
+
+def test_housekeep_vocabulary_holds_no_val_or_test_object(kn):
+    splits = yaml.safe_load((ROOT / "src/tidyscene/data/housekeep/annotation_splits.yaml")
+                            .read_text())
+    held = set(splits["objects"]["val"]) | set(splits["objects"]["test"])
+    held -= set(splits["objects"]["train"])
+    names = set(kn.vocabularies["housekeep"]["names"])
+    assert not names & held
+
+
+def test_a_vocabulary_alias_naming_an_unknown_entry_is_refused(tmp_path):
+    from tidyscene.prior.knowledge import ADDITIONS_FILE, NAMES_FILE
+
+    (tmp_path / "v.yaml").write_text("names: [Thing]\nobjects: {Thing: no_such_entry}\n")
+    with pytest.raises(ValueError, match="unknown entry 'no_such_entry'"):
+        Knowledge(additions=ADDITIONS_FILE, names=NAMES_FILE, vocabularies=tmp_path)
+
+
+def test_coverage_counts_full_strength_names(kn):
+    c = coverage(kn, "ai2thor")
+    assert c.names == 125 and 0.9 < c.share <= 1.0
+    assert c.full + c.fixtures <= c.names
+
+
+def test_scene_names_report_every_room_carriable_and_receptacle(kn):
+    g = load_scene(ROOT / "examples" / "two_rooms.json")
+    rows = scene_names(g, kn)
+    assert {r.type for r in rows} == {"room", "carriable", "receptacle"}
+    assert len(rows) == len(g.rooms) + len(g.carriables) + len(g.receptacles)
+    s = summary(rows)
+    assert sum(v["names"] for v in s.values()) == len(rows)
+    for r in rows:
+        assert (r.kind is None) == (r.how in ("none", "not a receptacle"))
