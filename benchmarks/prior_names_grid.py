@@ -6,8 +6,9 @@ As ``prior_gate_grid.py``: train objects out of fold (5 folds grouped by head no
 train houses' place sets, and the commonsense dev set; no val or test vote is read. The
 calibration is fitted over every annotated place (as training does, no house known); the
 house-level measures read each train house's own rooms, so the absent-room rule is in them.
-Criteria (docs/history/rules/names-matcher-3.md): 0, out-of-fold detection F1 within 0.01 of prior-v8's;
-1, out-of-fold house-level top-1 within 0.03 of prior-v8's; 2, dev top-1 not lower.
+Criteria (docs/history/rules/names-matcher-3.md): 0, out-of-fold detection F1 within 0.01
+of prior-v8's; 1, out-of-fold house-level top-1 within 0.03 of prior-v8's; 2, dev top-1 not
+lower.
 
     TIDYSCENE_THREADS=1 .venv/bin/python benchmarks/prior_names_grid.py [OUT_DIR]
 """
