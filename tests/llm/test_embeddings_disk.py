@@ -25,7 +25,7 @@ def _no_model(monkeypatch):
 
 
 def test_a_later_process_reads_them_back_without_the_model(fresh, monkeypatch):
-    texts = ["coffee mug", "Where do you keep the coffee mug?"]
+    texts = ["my grandmother's coffee mug", "Where do you keep the grandmother's coffee mug?"]
     with embeddings.kept_on_disk("unit"):
         first = embeddings.embed(texts)
     [file] = fresh.glob("unit-*.npz")
@@ -42,38 +42,50 @@ def test_a_later_process_reads_them_back_without_the_model(fresh, monkeypatch):
 
 def test_new_texts_are_added_and_nested_blocks_keep_their_own(fresh, monkeypatch):
     with embeddings.kept_on_disk("outer"):
-        embeddings.embed(["kitchen"])
+        embeddings.embed(["the kitchen of mine"])
         with embeddings.kept_on_disk("inner"):
-            embeddings.embed(["bathroom"])
-        embeddings.embed(["bedroom"])
+            embeddings.embed(["the bathroom of mine"])
+        embeddings.embed(["the bedroom of mine"])
     with embeddings.kept_on_disk("outer"):
-        embeddings.embed(["kitchen", "garage"])
+        embeddings.embed(["the kitchen of mine", "the garage of mine"])
 
     def texts(name):
         [f] = fresh.glob(f"{name}-*.npz")
         with np.load(f) as z:
             return list(z["texts"])
 
-    assert texts("outer") == ["kitchen", "bedroom", "garage"]
-    assert texts("inner") == ["bathroom"]
+    assert texts("outer") == ["the kitchen of mine", "the bedroom of mine", "the garage of mine"]
+    assert texts("inner") == ["the bathroom of mine"]
 
 
 def test_a_damaged_file_is_ignored_and_rewritten(fresh):
     with embeddings.kept_on_disk("unit"):
-        good = embeddings.embed(["sofa"])
+        good = embeddings.embed(["the sofa of mine"])
     [file] = fresh.glob("unit-*.npz")
     file.write_bytes(b"not a numpy file")
     embeddings._memo.clear()
     with embeddings.kept_on_disk("unit"):
-        assert np.array_equal(embeddings.embed(["sofa"]), good)
+        assert np.array_equal(embeddings.embed(["the sofa of mine"]), good)
     with np.load(file) as z:
-        assert list(z["texts"]) == ["sofa"]
+        assert list(z["texts"]) == ["the sofa of mine"]
+
+
+def test_shipped_texts_come_from_the_package_and_are_not_kept(fresh, monkeypatch):
+    """A shipped text (a knowledge table name) is read from the package's file, never computed
+    nor copied into the cache."""
+    assert embeddings.shipped("coffee mug")
+    _no_model(monkeypatch)
+    with embeddings.kept_on_disk("unit", ["coffee mug"]):
+        v = embeddings.embed(["coffee mug"])
+    assert v.shape == (1, embeddings.DIM) and abs(float(v[0] @ v[0]) - 1) < 1e-5
+    assert not list(fresh.glob("unit-*.npz"))
 
 
 def test_a_fixed_list_is_written_even_when_already_in_memory(fresh):
-    first = embeddings.embed(["lamp", "rug"])  # in this process's memo, outside any block
-    got = embeddings.embed_kept("table", ["lamp", "rug"])
+    # in this process's memo, outside any block
+    first = embeddings.embed(["the lamp of mine", "the rug of mine"])
+    got = embeddings.embed_kept("table", ["the lamp of mine", "the rug of mine"])
     assert np.array_equal(got, first)
     [f] = fresh.glob("table-*.npz")
     with np.load(f) as z:
-        assert list(z["texts"]) == ["lamp", "rug"]
+        assert list(z["texts"]) == ["the lamp of mine", "the rug of mine"]
