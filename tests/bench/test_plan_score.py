@@ -77,7 +77,8 @@ def test_cli_score(tmp_path):
     d = json.loads(out)
     assert d["moved"] == 1 and d["rates"]["moved_correct"] == 1.0 and d["left_misplaced"] == 1
     code, out, _ = run("score", p, "--truth", TRUTH)
-    assert code == 0 and "fixed" in out and "1 goes to a correct place" in out and "1 was misplaced" in out
+    assert code == 0 and "fixed" in out
+    assert "1 goes to a correct place" in out and "1 was misplaced" in out
     code, _, err = run("score", p, "--truth", tmp_path / "nope.json")
     assert code == 2 and "no such file" in err
 
