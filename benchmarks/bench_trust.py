@@ -276,7 +276,8 @@ def replay(rows: list[dict], threshold: float, rules) -> dict[str, int]:
             order = r["_order"] = sorted(r["scores"], key=lambda k: (-r["scores"][k], k))
         if rules is not None:
             order = eligible_places(order, r["scores"], r["here"], r["cats"], lambda: False,
-                                    rules, room=r["rooms"], here_room=r["room"],
+                                    rules, threshold=threshold, room=r["rooms"],
+                                    here_room=r["room"],
                                     parts=r.get("parts"), here_parts=r.get("here_parts")).places
             if not order:
                 continue
@@ -358,7 +359,7 @@ def rules_of(setting: Setting):
     from tidyscene.aeg.safety import Rules
 
     m, b, k, x, rm, w, a, ab, kn = setting
-    return Rules(margin=m, bar=b, lead=x, lead_kind="place" if k == "none" else k,
+    return Rules(margin=m, target_bar=b, lead=x, lead_kind="place" if k == "none" else k,
                  room_margin=rm, second=w, agree=a, agree_bar=ab, known=kn)
 
 
@@ -613,14 +614,14 @@ def _setting(st: Setting) -> dict:
 
 
 def _of_rules(r) -> Setting:
-    return (r.margin, r.bar, r.lead_kind if r.lead else "none", r.lead, r.room_margin, r.second,
-            r.agree, r.agree_bar, r.known)
+    return (r.margin, r.target_bar, r.lead_kind if r.lead else "none", r.lead, r.room_margin,
+            r.second, r.agree, r.agree_bar, r.known)
 
 
 def rule_settings(c: dict) -> dict:
     """A chosen setting as :class:`~tidyscene.aeg.settings.Settings` fields."""
     r = rules_of(tuple(c[k] for k in _KEYS))
-    out = {"margin": r.margin, "target_bar": r.bar, "lead": r.lead, "lead_kind": r.lead_kind,
+    out = {"margin": r.margin, "target_bar": r.target_bar, "lead": r.lead, "lead_kind": r.lead_kind,
            "room_margin": r.room_margin, "second": r.second, "known": r.known}
     if r.second != "off":  # else unused: the settings keep their defaults (Settings.check)
         out |= {"agree": r.agree, "agree_bar": r.agree_bar}
@@ -642,7 +643,7 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
 
     choice, s = configure("fast")
     prof = resolve_profile(llm, choice=choice, progress=False)
-    rules = s.rules()
+    rules = s.safety
     rows = []
     for h in houses("train"):
         for e in sample(h, per_house, seed=1):
@@ -662,7 +663,7 @@ def writer(per_house: int, llm: str, out: Path | None) -> dict:
                 sc = {r.id: j.score for r, j in zip(others, js, strict=True)}
                 order = sorted(sc, key=lambda k: (-sc[k], k))
                 el = eligible_places(order, sc, cur.score, {r.id: r.category for r in others},
-                                     lambda: False, rules,
+                                     lambda: False, rules, threshold=s.threshold,
                                      room={r.id: ctx.room_category(r) for r in others})
                 cands = decision_set(el.places, sc, 3, None)
                 if len(cands) < 2:
@@ -775,7 +776,7 @@ def val(per_house: int, llm: str | None, safe: bool, rule: dict | None = None) -
     if rule is not None:
         settings = replace(settings, **rule)
     if not safe:  # the paper's planner: every flagged object moves
-        settings = replace(settings, margin=None, decision_margin=None)
+        settings = replace(settings, safety=None, decision_margin=None)
     scores, walls, calls, prompt, gen, bad, flagged, quotes = [], [], [], [], [], [], [], []
     usage = Usage()
     t0 = time.perf_counter()

@@ -19,7 +19,12 @@ from tidyscene.scene.io import load_scene, save_scene
 
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
 #: the paper's planner (every flagged object moves; safe moves are tests/aeg/test_trust.py's)
-PAPER = Settings(threshold=60, margin=None, decision_margin=None)
+PAPER = Settings(threshold=60, safety=None, decision_margin=None)
+
+
+def paper_plan(aeg, judgements, judge, lm, **settings):
+    """The moves of the paper's planner with these settings."""
+    return plan(aeg, judgements, (lm, judge), replace(PAPER, **settings), progress=False).moves
 
 
 @pytest.fixture(scope="module")
@@ -115,7 +120,7 @@ def test_detect_is_ascending_and_flags_by_threshold(aeg):
 def test_plan_invariants(aeg, top_k):
     lm = FakeLM()
     judgements = detect(aeg, RandomJudge(1), threshold=70)
-    moves = plan(aeg, judgements, RandomJudge(1), lm, top_k=top_k, progress=False)
+    moves = paper_plan(aeg, judgements, RandomJudge(1), lm, top_k=top_k)
     misplaced = [m.object for m in judgements if m.misplaced]
     assert [mv.object for mv in moves] == misplaced  # worst first, only the detected ones
     recs = {r.id for r in aeg.receptacles}
@@ -135,7 +140,7 @@ def test_plan_invariants(aeg, top_k):
 
 def test_all_scores_on_request(aeg):
     judgements = detect(aeg, RandomJudge(1), threshold=70)
-    moves = plan(aeg, judgements, RandomJudge(1), FakeLM(), progress=False, all_scores=True)
+    moves = paper_plan(aeg, judgements, RandomJudge(1), FakeLM(), all_scores=True)
     recs = {r.id for r in aeg.receptacles}
     assert moves and all(set(mv.scores) == recs - {mv.from_} for mv in moves)
 
@@ -143,14 +148,14 @@ def test_all_scores_on_request(aeg):
 def test_a_decision_naming_only_the_category_is_repaired(aeg):
     lm = FakeLM(loose_choice=True)
     judgements = detect(aeg, RandomJudge(2), threshold=70)
-    moves = plan(aeg, judgements, RandomJudge(2), lm, top_k=3, progress=False)
+    moves = paper_plan(aeg, judgements, RandomJudge(2), lm, top_k=3)
     for mv in moves:
         assert mv.to in [c.receptacle for c in mv.candidates]
 
 
 def test_without_a_writer_the_top_scored_candidate_is_chosen(aeg):
     judgements = detect(aeg, RandomJudge(4), threshold=70)
-    moves = plan(aeg, judgements, RandomJudge(4), NoTextModel("random"), top_k=3, progress=False)
+    moves = paper_plan(aeg, judgements, RandomJudge(4), NoTextModel("random"), top_k=3)
     assert moves
     for mv in moves:
         assert mv.scores[mv.to] == max(mv.scores.values())
@@ -160,7 +165,7 @@ def test_without_a_writer_the_top_scored_candidate_is_chosen(aeg):
 @pytest.mark.parametrize("retrieval", ["similarity", "random"])
 def test_retrieval_ablations_keep_the_invariants(aeg, retrieval):
     judgements = detect(aeg, RandomJudge(5), threshold=70)
-    moves = plan(aeg, judgements, RandomJudge(5), FakeLM(), retrieval=retrieval, progress=False)
+    moves = paper_plan(aeg, judgements, RandomJudge(5), FakeLM(), retrieval=retrieval)
     recs = {r.id for r in aeg.receptacles}
     assert moves and all(mv.to in recs for mv in moves)
 
@@ -207,7 +212,7 @@ def test_a_decision_that_stays_unreadable_takes_the_top_scored_and_says_so(aeg, 
 
     lm = FakeLM(garble_always={"decide"})
     judgements = detect(aeg, RandomJudge(6), threshold=70)
-    moves = plan(aeg, judgements, RandomJudge(6), lm, top_k=3, progress=False)
+    moves = paper_plan(aeg, judgements, RandomJudge(6), lm, top_k=3)
     assert moves and lm.calls.count("decide:retry") == len(moves)
     for mv in moves:
         assert mv.to == mv.candidates[0].receptacle and mv.analysis == UNREADABLE_DECISION

@@ -42,7 +42,7 @@ def fast_plan(scene):
     choice, settings = configure("fast")
     assert (choice.auto_mode, choice.prompting) == ("likelihood", "compact")
     # the paper's planner: every flagged object moves (safe moves: tests/aeg/test_trust.py)
-    settings = replace(settings, margin=None, decision_margin=None)
+    settings = replace(settings, safety=None, decision_margin=None)
     p = tidy(scene, (lm, compact(lm)), settings, progress=False)
     return p, lm
 

@@ -8,6 +8,7 @@ from tidyscene.aeg.detect import detect
 from tidyscene.aeg.plan import plan
 from tidyscene.aeg.profiles import NoTextModel
 from tidyscene.aeg.safety import Rules
+from tidyscene.aeg.settings import Settings
 from tidyscene.scene.io import load_scene
 
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
@@ -37,19 +38,23 @@ def test_table_and_per_pair_plans_agree(prior, all_scores):
     judgements = detect(g, prior, threshold=70)
     assert any(j.misplaced for j in judgements)
     lm = NoTextModel("prior")
-    fast = plan(g, judgements, prior, lm, progress=False, all_scores=all_scores)
-    slow = plan(g, judgements, PerPair(prior), lm, progress=False, all_scores=all_scores)
+    s = Settings(safety=None, decision_margin=None, all_scores=all_scores)
+    fast = plan(g, judgements, (lm, prior), s, progress=False).moves
+    slow = plan(g, judgements, (lm, PerPair(prior)), s, progress=False).moves
     assert [m.model_dump() for m in fast] == [m.model_dump() for m in slow]
     recs = {r.id for r in g.receptacles}
     for m in fast:
         assert (set(m.scores) == recs - {m.from_}) if all_scores else len(m.scores) <= 9
 
 
-@pytest.mark.parametrize("rules", [
-    Rules(), Rules(margin=5.0, bar=40.0, threshold=60.0), Rules(margin=5.0, bar=40.0, lead=3.0),
-    Rules(margin=5.0, bar=40.0, lead=3.0, lead_kind="room"),
+@pytest.mark.parametrize("settings", [
+    Settings(decision_margin=None, safety=r, threshold=t) for r, t in (
+        (Rules(), 50.0), (Rules(margin=5.0, target_bar=40.0), 60.0),
+        (Rules(margin=5.0, target_bar=40.0, lead=3.0), 50.0),
+        (Rules(margin=5.0, target_bar=40.0, lead=3.0, lead_kind="room"), 50.0),
+    )
 ])
-def test_table_and_per_pair_agree_under_safe_moves(prior, rules):
+def test_table_and_per_pair_agree_under_safe_moves(prior, settings):
     """The table hands the safe-move rules only the eligible places up to the top-k-th
     non-disposal one; the moves and the unsure objects (with their reasons) are those of the
     whole list. The later rule sets make many places eligible, and the lead rule reads the
@@ -59,8 +64,7 @@ def test_table_and_per_pair_agree_under_safe_moves(prior, rules):
     lm = NoTextModel("prior")
     runs = []
     for judge in (prior, PerPair(prior)):
-        unsure = []
-        moves = plan(g, judgements, judge, lm, progress=False, rules=rules, unsure=unsure)
-        runs.append(([m.model_dump() for m in moves], [u.model_dump() for u in unsure]))
+        got = plan(g, judgements, (lm, judge), settings, progress=False)
+        runs.append(([m.model_dump() for m in got.moves], [u.model_dump() for u in got.unsure]))
     assert runs[0] == runs[1]
     assert runs[0][0]  # something was moved

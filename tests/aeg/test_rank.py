@@ -52,6 +52,7 @@ def test_rank_and_printed_scores_follow_the_blended_score():
     from tidyscene.aeg.plan import plan
     from tidyscene.aeg.profiles import NoTextModel
     from tidyscene.aeg.requests import Context
+    from tidyscene.aeg.settings import Settings
 
     g = load_scene(DEMO)
     judge = _steep_prior()
@@ -70,7 +71,8 @@ def test_rank_and_printed_scores_follow_the_blended_score():
         saturated += sum(round(v, 2) == 100.0 for v in p["scores"].values()) > 1
     assert saturated  # the case the test is about: rounding would have tied places at 100
     found = detect(g, judge, threshold=70)
-    for m in plan(g, found, judge, NoTextModel("prior"), progress=False):
+    paper = Settings(safety=None, decision_margin=None)
+    for m in plan(g, found, (NoTextModel("prior"), judge), paper, progress=False).moves:
         subject = ctx.index[m.object]
         others = [o for o in g.receptacles if o.id != m.from_]
         logit = judge.prior_logits([ctx.request("place", subject, o) for o in others])

@@ -12,7 +12,7 @@ def order(scores):
 
 
 def test_clearly_better_and_not_flagged():
-    rules = Rules(margin=20, threshold=50, bar=50)
+    rules = Rules(margin=20, target_bar=50)
     s = {"cab": 80.0, "shelf": 65.0, "sofa": 45.0}
     el = eligible_places(order(s), s, 50.0, CATS, lambda: False, rules)
     assert el.places == ["cab"] and el.reason is None  # shelf: only 15 above
@@ -25,7 +25,7 @@ def test_clearly_better_and_not_flagged():
 
 
 def test_disposal_only_for_rubbish_and_asked_once():
-    rules = Rules(margin=10, threshold=50, bar=50)
+    rules = Rules(margin=10, target_bar=50)
     s = {"bin": 90.0, "cab": 70.0}
     asked = []
 
@@ -45,9 +45,9 @@ def test_disposal_only_for_rubbish_and_asked_once():
 
 def test_target_bar():
     s = {"cab": 75.0, "shelf": 90.0}
-    el = eligible_places(order(s), s, 10.0, CATS, lambda: False, Rules(margin=10, bar=80))
+    el = eligible_places(order(s), s, 10.0, CATS, lambda: False, Rules(margin=10, target_bar=80))
     assert el.places == ["shelf"]
-    el = eligible_places(["cab"], s, 10.0, CATS, lambda: False, Rules(margin=10, bar=80))
+    el = eligible_places(["cab"], s, 10.0, CATS, lambda: False, Rules(margin=10, target_bar=80))
     assert el.places == [] and "scores 80 or more" in el.reason
 
 
@@ -84,7 +84,8 @@ def test_lead_over_another_kind_of_place():
 
     def el(kind, lead, scores=s):
         return eligible_places(order(scores), scores, 10.0, cats, lambda: False,
-                               Rules(margin=10, bar=50, lead=lead, lead_kind=kind), room=room)
+                               Rules(margin=10, target_bar=50, lead=lead, lead_kind=kind),
+                               room=room)
 
     # the twin cabinet is the same kind of place: no rival; the kitchen shelf is 6 behind
     assert el("place", 5).places == ["cab", "cab2", "shelf", "lshelf"]
@@ -108,7 +109,7 @@ def test_lead_over_another_kind_of_place():
 def test_another_room_needs_the_room_margin():
     s = {"cab": 80.0, "sofa": 70.0}
     rooms = {"cab": "kitchen", "sofa": "living_room"}
-    rules = Rules(margin=10, bar=50, room_margin=30)  # no parts given: no second opinion
+    rules = Rules(margin=10, target_bar=50, room_margin=30)  # no parts given: no second opinion
     # the object is in the living room: the kitchen cabinet needs 40 + 10 + 30 = 80
     el = eligible_places(order(s), s, 40.0, CATS, lambda: False, rules, room=rooms,
                          here_room="living_room")
@@ -131,7 +132,7 @@ def test_another_room_needs_the_room_margin():
     el = eligible_places(["cab"], {"cab": 99.0}, 95.0, CATS, lambda: False, rules)
     assert el.reason.endswith("(a move needs 10 points more, more than any place can score)")
     # off (0), or the object's room not given: no extra margin
-    for r, here_room in ((Rules(margin=10, bar=50, room_margin=0), "living_room"),
+    for r, here_room in ((Rules(margin=10, target_bar=50, room_margin=0), "living_room"),
                          (rules, None)):
         el = eligible_places(order(s), s, 45.0, CATS, lambda: False, r, room=rooms,
                              here_room=here_room)
@@ -149,7 +150,7 @@ def test_second_opinion_of_the_judges_parts():
     here = {"towers": 20.0, "credit": 0.0, "gate": 1.0}
 
     def R(**kw):  # the defaults spelled out: the second opinion's are the shipped ones
-        return Rules(**{"margin": 10, "bar": 50, "agree": 0, "agree_bar": 0, **kw})
+        return Rules(**{"margin": 10, "target_bar": 50, "agree": 0, "agree_bar": 0, **kw})
 
     def places(rules, p=parts, h=here, keys=None):
         return eligible_places(keys or order(s), s, 10.0, CATS, lambda: False, rules,
@@ -186,14 +187,14 @@ def test_the_tables_places_for_an_object_it_knows():
     parts = {"cab": {"towers": 95.0, "credit": 0.0, "gate": 1.0, "named": 1.0},
              "shelf": {"towers": 40.0, "credit": 0.5, "gate": 1.0, "named": 1.0}}
     here = {"towers": 10.0, "credit": 0.0, "gate": 1.0, "named": 1.0}
-    rules = Rules(margin=10, bar=50, second="off", known=True)
+    rules = Rules(margin=10, target_bar=50, second="off", known=True)
 
     def places(p=parts, h=here, keys=None, r=rules):
         return eligible_places(keys or order(s), s, 10.0, CATS, lambda: False, r,
                                parts=p, here_parts=h)
 
     assert places().places == ["shelf"]
-    assert places(r=Rules(margin=10, bar=50, second="off")).places == ["cab", "shelf"]
+    assert places(r=Rules(margin=10, target_bar=50, second="off")).places == ["cab", "shelf"]
     unknown = {k: {**v, "named": 0.0} for k, v in parts.items()}
     assert places(p=unknown, h={**here, "named": 0.0}).places == ["cab", "shelf"]
     assert places(p=None, h=None).places == ["cab", "shelf"]

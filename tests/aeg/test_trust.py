@@ -2,7 +2,6 @@
 lead, checked texts. Logic on the two-room example with a table judge; the default profile
 end to end on a real Housekeep episode."""
 
-from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -14,13 +13,14 @@ from tidyscene.aeg.detect import detect
 from tidyscene.aeg.explain import named_ids, names
 from tidyscene.aeg.pipeline import tidy
 from tidyscene.aeg.profiles import NoTextModel
+from tidyscene.aeg.safety import Rules
 from tidyscene.aeg.settings import Settings
 from tidyscene.scene.io import load_scene
 from tidyscene.scene.model import SceneObject
 from tidyscene.scene.relations import relate
 
 ROOT = Path(__file__).resolve().parents[2]
-SAFE = Settings(margin=20, target_bar=60, decision_margin=10)
+SAFE = Settings(safety=Rules(margin=20, target_bar=60), decision_margin=10)
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +61,7 @@ def test_only_clearly_better_unflagged_non_disposal_places(scene):
 
 def test_an_unsure_ranking_leaves_the_object_with_the_reason(scene):
     # plate: the bottom cabinet (95) leads the counter (90) by 5 points only
-    p = tidy(scene, (NoTextModel("table"), judge_for()), replace(SAFE, lead=10), progress=False)
+    p = tidy(scene, (NoTextModel("table"), judge_for()), SAFE.given(lead=10), progress=False)
     u = {x.object: x for x in p.unsure}
     assert "plate_0" not in {m.object for m in p.moves}
     assert u["plate_0"].reason.startswith("the judge cannot tell the bottom cabinet in the "
@@ -69,7 +69,7 @@ def test_an_unsure_ranking_leaves_the_object_with_the_reason(scene):
     assert p.settings["lead"] == 10 and p.settings["lead_kind"] == "place"
     # by room the counter is no rival (same room): the plate moves
     p = tidy(scene, (NoTextModel("table"), judge_for()),
-             replace(SAFE, lead=10, lead_kind="room"), progress=False)
+             SAFE.given(lead=10, lead_kind="room"), progress=False)
     assert {m.object: m.to for m in p.moves}["plate_0"] == "bottom_cabinet_0"
 
 
@@ -93,7 +93,7 @@ class PartsJudge:
 def test_another_room_and_a_second_opinion_through_tidy(scene):
     lm = NoTextModel("table")
     # the plate (living room, sofa 10) may go to the kitchen only 20 + 80 points clearer
-    p = tidy(scene, (lm, judge_for()), replace(SAFE, room_margin=80), progress=False)
+    p = tidy(scene, (lm, judge_for()), SAFE.given(room_margin=80), progress=False)
     u = {x.object: x for x in p.unsure}
     assert {m.object: m.to for m in p.moves} == {"book_0": "sofa_0"}  # the same room
     assert u["plate_0"].reason.startswith("every clearly better place is in another room")
@@ -101,7 +101,7 @@ def test_another_room_and_a_second_opinion_through_tidy(scene):
     # without the table's credit the cabinet scores 30 for the plate, the counter 70
     towers = {("plate", "bottom_cabinet"): 30.0, ("plate", "counter"): 70.0,
               ("plate", "sofa"): 20.0}
-    rules = replace(SAFE, second="always", agree=20)
+    rules = SAFE.given(second="always", agree=20)
     p = tidy(scene, (lm, PartsJudge(judge_for(), towers)), rules, progress=False)
     assert {m.object: m.to for m in p.moves}["plate_0"] == "counter_0"
     assert p.usage["second_opinion"] == "applied"
@@ -120,7 +120,7 @@ def test_another_room_and_a_second_opinion_through_tidy(scene):
 
 def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
     lm = FakeLM()
-    p = tidy(scene, (lm, judge_for()), replace(SAFE, context="vanilla"), progress=False)
+    p = tidy(scene, (lm, judge_for()), SAFE.given(context="vanilla"), progress=False)
     by = {m.object: m for m in p.moves}
     # plate: cabinet 95 and counter 90 are within 10 points -> the writer chose
     assert by["plate_0"].decided_by == "writer" and len(by["plate_0"].candidates) == 2
@@ -133,7 +133,7 @@ def test_the_writer_decides_only_near_ties_and_its_text_is_checked(scene):
     assert "writer's choice among the places within 10 points" in by["plate_0"].analysis
     assert "does not name the plate" in p.aeg.meta["aeg"]["replaced_texts"]["move:plate_0"]
     # the paper's planner: every flagged object moves, the writer picks among the top k
-    paper = Settings(context="vanilla", margin=None, decision_margin=None)
+    paper = Settings(context="vanilla", safety=None, decision_margin=None)
     p = tidy(scene, (FakeLM(), judge_for()), paper, progress=False)
     assert {m.object for m in p.moves} == {j.object for j in p.misplaced} and not p.unsure
 
@@ -171,7 +171,7 @@ def test_default_profile_on_a_real_house(tmp_path):
             moved += 1
             misplaced += by[m.object].misplaced
             assert m.from_score is not None
-            assert m.scores[m.to] >= m.from_score + s.margin, f"{m.object}: not clearly better"
+            assert m.scores[m.to] >= m.from_score + s.safety.margin, f"{m.object}: no better"
             a = m.analysis
             assert names(a, idx[m.object].category) and names(a, idx[m.to].category), a
             assert all(i in idx for i in named_ids(a)), a
@@ -181,6 +181,6 @@ def test_default_profile_on_a_real_house(tmp_path):
         assert not flagged & {m.object for m in p.moves}
         assert p.usage["texts"]["analyses_grounded"] == len(p.moves)
         # the prior reports its parts: a second opinion, when the defaults ask for one, applies
-        assert p.usage.get("second_opinion") == ("applied" if s.second != "off" else None)
+        assert p.usage.get("second_opinion") == ("applied" if s.safety.second != "off" else None)
     assert moved >= 30, f"the default plans moved only {moved} objects in {len(REAL)} episodes"
     assert misplaced >= 0.7 * moved, f"{misplaced} of {moved} moved objects were misplaced"

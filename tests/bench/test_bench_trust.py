@@ -37,7 +37,7 @@ def test_replay_counts_moves_by_the_planners_rules(bt):
         _row(70, {"a": 99}, ["a"], misplaced=False),  # not flagged (detect 70 > 50)
         _row(20, {"a": 95, "b": 94}, ["b"]),  # moves to a: wrong
     ]
-    n = bt.replay(rows, 50.0, Rules(margin=30, bar=70, second="off"))
+    n = bt.replay(rows, 50.0, Rules(margin=30, target_bar=70, second="off"))
     assert n == {"moved": 2, "moved_misplaced": 2, "moved_correct": 1, "misplaced": 3,
                  "fixed": 1, "worse": 0}
     # no rules: every flagged object goes to the judge's best, the bar is not asked

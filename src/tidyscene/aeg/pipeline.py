@@ -23,15 +23,16 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import Any
 
 from tidyscene.aeg.detect import detect as find_misplaced
 from tidyscene.aeg.enhance import enhance
 from tidyscene.aeg.explain import explain_plan
 from tidyscene.aeg.plan import plan, rates_rooms, retrieval_judge
-from tidyscene.aeg.profiles import Profile
+from tidyscene.aeg.profiles import Models, Profile, unpack
 from tidyscene.aeg.progress import stage_progress
-from tidyscene.aeg.results import Misplacement, Plan, Unsure
+from tidyscene.aeg.results import Misplacement, Plan
 from tidyscene.aeg.safety import reports_parts, unflagged
 from tidyscene.aeg.scoring import LMJudge
 from tidyscene.aeg.settings import Settings
@@ -41,8 +42,6 @@ from tidyscene.llm.base import LanguageModel, Usage
 from tidyscene.llm.cache import stage
 from tidyscene.prefs.judge import with_preferences
 from tidyscene.scene.model import SceneGraph
-
-Models = Profile | tuple[LanguageModel, Judge]
 
 
 def usage_dict(usage: Usage | None, wall: dict[str, float]) -> dict[str, Any]:
@@ -79,7 +78,7 @@ def tidy(
 
     A graph that is already enhanced (an AEG file) is not enhanced again.
     """
-    lm, judge = (models.lm, models.judge) if isinstance(models, Profile) else models
+    lm, judge = unpack(models)
     s = settings or Settings()
     s.check()
     if s.retrieval == "hierarchical" and not rates_rooms(judge):
@@ -93,7 +92,7 @@ def tidy(
     t0 = time.perf_counter()
     enhanced = scene.is_enhanced or bool(scene.meta.get("aeg"))
     steps = (["enhance"] if not enhanced else []) + (["detect"] if detect else []) + ["plan"]
-    if s.margin is not None and objects is None:
+    if s.safety is not None and objects is None:
         steps.append("verify")
     steps.append("explain")
 
@@ -117,40 +116,20 @@ def tidy(
             judgements = find_misplaced(aeg, judge, s.threshold, task=s.task)
     wall["detect"] = time.perf_counter() - t1
     t2 = time.perf_counter()
-    failed: list[str] | None = None
     to_plan: Sequence[Misplacement] = judgements
     if objects is not None:
-        failed = []
         to_plan = [
             Misplacement(object=o, receptacle=aeg.support_of(o), score=0.0, misplaced=True)
             for o in sorted(dict.fromkeys(objects))
         ]
     # safe moves judge the detected objects; a benchmark's own objects are all ranked
-    rules = s.rules() if objects is None else None
-    unsure: list[Unsure] = []
+    rules = s.safety if objects is None else None
     flagged = sum(1 for m in to_plan if m.misplaced)
     with announce("plan", f"{flagged} objects x {len(aeg.receptacles)} receptacles, "
                           f"{_decide_estimate(lm, s)}"), stage("plan"):
-        moves = plan(
-            aeg,
-            to_plan,
-            judge,
-            lm,
-            top_k=s.top_k,
-            retrieval=s.retrieval,
-            task=s.task,
-            progress=progress,
-            seed=s.seed,
-            decide_tokens=s.decide_tokens,
-            rooms=s.rooms,
-            min_scored=s.min_scored,
-            lazy=s.lazy_tokens if s.context == "lazy" else None,
-            failed=failed,
-            rules=rules,
-            decision_margin=s.decision_margin,
-            unsure=unsure,
-            all_scores=s.all_scores,
-        )
+        planned = plan(aeg, to_plan, (lm, judge), replace(s, safety=rules), progress=progress,
+                       skip_failed=objects is not None)
+    moves, unsure, failed = planned.moves, planned.unsure, planned.failed
     wall["plan"] = time.perf_counter() - t2
     if rules is not None:
         t3 = time.perf_counter()

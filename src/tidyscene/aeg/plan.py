@@ -28,12 +28,13 @@ move records who decided (``decided_by``) and its current place's score (``from_
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from tidyscene.aeg import replies
 from tidyscene.aeg.enhance import analyse_lazily
+from tidyscene.aeg.profiles import Models, unpack
 from tidyscene.aeg.progress import track
 from tidyscene.aeg.requests import Context
 from tidyscene.aeg.results import (
@@ -45,7 +46,7 @@ from tidyscene.aeg.results import (
     Unsure,
 )
 from tidyscene.aeg.safety import (
-    Rules,
+    RUBBISH_THRESHOLD,
     decision_set,
     eligible_places,
     is_disposal,
@@ -54,18 +55,14 @@ from tidyscene.aeg.safety import (
     rubbish_score,
 )
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
+from tidyscene.aeg.settings import DECIDE_TOKENS, RETRIEVALS, Settings
 from tidyscene.errors import ModelReplyError
-from tidyscene.judging import TASK, Judge
+from tidyscene.judging import Judge, Judgement
 from tidyscene.llm.base import LanguageModel
 from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates
 from tidyscene.scene.model import Provenance, SceneGraph, SceneObject
 
-RETRIEVALS = ("score", "similarity", "random", "hierarchical")
-#: receptacles given to the decision prompt
-TOP_K = 3
-#: generation cap of the decision reply
-DECIDE_TOKENS = 120
 #: analysis of a move whose decision reply named no candidate even after the re-ask
 UNREADABLE_DECISION = "(the decision reply named no candidate; top-scored candidate taken)"
 
@@ -195,187 +192,240 @@ def retrieve(
     return Retrieved(s, order)
 
 
+@dataclass
+class Planned:
+    """What :func:`plan` returns: the moves, worst-placed object first, and the flagged
+    objects it did not move."""
+
+    moves: list[Move]
+    #: objects the safe-move rules left in place (no eligible place), with the reason
+    unsure: list[Unsure] = field(default_factory=list)
+    #: with ``skip_failed``: objects whose scoring or decision failed (ModelReplyError)
+    failed: list[str] = field(default_factory=list)
+
+
 def plan(
     aeg: SceneGraph,
     judgements: Sequence[Misplacement],
-    judge: Judge,
-    lm: LanguageModel,
-    top_k: int = TOP_K,
-    retrieval: str = "score",
+    models: Models,
+    settings: Settings | None = None,
     *,
-    task: str = TASK,
     progress: bool = True,
-    seed: int = 0,
-    decide_tokens: int = DECIDE_TOKENS,
-    rooms: int = 2,
-    min_scored: int = RANKING_SIZE,
-    lazy: tuple[int, int] | None = None,
-    failed: list[str] | None = None,
-    rules: Rules | None = None,
-    decision_margin: float | None = None,
-    unsure: list[Unsure] | None = None,
-    all_scores: bool = False,
-) -> list[Move]:
-    """One Move per misplaced carriable, worst-placed first; decisions are recorded in
-    ``aeg.provenance`` (the AEG is updated in place with the decision replies).
+    skip_failed: bool = False,
+) -> Planned:
+    """One Move per misplaced carriable of ``judgements``, worst-placed first; decisions are
+    recorded in ``aeg.provenance`` (the AEG is updated in place with the decision replies).
+
+    ``models``: the writer and the judge (a Profile or an ``(lm, judge)`` pair). What the
+    plan does is ``settings`` (:class:`~tidyscene.aeg.settings.Settings`): ``retrieval``,
+    ``top_k``, the ``lazy`` context (analyse the nodes the decisions read first), the
+    safe-move rules (``settings.safety``: move only to a clearly better, unflagged place,
+    disposal receptacles only for rubbish; an object with none is *unsure* and stays; None:
+    every flagged object moves) and the ``decision_margin`` (the writer chooses only among the
+    candidates this close to the best score; otherwise the judge's best is the decision,
+    ``Move.decided_by``).
 
     A move stores the scores of its ranking and candidates; ``all_scores`` stores every
     receptacle's (a plan then grows with moves x receptacles: 57 MB for a 10k-object house).
 
-    ``lazy`` (carriable, other) generation caps: analyse the nodes the decisions read first
-    (the lazy context). ``failed``: when given, an object whose scoring or decision fails
-    (ModelReplyError) is listed there and skipped instead of stopping the plan -- the
-    benchmarks count it as a failure and go on.
-
-    ``rules`` (:mod:`tidyscene.aeg.safety`): move only to a clearly better, unflagged place
-    (disposal receptacles only for rubbish); an object with none is appended to ``unsure`` and
-    not moved. ``decision_margin``: the writer chooses only among the candidates this close to
-    the best score; otherwise the judge's best is the decision (``Move.decided_by``).
+    ``skip_failed``: an object whose scoring or decision fails (ModelReplyError) is listed in
+    ``failed`` and skipped instead of stopping the plan -- the benchmarks count it as a
+    failure and go on.
     """
-    if top_k < 1:
+    s = settings or Settings()
+    if s.top_k < 1:
         raise ValueError("top_k must be >= 1")
-    scorer = retrieval_judge(retrieval, judge, seed)
-    ctx = Context(aeg, task)
-    receptacles = aeg.receptacles
-    labels = {r.id: r.name for r in receptacles}
+    lm, judge = unpack(models)
+    run = _Planning(aeg, retrieval_judge(s.retrieval, judge, s.seed), lm, s, progress,
+                    skip_failed)
     todo = sorted((j for j in judgements if j.misplaced), key=lambda m: (m.score, m.object))
-    kept = max(RANKING_SIZE, top_k) + 1  # the ranking and the candidates, whatever is chosen
-    table = None
-    if retrieval != "hierarchical" and todo:
-        table = PlaceTable.of(scorer, ctx, receptacles, 0 if all_scores else kept)
-    categories = {p.id: p.category for p in receptacles}
-    room_of = {p.id: ctx.room_category(p) for p in receptacles}
-    skip = (np.array([is_disposal(p.category) for p in receptacles], dtype=bool)
-            if rules is not None else None)
-    todo = [m for m in todo if any(r.id != m.receptacle for r in receptacles)]
-    read_parts = rules is not None and rules.reads_parts and reports_parts(scorer)
-    need = len(receptacles) if rules is not None and rules.exhaustive else top_k
+    todo = [m for m in todo if any(r.id != m.receptacle for r in run.receptacles)]
+    found = run.retrieve_all(todo)
+    if s.context == "lazy" and lm.can_generate:
+        needed = [x for m, r, _, cands in found if len(cands) > 1 for x in (m.object, *cands)]
+        with stage("enhance"):
+            analyse_lazily(aeg, lm, needed, max_tokens=s.lazy_tokens, progress=progress)
+        run.ctx = Context(aeg, s.task)  # the new affordances are what the decisions read
+    moves = run.decide_all(found)
+    return Planned(moves, run.unsure, run.failed)
 
-    def here_request(m: Misplacement):
+
+Found = tuple[Misplacement, Retrieved, float, list[str]]
+
+
+class _Planning:
+    """One :func:`plan` run: what its two phases (retrieve every object, then decide every
+    object) share."""
+
+    def __init__(self, aeg: SceneGraph, scorer: Judge, lm: LanguageModel, s: Settings,
+                 progress: bool, skip_failed: bool):
+        self.aeg, self.scorer, self.lm, self.s = aeg, scorer, lm, s
+        self.progress, self.skip_failed = progress, skip_failed
+        self.rules = s.safety
+        self.ctx = Context(aeg, s.task)
+        self.receptacles = aeg.receptacles
+        self.labels = {r.id: r.name for r in self.receptacles}
+        #: the ranking and the candidates, whatever is chosen
+        self.kept = max(RANKING_SIZE, s.top_k) + 1
+        self.categories = {p.id: p.category for p in self.receptacles}
+        self.room_of = {p.id: self.ctx.room_category(p) for p in self.receptacles}
+        self.unsure: list[Unsure] = []
+        self.failed: list[str] = []
+        #: object -> places the rules took out, and why
+        self.passed: dict[str, dict[str, str]] = {}
+
+    def _here_request(self, m: Misplacement):
+        ctx = self.ctx
         return ctx.request("place", ctx.index[m.object],
                            ctx.index.get(m.receptacle) if m.receptacle else None)
 
-    # the current place with placement wording: what a target must beat. A judge with a
-    # place table (the prior: vectorised, no model replies to fail) is asked once for all
-    heres = (dict(zip((m.object for m in todo), scorer.rate([here_request(m) for m in todo]),
-                      strict=True))
-             if table is not None else {})
-    found: list[tuple[Misplacement, Retrieved, float, list[str]]] = []
-    passed: dict[str, dict[str, str]] = {}  # object -> places the rules took out, and why
-    for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=progress):
+    def retrieve_all(self, todo: list[Misplacement]) -> list[Found]:
+        """Every object's scored places and decision candidates (the safe-move rules applied;
+        an object they leave without a place goes to ``unsure``)."""
+        s, rules, scorer = self.s, self.rules, self.scorer
+        table = None
+        if s.retrieval != "hierarchical" and todo:
+            table = PlaceTable.of(scorer, self.ctx, self.receptacles,
+                                  0 if s.all_scores else self.kept)
+        self.table = table
+        self.skip = (np.array([is_disposal(p.category) for p in self.receptacles], dtype=bool)
+                     if rules is not None else None)
+        self.read_parts = rules is not None and rules.reads_parts and reports_parts(scorer)
+        self.need = (len(self.receptacles) if rules is not None and rules.exhaustive
+                     else s.top_k)
+        # the current place with placement wording: what a target must beat. A judge with a
+        # place table (the prior: vectorised, no model replies to fail) is asked once for all
+        self.heres = (dict(zip((m.object for m in todo),
+                               scorer.rate([self._here_request(m) for m in todo]), strict=True))
+                      if table is not None else {})
+        found: list[Found] = []
+        for m in track(todo, total=len(todo), desc="plan: retrieve", enabled=self.progress):
+            try:
+                here_j, got = self._retrieve(m)
+            except ModelReplyError:
+                if not self.skip_failed:
+                    raise
+                self.failed.append(m.object)
+                continue
+            order = got.order
+            if rules is not None:
+                order = self._eligible(m, here_j, got)
+                if order is None:
+                    continue
+            cands = decision_set(order, got.scores, s.top_k, s.decision_margin)
+            found.append((m, got, here_j.score, cands))
+        return found
+
+    def _retrieve(self, m: Misplacement) -> tuple[Judgement, Retrieved]:
+        s, rules, ctx = self.s, self.rules, self.ctx
+        subject = ctx.index[m.object]
+        here_j = (self.heres[m.object] if m.object in self.heres
+                  else self.scorer.rate([self._here_request(m)])[0])
+        here = here_j.score
+        if self.table is not None:
+            return here_j, self.table.retrieve(
+                subject, m.receptacle,
+                eligible=None if rules is None else (
+                    lambda v, h=here: rules.accepts(v, h, s.threshold)),
+                need=self.need, skip=self.skip,
+                at_least=(lead_cut(rules, here)
+                          if rules is not None and rules.lead > 0 else None))
+        return here_j, retrieve(
+            ctx,
+            self.scorer,
+            subject,
+            [r for r in self.receptacles if r.id != m.receptacle],
+            hierarchical=s.retrieval == "hierarchical",
+            rooms=s.rooms,
+            min_scored=s.min_scored,
+        )
+
+    def _eligible(self, m: Misplacement, here_j: Judgement, got: Retrieved) -> list[str] | None:
+        """The places the safe-move rules accept, best first; None (and an Unsure) if none."""
+        s, rules, ctx, scorer = self.s, self.rules, self.ctx, self.scorer
+        assert rules is not None
         subject = ctx.index[m.object]
         here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
-        try:
-            here_j = (heres[m.object] if m.object in heres
-                      else scorer.rate([here_request(m)])[0])
-            here = here_j.score
-            if table is not None:
-                got = table.retrieve(
-                    subject, m.receptacle,
-                    eligible=None if rules is None else (
-                        lambda v, h=here: rules.accepts(v, h)),
-                    need=need, skip=skip,
-                    at_least=(lead_cut(rules, here)
-                              if rules is not None and rules.lead > 0 else None))
-            else:
-                got = retrieve(
-                    ctx,
-                    scorer,
-                    subject,
-                    [r for r in receptacles if r.id != m.receptacle],
-                    hierarchical=retrieval == "hierarchical",
-                    rooms=rooms,
-                    min_scored=min_scored,
-                )
-        except ModelReplyError:
-            if failed is None:
-                raise
-            failed.append(m.object)
-            continue
-        order = got.order
-        if rules is not None:
-            parts = here_parts = None
-            if read_parts:  # the judge's parts of its current place and every accepted place
-                ok = [x for x in got.order if x in got.scores
-                      and rules.accepts(got.scores[x], here)]
-                js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])
-                here_parts = here_j.extra
-                parts = {x: j.extra for x, j in zip(ok, js, strict=True)}
-            el = eligible_places(
-                got.order,
-                got.scores,
-                here,
-                categories,
-                lambda s=subject: rubbish_score(
-                    scorer, s.category, ctx.room_category(s), task) > rules.rubbish,
-                rules,
-                here_name=f"the {here_obj.name}" if here_obj else "the floor",
-                room=room_of,
-                here_room=ctx.room_category(subject),
-                parts=parts,
-                here_parts=here_parts,
-            )
-            if not el.places:
-                if unsure is not None:
-                    best = next((x for x in got.order if x in got.scores), None)
-                    unsure.append(Unsure(object=m.object, receptacle=m.receptacle, score=here,
-                                         best=best,
-                                         best_score=got.scores.get(best) if best else None,
-                                         reason=el.reason or "no eligible place"))
-                continue
-            order = el.places
-            passed[m.object] = el.passed
-        cands = decision_set(order, got.scores, top_k, decision_margin)
-        found.append((m, got, here, cands))
-    if lazy is not None and lm.can_generate:
-        needed = [x for m, r, _, cands in found if len(cands) > 1 for x in (m.object, *cands)]
-        with stage("enhance"):
-            analyse_lazily(aeg, lm, needed, max_tokens=lazy, progress=progress)
-        ctx = Context(aeg, task)  # the new affordances are what the decisions read
-    moves: list[Move] = []
-    for m, r, here, cands in track(found, total=len(found), desc="plan: decide",
-                                   enabled=progress):
-        scores = {c: r.scores.get(c, 0.0) for c in cands}
-        try:
-            chosen, analysis = _decide(
-                aeg, ctx, lm, ctx.index[m.object], cands, labels, scores, task, decide_tokens
-            )
-        except ModelReplyError:
-            if failed is None:
-                raise
-            failed.append(m.object)
-            continue
-        ranking = [chosen] + [x for x in r.order[: kept + len(cands)] if x != chosen]
-        rules_out = passed.get(m.object, {})
-        above = []
-        for x in r.order:  # the judge's order: every place it ranked above the target
-            if x == chosen:
-                break
-            if x in rules_out and x in r.scores:
-                above.append(PassedOver(receptacle=x, score=r.scores[x], rule=rules_out[x]))
-        stored = r.scores if all_scores else {
-            x: r.scores[x] for x in dict.fromkeys([*ranking[:RANKING_SIZE], *cands])
-            if x in r.scores
-        }
-        moves.append(
-            Move(
-                object=m.object,
-                from_=m.receptacle,
-                to=chosen,
-                ranking=ranking[:RANKING_SIZE],
-                candidates=[Candidate(receptacle=c, score=scores[c]) for c in cands],
-                scores=stored,
-                analysis=analysis,
-                from_score=here,
-                passed_over=above,
-                decided_by=(
-                    "fallback"
-                    if analysis == UNREADABLE_DECISION
-                    else "writer" if len(cands) > 1 and lm.can_generate else "judge"
-                ),
-            )
+        here = here_j.score
+        parts = here_parts = None
+        if self.read_parts:  # the judge's parts of its current place and every accepted place
+            ok = [x for x in got.order if x in got.scores
+                  and rules.accepts(got.scores[x], here, s.threshold)]
+            js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])
+            here_parts = here_j.extra
+            parts = {x: j.extra for x, j in zip(ok, js, strict=True)}
+        el = eligible_places(
+            got.order,
+            got.scores,
+            here,
+            self.categories,
+            lambda: rubbish_score(
+                scorer, subject.category, ctx.room_category(subject), s.task
+            ) > RUBBISH_THRESHOLD,
+            rules,
+            threshold=s.threshold,
+            here_name=f"the {here_obj.name}" if here_obj else "the floor",
+            room=self.room_of,
+            here_room=ctx.room_category(subject),
+            parts=parts,
+            here_parts=here_parts,
         )
-    return moves
+        if el.places:
+            self.passed[m.object] = el.passed
+            return el.places
+        best = next((x for x in got.order if x in got.scores), None)
+        self.unsure.append(Unsure(object=m.object, receptacle=m.receptacle, score=here,
+                                  best=best, best_score=got.scores.get(best) if best else None,
+                                  reason=el.reason or "no eligible place"))
+        return None
+
+    def decide_all(self, found: list[Found]) -> list[Move]:
+        """The decision among each object's candidates, as Moves."""
+        s, lm, ctx = self.s, self.lm, self.ctx
+        moves: list[Move] = []
+        for m, r, here, cands in track(found, total=len(found), desc="plan: decide",
+                                       enabled=self.progress):
+            scores = {c: r.scores.get(c, 0.0) for c in cands}
+            try:
+                chosen, analysis = _decide(self.aeg, ctx, lm, ctx.index[m.object], cands,
+                                           self.labels, scores, s.task, s.decide_tokens)
+            except ModelReplyError:
+                if not self.skip_failed:
+                    raise
+                self.failed.append(m.object)
+                continue
+            ranking = [chosen] + [x for x in r.order[: self.kept + len(cands)] if x != chosen]
+            rules_out = self.passed.get(m.object, {})
+            above = []
+            for x in r.order:  # the judge's order: every place it ranked above the target
+                if x == chosen:
+                    break
+                if x in rules_out and x in r.scores:
+                    above.append(PassedOver(receptacle=x, score=r.scores[x],
+                                            rule=rules_out[x]))
+            stored = r.scores if s.all_scores else {
+                x: r.scores[x] for x in dict.fromkeys([*ranking[:RANKING_SIZE], *cands])
+                if x in r.scores
+            }
+            moves.append(
+                Move(
+                    object=m.object,
+                    from_=m.receptacle,
+                    to=chosen,
+                    ranking=ranking[:RANKING_SIZE],
+                    candidates=[Candidate(receptacle=c, score=scores[c]) for c in cands],
+                    scores=stored,
+                    analysis=analysis,
+                    from_score=here,
+                    passed_over=above,
+                    decided_by=(
+                        "fallback"
+                        if analysis == UNREADABLE_DECISION
+                        else "writer" if len(cands) > 1 and lm.can_generate else "judge"
+                    ),
+                )
+            )
+        return moves
 
 
 def decision_messages(ctx: Context, subject, cands: list[str], task: str):

@@ -84,6 +84,15 @@ class Profile:
     judge: Judge  # the scorer (detection, retrieval, heatmap)
 
 
+#: a run's models: a Profile, or an ``(lm, judge)`` pair (the writer and the scorer)
+Models = Profile | tuple[LanguageModel, Judge]
+
+
+def unpack(models: Models) -> tuple[LanguageModel, Judge]:
+    """``(lm, judge)`` of ``models``."""
+    return (models.lm, models.judge) if isinstance(models, Profile) else models
+
+
 def make_judge(
     spec: str,
     lm: LanguageModel | None,

@@ -9,7 +9,7 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
   run would flag the object again on its new place -- and at least ``bar``;
 * **disposal only for rubbish**: trash cans, recycling bins and the like are targets only for an
   object the judge rates as rubbish (the activity question "rubbish to throw away", above
-  ``rubbish`` on the 0-100 scale);
+  :data:`RUBBISH_THRESHOLD` on the 0-100 scale);
 * **a ranking the judge is sure of** (``lead``): the chosen target must beat the best place of
   a different *kind* by ``lead`` points -- kind ``place`` (room category and receptacle
   category: the finest a categorical judge tells apart), ``receptacle`` (receptacle category)
@@ -84,11 +84,13 @@ RUBBISH_THRESHOLD = 50.0
 
 @dataclass(frozen=True)
 class Rules:
+    """The safe-move rules (module docstring) a run plans with; ``Settings.safety`` holds
+    them. The field names are the options' (``--margin``, ``--target-bar`` ...); the
+    detection threshold a target must clear is the run's own (``Settings.threshold``), given
+    to :meth:`accepts` and :func:`eligible_places`."""
+
     margin: float = SAFE_MARGIN
-    threshold: float = THRESHOLD
-    decision_margin: float | None = DECISION_MARGIN
-    rubbish: float = RUBBISH_THRESHOLD
-    bar: float = TARGET_BAR
+    target_bar: float = TARGET_BAR
     lead: float = LEAD
     lead_kind: str = LEAD_KIND
     room_margin: float = ROOM_MARGIN
@@ -115,11 +117,17 @@ class Rules:
         """Whether the rules read the judge's parts (the second opinion, the table's places)."""
         return self.second != "off" or self.known
 
-    def accepts(self, score, here: float):
+    def unused(self) -> list[str]:
+        """Rules that other rules switch off (their values are then never read)."""
+        return (["lead_kind"] if not self.lead else []) + (
+            ["agree", "agree_bar"] if self.second == "off" else [])
+
+    def accepts(self, score, here: float, threshold: float = THRESHOLD):
         """The score rules of :func:`eligible_places` at once (clearly better than ``here``,
-        not flagged, at least the bar), for a score or an array of them: planning selects
-        with it the places worth handing to :func:`eligible_places`."""
-        return (score >= here + self.margin) & (score > self.threshold) & (score >= self.bar)
+        not flagged at ``threshold``, at least the bar), for a score or an array of them:
+        planning selects with it the places worth handing to :func:`eligible_places`."""
+        return ((score >= here + self.margin) & (score > threshold)
+                & (score >= self.target_bar))
 
 
 def reports_parts(judge) -> bool:
@@ -164,6 +172,7 @@ def eligible_places(
     is_rubbish: Callable[[], bool],
     rules: Rules,
     *,
+    threshold: float = THRESHOLD,
     here_name: str = "its current place",
     room: dict[str, str] | None = None,
     here_room: str | None = None,
@@ -173,7 +182,8 @@ def eligible_places(
     """Filter ``order`` (receptacle ids, best first; only the scored ones count) by the rules.
 
     ``room``: each receptacle's room category (the lead rule reads it; without it every place
-    counts as one room). ``is_rubbish`` is called at most once, and only when a disposal
+    counts as one room). ``threshold``: the run's detection threshold (a target above it is
+    not flagged there). ``is_rubbish`` is called at most once, and only when a disposal
     receptacle would otherwise be eligible (it may cost a judge call). The lead is measured
     against the scored places only: a caller that scores a subset must include every place
     within ``lead`` of the eligible ones (:func:`lead_cut`).
@@ -191,15 +201,15 @@ def eligible_places(
             f"no place is clearly better than {here_name} (score {here:.0f}): the best, the "
             f"{_name(category[best])}, scores {scores[best]:.0f} (a move needs "
             f"{rules.margin:g} points more{_beyond(here + rules.margin)})"))
-    unflagged = [r for r in better if scores[r] > rules.threshold]
+    unflagged = [r for r in better if scores[r] > threshold]
     if not unflagged:
         return Eligible([], (
             f"every clearly better place would still be flagged: the best, the "
-            f"{_name(category[best])}, scores {scores[best]:.0f} (<= {rules.threshold:g})"))
-    unflagged = [r for r in unflagged if scores[r] >= rules.bar]
+            f"{_name(category[best])}, scores {scores[best]:.0f} (<= {threshold:g})"))
+    unflagged = [r for r in unflagged if scores[r] >= rules.target_bar]
     if not unflagged:
         return Eligible([], (
-            f"no clearly better place scores {rules.bar:g} or more: the best, the "
+            f"no clearly better place scores {rules.target_bar:g} or more: the best, the "
             f"{_name(category[best])}, scores {scores[best]:.0f}"))
     rooms = room or {}
 
@@ -300,7 +310,7 @@ def _agrees(p: dict[str, float], here: dict[str, float], rules: Rules) -> bool:
 def lead_cut(rules: Rules, here: float) -> float:
     """Every place scoring at least this must be scored for the rules to be exact: the
     eligible ones (>= here + margin and >= bar) and their rivals within the lead."""
-    return max(here + rules.margin, rules.bar) - rules.lead
+    return max(here + rules.margin, rules.target_bar) - rules.lead
 
 
 def decision_set(places: Sequence[str], scores: dict[str, float], top_k: int,

@@ -28,7 +28,7 @@ from typing import Any
 
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.enhance import CONTEXTS, LAZY_TOKENS
-from tidyscene.aeg.plan import DECIDE_TOKENS, RANKING_SIZE, RETRIEVALS, TOP_K
+from tidyscene.aeg.results import RANKING_SIZE
 from tidyscene.aeg.safety import (
     AGREE,
     AGREE_BAR,
@@ -52,6 +52,14 @@ from tidyscene.judging import TASK
 DEFAULT_PRESET = "full"
 #: ``--mode``: ``auto`` lets the profile pick (see :func:`tidyscene.aeg.profiles.effective`).
 MODE_CHOICES = ("auto", *MODES)
+#: how planning finds the decision's candidates (:mod:`tidyscene.aeg.plan`)
+RETRIEVALS = ("score", "similarity", "random", "hierarchical")
+#: receptacles given to the decision prompt
+TOP_K = 3
+#: generation cap of the decision reply
+DECIDE_TOKENS = 120
+#: the option names that are safe-move rules: the fields of ``Settings.safety``
+RULES = tuple(f.name for f in fields(Rules))
 
 
 @dataclass(frozen=True)
@@ -75,27 +83,11 @@ class Settings:
     #: until at least ``min_scored`` receptacles are
     rooms: int = 2
     min_scored: int = RANKING_SIZE
-    #: safe moves (tidyscene.aeg.safety): a target must score this many points above the
-    #: object's current place, else it is left in place as unsure; None = the paper's planner
-    #: (every flagged object moves). Chosen by cross-validation on the train houses.
-    margin: float | None = SAFE_MARGIN
-    #: ... and at least this score (absolute), also chosen on the train houses
-    target_bar: float = TARGET_BAR
-    #: ... and beat the best place of another kind (lead_kind: place | receptacle | room) by
-    #: this many points, else the judge is unsure where it goes (0: off); chosen the same way
-    lead: float = LEAD
-    lead_kind: str = LEAD_KIND
-    #: ... and, in another kind of room than the object's, beat its place by margin + this
-    room_margin: float = ROOM_MARGIN
-    #: ... and (a judge made of parts: the prior) have the score without the knowledge table
-    #: agree: ``agree`` points above the current place and at least ``agree_bar``, for every
-    #: target (always), only the ones the table lifts (knowledge), or not asked (off)
-    second: str = SECOND
-    agree: float = AGREE
-    agree_bar: float = AGREE_BAR
-    #: ... and, for an object the household knowledge table knows by name, be a place the
-    #: table credits (a judge made of parts)
-    known: bool = KNOWN
+    #: the safe-move rules (:class:`tidyscene.aeg.safety.Rules`, chosen by cross-validation
+    #: on the train houses): a target must be clearly better than the object's current place,
+    #: else it is left in place as unsure; None = the paper's planner (every flagged object
+    #: moves). Their fields are options of their own (``margin``, ``target_bar`` ...)
+    safety: Rules | None = Rules()
     #: the writer chooses only among the candidates within this many points of the judge's
     #: best (None: among all top-k, the paper's decision)
     decision_margin: float | None = DECISION_MARGIN
@@ -113,26 +105,41 @@ class Settings:
         """The ``fast`` preset's settings (with ``resolve_profile(spec, preset="fast")``)."""
         return PRESETS["fast"].settings
 
+    def values(self) -> dict[str, Any]:
+        """Every setting by its option name, the safe-move rules flattened in (without rules:
+        ``margin`` None), in field order."""
+        out: dict[str, Any] = {}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if f.name == "safety":
+                out.update(asdict(v) if v is not None else {"margin": None})
+            else:
+                out[f.name] = v
+        return out
+
+    def given(self, **values: Any) -> Settings:
+        """These settings with ``values`` (option names, the rules' among them) in place of
+        theirs; a rule given to settings without rules turns the rules on (defaults for the
+        rest). A choice no stage takes is an InputError."""
+        _check_choices({**self.values(), **values})
+        rules = {k: values.pop(k) for k in RULES if k in values}
+        out = replace(self, **values)
+        if rules:
+            out = replace(out, safety=replace(out.safety or Rules(), **rules))
+        return out
+
     def check(self) -> None:
         """Refuse values no stage takes, and values of options the other settings never read."""
-        for name, value, allowed in (
-            ("context", self.context, CONTEXTS),
-            ("retrieval", self.retrieval, RETRIEVALS),
-            ("lead_kind", self.lead_kind, LEAD_KINDS),
-            ("second", self.second, SECONDS),
-        ):
-            if value not in allowed:
-                raise InputError(f"--{name} {value!r}: choose one of {', '.join(allowed)}")
+        v = self.values()
+        _check_choices(v)
         for name in ("top_k", "decide_tokens", "rooms", "min_scored"):
-            if getattr(self, name) < 1:
-                raise InputError(
-                    f"--{name.replace('_', '-')} must be >= 1 (got {getattr(self, name)})"
-                )
+            if v[name] < 1:
+                raise InputError(f"--{name.replace('_', '-')} must be >= 1 (got {v[name]})")
         for name in ("margin", "decision_margin", "target_bar", "lead", "room_margin", "agree",
                      "agree_bar"):
-            v = getattr(self, name)
-            if v is not None and not v >= 0:
-                raise InputError(f"--{name.replace('_', '-')} must be >= 0 (got {v})")
+            x = v.get(name)
+            if x is not None and not x >= 0:
+                raise InputError(f"--{name.replace('_', '-')} must be >= 0 (got {x})")
         if not (math.isfinite(self.threshold) and 0 <= self.threshold <= 100):
             # NaN compares false with every score: it would flag nothing, silently
             raise InputError(
@@ -140,37 +147,30 @@ class Settings:
             )
         if min(self.lazy_tokens) < 1:
             raise InputError(f"lazy_tokens must be >= 1 (got {self.lazy_tokens})")
-        default = Settings()
+        default = Settings().values()
         for name in _unused(self):
-            if getattr(self, name) != getattr(default, name):
-                raise InputError(f"{name}={getattr(self, name)!r} is not used {_USED_BY[name]}")
-
-    def rules(self) -> Rules | None:
-        """The safe-move rules these settings ask for (None: the paper's planner)."""
-        if self.margin is None:
-            return None
-        return Rules(margin=self.margin, threshold=self.threshold,
-                     decision_margin=self.decision_margin, bar=self.target_bar, lead=self.lead,
-                     lead_kind=self.lead_kind, room_margin=self.room_margin, second=self.second,
-                     agree=self.agree, agree_bar=self.agree_bar, known=self.known)
+            if v[name] != default[name]:
+                raise InputError(f"{name}={v[name]!r} is not used {_USED_BY[name]}")
 
     def record(self) -> dict[str, Any]:
         """The settings as a plan records them: only those the run read."""
         skip = set(_unused(self))
-        out = {k: v for k, v in asdict(self).items() if k not in skip}
+        out = {k: v for k, v in self.values().items() if k not in skip}
         if "lazy_tokens" in out:
             out["lazy_tokens"] = list(out["lazy_tokens"])
         return out
 
 
+def _check_choices(values: dict[str, Any]) -> None:
+    for name, allowed in (("context", CONTEXTS), ("retrieval", RETRIEVALS),
+                          ("lead_kind", LEAD_KINDS), ("second", SECONDS)):
+        if name in values and values[name] not in allowed:
+            raise InputError(f"--{name} {values[name]!r}: choose one of {', '.join(allowed)}")
+
+
 #: options that only one value of another option reads
 _USED_BY = {
-    "target_bar": "unless margin is set (safe moves)",
-    "lead": "unless margin is set (safe moves)",
     "lead_kind": "unless margin is set and lead > 0",
-    "room_margin": "unless margin is set (safe moves)",
-    "second": "unless margin is set (safe moves)",
-    "known": "unless margin is set (safe moves)",
     "agree": "unless margin is set and second is not off",
     "agree_bar": "unless margin is set and second is not off",
     "seed": "unless retrieval=random",
@@ -188,12 +188,8 @@ def _unused(s: Settings) -> list[str]:
         out.append("lazy_tokens")
     if s.retrieval != "hierarchical":
         out += ["rooms", "min_scored"]
-    if s.margin is None:
-        out += ["target_bar", "lead", "room_margin", "second", "known"]
-    if s.margin is None or not s.lead:
-        out.append("lead_kind")
-    if s.margin is None or s.second == "off":
-        out += ["agree", "agree_bar"]
+    if s.safety is not None:
+        out += s.safety.unused()
     return out
 
 
@@ -258,14 +254,15 @@ def configure(
         raise InputError(f"preset {preset!r}: choose one of {', '.join(PRESETS)}")
     p = PRESETS[preset]
     given = {k: v for k, v in given.items() if v is not None}
-    unknown = set(given) - {f.name for f in fields(Settings)}
+    values = p.settings.values()
+    unknown = set(given) - set(values) - set(RULES)
     if unknown:
         raise TypeError(f"unknown settings: {', '.join(sorted(unknown))}")
     for k, v in given.items():
-        if k in p.fixed and v != getattr(p.settings, k):
+        if k in p.fixed and v != values[k]:
             raise InputError(
                 f"--{k.replace('_', '-')} {v}: the {preset} preset uses "
-                f"{k}={getattr(p.settings, k)!r} ({p.help})"
+                f"{k}={values[k]!r} ({p.help})"
             )
     mode = mode or "auto"
     if mode not in MODE_CHOICES:
@@ -282,7 +279,7 @@ def configure(
     lm_mode = p.auto_mode if mode == "auto" else mode
     if choice.prompting == "compact" and lm_mode != "likelihood":
         raise InputError("--prompting compact is read by digit likelihoods: add --mode likelihood")
-    s = replace(p.settings, **given)
+    s = p.settings.given(**given)
     s.check()
     return choice, s
 

@@ -14,9 +14,8 @@ from typing import Any
 import typer
 
 from tidyscene.aeg.detect import THRESHOLD
-from tidyscene.aeg.plan import TOP_K
 from tidyscene.aeg.profiles import DEFAULT_LLM
-from tidyscene.aeg.settings import OPTIONS
+from tidyscene.aeg.settings import OPTIONS, TOP_K
 from tidyscene.cli.common import (
     BatchOutOpt,
     JsonOpt,
@@ -109,7 +108,7 @@ def _configure(fast: bool, **given: Any):
                          "--lead, --lead-kind, --room-margin, --second, --agree, --agree-bar, "
                          "--known and --decision-margin")
     choice, s = configure("fast" if fast else "full", **given)
-    return choice, (replace(s, margin=None, decision_margin=None) if unsafe else s)
+    return choice, (replace(s, safety=None, decision_margin=None) if unsafe else s)
 
 
 def _profile(llm: str, choice, base_url, concurrency: int, cache: bool, usage):
