@@ -159,3 +159,14 @@ def test_batch_execute_on_ray_writes_what_it_writes_without(tmp_path, local_ray)
         assert a == b
         assert (tmp_path / "plain" / name / "tidied.json").read_bytes() == (
             tmp_path / "ray" / name / "tidied.json").read_bytes()
+
+
+def test_progress_lines_where_no_bar_is_drawn(monkeypatch, capsys):
+    from tidyscene import scale
+
+    monkeypatch.setattr(scale, "LOG_EVERY", 0.0)
+    log = scale._Log(10, "housekeep")
+    tally = scale.Tally(10, done=4, failed=[("a", "died")])
+    log.maybe(tally)
+    line = capsys.readouterr().err.strip()
+    assert line.startswith("housekeep: 4 of 10 done, 1 failed, about ") and line.endswith("s left")

@@ -53,6 +53,8 @@ R = TypeVar("R")
 LOCAL = "local"
 #: how often Ray re-runs a task whose worker process died (its node lost, killed, OOM)
 MAX_RETRIES = 3
+#: seconds between progress lines where no bar is drawn (not a terminal)
+LOG_EVERY = 30.0
 #: seconds to wait for a cluster's address to answer before saying it does not
 CONNECT_TIMEOUT = 5.0
 #: the version range of Ray this is tested with (pyproject's ``tidyscene[ray]``)
@@ -286,9 +288,12 @@ def _run_on_ray(items, work, on_result, tally, cluster, desc, progress, label, m
     host = cluster.host
     pending = {task.remote(work_ref, item, host): item for item in items}
     bar = _bar(len(items), desc, progress)
+    log = _Log(len(items), desc) if progress and (bar is None or bar.disable) else None
     try:
         while pending:
             ready, _ = ray.wait(list(pending), num_returns=1, timeout=1.0)
+            if log is not None:
+                log.maybe(tally)
             for ref in ready:
                 item = pending.pop(ref)
                 try:
@@ -321,6 +326,24 @@ def _run_on_ray(items, work, on_result, tally, cluster, desc, progress, label, m
     finally:
         if bar is not None:
             bar.close()
+
+
+class _Log:
+    """Progress as a line every :data:`LOG_EVERY` seconds where no bar is drawn (a log file,
+    a pipe): done of total, failures and the estimate to the end."""
+
+    def __init__(self, total: int, desc: str):
+        self.total, self.desc = total, desc
+        self.t0 = self.last = time.perf_counter()
+
+    def maybe(self, tally: Tally) -> None:
+        now = time.perf_counter()
+        if now - self.last < LOG_EVERY:
+            return
+        self.last = now
+        n = tally.done + len(tally.failed)
+        left = f", about {(now - self.t0) / n * (self.total - n):.0f} s left" if n else ""
+        _say(f"{self.desc}: {tally.done} of {self.total} done, {len(tally.failed)} failed{left}")
 
 
 def _bar(total: int, desc: str, progress: bool):

@@ -1,0 +1,187 @@
+"""Speed of ``--ray`` on this machine: 1 vs 2 local Ray workers, and Ray's cost per task.
+
+Side by side in one run, medians over ``--repeats`` (the configurations' order rotates from
+repeat to repeat), each measurement in a fresh process so each pays its own imports and model
+loading, as a command does:
+
+* ``execute``: a batch of ``--plans`` plans (the two example houses' plans, alternating) through
+  ``execute PLAN... --out DIR`` (:func:`tidyscene.cli.batch.execute_batch`);
+* ``housekeep``: ``bench housekeep`` of ``--episodes`` episodes (two train houses, the method
+  ``ours`` with ``--llm prior``: what ``tidyscene tidy`` runs by default);
+* ``noop``: ``--noop`` empty tasks through the same runner: the runner's and Ray's own cost.
+
+Configurations: ``none`` (no Ray, in the process; ``--none-repeats`` of them), ``ray1`` and
+``ray2`` (a local Ray instance with 1 or 2 CPUs, started before the clock starts; its start-up
+is reported apart). Reported:
+the speed-up of 2 workers over 1, and Ray's overhead per task -- (1 worker - no Ray) / tasks on
+the real work, and the empty tasks' time per task. The load of the machine (1-minute load
+average) is printed before and after every measurement: the machine is shared.
+
+    .venv/bin/python benchmarks/bench_ray.py [--repeats 3] [--plans 40] [--episodes 100] [--json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = ("none", "ray1", "ray2")
+
+
+def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
+    """One measurement (in its own process)."""
+    ray_addr = None
+    startup = None
+    if config != "none":
+        import ray
+
+        t0 = time.perf_counter()
+        ray.init(num_cpus=int(config[-1]), include_dashboard=False, logging_level="ERROR")
+        startup = time.perf_counter() - t0
+        ray_addr = "local"
+    out = work_dir / f"out-{kind}-{config}-{time.time_ns()}"
+    load0 = os.getloadavg()[0]
+    t0 = time.perf_counter()
+    if kind == "execute":
+        import contextlib
+        import io
+
+        from tidyscene.cli.batch import execute_batch
+
+        plans = sorted((work_dir / "plans").glob("*.plan.json"))[:n]
+        with contextlib.redirect_stdout(io.StringIO()) as got:
+            execute_batch(plans, out, optimise=True, fallback=True, ray=ray_addr, json_out=True)
+        done = json.loads(got.getvalue())["done_now"]
+    elif kind == "housekeep":
+        from tidyscene.bench import housekeep
+        from tidyscene.bench.episodes import bundled_episode_files
+        from tidyscene.bench.methods import parse_methods
+        from tidyscene.bench.runs import read_items
+
+        files = bundled_episode_files(("train",))[:2]
+        housekeep.run_housekeep(
+            files=files, methods=parse_methods(["ours"], housekeep.METHODS, ()), llm="prior",
+            out=out, per_scene=n // len(files), progress=False, ray=ray_addr)
+        done = len(list(read_items(out)))
+    else:
+        from tidyscene.scale import run_items
+
+        got: list = []
+        run_items(list(range(n)), _noop, lambda _, v: got.append(v), ray=ray_addr,
+                  progress=False)
+        done = len(got)
+    seconds = time.perf_counter() - t0
+    shutil.rmtree(out, ignore_errors=True)
+    return {"kind": kind, "config": config, "tasks": done, "seconds": seconds,
+            "ray_startup": startup, "load_before": load0, "load_after": os.getloadavg()[0]}
+
+
+def _noop(i: int) -> int:
+    return i
+
+
+def measure(kind: str, config: str, work_dir: Path, n: int) -> dict:
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    r = subprocess.run(
+        [sys.executable, __file__, "--child", kind, config, str(work_dir), str(n)],
+        capture_output=True, text=True, env=env, timeout=3600)
+    if r.returncode != 0:
+        raise SystemExit(f"{kind} {config} failed:\n{r.stderr[-3000:]}")
+    return json.loads(r.stdout.strip().splitlines()[-1])
+
+
+def make_plans(work_dir: Path, n: int) -> None:
+    tidy = str(Path(sys.executable).parent / "tidyscene")
+    subprocess.run([tidy, "tidy", str(ROOT / "examples/two_rooms.json"),
+                    str(ROOT / "examples/merom_1_ep0.json"), "--out", str(work_dir / "plans0"),
+                    "--json"], check=True, capture_output=True)
+    (work_dir / "plans").mkdir()
+    src = sorted((work_dir / "plans0").glob("*.plan.json"))
+    for i in range(n):
+        shutil.copy(src[i % len(src)], work_dir / "plans" / f"p{i:03d}.plan.json")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--plans", type=int, default=40)
+    ap.add_argument("--episodes", type=int, default=100)
+    ap.add_argument("--noop", type=int, default=200)
+    ap.add_argument("--kinds", default="noop,execute,housekeep")
+    ap.add_argument("--none-repeats", type=int, default=3,
+                    help="repeats of the run without Ray (the overhead's baseline)")
+    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--child", nargs=4, metavar=("KIND", "CONFIG", "DIR", "N"),
+                    help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.child:
+        kind, config, d, n = args.child
+        print(json.dumps(child(kind, config, Path(d), int(n))))
+        return
+    work_dir = Path(tempfile.mkdtemp(prefix="tidyscene-bench-ray-"))
+    sizes = {"execute": args.plans, "housekeep": args.episodes, "noop": args.noop}
+    kinds = args.kinds.split(",")
+    rows: list[dict] = []
+    try:
+        if "execute" in kinds:
+            make_plans(work_dir, args.plans)
+        print(f"load average at start: {os.getloadavg()}", file=sys.stderr, flush=True)
+        for kind in kinds:
+            for r in range(args.repeats):
+                order = CONFIGS[r % 3:] + CONFIGS[:r % 3]
+                for config in order:
+                    if config == "none" and (kind == "noop" or r >= args.none_repeats):
+                        continue
+                    m = measure(kind, config, work_dir, sizes[kind])
+                    rows.append({**m, "repeat": r})
+                    print(f"{kind:9s} {config:5s} repeat {r + 1}: {m['tasks']} tasks "
+                          f"{m['seconds']:.2f} s (load {m['load_before']:.1f} -> "
+                          f"{m['load_after']:.1f}"
+                          + (f"; ray start {m['ray_startup']:.1f} s" if m["ray_startup"]
+                             else "") + ")", file=sys.stderr, flush=True)
+    finally:
+        shutil.rmtree(work_dir, ignore_errors=True)
+    summary = {}
+    for kind in kinds:
+        med = {c: statistics.median([x["seconds"] for x in rows
+                                     if x["kind"] == kind and x["config"] == c])
+               for c in CONFIGS if any(x["kind"] == kind and x["config"] == c for x in rows)}
+        n = sizes[kind]
+        s = {"tasks": n, "median_seconds": {c: round(v, 3) for c, v in med.items()},
+             "speedup_2_vs_1": round(med["ray1"] / med["ray2"], 3)}
+        if "none" in med:
+            s["overhead_ms_per_task_1_worker_vs_no_ray"] = round(
+                1000 * (med["ray1"] - med["none"]) / n, 1)
+        else:
+            s["ms_per_task_1_worker"] = round(1000 * med["ray1"] / n, 2)
+            s["ms_per_task_2_workers"] = round(1000 * med["ray2"] / n, 2)
+        summary[kind] = s
+    startups = [x["ray_startup"] for x in rows if x["ray_startup"]]
+    result = {"summary": summary, "ray_startup_median_s": round(statistics.median(startups), 2)
+              if startups else None, "load_average_end": os.getloadavg(), "runs": rows}
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return
+    print(f"{'workload':10s} {'tasks':>5s} {'no Ray':>8s} {'1 worker':>9s} {'2 workers':>9s} "
+          f"{'speed-up':>8s}  overhead/task")
+    for kind, s in summary.items():
+        m = s["median_seconds"]
+        over = (f"{s['overhead_ms_per_task_1_worker_vs_no_ray']:.1f} ms (1 worker - no Ray)"
+                if "none" in m else f"{s['ms_per_task_1_worker']:.2f} ms (empty task)")
+        print(f"{kind:10s} {s['tasks']:5d} {m.get('none', float('nan')):8.2f} {m['ray1']:9.2f} "
+              f"{m['ray2']:9.2f} {s['speedup_2_vs_1']:7.2f}x  {over}")
+    print(f"Ray start-up (median, not in the times above): {result['ray_startup_median_s']} s; "
+          f"load average at the end: {tuple(round(x, 1) for x in result['load_average_end'])}")
+
+
+if __name__ == "__main__":
+    main()
