@@ -45,7 +45,8 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
         import ray
 
         t0 = time.perf_counter()
-        ray.init(num_cpus=int(config[-1]), include_dashboard=False, logging_level="ERROR")
+        ray.init(address="local", num_cpus=int(config[-1]), include_dashboard=False,
+                 logging_level="ERROR")
         startup = time.perf_counter() - t0
         ray_addr = "local"
     out = work_dir / f"out-{kind}-{config}-{time.time_ns()}"
@@ -119,6 +120,8 @@ def main() -> None:
     ap.add_argument("--kinds", default="noop,execute,housekeep")
     ap.add_argument("--none-repeats", type=int, default=3,
                     help="repeats of the run without Ray (the overhead's baseline)")
+    ap.add_argument("--none-kinds", default="execute,housekeep",
+                    help="the workloads also run without Ray")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--child", nargs=4, metavar=("KIND", "CONFIG", "DIR", "N"),
                     help=argparse.SUPPRESS)
@@ -139,7 +142,8 @@ def main() -> None:
             for r in range(args.repeats):
                 order = CONFIGS[r % 3:] + CONFIGS[:r % 3]
                 for config in order:
-                    if config == "none" and (kind == "noop" or r >= args.none_repeats):
+                    if config == "none" and (kind == "noop" or r >= args.none_repeats
+                                             or kind not in args.none_kinds.split(",")):
                         continue
                     m = measure(kind, config, work_dir, sizes[kind])
                     rows.append({**m, "repeat": r})

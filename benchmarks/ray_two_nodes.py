@@ -49,12 +49,10 @@ def sh(*args: str, check: bool = True) -> subprocess.CompletedProcess:
     return r
 
 
-def start_nodes(tmp: Path) -> tuple[str, list[subprocess.Popen]]:
-    port = free_port()
+def start_nodes(tmp: Path, procs: list[subprocess.Popen], port: int) -> str:
     address = f"127.0.0.1:{port}"
     common = ["--node-ip-address=127.0.0.1", "--num-cpus=1", "--block",
               "--disable-usage-stats"]
-    procs = []
     head = subprocess.Popen([RAY, "start", "--head", f"--port={port}", "--include-dashboard=false",
                              *common], stdout=subprocess.DEVNULL,
                             stderr=subprocess.STDOUT, start_new_session=True)
@@ -65,7 +63,7 @@ def start_nodes(tmp: Path) -> tuple[str, list[subprocess.Popen]]:
                               start_new_session=True)
     procs.append(worker)
     wait_nodes(address, 2)
-    return address, procs
+    return address
 
 
 def wait_nodes(address: str, n: int, timeout: float = 240) -> None:
@@ -80,7 +78,12 @@ def wait_nodes(address: str, n: int, timeout: float = 240) -> None:
     raise SystemExit(f"the Ray cluster at {address} did not reach {n} node(s)")
 
 
-def stop(procs: list[subprocess.Popen]) -> None:
+CURRENT = Path(tempfile.gettempdir()) / "ray" / "ray_current_cluster"
+
+
+def stop(procs: list[subprocess.Popen], port: int | None) -> None:
+    """End the Ray processes started here; their head's address file goes with them (`ray
+    stop` would remove it, but it ends every Ray process of the machine, not only ours)."""
     for p in reversed(procs):  # the worker node, then the head; each its own process group
         if p.poll() is None:
             os.killpg(p.pid, signal.SIGTERM)
@@ -89,6 +92,8 @@ def stop(procs: list[subprocess.Popen]) -> None:
             p.wait(timeout=60)
         except subprocess.TimeoutExpired:
             os.killpg(p.pid, signal.SIGKILL)
+    if port is not None and CURRENT.exists() and CURRENT.read_text().strip().endswith(f":{port}"):
+        CURRENT.unlink()
 
 
 def sorted_items(d: Path) -> list[str]:
@@ -127,6 +132,7 @@ def main() -> int:
              "--json"]
     tmp = Path(tempfile.mkdtemp(prefix="tidyscene-two-nodes-"))
     procs: list[subprocess.Popen] = []
+    port = free_port()
     try:
         # plans for the batch: the two example houses, tidied once, copied under N names
         sh(*TIDY, "tidy", str(ROOT / "examples/two_rooms.json"),
@@ -139,7 +145,7 @@ def main() -> int:
         sh(*bench, "--out", str(tmp / "plain"))
         sh(*TIDY, "execute", *plans, "--out", str(tmp / "runs-plain"), "--json")
 
-        address, procs = start_nodes(tmp)
+        address = start_nodes(tmp, procs, port)
         print(f"cluster: two nodes at {address}", flush=True)
         nodes = json.loads(sh(sys.executable, "-c", NODE_PROBE, address).stdout.splitlines()[-1])
         check(f"tasks ran on both nodes ({len(nodes)} node ids)", len(nodes) == 2)
@@ -176,7 +182,7 @@ def main() -> int:
               [json.dumps({k: v for k, v in json.loads(x).items() if k != "wall_seconds"})
                for x in sorted_items(tmp / "runs-cluster")])
     finally:
-        stop(procs)
+        stop(procs, port)
         shutil.rmtree(tmp, ignore_errors=True)
     passed = sum(ok for _, ok in results)
     print(f"{passed} passed, {len(results) - passed} failed")

@@ -31,7 +31,7 @@ BENCH = ["bench", "housekeep", "--episodes", *TRAIN, "--episodes-per-scene", "2"
 @pytest.fixture(scope="module")
 def local_ray():
     """One Ray instance for the module (start-up costs seconds); ``--ray`` joins it."""
-    ray.init(num_cpus=2, include_dashboard=False, logging_level="ERROR")
+    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="ERROR")
     yield
     ray.shutdown()
 

@@ -155,7 +155,12 @@ class Cluster:
     host: str = field(default_factory=socket.gethostname)
 
     def describe(self) -> str:
-        where = "a local Ray instance" if self.started_here else f"the Ray cluster {self.address}"
+        if self.started_here:
+            where = "a local Ray instance"
+        elif self.address == LOCAL:
+            where = "the Ray instance this process already runs"
+        else:
+            where = f"the Ray cluster {self.address}"
         return f"{where}: {self.nodes} node(s), {self.cpus} CPU(s)"
 
 
@@ -177,7 +182,9 @@ def session(address: str | None = LOCAL, *, cpus: int | None = None) -> Iterator
             kw["runtime_env"] = {"env_vars": env}
         try:
             if address == LOCAL:
-                ray.init(num_cpus=cpus or os.cpu_count() or 1, **kw)
+                # address="local": a new instance even where a cluster's address file is
+                # left in Ray's temporary folder (ray.init() alone would join that one)
+                ray.init(address="local", num_cpus=cpus or os.cpu_count() or 1, **kw)
             else:
                 if address != "auto":
                     _check_reachable(address)
