@@ -52,4 +52,15 @@ if ! ldconfig -p 2>/dev/null | grep -q "libEGL_mesa.so"; then
     echo "warning: EGL/Mesa missing and not root; install libegl1 libegl-mesa0 libgl1-mesa-dri" >&2
   fi
 fi
+# tmux: the interactive test of `tidy --ask` runs the CLI in a real terminal (send-keys,
+# capture-pane).
+if ! command -v tmux >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    echo "installing Debian tmux for the interactive test of --ask..."
+    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq tmux >/dev/null) \
+      || echo "warning: could not install tmux; the terminal test of --ask will be skipped" >&2
+  else
+    echo "warning: tmux missing and not root; install Debian's tmux for the --ask terminal test" >&2
+  fi
+fi
 touch .venv/.setup-done

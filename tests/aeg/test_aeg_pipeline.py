@@ -174,7 +174,7 @@ def test_tidy_apply_roundtrip(scene, tmp_path):
     lm = FakeLM()
     p = tidy(scene, (lm, LMJudge(lm, "generate", progress=False)), PAPER)
     s = p.summary()
-    assert set(s) == {"misplaced", "moves", "unsure", "usage"}
+    assert set(s) == {"misplaced", "moves", "unsure", "questions", "usage"}
     assert {m["object"] for m in s["misplaced"]} == {mv["object"] for mv in s["moves"]}
     assert all(set(mv) >= {"object", "from", "to", "ranking", "analysis"} for mv in s["moves"])
     assert "wall_seconds" in p.usage

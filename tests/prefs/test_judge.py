@@ -92,3 +92,33 @@ def test_a_correction_in_words_that_names_a_scene_object_pins_it(scene):
     assert taught.preferences.examples[-1].object_id is None
     s = _place(with_preferences(Flat(), taught), taught, "orange")
     assert s == {"storage_box": 100.0, "coffee_table": 0.0}
+
+
+class Parted(Flat):
+    """A commonsense judge made of parts, as the prior reports them (the second opinion of
+    the safe-move rules reads ``towers``)."""
+
+    parts = ("towers", "credit", "gate", "named")
+
+    def rate(self, requests):
+        return [Judgement(score=30.0, extra={"towers": 20.0, "credit": 0.0, "gate": 0.0,
+                                             "named": 0.0}) for _ in requests]
+
+
+def test_the_base_judges_parts_stay_for_the_second_opinion(scene):
+    from tidyscene.aeg.safety import reports_parts
+
+    g, truth = scene
+    j = with_preferences(Parted(), g)
+    assert reports_parts(j) and not reports_parts(with_preferences(Flat(), g))
+    ctx = Context(g)
+    pinned = g.preferences.examples[0]
+    out = j.rate([ctx.request("place", ctx.index[pinned.object_id], r) for r in g.receptacles])
+    for r, o in zip(g.receptacles, out, strict=True):
+        # the household has spoken: its score is the towers' too, nothing overrules it
+        assert o.extra["towers"] == o.score == (100 if r.id == pinned.receptacle else 0)
+    t = truth.items[0]
+    [o] = j.rate([ctx.request("place", ctx.index[t.object], ctx.index[t.correct[0]])])
+    w = o.extra["preference"]
+    assert o.extra["towers"] == pytest.approx(w * o.extra["examples_score"] + (1 - w) * 20.0,
+                                              abs=0.02)

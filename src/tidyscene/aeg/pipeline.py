@@ -64,6 +64,7 @@ def tidy(
     detect: bool = True,
     usage: Usage | None = None,
     progress: bool = True,
+    explain: bool = True,
 ) -> Plan:
     """Tidy ``scene``: the Plan with every carriable judged and every misplaced one moved.
 
@@ -77,6 +78,10 @@ def tidy(
     listed in ``plan.usage["failed_objects"]`` instead of stopping the run.
 
     A graph that is already enhanced (an AEG file) is not enhanced again.
+
+    ``explain=False`` skips the explain stage (no text is checked or grounded, and
+    ``usage["texts"]`` is absent): for plans no person reads -- the drafts the question loop
+    of :mod:`tidyscene.ask` plans between answers, and benchmarks that score moves only.
     """
     lm, judge = unpack(models)
     s = settings or Settings()
@@ -94,7 +99,8 @@ def tidy(
     steps = (["enhance"] if not enhanced else []) + (["detect"] if detect else []) + ["plan"]
     if s.safety is not None and objects is None:
         steps.append("verify")
-    steps.append("explain")
+    if explain:
+        steps.append("explain")
 
     def announce(name: str, estimate: str = ""):
         return stage_progress(steps.index(name) + 1, len(steps), name, estimate,
@@ -150,14 +156,17 @@ def tidy(
         used["second_opinion"] = (
             "applied" if reports_parts(retrieval_judge(s.retrieval, judge, s.seed))
             else f"not applied: the judge ({judge.name}) reports no parts")
-    t4 = time.perf_counter()
-    with announce("explain", "check every text shown; ground the ones that fail"):
-        texts = explain_plan(p, judge, task=s.task, decision_margin=s.decision_margin)
-    wall["explain"] = time.perf_counter() - t4
+    texts = None
+    if explain:
+        t4 = time.perf_counter()
+        with announce("explain", "check every text shown; ground the ones that fail"):
+            texts = explain_plan(p, judge, task=s.task, decision_margin=s.decision_margin)
+        wall["explain"] = time.perf_counter() - t4
     wall["total"] = time.perf_counter() - t0
     used["wall_seconds"] = {k: round(v, 3) for k, v in wall.items()}
     p.usage = used
-    p.usage["texts"] = texts
+    if texts is not None:
+        p.usage["texts"] = texts
     if unsure:
         p.usage["unsure"] = len(unsure)
     return p

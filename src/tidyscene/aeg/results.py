@@ -127,8 +127,14 @@ class Plan(_Model):
                 for m in self.moves
             ],
             "unsure": [u.model_dump(mode="json") for u in self.unsure],
+            "questions": self.questions(),
             "usage": self.usage,
         }
+
+    def questions(self) -> dict[str, int]:
+        """What ``--ask`` asked before this plan was made (0 each when it did not ask)."""
+        q = self.usage.get("questions") or {}
+        return {k: int(q.get(k, 0)) for k in ("asked", "answered", "leave")}
 
 
 def save_plan(plan: Plan, path: str | Path) -> None:

@@ -31,8 +31,8 @@ app = typer.Typer(
 
 # Command modules, in help order. Each defines ``register(app)``.
 COMMAND_MODULES = (
-    "graph", "build", "llm", "method", "prefer", "rank", "score", "prior", "bench", "viz",
-    "execute",
+    "graph", "build", "llm", "method", "prefer", "household", "rank", "score", "prior", "bench",
+    "viz", "execute",
 )
 _registered = False
 

@@ -278,5 +278,116 @@ def _print_cost(res: dict[str, Any]) -> None:
         )
 
 
+def _ask_files(files: list[Path] | None, split: str) -> list[Path]:
+    """The episode files given, else the shipped houses of ``split`` (``train+synthetic``
+    adds the five synthetic train houses of :mod:`tidyscene.bench.synth`)."""
+    from tidyscene.errors import InputError
+    from tidyscene.paths import HOUSEKEEP_DIR
+
+    if files:
+        return list(files)
+    if split not in ("train", "val", "train+synthetic"):
+        raise InputError(f"--split {split!r}: choose train, val or train+synthetic")
+    base = split.split("+")[0]
+    out = sorted((HOUSEKEEP_DIR / "episodes").glob(f"{base}__*.json.gz"))
+    if split == "train+synthetic":
+        from tidyscene.bench.annotations import load_annotations, load_splits
+        from tidyscene.bench.orr import split_objects
+        from tidyscene.bench.synth import write_synthetic
+        from tidyscene.paths import cache_dir
+
+        out += write_synthetic(cache_dir() / "synth_episodes",
+                               split_objects(load_splits().objects["train"]),
+                               load_annotations(), 100)
+    return out
+
+
+def _ints(text: str, flag: str) -> tuple[int, ...]:
+    from tidyscene.errors import InputError
+
+    try:
+        got = tuple(int(x) for x in text.split(",") if x.strip())
+    except ValueError:
+        raise InputError(f"{flag} {text!r}: expected numbers separated by commas") from None
+    if not got or any(x < 0 for x in got):
+        raise InputError(f"{flag} {text!r}: expected numbers >= 0 separated by commas")
+    return got
+
+
+@bench_app.command("ask")
+def ask_cmd(
+    episodes: list[Path] = typer.Option(
+        None, "--episodes", help="Housekeep episode files, one per house (repeat); default: "
+        "the shipped houses of --split."),
+    split: str = typer.Option("train", "--split", help="train, val or train+synthetic."),
+    per_house: int = typer.Option(100, "--episodes-per-house", min=1,
+                                  help="Seeded episodes per house (bench_trust's sample)."),
+    k: str = typer.Option("0,1,2,3,5", "--k", help="Questions per episode, one arm each."),
+    compare: str = typer.Option("list,random,naive", "--compare",
+                                help="Rules compared with the value rule at K=1 ('' none)."),
+    move_lead: float = typer.Option(None, "--move-lead", help="Design: a planned move "
+                                    "leading by fewer points is open (docs/ask.md)."),
+    later: float = typer.Option(None, "--later", help="Design: weight of later scenes."),
+    llm: str = LlmOpt,
+    seed: int = typer.Option(0, "--seed"),
+    out: Path = OutOpt,
+    shard: str = ShardOpt,
+    plot: Path = typer.Option(None, "--plot", help="Also draw fixed share against questions "
+                              "(PNG; default OUT/ask.png)."),
+    quiet: bool = QuietOpt,
+    as_json: bool = JsonOpt,
+) -> None:
+    """Asking: each house's episodes in order, one household memory per house, answers from
+    each episode's truth, at most K questions per episode; fixed and correct shares per K."""
+    from dataclasses import replace
+
+    from tidyscene.ask.questions import AskParams
+    from tidyscene.bench.ask import plot_curve, run_ask
+    from tidyscene.bench.runs import default_out, parse_shard, write_json
+    from tidyscene.outputs import check_outputs
+
+    files = _ask_files(episodes, split)
+    out = out or default_out("ask")
+    plot = plot or out / "ask.png"
+    check_outputs({"--out": (out, "dir"), "--plot": (plot, "png")}, inputs=files)
+    params = AskParams()
+    if move_lead is not None:
+        params = replace(params, move_lead=move_lead)
+    if later is not None:
+        params = replace(params, later=later)
+    rules = tuple(r.strip() for r in compare.split(",") if r.strip())
+    res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
+                  compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,
+                  shard=parse_shard(shard))
+    res["out"] = str(out)
+    write_json(out / "results.json", res)
+    plot_curve(res, plot)
+    if as_json:
+        print_json(res)
+        return
+    from rich.table import Table
+
+    from tidyscene.cli.common import console
+
+    t = Table(title=f"bench ask: {len(files)} house(s), {per_house} episodes each",
+              title_justify="left")
+    for col in ("arm", "questions", "fixed", "correct moves", "worse", "moved though correct",
+                "of which broken"):
+        t.add_column(col, justify="right")
+
+    def pct(x):
+        return "n/a" if x is None else f"{100 * x:.1f} %"
+
+    rows = [(f"K={kk}", d) for kk, d in res["k"].items()]
+    rows += [(f"{r} (K=1)", d) for r, d in res["compare"].items() if r != "value"]
+    for name, d in rows:
+        t.add_row(name, str(d["questions_asked"]), f"{pct(d['fixed_share'])} ({d['fixed']}/"
+                  f"{d['misplaced']})", f"{pct(d['correct_share'])} ({d['moved_correct']}/"
+                  f"{d['moved']})", str(d["worse"]), str(d["moved_already_correct"]),
+                  str(d["broken"]))
+    console.print(t)
+    err_console.print(f"results: {safe(out)} (results.json, items.jsonl, {safe(plot.name)})")
+
+
 def register(app: typer.Typer) -> None:
     app.add_typer(bench_app, name="bench")

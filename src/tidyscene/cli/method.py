@@ -25,6 +25,7 @@ from tidyscene.cli.common import (
     print_json,
     safe,
 )
+from tidyscene.cli.household import AnswersOpt, AskOpt, HouseholdOpt
 from tidyscene.llm.spec import llm_help
 
 LlmOpt = typer.Option(
@@ -350,9 +351,13 @@ def plan_cmd(
     fast: bool = FastOpt,
     preferences: Path | None = PreferencesOpt,
     all_scores: bool = AllScoresOpt,
+    ask: int | None = AskOpt,
+    answers: Path | None = AnswersOpt,
+    household: Path | None = HouseholdOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
+    from tidyscene.cli.household import ask_request, with_memory
     from tidyscene.outputs import check_outputs
 
     choice, s = _configure(
@@ -375,9 +380,12 @@ def plan_cmd(
         unsafe=unsafe,
         all_scores=all_scores or None,
     )
-    check_outputs({"-o": (out, "file")}, inputs=[aeg_file, preferences])
+    check_outputs({"-o": (out, "file"), "--household": (household, "file")},
+                  inputs=[aeg_file, preferences, answers])
+    req = ask_request(ask, answers, household)
+    g = with_memory(_with_preferences(_load_aeg(aeg_file), preferences), req)
     _run(
-        _with_preferences(_load_aeg(aeg_file), preferences),
+        g,
         llm,
         choice,
         s,
@@ -389,6 +397,7 @@ def plan_cmd(
         None,
         None,
         enhance_first=False,
+        ask=req,
     )
 
 
@@ -424,11 +433,16 @@ def tidy_cmd(
     all_scores: bool = AllScoresOpt,
     batch_out: Path | None = BatchOutOpt,
     ray: str | None = RayOpt,
+    ask: int | None = AskOpt,
+    answers: Path | None = AnswersOpt,
+    household: Path | None = HouseholdOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Tidy the house: enhance, detect misplaced objects, plan where each should go. Objects
     with no clearly better place stay where they are (unsure); every text shown is checked.
-    Many houses: ``tidy SCENE... --out DIR [--ray]`` writes DIR/NAME.plan.json for each."""
+    Many houses: ``tidy SCENE... --out DIR [--ray]`` writes DIR/NAME.plan.json for each.
+    With --ask N it first asks about the objects it is least sure of."""
+    from tidyscene.cli.household import ask_request, with_memory
     from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import load_scene
 
@@ -456,6 +470,12 @@ def tidy_cmd(
     if batch_out is not None or len(scene) > 1 or ray is not None:
         from tidyscene.cli.batch import single_options, tidy_batch
 
+        if ask is not None or answers is not None or household is not None:
+            from tidyscene.errors import InputError
+
+            raise InputError("--ask, --answers and --household take one scene (one house): "
+                             "run tidy once per scene")
+
         single_options("scene", len(scene), batch_out, ray, output=out, report=report,
                        plot=plot)
         return tidy_batch(scene, batch_out, llm=llm, choice=choice, settings=s,
@@ -467,11 +487,13 @@ def tidy_cmd(
         raise InputError("give -o FILE for the plan (or --out DIR for several scenes)")
     scene = scene[0]
     check_outputs(
-        {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png")},
-        inputs=[scene, preferences],
+        {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png"),
+         "--household": (household, "file")},
+        inputs=[scene, preferences, answers],
     )
+    req = ask_request(ask, answers, household)
     t0 = time.perf_counter()
-    g = _with_preferences(load_scene(scene), preferences)
+    g = with_memory(_with_preferences(load_scene(scene), preferences), req)
     _run(
         g,
         llm,
@@ -486,20 +508,27 @@ def tidy_cmd(
         plot,
         enhance_first=True,
         seconds={"load": time.perf_counter() - t0},
+        ask=req,
     )
 
 
 def _run(
     g, llm, choice, s, out, base_url, concurrency, cache, json_out, report, plot, enhance_first,
-    seconds: dict[str, float] | None = None,
+    seconds: dict[str, float] | None = None, ask=None,
 ):
     """``seconds``: wall times measured before (loading the scene); ``--json`` prints them
-    with those of writing the outputs (``output_seconds``; the stages' are in ``usage``)."""
+    with those of writing the outputs (``output_seconds``; the stages' are in ``usage``).
+    ``ask``: the checked ``--ask`` / ``--answers`` / ``--household`` options."""
     from tidyscene.aeg.pipeline import tidy
     from tidyscene.aeg.results import save_plan
     from tidyscene.llm.base import Usage
     from tidyscene.llm.embeddings import disk_key, kept_on_disk
 
+    asking = None
+    if ask is not None and ask.asks:
+        from tidyscene.cli.household import asking_for
+
+        asking = asking_for(g, ask)  # an answers file is checked before any model loads
     usage = Usage()
     prof = _profile(llm, choice, base_url, concurrency, cache, usage)
     if not enhance_first and s.context != "lazy" and not g.is_enhanced and not g.meta.get("aeg"):
@@ -512,7 +541,12 @@ def _run(
     # house: kept on disk, a re-run need not load the embedding model at all
     cats = sorted({o.category for o in g.objects} | {r.category for r in g.rooms})
     with kept_on_disk(f"house-{disk_key(prof.judge.name, *cats)}"):
-        p = tidy(g, prof, s, usage=usage)
+        if asking is not None:
+            from tidyscene.ask.loop import tidy_asking
+
+            p = tidy_asking(g, prof, s, asking, usage=usage)
+        else:
+            p = tidy(g, prof, s, usage=usage)
     seconds = dict(seconds or {})
     t0 = time.perf_counter()
     if out is not None:
@@ -537,6 +571,10 @@ def _run(
     console.print(_moves_table(p.moves, p.aeg))
     if p.unsure:
         console.print(_unsure_table(p.unsure, p.aeg))
+    if asking is not None:
+        from tidyscene.cli.household import questions_line
+
+        console.print(questions_line(p.usage["questions"], ask))
     if out is not None:
         console.print(f"wrote {safe(out)}")
     for k, v in extras.items():

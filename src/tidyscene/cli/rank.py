@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from tidyscene.cli.common import JsonOpt, console, print_json, safe
+from tidyscene.cli.household import HouseholdOpt
 from tidyscene.cli.method import (
     BaseUrlOpt,
     CacheOpt,
@@ -35,16 +36,19 @@ def rank_cmd(
     threshold: float = ThresholdOpt,
     cache: bool = CacheOpt,
     preferences: Path | None = PreferencesOpt,
+    household: Path | None = HouseholdOpt,
     json_out: bool = JsonOpt,
 ) -> None:
     """Score every receptacle of the house for every carriable; flag misplaced ones as
     `detect` does. The table shows the 3 best places per object."""
     from tidyscene.aeg.rank import rank
+    from tidyscene.cli.household import ask_request, with_memory
     from tidyscene.llm.base import Usage
     from tidyscene.scene.io import load_scene
 
     choice, s = _configure(False, mode=mode, threshold=threshold)
-    g = _with_preferences(load_scene(scene), preferences)
+    g = with_memory(_with_preferences(load_scene(scene), preferences),
+                    ask_request(None, None, household))
     usage = Usage()
     prof = _profile(llm, choice, base_url, concurrency, cache, usage)
     res = rank(g, prof.judge, s.threshold, task=s.task)

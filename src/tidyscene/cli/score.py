@@ -25,7 +25,7 @@ def score_cmd(
     p = load_plan(plan_file)
     s = score_plan(p, load_truth(truth), str(truth))
     if json_out:
-        print_json(s.as_dict())
+        print_json({**s.as_dict(), "questions": p.questions()})
         return
     from rich.table import Table
 

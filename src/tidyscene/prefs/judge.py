@@ -78,6 +78,11 @@ class PreferenceJudge:
         self.similarity = similarity
         self.params = params or load_params()
         self.name = f"preferences+{getattr(base, 'name', type(base).__name__)}"
+        #: the base judge's parts (the prior's towers and knowledge terms), so the safe-move
+        #: rules' second opinion still reads them for the objects the preferences leave to it;
+        #: a judgement the preferences change reports its score as the towers' (the household
+        #: has spoken: no second opinion overrules it)
+        self.parts = tuple(getattr(base, "parts", ())) if similarity else ()
         index = scene.index()
         self._words = {o.id: words(o) for o in scene.objects}
         self.receptacles = tuple(o.id for o in scene.receptacles)
@@ -205,10 +210,13 @@ class PreferenceJudge:
                 where = self._words.get(pinned, pinned)
                 said = ("you said it belongs on" if self._pin_source[r.subject_id] ==
                         "correction" else "you keep it on")
+                extra = {"preference": 1.0}
+                if "towers" in self.parts:
+                    extra["towers"] = PINNED if here else 0.0
                 out.append(Judgement(
                     score=PINNED if here else 0.0,
                     analysis=f"{said} the {where}",
-                    extra={"preference": 1.0},
+                    extra=extra,
                 ))
                 continue
             k = rec_pos.get(r.place_id)
@@ -228,13 +236,16 @@ class PreferenceJudge:
                 if k != best:
                     best_words = self._words.get(self.receptacles[best], self.receptacles[best])
                     analysis = f"the {best_words} suits it better: {analysis}"
+            extra = {**b.extra, "preference": round(s.weight, 4),
+                     "examples_score": round(ex, 2), "commonsense_score": round(b.score, 2)}
+            if "towers" in b.extra:
+                extra["towers"] = s.weight * ex + (1.0 - s.weight) * float(b.extra["towers"])
             out.append(Judgement(
                 score=float(score),
                 analysis=analysis,
                 prompt_id=b.prompt_id,
                 cache_key=b.cache_key,
-                extra={**b.extra, "preference": round(s.weight, 4),
-                       "examples_score": round(ex, 2), "commonsense_score": round(b.score, 2)},
+                extra=extra,
             ))
         return out
 

@@ -1,0 +1,270 @@
+"""Which question to ask: the candidates a plan leaves open, and the value of asking each.
+
+A plan leaves two kinds of open questions:
+
+* an **unsure** object (flagged, but no place is clearly better, so it stays): the judge does
+  not know where it goes;
+* a **planned move with little lead**: the target beats the best place of another kind
+  (another receptacle category, or the same one in another kind of room) by fewer than
+  ``move_lead`` points -- the judge moves it, but could as well have sent it elsewhere.
+
+How unsure the judge is, ``u`` (0..1): 1 for an unsure object; ``1 - lead / move_lead`` for a
+planned move (0 when the lead is ``move_lead`` or more: not a candidate).
+
+**The value rule.** An answer about object ``c`` becomes a correction; the preference judge
+then pins ``c`` and pulls the objects like it towards the answer with weight ``g(o | c)``
+(:mod:`tidyscene.prefs.similarity`: 1 for objects of the same words, near 0 for unlike ones);
+the household memory carries it to the same words in every later tidy-up of the house. The
+value of asking about ``c`` is the expected number of open objects the answer settles,
+weighted by how unsure the judge is about each::
+
+    value(c) = u(c) + sum over the other open objects o of g(o | c) * u(o)
+                    + later * sum over the settled objects o of this scene of g(o | c)
+
+The last term stands for later scenes of the house: objects the judge is sure of now (the
+kinds of objects the house has) will be open in some later tidy-up, and the memory answers
+them there (``later`` = 0 turns it off). The question asked is the one of highest value (ties:
+the more unsure, then the object id). ``list``, ``random`` and ``naive`` are the rules it is
+measured against (``tidyscene bench ask``): the first open object in the scene's order, a
+seeded random one, and the unsure object with the lowest current score (no planned moves).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from tidyscene.scene.model import SceneGraph
+
+#: the answer "leave it where it is" (the object belongs where it is)
+LEAVE = "leave"
+RULES = ("value", "list", "random", "naive")
+
+
+@dataclass(frozen=True)
+class AskParams:
+    """The design of the value rule (chosen on the train houses, ``docs/ask.md``)."""
+
+    #: a planned move whose target leads the best place of another kind by fewer points than
+    #: this is open (u = 1 - lead / move_lead); 0: planned moves are never asked about
+    move_lead: float = 20.0
+    #: weight of the objects of this scene the judge is sure of (later scenes)
+    later: float = 0.0
+    #: the judge's best places offered, besides "leave it" and "somewhere else"
+    options: int = 3
+
+
+@dataclass(frozen=True)
+class Option:
+    """One numbered answer: a receptacle (``receptacle``), or "leave it" (None)."""
+
+    receptacle: str | None
+    label: str
+    score: float | None = None
+
+
+@dataclass(frozen=True)
+class Question:
+    """A question about one object, with the true reasons of the judge's doubt."""
+
+    object: str
+    name: str
+    here: str | None
+    here_label: str
+    kind: str  # "unsure" | "move"
+    why: str
+    options: tuple[Option, ...]
+    value: float
+    unsure: float
+    settles: tuple[str, ...] = ()  # other open objects the answer is expected to settle
+
+    def text(self) -> str:
+        """The question as a person reads it (the numbered options follow)."""
+        return (f"Where does the {self.name} ({self.object}) go? It is on the "
+                f"{self.here_label} now. {self.why}")
+
+    def lines(self) -> list[str]:
+        out = [self.text()]
+        for i, o in enumerate(self.options, 1):
+            score = f" (judge's score {o.score:.0f})" if o.score is not None else ""
+            out.append(f"  {i}. {o.label}{score}")
+        out.append(f"  {len(self.options) + 1}. somewhere else (a receptacle id or its name)")
+        return out
+
+    def as_dict(self) -> dict:
+        return {
+            "object": self.object, "kind": self.kind, "here": self.here, "why": self.why,
+            "value": round(self.value, 4), "unsure": round(self.unsure, 4),
+            "options": [o.receptacle or LEAVE for o in self.options],
+            "settles": list(self.settles),
+        }
+
+
+@dataclass
+class Open:
+    """An object whose outcome the plan leaves uncertain."""
+
+    object: str
+    kind: str
+    u: float
+    why: str
+    here_score: float
+    places: list[tuple[str, float]] = field(default_factory=list)  # best first, if known
+
+
+def label(g: SceneGraph, rid: str | None) -> str:
+    """``bottom cabinet in the kitchen`` (a receptacle and its room) or ``floor``."""
+    if rid is None:
+        return "floor"
+    o = g.obj(rid)
+    room = g.room_index().get(o.room) if o.room else None
+    return f"{o.name} in the {room.category.replace('_', ' ')}" if room else o.name
+
+
+def pinned(g: SceneGraph) -> set[str]:
+    """Carriables the scene's preferences already place (by id, or by their exact words)."""
+    from tidyscene.prefs.store import object_words
+
+    ids = {e.object_id for e in g.preferences.examples if e.object_id}
+    said = {e.object.lower() for e in g.preferences.examples if not e.object_id}
+    return ids | {o.id for o in g.carriables if object_words(g, o.id).lower() in said}
+
+
+def open_objects(plan, g: SceneGraph, params: AskParams) -> list[Open]:
+    """The plan's open objects (module docstring) in the scene's order, pinned ones left out.
+
+    ``plan`` is a :class:`~tidyscene.aeg.results.Plan` of ``g``."""
+    done = pinned(g)
+    idx = g.index()
+    rooms = g.room_index()
+
+    def kind(rid: str) -> tuple[str | None, str]:
+        o = idx[rid]
+        return (rooms[o.room].category if o.room in rooms else None, o.category)
+
+    found: dict[str, Open] = {}
+    for u in plan.unsure:
+        if u.object in done:
+            continue
+        found[u.object] = Open(u.object, "unsure", 1.0, f"The judge is unsure: {u.reason}.",
+                               u.score)
+    if params.move_lead > 0:
+        for m in plan.moves:
+            if m.object in done or m.object in found:
+                continue
+            top = m.scores.get(m.to)
+            if top is None:
+                continue
+            rivals = [(r, s) for r, s in sorted(m.scores.items(), key=lambda kv: (-kv[1], kv[0]))
+                      if r != m.to and kind(r) != kind(m.to)]
+            if not rivals:
+                continue
+            rival, rs = rivals[0]
+            lead = top - rs
+            u = min(1.0, 1.0 - lead / params.move_lead)
+            if u <= 0:
+                continue
+            gap = (f"only {lead:.0f} points less" if lead > 0.5 else
+                   "as much" if lead > -0.5 else "more than its target")
+            why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}), but the "
+                   f"{label(g, rival)} scores {rs:.0f}, {gap}.")
+            places = sorted(m.scores.items(), key=lambda kv: (-kv[1], kv[0]))
+            found[m.object] = Open(m.object, "move", u, why, m.from_score or 0.0, places)
+    order = {o.id: i for i, o in enumerate(g.carriables)}
+    return sorted(found.values(), key=lambda o: order.get(o.object, len(order)))
+
+
+def generalisation(g: SceneGraph, subjects: Sequence[str], about: str) -> dict[str, float]:
+    """``g(o | about)`` for each object id in ``subjects``: how much an answer about ``about``
+    speaks for it, as the preference judge would weigh it (1 for the same words)."""
+    from tidyscene.prefs.similarity import evidence, load_params
+    from tidyscene.prefs.store import object_words
+
+    if not subjects:
+        return {}
+    w = {o: object_words(g, o) for o in {*subjects, about}}
+    context = [object_words(g, o.id) for o in g.carriables]
+    p = load_params()
+    ev = evidence([w[s] for s in subjects], [(w[about], "_")], ("_",), context, p)
+    return dict(zip(subjects, map(float, ev.speaks(p)), strict=True))
+
+
+@dataclass(frozen=True)
+class Ranked:
+    open: Open
+    value: float
+    settles: tuple[str, ...]
+
+
+def rank_open(g: SceneGraph, found: list[Open], params: AskParams) -> list[Ranked]:
+    """Every open object with its value (module docstring), most valuable first."""
+    ids = [o.object for o in found]
+    done = pinned(g)
+    sure = [o.id for o in g.carriables if o.id not in set(ids) and o.id not in done]
+    u = {o.object: o.u for o in found}
+    out = []
+    for c in found:
+        others = [x for x in ids if x != c.object]
+        gen = generalisation(g, others + (sure if params.later > 0 else []), c.object)
+        v = c.u + sum(gen[x] * u[x] for x in others)
+        if params.later > 0:
+            v += params.later * sum(gen[x] for x in sure)
+        settles = tuple(x for x in others if gen[x] >= 0.5)
+        out.append(Ranked(c, v, settles))
+    out.sort(key=lambda r: (-r.value, -r.open.u, r.open.object))
+    return out
+
+
+def choose(g: SceneGraph, found: list[Open], rule: str, params: AskParams, *,
+           seed: int = 0, turn: int = 0) -> Ranked | None:
+    """The open object to ask about under ``rule`` (module docstring); None: nothing to ask."""
+    if rule not in RULES:
+        raise ValueError(f"rule must be one of {RULES}, got {rule!r}")
+    if rule == "naive":
+        unsure = [o for o in found if o.kind == "unsure"]
+        if not unsure:
+            return None
+        pick = min(unsure, key=lambda o: (o.here_score, o.object))
+        return Ranked(pick, pick.u, ())
+    if not found:
+        return None
+    if rule == "list":
+        return Ranked(found[0], found[0].u, ())
+    if rule == "random":
+        pick = random.Random(f"ask|{seed}|{g.name}|{turn}").choice(found)
+        return Ranked(pick, pick.u, ())
+    return rank_open(g, found, params)[0]
+
+
+def question(g: SceneGraph, ranked: Ranked, judge, params: AskParams, task: str) -> Question:
+    """The question about ``ranked.open``: the judge's best places (by ``judge``, the run's
+    judge with the scene's preferences), then "leave it where it is"."""
+    o = ranked.open
+    here = g.support_of(o.object)
+    places = [(r, s) for r, s in o.places if r != here]
+    if len(places) < params.options:
+        places = best_places(g, o.object, judge, task)
+    # the id too: a house has several top cabinets in its kitchen
+    opts = [Option(r, f"{label(g, r)} ({r})", s) for r, s in places[: params.options]]
+    opts.append(Option(None, f"leave it where it is (on the {label(g, here)})"
+                       if here else "leave it where it is"))
+    from tidyscene.prefs.store import object_words
+
+    return Question(
+        object=o.object, name=object_words(g, o.object), here=here, here_label=label(g, here),
+        kind=o.kind, why=o.why, options=tuple(opts), value=ranked.value, unsure=o.u,
+        settles=ranked.settles,
+    )
+
+
+def best_places(g: SceneGraph, oid: str, judge, task: str) -> list[tuple[str, float]]:
+    """Every other receptacle of ``g`` for ``oid`` by ``judge``, best first (ties by id)."""
+    from tidyscene.aeg.requests import Context
+
+    ctx = Context(g, task)
+    here = g.support_of(oid)
+    recs = [r for r in g.receptacles if r.id != here]
+    rated = judge.rate([ctx.request("place", ctx.index[oid], r) for r in recs])
+    scores = {r.id: j.score for r, j in zip(recs, rated, strict=True)}
+    return sorted(scores.items(), key=lambda kv: (-kv[1], kv[0]))

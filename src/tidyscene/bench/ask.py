@@ -1,0 +1,228 @@
+"""``tidyscene bench ask``: how much a few questions per tidy-up fix, house by house.
+
+For each house (a Housekeep episode file) its episodes are tidied **in order**, with one
+household memory per house and per arm, the answers from each episode's own truth
+(:func:`tidyscene.ask.answers.truth_answer`), at most K questions per episode. Each plan is
+scored against the same truth by :func:`tidyscene.bench.plan_score.score_plan`. An *arm* is
+one (K, question rule): the value rule at every K of ``ks``, and the rules it is compared with
+(``list``, ``random``, ``naive``) at K = 1 -- same episodes, same answers.
+
+Per arm, pooled over the episodes: questions asked, misplaced objects fixed (share of the
+truly misplaced), moves to a correct place (share of the moves), moves to a worse place (a
+target the plan's own judge scored below the current place: ``score``'s ``worse_moves``),
+moved though already correct (the truth counted the start correct), of which broken (moved to
+a place the truth does not count correct).
+
+Episodes are the seeded sample of ``benchmarks/bench_trust.py`` (``sample``: the same 100 per
+val house as its ``val --per-house 100``), so K = 0 is exactly the default ``tidy`` it scores.
+Every finished episode is one record in ``--out``/items.jsonl with the memory after it, so a
+killed run resumes where it stopped, memory included.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from tidyscene.ask.questions import RULES, AskParams
+
+KS = (0, 1, 2, 3, 5)
+COMPARED = ("list", "random", "naive")
+#: the episodes of bench_trust's sample(): shuffled with this seed string, the first n sorted
+COUNTS = ("misplaced", "moved", "moved_misplaced", "moved_correct", "fixed", "unsure",
+          "worse_moves", "carriables")
+
+
+def sample(path: Path, n: int, seed: int = 0) -> list[int]:
+    """``n`` episode indices of ``path`` (``bench_trust.sample``: seeded, sorted)."""
+    from tidyscene.scene.importers.housekeep import episode_count
+
+    idx = list(range(episode_count(path)))
+    random.Random(f"{path.name}:{seed}").shuffle(idx)
+    return sorted(idx[:n])
+
+
+def arms(ks: tuple[int, ...], compared: tuple[str, ...]) -> list[tuple[int, str]]:
+    out = [(k, "value") for k in ks]
+    out += [(1, r) for r in compared if r != "value"]
+    return out
+
+
+def arm_label(k: int, rule: str) -> str:
+    return f"{rule}@{k}"
+
+
+def episode_record(p, score) -> dict[str, Any]:
+    """The numbers of one plan (:class:`~tidyscene.bench.plan_score.PlanScore`)."""
+    rows = score.objects
+    already = [r for r in rows if r.to is not None and not r.misplaced]
+    q = p.usage.get("questions") or {}
+    return {
+        **{k: getattr(score, k) for k in COUNTS},
+        "moved_already_correct": len(already),
+        "broken": sum(1 for r in already if r.to not in r.correct),
+        "questions": int(q.get("asked", 0)),
+        "answered": int(q.get("answered", 0)),
+        "leave": int(q.get("leave", 0)),
+        "asked": [{"object": i["object"], "kind": i["kind"], "answer": i["answer"]}
+                  for i in q.get("items", [])],
+    }
+
+
+def run_ask(
+    *,
+    files: list[Path],
+    out: Path,
+    per_house: int = 100,
+    ks: tuple[int, ...] = KS,
+    compared: tuple[str, ...] = COMPARED,
+    llm: str | None = None,
+    seed: int = 0,
+    params: AskParams | None = None,
+    progress: bool = True,
+    shard: tuple[int, int] = (1, 1),
+) -> dict[str, Any]:
+    """Run the arms (module docstring) into ``out``; ``shard`` (i, n) runs every n-th
+    (house, arm) chain only -- a chain's episodes depend on each other through the memory, so
+    chains, not episodes, are split. Shards written to separate folders and gathered into one
+    (their items.jsonl concatenated) resume there to the whole result."""
+    from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
+    from tidyscene.aeg.settings import DEFAULT_PRESET, configure
+    from tidyscene.ask.answers import truth_answer
+    from tidyscene.ask.household import Household, Remembered, with_household
+    from tidyscene.ask.loop import Asking, tidy_asking
+    from tidyscene.bench.plan_score import score_plan
+    from tidyscene.bench.runs import Run, method_key
+    from tidyscene.errors import InputError
+    from tidyscene.scene.hierarchy import build_areas
+    from tidyscene.scene.importers.housekeep import import_episode
+
+    if not files:
+        raise InputError("no episode files given")
+    for r in compared:
+        if r not in RULES:
+            raise InputError(f"--compare {r!r}: choose among {', '.join(RULES)}")
+    if any(k < 0 for k in ks):
+        raise InputError("--k: every K must be >= 0")
+    params = params or AskParams()
+    llm = llm or DEFAULT_LLM
+    todo = arms(tuple(ks), tuple(compared))
+    settings = {"llm": llm, "seed": seed, "files": [str(f) for f in files],
+                "episodes_per_house": per_house, "arms": [arm_label(*a) for a in todo],
+                "params": asdict(params), "shard": f"{shard[0]}/{shard[1]}"}
+    run = Run.open(out, "ask", settings)
+    choice, s = configure(DEFAULT_PRESET)
+    prof = resolve_profile(llm, choice=choice, progress=False)
+    from tidyscene.aeg.progress import track
+
+    from tidyscene.bench.runs import in_shard
+
+    work = [w for i, w in enumerate((f, a) for f in files for a in todo) if in_shard(i, shard)]
+    for f, (k, rule) in track(work, total=len(work), desc="bench ask", enabled=progress):
+        label = arm_label(k, rule)
+        key = method_key(label, {"llm": llm, "seed": seed, "params": asdict(params)})
+        memory = Household()
+        house = Path(f).name.split(".")[0]
+        for e in sample(Path(f), per_house, seed):
+            item = f"{house}/ep{e:04d}"
+            rec = run.get(key, item)
+            if rec is not None:  # resumed: the memory as it was after this episode
+                memory = Household([Remembered(**d) for d in rec["memory"]])
+                continue
+            g, truth = import_episode(f, e)
+            g = with_household(build_areas(g), memory)
+            asking = Asking(n=k, answer=truth_answer(truth), rule=rule, params=params,
+                            seed=seed, household=memory)
+            p = tidy_asking(g, prof, s, asking, progress=False, explain=False)
+            rec = episode_record(p, score_plan(p, truth))
+            rec.update(item=item, house=house, method=label, method_key=key, k=k, rule=rule,
+                       memory=[a.to_data() for a in memory.answers])
+            run.put(rec)
+    return aggregate(list(run.done.values()), todo, files)
+
+
+def _sum(recs: list[dict[str, Any]]) -> dict[str, Any]:
+    keys = (*COUNTS, "moved_already_correct", "broken", "questions", "answered", "leave")
+    t = {k: sum(r[k] for r in recs) for k in keys}
+
+    def share(a: str, b: str) -> float | None:
+        return round(t[a] / t[b], 4) if t[b] else None
+
+    return {
+        "episodes": len(recs),
+        "questions_asked": t["questions"],
+        "fixed_share": share("fixed", "misplaced"),
+        "correct_share": share("moved_correct", "moved"),
+        "worse": t["worse_moves"],
+        "moved_already_correct": t["moved_already_correct"],
+        "broken": t["broken"],
+        "misplaced": t["misplaced"],
+        "fixed": t["fixed"],
+        "moved": t["moved"],
+        "moved_correct": t["moved_correct"],
+        "moved_misplaced": t["moved_misplaced"],
+        "unsure": t["unsure"],
+        "answered": t["answered"],
+        "leave": t["leave"],
+    }
+
+
+def aggregate(records: list[dict[str, Any]], todo: list[tuple[int, str]],
+              files: list[Path]) -> dict[str, Any]:
+    """``{"k": {"K": numbers of the value rule}, "compare": {rule: numbers at K = 1},
+    "houses": {house: {"k": ...}}}``, from the records of the episodes asked for."""
+    houses = [Path(f).name.split(".")[0] for f in files]
+    by: dict[tuple[str, str], list[dict]] = {}
+    for r in sorted(records, key=lambda r: r["item"]):
+        if r.get("house") in houses:
+            by.setdefault((r["method"], r["house"]), []).append(r)
+
+    def pooled(label: str, hs: list[str]) -> dict[str, Any]:
+        return _sum([r for h in hs for r in by.get((label, h), [])])
+
+    out: dict[str, Any] = {"k": {}, "compare": {}, "houses": {}}
+    for k, rule in todo:
+        label = arm_label(k, rule)
+        if rule == "value":
+            out["k"][str(k)] = pooled(label, houses)
+        if k == 1:
+            out["compare"][rule] = pooled(label, houses)
+    for h in houses:
+        out["houses"][h] = {"k": {str(k): pooled(arm_label(k, r), [h])
+                                  for k, r in todo if r == "value"}}
+    return out
+
+
+def plot_curve(result: dict[str, Any], path: Path) -> Path:
+    """Misplaced fixed (share) against the questions asked in all (one point per K), and the
+    compared rules at K = 1."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from tidyscene.outputs import save_png
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ks = sorted(result["k"], key=int)
+    xs = [result["k"][k]["questions_asked"] for k in ks]
+    ys = [100 * (result["k"][k]["fixed_share"] or 0) for k in ks]
+    ax.plot(xs, ys, "o-", label="value rule")
+    for k, x, y in zip(ks, xs, ys, strict=True):
+        ax.annotate(f"K={k}", (x, y), textcoords="offset points", xytext=(4, -12), fontsize=8)
+    marks = {"list": "s", "random": "^", "naive": "v"}
+    for rule, d in result["compare"].items():
+        if rule == "value":
+            continue
+        ax.plot([d["questions_asked"]], [100 * (d["fixed_share"] or 0)], marks.get(rule, "x"),
+                label=f"{rule} (K=1)")
+    ax.set_xlabel("questions asked (all episodes)")
+    ax.set_ylabel("misplaced objects fixed (%)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    save_png(fig, path)
+    plt.close(fig)
+    return path
