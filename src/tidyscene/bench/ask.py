@@ -116,7 +116,6 @@ def run_ask(
     choice, s = configure(DEFAULT_PRESET)
     prof = resolve_profile(llm, choice=choice, progress=False)
     from tidyscene.aeg.progress import track
-
     from tidyscene.bench.runs import in_shard
 
     work = [w for i, w in enumerate((f, a) for f in files for a in todo) if in_shard(i, shard)]
