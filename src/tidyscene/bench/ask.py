@@ -37,9 +37,9 @@ COUNTS = ("misplaced", "moved", "moved_misplaced", "moved_correct", "fixed", "un
 
 def sample(path: Path, n: int, seed: int = 0) -> list[int]:
     """``n`` episode indices of ``path`` (``bench_trust.sample``: seeded, sorted)."""
-    from tidyscene.scene.importers.housekeep import episode_count
+    from tidyscene.scene.importers.housekeep import read_episodes
 
-    idx = list(range(episode_count(path)))
+    idx = list(range(len(read_episodes(path)["episodes"])))
     random.Random(f"{path.name}:{seed}").shuffle(idx)
     return sorted(idx[:n])
 

@@ -1,0 +1,53 @@
+"""``bench ask``'s numbers from its records: the ``--json`` contract, the episodes it samples."""
+
+import json
+from pathlib import Path
+
+from tidyscene.bench.ask import aggregate, arm_label, arms, plot_curve, sample
+
+ROOT = Path(__file__).resolve().parents[2]
+HOUSE = ROOT / "src" / "tidyscene" / "data" / "housekeep" / "episodes" / \
+    "train__Pomaria_0_int.json.gz"
+
+
+def rec(house, ep, k, rule, **n):
+    base = {"misplaced": 4, "fixed": 1, "moved": 2, "moved_misplaced": 2, "moved_correct": 1,
+            "unsure": 1, "worse_moves": 0, "carriables": 8, "moved_already_correct": 0,
+            "broken": 0, "questions": k, "answered": k, "leave": 0}
+    base.update(n)
+    return {**base, "item": f"{house}/ep{ep:04d}", "house": house,
+            "method": arm_label(k, rule), "method_key": arm_label(k, rule) + "#x", "k": k,
+            "rule": rule}
+
+
+def test_the_json_contract_per_k_and_per_rule(tmp_path):
+    todo = arms((0, 1), ("naive",))
+    assert todo == [(0, "value"), (1, "value"), (1, "naive")]
+    files = [Path("train__A.json.gz"), Path("train__B.json.gz")]
+    recs = [rec("train__A", 1, 0, "value"), rec("train__B", 2, 0, "value"),
+            rec("train__A", 1, 1, "value", fixed=3, moved_correct=3, moved=3,
+                moved_already_correct=1, broken=1),
+            rec("train__B", 2, 1, "value", fixed=2, moved_correct=2, moved=4),
+            rec("train__A", 1, 1, "naive", questions=0, answered=0),
+            rec("train__C", 3, 1, "value", fixed=4)]  # another house: not in this result
+    res = aggregate(recs, todo, files)
+    k1 = res["k"]["1"]
+    assert set(res["k"]) == {"0", "1"} and set(res["compare"]) == {"value", "naive"}
+    assert (k1["questions_asked"], k1["fixed"], k1["misplaced"]) == (2, 5, 8)
+    assert k1["fixed_share"] == 0.625 and k1["correct_share"] == round(5 / 7, 4)
+    assert (k1["worse"], k1["moved_already_correct"], k1["broken"]) == (0, 1, 1)
+    assert res["compare"]["value"] == k1 and res["compare"]["naive"]["questions_asked"] == 0
+    assert res["houses"]["train__A"]["k"]["1"]["fixed"] == 3
+    json.dumps(res)  # the --json result as printed
+    out = plot_curve(res, tmp_path / "ask.png")
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_episodes_are_bench_trusts_sample():
+    import random
+
+    from tidyscene.scene.importers.housekeep import read_episodes
+
+    idx = list(range(len(read_episodes(HOUSE)["episodes"])))
+    random.Random(f"{HOUSE.name}:0").shuffle(idx)
+    assert sample(HOUSE, 5) == sorted(idx[:5]) == sorted(sample(HOUSE, 5))
