@@ -9,6 +9,7 @@ import pytest
 
 from tidyscene.aeg.pipeline import tidy
 from tidyscene.aeg.profiles import NoTextModel
+from tidyscene.aeg.safety import Rules
 from tidyscene.aeg.settings import Settings
 from tidyscene.ask.household import Household, with_household
 from tidyscene.ask.loop import Asking, StopAsking, tidy_asking
@@ -19,7 +20,7 @@ from tidyscene.scene.io import load_scene
 from tidyscene.scene.relations import relate
 
 ROOT = Path(__file__).resolve().parents[2]
-SAFE = Settings(margin=20, target_bar=60, decision_margin=10)
+SAFE = Settings(safety=Rules(margin=20, target_bar=60), decision_margin=10)
 pytestmark = pytest.mark.model  # the preference judge embeds with MiniLM
 
 
