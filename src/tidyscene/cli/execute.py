@@ -88,6 +88,9 @@ def execute(
     scene, RUN_DIR, MUJOCO_GL), 143 terminated (SIGTERM), 130 interrupted (Ctrl-C). Many
     plans: ``execute PLAN... --out DIR [--ray]`` writes the run folder DIR/NAME/ for each.
     """
+    from tidyscene.errors import require
+
+    require("sim", "tidyscene execute")
     if batch_out is not None or len(plan) > 1 or ray is not None:
         from tidyscene.cli.batch import execute_batch, single_options
 

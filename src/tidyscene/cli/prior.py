@@ -62,7 +62,9 @@ def train_cmd(
 
     from rich.progress import Progress
 
-    from tidyscene.errors import InputError
+    from tidyscene.errors import InputError, require
+
+    require("train", "tidyscene prior train")  # before minutes of preparing the data
     from tidyscene.prior.data import load_prior_data
     from tidyscene.prior.knowledge import MATCHERS
     from tidyscene.prior.model import save_model

@@ -137,8 +137,18 @@ class TrainResult:
     record: dict = field(default_factory=dict)
 
 
-def _towers(cfg: TrainConfig):
+def _torch():
+    """torch, which only training needs (the ``train`` extra; judging runs in numpy)."""
+    from tidyscene.errors import require
+
+    require("train", "training the prior")
     import torch
+
+    return torch
+
+
+def _towers(cfg: TrainConfig):
+    torch = _torch()
 
     def tower(n_in: int):
         return torch.nn.Sequential(
@@ -214,7 +224,7 @@ def object_folds(objects: list[str], k: int) -> list[tuple[np.ndarray, np.ndarra
 
 def _fit_member(data: PriorData, rows: np.ndarray, cfg: TrainConfig, seed: int, prefix: str):
     """One pair of towers on the votes of ``rows`` (train objects only), full batch."""
-    import torch
+    torch = _torch()
 
     torch.manual_seed(seed)
     obj_tower, place_tower = _towers(cfg)
@@ -293,7 +303,7 @@ def train(
     progress: Callable[[int, int, str], None] | None = None,
 ) -> TrainResult:
     """Out-of-fold scores -> blend statistics and calibration -> the shipped ensemble."""
-    import torch
+    torch = _torch()
 
     from tidyscene.bench.metrics import CORRECT_VOTES
 

@@ -68,6 +68,9 @@ def execute_plan(
     when the target has no reachable free space, use the plan's next choices from the move's
     ``ranking`` (at most ``params.fallback_choices``); the outcome says so in ``fallback``.
     """
+    from tidyscene.errors import require
+
+    require("sim", "the simulated robot")
     plan = check_plan(plan, file)
     check_simulable(plan, file)
     use_egl()
