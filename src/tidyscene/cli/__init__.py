@@ -7,18 +7,50 @@ them together and turns library errors into one line on stderr and a documented 
 
 from __future__ import annotations
 
-import errno
-import importlib
 import os
 import signal
-import subprocess
 import sys
 import threading
 from typing import Any
 
-import typer
+INTERRUPTED = (
+    "tidyscene: interrupted; finished work is kept (model replies in the cache, benchmark items "
+    "in --out), so a rerun resumes"
+)
 
-from tidyscene.errors import InputError, TidysceneError
+
+def _interrupted_while_starting(signum: int, frame: Any) -> None:
+    """Ctrl-C while the command is still importing its modules: nothing has been done that
+    could be kept or torn, so say so and stop at once. A KeyboardInterrupt raised inside an
+    import would surface as a traceback (the console script's wrapper has no handler)."""
+    try:
+        sys.stderr.write(INTERRUPTED + "\n")
+        sys.stderr.flush()
+    except (AttributeError, OSError, ValueError):
+        pass
+    os._exit(130)
+
+
+def _starting_as_the_command() -> bool:
+    """Run as the ``tidyscene`` console script, from the main thread, with Ctrl-C at its
+    default: only then is the start-up handler installed (importing this module as a library
+    changes no signal disposition of the importer)."""
+    return (os.path.basename(sys.argv[0] if sys.argv else "") == "tidyscene"
+            and threading.current_thread() is threading.main_thread()
+            and signal.getsignal(signal.SIGINT) is signal.default_int_handler)
+
+
+if _starting_as_the_command():
+    signal.signal(signal.SIGINT, _interrupted_while_starting)
+
+import contextlib  # noqa: E402
+import errno  # noqa: E402  (after the start-up handler: importing typer takes a while)
+import importlib  # noqa: E402
+import subprocess  # noqa: E402
+
+import typer  # noqa: E402
+
+from tidyscene.errors import InputError, TidysceneError  # noqa: E402
 
 app = typer.Typer(
     name="tidyscene",
@@ -72,12 +104,6 @@ def _say(line: str) -> None:
         pass
 
 
-INTERRUPTED = (
-    "tidyscene: interrupted; finished work is kept (model replies in the cache, benchmark items "
-    "in --out), so a rerun resumes"
-)
-
-
 _interrupted: list[bool] = []
 
 
@@ -93,12 +119,53 @@ def _on_sigint(signum: int, frame: Any) -> None:
 
 def _install_sigint() -> None:
     if threading.current_thread() is threading.main_thread() and \
-            signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+            signal.getsignal(signal.SIGINT) in (signal.default_int_handler,
+                                                _interrupted_while_starting):
         signal.signal(signal.SIGINT, _on_sigint)
 
 
+def _standard_streams() -> None:
+    """A closed stdout or stderr (``2>&-``) becomes /dev/null, before anything is opened.
+
+    Python sets ``sys.stderr`` to None when descriptor 2 is closed, so the first warning or
+    progress line raised AttributeError (exit 1, no plan); and the next file the command
+    opened would take descriptor 2, so anything a library wrote to "stderr" would land in the
+    plan. Text that cannot be encoded in the streams' encoding (``PYTHONIOENCODING=ascii``
+    with non-ASCII ids) is written escaped instead of stopping the command.
+    """
+    for fd in (0, 1, 2):
+        try:
+            os.fstat(fd)
+        except OSError:
+            with contextlib.suppress(OSError):
+                null = os.open(os.devnull, os.O_RDWR)
+                if null != fd:
+                    os.dup2(null, fd)
+                    os.close(null)
+    for name, fd in (("stdout", 1), ("stderr", 2)):
+        stream = getattr(sys, name)
+        if stream is None:
+            with contextlib.suppress(OSError):
+                setattr(sys, name, open(fd, "w", encoding="utf-8", errors="backslashreplace",  # noqa: SIM115
+                                        closefd=False))
+        elif hasattr(stream, "reconfigure") and getattr(stream, "errors", "") == "strict" \
+                and not _utf8(stream):
+            with contextlib.suppress(Exception):
+                stream.reconfigure(errors="backslashreplace")
+
+
+def _utf8(stream: Any) -> bool:
+    enc = (getattr(stream, "encoding", None) or "").lower().replace("_", "-")
+    return enc in ("utf-8", "utf8")
+
+
 def main(argv: list[str] | None = None) -> None:
-    _register()
+    _standard_streams()
+    try:
+        _register()
+    except KeyboardInterrupt:
+        _say(INTERRUPTED)
+        sys.exit(130)
     _install_sigint()
     try:
         _check_environment()

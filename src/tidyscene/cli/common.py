@@ -8,12 +8,25 @@ import sys
 from typing import Any
 
 import typer
-from rich.console import Console
+from rich.console import Console, ConsoleDimensions
 
 from tidyscene.llm.spec import llm_help
 
+#: Tables are laid out at least this wide: in a narrower terminal (``COLUMNS=10``) rich
+#: would squeeze every cell to an ellipsis or nothing; lines that wrap can still be read.
+MIN_WIDTH = 80
+
 
 class _Console(Console):
+    @property  # type: ignore[override]
+    def size(self) -> ConsoleDimensions:
+        got = Console.size.fget(self)  # type: ignore[attr-defined]
+        return ConsoleDimensions(max(got.width, MIN_WIDTH), got.height)
+
+    @size.setter
+    def size(self, value: tuple[int, int]) -> None:
+        Console.size.fset(self, value)  # type: ignore[attr-defined]
+
     def on_broken_pipe(self) -> None:
         """``tidyscene ... | head``: the reader left. rich would exit 1; that is no failure."""
         import contextlib
@@ -34,8 +47,13 @@ JsonOpt = typer.Option(False, "--json", help="Print a machine-readable JSON resu
 
 
 def print_json(data: Any) -> None:
-    """Print JSON to stdout, nothing else, so ``--json`` output pipes into other tools."""
-    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n")
+    """Print JSON to stdout, nothing else, so ``--json`` output pipes into other tools.
+
+    Non-ASCII text is written as itself on a UTF-8 stdout and as JSON ``\\u`` escapes on any
+    other (``PYTHONIOENCODING=ascii``), so the output is valid JSON either way."""
+    enc = (getattr(sys.stdout, "encoding", None) or "utf-8").lower().replace("_", "-")
+    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=enc not in ("utf-8", "utf8"),
+                                allow_nan=False) + "\n")
     sys.stdout.flush()
 
 
