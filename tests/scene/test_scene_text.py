@@ -35,7 +35,8 @@ def test_sentences_leave_out_missing_parts():
                  "chair (chair_1) and the chair (chair_2). It supports the mug (mug_1).")
     assert node_sentence(g, "mug_1") == ("The mug (mug_1) is a carriable in the kitchen. "
                                          "It is supported by the dining table (table_1).")
-    assert node_sentence(g, "door_1") == "The door (door_1) is a other, not assigned to a room."
+    assert node_sentence(g, "door_1") == ("The door (door_1) is neither a carriable nor a "
+                                          "receptacle, not assigned to a room.")
     assert "1 more" in node_sentence(g, "table_1", max_items=1)
 
 

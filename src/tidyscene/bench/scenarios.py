@@ -14,6 +14,7 @@ import yaml
 
 from tidyscene.errors import InputError
 from tidyscene.paths import TIDYBOT_SCENARIOS
+from tidyscene.scene.io import yaml_loader
 
 CRITERIA = ("category", "attribute", "function", "subcategory", "multiple categories")
 
@@ -54,7 +55,7 @@ def load_scenarios(path: str | Path = TIDYBOT_SCENARIOS) -> list[Scenario]:
     if not p.exists():
         raise InputError("no such scenarios file", file=file)
     try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+        data = yaml.load(p.read_text(encoding="utf-8"), Loader=yaml_loader())  # noqa: S506
     except yaml.YAMLError as e:
         raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=file) from None
     if not isinstance(data, list) or not data:

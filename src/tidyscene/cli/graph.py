@@ -27,11 +27,14 @@ def check(
     file: Path = typer.Argument(..., help="Scene graph (.json or .json.gz)."),
     json_out: bool = JsonOpt,
 ) -> None:
-    """Validate a scene-graph file, summarise what it holds, warn about what will tidy badly."""
+    """Validate a scene-graph file (fields, references, and whether it can be a house: no
+    object resting on itself or on two things, nothing on a carriable, metres not
+    millimetres), summarise what it holds, warn about what will tidy badly."""
     from tidyscene.scene.io import load_scene
     from tidyscene.scene.lint import scene_warnings
+    from tidyscene.scene.plausible import check_plausible
 
-    g = load_scene(file)
+    g = check_plausible(load_scene(file), str(file))
     counts = g.counts()
     warnings = scene_warnings(g)
     if json_out:

@@ -135,9 +135,12 @@ def _usage_line(usage) -> None:
 
 
 def _load_aeg(path: Path):
+    """The scene (or AEG) a method command acts on: valid, and plausible as a house
+    (:mod:`tidyscene.scene.plausible`), before any model is asked about it."""
     from tidyscene.scene.io import load_scene
+    from tidyscene.scene.plausible import check_plausible
 
-    return load_scene(path)
+    return check_plausible(load_scene(path), str(path))
 
 
 def first_sentence(text: str | None) -> str:
@@ -246,11 +249,11 @@ def enhance_cmd(
     from tidyscene.llm.base import Usage
     from tidyscene.llm.cache import stage
     from tidyscene.outputs import check_outputs
-    from tidyscene.scene.io import load_scene, save_scene
+    from tidyscene.scene.io import save_scene
 
     choice, s = _configure(fast, context=context)
     check_outputs({"-o": (out, "file")}, inputs=[scene])
-    g = load_scene(scene)
+    g = _load_aeg(scene)
     usage = Usage()
     prof = _profile(llm, choice, base_url, concurrency, cache, usage)
     with stage("enhance"):
@@ -444,7 +447,6 @@ def tidy_cmd(
     With --ask N it first asks about the objects it is least sure of."""
     from tidyscene.cli.household import ask_request, with_memory
     from tidyscene.outputs import check_outputs
-    from tidyscene.scene.io import load_scene
 
     choice, s = _configure(
         fast,
@@ -493,7 +495,7 @@ def tidy_cmd(
     )
     req = ask_request(ask, answers, household)
     t0 = time.perf_counter()
-    g = with_memory(_with_preferences(load_scene(scene), preferences), req)
+    g = with_memory(_with_preferences(_load_aeg(scene), preferences), req)
     _run(
         g,
         llm,
@@ -641,7 +643,7 @@ def heatmap_cmd(
     from tidyscene.errors import InputError
     from tidyscene.llm.base import Usage
     from tidyscene.llm.cache import stage
-    from tidyscene.viz.floorplan import plot_heatmap
+    from tidyscene.viz.floorplan import heat_scale, plot_heatmap
 
     if not activity.strip():
         raise InputError("--activity is empty")
@@ -662,6 +664,7 @@ def heatmap_cmd(
                 "activity": activity,
                 "output": str(path),
                 "scores": dict(ranked),
+                "scale": list(heat_scale(scores)),
                 "usage": usage.as_dict(),
             }
         )

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.errors import InputError
-from tidyscene.scene.model import Placement, Preferences, SceneGraph
+from tidyscene.scene.model import Placement, Preferences, SceneGraph, a_kind
 
 PREFS_FORMAT = "tidyscene.preferences"
 PREFS_VERSION = 1
@@ -32,7 +32,7 @@ PREFS_VERSION = 1
 
 def read_preferences_data(path: str | Path) -> Any:
     """The parsed file: JSON (``.json``, optionally gzipped) or YAML (anything else)."""
-    from tidyscene.scene.io import read_json
+    from tidyscene.scene.io import read_json, yaml_loader
 
     p = Path(path)
     if p.suffix in (".json", ".gz"):
@@ -50,7 +50,7 @@ def read_preferences_data(path: str | Path) -> Any:
     except OSError as e:
         raise InputError(f"cannot read: {e.strerror}", file=str(p)) from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=yaml_loader())  # noqa: S506 (a safe loader)
     except yaml.YAMLError as e:
         raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=str(p)) from None
     if data is None:
@@ -106,7 +106,7 @@ def resolve_receptacle(g: SceneGraph, ref: str) -> str:
     index = g.index()
     if ref in index:
         if index[ref].type != "receptacle":
-            raise InputError(f"{ref!r} is a {index[ref].type} object, not a receptacle")
+            raise InputError(f"{ref!r} is {a_kind(index[ref].type)}, not a receptacle")
         return ref
     recs = g.receptacles
     hits = [r.id for r in recs if ref.strip().lower() in (r.name.lower(), object_words(g, r.id)
@@ -130,7 +130,7 @@ def prefer(g: SceneGraph, obj: str, receptacle: str) -> SceneGraph:
     index = g.index()
     if obj in index:
         if index[obj].type != "carriable":
-            raise InputError(f"{obj!r} is a {index[obj].type} object; only carriables move")
+            raise InputError(f"{obj!r} is {a_kind(index[obj].type)}; only carriables move")
         new = Placement(object=object_words(g, obj), receptacle=rid, object_id=obj,
                         source="correction")
     else:

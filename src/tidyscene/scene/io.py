@@ -69,9 +69,13 @@ def parse_json_text(text: str, file: str | None = None) -> Any:
         raise InputError(f"JSON nested {depth} levels deep (at most {MAX_DEPTH} allowed)",
                          file=file)
     try:
-        return json.loads(text, parse_constant=_reject_constant, parse_float=_finite_float)
+        return json.loads(text, parse_constant=_reject_constant, parse_float=_finite_float,
+                          object_pairs_hook=_unique_keys)
     except _NonFinite as e:
         raise InputError(f"{e} is not allowed in JSON", file=file) from None
+    except _DuplicateKey as e:
+        raise InputError(f"duplicate key {e.args[0]!r} in one object (JSON keeps only the "
+                         "last; say it once)", file=file) from None
     except RecursionError:
         raise InputError("JSON nested too deeply", file=file) from None
     except json.JSONDecodeError as e:
@@ -116,8 +120,66 @@ class _NonFinite(ValueError):
     pass
 
 
+class _DuplicateKey(ValueError):
+    pass
+
+
+def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """A JSON object as a dict, refusing a key given twice: the parser would silently keep the
+    last one, so a hand-edited file's first value (a box, a receptacle) would just vanish."""
+    d = dict(pairs)
+    if len(d) != len(pairs):
+        seen: set[str] = set()
+        for k, _ in pairs:
+            if k in seen:
+                raise _DuplicateKey(k[:80])
+            seen.add(k)
+    return d
+
+
 def _reject_constant(name: str) -> float:
     raise _NonFinite(name)
+
+
+def yaml_loader() -> Any:
+    """PyYAML's safe loader (the C one when built) that refuses a mapping key given twice.
+
+    YAML, like JSON, keeps only the last of two equal keys, so the first value of a
+    hand-written preferences or scenarios file would vanish without a word; this raises a
+    ``yaml.YAMLError`` naming the key and its line instead (readers turn it into their usual
+    "invalid YAML" InputError).
+    """
+    global _YAML_LOADER
+    if _YAML_LOADER is None:
+        import yaml
+
+        base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+        class UniqueKeyLoader(base):  # type: ignore[misc, valid-type]
+            def construct_mapping(self, node: Any, deep: bool = False) -> Any:
+                if isinstance(node, yaml.MappingNode):
+                    self.flatten_mapping(node)
+                    seen: set[Any] = set()
+                    for key_node, _ in node.value:
+                        key = self.construct_object(key_node, deep=True)
+                        try:
+                            dup = key in seen
+                            seen.add(key)
+                        except TypeError:  # an unhashable key: the base reports it
+                            continue
+                        if dup:
+                            raise yaml.constructor.ConstructorError(
+                                None, None,
+                                f"duplicate key {str(key)[:80]!r} at line "
+                                f"{key_node.start_mark.line + 1} (YAML keeps only the last; "
+                                "say it once)", key_node.start_mark)
+                return super().construct_mapping(node, deep=deep)
+
+        _YAML_LOADER = UniqueKeyLoader
+    return _YAML_LOADER
+
+
+_YAML_LOADER: Any = None
 
 
 def _problem(err: dict[str, Any]) -> str:
@@ -256,6 +318,29 @@ def preference_problems(g: SceneGraph, file: str | None = None, base: str = "$.p
                 what = "not a carriable" if o is not None else "unknown object"
                 found.append(InputError(f"{what} {ex.object_id!r}", file=file,
                                         path=f"{base}.examples[{i}].object_id"))
+    found.extend(_contradictions(g, file, base))
+    return found
+
+
+def _contradictions(g: SceneGraph, file: str | None, base: str) -> list[InputError]:
+    """Two examples of one section that put the same object (same id; or, without ids, the
+    same words) on different receptacles: which one the judges followed would depend on the
+    order of the lines, so neither is taken silently. (A preferences file given with
+    ``--preferences`` may restate an object of the scene's own section: the later file wins,
+    as documented.)"""
+    found: list[InputError] = []
+    first: dict[str, tuple[int, str]] = {}
+    for i, ex in enumerate(g.preferences.examples):
+        key = f"id:{ex.object_id}" if ex.object_id else f"words:{ex.object.lower()}"
+        if key not in first:
+            first[key] = (i, ex.receptacle)
+            continue
+        j, rec = first[key]
+        if rec != ex.receptacle:
+            what = repr(ex.object_id) if ex.object_id else repr(ex.object)
+            found.append(InputError(
+                f"contradicts {base}.examples[{j}]: {what} belongs on {rec!r} there and on "
+                f"{ex.receptacle!r} here; keep one", file=file, path=f"{base}.examples[{i}]"))
     return found
 
 

@@ -13,9 +13,16 @@ from __future__ import annotations
 
 import copy
 import math
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    field_validator,
+)
 
 FORMAT = "tidyscene.scene"
 #: 2 added ``preferences``; version 1 files are migrated on load (scene/migrate.py)
@@ -23,6 +30,14 @@ VERSION = 2
 
 RearrangementType = Literal["carriable", "receptacle", "other"]
 REARRANGEMENT_TYPES: tuple[str, ...] = ("carriable", "receptacle", "other")
+
+
+def a_kind(kind: str) -> str:
+    """The rearrangement type with its article, for sentences: 'a carriable', 'a receptacle',
+    and for ``other`` what it means ('neither a carriable nor a receptacle'), not 'a other'."""
+    return "neither a carriable nor a receptacle" if kind == "other" else f"a {kind}"
+
+
 GeometricKind = Literal["near", "on", "support"]
 RelationKind = Literal["near", "on", "support", "semantic"]
 RELATION_KINDS: tuple[str, ...] = ("near", "on", "support", "semantic")
@@ -37,12 +52,54 @@ class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", validate_assignment=False)
 
 
+def _real_number(v: Any) -> Any:
+    """A coordinate is a JSON number: pydantic's lax mode would read ``true`` as 1 and the
+    string ``"3"`` as 3.0, so a hand-written scene's typo became a position without a word."""
+    if isinstance(v, bool) or not isinstance(v, int | float):
+        raise ValueError(f"must be a number (got {type(v).__name__} {v!r:.40})")
+    return v
+
+
+Real = Annotated[float, BeforeValidator(_real_number)]
+
+
+#: Characters that print as nothing or move the text around: zero-width spaces and joiners,
+#: bidirectional controls, soft hyphens, BOMs (Unicode category Cf) and control characters
+#: (Cc). In an id they make two ids that print identically but differ.
+_INVISIBLE = frozenset(("Cc", "Cf", "Co", "Cs", "Zl", "Zp"))
+
+
+def _visible_id(v: str) -> str:
+    import unicodedata
+
+    if not v.strip():
+        raise ValueError("must not be empty or only spaces")
+    if v != v.strip():
+        raise ValueError(f"must not start or end with spaces (got {v!r})")
+    for ch in v:
+        if unicodedata.category(ch) in _INVISIBLE:
+            raise ValueError(f"holds the invisible character U+{ord(ch):04X} "
+                             f"({unicodedata.name(ch, 'unnamed')}), which makes ids that look "
+                             f"alike but differ (got {v!r:.60})")
+    return v
+
+
+def _named(v: str) -> str:
+    if not v.strip():
+        raise ValueError("must not be empty or only spaces")
+    return v
+
+
+Id = Annotated[str, Field(min_length=1, max_length=MAX_NAME), AfterValidator(_visible_id)]
+Name = Annotated[str, Field(min_length=1, max_length=MAX_NAME), AfterValidator(_named)]
+
+
 class Box(_Model):
     """An oriented box: ``extent`` is the full size along the box's own x, y, z axes."""
 
-    center: tuple[float, float, float]
-    extent: tuple[float, float, float]
-    yaw: float = 0.0
+    center: tuple[Real, Real, Real]
+    extent: tuple[Real, Real, Real]
+    yaw: Real = 0.0
     source: str = Field(
         "measured",
         description="'measured', or 'estimated: <how>' when the extent is a guess (e.g. a "
@@ -111,15 +168,14 @@ class Affordance(_Model):
 
 
 class Room(_Model):
-    id: str = Field(min_length=1, max_length=MAX_NAME)
-    category: str = Field(min_length=1, max_length=MAX_NAME,
-                          description="e.g. 'kitchen', 'living_room'")
+    id: Id
+    category: Name = Field(description="e.g. 'kitchen', 'living_room'")
     context: str | None = Field(None, description="global context: the room's areas, in words")
 
 
 class SceneObject(_Model):
-    id: str = Field(min_length=1, max_length=MAX_NAME)
-    category: str = Field(min_length=1, max_length=MAX_NAME)
+    id: Id
+    category: Name
     room: str | None = None
     type: RearrangementType
     box: Box | None = None
@@ -149,7 +205,7 @@ class Relation(_Model):
 
 
 class Area(_Model):
-    id: str = Field(min_length=1)
+    id: Id
     room: str
     members: list[str]
     name: str | None = None

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from xml.etree import ElementTree as ET
 
-from tidyscene.scene.model import SceneGraph, SceneObject
+from tidyscene.scene.model import SceneGraph, SceneObject, a_kind
 
 _KIND_TAG = {"near": "near", "on": "on", "support": "supports", "semantic": "related"}
 
@@ -79,7 +79,7 @@ class Sentences:
         idx = self.idx
         o = idx[oid]
         room = self.room_phrase(o.room)
-        parts = [f"The {o.name} ({o.id}) is a {o.type}"
+        parts = [f"The {o.name} ({o.id}) is {a_kind(o.type)}"
                  + (f" in {room}." if room else ", not assigned to a room.")]
 
         def listed(kind: str) -> list[str]:

@@ -29,6 +29,7 @@ import yaml
 
 from tidyscene.errors import InputError
 from tidyscene.scene.importers.sizes import carriable_size, furniture_size
+from tidyscene.scene.io import yaml_loader
 from tidyscene.scene.model import (
     Box,
     Placement,
@@ -48,7 +49,6 @@ _KEYS = ("room", "receptacles", "seen_objects", "seen_placements", "unseen_objec
          "unseen_placements")
 
 
-_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def load_scenarios(path: str | Path) -> list[dict[str, Any]]:
@@ -65,7 +65,7 @@ def load_scenarios(path: str | Path) -> list[dict[str, Any]]:
 def _load_cached(file: str, mtime_ns: int, size: int) -> list[dict[str, Any]]:
     p = Path(file)
     try:
-        data = yaml.load(p.read_text(encoding="utf-8"), Loader=_Loader)  # noqa: S506 (safe)
+        data = yaml.load(p.read_text(encoding="utf-8"), Loader=yaml_loader())  # noqa: S506 (safe)
     except yaml.YAMLError as e:
         raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=file) from None
     except UnicodeDecodeError:
