@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tidyscene.llm import embeddings
+from tidyscene.llm import embeddings, vectors
 
 pytestmark = pytest.mark.model
 
@@ -51,8 +51,7 @@ def test_new_texts_are_added_and_nested_blocks_keep_their_own(fresh, monkeypatch
 
     def texts(name):
         [f] = fresh.glob(f"{name}-*.npz")
-        with np.load(f) as z:
-            return list(z["texts"])
+        return vectors.read(f, embeddings.DIM)[0]
 
     assert texts("outer") == ["the kitchen of mine", "the bedroom of mine", "the garage of mine"]
     assert texts("inner") == ["the bathroom of mine"]
@@ -66,8 +65,7 @@ def test_a_damaged_file_is_ignored_and_rewritten(fresh):
     embeddings._memo.clear()
     with embeddings.kept_on_disk("unit"):
         assert np.array_equal(embeddings.embed(["the sofa of mine"]), good)
-    with np.load(file) as z:
-        assert list(z["texts"]) == ["the sofa of mine"]
+    assert vectors.read(file, embeddings.DIM)[0] == ["the sofa of mine"]
 
 
 def test_shipped_texts_come_from_the_package_and_are_not_kept(fresh, monkeypatch):
@@ -87,5 +85,4 @@ def test_a_fixed_list_is_written_even_when_already_in_memory(fresh):
     got = embeddings.embed_kept("table", ["the lamp of mine", "the rug of mine"])
     assert np.array_equal(got, first)
     [f] = fresh.glob("table-*.npz")
-    with np.load(f) as z:
-        assert list(z["texts"]) == ["the lamp of mine", "the rug of mine"]
+    assert vectors.read(f, embeddings.DIM)[0] == ["the lamp of mine", "the rug of mine"]

@@ -43,6 +43,12 @@ def check(
         lm = resolve(llm, base_url=base_url, timeout=timeout, cache=False, concurrency=1)
         backend, model = lm.backend, lm.model
         reply = lm.generate([Message("user", CHECK_PROMPT)], max_tokens=8).text
+        if not reply.strip():  # ``content: null`` or only spaces: nothing a stage could read
+            from tidyscene.errors import ModelUnavailable
+
+            raise ModelUnavailable(
+                f"{backend} {model} answered with no text (asked to reply 'ready'); every "
+                "stage would read nothing from it")
     seconds = round(time.perf_counter() - t0, 3)
     if json_out:
         print_json({"backend": backend, "model": model, "reply": reply, "seconds": seconds})
@@ -78,20 +84,28 @@ def _store(cache: Path | None):
 
 @cache_app.command("stats")
 def stats(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
-    """How many replies are kept, by backend and model, and what they cost to get."""
+    """How many replies are kept, by backend and model, and what they cost to get; and the
+    embedding vectors kept beside them (the cache folder's vector files)."""
+    from tidyscene.llm import vectors
+    from tidyscene.paths import cache_dir
+
     if cache is not None and not cache.exists():
         raise _missing(cache)
     st = _store(cache).stats()
+    st["vectors"] = vectors.stats(cache_dir())
     if json_out:
         print_json(st)
         return
     from rich.table import Table
 
+    v = st["vectors"]
     console.print(
         f"{safe(st['path'])}: {st['entries']} replies, {st['prompt_tokens']} prompt tokens, "
         f"{st['completion_tokens']} generated tokens, {st['model_seconds']:.1f} s of model "
         f"time, {st['bytes'] / 1e6:.2f} MB"
     )
+    console.print(f"{safe(v['folder'])}: {v['texts']} embedding vectors in {v['files']} "
+                  f"file(s), {v['bytes'] / 1e6:.2f} MB")
     if st["by_model"]:
         table = Table("backend", "model", "verb", "entries")
         for row in st["by_model"]:
@@ -102,8 +116,11 @@ def stats(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
 
 @cache_app.command("clear")
 def clear(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
-    """Delete every kept reply."""
+    """Delete every kept reply and the kept embedding vectors (the cache folder's vector
+    files: they are computed again when next needed)."""
+    from tidyscene.llm import vectors
     from tidyscene.llm.cache import CacheCorrupt, ReplyCache
+    from tidyscene.paths import cache_dir
 
     if cache is not None and not cache.exists():
         raise _missing(cache)
@@ -114,13 +131,17 @@ def clear(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
     except CacheCorrupt:  # a damaged file cannot be emptied row by row: remove it
         n, path, reset = 0, ReplyCache.reset(cache), True
         _store(path).close()  # a fresh, empty cache in its place
+    folder = cache_dir()
+    files = vectors.clear(folder)
     if json_out:
-        print_json({"path": str(path), "removed": n, "reset": reset})
+        print_json({"path": str(path), "removed": n, "reset": reset,
+                    "vectors": {"folder": str(folder), "removed_files": files}})
         return
     if reset:
         console.print(f"removed the damaged cache file {safe(path)}; it starts empty")
     else:
         console.print(f"removed {n} replies from {safe(path)}")
+    console.print(f"removed {files} embedding vector file(s) from {safe(folder)}")
 
 
 def _missing(path: Path):

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import hashlib
 import importlib.util
-import os
 import threading
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
@@ -154,23 +153,18 @@ def kept_on_disk(name: str, texts: Iterable[str] = ()) -> Iterator[None]:
 
     ``name`` only chooses which texts are read back (a table's sha, a vocabulary): a vector
     belongs to its text, so a file never gives a wrong one, at worst one that is not needed.
-    A file is rewritten (atomically, with what it held) only when the block computed a text
-    it lacked (or ``texts`` holds one that is not shipped: :data:`SHIPPED`); an unreadable or
-    foreign file is ignored and a read-only cache folder keeps the vectors in memory."""
+    A file is rewritten (atomically, under its lock, with what it held: see
+    :mod:`tidyscene.llm.vectors`) only when the block computed a text it lacked (or ``texts``
+    holds one that is not shipped: :data:`SHIPPED`); an unreadable or foreign file is ignored
+    and a cache folder that cannot be written keeps the vectors in memory, with one warning."""
+    from tidyscene.llm import vectors
     from tidyscene.paths import cache_dir
 
     file = cache_dir() / f"{name}-{disk_key(model_tag())[:8]}.npz"
-    held: list[str] = []
-    try:
-        with np.load(file, allow_pickle=False) as z:
-            on_disk, vecs = [str(t) for t in z["texts"]], z["vectors"]
-        if vecs.shape == (len(on_disk), DIM):
-            held = on_disk
-            with _lock:
-                for t, v in zip(on_disk, vecs, strict=True):
-                    _memo.setdefault(t, v.astype(np.float32))
-    except (OSError, ValueError, KeyError):
-        pass  # none yet, or not one of ours: computed again and rewritten
+    held, vecs = vectors.read(file, DIM)  # none yet, or not ours: computed again, rewritten
+    with _lock:
+        for t, v in zip(held, vecs, strict=True):
+            _memo.setdefault(t, v.astype(np.float32))
     new: list[str] = []
     with _lock:
         _recording.append(new)
@@ -184,11 +178,4 @@ def kept_on_disk(name: str, texts: Iterable[str] = ()) -> Iterator[None]:
     new = [t for t in dict.fromkeys([*fixed, *new]) if t not in known]
     if not new:
         return
-    every = held + new
-    try:
-        file.parent.mkdir(parents=True, exist_ok=True)
-        tmp = file.with_name(f"{file.stem}.{os.getpid()}.tmp.npz")
-        np.savez(tmp, texts=np.array(every), vectors=np.stack([_memo[t] for t in every]))
-        tmp.replace(file)
-    except OSError:
-        pass  # read-only home: keep them in memory
+    vectors.add(file, {t: _memo[t] for t in new}, DIM)  # a read-only home: kept in memory

@@ -184,6 +184,12 @@ class OpenAIModel(LanguageModel):
             content = getattr(msg, "content", None)
             if msg is None or not (content is None or isinstance(content, str)):
                 problem = "a choice without a text message"
+        usage = getattr(resp, "usage", None) if problem is None else None
+        for name in ("prompt_tokens", "completion_tokens", "total_tokens"):
+            n = getattr(usage, name, None) if usage is not None else None
+            if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < 0):
+                problem = f"usage.{name} = {n!r} (a count of tokens is a whole number >= 0)"
+                break
         if problem is not None:
             raise ModelUnavailable(
                 f"{self.base_url} answered the {what} request with {problem}, not an OpenAI "

@@ -1,0 +1,146 @@
+"""The vector cache on disk: embeddings kept between runs, stored compactly and updated safely.
+
+A file ``<name>-<model tag>.npz`` in the cache folder holds texts and their vectors. Texts are
+stored as one UTF-8 byte string with offsets, not as a NumPy string array: such an array pads
+every text to the longest one (four bytes a character), so one 100,000-character preference
+text among 36,000 names made a 14.7 GB file. Now a file is the size of what it holds: the
+texts' own bytes and 1.5 kB of vector each.
+
+Adding texts is a read-modify-write of the file, so it holds the file's lock
+(:func:`tidyscene.outputs.locked`) and merges with what another process wrote meanwhile.
+A cache folder that cannot be written is said once per process on stderr -- every run then
+embeds everything again, which costs seconds each time -- instead of only being slow.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+import threading
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+SUFFIX = ".npz"
+#: ``<name>-<8 hex digits of the model tag>.npz``: the files :func:`files` counts and clears
+_NAME = re.compile(r"^[^.].*-[0-9a-f]{8}\.npz$")
+
+_warned: set[str] = set()
+_warn_lock = threading.Lock()
+
+
+def read(file: Path, dim: int) -> tuple[list[str], np.ndarray]:
+    """The texts and vectors (N, dim) of ``file``; nothing for a missing, unreadable or foreign
+    file (it is rewritten with what is computed next). Reads the older layout too (a string
+    array of texts)."""
+    try:
+        with np.load(file, allow_pickle=False) as z:
+            if "text_bytes" in z:
+                blob = z["text_bytes"].tobytes()
+                ends = z["text_ends"]
+                texts, start = [], 0
+                for end in ends.tolist():
+                    texts.append(blob[start:end].decode("utf-8"))
+                    start = end
+            else:
+                texts = [str(t) for t in z["texts"]]
+            vecs = z["vectors"]
+    except FileNotFoundError:
+        return [], np.zeros((0, dim), np.float32)
+    except PermissionError as e:
+        unusable(file.parent, e)
+        return [], np.zeros((0, dim), np.float32)
+    except (OSError, ValueError, KeyError, UnicodeDecodeError, EOFError):
+        return [], np.zeros((0, dim), np.float32)
+    if vecs.shape != (len(texts), dim):
+        return [], np.zeros((0, dim), np.float32)
+    return texts, vecs
+
+
+def _arrays(texts: list[str], vecs: np.ndarray) -> dict[str, Any]:
+    raw = [t.encode("utf-8") for t in texts]
+    ends = np.cumsum([len(b) for b in raw], dtype=np.int64) if raw else np.zeros(0, np.int64)
+    return {"text_bytes": np.frombuffer(b"".join(raw), dtype=np.uint8), "text_ends": ends,
+            "vectors": np.asarray(vecs, dtype=np.float32)}
+
+
+def add(file: Path, new: dict[str, np.ndarray], dim: int) -> None:
+    """Keep the ``new`` text -> vector pairs in ``file`` beside what it holds (under its lock,
+    merged with what another process added meanwhile). A folder that cannot be written is
+    reported once (:func:`unusable`) and the vectors stay in memory."""
+    from tidyscene.errors import InputError
+    from tidyscene.outputs import atomic_path, locked
+
+    if not new:
+        return
+    try:
+        file.parent.mkdir(parents=True, exist_ok=True)
+        with locked(file):
+            texts, vecs = read(file, dim)
+            have = set(texts)
+            extra = [t for t in new if t not in have]
+            if not extra:
+                return
+            every = texts + extra
+            stacked = np.concatenate([vecs.astype(np.float32),
+                                      np.stack([new[t] for t in extra]).astype(np.float32)])
+            with atomic_path(file, suffix=".tmp" + SUFFIX) as tmp:
+                np.savez(tmp, **_arrays(every, stacked))
+    except (OSError, InputError) as e:
+        unusable(file.parent, e)
+
+
+def unusable(folder: Path, why: object) -> None:
+    """Say once per process and folder that vectors cannot be kept there."""
+    key = str(folder)
+    with _warn_lock:
+        if key in _warned:
+            return
+        _warned.add(key)
+    detail = getattr(why, "strerror", None) or getattr(why, "problem", None) or why
+    try:
+        sys.stderr.write(
+            f"tidyscene: warning: the cache folder {folder} cannot be used ({detail}): "
+            "embeddings are computed again on every run, which is much slower; set "
+            "TIDYSCENE_CACHE_DIR to a writable folder\n")
+        sys.stderr.flush()
+    except (AttributeError, OSError, ValueError):
+        pass
+
+
+def files(folder: Path) -> list[Path]:
+    """The vector files of a cache folder (what ``cache stats`` counts, ``cache clear``
+    removes)."""
+    if not folder.is_dir():
+        return []
+    return sorted(p for p in folder.glob("*" + SUFFIX) if _NAME.match(p.name) and p.is_file())
+
+
+def stats(folder: Path) -> dict[str, Any]:
+    """``{"folder", "files", "texts", "bytes"}`` of the vector files in ``folder``."""
+    found = files(folder)
+    n = 0
+    for f in found:
+        try:
+            with np.load(f, allow_pickle=False) as z:
+                n += int(z["vectors"].shape[0])
+        except (OSError, ValueError, KeyError):
+            pass
+    return {"folder": str(folder), "files": len(found), "texts": n,
+            "bytes": sum(f.stat().st_size for f in found)}
+
+
+def clear(folder: Path) -> int:
+    """Remove the vector files of ``folder`` (and their lock files); how many were removed."""
+    from tidyscene.errors import InputError
+    from tidyscene.outputs import lock_path
+
+    found = files(folder)
+    for f in found:
+        try:
+            f.unlink(missing_ok=True)
+            lock_path(f).unlink(missing_ok=True)
+        except OSError as e:
+            raise InputError(f"cannot remove: {e.strerror or e}", file=str(f)) from None
+    return len(found)
