@@ -397,6 +397,7 @@ def run_housekeep(
         "methods": [m.label for m in methods],
         "shard": f"{shard[0]}/{shard[1]}",
     }
+    settings["episode_files"] = episode_provenance(out, units)
     run = Run.open(out, "housekeep", settings)
     job = UnitJob(tuple(methods), llm, seed, gain, threshold, objects)
     todo = []
@@ -419,7 +420,11 @@ def run_housekeep(
 
     run_items(todo, work, put, ray=ray, desc="housekeep", progress=progress,
               label=lambda t: t[0].item)
-    result = aggregate_housekeep(latest(run.done.values()), [m.label for m in methods])
+    # only this run's houses and episodes: a folder resumed with other --episodes also holds
+    # the other houses' items, which must not be averaged into what this run reports
+    wanted = {u.item for u in units}
+    records = [r for r in latest(run.done.values()) if r["item"] in wanted]
+    result = aggregate_housekeep(records, [m.label for m in methods])
     result["notes"] = run_notes(methods, env)
     return result
 
@@ -472,6 +477,52 @@ def unit_records(
         else:
             out.append(rec)
     return out
+
+
+def _digest(path: Path) -> str:
+    import hashlib
+
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    except OSError as e:
+        raise InputError(f"cannot read: {e.strerror or e}", file=str(path)) from None
+
+
+def episode_provenance(out: str | Path, units: list[Unit]) -> dict[str, dict[str, str]]:
+    """``scene -> {"file", "sha256"}`` of the episode files whose items ``out`` holds, with
+    this run's files added; InputError when ``out`` holds items of a house of the same name
+    from another episode file.
+
+    Items are named ``<scene>/ep<N>`` after the file name, so a resume with a changed (or
+    another user's) file of the same name would otherwise take the old file's results as its
+    own. A folder written before digests were kept is checked by file path instead.
+    """
+    from tidyscene.bench.runs import RUN_FILE, read_run
+
+    mine: dict[str, dict[str, str]] = {}
+    for u in units:
+        if u.scene not in mine:
+            mine[u.scene] = {"file": str(u.file), "sha256": _digest(u.file)}
+    old = Path(out) / RUN_FILE
+    if not old.is_file():
+        return mine
+    prev = read_run(old)["settings"]
+    held = prev.get("episode_files")
+    if not isinstance(held, dict):  # an older folder: its files, by path
+        held = {scene_name(f): {"file": str(f)} for f in prev.get("files") or []}
+    for scene, now in mine.items():
+        was = held.get(scene)
+        if not isinstance(was, dict):
+            continue
+        same = was.get("sha256") == now["sha256"] if "sha256" in was else \
+            Path(str(was.get("file"))).resolve() == Path(now["file"]).resolve()
+        if not same:
+            raise InputError(
+                f"this folder holds results for house {scene!r} from another episode file "
+                f"({was.get('file')}, sha256 {was.get('sha256', 'unknown')}); this run reads "
+                f"{now['file']} (sha256 {now['sha256']}): their items would be mixed; use "
+                "another --out", file=str(old))
+    return {**{k: v for k, v in held.items() if isinstance(v, dict)}, **mine}
 
 
 def run_notes(methods: list[MethodSpec], env: ModelEnv) -> list[str]:

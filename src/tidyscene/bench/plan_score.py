@@ -58,6 +58,9 @@ class PlanScore:
     unsure: int
     worse_moves: int
     objects: list[ObjectScore] = field(default_factory=list)
+    #: carriables of the plan's scene the truth says nothing about (not moved, not counted;
+    #: TidyBot's truth, for one, holds only the objects to put away, not the seen examples)
+    unscored: list[str] = field(default_factory=list)
 
     def rate(self, num: int, den: int) -> float | None:
         return round(num / den, 4) if den else None
@@ -111,6 +114,15 @@ def score_plan(plan: Plan, truth: Truth, truth_file: str | None = None) -> PlanS
                 path=f"$.items[{i}].start",
             )
     moves = {m.object: m for m in plan.moves}
+    held = truth.by_object()
+    lacking = [o for o in moves if o not in held]
+    if lacking:  # scoring the rest would print "moved 1 of 3" for a plan that moved 3
+        shown = ", ".join(repr(o) for o in lacking[:5]) + (", ..." if len(lacking) > 5 else "")
+        raise InputError(
+            f"the plan moves {len(lacking)} object(s) this truth file says nothing about "
+            f"({shown}), so its moves cannot be scored; give the truth file of the plan's "
+            "scene", file=truth_file, path="$.items")
+    unscored = [o.id for o in plan.aeg.carriables if o.id not in held]
     unsure = {u.object for u in plan.unsure}
     rows: list[ObjectScore] = []
     for item in truth.items:
@@ -147,6 +159,7 @@ def score_plan(plan: Plan, truth: Truth, truth_file: str | None = None) -> PlanS
         unsure=len(unsure),
         worse_moves=len(worse_moves(plan)),
         objects=rows,
+        unscored=unscored,
     )
 
 

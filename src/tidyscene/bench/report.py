@@ -121,6 +121,21 @@ def housekeep_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _halves_line(settings: dict[str, Any]) -> str:
+    """What the even/odd split means for this run's scenarios file: the designs were chosen on
+    the even-numbered scenarios of the bundled file only, so for any other file the halves are
+    just halves (saying otherwise would be untrue of the user's own scenarios)."""
+    from tidyscene.bench.tidybot import file_tag
+    from tidyscene.paths import TIDYBOT_SCENARIOS
+
+    tag = settings.get("scenarios_file")
+    if tag is not None and tag == file_tag(TIDYBOT_SCENARIOS):
+        return "By half (designs are chosen on the even-numbered scenarios; odd ones are held out):"
+    name = tag.split("@")[0] if isinstance(tag, str) else "this scenarios file"
+    return (f"By half (even- and odd-numbered scenarios of {name}; no design was chosen on "
+            "them):")
+
+
 def tidybot_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
     head = "| method | accuracy | " + " | ".join(CRITERIA) + " | scenarios | calls | tokens |"
     rows = [head, "|" + "---|" * (len(CRITERIA) + 5)]
@@ -149,7 +164,7 @@ def tidybot_markdown(result: dict[str, Any], settings: dict[str, Any]) -> str:
             "",
             *rows,
             "",
-            "By half (designs are chosen on the even-numbered scenarios; odd ones are held out):",
+            _halves_line(settings),
             "",
             *halves,
             "",

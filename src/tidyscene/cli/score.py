@@ -52,7 +52,7 @@ def score_cmd(
         return "n/a" if x is None else f"{100 * x:.0f}%"
 
     console.print(
-        f"moved {s.moved} of {s.carriables}: {s.moved_misplaced} "
+        f"moved {s.moved} of the {s.carriables} carriables in the truth: {s.moved_misplaced} "
         f"{'was' if s.moved_misplaced == 1 else 'were'} misplaced "
         f"({pct(d['moved_misplaced'])}), {s.moved_correct} "
         f"{'goes' if s.moved_correct == 1 else 'go'} to a correct place "
@@ -61,6 +61,11 @@ def score_cmd(
         f"({s.unsure} flagged unsure); moves to a place scored lower than the current one: "
         f"{s.worse_moves}"
     )
+    if s.unscored:
+        shown = ", ".join(safe(o) for o in s.unscored[:8]) + (", ..." if len(s.unscored) > 8
+                                                            else "")
+        console.print(f"not scored: {len(s.unscored)} carriable(s) of the scene that the truth "
+                      f"file does not hold and the plan leaves in place ({shown})")
 
 
 def register(app: typer.Typer) -> None:

@@ -73,10 +73,30 @@ def _unit(x: np.ndarray) -> np.ndarray:
     return x / np.maximum(n, 1e-9)
 
 
+#: From this many texts to embed at once, a progress bar is drawn (on a terminal): a house
+#: with 10,000 preference examples spent minutes here without a sign of life.
+PROGRESS_FROM = 256
+_CHUNK = 256
+
+
 def _vectors(texts: Sequence[str], phrasing: str) -> np.ndarray:
     from tidyscene.llm.embeddings import embed
 
-    return embed([phrasing.format(t) for t in texts])
+    phrased = [phrasing.format(t) for t in texts]
+    if len(phrased) < PROGRESS_FROM:
+        return embed(phrased)
+    import sys
+
+    from tqdm import tqdm
+
+    # disable=None: drawn on a terminal only, like every bar of the CLI
+    with tqdm(total=len(phrased), desc="embedding preference examples", unit="text",
+              file=sys.stderr, leave=False, dynamic_ncols=True, disable=None) as bar:
+        parts = []
+        for i in range(0, len(phrased), _CHUNK):
+            parts.append(embed(phrased[i:i + _CHUNK]))
+            bar.update(len(parts[-1]))
+    return np.concatenate(parts)
 
 
 @dataclass

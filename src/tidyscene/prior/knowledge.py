@@ -127,6 +127,9 @@ import yaml
 from tidyscene.prior.texts import phrase
 
 KNOWLEDGE_FILE = Path(__file__).resolve().parent / "data" / "household_knowledge.yaml"
+#: From this many distinct (object, room, receptacle) questions a progress bar is drawn (on
+#: a terminal): objects in words that the table does not name are each embedded
+PROGRESS_FROM = 500
 #: Names and packaging words read by matcher version 2 only (module docstring).
 ADDITIONS_FILE = KNOWLEDGE_FILE.with_name("household_knowledge_additions.yaml")
 #: Matcher 3: how room context changes a receptacle's kind, rooms that serve as others, and
@@ -832,9 +835,17 @@ class Knowledge:
     ) -> np.ndarray:
         """:meth:`term` of many ``(object, room, receptacle[, house rooms])``."""
         # a house asks about few distinct triples many times: each is worked out once
+        distinct = list(dict.fromkeys(triples))
+        if len(distinct) >= PROGRESS_FROM:  # thousands of objects in words: show the work
+            import sys
+
+            from tqdm import tqdm
+
+            distinct = tqdm(distinct, desc="matching objects to the knowledge table",
+                            file=sys.stderr, leave=False, dynamic_ncols=True, disable=None)
         got = {
             t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
-            for t in dict.fromkeys(triples)
+            for t in distinct
         }
         return np.array([got[t] for t in triples], dtype=np.float64)
 

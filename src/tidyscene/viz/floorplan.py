@@ -149,8 +149,12 @@ def _draw_moves(ax: Axes, view: L.View) -> None:
                                      shrinkA=4, shrinkB=4, zorder=8, alpha=0.9))
 
 
-def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, str]) -> None:
-    """Receptacle categories (small) and chosen carriable names, placed without overlap."""
+def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, str],
+                 scored: dict[str, str] | None = None) -> None:
+    """Receptacle categories (small) and chosen carriable names, placed without overlap;
+    ``scored`` (a heatmap's named scores, by object) come first and replace those objects'
+    plain category labels."""
+    scored = scored or {}
     ax.apply_aspect()  # the axes box as drawing will fix it, without drawing everything
     renderer = fig.canvas.get_renderer()
     inv = ax.transData.inverted()
@@ -183,9 +187,17 @@ def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, 
         requests.append(L.LabelRequest(f"room:{rid}", (cx, poly[:, 1].max() - h), w, h,
                                        priority=1000))
         styles[f"room:{rid}"] = {"text": text, **kw}
-    for oid, text in carriable_text.items():
+    for oid, text in scored.items():
         p = view.placed.get(oid)
         if p is None:
+            continue
+        kw = {"fontsize": 6.5, "fontweight": "bold", "color": "#000000"}
+        w, h = measure(text, **kw)
+        requests.append(L.LabelRequest(oid, (p.xy[0], p.xy[1] + 1.2 * h), w, h, priority=500))
+        styles[oid] = {"text": text, **kw}
+    for oid, text in carriable_text.items():
+        p = view.placed.get(oid)
+        if p is None or oid in scored:
             continue
         kw = {"fontsize": 6.5, "fontweight": "bold",
               "color": L.MISPLACED if view.is_misplaced(oid) else "#1A1A1A"}
@@ -194,7 +206,7 @@ def _draw_labels(ax: Axes, fig: Figure, view: L.View, carriable_text: dict[str, 
         styles[oid] = {"text": text, **kw}
     for p in view.placed.values():
         o = p.obj
-        if o.type == "carriable" or p.corners is None:
+        if o.type == "carriable" or p.corners is None or o.id in scored:
             continue
         if o.type == "other" and _area(p) < 0.15 and o.id not in targets:
             continue  # pictures, windows, doors: the dashed outline says enough
@@ -298,6 +310,56 @@ def plot_plan(plan_or_graph: Plan | SceneGraph, path: str | Path, title: str | N
     return render(plan_or_graph, path, title)
 
 
+def heat_scale(scores: dict[str, float]) -> tuple[float, float]:
+    """The colour scale of a heatmap: the scores' own range (within 0-100).
+
+    A fixed 0-100 scale painted a house whose best score was 24 in one colour: what the map
+    is for -- telling the relevant objects from the rest -- was lost. The colourbar shows the
+    range, so a low map is still read as low.
+    """
+    vals = [max(0.0, min(100.0, float(s))) for s in scores.values()]
+    if not vals:
+        return 0.0, 100.0
+    lo, hi = min(vals), max(vals)
+    if hi - lo < 1.0:  # one value (or nearly): a band around it, within 0-100
+        lo, hi = max(0.0, lo - 0.5), min(100.0, hi + 0.5)
+        if hi - lo < 1.0:
+            lo, hi = (0.0, 1.0) if hi < 1.0 else (99.0, 100.0)
+    return lo, hi
+
+
+def heatmap_figure(
+    g: SceneGraph | Plan,
+    scores: dict[str, float],
+    title: str = "relevance",
+    top: int = 8,
+) -> tuple[Figure, Axes, L.View]:
+    """The heatmap's figure, not yet saved (see :func:`plot_heatmap`)."""
+    import matplotlib as mpl
+
+    view = L.build_view(g)
+    view.moves, view.judgements = {}, {}
+    cmap = mpl.colormaps["cividis"]  # perceptually uniform and colour-blind safe
+    lo, hi = heat_scale(scores)
+    norm = mpl.colors.Normalize(vmin=lo, vmax=hi)
+    colours = {oid: cmap(norm(max(lo, min(hi, float(s))))) for oid, s in scores.items()}
+    fig, ax = _figure(view, extra_width=3.0)
+    _draw_rooms(ax, view)
+    _draw_furniture(ax, view, colours)
+    _draw_carriables(ax, view, colours)
+    best = sorted((s, oid) for oid, s in scores.items() if oid in view.placed)[::-1][:top]
+    # the named scores are placed with the other labels, first, so none is drawn over another
+    _draw_labels(ax, fig, view, {}, scored={
+        oid: f"{L.pretty(view.placed[oid].obj.category)} {s:.0f}" for s, oid in best})
+    sm = mpl.cm.ScalarMappable(norm=norm, cmap=cmap)
+    cb = fig.colorbar(sm, ax=ax, fraction=0.03, pad=0.02)
+    cb.set_label(f"relevance (this map: {lo:.0f}-{hi:.0f} of 0-100)", fontsize=7)
+    cb.ax.tick_params(labelsize=6)
+    _legend(ax, view, heat=True)
+    ax.set_title(title, fontsize=9)
+    return fig, ax, view
+
+
 def plot_heatmap(
     g: SceneGraph | Plan,
     scores: dict[str, float],
@@ -305,35 +367,11 @@ def plot_heatmap(
     title: str = "relevance",
     top: int = 8,
 ) -> Path:
-    """Per-object relevance (0-100) on the floor plan, with a colourbar.
+    """Per-object relevance (0-100) on the floor plan, with a colourbar over the scores' range
+    (:func:`heat_scale`).
 
     Objects without a score are grey. The ``top`` highest-scored objects are named with
     their score so the answer ("the coffee machine") can be read without the colourbar.
     """
-    import matplotlib as mpl
-
-    view = L.build_view(g)
-    view.moves, view.judgements = {}, {}
-    cmap = mpl.colormaps["cividis"]  # perceptually uniform and colour-blind safe
-    norm = mpl.colors.Normalize(vmin=0, vmax=100)
-    colours = {oid: cmap(norm(max(0.0, min(100.0, float(s))))) for oid, s in scores.items()}
-    fig, ax = _figure(view, extra_width=3.0)
-    _draw_rooms(ax, view)
-    _draw_furniture(ax, view, colours)
-    _draw_carriables(ax, view, colours)
-    _draw_labels(ax, fig, view, {})
-    best = sorted((s, oid) for oid, s in scores.items() if oid in view.placed)[::-1][:top]
-    for s, oid in best:
-        p = view.placed[oid]
-        ax.annotate(f"{L.pretty(p.obj.category)} {s:.0f}", p.xy, xytext=(6, 6),
-                    textcoords="offset points", fontsize=6.5, fontweight="bold", zorder=11,
-                    arrowprops={"arrowstyle": "-", "color": "#333333", "lw": 0.5},
-                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "#333333",
-                          "lw": 0.4, "alpha": 0.85})
-    sm = mpl.cm.ScalarMappable(norm=norm, cmap=cmap)
-    cb = fig.colorbar(sm, ax=ax, fraction=0.03, pad=0.02)
-    cb.set_label("relevance (0-100)", fontsize=7)
-    cb.ax.tick_params(labelsize=6)
-    _legend(ax, view, heat=True)
-    ax.set_title(title, fontsize=9)
+    fig, _, view = heatmap_figure(g, scores, title, top)
     return _save(fig, path, view)
