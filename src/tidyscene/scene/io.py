@@ -101,12 +101,24 @@ def _nesting(text: str) -> int:
 _STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.S)
 
 
+#: Bytes counted at a time: the whole text at once made four int32/int64 arrays of its
+#: length (a 9 MB scene's load peaked at 210 MB, most of ``graph relate``'s memory).
+_DEPTH_CHUNK = 1 << 20
+
+
 def _bracket_depth(text: str) -> int:
     import numpy as np
 
-    b = np.frombuffer(text.encode("utf-8", "replace"), dtype=np.uint8)
-    step = np.isin(b, (91, 123)).astype(np.int32) - np.isin(b, (93, 125)).astype(np.int32)
-    return int(np.cumsum(step).max()) if len(step) else 0
+    raw = text.encode("utf-8", "replace")
+    depth, deepest = 0, 0
+    for start in range(0, len(raw), _DEPTH_CHUNK):
+        b = np.frombuffer(raw, dtype=np.uint8, count=min(_DEPTH_CHUNK, len(raw) - start),
+                          offset=start)
+        step = ((b == 91) | (b == 123)).astype(np.int8) - ((b == 93) | (b == 125))
+        run = np.cumsum(step, dtype=np.int64)
+        deepest = max(deepest, depth + int(run.max()))
+        depth += int(run[-1])
+    return deepest
 
 
 def _finite_float(raw: str) -> float:
