@@ -154,6 +154,7 @@ def tidy_batch(
     from tidyscene.aeg.results import save_plan
     from tidyscene.scale import run_items
     from tidyscene.scene.io import load_scene
+    from tidyscene.scene.plausible import check_plausible
 
     preflight(ray)
     names = _names(scenes, "scene")
@@ -169,7 +170,8 @@ def tidy_batch(
     for name, path in names.items():
         if run.get(key, name):
             continue
-        g = load_scene(path)  # every input is checked before any work
+        # every input is checked (fields, and plausible as a house) before any work
+        g = check_plausible(load_scene(path), str(path))
         if prefs is not None:
             from tidyscene.prefs.store import add_preferences
 
