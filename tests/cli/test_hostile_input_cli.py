@@ -34,7 +34,7 @@ from hostile import (
     run_process,
 )
 
-pytestmark = pytest.mark.timeout(900)
+pytestmark = pytest.mark.timeout(2400)  # the module fixture runs every case at once
 
 TRUTH = ROOT / "examples" / "merom_1_ep0.truth.json"
 OTHER_HOUSE = EPISODES.with_name("train__Pomaria_0_int.json.gz")
