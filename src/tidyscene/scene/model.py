@@ -55,7 +55,10 @@ class _Model(BaseModel):
 def _real_number(v: Any) -> Any:
     """A coordinate is a JSON number: pydantic's lax mode would read ``true`` as 1 and the
     string ``"3"`` as 3.0, so a hand-written scene's typo became a position without a word."""
-    if isinstance(v, bool) or not isinstance(v, int | float):
+    import numbers
+
+    # numbers.Real: also NumPy's scalars (float32 from perception); a bool is an int in Python
+    if not isinstance(v, numbers.Real) or isinstance(v, bool) or type(v).__name__ == "bool_":
         raise ValueError(f"must be a number (got {type(v).__name__} {v!r:.40})")
     return v
 
