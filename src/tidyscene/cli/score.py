@@ -52,7 +52,7 @@ def score_cmd(
         return "n/a" if x is None else f"{100 * x:.0f}%"
 
     console.print(
-        f"moved {s.moved} of the {s.carriables} carriables in the truth: {s.moved_misplaced} "
+        f"moved {s.moved} of {s.carriables}: {s.moved_misplaced} "
         f"{'was' if s.moved_misplaced == 1 else 'were'} misplaced "
         f"({pct(d['moved_misplaced'])}), {s.moved_correct} "
         f"{'goes' if s.moved_correct == 1 else 'go'} to a correct place "
