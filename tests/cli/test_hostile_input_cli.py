@@ -353,6 +353,11 @@ def cases() -> list[Case]:
         run=stderr_closed, check=plan_written())
 
     # 6. silently wrong results
+    add("bench_resume_other_house", "6",
+        lambda d, b: [shutil.copytree(b["bench_out"], d / "out") and "bench", "housekeep",
+                      "--episodes", OTHER_HOUSE, "--llm", "random", "--methods", "ours",
+                      "--episodes-per-scene", "1", "--out", d / "out", "--quiet"], code=0,
+        check=one_house)
     add("bench_resume_changed_file", "6",
         lambda d, b: [shutil.copytree(b["bench_out"], d / "out") and "bench", "housekeep",
                       "--episodes", episodes_changed(d), "--llm", "random", "--methods",
@@ -431,8 +436,24 @@ def cases() -> list[Case]:
         needles=("prefs.yaml", "duplicate key", "'examples'", "line 3"))
 
     # 8. the vector cache
+    add("cache_stats_vectors", "8",
+        lambda d, b: [prior_tidy_first(d) or "cache", "stats", "--json"], code=0,
+        check=vectors_reported)
+    add("cache_clear_vectors", "8",
+        lambda d, b: [prior_tidy_first(d) or "cache", "clear", "--json"], code=0,
+        check=vectors_cleared)
+    add("vector_cache_not_padded", "8",
+        lambda d, b: ["tidy", scene(d, with_examples(("x" * 100_000, r0), ("toy car", r1))),
+                      "--llm", "prior", "-o", d / "plan.json"], code=0, check=vectors_bounded)
+    add("cache_folder_unusable", "8",
+        lambda d, b: [(d / "afile").write_text("x") and "tidy", scene(d), "--llm", "prior",
+                      "-o", d / "plan.json", "--no-cache"], code=0,
+        env={"TIDYSCENE_CACHE_DIR": "{case}/afile/cache"}, check=warned_unusable_cache)
 
     # 9. progress for long preference work; tables at any width
+    add("many_examples_progress", "9",
+        lambda d, b: ["tidy", scene(d, many_examples(400)), "--llm", "prior", "-o",
+                      d / "plan.json"], code=0, run=stderr_on_a_terminal, check=progress_shown)
     add("columns_10", "9", lambda d, b: ["graph", "check", scene(d)], code=0,
         env={"COLUMNS": "10"}, check=narrow_table)
 
@@ -450,6 +471,13 @@ def cases() -> list[Case]:
     # newcomer: the README's example, the heatmap's scale, a user's own TidyBot file
     add("readme_relate_example", "new", lambda d, b: readme_relate_args(d), code=0,
         keep=(S,))
+    add("heatmap_scale_is_the_scores", "new",
+        lambda d, b: ["heatmap", scene(d), "--activity", "make coffee", "--llm", "prior",
+                      "-o", d / "h.png", "--json"], code=0, check=heat_scale)
+    add("bench_tidybot_own_file", "new",
+        lambda d, b: ["bench", "tidybot", "--scenarios", own_scenarios(d), "--llm", "random",
+                      "--methods", "ours", "--out", d / "out", "--quiet"], code=0,
+        check=no_even_claim)
     return c
 
 
@@ -495,4 +523,4 @@ def test_hostile_input(case: Case, results):
 
 
 def test_every_cause_has_cases():
-    assert {c.cause for c in CASES} == {"3", "6", "7", "9", "10", "new"}
+    assert {c.cause for c in CASES} == {"3", "6", "7", "8", "9", "10", "new"}
