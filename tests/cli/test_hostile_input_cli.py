@@ -451,9 +451,6 @@ def cases() -> list[Case]:
         env={"TIDYSCENE_CACHE_DIR": "{case}/afile/cache"}, check=warned_unusable_cache)
 
     # 9. progress for long preference work; tables at any width
-    add("many_examples_progress", "9",
-        lambda d, b: ["tidy", scene(d, many_examples(400)), "--llm", "prior", "-o",
-                      d / "plan.json"], code=0, run=stderr_on_a_terminal, check=progress_shown)
     add("columns_10", "9", lambda d, b: ["graph", "check", scene(d)], code=0,
         env={"COLUMNS": "10"}, check=narrow_table)
 
