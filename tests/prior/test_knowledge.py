@@ -316,14 +316,18 @@ def test_wall_hangings_and_screens_are_no_receptacle_kind(kn):
     assert kn.receptacle_kind("tv_stand") == "tv_stand"
 
 
-def test_receptacle_fallback_vectors_are_cached_on_disk(kn, tmp_path, monkeypatch):
-    from tidyscene.prior.knowledge import Knowledge
+def test_receptacle_fallback_vectors_ship_with_the_package(kn, tmp_path, monkeypatch):
+    """The spellings' vectors are read from the shipped file, never computed per run, and so
+    never copied into the cache folder."""
+    from tidyscene.llm.embeddings import shipped
+    from tidyscene.prior.knowledge import Knowledge, phrase
 
     monkeypatch.setenv("TIDYSCENE_CACHE_DIR", str(tmp_path))
     fresh = Knowledge()
     # no spelling, sub-phrase or qualifier matches: the MiniLM-nearest spelling decides
     assert fresh.receptacle_kind("frigidaire") == kn.receptacle_kind("frigidaire")
-    assert list(tmp_path.glob(f"knowledge-{fresh.sha[:16]}-receptacles-*.npz"))
+    assert [s for s in fresh._spellings if not shipped(phrase(s))] == []
+    assert not list(tmp_path.glob(f"knowledge-{fresh.sha[:16]}-receptacles-*.npz"))
 
 
 def test_frozen_food_counts_any_freezer(kn):
