@@ -102,6 +102,7 @@ def test_applies_by_id_then_by_category_and_room(scene):
      "$.answers[0].object"),
     ("colour: red\n", "$.colour"),
     ("answers: [\n", None),
+    ("answers: []\nanswers: []\n", None),  # a key given twice: refused, as in every YAML
 ])
 def test_bad_household_file_names_file_and_field(tmp_path, text, where):
     f = tmp_path / "home.yml"

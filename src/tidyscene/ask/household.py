@@ -153,25 +153,12 @@ def _kind(t: Any) -> str:
 def load_household(path: str | Path, *, missing_ok: bool = True) -> Household:
     """The memory in ``path``; a file that does not exist yet is an empty memory (the first
     tidy-up of a house creates it) unless ``missing_ok`` is False."""
-    import yaml
+    from tidyscene.scene.io import read_yaml
 
     p = Path(path)
-    if not p.exists():
-        if missing_ok:
-            return Household()
-        raise InputError("no such file", file=str(p))
-    if p.is_dir():
-        raise InputError("is a directory, expected a household YAML file", file=str(p))
-    try:
-        text = p.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise InputError("not UTF-8 text", file=str(p)) from None
-    except OSError as e:
-        raise InputError(f"cannot read: {e.strerror}", file=str(p)) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=str(p)) from None
+    if not p.exists() and missing_ok:
+        return Household()
+    data = read_yaml(p, "a household YAML file")
     return household_from_data(data, str(p))
 
 

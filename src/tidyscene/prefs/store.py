@@ -32,27 +32,12 @@ PREFS_VERSION = 1
 
 def read_preferences_data(path: str | Path) -> Any:
     """The parsed file: JSON (``.json``, optionally gzipped) or YAML (anything else)."""
-    from tidyscene.scene.io import read_json, yaml_loader
+    from tidyscene.scene.io import read_json, read_yaml
 
     p = Path(path)
     if p.suffix in (".json", ".gz"):
         return read_json(p)
-    import yaml
-
-    if not p.exists():
-        raise InputError("no such file", file=str(p))
-    if p.is_dir():
-        raise InputError("is a directory, expected a YAML or JSON file", file=str(p))
-    try:
-        text = p.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise InputError("not UTF-8 text", file=str(p)) from None
-    except OSError as e:
-        raise InputError(f"cannot read: {e.strerror}", file=str(p)) from None
-    try:
-        data = yaml.load(text, Loader=yaml_loader())  # noqa: S506 (a safe loader)
-    except yaml.YAMLError as e:
-        raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=str(p)) from None
+    data = read_yaml(p, "a YAML or JSON file")
     if data is None:
         raise InputError("empty file", file=str(p))
     return data

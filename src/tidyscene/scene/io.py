@@ -403,3 +403,24 @@ def save_scene(g: SceneGraph, path: str | Path) -> None:
     dump_json(g.model_dump(mode="json", exclude_none=True), path)
 
 
+def read_yaml(path: str | Path, expected: str) -> Any:
+    """The parsed YAML file at ``path`` (None when it is empty), read with :func:`yaml_loader`
+    so duplicate keys are refused as in every YAML the product reads; ``expected`` names the
+    file kind in the error for a directory. Every failure is one :class:`InputError` line."""
+    import yaml
+
+    p = Path(path)
+    if not p.exists():
+        raise InputError("no such file", file=str(p))
+    if p.is_dir():
+        raise InputError(f"is a directory, expected {expected}", file=str(p))
+    try:
+        text = p.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise InputError("not UTF-8 text", file=str(p)) from None
+    except OSError as e:
+        raise InputError(f"cannot read: {e.strerror}", file=str(p)) from None
+    try:
+        return yaml.load(text, Loader=yaml_loader())  # noqa: S506 (a safe loader)
+    except yaml.YAMLError as e:
+        raise InputError(f"invalid YAML: {str(e).splitlines()[0]}", file=str(p)) from None
