@@ -91,7 +91,10 @@ def _noop(i: int) -> int:
 
 
 def measure(kind: str, config: str, work_dir: Path, n: int) -> dict:
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    # Ray starts its workers at niceness 15 by default; the no-Ray configuration runs at the
+    # caller's. On a shared machine that alone would slow the Ray runs, so every configuration
+    # runs at the same niceness.
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "RAY_worker_niceness": "0"}
     r = subprocess.run(
         [sys.executable, __file__, "--child", kind, config, str(work_dir), str(n)],
         capture_output=True, text=True, env=env, timeout=3600)
