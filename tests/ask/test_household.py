@@ -6,11 +6,14 @@ import pytest
 
 from tidyscene.ask.household import (
     Household,
+    Remembered,
+    add_to_household,
     applies,
     entry_for,
     load_household,
     resolve,
     save_household,
+    update_household,
     with_household,
 )
 from tidyscene.errors import InputError
@@ -41,6 +44,45 @@ def test_round_trip_and_latest_answer_wins(scene, tmp_path):
     assert load_household(tmp_path / "missing.yml").answers == []
     with pytest.raises(InputError, match="no such file"):
         load_household(tmp_path / "missing.yml", missing_ok=False)
+
+
+def _add(path: str, i: int) -> None:
+    add_to_household(path, Remembered(object=f"thing {i}", receptacle="shelf_0",
+                                      receptacle_category="shelf"))
+
+
+def test_parallel_writers_keep_every_answer(tmp_path):
+    # eight processes add one answer each to the same file at the same time: read-modify-write
+    # under the file's lock, so none is lost to a write based on an older read
+    import multiprocessing as mp
+
+    f = str(tmp_path / "home.yml")
+    ctx = mp.get_context("spawn")
+    procs = [ctx.Process(target=_add, args=(f, i)) for i in range(8)]
+    for p in procs:
+        p.start()
+    for p in procs:
+        p.join(60)
+    assert [p.exitcode for p in procs] == [0] * 8
+    assert sorted(a.object for a in load_household(f).answers) == [f"thing {i}" for i in range(8)]
+
+
+def test_an_answer_added_keeps_what_another_run_wrote_meanwhile(scene, tmp_path):
+    f = tmp_path / "home.yml"
+    mine = load_household(f)  # read at the start of a tidy-up: empty
+    other = Household()
+    other.remember(entry_for(scene, "book_0", "sofa_0", leave=False))
+    save_household(other, f)  # another tidy-up of the house answered meanwhile
+    mine.remember(entry_for(scene, "plate_0", "counter_0", leave=False))
+    got = add_to_household(f, mine.answers[-1])
+    assert [a.object for a in got.latest()] == ["book", "plate"]
+    assert [a.object for a in load_household(f).latest()] == ["book", "plate"]
+    # a change that returns None leaves the file as it was; one that raises too
+    before = f.read_bytes()
+    assert update_household(f, lambda h: None) is None
+    with pytest.raises(InputError):
+        update_household(f, lambda h: (_ for _ in ()).throw(InputError("no")))
+    assert f.read_bytes() == before
 
 
 def test_forget_by_words_or_id(scene):

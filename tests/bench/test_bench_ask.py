@@ -51,3 +51,48 @@ def test_the_episodes_are_bench_trusts_sample():
     idx = list(range(len(read_episodes(HOUSE)["episodes"])))
     random.Random(f"{HOUSE.name}:0").shuffle(idx)
     assert sample(HOUSE, 5) == sorted(idx[:5]) == sorted(sample(HOUSE, 5))
+
+
+ASK = ["bench", "ask", "--episodes", str(HOUSE), "--episodes-per-house", "3", "--k", "0,1",
+       "--compare", "naive", "--quiet", "--json"]
+
+
+def _ask(out: Path, *extra: str) -> dict:
+    from tidyscene.cli import run_captured
+
+    r = run_captured([*ASK, "--out", str(out), *extra])
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def _records(out: Path) -> list[str]:
+    from tidyscene.bench.runs import read_items
+
+    return sorted(json.dumps(r, sort_keys=True) for r in read_items(out))
+
+
+def test_on_ray_the_same_records_and_a_resumed_chain_goes_on_with_its_memory(tmp_path):
+    # a real local Ray instance (one task per (house, arm) chain) against the run without it
+    import pytest
+
+    ray = pytest.importorskip("ray")
+    from tidyscene.bench.runs import ITEMS_FILE
+
+    plain = _ask(tmp_path / "plain")
+    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="ERROR")
+    try:
+        on_ray = _ask(tmp_path / "ray", "--ray")
+        assert on_ray["k"] == plain["k"] and on_ray["compare"] == plain["compare"]
+        assert _records(tmp_path / "ray") == _records(tmp_path / "plain")
+        assert len(_records(tmp_path / "ray")) == 3 * 3  # episodes x arms
+        # the last two episodes of the K=1 chain lost: resumed from the first one's memory
+        items = tmp_path / "ray" / ITEMS_FILE
+        lines = items.read_text(encoding="utf-8").splitlines()
+        last = [i for i, ln in enumerate(lines) if json.loads(ln)["method"] == "value@1"][1:]
+        items.write_text("".join(ln + "\n" for i, ln in enumerate(lines) if i not in last),
+                         encoding="utf-8")
+        again = _ask(tmp_path / "ray", "--ray")
+        assert again["k"] == plain["k"]
+        assert _records(tmp_path / "ray") == _records(tmp_path / "plain")
+    finally:
+        ray.shutdown()

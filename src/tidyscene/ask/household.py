@@ -36,6 +36,7 @@ correction does. A "leave it" answer is remembered too: the object belongs where
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -162,14 +163,55 @@ def load_household(path: str | Path, *, missing_ok: bool = True) -> Household:
     return household_from_data(data, str(p))
 
 
-def save_household(h: Household, path: str | Path) -> Path:
-    """Write atomically and durably (:func:`tidyscene.outputs.write_text`)."""
+def household_text(h: Household) -> str:
     import yaml
 
+    return yaml.safe_dump(h.to_data(), sort_keys=False, allow_unicode=True, width=100)
+
+
+def save_household(h: Household, path: str | Path) -> Path:
+    """Write atomically and durably (:func:`tidyscene.outputs.write_text`), replacing what the
+    file holds. To change a file others may change too, use :func:`update_household`."""
     from tidyscene.outputs import write_text
 
-    text = yaml.safe_dump(h.to_data(), sort_keys=False, allow_unicode=True, width=100)
-    return write_text(path, text)
+    return write_text(path, household_text(h))
+
+
+def update_household(path: str | Path,
+                     change: Callable[[Household], Household | None]) -> Household | None:
+    """Read-modify-write the household file under its lock
+    (:func:`tidyscene.outputs.locked_update`): ``change(what the file holds now)`` returns the
+    memory to write (None: leave the file as it is). Why: two tidy-ups of one house (two
+    robots, two terminals) answering at the same time each add to what the *file* holds, so
+    neither loses the other's answers, as a plain rewrite of the memory read at the start
+    would. A missing file is an empty memory; a bad one is the reader's one-line error."""
+    from tidyscene.outputs import locked_update
+
+    p = Path(path)
+    result: list[Household | None] = [None]
+
+    def fn(old: bytes | None) -> bytes | None:
+        # read through the one reader (its errors), under the lock taken around this
+        h = load_household(p) if old is not None else Household()
+        new = change(h)
+        result[0] = new
+        return None if new is None else household_text(new).encode("utf-8")
+
+    locked_update(p, fn)
+    return result[0]
+
+
+def add_to_household(path: str | Path, entry: Remembered) -> Household:
+    """``entry`` added to the household file as it is now (a later answer about the same
+    object words replaces an earlier one), under the file's lock."""
+
+    def change(h: Household) -> Household:
+        h.remember(entry)
+        return h
+
+    out = update_household(path, change)
+    assert out is not None
+    return out
 
 
 def entry_for(g: SceneGraph, object_id: str, receptacle: str, *, leave: bool) -> Remembered:

@@ -22,7 +22,7 @@ killed run resumes where it stopped, memory included.
 from __future__ import annotations
 
 import random
-from dataclasses import asdict
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -71,6 +71,94 @@ def episode_record(p, score) -> dict[str, Any]:
     }
 
 
+@dataclass(frozen=True)
+class ChainJob:
+    """What every chain of one run shares: the settings that make its records and keys."""
+
+    llm: str
+    seed: int
+    params: AskParams
+
+    def key(self, label: str) -> str:
+        from tidyscene.bench.runs import method_key
+
+        return method_key(label, {"llm": self.llm, "seed": self.seed,
+                                  "params": asdict(self.params)})
+
+
+@dataclass(frozen=True)
+class Chain:
+    """One (house, arm) chain still to do: its episodes from ``episodes`` on, starting from
+    the memory the chain had after its last finished episode. ``data`` (a Ray task's) holds
+    the parsed episodes, so no worker reads the file."""
+
+    file: str
+    k: int
+    rule: str
+    episodes: tuple[int, ...]
+    memory: tuple[dict[str, Any], ...] = ()
+    data: tuple[Any, ...] | None = None
+
+    @property
+    def house(self) -> str:
+        return Path(self.file).name.split(".")[0]
+
+    @property
+    def label(self) -> str:
+        return f"{self.house}/{arm_label(self.k, self.rule)}"
+
+
+_profiles: dict[str, Any] = {}
+
+
+def _profile(llm: str):
+    """The run's models and settings, made once per process (a Ray worker keeps them for its
+    next chains, as a run without Ray does)."""
+    if llm not in _profiles:
+        from tidyscene.aeg.profiles import resolve_profile
+        from tidyscene.aeg.settings import DEFAULT_PRESET, configure
+
+        choice, s = configure(DEFAULT_PRESET)
+        _profiles[llm] = (resolve_profile(llm, choice=choice, progress=False), s)
+    return _profiles[llm]
+
+
+def chain_records(job: ChainJob, chain: Chain, put: Any = None) -> list[dict[str, Any]]:
+    """The records of a chain's episodes, in order, each with the memory after it. The same
+    function runs the loop without Ray and every Ray task. ``put`` (without Ray) stores each
+    record the moment its episode finishes, so a killed run keeps the chain's finished
+    episodes; a task returns its records (one task per chain: a chain's episodes depend on
+    each other through the memory, so they cannot run apart)."""
+    from tidyscene.ask.answers import truth_answer
+    from tidyscene.ask.household import Household, Remembered, with_household
+    from tidyscene.ask.loop import Asking, tidy_asking
+    from tidyscene.bench.plan_score import score_plan
+    from tidyscene.scene.hierarchy import build_areas
+    from tidyscene.scene.importers.housekeep import import_episode, import_episode_data
+
+    prof, s = _profile(job.llm)
+    label = arm_label(chain.k, chain.rule)
+    key = job.key(label)
+    memory = Household([Remembered(**d) for d in chain.memory])
+    out = []
+    for pos, e in enumerate(chain.episodes):
+        g, truth = (import_episode(chain.file, e) if chain.data is None
+                    else import_episode_data(chain.data[pos], e, chain.file))
+        g = with_household(build_areas(g), memory)
+        asking = Asking(n=chain.k, answer=truth_answer(truth), rule=chain.rule,
+                        params=job.params, seed=job.seed, household=memory)
+        p = tidy_asking(g, prof, s, asking, progress=False, explain=False)
+        rec = episode_record(p, score_plan(p, truth))
+        rec.update(item=f"{chain.house}/ep{e:04d}", house=chain.house, method=label,
+                   method_key=key, k=chain.k, rule=chain.rule,
+                   memory=[a.to_data() for a in memory.answers])
+        if put is not None:
+            put(rec)
+        else:
+            out.append(rec)
+    return out
+
+
 def run_ask(
     *,
     files: list[Path],
@@ -83,22 +171,21 @@ def run_ask(
     params: AskParams | None = None,
     progress: bool = True,
     shard: tuple[int, int] = (1, 1),
+    ray: str | None = None,
 ) -> dict[str, Any]:
     """Run the arms (module docstring) into ``out``; ``shard`` (i, n) runs every n-th
     (house, arm) chain only -- a chain's episodes depend on each other through the memory, so
     chains, not episodes, are split. Shards written to separate folders and gathered into one
-    (their items.jsonl concatenated) resume there to the whole result."""
-    from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
-    from tidyscene.aeg.settings import DEFAULT_PRESET, configure
-    from tidyscene.ask.answers import truth_answer
-    from tidyscene.ask.household import Household, Remembered, with_household
-    from tidyscene.ask.loop import Asking, tidy_asking
-    from tidyscene.bench.plan_score import score_plan
-    from tidyscene.bench.runs import Run, method_key
-    from tidyscene.errors import InputError
-    from tidyscene.scene.hierarchy import build_areas
-    from tidyscene.scene.importers.housekeep import import_episode
+    (their items.jsonl concatenated) resume there to the whole result. ``ray`` (an address,
+    :mod:`tidyscene.scale`): one Ray task per chain, its records written here as it ends."""
+    from functools import partial
 
+    from tidyscene.aeg.profiles import DEFAULT_LLM
+    from tidyscene.bench.runs import Run, in_shard
+    from tidyscene.errors import InputError
+    from tidyscene.scale import preflight, run_items
+
+    preflight(ray)
     if not files:
         raise InputError("no episode files given")
     for r in compared:
@@ -113,32 +200,39 @@ def run_ask(
                 "episodes_per_house": per_house, "arms": [arm_label(*a) for a in todo],
                 "params": asdict(params), "shard": f"{shard[0]}/{shard[1]}"}
     run = Run.open(out, "ask", settings)
-    choice, s = configure(DEFAULT_PRESET)
-    prof = resolve_profile(llm, choice=choice, progress=False)
-    from tidyscene.aeg.progress import track
-    from tidyscene.bench.runs import in_shard
-
-    work = [w for i, w in enumerate((f, a) for f in files for a in todo) if in_shard(i, shard)]
-    for f, (k, rule) in track(work, total=len(work), desc="bench ask", enabled=progress):
-        label = arm_label(k, rule)
-        key = method_key(label, {"llm": llm, "seed": seed, "params": asdict(params)})
-        memory = Household()
+    job = ChainJob(llm, seed, params)
+    chains = []
+    for i, (f, (k, rule)) in enumerate((f, a) for f in files for a in todo):
+        if not in_shard(i, shard):
+            continue
         house = Path(f).name.split(".")[0]
-        for e in sample(Path(f), per_house, seed):
-            item = f"{house}/ep{e:04d}"
-            rec = run.get(key, item)
-            if rec is not None:  # resumed: the memory as it was after this episode
-                memory = Household([Remembered(**d) for d in rec["memory"]])
-                continue
-            g, truth = import_episode(f, e)
-            g = with_household(build_areas(g), memory)
-            asking = Asking(n=k, answer=truth_answer(truth), rule=rule, params=params,
-                            seed=seed, household=memory)
-            p = tidy_asking(g, prof, s, asking, progress=False, explain=False)
-            rec = episode_record(p, score_plan(p, truth))
-            rec.update(item=item, house=house, method=label, method_key=key, k=k, rule=rule,
-                       memory=[a.to_data() for a in memory.answers])
+        key = job.key(arm_label(k, rule))
+        eps = sample(Path(f), per_house, seed)
+        # resumed: from the first episode not done, with the memory as it was before it
+        first = next((n for n, e in enumerate(eps)
+                      if run.get(key, f"{house}/ep{e:04d}") is None), len(eps))
+        if first == len(eps):
+            continue
+        before = run.get(key, f"{house}/ep{eps[first - 1]:04d}") if first else None
+        memory = tuple(before["memory"]) if before else ()
+        chains.append(Chain(str(f), k, rule, tuple(eps[first:]), memory))
+    if ray is None:
+        _profile(llm)  # a bad --llm before the first chain
+        work = partial(chain_records, job, put=run.put)
+    else:
+        from tidyscene.scene.importers.housekeep import read_episodes
+
+        # each task is handed its episodes: workers need neither the files nor their parse
+        chains = [replace(c, data=tuple(read_episodes(c.file)["episodes"][e]
+                                        for e in c.episodes)) for c in chains]
+        work = partial(chain_records, job)
+
+    def put(_, records: list[dict[str, Any]]) -> None:
+        for rec in records:
             run.put(rec)
+
+    run_items(chains, work, put, ray=ray, desc="bench ask", progress=progress,
+              label=lambda c: c.label)
     return aggregate(list(run.done.values()), todo, files)
 
 

@@ -335,6 +335,7 @@ def ask_cmd(
     plot: Path = typer.Option(None, "--plot", help="Also draw fixed share against questions "
                               "(PNG; default OUT/ask.png)."),
     quiet: bool = QuietOpt,
+    ray: str | None = RayOpt,
     as_json: bool = JsonOpt,
 ) -> None:
     """Asking: each house's episodes in order, one household memory per house, answers from
@@ -358,7 +359,7 @@ def ask_cmd(
     rules = tuple(r.strip() for r in compare.split(",") if r.strip())
     res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
                   compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,
-                  shard=parse_shard(shard))
+                  shard=parse_shard(shard), ray=ray)
     res["out"] = str(out)
     write_json(out / "results.json", res)
     plot_curve(res, plot)

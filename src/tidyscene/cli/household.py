@@ -96,7 +96,7 @@ def _write(text: str) -> None:
 def asking_for(g, req: AskRequest):
     """The :class:`~tidyscene.ask.loop.Asking` of the request for scene ``g``."""
     from tidyscene.ask.answers import load_answers
-    from tidyscene.ask.household import save_household
+    from tidyscene.ask.household import add_to_household
     from tidyscene.ask.loop import Asking
     from tidyscene.ask.terminal import terminal_answerer
 
@@ -107,7 +107,9 @@ def asking_for(g, req: AskRequest):
         path = req.household
 
         def remember(h) -> None:
-            save_household(h, path)
+            # the newest answer added to the file as it is now (under its lock): answers
+            # another tidy-up of the house gave meanwhile are kept, and counted
+            h.answers = add_to_household(path, h.answers[-1]).answers
 
     return Asking(n=req.n or 0, answer=answer, household=req.memory, remember=remember)
 
@@ -156,14 +158,20 @@ def forget_cmd(
     json_out: bool = JsonOpt,
 ) -> None:
     """Undo what the memory learned about OBJECT."""
-    from tidyscene.ask.household import load_household, save_household
+    from tidyscene.ask.household import load_household, update_household
 
-    h = load_household(file, missing_ok=False)
-    gone = h.forget(obj)
-    if not gone:
-        known = ", ".join(sorted({a.object for a in h.answers})[:12]) or "nothing"
-        raise InputError(f"nothing learned about {obj!r} (it knows: {known})", file=str(file))
-    save_household(h, file)
+    load_household(file, missing_ok=False)  # a missing or bad file: its one-line error
+    gone: list = []
+
+    def change(h):
+        gone.extend(h.forget(obj))
+        if not gone:
+            known = ", ".join(sorted({a.object for a in h.answers})[:12]) or "nothing"
+            raise InputError(f"nothing learned about {obj!r} (it knows: {known})",
+                             file=str(file))
+        return h
+
+    h = update_household(file, change)
     if json_out:
         print_json({"file": str(file), "forgot": [a.to_data() for a in gone],
                     "answers": len(h.latest())})
