@@ -89,14 +89,24 @@ class Rules:
     detection threshold a target must clear is the run's own (``Settings.threshold``), given
     to :meth:`accepts` and :func:`eligible_places`."""
 
+    #: a target must score this many points above the object's current place
     margin: float = SAFE_MARGIN
+    #: ... and at least this score (absolute)
     target_bar: float = TARGET_BAR
+    #: ... and beat the best place of another kind (``lead_kind``: place | receptacle | room)
+    #: by this many points, else the judge is unsure where it goes (0: off)
     lead: float = LEAD
     lead_kind: str = LEAD_KIND
+    #: ... and, in another kind of room than the object's, beat its place by margin + this
     room_margin: float = ROOM_MARGIN
+    #: ... and (a judge made of parts: the prior) have the score without the knowledge table
+    #: agree: ``agree`` points above the current place and at least ``agree_bar``, for every
+    #: target (always), only the ones the table lifts (knowledge), or not asked (off)
     second: str = SECOND
     agree: float = AGREE
     agree_bar: float = AGREE_BAR
+    #: ... and, for an object the household knowledge table knows by name, be a place the
+    #: table credits (a judge made of parts)
     known: bool = KNOWN
 
     def __post_init__(self) -> None:

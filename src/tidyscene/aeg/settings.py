@@ -29,21 +29,7 @@ from typing import Any
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.enhance import CONTEXTS, LAZY_TOKENS
 from tidyscene.aeg.results import RANKING_SIZE
-from tidyscene.aeg.safety import (
-    AGREE,
-    AGREE_BAR,
-    DECISION_MARGIN,
-    KNOWN,
-    LEAD,
-    LEAD_KIND,
-    LEAD_KINDS,
-    ROOM_MARGIN,
-    SAFE_MARGIN,
-    SECOND,
-    SECONDS,
-    TARGET_BAR,
-    Rules,
-)
+from tidyscene.aeg.safety import DECISION_MARGIN, LEAD_KINDS, SECONDS, Rules
 from tidyscene.aeg.scoring import MODES, PROMPTINGS
 from tidyscene.errors import InputError
 from tidyscene.judging import TASK
@@ -242,18 +228,29 @@ class JudgeChoice:
 
 
 def configure(
-    preset: str = "full", *, mode: str | None = None, prompting: str | None = None, **given: Any
+    preset: str = "full",
+    *,
+    mode: str | None = None,
+    prompting: str | None = None,
+    unsafe: bool | None = False,
+    **given: Any,
 ) -> tuple[JudgeChoice, Settings]:
     """The judge choice and settings of ``preset`` with the options the user gave.
 
     ``None`` means "not given". An option the preset fixes, given another value, is an
     InputError: e.g. ``--fast --context full`` (fast analyses lazily) or ``--fast --mode
-    generate`` (fast reads digit likelihoods).
+    generate`` (fast reads digit likelihoods). ``unsafe``: the paper's planner (no safe-move
+    rules, no decision margin); a rule or decision margin given with it is an InputError.
     """
+    given = {k: v for k, v in given.items() if v is not None}
+    off = [k for k in (*RULES, "decision_margin") if k in given]
+    if unsafe and off:
+        flags = [f"--{k.replace('_', '-')}" for k in (*RULES, "decision_margin")]
+        raise InputError(f"--unsafe turns the safe moves off: drop {', '.join(flags[:-1])} "
+                         f"and {flags[-1]}")
     if preset not in PRESETS:
         raise InputError(f"preset {preset!r}: choose one of {', '.join(PRESETS)}")
     p = PRESETS[preset]
-    given = {k: v for k, v in given.items() if v is not None}
     values = p.settings.values()
     unknown = set(given) - set(values) - set(RULES)
     if unknown:
@@ -281,18 +278,65 @@ def configure(
         raise InputError("--prompting compact is read by digit likelihoods: add --mode likelihood")
     s = p.settings.given(**given)
     s.check()
-    return choice, s
+    return choice, (replace(s, safety=None, decision_margin=None) if unsafe else s)
 
 
 @dataclass(frozen=True)
 class Option:
-    """One user option: the CLI flag ``--NAME`` and the benchmark option ``ours:NAME=…``."""
+    """One user option: the CLI flag ``--NAME`` and the benchmark option ``ours:NAME=…``.
+
+    The name is a field of :class:`Settings` or of its safe-move :class:`Rules`, or one of
+    what :func:`configure_options` reads itself (``mode``, ``prompting``, ``fast``,
+    ``unsafe``). ``switch``: a flag that is off unless given (``--fast``), not a value."""
 
     name: str
     kind: type
     choices: tuple[str, ...] | None
     help: str
+    switch: bool = False
 
+    @property
+    def flag(self) -> str:
+        return "--" + self.name.replace("_", "-")
+
+    @property
+    def text(self) -> str:
+        """The help with the option's default, read from the presets' settings: the full
+        preset's, and the fast preset's where it differs."""
+        if self.switch:
+            return self.help
+        full, fast = _default("full", self.name), _default("fast", self.name)
+        said = f"{self.help} Default {_said(full)}"
+        return said + (f"; {_said(fast)} with --fast." if fast != full else ".")
+
+
+def _default(preset: str, name: str) -> Any:
+    p = PRESETS[preset]
+    given = {"mode": "auto", "prompting": p.prompting or JudgeChoice().prompting}
+    return {**p.settings.values(), **given}[name]
+
+
+def _said(value: Any) -> str:
+    if isinstance(value, bool):
+        return "on" if value else "off"
+    if isinstance(value, float):
+        return f"{value:g}"
+    return "none" if value is None else str(value)
+
+
+def configure_options(given: dict[str, Any]) -> tuple[JudgeChoice, Settings]:
+    """:func:`configure` from options by name (:data:`OPTIONS`; None or absent: not given):
+    ``fast`` picks the fast preset; ``unsafe`` turns the safe moves and the decision margin
+    off (the paper's planner)."""
+    given = dict(given)
+    unknown = set(given) - set(OPTIONS)
+    if unknown:
+        raise TypeError(f"unknown options: {', '.join(sorted(unknown))}")
+    return configure("fast" if given.pop("fast", None) else DEFAULT_PRESET, **given)
+
+
+_SAFE = "Safe moves, chosen on the train houses"
+_PARTS = "Safe moves, a judge made of parts (the prior)"
 
 #: Every option a user sets for the method, with its values: the one place the CLI and the
 #: benchmarks' ``ours:…`` options come from. ``fast`` selects the fast preset.
@@ -314,15 +358,9 @@ OPTIONS: dict[str, Option] = {
             PROMPTINGS,
             "Scorer prompt of a language-model judge: "
             + " | ".join(PROMPTINGS)
-            + " (compact: the fast preset's id-free prompt, likelihood mode only). "
-            "Default calibrated; compact with --fast.",
+            + " (compact: the fast preset's id-free prompt, likelihood mode only).",
         ),
-        Option(
-            "context",
-            str,
-            CONTEXTS,
-            "AEG context: " + " | ".join(CONTEXTS) + ". Default full; lazy with --fast.",
-        ),
+        Option("context", str, CONTEXTS, "AEG context: " + " | ".join(CONTEXTS) + "."),
         Option(
             "retrieval",
             str,
@@ -332,82 +370,89 @@ OPTIONS: dict[str, Option] = {
         ),
         Option("top_k", int, None, "Receptacles given to the decision prompt."),
         Option("threshold", float, None, "Misplaced when score <= this."),
-        Option("fast", bool, None, "The fast preset (docs/fast.md)."),
+        Option(
+            "fast",
+            bool,
+            None,
+            "The fast preset (docs/fast.md): lazy, capped analysis of the nodes the decisions "
+            "read; a language-model judge reads digit likelihoods on compact prompts with "
+            "prefix reuse; short decisions.",
+            switch=True,
+        ),
         Option(
             "margin",
             float,
             None,
-            "Safe moves: a target must score this many points above the object's current "
-            f"place, else it stays (unsure). Default {SAFE_MARGIN:g} (chosen on the train "
-            "houses).",
+            f"{_SAFE}: a target must score this many points above the object's current place, "
+            "else it stays (unsure).",
         ),
-        Option(
-            "target_bar",
-            float,
-            None,
-            f"Safe moves: a target must also score at least this. Default {TARGET_BAR:g} (chosen "
-            "on the train houses).",
-        ),
+        Option("target_bar", float, None, f"{_SAFE}: a target must also score at least this."),
         Option(
             "lead",
             float,
             None,
-            "Safe moves: the target must beat the best place of another kind (--lead-kind) by "
-            f"this many points, else the judge is unsure (0: off). Default {LEAD:g} (chosen on "
-            "the train houses).",
+            f"{_SAFE}: the target must beat the best place of another kind (--lead-kind) by "
+            "this many points, else the judge is unsure (0: off).",
         ),
         Option(
             "lead_kind",
             str,
             LEAD_KINDS,
             "What --lead compares with: the best place of another " + " | ".join(LEAD_KINDS)
-            + f" (place: room and receptacle category). Default {LEAD_KIND}.",
+            + " (place: room and receptacle category).",
         ),
         Option(
             "room_margin",
             float,
             None,
-            "Safe moves: a target in another kind of room than the object's must beat its "
-            f"current place by --margin plus this. Default {ROOM_MARGIN:g} (chosen on the train "
-            "houses).",
+            f"{_SAFE}: a target in another kind of room than the object's must beat its "
+            "current place by --margin plus this.",
         ),
         Option(
             "second",
             str,
             SECONDS,
-            "Safe moves, a judge made of parts (the prior): the score without the household "
-            "knowledge table must agree too (--agree, --agree-bar), for " + " | ".join(SECONDS)
-            + f" targets (knowledge: those the table lifts). Default {SECOND} (chosen on the "
-            "train houses).",
+            f"{_PARTS}, chosen on the train houses: the score without the household knowledge "
+            "table must agree too (--agree, --agree-bar), for " + " | ".join(SECONDS)
+            + " targets (knowledge: those the table lifts).",
         ),
         Option(
             "agree",
             float,
             None,
             "With --second: the score without the knowledge table must put the target this "
-            f"many points above the current place. Default {AGREE:g}.",
+            "many points above the current place.",
         ),
-        Option(
-            "agree_bar",
-            float,
-            None,
-            "With --second: ... and at least this there. "
-            f"Default {AGREE_BAR:g}.",
-        ),
+        Option("agree_bar", float, None, "With --second: ... and at least this there."),
         Option(
             "known",
             bool,
             None,
-            "Safe moves, a judge made of parts (the prior): an object the household knowledge "
-            "table knows by name goes only to a place the table credits, else it stays "
-            f"(unsure). Default {'on' if KNOWN else 'off'}.",
+            f"{_PARTS}: an object the household knowledge table knows by name goes only to a "
+            "place the table credits, else it stays (unsure).",
         ),
         Option(
             "decision_margin",
             float,
             None,
             "The writer chooses only among candidates within this many points of the judge's "
-            "best; otherwise the judge's best stands. Default 10.",
+            "best; otherwise the judge's best stands.",
+        ),
+        Option(
+            "unsafe",
+            bool,
+            None,
+            "The paper's planner: every flagged object moves to the decision's choice (no "
+            "safe-move margin, no decision margin).",
+            switch=True,
+        ),
+        Option(
+            "all_scores",
+            bool,
+            None,
+            "Keep every receptacle's score in each move (a bigger plan); by default a move "
+            "keeps the scores of its ranking and candidates.",
+            switch=True,
         ),
     )
 }

@@ -10,16 +10,17 @@ needs it, so the reply cache and the usage counters see one model.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from tidyscene.aeg.settings import OPTIONS, JudgeChoice, Settings, configure
+from tidyscene.aeg.settings import OPTIONS, JudgeChoice, Settings, configure_options
 from tidyscene.errors import InputError
 
-#: The method's options a benchmark takes (``ours:key=value``): values from the one table.
+#: The method's options a benchmark takes (``ours:key=value``): every option of the one table,
+#: with its values (choices, or the type of its value).
 OURS_OPTIONS: dict[str, tuple[str, ...] | type] = {
-    k: (OPTIONS[k].choices or OPTIONS[k].kind)
-    for k in ("context", "prompting", "retrieval", "mode", "top_k", "fast")
+    k: (o.choices or o.kind) for k, o in OPTIONS.items()
 }
 _TRUE, _FALSE = ("1", "true", "yes"), ("0", "false", "no")
 
@@ -33,7 +34,8 @@ class MethodSpec:
     def label(self) -> str:
         if not self.options:
             return self.name
-        return self.name + ":" + ",".join(f"{k}={v}" for k, v in self.options)
+        return self.name + ":" + ",".join(
+            f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in self.options)
 
     def opt(self, key: str, default: Any = None) -> Any:
         return dict(self.options).get(key, default)
@@ -68,6 +70,13 @@ def parse_method(text: str, known: tuple[str, ...]) -> MethodSpec:
                     raise InputError(f"method option {key} must be an integer") from None
                 if val < 1:
                     raise InputError(f"method option {key} must be >= 1")
+            elif allowed is float:
+                try:
+                    val = float(value)
+                except ValueError:
+                    raise InputError(f"method option {key} must be a number") from None
+                if not math.isfinite(val):
+                    raise InputError(f"method option {key} must be a finite number")
             else:
                 assert isinstance(allowed, tuple)
                 if value not in allowed:
@@ -81,15 +90,12 @@ def parse_method(text: str, known: tuple[str, ...]) -> MethodSpec:
 
 
 def ours_config(spec: MethodSpec, threshold: float | None = None) -> tuple[JudgeChoice, Settings]:
-    """The judge choice and settings ``ours`` runs with for this method spec."""
-    o = dict(spec.options)
-    return configure(
-        "fast" if o.pop("fast", 0) else "full",
-        mode=o.pop("mode", None),
-        prompting=o.pop("prompting", None),
-        threshold=threshold,
-        **o,
-    )
+    """The judge choice and settings ``ours`` runs with for this method spec; ``threshold``
+    (the benchmark's) unless the spec sets its own."""
+    o: dict[str, Any] = {"threshold": threshold}
+    for k, v in spec.options:
+        o[k] = bool(v) if OPTIONS[k].kind is bool else v
+    return configure_options(o)
 
 
 def parse_methods(texts: list[str] | None, known: tuple[str, ...], default: tuple[str, ...]):

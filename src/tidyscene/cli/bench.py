@@ -8,20 +8,17 @@ from typing import Any
 import typer
 
 from tidyscene.aeg.detect import THRESHOLD
-from tidyscene.aeg.profiles import DEFAULT_LLM
 from tidyscene.aeg.settings import OPTIONS
 from tidyscene.cli.common import JsonOpt, RayOpt, err_console, print_json, safe
-from tidyscene.llm.spec import llm_help
+from tidyscene.cli.options import LlmOpt, llm_option
 
 bench_app = typer.Typer(
     help="Benchmarks: TidyBot placement accuracy, Housekeep NDCG@k and misplacement F1.",
     no_args_is_help=True,
 )
 
-#: the benchmarks' "ours" is exactly what ``tidyscene tidy`` runs by default
-LlmOpt = typer.Option(DEFAULT_LLM, "--llm", help=llm_help())
 #: the cost study compares two ways of spending a language model's tokens: it needs one
-CostLlmOpt = typer.Option("embedded", "--llm", help=llm_help())
+CostLlmOpt = llm_option("embedded")
 OutOpt = typer.Option(
     None,
     "--out",

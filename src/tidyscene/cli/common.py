@@ -10,8 +10,6 @@ from typing import Any
 import typer
 from rich.console import Console, ConsoleDimensions
 
-from tidyscene.llm.spec import llm_help
-
 #: Tables are laid out at least this wide: in a narrower terminal (``COLUMNS=10``) rich
 #: would squeeze every cell to an ellipsis or nothing; lines that wrap can still be read.
 MIN_WIDTH = 80
@@ -55,47 +53,6 @@ def print_json(data: Any) -> None:
     sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=enc not in ("utf-8", "utf8"),
                                 allow_nan=False) + "\n")
     sys.stdout.flush()
-
-
-# ---------------------------------------------------------------------------- model options
-# Shared by every command that talks to a model (added by the llm engineer).
-LlmOpt = typer.Option(
-    "embedded", "--llm", help=llm_help("Model (a judge-only kind is checked as a judge)")
-)
-BaseUrlOpt = typer.Option(
-    None, "--base-url", help="OpenAI-compatible server URL for openai: (else $OPENAI_BASE_URL)."
-)
-ConcurrencyOpt = typer.Option(4, "--concurrency", min=1, help="Model requests in flight (servers).")
-TimeoutOpt = typer.Option(
-    None, "--timeout", min=0.1, help="Seconds per model request (default $TIDYSCENE_TIMEOUT, 60)."
-)
-CachePathOpt = typer.Option(
-    None, "--cache", help="Reply cache file (default: the user cache folder's replies.sqlite)."
-)
-NoCacheOpt = typer.Option(False, "--no-cache", help="Neither read nor write the reply cache.")
-
-
-def cache_setting(cache: Any = None, no_cache: bool = False) -> Any:
-    """What ``tidyscene.llm.resolve(cache=...)`` takes from ``--cache PATH`` / ``--no-cache``."""
-    if no_cache:
-        return False
-    return cache if cache else True
-
-
-def print_usage(usage: Any, *, json_mode: bool = False) -> None:
-    """One accounting line on stderr at the end of a command that used a model.
-
-    Under ``--json`` the numbers belong in the result's ``"usage"`` (``usage.as_dict()``), so
-    stderr stays quiet unless it is a terminal.
-    """
-    if usage is None or (json_mode and not sys.stderr.isatty()):
-        return
-    d = usage.as_dict()
-    err_console.print(
-        f"model usage: {d['calls']} calls, {d['cache_hits']} cache hits, "
-        f"{d['prompt_tokens']} prompt tokens, {d['generated_tokens']} generated tokens, "
-        f"{d['seconds']:.1f} s"
-    )
 
 
 # ---------------------------------------------------------------------------- safe text

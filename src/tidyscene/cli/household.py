@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,6 +32,45 @@ HouseholdOpt = typer.Option(
     "the scene's preferences; with --ask every new answer is written to it at once. Created "
     "if missing.",
 )
+
+
+
+@dataclass(frozen=True)
+class AskOptions:
+    """What ``--ask``, ``--answers`` and ``--household`` say, as given (None: not given);
+    :meth:`request` checks them."""
+
+    n: int | None = None
+    answers: Path | None = None
+    household: Path | None = None
+
+    @property
+    def given(self) -> bool:
+        return any(v is not None for v in (self.n, self.answers, self.household))
+
+    def outputs(self) -> dict[str, tuple[Path | None, str]]:
+        """The files these options write, for :func:`tidyscene.outputs.check_outputs`."""
+        return {"--household": (self.household, "file")}
+
+    def request(self) -> AskRequest:
+        return ask_request(self.n, self.answers, self.household)
+
+
+_ASK_PARAMS = {"n": AskOpt, "answers": AnswersOpt, "household": HouseholdOpt}
+_ASK_TYPES = {"n": int | None, "answers": Path | None, "household": Path | None}
+
+
+def ask_options(*names: str) -> Callable:
+    """The command takes the asking options ``names`` (``n``: ``--ask``, ``answers``,
+    ``household``; all three if none named) as ``asks``, one :class:`AskOptions`."""
+    import inspect
+
+    from tidyscene.cli.options import grouped
+
+    params = [inspect.Parameter(n, inspect.Parameter.KEYWORD_ONLY, default=_ASK_PARAMS[n],
+                                annotation=_ASK_TYPES[n]) for n in (names or _ASK_PARAMS)]
+    return grouped("asks", params, lambda v: AskOptions(**v))
+
 
 household_app = typer.Typer(
     help="The household memory of `--ask`: what it learned, and undoing it.",

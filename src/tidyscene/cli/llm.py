@@ -7,16 +7,16 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import (
-    BaseUrlOpt,
-    CachePathOpt,
-    JsonOpt,
-    LlmOpt,
-    TimeoutOpt,
-    console,
-    print_json,
-    safe,
+from tidyscene.cli.common import JsonOpt, console, print_json, safe
+from tidyscene.cli.options import BaseUrlOpt, TimeoutOpt, llm_option
+
+#: the reply cache file. ``--cache`` is a switch elsewhere (``--cache/--no-cache``: reuse
+#: replies); here the old spelling ``--cache PATH`` still names the file, hidden
+CacheFileOpt = typer.Option(
+    None, "--file", help="Reply cache file (default: the user cache folder's replies.sqlite)."
 )
+OldCacheFileOpt = typer.Option(None, "--cache", hidden=True, help="The same as --file.")
+
 
 llm_app = typer.Typer(help="Language-model backends.", no_args_is_help=True)
 cache_app = typer.Typer(help="The model-reply cache.", no_args_is_help=True)
@@ -26,7 +26,7 @@ CHECK_PROMPT = "Reply with one word: ready"
 
 @llm_app.command("check")
 def check(
-    llm: str = LlmOpt,
+    llm: str = llm_option("embedded", "Model (a judge-only kind is checked as a judge)"),
     base_url: str | None = BaseUrlOpt,
     timeout: float | None = TimeoutOpt,
     json_out: bool = JsonOpt,
@@ -82,15 +82,27 @@ def _store(cache: Path | None):
     return ReplyCache(cache)
 
 
+def _cache_file(file: Path | None, old: Path | None) -> Path | None:
+    """The file ``--file`` (or the old ``--cache``) names; it must exist."""
+    from tidyscene.errors import InputError
+
+    if file is not None and old is not None and file != old:
+        raise InputError(f"--file {file} and --cache {old}: give one cache file")
+    cache = file if file is not None else old
+    if cache is not None and not cache.exists():
+        raise _missing(cache)
+    return cache
+
+
 @cache_app.command("stats")
-def stats(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
+def stats(file: Path | None = CacheFileOpt, json_out: bool = JsonOpt,
+          old: Path | None = OldCacheFileOpt) -> None:
     """How many replies are kept, by backend and model, and what they cost to get; and the
     embedding vectors kept beside them (the cache folder's vector files)."""
     from tidyscene.llm import vectors
     from tidyscene.paths import cache_dir
 
-    if cache is not None and not cache.exists():
-        raise _missing(cache)
+    cache = _cache_file(file, old)
     st = _store(cache).stats()
     st["vectors"] = vectors.stats(cache_dir())
     if json_out:
@@ -115,15 +127,15 @@ def stats(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
 
 
 @cache_app.command("clear")
-def clear(cache: Path | None = CachePathOpt, json_out: bool = JsonOpt) -> None:
+def clear(file: Path | None = CacheFileOpt, json_out: bool = JsonOpt,
+          old: Path | None = OldCacheFileOpt) -> None:
     """Delete every kept reply and the kept embedding vectors (the cache folder's vector
     files: they are computed again when next needed)."""
     from tidyscene.llm import vectors
     from tidyscene.llm.cache import CacheCorrupt, ReplyCache
     from tidyscene.paths import cache_dir
 
-    if cache is not None and not cache.exists():
-        raise _missing(cache)
+    cache = _cache_file(file, old)
     try:
         store = _store(cache)
         store.check()

@@ -8,14 +8,13 @@ reply cache keeps every finished call, so an interrupted run resumes where it st
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import typer
 
-from tidyscene.aeg.detect import THRESHOLD
-from tidyscene.aeg.profiles import DEFAULT_LLM
-from tidyscene.aeg.settings import OPTIONS, TOP_K
+from tidyscene.aeg.settings import configure_options
 from tidyscene.cli.common import (
     BatchOutOpt,
     JsonOpt,
@@ -25,104 +24,17 @@ from tidyscene.cli.common import (
     print_json,
     safe,
 )
-from tidyscene.cli.household import AnswersOpt, AskOpt, HouseholdOpt
-from tidyscene.llm.spec import llm_help
-
-LlmOpt = typer.Option(
-    DEFAULT_LLM,
-    "--llm",
-    help=llm_help() + " Default prior: the learned prior judges and decides, no language "
-    "model (the measured best); --llm embedded adds SmolLM2 writing the AEG.",
+from tidyscene.cli.household import AskOptions, ask_options
+from tidyscene.cli.options import (
+    PLANNING,
+    TIDYING,
+    ModelOptions,
+    PreferencesOpt,
+    llm_option,
+    method_options,
+    model_options,
+    with_preferences_file,
 )
-#: enhance exists to have a language model write the AEG: its default is one
-EnhanceLlmOpt = typer.Option("embedded", "--llm", help=llm_help())
-MarginOpt = typer.Option(None, "--margin", help=OPTIONS["margin"].help)
-TargetBarOpt = typer.Option(None, "--target-bar", help=OPTIONS["target_bar"].help)
-DecisionMarginOpt = typer.Option(None, "--decision-margin", help=OPTIONS["decision_margin"].help)
-LeadOpt = typer.Option(None, "--lead", help=OPTIONS["lead"].help)
-LeadKindOpt = typer.Option(None, "--lead-kind", help=OPTIONS["lead_kind"].help)
-RoomMarginOpt = typer.Option(None, "--room-margin", help=OPTIONS["room_margin"].help)
-SecondOpt = typer.Option(None, "--second", help=OPTIONS["second"].help)
-AgreeOpt = typer.Option(None, "--agree", help=OPTIONS["agree"].help)
-AgreeBarOpt = typer.Option(None, "--agree-bar", help=OPTIONS["agree_bar"].help)
-KnownOpt = typer.Option(None, "--known/--no-known", help=OPTIONS["known"].help)
-UnsafeOpt = typer.Option(
-    False,
-    "--unsafe",
-    help="The paper's planner: every flagged object moves to the decision's choice (no safe-move "
-    "margin, no decision margin).",
-)
-BaseUrlOpt = typer.Option(None, "--base-url", help="OpenAI-compatible server URL (openai:).")
-ConcurrencyOpt = typer.Option(4, "--concurrency", min=1, help="Requests in flight (servers).")
-# the method's options: values and help from the one table (tidyscene.aeg.settings.OPTIONS);
-# None = not given, so a preset can tell a given option from its own default
-ModeOpt = typer.Option("auto", "--mode", help=OPTIONS["mode"].help)
-ThresholdOpt = typer.Option(
-    None, "--threshold", help=OPTIONS["threshold"].help + f" Default {THRESHOLD:g}."
-)
-TopKOpt = typer.Option(None, "--top-k", help=OPTIONS["top_k"].help + f" Default {TOP_K}.")
-ContextOpt = typer.Option(None, "--context", help=OPTIONS["context"].help)
-PromptingOpt = typer.Option(None, "--prompting", help=OPTIONS["prompting"].help)
-RetrievalOpt = typer.Option(None, "--retrieval", help=OPTIONS["retrieval"].help + " Default score.")
-CacheOpt = typer.Option(True, "--cache/--no-cache", help="Reuse and keep model replies.")
-AllScoresOpt = typer.Option(
-    False, "--all-scores", help="Keep every receptacle's score in each move (a bigger plan); "
-    "by default a move keeps the scores of its ranking and candidates."
-)
-FastOpt = typer.Option(
-    False,
-    "--fast",
-    help="The fast preset (docs/fast.md): lazy, capped analysis of the nodes the decisions "
-    "read; a language-model judge reads digit likelihoods on compact prompts with prefix "
-    "reuse; short decisions.",
-)
-PreferencesOpt = typer.Option(
-    None,
-    "--preferences",
-    help="The household's own way (YAML or JSON): example placements {object, receptacle id} "
-    "and rules, added to the scene's own preferences (see the README).",
-)
-
-
-def _with_preferences(g, path: Path | None):
-    if path is None:
-        return g
-    from tidyscene.prefs.store import add_preferences, load_preferences
-
-    return add_preferences(g, load_preferences(path), str(path))
-
-
-def _configure(fast: bool, **given: Any):
-    """The preset's judge choice and settings with the options given; ``unsafe=True`` turns
-    the safe-move and decision margins off (the paper's planner)."""
-    from dataclasses import replace
-
-    from tidyscene.aeg.settings import configure
-
-    unsafe = given.pop("unsafe", False)
-    margins = ("margin", "target_bar", "decision_margin", "lead", "lead_kind", "room_margin",
-               "second", "agree", "agree_bar", "known")
-    if unsafe and any(given.get(k) is not None for k in margins):
-        from tidyscene.errors import InputError
-
-        raise InputError("--unsafe turns the safe moves off: drop --margin, --target-bar, "
-                         "--lead, --lead-kind, --room-margin, --second, --agree, --agree-bar, "
-                         "--known and --decision-margin")
-    choice, s = configure("fast" if fast else "full", **given)
-    return choice, (replace(s, safety=None, decision_margin=None) if unsafe else s)
-
-
-def _profile(llm: str, choice, base_url, concurrency: int, cache: bool, usage):
-    from tidyscene.aeg.profiles import resolve_profile
-
-    return resolve_profile(
-        llm,
-        choice=choice,
-        base_url=base_url,
-        concurrency=concurrency,
-        cache=cache,
-        usage=usage,
-    )
 
 
 def _usage_line(usage) -> None:
@@ -233,16 +145,15 @@ def _unsure_table(unsure, g):
     return t
 
 
+@method_options("context", "fast")
+@model_options(llm_option("embedded"))  # enhance exists to have a language model write the AEG
 def enhance_cmd(
     scene: Path = typer.Argument(..., help="Scene graph (.json[.gz])."),
     out: Path = typer.Option(..., "-o", "--output", help="AEG file to write."),
-    llm: str = EnhanceLlmOpt,
-    base_url: str | None = BaseUrlOpt,
-    concurrency: int = ConcurrencyOpt,
-    context: str = ContextOpt,
-    cache: bool = CacheOpt,
-    fast: bool = FastOpt,
     json_out: bool = JsonOpt,
+    *,
+    models: ModelOptions,
+    given: dict[str, Any],
 ) -> None:
     """Build the affordance-enhanced graph (AEG) of a scene."""
     from tidyscene.aeg.enhance import analyse_lazily, enhance
@@ -251,11 +162,11 @@ def enhance_cmd(
     from tidyscene.outputs import check_outputs
     from tidyscene.scene.io import save_scene
 
-    choice, s = _configure(fast, context=context)
+    choice, s = configure_options(given)
     check_outputs({"-o": (out, "file")}, inputs=[scene])
     g = _load_aeg(scene)
     usage = Usage()
-    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
+    prof = models.profile(choice, usage)
     with stage("enhance"):
         aeg = enhance(g, prof.lm, context=s.context)
         if s.context == "lazy":  # the nodes a plan can read: carriables and receptacles
@@ -281,27 +192,24 @@ def enhance_cmd(
     _usage_line(usage)
 
 
+@method_options("mode", "threshold", "prompting", "fast")
+@model_options()
 def detect_cmd(
     aeg_file: Path = typer.Argument(..., metavar="AEG", help="AEG (or plain scene) file."),
-    llm: str = LlmOpt,
-    base_url: str | None = BaseUrlOpt,
-    concurrency: int = ConcurrencyOpt,
-    mode: str = ModeOpt,
-    threshold: float = ThresholdOpt,
-    prompting: str = PromptingOpt,
-    cache: bool = CacheOpt,
-    fast: bool = FastOpt,
     json_out: bool = JsonOpt,
+    *,
+    models: ModelOptions,
+    given: dict[str, Any],
 ) -> None:
     """Judge every carriable on its current receptacle; misplaced ones first."""
     from tidyscene.aeg.detect import detect
     from tidyscene.llm.base import Usage
     from tidyscene.llm.cache import stage
 
-    choice, s = _configure(fast, mode=mode, prompting=prompting, threshold=threshold)
+    choice, s = configure_options(given)
     g = _load_aeg(aeg_file)
     usage = Usage()
-    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
+    prof = models.profile(choice, usage)
     with stage("detect"):
         res = detect(g, prof.judge, s.threshold, task=s.task)
     if json_out:
@@ -328,151 +236,61 @@ def detect_cmd(
     _usage_line(usage)
 
 
+@method_options(*PLANNING)
+@model_options()
+@ask_options()
 def plan_cmd(
     aeg_file: Path = typer.Argument(..., metavar="AEG", help="AEG (or plain scene) file."),
     out: Path | None = typer.Option(None, "-o", "--output", help="Plan file to write."),
-    llm: str = LlmOpt,
-    base_url: str | None = BaseUrlOpt,
-    concurrency: int = ConcurrencyOpt,
-    mode: str = ModeOpt,
-    threshold: float = ThresholdOpt,
-    top_k: int = TopKOpt,
-    prompting: str = PromptingOpt,
-    retrieval: str = RetrievalOpt,
-    margin: float | None = MarginOpt,
-    target_bar: float | None = TargetBarOpt,
-    decision_margin: float | None = DecisionMarginOpt,
-    lead: float | None = LeadOpt,
-    lead_kind: str | None = LeadKindOpt,
-    room_margin: float | None = RoomMarginOpt,
-    second: str | None = SecondOpt,
-    agree: float | None = AgreeOpt,
-    agree_bar: float | None = AgreeBarOpt,
-    known: bool | None = KnownOpt,
-    unsafe: bool = UnsafeOpt,
-    cache: bool = CacheOpt,
-    fast: bool = FastOpt,
     preferences: Path | None = PreferencesOpt,
-    all_scores: bool = AllScoresOpt,
-    ask: int | None = AskOpt,
-    answers: Path | None = AnswersOpt,
-    household: Path | None = HouseholdOpt,
     json_out: bool = JsonOpt,
+    *,
+    models: ModelOptions,
+    given: dict[str, Any],
+    asks: AskOptions,
 ) -> None:
     """Detect, then plan a target receptacle for every misplaced carriable of an AEG."""
-    from tidyscene.cli.household import ask_request, with_memory
+    from tidyscene.cli.household import with_memory
     from tidyscene.outputs import check_outputs
 
-    choice, s = _configure(
-        fast,
-        mode=mode,
-        prompting=prompting,
-        threshold=threshold,
-        top_k=top_k,
-        retrieval=retrieval,
-        margin=margin,
-        target_bar=target_bar,
-        decision_margin=decision_margin,
-        lead=lead,
-        lead_kind=lead_kind,
-        room_margin=room_margin,
-        second=second,
-        agree=agree,
-        agree_bar=agree_bar,
-        known=known,
-        unsafe=unsafe,
-        all_scores=all_scores or None,
-    )
-    check_outputs({"-o": (out, "file"), "--household": (household, "file")},
-                  inputs=[aeg_file, preferences, answers])
-    req = ask_request(ask, answers, household)
-    g = with_memory(_with_preferences(_load_aeg(aeg_file), preferences), req)
-    _run(
-        g,
-        llm,
-        choice,
-        s,
-        out,
-        base_url,
-        concurrency,
-        cache,
-        json_out,
-        None,
-        None,
-        enhance_first=False,
-        ask=req,
-    )
+    configured = configure_options(given)
+    check_outputs({"-o": (out, "file"), **asks.outputs()},
+                  inputs=[aeg_file, preferences, asks.answers])
+    req = asks.request()
+    g = with_memory(with_preferences_file(_load_aeg(aeg_file), preferences), req)
+    _run(g, models, configured, _Outputs(out, json_out), enhance_first=False, ask=req)
 
 
+@method_options(*TIDYING)
+@model_options()
+@ask_options()
 def tidy_cmd(
     scene: list[Path] = typer.Argument(
         ..., help="Scene graph (.json[.gz]); several with --out DIR."),
     out: Path = typer.Option(None, "-o", "--output", help="Plan file to write."),
-    llm: str = LlmOpt,
-    base_url: str | None = BaseUrlOpt,
-    concurrency: int = ConcurrencyOpt,
-    mode: str = ModeOpt,
-    threshold: float = ThresholdOpt,
-    top_k: int = TopKOpt,
-    context: str = ContextOpt,
-    prompting: str = PromptingOpt,
-    retrieval: str = RetrievalOpt,
-    margin: float | None = MarginOpt,
-    target_bar: float | None = TargetBarOpt,
-    decision_margin: float | None = DecisionMarginOpt,
-    lead: float | None = LeadOpt,
-    lead_kind: str | None = LeadKindOpt,
-    room_margin: float | None = RoomMarginOpt,
-    second: str | None = SecondOpt,
-    agree: float | None = AgreeOpt,
-    agree_bar: float | None = AgreeBarOpt,
-    known: bool | None = KnownOpt,
-    unsafe: bool = UnsafeOpt,
-    cache: bool = CacheOpt,
     report: Path | None = typer.Option(None, "--report", help="Also write an HTML report."),
     plot: Path | None = typer.Option(None, "--plot", help="Also draw the plan (PNG)."),
-    fast: bool = FastOpt,
     preferences: Path | None = PreferencesOpt,
-    all_scores: bool = AllScoresOpt,
     batch_out: Path | None = BatchOutOpt,
     ray: str | None = RayOpt,
-    ask: int | None = AskOpt,
-    answers: Path | None = AnswersOpt,
-    household: Path | None = HouseholdOpt,
     json_out: bool = JsonOpt,
+    *,
+    models: ModelOptions,
+    given: dict[str, Any],
+    asks: AskOptions,
 ) -> None:
     """Tidy the house: enhance, detect misplaced objects, plan where each should go. Objects
     with no clearly better place stay where they are (unsure); every text shown is checked.
     Many houses: ``tidy SCENE... --out DIR [--ray]`` writes DIR/NAME.plan.json for each.
     With --ask N it first asks about the objects it is least sure of."""
-    from tidyscene.cli.household import ask_request, with_memory
+    from tidyscene.cli.household import with_memory
     from tidyscene.outputs import check_outputs
 
-    choice, s = _configure(
-        fast,
-        mode=mode,
-        prompting=prompting,
-        threshold=threshold,
-        top_k=top_k,
-        retrieval=retrieval,
-        context=context,
-        margin=margin,
-        target_bar=target_bar,
-        decision_margin=decision_margin,
-        lead=lead,
-        lead_kind=lead_kind,
-        room_margin=room_margin,
-        second=second,
-        agree=agree,
-        agree_bar=agree_bar,
-        known=known,
-        unsafe=unsafe,
-        all_scores=all_scores or None,
-    )
+    configured = configure_options(given)
     if batch_out is not None or len(scene) > 1 or ray is not None:
         from tidyscene.cli.batch import single_options, tidy_batch
 
-        if ask is not None or answers is not None or household is not None:
+        if asks.given:
             from tidyscene.errors import InputError
 
             raise InputError("--ask, --answers and --household take one scene (one house): "
@@ -480,9 +298,11 @@ def tidy_cmd(
 
         single_options("scene", len(scene), batch_out, ray, output=out, report=report,
                        plot=plot)
-        return tidy_batch(scene, batch_out, llm=llm, choice=choice, settings=s,
-                          base_url=base_url, concurrency=concurrency, cache=cache,
-                          preferences=preferences, ray=ray, json_out=json_out)
+        choice, s = configured
+        return tidy_batch(scene, batch_out, llm=models.llm, choice=choice, settings=s,
+                          base_url=models.base_url, concurrency=models.concurrency,
+                          cache=models.cache, preferences=preferences, ray=ray,
+                          json_out=json_out)
     if out is None:
         from tidyscene.errors import InputError
 
@@ -490,34 +310,28 @@ def tidy_cmd(
     scene = scene[0]
     check_outputs(
         {"-o": (out, "file"), "--report": (report, "file"), "--plot": (plot, "png"),
-         "--household": (household, "file")},
-        inputs=[scene, preferences, answers],
+         **asks.outputs()},
+        inputs=[scene, preferences, asks.answers],
     )
-    req = ask_request(ask, answers, household)
+    req = asks.request()
     t0 = time.perf_counter()
-    g = with_memory(_with_preferences(_load_aeg(scene), preferences), req)
-    _run(
-        g,
-        llm,
-        choice,
-        s,
-        out,
-        base_url,
-        concurrency,
-        cache,
-        json_out,
-        report,
-        plot,
-        enhance_first=True,
-        seconds={"load": time.perf_counter() - t0},
-        ask=req,
-    )
+    g = with_memory(with_preferences_file(_load_aeg(scene), preferences), req)
+    _run(g, models, configured, _Outputs(out, json_out, report, plot), enhance_first=True,
+         seconds={"load": time.perf_counter() - t0}, ask=req)
 
 
-def _run(
-    g, llm, choice, s, out, base_url, concurrency, cache, json_out, report, plot, enhance_first,
-    seconds: dict[str, float] | None = None, ask=None,
-):
+@dataclass(frozen=True)
+class _Outputs:
+    """What a planning command writes and prints."""
+
+    plan: Path | None
+    json: bool
+    report: Path | None = None
+    plot: Path | None = None
+
+
+def _run(g, models: ModelOptions, configured, outs: _Outputs, *, enhance_first: bool,
+         seconds: dict[str, float] | None = None, ask=None):
     """``seconds``: wall times measured before (loading the scene); ``--json`` prints them
     with those of writing the outputs (``output_seconds``; the stages' are in ``usage``).
     ``ask``: the checked ``--ask`` / ``--answers`` / ``--household`` options."""
@@ -526,13 +340,14 @@ def _run(
     from tidyscene.llm.base import Usage
     from tidyscene.llm.embeddings import disk_key, kept_on_disk
 
+    choice, s = configured
     asking = None
     if ask is not None and ask.asks:
         from tidyscene.cli.household import asking_for
 
         asking = asking_for(g, ask)  # an answers file is checked before any model loads
     usage = Usage()
-    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
+    prof = models.profile(choice, usage)
     if not enhance_first and s.context != "lazy" and not g.is_enhanced and not g.meta.get("aeg"):
         err_console.print(
             "[yellow]note:[/yellow] the graph is not enhanced; judges read the "
@@ -551,13 +366,13 @@ def _run(
             p = tidy(g, prof, s, usage=usage)
     seconds = dict(seconds or {})
     t0 = time.perf_counter()
-    if out is not None:
-        save_plan(p, out)
+    if outs.plan is not None:
+        save_plan(p, outs.plan)
         seconds["plan"] = time.perf_counter() - t0
     extras = {}
-    if report is not None or plot is not None:
-        extras = _pictures(p, report, plot, seconds)
-    if json_out:
+    if outs.report is not None or outs.plot is not None:
+        extras = _pictures(p, outs.report, outs.plot, seconds)
+    if outs.json:
         print_json({**p.summary(), **extras,
                     "output_seconds": {k: round(v, 3) for k, v in seconds.items()}})
         return
@@ -577,8 +392,8 @@ def _run(
         from tidyscene.cli.household import questions_line
 
         console.print(questions_line(p.usage["questions"], ask))
-    if out is not None:
-        console.print(f"wrote {safe(out)}")
+    if outs.plan is not None:
+        console.print(f"wrote {safe(outs.plan)}")
     for k, v in extras.items():
         console.print(f"wrote {safe(v)} ({k})")
     _usage_line(usage)
@@ -625,18 +440,17 @@ def apply_cmd(
     console.print(f"wrote {safe(out)}: {len(p.moves)} objects moved")
 
 
+@method_options("mode", "prompting")
+@model_options()
 def heatmap_cmd(
     aeg_file: Path = typer.Argument(..., metavar="AEG", help="AEG (or plain scene) file."),
     activity: str = typer.Option(..., "--activity", help='A human activity, e.g. "make coffee".'),
     out: Path = typer.Option(..., "-o", "--output", help="Picture to write (PNG)."),
-    llm: str = LlmOpt,
-    base_url: str | None = BaseUrlOpt,
-    concurrency: int = ConcurrencyOpt,
-    mode: str = ModeOpt,
-    prompting: str = PromptingOpt,
-    cache: bool = CacheOpt,
     top: int = typer.Option(10, "--top", min=1, help="Rows of the table."),
     json_out: bool = JsonOpt,
+    *,
+    models: ModelOptions,
+    given: dict[str, Any],
 ) -> None:
     """Relevance of every object of the house to an activity, as a floor-plan heatmap."""
     from tidyscene.aeg.heatmap import relevance
@@ -649,11 +463,11 @@ def heatmap_cmd(
         raise InputError("--activity is empty")
     from tidyscene.outputs import check_outputs
 
-    choice, _ = _configure(False, mode=mode, prompting=prompting)
+    choice, _ = configure_options(given)
     check_outputs({"-o": (out, "png")}, inputs=[aeg_file])
     g = _load_aeg(aeg_file)
     usage = Usage()
-    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
+    prof = models.profile(choice, usage)
     with stage("heatmap"):
         scores = relevance(g, activity, prof.judge)
     path = Path(plot_heatmap(g, scores, out, title=f"relevance to: {activity}"))

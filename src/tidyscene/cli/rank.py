@@ -3,54 +3,48 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
+from tidyscene.aeg.settings import configure_options
 from tidyscene.cli.common import JsonOpt, console, print_json, safe
-from tidyscene.cli.household import HouseholdOpt
-from tidyscene.cli.method import (
-    BaseUrlOpt,
-    CacheOpt,
-    ConcurrencyOpt,
-    ModeOpt,
+from tidyscene.cli.household import AskOptions, ask_options
+from tidyscene.cli.options import (
+    ModelOptions,
     PreferencesOpt,
-    ThresholdOpt,
-    _configure,
-    _profile,
-    _with_preferences,
+    method_options,
+    model_options,
+    with_preferences_file,
 )
 
 TOP = 3
 
 
+@method_options("mode", "threshold")
+@model_options()
+@ask_options("household")
 def rank_cmd(
     scene: Path = typer.Argument(..., help="Scene graph or AEG (.json[.gz])."),
-    llm: str = typer.Option(
-        "prior",
-        "--llm",
-        help="Judge profile (see `tidyscene detect --help`); default the learned prior.",
-    ),
-    base_url: str | None = BaseUrlOpt,
-    concurrency: int = ConcurrencyOpt,
-    mode: str = ModeOpt,
-    threshold: float = ThresholdOpt,
-    cache: bool = CacheOpt,
     preferences: Path | None = PreferencesOpt,
-    household: Path | None = HouseholdOpt,
     json_out: bool = JsonOpt,
+    *,
+    models: ModelOptions,
+    given: dict[str, Any],
+    asks: AskOptions,
 ) -> None:
     """Score every receptacle of the house for every carriable; flag misplaced ones as
     `detect` does. The table shows the 3 best places per object."""
     from tidyscene.aeg.rank import rank
-    from tidyscene.cli.household import ask_request, with_memory
+    from tidyscene.cli.household import with_memory
     from tidyscene.llm.base import Usage
     from tidyscene.scene.io import load_scene
 
-    choice, s = _configure(False, mode=mode, threshold=threshold)
-    g = with_memory(_with_preferences(load_scene(scene), preferences),
-                    ask_request(None, None, household))
+    choice, s = configure_options(given)
+    g = with_memory(with_preferences_file(load_scene(scene), preferences),
+                    asks.request())
     usage = Usage()
-    prof = _profile(llm, choice, base_url, concurrency, cache, usage)
+    prof = models.profile(choice, usage)
     res = rank(g, prof.judge, s.threshold, task=s.task)
     if json_out:
         print_json({"objects": [r.as_dict() for r in res], "usage": usage.as_dict()})
