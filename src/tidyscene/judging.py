@@ -11,12 +11,30 @@ conditions, 0 wrong and must move / unsuitable. Detection flags score <= thresho
 
 This module sits below every package that judges or asks a judge (``aeg``, ``prior``,
 ``prefs``, ``bench``) and imports none of them: the one place the judge types are defined.
+
+Where the judges are, one module each:
+
+* :mod:`tidyscene.aeg.scoring` -- the method's own: ``LMJudge`` (a language model, generate or
+  likelihood mode), ``EmbeddingJudge`` (MiniLM similarity) and ``RandomJudge`` (seeded);
+* :mod:`tidyscene.prior.judge` -- ``PriorJudge``, the learned prior (the default);
+* :mod:`tidyscene.prefs.judge` -- ``PreferenceJudge``, the household's examples over any
+  judge;
+* :mod:`tidyscene.bench.baselines` -- ``HousekeepJudge``, Housekeep's published score tensors
+  (a benchmark baseline).
+
+Beyond :class:`Judge`, a judge may declare optional abilities, each a small protocol below
+that callers test with ``isinstance``: :class:`ReportsParts` (the parts of each score, which
+the safe-move rules' second opinion reads), :class:`RatesPlacesAtOnce` (every place of the
+house for a subject in one vectorised call), :class:`KnowsPlaces` (a household knowledge
+table explanations quote) and :class:`AsksAModel` (a language model behind it). A wrapper
+(``PreferenceJudge``) forwards those of the judge it wraps.
 """
 
 from __future__ import annotations
 
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, field
-from typing import Literal, Protocol, runtime_checkable
+from typing import Any, Literal, Protocol, runtime_checkable
 
 Wording = Literal["detect", "place", "activity"]
 #: the task every prompt states unless told otherwise
@@ -69,3 +87,65 @@ class Judge(Protocol):
     def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
         """Rate every request; order is kept. Batching and prefix reuse are the judge's job."""
         ...
+
+
+@runtime_checkable
+class ReportsParts(Protocol):
+    """Each placement judgement carries the parts of its score in ``extra``, named here (the
+    prior: ``towers``, the score without its knowledge table, and ``credit``, ``gate``,
+    ``named`` of the table); ``()``: none."""
+
+    parts: tuple[str, ...]
+
+
+#: a place of the house as a place table reads it: (id, room category, receptacle category)
+Place = tuple[str, str, str]
+
+
+class PlaceScores(Protocol):
+    """Every place's score (0-100, in the order the places were given) for one subject."""
+
+    def key(self, subject_id: str, subject_category: str) -> Hashable:
+        """Subjects with the same key get the same scores (the prior: the category)."""
+        ...
+
+    def __call__(self, subject_id: str, subject_category: str) -> Any:
+        """The scores, an array over the places, equal to what ``rate`` gives per pair."""
+        ...
+
+
+@runtime_checkable
+class RatesPlacesAtOnce(Protocol):
+    """A judge that rates every place of a house for a subject in one vectorised call."""
+
+    def place_table(self, places: Sequence[Place]) -> PlaceScores | None:
+        """The table over ``places``; None when this judge cannot tabulate them (e.g. it reads
+        more of each place than its categories)."""
+        ...
+
+
+@runtime_checkable
+class KnowsPlaces(Protocol):
+    """A judge with a household knowledge table: where it says an object category goes."""
+
+    def table_places(self, category: str) -> Any | None:
+        """The table's entry for ``category`` where it speaks for the judge (kind, whether the
+        name matched exactly, its places best first), else None."""
+        ...
+
+    def table_credit(self, category: str, room_category: str, receptacle_category: str,
+                     house_rooms: tuple[str, ...] = ()) -> float:
+        """The table's credit (0-1) for one place (of a house with these rooms)."""
+        ...
+
+    def table_match(self, category: str, room_category: str, receptacle_category: str,
+                    house_rooms: tuple[str, ...] = ()) -> tuple[int, str] | None:
+        """Which of the table's places credits this place, and how; None: no credit."""
+        ...
+
+
+@runtime_checkable
+class AsksAModel(Protocol):
+    """A judge that asks a language model (``lm``; None: none): every question costs a call."""
+
+    lm: Any

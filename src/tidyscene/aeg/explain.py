@@ -29,7 +29,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cache
 
-from tidyscene.judging import Judge, JudgeRequest
+from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces
 from tidyscene.scene.model import Affordance, SceneGraph, SceneObject
 from tidyscene.scene.text import room_words
 
@@ -407,16 +407,15 @@ class Grounding:
 
     def table_note(self, obj: SceneObject, dst: SceneObject) -> str | None:
         """What the judge's household knowledge table says of this move, where the judge has
-        one and it knows the object (``table_places`` / ``table_credit`` / ``table_match``,
-        optional parts of a judge): it *agrees* only when the target is one of its places (its
+        one and it knows the object (:class:`~tidyscene.judging.KnowsPlaces`, an optional
+        ability of a judge): it *agrees* only when the target is one of its places (its
         room and kind, or its kind in any room); otherwise it says how the target relates to
         its places (the same kind in a room that serves as theirs, or in a house without their
         rooms; a related kind) or that this house has none of them. A person can weigh a move
         by it. None when the table does not speak, or credits another place over the target."""
-        places_of = getattr(self.judge, "table_places", None)
-        credit = getattr(self.judge, "table_credit", None)
-        if places_of is None or credit is None:
+        if not isinstance(self.judge, KnowsPlaces):
             return None
+        places_of, credit = self.judge.table_places, self.judge.table_credit
         t = places_of(obj.category)
         if t is None or not t.places:
             return None
@@ -426,8 +425,7 @@ class Grounding:
                        the=False)
         house = self._house()
         room, cat = self._place_key(dst)
-        match = getattr(self.judge, "table_match", None)
-        fit = match(obj.category, room, cat, house) if match is not None else None
+        fit = self.judge.table_match(obj.category, room, cat, house)
         if fit is None and credit(obj.category, room, cat, house) > 0:
             fit = (None, "place")  # a judge without table_match: credited, fit unknown
         if fit is not None:
@@ -536,7 +534,7 @@ def vocabulary_for(judge: Judge) -> tuple[tuple[str, ...], str]:
     A judge that is cheap to ask (the prior, similarity, tensors) rates the published carriable
     vocabulary; a language-model judge (it has an ``lm``) would spend one call per category
     and receptacle, so none is asked and the texts leave typical objects out."""
-    if getattr(judge, "lm", None) is not None:
+    if isinstance(judge, AsksAModel) and judge.lm is not None:
         return (), ""
     from tidyscene.scene.taxonomy import known_categories
 

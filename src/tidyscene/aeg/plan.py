@@ -27,7 +27,7 @@ move records who decided (``decided_by``) and its current place's score (``from_
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -57,7 +57,7 @@ from tidyscene.aeg.safety import (
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.aeg.settings import DECIDE_TOKENS, RETRIEVALS, Settings
 from tidyscene.errors import ModelReplyError
-from tidyscene.judging import Judge, Judgement
+from tidyscene.judging import Judge, Judgement, PlaceScores, RatesPlacesAtOnce
 from tidyscene.llm.base import LanguageModel
 from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates
@@ -97,31 +97,35 @@ class Retrieved:
 
 class PlaceTable:
     """Every receptacle's score for a subject in one vectorised call, for judges that offer
-    it (``judge.place_table``: the learned prior). Planning rates every receptacle of the house
-    for every misplaced object; one request object per pair made that quadratic in Python
-    (a 10k-object house spent most of its time there). Same numbers, same order."""
+    it (:class:`~tidyscene.judging.RatesPlacesAtOnce`: the learned prior, also under the
+    household's preferences). Planning rates every receptacle of the house for every
+    misplaced object; one request object per pair made that quadratic in Python (a
+    10k-object house spent most of its time there). Same numbers, same order."""
 
-    def __init__(self, fn, receptacles: Sequence[SceneObject], keep: int):
+    def __init__(self, fn: PlaceScores, receptacles: Sequence[SceneObject], keep: int):
         self.fn = fn
         self.ids = [r.id for r in receptacles]
         self.rank = np.argsort(np.argsort(np.array(self.ids, dtype=object), kind="stable"))
         self.pos = {rid: i for i, rid in enumerate(self.ids)}
         self.keep = keep  # places kept per subject (ranking and candidates); 0: all
-        self._by_category: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._by_key: dict[Hashable, tuple[np.ndarray, np.ndarray]] = {}
 
-    def _sorted(self, category: str) -> tuple[np.ndarray, np.ndarray]:
-        """Every place's score for a subject category (unrounded) and the places best
-        first (score descending, then id): once per category, houses repeat them."""
-        if category not in self._by_category:
-            vals = np.asarray(self.fn(category), dtype=float)
+    def _sorted(self, subject: SceneObject) -> tuple[np.ndarray, np.ndarray]:
+        """Every place's score for a subject (unrounded) and the places best first (score
+        descending, then id): once per key of the table (the prior's: the category, which
+        houses repeat)."""
+        key = self.fn.key(subject.id, subject.category)
+        if key not in self._by_key:
+            vals = np.asarray(self.fn(subject.id, subject.category), dtype=float)
             # score descending, then id (lexsort: the last key is the primary one)
-            self._by_category[category] = (vals, np.lexsort((self.rank, -vals)))
-        return self._by_category[category]
+            self._by_key[key] = (vals, np.lexsort((self.rank, -vals)))
+        return self._by_key[key]
 
     @classmethod
     def of(cls, judge: Judge, ctx: Context, receptacles: Sequence[SceneObject], keep: int):
-        make = getattr(judge, "place_table", None)
-        fn = make([(ctx.room_category(r), r.category) for r in receptacles]) if make else None
+        if not isinstance(judge, RatesPlacesAtOnce):
+            return None
+        fn = judge.place_table([(r.id, ctx.room_category(r), r.category) for r in receptacles])
         return cls(fn, receptacles, keep) if fn is not None else None
 
     def retrieve(self, subject: SceneObject, exclude: str | None,
@@ -134,7 +138,7 @@ class PlaceTable:
         place scoring at least ``at_least`` (the lead rule's rivals). The rules then find the
         same first ``need`` places as in the whole order, without a house of thousands of
         receptacles handing every eligible one to them per object."""
-        vals, order = self._sorted(subject.category)
+        vals, order = self._sorted(subject)
         if exclude in self.pos:
             order = order[order != self.pos[exclude]]
         n = self.keep

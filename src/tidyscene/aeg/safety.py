@@ -42,7 +42,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from tidyscene.aeg.detect import THRESHOLD
-from tidyscene.judging import Judge, JudgeRequest
+from tidyscene.judging import Judge, JudgeRequest, ReportsParts
 
 #: the activity whose relevance says how much an object is rubbish
 RUBBISH = "rubbish to throw away"
@@ -140,10 +140,10 @@ class Rules:
                 & (score >= self.target_bar))
 
 
-def reports_parts(judge) -> bool:
+def reports_parts(judge: Judge) -> bool:
     """Whether ``judge``'s placement judgements carry the parts the second opinion reads
     (``extra["towers"]``, and ``"credit"`` / ``"gate"`` with a knowledge term)."""
-    return "towers" in getattr(judge, "parts", ())
+    return isinstance(judge, ReportsParts) and "towers" in judge.parts
 
 
 def knowledge_led(parts: dict[str, float]) -> bool:

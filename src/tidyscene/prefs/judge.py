@@ -34,11 +34,22 @@ results are exactly the commonsense judge's.
 
 from __future__ import annotations
 
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
-from tidyscene.judging import Judge, Judgement, JudgeRequest
+from tidyscene.judging import (
+    AsksAModel,
+    Judge,
+    Judgement,
+    JudgeRequest,
+    KnowsPlaces,
+    Place,
+    PlaceScores,
+    RatesPlacesAtOnce,
+    ReportsParts,
+)
 from tidyscene.prefs.prompting import kept_here
 from tidyscene.prefs.similarity import Params, closest_aspect, evidence, load_params
 from tidyscene.scene.model import SceneGraph
@@ -78,11 +89,6 @@ class PreferenceJudge:
         self.similarity = similarity
         self.params = params or load_params()
         self.name = f"preferences+{getattr(base, 'name', type(base).__name__)}"
-        #: the base judge's parts (the prior's towers and knowledge terms), so the safe-move
-        #: rules' second opinion still reads them for the objects the preferences leave to it;
-        #: a judgement the preferences change reports its score as the towers' (the household
-        #: has spoken: no second opinion overrules it)
-        self.parts = tuple(getattr(base, "parts", ())) if similarity else ()
         index = scene.index()
         self._words = {o.id: words(o) for o in scene.objects}
         self.receptacles = tuple(o.id for o in scene.receptacles)
@@ -176,6 +182,55 @@ class PreferenceJudge:
             return None
         return self._why(subject, s, k)
 
+    # -- the abilities of the judge it wraps (tidyscene.judging) ----------------------------
+
+    @property
+    def parts(self) -> tuple[str, ...]:
+        """The base judge's parts (:class:`~tidyscene.judging.ReportsParts`), reported for
+        the scores this judge gives: a pinned place is all the user's word (its ``towers``,
+        the score without the knowledge table, is the score; no table credit), a place the
+        examples speak for blends the base's parts as it blends the score."""
+        if not self.similarity or not isinstance(self.base, ReportsParts):
+            return ()  # pins only (a language model reads the examples): no parts to blend
+        return tuple(self.base.parts)
+
+    @property
+    def lm(self):
+        """The base judge's language model (:class:`~tidyscene.judging.AsksAModel`)."""
+        return self.base.lm if isinstance(self.base, AsksAModel) else None
+
+    def table_places(self, category: str):
+        """The base judge's knowledge table (:class:`~tidyscene.judging.KnowsPlaces`)."""
+        return self.base.table_places(category) if isinstance(self.base, KnowsPlaces) else None
+
+    def table_credit(self, category: str, room_category: str, receptacle_category: str,
+                     house_rooms: tuple[str, ...] = ()) -> float:
+        if not isinstance(self.base, KnowsPlaces):
+            return 0.0
+        return self.base.table_credit(category, room_category, receptacle_category,
+                                      house_rooms)
+
+    def table_match(self, category: str, room_category: str, receptacle_category: str,
+                    house_rooms: tuple[str, ...] = ()):
+        if not isinstance(self.base, KnowsPlaces):
+            return None
+        return self.base.table_match(category, room_category, receptacle_category,
+                                     house_rooms)
+
+    def place_table(self, places: Sequence[Place]) -> _PreferenceTable | None:
+        """The base judge's place table (:class:`~tidyscene.judging.RatesPlacesAtOnce`) with
+        the pins and the examples' scores put in, as :meth:`rate` puts them: the same numbers
+        for every place, in one call per subject."""
+        if not isinstance(self.base, RatesPlacesAtOnce):
+            return None
+        base = self.base.place_table(places)
+        return _PreferenceTable(self, base, [p[0] for p in places]) if base is not None else None
+
+    def _pinned_parts(self, score: float) -> dict[str, float]:
+        if not self.parts:
+            return {}
+        return {"towers": score, "credit": 0.0, "gate": 0.0, "named": 0.0}
+
     # -- the Judge protocol ----------------------------------------------------------------
 
     def _prompted(self, r: JudgeRequest) -> JudgeRequest:
@@ -210,13 +265,11 @@ class PreferenceJudge:
                 where = self._words.get(pinned, pinned)
                 said = ("you said it belongs on" if self._pin_source[r.subject_id] ==
                         "correction" else "you keep it on")
-                extra = {"preference": 1.0}
-                if "towers" in self.parts:
-                    extra["towers"] = PINNED if here else 0.0
+                score = PINNED if here else 0.0
                 out.append(Judgement(
-                    score=PINNED if here else 0.0,
+                    score=score,
                     analysis=f"{said} the {where}",
-                    extra=extra,
+                    extra={"preference": 1.0, **self._pinned_parts(score)},
                 ))
                 continue
             k = rec_pos.get(r.place_id)
@@ -238,7 +291,7 @@ class PreferenceJudge:
                     analysis = f"the {best_words} suits it better: {analysis}"
             extra = {**b.extra, "preference": round(s.weight, 4),
                      "examples_score": round(ex, 2), "commonsense_score": round(b.score, 2)}
-            if "towers" in b.extra:
+            if "towers" in b.extra:  # the score without the knowledge table, blended alike
                 extra["towers"] = s.weight * ex + (1.0 - s.weight) * float(b.extra["towers"])
             out.append(Judgement(
                 score=float(score),
@@ -247,6 +300,46 @@ class PreferenceJudge:
                 cache_key=b.cache_key,
                 extra=extra,
             ))
+        return out
+
+
+class _PreferenceTable:
+    """:meth:`PreferenceJudge.place_table`: the base's table, a pinned subject's row replaced
+    by its pin, and the places with examples blended as :meth:`PreferenceJudge.rate` blends
+    them."""
+
+    def __init__(self, judge: PreferenceJudge, base: PlaceScores, ids: list[str]):
+        self.judge, self.base = judge, base
+        self.ids = np.array(ids, dtype=object)
+        pos = {r: k for k, r in enumerate(judge.receptacles)}
+        #: (position among the places, position among the judge's receptacles)
+        self.recs = [(j, pos[r]) for j, r in enumerate(ids) if r in pos]
+
+    def _words(self, subject_id: str, subject_category: str) -> str:
+        return self.judge._words.get(subject_id, subject_category.replace("_", " "))
+
+    def key(self, subject_id: str, subject_category: str) -> Hashable:
+        if subject_id in self.judge.pins:
+            return ("pinned", subject_id)
+        base = self.base.key(subject_id, subject_category)
+        if not self.judge.similarity:
+            return ("base", base)
+        return ("examples", self._words(subject_id, subject_category), base)
+
+    def __call__(self, subject_id: str, subject_category: str) -> np.ndarray:
+        j = self.judge
+        pinned = j.pins.get(subject_id)
+        if pinned is not None:
+            return np.where(self.ids == pinned, PINNED, 0.0)
+        out = np.array(self.base(subject_id, subject_category), dtype=float)
+        if not j.similarity:
+            return out
+        subject = self._words(subject_id, subject_category)
+        j._evidence_for([subject])
+        s = j._said[subject]
+        for at, k in self.recs:
+            if s.covered[k]:
+                out[at] = s.weight * j._example_score(s, k) + (1.0 - s.weight) * float(out[at])
         return out
 
 

@@ -38,12 +38,13 @@ description when given), ``score = 100 * max(cos, 0)``.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from tidyscene.judging import Judgement, JudgeRequest
+from tidyscene.judging import Judgement, JudgeRequest, Place
 from tidyscene.prior.model import DEFAULT_WEIGHTS, PriorModel, load_model
 from tidyscene.prior.texts import answer, phrase, query
 
@@ -95,6 +96,42 @@ class TablePlaces:
     kind: str
     exact: bool
     places: tuple[tuple[str, str], ...]  # (room or "*", receptacle kind[:part])
+
+
+class _CategoryTable:
+    """The prior's place table: its scores depend on the subject's category alone."""
+
+    def __init__(self, judge: PriorJudge, places: list[tuple[str, str]]):
+        self.judge = judge
+        self.uniq = list(dict.fromkeys(places))
+        self.house = tuple(sorted({room for room, _ in self.uniq}))  # the places are the house's
+        pos = {k: i for i, k in enumerate(self.uniq)}
+        self.idx = np.array([pos[k] for k in places], dtype=np.int64)
+        self.memo: dict[str, np.ndarray] = {}  # houses repeat categories: one row per category
+
+    def key(self, subject_id: str, subject_category: str) -> str:
+        return subject_category
+
+    def __call__(self, subject_id: str, subject_category: str) -> np.ndarray:
+        if subject_category not in self.memo:
+            reqs = [
+                JudgeRequest(
+                    wording="place",
+                    subject_id="",
+                    subject_category=subject_category,
+                    subject_text="",
+                    place_id="",
+                    place_category=cat,
+                    room_category=room,
+                    place_text="",
+                    house_rooms=self.house,
+                )
+                for room, cat in self.uniq
+            ]
+            self.memo[subject_category] = (
+                (100.0 * self.judge.probabilities(reqs))[self.idx] if reqs else np.zeros(0)
+            )
+        return self.memo[subject_category]
 
 
 class PriorJudge:
@@ -217,46 +254,21 @@ class PriorJudge:
         """P(correct place) for placement requests, in order."""
         return _sigmoid(self.logits(requests, parts))
 
-    def place_table(self, places: list[tuple[str, str]]):
-        """``subject category -> 100 * P(correct)`` over many (room, receptacle category) places.
+    def place_table(self, places: Sequence[Place]) -> _CategoryTable | None:
+        """``(subject id, category) -> 100 * P(correct)`` over many places (id, room
+        category, receptacle category): the :class:`~tidyscene.judging.RatesPlacesAtOnce`
+        ability.
 
         Planning rates every receptacle of the house for every misplaced object, and one
         request per (object, receptacle) pair made a 10k-object house spend most of its time
         building requests. The prior reads only the categories, so each distinct place is
-        asked once per subject -- through :meth:`probabilities`, the very computation
+        asked once per subject category -- through :meth:`probabilities`, the very computation
         :meth:`rate` does -- and the answers are spread over the places. None when the context
         term is on (it reads what each place holds, so places are no longer interchangeable).
         """
         if self.context is not None and self.context.weight:
             return None
-        uniq = list(dict.fromkeys(places))
-        house = tuple(sorted({room for room, _ in uniq}))  # the places are the house's
-        pos = {k: i for i, k in enumerate(uniq)}
-        idx = np.array([pos[k] for k in places], dtype=np.int64)
-        memo: dict[str, np.ndarray] = {}  # houses repeat categories: one row per category
-
-        def scores(subject_category: str) -> np.ndarray:
-            if subject_category not in memo:
-                reqs = [
-                    JudgeRequest(
-                        wording="place",
-                        subject_id="",
-                        subject_category=subject_category,
-                        subject_text="",
-                        place_id="",
-                        place_category=cat,
-                        room_category=room,
-                        place_text="",
-                        house_rooms=house,
-                    )
-                    for room, cat in uniq
-                ]
-                memo[subject_category] = (
-                    (100.0 * self.probabilities(reqs))[idx] if reqs else np.zeros(0)
-                )
-            return memo[subject_category]
-
-        return scores
+        return _CategoryTable(self, [(room, cat) for _, room, cat in places])
 
     def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
         out: list[Judgement | None] = [None] * len(requests)
