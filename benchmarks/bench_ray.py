@@ -6,8 +6,9 @@ loading, as a command does:
 
 * ``execute``: a batch of ``--plans`` plans (the two example houses' plans, alternating) through
   ``execute PLAN... --out DIR`` (:func:`tidyscene.cli.batch.execute_batch`);
-* ``housekeep``: ``bench housekeep`` of ``--episodes`` episodes (two train houses, the method
-  ``ours`` with ``--llm prior``: what ``tidyscene tidy`` runs by default);
+* ``housekeep``: ``bench housekeep`` of ``--episodes`` episodes (two train houses, its default
+  methods -- ours with ``--llm prior``, what ``tidyscene tidy`` runs by default, and the
+  baselines -- as the command runs them);
 * ``noop``: ``--noop`` empty tasks through the same runner: the runner's and Ray's own cost.
 
 Configurations: ``none`` (no Ray, in the process; ``--none-repeats`` of them), ``ray1`` and
@@ -70,8 +71,9 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
 
         files = bundled_episode_files(("train",))[:2]
         housekeep.run_housekeep(
-            files=files, methods=parse_methods(["ours"], housekeep.METHODS, ()), llm="prior",
-            out=out, per_scene=n // len(files), progress=False, ray=ray_addr)
+            files=files, llm="prior", out=out,
+            methods=parse_methods([], housekeep.METHODS, housekeep.default_methods()),
+            per_scene=n // len(files), progress=False, ray=ray_addr)
         done = len(list(read_items(out)))
     else:
         from tidyscene.scale import run_items

@@ -90,24 +90,40 @@ class Unit:
 
 
 def plan_units(
-    files: list[Path], scenes: int | None, per_scene: int, messy: int, seed: int
+    files: list[Path], scenes: int | None, per_scene: int, messy: int, seed: int,
+    *, keep: dict[tuple[str, int], dict] | None = None,
 ) -> list[Unit]:
-    """The run's units in a fixed order: houses in the order given, seeded episode samples."""
+    """The run's units in a fixed order: houses in the order given, seeded episode samples.
+
+    Parsing an episode file costs seconds, so each is parsed once per run: ``keep`` (the Ray
+    path, whose tasks are handed their episodes) receives every chosen episode as its file is
+    read; without it the files are counted last first, so the one left parsed is the first
+    the run works on."""
     if per_scene < 1:
         raise InputError("--episodes-per-scene must be >= 1")
     if messy < 0:
         raise InputError("--messy must be >= 0")
     chosen = files[:scenes] if scenes is not None else files
+    counts = {}
+    for f in chosen if keep is not None else reversed(chosen):
+        eps = episodes_of(Path(f))
+        counts[str(f)] = len(eps)
+        if keep is not None:
+            for e in _sample(f, len(eps), per_scene, seed):
+                keep[(str(f), e)] = eps[e]
     units: list[Unit] = []
     for f in chosen:
-        n = len(episodes_of(Path(f)))
-        scene = scene_name(f)
-        rng = random.Random(f"episodes|{seed}|{scene}")
-        idx = sorted(rng.sample(range(n), min(per_scene, n)))
+        idx = _sample(f, counts[str(f)], per_scene, seed)
         for pos, e in enumerate(idx):
             mine = tuple(j for j in range(messy) if j % len(idx) == pos)
-            units.append(Unit(Path(f), scene, e, mine))
+            units.append(Unit(Path(f), scene_name(f), e, mine))
     return units
+
+
+def _sample(file: Path, n: int, per_scene: int, seed: int) -> list[int]:
+    """The seeded episode sample of one house (the same for every run of these settings)."""
+    rng = random.Random(f"episodes|{seed}|{scene_name(file)}")
+    return sorted(rng.sample(range(n), min(per_scene, n)))
 
 
 # ---------------------------------------------------------------------------- truth
@@ -382,7 +398,8 @@ def run_housekeep(
         raise InputError("no episode files given")
     if objects not in OBJECT_SPLITS:
         raise InputError(f"--objects {objects!r}: choose one of {', '.join(OBJECT_SPLITS)}")
-    units = plan_units(files, scenes, per_scene, messy, seed)
+    kept: dict[tuple[str, int], dict] | None = {} if ray is not None else None
+    units = plan_units(files, scenes, per_scene, messy, seed, keep=kept)
     mine = [u for pos, u in enumerate(units) if in_shard(pos, shard)]
     settings = {
         "llm": llm,
@@ -410,13 +427,12 @@ def run_housekeep(
         work = partial(unit_records, job, env=env, put=run.put)
     else:
         # the task is handed its episode: workers need neither the file nor its parse
-        todo = [(u, p, episodes_of(u.file)[u.episode]) for u, p in todo]
+        todo = [(u, p, kept[(str(u.file), u.episode)]) for u, p in todo]
         work = partial(unit_records, job)
         env = env or ModelEnv(llm, seed=seed, progress=False)
 
     def put(_, records: list[dict[str, Any]]) -> None:
-        for rec in records:
-            run.put(rec)
+        run.put_many(records)
 
     run_items(todo, work, put, ray=ray, desc="housekeep", progress=progress,
               label=lambda t: t[0].item)

@@ -112,12 +112,24 @@ class Run:
 
     def put(self, record: dict[str, Any]) -> None:
         """Append one finished (method, item) record and make it durable before going on."""
-        line = json.dumps(record, ensure_ascii=False, sort_keys=True, allow_nan=False)
+        self.put_many([record])
+
+    def put_many(self, records: list[dict[str, Any]]) -> None:
+        """Append records finished together (a Ray task's methods of one episode) with one
+        ``fsync``: each costs milliseconds, and the process that collects every worker's
+        results must not spend its time waiting for the disk."""
+        if not records:
+            return
+        text = "".join(
+            json.dumps(r, ensure_ascii=False, sort_keys=True, allow_nan=False) + "\n"
+            for r in records
+        )
         with open(self.out / ITEMS_FILE, "a", encoding="utf-8") as f:
-            f.write(line + "\n")
+            f.write(text)
             f.flush()
             os.fsync(f.fileno())
-        self.done[(record["method_key"], record["item"])] = record
+        for r in records:
+            self.done[(r["method_key"], r["item"])] = r
 
 
 def read_items(directory: str | Path) -> Iterator[dict[str, Any]]:

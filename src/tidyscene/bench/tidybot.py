@@ -253,8 +253,7 @@ def run_tidybot(
     job = ScenarioJob(tuple(active), llm, seed, tag, None if bundled else Path(scenarios_path))
 
     def put(_, records: list[dict[str, Any]]) -> None:
-        for rec in records:
-            run.put(rec)
+        run.put_many(records)
 
     def pending(s: Scenario, specs: list[MethodSpec]) -> tuple[str, ...]:
         return tuple(m.label for m in specs if not run.get(job.key(m), job.item(s)))
