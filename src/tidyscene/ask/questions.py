@@ -31,9 +31,13 @@ seeded random one, and the unsure object with the lowest current score (no plann
 
 from __future__ import annotations
 
+import json
+import math
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
 
 from tidyscene.scene.model import SceneGraph
 
@@ -47,12 +51,21 @@ class AskParams:
     """The design of the value rule (chosen on the train houses, ``docs/ask.md``)."""
 
     #: a planned move whose target leads the best place of another kind by fewer points than
-    #: this is open (u = 1 - lead / move_lead); 0: planned moves are never asked about
-    move_lead: float = 20.0
+    #: this is open; 0: planned moves are never asked about (100: every move with a rival of
+    #: another kind -- the calibration says how much asking about it is worth)
+    move_lead: float = 100.0
     #: weight of the objects of this scene the judge is sure of (later scenes)
     later: float = 0.0
     #: the judge's best places offered, besides "leave it" and "somewhere else"
     options: int = 3
+    #: u from the calibration (the chance that asking fixes the object, and that it saves a
+    #: correct object from a wrong move); False: the first design's u (1 for an unsure
+    #: object, ``1 - lead / move_lead`` for a move)
+    calibrated: bool = True
+    #: what saving a correct object from a wrong move is worth against fixing a misplaced one
+    save_weight: float = 0.5
+    #: weight of the other open objects an answer is expected to settle (``g(o | c) u(o)``)
+    spread: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -111,6 +124,54 @@ class Open:
     why: str
     here_score: float
     places: list[tuple[str, float]] = field(default_factory=list)  # best first, if known
+    #: unsure: the best other place's score; move: the target's score
+    top: float | None = None
+    #: move: the target's lead over the best place of another kind
+    lead: float | None = None
+
+    def features(self) -> list[float]:
+        """What the calibration reads (:data:`CALIBRATION`), scores on 0..1."""
+        if self.kind == "unsure":
+            return [self.here_score / 100, (self.top if self.top is not None
+                                            else self.here_score) / 100]
+        return [self.here_score / 100, (self.top or 0.0) / 100,
+                min(max(self.lead or 0.0, 0.0), 100.0) / 100]
+
+
+#: How often asking about an open object pays, fit on the train houses' episodes
+#: (``benchmarks/ask_calibration.py``): logistic models of "asking fixes it" (an unsure object
+#: that is misplaced; a move of a misplaced object to a wrong place) and, for moves, "asking
+#: saves a correct object from a wrong move", over :meth:`Open.features`.
+CALIBRATION = Path(__file__).resolve().parent / "weights" / "ask-v1.json"
+
+
+@lru_cache(maxsize=4)
+def load_calibration(path: str | Path = CALIBRATION) -> dict[str, tuple[tuple[float, ...], float]]:
+    data = json.loads(Path(path).read_text(encoding="utf-8"))
+    return {k: (tuple(v["coef"]), float(v["intercept"])) for k, v in data["models"].items()}
+
+
+def chances(o: Open) -> tuple[float, float]:
+    """``(p_fix, p_save)`` of asking about ``o`` (:data:`CALIBRATION`); p_save is 0 for an
+    unsure object (it stays where it is: no move to save it from)."""
+    models = load_calibration()
+    x = o.features()
+
+    def p(name: str) -> float:
+        coef, b = models[name]
+        return 1.0 / (1.0 + math.exp(-(b + sum(c * v for c, v in zip(coef, x, strict=True)))))
+
+    if o.kind == "unsure":
+        return p("unsure_fix"), 0.0
+    return p("move_fix"), p("move_save")
+
+
+def worth(o: Open, params: AskParams) -> float:
+    """``u``: what an answer about ``o`` is worth for ``o`` itself (module docstring)."""
+    if not params.calibrated:
+        return o.u
+    fix, save = chances(o)
+    return min(1.0, fix + params.save_weight * save)
 
 
 def label(g: SceneGraph, rid: str | None) -> str:
@@ -148,7 +209,7 @@ def open_objects(plan, g: SceneGraph, params: AskParams) -> list[Open]:
         if u.object in done:
             continue
         found[u.object] = Open(u.object, "unsure", 1.0, f"The judge is unsure: {u.reason}.",
-                               u.score)
+                               u.score, top=u.best_score)
     if params.move_lead > 0:
         for m in plan.moves:
             if m.object in done or m.object in found:
@@ -165,12 +226,16 @@ def open_objects(plan, g: SceneGraph, params: AskParams) -> list[Open]:
             u = min(1.0, 1.0 - lead / params.move_lead)
             if u <= 0:
                 continue
-            gap = (f"only {lead:.0f} points less" if lead > 0.5 else
+            gap = (f"only {lead:.0f} points less" if 0.5 < lead < 20 else
+                   f"{lead:.0f} points less" if lead >= 20 else
                    "as much" if lead > -0.5 else "more than its target")
             why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}), but the "
                    f"{label(g, rival)} scores {rs:.0f}, {gap}.")
             places = sorted(m.scores.items(), key=lambda kv: (-kv[1], kv[0]))
-            found[m.object] = Open(m.object, "move", u, why, m.from_score or 0.0, places)
+            found[m.object] = Open(m.object, "move", u, why, m.from_score or 0.0, places,
+                                   top=top, lead=lead)
+    for o in found.values():
+        o.u = worth(o, params)
     order = {o.id: i for i, o in enumerate(g.carriables)}
     return sorted(found.values(), key=lambda o: order.get(o.object, len(order)))
 
@@ -207,7 +272,7 @@ def rank_open(g: SceneGraph, found: list[Open], params: AskParams) -> list[Ranke
     for c in found:
         others = [x for x in ids if x != c.object]
         gen = generalisation(g, others + (sure if params.later > 0 else []), c.object)
-        v = c.u + sum(gen[x] * u[x] for x in others)
+        v = c.u + params.spread * sum(gen[x] * u[x] for x in others)
         if params.later > 0:
             v += params.later * sum(gen[x] for x in sure)
         settles = tuple(x for x in others if gen[x] >= 0.5)

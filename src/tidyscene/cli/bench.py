@@ -325,6 +325,10 @@ def ask_cmd(
     move_lead: float = typer.Option(None, "--move-lead", help="Design: a planned move "
                                     "leading by fewer points is open (docs/ask.md)."),
     later: float = typer.Option(None, "--later", help="Design: weight of later scenes."),
+    spread: float = typer.Option(None, "--spread", help="Design: weight of the other open "
+                                 "objects an answer is expected to settle."),
+    calibrated: bool = typer.Option(None, "--calibrated/--first-design", help="Design: u "
+                                    "from the calibration, or the first design's u."),
     llm: str = LlmOpt,
     seed: int = typer.Option(0, "--seed"),
     out: Path = OutOpt,
@@ -353,6 +357,10 @@ def ask_cmd(
         params = replace(params, move_lead=move_lead)
     if later is not None:
         params = replace(params, later=later)
+    if spread is not None:
+        params = replace(params, spread=spread)
+    if calibrated is not None:
+        params = replace(params, calibrated=calibrated)
     rules = tuple(r.strip() for r in compare.split(",") if r.strip())
     res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
                   compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,

@@ -1,0 +1,171 @@
+"""How often asking about an open object pays: the calibration of the question rule, fit on the
+train houses only (``src/tidyscene/ask/weights/ask-v1.json``, read by
+:func:`tidyscene.ask.questions.chances`).
+
+``collect``: for each shipped Housekeep train house, the episodes at positions ``[lo, hi)`` of
+bench_trust's seeded order (the default 100-179: disjoint from the first 100 that
+``tidyscene bench ask --episodes-per-house 100`` compares the rules on), tidied in order as one
+value-rule chain with a household memory and one question per episode (answers from each
+episode's truth), so the drafts look like the ones the loop meets (the first design's rule
+chooses the questions of the chain, so the data do not depend on the fit). Before each question, every
+open object of the first draft (unsure objects, and every planned move with a rival of another
+kind: ``move_lead`` 1000) is written with its features (:meth:`tidyscene.ask.questions.Open.
+features`), what the truth says (misplaced; for a move: is the target correct) and the
+generalisation weight ``g(o | c)`` between the open objects.
+
+``fit``: per kind, logistic regressions (scikit-learn, C = 1) of "asking fixes it" (an unsure
+object that is misplaced; a move of a misplaced object to a wrong place) and, for moves,
+"asking saves a correct object from a wrong move"; leave-one-house-out log loss against the
+base rate is printed; the models fit on all three houses are written. It also prints, per band
+of ``g``, how often the answer about ``c`` is right for ``o`` when ``o``'s outcome is wrong
+(``helps``) and how often it is wrong for an ``o`` whose outcome is right (``hurts``): the
+evidence for the weight of the spread term.
+
+    python benchmarks/ask_calibration.py collect --out cal.jsonl     # ~15 min on 2 cores
+    python benchmarks/ask_calibration.py fit cal.jsonl --write src/tidyscene/ask/weights/ask-v1.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+from pathlib import Path
+
+SPLIT = "train"
+
+
+def collect(out: Path, lo: int, hi: int, houses: list[int] | None) -> None:
+    from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
+    from tidyscene.aeg.settings import DEFAULT_PRESET, configure
+    from tidyscene.ask.answers import truth_answer
+    from tidyscene.ask.household import Household, with_household
+    from tidyscene.ask.loop import Asking, tidy_asking
+    from tidyscene.ask.questions import AskParams, generalisation, open_objects
+    from tidyscene.paths import HOUSEKEEP_DIR
+    from tidyscene.scene.hierarchy import build_areas
+    from tidyscene.scene.importers.housekeep import import_episode, read_episodes
+
+    files = sorted((HOUSEKEEP_DIR / "episodes").glob(f"{SPLIT}__*.json.gz"))
+    choice, s = configure(DEFAULT_PRESET)
+    prof = resolve_profile(DEFAULT_LLM, choice=choice, progress=False)
+    wide = AskParams(move_lead=1000.0, calibrated=False)
+    with open(out, "a", encoding="utf-8") as fh:
+        for i, f in enumerate(files):
+            if houses and i not in houses:
+                continue
+            idx = list(range(len(read_episodes(f)["episodes"])))
+            random.Random(f"{f.name}:0").shuffle(idx)
+            memory = Household()
+            for e in sorted(idx[lo:hi]):
+                g, truth = import_episode(f, e)
+                g = with_household(build_areas(g), memory)
+                by = truth.by_object()
+                p0 = tidy_asking(g, prof, s, Asking(n=0, answer=lambda q: None),
+                                 progress=False, explain=False)
+                rows = []
+                for o in open_objects(p0, p0.aeg, wide):
+                    t = by.get(o.object)
+                    if t is None:
+                        continue
+                    target_ok = None
+                    if o.kind == "move":
+                        m = next(m for m in p0.moves if m.object == o.object)
+                        target_ok = m.to in t.correct
+                    rows.append({"object": o.object, "kind": o.kind, "features": o.features(),
+                                 "here": o.here_score, "top": o.top, "lead": o.lead,
+                                 "misplaced": t.misplaced, "target_ok": target_ok,
+                                 "correct": list(t.correct)})
+                ids = [r["object"] for r in rows]
+                pairs = {c: {k: round(v, 4) for k, v in generalisation(
+                    p0.aeg, [x for x in ids if x != c], c).items()} for c in ids}
+                # then the chain's step, for the memory: the first design's rule (the one the
+                # shipped weights were collected with), so the data do not depend on the fit
+                tidy_asking(g, prof, s, Asking(n=1, answer=truth_answer(truth), household=memory,
+                                               params=AskParams(calibrated=False)),
+                            progress=False, explain=False)
+                fh.write(json.dumps({"house": f.name, "episode": e, "open": rows, "g": pairs})
+                         + "\n")
+                fh.flush()
+
+
+def outcomes(r: dict) -> tuple[bool, bool]:
+    """(asking fixes it, asking saves a correct object from a wrong move)."""
+    if r["kind"] == "unsure":
+        return bool(r["misplaced"]), False
+    wrong = not r["target_ok"]
+    return bool(r["misplaced"] and wrong), bool(not r["misplaced"] and wrong)
+
+
+def fit(path: Path, write: Path | None) -> None:
+    import numpy as np
+    from sklearn.linear_model import LogisticRegression
+    from sklearn.metrics import log_loss
+
+    eps = [json.loads(x) for x in path.read_text(encoding="utf-8").splitlines() if x.strip()]
+    rows = [dict(r, house=d["house"]) for d in eps for r in d["open"]]
+    models = {}
+    for kind, targets in (("unsure", ("fix",)), ("move", ("fix", "save"))):
+        rs = [r for r in rows if r["kind"] == kind]
+        x = np.array([r["features"] for r in rs])
+        h = np.array([r["house"] for r in rs])
+        for name in targets:
+            y = np.array([outcomes(r)[0 if name == "fix" else 1] for r in rs])
+            p, base = np.zeros(len(y)), np.zeros(len(y))
+            for house in sorted(set(h)):
+                tr = h != house
+                m = LogisticRegression(C=1.0).fit(x[tr], y[tr])
+                p[~tr] = m.predict_proba(x[~tr])[:, 1]
+                base[~tr] = y[tr].mean()
+            print(f"{kind} {name}: n={len(y)} rate {y.mean():.3f}  leave-one-house-out log loss "
+                  f"{log_loss(y, p):.3f} (base rate {log_loss(y, base):.3f})")
+            m = LogisticRegression(C=1.0).fit(x, y)
+            models[f"{kind}_{name}"] = {"coef": [round(float(c), 4) for c in m.coef_[0]],
+                                        "intercept": round(float(m.intercept_[0]), 4),
+                                        "n": int(len(y)), "rate": round(float(y.mean()), 4)}
+    bands = [(0, 0.1), (0.1, 0.5), (0.5, 0.9), (0.9, 1.01)]
+    tally = {b: [0, 0, 0] for b in bands}
+    for d in eps:
+        by = {r["object"]: r for r in d["open"]}
+        for c, gs in d["g"].items():
+            for o, v in gs.items():
+                rc, ro = by[c], by[o]
+                share = bool(set(rc["correct"]) & set(ro["correct"]))
+                o_wrong = outcomes(ro)[0] or outcomes(ro)[1]
+                b = next(b for b in bands if b[0] <= v < b[1])
+                tally[b][0] += 1
+                tally[b][1] += o_wrong and rc["misplaced"] and share
+                tally[b][2] += (not o_wrong) and not share
+    for b, (n, helps, hurts) in tally.items():
+        if n:
+            print(f"g in [{b[0]}, {b[1]}): {n} pairs, helps {helps / n:.2f}, hurts {hurts / n:.2f}")
+    if write:
+        data = {"format": "tidyscene.ask-calibration", "version": 1,
+                "features": {"unsure": ["here/100", "best other place/100"],
+                             "move": ["here/100", "target/100", "lead/100 (0..1)"]},
+                "fit": f"benchmarks/ask_calibration.py fit on {len(eps)} train episodes",
+                "models": models}
+        write.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+        print(f"wrote {write}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("collect")
+    c.add_argument("--out", type=Path, required=True)
+    c.add_argument("--lo", type=int, default=100)
+    c.add_argument("--hi", type=int, default=180)
+    c.add_argument("--house", type=int, action="append", help="only these train houses (0-2)")
+    f = sub.add_parser("fit")
+    f.add_argument("data", type=Path)
+    f.add_argument("--write", type=Path)
+    a = ap.parse_args()
+    if a.cmd == "collect":
+        collect(a.out, a.lo, a.hi, a.house)
+    else:
+        fit(a.data, a.write)
+
+
+if __name__ == "__main__":
+    main()
