@@ -7,8 +7,8 @@ bench_trust's seeded order (the default 100-179: disjoint from the first 100 tha
 ``tidyscene bench ask --episodes-per-house 100`` compares the rules on), tidied in order as one
 value-rule chain with a household memory and one question per episode (answers from each
 episode's truth), so the drafts look like the ones the loop meets (the first design's rule
-chooses the questions of the chain, so the data do not depend on the fit). Before each question, every
-open object of the first draft (unsure objects, and every planned move with a rival of another
+chooses the chain's questions, so the data do not depend on the fit). Before each question,
+every open object of the first draft (unsure objects, and every planned move with a rival of another
 kind: ``move_lead`` 1000) is written with its features (:meth:`tidyscene.ask.questions.Open.
 features`), what the truth says (misplaced; for a move: is the target correct) and the
 generalisation weight ``g(o | c)`` between the open objects.
