@@ -13,7 +13,14 @@ from tidyscene.aeg.safety import Rules
 from tidyscene.aeg.settings import Settings
 from tidyscene.ask.household import Household, with_household
 from tidyscene.ask.loop import Asking, StopAsking, tidy_asking
-from tidyscene.ask.questions import LEAVE, AskParams, choose, open_objects, rank_open
+from tidyscene.ask.questions import (
+    LEAVE,
+    AskParams,
+    chances,
+    choose,
+    open_objects,
+    rank_open,
+)
 from tidyscene.errors import InputError
 from tidyscene.judging import Judgement
 from tidyscene.scene.io import load_scene
@@ -21,6 +28,8 @@ from tidyscene.scene.relations import relate
 
 ROOT = Path(__file__).resolve().parents[2]
 SAFE = Settings(safety=Rules(margin=20, target_bar=60), decision_margin=10)
+#: only moves leading by fewer than 20 points open: the book's sure move to the sofa is not
+NEAR = AskParams(move_lead=20)
 pytestmark = pytest.mark.model  # the preference judge embeds with MiniLM
 
 
@@ -76,7 +85,8 @@ def test_an_answer_is_a_correction_used_at_once_and_remembered(scene):
     memory = Household()
     saved = []
     p = tidy_asking(scene, models(), SAFE,
-                    Asking(1, answer, household=memory, remember=saved.append), progress=False)
+                    Asking(1, answer, household=memory, remember=saved.append, params=NEAR),
+                    progress=False)
     q = asked[0]
     assert q.object == "remote_control_0" and q.kind == "unsure"
     # the question says where it is and why, with the judge's own numbers
@@ -94,16 +104,16 @@ def test_an_answer_is_a_correction_used_at_once_and_remembered(scene):
     # the next tidy-up of the house starts from the memory and asks nothing about it
     later = with_household(scene, memory)
     seen = []
-    p2 = tidy_asking(later, models(), SAFE, Asking(1, lambda q: seen.append(q.object) or LEAVE),
-                     progress=False)
+    p2 = tidy_asking(later, models(), SAFE, Asking(1, lambda q: seen.append(q.object) or LEAVE,
+                                                   params=NEAR), progress=False)
     assert moves(p2)["remote_control_0"] == "coffee_table_0" and seen == ["plate_0"]
 
 
 def test_leave_it_and_no_answer_pin_it_where_it_is(scene):
     for reply, answered in ((LEAVE, 1), (None, 0)):
         memory = Household()
-        p = tidy_asking(scene, models(), SAFE, Asking(1, lambda q, r=reply: r, household=memory),
-                        progress=False)
+        p = tidy_asking(scene, models(), SAFE, Asking(1, lambda q, r=reply: r, household=memory,
+                                                      params=NEAR), progress=False)
         assert "remote_control_0" not in moves(p) and not p.unsure
         assert p.questions() == {"asked": 1, "answered": answered, "leave": 1}
         assert [(a.receptacle, a.leave) for a in memory.answers] == (
@@ -129,12 +139,24 @@ def test_a_planned_move_with_little_lead_is_asked_about(scene):
     table = {**TABLE, ("remote_control", "coffee_table"): 90.0}
     base = tidy(scene, models(table), SAFE, progress=False)
     assert not base.unsure and moves(base)["plate_0"] == "bottom_cabinet_0"
-    found = open_objects(base, base.aeg, AskParams())
+    first = AskParams(move_lead=20, calibrated=False)  # the first design: u = 1 - lead / 20
+    found = open_objects(base, base.aeg, first)
     assert [(o.object, o.kind, round(o.u, 2)) for o in found] == [("plate_0", "move", 0.75)]
     assert "only 5 points less" in found[0].why
+    # calibrated: u = P(fix) + 0.5 P(save) of a move from 10 to 95 leading by 5
+    found = open_objects(base, base.aeg, NEAR)
+    fix, save = chances(found[0])
+    assert [o.object for o in found] == ["plate_0"] and 0 < save < fix < 1
+    assert found[0].u == pytest.approx(fix + 0.5 * save)
+    assert (found[0].here_score, found[0].top, found[0].lead) == (10.0, 95.0, 5.0)
+    # the default: every planned move with a rival of another kind is open, sure ones too
+    wide = open_objects(base, base.aeg, AskParams())
+    assert [o.object for o in wide] == ["plate_0", "remote_control_0", "book_0"]
+    assert all(o.lead >= 20 for o in wide[1:]) and "points less" in wide[2].why
     seen = []
     p = tidy_asking(scene, models(table), SAFE,
-                    Asking(2, lambda q: seen.append(q.object) or "counter_0"), progress=False)
+                    Asking(2, lambda q: seen.append(q.object) or "counter_0", params=NEAR),
+                    progress=False)
     assert seen[0] == "plate_0"
     assert moves(p)["plate_0"] == "counter_0"
     # move_lead 0: planned moves are never asked about

@@ -96,3 +96,26 @@ def test_on_ray_the_same_records_and_a_resumed_chain_goes_on_with_its_memory(tmp
         assert _records(tmp_path / "ray") == _records(tmp_path / "plain")
     finally:
         ray.shutdown()
+
+
+def test_paired_records_and_their_per_episode_differences():
+    from tidyscene.bench.ask import paired_diff, paired_label
+
+    def prec(ep, rule, fixed, moved=2, moved_correct=1, broken=0):
+        r = rec("train__A", ep, 1, rule, fixed=fixed, moved=moved, moved_correct=moved_correct,
+                broken=broken)
+        return {**r, "method": paired_label(rule), "method_key": paired_label(rule) + "#x"}
+
+    recs = [prec(1, "value", 3), prec(1, "list", 1, broken=1), prec(2, "value", 2),
+            prec(2, "list", 2), prec(3, "value", 1, moved_correct=2), prec(3, "list", 2)]
+    res = aggregate(recs, arms((1,), ()), [Path("train__A.json.gz")], paired=("value", "list"))
+    assert res["paired"]["value"]["fixed"] == 6 and res["paired"]["list"]["fixed"] == 5
+    d = res["paired_diff"]["list"]
+    assert d["episodes"] == 3
+    assert (d["fixed"]["total"], d["fixed"]["better"], d["fixed"]["worse"]) == (1, 1, 1)
+    assert (d["wrong_moves"]["total"], d["wrong_moves"]["better"]) == (-1, 1)
+    assert (d["broken"]["total"], d["broken"]["better"], d["broken"]["worse"]) == (-1, 1, 0)
+    lo, hi = d["fixed"]["ci95"]
+    assert lo <= 1 <= hi and d["fixed"]["sign_p"] == 1.0
+    # only the episodes both rules have
+    assert paired_diff({"a": recs[0]}, {"b": recs[1]})["episodes"] == 0

@@ -54,6 +54,15 @@ def arm_label(k: int, rule: str) -> str:
     return f"{rule}@{k}"
 
 
+#: the paired comparison (``--paired``): every rule asks one question per episode from the
+#: value rule's memory
+PAIRED = "paired"
+
+
+def paired_label(rule: str) -> str:
+    return f"{PAIRED}-{rule}@1"
+
+
 def episode_record(p, score) -> dict[str, Any]:
     """The numbers of one plan (:class:`~tidyscene.bench.plan_score.PlanScore`)."""
     rows = score.objects
@@ -94,10 +103,11 @@ class Chain:
 
     file: str
     k: int
-    rule: str
+    rule: str  # a rule, or PAIRED: every rule of ``rules`` from the value rule's memory
     episodes: tuple[int, ...]
     memory: tuple[dict[str, Any], ...] = ()
     data: tuple[Any, ...] | None = None
+    rules: tuple[str, ...] = ()
 
     @property
     def house(self) -> str:
@@ -123,39 +133,61 @@ def _profile(llm: str):
     return _profiles[llm]
 
 
-def chain_records(job: ChainJob, chain: Chain, put: Any = None) -> list[dict[str, Any]]:
-    """The records of a chain's episodes, in order, each with the memory after it. The same
-    function runs the loop without Ray and every Ray task. ``put`` (without Ray) stores each
-    record the moment its episode finishes, so a killed run keeps the chain's finished
-    episodes; a task returns its records (one task per chain: a chain's episodes depend on
-    each other through the memory, so they cannot run apart)."""
+def _one(job: ChainJob, file: str, e: int, ep: Any, memory, k: int, rule: str, label: str):
+    """One episode of a chain: its record (with the memory after it, which ``memory`` is
+    extended to)."""
     from tidyscene.ask.answers import truth_answer
-    from tidyscene.ask.household import Household, Remembered, with_household
+    from tidyscene.ask.household import with_household
     from tidyscene.ask.loop import Asking, tidy_asking
     from tidyscene.bench.plan_score import score_plan
     from tidyscene.scene.hierarchy import build_areas
     from tidyscene.scene.importers.housekeep import import_episode, import_episode_data
 
     prof, s = _profile(job.llm)
-    label = arm_label(chain.k, chain.rule)
-    key = job.key(label)
+    g, truth = (import_episode(file, e) if ep is None else import_episode_data(ep, e, file))
+    g = with_household(build_areas(g), memory)
+    asking = Asking(n=k, answer=truth_answer(truth), rule=rule, params=job.params,
+                    seed=job.seed, household=memory)
+    p = tidy_asking(g, prof, s, asking, progress=False, explain=False)
+    rec = episode_record(p, score_plan(p, truth))
+    house = Path(file).name.split(".")[0]
+    rec.update(item=f"{house}/ep{e:04d}", house=house, method=label,
+               method_key=job.key(label), k=k, rule=rule,
+               memory=[a.to_data() for a in memory.answers])
+    return rec
+
+
+def chain_records(job: ChainJob, chain: Chain, put: Any = None) -> list[dict[str, Any]]:
+    """The records of a chain's episodes, in order, each with the memory after it. The same
+    function runs the loop without Ray and every Ray task. ``put`` (without Ray) stores each
+    record the moment its episode finishes, so a killed run keeps the chain's finished
+    episodes; a task returns its records (one task per chain: a chain's episodes depend on
+    each other through the memory, so they cannot run apart).
+
+    A ``paired`` chain asks every rule of ``chain.rules`` one question per episode from the
+    *same* memory -- the value rule's chain's -- so the rules' records of an episode differ by
+    the question asked only (records ``paired-RULE@1``; the value rule's last)."""
+    from tidyscene.ask.household import Household, Remembered
+
+    _profile(job.llm)
     memory = Household([Remembered(**d) for d in chain.memory])
     out = []
-    for pos, e in enumerate(chain.episodes):
-        g, truth = (import_episode(chain.file, e) if chain.data is None
-                    else import_episode_data(chain.data[pos], e, chain.file))
-        g = with_household(build_areas(g), memory)
-        asking = Asking(n=chain.k, answer=truth_answer(truth), rule=chain.rule,
-                        params=job.params, seed=job.seed, household=memory)
-        p = tidy_asking(g, prof, s, asking, progress=False, explain=False)
-        rec = episode_record(p, score_plan(p, truth))
-        rec.update(item=f"{chain.house}/ep{e:04d}", house=chain.house, method=label,
-                   method_key=key, k=chain.k, rule=chain.rule,
-                   memory=[a.to_data() for a in memory.answers])
+
+    def keep(rec: dict[str, Any]) -> None:
         if put is not None:
             put(rec)
         else:
             out.append(rec)
+
+    for pos, e in enumerate(chain.episodes):
+        ep = None if chain.data is None else chain.data[pos]
+        if chain.rule != PAIRED:
+            keep(_one(job, chain.file, e, ep, memory, chain.k, chain.rule,
+                      arm_label(chain.k, chain.rule)))
+            continue
+        for rule in [r for r in chain.rules if r != "value"] + ["value"]:
+            mine = memory if rule == "value" else Household(list(memory.answers))
+            keep(_one(job, chain.file, e, ep, mine, 1, rule, paired_label(rule)))
     return out
 
 
@@ -172,12 +204,15 @@ def run_ask(
     progress: bool = True,
     shard: tuple[int, int] = (1, 1),
     ray: str | None = None,
+    paired: bool = False,
 ) -> dict[str, Any]:
     """Run the arms (module docstring) into ``out``; ``shard`` (i, n) runs every n-th
     (house, arm) chain only -- a chain's episodes depend on each other through the memory, so
     chains, not episodes, are split. Shards written to separate folders and gathered into one
     (their items.jsonl concatenated) resume there to the whole result. ``ray`` (an address,
-    :mod:`tidyscene.scale`): one Ray task per chain, its records written here as it ends."""
+    :mod:`tidyscene.scale`): one Ray task per chain, its records written here as it ends.
+    ``paired``: also one paired chain per house (:func:`chain_records`), the value rule
+    against ``compared`` at K = 1 from the same memory, episode by episode."""
     from functools import partial
 
     from tidyscene.aeg.profiles import DEFAULT_LLM
@@ -199,14 +234,19 @@ def run_ask(
     settings = {"llm": llm, "seed": seed, "files": [str(f) for f in files],
                 "episodes_per_house": per_house, "arms": [arm_label(*a) for a in todo],
                 "params": asdict(params), "shard": f"{shard[0]}/{shard[1]}"}
+    if paired:
+        settings["paired"] = True
     run = Run.open(out, "ask", settings)
     job = ChainJob(llm, seed, params)
     chains = []
-    for i, (f, (k, rule)) in enumerate((f, a) for f in files for a in todo):
+    chained = todo + ([(1, PAIRED)] if paired else [])
+    rules = ("value", *[r for r in compared if r != "value"])
+    for i, (f, (k, rule)) in enumerate((f, a) for f in files for a in chained):
         if not in_shard(i, shard):
             continue
         house = Path(f).name.split(".")[0]
-        key = job.key(arm_label(k, rule))
+        # a paired episode is done when its value record is (written last)
+        key = job.key(paired_label("value") if rule == PAIRED else arm_label(k, rule))
         eps = sample(Path(f), per_house, seed)
         # resumed: from the first episode not done, with the memory as it was before it
         first = next((n for n, e in enumerate(eps)
@@ -215,7 +255,8 @@ def run_ask(
             continue
         before = run.get(key, f"{house}/ep{eps[first - 1]:04d}") if first else None
         memory = tuple(before["memory"]) if before else ()
-        chains.append(Chain(str(f), k, rule, tuple(eps[first:]), memory))
+        chains.append(Chain(str(f), k, rule, tuple(eps[first:]), memory,
+                            rules=rules if rule == PAIRED else ()))
     if ray is None:
         _profile(llm)  # a bad --llm before the first chain
         work = partial(chain_records, job, put=run.put)
@@ -233,7 +274,8 @@ def run_ask(
 
     run_items(chains, work, put, ray=ray, desc="bench ask", progress=progress,
               label=lambda c: c.label)
-    return aggregate(list(run.done.values()), todo, files)
+    return aggregate(list(run.done.values()), todo, files,
+                     paired=rules if paired else ())
 
 
 def _sum(recs: list[dict[str, Any]]) -> dict[str, Any]:
@@ -263,9 +305,11 @@ def _sum(recs: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 def aggregate(records: list[dict[str, Any]], todo: list[tuple[int, str]],
-              files: list[Path]) -> dict[str, Any]:
+              files: list[Path], paired: tuple[str, ...] = ()) -> dict[str, Any]:
     """``{"k": {"K": numbers of the value rule}, "compare": {rule: numbers at K = 1},
-    "houses": {house: {"k": ...}}}``, from the records of the episodes asked for."""
+    "houses": {house: {"k": ...}}}``, from the records of the episodes asked for; with
+    ``paired`` rules also ``"paired": {rule: numbers}`` and ``"paired_diff": {rule: the value
+    rule's per-episode differences against it}`` (:func:`paired_diff`)."""
     houses = [Path(f).name.split(".")[0] for f in files]
     by: dict[tuple[str, str], list[dict]] = {}
     for r in sorted(records, key=lambda r: r["item"]):
@@ -285,12 +329,71 @@ def aggregate(records: list[dict[str, Any]], todo: list[tuple[int, str]],
     for h in houses:
         out["houses"][h] = {"k": {str(k): pooled(arm_label(k, r), [h])
                                   for k, r in todo if r == "value"}}
+    if paired:
+        out["paired"] = {r: pooled(paired_label(r), houses) for r in paired}
+        value = {x["item"]: x for h in houses for x in by.get((paired_label("value"), h), [])}
+        out["paired_diff"] = {
+            r: paired_diff(value, {x["item"]: x for h in houses
+                                   for x in by.get((paired_label(r), h), [])})
+            for r in paired if r != "value"}
     return out
 
 
-def plot_curve(result: dict[str, Any], path: Path) -> Path:
+def paired_diff(a: dict[str, dict], b: dict[str, dict], resamples: int = 2000,
+                seed: int = 0) -> dict[str, Any]:
+    """Per-episode differences ``a - b`` over the episodes both have: objects fixed, wrong
+    moves (moves to a place the truth does not count correct) and broken; for each the total,
+    the episodes where ``a`` is better and worse, a 95 % bootstrap interval of the total
+    (episodes resampled, seeded) and the two-sided sign test's p."""
+    from math import comb
+
+    items = sorted(set(a) & set(b))
+
+    def wrong(r: dict) -> int:
+        return r["moved"] - r["moved_correct"]
+
+    out: dict[str, Any] = {"episodes": len(items)}
+    for name, f, up in (("fixed", lambda r: r["fixed"], True), ("wrong_moves", wrong, False),
+                        ("broken", lambda r: r["broken"], False)):
+        d = [f(a[i]) - f(b[i]) for i in items]
+        better = sum(1 for x in d if (x > 0) == up and x != 0)
+        worse = sum(1 for x in d if x != 0) - better
+        rng = random.Random(seed)
+        n = len(d)
+        boot = sorted(sum(d[rng.randrange(n)] for _ in range(n)) for _ in range(resamples)) \
+            if n else [0]
+        m = better + worse
+        p = min(1.0, 2 * sum(comb(m, j) for j in range(min(better, worse) + 1)) / 2 ** m) \
+            if m else 1.0
+        out[name] = {"total": sum(d), "better": better, "worse": worse,
+                     "ci95": [boot[int(0.025 * len(boot))], boot[int(0.975 * len(boot)) - 1]],
+                     "sign_p": round(p, 6)}
+    return out
+
+
+def running(records: list[dict[str, Any]], label: str) -> list[tuple[int, float]]:
+    """``(questions so far, misplaced fixed so far / misplaced so far)`` after each round of
+    an arm's episodes: round n is every house's n-th episode (the houses' chains run side by
+    side, each in its own order)."""
+    by: dict[str, list[dict]] = {}
+    for r in sorted((r for r in records if r["method"] == label), key=lambda r: r["item"]):
+        by.setdefault(r["house"], []).append(r)
+    out, q, fixed, mis = [], 0, 0, 0
+    for n in range(max((len(v) for v in by.values()), default=0)):
+        for chain in by.values():
+            if n < len(chain):
+                q += chain[n]["questions"]
+                fixed += chain[n]["fixed"]
+                mis += chain[n]["misplaced"]
+        out.append((q, fixed / mis if mis else 0.0))
+    return out
+
+
+def plot_curve(result: dict[str, Any], path: Path,
+               records: list[dict[str, Any]] | None = None) -> Path:
     """Misplaced fixed (share) against the questions asked in all (one point per K), and the
-    compared rules at K = 1."""
+    compared rules at K = 1; with ``records``, a second panel: for each K, the share fixed so
+    far against the questions asked so far, episode by episode (:func:`running`)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -298,7 +401,9 @@ def plot_curve(result: dict[str, Any], path: Path) -> Path:
 
     from tidyscene.outputs import save_png
 
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, axes = plt.subplots(1, 2 if records else 1, figsize=(11 if records else 6, 4),
+                             squeeze=False)
+    ax = axes[0][0]
     ks = sorted(result["k"], key=int)
     xs = [result["k"][k]["questions_asked"] for k in ks]
     ys = [100 * (result["k"][k]["fixed_share"] or 0) for k in ks]
@@ -315,6 +420,17 @@ def plot_curve(result: dict[str, Any], path: Path) -> Path:
     ax.set_ylabel("misplaced objects fixed (%)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
+    if records:
+        ax2 = axes[0][1]
+        for k in ks:
+            pts = running(records, arm_label(int(k), "value"))
+            if pts:
+                ax2.plot([p[0] for p in pts], [100 * p[1] for p in pts], "-",
+                         label=f"K={k} ({len(pts)} rounds)")
+        ax2.set_xlabel("questions asked so far (episodes in order)")
+        ax2.set_ylabel("misplaced objects fixed so far (%)")
+        ax2.grid(alpha=0.3)
+        ax2.legend(fontsize=8)
     fig.tight_layout()
     save_png(fig, path)
     plt.close(fig)

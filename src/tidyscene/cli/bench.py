@@ -329,6 +329,9 @@ def ask_cmd(
                                  "objects an answer is expected to settle."),
     calibrated: bool = typer.Option(None, "--calibrated/--first-design", help="Design: u "
                                     "from the calibration, or the first design's u."),
+    paired: bool = typer.Option(False, "--paired", help="Also the rules of --compare against "
+                                "the value rule at K=1 from the same memory (the value "
+                                "rule's), episode by episode: per-episode differences."),
     llm: str = LlmOpt,
     seed: int = typer.Option(0, "--seed"),
     out: Path = OutOpt,
@@ -364,10 +367,16 @@ def ask_cmd(
     rules = tuple(r.strip() for r in compare.split(",") if r.strip())
     res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
                   compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,
-                  shard=parse_shard(shard), ray=ray)
+                  shard=parse_shard(shard), ray=ray, paired=paired)
     res["out"] = str(out)
     write_json(out / "results.json", res)
-    plot_curve(res, plot)
+    from tidyscene.bench.runs import read_items
+
+    # the latest record of each arm's episode, of this run's houses (a folder may hold more)
+    houses = {Path(f).name.split(".")[0] for f in files}
+    latest = {(r["method_key"], r["item"]): r for r in read_items(out)
+              if r.get("house") in houses}
+    plot_curve(res, plot, list(latest.values()))
     if as_json:
         print_json(res)
         return
@@ -386,12 +395,20 @@ def ask_cmd(
 
     rows = [(f"K={kk}", d) for kk, d in res["k"].items()]
     rows += [(f"{r} (K=1)", d) for r, d in res["compare"].items() if r != "value"]
+    rows += [(f"{r}, paired (K=1)", d) for r, d in res.get("paired", {}).items()]
     for name, d in rows:
         t.add_row(name, str(d["questions_asked"]), f"{pct(d['fixed_share'])} ({d['fixed']}/"
                   f"{d['misplaced']})", f"{pct(d['correct_share'])} ({d['moved_correct']}/"
                   f"{d['moved']})", str(d["worse"]), str(d["moved_already_correct"]),
                   str(d["broken"]))
     console.print(t)
+    for r, d in res.get("paired_diff", {}).items():
+        f = d["fixed"]
+        console.print(f"value - {r}, same memory, {d['episodes']} episodes: fixed "
+                      f"{f['total']:+d} (95 % bootstrap {f['ci95'][0]:+d}..{f['ci95'][1]:+d}; "
+                      f"better in {f['better']} episodes, worse in {f['worse']}, sign test p "
+                      f"{f['sign_p']:.2g}); wrong moves {d['wrong_moves']['total']:+d}, "
+                      f"broken {d['broken']['total']:+d}")
     err_console.print(f"results: {safe(out)} (results.json, items.jsonl, {safe(plot.name)})")
 
 
