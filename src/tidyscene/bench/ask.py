@@ -211,8 +211,9 @@ def run_ask(
     chains, not episodes, are split. Shards written to separate folders and gathered into one
     (their items.jsonl concatenated) resume there to the whole result. ``ray`` (an address,
     :mod:`tidyscene.scale`): one Ray task per chain, its records written here as it ends.
-    ``paired``: also one paired chain per house (:func:`chain_records`), the value rule
-    against ``compared`` at K = 1 from the same memory, episode by episode."""
+    ``paired``: the rules of ``compared`` run in one paired chain per house
+    (:func:`chain_records`) -- against the value rule at K = 1 from the same memory, episode
+    by episode -- instead of in chains of their own."""
     from functools import partial
 
     from tidyscene.aeg.profiles import DEFAULT_LLM
@@ -239,6 +240,8 @@ def run_ask(
     run = Run.open(out, "ask", settings)
     job = ChainJob(llm, seed, params)
     chains = []
+    if paired:  # the compared rules run from the value rule's memory, not in chains of their own
+        todo = [(k, r) for k, r in todo if r == "value"]
     chained = todo + ([(1, PAIRED)] if paired else [])
     rules = ("value", *[r for r in compared if r != "value"])
     for i, (f, (k, rule)) in enumerate((f, a) for f in files for a in chained):

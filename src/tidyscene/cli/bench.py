@@ -329,9 +329,10 @@ def ask_cmd(
                                  "objects an answer is expected to settle."),
     calibrated: bool = typer.Option(None, "--calibrated/--first-design", help="Design: u "
                                     "from the calibration, or the first design's u."),
-    paired: bool = typer.Option(False, "--paired", help="Also the rules of --compare against "
-                                "the value rule at K=1 from the same memory (the value "
-                                "rule's), episode by episode: per-episode differences."),
+    paired: bool = typer.Option(False, "--paired", help="The rules of --compare against the "
+                                "value rule at K=1 from the same memory (the value rule's), "
+                                "episode by episode, instead of with memories of their own: "
+                                "per-episode differences."),
     llm: str = LlmOpt,
     seed: int = typer.Option(0, "--seed"),
     out: Path = OutOpt,
