@@ -68,12 +68,8 @@ def parse_json_text(text: str, file: str | None = None) -> Any:
     if depth > MAX_DEPTH:
         raise InputError(f"JSON nested {depth} levels deep (at most {MAX_DEPTH} allowed)",
                          file=file)
-    # a float literal only overflows to infinity with a three-digit exponent or hundreds of
-    # digits; the per-number check costs 40 % of parsing a large file, so it runs only when
-    # the text holds such a literal (or something that looks like one, such as a name "e100")
-    check = _finite_float if _HUGE_NUMBER.search(text) else float
     try:
-        return json.loads(text, parse_constant=_reject_constant, parse_float=check,
+        return json.loads(text, parse_constant=_reject_constant, parse_float=_finite_float,
                           object_pairs_hook=_unique_keys)
     except _NonFinite as e:
         raise InputError(f"{e} is not allowed in JSON", file=file) from None
@@ -123,9 +119,6 @@ def _bracket_depth(text: str) -> int:
         deepest = max(deepest, depth + int(run.max()))
         depth += int(run[-1])
     return deepest
-
-
-_HUGE_NUMBER = re.compile(r"[0-9.][eE]\+?0*[1-9][0-9]{2}|[0-9]{300}")
 
 
 def _finite_float(raw: str) -> float:
