@@ -358,9 +358,10 @@ def _bar(total: int, desc: str, progress: bool):
         return None
     from tqdm import tqdm
 
+    from tidyscene.bars import bar_options
+
     # done of total, rate and the estimate to the end from tqdm; failures in the postfix
-    return tqdm(total=total, desc=f"{desc} (ray)", file=sys.stderr, dynamic_ncols=True,
-                unit="task", disable=None)
+    return tqdm(total=total, desc=f"{desc} (ray)", unit="task", **bar_options(leave=True))
 
 
 def _call(work: Callable[[Any], Any], item: Any, driver_host: str) -> tuple[Any, list]:

@@ -27,10 +27,11 @@ def track(
         return
     from tqdm import tqdm
 
-    # disable=None: drawn on a terminal only; in a pipe or a log, bars are noise around the
-    # lines that matter (an error, the usage line)
-    yield from tqdm(items, total=total, desc=_PREFIX.get() + desc, file=sys.stderr, leave=False,
-                    dynamic_ncols=True, disable=None)
+    from tidyscene.bars import bar_options
+
+    # drawn on a terminal only; in a pipe or a log, bars are noise around the lines that
+    # matter (an error, the usage line)
+    yield from tqdm(items, total=total, desc=_PREFIX.get() + desc, **bar_options())
 
 
 @contextlib.contextmanager

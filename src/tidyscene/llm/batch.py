@@ -40,8 +40,10 @@ def run_all(
     """
     from tqdm import tqdm
 
+    from tidyscene.bars import bar_options
+
     disable = progress is False or not sys.stderr.isatty()
-    bar = tqdm(total=len(items), desc=desc, file=sys.stderr, disable=disable, leave=False)
+    bar = tqdm(total=len(items), desc=desc, **bar_options(disable=disable))
     try:
         if concurrency <= 1 or len(items) <= 1:
             out = []

@@ -85,13 +85,13 @@ def _vectors(texts: Sequence[str], phrasing: str) -> np.ndarray:
     phrased = [phrasing.format(t) for t in texts]
     if len(phrased) < PROGRESS_FROM:
         return embed(phrased)
-    import sys
-
     from tqdm import tqdm
 
-    # disable=None: drawn on a terminal only, like every bar of the CLI
+    from tidyscene.bars import bar_options
+
+    # drawn on a terminal only, like every bar of the CLI
     with tqdm(total=len(phrased), desc="embedding preference examples", unit="text",
-              file=sys.stderr, leave=False, dynamic_ncols=True, disable=None) as bar:
+              **bar_options()) as bar:
         parts = []
         for i in range(0, len(phrased), _CHUNK):
             parts.append(embed(phrased[i:i + _CHUNK]))

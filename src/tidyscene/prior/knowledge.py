@@ -837,12 +837,12 @@ class Knowledge:
         # a house asks about few distinct triples many times: each is worked out once
         distinct = list(dict.fromkeys(triples))
         if len(distinct) >= PROGRESS_FROM:  # thousands of objects in words: show the work
-            import sys
-
             from tqdm import tqdm
 
+            from tidyscene.bars import bar_options
+
             distinct = tqdm(distinct, desc="matching objects to the knowledge table",
-                            file=sys.stderr, leave=False, dynamic_ncols=True, disable=None)
+                            **bar_options())
         got = {
             t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
             for t in distinct
