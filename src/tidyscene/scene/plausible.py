@@ -119,14 +119,20 @@ def size_problems(g: SceneGraph, file: str | None = None) -> list[InputError]:
     return found
 
 
-def plausibility_problems(g: SceneGraph, file: str | None = None) -> list[InputError]:
-    """Everything :mod:`tidyscene.scene.plausible` finds impossible about ``g``."""
-    return [*support_problems(g, file), *size_problems(g, file)]
+def plausibility_problems(g: SceneGraph, file: str | None = None,
+                          prefix: str = "$") -> list[InputError]:
+    """Everything :mod:`tidyscene.scene.plausible` finds impossible about ``g``; ``prefix``:
+    the JSON path of the scene within ``file`` (``$.aeg`` in a plan)."""
+    found = [*support_problems(g, file), *size_problems(g, file)]
+    if prefix != "$":
+        found = [InputError(e.problem, e.file, prefix + e.path[1:] if e.path else e.path)
+                 for e in found]
+    return found
 
 
-def check_plausible(g: SceneGraph, file: str | None = None) -> SceneGraph:
+def check_plausible(g: SceneGraph, file: str | None = None, prefix: str = "$") -> SceneGraph:
     """``g`` if it is plausible, else one InputError with a line per problem (exit 2)."""
-    found = plausibility_problems(g, file)
+    found = plausibility_problems(g, file, prefix)
     if found:
         raise InputError.combine(found)
     return g

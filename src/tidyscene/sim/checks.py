@@ -12,10 +12,9 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
-
 from tidyscene.errors import InputError
-from tidyscene.scene.model import SceneGraph
+from tidyscene.scene.model import a_kind
+from tidyscene.scene.plausible import check_plausible
 
 
 def check_simulable(plan: Any, file: str | None = None) -> None:
@@ -26,49 +25,16 @@ def check_simulable(plan: Any, file: str | None = None) -> None:
         where = f"$.moves[{i}]"
         o, t = index[mv.object], index[mv.to]
         if o.type != "carriable":
-            raise InputError(f"object {mv.object!r} is a {o.type}, not a carriable", file,
+            raise InputError(f"object {mv.object!r} is {a_kind(o.type)}, not a carriable", file,
                              f"{where}.object")
         for field, x in (("object", o), ("to", t)):
             if x.box is None:
                 what = "object" if field == "object" else "target"
                 raise InputError(f"{what} {x.id!r} has no box; the simulator needs its geometry",
                                  file, f"{where}.{field}")
-    check_extent(plan.aeg, file, prefix="$.aeg")
-
-
-#: Widest plausible house (m). A box in millimetres lies kilometres from the rest, and the
-#: occupancy grid over such a "house" (5 cm cells) would take gigabytes.
-MAX_HOUSE_M = 200.0
-
-
-def check_extent(g: SceneGraph, file: str | None = None, prefix: str = "$") -> None:
-    """Raise InputError when the scene's boxes span more than ``MAX_HOUSE_M`` either way, or
-    one box is itself that big, naming the object that lies farthest out (most often one whose
-    numbers are in millimetres or centimetres rather than metres). ``prefix``: the JSON path
-    of the scene within ``file``."""
-    placed = [(i, o) for i, o in enumerate(g.objects) if o.box is not None]
-    if not placed:
-        return
-    for i, o in placed:
-        big = max(o.box.extent)
-        if big > MAX_HOUSE_M:
-            raise InputError(
-                f"object {o.id!r} is {big:g} m across, more than a house ({MAX_HOUSE_M:g} m); "
-                "are its numbers in millimetres? Boxes are in metres",
-                file, f"{prefix}.objects[{i}].box.extent")
-    centres = np.array([o.box.center[:2] for _, o in placed], float)
-    span = centres.max(axis=0) - centres.min(axis=0)
-    if float(span.max()) <= MAX_HOUSE_M:
-        return
-    middle = np.median(centres, axis=0)
-    far = int(np.argmax(np.abs(centres - middle).max(axis=1)))
-    i, o = placed[far]
-    x, y, z = o.box.center
-    raise InputError(
-        f"the house would be {float(span.max()):.0f} m wide (at most {MAX_HOUSE_M:g} m): object "
-        f"{o.id!r} at ({x:g}, {y:g}, {z:g}) is {float(np.abs(centres[far] - middle).max()):.0f} m "
-        "from the middle of the others; are its numbers in millimetres? Boxes are in metres",
-        file, f"{prefix}.objects[{i}].box.center")
+    # the one plausibility check (scene.plausible), as before tidy: a house in millimetres
+    # would make an occupancy grid (5 cm cells) of gigabytes
+    check_plausible(plan.aeg, file, prefix="$.aeg")
 
 
 def check_gl(video: bool) -> None:
