@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import random
 import resource
@@ -71,6 +72,8 @@ HOME = {
     "fridge": ["bowl", "plate"],
 }
 MESSY = 0.1
+#: metres between the centres of neighbouring furniture (the widest, a counter, is 2.4 m)
+SPACING = 2.5
 #: the furniture each kind of room has
 FURNITURE = {
     "kitchen": ["counter", "bottom_cabinet", "sink", "fridge", "dishwasher", "table"],
@@ -91,6 +94,9 @@ def synthetic_scene(n: int, *, one_room: bool, seed: int = 0) -> dict:
     rng = random.Random(seed)
     per_room = n if one_room else 60
     n_rooms = max(1, round(n / per_room))
+    # rooms on a square grid, furniture 2.5 m apart: the 10k house stays within the 200 m
+    # a house can be (scene.plausible refuses wider ones)
+    cols = max(1, math.ceil(n_rooms ** 0.5))
     rooms, objects = [], []
     k = 0
     for r in range(n_rooms):
@@ -100,13 +106,13 @@ def synthetic_scene(n: int, *, one_room: bool, seed: int = 0) -> dict:
         count = n - k if r == n_rooms - 1 else per_room
         n_rec = max(1, int(count * 0.4))
         side = max(1, int(n_rec ** 0.5 + 0.999))
-        ox, oy = (r % 10) * (side * 3.0 + 4), (r // 10) * (side * 3.0 + 4)
+        ox, oy = (r % cols) * (side * SPACING + 2), (r // cols) * (side * SPACING + 2)
         recs = []
         sizes = dict(RECEPTACLES)
         for i in range(n_rec):
             cat = rng.choice(FURNITURE[kind])
             ext = sizes[cat]
-            cx, cy = ox + (i % side) * 3.0, oy + (i // side) * 3.0
+            cx, cy = ox + (i % side) * SPACING, oy + (i // side) * SPACING
             box = Box(center=(cx, cy, ext[2] / 2), extent=ext, yaw=0.0)
             o = SceneObject(id=f"{cat}_{k}", category=cat, room=rid, type="receptacle", box=box)
             objects.append(o)

@@ -68,3 +68,50 @@ def test_table_and_per_pair_agree_under_safe_moves(prior, settings):
         runs.append(([m.model_dump() for m in got.moves], [u.model_dump() for u in got.unsure]))
     assert runs[0] == runs[1]
     assert runs[0][0]  # something was moved
+
+
+@pytest.mark.parametrize("settings", [
+    Settings(decision_margin=None, safety=r, threshold=t, top_k=k) for r, t, k in (
+        (Rules(), 50.0, 1), (Rules(margin=5.0, target_bar=40.0), 60.0, 1),
+        (Rules(margin=5.0, target_bar=40.0), 50.0, 3),
+        (Rules(margin=5.0, target_bar=40.0, room_margin=30.0), 50.0, 2),
+        (Rules(margin=5.0, target_bar=40.0, agree=30.0, agree_bar=60.0), 50.0, 2),
+    )
+])
+@pytest.mark.parametrize("first", [1, 3])
+def test_the_rules_read_a_prefix_of_the_order_and_decide_as_over_all_of_it(
+        prior, settings, first, monkeypatch):
+    """The safe-move rules read the judge's order a prefix at a time until it holds top_k
+    accepted places: every move (its candidates, ranking and the passed-over places above its
+    target) and every unsure object (with its reason) are those of the rules over the whole
+    order -- here with prefixes from 1 place, so that they grow many times."""
+    import tidyscene.aeg.plan as plan_mod
+
+    g = load_scene(DEMO)
+    judgements = detect(g, prior, threshold=70)
+    lm = NoTextModel("prior")
+    runs = []
+    for prefix in (10**9, first):
+        monkeypatch.setattr(plan_mod, "FIRST_PREFIX", prefix)
+        got = plan(g, judgements, (lm, prior), settings, progress=False)
+        runs.append(([m.model_dump() for m in got.moves], [u.model_dump() for u in got.unsure]))
+    assert runs[0] == runs[1]
+    assert runs[0][0]  # something was moved
+
+
+def test_the_place_parts_table_is_what_rate_reports(prior):
+    """``place_parts`` (every place at once per subject category) gives, to the bit, the parts
+    ``rate`` reports for each (object, place) request of the scene."""
+    from tidyscene.aeg.requests import Context
+
+    g = load_scene(DEMO)
+    ctx = Context(g)
+    recs = g.receptacles
+    table = prior.place_parts([(ctx.room_category(r), r.category) for r in recs],
+                              ctx.house_rooms)
+    for o in g.carriables:
+        got = table(o.category)
+        rated = prior.rate([ctx.request("place", o, r) for r in recs])
+        for i, j in enumerate(rated):
+            want = {k: v for k, v in j.extra.items() if k != "p_correct"}
+            assert {k: float(v[i]) for k, v in got.items()} == want

@@ -261,6 +261,7 @@ class Grounding:
     vocabulary: tuple[str, ...] = ()
     vocabulary_words: str = "the known object categories"
     _best: dict[tuple[str, str], list[tuple[float, str]]] | None = None
+    _keys: list[tuple[str, str]] | None = None
 
     def __post_init__(self) -> None:
         self.index = self.g.index()
@@ -319,9 +320,13 @@ class Grounding:
                 ]
                 # the vocabulary's texts are the same for every house: an embedding judge
                 # (the prior) would otherwise run MiniLM over all of them in every process
+                # a judge that scores placements without a Judgement each (the prior) is
+                # asked for the scores alone: the same numbers
+                fast = getattr(self.judge, "placement_scores", None)
                 with kept_on_disk(f"vocabulary-{disk_key(self.judge.name, *vocab)}"):
-                    rated = self.judge.rate(reqs) if reqs else []
-                memo[key] = np.array([j.score for j in rated]).reshape(len(places), len(vocab))
+                    rated = (fast(reqs) if fast is not None
+                             else [j.score for j in self.judge.rate(reqs)]) if reqs else []
+                memo[key] = np.asarray(rated, dtype=float).reshape(len(places), len(vocab))
             m = memo[key]
             self._best = {pl: [] for pl in places}
             if len(places):
@@ -402,6 +407,14 @@ class Grounding:
         return " ".join([first, *([table] if table else []),
                          *self.facts(dst, skip=[obj.id]).values()])
 
+    def _place_keys(self) -> list[tuple[str, str]]:
+        """The scene's distinct (room, receptacle) category pairs, in receptacle order: what
+        a categorical judge tells apart (a 10k-object house has thousands of receptacles and
+        a few dozen pairs; asking per receptacle per move was quadratic)."""
+        if self._keys is None:
+            self._keys = list(dict.fromkeys(self._place_key(r) for r in self.g.receptacles))
+        return self._keys
+
     def _house(self) -> tuple[str, ...]:
         return tuple(sorted({r.category for r in self.g.rooms}))
 
@@ -450,8 +463,8 @@ class Grounding:
                 "other room": f"{where} is {kind}, in another room than its place's",
             }[how]
             return f"The household knowledge table's places for {whose} are {listed}; {rel}."
-        if not any(credit(obj.category, *self._place_key(r), house) > 0
-                   for r in self.g.receptacles):
+        if not any(credit(obj.category, room, cat, house) > 0
+                   for room, cat in self._place_keys()):
             return (f"The household knowledge table's places for {whose} are {listed}; this "
                     "house has none of them, so the table had no say in this choice.")
         return None

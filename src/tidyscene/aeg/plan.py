@@ -63,6 +63,9 @@ from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates
 from tidyscene.scene.model import Provenance, SceneGraph, SceneObject
 
+#: places of the judge's order the safe-move rules read first (the prefix grows 4x while it
+#: holds fewer than top_k accepted places; :meth:`_Planning._eligible`)
+FIRST_PREFIX = 32
 #: analysis of a move whose decision reply named no candidate even after the re-ask
 UNREADABLE_DECISION = "(the decision reply named no candidate; top-scored candidate taken)"
 
@@ -295,6 +298,12 @@ class _Planning:
         self.skip = (np.array([is_disposal(p.category) for p in self.receptacles], dtype=bool)
                      if rules is not None else None)
         self.read_parts = rules is not None and rules.reads_parts and reports_parts(scorer)
+        # the parts of every accepted place, per subject category at once (the prior), as
+        # rate() would report them for the pair's request
+        make = getattr(scorer, "place_parts", None) if table is not None else None
+        self.part_table = (make([(self.ctx.room_category(r), r.category)
+                                 for r in self.receptacles], self.ctx.house_rooms)
+                           if self.read_parts and make is not None else None)
         self.need = (len(self.receptacles) if rules is not None and rules.exhaustive
                      else s.top_k)
         # the current place with placement wording: what a target must beat. A judge with a
@@ -351,29 +360,28 @@ class _Planning:
         subject = ctx.index[m.object]
         here_obj = ctx.index.get(m.receptacle) if m.receptacle else None
         here = here_j.score
-        parts = here_parts = None
-        if self.read_parts:  # the judge's parts of its current place and every accepted place
-            ok = [x for x in got.order if x in got.scores
-                  and rules.accepts(got.scores[x], here, s.threshold)]
-            js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])
-            here_parts = here_j.extra
-            parts = {x: j.extra for x, j in zip(ok, js, strict=True)}
-        el = eligible_places(
-            got.order,
-            got.scores,
-            here,
-            self.categories,
-            lambda: rubbish_score(
-                scorer, subject.category, ctx.room_category(subject), s.task
-            ) > RUBBISH_THRESHOLD,
-            rules,
-            threshold=s.threshold,
-            here_name=f"the {here_obj.name}" if here_obj else "the floor",
-            room=self.room_of,
-            here_room=ctx.room_category(subject),
-            parts=parts,
-            here_parts=here_parts,
-        )
+        rubbish: list[bool] = []  # asked at most once, however many prefixes are tried
+
+        def is_rubbish() -> bool:
+            if not rubbish:
+                rubbish.append(rubbish_score(scorer, subject.category,
+                                             ctx.room_category(subject), s.task)
+                               > RUBBISH_THRESHOLD)
+            return rubbish[0]
+
+        # The rules filter place by place, in the judge's order, so the first top_k places
+        # they accept (all a move reads: its candidates, and the passed-over places ranked
+        # above its target) are found in a prefix of the order; a house of thousands of
+        # receptacles accepts hundreds per object. The prefix grows until it holds top_k
+        # accepted places or is the whole order. The lead rule compares with every scored
+        # place, so with a lead the whole order is read at once.
+        order = got.order
+        n = len(order) if rules.lead > 0 else min(len(order), max(FIRST_PREFIX, 4 * s.top_k))
+        while True:
+            el = self._eligible_among(m, order[:n], here_j, got, here_obj, is_rubbish)
+            if n >= len(order) or len(el.places) >= s.top_k:
+                break
+            n = min(len(order), 4 * n)
         if el.places:
             self.passed[m.object] = el.passed
             return el.places
@@ -382,6 +390,40 @@ class _Planning:
                                   best=best, best_score=got.scores.get(best) if best else None,
                                   reason=el.reason or "no eligible place"))
         return None
+
+    def _eligible_among(self, m: Misplacement, order: list[str], here_j: Judgement,
+                        got: Retrieved, here_obj: SceneObject | None,
+                        is_rubbish: Callable[[], bool]):
+        """:func:`eligible_places` over ``order`` (a prefix of ``got.order``)."""
+        s, rules, ctx, scorer = self.s, self.rules, self.ctx, self.scorer
+        assert rules is not None
+        subject = ctx.index[m.object]
+        here = here_j.score
+        parts = here_parts = None
+        if self.read_parts:  # the judge's parts of its current place and every accepted place
+            ok = [x for x in order if x in got.scores
+                  and rules.accepts(got.scores[x], here, s.threshold)]
+            here_parts = here_j.extra
+            if self.part_table is not None:
+                table, at = self.part_table(subject.category), self.table.pos
+                parts = {x: {k: float(v[at[x]]) for k, v in table.items()} for x in ok}
+            else:
+                js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])
+                parts = {x: j.extra for x, j in zip(ok, js, strict=True)}
+        return eligible_places(
+            order,
+            got.scores,
+            here,
+            self.categories,
+            is_rubbish,
+            rules,
+            threshold=s.threshold,
+            here_name=f"the {here_obj.name}" if here_obj else "the floor",
+            room=self.room_of,
+            here_room=ctx.room_category(subject),
+            parts=parts,
+            here_parts=here_parts,
+        )
 
     def decide_all(self, found: list[Found]) -> list[Move]:
         """The decision among each object's candidates, as Moves."""

@@ -270,6 +270,47 @@ class PriorJudge:
             return None
         return _CategoryTable(self, [(room, cat) for _, room, cat in places])
 
+    def place_parts(self, places: list[tuple[str, str]], house_rooms: tuple[str, ...]):
+        """``subject category -> {part: array over places}``: the parts :meth:`rate` reports
+        for each placement (:func:`_parts`: towers, credit, gate, named) over many (room,
+        receptacle category) places at once, ``house_rooms`` being what the requests carry.
+
+        The safe-move rules' second opinion reads the parts of every place they accept, and
+        one request per (object, place) pair made that quadratic in Python: a 10k-object
+        house spent 90 % of its time there. The prior reads only the categories and the
+        house's rooms, so each distinct place is asked once per subject category through
+        :meth:`probabilities`, as :meth:`rate` asks. None when the context term is on."""
+        if self.context is not None and self.context.weight:
+            return None
+        uniq = list(dict.fromkeys(places))
+        pos = {k: i for i, k in enumerate(uniq)}
+        idx = np.array([pos[k] for k in places], dtype=np.int64)
+        house = tuple(house_rooms)
+        memo: dict[str, dict[str, np.ndarray]] = {}
+
+        def parts_of(subject_category: str) -> dict[str, np.ndarray]:
+            if subject_category not in memo:
+                reqs = [
+                    JudgeRequest(wording="place", subject_id="",
+                                 subject_category=subject_category, subject_text="",
+                                 place_id="", place_category=cat, room_category=room,
+                                 place_text="", house_rooms=house)
+                    for room, cat in uniq
+                ]
+                got: dict = {}
+                if reqs:
+                    self.probabilities(reqs, got)
+                memo[subject_category] = {k: v[idx] for k, v in _part_arrays(got, self).items()}
+            return memo[subject_category]
+
+        return parts_of
+
+    def placement_scores(self, requests: list[JudgeRequest]) -> np.ndarray:
+        """``100 * P(correct)`` of placement requests: the scores :meth:`rate` gives them,
+        without the parts and a Judgement per request (explanations rate the vocabulary's
+        thousands of categories against every place of the house, in every run)."""
+        return 100.0 * self.probabilities(requests) if requests else np.zeros(0)
+
     def rate(self, requests: list[JudgeRequest]) -> list[Judgement]:
         out: list[Judgement | None] = [None] * len(requests)
         placing = [i for i, r in enumerate(requests) if r.wording != "activity"]
@@ -377,6 +418,19 @@ def _parts(parts: dict, n: int, judge: PriorJudge) -> dict[str, float]:
         out["credit"] = float(parts["credit"][n])
         out["gate"] = float(np.broadcast_to(parts["gate"], parts["credit"].shape)[n])
         out["named"] = float(parts["named"][n])
+    return out
+
+
+def _part_arrays(parts: dict, judge: PriorJudge) -> dict[str, np.ndarray]:
+    """:func:`_parts` for every row at once (the same arithmetic, element by element)."""
+    if "blend" not in parts:
+        return {}
+    out = {"towers": 100.0 * _sigmoid(judge.model.calibrate(parts["blend"]))}
+    if "credit" in parts:
+        shape = parts["credit"].shape
+        out["credit"] = np.asarray(parts["credit"], dtype=float)
+        out["gate"] = np.asarray(np.broadcast_to(parts["gate"], shape), dtype=float)
+        out["named"] = np.asarray(parts["named"], dtype=float)
     return out
 
 
