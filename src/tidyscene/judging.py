@@ -27,7 +27,11 @@ that callers test with ``isinstance``: :class:`ReportsParts` (the parts of each 
 the safe-move rules' second opinion reads), :class:`RatesPlacesAtOnce` (every place of the
 house for a subject in one vectorised call), :class:`KnowsPlaces` (a household knowledge
 table explanations quote) and :class:`AsksAModel` (a language model behind it). A wrapper
-(``PreferenceJudge``) forwards those of the judge it wraps.
+(``PreferenceJudge``) forwards those of the judge it wraps. Two more are the prior's alone,
+because a wrapper that changes scores cannot forward them: :class:`ReportsPartsAtOnce` (the
+parts of every place at once: the second opinion over a house of thousands of receptacles)
+and :class:`ScoresPlacements` (scores without a Judgement each: explanations rate the
+vocabulary against every place).
 """
 
 from __future__ import annotations
@@ -121,6 +125,27 @@ class RatesPlacesAtOnce(Protocol):
     def place_table(self, places: Sequence[Place]) -> PlaceScores | None:
         """The table over ``places``; None when this judge cannot tabulate them (e.g. it reads
         more of each place than its categories)."""
+        ...
+
+
+@runtime_checkable
+class ReportsPartsAtOnce(Protocol):
+    """A judge that reports the parts of its score (:class:`ReportsParts`) for every place
+    of a house for a subject in one vectorised call: ``place_parts(places, house_rooms)``
+    gives ``(subject id, category) -> {part: array over the places}``, equal to the
+    ``extra`` parts ``rate`` reports per pair (``house_rooms``: what the pairs' requests
+    carry); None when this judge cannot tabulate them."""
+
+    def place_parts(self, places: Sequence[Place], house_rooms: tuple[str, ...]) -> Any | None:
+        ...
+
+
+@runtime_checkable
+class ScoresPlacements(Protocol):
+    """A judge that gives the scores of many placement requests without a Judgement each
+    (an array, equal to the ``score`` of each judgement ``rate`` returns)."""
+
+    def placement_scores(self, requests: list[JudgeRequest]) -> Any:
         ...
 
 

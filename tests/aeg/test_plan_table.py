@@ -107,11 +107,24 @@ def test_the_place_parts_table_is_what_rate_reports(prior):
     g = load_scene(DEMO)
     ctx = Context(g)
     recs = g.receptacles
-    table = prior.place_parts([(ctx.room_category(r), r.category) for r in recs],
+    table = prior.place_parts([(r.id, ctx.room_category(r), r.category) for r in recs],
                               ctx.house_rooms)
     for o in g.carriables:
-        got = table(o.category)
+        got = table(o.id, o.category)
         rated = prior.rate([ctx.request("place", o, r) for r in recs])
         for i, j in enumerate(rated):
             want = {k: v for k, v in j.extra.items() if k != "p_correct"}
             assert {k: float(v[i]) for k, v in got.items()} == want
+
+
+def test_placement_scores_are_the_scores_rate_gives(prior):
+    """The vocabulary's scores in explanations come from ``placement_scores`` (no Judgement
+    each); they are, to the bit, the scores ``rate`` gives."""
+    from tidyscene.aeg.requests import Context
+    from tidyscene.judging import ReportsPartsAtOnce, ScoresPlacements
+
+    assert isinstance(prior, ScoresPlacements) and isinstance(prior, ReportsPartsAtOnce)
+    g = load_scene(DEMO)
+    ctx = Context(g)
+    reqs = [ctx.request("place", o, r) for o in g.carriables for r in g.receptacles]
+    assert list(prior.placement_scores(reqs)) == [j.score for j in prior.rate(reqs)]

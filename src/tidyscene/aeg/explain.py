@@ -29,7 +29,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cache
 
-from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces
+from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces, ScoresPlacements
 from tidyscene.scene.model import Affordance, SceneGraph, SceneObject
 from tidyscene.scene.text import room_words
 
@@ -322,10 +322,10 @@ class Grounding:
                 # (the prior) would otherwise run MiniLM over all of them in every process
                 # a judge that scores placements without a Judgement each (the prior) is
                 # asked for the scores alone: the same numbers
-                fast = getattr(self.judge, "placement_scores", None)
                 with kept_on_disk(f"vocabulary-{disk_key(self.judge.name, *vocab)}"):
-                    rated = (fast(reqs) if fast is not None
-                             else [j.score for j in self.judge.rate(reqs)]) if reqs else []
+                    rated = ((self.judge.placement_scores(reqs)
+                              if isinstance(self.judge, ScoresPlacements)
+                              else [j.score for j in self.judge.rate(reqs)]) if reqs else [])
                 memo[key] = np.asarray(rated, dtype=float).reshape(len(places), len(vocab))
             m = memo[key]
             self._best = {pl: [] for pl in places}

@@ -57,7 +57,13 @@ from tidyscene.aeg.safety import (
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.aeg.settings import DECIDE_TOKENS, RETRIEVALS, Settings
 from tidyscene.errors import ModelReplyError
-from tidyscene.judging import Judge, Judgement, PlaceScores, RatesPlacesAtOnce
+from tidyscene.judging import (
+    Judge,
+    Judgement,
+    PlaceScores,
+    RatesPlacesAtOnce,
+    ReportsPartsAtOnce,
+)
 from tidyscene.llm.base import LanguageModel
 from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates
@@ -300,10 +306,11 @@ class _Planning:
         self.read_parts = rules is not None and rules.reads_parts and reports_parts(scorer)
         # the parts of every accepted place, per subject category at once (the prior), as
         # rate() would report them for the pair's request
-        make = getattr(scorer, "place_parts", None) if table is not None else None
-        self.part_table = (make([(self.ctx.room_category(r), r.category)
-                                 for r in self.receptacles], self.ctx.house_rooms)
-                           if self.read_parts and make is not None else None)
+        self.part_table = (
+            scorer.place_parts([(r.id, self.ctx.room_category(r), r.category)
+                                for r in self.receptacles], self.ctx.house_rooms)
+            if table is not None and self.read_parts and isinstance(scorer, ReportsPartsAtOnce)
+            else None)
         self.need = (len(self.receptacles) if rules is not None and rules.exhaustive
                      else s.top_k)
         # the current place with placement wording: what a target must beat. A judge with a
@@ -405,7 +412,7 @@ class _Planning:
                   and rules.accepts(got.scores[x], here, s.threshold)]
             here_parts = here_j.extra
             if self.part_table is not None:
-                table, at = self.part_table(subject.category), self.table.pos
+                table, at = self.part_table(subject.id, subject.category), self.table.pos
                 parts = {x: {k: float(v[at[x]]) for k, v in table.items()} for x in ok}
             else:
                 js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])

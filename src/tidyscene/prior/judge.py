@@ -134,6 +134,37 @@ class _CategoryTable:
         return self.memo[subject_category]
 
 
+class _CategoryParts:
+    """The prior's parts table: like :class:`_CategoryTable`, the parts of each place."""
+
+    def __init__(self, judge: PriorJudge, places: list[tuple[str, str]],
+                 house_rooms: tuple[str, ...]):
+        self.judge = judge
+        self.uniq = list(dict.fromkeys(places))
+        self.house = tuple(house_rooms)
+        pos = {k: i for i, k in enumerate(self.uniq)}
+        self.idx = np.array([pos[k] for k in places], dtype=np.int64)
+        self.memo: dict[str, dict[str, np.ndarray]] = {}
+
+    def key(self, subject_id: str, subject_category: str) -> str:
+        return subject_category
+
+    def __call__(self, subject_id: str, subject_category: str) -> dict[str, np.ndarray]:
+        if subject_category not in self.memo:
+            reqs = [
+                JudgeRequest(wording="place", subject_id="", subject_category=subject_category,
+                             subject_text="", place_id="", place_category=cat,
+                             room_category=room, place_text="", house_rooms=self.house)
+                for room, cat in self.uniq
+            ]
+            got: dict = {}
+            if reqs:
+                self.judge.probabilities(reqs, got)
+            self.memo[subject_category] = {
+                k: v[self.idx] for k, v in _part_arrays(got, self.judge).items()}
+        return self.memo[subject_category]
+
+
 class PriorJudge:
     """Vectorised over requests; tower outputs memoised per phrase and per (room, receptacle)."""
 
@@ -270,10 +301,12 @@ class PriorJudge:
             return None
         return _CategoryTable(self, [(room, cat) for _, room, cat in places])
 
-    def place_parts(self, places: list[tuple[str, str]], house_rooms: tuple[str, ...]):
-        """``subject category -> {part: array over places}``: the parts :meth:`rate` reports
-        for each placement (:func:`_parts`: towers, credit, gate, named) over many (room,
-        receptacle category) places at once, ``house_rooms`` being what the requests carry.
+    def place_parts(self, places: Sequence[Place],
+                    house_rooms: tuple[str, ...]) -> _CategoryParts | None:
+        """``(subject id, category) -> {part: array over places}``: the parts :meth:`rate`
+        reports for each placement (:func:`_parts`: towers, credit, gate, named) over many
+        places (id, room category, receptacle category) at once, ``house_rooms`` being what
+        the requests carry: the :class:`~tidyscene.judging.ReportsPartsAtOnce` ability.
 
         The safe-move rules' second opinion reads the parts of every place they accept, and
         one request per (object, place) pair made that quadratic in Python: a 10k-object
@@ -282,28 +315,7 @@ class PriorJudge:
         :meth:`probabilities`, as :meth:`rate` asks. None when the context term is on."""
         if self.context is not None and self.context.weight:
             return None
-        uniq = list(dict.fromkeys(places))
-        pos = {k: i for i, k in enumerate(uniq)}
-        idx = np.array([pos[k] for k in places], dtype=np.int64)
-        house = tuple(house_rooms)
-        memo: dict[str, dict[str, np.ndarray]] = {}
-
-        def parts_of(subject_category: str) -> dict[str, np.ndarray]:
-            if subject_category not in memo:
-                reqs = [
-                    JudgeRequest(wording="place", subject_id="",
-                                 subject_category=subject_category, subject_text="",
-                                 place_id="", place_category=cat, room_category=room,
-                                 place_text="", house_rooms=house)
-                    for room, cat in uniq
-                ]
-                got: dict = {}
-                if reqs:
-                    self.probabilities(reqs, got)
-                memo[subject_category] = {k: v[idx] for k, v in _part_arrays(got, self).items()}
-            return memo[subject_category]
-
-        return parts_of
+        return _CategoryParts(self, [(room, cat) for _, room, cat in places], house_rooms)
 
     def placement_scores(self, requests: list[JudgeRequest]) -> np.ndarray:
         """``100 * P(correct)`` of placement requests: the scores :meth:`rate` gives them,
