@@ -81,21 +81,22 @@ def test_table_and_per_pair_agree_under_safe_moves(prior, settings):
 @pytest.mark.parametrize("first", [1, 3])
 def test_the_rules_read_a_prefix_of_the_order_and_decide_as_over_all_of_it(
         prior, settings, first, monkeypatch):
-    """The safe-move rules read the judge's order a prefix at a time until it holds top_k
-    accepted places: every move (its candidates, ranking and the passed-over places above its
+    """The safe-move rules read a prefix of the judge's order: the prior's place table tells
+    its length at once (its arrays), a judge without one grows it until it holds top_k
+    accepted places. Every move (its candidates, ranking and the passed-over places above its
     target) and every unsure object (with its reason) are those of the rules over the whole
-    order -- here with prefixes from 1 place, so that they grow many times."""
+    order -- here also with prefixes from 1 place, so that they grow many times."""
     import tidyscene.aeg.plan as plan_mod
 
     g = load_scene(DEMO)
     judgements = detect(g, prior, threshold=70)
     lm = NoTextModel("prior")
     runs = []
-    for prefix in (10**9, first):
+    for judge, prefix in ((PerPair(prior), 10**9), (PerPair(prior), first), (prior, first)):
         monkeypatch.setattr(plan_mod, "FIRST_PREFIX", prefix)
-        got = plan(g, judgements, (lm, prior), settings, progress=False)
+        got = plan(g, judgements, (lm, judge), settings, progress=False)
         runs.append(([m.model_dump() for m in got.moves], [u.model_dump() for u in got.unsure]))
-    assert runs[0] == runs[1]
+    assert runs[0] == runs[1] == runs[2]
     assert runs[0][0]  # something was moved
 
 

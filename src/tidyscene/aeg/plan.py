@@ -102,6 +102,8 @@ class Retrieved:
     #: every place, best first (scored ones, then the rest by room score); from a PlaceTable
     #: without all_scores only the best ones the plan reads (see PlaceTable.retrieve)
     order: list[str]
+    #: from a PlaceTable: each place of ``order``'s position in the table
+    at: np.ndarray | None = None
 
 
 class PlaceTable:
@@ -162,7 +164,7 @@ class PlaceTable:
             n = max(n, int((vals[order] >= at_least).sum()))
         idx = order[:n] if n else order
         return Retrieved({self.ids[i]: float(vals[i]) for i in idx},
-                         [self.ids[i] for i in idx])
+                         [self.ids[i] for i in idx], at=idx)
 
 
 def retrieve(
@@ -311,6 +313,7 @@ class _Planning:
                                 for r in self.receptacles], self.ctx.house_rooms)
             if table is not None and self.read_parts and isinstance(scorer, ReportsPartsAtOnce)
             else None)
+        self.room_array = np.array([self.room_of[r.id] for r in self.receptacles], dtype=object)
         self.need = (len(self.receptacles) if rules is not None and rules.exhaustive
                      else s.top_k)
         # the current place with placement wording: what a target must beat. A judge with a
@@ -379,16 +382,25 @@ class _Planning:
         # The rules filter place by place, in the judge's order, so the first top_k places
         # they accept (all a move reads: its candidates, and the passed-over places ranked
         # above its target) are found in a prefix of the order; a house of thousands of
-        # receptacles accepts hundreds per object. The prefix grows until it holds top_k
-        # accepted places or is the whole order. The lead rule compares with every scored
-        # place, so with a lead the whole order is read at once.
+        # receptacles accepts hundreds per object. With the place table's arrays the prefix
+        # is known at once (_cut); otherwise it grows until it holds top_k accepted places or
+        # is the whole order. The lead rule compares with every scored place, so with a lead
+        # the whole order is read at once.
         order = got.order
+        cut = self._cut(m, here_j, got)
+        if cut is not None:  # the prefix is known at once
+            el = self._eligible_among(m, order[:cut], here_j, got, here_obj, is_rubbish)
+            return self._keep(m, here, got, el)
         n = len(order) if rules.lead > 0 else min(len(order), max(FIRST_PREFIX, 4 * s.top_k))
         while True:
             el = self._eligible_among(m, order[:n], here_j, got, here_obj, is_rubbish)
             if n >= len(order) or len(el.places) >= s.top_k:
                 break
             n = min(len(order), 4 * n)
+        return self._keep(m, here, got, el)
+
+    def _keep(self, m: Misplacement, here: float, got: Retrieved, el) -> list[str] | None:
+        """The eligible places, or None and an Unsure with the rules' reason."""
         if el.places:
             self.passed[m.object] = el.passed
             return el.places
@@ -397,6 +409,58 @@ class _Planning:
                                   best=best, best_score=got.scores.get(best) if best else None,
                                   reason=el.reason or "no eligible place"))
         return None
+
+    def _cut(self, m: Misplacement, here_j: Judgement, got: Retrieved) -> int | None:
+        """How long a prefix of ``got.order`` the rules must read, from the place table's
+        arrays, or None where it cannot be told at once (no table or parts table, the lead
+        rule).
+
+        Each rule of :func:`eligible_places` keeps or drops a place by its own numbers, so
+        their masks over the order say where the top_k-th accepted place is (the prefix up to
+        it gives the same candidates and passed-over places as the whole order), or that no
+        place is accepted: then the prefix up to the first place each rule kept gives the same
+        reason, which names those places. An object with no eligible place read the whole
+        order (thousands of places, a pass of Python each) many times over."""
+        s, rules, ctx = self.s, self.rules, self.ctx
+        if (self.table is None or got.at is None or rules is None or rules.lead > 0
+                or not got.order or (self.read_parts and self.part_table is None)):
+            return None
+        subject = ctx.index[m.object]
+        here = here_j.score
+        at = got.at
+        v = self.table._sorted(subject)[0][at]
+        ok = v >= here + rules.margin
+        stages = [ok]
+        ok = ok & (v > s.threshold)
+        stages.append(ok)
+        ok = ok & (v >= rules.target_bar)
+        stages.append(ok)
+        if rules.room_margin > 0:
+            need = here + rules.margin + rules.room_margin
+            ok = ok & ((self.room_array[at] == ctx.room_category(subject)) | (v >= need))
+            stages.append(ok)
+        if self.read_parts:
+            here_parts = here_j.extra
+            p = self.part_table(subject.id, subject.category)
+            none = np.zeros(len(at))
+            credit = p["credit"][at] if "credit" in p else none
+            if rules.second != "off":
+                t = p["towers"][at]
+                agree = (t >= here_parts["towers"] + rules.agree) & (t >= rules.agree_bar)
+                if rules.second == "knowledge":
+                    gate = p["gate"][at] if "gate" in p else none
+                    agree = agree | ~((gate > 0) & (credit > 0))
+                ok = ok & agree
+                stages.append(ok)
+            if rules.known and here_parts.get("named", 0.0) > 0:
+                ok = ok & (credit > 0)
+                stages.append(ok)
+        hits = np.flatnonzero(ok & ~self.skip[at])
+        if len(hits) >= s.top_k:  # (a disposal place the rubbish question admits is before)
+            return int(hits[s.top_k - 1]) + 1
+        if ok.any():  # fewer: every place the rules may accept, disposal ones too
+            return int(np.flatnonzero(ok)[-1]) + 1
+        return max((int(np.argmax(st)) for st in stages if st.any()), default=0) + 1
 
     def _eligible_among(self, m: Misplacement, order: list[str], here_j: Judgement,
                         got: Retrieved, here_obj: SceneObject | None,
