@@ -152,7 +152,10 @@ def test_a_planned_move_with_little_lead_is_asked_about(scene):
     # the default: every planned move with a rival of another kind is open, sure ones too
     wide = open_objects(base, base.aeg, AskParams())
     assert [o.object for o in wide] == ["plate_0", "remote_control_0", "book_0"]
-    assert all(o.lead >= 20 for o in wide[1:]) and "points less" in wide[2].why
+    assert all(o.lead >= 20 for o in wide[1:])
+    fix, save = chances(wide[2])
+    assert (f"{wide[2].lead:.0f} points ahead" in wide[2].why and
+            f"a move like it is wrong at about {100 * (fix + save):.0f} %" in wide[2].why)
     seen = []
     p = tidy_asking(scene, models(table), SAFE,
                     Asking(2, lambda q: seen.append(q.object) or "counter_0", params=NEAR),

@@ -226,14 +226,20 @@ def open_objects(plan, g: SceneGraph, params: AskParams) -> list[Open]:
             u = min(1.0, 1.0 - lead / params.move_lead)
             if u <= 0:
                 continue
-            gap = (f"only {lead:.0f} points less" if 0.5 < lead < 20 else
-                   f"{lead:.0f} points less" if lead >= 20 else
-                   "as much" if lead > -0.5 else "more than its target")
-            why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}), but the "
-                   f"{label(g, rival)} scores {rs:.0f}, {gap}.")
             places = sorted(m.scores.items(), key=lambda kv: (-kv[1], kv[0]))
-            found[m.object] = Open(m.object, "move", u, why, m.from_score or 0.0, places,
-                                   top=top, lead=lead)
+            o = Open(m.object, "move", u, "", m.from_score or 0.0, places, top=top, lead=lead)
+            if lead < 20:
+                gap = (f"only {lead:.0f} points less" if lead > 0.5 else
+                       "as much" if lead > -0.5 else "more than its target")
+                o.why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}), "
+                         f"but the {label(g, rival)} scores {rs:.0f}, {gap}.")
+            else:  # a clear lead: asked because moves like it are often wrong
+                fix, save = chances(o)
+                o.why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}, "
+                         f"{lead:.0f} points ahead of the {label(g, rival)}), but the "
+                         "calibration on the train houses puts the chance that a move like it "
+                         f"is wrong at about {100 * (fix + save):.0f} %.")
+            found[m.object] = o
     for o in found.values():
         o.u = worth(o, params)
     order = {o.id: i for i, o in enumerate(g.carriables)}
