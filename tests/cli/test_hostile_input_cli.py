@@ -179,13 +179,30 @@ def stderr_closed(args: list[str], env: dict[str, str], cwd: Path) -> Result:
     return Result(p.returncode, p.stdout, "", time.monotonic() - t0)
 
 
-def stderr_on_a_terminal(args: list[str], env: dict[str, str], cwd: Path) -> Result:
+def stderr_on_a_terminal(size: tuple[int, int] | None):
     """The command with its stderr on a pseudo-terminal, as a person at a terminal sees it
-    (progress bars are drawn on a terminal only)."""
+    (progress bars are drawn on a terminal only): ``size`` (columns, lines) set as a terminal
+    window sets it, or None for a terminal that reports no size (0 x 0: ``docker run -t``,
+    ``script``), which once made every bar invisible."""
+
+    def run(args: list[str], env: dict[str, str], cwd: Path) -> Result:
+        return _on_a_terminal(args, env, cwd, size)
+
+    return run
+
+
+def _on_a_terminal(args: list[str], env: dict[str, str], cwd: Path,
+                   size: tuple[int, int] | None) -> Result:
+    import fcntl
     import pty
+    import struct
+    import termios
 
     t0 = time.monotonic()
     master, slave = pty.openpty()
+    if size is not None:
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", size[1], size[0], 0, 0))
+    env = {k: v for k, v in env.items() if k not in ("COLUMNS", "LINES")}  # the terminal's
     p = subprocess.Popen([str(EXE), *args], stdout=subprocess.PIPE, stderr=slave, text=True,
                          env=env, cwd=cwd)
     os.close(slave)
@@ -271,7 +288,8 @@ def warned_unusable_cache(res: Result, d: Path) -> None:
 
 
 def progress_shown(res: Result, d: Path) -> None:
-    assert "embedding preference examples" in res.err, res.err[-2000:]
+    bars = re.findall(r"embedding preference examples:\s+\d+%\|", res.err)
+    assert bars, res.err[-2000:]  # drawn (with its share done), not just named
     assert (d / "plan.json").is_file()
 
 
@@ -450,7 +468,13 @@ def cases() -> list[Case]:
                       "-o", d / "plan.json", "--no-cache"], code=0,
         env={"TIDYSCENE_CACHE_DIR": "{case}/afile/cache"}, check=warned_unusable_cache)
 
-    # 9. progress for long preference work; tables at any width
+    # 9. progress for long preference work (on a sized terminal and on one that reports no
+    # size); tables at any width
+    for label, size in (("sized", (100, 30)), ("sizeless", None)):
+        add(f"progress_bar_on_a_{label}_terminal", "9",
+            lambda d, b: ["tidy", scene(d, many_examples(300)), "--llm", "prior", "-o",
+                          d / "plan.json"], code=0, run=stderr_on_a_terminal(size),
+            check=progress_shown)
     add("columns_10", "9", lambda d, b: ["graph", "check", scene(d)], code=0,
         env={"COLUMNS": "10"}, check=narrow_table)
 
