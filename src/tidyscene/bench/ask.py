@@ -13,8 +13,9 @@ target the plan's own judge scored below the current place: ``score``'s ``worse_
 moved though already correct (the truth counted the start correct), of which broken (moved to
 a place the truth does not count correct).
 
-Episodes are the seeded sample of ``benchmarks/bench_trust.py`` (``sample``: the same 100 per
-val house as its ``val --per-house 100``), so K = 0 is exactly the default ``tidy`` it scores.
+Episodes are the seeded sample of :func:`tidyscene.bench.episodes.sample` (the same 100 per
+val house as the trust benchmark's ``val --per-house 100``), so K = 0 is exactly the default
+``tidy`` it scores.
 Every finished episode is one record in ``--out``/items.jsonl with the memory after it, so a
 killed run resumes where it stopped, memory included.
 """
@@ -27,21 +28,12 @@ from pathlib import Path
 from typing import Any
 
 from tidyscene.ask.questions import RULES, AskParams
+from tidyscene.bench.episodes import sample
 
 KS = (0, 1, 2, 3, 5)
 COMPARED = ("list", "random", "naive")
-#: the episodes of bench_trust's sample(): shuffled with this seed string, the first n sorted
 COUNTS = ("misplaced", "moved", "moved_misplaced", "moved_correct", "fixed", "unsure",
           "worse_moves", "carriables")
-
-
-def sample(path: Path, n: int, seed: int = 0) -> list[int]:
-    """``n`` episode indices of ``path`` (``bench_trust.sample``: seeded, sorted)."""
-    from tidyscene.scene.importers.housekeep import read_episodes
-
-    idx = list(range(len(read_episodes(path)["episodes"])))
-    random.Random(f"{path.name}:{seed}").shuffle(idx)
-    return sorted(idx[:n])
 
 
 def arms(ks: tuple[int, ...], compared: tuple[str, ...]) -> list[tuple[int, str]]:

@@ -34,6 +34,18 @@ def bundled_episode_files(splits: tuple[str, ...] = ("train", "val")) -> list[Pa
     return [p for s in splits for p in sorted(EPISODES_DIR.glob(f"{s}__*.json.gz"))]
 
 
+def sample(path: Path, n: int, seed: int = 0) -> list[int]:
+    """``n`` episode indices of the episode file ``path``, seeded by its name and ``seed``
+    (the same every run), sorted: the episodes the trust and ask benchmarks tidy."""
+    import random
+
+    from tidyscene.scene.importers.housekeep import read_episodes
+
+    idx = list(range(len(read_episodes(path)["episodes"])))
+    random.Random(f"{path.name}:{seed}").shuffle(idx)
+    return sorted(idx[:n])
+
+
 def scene_name(path: str | Path) -> str:
     """``val__Ihlen_1_int.json.gz`` -> ``Ihlen_1_int`` (the file name is all the format gives)."""
     name = Path(path).name
