@@ -19,104 +19,30 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from prior_grid_common import DevCheck, load_grid, measures
 
-from tidyscene.bench.annotations import norm_name
-from tidyscene.bench.synth import SCENE_METADATA, house_receptacles
-from tidyscene.prior.check import DEV_FILE, load_check, run_check
-from tidyscene.prior.data import load_prior_data
-from tidyscene.prior.judge import PriorJudge, _sigmoid
+from tidyscene.prior.judge import _sigmoid
 from tidyscene.prior.knowledge import knowledge
-from tidyscene.prior.model import (
-    BLEND,
-    CALIBRATION,
-    DEFAULT_WEIGHTS,
-    KNOWLEDGE,
-    PriorModel,
-    gate,
-    load_model,
-)
-from tidyscene.prior.train import TrainConfig, oof_towers, platt
-from tidyscene.scene.importers.housekeep import room_category
+from tidyscene.prior.model import gate
+from tidyscene.prior.train import platt
 
 torch.set_num_threads(1)
 OUT = Path(sys.argv[1] if len(sys.argv) > 1 else "/tmp/prior_names_grid")
 OUT.mkdir(parents=True, exist_ok=True)
 
-cfg = TrainConfig()
-data = load_prior_data()
-ann = data.ann
-objs = data.split_objects["train"]
-tr = data.split_rows["train"]
-cache = OUT / "oof.npz"
-try:
-    z = np.load(cache)
-    oof, nn_oof = z["oof"], z["nn"]
-except FileNotFoundError:
-    oof, nn_oof = oof_towers(data, cfg, lambda k, n, m: print(m, file=sys.stderr))
-    np.savez(cache, oof=oof, nn=nn_oof)
-cos = data.cosines(tr)
-blend = np.array([oof.mean(), oof.std(), cfg.zeroshot_weight, cos.mean(), cos.std()])
-base = PriorModel({BLEND: blend}, {}).blend(oof, cos)
-pos = ann.positive_votes[tr]
-neg = ann.negative_votes[tr]
-correct = pos >= 6
-wrongp = (pos < 6) & (neg >= 1)
-pidx = {p: j for j, p in enumerate(ann.places)}
-houses = [
-    "Benevolence_2_int",
-    "Pomaria_0_int",
-    "Pomaria_2_int",
-    "Beechwood_0_int",
-    "Pomaria_1_int",
-    "Rs_int",
-    "Wainscott_0_int",
-    "Wainscott_1_int",
-]
-hcols, hrooms = [], []
-for h in houses:
-    cols, rooms = set(), set()
-    for r in house_receptacles(SCENE_METADATA / f"{h}.yaml"):
-        if r["room"]:
-            rooms.add(room_category(r["room"]))
-            j = pidx.get(f"{room_category(r['room'])}|{norm_name(r['category'])}")
-            if j is not None:
-                cols.add(j)
-    hcols.append(np.array(sorted(cols)))
-    hrooms.append(tuple(sorted(rooms)))
+grid = load_grid(OUT)
+cfg, data, tr, ann, objs = grid.cfg, grid.data, grid.tr, grid.data.ann, grid.objs
 
 
 def house_credits(matcher):
     """(n_train, n_places) credits per house: each house's columns with its own rooms."""
     kn = knowledge(matcher)
     out = []
-    for cols, rooms in zip(hcols, hrooms, strict=True):
+    for cols, rooms in zip(grid.house_cols, grid.house_rooms, strict=True):
         places = [ann.places[j].split("|", 1) for j in cols]
         out.append(np.array([[kn.term(o, r, c, 0.0, house=rooms) for r, c in places]
                              for o in objs]))
     return out
-
-
-def measures(score, a, b, per_house):  # per_house: list of (n_train, len(cols)) credits
-    top = []
-    tp = fp = fn = 0.0
-    wc = 1.0 / max(1, sum(correct[:, c].sum() for c in hcols))
-    wm = 1.0 / max(1, sum(wrongp[:, c].sum() for c in hcols))
-    for c, add in zip(hcols, per_house, strict=True):
-        P = 100 * _sigmoid(a * score(c, add) + b)
-        C = correct[:, c]
-        W = wrongp[:, c]
-        for i in range(len(tr)):
-            if not C[i].any():
-                continue
-            m = P[i].max()
-            tie = P[i] == m
-            top.append(C[i][tie].mean())
-        flag = P <= 50
-        tp += (flag & W).sum() * wm
-        fn += (~flag & W).sum() * wm
-        fp += (flag & C).sum() * wc
-    f1 = 2 * tp / (2 * tp + fp + fn)
-    return float(np.mean(top)), float(f1)
 
 
 #: ablations of matcher 3 (``--ablate``): each switches one of its parts off
@@ -152,8 +78,7 @@ def ablate(name):
     return kn
 
 
-shipped = load_model(DEFAULT_WEIGHTS)
-dev = load_check(DEV_FILE)
+dev = DevCheck()
 rows = []
 s, w = 0.7, 12.0
 VARIANTS = sys.argv[2].split(",") if len(sys.argv) > 2 else ["none"]
@@ -162,17 +87,18 @@ for matcher, variant in [(1, "-"), *((3, v) for v in VARIANTS)]:
         ablate(variant)
     K = data.credits(0.0, matcher)[tr]
     opens = data.opens(s, matcher)[tr]
-    g = np.maximum(gate(nn_oof, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi), opens.astype(float))
-    sc = base + w * g[:, None] * K
-    a, b = platt(sc, correct)
-    per_house = house_credits(matcher)
-    top1, f1 = measures(lambda c, k, g=g: base[:, c] + w * g[:, None] * k, a, b,
-                        per_house)
+    g = np.maximum(gate(grid.nn_oof, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi),
+                   opens.astype(float))
+    sc = grid.base + w * g[:, None] * K
+    a, b = platt(sc, grid.correct)
+    # the calibration over every annotated place; the measures with each house's own rooms
+    top1, f1 = measures(grid, [100 * _sigmoid(a * (grid.base[:, c] + w * g[:, None] * k) + b)
+                               for c, k in zip(grid.house_cols, house_credits(matcher),
+                                               strict=True)])
     know = np.array([w, cfg.knowledge_gate_lo, cfg.knowledge_gate_hi, s, 0.0, float(matcher)])
-    arr = {**shipped.arrays, KNOWLEDGE: know, CALIBRATION: np.array([a, b])}
-    devr = run_check(PriorJudge(PriorModel(arr, shipped.config)), dev)
     row = dict(matcher=matcher, off=variant, s=s, w=w, cv_top1=round(top1, 4), det_f1=round(f1, 4),
-               dev=round(devr.top1, 4), a=round(a, 4), b=round(b, 4), opened=int(opens.sum()))
+               dev=round(dev.top1(know, a, b), 4), a=round(a, 4), b=round(b, 4),
+               opened=int(opens.sum()))
     rows.append(row)
     print(json.dumps(row), flush=True)
 (OUT / "grid_names.json").write_text(json.dumps(rows, indent=1))

@@ -254,9 +254,6 @@ def enhance(
         g.meta["aeg"] = meta
         return g
 
-    def record(stage: str, subject: str | None, pid: str, reply) -> None:
-        g.provenance.append(Provenance(**replies.provenance_of(stage, subject, pid, reply)))
-
     # -- local analysis ---------------------------------------------------------------------
     use_text = context != "visual"
     use_image = context in ("visual", "visual+textual", "full")
@@ -272,7 +269,24 @@ def enhance(
         g.meta["aeg"] = meta
         return g
 
-    # -- areas and the rooms' global context ------------------------------------------------
+    meta["unreadable_replies"]["areas"] = _name_areas(g, lm, use_image, progress)
+    hosts = [o for o in g.objects if o.type != "carriable"]
+    related, meta["semantic_edges"] = _semantic_edges(g, lm, hosts, sentences, max_related,
+                                                      progress)
+    _update_affordances(g, lm, hosts, sentences, related, progress)
+    meta["affordances"] = "local analysis + global context + semantic edges"
+    g.meta["aeg"] = meta
+    return g
+
+
+def _record(g: SceneGraph, stage: str, subject: str | None, pid: str, reply) -> None:
+    g.provenance.append(Provenance(**replies.provenance_of(stage, subject, pid, reply)))
+
+
+def _name_areas(g: SceneGraph, lm: LanguageModel, use_image: bool, progress: bool) -> int:
+    """Each area named and described from its members (and keyframe); each room's context is
+    its areas' descriptions. Returns how many replies could not be read (the area keeps a
+    plain name and the raw reply as its description)."""
     index = g.index()
     area_prompts = []
     for a in g.areas:
@@ -315,8 +329,7 @@ def enhance(
         else:
             name, desc = vals
         areas.append(a.model_copy(update={"name": name[:80], "description": desc[:300]}))
-        record("enhance.area", a.id, pid, reply)
-    meta["unreadable_replies"]["areas"] = unreadable
+        _record(g, "enhance.area", a.id, pid, reply)
     g.areas = areas
     rooms: list[Room] = []
     for r in g.rooms:
@@ -324,12 +337,17 @@ def enhance(
         ctx = "\n".join(f"- {a.name}: {a.description}" for a in mine) or None
         rooms.append(r.model_copy(update={"context": ctx}))
     g.rooms = rooms
+    return unreadable
 
-    # -- semantic edges ---------------------------------------------------------------------
+
+def _semantic_edges(g: SceneGraph, lm: LanguageModel, hosts: list, sentences: dict[str, str],
+                    max_related: int, progress: bool):
+    """Each host (not a carriable) asked which objects of its room relate to it, and how: the
+    semantic edges (ids the reply names that are not in the room are dropped and counted).
+    Returns host id -> its (target, text) pairs, and the counts for the AEG's meta."""
     by_room: dict[str | None, list] = {}
     for o in g.objects:
         by_room.setdefault(o.room, []).append(o)
-    hosts = [o for o in g.objects if o.type != "carriable"]
     edge_prompts = []
     for o in hosts:
         others = [x for x in by_room.get(o.room, []) if x.id != o.id]
@@ -372,11 +390,16 @@ def enhance(
         relations.extend(
             Relation(kind="semantic", source=o.id, target=t, text=txt) for t, txt in found
         )
-        record("enhance.semantic", o.id, pid, reply)
+        _record(g, "enhance.semantic", o.id, pid, reply)
     g.relations = relations
-    meta["semantic_edges"] = {"kept": kept_total, "dropped_unknown_objects": dropped_total}
+    return related, {"kept": kept_total, "dropped_unknown_objects": dropped_total}
 
-    # -- affordance update with global context + edges (not carriables) --------------------
+
+def _update_affordances(g: SceneGraph, lm: LanguageModel, hosts: list,
+                        sentences: dict[str, str], related: dict[str, list[tuple[str, str]]],
+                        progress: bool) -> None:
+    """Each host's affordance updated with its room's context and its semantic edges
+    (carriables keep their local analysis: they move, their room is no context of theirs)."""
     index = g.index()
     room_ctx = {r.id: r.context for r in g.rooms}
     upd_prompts = []
@@ -404,8 +427,4 @@ def enhance(
     )
     for (o, pid, _), (text, reply) in zip(upd_prompts, answers, strict=True):
         o.affordance = (o.affordance or Affordance()).model_copy(update={"updated": text})
-        record("enhance.update", o.id, pid, reply)
-
-    meta["affordances"] = "local analysis + global context + semantic edges"
-    g.meta["aeg"] = meta
-    return g
+        _record(g, "enhance.update", o.id, pid, reply)

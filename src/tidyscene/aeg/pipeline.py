@@ -96,11 +96,9 @@ def tidy(
     wall: dict[str, float] = {}
     t0 = time.perf_counter()
     enhanced = scene.is_enhanced or bool(scene.meta.get("aeg"))
-    steps = (["enhance"] if not enhanced else []) + (["detect"] if detect else []) + ["plan"]
-    if s.safety is not None and objects is None:
-        steps.append("verify")
-    if explain:
-        steps.append("explain")
+    steps = [name for name, on in (("enhance", not enhanced), ("detect", detect), ("plan", True),
+                                   ("verify", s.safety is not None and objects is None),
+                                   ("explain", explain)) if on]
 
     def announce(name: str, estimate: str = ""):
         return stage_progress(steps.index(name) + 1, len(steps), name, estimate,
@@ -121,7 +119,6 @@ def tidy(
                 stage("detect"):
             judgements = find_misplaced(aeg, judge, s.threshold, task=s.task)
     wall["detect"] = time.perf_counter() - t1
-    t2 = time.perf_counter()
     to_plan: Sequence[Misplacement] = judgements
     if objects is not None:
         to_plan = [
@@ -130,27 +127,11 @@ def tidy(
         ]
     # safe moves judge the detected objects; a benchmark's own objects are all ranked
     rules = s.safety if objects is None else None
-    flagged = sum(1 for m in to_plan if m.misplaced)
-    with announce("plan", f"{flagged} objects x {len(aeg.receptacles)} receptacles, "
-                          f"{_decide_estimate(lm, s)}"), stage("plan"):
-        planned = plan(aeg, to_plan, (lm, judge), replace(s, safety=rules), progress=progress,
-                       skip_failed=objects is not None)
-    moves, unsure, failed = planned.moves, planned.unsure, planned.failed
-    wall["plan"] = time.perf_counter() - t2
-    if rules is not None:
-        t3 = time.perf_counter()
-        with announce("verify", f"detect on the applied plan ({len(moves)} moves)"), \
-                stage("detect"):
-            moves, dropped = unflagged(aeg, moves, judge, s.threshold, s.task)
-        unsure += dropped
-        wall["verify"] = time.perf_counter() - t3
-    p = Plan(
-        aeg=aeg,
-        judgements=judgements,
-        moves=moves,
-        unsure=unsure,
-        settings=recorded(s, lm, judge, models),
-    )
+    moves, unsure, failed = _plan_and_verify(aeg, to_plan, (lm, judge), replace(s, safety=rules),
+                                             announce, wall, progress=progress,
+                                             skip_failed=objects is not None)
+    p = Plan(aeg=aeg, judgements=judgements, moves=moves, unsure=unsure,
+             settings=recorded(s, lm, judge, models))
     used = _usage(usage, wall, moves, judge, failed)  # before explain grounds the markers
     if rules is not None and rules.second != "off":
         used["second_opinion"] = (
@@ -170,6 +151,29 @@ def tidy(
     if unsure:
         p.usage["unsure"] = len(unsure)
     return p
+
+
+def _plan_and_verify(aeg: SceneGraph, to_plan: Sequence[Misplacement], models, s: Settings,
+                     announce, wall: dict[str, float], *, progress: bool, skip_failed: bool):
+    """The plan stage, then (with safe moves) the verify stage: ``detect`` on the applied plan,
+    a move whose object the run would flag at its target becomes unsure. Returns the moves,
+    the unsure objects and the failed ones; ``wall`` gets each stage's seconds."""
+    lm, judge = models
+    t2 = time.perf_counter()
+    flagged = sum(1 for m in to_plan if m.misplaced)
+    with announce("plan", f"{flagged} objects x {len(aeg.receptacles)} receptacles, "
+                          f"{_decide_estimate(lm, s)}"), stage("plan"):
+        planned = plan(aeg, to_plan, models, s, progress=progress, skip_failed=skip_failed)
+    moves, unsure, failed = planned.moves, planned.unsure, planned.failed
+    wall["plan"] = time.perf_counter() - t2
+    if s.safety is not None:
+        t3 = time.perf_counter()
+        with announce("verify", f"detect on the applied plan ({len(moves)} moves)"), \
+                stage("detect"):
+            moves, dropped = unflagged(aeg, moves, judge, s.threshold, s.task)
+        unsure += dropped
+        wall["verify"] = time.perf_counter() - t3
+    return moves, unsure, failed
 
 
 def _enhance_estimate(scene: SceneGraph, lm: LanguageModel, context: str) -> str:

@@ -204,104 +204,158 @@ def eligible_places(
     scored = [r for r in order if r in scores]
     if not scored:
         return Eligible([], "no other place was scored")
-    best = scored[0]
-    better = [r for r in scored if scores[r] >= here + rules.margin]
-    if not better:
-        return Eligible([], (
-            f"no place is clearly better than {here_name} (score {here:.0f}): the best, the "
-            f"{_name(category[best])}, scores {scores[best]:.0f} (a move needs "
-            f"{rules.margin:g} points more{_beyond(here + rules.margin)})"))
-    unflagged = [r for r in better if scores[r] > threshold]
-    if not unflagged:
-        return Eligible([], (
-            f"every clearly better place would still be flagged: the best, the "
-            f"{_name(category[best])}, scores {scores[best]:.0f} (<= {threshold:g})"))
-    unflagged = [r for r in unflagged if scores[r] >= rules.target_bar]
-    if not unflagged:
-        return Eligible([], (
-            f"no clearly better place scores {rules.target_bar:g} or more: the best, the "
-            f"{_name(category[best])}, scores {scores[best]:.0f}"))
-    rooms = room or {}
+    f = _Filter(scores, here, category, rules, here_name, room or {})
+    places, why = f.by_score(scored, threshold)
+    if why is None and rules.room_margin > 0 and here_room is not None:
+        places, why = f.same_room(places, here_room)
+    if why is None and rules.second != "off" and parts is not None and here_parts is not None:
+        places, why = f.second_opinion(places, parts, here_parts)
+    if why is None and rules.known and parts is not None and here_parts is not None \
+            and here_parts.get("named", 0.0) > 0:
+        places, why = f.known(places, parts)
+    if why is None:
+        places, why = f.disposal(places, is_rubbish)
+    if why is None and rules.lead > 0:
+        why = f.lead(places, scored)
+    if why is not None:
+        return Eligible([], why)
+    return Eligible(places, passed=f.passed)
 
-    def where(r: str) -> str:
-        return f"the {_name(category[r])}" + (f" in the {_name(rooms[r])}" if r in rooms else "")
 
-    passed: dict[str, str] = {}
+@dataclass
+class _Filter:
+    """One object's places through the rules, one method a rule, in the order
+    :func:`eligible_places` applies them: each returns the places it keeps and, when none is
+    left, the reason (a person reads it). ``passed``: the places a rule after the score
+    rules took out, and why."""
 
-    def keep(rs: list[str], ok: Callable[[str], bool], why: Callable[[str], str]) -> list[str]:
+    scores: dict[str, float]
+    here: float
+    category: dict[str, str]
+    rules: Rules
+    here_name: str
+    rooms: dict[str, str]
+    passed: dict[str, str] = field(default_factory=dict)
+
+    def where(self, r: str) -> str:
+        return f"the {_name(self.category[r])}" + (
+            f" in the {_name(self.rooms[r])}" if r in self.rooms else "")
+
+    def keep(self, rs: list[str], ok: Callable[[str], bool], why: Callable[[str], str]
+             ) -> list[str]:
         for r in rs:
             if not ok(r):
-                passed.setdefault(r, why(r))
+                self.passed.setdefault(r, why(r))
         return [r for r in rs if ok(r)]
 
-    if rules.room_margin > 0 and here_room is not None:
+    def by_score(self, scored: list[str], threshold: float) -> tuple[list[str], str | None]:
+        """Clearly better than here (the margin), not flagged there, at the target bar."""
+        scores, here, rules, best = self.scores, self.here, self.rules, scored[0]
+        better = [r for r in scored if scores[r] >= here + rules.margin]
+        if not better:
+            return [], (
+                f"no place is clearly better than {self.here_name} (score {here:.0f}): the "
+                f"best, the {_name(self.category[best])}, scores {scores[best]:.0f} (a move "
+                f"needs {rules.margin:g} points more{_beyond(here + rules.margin)})")
+        unflagged = [r for r in better if scores[r] > threshold]
+        if not unflagged:
+            return [], (
+                f"every clearly better place would still be flagged: the best, the "
+                f"{_name(self.category[best])}, scores {scores[best]:.0f} (<= {threshold:g})")
+        unflagged = [r for r in unflagged if scores[r] >= rules.target_bar]
+        if not unflagged:
+            return [], (
+                f"no clearly better place scores {rules.target_bar:g} or more: the best, the "
+                f"{_name(self.category[best])}, scores {scores[best]:.0f}")
+        return unflagged, None
+
+    def same_room(self, places: list[str], here_room: str) -> tuple[list[str], str | None]:
+        """A place in another room needs ``room_margin`` more."""
+        scores, here, rules = self.scores, self.here, self.rules
         need = here + rules.margin + rules.room_margin
-        top = unflagged[0]
-        unflagged = keep(
-            unflagged, lambda r: rooms.get(r, here_room) == here_room or scores[r] >= need,
+        top = places[0]
+        places = self.keep(
+            places, lambda r: self.rooms.get(r, here_room) == here_room or scores[r] >= need,
             lambda r: (f"it is in another room, where a move needs {need:.0f} ({here:.0f} + "
                        f"{rules.margin:g} + {rules.room_margin:g} for another room"
                        f"{_beyond(need)})"))
-        if not unflagged:
-            return Eligible([], (
-                f"every clearly better place is in another room and none scores {need:.0f} "
-                f"({here:.0f} + {rules.margin:g} + {rules.room_margin:g} for another room"
-                f"{_beyond(need)}): the best, {where(top)}, scores {scores[top]:.0f}"))
-    if rules.second != "off" and parts is not None and here_parts is not None:
-        top = unflagged[0]
+        if places:
+            return places, None
+        return [], (
+            f"every clearly better place is in another room and none scores {need:.0f} "
+            f"({here:.0f} + {rules.margin:g} + {rules.room_margin:g} for another room"
+            f"{_beyond(need)}): the best, {self.where(top)}, scores {scores[top]:.0f}")
+
+    def second_opinion(self, places: list[str], parts: dict[str, dict[str, float]],
+                       here_parts: dict[str, float]) -> tuple[list[str], str | None]:
+        """The judge's parts (without the knowledge table) must agree that it is better."""
+        rules, here_name = self.rules, self.here_name
+        top = places[0]
         needs = ([f"at least {rules.agree_bar:g}"] if rules.agree_bar else []) + [
             f"{rules.agree:g} points more than {here_name}" if rules.agree
             else f"no less than {here_name}"]
-        unflagged = keep(
-            unflagged, lambda r: _agrees(parts[r], here_parts, rules),
+        places = self.keep(
+            places, lambda r: _agrees(parts[r], here_parts, rules),
             lambda r: (f"the judge's parts disagree: without the household knowledge table it "
                        f"scores {parts[r]['towers']:.0f} against {here_parts['towers']:.0f} "
                        f"for {here_name} (a move needs, without the table too, "
                        f"{' and '.join(needs)})"))
-        if not unflagged:
-            t = parts[top]["towers"]
-            return Eligible([], (
-                f"the judge's parts disagree: {where(top)} scores {scores[top]:.0f}, but "
-                f"without the household knowledge table {t:.0f} against {here_parts['towers']:.0f} "
-                f"for {here_name} (a move needs, without the table too, {' and '.join(needs)})"))
-    if rules.known and parts is not None and here_parts is not None \
-            and here_parts.get("named", 0.0) > 0:
-        top = unflagged[0]
-        unflagged = keep(unflagged, lambda r: parts[r].get("credit", 0.0) > 0,
-                         lambda r: "the household knowledge table, which knows this object, "
-                                   "gives it no credit")
-        if not unflagged:
-            return Eligible([], (
-                "the household knowledge table knows this object, and none of its places for "
-                f"it is among the clearly better ones: the best, {where(top)} (score "
-                f"{scores[top]:.0f}), gets no credit from the table"))
-    out: list[str] = []
-    rubbish: bool | None = None
-    for r in unflagged:
-        if is_disposal(category[r]):
-            if rubbish is None:
-                rubbish = is_rubbish()
-            if not rubbish:
-                passed.setdefault(r, "it is a disposal receptacle, and the judge does not rate "
-                                     "the object as rubbish")
-                continue
-        out.append(r)
-    if not out:
-        return Eligible([], (
-            "only disposal receptacles score clearly higher, and the judge does not rate it "
-            "as rubbish"))
-    if rules.lead > 0:
-        def kind(r: str) -> tuple[str, ...]:
-            return kind_of(rules.lead_kind, rooms.get(r, ""), category[r])
+        if places:
+            return places, None
+        t = parts[top]["towers"]
+        return [], (
+            f"the judge's parts disagree: {self.where(top)} scores {self.scores[top]:.0f}, but "
+            f"without the household knowledge table {t:.0f} against {here_parts['towers']:.0f} "
+            f"for {here_name} (a move needs, without the table too, {' and '.join(needs)})")
 
-        top = out[0]
+    def known(self, places: list[str], parts: dict[str, dict[str, float]]
+              ) -> tuple[list[str], str | None]:
+        """An object the table knows goes only to one of the table's places."""
+        top = places[0]
+        places = self.keep(places, lambda r: parts[r].get("credit", 0.0) > 0,
+                           lambda r: "the household knowledge table, which knows this object, "
+                                     "gives it no credit")
+        if places:
+            return places, None
+        return [], (
+            "the household knowledge table knows this object, and none of its places for "
+            f"it is among the clearly better ones: the best, {self.where(top)} (score "
+            f"{self.scores[top]:.0f}), gets no credit from the table")
+
+    def disposal(self, places: list[str], is_rubbish: Callable[[], bool]
+                 ) -> tuple[list[str], str | None]:
+        """A disposal receptacle only for rubbish (``is_rubbish`` asked at most once)."""
+        out: list[str] = []
+        rubbish: bool | None = None
+        for r in places:
+            if is_disposal(self.category[r]):
+                if rubbish is None:
+                    rubbish = is_rubbish()
+                if not rubbish:
+                    self.passed.setdefault(r, "it is a disposal receptacle, and the judge does "
+                                              "not rate the object as rubbish")
+                    continue
+            out.append(r)
+        if out:
+            return out, None
+        return [], ("only disposal receptacles score clearly higher, and the judge does not "
+                    "rate it as rubbish")
+
+    def lead(self, places: list[str], scored: list[str]) -> str | None:
+        """The target must beat the best place of another kind by ``lead``."""
+        rules, scores = self.rules, self.scores
+
+        def kind(r: str) -> tuple[str, ...]:
+            return kind_of(rules.lead_kind, self.rooms.get(r, ""), self.category[r])
+
+        top = places[0]
         rival = next((r for r in scored if kind(r) != kind(top)), None)
         if rival is not None and scores[top] - scores[rival] < rules.lead:
-            return Eligible([], (
-                f"the judge cannot tell {where(top)} (score {scores[top]:.0f}) from "
-                f"{where(rival)} (score {scores[rival]:.0f}), another "
-                f"{_KIND_WORDS[rules.lead_kind]}: a move needs a lead of {rules.lead:g} points"))
-    return Eligible(out, passed=passed)
+            return (
+                f"the judge cannot tell {self.where(top)} (score {scores[top]:.0f}) from "
+                f"{self.where(rival)} (score {scores[rival]:.0f}), another "
+                f"{_KIND_WORDS[rules.lead_kind]}: a move needs a lead of {rules.lead:g} points")
+        return None
 
 
 def _beyond(need: float) -> str:

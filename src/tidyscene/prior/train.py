@@ -363,7 +363,18 @@ def train(
         "embedding": "all-MiniLM-L6-v2",
         **asdict(cfg),
     }
-    record = {
+    fit = {"blend": blend, "calibration": (a_cal, b_cal), "orr_map": metrics,
+           "train_out_of_fold": cv_map, "seconds": seconds}
+    record = training_record(data, cfg, config, fit, torch.__version__)
+    return TrainResult(arrays=arrays, config=config, record=record)
+
+
+def training_record(data: PriorData, cfg: TrainConfig, config: dict, fit: dict,
+                    torch_version: str) -> dict:
+    """The record written beside the weights (``.json``): the settings (``model``, which
+    :func:`recipe` reads back), the data's hashes, and what was fitted -- the blend, the
+    knowledge term, the calibration -- with the ORR mAP of each split and the environment."""
+    return {
         "model": config,
         "data": {
             "sha256": hashes(data, cfg.knowledge_matcher),
@@ -377,11 +388,11 @@ def train(
         },
         "blend": {
             "score": "(tower - t_mu) / t_sd + w * (cos - c_mu) / c_sd",
-            "t_mu": round(float(blend[0]), 6),
-            "t_sd": round(float(blend[1]), 6),
+            "t_mu": round(float(fit["blend"][0]), 6),
+            "t_sd": round(float(fit["blend"][1]), 6),
             "w": cfg.zeroshot_weight,
-            "c_mu": round(float(blend[3]), 6),
-            "c_sd": round(float(blend[4]), 6),
+            "c_mu": round(float(fit["blend"][3]), 6),
+            "c_sd": round(float(fit["blend"][4]), 6),
             "fitted_on": "out-of-fold tower logits and cosines of the train objects",
         },
         "knowledge": {
@@ -399,18 +410,17 @@ def train(
         },
         "calibration": {
             "map": "P(correct) = sigmoid(a * score + b)",
-            "a": round(a_cal, 6),
-            "b": round(b_cal, 6),
+            "a": round(fit["calibration"][0], 6),
+            "b": round(fit["calibration"][1], 6),
             "fitted_on": "out-of-fold scores of the train objects x every annotated "
             "room|receptacle pair, target >= 6 of 10 votes, classes weighted equally",
         },
-        "orr_map": {**metrics, "train_out_of_fold": round(cv_map, 6)},
-        "train_seconds": round(seconds, 1),
+        "orr_map": {**fit["orr_map"], "train_out_of_fold": round(fit["train_out_of_fold"], 6)},
+        "train_seconds": round(fit["seconds"], 1),
         "environment": {
-            "torch": torch.__version__,
+            "torch": torch_version,
             "numpy": np.__version__,
             "machine": platform.machine(),
             "python": platform.python_version(),
         },
     }
-    return TrainResult(arrays=arrays, config=config, record=record)

@@ -240,29 +240,11 @@ def _import(
         seen[oid] = key
         if room is not None and room not in rooms:
             rooms[room] = Room(id=room, category=room_category(room))
-        ext, how = furniture_size(cat)
-        height = f"height from the per-category table ({how})"
-        h = _by_category(MEASURED_HEIGHT, cat)
-        if h is not None:
-            ext = (ext[0], ext[1], h)
-            height = (f"height {h} m measured on Housekeep's episodes (from where the objects "
-                      f"that start on a {normalise(cat)} rest)")
-        center = receptacle_center(pos, cat, ext[2])
-        where = _ANCHOR_WHY[position_anchor(cat)].format(c=normalise(cat))
-        source = (f"estimated: footprint from the per-category table ({how}), {height}, "
-                  f"{where}")
-        pk = packers.get(key)
-        size = pk.get("size") if isinstance(pk, dict) else None
-        if (isinstance(size, list) and len(size) == 2
-                and all(isinstance(s, int | float) and s > 0 for s in size)):
-            ext = (float(size[0]), float(size[1]), ext[2])
-            source = (f"estimated: footprint from the episode's recs_packers rectangle, "
-                      f"{height}, {where}")
         typ = rearrangement_type(cat)
         objects.append(SceneObject(
             id=oid, category=cat, room=room,
             type="other" if typ == "other" else "receptacle",
-            box=Box(center=center, extent=ext, source=source),
+            box=_receptacle_box(cat, pos, packers.get(key)),
             attributes={"housekeep_key": key},
         ))
         rec_ids.append(oid)
@@ -318,6 +300,31 @@ def _import(
     truth = Truth(scene=name, source={**src, "misplaced_count": ep.get("misplaced_count")},
                   items=items)
     return g, truth
+
+
+def _receptacle_box(cat: str, pos, packer) -> Box:
+    """A receptacle's box, estimated (Housekeep gives a position only): the footprint from the
+    episode's ``recs_packers`` rectangle when it has one, else the per-category table; the
+    height measured on the episodes where known, else the table's; the position anchored as
+    the category's anchor says. ``Box.source`` says which."""
+    ext, how = furniture_size(cat)
+    height = f"height from the per-category table ({how})"
+    h = _by_category(MEASURED_HEIGHT, cat)
+    if h is not None:
+        ext = (ext[0], ext[1], h)
+        height = (f"height {h} m measured on Housekeep's episodes (from where the objects "
+                  f"that start on a {normalise(cat)} rest)")
+    center = receptacle_center(pos, cat, ext[2])
+    where = _ANCHOR_WHY[position_anchor(cat)].format(c=normalise(cat))
+    source = (f"estimated: footprint from the per-category table ({how}), {height}, "
+              f"{where}")
+    size = packer.get("size") if isinstance(packer, dict) else None
+    if (isinstance(size, list) and len(size) == 2
+            and all(isinstance(s, int | float) and s > 0 for s in size)):
+        ext = (float(size[0]), float(size[1]), ext[2])
+        source = (f"estimated: footprint from the episode's recs_packers rectangle, "
+                  f"{height}, {where}")
+    return Box(center=center, extent=ext, source=source)
 
 
 def _scene_name(ep: dict, file: str) -> str:
