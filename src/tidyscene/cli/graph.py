@@ -133,7 +133,7 @@ def _check_names(file: Path, kind: str | None, json_out: bool) -> None:
     if kind is not None and kind not in types:
         raise InputError(f"--type {kind!r} with --check: choose one of {', '.join(types)}")
     g = load_scene(file)
-    matcher = load_model(DEFAULT_WEIGHTS).knowledge_matcher
+    matcher = load_model(DEFAULT_WEIGHTS).knowledge_reading
     rows = [m for m in scene_names(g, knowledge(matcher)) if kind is None or m.type == kind]
     counts = summary(rows)
     if json_out:

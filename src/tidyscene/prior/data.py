@@ -79,16 +79,21 @@ class PriorData:
         assert self.e_query is not None and self.e_answer is not None
         return self.e_query[rows].astype(np.float64) @ self.e_answer.T.astype(np.float64)
 
-    def prior_scores(self, model: PriorModel, rows: np.ndarray) -> np.ndarray:
+    def prior_scores(
+        self, model: PriorModel, rows: np.ndarray, matcher: int | None = None
+    ) -> np.ndarray:
         """(len(rows), n_places) blended scores of a model (zero-shot and knowledge terms
-        included when it uses them), before calibration."""
+        included when it uses them), before calibration; the table read by ``matcher`` (the
+        file's own when None, as in training; ``model.knowledge_reading`` as the judge reads
+        it)."""
+        m = model.knowledge_matcher if matcher is None else matcher
         cos = self.cosines(rows) if model.uses_zeroshot else None
         know = (
-            self.credits(model.knowledge_other_room, model.knowledge_matcher)[rows]
+            self.credits(model.knowledge_other_room, m)[rows]
             if model.uses_knowledge and self.know is not None
             else None
         )
-        exact = self.named(model.knowledge_matcher)[rows] if self.exact is not None else None
+        exact = self.named(m)[rows] if self.exact is not None else None
         return model.logit_matrix(self.e_obj[rows], self.e_room, self.e_rec, cos, know, exact)
 
 

@@ -34,7 +34,8 @@ def evaluate(weights: str | Path = DEFAULT_WEIGHTS, data: PriorData | None = Non
     pairs = {}
     for split in ("val", "test"):
         objs, rows = data.split_objects[split], data.split_rows[split]
-        scores = {"prior": data.prior_scores(model, rows)}
+        # the table as the judge reads it (reading 4 for a matcher-1 file)
+        scores = {"prior": data.prior_scores(model, rows, model.knowledge_reading)}
         for name in BASELINE_NAMES:
             scores[name] = load_baseline(name).for_places(data.ann, objs)
         scores["minilm-cosine"] = cosine_scores(data, rows)

@@ -230,7 +230,7 @@ class PriorJudge:
             from tidyscene.llm.embeddings import embed
             from tidyscene.prior.knowledge import knowledge
 
-            kn = knowledge(self.model.knowledge_matcher)
+            kn = knowledge(self.model.knowledge_reading)
             k = kn.terms(
                 [(r.subject_category, r.room_category, r.place_category, r.house_rooms)
                  for r in requests],
@@ -355,7 +355,7 @@ class PriorJudge:
             return None
         from tidyscene.prior.knowledge import knowledge
 
-        kn = knowledge(self.model.knowledge_matcher)
+        kn = knowledge(self.model.knowledge_reading)
         m = kn.match(category)
         if m.entry is None or not kn.opens(category, self.model.knowledge_open):
             return None
@@ -370,7 +370,7 @@ class PriorJudge:
             return 0.0
         from tidyscene.prior.knowledge import knowledge
 
-        return knowledge(self.model.knowledge_matcher).term(
+        return knowledge(self.model.knowledge_reading).term(
             category, room_category, receptacle_category, self.model.knowledge_other_room,
             house=tuple(house_rooms))
 
@@ -383,14 +383,9 @@ class PriorJudge:
             return None
         from tidyscene.prior.knowledge import knowledge
 
-        kn = knowledge(self.model.knowledge_matcher)
-        entry = kn.match(category).entry
-        r = kn.room(room_category)
-        at = r if kn.matcher >= 3 else None
-        return kn.place_match(entry, r, kn.receptacle_kind(receptacle_category, at),
-                              kn.receptacle_part(receptacle_category, at),
-                              self.model.knowledge_other_room,
-                              kn.house(tuple(house_rooms)) if kn.matcher >= 3 else None)
+        return knowledge(self.model.knowledge_reading).term_match(
+            category, room_category, receptacle_category, self.model.knowledge_other_room,
+            house=tuple(house_rooms))
 
     def _rate_rubbish(
         self, requests: list[JudgeRequest], rows: list[int], out: list[Judgement | None]
@@ -401,7 +396,7 @@ class PriorJudge:
         from tidyscene.aeg.safety import RUBBISH
         from tidyscene.prior.knowledge import knowledge
 
-        kn = knowledge(self.model.knowledge_matcher)
+        kn = knowledge(self.model.knowledge_reading)
         left = []
         for i in rows:
             r = requests[i]

@@ -139,7 +139,9 @@ NAMES_FILE = KNOWLEDGE_FILE.with_name("household_names.yaml")
 VOCABULARY_DIR = KNOWLEDGE_FILE.with_name("vocabularies")
 #: Matcher versions: 1 (prior-v8's), 2 (head-aware, with the additions file), 3 (2 with
 #: the public vocabularies' aliases, rooms and room-aware receptacle kinds).
-MATCHERS = (1, 2, 3)
+#: 4: matcher 1 for the names a matcher-1 prior was trained on, 3 for all others
+#: (:mod:`tidyscene.prior.reading`; the judge reads a matcher-1 file so).
+MATCHERS = (1, 2, 3, 4)
 
 DECAY = 0.75
 STAR = 0.75
@@ -171,6 +173,10 @@ GENERIC_KINDS = frozenset({"cabinet", "shelf", "storage_box", "table", "carpet"}
 #: the kind but its part is not known (a plain ``Cabinet`` in a kitchen): halfway, in rank,
 #: between the named part (1) and another part (``DECAY``).
 PART_UNKNOWN = DECAY**0.5
+#: Matcher 3's place rules (module docstring): a named part before an unknown one, rooms that
+#: serve as others, rooms the house lacks. Reading 4 (:mod:`tidyscene.prior.reading`) keeps
+#: only ``serves`` for the names matcher 1 reads.
+RULES = frozenset({"parts", "serves", "absent"})
 
 
 @dataclass(frozen=True)
@@ -710,13 +716,15 @@ class Knowledge:
         part: str | None = None,
         other_room: float = OTHER_ROOM,
         house: frozenset[str] | None = None,
+        rules: frozenset[str] | None = None,
     ) -> float:
         """How well (room, kind[, part]) matches the entry's places, 0..1 (module docstring);
         ``other_room``: the factor of a place of the right kind in another room. Matcher 3 also
         reads ``house``, the table rooms of the house (None: not known), for the rooms that
-        serve as others and the places of rooms the house lacks."""
+        serve as others and the places of rooms the house lacks. ``rules``: which of matcher
+        3's place rules apply (:data:`RULES`; None: all of them for matcher 3, none before)."""
         return max((c for _, c, _ in self._place_credits(entry, room, kind, part, other_room,
-                                                           house)), default=0.0)
+                                                           house, rules)), default=0.0)
 
     def place_match(
         self,
@@ -726,6 +734,7 @@ class Knowledge:
         part: str | None = None,
         other_room: float = OTHER_ROOM,
         house: frozenset[str] | None = None,
+        rules: frozenset[str] | None = None,
     ) -> tuple[int, str] | None:
         """Which of the entry's places gives :meth:`place_credit` its value, and how it fits:
         ``"place"`` (its room and kind), ``"any room"`` (a ``*`` place), ``"part"`` (its room
@@ -734,64 +743,73 @@ class Knowledge:
         ``"related"`` (a kind of its family, or declared related). None: no credit. Explanations
         say which (:mod:`tidyscene.aeg.explain`)."""
         best = None
-        for i, c, how in self._place_credits(entry, room, kind, part, other_room, house):
+        for i, c, how in self._place_credits(entry, room, kind, part, other_room, house, rules):
             if c > 0 and (best is None or c > best[0]):
                 best = (c, i, how)
         return None if best is None else (best[1], best[2])
 
-    def _place_credits(self, entry, room, kind, part, other_room, house):
+    def _rules(self, rules: frozenset[str] | None) -> frozenset[str]:
+        if rules is None:
+            return RULES if self.matcher >= 3 else frozenset()
+        return rules
+
+    def _place_credits(self, entry, room, kind, part, other_room, house, rules=None):
         """``(place index, credit, how)`` of every entry place that fits (:meth:`place_match`)."""
         if kind is None:
             return
-        parts = kind in self.part_words
-        # the absent-room rule speaks only for an object none of whose rooms the house has
-        if house is not None and any(self.present(r, house) for r, _ in entry.places
-                                     if r != "*"):
+        rules = self._rules(rules)
+        if "absent" not in rules:
             house = None
+        parts = kind in self.part_words
+        # the absent-room rule speaks for an object whose usual room the house lacks: its
+        # usual place (the first) credits its kind anywhere -- any kind when the house has
+        # none of the object's rooms, only a specific kind (a desk, not a shelf) otherwise
+        none_present = house is not None and not any(
+            self.present(r, house) for r, _ in entry.places if r != "*")
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
-            at = house if _absent_applies(i, p_kind) else None
+            at = house if house is not None and _absent_applies(i, p_kind, none_present) \
+                else None
             if p_kind == kind:
                 how = "place" if p_room == room else "any room" if p_room == "*" else None
                 c = 1.0 if p_room == room else STAR if p_room == "*" else 0.0
                 if how is None:
-                    c, how = self._room_fit(p_room, room, other_room, at)
+                    c, how = self._room_fit(p_room, room, other_room, at, rules)
                 if p_part and part and p_part != part:
                     c *= DECAY
                     how = "part" if how == "place" else how
-                elif p_part and part is None and parts and self.matcher >= 3:
+                elif p_part and part is None and parts and "parts" in rules:
                     c *= PART_UNKNOWN
                     how = "part" if how == "place" else how
             elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
                 c = GENERIC * (1.0 if p_room in (room, "*") else (
-                    self._room_factor(p_room, room, other_room, at)))
+                    self._room_factor(p_room, room, other_room, at, rules)))
                 how = "related"
             else:
                 continue
             yield i, c * DECAY**i, how
 
-    def _room_fit(self, p_room, room, other_room, house) -> tuple[float, str]:
+    def _room_fit(self, p_room, room, other_room, house, rules) -> tuple[float, str]:
         """:meth:`_room_factor` and which rule gave it."""
-        f = self._room_factor(p_room, room, other_room, house)
-        if self.matcher >= 3 and f > other_room:
+        f = self._room_factor(p_room, room, other_room, house, rules)
+        if f > other_room:
             if room is not None and p_room in self.serves.get(room, ()) and f == ROOM_ALSO:
                 return f, "serves"
             return f, "absent room"
         return f, "other room"
 
     def _room_factor(
-        self, p_room: str, room: str | None, other_room: float, house: frozenset[str] | None
+        self, p_room: str, room: str | None, other_room: float, house: frozenset[str] | None,
+        rules: frozenset[str] = frozenset(),
     ) -> float:
         """The factor of a place of room ``p_room`` for a receptacle in another room ``room``:
         ``other_room``, or with matcher 3 ``ROOM_ALSO`` where ``room`` serves as ``p_room``
         and ``ABSENT_ROOM`` where the house (given only when it has none of the entry's rooms:
         :meth:`_place_credits`) has no room that is or serves as ``p_room``."""
         f = other_room
-        if self.matcher < 3:
-            return f
-        if room is not None and p_room in self.serves.get(room, ()):
+        if "serves" in rules and room is not None and p_room in self.serves.get(room, ()):
             f = max(f, ROOM_ALSO)
-        if house is not None and not self.present(p_room, house):
+        if "absent" in rules and house is not None and not self.present(p_room, house):
             f = max(f, ABSENT_ROOM)
         return f
 
@@ -829,6 +847,25 @@ class Knowledge:
             other_room,
             self.house(tuple(house)) if self.matcher >= 3 else None,
         )
+
+    def term_match(
+        self,
+        obj: str,
+        room: str,
+        receptacle: str,
+        other_room: float = OTHER_ROOM,
+        house: tuple[str, ...] = (),
+    ) -> tuple[int, str] | None:
+        """Which of the object's entry places gives :meth:`term` its value, and how
+        (:meth:`place_match`); None where the table gives the place no credit."""
+        m = self.match(obj)
+        if m.entry is None:
+            return None
+        r = self.room(room)
+        at = r if self.matcher >= 3 else None
+        return self.place_match(
+            m.entry, r, self.receptacle_kind(receptacle, at), self.receptacle_part(receptacle, at),
+            other_room, self.house(tuple(house)) if self.matcher >= 3 else None)
 
     def terms(
         self, triples: list[tuple], other_room: float = OTHER_ROOM
@@ -874,9 +911,12 @@ class Knowledge:
         return m.entry.rubbish
 
 
-def _absent_applies(i: int, kind: str) -> bool:
+def _absent_applies(i: int, kind: str, none_present: bool = True) -> bool:
     """Whether the absent-room rule credits an entry's place ``i`` of ``kind``
-    (:data:`ABSENT_PLACES`)."""
+    (:data:`ABSENT_PLACES` when the house has none of the entry's rooms; else only the usual
+    place, the first, of a specific kind)."""
+    if not none_present:
+        return i == 0 and kind not in GENERIC_KINDS
     if ABSENT_PLACES == "first":
         return i == 0
     if ABSENT_PLACES == "specific":
@@ -910,7 +950,9 @@ def _same_family(a: str, b: str) -> bool:
 
 
 def knowledge(matcher: int = 1) -> Knowledge:
-    """The table as matcher version ``matcher`` reads it (module docstring), one per process."""
+    """The table as matcher version ``matcher`` reads it (module docstring), one per process;
+    4 is the reading of :mod:`tidyscene.prior.reading` (matcher 1 for the names it knew,
+    matcher 3 for the others), which has the same methods."""
     if matcher not in MATCHERS:
         raise ValueError(f"unknown knowledge matcher version {matcher!r}")
     return _knowledge(matcher)
@@ -918,6 +960,10 @@ def knowledge(matcher: int = 1) -> Knowledge:
 
 @lru_cache(maxsize=len(MATCHERS))
 def _knowledge(matcher: int) -> Knowledge:
+    if matcher == 4:
+        from tidyscene.prior.reading import Reading
+
+        return Reading(_knowledge(1), _knowledge(3))  # type: ignore[return-value]
     if matcher >= 3:
         return Knowledge(additions=ADDITIONS_FILE, names=NAMES_FILE, vocabularies=VOCABULARY_DIR)
     return Knowledge(additions=ADDITIONS_FILE if matcher >= 2 else None)

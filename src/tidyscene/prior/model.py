@@ -125,6 +125,14 @@ class PriorModel:
         k = self.arrays.get(KNOWLEDGE)
         return int(round(float(k[5]))) if k is not None and len(k) > 5 else 1
 
+    @property
+    def knowledge_reading(self) -> int:
+        """How the judge reads the table for this file: a matcher-1 file (prior-v8) through
+        reading 4, matcher 1 for the names its weights were trained on and matcher 3 for every
+        other name (:mod:`tidyscene.prior.reading`); a file of another matcher by its own."""
+        m = self.knowledge_matcher
+        return 4 if m == 1 else m
+
     def knowledge_gate(self, e_obj: np.ndarray, exact: np.ndarray | None = None) -> np.ndarray:
         """Per object: 1 where no train object is similar (cosine <= g_lo), 0 from g_hi up; with
         :attr:`knowledge_exact`, also 1 where ``exact`` (the table matches the object at least

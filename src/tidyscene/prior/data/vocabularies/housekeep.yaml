@@ -11,6 +11,11 @@ vocabulary: Housekeep (train objects, receptacles)
 convention: snake_case
 objects: {}
 receptacles: {}
+# The receptacle categories the Housekeep importer writes that the annotations do not name
+# (tidyscene/data/housekeep/scene_metadata/*.yaml, the houses' receptacle names only). Not
+# vocabulary names for coverage; reading 4 (tidyscene/prior/reading.py) reads them, like the
+# annotations' receptacle names, as the default prior was trained and measured.
+scene_receptacles: [bottom_cabinet_no_top, fence, floor_lamp, heater, mirror, monitor, picture, range_hood, shower, standing_tv, towel_rack, trash_can, wall_mounted_tv]
 names:
 - antidepressant
 - baseball

@@ -1,0 +1,182 @@
+"""Reading 4: the table read by matcher 1 for the names a matcher-1 prior was trained on, by
+matcher 3 for every other name.
+
+Why: prior-v8's weights (towers, gate and calibration) were fitted with the table read by
+matcher 1 over Housekeep's names. Retrained with matcher 3 (prior-v9) they read other
+conventions far better but lost on Housekeep, because matcher 3 also re-reads Housekeep's own
+names (``bottom_cabinet`` in a bedroom became a dresser, a plain kitchen cabinet lost part of a
+drawer place's credit, the absent-room rule moved things in Housekeep houses). Reading 4 keeps
+matcher 1 wherever it already knew the name as the weights saw it and lets matcher 3 speak only
+where matcher 1 did not, at inference, with the weights unchanged:
+
+- an **object** name in Housekeep's convention (lower-case snake_case: ``alarm_clock``,
+  ``chocolate_box``) is matched by matcher 1, strength and all; any other spelling (CamelCase
+  ``AlarmClock``, free text ``alarm clock``, LVIS ``stapler_(stapling_machine)``, YCB
+  ``025_mug``, ReplicaCAD ``frl_apartment_cup_01``) by matcher 3, with the public
+  vocabularies' aliases;
+- a **receptacle** name of Housekeep's (the annotations' receptacle names and the importer's,
+  ``vocabularies/housekeep.yaml``: ``bottom_cabinet``, ``table``, ``shower``) keeps matcher 1's
+  kind and part, read without its room; every other name (``SideTable``, ``kitchen cabinet``,
+  ``drawer``, ``desk``, ``frl_apartment_tvstand``) gets matcher 3's kind in its room (a
+  ``SideTable`` in a bedroom is a nightstand, a kitchen ``drawer`` the kitchen cabinet's
+  drawer);
+- the **credit** of a place is matcher 1's when both names are read by matcher 1, plus one room
+  rule of matcher 3's: a room that serves as another (a child's room is a bedroom too, so a
+  pillow's bed there is a right place, at ``ROOM_ALSO``). Where either name is read by matcher
+  3, matcher 3's rules apply in full: the house's rooms (the absent-room rule: desk things go to
+  the desk wherever it stands) and a named part before an unknown one (a fork's drawer above a
+  plain kitchen cabinet).
+
+Rooms are read alike by every matcher. So a Housekeep object, receptacle or room name keeps
+exactly the reading prior-v8 was trained and measured with, apart from the child's room's
+bedroom places (``tests/prior/test_reading.py`` checks every name of the annotations and of
+every shipped house).
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+import numpy as np
+
+from tidyscene.prior.knowledge import OTHER_ROOM, Entry, Knowledge, Match
+
+#: The reading's version number, after the matchers' (``tidyscene.prior.knowledge.MATCHERS``).
+READING = 4
+#: Housekeep's naming convention: lower-case ASCII words, each starting with a letter, joined
+#: by underscores (or a hyphen: ``set-top_box``); no instance or item numbers.
+TRAINED_CONVENTION = re.compile(r"[a-z][a-z0-9]*(?:[_-][a-z][a-z0-9]*)*")
+#: The vocabulary whose receptacle names the weights were trained on.
+TRAINED_VOCABULARY = "housekeep"
+#: Matcher 3's rules kept for names matcher 1 reads (module docstring).
+TRAINED_RULES = frozenset({"serves"})
+
+
+class Reading:
+    """Matcher 1 (``trained``) where it knew the name, matcher 3 (``wide``) elsewhere; the
+    methods the judge, the explanations and ``graph categories --check`` call, with
+    :class:`~tidyscene.prior.knowledge.Knowledge`'s signatures."""
+
+    matcher = READING
+
+    def __init__(self, trained: Knowledge, wide: Knowledge):
+        if trained.matcher != 1 or wide.matcher != 3:
+            raise ValueError("reading 4 combines matcher 1 and matcher 3")
+        self.trained = trained
+        self.wide = wide
+        # what the vocabularies, rooms and coverage read are matcher 3's
+        self.sha = wide.sha
+        self.rooms = wide.rooms
+        self.room_synonyms = wide.room_synonyms
+        self.serves = wide.serves
+        self.vocabularies = wide.vocabularies
+        self.names = wide.names
+        self.rec_kind = wide.rec_kind
+        vocab = wide.vocabularies[TRAINED_VOCABULARY]
+        self.trained_receptacles = frozenset(
+            n for n in vocab["names"] if trained.receptacle_match(n)[1] == "exact"
+        ) | frozenset(vocab.get("scene_receptacles") or ())
+
+    # ------------------------------------------------------------------ which matcher reads
+    def conventional(self, category: str) -> bool:
+        """Whether ``category`` is spelled in Housekeep's convention, with no dataset prefix
+        (module docstring)."""
+        text = str(category)
+        return (TRAINED_CONVENTION.fullmatch(text) is not None
+                and not text.startswith(self.wide.strip_prefixes))
+
+    def reads_object(self, category: str) -> Knowledge:
+        """The matcher that reads an object name."""
+        return self.trained if self.conventional(category) else self.wide
+
+    @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
+    def reads_receptacle(self, category: str) -> Knowledge:
+        """The matcher that reads a receptacle name: matcher 1 for one of Housekeep's
+        receptacle names (the weights were trained on them), else matcher 3, in its room."""
+        return self.trained if category in self.trained_receptacles else self.wide
+
+    # ------------------------------------------------------------------ names
+    def match(self, category: str) -> Match:
+        return self.reads_object(category).match(category)
+
+    def named(self, category: str) -> bool:
+        return self.reads_object(category).named(category)
+
+    def opens(self, category: str, strength: float) -> bool:
+        return self.reads_object(category).opens(category, strength)
+
+    def is_rubbish(self, category: str, min_strength: float = 0.8) -> bool | None:
+        return self.reads_object(category).is_rubbish(category, min_strength)
+
+    def room(self, category: str) -> str | None:
+        return self.trained.room(category)
+
+    def house(self, room_categories: tuple[str, ...]) -> frozenset[str] | None:
+        return self.wide.house(room_categories)
+
+    def clean(self, category: str) -> str:
+        return self.wide.clean(category)
+
+    def receptacle_match(self, category: str, room: str | None = None) -> tuple[str | None, str]:
+        kn = self.reads_receptacle(category)
+        return kn.receptacle_match(category, room if kn is self.wide else None)
+
+    def receptacle_kind(self, category: str, room: str | None = None) -> str | None:
+        return self.receptacle_match(category, room)[0]
+
+    def receptacle_part(self, category: str, room: str | None = None) -> str | None:
+        kn = self.reads_receptacle(category)
+        return kn.receptacle_part(category, room if kn is self.wide else None)
+
+    def full_name(self, category: str) -> str | None:
+        return self.wide.full_name(category)
+
+    def _room_exact(self, snake: str) -> str | None:
+        return self.wide._room_exact(snake)
+
+    def _not_a_receptacle(self, words: list[str]) -> bool:
+        return self.wide._not_a_receptacle(words)
+
+    # ------------------------------------------------------------------ the term
+    def _place(self, obj: str, room: str, receptacle: str, house: tuple[str, ...]):
+        """``(entry, strength, credit arguments, rules)`` of one question, or None when the
+        object matches no entry."""
+        m = self.match(obj)
+        if m.entry is None:
+            return None
+        r = self.room(room)
+        rec = self.reads_receptacle(receptacle)
+        wide = self.reads_object(obj) is self.wide or rec is self.wide
+        at = r if rec is self.wide else None
+        args = (r, rec.receptacle_kind(receptacle, at), rec.receptacle_part(receptacle, at))
+        return m.entry, m.strength, args, (None if wide else TRAINED_RULES), (
+            self.wide.house(tuple(house)) if wide else None)
+
+    def term(self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM,
+             house: tuple[str, ...] = ()) -> float:
+        """Match strength times place credit (module docstring: which matcher's rules)."""
+        got = self._place(obj, room, receptacle, house)
+        if got is None:
+            return 0.0
+        entry, strength, args, rules, at = got
+        return strength * self.wide.place_credit(entry, *args, other_room, at, rules=rules)
+
+    def term_match(self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM,
+                   house: tuple[str, ...] = ()) -> tuple[int, str] | None:
+        """:meth:`Knowledge.term_match`: which entry place gives :meth:`term` its value."""
+        got = self._place(obj, room, receptacle, house)
+        if got is None:
+            return None
+        entry, _, args, rules, at = got
+        return self.wide.place_match(entry, *args, other_room, at, rules=rules)
+
+    def place_credit(self, entry: Entry, *args, **kwargs) -> float:
+        return self.wide.place_credit(entry, *args, **kwargs)
+
+    def terms(self, triples: list[tuple], other_room: float = OTHER_ROOM) -> np.ndarray:
+        """:meth:`term` of many ``(object, room, receptacle[, house rooms])``."""
+        distinct = list(dict.fromkeys(triples))
+        got = {t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
+               for t in distinct}
+        return np.array([got[t] for t in triples], dtype=np.float64)
