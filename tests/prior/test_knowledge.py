@@ -252,7 +252,7 @@ def test_matcher_1_is_unchanged_and_is_what_prior_v7_reads(kn):
     assert load_model(TEST_DATA / "prior-v7.npz").knowledge_matcher == 1
     assert load_model(DEFAULT_WEIGHTS).knowledge_matcher in (1, 2, 3)
     with pytest.raises(ValueError, match="matcher"):
-        knowledge(5)
+        knowledge(4)
 
 
 def test_an_addition_naming_a_known_name_is_refused_at_load(tmp_path):

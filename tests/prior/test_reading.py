@@ -18,7 +18,7 @@ from tidyscene.judging import JudgeRequest
 from tidyscene.prior.check import CheckHouse, house_requests
 from tidyscene.prior.judge import PriorJudge
 from tidyscene.prior.knowledge import knowledge
-from tidyscene.prior.reading import READING, Reading
+from tidyscene.prior.reading import READING, Reading, table
 from tidyscene.scene.importers.housekeep import room_category
 
 HOUSES = sorted(SCENE_METADATA.glob("*.yaml"))
@@ -26,7 +26,7 @@ HOUSES = sorted(SCENE_METADATA.glob("*.yaml"))
 
 @pytest.fixture(scope="module")
 def kn():
-    return knowledge(READING)
+    return table(READING)
 
 
 @pytest.fixture(scope="module")

@@ -124,9 +124,9 @@ def categories_cmd(
 def _check_names(file: Path, kind: str | None, json_out: bool) -> None:
     """``graph categories --check``: one row per room, carriable and receptacle."""
     from tidyscene.errors import InputError
-    from tidyscene.prior.knowledge import knowledge
     from tidyscene.prior.model import DEFAULT_WEIGHTS, load_model
     from tidyscene.prior.names import scene_names, summary
+    from tidyscene.prior.reading import table
     from tidyscene.scene.io import load_scene
 
     types = ("room", "carriable", "receptacle")
@@ -134,7 +134,7 @@ def _check_names(file: Path, kind: str | None, json_out: bool) -> None:
         raise InputError(f"--type {kind!r} with --check: choose one of {', '.join(types)}")
     g = load_scene(file)
     matcher = load_model(DEFAULT_WEIGHTS).knowledge_reading
-    rows = [m for m in scene_names(g, knowledge(matcher)) if kind is None or m.type == kind]
+    rows = [m for m in scene_names(g, table(matcher)) if kind is None or m.type == kind]
     counts = summary(rows)
     if json_out:
         print_json({"file": str(file), "matcher": matcher, "names": [m.as_dict() for m in rows],

@@ -19,6 +19,7 @@ from tidyscene.bench.annotations import (
 from tidyscene.bench.orr import split_objects
 from tidyscene.prior.knowledge import KNOWLEDGE_FILE, OTHER_ROOM, Knowledge, knowledge
 from tidyscene.prior.model import PriorModel
+from tidyscene.prior.reading import table
 from tidyscene.prior.texts import answer, phrase, query
 
 
@@ -53,7 +54,7 @@ class PriorData:
             return self.know
         if (other_room, matcher) not in self._credits:
             self._credits[other_room, matcher] = _credit_matrix(
-                self.ann, knowledge(matcher), other_room
+                self.ann, table(matcher), other_room
             )
         return self._credits[other_room, matcher]
 
@@ -63,7 +64,7 @@ class PriorData:
         assert self.exact is not None
         if matcher == 1:
             return self.exact
-        return _named(self.ann, knowledge(matcher))
+        return _named(self.ann, table(matcher))
 
     def opens(self, strength: float, matcher: int = 1) -> np.ndarray:
         """(n_objects,) whether the table matches each object at least ``strength`` strongly
@@ -71,7 +72,7 @@ class PriorData:
         :meth:`named`)."""
         if strength >= 1.0:
             return self.named(matcher)
-        kn = knowledge(matcher)
+        kn = table(matcher)
         return np.array([kn.opens(o, strength) for o in self.ann.objects])
 
     def cosines(self, rows: np.ndarray) -> np.ndarray:

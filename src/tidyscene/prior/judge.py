@@ -228,9 +228,9 @@ class PriorJudge:
             parts["blend"] = out
         if self.model.uses_knowledge:
             from tidyscene.llm.embeddings import embed
-            from tidyscene.prior.knowledge import knowledge
+            from tidyscene.prior.reading import table
 
-            kn = knowledge(self.model.knowledge_reading)
+            kn = table(self.model.knowledge_reading)
             k = kn.terms(
                 [(r.subject_category, r.room_category, r.place_category, r.house_rooms)
                  for r in requests],
@@ -353,9 +353,9 @@ class PriorJudge:
         (:mod:`tidyscene.aeg.explain`)."""
         if not self.model.uses_knowledge:
             return None
-        from tidyscene.prior.knowledge import knowledge
+        from tidyscene.prior.reading import table
 
-        kn = knowledge(self.model.knowledge_reading)
+        kn = table(self.model.knowledge_reading)
         m = kn.match(category)
         if m.entry is None or not kn.opens(category, self.model.knowledge_open):
             return None
@@ -368,9 +368,9 @@ class PriorJudge:
         placement requests carry them)."""
         if not self.model.uses_knowledge:
             return 0.0
-        from tidyscene.prior.knowledge import knowledge
+        from tidyscene.prior.reading import table
 
-        return knowledge(self.model.knowledge_reading).term(
+        return table(self.model.knowledge_reading).term(
             category, room_category, receptacle_category, self.model.knowledge_other_room,
             house=tuple(house_rooms))
 
@@ -381,9 +381,9 @@ class PriorJudge:
         table_places(category).places, how)``, or None where the table gives it no credit."""
         if self.model.uses_knowledge is False or self.table_places(category) is None:
             return None
-        from tidyscene.prior.knowledge import knowledge
+        from tidyscene.prior.reading import table
 
-        return knowledge(self.model.knowledge_reading).term_match(
+        return table(self.model.knowledge_reading).term_match(
             category, room_category, receptacle_category, self.model.knowledge_other_room,
             house=tuple(house_rooms))
 
@@ -394,9 +394,9 @@ class PriorJudge:
         where it knows the object (matched at strength >= 0.8): 100 for a rubbish entry, 0
         otherwise. Returns the rows left for the cosine fallback."""
         from tidyscene.aeg.safety import RUBBISH
-        from tidyscene.prior.knowledge import knowledge
+        from tidyscene.prior.reading import table
 
-        kn = knowledge(self.model.knowledge_reading)
+        kn = table(self.model.knowledge_reading)
         left = []
         for i in rows:
             r = requests[i]

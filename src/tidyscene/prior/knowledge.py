@@ -54,10 +54,14 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   vocabulary's receptacle aliases, then version 2's steps;
 - a room may serve as others (``room_serves``: a child's room is a bedroom too): their places
   credit it at ``ROOM_ALSO``;
-- when a house has none of an entry's rooms (nor one serving as them), its first place credits
-  its kind in any room at ``ABSENT_ROOM`` (``ABSENT_PLACES``): the object goes to its usual kind
-  of receptacle wherever that stands. The house is the requests' ``house_rooms``; without them
-  (training, a place asked about alone) this rule is off;
+- a place of a room the house lacks (nor one serving as it) credits its kind in the rooms that
+  stand in for that room (``room_stands_in``: a bedroom for a home office) at ``STAND_IN``, a
+  rank later per later stand-in; where no stand-in is in the house, the entry's first place
+  credits its kind in any room at ``ABSENT_ROOM`` (``ABSENT_PLACES``) -- any kind when the house
+  has none of the entry's rooms, a specific one (a desk, not a shelf) when only the usual room
+  is missing: the object goes to its usual kind of receptacle wherever that stands. The house
+  is the requests' ``house_rooms``; without them (training, a place asked about alone) this
+  rule is off;
 - a receptacle of a kind with parts whose part is not known (a kitchen ``Cabinet``) gets
   ``PART_UNKNOWN`` of a place naming a part (a fork's drawer), no longer full credit.
 
@@ -139,9 +143,7 @@ NAMES_FILE = KNOWLEDGE_FILE.with_name("household_names.yaml")
 VOCABULARY_DIR = KNOWLEDGE_FILE.with_name("vocabularies")
 #: Matcher versions: 1 (prior-v8's), 2 (head-aware, with the additions file), 3 (2 with
 #: the public vocabularies' aliases, rooms and room-aware receptacle kinds).
-#: 4: matcher 1 for the names a matcher-1 prior was trained on, 3 for all others
-#: (:mod:`tidyscene.prior.reading`; the judge reads a matcher-1 file so).
-MATCHERS = (1, 2, 3, 4)
+MATCHERS = (1, 2, 3)
 
 DECAY = 0.75
 STAR = 0.75
@@ -163,6 +165,9 @@ ROOM_ALSO = DECAY
 #: receptacle wherever that stands (a stapler to the bedroom desk in a house without a home
 #: office). A house with one of its rooms keeps the other rooms' places at ``other_room``.
 ABSENT_ROOM = STAR
+#: Matcher 3: a place of a room the house lacks, in the first room standing in for it
+#: (``room_stands_in``; later ones a rank later each), as one rank later.
+STAND_IN = ABSENT_ROOM
 #: Matcher 3: which places of such an entry the absent-room rule credits: ``"all"``,
 #: ``"first"`` (its usual place only) or ``"specific"`` (not a generic kind: cabinet, shelf,
 #: box, table, floor -- the towers judge those).
@@ -313,6 +318,7 @@ class Knowledge:
         self.vocab_recs: dict[str, str] = {}  # matcher 3: a vocabulary's receptacle -> kind
         self.rec_by_room: dict[str, dict[str, str]] = {}  # spelling -> {room: kind}
         self.serves: dict[str, tuple[str, ...]] = {}  # room -> the rooms it also serves as
+        self.stands_in: dict[str, tuple[str, ...]] = {}  # room -> rooms taking its things
         self.strip_prefixes: tuple[str, ...] = ()
         self.vocabularies: dict[str, dict] = {}  # name -> the file's data (coverage, headers)
         if self.matcher >= 3:
@@ -362,6 +368,11 @@ class Knowledge:
             if bad:
                 raise ValueError(f"room_serves: unknown room {bad[0]!r}")
             self.serves[room] = tuple(others)
+        for room, others in (data.get("room_stands_in") or {}).items():
+            bad = [r for r in (room, *others) if r not in rooms]
+            if bad:
+                raise ValueError(f"room_stands_in: unknown room {bad[0]!r}")
+            self.stands_in[room] = tuple(others)
         for spelling, by_room in (data.get("receptacles_by_room") or {}).items():
             for room, kind in by_room.items():
                 if room not in rooms or kind not in kinds:
@@ -761,20 +772,28 @@ class Knowledge:
         if "absent" not in rules:
             house = None
         parts = kind in self.part_words
-        # the absent-room rule speaks for an object whose usual room the house lacks: its
-        # usual place (the first) credits its kind anywhere -- any kind when the house has
-        # none of the object's rooms, only a specific kind (a desk, not a shelf) otherwise
+        # the absent-room rule speaks for the places of rooms the house lacks: a place of such
+        # a room credits its kind in a room that stands in for it (room_stands_in: a bedroom
+        # for a home office); where none stands in, the usual place (the first) credits its
+        # kind anywhere -- any kind when the house has none of the object's rooms, only a
+        # specific kind (a desk, not a shelf) otherwise
         none_present = house is not None and not any(
             self.present(r, house) for r, _ in entry.places if r != "*")
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
-            at = house if house is not None and _absent_applies(i, p_kind, none_present) \
-                else None
+            absent = house is not None and p_room != "*" and not self.present(p_room, house)
+            stands = [r for r in self.stands_in.get(p_room, ()) if r in house] if absent else []
+            # the first room standing in takes the place at STAND_IN, later ones a rank later
+            stand_in = STAND_IN * DECAY ** stands.index(room) if room in stands else 0.0
+            at = house if (absent and not stands
+                           and _absent_applies(i, p_kind, none_present)) else None
             if p_kind == kind:
                 how = "place" if p_room == room else "any room" if p_room == "*" else None
                 c = 1.0 if p_room == room else STAR if p_room == "*" else 0.0
                 if how is None:
                     c, how = self._room_fit(p_room, room, other_room, at, rules)
+                    if stand_in > c:
+                        c, how = stand_in, "absent room"
                 if p_part and part and p_part != part:
                     c *= DECAY
                     how = "part" if how == "place" else how
@@ -782,8 +801,9 @@ class Knowledge:
                     c *= PART_UNKNOWN
                     how = "part" if how == "place" else how
             elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
-                c = GENERIC * (1.0 if p_room in (room, "*") else (
-                    self._room_factor(p_room, room, other_room, at, rules)))
+                c = GENERIC * (1.0 if p_room in (room, "*") else max(
+                    self._room_factor(p_room, room, other_room, at, rules),
+                    stand_in))
                 how = "related"
             else:
                 continue
@@ -950,9 +970,8 @@ def _same_family(a: str, b: str) -> bool:
 
 
 def knowledge(matcher: int = 1) -> Knowledge:
-    """The table as matcher version ``matcher`` reads it (module docstring), one per process;
-    4 is the reading of :mod:`tidyscene.prior.reading` (matcher 1 for the names it knew,
-    matcher 3 for the others), which has the same methods."""
+    """The table as matcher version ``matcher`` reads it (module docstring), one per process
+    (:func:`tidyscene.prior.reading.table` also gives reading 4)."""
     if matcher not in MATCHERS:
         raise ValueError(f"unknown knowledge matcher version {matcher!r}")
     return _knowledge(matcher)
@@ -960,10 +979,6 @@ def knowledge(matcher: int = 1) -> Knowledge:
 
 @lru_cache(maxsize=len(MATCHERS))
 def _knowledge(matcher: int) -> Knowledge:
-    if matcher == 4:
-        from tidyscene.prior.reading import Reading
-
-        return Reading(_knowledge(1), _knowledge(3))  # type: ignore[return-value]
     if matcher >= 3:
         return Knowledge(additions=ADDITIONS_FILE, names=NAMES_FILE, vocabularies=VOCABULARY_DIR)
     return Knowledge(additions=ADDITIONS_FILE if matcher >= 2 else None)

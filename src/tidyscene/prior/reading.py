@@ -20,12 +20,13 @@ where matcher 1 did not, at inference, with the weights unchanged:
   ``drawer``, ``desk``, ``frl_apartment_tvstand``) gets matcher 3's kind in its room (a
   ``SideTable`` in a bedroom is a nightstand, a kitchen ``drawer`` the kitchen cabinet's
   drawer);
-- the **credit** of a place is matcher 1's when both names are read by matcher 1, plus one room
-  rule of matcher 3's: a room that serves as another (a child's room is a bedroom too, so a
-  pillow's bed there is a right place, at ``ROOM_ALSO``). Where either name is read by matcher
-  3, matcher 3's rules apply in full: the house's rooms (the absent-room rule: desk things go to
-  the desk wherever it stands) and a named part before an unknown one (a fork's drawer above a
-  plain kitchen cabinet).
+- the **credit** of a place is matcher 1's when both names are read by matcher 1 and the house
+  names its rooms as Housekeep does (``living_room``, not ``LivingRoom`` or ``living room``),
+  plus one room rule of matcher 3's: a room that serves as another (a child's room is a
+  bedroom too, so a pillow's bed there is a right place, at ``ROOM_ALSO``). Elsewhere matcher
+  3's rules apply in full: the house's rooms (the absent-room rule and the rooms standing in
+  for a missing one: desk things go to the desk wherever it stands) and a named part before an
+  unknown one (a fork's drawer above a plain kitchen cabinet).
 
 Rooms are read alike by every matcher. So a Housekeep object, receptacle or room name keeps
 exactly the reading prior-v8 was trained and measured with, apart from the child's room's
@@ -40,10 +41,12 @@ from functools import lru_cache
 
 import numpy as np
 
-from tidyscene.prior.knowledge import OTHER_ROOM, Entry, Knowledge, Match
+from tidyscene.prior.knowledge import MATCHERS, OTHER_ROOM, Entry, Knowledge, Match, knowledge
 
 #: The reading's version number, after the matchers' (``tidyscene.prior.knowledge.MATCHERS``).
 READING = 4
+#: Every way the table can be read: the matchers, then reading 4.
+READINGS = (*MATCHERS, READING)
 #: Housekeep's naming convention: lower-case ASCII words, each starting with a letter, joined
 #: by underscores (or a hyphen: ``set-top_box``); no instance or item numbers.
 TRAINED_CONVENTION = re.compile(r"[a-z][a-z0-9]*(?:[_-][a-z][a-z0-9]*)*")
@@ -73,6 +76,7 @@ class Reading:
         self.vocabularies = wide.vocabularies
         self.names = wide.names
         self.rec_kind = wide.rec_kind
+        self._room_names = frozenset(trained.rooms)
         vocab = wide.vocabularies[TRAINED_VOCABULARY]
         self.trained_receptacles = frozenset(
             n for n in vocab["names"] if trained.receptacle_match(n)[1] == "exact"
@@ -95,6 +99,14 @@ class Reading:
         """The matcher that reads a receptacle name: matcher 1 for one of Housekeep's
         receptacle names (the weights were trained on them), else matcher 3, in its room."""
         return self.trained if category in self.trained_receptacles else self.wide
+
+    @lru_cache(maxsize=1024)  # noqa: B019 - one instance per process
+    def trained_house(self, house: tuple[str, ...]) -> bool:
+        """Whether every room of a house is named as Housekeep names rooms (the table's room
+        names: ``living_room``, ``childs_room``); a house with a ``LivingRoom`` or a
+        ``living room`` is read by matcher 3's rules for every object and place in it, so one
+        ranking never mixes the two readings' rules."""
+        return all(h in self._room_names for h in house)
 
     # ------------------------------------------------------------------ names
     def match(self, category: str) -> Match:
@@ -147,7 +159,8 @@ class Reading:
             return None
         r = self.room(room)
         rec = self.reads_receptacle(receptacle)
-        wide = self.reads_object(obj) is self.wide or rec is self.wide
+        wide = (self.reads_object(obj) is self.wide or rec is self.wide
+                or not self.trained_house(house))
         at = r if rec is self.wide else None
         args = (r, rec.receptacle_kind(receptacle, at), rec.receptacle_part(receptacle, at))
         return m.entry, m.strength, args, (None if wide else TRAINED_RULES), (
@@ -180,3 +193,15 @@ class Reading:
         got = {t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
                for t in distinct}
         return np.array([got[t] for t in triples], dtype=np.float64)
+
+
+def table(version: int) -> Knowledge | Reading:
+    """The table as matcher ``version`` (1-3) or reading 4 reads it, one per process."""
+    if version == READING:
+        return _reading()
+    return knowledge(version)
+
+
+@lru_cache(maxsize=1)
+def _reading() -> Reading:
+    return Reading(knowledge(1), knowledge(3))

@@ -20,6 +20,29 @@ room_serves:
   garden_shed: [garage]
   storage_room: [closet]
 
+# A room the house lacks, and the rooms that take its things when it does, best first (a desk
+# in the bedroom is the home office's desk; a house without a garage keeps the sports gear in a
+# closet or the bedroom). Matcher 3's absent-room rule credits the missing room's places in the
+# first of them that the house has at ABSENT_ROOM, in the next ones a rank later each; only when
+# none of them is in the house does the usual place count anywhere.
+room_stands_in:
+  home_office: [bedroom, living_room]
+  exercise_room: [bedroom, living_room, garage]
+  playroom: [childs_room, living_room, bedroom]
+  childs_room: [bedroom]
+  television_room: [living_room]
+  dining_room: [kitchen, living_room]
+  pantry_room: [kitchen]
+  closet: [bedroom, corridor]
+  corridor: [lobby, living_room]
+  lobby: [corridor, living_room]
+  garage: [garden_shed, storage_room, utility_room]
+  garden_shed: [garage, storage_room]
+  utility_room: [laundry_room, garage]
+  laundry_room: [utility_room, bathroom]
+  storage_room: [closet, garage, utility_room]
+  patio: [garage, garden_shed]
+
 # Spellings whose kind depends on the room (snake_case; CamelCase is split first: SideTable is
 # side_table). A room not listed keeps the spelling's own kind.
 receptacles_by_room:
