@@ -105,9 +105,20 @@ def test_place_match_says_how_a_place_fits(kn):
     assert kn.place_match(e, "kitchen", "fridge", None, 0.0) is None
     e = kn.match("stapler").entry
     house = frozenset({"bedroom", "kitchen"})
-    assert kn.place_match(e, "bedroom", "desk", None, 0.0, house) == (0, "absent room")
+    # a bedroom stands in for the missing home office
+    assert kn.place_match(e, "bedroom", "desk", None, 0.0, house) == (0, "stands in")
     # place_credit is the credit of that match
     assert kn.place_credit(e, "bedroom", "desk", None, 0.0, house) == pytest.approx(0.75)
+    # no room standing in: the usual place's kind counts anywhere
+    no_stand_in = frozenset({"garage", "bathroom"})
+    assert kn.place_match(e, "garage", "desk", None, 0.0, no_stand_in) == (0, "absent room")
+    pen = kn.match("pen").entry
+    assert any(r == "kitchen" for r, _ in pen.places)  # the house has one of its rooms
+    assert kn.place_match(pen, "garage", "desk", None, 0.0, frozenset({"garage", "kitchen"})) \
+        == (0, "usual room absent")
+    # ... but only for a specific kind: a shelf would be whatever shelf the towers like
+    assert kn.place_match(kn.match("pen").entry, "garage", "shelf", None, 0.0,
+                          frozenset({"garage", "kitchen"})) is None
 
 
 def test_every_vocabulary_names_its_source_and_aliases_known_kinds(kn):

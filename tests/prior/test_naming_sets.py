@@ -25,10 +25,13 @@ def test_each_set_is_one_house_of_40_plus_objects_lacking_usual_rooms(name):
     assert all(ok <= set(h.places) for ok in h.objects.values())
 
 
-def test_the_sets_are_in_four_conventions():
+def test_the_sets_are_in_five_conventions():
     names = {n: list(load_check(n).houses[0].objects) for n in NAMING_SETS}
     assert all(o[0].isupper() and " " not in o and "_" not in o for o in names["camelcase"])
     assert all(o == o.lower() and "_" not in o for o in names["freetext"])
     assert any("(" in o for o in names["freetext"])  # LVIS's senses in brackets
     assert all(o == o.lower() and "_" not in o for o in names["scannet"])
     assert all(" " not in o and o == o.lower() for o in names["snake_case"])
+    # ReplicaCAD's assets and YCB's numbered objects, HSSD's furniture where ReplicaCAD has none
+    numbered = [o for o in names["replicacad"] if o[:3].isdigit() or o.startswith("frl_")]
+    assert len(numbered) >= 40

@@ -459,6 +459,11 @@ class Grounding:
                            f"{_a(room_words(p_room))}"),
                 "absent room": (f"this house has none of their rooms, so {kind} counts "
                                 f"wherever it stands, and {where} is one"),
+                "usual room absent": (f"this house has no {room_words(p_room)}, the usual "
+                                      f"room, so {kind} counts wherever it stands, and "
+                                      f"{where} is one"),
+                "stands in": (f"this house has no {room_words(p_room)}, and {where} is "
+                              f"{kind} in a room that takes its things"),
                 "related": f"{where} is a kind related to {kind}",
                 "other room": f"{where} is {kind}, in another room than its place's",
             }[how]

@@ -750,7 +750,10 @@ class Knowledge:
         """Which of the entry's places gives :meth:`place_credit` its value, and how it fits:
         ``"place"`` (its room and kind), ``"any room"`` (a ``*`` place), ``"part"`` (its room
         and kind, another or an unknown part), ``"serves"`` (a room that serves as its room),
-        ``"absent room"`` (its kind; the house lacks its room), ``"other room"`` or
+        ``"absent room"`` (its kind; the house has none of the entry's rooms), ``"usual room
+        absent"`` (its kind; the house lacks the usual room, the first place's),
+        ``"stands in"`` (its kind, in a room standing in for its room, which the house lacks),
+        ``"other room"`` or
         ``"related"`` (a kind of its family, or declared related). None: no credit. Explanations
         say which (:mod:`tidyscene.aeg.explain`)."""
         best = None
@@ -792,8 +795,10 @@ class Knowledge:
                 c = 1.0 if p_room == room else STAR if p_room == "*" else 0.0
                 if how is None:
                     c, how = self._room_fit(p_room, room, other_room, at, rules)
+                    if how == "absent room" and not none_present:
+                        how = "usual room absent"
                     if stand_in > c:
-                        c, how = stand_in, "absent room"
+                        c, how = stand_in, "stands in"
                 if p_part and part and p_part != part:
                     c *= DECAY
                     how = "part" if how == "place" else how
