@@ -324,8 +324,8 @@ def readme_relate_args(d: Path) -> list[str]:
     """The user docs' own ``graph relate scene.json ...`` example, run as written in a folder
     that has the ``scene.json`` it names."""
     scene(d)
-    lines = [ln for doc in (ROOT / "README.md", ROOT / "docs" / "usage.md")
-             for ln in doc.read_text(encoding="utf-8").splitlines()
+    docs = [d for d in (ROOT / "README.md", ROOT / "docs" / "usage.md") if d.is_file()]
+    lines = [ln for doc in docs for ln in doc.read_text(encoding="utf-8").splitlines()
              if ln.strip().startswith("tidyscene graph relate scene.json")]
     assert lines, "the docs no longer show graph relate on scene.json"
     return lines[0].split("#", 1)[0].split()[1:]
