@@ -151,11 +151,16 @@ def test_a_signal_during_the_recording_kills_ffmpeg_and_leaves_no_temporary_file
             assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
             time.sleep(0.05)
         time.sleep(0.5)  # frames are being written
+        # the run is frozen while ffmpeg is checked and the signal queued: on a loaded machine
+        # the run could otherwise finish between the check and the signal (exit 1, no signal)
+        proc.send_signal(signal.SIGSTOP)
         assert _ffmpegs_writing_into(out)
         proc.send_signal(sig)
+        proc.send_signal(signal.SIGCONT)
         _, err = proc.communicate(timeout=120)
     finally:
         if proc.poll() is None:
+            proc.send_signal(signal.SIGCONT)
             proc.kill()
     assert proc.returncode == code, err
     assert "Traceback" not in err, err
