@@ -74,8 +74,8 @@ def embedded_texts(cache: Path) -> int:
 
     n = 0
     for f in cache.glob("house-*.npz"):
-        with np.load(f) as z:
-            n += len(z["texts"])
+        with np.load(f) as z:  # texts as one byte string and their ends (tidyscene.llm.vectors)
+            n += len(z["text_ends"]) if "text_ends" in z else len(z["texts"])
     return n
 
 
