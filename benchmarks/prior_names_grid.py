@@ -56,22 +56,23 @@ ABLATIONS = {
 def ablate(name):
     """Matcher 3 with part ``name`` off (a fresh table instance; caches cleared)."""
     import tidyscene.prior.knowledge as K
+    import tidyscene.prior.places as P  # the place credit reads its constants here
 
     K._knowledge.cache_clear()
     K.Knowledge.receptacle_match.cache_clear()
     K.Knowledge.receptacle_part.cache_clear()
     K.Knowledge.house.cache_clear()
-    K.ABSENT_ROOM, K.PART_UNKNOWN, K.ABSENT_PLACES = K.STAR, K.DECAY**0.5, "first"
+    P.ABSENT_ROOM, P.PART_UNKNOWN, P.ABSENT_PLACES = P.STAR, P.DECAY**0.5, "first"
     kn = K.knowledge(3)
     for part in name.split("+"):
         if part == "absent":
-            K.ABSENT_ROOM = 0.0
+            P.ABSENT_ROOM = 0.0
         elif part.startswith("absent="):  # the absent-room factor at another value
-            K.ABSENT_ROOM = float(part.partition("=")[2])
+            P.ABSENT_ROOM = float(part.partition("=")[2])
         elif part.startswith("places="):  # which places the absent-room rule credits
-            K.ABSENT_PLACES = part.partition("=")[2]
+            P.ABSENT_PLACES = part.partition("=")[2]
         elif part == "part":
-            K.PART_UNKNOWN = 1.0
+            P.PART_UNKNOWN = 1.0
         else:
             ABLATIONS[part](kn)
     data._credits.clear()

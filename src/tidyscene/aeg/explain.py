@@ -6,8 +6,9 @@ best receptacle for the coffeemaker is the trash can.") and stops mid-sentence. 
 reach a person as if it were an explanation. Every analysis of a move and every affordance text
 is therefore checked here:
 
-* **no prompt echo**: most of its words are not runs copied from our prompt templates (the
-  instruction wording, with this node's name filled in), and no long run is;
+* **no prompt echo** (:mod:`tidyscene.aeg.echo`): most of its words are not runs copied from
+  our prompt templates (the instruction wording, with this node's name filled in), and no long
+  run is;
 * **every id it names exists** in the scene;
 * **it names this object** (and for an analysis, the target receptacle): the category's phrase
   or its head noun;
@@ -27,19 +28,13 @@ import re
 import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from functools import cache
 
+from tidyscene.aeg.echo import echoes_prompt, words
 from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces, ScoresPlacements
 from tidyscene.scene.model import Affordance, SceneGraph, SceneObject
 from tidyscene.scene.text import room_words
 
-#: a copied run of this many template words is an echo whatever the rest says
-ECHO_RUN = 8
-#: ... and so is a text whose words lie mostly (this share) in 4-word runs of a template
-ECHO_SHARE = 0.6
-_N = 4
 _ID = re.compile(r"\b[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*_\d+\b")
-_WORD = re.compile(r"[a-z0-9]+")
 _FILLER = {"no", "top", "with", "of", "the", "and", "a", "an", "for", "in", "on"}
 #: words of choosing that carry no reason ("the best place for the mug is the cupboard")
 _CHOOSING = {
@@ -49,10 +44,6 @@ _CHOOSING = {
     "would", "belong", "belongs", "most", "suitable", "appropriate", "ideal", "right", "there",
     "here", "one", "number", "answer", "object", "i", "choose", "chose", "pick", "picked",
 }
-
-
-def words(text: str) -> list[str]:
-    return _WORD.findall(text.lower())
 
 
 def spaced(category: str) -> str:
@@ -83,74 +74,6 @@ def ends_sentence(text: str) -> bool:
 def named_ids(text: str) -> list[str]:
     """Tokens written like scene ids (``shelf_58_0``, ``lamp_1``)."""
     return list(dict.fromkeys(_ID.findall(text)))
-
-
-# ---------------------------------------------------------------------------- prompt echo
-@cache
-def _template_pieces() -> tuple[str, ...]:
-    """The static text of every prompt template and scorer piece, placeholders kept."""
-    from tidyscene.prompts import templates
-
-    out = []
-    for name in templates.names():
-        out.extend(templates.load(name).sections.values())
-
-    def walk(x) -> None:
-        if isinstance(x, str):
-            out.append(x)
-        elif isinstance(x, dict):
-            for v in x.values():
-                walk(v)
-        elif isinstance(x, list):
-            for v in x:
-                walk(v)
-
-    walk(templates.parts())
-    return tuple(out)
-
-
-class _Break(dict):
-    def __missing__(self, key: str) -> str:
-        return "\x00"
-
-
-@cache
-def _echo_grams(fills: tuple[tuple[str, str], ...]) -> frozenset[tuple[str, ...]]:
-    """4-grams of the templates with ``fills`` put in; unknown placeholders break runs."""
-    grams: set[tuple[str, ...]] = set()
-    fill = _Break(fills)
-    own = set()  # 4-grams inside a filled-in value (a name) are the text's own words
-    for v in dict(fills).values():
-        ws = tuple(words(v))
-        own.update(ws[i : i + _N] for i in range(len(ws) - _N + 1))
-    for piece in _template_pieces():
-        try:
-            text = piece.format_map(fill)
-        except (ValueError, IndexError):  # a brace that is not a placeholder
-            text = piece
-        for part in text.split("\x00"):
-            ws = tuple(words(part))
-            grams.update(ws[i : i + _N] for i in range(len(ws) - _N + 1))
-    return frozenset(grams - own)
-
-
-def echoes_prompt(text: str, fills: dict[str, str] | None = None) -> bool:
-    """Is ``text`` mostly (or in one long run) copied from the prompt templates?"""
-    ws = words(text)
-    if len(ws) < _N:
-        return False
-    grams = _echo_grams(tuple(sorted((fills or {}).items())))
-    covered = [False] * len(ws)
-    longest = run = 0
-    for i in range(len(ws) - _N + 1):
-        if tuple(ws[i : i + _N]) in grams:
-            for k in range(i, i + _N):
-                covered[k] = True
-            run = run + 1 if run else _N
-            longest = max(longest, run)
-        else:
-            run = 0
-    return longest >= ECHO_RUN or sum(covered) / len(ws) >= ECHO_SHARE
 
 
 # ---------------------------------------------------------------------------- checks

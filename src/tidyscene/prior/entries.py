@@ -1,0 +1,198 @@
+"""The household knowledge table's entries, match results and modifier rules, and the loading
+of its name files (additions, ``household_names.yaml``, the public vocabularies), checked at
+load (:mod:`tidyscene.prior.knowledge`, "Matcher version 2/3")."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from tidyscene.prior.texts import phrase
+
+
+@dataclass(frozen=True)
+class Entry:
+    kind: str
+    places: tuple[tuple[str, str], ...]  # (room or "*", receptacle kind), best first
+    rubbish: bool
+
+
+@dataclass(frozen=True)
+class Match:
+    entry: Entry | None
+    strength: float
+    how: str  # "exact", "alias", "sub-phrase", "embedding" or "none"
+    modifiers: tuple[str, ...] = ()  # state modifiers applied to the entry ("dirty", ...)
+
+
+@dataclass(frozen=True)
+class Rule:
+    family: tuple[tuple[str, str], ...]  # (room or "*", kind or "*") patterns
+    drop: frozenset[str]
+    first: tuple[tuple[str, str], ...]
+    last: tuple[tuple[str, str], ...]
+    containers: dict[str, str]
+    replace: str | None
+    keep: bool
+
+    def fits(self, entry: Entry) -> bool:
+        return any(
+            (fr == "*" or fr == r) and (fk == "*" or fk == _base(k))
+            for r, k in entry.places
+            for fr, fk in self.family
+        )
+
+
+_CAMEL = re.compile(r"(?<=[a-z0-9]{2})(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")
+
+
+def _snake(category: str) -> str:
+    """``DiningTable`` / ``dining table`` / ``dining_table_2`` -> ``dining_table``: CamelCase
+    (AI2-THOR, ProcTHOR spellings) split here only, the embedded phrases are left alone."""
+    return phrase(_CAMEL.sub("_", str(category))).replace(" ", "_")
+
+
+def _singulars(word: str) -> list[str]:
+    out = []
+    if word.endswith("es") and len(word) > 4:
+        out.append(word[:-2])
+    if word.endswith("s") and len(word) > 3:
+        out.append(word[:-1])
+    return out
+
+
+def _base(kind: str) -> str:
+    """``kitchen_cabinet:lower`` -> ``kitchen_cabinet`` (an entry place may name a part)."""
+    return kind.partition(":")[0]
+
+
+def _place(text: str) -> tuple[str, str]:
+    room, _, rec = str(text).partition("/")
+    return room, rec
+
+
+
+class TableLoading:
+    """The loading methods of :class:`tidyscene.prior.knowledge.Knowledge`: its name files'
+    entries, aliases, rooms and receptacles, and the modifier rules, each checked at load."""
+
+    rooms: list[str]
+    room_synonyms: dict[str, str]
+    rec_kind: dict[str, str]
+    generic_heads: dict[str, str]
+    entries: dict[str, Entry]
+    names: dict[str, str]
+    flat: dict[str, str]
+    modifiers: dict[str, tuple[Rule, ...]]
+
+    def _add_names(self, extra: dict, kinds: set[str]) -> None:
+        """The additions file's entries and aliases; a name the table already has, an alias of
+        an unknown entry or a place of an unknown room or kind is a table error, found at load."""
+        rooms = {*self.rooms, "*"}
+        new = {
+            kind: ((kind, *e.get("aliases", [])), tuple(_place(p) for p in e["places"]))
+            for kind, e in (extra.get("objects") or {}).items()
+        }
+        for kind, (_, places) in new.items():
+            for room, rec in places:
+                if room not in rooms or _base(rec) not in kinds:
+                    raise ValueError(f"addition {kind!r}: unknown place {room}/{rec}")
+            self.entries[kind] = Entry(kind, places, False)
+        named = [(kind, n) for kind, (names, _) in new.items() for n in names]
+        for kind, names in (extra.get("aliases") or {}).items():
+            if kind not in self.entries:
+                raise ValueError(f"addition: aliases of unknown entry {kind!r}")
+            named += [(kind, n) for n in names]
+        for kind, n in named:
+            if n in self.names:
+                raise ValueError(f"addition {n!r}: already a name of {self.names[n]!r}")
+            self.names[n] = kind
+
+    def _load_names(self, names: Path, vocab_dir: Path | None, kinds: set[str]) -> None:
+        """Matcher 3's files (module docstring): ``household_names.yaml`` (rooms that serve as
+        others, receptacle kinds by room, entries and non-receptacles the vocabularies needed)
+        and each vocabulary's aliases. A name of an unknown kind, room or entry is a table error,
+        found at load."""
+        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+        data = yaml.load(names.read_bytes(), Loader=loader) or {}  # noqa: S506
+        rooms = set(self.rooms)
+        before = set(self.names)
+        self._add_names({"objects": data.get("objects") or {}}, kinds)
+        for n in set(self.names) - before:
+            self.flat.setdefault(n.replace("_", ""), self.names[n])
+        for room, others in (data.get("room_serves") or {}).items():
+            bad = [r for r in (room, *others) if r not in rooms]
+            if bad:
+                raise ValueError(f"room_serves: unknown room {bad[0]!r}")
+            self.serves[room] = tuple(others)
+        for room, others in (data.get("room_stands_in") or {}).items():
+            bad = [r for r in (room, *others) if r not in rooms]
+            if bad:
+                raise ValueError(f"room_stands_in: unknown room {bad[0]!r}")
+            self.stands_in[room] = tuple(others)
+        for spelling, by_room in (data.get("receptacles_by_room") or {}).items():
+            for room, kind in by_room.items():
+                if room not in rooms or kind not in kinds:
+                    raise ValueError(f"receptacles_by_room {spelling!r}: unknown {room}/{kind}")
+            self.rec_by_room[_snake(spelling)] = dict(by_room)
+        self.not_receptacles = self.not_receptacles | frozenset(data.get("not_receptacles") or ())
+        self.strip_prefixes = tuple(data.get("strip_prefixes") or ())
+        for f in sorted(vocab_dir.glob("*.yaml")) if vocab_dir is not None else ():
+            vocab = yaml.load(f.read_bytes(), Loader=loader) or {}  # noqa: S506
+            self.vocabularies[f.stem] = vocab
+            for name, kind in (vocab.get("objects") or {}).items():
+                if kind not in self.entries:
+                    raise ValueError(f"{f.name}: {name!r} names unknown entry {kind!r}")
+                self.vocab_names.setdefault(self.clean(name), kind)
+            for name, kind in (vocab.get("receptacles") or {}).items():
+                if kind not in kinds:
+                    raise ValueError(f"{f.name}: {name!r} names unknown receptacle {kind!r}")
+                self.vocab_recs.setdefault(self.clean(name), kind)
+
+
+    @staticmethod
+    def _rule(r: dict) -> Rule:
+        return Rule(
+            family=tuple(_place(p) for p in r["family"]),
+            drop=frozenset(r.get("drop", ())),
+            first=tuple(_place(p) for p in r.get("first", ())),
+            last=tuple(_place(p) for p in r.get("last", ())),
+            containers=dict(r.get("containers") or {}),
+            replace=r.get("replace"),
+            keep=bool(r.get("keep", False)),
+        )
+
+    def _check_modifiers(self, kinds: set[str]) -> None:
+        """A modifier naming an unknown room, kind or entry is a table error, found at load."""
+        rooms = {*self.rooms, "*"}
+        for name, rules in self.modifiers.items():
+            for rule in rules:
+                for room, kind in (*rule.first, *rule.last):
+                    if room not in rooms or _base(kind) not in kinds:
+                        raise ValueError(f"modifier {name!r}: unknown place {room}/{kind}")
+                for kind in rule.drop:
+                    if kind not in kinds:
+                        raise ValueError(f"modifier {name!r}: unknown kind {kind!r} in drop")
+                for target in (*rule.containers.values(), *filter(None, [rule.replace])):
+                    if target not in self.entries:
+                        raise ValueError(f"modifier {name!r}: unknown entry {target!r}")
+
+    def _qualifier_index(self, stop: set[str]) -> dict[str, str]:
+        """Distinctive qualifier words: in the spellings of exactly one kind, not a generic
+        head, not a word of a room name nor a one-word room synonym, not a stop word."""
+        roomish = {w for r in self.rooms for w in r.split("_")}
+        roomish |= {r for r in self.room_synonyms if "_" not in r}
+        kinds: dict[str, set[str]] = {}
+        for spelling, kind in self.rec_kind.items():
+            for w in spelling.split("_"):
+                kinds.setdefault(w, set()).add(kind)
+        return {
+            w: next(iter(ks))
+            for w, ks in kinds.items()
+            if len(ks) == 1 and w not in self.generic_heads and w not in roomish and w not in stop
+        }
+
+    # ------------------------------------------------------------------ embeddings

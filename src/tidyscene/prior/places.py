@@ -1,0 +1,312 @@
+"""The place credit of the household knowledge table (:mod:`tidyscene.prior.knowledge`): how
+well a (room, receptacle) matches an object's entry places, and the term the prior adds.
+
+Parts of a kind. A kitchen has upper and lower cabinets and drawers, all of kind
+``kitchen_cabinet``; most things may go in any of them (the entry says ``kitchen_cabinet`` and
+every part gets full credit), but pans go low and cutlery in a drawer: an entry's place
+``kitchen/kitchen_cabinet:lower`` names a part, and a scene receptacle known to be another part
+of the kind (the table's ``receptacle_parts``: its spellings, then its words, ``top`` -> upper)
+gets ``DECAY`` times the credit, as if the place came one rank later. A receptacle whose part is
+not known (a plain ``cupboard``) gets full credit.
+
+The place credit: the entry's places are tried best first, place ``i`` worth ``DECAY ** i``
+times 1 (room and kind match), ``STAR`` (``*/kind``), ``OTHER_ROOM`` (kind matches, another
+room) or ``GENERIC`` (the scene's receptacle is a generic ``cabinet``/``shelf`` and the place is
+a specific one of that family, or the reverse, or the two kinds are declared ``related`` in the
+table, e.g. a linen cupboard and a bathroom cabinet; times ``OTHER_ROOM`` in another room); the
+best is taken and multiplied by the match strength. These constants were fixed before any
+measurement; only the term's weight and gate are chosen by cross-validation, and so is the
+other-room credit: ``OTHER_ROOM`` is the table's constant, and a weights file may store its own
+value (the default file: 0, no credit for the right kind in the wrong room, since at 0.5 a hat
+on a kitchen shelf gained half a shelf's credit), passed as ``other_room``.
+
+The rules of matcher 3 (a room serving as others, rooms the house lacks, unknown parts) are
+described in :mod:`tidyscene.prior.knowledge`'s docstring ("Matcher version 3"). The constants
+live here, where the credit reads them: a study that changes one (``ABSENT_ROOM``, ...) sets
+it on this module (the knowledge module re-exports ``DECAY``, ``STAR`` and ``OTHER_ROOM``).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from tidyscene.prior.entries import Entry
+
+#: From this many distinct (object, room, receptacle) questions a progress bar is drawn (on
+#: a terminal): objects in words that the table does not name are each embedded
+PROGRESS_FROM = 500
+
+DECAY = 0.75
+STAR = 0.75
+OTHER_ROOM = 0.5
+GENERIC = 0.5
+#: Generic receptacle kinds and the family word a specific kind must contain to be "of" them.
+GENERIC_FAMILY = {"cabinet": "cabinet", "shelf": "shelf"}
+#: Matcher 3: a room that serves as another (a child's room is a bedroom) gets this factor for
+#: the other room's places: as if the place came one rank later.
+ROOM_ALSO = DECAY
+#: Matcher 3: when the house has none of an entry's rooms, its places credit their kinds in
+#: any room at this factor (as a ``*`` place does), so the object goes to its usual kind of
+#: receptacle wherever that stands (a stapler to the bedroom desk in a house without a home
+#: office). A house with one of its rooms keeps the other rooms' places at ``other_room``.
+ABSENT_ROOM = STAR
+#: Matcher 3: a place of a room the house lacks, in the first room standing in for it
+#: (``room_stands_in``; later ones a rank later each), as one rank later.
+STAND_IN = ABSENT_ROOM
+#: Matcher 3: which places of such an entry the absent-room rule credits: ``"all"``,
+#: ``"first"`` (its usual place only) or ``"specific"`` (not a generic kind: cabinet, shelf,
+#: box, table, floor -- the towers judge those).
+ABSENT_PLACES = "first"
+#: the generic kinds ``"specific"`` leaves out
+GENERIC_KINDS = frozenset({"cabinet", "shelf", "storage_box", "table", "carpet"})
+#: Matcher 3: a place names a part (``kitchen_cabinet:drawer``) and the scene's receptacle is of
+#: the kind but its part is not known (a plain ``Cabinet`` in a kitchen): halfway, in rank,
+#: between the named part (1) and another part (``DECAY``).
+PART_UNKNOWN = DECAY**0.5
+#: Matcher 3's place rules (module docstring): a named part before an unknown one, rooms that
+#: serve as others, rooms the house lacks. Reading 4 (:mod:`tidyscene.prior.reading`) keeps
+#: only ``serves`` for the names matcher 1 reads.
+RULES = frozenset({"parts", "serves", "absent"})
+
+
+class PlaceCredit:
+    """The place-credit and term methods of :class:`tidyscene.prior.knowledge.Knowledge`
+    (which provides ``match``, ``room``, ``receptacle_kind``, ``clean`` and the tables read
+    here: ``part_words``, ``part_spelling``, ``serves``, ``stands_in``, ``related``)."""
+
+    matcher: int
+    part_words: dict[str, dict[str, str]]
+    part_spelling: dict[str, str]
+    serves: dict[str, tuple[str, ...]]
+    stands_in: dict[str, tuple[str, ...]]
+    related: set[frozenset[str]]
+
+    @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
+    def receptacle_part(self, category: str, room: str | None = None) -> str | None:
+        """The part of its kind a scene receptacle is (``top_cabinet`` -> ``upper``), or None
+        when its kind has no parts or its spelling and words do not tell."""
+        kind = self.receptacle_kind(category, room)
+        if kind not in self.part_words:
+            return None
+        snake = self.clean(category)
+        if snake in self.part_spelling:
+            return self.part_spelling[snake]
+        words = self.part_words[kind]
+        return next((words[w] for w in reversed(snake.split("_")) if w in words), None)
+
+    def place_credit(
+        self,
+        entry: Entry,
+        room: str | None,
+        kind: str | None,
+        part: str | None = None,
+        other_room: float = OTHER_ROOM,
+        house: frozenset[str] | None = None,
+        rules: frozenset[str] | None = None,
+    ) -> float:
+        """How well (room, kind[, part]) matches the entry's places, 0..1 (module docstring);
+        ``other_room``: the factor of a place of the right kind in another room. Matcher 3 also
+        reads ``house``, the table rooms of the house (None: not known), for the rooms that
+        serve as others and the places of rooms the house lacks. ``rules``: which of matcher
+        3's place rules apply (:data:`RULES`; None: all of them for matcher 3, none before)."""
+        return max((c for _, c, _ in self._place_credits(entry, room, kind, part, other_room,
+                                                           house, rules)), default=0.0)
+
+    def place_match(
+        self,
+        entry: Entry,
+        room: str | None,
+        kind: str | None,
+        part: str | None = None,
+        other_room: float = OTHER_ROOM,
+        house: frozenset[str] | None = None,
+        rules: frozenset[str] | None = None,
+    ) -> tuple[int, str] | None:
+        """Which of the entry's places gives :meth:`place_credit` its value, and how it fits:
+        ``"place"`` (its room and kind), ``"any room"`` (a ``*`` place), ``"part"`` (its room
+        and kind, another or an unknown part), ``"serves"`` (a room that serves as its room),
+        ``"absent room"`` (its kind; the house has none of the entry's rooms), ``"usual room
+        absent"`` (its kind; the house lacks the usual room, the first place's),
+        ``"stands in"`` (its kind, in a room standing in for its room, which the house lacks),
+        ``"other room"`` or
+        ``"related"`` (a kind of its family, or declared related). None: no credit. Explanations
+        say which (:mod:`tidyscene.aeg.explain`)."""
+        best = None
+        for i, c, how in self._place_credits(entry, room, kind, part, other_room, house, rules):
+            if c > 0 and (best is None or c > best[0]):
+                best = (c, i, how)
+        return None if best is None else (best[1], best[2])
+
+    def _rules(self, rules: frozenset[str] | None) -> frozenset[str]:
+        if rules is None:
+            return RULES if self.matcher >= 3 else frozenset()
+        return rules
+
+    def _place_credits(self, entry, room, kind, part, other_room, house, rules=None):
+        """``(place index, credit, how)`` of every entry place that fits (:meth:`place_match`)."""
+        if kind is None:
+            return
+        rules = self._rules(rules)
+        if "absent" not in rules:
+            house = None
+        parts = kind in self.part_words
+        # the absent-room rule speaks for the places of rooms the house lacks: a place of such
+        # a room credits its kind in a room that stands in for it (room_stands_in: a bedroom
+        # for a home office); where none stands in, the usual place (the first) credits its
+        # kind anywhere -- any kind when the house has none of the object's rooms, only a
+        # specific kind (a desk, not a shelf) otherwise
+        none_present = house is not None and not any(
+            self.present(r, house) for r, _ in entry.places if r != "*")
+        for i, (p_room, p_full) in enumerate(entry.places):
+            p_kind, _, p_part = p_full.partition(":")
+            absent = house is not None and p_room != "*" and not self.present(p_room, house)
+            stands = [r for r in self.stands_in.get(p_room, ()) if r in house] if absent else []
+            # the first room standing in takes the place at STAND_IN, later ones a rank later
+            stand_in = STAND_IN * DECAY ** stands.index(room) if room in stands else 0.0
+            at = house if (absent and not stands
+                           and _absent_applies(i, p_kind, none_present)) else None
+            if p_kind == kind:
+                how = "place" if p_room == room else "any room" if p_room == "*" else None
+                c = 1.0 if p_room == room else STAR if p_room == "*" else 0.0
+                if how is None:
+                    c, how = self._room_fit(p_room, room, other_room, at, rules)
+                    if how == "absent room" and not none_present:
+                        how = "usual room absent"
+                    if stand_in > c:
+                        c, how = stand_in, "stands in"
+                if p_part and part and p_part != part:
+                    c *= DECAY
+                    how = "part" if how == "place" else how
+                elif p_part and part is None and parts and "parts" in rules:
+                    c *= PART_UNKNOWN
+                    how = "part" if how == "place" else how
+            elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
+                c = GENERIC * (1.0 if p_room in (room, "*") else max(
+                    self._room_factor(p_room, room, other_room, at, rules),
+                    stand_in))
+                how = "related"
+            else:
+                continue
+            yield i, c * DECAY**i, how
+
+    def _room_fit(self, p_room, room, other_room, house, rules) -> tuple[float, str]:
+        """:meth:`_room_factor` and which rule gave it."""
+        f = self._room_factor(p_room, room, other_room, house, rules)
+        if f > other_room:
+            if room is not None and p_room in self.serves.get(room, ()) and f == ROOM_ALSO:
+                return f, "serves"
+            return f, "absent room"
+        return f, "other room"
+
+    def _room_factor(
+        self, p_room: str, room: str | None, other_room: float, house: frozenset[str] | None,
+        rules: frozenset[str] = frozenset(),
+    ) -> float:
+        """The factor of a place of room ``p_room`` for a receptacle in another room ``room``:
+        ``other_room``, or with matcher 3 ``ROOM_ALSO`` where ``room`` serves as ``p_room``
+        and ``ABSENT_ROOM`` where the house (given only when it has none of the entry's rooms:
+        :meth:`_place_credits`) has no room that is or serves as ``p_room``."""
+        f = other_room
+        if "serves" in rules and room is not None and p_room in self.serves.get(room, ()):
+            f = max(f, ROOM_ALSO)
+        if "absent" in rules and house is not None and not self.present(p_room, house):
+            f = max(f, ABSENT_ROOM)
+        return f
+
+    def present(self, room: str, house: frozenset[str]) -> bool:
+        """Whether a house of these table rooms has ``room``, or a room that serves as it."""
+        return room in house or any(room in self.serves.get(h, ()) for h in house)
+
+    @lru_cache(maxsize=1024)  # noqa: B019 - one instance per process
+    def house(self, room_categories: tuple[str, ...]) -> frozenset[str] | None:
+        """The table rooms of a house's room categories (None: none given, not known)."""
+        if not room_categories:
+            return None
+        return frozenset(r for r in map(self.room, room_categories) if r is not None)
+
+    def term(
+        self,
+        obj: str,
+        room: str,
+        receptacle: str,
+        other_room: float = OTHER_ROOM,
+        house: tuple[str, ...] = (),
+    ) -> float:
+        """Match strength times place credit for one (object, room, receptacle); ``house``,
+        the house's room categories (matcher 3 reads them; empty: not known)."""
+        m = self.match(obj)
+        if m.entry is None:
+            return 0.0
+        r = self.room(room)
+        at = r if self.matcher >= 3 else None
+        return m.strength * self.place_credit(
+            m.entry,
+            r,
+            self.receptacle_kind(receptacle, at),
+            self.receptacle_part(receptacle, at),
+            other_room,
+            self.house(tuple(house)) if self.matcher >= 3 else None,
+        )
+
+    def term_match(
+        self,
+        obj: str,
+        room: str,
+        receptacle: str,
+        other_room: float = OTHER_ROOM,
+        house: tuple[str, ...] = (),
+    ) -> tuple[int, str] | None:
+        """Which of the object's entry places gives :meth:`term` its value, and how
+        (:meth:`place_match`); None where the table gives the place no credit."""
+        m = self.match(obj)
+        if m.entry is None:
+            return None
+        r = self.room(room)
+        at = r if self.matcher >= 3 else None
+        return self.place_match(
+            m.entry, r, self.receptacle_kind(receptacle, at), self.receptacle_part(receptacle, at),
+            other_room, self.house(tuple(house)) if self.matcher >= 3 else None)
+
+    def terms(
+        self, triples: list[tuple], other_room: float = OTHER_ROOM
+    ) -> np.ndarray:
+        """:meth:`term` of many ``(object, room, receptacle[, house rooms])``."""
+        # a house asks about few distinct triples many times: each is worked out once
+        distinct = list(dict.fromkeys(triples))
+        if len(distinct) >= PROGRESS_FROM:  # thousands of objects in words: show the work
+            from tqdm import tqdm
+
+            from tidyscene.bars import bar_options
+
+            distinct = tqdm(distinct, desc="matching objects to the knowledge table",
+                            **bar_options())
+        got = {
+            t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
+            for t in distinct
+        }
+        return np.array([got[t] for t in triples], dtype=np.float64)
+
+
+def _absent_applies(i: int, kind: str, none_present: bool = True) -> bool:
+    """Whether the absent-room rule credits an entry's place ``i`` of ``kind``
+    (:data:`ABSENT_PLACES` when the house has none of the entry's rooms; else only the usual
+    place, the first, of a specific kind)."""
+    if not none_present:
+        return i == 0 and kind not in GENERIC_KINDS
+    if ABSENT_PLACES == "first":
+        return i == 0
+    if ABSENT_PLACES == "specific":
+        return kind not in GENERIC_KINDS
+    return True
+
+
+
+def _same_family(a: str, b: str) -> bool:
+    """A generic kind (``cabinet``, ``shelf``) and a specific kind of its family."""
+    for g, word in GENERIC_FAMILY.items():
+        if (a == g and b != g and word in b) or (b == g and a != g and word in a):
+            return True
+    return False
+
