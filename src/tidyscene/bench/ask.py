@@ -264,8 +264,7 @@ def run_ask(
         work = partial(chain_records, job)
 
     def put(_, records: list[dict[str, Any]]) -> None:
-        for rec in records:
-            run.put(rec)
+        run.put_many(records)
 
     run_items(chains, work, put, ray=ray, desc="bench ask", progress=progress,
               label=lambda c: c.label)

@@ -104,16 +104,15 @@ def plan_units(
     if messy < 0:
         raise InputError("--messy must be >= 0")
     chosen = files[:scenes] if scenes is not None else files
-    counts = {}
+    samples: dict[str, list[int]] = {}
     for f in chosen if keep is not None else reversed(chosen):
         eps = episodes_of(Path(f))
-        counts[str(f)] = len(eps)
+        samples[str(f)] = idx = _sample(f, len(eps), per_scene, seed)
         if keep is not None:
-            for e in _sample(f, len(eps), per_scene, seed):
-                keep[(str(f), e)] = eps[e]
+            keep.update({(str(f), e): eps[e] for e in idx})
     units: list[Unit] = []
     for f in chosen:
-        idx = _sample(f, counts[str(f)], per_scene, seed)
+        idx = samples[str(f)]
         for pos, e in enumerate(idx):
             mine = tuple(j for j in range(messy) if j % len(idx) == pos)
             units.append(Unit(Path(f), scene_name(f), e, mine))
