@@ -53,36 +53,30 @@ fi
 # instance
 $PIP install -q -e ".[embedded,train,sim,dev,ray]"
 
-# Debian chromium for the HTML report's browser test (no browser download from the test tool).
-if ! command -v chromium >/dev/null 2>&1; then
+# Debian packages the tests need, installed when missing (as root, with apt-get), else a warning
+# saying what will not work. debian_install WHAT CONSEQUENCE PACKAGE...; the package index is
+# fetched once, for the first package missing.
+APT_UPDATED=0
+debian_install() {
+  local what=$1 consequence=$2; shift 2
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "installing Debian chromium for the browser test..."
-    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) \
-      || echo "warning: could not install chromium; the browser test will fail" >&2
+    echo "installing Debian $what..."
+    { [ "$APT_UPDATED" = 1 ] || apt-get update -qq; } && APT_UPDATED=1 \
+      && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@" >/dev/null \
+      || echo "warning: could not install $what; $consequence" >&2
   else
-    echo "warning: chromium missing and not root; install Debian's chromium for the browser test" >&2
+    echo "warning: $what missing and not root; install Debian's $* ($consequence)" >&2
   fi
-fi
-# EGL + Mesa (software OpenGL) for MuJoCo's offscreen rendering of `tidyscene execute --video`.
-if ! ldconfig -p 2>/dev/null | grep -q "libEGL_mesa.so"; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "installing Debian EGL/Mesa libraries for the simulator's video..."
-    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-      libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 >/dev/null) \
-      || echo "warning: could not install EGL/Mesa; execute --video will fail" >&2
-  else
-    echo "warning: EGL/Mesa missing and not root; install libegl1 libegl-mesa0 libgl1-mesa-dri" >&2
-  fi
-fi
+}
+# chromium: the HTML report's browser test (no browser download from the test tool)
+command -v chromium >/dev/null 2>&1 \
+  || debian_install chromium "the browser test will fail" chromium
+# EGL + Mesa (software OpenGL): MuJoCo's offscreen rendering of `tidyscene execute --video`
+ldconfig -p 2>/dev/null | grep -q "libEGL_mesa.so" \
+  || debian_install "EGL/Mesa" "execute --video will fail" \
+       libegl1 libegl-mesa0 libgl1-mesa-dri libgles2
 # tmux: the interactive test of `tidy --ask` runs the CLI in a real terminal (send-keys,
-# capture-pane).
-if ! command -v tmux >/dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "installing Debian tmux for the interactive test of --ask..."
-    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq tmux >/dev/null) \
-      || echo "warning: could not install tmux; the terminal test of --ask will be skipped" >&2
-  else
-    echo "warning: tmux missing and not root; install Debian's tmux for the --ask terminal test" >&2
-  fi
-fi
+# capture-pane)
+command -v tmux >/dev/null 2>&1 \
+  || debian_install tmux "the terminal test of --ask will be skipped" tmux
 touch .venv/.setup-done
