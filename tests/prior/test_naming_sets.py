@@ -25,7 +25,7 @@ def test_each_set_is_one_house_of_40_plus_objects_lacking_usual_rooms(name):
     assert all(ok <= set(h.places) for ok in h.objects.values())
 
 
-def test_the_sets_are_in_five_conventions():
+def test_the_sets_are_in_five_conventions_and_one_mix():
     names = {n: list(load_check(n).houses[0].objects) for n in NAMING_SETS}
     assert all(o[0].isupper() and " " not in o and "_" not in o for o in names["camelcase"])
     assert all(o == o.lower() and "_" not in o for o in names["freetext"])
@@ -35,3 +35,14 @@ def test_the_sets_are_in_five_conventions():
     # ReplicaCAD's assets and YCB's numbered objects, HSSD's furniture where ReplicaCAD has none
     numbered = [o for o in names["replicacad"] if o[:3].isdigit() or o.startswith("frl_")]
     assert len(numbered) >= 40
+    # the mixed house: CamelCase types beside snake_case names, in its rooms too; six rooms
+    # with a garage and a laundry room, no home office
+    (mixed,) = load_check("mixed").houses
+    camel = [o for o in names["mixed"] if o[0].isupper() and "_" not in o]
+    snake = [o for o in names["mixed"] if o == o.lower() and " " not in o]
+    assert len(camel) >= 20 and len(snake) >= 20 and len(camel) + len(snake) == len(mixed.objects)
+    assert len(mixed.objects) >= 50
+    rooms = {r for r, _ in mixed.places}
+    assert any(r[0].isupper() for r in rooms) and any("_" in r for r in rooms)
+    assert {knowledge(3).room(r) for r in rooms} == {"kitchen", "living_room", "bedroom",
+                                                      "bathroom", "garage", "laundry_room"}
