@@ -35,7 +35,8 @@ from pathlib import Path
 SPLIT = "train"
 
 
-def collect(out: Path, lo: int, hi: int, houses: list[int] | None) -> None:
+def collect(out: Path, lo: int, hi: int, houses: list[int] | None,
+            episodes: list[Path] | None = None) -> None:
     from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
     from tidyscene.aeg.settings import DEFAULT_PRESET, configure
     from tidyscene.ask.answers import truth_answer
@@ -46,7 +47,7 @@ def collect(out: Path, lo: int, hi: int, houses: list[int] | None) -> None:
     from tidyscene.scene.hierarchy import build_areas
     from tidyscene.scene.importers.housekeep import import_episode, read_episodes
 
-    files = sorted((HOUSEKEEP_DIR / "episodes").glob(f"{SPLIT}__*.json.gz"))
+    files = episodes or sorted((HOUSEKEEP_DIR / "episodes").glob(f"{SPLIT}__*.json.gz"))
     choice, s = configure(DEFAULT_PRESET)
     prof = resolve_profile(DEFAULT_LLM, choice=choice, progress=False)
     wide = AskParams(move_lead=1000.0, calibrated=False)
@@ -157,12 +158,15 @@ def main() -> None:
     c.add_argument("--lo", type=int, default=100)
     c.add_argument("--hi", type=int, default=180)
     c.add_argument("--house", type=int, action="append", help="only these train houses (0-2)")
+    c.add_argument("--episodes", type=Path, action="append",
+                   help="these episode files instead of the shipped train houses (repeat): the "
+                        "synthetic train houses that --split train+synthetic writes")
     f = sub.add_parser("fit")
     f.add_argument("data", type=Path)
     f.add_argument("--write", type=Path)
     a = ap.parse_args()
     if a.cmd == "collect":
-        collect(a.out, a.lo, a.hi, a.house)
+        collect(a.out, a.lo, a.hi, a.house, a.episodes)
     else:
         fit(a.data, a.write)
 

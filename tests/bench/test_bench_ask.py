@@ -36,6 +36,9 @@ def test_the_json_contract_per_k_and_per_rule(tmp_path):
     assert (k1["questions_asked"], k1["fixed"], k1["misplaced"]) == (2, 5, 8)
     assert k1["fixed_share"] == 0.625 and k1["correct_share"] == round(5 / 7, 4)
     assert (k1["worse"], k1["moved_already_correct"], k1["broken"]) == (0, 1, 1)
+    # objects in a correct place: 16 scored, 8 misplaced, 5 fixed, 1 broken
+    assert (k1["net"], k1["objects"], k1["correct_after"]) == (4, 16, 12)
+    assert k1["correct_after_share"] == 0.75
     assert res["compare"]["value"] == k1 and res["compare"]["naive"]["questions_asked"] == 0
     assert res["houses"]["train__A"]["k"]["1"]["fixed"] == 3
     json.dumps(res)  # the --json result as printed
@@ -51,6 +54,7 @@ def test_the_episodes_are_bench_trusts_sample():
     idx = list(range(len(read_episodes(HOUSE)["episodes"])))
     random.Random(f"{HOUSE.name}:0").shuffle(idx)
     assert sample(HOUSE, 5) == sorted(idx[:5]) == sorted(sample(HOUSE, 5))
+    assert sample(HOUSE, 5, start=180) == sorted(idx[180:185])
 
 
 ASK = ["bench", "ask", "--episodes", str(HOUSE), "--episodes-per-house", "3", "--k", "0,1",
@@ -115,6 +119,9 @@ def test_paired_records_and_their_per_episode_differences():
     assert (d["fixed"]["total"], d["fixed"]["better"], d["fixed"]["worse"]) == (1, 1, 1)
     assert (d["wrong_moves"]["total"], d["wrong_moves"]["better"]) == (-1, 1)
     assert (d["broken"]["total"], d["broken"]["better"], d["broken"]["worse"]) == (-1, 1, 0)
+    # net = fixed - broken: +3 vs 0 in episode 1, 2 vs 2, 1 vs 2
+    assert (d["net"]["total"], d["net"]["better"], d["net"]["worse"]) == (2, 1, 1)
+    assert res["paired"]["list"]["net"] == 4 and res["paired"]["value"]["net"] == 6
     lo, hi = d["fixed"]["ci95"]
     assert lo <= 1 <= hi and d["fixed"]["sign_p"] == 1.0
     # only the episodes both rules have

@@ -197,6 +197,7 @@ def run_ask(
     shard: tuple[int, int] = (1, 1),
     ray: str | None = None,
     paired: bool = False,
+    start: int = 0,
 ) -> dict[str, Any]:
     """Run the arms (module docstring) into ``out``; ``shard`` (i, n) runs every n-th
     (house, arm) chain only -- a chain's episodes depend on each other through the memory, so
@@ -205,7 +206,8 @@ def run_ask(
     :mod:`tidyscene.scale`): one Ray task per chain, its records written here as it ends.
     ``paired``: the rules of ``compared`` run in one paired chain per house
     (:func:`chain_records`) -- against the value rule at K = 1 from the same memory, episode
-    by episode -- instead of in chains of their own."""
+    by episode -- instead of in chains of their own. ``start``: each house's episodes from
+    that position of the seeded order on (:func:`~tidyscene.bench.episodes.sample`)."""
     from functools import partial
 
     from tidyscene.aeg.profiles import DEFAULT_LLM
@@ -229,6 +231,8 @@ def run_ask(
                 "params": asdict(params), "shard": f"{shard[0]}/{shard[1]}"}
     if paired:
         settings["paired"] = True
+    if start:
+        settings["episodes_from"] = start
     run = Run.open(out, "ask", settings)
     job = ChainJob(llm, seed, params)
     chains = []
@@ -242,7 +246,7 @@ def run_ask(
         house = Path(f).name.split(".")[0]
         # a paired episode is done when its value record is (written last)
         key = job.key(paired_label("value") if rule == PAIRED else arm_label(k, rule))
-        eps = sample(Path(f), per_house, seed)
+        eps = sample(Path(f), per_house, seed, start)
         # resumed: from the first episode not done, with the memory as it was before it
         first = next((n for n, e in enumerate(eps)
                       if run.get(key, f"{house}/ep{e:04d}") is None), len(eps))
@@ -279,6 +283,7 @@ def _sum(recs: list[dict[str, Any]]) -> dict[str, Any]:
     def share(a: str, b: str) -> float | None:
         return round(t[a] / t[b], 4) if t[b] else None
 
+    net = t["fixed"] - t["broken"]
     return {
         "episodes": len(recs),
         "questions_asked": t["questions"],
@@ -295,6 +300,13 @@ def _sum(recs: list[dict[str, Any]]) -> dict[str, Any]:
         "unsure": t["unsure"],
         "answered": t["answered"],
         "leave": t["leave"],
+        # objects ending in a correct place (docs/ask.md): the change the plans make, and the
+        # share after them
+        "net": net,
+        "objects": t["carriables"],
+        "correct_after": t["carriables"] - t["misplaced"] + net,
+        "correct_after_share": round((t["carriables"] - t["misplaced"] + net) / t["carriables"],
+                                     4) if t["carriables"] else None,
     }
 
 
@@ -336,7 +348,8 @@ def aggregate(records: list[dict[str, Any]], todo: list[tuple[int, str]],
 def paired_diff(a: dict[str, dict], b: dict[str, dict], resamples: int = 2000,
                 seed: int = 0) -> dict[str, Any]:
     """Per-episode differences ``a - b`` over the episodes both have: objects fixed, wrong
-    moves (moves to a place the truth does not count correct) and broken; for each the total,
+    moves (moves to a place the truth does not count correct), broken, and ``net`` (fixed -
+    broken: the difference in objects left in a correct place, docs/ask.md); for each the total,
     the episodes where ``a`` is better and worse, a 95 % bootstrap interval of the total
     (episodes resampled, seeded) and the two-sided sign test's p."""
     from math import comb
@@ -348,7 +361,8 @@ def paired_diff(a: dict[str, dict], b: dict[str, dict], resamples: int = 2000,
 
     out: dict[str, Any] = {"episodes": len(items)}
     for name, f, up in (("fixed", lambda r: r["fixed"], True), ("wrong_moves", wrong, False),
-                        ("broken", lambda r: r["broken"], False)):
+                        ("broken", lambda r: r["broken"], False),
+                        ("net", lambda r: r["fixed"] - r["broken"], True)):
         d = [f(a[i]) - f(b[i]) for i in items]
         better = sum(1 for x in d if (x > 0) == up and x != 0)
         worse = sum(1 for x in d if x != 0) - better

@@ -34,16 +34,18 @@ def bundled_episode_files(splits: tuple[str, ...] = ("train", "val")) -> list[Pa
     return [p for s in splits for p in sorted(EPISODES_DIR.glob(f"{s}__*.json.gz"))]
 
 
-def sample(path: Path, n: int, seed: int = 0) -> list[int]:
+def sample(path: Path, n: int, seed: int = 0, start: int = 0) -> list[int]:
     """``n`` episode indices of the episode file ``path``, seeded by its name and ``seed``
-    (the same every run), sorted: the episodes the trust and ask benchmarks tidy."""
+    (the same every run), sorted: the episodes the trust and ask benchmarks tidy. ``start``:
+    the ``n`` from that position of the seeded order on (episodes a calibration on the first
+    ones did not see)."""
     import random
 
     from tidyscene.scene.importers.housekeep import read_episodes
 
     idx = list(range(len(read_episodes(path)["episodes"])))
     random.Random(f"{path.name}:{seed}").shuffle(idx)
-    return sorted(idx[:n])
+    return sorted(idx[start:start + n])
 
 
 def scene_name(path: str | Path) -> str:

@@ -319,6 +319,8 @@ def ask_cmd(
     split: str = typer.Option("train", "--split", help="train, val or train+synthetic."),
     per_house: int = typer.Option(100, "--episodes-per-house", min=1,
                                   help="Seeded episodes per house (bench_trust's sample)."),
+    start: int = typer.Option(0, "--episodes-from", min=0, help="Each house's episodes from "
+                              "this position of the seeded order on (0: the first)."),
     k: str = typer.Option("0,1,2,3,5", "--k", help="Questions per episode, one arm each."),
     compare: str = typer.Option("list,random,naive", "--compare",
                                 help="Rules compared with the value rule at K=1 ('' none)."),
@@ -329,6 +331,9 @@ def ask_cmd(
                                  "objects an answer is expected to settle."),
     calibrated: bool = typer.Option(None, "--calibrated/--first-design", help="Design: u "
                                     "from the calibration, or the first design's u."),
+    save_weight: float = typer.Option(None, "--save-weight", help="Design: what keeping a "
+                                      "correct object from a wrong move is worth against a "
+                                      "fix."),
     paired: bool = typer.Option(False, "--paired", help="The rules of --compare against the "
                                 "value rule at K=1 from the same memory (the value rule's), "
                                 "episode by episode, instead of with memories of their own: "
@@ -365,10 +370,12 @@ def ask_cmd(
         params = replace(params, spread=spread)
     if calibrated is not None:
         params = replace(params, calibrated=calibrated)
+    if save_weight is not None:
+        params = replace(params, save_weight=save_weight)
     rules = tuple(r.strip() for r in compare.split(",") if r.strip())
     res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
                   compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,
-                  shard=parse_shard(shard), ray=ray, paired=paired)
+                  shard=parse_shard(shard), ray=ray, paired=paired, start=start)
     res["out"] = str(out)
     write_json(out / "results.json", res)
     from tidyscene.bench.runs import read_items
@@ -388,7 +395,7 @@ def ask_cmd(
     t = Table(title=f"bench ask: {len(files)} house(s), {per_house} episodes each",
               title_justify="left")
     for col in ("arm", "questions", "fixed", "correct moves", "worse", "moved though correct",
-                "of which broken"):
+                "of which broken", "net (fixed - broken)", "in a correct place after"):
         t.add_column(col, justify="right")
 
     def pct(x):
@@ -401,15 +408,19 @@ def ask_cmd(
         t.add_row(name, str(d["questions_asked"]), f"{pct(d['fixed_share'])} ({d['fixed']}/"
                   f"{d['misplaced']})", f"{pct(d['correct_share'])} ({d['moved_correct']}/"
                   f"{d['moved']})", str(d["worse"]), str(d["moved_already_correct"]),
-                  str(d["broken"]))
+                  str(d["broken"]), f"{d['net']:+d}", f"{pct(d['correct_after_share'])} "
+                  f"({d['correct_after']}/{d['objects']})")
     console.print(t)
+    def diff(name: str, f: dict) -> str:
+        return (f"{name} {f['total']:+d} (95 % bootstrap {f['ci95'][0]:+d}..{f['ci95'][1]:+d}; "
+                f"better in {f['better']} episodes, worse in {f['worse']}, sign test p "
+                f"{f['sign_p']:.2g})")
+
     for r, d in res.get("paired_diff", {}).items():
-        f = d["fixed"]
-        console.print(f"value - {r}, same memory, {d['episodes']} episodes: fixed "
-                      f"{f['total']:+d} (95 % bootstrap {f['ci95'][0]:+d}..{f['ci95'][1]:+d}; "
-                      f"better in {f['better']} episodes, worse in {f['worse']}, sign test p "
-                      f"{f['sign_p']:.2g}); wrong moves {d['wrong_moves']['total']:+d}, "
-                      f"broken {d['broken']['total']:+d}")
+        console.print(f"value - {r}, same memory, {d['episodes']} episodes: "
+                      f"{diff('net (fixed - broken)', d['net'])}; {diff('fixed', d['fixed'])}; "
+                      f"{diff('broken', d['broken'])}; wrong moves "
+                      f"{d['wrong_moves']['total']:+d}")
     err_console.print(f"results: {safe(out)} (results.json, items.jsonl, {safe(plot.name)})")
 
 
