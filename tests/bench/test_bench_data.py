@@ -79,3 +79,52 @@ def test_bad_episode_file(tmp_path):
     with pytest.raises(InputError) as e:
         load_truths(f)
     assert "$.episodes[0].start_matrix" in str(e.value)
+
+
+def _episodes_text(tmp_path, text: str, name: str = "val__E.json.gz"):
+    f = tmp_path / name
+    with gzip.open(f, "wt", encoding="utf-8") as fh:
+        fh.write(text)
+    return f
+
+
+def test_episode_file_parses_only_what_is_asked_and_equals_the_whole_parse(tmp_path):
+    from tidyscene.bench.episodes import EpisodeFile, read_episode_file
+
+    f = bundled_episode_files(("val",))[0]
+    eps, whole = EpisodeFile(f), read_episode_file(f)
+    assert eps._spans is not None  # the scan, not the fallback
+    assert len(eps) == len(whole) and [eps[i] for i in (0, 7, len(whole) - 1)] == [
+        whole[0], whole[7], whole[-1]]
+    # brackets and quotes inside strings, other top-level keys, whitespace between episodes
+    text = ('{"meta": {"x": [1, "]"]}, "episodes" : [ {"a": "{[", "b": [[1], {}]} ,\n'
+            '{"a": "x}"} ], "after": []}\n')
+    got = EpisodeFile(_episodes_text(tmp_path, text))
+    assert got._spans is not None and len(got) == 2
+    assert got[0] == {"a": "{[", "b": [[1], {}]} and got[1] == {"a": "x}"}
+
+
+@pytest.mark.parametrize("text", [
+    '{"episodes": [{"a": 1}, {"a": NaN}]}',           # the episode asked for is broken
+    '{"episodes": [{"a": 1}, {"a": 1, "a": 2}]}',     # a key twice
+    '{"episodes": [{"a": 1}, {"a": 1}',               # truncated
+    '{"episodes": [{"a": 1}, {"a": 1}], "episodes": []}',
+    '{"episodes": []}',
+])
+def test_episode_file_errors_are_the_whole_parses(tmp_path, text):
+    from tidyscene.bench.episodes import EpisodeFile, read_episode_file
+
+    f = _episodes_text(tmp_path, text)
+    with pytest.raises(InputError) as whole:
+        read_episode_file(f)[1]
+    with pytest.raises(InputError) as scan:
+        EpisodeFile(f)[1]
+    assert str(scan.value) == str(whole.value) and str(f) in str(scan.value)
+
+
+def test_episode_file_not_laid_out_as_expected_is_parsed_whole(tmp_path):
+    from tidyscene.bench.episodes import EpisodeFile
+
+    for text in ('{"episodes": [{"a": 1}, 3]}', '{"episodes": [{"a": "\\"\\u005d"}]}'):
+        e = EpisodeFile(_episodes_text(tmp_path, text))
+        assert e._spans is None and e[len(e) - 1] == json.loads(text)["episodes"][-1]

@@ -115,6 +115,110 @@ def read_episode_file(path: str | Path) -> list[dict]:
     return data["episodes"]
 
 
+class EpisodeFile:
+    """The episodes of one file, counted at once and each parsed when it is asked for.
+
+    A file holds up to 1,000 episodes (24 MB of JSON, 1.5-2 s to parse whole) and a benchmark
+    runs a sample of them, so the file is scanned for where each episode starts and ends (the
+    brackets outside strings, in numpy passes: a tenth of the parse) and only the episodes
+    asked for are parsed, by the same strict parser as every other file
+    (:func:`tidyscene.scene.io.parse_json_text`). The rest of the file is checked for what the
+    scan sees -- balanced brackets, the top-level object with its list ``episodes``, depth --
+    but the insides of the episodes not asked for are not parsed. Anything the scan does not
+    expect (a backslash escape, an element that is not an object) and any error in an
+    episode asked for falls back to the whole-file parse, so a broken file gets the error it
+    gets from :func:`read_episode_file`, with the line and column in the file.
+    """
+
+    def __init__(self, path: str | Path):
+        from tidyscene.scene.io import read_json_bytes
+
+        self.path = Path(path)
+        self.file = str(self.path)
+        if not self.path.exists():
+            raise InputError("no such episode file", file=self.file)
+        self._raw = read_json_bytes(self.path)
+        self._spans = _episode_spans(self._raw, self.file)
+        self._parsed: list[dict] | None = None
+        if self._spans is None:
+            self._parsed = read_episode_file(self.path)
+
+    def __len__(self) -> int:
+        return len(self._parsed) if self._parsed is not None else len(self._spans or ())
+
+    def __getitem__(self, i: int) -> dict:
+        """Episode ``i`` of the file (a new dict at every call: the caller may keep it)."""
+        if self._parsed is not None:
+            return self._parsed[i]
+        from tidyscene.scene.io import parse_json_text
+
+        start, end = self._spans[i]  # type: ignore[index]
+        try:
+            return parse_json_text(self._raw[start:end].decode("utf-8"), self.file)
+        except InputError:
+            self._parsed = read_episode_file(self.path)  # the error as the whole parse says it
+            return self._parsed[i]
+
+
+#: bytes scanned at a time (the arrays of one chunk, not of the whole file, are in memory)
+_SCAN_CHUNK = 1 << 22
+_EPISODES_KEY = re.compile(rb'"episodes"\s*:\s*$')
+
+
+def _episode_spans(raw: bytes, file: str) -> list[tuple[int, int]] | None:
+    """Byte ranges of the elements of the top-level ``episodes`` list, or None when the file is
+    not laid out as the scan expects (then the caller parses it whole)."""
+    import numpy as np
+
+    from tidyscene.scene.io import MAX_DEPTH, parse_json_text
+
+    if b"\\" in raw:  # escapes inside strings: the quote count below would be wrong
+        return None
+    quotes, marks = [], []
+    for start in range(0, len(raw), _SCAN_CHUNK):
+        b = np.frombuffer(raw, dtype=np.uint8, count=min(_SCAN_CHUNK, len(raw) - start),
+                          offset=start)
+        quotes.append(np.flatnonzero(b == 34) + start)
+        low = b | 32  # '[' -> '{' and ']' -> '}'
+        marks.append(np.flatnonzero((low == 123) | (low == 125)) + start)
+    q, pos = np.concatenate(quotes), np.concatenate(marks)
+    if len(q) % 2 or not len(pos):
+        return None
+    pos = pos[np.searchsorted(q, pos) % 2 == 0]  # brackets outside strings
+    char = np.frombuffer(raw, dtype=np.uint8)[pos]
+    depth = np.cumsum(np.where((char | 32) == 123, 1, -1), dtype=np.int64)  # after each one
+    first, last = len(raw) - len(raw.lstrip()), len(raw.rstrip()) - 1
+    if (depth[-1] != 0 or depth[:-1].min(initial=1) < 1 or depth.max() > MAX_DEPTH
+            or char[0] != 123 or pos[0] != first or pos[-1] != last):
+        return None  # not one object with nothing around it
+    lists = [int(k) for k in np.flatnonzero((depth == 2) & (char == 91))
+             if _EPISODES_KEY.search(raw, max(0, int(pos[k]) - 64), int(pos[k]))]
+    if len(lists) != 1:
+        return None
+    a = lists[0]
+    z = a + 1 + int(np.argmax(depth[a + 1:] == 1))  # the list's closing bracket
+    inner = slice(a + 1, z)
+    opens = a + 1 + np.flatnonzero((depth[inner] == 3) & ((char[inner] | 32) == 123))
+    closes = a + 1 + np.flatnonzero((depth[inner] == 2) & ((char[inner] | 32) == 125))
+    if (char[z] != 93 or not len(opens) or len(opens) != len(closes)
+            or (char[opens] != 123).any() or (char[closes] != 125).any()):
+        return None  # not a list of objects (or an empty one: the whole parse says so)
+    starts, ends = pos[opens].tolist(), (pos[closes] + 1).tolist()
+    gaps = zip([int(pos[a]) + 1, *ends], [*starts, int(pos[z])], strict=True)
+    seps = [raw[g0:g1].strip() for g0, g1 in gaps]
+    if seps[0] or seps[-1] or any(x != b"," for x in seps[1:-1]):
+        return None
+    # everything but the list, parsed strictly: the top level's own keys and values
+    try:
+        top = parse_json_text(
+            (raw[: int(pos[a])] + b"[]" + raw[int(pos[z]) + 1:]).decode("utf-8"), file)
+    except InputError:
+        return None
+    if not isinstance(top, dict) or top.get("episodes") != []:
+        return None
+    return list(zip(starts, ends, strict=True))
+
+
 _REQUIRED = ("objs_keys", "objs_cats", "recs_keys", "recs_cats", "start_matrix", "end_matrix")
 
 

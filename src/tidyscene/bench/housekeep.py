@@ -35,7 +35,7 @@ from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.plan import RANKING_SIZE
 from tidyscene.bench.annotations import Annotations, load_annotations, norm_name
 from tidyscene.bench.baselines import HOUSEKEEP_METHODS, HousekeepJudge
-from tidyscene.bench.episodes import read_episode_file, scene_name, votes_at
+from tidyscene.bench.episodes import EpisodeFile, scene_name, votes_at
 from tidyscene.bench.methods import (
     MethodSpec,
     ModelEnv,
@@ -95,10 +95,10 @@ def plan_units(
 ) -> list[Unit]:
     """The run's units in a fixed order: houses in the order given, seeded episode samples.
 
-    Parsing an episode file costs seconds, so each is parsed once per run: ``keep`` (the Ray
-    path, whose tasks are handed their episodes) receives every chosen episode as its file is
-    read; without it the files are counted last first, so the one left parsed is the first
-    the run works on."""
+    Each file is read once per run, and of it only the chosen episodes are parsed
+    (:class:`EpisodeFile`): ``keep`` (the Ray path, whose tasks are handed their episodes)
+    receives every chosen episode as its file is read; without it the files are counted last
+    first, so the one left read is the first the run works on."""
     if per_scene < 1:
         raise InputError("--episodes-per-scene must be >= 1")
     if messy < 0:
@@ -150,16 +150,16 @@ class UnitTruth:
         return votes_at(ann, cat, self.room_cat[rec], self.g.obj(rec).category) >= CORRECT_VOTES
 
 
-_episodes_memo: dict[str, list[dict]] = {}
+_episodes_memo: dict[str, EpisodeFile] = {}
 
 
-def episodes_of(path: Path) -> list[dict]:
-    """The parsed episodes of one file, kept for the file being worked on (they are tens of MB
-    of JSON, and a run visits a file's episodes one after another)."""
+def episodes_of(path: Path) -> EpisodeFile:
+    """The episodes of one file (:class:`EpisodeFile`: counted, each parsed when asked for),
+    kept for the file being worked on: a run visits a file's episodes one after another."""
     key = str(Path(path).resolve())
     if key not in _episodes_memo:
         _episodes_memo.clear()
-        _episodes_memo[key] = read_episode_file(path)
+        _episodes_memo[key] = EpisodeFile(path)
     return _episodes_memo[key]
 
 

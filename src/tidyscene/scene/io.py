@@ -34,6 +34,16 @@ def json_path(loc: tuple[Any, ...] | list[Any]) -> str:
 
 def read_json(path: str | Path) -> Any:
     """Parse a JSON or gzipped-JSON file, turning every low-level failure into an InputError."""
+    return parse_json_text(_json_text(path)[1], str(Path(path)))
+
+
+def read_json_bytes(path: str | Path) -> bytes:
+    """The bytes of a JSON or gzipped-JSON file, checked as :func:`read_json` checks them
+    (readable, gzip, UTF-8, not empty): for a reader that parses only parts of a large file."""
+    return _json_text(path)[0]
+
+
+def _json_text(path: str | Path) -> tuple[bytes, str]:
     p = Path(path)
     if not p.exists():
         raise InputError("no such file", file=str(p))
@@ -54,7 +64,7 @@ def read_json(path: str | Path) -> Any:
         raise InputError(f"not UTF-8 text (byte {e.start})", file=str(p)) from None
     if not text.strip():
         raise InputError("empty file", file=str(p))
-    return parse_json_text(text, str(p))
+    return raw, text
 
 
 #: Deeper nesting than any scene, plan or result file needs; deeper input is refused before it
