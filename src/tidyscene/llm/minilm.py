@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from tidyscene.special import erf
+
 
 class MiniLM:
     """A BERT sentence encoder read from a sentence-transformers folder (the MiniLM one).
@@ -74,8 +76,6 @@ class MiniLM:
 
     def _forward(self, ids: np.ndarray, mask: np.ndarray) -> np.ndarray:
         """Token states (B, L, D) of a padded batch."""
-        from scipy.special import erf
-
         w = self.w
         b, n = ids.shape
         x = (w["embeddings.word_embeddings.weight"][ids]
