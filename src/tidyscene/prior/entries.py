@@ -8,8 +8,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
+from tidyscene.datafiles import load_yaml_file
 from tidyscene.prior.texts import phrase
 
 
@@ -116,8 +115,7 @@ class TableLoading:
         others, receptacle kinds by room, entries and non-receptacles the vocabularies needed)
         and each vocabulary's aliases. A name of an unknown kind, room or entry is a table error,
         found at load."""
-        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-        data = yaml.load(names.read_bytes(), Loader=loader) or {}  # noqa: S506
+        data = load_yaml_file(names) or {}
         rooms = set(self.rooms)
         before = set(self.names)
         self._add_names({"objects": data.get("objects") or {}}, kinds)
@@ -141,7 +139,7 @@ class TableLoading:
         self.not_receptacles = self.not_receptacles | frozenset(data.get("not_receptacles") or ())
         self.strip_prefixes = tuple(data.get("strip_prefixes") or ())
         for f in sorted(vocab_dir.glob("*.yaml")) if vocab_dir is not None else ():
-            vocab = yaml.load(f.read_bytes(), Loader=loader) or {}  # noqa: S506
+            vocab = load_yaml_file(f) or {}
             self.vocabularies[f.stem] = vocab
             for name, kind in (vocab.get("objects") or {}).items():
                 if kind not in self.entries:

@@ -110,8 +110,8 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-import yaml
 
+from tidyscene.datafiles import load_yaml
 from tidyscene.prior.entries import (
     Entry,
     Match,
@@ -173,11 +173,9 @@ class Knowledge(TableLoading, PlaceCredit):
         if additions is not None and names is not None:
             self.matcher = 3
         self.sha = hashlib.sha256(raw + extra_raw).hexdigest()
-        # libyaml's safe loader when installed (same data, 5x faster than pure Python's:
-        # the table is read by every process that judges)
-        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-        data = yaml.load(raw, Loader=loader)  # noqa: S506
-        extra = (yaml.load(extra_raw, Loader=loader) if additions is not None else None) or {}  # noqa: S506
+        # every process that judges reads the table: its parsed form is kept (datafiles)
+        data = load_yaml(raw)
+        extra = (load_yaml(extra_raw) if additions is not None else None) or {}
         self.rooms: list[str] = list(data["rooms"])
         self.room_synonyms: dict[str, str] = dict(data.get("room_synonyms") or {})
         self.rec_kind: dict[str, str] = {

@@ -12,7 +12,7 @@ import re
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
+from tidyscene.datafiles import load_yaml_file
 
 _SUFFIX = re.compile(r"[_\s]\d+$")
 PHRASINGS_FILE = Path(__file__).resolve().parent / "data" / "phrasings.yaml"
@@ -27,7 +27,7 @@ def phrase(category: str) -> str:
 
 @lru_cache(maxsize=1)
 def _phrasings() -> dict[str, str]:
-    return yaml.safe_load(PHRASINGS_FILE.read_text(encoding="utf-8"))
+    return load_yaml_file(PHRASINGS_FILE)
 
 
 @lru_cache(maxsize=65536)  # pure, and called per request: houses repeat words

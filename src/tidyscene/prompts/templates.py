@@ -19,8 +19,7 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from tidyscene.datafiles import load_yaml_file
 from tidyscene.llm.base import Message
 
 TEMPLATE_DIR = Path(__file__).resolve().parent / "templates"
@@ -79,7 +78,7 @@ def names() -> list[str]:
 @cache
 def parts(name: str = "judge_parts") -> dict[str, Any]:
     """A YAML file of prompt pieces (e.g. the scorer's calibration wordings)."""
-    return yaml.safe_load((TEMPLATE_DIR / f"{name}.yaml").read_text(encoding="utf-8"))
+    return load_yaml_file(TEMPLATE_DIR / f"{name}.yaml")
 
 
 def parts_digest(name: str = "judge_parts") -> str:

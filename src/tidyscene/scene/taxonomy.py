@@ -84,14 +84,20 @@ def _ovmm() -> tuple[frozenset[str], frozenset[str]]:
 
 
 @lru_cache(maxsize=1)
-def _housekeep() -> tuple[frozenset[str], frozenset[str]]:
+def _housekeep_names() -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
+    """Housekeep's object, receptacle and room categories, normalised (the annotations file
+    is 2 MB: read once for the three)."""
     f = paths.HOUSEKEEP_DIR / "annotations.json"
     if not f.exists():
-        return frozenset(), frozenset()
+        return frozenset(), frozenset(), frozenset()
     data = json.loads(f.read_text())
-    objs = frozenset(normalise(o) for o in data.get("objects", []))
-    recs = frozenset(normalise(rr.split("|", 1)[-1]) for rr in data.get("room_receptacles", []))
-    return objs, recs
+    pairs = [rr.split("|", 1) for rr in data.get("room_receptacles", [])]
+    return (frozenset(normalise(o) for o in data.get("objects", [])),
+            frozenset(normalise(p[-1]) for p in pairs), frozenset(normalise(p[0]) for p in pairs))
+
+
+def _housekeep() -> tuple[frozenset[str], frozenset[str]]:
+    return _housekeep_names()[:2]
 
 
 def load_overrides(path: str | Path) -> dict[str, str]:
@@ -149,13 +155,8 @@ def rearrangement_type(category: str, overrides: Mapping[str, str] | None = None
     return "carriable"
 
 
-@lru_cache(maxsize=1)
 def _housekeep_rooms() -> frozenset[str]:
-    f = paths.HOUSEKEEP_DIR / "annotations.json"
-    if not f.exists():
-        return frozenset()
-    data = json.loads(f.read_text())
-    return frozenset(normalise(rr.split("|", 1)[0]) for rr in data.get("room_receptacles", []))
+    return _housekeep_names()[2]
 
 
 @lru_cache(maxsize=1)
