@@ -70,3 +70,16 @@ def test_order_and_batching_do_not_change_a_vector():
     together = enc.encode(texts[::-1], batch_size=3)[::-1]
     np.testing.assert_allclose(alone, together, atol=1e-6)
     assert enc.encode([]).shape == (0, embeddings.DIM)
+
+
+def test_the_weights_read_in_place_are_load_files():
+    """read_safetensors (memory-mapped views) gives safetensors' own load_file arrays."""
+    from tidyscene.llm.minilm import read_safetensors
+
+    st = pytest.importorskip("safetensors.numpy")
+    path = embeddings.model_dir() / "model.safetensors"
+    want, got = st.load_file(str(path)), read_safetensors(path)
+    assert sorted(got) == sorted(want)
+    for k, v in want.items():
+        assert got[k].dtype == v.dtype and got[k].shape == v.shape
+        assert np.array_equal(got[k], v)

@@ -18,11 +18,41 @@ sentence-transformers' on a few hundred names when torch is installed.
 from __future__ import annotations
 
 import json
+import mmap
 from pathlib import Path
 
 import numpy as np
 
 from tidyscene.special import erf
+
+#: safetensors' dtype names -> numpy's (little-endian, as the format stores them)
+_DTYPES = {"F64": "<f8", "F32": "<f4", "F16": "<f2", "I64": "<i8", "I32": "<i4"}
+
+
+def read_safetensors(path: str | Path) -> dict[str, np.ndarray]:
+    """A safetensors file's tensors as read-only numpy views of the file, memory-mapped.
+
+    ``safetensors.numpy.load_file`` copies all 90 MB of MiniLM into memory, a tenth of a
+    second of every run that embeds a new name; half of it is the word embeddings, of which
+    a house's names read a few hundred rows. The format is an 8-byte little-endian header
+    length, a JSON header (each tensor's dtype, shape and byte range) and the data, so the
+    views are the file's bytes, read as the forward pass touches them (the values are
+    load_file's: ``tests/llm/test_minilm.py``)."""
+    with open(path, "rb") as f:
+        buf = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
+    n = int.from_bytes(buf[:8], "little")
+    header = json.loads(buf[8:8 + n])
+    out = {}
+    for name, t in header.items():
+        if name == "__metadata__":
+            continue
+        if t["dtype"] not in _DTYPES:
+            raise ValueError(f"{path}: tensor {name!r} has dtype {t['dtype']}, not read here")
+        start, end = t["data_offsets"]
+        dtype = np.dtype(_DTYPES[t["dtype"]])
+        out[name] = np.frombuffer(buf, dtype=dtype, count=(end - start) // dtype.itemsize,
+                                  offset=8 + n + start).reshape(t["shape"])
+    return out
 
 
 class MiniLM:
@@ -32,7 +62,6 @@ class MiniLM:
     module; anything else is refused when loading rather than computed differently."""
 
     def __init__(self, folder: str | Path):
-        from safetensors.numpy import load_file
         from tokenizers import Tokenizer
 
         folder = Path(folder)
@@ -61,7 +90,7 @@ class MiniLM:
         self.tokenizer = Tokenizer.from_file(str(folder / "tokenizer.json"))
         self.tokenizer.no_padding()
         self.tokenizer.enable_truncation(max_length=self.max_len)
-        self.w = load_file(str(folder / "model.safetensors"))
+        self.w = read_safetensors(folder / "model.safetensors")
         self.dim = int(cfg["hidden_size"])
 
     # ------------------------------------------------------------------ the network
