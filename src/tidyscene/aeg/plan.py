@@ -104,6 +104,9 @@ class Retrieved:
     order: list[str]
     #: from a PlaceTable: each place of ``order``'s position in the table
     at: np.ndarray | None = None
+    #: from a PlaceTable given ``head``: how long a prefix of the order the safe-move rules
+    #: read (None: it could not be told from the arrays)
+    cut: int | None = None
 
 
 class PlaceTable:
@@ -141,14 +144,20 @@ class PlaceTable:
 
     def retrieve(self, subject: SceneObject, exclude: str | None,
                  eligible: Callable[[np.ndarray], np.ndarray] | None = None, need: int = 0,
-                 skip: np.ndarray | None = None, at_least: float | None = None) -> Retrieved:
+                 skip: np.ndarray | None = None, at_least: float | None = None,
+                 head: Callable[[np.ndarray], int | None] | None = None) -> Retrieved:
         """The ``keep`` best places for ``subject``, best first; with ``eligible`` (which
         scores the safe-move rules can still accept -- a threshold, so the eligible places
         are a prefix of the order) also the eligible places up to the ``need``-th one not
         marked in ``skip`` (disposal receptacles, which only rubbish may take), and every
         place scoring at least ``at_least`` (the lead rule's rivals). The rules then find the
         same first ``need`` places as in the whole order, without a house of thousands of
-        receptacles handing every eligible one to them per object."""
+        receptacles handing every eligible one to them per object.
+
+        ``head``, given those places' positions in the table, says how long a prefix of them
+        the caller reads (``Retrieved.cut``; None: all): only the ``keep`` best and that prefix
+        get a score and id in ``Retrieved`` (an unsure object of a big house has hundreds of
+        eligible places, of which the rules read a few)."""
         vals, order = self._sorted(subject)
         if exclude in self.pos:
             order = order[order != self.pos[exclude]]
@@ -163,8 +172,11 @@ class PlaceTable:
         if n and at_least is not None:
             n = max(n, int((vals[order] >= at_least).sum()))
         idx = order[:n] if n else order
+        cut = head(idx) if head is not None else None
+        if n and cut is not None:
+            idx = idx[:max(self.keep, cut)]
         return Retrieved({self.ids[i]: float(vals[i]) for i in idx},
-                         [self.ids[i] for i in idx], at=idx)
+                         [self.ids[i] for i in idx], at=idx, cut=cut)
 
 
 def retrieve(
@@ -352,7 +364,9 @@ class _Planning:
                     lambda v, h=here: rules.accepts(v, h, s.threshold)),
                 need=self.need, skip=self.skip,
                 at_least=(lead_cut(rules, here)
-                          if rules is not None and rules.lead > 0 else None))
+                          if rules is not None and rules.lead > 0 else None),
+                head=None if rules is None else (
+                    lambda at, m=m, here_j=here_j: self._cut(m, here_j, at)))
         return here_j, retrieve(
             ctx,
             self.scorer,
@@ -387,7 +401,7 @@ class _Planning:
         # is the whole order. The lead rule compares with every scored place, so with a lead
         # the whole order is read at once.
         order = got.order
-        cut = self._cut(m, here_j, got)
+        cut = got.cut  # (_cut's, from the place table: retrieve's head)
         if cut is not None:  # the prefix is known at once
             el = self._eligible_among(m, order[:cut], here_j, got, here_obj, is_rubbish)
             return self._keep(m, here, got, el)
@@ -410,10 +424,10 @@ class _Planning:
                                   reason=el.reason or "no eligible place"))
         return None
 
-    def _cut(self, m: Misplacement, here_j: Judgement, got: Retrieved) -> int | None:
-        """How long a prefix of ``got.order`` the rules must read, from the place table's
-        arrays, or None where it cannot be told at once (no table or parts table, the lead
-        rule).
+    def _cut(self, m: Misplacement, here_j: Judgement, at: np.ndarray) -> int | None:
+        """How long a prefix of the order the rules must read, from the place table's arrays
+        (``at``: the order's positions in the table), or None where it cannot be told at once
+        (no parts table, the lead rule).
 
         Each rule of :func:`eligible_places` keeps or drops a place by its own numbers, so
         their masks over the order say where the top_k-th accepted place is (the prefix up to
@@ -422,12 +436,11 @@ class _Planning:
         reason, which names those places. An object with no eligible place read the whole
         order (thousands of places, a pass of Python each) many times over."""
         s, rules, ctx = self.s, self.rules, self.ctx
-        if (self.table is None or got.at is None or rules is None or rules.lead > 0
-                or not got.order or (self.read_parts and self.part_table is None)):
+        if (self.table is None or rules is None or rules.lead > 0 or not len(at)
+                or (self.read_parts and self.part_table is None)):
             return None
         subject = ctx.index[m.object]
         here = here_j.score
-        at = got.at
         v = self.table._sorted(subject)[0][at]
         ok = v >= here + rules.margin
         stages = [ok]
