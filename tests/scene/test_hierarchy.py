@@ -69,3 +69,41 @@ def test_build_areas_per_room_and_skips_roomless():
     areas = build_areas(g).areas
     assert all(a.room == "kitchen_0" for a in areas) and len(areas) == 2
     assert all("lone" not in a.members for a in areas)
+
+
+def _sequential_kmeans(emb, k, seed):
+    """k-means as it ran before the starts were seeded together: each start's seeds drawn
+    by _plusplus, then its Lloyd iterations, start after start."""
+    from tidyscene.scene import hierarchy as h
+
+    x = emb / np.linalg.norm(emb, axis=1, keepdims=True)
+    rng = np.random.default_rng(seed)
+    best, best_inertia = None, np.inf
+    for _ in range(h.N_INIT):
+        lab, inertia = h._lloyd(x, h._plusplus(x, k, rng))
+        if inertia < best_inertia - 1e-12:
+            best, best_inertia = lab, inertia
+    return best
+
+
+def test_starts_seeded_together_give_the_sequential_seeds_and_labels():
+    from tidyscene.scene import hierarchy as h
+
+    rng = np.random.default_rng(3)
+    together = 0
+    for trial in range(200):
+        n, dim = int(rng.integers(2, 70)), int(rng.integers(1, 16))
+        k = int(rng.integers(2, n + 1))
+        emb = rng.normal(size=(n, dim))
+        if trial % 4 == 0:  # repeated points: some starts run out of distinct ones
+            emb[: n // 2] = emb[0]
+        x = emb / np.linalg.norm(emb, axis=1, keepdims=True)
+        r1, r2 = np.random.default_rng(trial), np.random.default_rng(trial)
+        seeds = h._plusplus_starts(x, k, r2, h.N_INIT)
+        if seeds is not None:
+            together += 1
+            for s in range(h.N_INIT):
+                assert np.array_equal(seeds[s], h._plusplus(x, k, r1))
+            assert r1.random() == r2.random()  # the stream is left where the starts left it
+        assert np.array_equal(h._kmeans(emb, k, trial), _sequential_kmeans(emb, k, trial))
+    assert 100 < together < 200  # both paths were taken

@@ -100,9 +100,13 @@ def _kmeans(emb: np.ndarray, k: int, seed: int) -> np.ndarray:
     norm = np.linalg.norm(emb, axis=1, keepdims=True)
     x = emb / np.where(norm > 0, norm, 1.0)
     rng = np.random.default_rng(seed)
+    state = rng.bit_generator.state
+    seeds = _plusplus_starts(x, k, rng, N_INIT)
+    if seeds is None:  # a start ran out of distinct points: each start on its own, as before
+        rng.bit_generator.state = state
     best, best_inertia = None, np.inf
-    for _ in range(N_INIT):
-        lab, inertia = _lloyd(x, _plusplus(x, k, rng))
+    for s in range(N_INIT):
+        lab, inertia = _lloyd(x, seeds[s] if seeds is not None else _plusplus(x, k, rng))
         if inertia < best_inertia - 1e-12:
             best, best_inertia = lab, inertia
     return best
@@ -135,6 +139,48 @@ def _plusplus(x: np.ndarray, k: int, rng: np.random.Generator) -> np.ndarray:
         centres.append(x[i])
         d = np.minimum(d, _sq_dist(x, x[i][None, :], xx)[:, 0])
     return np.array(centres)
+
+
+def _plusplus_starts(x: np.ndarray, k: int, rng: np.random.Generator,
+                     starts: int) -> np.ndarray | None:
+    """The k-means++ seeds of ``starts`` starts at once: what ``starts`` calls of
+    :func:`_plusplus` in a row give, or None where one of them would draw differently (all
+    the points' distance to the centres 0: it draws an index instead of a uniform).
+
+    A room's starts were the most of a big house's clustering time (167 rooms, 10 starts, up
+    to 59 centres each: 100,000 small numpy calls). The draws do not depend on the points,
+    so they are taken first in the same order (each start's first index, then its k - 1
+    uniforms); the starts then step together, each point's distance to a centre is computed
+    once per room (the same expression as :func:`_plusplus`'s) and each row's sum, cumulative
+    sum and ``searchsorted`` are those of its start alone."""
+    n = len(x)
+    first = np.empty(starts, dtype=int)
+    u = np.empty((starts, max(k - 1, 0)))
+    for s in range(starts):
+        first[s] = rng.integers(n)
+        u[s] = rng.random(k - 1)
+    xx = (x * x).sum(1)
+    cols: dict[int, np.ndarray] = {}
+
+    def col(i: int) -> np.ndarray:
+        if i not in cols:
+            cols[i] = _sq_dist(x, x[i][None, :], xx)[:, 0]
+        return cols[i]
+
+    idx = np.empty((starts, k), dtype=int)
+    idx[:, 0] = first
+    d = np.stack([col(int(i)) for i in first])
+    for t in range(1, k):
+        total = d.sum(1)
+        if not (total > 0).all():
+            return None
+        cdf = np.cumsum(d / total[:, None], axis=1)
+        cdf /= cdf[:, -1:]
+        # searchsorted(side="right") in each (non-decreasing) row: the values <= the uniform
+        got = (cdf <= u[:, t - 1][:, None]).sum(1)
+        idx[:, t] = got
+        d = np.minimum(d, np.stack([col(int(i)) for i in got]))
+    return x[idx]
 
 
 def _lloyd(x: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
