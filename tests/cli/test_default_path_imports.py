@@ -11,11 +11,11 @@ import pytest
 
 DEMO = Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json"
 HEAVY = {"torch", "sentence_transformers", "transformers", "llama_cpp"}
-#: the CLI run in a process that, at exit, writes the top-level modules it imported to stderr
+#: the CLI run in a process that, at exit, writes the modules it imported to stderr
 WRAPPER = (
     "import atexit, sys\n"
-    "atexit.register(lambda: sys.stderr.write('\\nMODULES ' + ' '.join(sorted("
-    "{m.split('.')[0] for m in sys.modules})) + '\\n'))\n"
+    "atexit.register(lambda: sys.stderr.write('\\nMODULES ' + ' '.join(sorted(sys.modules))"
+    " + '\\n'))\n"
     "from tidyscene.cli import main\n"
     "main(sys.argv[1:])\n"
 )
@@ -27,7 +27,8 @@ def run(tmp_path, *args):
                        text=True, env=env, timeout=600)
     assert p.returncode == 0, p.stderr[-2000:]
     line = next(x for x in p.stderr.splitlines() if x.startswith("MODULES "))
-    return p, set(line.split()[1:])
+    full = set(line.split()[1:])
+    return p, full | {m.split(".")[0] for m in full}  # the modules and their top-level packages
 
 
 @pytest.mark.model
@@ -35,7 +36,7 @@ def test_rank_on_an_empty_cache_imports_no_torch(tmp_path):
     p, mods = run(tmp_path, "rank", DEMO, "--json")
     assert json.loads(p.stdout)["objects"]
     # the house's own texts were embedded in this process (the cache was empty) ...
-    assert "tokenizers" in mods and "safetensors" in mods
+    assert "tokenizers" in mods and "tidyscene.llm.minilm" in mods
     # ... without any of the heavy runtimes
     assert not mods & HEAVY, sorted(mods & HEAVY)
 
