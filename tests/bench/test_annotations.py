@@ -77,6 +77,18 @@ def test_bad_annotation_file_names_the_path(tmp_path):
     assert str(f) in str(e.value) and obj in str(e.value) and "10 integers" in str(e.value)
 
 
+@pytest.mark.parametrize("vote", [True, 1.0, "1", None])
+def test_a_vote_that_is_not_an_integer_names_its_row(tmp_path, vote):
+    good = json.loads(load_annotations.__defaults__[0].read_text())
+    obj, place = good["objects"][3], good["room_receptacles"][5]
+    good["ranks"][obj][place][7] = vote
+    f = tmp_path / "a.json"
+    f.write_text(json.dumps(good))
+    with pytest.raises(InputError) as e:
+        load_annotations(f)
+    assert f'$.ranks.{obj}["{place}"]' in str(e.value) and "must be integers" in str(e.value)
+
+
 def test_missing_baseline_is_input_error(tmp_path):
     with pytest.raises(InputError, match="no such baseline"):
         load_baseline("nope", directory=tmp_path)

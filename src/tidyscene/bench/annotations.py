@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from itertools import chain
 from pathlib import Path
 from typing import Any
 
@@ -125,20 +126,25 @@ def load_annotations(path: str | Path = ANNOTATIONS_FILE) -> Annotations:
     ranks_in = data["ranks"]
     if not isinstance(ranks_in, dict):
         raise InputError("expected an object of objects", file=file, path="$.ranks")
-    ranks = np.zeros((len(objects), len(places), N_ANNOTATORS), dtype=np.int8)
-    for i, obj in enumerate(objects):
+    rows: list[list] = []
+    for obj in objects:
         per = ranks_in.get(obj)
         if not isinstance(per, dict):
             raise InputError("missing or not an object", file=file, path=f"$.ranks.{obj}")
-        for j, place in enumerate(places):
+        for place in places:
             vals = per.get(place)
-            where = f'$.ranks.{obj}["{place}"]'
             if not isinstance(vals, list) or len(vals) != N_ANNOTATORS:
                 problem = f"expected a list of {N_ANNOTATORS} integers"
-                raise InputError(problem, file=file, path=where)
-            if not all(isinstance(v, int) and not isinstance(v, bool) for v in vals):
-                raise InputError("annotator values must be integers", file=file, path=where)
-            ranks[i, j] = vals
+                raise InputError(problem, file=file, path=f'$.ranks.{obj}["{place}"]')
+            rows.append(vals)
+    # the types of all 344k votes at once (a loop over each one was most of the load); the
+    # row with a bool, a float, a string or a null is looked for only when there is one
+    flat = list(chain.from_iterable(rows))
+    if set(map(type, flat)) != {int}:
+        k = next(k for k, vals in enumerate(rows) if any(type(v) is not int for v in vals))
+        where = f'$.ranks.{objects[k // len(places)]}["{places[k % len(places)]}"]'
+        raise InputError("annotator values must be integers", file=file, path=where)
+    ranks = np.array(flat, dtype=np.int8).reshape(len(objects), len(places), N_ANNOTATORS)
     return Annotations(
         objects=tuple(norm_name(o) for o in objects),
         places=tuple("|".join(norm_name(x) for x in p.split("|")) for p in places),
