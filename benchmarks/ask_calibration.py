@@ -98,14 +98,35 @@ def outcomes(r: dict) -> tuple[bool, bool]:
     return bool(r["misplaced"] and wrong), bool(not r["misplaced"] and wrong)
 
 
-def fit(path: Path, write: Path | None) -> None:
-    import numpy as np
+def _logistic(x, y, reg: float):
     from sklearn.linear_model import LogisticRegression
+
+    return LogisticRegression(C=reg, max_iter=1000).fit(x, y)
+
+
+def worth(models: dict, r: dict, save_weight: float) -> float:
+    """``u`` of an open object under fitted ``models`` (sklearn), as the rule computes it."""
+    x = [r["features"]]
+    if r["kind"] == "unsure":
+        return float(models["unsure_fix"].predict_proba(x)[0, 1])
+    return float(models["move_fix"].predict_proba(x)[0, 1]
+                 + save_weight * models["move_save"].predict_proba(x)[0, 1])
+
+
+def fit(paths: list[Path], write: Path | None, reg: float = 1.0, save_weight: float = 1.0,
+        move_lead: float = 100.0) -> None:
+    """The models (module docstring); ``reg``: scikit-learn's C (inverse regularisation)."""
+    import numpy as np
     from sklearn.metrics import log_loss
 
-    eps = [json.loads(x) for x in path.read_text(encoding="utf-8").splitlines() if x.strip()]
+    eps = [json.loads(x) for path in paths
+           for x in path.read_text(encoding="utf-8").splitlines() if x.strip()]
+    # the open objects the shipped rule sees (the collection opened every move: move_lead 1000)
+    for d in eps:
+        d["open"] = [r for r in d["open"] if r["kind"] == "unsure" or r["lead"] < move_lead]
     rows = [dict(r, house=d["house"]) for d in eps for r in d["open"]]
-    models = {}
+    houses = sorted({d["house"] for d in eps})
+    models, held = {}, {h: {} for h in houses}
     for kind, targets in (("unsure", ("fix",)), ("move", ("fix", "save"))):
         rs = [r for r in rows if r["kind"] == kind]
         x = np.array([r["features"] for r in rs])
@@ -113,23 +134,50 @@ def fit(path: Path, write: Path | None) -> None:
         for name in targets:
             y = np.array([outcomes(r)[0 if name == "fix" else 1] for r in rs])
             p, base = np.zeros(len(y)), np.zeros(len(y))
-            for house in sorted(set(h)):
+            for house in houses:
                 tr = h != house
-                m = LogisticRegression(C=1.0).fit(x[tr], y[tr])
-                p[~tr] = m.predict_proba(x[~tr])[:, 1]
-                base[~tr] = y[tr].mean()
+                m = _logistic(x[tr], y[tr], reg)
+                held[house][f"{kind}_{name}"] = m
+                if (~tr).any():
+                    p[~tr] = m.predict_proba(x[~tr])[:, 1]
+                    base[~tr] = y[tr].mean()
             print(f"{kind} {name}: n={len(y)} rate {y.mean():.3f}  leave-one-house-out log loss "
                   f"{log_loss(y, p):.3f} (base rate {log_loss(y, base):.3f})")
-            m = LogisticRegression(C=1.0).fit(x, y)
-            models[f"{kind}_{name}"] = {"coef": [round(float(c), 4) for c in m.coef_[0]],
+            m = _logistic(x, y, reg)
+            models[f"{kind}_{name}"] = {"coef": [round(float(v), 4) for v in m.coef_[0]],
                                         "intercept": round(float(m.intercept_[0]), 4),
                                         "n": int(len(y)), "rate": round(float(y.mean()), 4)}
+    # the one question of each first draft, the models fit without its house: what it gains
+    # (a fix, or a correct object kept from a wrong move) against the first open object
+    # (list order) and a random one (expected)
+    print("first draft, one question (models fit without the house): fixed + kept = gained")
+    total = {"value": [0, 0], "list": [0, 0], "random": [0.0, 0.0]}
+    for house in houses:
+        mine = [d for d in eps if d["house"] == house and d["open"]]
+        got = {"value": [0, 0], "list": [0, 0], "random": [0.0, 0.0]}
+        for d in mine:
+            pick = max(d["open"], key=lambda r: worth(held[house], r, save_weight))
+            for rule, r in (("value", pick), ("list", d["open"][0])):
+                f, k = outcomes(r)
+                got[rule][0] += f
+                got[rule][1] += k
+            got["random"][0] += float(np.mean([outcomes(r)[0] for r in d["open"]]))
+            got["random"][1] += float(np.mean([outcomes(r)[1] for r in d["open"]]))
+        for rule, (f, k) in got.items():
+            total[rule][0] += f
+            total[rule][1] += k
+        print(f"  {house}: {len(mine)} episodes; " + "; ".join(
+            f"{rule} {f:.0f} + {k:.0f} = {f + k:.0f}" for rule, (f, k) in got.items()))
+    print("  all: " + "; ".join(f"{rule} {f:.0f} + {k:.0f} = {f + k:.0f}"
+                                for rule, (f, k) in total.items()))
     bands = [(0, 0.1), (0.1, 0.5), (0.5, 0.9), (0.9, 1.01)]
     tally = {b: [0, 0, 0] for b in bands}
     for d in eps:
         by = {r["object"]: r for r in d["open"]}
         for c, gs in d["g"].items():
             for o, v in gs.items():
+                if c not in by or o not in by:  # a move with a lead of move_lead or more
+                    continue
                 rc, ro = by[c], by[o]
                 share = bool(set(rc["correct"]) & set(ro["correct"]))
                 o_wrong = outcomes(ro)[0] or outcomes(ro)[1]
@@ -144,7 +192,8 @@ def fit(path: Path, write: Path | None) -> None:
         data = {"format": "tidyscene.ask-calibration", "version": 1,
                 "features": {"unsure": ["here/100", "best other place/100"],
                              "move": ["here/100", "target/100", "lead/100 (0..1)"]},
-                "fit": f"benchmarks/ask_calibration.py fit on {len(eps)} train episodes",
+                "fit": f"benchmarks/ask_calibration.py fit on {len(eps)} train episodes "
+                       f"({len(houses)} houses), C = {reg}",
                 "models": models}
         write.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
         print(f"wrote {write}")
@@ -162,13 +211,17 @@ def main() -> None:
                    help="these episode files instead of the shipped train houses (repeat): the "
                         "synthetic train houses that --split train+synthetic writes")
     f = sub.add_parser("fit")
-    f.add_argument("data", type=Path)
+    f.add_argument("data", type=Path, nargs="+", help="collected files (train houses only)")
     f.add_argument("--write", type=Path)
+    f.add_argument("--C", type=float, default=1.0, dest="c",
+                   help="inverse regularisation strength of the logistic models")
+    f.add_argument("--save-weight", type=float, default=1.0,
+                   help="what keeping a correct object from a wrong move is worth (the rule's)")
     a = ap.parse_args()
     if a.cmd == "collect":
         collect(a.out, a.lo, a.hi, a.house, a.episodes)
     else:
-        fit(a.data, a.write)
+        fit(a.data, a.write, a.c, a.save_weight)
 
 
 if __name__ == "__main__":

@@ -143,11 +143,11 @@ def test_a_planned_move_with_little_lead_is_asked_about(scene):
     found = open_objects(base, base.aeg, first)
     assert [(o.object, o.kind, round(o.u, 2)) for o in found] == [("plate_0", "move", 0.75)]
     assert "only 5 points less" in found[0].why
-    # calibrated: u = P(fix) + 0.5 P(save) of a move from 10 to 95 leading by 5
+    # calibrated: u = P(fix) + P(save) of a move from 10 to 95 leading by 5
     found = open_objects(base, base.aeg, NEAR)
     fix, save = chances(found[0])
     assert [o.object for o in found] == ["plate_0"] and 0 < save < fix < 1
-    assert found[0].u == pytest.approx(fix + 0.5 * save)
+    assert found[0].u == pytest.approx(fix + save)
     assert (found[0].here_score, found[0].top, found[0].lead) == (10.0, 95.0, 5.0)
     # the default: every planned move with a rival of another kind is open, sure ones too
     wide = open_objects(base, base.aeg, AskParams())

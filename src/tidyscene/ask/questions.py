@@ -63,7 +63,8 @@ class AskParams:
     #: object, ``1 - lead / move_lead`` for a move)
     calibrated: bool = True
     #: what saving a correct object from a wrong move is worth against fixing a misplaced one
-    save_weight: float = 0.5
+    #: (1: either leaves one more object in a correct place, docs/ask.md)
+    save_weight: float = 1.0
     #: weight of the other open objects an answer is expected to settle (``g(o | c) u(o)``)
     spread: float = 0.0
 
@@ -142,7 +143,7 @@ class Open:
 #: (``benchmarks/ask_calibration.py``): logistic models of "asking fixes it" (an unsure object
 #: that is misplaced; a move of a misplaced object to a wrong place) and, for moves, "asking
 #: saves a correct object from a wrong move", over :meth:`Open.features`.
-CALIBRATION = Path(__file__).resolve().parent / "weights" / "ask-v1.json"
+CALIBRATION = Path(__file__).resolve().parent / "weights" / "ask-v2.json"
 
 
 @lru_cache(maxsize=4)
