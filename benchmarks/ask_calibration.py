@@ -1,28 +1,33 @@
-"""How often asking about an open object pays: the calibration of the question rule, fit on the
-train houses only (``src/tidyscene/ask/weights/ask-v1.json``, read by
+"""How often asking about an open object pays: the calibration of the question rule, fit on
+train houses only (``src/tidyscene/ask/weights/ask-v2.json``, read by
 :func:`tidyscene.ask.questions.chances`).
 
-``collect``: for each shipped Housekeep train house, the episodes at positions ``[lo, hi)`` of
-bench_trust's seeded order (the default 100-179: disjoint from the first 100 that
-``tidyscene bench ask --episodes-per-house 100`` compares the rules on), tidied in order as one
-value-rule chain with a household memory and one question per episode (answers from each
-episode's truth), so the drafts look like the ones the loop meets (the first design's rule
-chooses the chain's questions, so the data do not depend on the fit). Before each question,
-every open object of the first draft (unsure objects, and every planned move with a rival of another
-kind: ``move_lead`` 1000) is written with its features (:meth:`tidyscene.ask.questions.Open.
-features`), what the truth says (misplaced; for a move: is the target correct) and the
-generalisation weight ``g(o | c)`` between the open objects.
+``collect``: for each shipped Housekeep train house (or each file of ``--episodes``: the
+synthetic train houses), the episodes at positions ``[lo, hi)`` of bench_trust's seeded order
+(the default 100-179: disjoint from the positions ``tidyscene bench ask`` compares the rules
+on), tidied in order as one value-rule chain with a household memory and one question per
+episode (answers from each episode's truth), so the drafts look like the ones the loop meets
+(the first design's rule chooses the chain's questions, so the data do not depend on the fit).
+Before each question, every open object of the first draft (unsure objects, and every planned
+move with a rival of another kind: ``move_lead`` 1000) is written with its features
+(:meth:`tidyscene.ask.questions.Open.features`), what the truth says (misplaced; for a move: is
+the target correct) and the generalisation weight ``g(o | c)`` between the open objects.
 
-``fit``: per kind, logistic regressions (scikit-learn, C = 1) of "asking fixes it" (an unsure
-object that is misplaced; a move of a misplaced object to a wrong place) and, for moves,
-"asking saves a correct object from a wrong move"; leave-one-house-out log loss against the
-base rate is printed; the models fit on all three houses are written. It also prints, per band
-of ``g``, how often the answer about ``c`` is right for ``o`` when ``o``'s outcome is wrong
-(``helps``) and how often it is wrong for an ``o`` whose outcome is right (``hurts``): the
-evidence for the weight of the spread term.
+``fit`` (over one or more collected files, the moves the rule opens: lead under 100): per kind,
+logistic regressions (scikit-learn, ``--C``) of "asking fixes it" (an unsure object that is
+misplaced; a move of a misplaced object to a wrong place) and, for moves, "asking saves a
+correct object from a wrong move"; leave-one-house-out log loss against the base rate is
+printed, then, per house, what the one question of each first draft gains (fixes + saves) when
+the models are fit without that house, against list and random order; the models fit on every
+house are written. It also prints, per band of ``g``, how often the answer about ``c`` is right
+for ``o`` when ``o``'s outcome is wrong (``helps``) and how often it is wrong for an ``o`` whose
+outcome is right (``hurts``): the evidence for the weight of the spread term.
 
     python benchmarks/ask_calibration.py collect --out cal.jsonl     # ~15 min on 2 cores
-    python benchmarks/ask_calibration.py fit cal.jsonl --write src/tidyscene/ask/weights/ask-v1.json
+    python benchmarks/ask_calibration.py collect --out syn.jsonl --lo 60 --hi 100 \
+        --episodes ~/.cache/tidyscene/synth_episodes/train__Rs_int.json.gz ...  # the five
+    python benchmarks/ask_calibration.py fit cal.jsonl syn.jsonl --C 10 --save-weight 1 \
+        --write src/tidyscene/ask/weights/ask-v2.json
 """
 
 from __future__ import annotations

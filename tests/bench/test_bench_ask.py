@@ -42,7 +42,7 @@ def test_the_json_contract_per_k_and_per_rule(tmp_path):
     assert res["compare"]["value"] == k1 and res["compare"]["naive"]["questions_asked"] == 0
     assert res["houses"]["train__A"]["k"]["1"]["fixed"] == 3
     json.dumps(res)  # the --json result as printed
-    out = plot_curve(res, tmp_path / "ask.png")
+    out = plot_curve({**res, "paired": {"list": res["compare"]["naive"]}}, tmp_path / "ask.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

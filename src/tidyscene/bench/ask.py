@@ -400,7 +400,7 @@ def running(records: list[dict[str, Any]], label: str) -> list[tuple[int, float]
 def plot_curve(result: dict[str, Any], path: Path,
                records: list[dict[str, Any]] | None = None) -> Path:
     """Misplaced fixed (share) against the questions asked in all (one point per K), and the
-    compared rules at K = 1; with ``records``, a second panel: for each K, the share fixed so
+    compared rules at K = 1 (the paired ones too); with ``records``, a second panel: for each K, the share fixed so
     far against the questions asked so far, episode by episode (:func:`running`)."""
     import matplotlib
 
@@ -419,11 +419,12 @@ def plot_curve(result: dict[str, Any], path: Path,
     for k, x, y in zip(ks, xs, ys, strict=True):
         ax.annotate(f"K={k}", (x, y), textcoords="offset points", xytext=(4, -12), fontsize=8)
     marks = {"list": "s", "random": "^", "naive": "v"}
-    for rule, d in result["compare"].items():
-        if rule == "value":
-            continue
-        ax.plot([d["questions_asked"]], [100 * (d["fixed_share"] or 0)], marks.get(rule, "x"),
-                label=f"{rule} (K=1)")
+    for how, rules in (("", result["compare"]), (", same memory", result.get("paired", {}))):
+        for rule, d in rules.items():
+            if rule == "value":
+                continue
+            ax.plot([d["questions_asked"]], [100 * (d["fixed_share"] or 0)],
+                    marks.get(rule, "x"), label=f"{rule} (K=1{how})")
     ax.set_xlabel("questions asked (all episodes)")
     ax.set_ylabel("misplaced objects fixed (%)")
     ax.grid(alpha=0.3)
