@@ -400,8 +400,9 @@ def running(records: list[dict[str, Any]], label: str) -> list[tuple[int, float]
 def plot_curve(result: dict[str, Any], path: Path,
                records: list[dict[str, Any]] | None = None) -> Path:
     """Misplaced fixed (share) against the questions asked in all (one point per K), and the
-    compared rules at K = 1 (the paired ones too); with ``records``, a second panel: for each K, the share fixed so
-    far against the questions asked so far, episode by episode (:func:`running`)."""
+    compared rules at K = 1 (the paired ones too); with ``records``, a second panel: for each
+    K, the share fixed so far against the questions asked so far, episode by episode
+    (:func:`running`)."""
     import matplotlib
 
     matplotlib.use("Agg")
