@@ -153,9 +153,10 @@ class ScoresPlacements(Protocol):
 class KnowsPlaces(Protocol):
     """A judge with a household knowledge table: where it says an object category goes."""
 
-    def table_places(self, category: str) -> Any | None:
-        """The table's entry for ``category`` where it speaks for the judge (kind, whether the
-        name matched exactly, its places best first), else None."""
+    def table_places(self, category: str, house_rooms: tuple[str, ...] = ()) -> Any | None:
+        """The table's entry for ``category`` (in a house with these rooms) where it speaks
+        for the judge (kind, whether the name matched exactly, its places best first), else
+        None."""
         ...
 
     def table_credit(self, category: str, room_category: str, receptacle_category: str,

@@ -62,6 +62,15 @@ def test_object_names_from_public_vocabularies_match_at_full_strength(kn, name, 
         assert m.how == how
 
 
+def test_a_vocabulary_name_is_read_as_spelled_before_a_guess_at_its_singular(kn):
+    # `clothes` is no plural of `cloth`, nor LVIS's `grits` one of `grit` (for icy paths)
+    assert kn.match("clothes").entry.kind == "clothes" != knowledge(1).match("clothes").entry.kind
+    assert kn.match("clothes").strength == 1.0 and kn.full_name("clothes") == "clothes"
+    assert kn.match("grits").entry.kind == "grains" and kn.match("grits").how == "alias"
+    assert kn.full_name("grits") == "grains"
+    assert kn.match("cloths").entry.kind == kn.match("cloth").entry.kind  # plurals still drop
+
+
 def test_matchers_1_and_2_do_not_read_the_new_files():
     assert knowledge(1).vocab_names == {} and knowledge(2).rec_by_room == {}
     assert knowledge(1).receptacle_kind("SideTable", "bedroom") == "side_table"
@@ -89,6 +98,21 @@ def test_absent_rooms_send_an_object_to_its_kind_wherever_it_stands(kn):
     # an object one of whose rooms the house has keeps its other places at other_room
     assert kn.term("laptop", "bedroom", "desk", 0.0, house=without) > 0  # bedroom/desk listed
     assert kn.term("stapler", "bedroom", "desk", 0.0) == 0.0  # no house: the old reading
+
+
+def test_rooms_standing_in_take_a_generic_kind_only_when_the_house_has_no_room_of_the_object(kn):
+    # a suitcase: storage-room shelf, closet shelf, bedroom wardrobe, garage shelf. A house with
+    # a bedroom: its wardrobe, not a bedroom shelf standing in for the closet's
+    house = ("bathroom", "bedroom", "kitchen", "living_room")
+    wardrobe = kn.term("suitcase", "bedroom", "wardrobe", 0.0, house=house)
+    assert wardrobe > 0 and kn.term("suitcase", "bedroom", "shelf", 0.0, house=house) == 0.0
+    # a specific kind is still taken: a bedroom desk stands in for the home office's
+    assert kn.term("notebook", "bedroom", "desk", 0.0, house=house) > kn.term(
+        "notebook", "bedroom", "nightstand", 0.0, house=house)
+    # a tennis racket (garage, storage room, closet, exercise room: none in the house) keeps
+    # the closet's shelf in the bedroom, above the garage shelf's kin anywhere
+    assert kn.term("tennis_racket", "bedroom", "shelf", 0.0, house=house) > kn.term(
+        "tennis_racket", "kitchen", "shelf", 0.0, house=house) > 0
 
 
 def test_a_named_part_beats_an_unknown_part(kn):

@@ -122,6 +122,30 @@ def test_object_names_of_other_conventions_use_the_vocabularies(kn, k1):
     assert kn.match("chocolate_box") == k1.match("chocolate_box")
 
 
+def test_a_house_named_otherwise_has_every_name_read_by_matcher_3(kn, k1):
+    """One lower-case word is spelled alike in Housekeep's convention and in ScanNet's or
+    free text: the house's rooms tell which (module docstring of prior.reading)."""
+    housekeep = ("bedroom", "kitchen", "living_room")
+    scannet = ("bedroom", "kitchen", "living room")
+    assert kn.in_house(housekeep) is kn and kn.in_house(()) is kn
+    wide = kn.in_house(scannet)
+    assert wide is kn.wide and wide.matcher == 3
+    # ScanNet200's `bottle` is a water bottle (its vocabulary's alias); Housekeep's keeps
+    # matcher 1's reading (a weak embedding match) in a Housekeep house
+    assert wide.match("bottle").entry.kind == "water_bottle"
+    assert kn.match("bottle") == k1.match("bottle")
+    for name in ("bottle", "pillow", "alarm_clock"):
+        for room, rec in (("kitchen", "kitchen_cabinet"), ("bedroom", "bed"), ("kitchen", "table")):
+            r2 = "living room" if room == "living_room" else room
+            assert kn.term(name, r2, rec, 0.0, house=scannet) == kn.wide.term(
+                name, r2, rec, 0.0, house=scannet)
+            assert kn.term(name, room, rec, 0.0, house=housekeep) == kn.term(
+                name, room, rec, 0.0)
+    # the receptacles too: a ScanNet `table` in a kitchen is the kitchen table
+    assert wide.receptacle_kind("table", "kitchen") == "kitchen_table"
+    assert kn.receptacle_kind("table", "kitchen") == k1.receptacle_kind("table")
+
+
 def _top(judge, house: CheckHouse, obj: str) -> list[tuple[float, str]]:
     reqs = [r for r in house_requests(house) if r.subject_category == obj]
     return sorted(((j.score, r.place_id) for r, j in zip(reqs, judge.rate(reqs), strict=True)),

@@ -352,14 +352,14 @@ class Grounding:
         if not isinstance(self.judge, KnowsPlaces):
             return None
         places_of, credit = self.judge.table_places, self.judge.table_credit
-        t = places_of(obj.category)
+        house = self._house()
+        t = places_of(obj.category, house)
         if t is None or not t.places:
             return None
         whose = (f"the {obj.name}" if t.exact
                  else f"{spaced(t.kind)} (the nearest kind it knows)")
         listed = _list([_table_place(room, kind) for room, kind in t.places], limit=3,
                        the=False)
-        house = self._house()
         room, cat = self._place_key(dst)
         fit = self.judge.table_match(obj.category, room, cat, house)
         if fit is None and credit(obj.category, room, cat, house) > 0:

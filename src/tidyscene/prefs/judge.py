@@ -199,9 +199,11 @@ class PreferenceJudge:
         """The base judge's language model (:class:`~tidyscene.judging.AsksAModel`)."""
         return self.base.lm if isinstance(self.base, AsksAModel) else None
 
-    def table_places(self, category: str):
+    def table_places(self, category: str, house_rooms: tuple[str, ...] = ()):
         """The base judge's knowledge table (:class:`~tidyscene.judging.KnowsPlaces`)."""
-        return self.base.table_places(category) if isinstance(self.base, KnowsPlaces) else None
+        if not isinstance(self.base, KnowsPlaces):
+            return None
+        return self.base.table_places(category, house_rooms)
 
     def table_credit(self, category: str, room_category: str, receptacle_category: str,
                      house_rooms: tuple[str, ...] = ()) -> float:

@@ -236,11 +236,13 @@ class PriorJudge:
                  for r in requests],
                 self.model.knowledge_other_room,
             )
-            named = np.array([kn.named(r.subject_category) for r in requests], dtype=bool)
+            named = np.array([kn.in_house(r.house_rooms).named(r.subject_category)
+                              for r in requests], dtype=bool)
             opens = None
             if self.model.knowledge_exact:
                 s = self.model.knowledge_open
-                opens = np.array([kn.opens(r.subject_category, s) for r in requests])
+                opens = np.array([kn.in_house(r.house_rooms).opens(r.subject_category, s)
+                                  for r in requests])
             g = self.model.knowledge_gate(
                 embed([phrase(r.subject_category) for r in requests]), opens
             )
@@ -345,8 +347,10 @@ class PriorJudge:
                 out[i] = Judgement(score=float(100.0 * max(c, 0.0)), extra={"cosine": float(c)})
         return [j for j in out if j is not None]
 
-    def table_places(self, category: str) -> TablePlaces | None:
-        """What the household knowledge table says of ``category`` where it speaks for the
+    def table_places(self, category: str,
+                     house_rooms: tuple[str, ...] = ()) -> TablePlaces | None:
+        """What the household knowledge table says of ``category`` (in a house with these room
+        categories: their spelling may decide how the name is read) where it speaks for the
         judge -- the match opens the knowledge gate (:attr:`PriorModel.knowledge_open`, as
         :meth:`prior_logits` reads it) -- else None (no term, a weaker match the gate need not
         open for, or a file whose gate no match opens). Explanations quote it
@@ -355,7 +359,7 @@ class PriorJudge:
             return None
         from tidyscene.prior.reading import table
 
-        kn = table(self.model.knowledge_reading)
+        kn = table(self.model.knowledge_reading).in_house(tuple(house_rooms))
         m = kn.match(category)
         if m.entry is None or not kn.opens(category, self.model.knowledge_open):
             return None
@@ -379,7 +383,8 @@ class PriorJudge:
         """Which of the table's places for ``category`` credits this place, and how
         (:meth:`tidyscene.prior.knowledge.Knowledge.place_match`): ``(index into
         table_places(category).places, how)``, or None where the table gives it no credit."""
-        if self.model.uses_knowledge is False or self.table_places(category) is None:
+        if (self.model.uses_knowledge is False
+                or self.table_places(category, house_rooms) is None):
             return None
         from tidyscene.prior.reading import table
 
@@ -402,11 +407,11 @@ class PriorJudge:
             r = requests[i]
             verdict = None
             if r.subject_category.strip() == RUBBISH:
-                verdict = kn.is_rubbish(r.place_category)
+                verdict = kn.in_house(r.house_rooms).is_rubbish(r.place_category)
             if verdict is None:
                 left.append(i)
                 continue
-            kind = kn.match(r.place_category).entry
+            kind = kn.in_house(r.house_rooms).match(r.place_category).entry
             out[i] = Judgement(
                 score=100.0 if verdict else 0.0,
                 extra={"knowledge": kind.kind if kind else "", "rubbish": verdict},

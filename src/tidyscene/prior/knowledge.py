@@ -48,7 +48,8 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   prefix (ReplicaCAD ``frl_apartment_``); Objects365's ``pen/pencil`` is its whole name as a
   vocabulary spells it, else its strongest alternative;
 - after an exact kind or alias, a vocabulary's alias of an entry matches at strength 1
-  (``how == "alias"``; the gate reads it as a name);
+  (``how == "alias"``; the gate reads it as a name), before a plural is dropped (LVIS's
+  ``grits`` is a food, not ``grit``);
 - a receptacle spelling may mean another kind in a room (``receptacles_by_room``: a side table
   in a bedroom is a nightstand, a ``bottom_cabinet`` in a bathroom a bathroom cabinet), then a
   vocabulary's receptacle aliases, then version 2's steps;
@@ -56,7 +57,9 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   credit it at ``ROOM_ALSO``;
 - a place of a room the house lacks (nor one serving as it) credits its kind in the rooms that
   stand in for that room (``room_stands_in``: a bedroom for a home office) at ``STAND_IN``, a
-  rank later per later stand-in; where no stand-in is in the house, the entry's first place
+  rank later per later stand-in -- a generic kind (a shelf, a cabinet) only when the house has
+  none of the entry's rooms, so a suitcase's closet shelf does not make a bedroom shelf the
+  equal of the bedroom's wardrobe; where no stand-in is in the house, the entry's first place
   credits its kind in any room at ``ABSENT_ROOM`` (``ABSENT_PLACES``) -- any kind when the house
   has none of the entry's rooms, a specific one (a desk, not a shelf) when only the usual room
   is missing: the object goes to its usual kind of receptacle wherever that stands. The house
@@ -328,11 +331,13 @@ class Knowledge(TableLoading, PlaceCredit):
     def _match(self, snake: str) -> Match:
         if not snake:
             return Match(None, 0.0, "none")
+        # a vocabulary's alias of the name as spelled comes before a guess at its singular
+        # (LVIS's `grits` is a food, not `grit` for icy paths)
+        if snake not in self.names and snake in self.vocab_names:
+            return Match(self.entries[self.vocab_names[snake]], 1.0, "alias")
         kind = self._exact(snake)
         if kind is not None:
             return Match(self.entries[kind], 1.0, "exact")
-        if snake in self.vocab_names:
-            return Match(self.entries[self.vocab_names[snake]], 1.0, "alias")
         words = snake.split("_")
         mods, rest = self._split_modifiers(words)
         if mods and rest:
@@ -445,7 +450,7 @@ class Knowledge(TableLoading, PlaceCredit):
         snake = self.clean(category)
         if not snake:
             return None
-        kind = self._exact(snake) or self.vocab_names.get(snake)
+        kind = (self.names.get(snake) or self.vocab_names.get(snake) or self._exact(snake))
         if kind is not None:
             return kind
         words = snake.split("_")
@@ -504,6 +509,11 @@ class Knowledge(TableLoading, PlaceCredit):
             if r.replace("_", "") == flat:
                 return self.room_synonyms.get(r, r)
         return None
+
+    def in_house(self, house: tuple[str, ...] = ()) -> Knowledge:
+        """The reading of a house's names: one matcher reads every house alike (reading 4's
+        :meth:`tidyscene.prior.reading.Reading.in_house` depends on the house's rooms)."""
+        return self
 
     # ------------------------------------------------------------------ the term
 

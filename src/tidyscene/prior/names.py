@@ -50,6 +50,7 @@ def scene_names(g: SceneGraph, kn: Knowledge) -> list[NameMatch]:
     order (rooms first). Receptacles are read in their room (matcher 3: a side table in a
     bedroom is a nightstand)."""
     rooms = g.room_index()
+    kn = kn.in_house(tuple(sorted({r.category for r in g.rooms})))  # the house's convention
     out: list[NameMatch] = []
     for r in g.rooms:
         known = kn.room(r.category)

@@ -53,7 +53,8 @@ ROOM_ALSO = DECAY
 #: office). A house with one of its rooms keeps the other rooms' places at ``other_room``.
 ABSENT_ROOM = STAR
 #: Matcher 3: a place of a room the house lacks, in the first room standing in for it
-#: (``room_stands_in``; later ones a rank later each), as one rank later.
+#: (``room_stands_in``; later ones a rank later each), as one rank later; a generic kind
+#: (``GENERIC_KINDS``) only when the house has none of the entry's rooms (as ``"specific"``).
 STAND_IN = ABSENT_ROOM
 #: Matcher 3: which places of such an entry the absent-room rule credits: ``"all"``,
 #: ``"first"`` (its usual place only) or ``"specific"`` (not a generic kind: cabinet, shelf,
@@ -156,13 +157,16 @@ class PlaceCredit:
         # a room credits its kind in a room that stands in for it (room_stands_in: a bedroom
         # for a home office); where none stands in, the usual place (the first) credits its
         # kind anywhere -- any kind when the house has none of the object's rooms, only a
-        # specific kind (a desk, not a shelf) otherwise
+        # specific kind (a desk, not a shelf) otherwise. The same holds for the rooms standing
+        # in: where the house has one of the object's rooms, they take only a specific kind
+        # (a suitcase's closet shelf is no bedroom shelf beside the bedroom's wardrobe)
         none_present = house is not None and not any(
             self.present(r, house) for r, _ in entry.places if r != "*")
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
             absent = house is not None and p_room != "*" and not self.present(p_room, house)
-            stands = [r for r in self.stands_in.get(p_room, ()) if r in house] if absent else []
+            stands = ([r for r in self.stands_in.get(p_room, ()) if r in house]
+                      if absent and (none_present or p_kind not in GENERIC_KINDS) else [])
             # the first room standing in takes the place at STAND_IN, later ones a rank later
             stand_in = STAND_IN * DECAY ** stands.index(room) if room in stands else 0.0
             at = house if (absent and not stands

@@ -28,10 +28,18 @@ where matcher 1 did not, at inference, with the weights unchanged:
   for a missing one: desk things go to the desk wherever it stands) and a named part before an
   unknown one (a fork's drawer above a plain kitchen cabinet).
 
-Rooms are read alike by every matcher. So a Housekeep object, receptacle or room name keeps
-exactly the reading prior-v8 was trained and measured with, apart from the child's room's
-bedroom places (``tests/prior/test_reading.py`` checks every name of the annotations and of
-every shipped house).
+A **house named otherwise** (a room not spelled as Housekeep spells rooms: ``LivingRoom``,
+``living room``, ``hallway``) is not a Housekeep graph, so none of its names is Housekeep's:
+every object and receptacle name in it is read by matcher 3 (:meth:`Reading.in_house`), one
+word or several. A single lower-case word (``bottle``, ``bag``, ``pillow``) is spelled alike
+in Housekeep's convention and in ScanNet's, LVIS's or free text; the name alone cannot tell
+which convention it is in, the house can. Without a house (a name asked about alone, the
+training data) the name's own spelling decides, as above.
+
+Rooms are read alike by every matcher. So a Housekeep object, receptacle or room name in a
+Housekeep house keeps exactly the reading prior-v8 was trained and measured with, apart from
+the child's room's bedroom places (``tests/prior/test_reading.py`` checks every name of the
+annotations and of every shipped house).
 """
 
 from __future__ import annotations
@@ -108,6 +116,12 @@ class Reading:
         ranking never mixes the two readings' rules."""
         return all(h in self._room_names for h in house)
 
+    def in_house(self, house: tuple[str, ...] = ()) -> Reading | Knowledge:
+        """The reading of the names of a house with these room categories: matcher 3 for a
+        house named otherwise than Housekeep's (module docstring), else this reading (also
+        when no rooms are given)."""
+        return self.wide if house and not self.trained_house(tuple(house)) else self
+
     # ------------------------------------------------------------------ names
     def match(self, category: str) -> Match:
         return self.reads_object(category).match(category)
@@ -159,8 +173,8 @@ class Reading:
             return None
         r = self.room(room)
         rec = self.reads_receptacle(receptacle)
-        wide = (self.reads_object(obj) is self.wide or rec is self.wide
-                or not self.trained_house(house))
+        # a house named otherwise never gets here (:meth:`term`): matcher 3 reads it all
+        wide = self.reads_object(obj) is self.wide or rec is self.wide
         at = r if rec is self.wide else None
         args = (r, rec.receptacle_kind(receptacle, at), rec.receptacle_part(receptacle, at))
         return m.entry, m.strength, args, (None if wide else TRAINED_RULES), (
@@ -169,6 +183,8 @@ class Reading:
     def term(self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM,
              house: tuple[str, ...] = ()) -> float:
         """Match strength times place credit (module docstring: which matcher's rules)."""
+        if self.in_house(house) is self.wide:
+            return self.wide.term(obj, room, receptacle, other_room, house)
         got = self._place(obj, room, receptacle, house)
         if got is None:
             return 0.0
@@ -178,6 +194,8 @@ class Reading:
     def term_match(self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM,
                    house: tuple[str, ...] = ()) -> tuple[int, str] | None:
         """:meth:`Knowledge.term_match`: which entry place gives :meth:`term` its value."""
+        if self.in_house(house) is self.wide:
+            return self.wide.term_match(obj, room, receptacle, other_room, house)
         got = self._place(obj, room, receptacle, house)
         if got is None:
             return None

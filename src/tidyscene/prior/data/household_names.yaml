@@ -23,8 +23,9 @@ room_serves:
 # A room the house lacks, and the rooms that take its things when it does, best first (a desk
 # in the bedroom is the home office's desk; a house without a garage keeps the sports gear in a
 # closet or the bedroom). Matcher 3's absent-room rule credits the missing room's places in the
-# first of them that the house has at ABSENT_ROOM, in the next ones a rank later each; only when
-# none of them is in the house does the usual place count anywhere.
+# first of them that the house has at ABSENT_ROOM, in the next ones a rank later each (a generic
+# kind -- shelf, cabinet, box, table -- only when the house has none of the object's rooms);
+# only when none of them is in the house does the usual place count anywhere.
 room_stands_in:
   home_office: [bedroom, living_room]
   exercise_room: [bedroom, living_room, garage]
@@ -83,4 +84,7 @@ strip_prefixes: [frl_apartment_]
 
 # Entries the public vocabularies needed that household_knowledge.yaml lacks (same format as
 # household_knowledge_additions.yaml: aliases are names, places best first, commonsense).
-objects: {}
+# `clothes`: the table had kinds of clothing and clean or dirty laundry but no plain word for
+# clothing, so ScanNet200's `clothes` was read as a plural of `cloth` (a cleaning cloth).
+objects:
+  clothes: {aliases: [clothing, garments, garment, clothing_item], places: [bedroom/wardrobe, bedroom/dresser, closet/wardrobe, laundry_room/laundry_basket]}

@@ -100,6 +100,7 @@ objects:
   gemstone: necklace
   ginger: garlic
   goggles: swimming_gear
+  grits: grains
   green_bean: broccoli
   green_onion: onion
   grill: bbq_tools
