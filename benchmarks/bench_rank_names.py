@@ -2,8 +2,9 @@
 side by side.
 
 The houses are the naming check sets' (``prior/data/naming/*.yaml``: CamelCase, LVIS-style free
-text, ScanNet200 labels, snake_case), each as a scene graph with its receptacles and 50
-carriables (its objects, cycled), every carriable on a receptacle of another room than its
+text, ScanNet200 labels, snake_case, ReplicaCAD + YCB, and CamelCase mixed with snake_case), each
+as a scene graph with its receptacles and 50 carriables (its objects, cycled; the first 50 of a
+larger set), every carriable on a receptacle of another room than its
 first acceptable one. Model load is timed once per weights file; each repeat builds a fresh judge
 from the loaded model (as ``bench_rank.py``), after one warm-up call that embeds the house's
 phrases.
