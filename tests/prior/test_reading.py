@@ -141,6 +141,11 @@ def test_a_house_named_otherwise_has_every_name_read_by_matcher_3(kn, k1):
                 name, r2, rec, 0.0, house=scannet)
             assert kn.term(name, room, rec, 0.0, house=housekeep) == kn.term(
                 name, room, rec, 0.0)
+    # every shipped Housekeep house (val's included) is spelled the Housekeep way: read by
+    # reading 4 itself, never by matcher 3 throughout
+    for m in HOUSES:
+        rooms = {room_category(r["room"]) for r in house_receptacles(m) if r["room"]}
+        assert kn.in_house(tuple(sorted(rooms))) is kn, m.stem
     # the receptacles too: a ScanNet `table` in a kitchen is the kitchen table
     assert wide.receptacle_kind("table", "kitchen") == "kitchen_table"
     assert kn.receptacle_kind("table", "kitchen") == k1.receptacle_kind("table")
