@@ -363,8 +363,14 @@ def dump_json(data: Any, path: str | Path, *, indent: int | None = 1, default: A
     return write_bytes(p, gzip.compress(raw, mtime=0) if p.suffix == ".gz" else raw)
 
 
+#: zlib level of the PNGs: 2 encodes a 10k-object house's floor plan (5 Mpx) in half the
+#: time of the default 6 (0.41 s against 0.78 s), for a file 3 % bigger; the pixels are the same
+PNG_COMPRESS_LEVEL = 2
+
+
 def save_png(fig: Any, path: str | Path, **savefig: Any) -> Path:
     """A matplotlib figure as PNG at exactly ``path`` (no suffix guessing), atomically."""
+    pil = {"compress_level": PNG_COMPRESS_LEVEL, **savefig.pop("pil_kwargs", {})}
     with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png", **savefig)
+        fig.savefig(tmp, format="png", pil_kwargs=pil, **savefig)
     return Path(path)

@@ -404,17 +404,20 @@ def _run(g, models: ModelOptions, configured, outs: _Outputs, *, enhance_first: 
 def _pictures(p, report: Path | None, plot: Path | None,
               seconds: dict[str, float] | None = None) -> dict[str, str]:
     from tidyscene.viz.floorplan import plot_plan
+    from tidyscene.viz.layout import build_view
     from tidyscene.viz.report import write_report
 
     seconds = {} if seconds is None else seconds
     got: dict[str, str] = {}
+    view = None  # the plan projected to the floor: once for both pictures
     if report is not None:
         t0 = time.perf_counter()
-        got["report"] = str(write_report(p, report))
+        view = build_view(p)
+        got["report"] = str(write_report(p, report, view=view))
         seconds["report"] = time.perf_counter() - t0
     if plot is not None:
         t0 = time.perf_counter()
-        got["plot"] = str(plot_plan(p, plot))
+        got["plot"] = str(plot_plan(p, plot, view=view if view is not None else build_view(p)))
         seconds["plot"] = time.perf_counter() - t0
     return got
 

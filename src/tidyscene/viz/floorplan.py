@@ -282,8 +282,11 @@ def _save(fig: Figure, path: str | Path, view: L.View) -> Path:
         _pyplot().close(fig)
 
 
-def render(source: SceneGraph | Plan, path: str | Path, title: str | None = None) -> Path:
-    view = L.build_view(source)
+def render(source: SceneGraph | Plan, path: str | Path, title: str | None = None,
+           view: L.View | None = None) -> Path:
+    """``view``: ``source``'s (:func:`~tidyscene.viz.layout.build_view`), when the caller has
+    it (a report of the same plan drawn first)."""
+    view = view if view is not None else L.build_view(source)
     fig, ax = _figure(view, extra_width=2.2)
     _draw_rooms(ax, view)
     _draw_furniture(ax, view)
@@ -305,9 +308,11 @@ def plot_scene(g: SceneGraph, path: str | Path, title: str | None = None) -> Pat
     return render(g, path, title)
 
 
-def plot_plan(plan_or_graph: Plan | SceneGraph, path: str | Path, title: str | None = None) -> Path:
-    """The scene plus the plan: misplaced objects in red, arrows to their planned targets."""
-    return render(plan_or_graph, path, title)
+def plot_plan(plan_or_graph: Plan | SceneGraph, path: str | Path, title: str | None = None,
+              view: L.View | None = None) -> Path:
+    """The scene plus the plan: misplaced objects in red, arrows to their planned targets
+    (``view``: as :func:`render`'s)."""
+    return render(plan_or_graph, path, title, view)
 
 
 def heat_scale(scores: dict[str, float]) -> tuple[float, float]:

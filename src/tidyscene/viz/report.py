@@ -350,11 +350,12 @@ def _truth_section(score: Any, names: dict[str, str | None]) -> str:
 
 
 def render_report(plan: Plan, truth: Any = None, run: dict[str, Any] | None = None,
-                  video_href: str | None = None) -> str:
+                  video_href: str | None = None, view: L.View | None = None) -> str:
     """The page; ``truth`` (a :class:`~tidyscene.scene.truth.Truth`) adds how the plan scores
     against it, ``run`` (a ``tidyscene execute`` result.json) the simulated robot's run, with
-    its video linked at ``video_href``."""
-    view = L.build_view(plan)
+    its video linked at ``video_href``. ``view``: the plan's
+    (:func:`~tidyscene.viz.layout.build_view`), when the caller has it."""
+    view = view if view is not None else L.build_view(plan)
     data = page_data(plan, view)
     g = plan.aeg
     title = g.name or "scene"
@@ -408,10 +409,11 @@ plan, or a row in the tables, to see what the model said about it.</p></aside>
 
 
 def write_report(plan: Plan, path: str | Path, truth: Any = None,
-                 run: dict[str, Any] | None = None, video_href: str | None = None) -> Path:
+                 run: dict[str, Any] | None = None, video_href: str | None = None,
+                 view: L.View | None = None) -> Path:
     """Write the report (with the plan's score against ``truth`` and a simulated ``run`` when
     given); returns the path. The file needs nothing but a browser (and the run's video file
-    beside it, if any)."""
+    beside it, if any). ``view``: as :func:`render_report`'s."""
     from tidyscene.outputs import write_text
 
-    return write_text(path, render_report(plan, truth, run, video_href))
+    return write_text(path, render_report(plan, truth, run, video_href, view))
