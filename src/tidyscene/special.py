@@ -46,6 +46,12 @@ def _p1evl(x: np.ndarray, coef: tuple[float, ...]) -> np.ndarray:
     return out
 
 
+#: arguments evaluated at a time: the dozen float64 temporaries of a block stay in the CPU's
+#: cache (over a whole activation matrix of a MiniLM layer they did not, and the passes were
+#: bound by memory)
+BLOCK = 1 << 15
+
+
 def erf(x) -> np.ndarray:
     """``scipy.special.erf(x)``: computed in float64, returned in ``x``'s float type (float32
     stays float32, as scipy's ``f->f`` loop returns it).
@@ -56,7 +62,15 @@ def erf(x) -> np.ndarray:
     difference is exactly 1."""
     arr = np.asarray(x)
     dtype = arr.dtype if arr.dtype in (np.float32, np.float16) else np.float64
-    a = np.abs(arr, dtype=np.float64)
+    flat = arr.reshape(-1)
+    out = np.empty(flat.shape, dtype=dtype)
+    for i in range(0, len(flat), BLOCK):
+        out[i:i + BLOCK] = _erf64(flat[i:i + BLOCK])
+    return out.reshape(arr.shape)
+
+
+def _erf64(x: np.ndarray) -> np.ndarray:
+    a = np.abs(x, dtype=np.float64)
     with np.errstate(over="ignore", invalid="ignore", under="ignore"):
         zz = a * a
         inner = a * _polevl(zz, _T)
@@ -70,4 +84,4 @@ def erf(x) -> np.ndarray:
     nan = np.isnan(a)
     if nan.any():
         out[nan] = np.nan
-    return np.copysign(out, arr, dtype=np.float64).astype(dtype, copy=False)
+    return np.copysign(out, x, dtype=np.float64)
