@@ -243,10 +243,13 @@ class _Filter:
 
     def keep(self, rs: list[str], ok: Callable[[str], bool], why: Callable[[str], str]
              ) -> list[str]:
+        kept = []
         for r in rs:
-            if not ok(r):
+            if ok(r):
+                kept.append(r)
+            else:
                 self.passed.setdefault(r, why(r))
-        return [r for r in rs if ok(r)]
+        return kept
 
     def by_score(self, scored: list[str], threshold: float) -> tuple[list[str], str | None]:
         """Clearly better than here (the margin), not flagged there, at the target bar."""
