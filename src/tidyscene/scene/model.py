@@ -55,6 +55,8 @@ class _Model(BaseModel):
 def _real_number(v: Any) -> Any:
     """A coordinate is a JSON number: pydantic's lax mode would read ``true`` as 1 and the
     string ``"3"`` as 3.0, so a hand-written scene's typo became a position without a word."""
+    if type(v) is float or type(v) is int:  # what JSON gives, told without the ABC check
+        return v
     import numbers
 
     # numbers.Real: also NumPy's scalars (float32 from perception); a bool is an int in Python
