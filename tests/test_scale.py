@@ -118,6 +118,28 @@ def _cli(*args: str, prelude: str = "") -> subprocess.CompletedProcess:
                           env=env, timeout=300)
 
 
+LOOPBACK_PROBE = """
+import json
+from tidyscene.scale import run_items
+def where(_):
+    import ray  # in the worker: the driver imports Ray in run_items, as a command does
+    return ray.util.get_node_ip_address()
+got = []
+run_items([0, 1], where, lambda _, ip: got.append(ip), ray="local", progress=False, cpus=1)
+print(json.dumps(got))
+"""
+
+
+def test_a_local_instance_is_on_loopback_only():
+    # Ray on Linux moves a node told 127.0.0.1 to the outward address; the instance --ray
+    # starts is kept on loopback (scale.SINGLE_MACHINE), its tasks see 127.0.0.1
+    env = {k: v for k, v in os.environ.items() if k != "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"}
+    r = subprocess.run([sys.executable, "-c", LOOPBACK_PROBE], capture_output=True, text=True,
+                       env={**env, "PYTHONPATH": SRC}, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout.strip().splitlines()[-1]) == ["127.0.0.1", "127.0.0.1"]
+
+
 def test_bad_address_is_one_line_exit_3(tmp_path):
     r = _cli(*BENCH, "--out", str(tmp_path / "o"), "--ray", "127.0.0.1:9")
     assert r.returncode == 3, r.stderr

@@ -105,7 +105,20 @@ def expand_ray_flag(argv: list[str]) -> list[str]:
     return out
 
 
-def import_ray() -> Any:
+#: Ray on Linux puts a node on the machine's outward address even when it is told 127.0.0.1
+#: (its ``resolve_ip_for_localhost``: a node must be reachable by the others), so the instance
+#: ``--ray`` starts here would register that address and listen on every interface. Where Ray
+#: runs one machine only (its Windows and macOS default, this variable at 0) it keeps the node
+#: on loopback; an instance started here is one machine, so the variable is set for it (unless
+#: the caller set it) before Ray is first imported, which is when Ray reads it.
+SINGLE_MACHINE = "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"
+
+
+def import_ray(address: str | None = None) -> Any:
+    """Ray, imported; for a local instance (``address`` :data:`LOCAL`) the first import keeps
+    it on 127.0.0.1 (:data:`SINGLE_MACHINE`)."""
+    if address == LOCAL and "ray" not in sys.modules:
+        os.environ.setdefault(SINGLE_MACHINE, "0")
     try:
         import ray
     except ImportError:
@@ -121,7 +134,7 @@ def preflight(address: str | None) -> None:
     3), so a wrong ``--ray`` is one line at once, not after the inputs are read."""
     if address is None:
         return
-    import_ray()
+    import_ray(address)
     if address not in (LOCAL, "auto"):
         _check_reachable(address)
 
@@ -171,8 +184,8 @@ def session(address: str | None = LOCAL, *, cpus: int | None = None) -> Iterator
     When this process already runs Ray (a program or a test that called ``ray.init``), that
     instance is used and left running.
     """
-    ray = import_ray()
     address = address or LOCAL
+    ray = import_ray(address)
     own = not ray.is_initialized()
     if own:
         kw: dict[str, Any] = {"include_dashboard": False, "logging_level": "ERROR"}
