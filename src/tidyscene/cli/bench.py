@@ -311,6 +311,43 @@ def _ints(text: str, flag: str) -> tuple[int, ...]:
     return got
 
 
+def _print_ask(res: dict, title: str) -> None:
+    """The arms of a ``bench ask`` result as one table, then each paired difference's line."""
+    from rich.table import Table
+
+    from tidyscene.cli.common import console
+
+    t = Table(title=title, title_justify="left")
+    for col in ("arm", "questions", "fixed", "correct moves", "worse", "moved though correct",
+                "of which broken", "net (fixed - broken)", "in a correct place after"):
+        t.add_column(col, justify="right")
+
+    def pct(x):
+        return "n/a" if x is None else f"{100 * x:.1f} %"
+
+    rows = [(f"K={kk}", d) for kk, d in res["k"].items()]
+    rows += [(f"{r} (K=1)", d) for r, d in res["compare"].items() if r != "value"]
+    rows += [(f"{r}, paired (K=1)", d) for r, d in res.get("paired", {}).items()]
+    for name, d in rows:
+        t.add_row(name, str(d["questions_asked"]), f"{pct(d['fixed_share'])} ({d['fixed']}/"
+                  f"{d['misplaced']})", f"{pct(d['correct_share'])} ({d['moved_correct']}/"
+                  f"{d['moved']})", str(d["worse"]), str(d["moved_already_correct"]),
+                  str(d["broken"]), f"{d['net']:+d}", f"{pct(d['correct_after_share'])} "
+                  f"({d['correct_after']}/{d['objects']})")
+    console.print(t)
+
+    def diff(name: str, f: dict) -> str:
+        return (f"{name} {f['total']:+d} (95 % bootstrap {f['ci95'][0]:+d}..{f['ci95'][1]:+d}; "
+                f"better in {f['better']} episodes, worse in {f['worse']}, sign test p "
+                f"{f['sign_p']:.2g})")
+
+    for r, d in res.get("paired_diff", {}).items():
+        console.print(f"value - {r}, same memory, {d['episodes']} episodes: "
+                      f"{diff('net (fixed - broken)', d['net'])}; {diff('fixed', d['fixed'])}; "
+                      f"{diff('broken', d['broken'])}; wrong moves "
+                      f"{d['wrong_moves']['total']:+d}")
+
+
 @bench_app.command("ask")
 def ask_cmd(
     episodes: list[Path] = typer.Option(
@@ -361,17 +398,9 @@ def ask_cmd(
     out = out or default_out("ask")
     plot = plot or out / "ask.png"
     check_outputs({"--out": (out, "dir"), "--plot": (plot, "png")}, inputs=files)
-    params = AskParams()
-    if move_lead is not None:
-        params = replace(params, move_lead=move_lead)
-    if later is not None:
-        params = replace(params, later=later)
-    if spread is not None:
-        params = replace(params, spread=spread)
-    if calibrated is not None:
-        params = replace(params, calibrated=calibrated)
-    if save_weight is not None:
-        params = replace(params, save_weight=save_weight)
+    design = {"move_lead": move_lead, "later": later, "spread": spread,
+              "calibrated": calibrated, "save_weight": save_weight}
+    params = replace(AskParams(), **{k: v for k, v in design.items() if v is not None})
     rules = tuple(r.strip() for r in compare.split(",") if r.strip())
     res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
                   compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,
@@ -388,39 +417,7 @@ def ask_cmd(
     if as_json:
         print_json(res)
         return
-    from rich.table import Table
-
-    from tidyscene.cli.common import console
-
-    t = Table(title=f"bench ask: {len(files)} house(s), {per_house} episodes each",
-              title_justify="left")
-    for col in ("arm", "questions", "fixed", "correct moves", "worse", "moved though correct",
-                "of which broken", "net (fixed - broken)", "in a correct place after"):
-        t.add_column(col, justify="right")
-
-    def pct(x):
-        return "n/a" if x is None else f"{100 * x:.1f} %"
-
-    rows = [(f"K={kk}", d) for kk, d in res["k"].items()]
-    rows += [(f"{r} (K=1)", d) for r, d in res["compare"].items() if r != "value"]
-    rows += [(f"{r}, paired (K=1)", d) for r, d in res.get("paired", {}).items()]
-    for name, d in rows:
-        t.add_row(name, str(d["questions_asked"]), f"{pct(d['fixed_share'])} ({d['fixed']}/"
-                  f"{d['misplaced']})", f"{pct(d['correct_share'])} ({d['moved_correct']}/"
-                  f"{d['moved']})", str(d["worse"]), str(d["moved_already_correct"]),
-                  str(d["broken"]), f"{d['net']:+d}", f"{pct(d['correct_after_share'])} "
-                  f"({d['correct_after']}/{d['objects']})")
-    console.print(t)
-    def diff(name: str, f: dict) -> str:
-        return (f"{name} {f['total']:+d} (95 % bootstrap {f['ci95'][0]:+d}..{f['ci95'][1]:+d}; "
-                f"better in {f['better']} episodes, worse in {f['worse']}, sign test p "
-                f"{f['sign_p']:.2g})")
-
-    for r, d in res.get("paired_diff", {}).items():
-        console.print(f"value - {r}, same memory, {d['episodes']} episodes: "
-                      f"{diff('net (fixed - broken)', d['net'])}; {diff('fixed', d['fixed'])}; "
-                      f"{diff('broken', d['broken'])}; wrong moves "
-                      f"{d['wrong_moves']['total']:+d}")
+    _print_ask(res, f"bench ask: {len(files)} house(s), {per_house} episodes each")
     err_console.print(f"results: {safe(out)} (results.json, items.jsonl, {safe(plot.name)})")
 
 
