@@ -18,8 +18,6 @@ import os
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from tidyscene.paths import cache_dir
 
 #: folder of the cache that holds the parsed data files
@@ -27,7 +25,10 @@ FOLDER = "data"
 
 
 def parse_yaml(raw: bytes) -> Any:
-    """``raw`` parsed as safe YAML (libyaml's loader when installed)."""
+    """``raw`` parsed as safe YAML (libyaml's loader when installed). PyYAML is imported here:
+    a run whose data files are all in the cache does not import it."""
+    import yaml
+
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     return yaml.load(raw, Loader=loader)  # noqa: S506 (a safe loader)
 

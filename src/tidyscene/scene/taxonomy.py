@@ -29,8 +29,6 @@ from collections.abc import Mapping
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
-
 from tidyscene import paths
 from tidyscene.errors import InputError
 from tidyscene.scene.model import REARRANGEMENT_TYPES
@@ -105,6 +103,8 @@ def load_overrides(path: str | Path) -> dict[str, str]:
     p = Path(path)
     if not p.exists():
         raise InputError("no such file", file=str(p))
+    import yaml
+
     try:
         data = yaml.safe_load(p.read_text(encoding="utf-8"))
     except yaml.YAMLError as e:
@@ -190,11 +190,11 @@ def table_spellings() -> dict[str, frozenset[str]]:
     vocabularies' receptacle aliases), normalised. ``graph check`` does not call these unknown:
     the judge reads them by the table, not by their meaning alone (``shower``,
     ``bottom_cabinet_no_top``)."""
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    from tidyscene.datafiles import load_yaml_file
 
     def load(path: Path) -> dict:
         try:
-            return yaml.load(path.read_bytes(), Loader=loader) or {}  # noqa: S506
+            return load_yaml_file(path) or {}
         except OSError:
             return {}
 
