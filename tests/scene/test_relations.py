@@ -160,3 +160,29 @@ def test_broad_phase_misses_nothing():
         got = set(zip(i.tolist(), j.tolist(), strict=True))
         want = {(a, c) for a in range(150) for c in range(a + 1, 150) if full[a, c] < thr}
         assert got == want
+
+
+def test_broad_phase_all_pairs_equals_kd_tree(monkeypatch):
+    """The all-pairs broad phase of small houses lets through exactly the pairs the k-d tree
+    of large ones does, in the same order, so relations do not depend on a house's size."""
+    from tidyscene.scene import relations
+
+    rng = np.random.default_rng(3)
+    n = 300
+    b = BoxArrays([f"o{k}" for k in range(n)], rng.uniform(0, 12, (n, 3)),
+                  rng.uniform(0.05, 1.5, (n, 3)), rng.uniform(0, math.pi, n))
+    for reach in (0.0, 0.3):
+        dense = relations._candidates(b, reach)
+        monkeypatch.setattr(relations, "DENSE_MAX", 0)
+        tree = relations._candidates(b, reach)
+        monkeypatch.undo()
+        assert len(dense[0]) > n
+        np.testing.assert_array_equal(dense[0], tree[0])
+        np.testing.assert_array_equal(dense[1], tree[1])
+    monkeypatch.setattr(relations, "DENSE_MAX", 0)
+    with_tree = (relations.near_pairs(b, 0.3), relations.support_pairs(b))
+    monkeypatch.undo()
+    near = relations.near_pairs(b, 0.3)
+    np.testing.assert_array_equal(near[0], with_tree[0][0])
+    np.testing.assert_array_equal(near[1], with_tree[0][1])
+    assert relations.support_pairs(b) == with_tree[1]

@@ -227,23 +227,37 @@ def _radius(b: BoxArrays) -> np.ndarray:
     return np.hypot(b.extent[:, 0], b.extent[:, 1]) / 2
 
 
-def _candidates(b: BoxArrays, reach: float) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs (i < j) whose footprint bounding circles come within ``reach`` of each other.
+#: up to this many boxes the broad phase compares every pair at once in numpy (an n x n array of
+#: 8 MB at most), which is quicker than importing scipy.spatial (about 0.1-0.2 s, more than a
+#: Housekeep house's whole broad phase); larger houses use the k-d tree
+DENSE_MAX = 1024
 
-    A k-d tree over footprint centres: each box asks for centres within its own radius plus
-    the largest radius plus ``reach``, which is never less than the pair's true bound, so no
-    pair that could touch or be near is missed.
+
+def _candidates(b: BoxArrays, reach: float) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs (i < j) whose footprint bounding circles come within ``reach`` of each other,
+    sorted by (i, j).
+
+    Each box asks for centres within its own radius plus the largest radius plus ``reach``,
+    which is never less than the pair's true bound, so no pair that could touch or be near is
+    missed; every caller then tests the survivors exactly, so which extra pairs the search lets
+    through never changes a result. Small sets compare all pairs (:data:`DENSE_MAX`), larger
+    ones use a k-d tree over footprint centres.
     """
     n = len(b)
     if n < 2:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty
-    from scipy.spatial import cKDTree
-
     radius = _radius(b)
     xy = b.center[:, :2]
-    hits = cKDTree(xy).query_ball_point(xy, r=radius + radius.max() + reach + 1e-9,
-                                        return_sorted=False)
+    bound = radius + radius.max() + reach + 1e-9
+    if n <= DENSE_MAX:
+        d = np.hypot(xy[:, None, 0] - xy[None, :, 0], xy[:, None, 1] - xy[None, :, 1])
+        # row-major order: already sorted by (i, j)
+        i, j = np.nonzero(np.triu(d <= bound[:, None], 1))
+        return i.astype(np.int64), j.astype(np.int64)
+    from scipy.spatial import cKDTree
+
+    hits = cKDTree(xy).query_ball_point(xy, r=bound, return_sorted=False)
     lens = np.fromiter((len(h) for h in hits), dtype=np.int64, count=n)
     i = np.repeat(np.arange(n, dtype=np.int64), lens)
     j = np.fromiter((k for h in hits for k in h), dtype=np.int64, count=int(lens.sum()))
