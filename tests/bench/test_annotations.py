@@ -92,3 +92,17 @@ def test_a_vote_that_is_not_an_integer_names_its_row(tmp_path, vote):
 def test_missing_baseline_is_input_error(tmp_path):
     with pytest.raises(InputError, match="no such baseline"):
         load_baseline("nope", directory=tmp_path)
+
+
+def test_shipped_file_read_once_gives_what_a_copy_gives(ann, tmp_path):
+    """The shipped file comes from the parse the taxonomy's names share; a copy elsewhere is
+    read on its own, checked, and gives the same tensor."""
+    from tidyscene.bench.annotations import ANNOTATIONS_FILE
+    from tidyscene.scene.taxonomy import housekeep_annotations
+
+    copy = tmp_path / "annotations.json"
+    copy.write_bytes(ANNOTATIONS_FILE.read_bytes())
+    other = load_annotations(copy)
+    assert (other.objects, other.places) == (ann.objects, ann.places)
+    np.testing.assert_array_equal(other.ranks, ann.ranks)
+    assert housekeep_annotations() == json.loads(copy.read_text())

@@ -24,6 +24,7 @@ import yaml
 from tidyscene.errors import InputError
 from tidyscene.paths import HOUSEKEEP_DIR
 from tidyscene.scene.io import read_json
+from tidyscene.scene.taxonomy import housekeep_annotations
 
 ANNOTATIONS_FILE = HOUSEKEEP_DIR / "annotations.json"
 SPLITS_FILE = HOUSEKEEP_DIR / "annotation_splits.yaml"
@@ -111,7 +112,11 @@ class Annotations:
 def load_annotations(path: str | Path = ANNOTATIONS_FILE) -> Annotations:
     """Read ``annotations.json`` (``objects``, ``room_receptacles``, ``ranks``) and check it."""
     file = str(path)
-    data = read_json(path)
+    # the shipped file is parsed once per process, for the taxonomy's names too
+    same = Path(path).resolve() == ANNOTATIONS_FILE.resolve()
+    data = housekeep_annotations() if same else None
+    if data is None:
+        data = read_json(path)
     if not isinstance(data, dict):
         raise InputError("expected a JSON object", file=file, path="$")
     for key in ("objects", "room_receptacles", "ranks"):

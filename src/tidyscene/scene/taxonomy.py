@@ -28,6 +28,7 @@ import re
 from collections.abc import Mapping
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 from tidyscene import paths
 from tidyscene.errors import InputError
@@ -82,13 +83,23 @@ def _ovmm() -> tuple[frozenset[str], frozenset[str]]:
 
 
 @lru_cache(maxsize=1)
-def _housekeep_names() -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
-    """Housekeep's object, receptacle and room categories, normalised (the annotations file
-    is 2 MB: read once for the three)."""
+def housekeep_annotations() -> Any:
+    """The parsed Housekeep annotations file, or None when it is missing. It is 2 MB, read
+    once per process for both its readers: the category names here and the benchmark's votes
+    (``tidyscene.bench.annotations.load_annotations``), which a benchmark's worker needs in
+    its first episode. Callers must not change what it returns."""
+    from tidyscene.scene.io import read_json
+
     f = paths.HOUSEKEEP_DIR / "annotations.json"
-    if not f.exists():
+    return read_json(f) if f.exists() else None
+
+
+@lru_cache(maxsize=1)
+def _housekeep_names() -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
+    """Housekeep's object, receptacle and room categories, normalised."""
+    data = housekeep_annotations()
+    if data is None:
         return frozenset(), frozenset(), frozenset()
-    data = json.loads(f.read_text())
     pairs = [rr.split("|", 1) for rr in data.get("room_receptacles", [])]
     return (frozenset(normalise(o) for o in data.get("objects", [])),
             frozenset(normalise(p[-1]) for p in pairs), frozenset(normalise(p[0]) for p in pairs))
