@@ -143,9 +143,13 @@ def test_a_house_named_otherwise_has_every_name_read_by_matcher_3(kn, k1):
                 name, room, rec, 0.0)
     # every shipped Housekeep house (val's included) is spelled the Housekeep way: read by
     # reading 4 itself, never by matcher 3 throughout
+    # (the places' rooms as the plan's place tables see them: a receptacle outside every room
+    # stands in "house", which is no room and no convention)
     for m in HOUSES:
-        rooms = {room_category(r["room"]) for r in house_receptacles(m) if r["room"]}
+        rooms = {room_category(r["room"]) if r["room"] else "house" for r in house_receptacles(m)}
         assert kn.in_house(tuple(sorted(rooms))) is kn, m.stem
+    assert kn.in_house(("bedroom", "house", "kitchen")) is kn
+    assert kn.in_house(("house", "living room")) is kn.wide
     # the receptacles too: a ScanNet `table` in a kitchen is the kitchen table
     assert wide.receptacle_kind("table", "kitchen") == "kitchen_table"
     assert kn.receptacle_kind("table", "kitchen") == k1.receptacle_kind("table")

@@ -57,6 +57,8 @@ READING = 4
 READINGS = (*MATCHERS, READING)
 #: Housekeep's naming convention: lower-case ASCII words, each starting with a letter, joined
 #: by underscores (or a hyphen: ``set-top_box``); no instance or item numbers.
+#: The room category the pipeline gives a place outside every room (not a room of the house).
+NO_ROOM = "house"
 TRAINED_CONVENTION = re.compile(r"[a-z][a-z0-9]*(?:[_-][a-z][a-z0-9]*)*")
 #: The vocabulary whose receptacle names the weights were trained on.
 TRAINED_VOCABULARY = "housekeep"
@@ -113,8 +115,10 @@ class Reading:
         """Whether every room of a house is named as Housekeep names rooms (the table's room
         names: ``living_room``, ``childs_room``); a house with a ``LivingRoom`` or a
         ``living room`` is read by matcher 3's rules for every object and place in it, so one
-        ranking never mixes the two readings' rules."""
-        return all(h in self._room_names for h in house)
+        ranking never mixes the two readings' rules. ``house`` is no room: it is what the
+        pipeline calls the room of a place outside every room (``aeg.requests``), in any
+        convention, so it never makes a house read otherwise."""
+        return all(h in self._room_names or h == NO_ROOM for h in house)
 
     def in_house(self, house: tuple[str, ...] = ()) -> Reading | Knowledge:
         """The reading of the names of a house with these room categories: matcher 3 for a
