@@ -81,7 +81,7 @@ def orr_check(split: str = "test") -> dict[str, float]:
     """Within-room ORR mAP (>= 6 votes) of Housekeep's three tensors on one object split.
 
     A check that the shared data is read right: Housekeep reports about 0.81 (RoBERTa+CM) and
-    0.76 (GloVe+CM) on the test objects. Computed by the prior engineer's ``bench.orr``.
+    0.76 (GloVe+CM) on the test objects. Computed by ``bench.orr``.
     """
     from tidyscene.bench.annotations import load_splits
     from tidyscene.bench.orr import orr_map, split_objects
