@@ -46,3 +46,31 @@ def test_the_sets_are_in_five_conventions_and_one_mix():
     assert any(r[0].isupper() for r in rooms) and any("_" in r for r in rooms)
     assert {knowledge(3).room(r) for r in rooms} == {"kitchen", "living_room", "bedroom",
                                                       "bathroom", "garage", "laundry_room"}
+
+
+def test_the_second_mixed_house_takes_every_name_from_the_public_lists_in_four_conventions():
+    # mixed2: AI2-THOR CamelCase beside free text (LVIS, HSSD in words), ScanNet200 labels and
+    # Objects365's Title Case, in a five-room flat with no hallway, garage or laundry room
+    (h,) = load_check("mixed2").houses
+    kn = knowledge(3)
+    published = {v: set(kn.vocabularies[v]["names"])
+                 for v in ("ai2thor", "lvis", "scannet200", "hssd", "objects365")}
+
+    def lists(name: str) -> set[str]:
+        return {v for v, names in published.items()
+                if name in names or name.replace(" ", "_") in names}
+
+    names = [*h.objects, *(rec for _, rec in h.places)]
+    assert [n for n in names if not lists(n)] == []
+    objs = list(h.objects)
+    camel = [o for o in objs if "ai2thor" in lists(o) and " " not in o and o != o.lower()]
+    title = [o for o in objs if lists(o) == {"objects365"} and o[0].isupper()]
+    words = [o for o in objs if o == o.lower()]
+    assert len(camel) >= 20 and len(words) >= 20 and len(title) >= 8
+    assert len(camel) + len(words) + len(title) == len(objs) >= 50
+    assert any("(" in o for o in words) and any(" " in o for o in words)
+    assert {"scannet200", "lvis", "hssd"} <= set().union(*(lists(o) for o in words))
+    rooms = {r for r, _ in h.places}
+    assert any(r[0].isupper() for r in rooms) and any(" " in r for r in rooms)
+    assert {kn.room(r) for r in rooms} == {"kitchen", "living_room", "bedroom", "bathroom",
+                                           "home_office"}
