@@ -126,3 +126,30 @@ def test_paired_records_and_their_per_episode_differences():
     assert lo <= 1 <= hi and d["fixed"]["sign_p"] == 1.0
     # only the episodes both rules have
     assert paired_diff({"a": recs[0]}, {"b": recs[1]})["episodes"] == 0
+
+
+def test_a_paired_run_keeps_its_value_chain_as_the_k1_arm_without_running_it_twice(tmp_path):
+    # the K = 1 value arm asks the same questions from the same memory as the paired chain's
+    # value records: it is those records, the same as a run without --paired gives
+    from tidyscene.bench.runs import read_items
+
+    plain = _ask(tmp_path / "plain")
+    paired = _ask(tmp_path / "paired", "--paired")
+    assert paired["k"] == plain["k"]
+    recs = list(read_items(tmp_path / "paired"))
+    by = {}
+    for r in recs:
+        by.setdefault(r["method"], []).append(r)
+    assert sorted(by) == ["paired-naive@1", "paired-value@1", "value@0", "value@1"]
+    assert all(len(v) == 3 for v in by.values())  # each episode once per arm: nothing twice
+    # written by the paired chain (each just before the paired record of its episode), not by
+    # a chain of its own
+    for i, r in enumerate(recs):
+        if r["method"] == "value@1":
+            assert (recs[i + 1]["method"], recs[i + 1]["item"]) == ("paired-value@1", r["item"])
+    k1 = sorted(json.dumps(r, sort_keys=True) for r in by["value@1"])
+    assert k1 == sorted(json.dumps(r, sort_keys=True) for r in read_items(tmp_path / "plain")
+                        if r["method"] == "value@1")
+    assert [{**r, "method": "", "method_key": ""} for r in by["value@1"]] == \
+        [{**r, "method": "", "method_key": ""} for r in by["paired-value@1"]]
+    assert paired["paired"]["value"] == plain["k"]["1"]

@@ -100,6 +100,9 @@ class Chain:
     memory: tuple[dict[str, Any], ...] = ()
     data: tuple[Any, ...] | None = None
     rules: tuple[str, ...] = ()
+    #: a paired chain whose value records are also the value rule's K = 1 arm (``value@1``):
+    #: that arm's chain would ask the same questions from the same memory, so it is not run
+    also_k1: bool = False
 
     @property
     def house(self) -> str:
@@ -158,7 +161,9 @@ def chain_records(job: ChainJob, chain: Chain, put: Any = None) -> list[dict[str
 
     A ``paired`` chain asks every rule of ``chain.rules`` one question per episode from the
     *same* memory -- the value rule's chain's -- so the rules' records of an episode differ by
-    the question asked only (records ``paired-RULE@1``; the value rule's last)."""
+    the question asked only (records ``paired-RULE@1``; the value rule's last). With
+    ``chain.also_k1`` each value record is kept a second time as the ``value@1`` arm's, just
+    before it."""
     from tidyscene.ask.household import Household, Remembered
 
     _profile(job.llm)
@@ -179,7 +184,11 @@ def chain_records(job: ChainJob, chain: Chain, put: Any = None) -> list[dict[str
             continue
         for rule in [r for r in chain.rules if r != "value"] + ["value"]:
             mine = memory if rule == "value" else Household(list(memory.answers))
-            keep(_one(job, chain.file, e, ep, mine, 1, rule, paired_label(rule)))
+            rec = _one(job, chain.file, e, ep, mine, 1, rule, paired_label(rule))
+            if rule == "value" and chain.also_k1:
+                label = arm_label(1, "value")
+                keep({**rec, "method": label, "method_key": job.key(label)})
+            keep(rec)
     return out
 
 
@@ -238,24 +247,31 @@ def run_ask(
     chains = []
     if paired:  # the compared rules run from the value rule's memory, not in chains of their own
         todo = [(k, r) for k, r in todo if r == "value"]
-    chained = todo + ([(1, PAIRED)] if paired else [])
+    # the paired chain's value records are the value rule's K = 1 arm too (Chain.also_k1)
+    also_k1 = paired and (1, "value") in todo
+    chained = [a for a in todo if not (also_k1 and a == (1, "value"))]
+    chained += [(1, PAIRED)] if paired else []
     rules = ("value", *[r for r in compared if r != "value"])
     for i, (f, (k, rule)) in enumerate((f, a) for f in files for a in chained):
         if not in_shard(i, shard):
             continue
         house = Path(f).name.split(".")[0]
         # a paired episode is done when its value record is (written last)
-        key = job.key(paired_label("value") if rule == PAIRED else arm_label(k, rule))
+        keys = [job.key(paired_label("value") if rule == PAIRED else arm_label(k, rule))]
+        if rule == PAIRED and also_k1:
+            keys.append(job.key(arm_label(1, "value")))
         eps = sample(Path(f), per_house, seed, start)
         # resumed: from the first episode not done, with the memory as it was before it
         first = next((n for n, e in enumerate(eps)
-                      if run.get(key, f"{house}/ep{e:04d}") is None), len(eps))
+                      if any(run.get(key, f"{house}/ep{e:04d}") is None for key in keys)),
+                     len(eps))
         if first == len(eps):
             continue
-        before = run.get(key, f"{house}/ep{eps[first - 1]:04d}") if first else None
+        before = run.get(keys[0], f"{house}/ep{eps[first - 1]:04d}") if first else None
         memory = tuple(before["memory"]) if before else ()
         chains.append(Chain(str(f), k, rule, tuple(eps[first:]), memory,
-                            rules=rules if rule == PAIRED else ()))
+                            rules=rules if rule == PAIRED else (),
+                            also_k1=rule == PAIRED and also_k1))
     if ray is None:
         _profile(llm)  # a bad --llm before the first chain
         work = partial(chain_records, job, put=run.put)
