@@ -14,7 +14,6 @@ import gzip
 import json
 import os
 import shutil
-import signal
 import sqlite3
 from pathlib import Path
 from typing import Any
@@ -500,20 +499,9 @@ CASES = cases()
 
 
 @pytest.fixture(scope="module")
-def results(tmp_path_factory):
-    root = tmp_path_factory.mktemp("hostile")
-    # A shell without job control starts background commands (`make test &`, nohup) with
-    # SIGINT ignored, and an ignored signal stays ignored in every child: the CLI would then
-    # rightly ignore Ctrl-C. The Ctrl-C case needs a terminal user's disposition, so the
-    # children start with the default (a Python handler here is reset to it at exec).
-    ignored = signal.getsignal(signal.SIGINT) is signal.SIG_IGN
-    if ignored:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-    try:
-        yield from _results(root)
-    finally:
-        if ignored:
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
+def results(tmp_path_factory, sigint_default):
+    """Every case's result, the commands started with Ctrl-C at its default (``sigint_default``)."""
+    yield from _results(tmp_path_factory.mktemp("hostile"))
 
 
 def _results(root: Path):

@@ -506,32 +506,26 @@ CASES = cases()
 
 
 @pytest.fixture(scope="module")
-def results(tmp_path_factory):
+def results(tmp_path_factory, sigint_default):
+    """Every case's result, the commands started with Ctrl-C at its default (``sigint_default``)."""
     root = tmp_path_factory.mktemp("hostile_input")
-    ignored = signal.getsignal(signal.SIGINT) is signal.SIG_IGN  # see test_hostile_cli.py
-    if ignored:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-    try:
-        with hostile_server() as url:
-            made = root / "_base"
-            made.mkdir()
-            env = env_for(made)
-            base_plan = run_process(["tidy", EXAMPLE, "--llm", "random", "-o",
-                                     made / "plan.json"], env, made)
-            assert base_plan.code == 0, base_plan.err
-            bench = run_process(["bench", "housekeep", "--episodes", EPISODES, "--llm",
-                                 "random", "--methods", "ours", "--episodes-per-scene", "1",
-                                 "--out", made / "bench", "--quiet"], env, made)
-            assert bench.code == 0, bench.err
-            base = {"server": url, "plan_text": (made / "plan.json").read_text(),
-                    "bench_out": made / "bench"}
-            for case in CASES:  # a case's folder in its environment
-                case.env = {k: v.replace("{case}", str(root / case.name))
-                            for k, v in case.env.items()}
-            yield run_all(CASES, base, root, workers=min(6, (os.cpu_count() or 2) + 2)), root
-    finally:
-        if ignored:
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
+    with hostile_server() as url:
+        made = root / "_base"
+        made.mkdir()
+        env = env_for(made)
+        base_plan = run_process(["tidy", EXAMPLE, "--llm", "random", "-o",
+                                 made / "plan.json"], env, made)
+        assert base_plan.code == 0, base_plan.err
+        bench = run_process(["bench", "housekeep", "--episodes", EPISODES, "--llm",
+                             "random", "--methods", "ours", "--episodes-per-scene", "1",
+                             "--out", made / "bench", "--quiet"], env, made)
+        assert bench.code == 0, bench.err
+        base = {"server": url, "plan_text": (made / "plan.json").read_text(),
+                "bench_out": made / "bench"}
+        for case in CASES:  # a case's folder in its environment
+            case.env = {k: v.replace("{case}", str(root / case.name))
+                        for k, v in case.env.items()}
+        yield run_all(CASES, base, root, workers=min(6, (os.cpu_count() or 2) + 2)), root
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])

@@ -139,22 +139,13 @@ def test_a_full_disk_keeps_the_good_video_and_says_so_in_one_line(good_run, tmp_
 
 @pytest.mark.parametrize("sig, code", [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
 def test_a_signal_during_the_recording_kills_ffmpeg_and_leaves_no_temporary_file(
-        good_run, tmp_path, sig, code):
+        good_run, tmp_path, sig, code, sigint_default):
     out = _copy_run(good_run, tmp_path)
     before = (out / "run.mp4").read_bytes()
-    # a shell without job control starts background commands (`make test &`, nohup) with SIGINT
-    # ignored, and the child inherits that: the run would rightly ignore the Ctrl-C. A terminal
-    # user's disposition for the child: a Python handler here is reset to the default at exec
-    ignored = signal.getsignal(signal.SIGINT) is signal.SIG_IGN
-    if ignored:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-    try:
-        proc = subprocess.Popen([str(EXE), "execute", str(good_run["plan"]), "-o", str(out),
-                                 "--video"], env=cli_env(), stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True)
-    finally:
-        if ignored:
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # started with Ctrl-C at its default (``sigint_default``), as from a terminal
+    proc = subprocess.Popen([str(EXE), "execute", str(good_run["plan"]), "-o", str(out),
+                             "--video"], env=cli_env(), stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 600
         while not [n for n in _temps(out) if n.endswith(".tmp.mp4")]:

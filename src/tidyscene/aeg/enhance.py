@@ -30,6 +30,7 @@ from tidyscene.aeg import replies
 from tidyscene.llm.base import LanguageModel
 from tidyscene.prompts import templates
 from tidyscene.scene.model import (
+    NO_ROOM,
     Affordance,
     Area,
     Provenance,
@@ -354,7 +355,7 @@ def _semantic_edges(g: SceneGraph, lm: LanguageModel, hosts: list, sentences: di
         room = g.room_index().get(o.room) if o.room else None
         pid, msgs = templates.render(
             "semantic_edges",
-            room=(room.category if room else "house").replace("_", " "),
+            room=(room.category if room else NO_ROOM).replace("_", " "),
             objects="\n".join(f"{x.id}: {x.name}" for x in others) or "(no other objects)",
             subject_id=o.id,
             name=o.name,
@@ -408,7 +409,7 @@ def _update_affordances(g: SceneGraph, lm: LanguageModel, hosts: list,
         rel_lines = [f"- {index[t].name} ({t}): {txt}" for t, txt in related.get(o.id, [])]
         pid, msgs = templates.render(
             "affordance_update",
-            room=(room.category if room else "house").replace("_", " "),
+            room=(room.category if room else NO_ROOM).replace("_", " "),
             context=room_ctx.get(o.room) or "- (no areas)",
             name=o.name,
             subject_id=o.id,

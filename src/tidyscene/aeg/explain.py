@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 
 from tidyscene.aeg.echo import echoes_prompt, words
 from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces, ScoresPlacements
-from tidyscene.scene.model import Affordance, SceneGraph, SceneObject
+from tidyscene.scene.model import NO_ROOM, Affordance, SceneGraph, SceneObject
 from tidyscene.scene.text import room_words
 
 _ID = re.compile(r"\b[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*_\d+\b")
@@ -201,7 +201,7 @@ class Grounding:
 
     def room(self, o: SceneObject | None) -> str:
         if o is None or o.room is None:
-            return "house"
+            return NO_ROOM
         r = self.rooms.get(o.room)
         return room_words(r.category if r else o.room)
 
@@ -211,7 +211,7 @@ class Grounding:
         return f"the {o.name} in the {self.room(o)}"
 
     def _place_key(self, o: SceneObject) -> tuple[str, str]:
-        rcat = self.rooms[o.room].category if o.room in self.rooms else (o.room or "house")
+        rcat = self.rooms[o.room].category if o.room in self.rooms else (o.room or NO_ROOM)
         return rcat, o.category
 
     def _best_places(self) -> dict[tuple[str, str], list[tuple[float, str]]]:

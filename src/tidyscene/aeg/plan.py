@@ -67,7 +67,7 @@ from tidyscene.judging import (
 from tidyscene.llm.base import LanguageModel
 from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates
-from tidyscene.scene.model import Provenance, SceneGraph, SceneObject
+from tidyscene.scene.model import NO_ROOM, Provenance, SceneGraph, SceneObject
 
 #: places of the judge's order the safe-move rules read first (the prefix grows 4x while it
 #: holds fewer than top_k accepted places; :meth:`_Planning._eligible`)
@@ -200,7 +200,7 @@ def retrieve(
         return Retrieved(s, sorted(s, key=lambda r: (-s[r], r)))
     by_room: dict[str, list] = {}
     for p in places:
-        by_room.setdefault(p.room or "house", []).append(p)
+        by_room.setdefault(p.room or NO_ROOM, []).append(p)
     room_ids = sorted(by_room)
     rated = judge.rate([ctx.room_request(subject, rid) for rid in room_ids])
     rs = {rid: j.score for rid, j in zip(room_ids, rated, strict=True)}

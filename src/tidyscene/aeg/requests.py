@@ -9,7 +9,7 @@ look things up or embed short phrases.
 from __future__ import annotations
 
 from tidyscene.judging import TASK, JudgeRequest, Wording
-from tidyscene.scene.model import SceneGraph, SceneObject
+from tidyscene.scene.model import NO_ROOM, SceneGraph, SceneObject
 from tidyscene.scene.text import Sentences
 
 FLOOR = "floor"
@@ -60,7 +60,7 @@ class Context:
 
     def room_category(self, o: SceneObject) -> str:
         room = self.rooms.get(o.room) if o.room else None
-        return room.category if room else (o.room or "house")
+        return room.category if room else (o.room or NO_ROOM)
 
     def text(self, oid: str) -> str:
         if oid not in self._texts:

@@ -50,6 +50,7 @@ from functools import lru_cache
 import numpy as np
 
 from tidyscene.prior.knowledge import MATCHERS, OTHER_ROOM, Entry, Knowledge, Match, knowledge
+from tidyscene.scene.model import NO_ROOM
 
 #: The reading's version number, after the matchers' (``tidyscene.prior.knowledge.MATCHERS``).
 READING = 4
@@ -57,8 +58,6 @@ READING = 4
 READINGS = (*MATCHERS, READING)
 #: Housekeep's naming convention: lower-case ASCII words, each starting with a letter, joined
 #: by underscores (or a hyphen: ``set-top_box``); no instance or item numbers.
-#: The room category the pipeline gives a place outside every room (not a room of the house).
-NO_ROOM = "house"
 TRAINED_CONVENTION = re.compile(r"[a-z][a-z0-9]*(?:[_-][a-z][a-z0-9]*)*")
 #: The vocabulary whose receptacle names the weights were trained on.
 TRAINED_VOCABULARY = "housekeep"

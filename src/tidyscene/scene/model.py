@@ -46,6 +46,10 @@ RELATION_KINDS: tuple[str, ...] = ("near", "on", "support", "semantic")
 #: are not names (a 1M-character category took a plot 105 s).
 MAX_METRES = 1e5
 MAX_NAME = 256
+#: The room category the pipeline gives a place outside every room. It is a placeholder, not a
+#: room of the house: a reading that takes a house's rooms from its places must skip it, or a
+#: Housekeep house with one receptacle outside its rooms reads like another naming convention.
+NO_ROOM = "house"
 
 
 class _Model(BaseModel):
