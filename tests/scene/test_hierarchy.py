@@ -107,3 +107,43 @@ def test_starts_seeded_together_give_the_sequential_seeds_and_labels():
             assert r1.random() == r2.random()  # the stream is left where the starts left it
         assert np.array_equal(h._kmeans(emb, k, trial), _sequential_kmeans(emb, k, trial))
     assert 100 < together < 200  # both paths were taken
+
+
+def test_components_as_scipy_numbers_them():
+    from scipy import sparse
+    from scipy.sparse.csgraph import connected_components as scipy_components
+
+    from tidyscene.scene.hierarchy import connected_components
+
+    rng = np.random.default_rng(7)
+    for trial in range(100):
+        n = int(rng.integers(1, 40))
+        a = (rng.random((n, n)) < rng.uniform(0.0, 0.15)).astype(float)
+        a = np.triu(a, 1) + np.triu(a, 1).T
+        want_n, want = scipy_components(sparse.csr_matrix(a), directed=False)
+        got_n, got = connected_components(a)
+        assert got_n == want_n and np.array_equal(got, want), trial
+
+
+def test_rooms_of_a_house_need_no_scipy():
+    """Clustering rooms up to DENSE_MAX objects imports nothing of SciPy (its import costs more
+    than a whole house's clustering); a bigger room's adjacency is a SciPy sparse matrix."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from tidyscene.scene.hierarchy import DENSE_MAX, adjacency, build_areas\n"
+        "from tidyscene.scene.model import Box, Room, SceneGraph, SceneObject\n"
+        "def objs(n, step):\n"
+        "    return [SceneObject(id=f'o{k}', category='box', type='receptacle', room='r',\n"
+        "            box=Box(center=(step * k, 0, 0.5), extent=(0.4, 0.4, 1.0)))\n"
+        "            for k in range(n)]\n"
+        "g = SceneGraph(rooms=[Room(id='r', category='kitchen')], objects=objs(9, 1.5))\n"
+        "print(len(build_areas(g).areas) >= 1)\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy'))\n"
+        "print(type(adjacency(objs(DENSE_MAX + 1, 0.5))).__module__.split('.')[0])\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.split("\n")
+    assert out[:3] == ["True", "[]", "scipy"]

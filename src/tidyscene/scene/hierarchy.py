@@ -23,14 +23,22 @@ its own (components are areas of their own anyway, see above), and a component a
 ``DENSE_MAX`` gets only its :data:`MAX_K` + 1 smallest eigenpairs (sparse shift-invert Lanczos),
 so it splits into at most ``MAX_K`` areas. Rooms up to ``DENSE_MAX`` objects are clustered
 exactly as described first, with the same results as before.
+
+Rooms up to ``DENSE_MAX`` objects (every room of a Housekeep house) need nothing but numpy: a
+dense adjacency, numpy's symmetric eigensolver and a breadth-first search for the components.
+SciPy (its sparse matrices, graph routines and Lanczos solver) is imported only for a bigger
+room: importing it costs about half a second, more than clustering a whole house, and every
+process that tidies a scene (each benchmark worker's first episode) would pay it. numpy's
+solver (LAPACK ``syevd``) and SciPy's (``syevr``) agree to rounding; k-means only falls
+otherwise where the exact embedding ties (objects the graph cannot tell apart, a repeated
+eigenvalue), and then either grouping is as good (docs/history.md: what was compared).
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
-from scipy import sparse
-from scipy.linalg import eigh
-from scipy.sparse.csgraph import connected_components
 
 from tidyscene.scene.model import Area, SceneGraph, SceneObject
 from tidyscene.scene.relations import BoxArrays, near_pairs
@@ -42,8 +50,37 @@ DENSE_MAX = 400
 MAX_K = 32
 
 
+def _is_sparse(adj: Any) -> bool:
+    """A SciPy sparse matrix (only a big room's adjacency is one; see the module's text)."""
+    return not isinstance(adj, np.ndarray) and hasattr(adj, "toarray")
+
+
 def _dense(adj) -> np.ndarray:
-    return adj.toarray() if sparse.issparse(adj) else np.asarray(adj, dtype=float)
+    return adj.toarray() if _is_sparse(adj) else np.asarray(adj, dtype=float)
+
+
+def connected_components(adj: np.ndarray) -> tuple[int, np.ndarray]:
+    """Components of the undirected graph ``adj != 0`` (dense): their number and each node's
+    component, numbered in the order of their first node (as SciPy's ``connected_components``
+    numbers them). A breadth-first search, one matrix row test per step: rooms have tens of
+    objects, at most ``DENSE_MAX``."""
+    linked = np.asarray(adj) != 0
+    linked = linked | linked.T
+    n = len(linked)
+    comp = np.full(n, -1, dtype=np.int32)
+    count = 0
+    for start in range(n):
+        if comp[start] >= 0:
+            continue
+        seen = np.zeros(n, dtype=bool)
+        seen[start] = True
+        frontier = seen.copy()
+        while frontier.any():
+            frontier = linked[frontier].any(0) & ~seen
+            seen |= frontier
+        comp[seen] = count
+        count += 1
+    return count, comp
 
 
 def normalised_laplacian(adj):
@@ -51,7 +88,9 @@ def normalised_laplacian(adj):
 
     Sparse in, sparse out (CSR); dense in, dense out.
     """
-    if sparse.issparse(adj):
+    if _is_sparse(adj):
+        from scipy import sparse
+
         a = sparse.csr_matrix(adj, dtype=float)
         deg = np.asarray(a.sum(1)).ravel()
         inv = np.where(deg > 0, 1.0 / np.sqrt(np.where(deg > 0, deg, 1.0)), 0.0)
@@ -71,10 +110,11 @@ def eigengap_count(adj) -> int:
         return n
     if n > DENSE_MAX:
         return int(_sparse_labels(adj, k=None, seed=0).max()) + 1
-    vals = np.sort(eigh(normalised_laplacian(_dense(adj)), eigvals_only=True))
+    adj = _dense(adj)
+    vals = np.sort(np.linalg.eigvalsh(normalised_laplacian(adj)))
     gaps = np.diff(vals)
     k = int(np.argmax(gaps)) + 1  # gap after the k-th eigenvalue
-    ncomp, _ = connected_components(sparse.csr_matrix(_dense(adj) > 0), directed=False)
+    ncomp, _ = connected_components(adj > 0)
     return max(k, int(ncomp))
 
 
@@ -207,7 +247,7 @@ def _components_or_kmeans(emb: np.ndarray, adj: np.ndarray, k: int, seed: int) -
     Then the first k eigenvectors span the components' indicators, so k-means could only
     return the components; reading them off is exact and costs nothing.
     """
-    ncomp, comp = connected_components(sparse.csr_matrix(adj > 0), directed=False)
+    ncomp, comp = connected_components(adj > 0)
     if ncomp == k:
         return comp
     return _kmeans(emb, k, seed)
@@ -227,16 +267,19 @@ def spectral_labels(adj, k: int | None = None, seed: int = 0) -> np.ndarray:
         return np.zeros(n, dtype=int)
     if k >= n:
         return np.arange(n)
-    _, vecs = eigh(normalised_laplacian(adj))
+    _, vecs = np.linalg.eigh(normalised_laplacian(adj))
     return _first_appearance(_components_or_kmeans(vecs[:, :k], adj, k, seed))
 
 
 def _sparse_labels(adj, k: int | None, seed: int) -> np.ndarray:
     """Big rooms: each connected component on its own, bounded eigenproblems (module doc)."""
+    from scipy import sparse
+    from scipy.sparse.csgraph import connected_components as sparse_components
+
     a = sparse.csr_matrix(adj, dtype=float)
     a.setdiag(0)
     a.eliminate_zeros()
-    ncomp, comp = connected_components(a, directed=False)
+    ncomp, comp = sparse_components(a, directed=False)
     labels = np.zeros(a.shape[0], dtype=int)
     next_label = 0
     for c in range(ncomp):
@@ -269,11 +312,18 @@ def _big_component(a, seed: int) -> np.ndarray:
 
 
 def adjacency(objects: list[SceneObject], distance: float = ADJACENCY_DISTANCE):
-    """1 where two boxes come closer than ``distance``: sparse (CSR), from the pair search."""
+    """1 where two boxes come closer than ``distance``, from the pair search: a dense array up
+    to ``DENSE_MAX`` objects, sparse (SciPy CSR) above, where n^2 would not do."""
     b = BoxArrays.from_objects(objects)
     n = len(b)
     i, j = near_pairs(b, distance) if n > 1 else (np.zeros(0, int), np.zeros(0, int))
     rows, cols = np.concatenate([i, j]), np.concatenate([j, i])
+    if n <= DENSE_MAX:
+        a = np.zeros((n, n))
+        a[rows, cols] = 1.0
+        return a
+    from scipy import sparse
+
     return sparse.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
 
 

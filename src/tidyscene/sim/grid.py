@@ -11,15 +11,20 @@ compiled Dijkstra (the A* answer with a zero heuristic; routing needs distances 
 to all cells anyway, so one multi-source call gives both the cost matrix and the paths). A grid
 path is then shortened by line of sight (a waypoint is dropped when the straight segment past it
 stays on free cells), which is the path the base drives and whose length is reported.
+
+SciPy is imported by the functions that build and search the graph, not with the module: the
+modules that only measure a path (:func:`polyline_length`) do not pay for importing it.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy import sparse
-from scipy.sparse.csgraph import connected_components, dijkstra
+
+if TYPE_CHECKING:
+    from scipy import sparse
 
 #: Grid resolution (metres per cell).
 RESOLUTION = 0.05
@@ -76,6 +81,8 @@ class Grid:
 
     def distances(self, sources: list[int]) -> tuple[np.ndarray, np.ndarray]:
         """Path lengths (k, cells) and predecessors from each source cell."""
+        from scipy.sparse.csgraph import dijkstra
+
         dist, pred = dijkstra(self.graph, directed=False, indices=sources,
                               return_predecessors=True)
         return np.atleast_2d(dist), np.atleast_2d(pred)
@@ -140,6 +147,8 @@ def build_grid(
         v = np.abs(-s * dx + c * dy) - ob.half[1]
         d = np.hypot(np.maximum(u, 0), np.maximum(v, 0))
         free &= d > inflate
+    from scipy.sparse.csgraph import connected_components
+
     graph = _grid_graph(free, res)
     _, labels = connected_components(graph, directed=False)
     return Grid(np.array([x0, y0]), res, free, graph, labels)
@@ -147,6 +156,8 @@ def build_grid(
 
 def _grid_graph(free: np.ndarray, res: float) -> sparse.csr_matrix:
     """8-connected graph of free cells; a diagonal needs both side cells free (no corner cuts)."""
+    from scipy import sparse
+
     ny, nx = free.shape
     idx = np.arange(ny * nx).reshape(ny, nx)
     rows, cols, w = [], [], []
