@@ -122,9 +122,11 @@ class PlaceScores(Protocol):
 class RatesPlacesAtOnce(Protocol):
     """A judge that rates every place of a house for a subject in one vectorised call."""
 
-    def place_table(self, places: Sequence[Place]) -> PlaceScores | None:
-        """The table over ``places``; None when this judge cannot tabulate them (e.g. it reads
-        more of each place than its categories)."""
+    def place_table(self, places: Sequence[Place],
+                    house_rooms: tuple[str, ...]) -> PlaceScores | None:
+        """The table over ``places`` of a house with these room categories (what the pairs'
+        requests carry: :attr:`JudgeRequest.house_rooms`); None when this judge cannot
+        tabulate them (e.g. it reads more of each place than its categories)."""
         ...
 
 

@@ -62,7 +62,8 @@ def test_the_place_table_gives_what_rate_gives(prior, scene):
     j = with_preferences(prior, scene)
     ctx = Context(scene)
     recs = scene.receptacles
-    table = j.place_table([(r.id, ctx.room_category(r), r.category) for r in recs])
+    table = j.place_table([(r.id, ctx.room_category(r), r.category) for r in recs],
+                          ctx.house_rooms)
     for c in scene.carriables:
         rated = [x.score for x in j.rate([ctx.request("place", c, r) for r in recs])]
         assert list(table(c.id, c.category)) == rated, c.id

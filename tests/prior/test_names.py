@@ -110,9 +110,61 @@ def test_rooms_standing_in_take_a_generic_kind_only_when_the_house_has_no_room_o
     assert kn.term("notebook", "bedroom", "desk", 0.0, house=house) > kn.term(
         "notebook", "bedroom", "nightstand", 0.0, house=house)
     # a tennis racket (garage, storage room, closet, exercise room: none in the house) keeps
-    # the closet's shelf in the bedroom, above the garage shelf's kin anywhere
-    assert kn.term("tennis_racket", "bedroom", "shelf", 0.0, house=house) > kn.term(
-        "tennis_racket", "kitchen", "shelf", 0.0, house=house) > 0
+    # the closet's shelf in the bedroom; the garage shelf's kin elsewhere (a kitchen shelf)
+    # is no place of it: only its own kind counts wherever it stands
+    assert kn.term("tennis_racket", "bedroom", "shelf", 0.0, house=house) > 0
+    assert kn.term("tennis_racket", "kitchen", "shelf", 0.0, house=house) == 0.0
+
+
+def test_a_kind_standing_in_takes_the_things_of_a_kind_the_house_lacks(kn):
+    # boots: a shoe rack in a hallway, lobby, closet or garage. A flat of none of those rooms
+    # and no shoe rack: the wardrobe, not whatever shelf the towers like
+    flat = ("bathroom", "bedroom", "kitchen", "living_room")
+    wardrobe = kn.term("boots", "bedroom", "wardrobe", 0.0, house=flat)
+    assert wardrobe > 0 and kn.term("boots", "bedroom", "shelf", 0.0, house=flat) == 0.0
+    # a rank below the kind itself where the house has it (the living room stands in for the
+    # hallway), so a flat with a shoe rack keeps the boots there
+    assert kn.term("boots", "living_room", "shoe_rack", 0.0, house=flat) > wardrobe
+    e = kn.match("boots").entry
+    assert kn.place_match(e, "bedroom", "wardrobe", None, 0.0, frozenset(flat))[1] \
+        == "kind stands in"
+    # keys without a key hook, hall table or coat rack: the living room's side table
+    assert kn.term("keys", "living_room", "side_table", 0.0, house=flat) > 0
+    # only for a place of a room the house lacks (or of any room): a house with a hallway
+    # keeps the hallway's places as written, and without a house the rule is off
+    assert kn.term("boots", "bedroom", "wardrobe", 0.0, house=(*flat, "corridor", "lobby",
+                                                                 "closet", "garage")) == 0.0
+    assert kn.term("boots", "bedroom", "wardrobe", 0.0) == 0.0
+    # a room the house lacks can stand as a receptacle: a walk-in closet's shelf is a
+    # wardrobe's (a tennis racket in a flat without garage, storage room or closet)
+    assert kn.term("tennis_racket", "bedroom", "wardrobe", 0.0, house=flat) > kn.term(
+        "tennis_racket", "kitchen", "shelf", 0.0, house=flat)
+
+
+def test_a_specific_kind_counts_beyond_the_rooms_standing_in(kn):
+    # no hallway: the living room stands in for it, and a shoe rack in the bedroom still
+    # counts, a rank after the living room's
+    flat = ("bathroom", "bedroom", "kitchen", "living_room")
+    bedroom = kn.term("boots", "bedroom", "shoe_rack", 0.0, house=flat)
+    assert kn.term("boots", "living_room", "shoe_rack", 0.0, house=flat) > bedroom > 0
+    # not a generic kind: laundry detergent's laundry-room shelf (the bathroom stands in) is
+    # no bedroom shelf
+    assert kn.term("laundry_detergent", "bedroom", "shelf", 0.0, house=flat) == 0.0
+
+
+@pytest.mark.parametrize(("stands_in", "error"), [
+    ("{shoe_rack: [shelf]}", "generic kind 'shelf'"),
+    ("{shoe_rack: [no_such_kind]}", "unknown or own kind 'no_such_kind'"),
+    ("{no_such_room/*: [wardrobe]}", "unknown or own kind 'no_such_room/\\*'"),
+])
+def test_a_kind_standing_in_must_be_a_known_specific_kind(tmp_path, stands_in, error):
+    from tidyscene.prior.knowledge import ADDITIONS_FILE, NAMES_FILE
+
+    names = tmp_path / "names.yaml"
+    names.write_text(NAMES_FILE.read_text(encoding="utf-8").replace(
+        "receptacle_stands_in:", f"receptacle_stands_in: {stands_in}\nunused_stands_in:"))
+    with pytest.raises(ValueError, match=error):
+        Knowledge(additions=ADDITIONS_FILE, names=names, vocabularies=VOCABULARY_DIR)
 
 
 def test_a_named_part_beats_an_unknown_part(kn):

@@ -273,3 +273,21 @@ def test_the_knowledge_matcher_is_the_weights_files_own(judge):
     assert got1["credit"][0] == knowledge(1).terms([t], 0.0)[0]
     assert got2["credit"][0] == knowledge(2).terms([t], 0.0)[0] == 1.0
     assert got1["credit"][0] < got2["credit"][0]
+
+
+def test_the_place_table_reads_the_graphs_rooms_not_the_rooms_of_its_places(judge):
+    # a hallway without receptacles: the house is named otherwise than Housekeep's, so every
+    # name in it is read by matcher 3 (a bedroom's bottom cabinet is a chest of drawers, the
+    # sweater's place). The rooms of the places alone (bedroom, kitchen) would read it as a
+    # Housekeep house (matcher 1: a kitchen cabinet)
+    from dataclasses import replace
+
+    places = [("bedroom/bottom_cabinet", "bedroom", "bottom_cabinet"),
+              ("bedroom/bed", "bedroom", "bed"), ("kitchen/counter", "kitchen", "counter")]
+    house = ("bedroom", "hallway", "kitchen")
+    rated = [float(j.score) for j in judge.rate([
+        replace(req("sweater", room, rec), place_id=pid, house_rooms=house)
+        for pid, room, rec in places])]
+    assert [float(x) for x in judge.place_table(places, house)("s", "sweater")] == rated
+    by_places = judge.place_table(places, ("bedroom", "kitchen"))("s", "sweater")
+    assert float(by_places[0]) < rated[0]

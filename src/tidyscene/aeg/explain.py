@@ -387,6 +387,7 @@ class Grounding:
                                       f"{where} is one"),
                 "stands in": (f"this house has no {room_words(p_room)}, and {where} is "
                               f"{kind} in a room that takes its things"),
+                "kind stands in": f"{where} is a kind the table lets stand in for {kind}",
                 "related": f"{where} is a kind related to {kind}",
                 "other room": f"{where} is {kind}, in another room than its place's",
             }[how]

@@ -139,7 +139,8 @@ class PlaceTable:
     def of(cls, judge: Judge, ctx: Context, receptacles: Sequence[SceneObject], keep: int):
         if not isinstance(judge, RatesPlacesAtOnce):
             return None
-        fn = judge.place_table([(r.id, ctx.room_category(r), r.category) for r in receptacles])
+        fn = judge.place_table([(r.id, ctx.room_category(r), r.category) for r in receptacles],
+                               ctx.house_rooms)
         return cls(fn, receptacles, keep) if fn is not None else None
 
     def retrieve(self, subject: SceneObject, exclude: str | None,

@@ -219,13 +219,14 @@ class PreferenceJudge:
         return self.base.table_match(category, room_category, receptacle_category,
                                      house_rooms)
 
-    def place_table(self, places: Sequence[Place]) -> _PreferenceTable | None:
+    def place_table(self, places: Sequence[Place],
+                    house_rooms: tuple[str, ...]) -> _PreferenceTable | None:
         """The base judge's place table (:class:`~tidyscene.judging.RatesPlacesAtOnce`) with
         the pins and the examples' scores put in, as :meth:`rate` puts them: the same numbers
         for every place, in one call per subject."""
         if not isinstance(self.base, RatesPlacesAtOnce):
             return None
-        base = self.base.place_table(places)
+        base = self.base.place_table(places, house_rooms)
         return _PreferenceTable(self, base, [p[0] for p in places]) if base is not None else None
 
     def _pinned_parts(self, score: float) -> dict[str, float]:

@@ -110,11 +110,13 @@ class TableLoading:
                 raise ValueError(f"addition {n!r}: already a name of {self.names[n]!r}")
             self.names[n] = kind
 
-    def _load_names(self, names: Path, vocab_dir: Path | None, kinds: set[str]) -> None:
+    def _load_names(self, names: Path, vocab_dir: Path | None, kinds: set[str],
+                    generic: frozenset[str] = frozenset()) -> None:
         """Matcher 3's files (module docstring): ``household_names.yaml`` (rooms that serve as
-        others, receptacle kinds by room, entries and non-receptacles the vocabularies needed)
-        and each vocabulary's aliases. A name of an unknown kind, room or entry is a table error,
-        found at load."""
+        others, receptacle kinds by room, kinds standing in for others, entries and
+        non-receptacles the vocabularies needed) and each vocabulary's aliases. A name of an
+        unknown kind, room or entry is a table error, found at load; so is a ``generic`` kind
+        standing in for another (any shelf would take a shoe rack's boots)."""
         data = load_yaml_file(names) or {}
         rooms = set(self.rooms)
         before = set(self.names)
@@ -131,6 +133,18 @@ class TableLoading:
             if bad:
                 raise ValueError(f"room_stands_in: unknown room {bad[0]!r}")
             self.stands_in[room] = tuple(others)
+        for kind, others in (data.get("receptacle_stands_in") or {}).items():
+            # a kind, or "room/*": every place of that room, when the house lacks the room
+            room, _, star = str(kind).partition("/")
+            of = [] if star == "*" and room in rooms else [kind]
+            bad = [k for k in (*of, *others) if k not in kinds]
+            if bad or kind in others:
+                raise ValueError(f"receptacle_stands_in {kind!r}: unknown or own kind "
+                                 f"{(bad or [kind])[0]!r}")
+            if generic & set(others):
+                raise ValueError(f"receptacle_stands_in {kind!r}: generic kind "
+                                 f"{sorted(generic & set(others))[0]!r}")
+            self.kind_stands_in[kind] = tuple(others)
         for spelling, by_room in (data.get("receptacles_by_room") or {}).items():
             for room, kind in by_room.items():
                 if room not in rooms or kind not in kinds:

@@ -99,12 +99,17 @@ class TablePlaces:
 
 
 class _CategoryTable:
-    """The prior's place table: its scores depend on the subject's category alone."""
+    """The prior's place table: its scores depend on the subject's category alone (and on the
+    house's room categories, which every request carries)."""
 
-    def __init__(self, judge: PriorJudge, places: list[tuple[str, str]]):
+    def __init__(self, judge: PriorJudge, places: list[tuple[str, str]],
+                 house_rooms: tuple[str, ...]):
         self.judge = judge
         self.uniq = list(dict.fromkeys(places))
-        self.house = tuple(sorted({room for room, _ in self.uniq}))  # the places are the house's
+        # the graph's rooms, as the requests of ``rate`` carry them: not the rooms of the
+        # places, which miss a room without receptacles and add the placeholder room of a
+        # place outside every room, and so may read the house otherwise
+        self.house = tuple(house_rooms)
         pos = {k: i for i, k in enumerate(self.uniq)}
         self.idx = np.array([pos[k] for k in places], dtype=np.int64)
         self.memo: dict[str, np.ndarray] = {}  # houses repeat categories: one row per category
@@ -287,10 +292,12 @@ class PriorJudge:
         """P(correct place) for placement requests, in order."""
         return _sigmoid(self.logits(requests, parts))
 
-    def place_table(self, places: Sequence[Place]) -> _CategoryTable | None:
+    def place_table(self, places: Sequence[Place],
+                    house_rooms: tuple[str, ...]) -> _CategoryTable | None:
         """``(subject id, category) -> 100 * P(correct)`` over many places (id, room
-        category, receptacle category): the :class:`~tidyscene.judging.RatesPlacesAtOnce`
-        ability.
+        category, receptacle category) of a house with these room categories (what the
+        requests carry: :attr:`~tidyscene.judging.JudgeRequest.house_rooms`): the
+        :class:`~tidyscene.judging.RatesPlacesAtOnce` ability.
 
         Planning rates every receptacle of the house for every misplaced object, and one
         request per (object, receptacle) pair made a 10k-object house spend most of its time
@@ -301,7 +308,7 @@ class PriorJudge:
         """
         if self.context is not None and self.context.weight:
             return None
-        return _CategoryTable(self, [(room, cat) for _, room, cat in places])
+        return _CategoryTable(self, [(room, cat) for _, room, cat in places], house_rooms)
 
     def place_parts(self, places: Sequence[Place],
                     house_rooms: tuple[str, ...]) -> _CategoryParts | None:

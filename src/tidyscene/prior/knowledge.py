@@ -62,9 +62,16 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   equal of the bedroom's wardrobe; where no stand-in is in the house, the entry's first place
   credits its kind in any room at ``ABSENT_ROOM`` (``ABSENT_PLACES``) -- any kind when the house
   has none of the entry's rooms, a specific one (a desk, not a shelf) when only the usual room
-  is missing: the object goes to its usual kind of receptacle wherever that stands. The house
-  is the requests' ``house_rooms``; without them (training, a place asked about alone) this
-  rule is off;
+  is missing: the object goes to its usual kind of receptacle wherever that stands. A specific
+  kind also counts beyond the rooms standing in, a rank after the last of them (a bedroom shoe
+  rack in a house without a hallway, whose living room stands in). A kind the house may lack
+  has kinds standing in for it (``receptacle_stands_in``: a wardrobe for a shoe rack, a side
+  table for a hall table; ``closet/*``, a wardrobe for a walk-in closet's places), read for a
+  place of a room the house lacks or of any room at ``KIND_STAND_IN``, one rank later each;
+  never a generic kind, and a related kind (a shelf for a garage shelf) gets no credit outside
+  the place's room and the rooms serving or standing in for it: the object does not go to
+  whatever shelf scores high elsewhere. The house is the requests' ``house_rooms``; without
+  them (training, a place asked about alone) this rule is off;
 - a receptacle of a kind with parts whose part is not known (a kitchen ``Cabinet``) gets
   ``PART_UNKNOWN`` of a place naming a part (a fork's drawer), no longer full credit.
 
@@ -125,7 +132,7 @@ from tidyscene.prior.entries import (
     _singulars,
     _snake,
 )
-from tidyscene.prior.places import DECAY, OTHER_ROOM, STAR, PlaceCredit
+from tidyscene.prior.places import DECAY, GENERIC_KINDS, OTHER_ROOM, STAR, PlaceCredit
 from tidyscene.prior.texts import phrase
 
 #: The names other modules and tests import from here. The entries live in
@@ -229,11 +236,12 @@ class Knowledge(TableLoading, PlaceCredit):
         self.rec_by_room: dict[str, dict[str, str]] = {}  # spelling -> {room: kind}
         self.serves: dict[str, tuple[str, ...]] = {}  # room -> the rooms it also serves as
         self.stands_in: dict[str, tuple[str, ...]] = {}  # room -> rooms taking its things
+        self.kind_stands_in: dict[str, tuple[str, ...]] = {}  # kind -> kinds taking its things
         self.strip_prefixes: tuple[str, ...] = ()
         self.vocabularies: dict[str, dict] = {}  # name -> the file's data (coverage, headers)
         if self.matcher >= 3:
             self._load_names(Path(names), Path(vocabularies) if vocabularies else None,
-                             set(data["receptacles"]))
+                             set(data["receptacles"]), GENERIC_KINDS)
         self._vecs: np.ndarray | None = None
         self._rec_vecs: np.ndarray | None = None
         self._memo: dict[str, Match] = {}

@@ -56,6 +56,11 @@ ABSENT_ROOM = STAR
 #: (``room_stands_in``; later ones a rank later each), as one rank later; a generic kind
 #: (``GENERIC_KINDS``) only when the house has none of the entry's rooms (as ``"specific"``).
 STAND_IN = ABSENT_ROOM
+#: Matcher 3: a kind standing in for a place's kind (``receptacle_stands_in``: a wardrobe for
+#: a shoe rack), for a place of a room the house lacks or of any room: as one rank later, the
+#: next stand-in kind a rank later again. The judge is not told which kinds the house has, so
+#: a house with the place's own kind ranks it first, by that rank.
+KIND_STAND_IN = DECAY
 #: Matcher 3: which places of such an entry the absent-room rule credits: ``"all"``,
 #: ``"first"`` (its usual place only) or ``"specific"`` (not a generic kind: cabinet, shelf,
 #: box, table, floor -- the towers judge those).
@@ -82,6 +87,7 @@ class PlaceCredit:
     part_spelling: dict[str, str]
     serves: dict[str, tuple[str, ...]]
     stands_in: dict[str, tuple[str, ...]]
+    kind_stands_in: dict[str, tuple[str, ...]]
     related: set[frozenset[str]]
 
     @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
@@ -131,7 +137,8 @@ class PlaceCredit:
         ``"absent room"`` (its kind; the house has none of the entry's rooms), ``"usual room
         absent"`` (its kind; the house lacks the usual room, the first place's),
         ``"stands in"`` (its kind, in a room standing in for its room, which the house lacks),
-        ``"other room"`` or
+        ``"kind stands in"`` (a kind standing in for its kind, ``receptacle_stands_in``, where
+        its room is absent or any), ``"other room"`` or
         ``"related"`` (a kind of its family, or declared related). None: no credit. Explanations
         say which (:mod:`tidyscene.aeg.explain`)."""
         best = None
@@ -165,12 +172,28 @@ class PlaceCredit:
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
             absent = house is not None and p_room != "*" and not self.present(p_room, house)
+            # a kind standing in for the place's kind (a wardrobe for a shoe rack) takes the
+            # place as its own kind would, a rank later per stand-in kind: for a place of a room
+            # the house lacks, or of any room ("*"); never a generic kind (load refuses one)
+            stand_kind = 1.0
+            if p_kind != kind and (absent or (house is not None and p_room == "*")):
+                kinds = (*self.kind_stands_in.get(p_kind, ()),
+                         *(self.kind_stands_in.get(f"{p_room}/*", ()) if absent else ()))
+                if kind in kinds:
+                    stand_kind = KIND_STAND_IN * DECAY ** kinds.index(kind)
+                    p_kind, p_part = kind, ""
             stands = ([r for r in self.stands_in.get(p_room, ()) if r in house]
                       if absent and (none_present or p_kind not in GENERIC_KINDS) else [])
             # the first room standing in takes the place at STAND_IN, later ones a rank later
             stand_in = STAND_IN * DECAY ** stands.index(room) if room in stands else 0.0
-            at = house if (absent and not stands
-                           and _absent_applies(i, p_kind, none_present)) else None
+            applies = absent and _absent_applies(i, p_kind, none_present)
+            at = house if applies and not stands else None
+            # with rooms standing in, a specific kind still counts wherever else it stands, a
+            # rank after the last of them (a shoe rack in the bedroom of a house without a
+            # hallway; not a shelf: that would be whatever shelf the towers like)
+            elsewhere = (ABSENT_ROOM * DECAY ** len(stands)
+                         if applies and stands and room not in stands
+                         and p_kind not in GENERIC_KINDS else 0.0)
             if p_kind == kind:
                 how = "place" if p_room == room else "any room" if p_room == "*" else None
                 c = 1.0 if p_room == room else STAR if p_room == "*" else 0.0
@@ -180,15 +203,24 @@ class PlaceCredit:
                         how = "usual room absent"
                     if stand_in > c:
                         c, how = stand_in, "stands in"
-                if p_part and part and p_part != part:
+                    if elsewhere > c:
+                        c, how = elsewhere, ("absent room" if none_present
+                                             else "usual room absent")
+                if stand_kind < 1.0:
+                    c *= stand_kind
+                    how = "kind stands in"
+                elif p_part and part and p_part != part:
                     c *= DECAY
                     how = "part" if how == "place" else how
                 elif p_part and part is None and parts and "parts" in rules:
                     c *= PART_UNKNOWN
                     how = "part" if how == "place" else how
             elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
+                # a related kind counts in the place's room, one serving as it or standing in
+                # for it; not anywhere for a room the house lacks (no house given): the kin
+                # of a garage shelf anywhere is whatever shelf the towers like
                 c = GENERIC * (1.0 if p_room in (room, "*") else max(
-                    self._room_factor(p_room, room, other_room, at, rules),
+                    self._room_factor(p_room, room, other_room, None, rules),
                     stand_in))
                 how = "related"
             else:

@@ -44,6 +44,26 @@ room_stands_in:
   storage_room: [closet, garage, utility_room]
   patio: [garage, garden_shed]
 
+# A receptacle kind a house may lack, and the kinds that keep its things instead, best first
+# (boots stand in the wardrobe where there is no shoe rack; keys lie on a side table where
+# there is no hall table or key hook); `ROOM/*`: every place of a room the house lacks (a
+# utility room's things go in a utility cupboard, a walk-in closet's in a wardrobe). Matcher
+# 3's absent-room rule reads them for a place of a room the house lacks and for a `*` place:
+# the first kind takes the place one rank later (KIND_STAND_IN), each next one a rank later
+# again, in the rooms the place's own kind would count in. Never a generic kind (shelf,
+# cabinet, box, table): any shelf would take the boots.
+receptacle_stands_in:
+  shoe_rack: [wardrobe]
+  coat_rack: [wardrobe]
+  umbrella_stand: [coat_rack, shoe_rack, wardrobe]
+  key_rack: [console_table, side_table, dresser]
+  console_table: [side_table, dresser]
+  cleaning_cabinet: [kitchen_cabinet]
+  workbench: [tool_cabinet]
+  closet/*: [wardrobe]
+  utility_room/*: [cleaning_cabinet]
+  pantry_room/*: [kitchen_cabinet]
+
 # Spellings whose kind depends on the room (snake_case; CamelCase is split first: SideTable is
 # side_table). A room not listed keeps the spelling's own kind.
 receptacles_by_room:
