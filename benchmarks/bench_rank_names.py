@@ -2,7 +2,8 @@
 side by side.
 
 The houses are the naming check sets' (``prior/data/naming/*.yaml``: CamelCase, LVIS-style free
-text, ScanNet200 labels, snake_case, ReplicaCAD + YCB, and CamelCase mixed with snake_case), each
+text, ScanNet200 labels, snake_case, ReplicaCAD + YCB, CamelCase mixed with snake_case, and
+CamelCase mixed with free text, ScanNet200 and Objects365 names), each
 as a scene graph with its receptacles and 50 carriables (its objects, cycled; the first 50 of a
 larger set), every carriable on a receptacle of another room than its
 first acceptable one. Model load is timed once per weights file; each repeat builds a fresh judge
