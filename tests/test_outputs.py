@@ -91,6 +91,31 @@ def test_non_finite_numbers_are_refused_not_written(tmp_path):
     assert not (tmp_path / "x.json").exists()
 
 
+def test_plain_data_is_written_as_json_would_write_it(tmp_path):
+    import json
+
+    from tidyscene.outputs import INDENT_MAX_BYTES
+
+    # big enough to be written compact (by pydantic-core), with what JSON text can hold
+    row = {"id": "caf\u00e9 \u2028 \x1f", "score": 99.99999979571655, "n": -3, "ok": True,
+           "none": None, "tiny": 2.5e-07, "big": 1e16, "list": [], "map": {}}
+    data = {"rows": [dict(row, i=i) for i in range(INDENT_MAX_BYTES // 100)]}
+    for name, got in (("big", data), ("small", {"rows": data["rows"][:3]})):
+        dump_json(got, tmp_path / f"{name}.json", plain=True)
+        dump_json(got, tmp_path / f"{name}-json.json")
+        text = (tmp_path / f"{name}.json").read_text(encoding="utf-8")
+        assert json.loads(text) == got
+        assert (text == (tmp_path / f"{name}-json.json").read_text(encoding="utf-8")) == (
+            name == "small")  # small: json's indented text; big: 2.5e-07 is spelled 0.00000025
+    assert "\n" not in (tmp_path / "big.json").read_text()
+    # non-finite numbers are refused as on json's path; the words in a text are only words
+    with pytest.raises(InputError, match="cannot write"):
+        dump_json({"x": [1.0, float("-inf")]}, tmp_path / "inf.json", plain=True)
+    assert not (tmp_path / "inf.json").exists()
+    dump_json({"name": "NaN Infinity"}, tmp_path / "words.json", plain=True)
+    assert json.loads((tmp_path / "words.json").read_text()) == {"name": "NaN Infinity"}
+
+
 # ---------------------------------------------------------------------------- what is at the path
 def test_a_symlink_is_written_through_and_the_target_keeps_its_mode(tmp_path):
     from tidyscene.outputs import write_bytes

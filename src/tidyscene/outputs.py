@@ -345,22 +345,40 @@ def write_text(path: str | Path, text: str) -> Path:
 INDENT_MAX_BYTES = 2_000_000
 
 
-def dump_json(data: Any, path: str | Path, *, indent: int | None = 1, default: Any = None) -> Path:
+def dump_json(data: Any, path: str | Path, *, indent: int | None = 1, default: Any = None,
+              plain: bool = False) -> Path:
     """JSON (gzipped when the name ends in ``.gz``), atomically; NaN and infinities refused.
 
     Indented for reading when the result is small (:data:`INDENT_MAX_BYTES`), compact above.
+    ``plain``: ``data`` holds JSON types only (a pydantic ``model_dump(mode="json")``), so the
+    compact form is written by pydantic-core's encoder (:func:`_compact`), the same text in a
+    fifth of the time of json's for a big file.
     """
     p = Path(path)
-    try:
-        text = json.dumps(data, ensure_ascii=False, allow_nan=False, default=default,
-                          separators=(",", ":"))
-        if indent is not None and len(text) <= INDENT_MAX_BYTES:
-            text = json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False,
-                              default=default)
-    except ValueError as e:  # a non-finite number would make a file no JSON reader accepts
-        raise InputError(f"cannot write: {e}", file=str(p)) from None
-    raw = text.encode("utf-8")
+    raw = _compact(data) if plain and default is None else None
+    if raw is None or (indent is not None and len(raw) <= INDENT_MAX_BYTES):
+        try:
+            text = json.dumps(data, ensure_ascii=False, allow_nan=False, default=default,
+                              separators=(",", ":"))
+            if indent is not None and len(text) <= INDENT_MAX_BYTES:
+                text = json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False,
+                                  default=default)
+        except ValueError as e:  # a non-finite number would make a file no JSON reader accepts
+            raise InputError(f"cannot write: {e}", file=str(p)) from None
+        raw = text.encode("utf-8")
     return write_bytes(p, gzip.compress(raw, mtime=0) if p.suffix == ".gz" else raw)
+
+
+def _compact(data: Any) -> bytes | None:
+    """``data`` as compact UTF-8 JSON by pydantic-core (a 10k-object house's 51 MB plan: 0.24 s
+    against json's 0.9-1.4 s; the same bytes but for how a float below 1e-4 is spelled, the
+    same numbers), or None where json's encoder must decide: pydantic-core spells a non-finite
+    number ``NaN`` / ``Infinity``, which json refuses (so does this writer), and a text holding
+    those words sends the data there too."""
+    import pydantic_core
+
+    raw = pydantic_core.to_json(data, inf_nan_mode="constants")
+    return None if b"NaN" in raw or b"Infinity" in raw else raw
 
 
 #: zlib level of the PNGs: 2 encodes a 10k-object house's floor plan (5 Mpx) in half the

@@ -140,7 +140,7 @@ class Plan(_Model):
 def save_plan(plan: Plan, path: str | Path) -> None:
     from tidyscene.scene.io import dump_json
 
-    dump_json(plan.model_dump(mode="json", by_alias=True), path)
+    dump_json(plan.model_dump(mode="json", by_alias=True), path, plain=True)
 
 
 def load_plan(path: str | Path) -> Plan:

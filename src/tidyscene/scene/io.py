@@ -402,15 +402,16 @@ def load_scene(path: str | Path) -> SceneGraph:
     return scene_from_data(read_json(path), file=str(path))
 
 
-def dump_json(data: Any, path: str | Path) -> None:
-    """Write JSON atomically (temp file + rename) so a crash never leaves half a file."""
+def dump_json(data: Any, path: str | Path, *, plain: bool = False) -> None:
+    """Write JSON atomically (temp file + rename) so a crash never leaves half a file
+    (``plain``: :func:`tidyscene.outputs.dump_json`'s)."""
     from tidyscene.outputs import dump_json as dump
 
-    dump(data, path)
+    dump(data, path, plain=plain)
 
 
 def save_scene(g: SceneGraph, path: str | Path) -> None:
-    dump_json(g.model_dump(mode="json", exclude_none=True), path)
+    dump_json(g.model_dump(mode="json", exclude_none=True), path, plain=True)
 
 
 def read_yaml(path: str | Path, expected: str) -> Any:
