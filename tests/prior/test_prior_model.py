@@ -46,6 +46,19 @@ def test_save_load_round_trip(tmp_path):
         np.testing.assert_array_equal(m.arrays[k], v)
 
 
+def test_weights_are_stored_not_deflated(tmp_path):
+    """Every process that loads the prior would inflate a deflated file again."""
+    import zipfile
+
+    from tidyscene.prior.model import DEFAULT_WEIGHTS
+
+    f = tmp_path / "p.npz"
+    save_model(f, {"obj.w1": np.ones((2, 3), dtype=np.float32)}, {"arch": "x"})
+    for path in (f, DEFAULT_WEIGHTS):
+        with zipfile.ZipFile(path) as z:
+            assert {i.compress_type for i in z.infolist()} == {zipfile.ZIP_STORED}, path
+
+
 def test_bad_weights_files(tmp_path):
     with pytest.raises(InputError, match="no such prior weights"):
         load_model(tmp_path / "missing.npz")

@@ -216,7 +216,9 @@ def save_model(path: str | Path, arrays: dict[str, np.ndarray], config: dict) ->
     payload = {k: np.asarray(v, dtype=np.float32) for k, v in arrays.items()}
     payload["config_json"] = np.array(json.dumps(config, sort_keys=True))
     tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, **payload)
+    # stored, not deflated: the weights are float32 noise (deflate saves 7 %), and every
+    # process that loads the prior would inflate the 7.4 MB again (0.05-0.1 s of each run)
+    np.savez(tmp, **payload)
     tmp.replace(path)
 
 
