@@ -176,8 +176,8 @@ class PlaceTable:
         cut = head(idx) if head is not None else None
         if n and cut is not None:
             idx = idx[:max(self.keep, cut)]
-        return Retrieved({self.ids[i]: float(vals[i]) for i in idx},
-                         [self.ids[i] for i in idx], at=idx, cut=cut)
+        ids = [self.ids[i] for i in idx.tolist()]  # (plain ints and floats: no numpy scalars)
+        return Retrieved(dict(zip(ids, vals[idx].tolist(), strict=True)), ids, at=idx, cut=cut)
 
 
 def retrieve(
@@ -301,6 +301,7 @@ class _Planning:
         self.failed: list[str] = []
         #: object -> places the rules took out, and why
         self.passed: dict[str, dict[str, str]] = {}
+        self._records: dict[tuple[str, float, str], PassedOver] = {}
 
     def _here_request(self, m: Misplacement):
         ctx = self.ctx
@@ -491,7 +492,10 @@ class _Planning:
             here_parts = here_j.extra
             if self.part_table is not None:
                 table, at = self.part_table(subject.id, subject.category), self.table.pos
-                parts = {x: {k: float(v[at[x]]) for k, v in table.items()} for x in ok}
+                rows = np.fromiter((at[x] for x in ok), dtype=np.intp, count=len(ok))
+                cols = [v[rows].tolist() for v in table.values()]
+                parts = {x: dict(zip(table, vals, strict=True))
+                         for x, vals in zip(ok, zip(*cols, strict=True), strict=True)}
             else:
                 js = scorer.rate([ctx.request("place", subject, ctx.index[x]) for x in ok])
                 parts = {x: j.extra for x, j in zip(ok, js, strict=True)}
@@ -509,6 +513,17 @@ class _Planning:
             parts=parts,
             here_parts=here_parts,
         )
+
+    def _passed_over(self, place: str, score: float, rule: str) -> PassedOver:
+        """The record of a place the rules took out; one per (place, score, reason) in a plan:
+        objects of one category in one room pass over the same places for the same reasons
+        (the 10k-object house: 157,000 records in the moves, 14,000 different ones), and
+        nothing changes a record once made."""
+        key = (place, score, rule)
+        rec = self._records.get(key)
+        if rec is None:
+            rec = self._records[key] = PassedOver(receptacle=place, score=score, rule=rule)
+        return rec
 
     def decide_all(self, found: list[Found]) -> list[Move]:
         """The decision among each object's candidates, as Moves."""
@@ -532,8 +547,7 @@ class _Planning:
                 if x == chosen:
                     break
                 if x in rules_out and x in r.scores:
-                    above.append(PassedOver(receptacle=x, score=r.scores[x],
-                                            rule=rules_out[x]))
+                    above.append(self._passed_over(x, r.scores[x], rules_out[x]))
             stored = r.scores if s.all_scores else {
                 x: r.scores[x] for x in dict.fromkeys([*ranking[:RANKING_SIZE], *cands])
                 if x in r.scores

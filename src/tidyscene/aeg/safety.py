@@ -277,11 +277,11 @@ class _Filter:
         scores, here, rules = self.scores, self.here, self.rules
         need = here + rules.margin + rules.room_margin
         top = places[0]
+        why = (f"it is in another room, where a move needs {need:.0f} ({here:.0f} + "
+               f"{rules.margin:g} + {rules.room_margin:g} for another room{_beyond(need)})")
         places = self.keep(
             places, lambda r: self.rooms.get(r, here_room) == here_room or scores[r] >= need,
-            lambda r: (f"it is in another room, where a move needs {need:.0f} ({here:.0f} + "
-                       f"{rules.margin:g} + {rules.room_margin:g} for another room"
-                       f"{_beyond(need)})"))
+            lambda r: why)
         if places:
             return places, None
         return [], (
@@ -297,12 +297,18 @@ class _Filter:
         needs = ([f"at least {rules.agree_bar:g}"] if rules.agree_bar else []) + [
             f"{rules.agree:g} points more than {here_name}" if rules.agree
             else f"no less than {here_name}"]
-        places = self.keep(
-            places, lambda r: _agrees(parts[r], here_parts, rules),
-            lambda r: (f"the judge's parts disagree: without the household knowledge table it "
-                       f"scores {parts[r]['towers']:.0f} against {here_parts['towers']:.0f} "
-                       f"for {here_name} (a move needs, without the table too, "
-                       f"{' and '.join(needs)})"))
+        said: dict[float, str] = {}  # one reason per score: a big house repeats a few
+
+        def why(r: str) -> str:
+            t = parts[r]["towers"]
+            if t not in said:
+                said[t] = (f"the judge's parts disagree: without the household knowledge table "
+                           f"it scores {t:.0f} against {here_parts['towers']:.0f} for "
+                           f"{here_name} (a move needs, without the table too, "
+                           f"{' and '.join(needs)})")
+            return said[t]
+
+        places = self.keep(places, lambda r: _agrees(parts[r], here_parts, rules), why)
         if places:
             return places, None
         t = parts[top]["towers"]
