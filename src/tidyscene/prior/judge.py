@@ -241,16 +241,21 @@ class PriorJudge:
                  for r in requests],
                 self.model.knowledge_other_room,
             )
-            named = np.array([kn.in_house(r.house_rooms).named(r.subject_category)
-                              for r in requests], dtype=bool)
+            # whether the table names the subject, and the gate, are the subject's (in its
+            # house): computed once per subject, not per request (a place table asks for one
+            # subject at thousands of places)
+            keys = [(r.subject_category, r.house_rooms) for r in requests]
+            subjects = list(dict.fromkeys(keys))
+            row = {k: i for i, k in enumerate(subjects)}
+            at = [row[k] for k in keys]
+            named = np.array([kn.in_house(h).named(c) for c, h in subjects], dtype=bool)[at]
             opens = None
             if self.model.knowledge_exact:
                 s = self.model.knowledge_open
-                opens = np.array([kn.in_house(r.house_rooms).opens(r.subject_category, s)
-                                  for r in requests])
+                opens = np.array([kn.in_house(h).opens(c, s) for c, h in subjects])
             g = self.model.knowledge_gate(
-                embed([phrase(r.subject_category) for r in requests]), opens
-            )
+                embed([phrase(c) for c, _ in subjects]), opens
+            )[at]
             out = self.model.add_knowledge(out, k, g)
             if parts is not None:
                 parts["credit"], parts["gate"] = np.asarray(k, dtype=float), g
