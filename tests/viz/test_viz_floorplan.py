@@ -59,3 +59,23 @@ def test_heatmap_colours_follow_the_scores(plan, tmp_path):
 def test_plot_accepts_a_bare_scene_graph_for_a_plan(plan, tmp_path):
     out = plot_plan(plan.aeg, tmp_path / "sub" / "g.png")
     assert out.exists() and Image.open(out).format == "PNG"
+
+
+def test_the_tight_box_given_is_matplotlibs_own(plan, tmp_path, monkeypatch):
+    """The pictures are cropped to the box matplotlib's "tight" measures by drawing twice:
+    the same pixels, the plan, the scene and a heatmap (with its colourbar)."""
+    import tidyscene.viz.floorplan as F
+
+    g = plan.aeg
+    scores = {o.id: float(i % 7) * 10 for i, o in enumerate(g.objects)}
+
+    def draw(tag):
+        return [_rgb(plot_plan(plan, tmp_path / f"plan{tag}.png")),
+                _rgb(plot_scene(g, tmp_path / f"scene{tag}.png")),
+                _rgb(plot_heatmap(g, scores, tmp_path / f"heat{tag}.png"))]
+
+    ours = draw("")
+    monkeypatch.setattr(F, "_tight_box", lambda fig: "tight")
+    for a, b in zip(ours, draw("-tight"), strict=True):
+        assert a.shape == b.shape
+        assert np.array_equal(a, b)

@@ -277,9 +277,24 @@ def _save(fig: Figure, path: str | Path, view: L.View) -> Path:
         fig.text(0.01, 0.005, f"{len(view.missing)} object(s) without a box or support not drawn",
                  fontsize=6, color="#777777")
     try:
-        return save_png(fig, path, dpi=DPI, bbox_inches="tight", facecolor="white")
+        return save_png(fig, path, dpi=DPI, bbox_inches=_tight_box(fig), facecolor="white")
     finally:
         _pyplot().close(fig)
+
+
+def _tight_box(fig: Figure):
+    """What ``bbox_inches="tight"`` crops to: the figure's tight box, padded by
+    ``savefig.pad_inches``. Given as a box, matplotlib draws the figure once; asked for
+    "tight", it first draws everything a second time with drawing disabled to measure it
+    (a quarter of a second for a 10k-object house's hundreds of labels). Every artist here
+    is placed before drawing (the labels' axes box is applied in :func:`_draw_labels`), so
+    the box is the same one (``tests/viz``: the same pixels)."""
+    import matplotlib as mpl
+
+    for ax in fig.axes:  # (a heatmap's colourbar is placed by its aspect too)
+        ax.apply_aspect()
+    return fig.get_tightbbox(fig.canvas.get_renderer()).padded(
+        mpl.rcParams["savefig.pad_inches"])
 
 
 def render(source: SceneGraph | Plan, path: str | Path, title: str | None = None,

@@ -46,10 +46,14 @@ ROOM_TINTS = ["#F9E3B3", "#CDE8F8", "#B3E2D5", "#FAF6C2", "#B3D4E8", "#F2CFB3", 
               "#E0E0E0"]
 
 
-def footprint(box: Box) -> np.ndarray:
-    """The 4 floor-plane corners (x, y) of an oriented box, counter-clockwise."""
+def footprint(box: Box, pad: float = 0.0) -> np.ndarray:
+    """The 4 floor-plane corners (x, y) of an oriented box, counter-clockwise; ``pad``: of
+    the box grown by that much on every side."""
     cx, cy, _ = box.center
-    hx, hy = box.extent[0] / 2, box.extent[1] / 2
+    if pad:
+        hx, hy = (box.extent[0] + 2 * pad) / 2, (box.extent[1] + 2 * pad) / 2
+    else:
+        hx, hy = box.extent[0] / 2, box.extent[1] / 2
     c, s = np.cos(box.yaw), np.sin(box.yaw)
     local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
     rot = np.array([[c, -s], [s, c]])
@@ -138,11 +142,8 @@ def room_regions(
     for p in placed.values():
         if p.obj.room is None:
             continue
-        if p.corners is not None:
-            b = p.obj.box
-            grown = b.model_copy(update={"extent": (b.extent[0] + 2 * pad, b.extent[1] + 2 * pad,
-                                                    b.extent[2])})
-            corners.setdefault(p.obj.room, []).append(footprint(grown))
+        if p.corners is not None:  # (a grown copy of each box cost a model copy)
+            corners.setdefault(p.obj.room, []).append(footprint(p.obj.box, pad))
         else:
             x, y = p.xy
             sq = np.array([[x - pad, y - pad], [x + pad, y - pad], [x + pad, y + pad],

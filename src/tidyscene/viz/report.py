@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import html
 import json
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +23,14 @@ PX_PER_M = 60  # SVG user units per metre; coordinates are rounded to 0.1 unit
 
 
 def _esc(s: object) -> str:
-    return html.escape(str(s), quote=True)
+    return _escaped(str(s))
+
+
+@lru_cache(maxsize=1 << 16)
+def _escaped(s: str) -> str:
+    """(memoised: a big house's page escapes the same ids and names tens of thousands of
+    times)"""
+    return html.escape(s, quote=True)
 
 
 def _json_for_script(data: Any) -> str:
