@@ -1,33 +1,32 @@
 """How often asking about an open object pays: the calibration of the question rule, fit on
-train houses only (``src/tidyscene/ask/weights/ask-v2.json``, read by
+train houses only (``src/tidyscene/ask/weights/ask-v3.json``, read by
 :func:`tidyscene.ask.questions.chances`).
 
-``collect``: for each shipped Housekeep train house (or each file of ``--episodes``: the
-synthetic train houses), the episodes at positions ``[lo, hi)`` of bench_trust's seeded order
-(the default 100-179: disjoint from the positions ``tidyscene bench ask`` compares the rules
-on), tidied in order as one value-rule chain with a household memory and one question per
-episode (answers from each episode's truth), so the drafts look like the ones the loop meets
-(the first design's rule chooses the chain's questions, so the data do not depend on the fit).
-Before each question, every open object of the first draft (unsure objects, and every planned
-move with a rival of another kind: ``move_lead`` 1000) is written with its features
-(:meth:`tidyscene.ask.questions.Open.features`), what the truth says (misplaced; for a move: is
-the target correct) and the generalisation weight ``g(o | c)`` between the open objects.
+``outcomes``: for each shipped Housekeep train house (or each file of ``--episodes``; with
+``--synthetic-seed N`` the five synthetic train houses of :mod:`tidyscene.bench.synth` drawn
+with seed N), the episodes at positions ``[lo, hi)`` of bench_trust's seeded order, tidied in
+order as one chain with a household memory and one question per episode (answers from each
+episode's truth), the questions chosen by the value rule with the weights ``--chain`` (fit
+before these data). For each episode, every open object of the first draft with everything
+the rule may read of it (:meth:`tidyscene.ask.questions.Open.features`), what the truth says
+(misplaced; for a move: is the target correct), and the episode's ``net`` (fixed - broken)
+had its one question been about that object -- the paired comparison's record of any rule
+that picks it, so a rule can be scored on these data without running it.
 
-``fit`` (over one or more collected files, the moves the rule opens: lead under 100): per kind,
-logistic regressions (scikit-learn, ``--C``) of "asking fixes it" (an unsure object that is
-misplaced; a move of a misplaced object to a wrong place) and, for moves, "asking saves a
-correct object from a wrong move"; leave-one-house-out log loss against the base rate is
-printed, then, per house, what the one question of each first draft gains (fixes + saves) when
-the models are fit without that house, against list and random order; the models fit on every
-house are written. It also prints, per band of ``g``, how often the answer about ``c`` is right
-for ``o`` when ``o``'s outcome is wrong (``helps``) and how often it is wrong for an ``o`` whose
-outcome is right (``hurts``): the evidence for the weight of the spread term.
+``fit`` (over one or more ``outcomes`` files): per kind, logistic regressions (scikit-learn,
+``--C``) of "asking fixes it" (an unsure object that is misplaced; a move of a misplaced
+object to a wrong place) and, for moves, "asking saves a correct object from a wrong move",
+over the features named by ``--unsure-features`` / ``--move-features``; leave-one-house-out
+log loss against the base rate is printed, then, on the episodes with two open objects or
+more, the net of the value rule with the models fit without the episode's house against list
+order, random order (expected), the chain's own rule and the best question; the models fit
+on every house are written.
 
-    python benchmarks/ask_calibration.py collect --out cal.jsonl     # ~15 min on 2 cores
-    python benchmarks/ask_calibration.py collect --out syn.jsonl --lo 60 --hi 100 \
-        --episodes ~/.cache/tidyscene/synth_episodes/train__Rs_int.json.gz ...  # the five
-    python benchmarks/ask_calibration.py fit cal.jsonl syn.jsonl --C 10 --save-weight 1 \
-        --write src/tidyscene/ask/weights/ask-v2.json
+    python benchmarks/ask_calibration.py outcomes --out shipped.jsonl --lo 280 --hi 380
+    python benchmarks/ask_calibration.py outcomes --out syn.jsonl --lo 0 --hi 60 \
+        --synthetic-seed 1
+    python benchmarks/ask_calibration.py fit shipped.jsonl syn.jsonl \
+        --write src/tidyscene/ask/weights/ask-v3.json
 """
 
 from __future__ import annotations
@@ -35,63 +34,109 @@ from __future__ import annotations
 import argparse
 import json
 import random
+from dataclasses import replace
 from pathlib import Path
 
 SPLIT = "train"
 
 
-def collect(out: Path, lo: int, hi: int, houses: list[int] | None,
-            episodes: list[Path] | None = None) -> None:
+def _net(p, truth) -> tuple[int, dict[str, bool]]:
+    """``net`` (fixed - broken) of a plan and, per scored object, whether it ends in a correct
+    place."""
+    from tidyscene.bench.ask import episode_record
+    from tidyscene.bench.plan_score import score_plan
+
+    score = score_plan(p, truth)
+    rec = episode_record(p, score)
+    ok = {r.object: (r.to in r.correct) if r.to is not None else not r.misplaced
+          for r in score.objects}
+    return rec["fixed"] - rec["broken"], ok
+
+
+def synthetic_houses(seed: int) -> list[Path]:
+    """The five synthetic train houses drawn with ``seed`` (100 episodes each), written to
+    the cache's ``synth_episodes_seedN/`` (seed 0: ``synth_episodes/``, the ones
+    ``bench ask --split train+synthetic`` writes)."""
+    from tidyscene.bench.annotations import load_annotations, load_splits
+    from tidyscene.bench.orr import split_objects
+    from tidyscene.bench.synth import write_synthetic
+    from tidyscene.paths import cache_dir
+
+    name = "synth_episodes" + (f"_seed{seed}" if seed else "")
+    return write_synthetic(cache_dir() / name, split_objects(load_splits().objects["train"]),
+                           load_annotations(), 100, seed=seed)
+
+
+def collect_outcomes(out: Path, lo: int, hi: int, episodes: list[Path] | None = None,
+                     chain: str = "ask-v2", synthetic: int | None = None) -> None:
+    """Every open object's whole outcome: for each episode of a chain (one question per
+    episode, a household memory, answers from the truth), the first draft's open objects with
+    everything the rule may read of them (:meth:`~tidyscene.ask.questions.Open.features`),
+    what the truth says of each (misplaced; for a move, is the target correct), and for each
+    the episode's ``net`` (fixed - broken) had its one question been about it: exactly the
+    paired comparison's record of a rule that picks it. The chain asks the questions of the
+    value rule with the weights ``chain`` (a calibration fit before these data, so they do
+    not depend on the fit made from them), each checked against its own outcome."""
+    from tidyscene.aeg.pipeline import tidy
     from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
     from tidyscene.aeg.settings import DEFAULT_PRESET, configure
     from tidyscene.ask.answers import truth_answer
     from tidyscene.ask.household import Household, with_household
-    from tidyscene.ask.loop import Asking, tidy_asking
-    from tidyscene.ask.questions import AskParams, generalisation, open_objects
+    from tidyscene.ask.loop import LEAVE, Asking, _Kept, apply_answer, check_choice, tidy_asking
+    from tidyscene.ask.questions import AskParams, Ranked, open_objects, question
     from tidyscene.paths import HOUSEKEEP_DIR
+    from tidyscene.prefs.judge import with_preferences
     from tidyscene.scene.hierarchy import build_areas
     from tidyscene.scene.importers.housekeep import import_episode, read_episodes
 
     files = episodes or sorted((HOUSEKEEP_DIR / "episodes").glob(f"{SPLIT}__*.json.gz"))
+    if synthetic is not None:
+        files = synthetic_houses(synthetic)
     choice, s = configure(DEFAULT_PRESET)
     prof = resolve_profile(DEFAULT_LLM, choice=choice, progress=False)
-    wide = AskParams(move_lead=1000.0, calibrated=False)
+    params = AskParams(calibration=chain)
+    task = "tidy the house"
     with open(out, "a", encoding="utf-8") as fh:
-        for i, f in enumerate(files):
-            if houses and i not in houses:
-                continue
+        for f in files:
             idx = list(range(len(read_episodes(f)["episodes"])))
             random.Random(f"{f.name}:0").shuffle(idx)
             memory = Household()
             for e in sorted(idx[lo:hi]):
                 g, truth = import_episode(f, e)
                 g = with_household(build_areas(g), memory)
+                answer = truth_answer(truth)
+                models = replace(prof, judge=_Kept(prof.judge))  # as the loop does
+                p0 = tidy(g, models, s, progress=False, explain=False)
+                base, ok0 = _net(p0, truth)
+                found = open_objects(p0, p0.aeg, params, models.judge, task)
                 by = truth.by_object()
-                p0 = tidy_asking(g, prof, s, Asking(n=0, answer=lambda q: None),
-                                 progress=False, explain=False)
+                moves = {m.object: m.to for m in p0.moves}
+                wrapped = with_preferences(prof.judge, p0.aeg, language_model=False)
                 rows = []
-                for o in open_objects(p0, p0.aeg, wide):
+                for o in found:
+                    q = question(p0.aeg, Ranked(o, o.u, ()), wrapped, params, task)
+                    ch = check_choice(p0.aeg, q, answer(q)) or LEAVE
+                    p1 = tidy(apply_answer(p0.aeg, q, ch), models, s, progress=False,
+                              explain=False)
+                    net, ok1 = _net(p1, truth)
                     t = by.get(o.object)
-                    if t is None:
-                        continue
-                    target_ok = None
-                    if o.kind == "move":
-                        m = next(m for m in p0.moves if m.object == o.object)
-                        target_ok = m.to in t.correct
-                    rows.append({"object": o.object, "kind": o.kind, "features": o.features(),
-                                 "here": o.here_score, "top": o.top, "lead": o.lead,
-                                 "misplaced": t.misplaced, "target_ok": target_ok,
-                                 "correct": list(t.correct)})
-                ids = [r["object"] for r in rows]
-                pairs = {c: {k: round(v, 4) for k, v in generalisation(
-                    p0.aeg, [x for x in ids if x != c], c).items()} for c in ids}
-                # then the chain's step, for the memory: the first design's rule (the one the
-                # shipped weights were collected with), so the data do not depend on the fit
-                tidy_asking(g, prof, s, Asking(n=1, answer=truth_answer(truth), household=memory,
-                                               params=AskParams(calibrated=False)),
-                            progress=False, explain=False)
-                fh.write(json.dumps({"house": f.name, "episode": e, "open": rows, "g": pairs})
-                         + "\n")
+                    rows.append({
+                        "object": o.object, "kind": o.kind, "u": o.u, "features": o.features(),
+                        "here": o.here_score, "top": o.top, "lead": o.lead,
+                        "misplaced": t.misplaced if t else None,
+                        "target_ok": (moves[o.object] in t.correct) if t and o.kind == "move"
+                        else None,
+                        "answer": ch, "net": net,
+                        "changed": sorted(x for x in ok1 if ok1[x] != ok0.get(x))})
+                # the chain's own step: its rule's question, as bench ask asks it
+                p = tidy_asking(g, prof, s, Asking(n=1, answer=answer, household=memory,
+                                                   params=params), progress=False, explain=False)
+                net, _ = _net(p, truth)
+                asked = [i["object"] for i in p.usage["questions"]["items"]]
+                mine = [r for r in rows if r["object"] in asked]
+                check = (mine[0]["net"] == net) if mine else (net == base)
+                fh.write(json.dumps({"house": f.name, "episode": e, "base": base, "net": net,
+                                     "asked": asked, "check": check, "open": rows}) + "\n")
                 fh.flush()
 
 
@@ -106,35 +151,55 @@ def outcomes(r: dict) -> tuple[bool, bool]:
 def _logistic(x, y, reg: float):
     from sklearn.linear_model import LogisticRegression
 
-    return LogisticRegression(C=reg, max_iter=1000).fit(x, y)
+    return LogisticRegression(C=reg, max_iter=3000).fit(x, y)
 
 
-def worth(models: dict, r: dict, save_weight: float) -> float:
+#: what each model reads (:meth:`tidyscene.ask.questions.Open.features`' names)
+FEATURES = {
+    "unsure": ("here", "top", "towers_here", "towers_top", "pull_here", "pull_top"),
+    "move": ("here", "top", "lead", "towers_here", "towers_top", "pull_here", "pull_top"),
+}
+
+
+def _x(r: dict, features: dict) -> list[float]:
+    return [r["features"][n] for n in features[r["kind"]]]
+
+
+def worth(models: dict, r: dict, save_weight: float, features: dict) -> float:
     """``u`` of an open object under fitted ``models`` (sklearn), as the rule computes it."""
-    x = [r["features"]]
+    x = [_x(r, features)]
     if r["kind"] == "unsure":
         return float(models["unsure_fix"].predict_proba(x)[0, 1])
-    return float(models["move_fix"].predict_proba(x)[0, 1]
-                 + save_weight * models["move_save"].predict_proba(x)[0, 1])
+    return min(1.0, float(models["move_fix"].predict_proba(x)[0, 1]
+                          + save_weight * models["move_save"].predict_proba(x)[0, 1]))
 
 
-def fit(paths: list[Path], write: Path | None, reg: float = 1.0, save_weight: float = 1.0,
-        move_lead: float = 100.0) -> None:
-    """The models (module docstring); ``reg``: scikit-learn's C (inverse regularisation)."""
+def _total(diffs: list[float], seed: int = 0) -> str:
+    """A per-episode difference's total with its 95 % bootstrap interval."""
+    rng = random.Random(seed)
+    n = len(diffs)
+    boot = sorted(sum(diffs[rng.randrange(n)] for _ in range(n)) for _ in range(2000))
+    return f"{sum(diffs):+.1f} ({boot[50]:+.0f}..{boot[1949]:+.0f})" if n else "+0"
+
+
+def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: float = 1.0,
+        move_lead: float = 100.0, features: dict | None = None) -> None:
+    """The models (module docstring) over the ``outcomes`` data; ``reg``: scikit-learn's C
+    (inverse regularisation); ``features``: what each kind's models read."""
     import numpy as np
     from sklearn.metrics import log_loss
 
+    features = features or FEATURES
     eps = [json.loads(x) for path in paths
            for x in path.read_text(encoding="utf-8").splitlines() if x.strip()]
-    # the open objects the shipped rule sees (the collection opened every move: move_lead 1000)
-    for d in eps:
+    for d in eps:  # the open objects the rule sees
         d["open"] = [r for r in d["open"] if r["kind"] == "unsure" or r["lead"] < move_lead]
     rows = [dict(r, house=d["house"]) for d in eps for r in d["open"]]
     houses = sorted({d["house"] for d in eps})
     models, held = {}, {h: {} for h in houses}
     for kind, targets in (("unsure", ("fix",)), ("move", ("fix", "save"))):
         rs = [r for r in rows if r["kind"] == kind]
-        x = np.array([r["features"] for r in rs])
+        x = np.array([_x(r, features) for r in rs])
         h = np.array([r["house"] for r in rs])
         for name in targets:
             y = np.array([outcomes(r)[0 if name == "fix" else 1] for r in rs])
@@ -152,51 +217,32 @@ def fit(paths: list[Path], write: Path | None, reg: float = 1.0, save_weight: fl
             models[f"{kind}_{name}"] = {"coef": [round(float(v), 4) for v in m.coef_[0]],
                                         "intercept": round(float(m.intercept_[0]), 4),
                                         "n": int(len(y)), "rate": round(float(y.mean()), 4)}
-    # the one question of each first draft, the models fit without its house: what it gains
-    # (a fix, or a correct object kept from a wrong move) against the first open object
-    # (list order) and a random one (expected)
-    print("first draft, one question (models fit without the house): fixed + kept = gained")
-    total = {"value": [0, 0], "list": [0, 0], "random": [0.0, 0.0]}
-    for house in houses:
-        mine = [d for d in eps if d["house"] == house and d["open"]]
-        got = {"value": [0, 0], "list": [0, 0], "random": [0.0, 0.0]}
+    # the one question of each episode with two open objects or more, the models fit without
+    # its house: the episode's net had the rule asked it, against list order, random order
+    # (expected), the chain's own question and the best one could ask
+    print("episodes with >= 2 open objects, the models fit without the house: net per rule; "
+          "this rule minus list / random / the chain's rule (95 % bootstrap)")
+    for group, name in ((houses, "all"), *(([h], h) for h in houses)):
+        mine = [d for d in eps if d["house"] in group and len(d["open"]) >= 2]
+        got: dict[str, list[float]] = {"value": [], "list": [], "random": [], "chain": [],
+                                       "best": []}
         for d in mine:
-            pick = max(d["open"], key=lambda r: worth(held[house], r, save_weight))
-            for rule, r in (("value", pick), ("list", d["open"][0])):
-                f, k = outcomes(r)
-                got[rule][0] += f
-                got[rule][1] += k
-            got["random"][0] += float(np.mean([outcomes(r)[0] for r in d["open"]]))
-            got["random"][1] += float(np.mean([outcomes(r)[1] for r in d["open"]]))
-        for rule, (f, k) in got.items():
-            total[rule][0] += f
-            total[rule][1] += k
-        print(f"  {house}: {len(mine)} episodes; " + "; ".join(
-            f"{rule} {f:.0f} + {k:.0f} = {f + k:.0f}" for rule, (f, k) in got.items()))
-    print("  all: " + "; ".join(f"{rule} {f:.0f} + {k:.0f} = {f + k:.0f}"
-                                for rule, (f, k) in total.items()))
-    bands = [(0, 0.1), (0.1, 0.5), (0.5, 0.9), (0.9, 1.01)]
-    tally = {b: [0, 0, 0] for b in bands}
-    for d in eps:
-        by = {r["object"]: r for r in d["open"]}
-        for c, gs in d["g"].items():
-            for o, v in gs.items():
-                if c not in by or o not in by:  # a move with a lead of move_lead or more
-                    continue
-                rc, ro = by[c], by[o]
-                share = bool(set(rc["correct"]) & set(ro["correct"]))
-                o_wrong = outcomes(ro)[0] or outcomes(ro)[1]
-                b = next(b for b in bands if b[0] <= v < b[1])
-                tally[b][0] += 1
-                tally[b][1] += o_wrong and rc["misplaced"] and share
-                tally[b][2] += (not o_wrong) and not share
-    for b, (n, helps, hurts) in tally.items():
-        if n:
-            print(f"g in [{b[0]}, {b[1]}): {n} pairs, helps {helps / n:.2f}, hurts {hurts / n:.2f}")
+            o = d["open"]
+            pick = max(o, key=lambda r, d=d: (worth(held[d["house"]], r, save_weight,
+                                                   features), r["object"]))
+            got["value"].append(pick["net"])
+            got["list"].append(o[0]["net"])
+            got["random"].append(float(np.mean([r["net"] for r in o])))
+            got["chain"].append(next((r["net"] for r in o if r["object"] in d["asked"]),
+                                     d["net"]))
+            got["best"].append(max(r["net"] for r in o))
+        print(f"  {name}: {len(mine)} episodes; " + ", ".join(
+            f"{k} {sum(v):.0f}" for k, v in got.items()) + "; value - " + ", ".join(
+            f"{k} {_total([a - b for a, b in zip(got['value'], got[k], strict=True)])}"
+            for k in ("list", "random", "chain")))
     if write:
-        data = {"format": "tidyscene.ask-calibration", "version": 1,
-                "features": {"unsure": ["here/100", "best other place/100"],
-                             "move": ["here/100", "target/100", "lead/100 (0..1)"]},
+        data = {"format": "tidyscene.ask-calibration", "version": 2,
+                "features": {k: list(v) for k, v in features.items()},
                 "fit": f"benchmarks/ask_calibration.py fit on {len(eps)} train episodes "
                        f"({len(houses)} houses), C = {reg}",
                 "models": models}
@@ -207,26 +253,31 @@ def fit(paths: list[Path], write: Path | None, reg: float = 1.0, save_weight: fl
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
-    c = sub.add_parser("collect")
-    c.add_argument("--out", type=Path, required=True)
-    c.add_argument("--lo", type=int, default=100)
-    c.add_argument("--hi", type=int, default=180)
-    c.add_argument("--house", type=int, action="append", help="only these train houses (0-2)")
-    c.add_argument("--episodes", type=Path, action="append",
-                   help="these episode files instead of the shipped train houses (repeat): the "
-                        "synthetic train houses that --split train+synthetic writes")
+    o = sub.add_parser("outcomes", help="every open object's whole outcome in a chain")
+    o.add_argument("--out", type=Path, required=True)
+    o.add_argument("--lo", type=int, default=280)
+    o.add_argument("--hi", type=int, default=380)
+    o.add_argument("--episodes", type=Path, action="append")
+    o.add_argument("--chain", default="ask-v2", help="the weights of the chain's own rule")
+    o.add_argument("--synthetic-seed", type=int, default=None,
+                   help="the five synthetic train houses drawn with this seed")
     f = sub.add_parser("fit")
     f.add_argument("data", type=Path, nargs="+", help="collected files (train houses only)")
     f.add_argument("--write", type=Path)
-    f.add_argument("--C", type=float, default=1.0, dest="c",
+    f.add_argument("--C", type=float, default=10.0, dest="c",
                    help="inverse regularisation strength of the logistic models")
+    for kind in FEATURES:
+        f.add_argument(f"--{kind}-features", default=",".join(FEATURES[kind]),
+                       help=f"what the {kind} models read (Open.features' names)")
     f.add_argument("--save-weight", type=float, default=1.0,
                    help="what keeping a correct object from a wrong move is worth (the rule's)")
     a = ap.parse_args()
-    if a.cmd == "collect":
-        collect(a.out, a.lo, a.hi, a.house, a.episodes)
+    if a.cmd == "outcomes":
+        collect_outcomes(a.out, a.lo, a.hi, a.episodes, a.chain, a.synthetic_seed)
     else:
-        fit(a.data, a.write, a.c, a.save_weight)
+        fit(a.data, a.write, a.c, a.save_weight,
+            features={k: tuple(x for x in getattr(a, f"{k}_features").split(",") if x)
+                      for k in FEATURES})
 
 
 if __name__ == "__main__":

@@ -217,3 +217,17 @@ def test_default_profile_on_a_housekeep_episode_answered_from_its_truth():
         end = moves(p).get(it["object"], by[it["object"]].start)
         assert end in ok or it["answer"] == LEAVE
     assert score_plan(p, truth).worse_moves == 0
+
+
+def test_the_open_objects_read_the_judge_without_the_preferences(scene):
+    # the plate's move: the table judge's own scores of its sofa and its cabinet; with the
+    # household's answer that plates go on the counter, the preferences pull the counter up
+    judge = TableJudge(TABLE)
+    base = tidy(scene, models(), SAFE, progress=False)
+    found = {o.object: o for o in open_objects(base, base.aeg, NEAR, judge)}
+    plate = found["plate_0"]
+    assert plate.judged == {"here": {"score": 10.0}, "top": {"score": 95.0}}
+    assert plate.features()["pull_top"] == 0 and plate.features()["towers_top"] == 0.95
+    remote = found["remote_control_0"]  # unsure: its best other place is the coffee table
+    assert remote.judged["top"] == {"score": 35.0} and remote.judged["here"] == {"score": 20.0}
+    assert open_objects(base, base.aeg, NEAR)[0].judged == {}

@@ -153,3 +153,12 @@ def test_a_paired_run_keeps_its_value_chain_as_the_k1_arm_without_running_it_twi
     assert [{**r, "method": "", "method_key": ""} for r in by["value@1"]] == \
         [{**r, "method": "", "method_key": ""} for r in by["paired-value@1"]]
     assert paired["paired"]["value"] == plain["k"]["1"]
+
+
+def test_an_unknown_calibration_is_one_line_before_any_episode(tmp_path):
+    from tidyscene.cli import run_captured
+
+    r = run_captured([*ASK, "--out", str(tmp_path / "x"), "--calibration", "ask-v0"])
+    assert r.returncode == 2 and "ask-v0" in r.stderr and "ask-v3" in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "x").exists()

@@ -129,10 +129,11 @@ def tidy_asking(scene: SceneGraph, models, settings, asking: Asking, **tidy_kw: 
     from tidyscene.prefs.judge import with_preferences
 
     judge = models.judge if isinstance(models, Profile) else models[1]
+    base = judge  # the run's judge, its judgements kept: what the calibration reads of it
     if asking.n > 0 and not isinstance(judge, LMJudge):  # a language model has its cache
-        kept = _Kept(judge)
-        models = (replace(models, judge=kept) if isinstance(models, Profile)
-                  else (models[0], kept))
+        base = _Kept(judge)
+        models = (replace(models, judge=base) if isinstance(models, Profile)
+                  else (models[0], base))
     task = getattr(settings, "task", None) or "tidy the house"
     progress = tidy_kw.pop("progress", True)
     explain = tidy_kw.pop("explain", True)
@@ -147,7 +148,7 @@ def tidy_asking(scene: SceneGraph, models, settings, asking: Asking, **tidy_kw: 
     stopped = False
     for turn in range(asking.n):
         g = p.aeg
-        found = [o for o in open_objects(p, g, asking.params)
+        found = [o for o in open_objects(p, g, asking.params, base, task)
                  if o.object not in {a.question.object for a in asked}]
         pick = choose(g, found, asking.rule, asking.params, seed=asking.seed, turn=turn)
         if pick is None:

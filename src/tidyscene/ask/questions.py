@@ -67,6 +67,8 @@ class AskParams:
     save_weight: float = 1.0
     #: weight of the other open objects an answer is expected to settle (``g(o | c) u(o)``)
     spread: float = 0.0
+    #: the calibration's weights (``ask/weights/NAME.json``) that ``u`` is read from
+    calibration: str = "ask-v3"
 
 
 @dataclass(frozen=True)
@@ -129,37 +131,66 @@ class Open:
     top: float | None = None
     #: move: the target's lead over the best place of another kind
     lead: float | None = None
+    #: what the run's judge says without the scene's preferences (the household memory's
+    #: answers and corrections among them) of the current place (``"here"``) and of the
+    #: target or the best other place (``"top"``): ``score``, and ``towers`` where the judge
+    #: reports it (the prior's score without its knowledge table). Empty: not asked (the
+    #: plan's own scores stand for both)
+    judged: dict[str, dict[str, float]] = field(default_factory=dict)
 
-    def features(self) -> list[float]:
-        """What the calibration reads (:data:`CALIBRATION`), scores on 0..1."""
-        if self.kind == "unsure":
-            return [self.here_score / 100, (self.top if self.top is not None
-                                            else self.here_score) / 100]
-        return [self.here_score / 100, (self.top or 0.0) / 100,
-                min(max(self.lead or 0.0, 0.0), 100.0) / 100]
+    def features(self) -> dict[str, float]:
+        """What the calibration may read (:data:`CALIBRATION` names the ones it does), scores
+        on 0..1. ``pull_*``: how far the scene's preferences moved the judge's score of a
+        place (a memory that already speaks for the object, or for objects like it);
+        ``towers_*``: the score the prior gives without its knowledge table (a place the
+        table alone carries is less sure)."""
+        top = (self.top if self.top is not None else
+               self.here_score if self.kind == "unsure" else 0.0)
+        out = {"here": self.here_score / 100, "top": top / 100,
+               "lead": min(max(self.lead or 0.0, 0.0), 100.0) / 100}
+        for name, mine in (("here", self.here_score), ("top", top)):
+            j = self.judged.get(name, {})
+            base = j.get("score", mine)
+            out[f"towers_{name}"] = j.get("towers", base) / 100
+            out[f"pull_{name}"] = (mine - base) / 100
+        return out
 
 
 #: How often asking about an open object pays, fit on the train houses' episodes
 #: (``benchmarks/ask_calibration.py``): logistic models of "asking fixes it" (an unsure object
 #: that is misplaced; a move of a misplaced object to a wrong place) and, for moves, "asking
 #: saves a correct object from a wrong move", over :meth:`Open.features`.
-CALIBRATION = Path(__file__).resolve().parent / "weights" / "ask-v2.json"
+WEIGHTS = Path(__file__).resolve().parent / "weights"
+CALIBRATION = WEIGHTS / f"{AskParams.calibration}.json"
 
 
 @lru_cache(maxsize=4)
-def load_calibration(path: str | Path = CALIBRATION) -> dict[str, tuple[tuple[float, ...], float]]:
-    data = json.loads(Path(path).read_text(encoding="utf-8"))
-    return {k: (tuple(v["coef"]), float(v["intercept"])) for k, v in data["models"].items()}
+def load_calibration(name: str = AskParams.calibration) -> dict[
+        str, tuple[tuple[float, ...], float, tuple[str, ...]]]:
+    """``{model: (coefficients, intercept, the names of the features it reads)}`` of the
+    weights ``name``; a model ``KIND_...`` reads the file's ``features[KIND]``
+    (:meth:`Open.features`' names)."""
+    from tidyscene.errors import InputError
+
+    path = WEIGHTS / f"{name}.json"
+    if "/" in name or not path.is_file():
+        known = ", ".join(sorted(p.stem for p in WEIGHTS.glob("*.json")))
+        raise InputError(f"no question-rule calibration {name!r} (shipped: {known})")
+    data = json.loads(path.read_text(encoding="utf-8"))
+    return {k: (tuple(v["coef"]), float(v["intercept"]),
+                tuple(data["features"][k.split("_")[0]]))
+            for k, v in data["models"].items()}
 
 
-def chances(o: Open) -> tuple[float, float]:
-    """``(p_fix, p_save)`` of asking about ``o`` (:data:`CALIBRATION`); p_save is 0 for an
-    unsure object (it stays where it is: no move to save it from)."""
-    models = load_calibration()
-    x = o.features()
+def chances(o: Open, calibration: str = AskParams.calibration) -> tuple[float, float]:
+    """``(p_fix, p_save)`` of asking about ``o`` (the weights ``calibration``); p_save is 0
+    for an unsure object (it stays where it is: no move to save it from)."""
+    models = load_calibration(calibration)
+    f = o.features()
 
     def p(name: str) -> float:
-        coef, b = models[name]
+        coef, b, names = models[name]
+        x = [f[n] for n in names]
         return 1.0 / (1.0 + math.exp(-(b + sum(c * v for c, v in zip(coef, x, strict=True)))))
 
     if o.kind == "unsure":
@@ -171,7 +202,7 @@ def worth(o: Open, params: AskParams) -> float:
     """``u``: what an answer about ``o`` is worth for ``o`` itself (module docstring)."""
     if not params.calibrated:
         return o.u
-    fix, save = chances(o)
+    fix, save = chances(o, params.calibration)
     return min(1.0, fix + params.save_weight * save)
 
 
@@ -193,10 +224,12 @@ def pinned(g: SceneGraph) -> set[str]:
     return ids | {o.id for o in g.carriables if object_words(g, o.id).lower() in said}
 
 
-def open_objects(plan, g: SceneGraph, params: AskParams) -> list[Open]:
+def open_objects(plan, g: SceneGraph, params: AskParams, judge=None,
+                 task: str = "tidy the house") -> list[Open]:
     """The plan's open objects (module docstring) in the scene's order, pinned ones left out.
 
-    ``plan`` is a :class:`~tidyscene.aeg.results.Plan` of ``g``."""
+    ``plan`` is a :class:`~tidyscene.aeg.results.Plan` of ``g``; ``judge``, the run's judge
+    (without the scene's preferences), says what :attr:`Open.judged` holds (None: nothing)."""
     done = pinned(g)
     idx = g.index()
     rooms = g.room_index()
@@ -206,11 +239,13 @@ def open_objects(plan, g: SceneGraph, params: AskParams) -> list[Open]:
         return (rooms[o.room].category if o.room in rooms else None, o.category)
 
     found: dict[str, Open] = {}
+    places: dict[str, str | None] = {}  # the target, or the best other place
     for u in plan.unsure:
         if u.object in done:
             continue
         found[u.object] = Open(u.object, "unsure", 1.0, f"The judge is unsure: {u.reason}.",
                                u.score, top=u.best_score)
+        places[u.object] = u.best
     if params.move_lead > 0:
         for m in plan.moves:
             if m.object in done or m.object in found:
@@ -227,24 +262,43 @@ def open_objects(plan, g: SceneGraph, params: AskParams) -> list[Open]:
             u = min(1.0, 1.0 - lead / params.move_lead)
             if u <= 0:
                 continue
-            places = sorted(m.scores.items(), key=lambda kv: (-kv[1], kv[0]))
-            o = Open(m.object, "move", u, "", m.from_score or 0.0, places, top=top, lead=lead)
+            ranked = sorted(m.scores.items(), key=lambda kv: (-kv[1], kv[0]))
+            o = Open(m.object, "move", u, "", m.from_score or 0.0, ranked, top=top, lead=lead)
+            if judge is not None:
+                o.judged = judged(g, m.object, m.to, judge, task)
             if lead < 20:
                 gap = (f"only {lead:.0f} points less" if lead > 0.5 else
                        "as much" if lead > -0.5 else "more than its target")
                 o.why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}), "
                          f"but the {label(g, rival)} scores {rs:.0f}, {gap}.")
             else:  # a clear lead: asked because moves like it are often wrong
-                fix, save = chances(o)
+                fix, save = chances(o, params.calibration)
                 o.why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}, "
                          f"{lead:.0f} points ahead of the {label(g, rival)}), but the "
                          "calibration on the train houses puts the chance that a move like it "
                          f"is wrong at about {100 * (fix + save):.0f} %.")
             found[m.object] = o
+            places[m.object] = m.to
     for o in found.values():
+        if judge is not None and not o.judged:
+            o.judged = judged(g, o.object, places[o.object], judge, task)
         o.u = worth(o, params)
     order = {o.id: i for i, o in enumerate(g.carriables)}
     return sorted(found.values(), key=lambda o: order.get(o.object, len(order)))
+
+
+def judged(g: SceneGraph, oid: str, top: str | None, judge, task: str) -> dict[str, dict]:
+    """:attr:`Open.judged` of ``oid``: ``judge``'s score (and ``towers``, where it reports
+    it) of its current place and of ``top``."""
+    from tidyscene.aeg.requests import Context
+
+    ctx = Context(g, task)
+    here = g.support_of(oid)
+    named = [(k, r) for k, r in (("here", here), ("top", top)) if r is not None]
+    rated = judge.rate([ctx.request("place", ctx.index[oid], ctx.index[r]) for _, r in named])
+    return {k: {"score": j.score, **({"towers": j.extra["towers"]}
+                                     if "towers" in j.extra else {})}
+            for (k, _), j in zip(named, rated, strict=True)}
 
 
 def generalisation(g: SceneGraph, subjects: Sequence[str], about: str) -> dict[str, float]:

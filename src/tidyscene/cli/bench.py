@@ -371,6 +371,8 @@ def ask_cmd(
     save_weight: float = typer.Option(None, "--save-weight", help="Design: what keeping a "
                                       "correct object from a wrong move is worth against a "
                                       "fix."),
+    calibration: str = typer.Option(None, "--calibration", help="Design: the question "
+                                    "rule's weights (ask/weights/NAME.json, e.g. ask-v2)."),
     paired: bool = typer.Option(False, "--paired", help="The rules of --compare against the "
                                 "value rule at K=1 from the same memory (the value rule's), "
                                 "episode by episode, instead of with memories of their own: "
@@ -399,8 +401,12 @@ def ask_cmd(
     plot = plot or out / "ask.png"
     check_outputs({"--out": (out, "dir"), "--plot": (plot, "png")}, inputs=files)
     design = {"move_lead": move_lead, "later": later, "spread": spread,
-              "calibrated": calibrated, "save_weight": save_weight}
+              "calibrated": calibrated, "save_weight": save_weight, "calibration": calibration}
     params = replace(AskParams(), **{k: v for k, v in design.items() if v is not None})
+    if params.calibrated:
+        from tidyscene.ask.questions import load_calibration
+
+        load_calibration(params.calibration)  # an unknown name: one line, before any episode
     rules = tuple(r.strip() for r in compare.split(",") if r.strip())
     res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
                   compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,
