@@ -187,6 +187,7 @@ class Grounding:
     _keys: list[tuple[str, str]] | None = None
 
     def __post_init__(self) -> None:
+        self._notes: dict[tuple, str | None] = {}
         self.index = self.g.index()
         self.rooms = self.g.room_index()
         # what a text may name: objects, rooms and areas
@@ -351,6 +352,15 @@ class Grounding:
         by it. None when the table does not speak, or credits another place over the target."""
         if not isinstance(self.judge, KnowsPlaces):
             return None
+        # what it says depends on the object's and the target's names and kinds and the
+        # target's room kind: a big house's moves repeat them (2,478 moves, a few hundred notes)
+        key = (obj.category, obj.name, dst.category, dst.name, *self._place_key(dst),
+               self.room(dst))
+        if key not in self._notes:
+            self._notes[key] = self._table_note(obj, dst)
+        return self._notes[key]
+
+    def _table_note(self, obj: SceneObject, dst: SceneObject) -> str | None:
         places_of, credit = self.judge.table_places, self.judge.table_credit
         house = self._house()
         t = places_of(obj.category, house)
@@ -460,10 +470,16 @@ def check_affordances(g: SceneGraph, grounding: Grounding) -> Checked:
     grounded one; returns what was replaced and why."""
     ids = set(grounding.ids)
     out = Checked()
+    # the check reads the texts, the node's name and category only: a big house's template
+    # affordances repeat (the same kind of node in the same kind of room), checked once each
+    seen: dict[tuple, list[str]] = {}
     for o in g.objects:
         if o.affordance is None:
             continue
-        problems = check_affordance(o.affordance, o, ids)
+        key = (*(getattr(o.affordance, f) for f in AFFORDANCE_FIELDS), o.name, o.category)
+        if key not in seen:
+            seen[key] = check_affordance(o.affordance, o, ids)
+        problems = list(seen[key])
         if problems:
             o.affordance = grounding.affordance(o)
             out.replaced[o.id] = problems
