@@ -240,6 +240,11 @@ def open_objects(plan, g: SceneGraph, params: AskParams, judge=None,
 
     found: dict[str, Open] = {}
     places: dict[str, str | None] = {}  # the target, or the best other place
+    ctx = None
+    if judge is not None:  # one request context per draft, shared by its open objects
+        from tidyscene.aeg.requests import Context
+
+        ctx = Context(g, task)
     for u in plan.unsure:
         if u.object in done:
             continue
@@ -264,8 +269,8 @@ def open_objects(plan, g: SceneGraph, params: AskParams, judge=None,
                 continue
             ranked = sorted(m.scores.items(), key=lambda kv: (-kv[1], kv[0]))
             o = Open(m.object, "move", u, "", m.from_score or 0.0, ranked, top=top, lead=lead)
-            if judge is not None:
-                o.judged = judged(g, m.object, m.to, judge, task)
+            if ctx is not None:
+                o.judged = judged(ctx, m.object, m.to, judge)
             if lead < 20:
                 gap = (f"only {lead:.0f} points less" if lead > 0.5 else
                        "as much" if lead > -0.5 else "more than its target")
@@ -280,20 +285,18 @@ def open_objects(plan, g: SceneGraph, params: AskParams, judge=None,
             found[m.object] = o
             places[m.object] = m.to
     for o in found.values():
-        if judge is not None and not o.judged:
-            o.judged = judged(g, o.object, places[o.object], judge, task)
+        if ctx is not None and not o.judged:
+            o.judged = judged(ctx, o.object, places[o.object], judge)
         o.u = worth(o, params)
     order = {o.id: i for i, o in enumerate(g.carriables)}
     return sorted(found.values(), key=lambda o: order.get(o.object, len(order)))
 
 
-def judged(g: SceneGraph, oid: str, top: str | None, judge, task: str) -> dict[str, dict]:
+def judged(ctx, oid: str, top: str | None, judge) -> dict[str, dict]:
     """:attr:`Open.judged` of ``oid``: ``judge``'s score (and ``towers``, where it reports
-    it) of its current place and of ``top``."""
-    from tidyscene.aeg.requests import Context
-
-    ctx = Context(g, task)
-    here = g.support_of(oid)
+    it) of its current place and of ``top``; ``ctx``: the draft's request context
+    (:class:`~tidyscene.aeg.requests.Context`), shared by its open objects."""
+    here = ctx.g.support_of(oid)
     named = [(k, r) for k, r in (("here", here), ("top", top)) if r is not None]
     rated = judge.rate([ctx.request("place", ctx.index[oid], ctx.index[r]) for _, r in named])
     return {k: {"score": j.score, **({"towers": j.extra["towers"]}

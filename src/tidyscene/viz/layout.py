@@ -50,10 +50,7 @@ def footprint(box: Box, pad: float = 0.0) -> np.ndarray:
     """The 4 floor-plane corners (x, y) of an oriented box, counter-clockwise; ``pad``: of
     the box grown by that much on every side."""
     cx, cy, _ = box.center
-    if pad:
-        hx, hy = (box.extent[0] + 2 * pad) / 2, (box.extent[1] + 2 * pad) / 2
-    else:
-        hx, hy = box.extent[0] / 2, box.extent[1] / 2
+    hx, hy = (box.extent[0] + 2 * pad) / 2, (box.extent[1] + 2 * pad) / 2  # pad 0: exact
     c, s = np.cos(box.yaw), np.sin(box.yaw)
     local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
     rot = np.array([[c, -s], [s, c]])
