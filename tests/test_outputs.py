@@ -108,6 +108,12 @@ def test_plain_data_is_written_as_json_would_write_it(tmp_path):
         assert (text == (tmp_path / f"{name}-json.json").read_text(encoding="utf-8")) == (
             name == "small")  # small: json's indented text; big: 2.5e-07 is spelled 0.00000025
     assert "\n" not in (tmp_path / "big.json").read_text()
+    # at the line, json's text decides: pydantic-core's bytes (-2e-7) fit, json's (-2e-07) not
+    edge = {"x": [-2e-07] * (INDENT_MAX_BYTES * 2 // 13)}
+    dump_json(edge, tmp_path / "edge.json", plain=True)
+    dump_json(edge, tmp_path / "edge-json.json")
+    assert (tmp_path / "edge.json").read_bytes() == (tmp_path / "edge-json.json").read_bytes()
+    assert b"\n" not in (tmp_path / "edge.json").read_bytes()
     # non-finite numbers are refused as on json's path; the words in a text are only words
     with pytest.raises(InputError, match="cannot write"):
         dump_json({"x": [1.0, float("-inf")]}, tmp_path / "inf.json", plain=True)

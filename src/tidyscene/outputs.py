@@ -358,8 +358,12 @@ def dump_json(data: Any, path: str | Path, *, indent: int | None = 1, default: A
     raw = _compact(data) if plain and default is None else None
     if raw is None or (indent is not None and len(raw) <= INDENT_MAX_BYTES):
         try:
-            text = json.dumps(data, ensure_ascii=False, allow_nan=False, default=default,
-                              separators=(",", ":"))
+            # json's compact text decides the size. pydantic-core's bytes are at most one
+            # character a number shorter (json's ``-2e-07`` is its ``-2e-7``; a number takes 4
+            # characters or more), so bytes under half the limit are under it in json's text too
+            small = raw is not None and 2 * len(raw) <= INDENT_MAX_BYTES
+            text = "" if small else json.dumps(data, ensure_ascii=False, allow_nan=False,
+                                               default=default, separators=(",", ":"))
             if indent is not None and len(text) <= INDENT_MAX_BYTES:
                 text = json.dumps(data, indent=indent, ensure_ascii=False, allow_nan=False,
                                   default=default)

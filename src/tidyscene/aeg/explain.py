@@ -183,11 +183,14 @@ class Grounding:
     #: categories the judge's typical objects are drawn from, and how the text names them
     vocabulary: tuple[str, ...] = ()
     vocabulary_words: str = "the known object categories"
-    _best: dict[tuple[str, str], list[tuple[float, str]]] | None = None
-    _keys: list[tuple[str, str]] | None = None
+    # caches, filled on first use: the judge's best places per (room, kind), the house's
+    # (room, kind) keys, the knowledge-table note per move
+    _best: dict[tuple[str, str], list[tuple[float, str]]] | None = field(
+        default=None, init=False, repr=False)
+    _keys: list[tuple[str, str]] | None = field(default=None, init=False, repr=False)
+    _notes: dict[tuple, str | None] = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
-        self._notes: dict[tuple, str | None] = {}
         self.index = self.g.index()
         self.rooms = self.g.room_index()
         # what a text may name: objects, rooms and areas
