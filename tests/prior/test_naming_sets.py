@@ -4,13 +4,55 @@ per shipped prior (``tidyscene prior check --set NAME``; ``docs/names.md``)."""
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
-from tidyscene.prior.check import NAMING_SETS, SETS, load_check
+from tidyscene.prior.check import NAMING_SETS, SETS, CheckHouse, load_check
 from tidyscene.prior.knowledge import knowledge
 
 USUAL = {"kitchen", "living_room", "bedroom", "bathroom", "dining_room", "home_office",
          "corridor", "laundry_room", "garage", "childs_room"}
+#: mixed3's room kinds: six rooms with a garage and a laundry room, no home office or hallway
+MIXED3_ROOMS = {"kitchen", "living_room", "bedroom", "bathroom", "garage", "laundry_room"}
+
+
+def on_lists(vocabs: tuple[str, ...], *, any_case: bool = False):
+    """The public vocabularies (``prior/data/vocabularies``) that publish a name, spaces and
+    underscores alike (ScanNet's `end table` is `end_table` in snake_case), and, with
+    ``any_case``, upper and lower case alike (Objects365's `Hair Dryer` typed `hair dryer`)."""
+    kn = knowledge(3)
+
+    def key(name: str) -> str:
+        return name.replace(" ", "_").lower() if any_case else name.replace(" ", "_")
+
+    published = {v: {key(n) for n in kn.vocabularies[v]["names"]} for v in vocabs}
+    return lambda name: {v for v, names in published.items() if key(name) in names}
+
+
+def unpublished(h, lists) -> list[str]:
+    """The object and receptacle names of a check house that no public list publishes."""
+    return [n for n in (*h.objects, *(rec for _, rec in h.places)) if not lists(n)]
+
+
+def room_kinds(h) -> set[str | None]:
+    """The knowledge table's room kinds of a check house's rooms."""
+    kn = knowledge(3)
+    return {kn.room(r) for r, _ in h.places}
+
+
+def test_a_made_up_name_or_a_missing_room_is_caught():
+    # the checks below can fail: an invented name is on no public list, a house without its
+    # garage has other room kinds
+    kn = knowledge(3)
+    lists = on_lists(("ai2thor", "lvis", "hssd", "scannet200", "housekeep"))
+    fake = CheckHouse("fake", (("Kitchen", "CounterTop"), ("Kitchen", "FlyingShelf")),
+                      {"Zorblax": frozenset({("Kitchen", "CounterTop")}), "Mug": frozenset()})
+    assert unpublished(fake, lists) == ["Zorblax", "FlyingShelf"]
+    (h,) = load_check("mixed3").houses
+    no_garage = CheckHouse("no garage", tuple(p for p in h.places if kn.room(p[0]) != "garage"),
+                           {})
+    assert room_kinds(h) == MIXED3_ROOMS and room_kinds(no_garage) != MIXED3_ROOMS
 
 
 @pytest.mark.parametrize("name", sorted(NAMING_SETS))
@@ -53,15 +95,8 @@ def test_the_second_mixed_house_takes_every_name_from_the_public_lists_in_four_c
     # Objects365's Title Case, in a five-room flat with no hallway, garage or laundry room
     (h,) = load_check("mixed2").houses
     kn = knowledge(3)
-    published = {v: set(kn.vocabularies[v]["names"])
-                 for v in ("ai2thor", "lvis", "scannet200", "hssd", "objects365")}
-
-    def lists(name: str) -> set[str]:
-        return {v for v, names in published.items()
-                if name in names or name.replace(" ", "_") in names}
-
-    names = [*h.objects, *(rec for _, rec in h.places)]
-    assert [n for n in names if not lists(n)] == []
+    lists = on_lists(("ai2thor", "lvis", "scannet200", "hssd", "objects365"))
+    assert unpublished(h, lists) == []
     objs = list(h.objects)
     camel = [o for o in objs if "ai2thor" in lists(o) and " " not in o and o != o.lower()]
     title = [o for o in objs if lists(o) == {"objects365"} and o[0].isupper()]
@@ -74,3 +109,52 @@ def test_the_second_mixed_house_takes_every_name_from_the_public_lists_in_four_c
     assert any(r[0].isupper() for r in rooms) and any(" " in r for r in rooms)
     assert {kn.room(r) for r in rooms} == {"kitchen", "living_room", "bedroom", "bathroom",
                                            "home_office"}
+
+
+def _key(name: str) -> str:
+    return name.lower().replace("_", "").replace(" ", "")
+
+
+def test_the_third_mixed_house_is_another_six_room_house_in_camelcase_and_snake_case():
+    # mixed3: AI2-THOR CamelCase beside snake_case (LVIS, HSSD, ScanNet200, Housekeep's train
+    # objects), six rooms with a garage and a laundry room, no home office or hallway, and a
+    # house other than mixed's: its own receptacles and mostly its own objects
+    (h,) = load_check("mixed3").houses
+    kn = knowledge(3)
+    lists = on_lists(("ai2thor", "lvis", "hssd", "scannet200", "housekeep"))
+    assert unpublished(h, lists) == []
+    assert 56 <= len(h.objects) <= 70
+    camel = [o for o in h.objects if "ai2thor" in lists(o) and o[0].isupper() and "_" not in o]
+    # lower-case snake_case, LVIS's senses in brackets as published (`football_(American)`)
+    snake = [o for o in h.objects if re.fullmatch(r"[a-z_]+(_\([A-Za-z_]+\))?", o)]
+    assert len(camel) >= 20 and len(snake) >= 20 and len(camel) + len(snake) == len(h.objects)
+    recs = [rec for _, rec in h.places]
+    assert all(" " not in r for r in recs)
+    assert sum(r[0].isupper() for r in recs) >= 10 and sum("_" in r for r in recs) >= 10
+    rooms = {r for r, _ in h.places}
+    assert any(r[0].isupper() for r in rooms) and any("_" in r for r in rooms)
+    assert room_kinds(h) == MIXED3_ROOMS  # so no home office, no hallway
+    # things of every room: each room is an acceptable place of at least five objects
+    for room in rooms:
+        assert sum(any(r == room for r, _ in ok) for ok in h.objects.values()) >= 5, room
+    (old,) = load_check("mixed").houses
+    repeated = {_key(o) for o in h.objects} & {_key(o) for o in old.objects}
+    assert len(repeated) * 3 <= len(h.objects)
+    mine = {(kn.room(r), _key(c)) for r, c in h.places}
+    theirs = {(kn.room(r), _key(c)) for r, c in old.places}
+    assert len(mine & theirs) * 3 <= len(mine)
+
+
+def test_the_second_plain_house_is_typed_in_plain_words_from_the_public_lists():
+    # plain2: lower-case words as a person types them, six rooms with a kids' room and a
+    # hallway, no dining room, home office, laundry room or garage
+    (h,) = load_check("plain2").houses
+    lists = on_lists(("lvis", "scannet200", "hssd", "objects365", "housekeep"), any_case=True)
+    assert unpublished(h, lists) == []
+    assert 45 <= len(h.objects) <= 60
+    words = [*h.objects, *(rec for _, rec in h.places), *(r for r, _ in h.places)]
+    assert [w for w in words if not re.fullmatch(r"[a-z]+( [a-z]+)*", w)] == []
+    assert sum(" " in o for o in h.objects) >= 10  # `alarm clock`, `hair dryer`, ...
+    rooms = room_kinds(h)
+    assert rooms == {"kitchen", "living_room", "bedroom", "childs_room", "bathroom", "corridor"}
+    assert not rooms & {"dining_room", "home_office", "laundry_room", "garage"}
