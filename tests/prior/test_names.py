@@ -174,6 +174,72 @@ def test_a_named_part_beats_an_unknown_part(kn):
     assert drawer == 1.0 > cabinet > top > 0
 
 
+def test_a_kitchens_small_stores_go_in_its_drawer(kn):
+    # the odds-and-ends drawer: a named part before a cabinet whose part is not known
+    for obj in ("battery", "flashlight", "matches", "tape", "scissors"):
+        drawer = kn.term(obj, "kitchen", "Drawer", 0.0)
+        assert drawer > kn.term(obj, "kitchen", "Cabinet", 0.0) > 0, obj
+    # matcher 1 (Housekeep's names in Housekeep's houses) reads the table as it was trained
+    one = knowledge(1).match("batteries").entry
+    assert ("kitchen", "kitchen_cabinet") in one.places
+
+
+def test_a_vocabularys_own_spelling_means_what_the_vocabulary_means(kn):
+    # AI2-THOR's ScrubBrush is its bathrooms' toilet brush; a scrub brush in words a dish brush
+    assert kn.match("ScrubBrush").entry.kind == "toilet_brush"
+    assert kn.match("ScrubBrush").how == "alias"
+    assert kn.match("scrub brush").entry.kind == "dish_brush"
+    assert kn.full_name("ScrubBrush") == "toilet_brush"
+
+
+def test_a_dishrag_washes_the_dishes_at_the_sink(kn):
+    for name in ("dishrag", "dish rag", "dishcloth"):
+        assert kn.match(name).entry.kind == "sponge", name
+    assert kn.match("tea towel").entry.kind == "dish_towel"
+    assert knowledge(1).match("dishcloth").entry.kind == "dish_towel"
+
+
+def test_a_toilet_roll_holder_holds_the_roll_only(kn):
+    assert kn.receptacle_kind("ToiletPaperHanger", "bathroom") == "toilet_roll_holder"
+    assert kn.term("ToiletPaper", "bathroom", "ToiletPaperHanger", 0.0) == 1.0
+    assert kn.term("ToiletPaper", "bathroom", "Toilet", 0.0) > 0
+    for obj in ("Plunger", "ScrubBrush"):
+        assert kn.term(obj, "bathroom", "ToiletPaperHanger", 0.0) == 0.0
+        assert kn.term(obj, "bathroom", "Toilet", 0.0) == 1.0
+
+
+def test_an_iron_without_a_laundry_room_goes_in_the_wardrobe(kn):
+    flat = ("bathroom", "bedroom", "kitchen", "living_room")
+    wardrobe = kn.term("iron", "bedroom", "wardrobe", 0.0, house=flat)
+    assert wardrobe > kn.term("iron", "bathroom", "bathroom_cabinet", 0.0, house=flat)
+    assert wardrobe > kn.term("iron", "bedroom", "shelf", 0.0, house=flat)
+    # with a laundry room, its places come first
+    house = (*flat, "laundry_room")
+    assert kn.term("iron", "laundry_room", "shelf", 0.0, house=house) > kn.term(
+        "iron", "bedroom", "wardrobe", 0.0, house=house)
+
+
+@pytest.mark.parametrize(("section", "error"), [
+    ("place_parts: {kitchen/kitchen_cabinet:shelf: [batteries]}", "has no part 'shelf'"),
+    ("place_parts: {kitchen/kitchen_cabinet:drawer: [pillow]}", "'pillow' has no place"),
+    ("also_kept: {bedroom/no_such_kind: [iron]}", "unknown place"),
+    ("also_kept: {laundry_room/shelf: [iron]}", "its own place 'iron'"),
+    ("kept_first: {bathroom/toilet: [no_such_entry]}", "unknown entry"),
+    ("senses: {no_such_name: sponge}", "not a table name"),
+    ("senses: {dish_rag: no_such_entry}", "unknown entry 'no_such_entry'"),
+    ("receptacle_kinds: {toilet: [loo]}", "'toilet' is a kind already"),
+])
+def test_a_place_refinement_naming_unknown_things_is_refused(tmp_path, section, error):
+    from tidyscene.prior.knowledge import ADDITIONS_FILE, NAMES_FILE
+
+    names = tmp_path / "names.yaml"
+    key = section.split(":")[0]
+    names.write_text(NAMES_FILE.read_text(encoding="utf-8").replace(
+        f"\n{key}:", f"\nunused_{key}:") + f"\n{section}\n")
+    with pytest.raises(ValueError, match=error):
+        Knowledge(additions=ADDITIONS_FILE, names=names, vocabularies=VOCABULARY_DIR)
+
+
 def test_place_match_says_how_a_place_fits(kn):
     e = kn.match("pillow").entry
     assert kn.place_match(e, "bedroom", "bed", None, 0.0) == (0, "place")
@@ -209,6 +275,8 @@ def test_every_vocabulary_names_its_source_and_aliases_known_kinds(kn):
         for name in data.get("objects") or {}:
             assert name in data["names"], (f.name, name)
         for name in data.get("receptacles") or {}:
+            assert name in data["names"], (f.name, name)
+        for name in data.get("spelled") or {}:
             assert name in data["names"], (f.name, name)
     assert len(kn.vocabularies["lvis"]["names"]) == 1203
     assert len(kn.vocabularies["scannet200"]["names"]) == 200

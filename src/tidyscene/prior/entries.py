@@ -5,7 +5,7 @@ load (:mod:`tidyscene.prior.knowledge`, "Matcher version 2/3")."""
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from tidyscene.datafiles import load_yaml_file
@@ -86,6 +86,8 @@ class TableLoading:
     names: dict[str, str]
     flat: dict[str, str]
     modifiers: dict[str, tuple[Rule, ...]]
+    part_words: dict[str, dict[str, str]]
+    spelled: dict[str, str]
 
     def _add_names(self, extra: dict, kinds: set[str]) -> None:
         """The additions file's entries and aliases; a name the table already has, an alias of
@@ -119,6 +121,14 @@ class TableLoading:
         standing in for another (any shelf would take a shoe rack's boots)."""
         data = load_yaml_file(names) or {}
         rooms = set(self.rooms)
+        for kind, spellings in (data.get("receptacle_kinds") or {}).items():
+            # a kind the table folds into another (a toilet-roll holder is no toilet: the
+            # plunger and the brush stand by the toilet, only the roll hangs on the holder)
+            if kind in kinds:
+                raise ValueError(f"receptacle_kinds: {kind!r} is a kind already")
+            kinds.add(kind)
+            for sp in spellings:
+                self.rec_kind[_snake(sp)] = kind
         before = set(self.names)
         self._add_names({"objects": data.get("objects") or {}}, kinds)
         for n in set(self.names) - before:
@@ -152,6 +162,14 @@ class TableLoading:
             self.rec_by_room[_snake(spelling)] = dict(by_room)
         self.not_receptacles = self.not_receptacles | frozenset(data.get("not_receptacles") or ())
         self.strip_prefixes = tuple(data.get("strip_prefixes") or ())
+        self._refine_places(data, kinds)
+        for name, kind in (data.get("senses") or {}).items():
+            # a name the table gives to one entry that means another (a dishrag washes the
+            # dishes at the sink; the table files it with the tea towels): re-pointed here
+            if name not in self.names or kind not in self.entries:
+                raise ValueError(f"senses {name!r}: not a table name, or unknown entry {kind!r}")
+            self.names[name] = kind
+            self.flat[name.replace("_", "")] = kind
         for f in sorted(vocab_dir.glob("*.yaml")) if vocab_dir is not None else ():
             vocab = load_yaml_file(f) or {}
             self.vocabularies[f.stem] = vocab
@@ -159,11 +177,50 @@ class TableLoading:
                 if kind not in self.entries:
                     raise ValueError(f"{f.name}: {name!r} names unknown entry {kind!r}")
                 self.vocab_names.setdefault(self.clean(name), kind)
+            for name, kind in (vocab.get("spelled") or {}).items():
+                # the vocabulary's own spelling means what the vocabulary means by it (AI2-THOR's
+                # ScrubBrush is its bathrooms' toilet brush), read before the words' meaning
+                if kind not in self.entries:
+                    raise ValueError(f"{f.name}: spelled {name!r} names unknown entry {kind!r}")
+                self.spelled.setdefault(str(name), kind)
             for name, kind in (vocab.get("receptacles") or {}).items():
                 if kind not in kinds:
                     raise ValueError(f"{f.name}: {name!r} names unknown receptacle {kind!r}")
                 self.vocab_recs.setdefault(self.clean(name), kind)
 
+
+    def _refine_places(self, data: dict, kinds: set[str]) -> None:
+        """Matcher 3's refinements of the table's places, by class of entry: ``place_parts``
+        (``room/kind:part: [entries]``: the entries' ``room/kind`` place names that part: the
+        small stores of a kitchen's odds-and-ends drawer), ``kept_first`` (``room/kind:
+        [entries]``: a place put before the entries' own, of a kind matcher 3 tells apart:
+        ``receptacle_kinds``) and ``also_kept`` (the same, appended after them, for a house
+        without their rooms). An unknown entry, part or place, or an entry without the place
+        it refines, is a table error, found at load."""
+        for place, names in (data.get("place_parts") or {}).items():
+            room, full = _place(place)
+            kind, _, part = full.partition(":")
+            if part not in set(self.part_words.get(kind, {}).values()):
+                raise ValueError(f"place_parts {place!r}: {kind!r} has no part {part!r}")
+            for name in names:
+                entry = self.entries.get(name)
+                if entry is None or (room, kind) not in entry.places:
+                    raise ValueError(f"place_parts {place!r}: {name!r} has no place {room}/{kind}")
+                self.entries[name] = replace(entry, places=tuple(
+                    (room, full) if p == (room, kind) else p for p in entry.places))
+        for section in ("kept_first", "also_kept"):
+            for place, names in (data.get(section) or {}).items():
+                room, kind = _place(place)
+                if room not in {*self.rooms, "*"} or _base(kind) not in kinds:
+                    raise ValueError(f"{section}: unknown place {place!r}")
+                for name in names:
+                    entry = self.entries.get(name)
+                    if entry is None or (room, kind) in entry.places:
+                        raise ValueError(f"{section} {place!r}: unknown entry or its own place "
+                                         f"{name!r}")
+                    self.entries[name] = replace(entry, places=(
+                        ((room, kind), *entry.places) if section == "kept_first"
+                        else (*entry.places, (room, kind))))
 
     @staticmethod
     def _rule(r: dict) -> Rule:

@@ -73,7 +73,15 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   whatever shelf scores high elsewhere. The house is the requests' ``house_rooms``; without
   them (training, a place asked about alone) this rule is off;
 - a receptacle of a kind with parts whose part is not known (a kitchen ``Cabinet``) gets
-  ``PART_UNKNOWN`` of a place naming a part (a fork's drawer), no longer full credit.
+  ``PART_UNKNOWN`` of a place naming a part (a fork's drawer), no longer full credit;
+- the table's places refined by class of entry (``household_names.yaml``): ``place_parts`` (a
+  kitchen's small stores -- batteries, a torch, tape, scissors -- in its drawer),
+  ``kept_first`` / ``also_kept`` (a place before or after an entry's own: an iron in the
+  bedroom's wardrobe in a house without a laundry or utility room), ``receptacle_kinds`` (a
+  kind the table folds into another: a toilet-roll holder is no toilet), ``senses`` (a name
+  the table files under another entry: a dishrag washes the dishes, it is no tea towel); and a
+  vocabulary's own spelling read as the vocabulary means it (``spelled``: AI2-THOR's
+  ``ScrubBrush`` is a toilet brush, a scrub brush in words a dish brush).
 
 Modifiers. The *family* of an entry is read from its own places: a rule's ``family`` is a list
 of ``room/kind`` patterns (``*`` = any) and fits when one of the entry's places matches one of
@@ -233,6 +241,7 @@ class Knowledge(TableLoading, PlaceCredit):
         self._spellings = sorted(self.rec_kind)
         self.vocab_names: dict[str, str] = {}  # matcher 3: a vocabulary's name -> entry kind
         self.vocab_recs: dict[str, str] = {}  # matcher 3: a vocabulary's receptacle -> kind
+        self.spelled: dict[str, str] = {}  # matcher 3: a vocabulary's own spelling -> entry kind
         self.rec_by_room: dict[str, dict[str, str]] = {}  # spelling -> {room: kind}
         self.serves: dict[str, tuple[str, ...]] = {}  # room -> the rooms it also serves as
         self.stands_in: dict[str, tuple[str, ...]] = {}  # room -> rooms taking its things
@@ -296,6 +305,8 @@ class Knowledge(TableLoading, PlaceCredit):
 
     def match(self, category: str) -> Match:
         """The entry an object category matches, and how strongly (module docstring)."""
+        if self.matcher >= 3 and str(category) in self.spelled:
+            return Match(self.entries[self.spelled[str(category)]], 1.0, "alias")
         if self.matcher >= 3 and "/" in str(category):
             return self._alternatives(str(category))
         snake = self.clean(category)
@@ -452,6 +463,8 @@ class Knowledge(TableLoading, PlaceCredit):
         """What the table knows ``category`` as at full strength without any embedding: the
         object entry of an exact name or alias, else the receptacle kind of a spelling (any
         room), else None. The coverage of a vocabulary counts these (docs/names.md)."""
+        if self.matcher >= 3 and str(category) in self.spelled:
+            return self.spelled[str(category)]
         if self.matcher >= 3 and "/" in str(category):
             alts = [str(category).replace("/", "_"), *str(category).split("/")]
             return next((k for a in alts if a.strip() and (k := self.full_name(a.strip()))), None)

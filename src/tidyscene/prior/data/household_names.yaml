@@ -96,6 +96,37 @@ receptacles_by_room:
   storage_box: {childs_room: toy_box, playroom: toy_box}
   bench: {corridor: shoe_rack, lobby: shoe_rack, garage: workbench}
 
+# Small stores a kitchen keeps in its odds-and-ends drawer, not on a cupboard shelf: batteries, a
+# torch, matches and lighters, tape, scissors, pens, notes, clips and rubber bands, straws. For
+# these entries the table's `kitchen/kitchen_cabinet` place names the drawer part (as cutlery's
+# does), so a kitchen `Drawer` ranks before a plain `Cabinet` (a part not known: PART_UNKNOWN).
+place_parts:
+  kitchen/kitchen_cabinet:drawer: [batteries, used_battery, flashlight, matches, tape, scissors, pen, sticky_notes, paper_clips, reusable_straw]
+
+# Receptacle kinds the table folds into another, told apart here (spellings move to the new
+# kind): a toilet-roll holder holds the roll in use and nothing else (the plunger and the toilet
+# brush stand by the toilet); the toilet paper's first place is the holder.
+receptacle_kinds:
+  toilet_roll_holder: [toilet_paper_hanger, toilet_paper_holder, toilet_roll_holder]
+kept_first:
+  bathroom/toilet_roll_holder: [toilet_paper]
+
+# A place appended after an entry's own ones, for a house without the entry's rooms: ironing
+# things are kept in a laundry or utility room and, where the house has neither, in the
+# bedroom's wardrobe -- not in the bathroom that stands in for the laundry room because the
+# washing machine is there (the house then has one of the entry's rooms, so no room standing in
+# takes a generic shelf or cabinet for it).
+also_kept:
+  bedroom/wardrobe: [iron, ironing_board_cover]
+
+# Names the table gives to one entry that mean another (WordNet: a dishrag or dishcloth is "a
+# cloth for washing dishes", kept at the sink with the sponge; the table files them with the
+# tea towels, which dry the dishes).
+senses:
+  dishcloth: sponge
+  dish_cloth: sponge
+  dish_rag: sponge
+
 # Scene names that hold nothing put away (pet beds, fixtures named by simulators).
 not_receptacles: [dog_bed, pet_bed, cat_bed, shower_curtain, shower_door, shower_glass, shower_head, showerhead, light_switch, stove_knob, faucet, doorway, door_frame, doorframe, window_frame, floor_lamp, desk_lamp, room_decor]
 

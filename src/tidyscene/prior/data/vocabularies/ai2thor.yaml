@@ -18,6 +18,11 @@ objects:
   PotatoSliced: leftovers
   TomatoSliced: leftovers
 receptacles: {}
+# Types whose AI2-THOR meaning is not the plain words' (read only when spelled exactly so):
+# AI2-THOR's ScrubBrush is the toilet brush of its bathrooms (it spawns beside the toilet; the
+# table's plain `scrub_brush` is a dish brush).
+spelled:
+  ScrubBrush: toilet_brush
 names:
 - AlarmClock
 - AluminumFoil
