@@ -24,6 +24,7 @@ average) is printed before and after every measurement: the machine is shared.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import shutil
@@ -42,19 +43,23 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
     """One measurement (in its own process)."""
     ray_addr = None
     startup = None
+    ray_session = contextlib.ExitStack()
     if config != "none":
-        import ray
+        from tidyscene.scale import session
 
         t0 = time.perf_counter()
-        ray.init(address="local", num_cpus=int(config[-1]), include_dashboard=False,
-                 logging_level="ERROR")
+        # the instance the command starts (tidyscene.scale.session, its settings), running
+        # until the end of this measurement: the run below joins it
+        ray_session.enter_context(session("local", cpus=int(config[-1])))
         startup = time.perf_counter() - t0
         ray_addr = "local"
     out = work_dir / f"out-{kind}-{config}-{time.time_ns()}"
     load0 = os.getloadavg()[0]
     t0 = time.perf_counter()
+    from tidyscene.scale import trace  # TIDYSCENE_TRACE=FILE: the run's timeline (else nothing)
+
+    trace("clock start", kind=kind, config=config)
     if kind == "execute":
-        import contextlib
         import io
 
         from tidyscene.cli.batch import execute_batch
@@ -67,14 +72,14 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
         from tidyscene.bench import housekeep
         from tidyscene.bench.episodes import bundled_episode_files
         from tidyscene.bench.methods import parse_methods
-        from tidyscene.bench.runs import read_items
 
         files = bundled_episode_files(("train",))[:2]
-        housekeep.run_housekeep(
-            files=files, llm="prior", out=out,
-            methods=parse_methods([], housekeep.METHODS, housekeep.default_methods()),
+        methods = parse_methods([], housekeep.METHODS, housekeep.default_methods())
+        result = housekeep.run_housekeep(
+            files=files, llm="prior", out=out, methods=methods,
             per_scene=n // len(files), progress=False, ray=ray_addr)
-        done = len(list(read_items(out)))
+        # the records the run reports (read back and checked after the clock)
+        done = sum(m["counts"]["episodes"] for m in result["methods"].values())
     else:
         from tidyscene.scale import run_items
 
@@ -83,6 +88,13 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
                   progress=False)
         done = len(got)
     seconds = time.perf_counter() - t0
+    trace("clock end", seconds=round(seconds, 3))
+    if kind == "housekeep":
+        from tidyscene.bench.runs import read_items
+
+        if len(list(read_items(out))) != done:
+            raise SystemExit(f"{out}: the records written are not the {done} the run reported")
+    ray_session.close()
     shutil.rmtree(out, ignore_errors=True)
     return {"kind": kind, "config": config, "tasks": done, "seconds": seconds,
             "ray_startup": startup, "load_before": load0, "load_after": os.getloadavg()[0]}

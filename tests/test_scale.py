@@ -192,3 +192,22 @@ def test_progress_lines_where_no_bar_is_drawn(monkeypatch, capsys):
     log.maybe(tally)
     line = capsys.readouterr().err.strip()
     assert line.startswith("housekeep: 4 of 10 done, 1 failed, about ") and line.endswith("s left")
+
+
+def test_trace_writes_the_timeline_only_when_asked(tmp_path, monkeypatch):
+    from tidyscene import scale
+
+    file = tmp_path / "trace.jsonl"
+    monkeypatch.delenv(scale.TRACE, raising=False)
+    run_items([1, 2], lambda i: i, lambda *_: None, progress=False)
+    assert not file.exists()
+
+    monkeypatch.setenv(scale.TRACE, str(file))
+    run_items([1, 2], lambda i: i * 2, lambda *_: None, progress=False, label=lambda i: f"n{i}")
+    assert scale._call(lambda i: i + 1, 5, "another-host-so-no-cache", "n5")[0] == 6
+    lines = [json.loads(x) for x in file.read_text().splitlines()]
+    assert [(x["event"], x.get("item")) for x in lines] == [
+        ("result", "n1"), ("result", "n2"), ("worker", None), ("task start", "n5"),
+        ("task end", "n5")]
+    assert all(x["pid"] == os.getpid() and x["t"] > 0 for x in lines)
+    assert lines[2]["started"] is None or lines[2]["started"] <= lines[2]["t"]

@@ -35,6 +35,7 @@ answers every call of the run, as after a run without Ray.
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import re
 import socket
@@ -59,6 +60,12 @@ LOG_EVERY = 30.0
 CONNECT_TIMEOUT = 5.0
 #: the version range of Ray this is tested with (pyproject's ``tidyscene[ray]``)
 RAY_REQUIREMENT = "ray>=2.40,<3"
+
+#: ``TIDYSCENE_TRACE=FILE``: the driver and every worker of this machine append one JSON line
+#: per event of a run to FILE (wall-clock time, process id, the event): where a run's seconds
+#: go -- the driver's reading and report, each worker's start-up and each task -- seen side by
+#: side. Unset (the default), :func:`trace` does nothing.
+TRACE = "TIDYSCENE_TRACE"
 
 _ADDRESS = re.compile(r"^(ray://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.\-]+):\d{1,5}$")
 
@@ -222,6 +229,33 @@ def _first_line(e: BaseException) -> str:
     return text.splitlines()[0][:300]
 
 
+def trace(event: str, **fields: Any) -> None:
+    """One line of the run's timeline into the file ``TIDYSCENE_TRACE`` names (see
+    :data:`TRACE`); nothing when it is unset."""
+    path = os.environ.get(TRACE)
+    if not path:
+        return
+    line = json.dumps({"t": round(time.time(), 4), "pid": os.getpid(), "event": event, **fields})
+    with open(path, "a", encoding="utf-8") as f:  # one write per line: lines do not mix
+        f.write(line + "\n")
+
+
+def _process_started() -> float | None:
+    """This process's start, wall clock (Linux: /proc), for the timeline's worker lines."""
+    try:
+        with open("/proc/self/stat", encoding="ascii") as f:
+            ticks = int(f.read().rsplit(")", 1)[1].split()[19])
+        with open("/proc/stat", encoding="ascii") as f:
+            boot = next(int(x.split()[1]) for x in f if x.startswith("btime"))
+    except (OSError, ValueError, IndexError, StopIteration):
+        return None
+    return round(boot + ticks / os.sysconf("SC_CLK_TCK"), 2)
+
+
+_IMPORTED = time.time()
+_traced_worker: list[bool] = []
+
+
 # ---------------------------------------------------------------------------- running items
 @dataclass
 class Tally:
@@ -271,6 +305,7 @@ def run_items(
 
         for item in track(items, total=len(items), desc=desc, enabled=progress):
             on_result(item, work(item))
+            trace("result", item=label(item))
             tally.done += 1
         tally.seconds = time.perf_counter() - t0
         return tally
@@ -306,7 +341,9 @@ def _run_on_ray(items, work, on_result, tally, cluster, desc, progress, label, m
     task = ray.remote(num_cpus=1, max_retries=max_retries, retry_exceptions=False)(_call)
     work_ref = ray.put(work)
     host = cluster.host
-    pending = {task.remote(work_ref, item, host): item for item in items}
+    trace("submit", tasks=len(items))
+    pending = {task.remote(work_ref, item, host, label(item)): item for item in items}
+    trace("submitted")
     bar = _bar(len(items), desc, progress)
     log = _Log(len(items), desc) if progress and (bar is None or bar.disable) else None
     try:
@@ -331,6 +368,7 @@ def _run_on_ray(items, work, on_result, tally, cluster, desc, progress, label, m
                 except (rex.WorkerCrashedError, rex.NodeDiedError, rex.RayError) as e:
                     tally.failed.append((label(item), _first_line(e)))
                 else:
+                    trace("result", item=label(item))
                     if rows:
                         _merge_rows(rows)
                     on_result(item, value)
@@ -377,13 +415,21 @@ def _bar(total: int, desc: str, progress: bool):
     return tqdm(total=total, desc=f"{desc} (ray)", unit="task", **bar_options(leave=True))
 
 
-def _call(work: Callable[[Any], Any], item: Any, driver_host: str) -> tuple[Any, list]:
+def _call(
+    work: Callable[[Any], Any], item: Any, driver_host: str, name: str = ""
+) -> tuple[Any, list]:
     """The body of every task: the item's work, and the reply-cache rows it added when this
     worker's host is not the driver's (their caches are two files; see the module's text)."""
-    if socket.gethostname() == driver_host:
-        return work(item), []
+    if os.environ.get(TRACE):
+        if not _traced_worker:
+            _traced_worker.append(True)
+            trace("worker", started=_process_started(), scale_imported=round(_IMPORTED, 4))
+        trace("task start", item=name)
     t0 = time.time()
     value = work(item)
+    trace("task end", item=name)
+    if socket.gethostname() == driver_host:
+        return value, []
     return value, _new_rows(t0)
 
 

@@ -56,7 +56,7 @@ from tidyscene.bench.metrics import (
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.errors import InputError, ModelUnavailable
 from tidyscene.judging import Judge
-from tidyscene.scale import preflight, run_items
+from tidyscene.scale import preflight, run_items, trace
 from tidyscene.scene.model import Relation, SceneGraph
 
 METHODS = ("ours", "random", *HOUSEKEEP_METHODS, "similarity", "prior")
@@ -392,6 +392,7 @@ def run_housekeep(
 ) -> dict[str, Any]:
     """Run (a shard of) the benchmark into ``out``: in this process, or one Ray task per
     episode with ``ray`` (an address, :mod:`tidyscene.scale`); returns the aggregate."""
+    trace("housekeep start")
     preflight(ray)
     if not files:
         raise InputError("no episode files given")
@@ -399,6 +400,7 @@ def run_housekeep(
         raise InputError(f"--objects {objects!r}: choose one of {', '.join(OBJECT_SPLITS)}")
     kept: dict[tuple[str, int], dict] | None = {} if ray is not None else None
     units = plan_units(files, scenes, per_scene, messy, seed, keep=kept)
+    trace("episodes read", units=len(units))
     mine = [u for pos, u in enumerate(units) if in_shard(pos, shard)]
     settings = {
         "llm": llm,
@@ -435,12 +437,14 @@ def run_housekeep(
 
     run_items(todo, work, put, ray=ray, desc="housekeep", progress=progress,
               label=lambda t: t[0].item)
+    trace("items done")
     # only this run's houses and episodes: a folder resumed with other --episodes also holds
     # the other houses' items, which must not be averaged into what this run reports
     wanted = {u.item for u in units}
     records = [r for r in latest(run.done.values()) if r["item"] in wanted]
     result = aggregate_housekeep(records, [m.label for m in methods])
     result["notes"] = run_notes(methods, env)
+    trace("housekeep end")
     return result
 
 
