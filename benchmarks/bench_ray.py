@@ -17,8 +17,11 @@ is reported apart). Reported:
 the speed-up of 2 workers over 1, and Ray's overhead per task -- (1 worker - no Ray) / tasks on
 the real work, and the empty tasks' time per task. The load of the machine (1-minute load
 average) is printed before and after every measurement: the machine is shared.
+``--trace DIR`` writes each run's timeline there (``TIDYSCENE_TRACE``: the driver's reading,
+submits and results, each worker's start and every task) and prints where its seconds went.
 
     .venv/bin/python benchmarks/bench_ray.py [--repeats 3] [--plans 40] [--episodes 100] [--json]
+        [--trace DIR]
 """
 
 from __future__ import annotations
@@ -104,17 +107,51 @@ def _noop(i: int) -> int:
     return i
 
 
-def measure(kind: str, config: str, work_dir: Path, n: int) -> dict:
+def measure(kind: str, config: str, work_dir: Path, n: int, trace: Path | None = None) -> dict:
     # Ray starts its workers at niceness 15 by default; the no-Ray configuration runs at the
     # caller's. On a shared machine that alone would slow the Ray runs, so every configuration
     # runs at the same niceness.
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "RAY_worker_niceness": "0"}
+    if trace is not None:  # the run's timeline (tidyscene.scale.trace), one file a run
+        env["TIDYSCENE_TRACE"] = str(trace)
     r = subprocess.run(
         [sys.executable, __file__, "--child", kind, config, str(work_dir), str(n)],
         capture_output=True, text=True, env=env, timeout=3600)
     if r.returncode != 0:
         raise SystemExit(f"{kind} {config} failed:\n{r.stderr[-3000:]}")
     return json.loads(r.stdout.strip().splitlines()[-1])
+
+
+def timeline(path: Path) -> list[str]:
+    """A run's timeline (``--trace``) in seconds from the clock's start: the driver's marks,
+    and per worker process its start, its first task and what its tasks took."""
+    events = [json.loads(x) for x in path.read_text(encoding="utf-8").splitlines()]
+    t0 = next(e["t"] for e in events if e["event"] == "clock start")
+    driver = events[0]["pid"]
+    lines = []
+    for e in events:
+        if e["pid"] == driver and e["event"] not in ("result", "clock start"):
+            lines.append(f"  driver {e['event']:16s} {e['t'] - t0:6.2f} s")
+    results = [e["t"] - t0 for e in events if e["event"] == "result"]
+    if results:
+        lines.append(f"  driver first result    {results[0]:6.2f} s, last {results[-1]:.2f} s")
+    for pid in dict.fromkeys(e["pid"] for e in events if e["pid"] != driver):
+        mine = [e for e in events if e["pid"] == pid]
+        start = {e["item"]: e["t"] for e in mine if e["event"] == "task start"}
+        took = [(e["item"], e["t"] - start[e["item"]], start[e["item"]] - t0)
+                for e in mine if e["event"] == "task end"]
+        if not took:
+            continue
+        w = next((e for e in mine if e["event"] == "worker"), {})
+        usual = sorted(d for _, d, _ in took)[len(took) // 2]
+        dear = ", ".join(f"{i} {d:.2f} s at {t:.2f}" for i, d, t in took if d > 3 * usual)
+        started = f"{w['started'] - t0:.2f}" if w.get("started") else "?"
+        lines.append(
+            f"  worker {pid}: process started {started} s, first task at {took[0][2]:.2f} s; "
+            f"{len(took)} tasks, {sum(d for _, d, _ in took):.2f} s busy (median "
+            f"{usual:.3f} s), last done {took[-1][2] + took[-1][1]:.2f} s; over 3x the "
+            f"median: {dear or '-'}")
+    return lines
 
 
 def make_plans(work_dir: Path, n: int) -> None:
@@ -140,6 +177,8 @@ def main() -> None:
     ap.add_argument("--none-kinds", default="execute,housekeep",
                     help="the workloads also run without Ray")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--trace", type=Path, metavar="DIR",
+                    help="write each run's timeline to DIR (TIDYSCENE_TRACE) and print it")
     ap.add_argument("--child", nargs=4, metavar=("KIND", "CONFIG", "DIR", "N"),
                     help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -162,13 +201,20 @@ def main() -> None:
                     if config == "none" and (kind == "noop" or r >= args.none_repeats
                                              or kind not in args.none_kinds.split(",")):
                         continue
-                    m = measure(kind, config, work_dir, sizes[kind])
+                    trace = None
+                    if args.trace is not None:
+                        args.trace.mkdir(parents=True, exist_ok=True)
+                        trace = args.trace / f"{kind}-{config}-{r + 1}.jsonl"
+                        trace.unlink(missing_ok=True)
+                    m = measure(kind, config, work_dir, sizes[kind], trace)
                     rows.append({**m, "repeat": r})
                     print(f"{kind:9s} {config:5s} repeat {r + 1}: {m['tasks']} tasks "
                           f"{m['seconds']:.2f} s (load {m['load_before']:.1f} -> "
                           f"{m['load_after']:.1f}"
                           + (f"; ray start {m['ray_startup']:.1f} s" if m["ray_startup"]
                              else "") + ")", file=sys.stderr, flush=True)
+                    if trace is not None and trace.exists():
+                        print("\n".join(timeline(trace)), file=sys.stderr, flush=True)
     finally:
         shutil.rmtree(work_dir, ignore_errors=True)
     summary = {}
