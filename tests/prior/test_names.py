@@ -208,6 +208,24 @@ def test_a_toilet_roll_holder_holds_the_roll_only(kn):
         assert kn.term(obj, "bathroom", "Toilet", 0.0) == 1.0
 
 
+def test_a_vocabularys_slashed_name_is_read_whole_first(kn):
+    # Objects365's alternatives: the whole name as the vocabulary aliases it, else the best part
+    m = kn.match("Cosmetics Brush/Eyeliner Pencil")
+    assert (m.entry.kind, m.how) == ("makeup_brush", "alias")
+    assert kn.full_name("Cosmetics Brush/Eyeliner Pencil") == "makeup_brush"
+    assert kn.match("Pen/Pencil").entry.kind == "pen"
+    # a sport's name for its ball or gear
+    assert kn.match("Soccer").entry.kind == "sports_ball"
+    assert kn.match("Tennis").entry.kind == "tennis_racket"
+
+
+def test_holders_and_computers_are_read_as_what_they_hold(kn):
+    assert kn.receptacle_kind("toilet paper holder", "bathroom") == "toilet_roll_holder"
+    for name in ("Desktop", "Laptop", "desktop computer"):
+        assert kn.receptacle_match(name, "bedroom") == (None, "not a receptacle"), name
+    assert kn.receptacle_kind("computer desk", "bedroom") == "desk"
+
+
 def test_an_iron_without_a_laundry_room_goes_in_the_wardrobe(kn):
     flat = ("bathroom", "bedroom", "kitchen", "living_room")
     wardrobe = kn.term("iron", "bedroom", "wardrobe", 0.0, house=flat)

@@ -319,9 +319,10 @@ class Knowledge(TableLoading, PlaceCredit):
     def _alternatives(self, category: str) -> Match:
         """Matcher 3: ``pen/pencil`` (Objects365's alternatives): the whole name as a
         vocabulary spells it, else the strongest alternative (the first among equals)."""
-        whole = self.clean(category.replace("/", "_"))
-        if whole in self.vocab_names:
-            return Match(self.entries[self.vocab_names[whole]], 1.0, "alias")
+        # the vocabularies' names are kept as cleaned, their slash included
+        for whole in (self.clean(category), self.clean(category.replace("/", "_"))):
+            if whole in self.vocab_names:
+                return Match(self.entries[self.vocab_names[whole]], 1.0, "alias")
         best = Match(None, 0.0, "none")
         for part in filter(None, (p.strip() for p in category.split("/"))):
             m = self.match(part)
@@ -466,6 +467,8 @@ class Knowledge(TableLoading, PlaceCredit):
         if self.matcher >= 3 and str(category) in self.spelled:
             return self.spelled[str(category)]
         if self.matcher >= 3 and "/" in str(category):
+            if self.clean(category) in self.vocab_names:
+                return self.vocab_names[self.clean(category)]
             alts = [str(category).replace("/", "_"), *str(category).split("/")]
             return next((k for a in alts if a.strip() and (k := self.full_name(a.strip()))), None)
         snake = self.clean(category)

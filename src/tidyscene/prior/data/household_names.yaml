@@ -127,8 +127,9 @@ senses:
   dish_cloth: sponge
   dish_rag: sponge
 
-# Scene names that hold nothing put away (pet beds, fixtures named by simulators).
-not_receptacles: [dog_bed, pet_bed, cat_bed, shower_curtain, shower_door, shower_glass, shower_head, showerhead, light_switch, stove_knob, faucet, doorway, door_frame, doorframe, window_frame, floor_lamp, desk_lamp, room_decor]
+# Scene names that hold nothing put away (pet beds, fixtures and computers named by simulators:
+# a desktop computer is no desk).
+not_receptacles: [dog_bed, pet_bed, cat_bed, laptop, desktop, desktop_computer, computer, shower_curtain, shower_door, shower_glass, shower_head, showerhead, light_switch, stove_knob, faucet, doorway, door_frame, doorframe, window_frame, floor_lamp, desk_lamp, room_decor]
 
 # Dataset prefixes dropped from a name before it is matched (ReplicaCAD's frl_apartment_sofa).
 strip_prefixes: [frl_apartment_]

@@ -9,8 +9,10 @@
 vocabulary: Objects365 v2
 convention: Title Case, a/b alternatives
 objects:
+  Ballon: party_supplies
   Baozi: leftovers
   Baseball: baseball_bat
+  Billards: billiards
   Board Eraser: marker
   Bottle: water_bottle
   Brush: hairbrush
@@ -19,6 +21,7 @@ objects:
   Cosmetics: lipstick
   Cosmetics Brush/Eyeliner Pencil: makeup_brush
   Cosmetics Mirror: hand_mirror
+  Cue: billiards
   Dessert: cake
   Dumpling: leftovers
   earphone: headphones
@@ -40,7 +43,12 @@ objects:
   Poker Card: playing_cards
   Red Cabbage: broccoli
   Scale: bathroom_scale
+  Skating and Skiing shoes: skateboard
+  Skiboard: ski_equipment
+  Soccer: sports_ball
+  Table Tennis: table_tennis_set
   Table Teniis paddle: tennis_racket
+  Tennis: tennis_racket
   Tissue: tissues
   Toiletry: makeup_bag
   Tong: tongs

@@ -25,8 +25,8 @@ receptacles:
   folded chair: chair
   seat: chair
   keyboard piano: piano
-  toilet paper dispenser: toilet
-  toilet paper holder: toilet
+  toilet paper dispenser: toilet_roll_holder
+  toilet paper holder: toilet_roll_holder
   closet rod: wardrobe
   bar: bar_cabinet
 names:
