@@ -153,7 +153,12 @@ class PlaceCredit:
         return rules
 
     def _place_credits(self, entry, room, kind, part, other_room, house, rules=None):
-        """``(place index, credit, how)`` of every entry place that fits (:meth:`place_match`)."""
+        """``(place index, credit, how)`` of every entry place that fits (:meth:`place_match`).
+
+        Each place's credit is a room factor times a kind factor times ``DECAY ** i``, each
+        factor read from a table of ``(condition, factor, how)`` rows: the room factor is the
+        largest factor whose condition holds (the first among equals names the rule), the
+        kind factor the first row that holds (:func:`_best`, :func:`_first`)."""
         if kind is None:
             return
         rules = self._rules(rules)
@@ -169,6 +174,7 @@ class PlaceCredit:
         # (a suitcase's closet shelf is no bedroom shelf beside the bedroom's wardrobe)
         none_present = house is not None and not any(
             self.present(r, house) for r, _ in entry.places if r != "*")
+        absent_how = "absent room" if none_present else "usual room absent"
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
             absent = house is not None and p_room != "*" and not self.present(p_room, house)
@@ -184,72 +190,51 @@ class PlaceCredit:
                     p_kind, p_part = kind, ""
             stands = ([r for r in self.stands_in.get(p_room, ()) if r in house]
                       if absent and (none_present or p_kind not in GENERIC_KINDS) else [])
-            # the first room standing in takes the place at STAND_IN, later ones a rank later
-            stand_in = STAND_IN * DECAY ** stands.index(room) if room in stands else 0.0
             applies = absent and _absent_applies(i, p_kind, none_present)
-            at = house if applies and not stands else None
-            # with rooms standing in, a specific kind still counts wherever else it stands, a
-            # rank after the last of them (a shoe rack in the bedroom of a house without a
-            # hallway; not a shelf: that would be whatever shelf the towers like)
-            elsewhere = (ABSENT_ROOM * DECAY ** len(stands)
-                         if applies and stands and room not in stands
-                         and p_kind not in GENERIC_KINDS else 0.0)
+            away = p_room not in (room, "*")
+            serves = ("serves" in rules and away and room is not None
+                      and p_room in self.serves.get(room, ()))
+            # the first room standing in takes the place at STAND_IN, later ones a rank later
+            stand_in = (room in stands, STAND_IN * DECAY ** stands.index(room)
+                        if room in stands else 0.0, "stands in")
             if p_kind == kind:
-                how = "place" if p_room == room else "any room" if p_room == "*" else None
-                c = 1.0 if p_room == room else STAR if p_room == "*" else 0.0
-                if how is None:
-                    c, how = self._room_fit(p_room, room, other_room, at, rules)
-                    if how == "absent room" and not none_present:
-                        how = "usual room absent"
-                    if stand_in > c:
-                        c, how = stand_in, "stands in"
-                    if elsewhere > c:
-                        c, how = elsewhere, ("absent room" if none_present
-                                             else "usual room absent")
-                if stand_kind < 1.0:
-                    c *= stand_kind
-                    how = "kind stands in"
-                elif p_part and part and p_part != part:
-                    c *= DECAY
-                    how = "part" if how == "place" else how
-                elif p_part and part is None and parts and "parts" in rules:
-                    c *= PART_UNKNOWN
-                    how = "part" if how == "place" else how
+                c, how = _best((
+                    (p_room == room, 1.0, "place"),
+                    (p_room == "*", STAR, "any room"),
+                    (away, other_room, "other room"),
+                    (serves, ROOM_ALSO, "serves"),
+                    # no room standing in: the usual place's kind counts anywhere
+                    (away and applies and not stands, ABSENT_ROOM, absent_how),
+                    stand_in,
+                    # a specific kind still counts wherever else it stands, a rank after the
+                    # last room standing in (a shoe rack in the bedroom of a house without a
+                    # hallway; not a shelf: that would be whatever shelf the towers like)
+                    (away and applies and bool(stands) and room not in stands
+                     and p_kind not in GENERIC_KINDS, ABSENT_ROOM * DECAY ** len(stands),
+                     absent_how),
+                ))
+                f, k_how = _first((
+                    (stand_kind < 1.0, stand_kind, "kind stands in"),
+                    (bool(p_part and part and p_part != part), DECAY, "part"),
+                    (bool(p_part and part is None and parts and "parts" in rules),
+                     PART_UNKNOWN, "part"),
+                ))
+                c *= f
+                how = k_how if k_how == "kind stands in" or how == "place" and k_how else how
             elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
                 # a related kind counts in the place's room, one serving as it or standing in
-                # for it; not anywhere for a room the house lacks (no house given): the kin
-                # of a garage shelf anywhere is whatever shelf the towers like
-                c = GENERIC * (1.0 if p_room in (room, "*") else max(
-                    self._room_factor(p_room, room, other_room, None, rules),
-                    stand_in))
-                how = "related"
+                # for it; not anywhere for a room the house lacks: the kin of a garage shelf
+                # anywhere is whatever shelf the towers like
+                c, how = _best((
+                    (not away, 1.0, "related"),
+                    (away, other_room, "related"),
+                    (serves, ROOM_ALSO, "related"),
+                    stand_in,
+                ))
+                c, how = GENERIC * c, "related"
             else:
                 continue
             yield i, c * DECAY**i, how
-
-    def _room_fit(self, p_room, room, other_room, house, rules) -> tuple[float, str]:
-        """:meth:`_room_factor` and which rule gave it."""
-        f = self._room_factor(p_room, room, other_room, house, rules)
-        if f > other_room:
-            if room is not None and p_room in self.serves.get(room, ()) and f == ROOM_ALSO:
-                return f, "serves"
-            return f, "absent room"
-        return f, "other room"
-
-    def _room_factor(
-        self, p_room: str, room: str | None, other_room: float, house: frozenset[str] | None,
-        rules: frozenset[str] = frozenset(),
-    ) -> float:
-        """The factor of a place of room ``p_room`` for a receptacle in another room ``room``:
-        ``other_room``, or with matcher 3 ``ROOM_ALSO`` where ``room`` serves as ``p_room``
-        and ``ABSENT_ROOM`` where the house (given only when it has none of the entry's rooms:
-        :meth:`_place_credits`) has no room that is or serves as ``p_room``."""
-        f = other_room
-        if "serves" in rules and room is not None and p_room in self.serves.get(room, ()):
-            f = max(f, ROOM_ALSO)
-        if "absent" in rules and house is not None and not self.present(p_room, house):
-            f = max(f, ABSENT_ROOM)
-        return f
 
     def present(self, room: str, house: frozenset[str]) -> bool:
         """Whether a house of these table rooms has ``room``, or a room that serves as it."""
@@ -337,6 +322,23 @@ def _absent_applies(i: int, kind: str, none_present: bool = True) -> bool:
         return kind not in GENERIC_KINDS
     return True
 
+
+
+def _best(rows) -> tuple[float, str]:
+    """The largest factor of the ``(condition, factor, how)`` rows whose condition holds, and
+    its ``how`` (the first among equals); ``(0.0, "")`` when none holds."""
+    best = (0.0, "")
+    found = False
+    for holds, factor, how in rows:
+        if holds and (not found or factor > best[0]):
+            best, found = (factor, how), True
+    return best
+
+
+def _first(rows) -> tuple[float, str]:
+    """The factor and ``how`` of the first ``(condition, factor, how)`` row that holds;
+    ``(1.0, "")`` when none does."""
+    return next(((f, how) for holds, f, how in rows if holds), (1.0, ""))
 
 
 def _same_family(a: str, b: str) -> bool:
