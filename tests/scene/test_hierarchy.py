@@ -147,3 +147,38 @@ def test_rooms_of_a_house_need_no_scipy():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.split("\n")
     assert out[:3] == ["True", "[]", "scipy"]
+
+
+def test_rooms_run_together_give_each_room_its_own_kmeans():
+    """_kmeans_many (the rooms of a house padded to one shape, decisions certified against
+    the batched arithmetic's rounding) gives every room exactly _kmeans's labels, also rooms
+    with repeated points and exact ties, which it leaves to _kmeans."""
+    from tidyscene.scene import hierarchy as h
+
+    rng = np.random.default_rng(11)
+    problems = []
+    for trial in range(120):
+        n, dim = int(rng.integers(3, 70)), int(rng.integers(1, 12))
+        k = int(rng.integers(2, n))
+        emb = rng.normal(size=(n, dim))
+        if trial % 5 == 0:  # repeated points
+            emb[: n // 2] = emb[0]
+        if trial % 7 == 0:  # a grid: equidistant points, exact ties
+            emb = np.stack([np.arange(n) % 3, np.arange(n) // 3 % 3], 1).astype(float) + 1
+            k = min(k, 5)
+        problems.append((emb, k))
+    fell_back = []
+    exact = h._kmeans
+
+    def counted(emb, k, seed):
+        fell_back.append(k)
+        return exact(emb, k, seed)
+
+    h._kmeans = counted
+    try:
+        got = h._kmeans_many(problems, seed=0)
+    finally:
+        h._kmeans = exact
+    for (emb, k), lab in zip(problems, got, strict=True):
+        assert np.array_equal(lab, exact(emb, k, 0))
+    assert 0 < len(fell_back) < len(problems) // 2  # both paths were taken

@@ -30,6 +30,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 from tidyscene.aeg.echo import echoes_prompt, words
+from tidyscene.blas import one_blas_thread
 from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces, ScoresPlacements
 from tidyscene.scene.model import NO_ROOM, Affordance, SceneGraph, SceneObject
 from tidyscene.scene.text import room_words
@@ -502,6 +503,7 @@ def vocabulary_for(judge: Judge) -> tuple[tuple[str, ...], str]:
     return known_categories()["carriable"], "the known object categories"
 
 
+@one_blas_thread
 def explain_plan(plan, judge: Judge, *, task: str = "tidy the house",
                  decision_margin: float | None = None) -> dict[str, int]:
     """Check every text of ``plan`` shown to people and ground the ones that fail, in place.

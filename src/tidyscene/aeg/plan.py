@@ -56,6 +56,7 @@ from tidyscene.aeg.safety import (
 )
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.aeg.settings import DECIDE_TOKENS, RETRIEVALS, Settings
+from tidyscene.blas import one_blas_thread
 from tidyscene.errors import ModelReplyError
 from tidyscene.judging import (
     Judge,
@@ -232,6 +233,7 @@ class Planned:
     failed: list[str] = field(default_factory=list)
 
 
+@one_blas_thread
 def plan(
     aeg: SceneGraph,
     judgements: Sequence[Misplacement],

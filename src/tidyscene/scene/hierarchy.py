@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from tidyscene.blas import one_blas_thread
 from tidyscene.scene.model import Area, SceneGraph, SceneObject
 from tidyscene.scene.relations import BoxArrays, near_pairs
 
@@ -241,16 +242,191 @@ def _lloyd(x: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
     return lab, float(_sq_dist(x, c, xx)[np.arange(len(x)), lab].sum())
 
 
-def _components_or_kmeans(emb: np.ndarray, adj: np.ndarray, k: int, seed: int) -> np.ndarray:
-    """k areas: the connected components themselves when there are exactly k of them.
+def _unit_rows(emb: np.ndarray) -> np.ndarray:
+    norm = np.linalg.norm(emb, axis=1, keepdims=True)
+    return emb / np.where(norm > 0, norm, 1.0)
 
-    Then the first k eigenvectors span the components' indicators, so k-means could only
-    return the components; reading them off is exact and costs nothing.
+
+def _kmeans_many(problems: list[tuple[np.ndarray, int]], seed: int) -> list[np.ndarray]:
+    """:func:`_kmeans` of every ``(embedding, k)``, the rooms of a house run together.
+
+    A house's k-means was most of its clustering time: 167 rooms, ten starts each, up to 59
+    centres, every step a handful of numpy calls on a 60-row array. Here the rooms of similar
+    k step together, padded to one shape (:func:`_kmeans_group`). Their distances come from
+    batched products, summed in another order than :func:`_kmeans`'s expression, so they may
+    differ from its in the last bits; each decision taken from them (a k-means++ draw, a
+    point's nearest centre) is kept only when its margin is wider than that difference can
+    be, and a room with any closer call runs :func:`_kmeans` itself. The centres are the same
+    sums in the same order and the inertia that picks a start the same expression, so every
+    room gets exactly :func:`_kmeans`'s labels.
     """
+    out: list[np.ndarray | None] = [None] * len(problems)
+    groups: dict[int, list[int]] = {}
+    for i, (_, k) in enumerate(problems):  # k up to 4, 8, 16, ...: little padding
+        groups.setdefault((k - 1).bit_length(), []).append(i)
+    for members in groups.values():
+        got = _kmeans_group([problems[i] for i in members], seed)
+        for i, lab in zip(members, got, strict=True):
+            out[i] = lab if lab is not None else _kmeans(*problems[i], seed)
+    return out  # type: ignore[return-value]
+
+
+#: float64 rounding; the distances of unit rows are within (dim + 12) of it from the true
+#: value in any summation order, so two orders differ by less than _margin(dim)
+_EPS = float(np.finfo(float).eps)
+
+
+def _margin(dim: int) -> float:
+    return 64 * (dim + 8) * _EPS
+
+
+def _kmeans_group(problems: list[tuple[np.ndarray, int]], seed: int) -> list[np.ndarray | None]:
+    """:func:`_kmeans_many` for rooms padded to one shape: each room's labels, or None where a
+    decision was too close to call from the batched arithmetic."""
+    xs = [_unit_rows(emb) for emb, _ in problems]
+    ns = np.array([len(x) for x in xs])
+    ks = np.array([k for _, k in problems])
+    dim = max(x.shape[1] for x in xs)
+    x_all = np.zeros((len(xs), int(ns.max()), dim))
+    for r, x in enumerate(xs):
+        x_all[r, :len(x), :x.shape[1]] = x
+    real = np.arange(x_all.shape[1])[None, :] < ns[:, None]  # (rooms, points): not padding
+    ok = np.ones(len(xs), dtype=bool)
+    idx = _plusplus_group(x_all, real, ns, ks, seed, ok)
+    lab, centres = _lloyd_group(xs, x_all, real, ks, idx, ok)
+    out: list[np.ndarray | None] = []
+    for r, x in enumerate(xs):
+        if not ok[r]:
+            out.append(None)
+            continue
+        n, k = len(x), int(ks[r])
+        xx = (x * x).sum(1)
+        best, best_inertia = None, np.inf
+        for s in range(N_INIT):  # the inertia as _lloyd computes it, from the same centres
+            c = np.ascontiguousarray(centres[r, s, :k, :x.shape[1]])
+            inertia = float(_sq_dist(x, c, xx)[np.arange(n), lab[r, s, :n]].sum())
+            if inertia < best_inertia - 1e-12:
+                best, best_inertia = lab[r, s, :n].copy(), inertia
+        out.append(best)
+    return out
+
+
+def _plusplus_group(x: np.ndarray, real: np.ndarray, ns: np.ndarray, ks: np.ndarray, seed: int,
+                    ok: np.ndarray) -> np.ndarray:
+    """The k-means++ seeds (point indices, rooms x starts x k) of :func:`_plusplus_starts`
+    for padded rooms at once; ``ok`` is cleared for a room whose draw was too close to call
+    (or whose points all coincide with their centres, where :func:`_kmeans` seeds start by
+    start)."""
+    rooms, n_max, dim = x.shape
+    k_max = int(ks.max())
+    first = np.zeros((rooms, N_INIT), dtype=int)
+    u = np.ones((rooms, N_INIT, max(k_max - 1, 1)))
+    for r in range(rooms):  # the same draws in the same order as _plusplus_starts
+        rng = np.random.default_rng(seed)
+        for s in range(N_INIT):
+            first[r, s] = rng.integers(ns[r])
+            u[r, s, :ks[r] - 1] = rng.random(ks[r] - 1)
+    xx = (x * x).sum(-1)
+    d_all = np.maximum(xx[:, :, None] - 2 * x @ x.transpose(0, 2, 1) + xx[:, None, :], 0.0)
+    d_all[~real] = 0.0  # padding: no weight in any draw
+    rr = np.arange(rooms)[:, None]
+    idx = np.zeros((rooms, N_INIT, k_max), dtype=int)
+    idx[:, :, 0] = first
+    d = d_all[rr, :, first]  # (rooms, starts, points): distance to the nearest centre
+    margin = _margin(dim)
+    for t in range(1, k_max):
+        live = ok & (ks > t)
+        total = d.sum(-1)
+        ok &= ~(live[:, None] & ~(total > 1e-6)).any(1)
+        live &= ok
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cdf = np.cumsum(d / total[..., None], axis=-1)
+            cdf /= cdf[..., -1:]
+            ut = u[:, :, t - 1][..., None]
+            got = (cdf <= ut).sum(-1)
+            close = np.where(real[:, None, :], np.abs(cdf - ut), np.inf).min(-1)
+            # the cumulative sums' error from distances off by `margin` and their own rounding
+            tol = 8 * ns[:, None] * (margin / total + _EPS)
+            ok &= ~(live[:, None] & ~(close > tol)).any(1)
+        got = np.minimum(got, n_max - 1)
+        idx[:, :, t] = got
+        d = np.minimum(d, d_all[rr, :, got])
+    return idx
+
+
+def _lloyd_group(xs: list[np.ndarray], x: np.ndarray, real: np.ndarray, ks: np.ndarray,
+                 idx: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_lloyd` of every (room, start) of the padded rooms ``x`` (``xs``: as they are)
+    from the seeds ``idx`` (rooms where ``ok``): the labels and the centres (rooms x starts x
+    k x dim). The centres are bit for bit _lloyd's (the same sums in the same order), so a
+    start where a point's two nearest centres are too close to tell apart from the batched
+    distances takes that step's labels from _lloyd's own expression."""
+    rooms, n_max, dim = x.shape
+    k_max = idx.shape[2]
+    centres = x[np.arange(rooms)[:, None, None], idx]  # (rooms, starts, k, dim)
+    padded = np.arange(k_max)[None, :] >= ks[:, None]  # (rooms, k): no such centre
+    xx = (x * x).sum(-1)
+    lab = np.zeros((rooms, N_INIT, n_max), dtype=int)
+    active = np.repeat(ok[:, None], N_INIT, axis=1)
+    margin = _margin(dim)
+    for it in range(KMEANS_ITER):
+        active &= ok[:, None]
+        if not active.any():
+            break
+        r_a, s_a = np.nonzero(active)
+        c = centres[r_a, s_a]
+        dist = np.maximum(xx[r_a][:, :, None] - 2 * x[r_a] @ c.transpose(0, 2, 1)
+                          + (c * c).sum(-1)[:, None, :], 0.0)
+        dist[np.broadcast_to(padded[r_a][:, None, :], dist.shape)] = np.inf
+        new = dist.argmin(-1)
+        two = np.partition(dist, 1, axis=-1)
+        unsure = real[r_a] & ~(two[..., 1] - two[..., 0] > 2 * margin)
+        for j in np.flatnonzero(unsure.any(1)):
+            r, xr = r_a[j], xs[r_a[j]]
+            c = np.ascontiguousarray(centres[r, s_a[j], :ks[r], :xr.shape[1]])
+            new[j, :len(xr)] = _sq_dist(xr, c).argmin(1)
+        moved = np.ones(len(r_a), dtype=bool)
+        if it > 0:  # converged: the labels did not change (on the room's own points)
+            moved &= ((new != lab[r_a, s_a]) & real[r_a]).any(1)
+        active[r_a, s_a] = moved
+        r_u, s_u, new = r_a[moved], s_a[moved], new[moved]
+        lab[r_u, s_u] = new
+        # every moved start's cluster means: np.add.at adds the rows in order, bucket by
+        # bucket as _lloyd's does, so the sums are the same bit for bit
+        rows, pts = np.nonzero(real[r_u])
+        bucket = (rows * k_max + new[rows, pts])
+        sums = np.zeros((len(r_u) * k_max, dim))
+        np.add.at(sums, bucket, x[r_u[rows], pts])
+        count = np.bincount(bucket, minlength=len(r_u) * k_max)
+        c = centres[r_u, s_u].reshape(len(r_u) * k_max, dim)
+        kept = count > 0  # an empty cluster keeps its centre
+        c[kept] = sums[kept] / count[kept][:, None]
+        centres[r_u, s_u] = c.reshape(len(r_u), k_max, dim)
+    return lab, centres
+
+
+def _dense_problem(adj, k: int | None) -> np.ndarray | tuple[np.ndarray, int]:
+    """A room of up to ``DENSE_MAX`` objects: its labels, or the k-means that gives them
+    (the embedding and k), so that a house's rooms run their k-means together
+    (:func:`_kmeans_many`).
+
+    k areas are the connected components themselves when there are exactly k of them: then
+    the first k eigenvectors span the components' indicators, so k-means could only return
+    the components; reading them off is exact and costs nothing.
+    """
+    n = adj.shape[0]
+    adj = _dense(adj)
+    if k is None:
+        k = eigengap_count(adj)
+    if k <= 1:
+        return np.zeros(n, dtype=int)
+    if k >= n:
+        return np.arange(n)
+    _, vecs = np.linalg.eigh(normalised_laplacian(adj))
     ncomp, comp = connected_components(adj > 0)
     if ncomp == k:
         return comp
-    return _kmeans(emb, k, seed)
+    return vecs[:, :k], k
 
 
 def spectral_labels(adj, k: int | None = None, seed: int = 0) -> np.ndarray:
@@ -260,15 +436,8 @@ def spectral_labels(adj, k: int | None = None, seed: int = 0) -> np.ndarray:
         return np.zeros(0, dtype=int)
     if n > DENSE_MAX:
         return _sparse_labels(adj, k, seed)
-    adj = _dense(adj)
-    if k is None:
-        k = eigengap_count(adj)
-    if k <= 1:
-        return np.zeros(n, dtype=int)
-    if k >= n:
-        return np.arange(n)
-    _, vecs = np.linalg.eigh(normalised_laplacian(adj))
-    return _first_appearance(_components_or_kmeans(vecs[:, :k], adj, k, seed))
+    got = _dense_problem(adj, k)
+    return _first_appearance(_kmeans_many([got], seed)[0] if isinstance(got, tuple) else got)
 
 
 def _sparse_labels(adj, k: int | None, seed: int) -> np.ndarray:
@@ -327,21 +496,34 @@ def adjacency(objects: list[SceneObject], distance: float = ADJACENCY_DISTANCE):
     return sparse.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
 
 
+@one_blas_thread
 def build_areas(g: SceneGraph, distance: float = ADJACENCY_DISTANCE, seed: int = 0) -> SceneGraph:
-    """A copy of ``g`` whose ``areas`` are recomputed per room (previous areas are replaced)."""
+    """A copy of ``g`` whose ``areas`` are recomputed per room (previous areas are replaced).
+
+    The rooms' k-means run together (:func:`_kmeans_many`), each room's labels the ones
+    :func:`spectral_labels` gives it alone."""
     by_room: dict[str, list[SceneObject]] = {}
     for o in g.objects:
         if o.room is not None and o.box is not None:
             by_room.setdefault(o.room, []).append(o)
+    rooms = [(room.id, by_room[room.id]) for room in g.rooms if by_room.get(room.id)]
+    labels: list[np.ndarray | None] = []
+    pending: dict[int, tuple[np.ndarray, int]] = {}  # room -> the k-means it needs
+    for i, (_, members) in enumerate(rooms):
+        adj = adjacency(members, distance)
+        got = (spectral_labels(adj, seed=seed) if len(members) > DENSE_MAX
+               else _dense_problem(adj, None))
+        if isinstance(got, tuple):
+            pending[i] = got
+        labels.append(None if isinstance(got, tuple) else got)
+    for i, lab in zip(pending, _kmeans_many(list(pending.values()), seed), strict=True):
+        labels[i] = lab
     areas: list[Area] = []
-    for room in g.rooms:
-        members = by_room.get(room.id, [])
-        if not members:
-            continue
-        labels = spectral_labels(adjacency(members, distance), seed=seed)
+    for (rid, members), raw in zip(rooms, labels, strict=True):
+        lab = _first_appearance(raw).tolist()
         groups: dict[int, list[str]] = {}
-        for o, lab in zip(members, labels.tolist(), strict=True):
-            groups.setdefault(lab, []).append(o.id)
-        for a in range(int(labels.max()) + 1 if len(labels) else 0):
-            areas.append(Area(id=f"{room.id}/area_{a}", room=room.id, members=groups[a]))
+        for o, a in zip(members, lab, strict=True):
+            groups.setdefault(a, []).append(o.id)
+        for a in range(max(lab) + 1):
+            areas.append(Area(id=f"{rid}/area_{a}", room=rid, members=groups[a]))
     return g.model_copy(update={"areas": areas})
