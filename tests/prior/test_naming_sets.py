@@ -158,3 +158,49 @@ def test_the_second_plain_house_is_typed_in_plain_words_from_the_public_lists():
     rooms = room_kinds(h)
     assert rooms == {"kitchen", "living_room", "bedroom", "childs_room", "bathroom", "corridor"}
     assert not rooms & {"dining_room", "home_office", "laundry_room", "garage"}
+
+
+#: plain3's room kinds: a study, a garage and a utility room; the kitchen is the only sitting room
+PLAIN3_ROOMS = {"kitchen", "bedroom", "home_office", "bathroom", "garage", "utility_room"}
+
+
+def plain3_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being plain3's shape: a name on no public list or not in plain
+    lower-case words, another set of room kinds, a sofa outside the kitchen, too few or too many
+    objects, or too many of plain2's objects."""
+    lists = on_lists(("lvis", "scannet200", "hssd", "objects365", "housekeep"), any_case=True)
+    faults = [f"unpublished {n!r}" for n in unpublished(h, lists)]
+    words = [*h.objects, *(rec for _, rec in h.places), *(r for r, _ in h.places)]
+    faults += [f"not plain words {w!r}" for w in words if not re.fullmatch(r"[a-z]+( [a-z]+)*", w)]
+    if not 45 <= len(h.objects) <= 60:
+        faults.append(f"{len(h.objects)} objects")
+    if room_kinds(h) != PLAIN3_ROOMS:
+        faults.append(f"rooms {sorted(map(str, room_kinds(h)))}")
+    kn = knowledge(3)
+    if {kn.room(r) for r, rec in h.places if rec == "couch"} != {"kitchen"}:
+        faults.append("the couch is not the kitchen's")
+    (old,) = load_check("plain2").houses
+    if len({_key(o) for o in h.objects} & {_key(o) for o in old.objects}) * 3 > len(h.objects):
+        faults.append("more than a third of plain2's objects")
+    return faults
+
+
+def test_the_third_plain_house_is_typed_in_plain_words_with_the_kitchen_as_its_sitting_room():
+    # plain3: lower-case words as a person types them, six rooms with a study, a garage and a
+    # utility room (the back door), the open-plan kitchen the only sitting room
+    (h,) = load_check("plain3").houses
+    assert plain3_faults(h) == []
+    assert not room_kinds(h) & {"living_room", "dining_room", "corridor", "laundry_room",
+                                "childs_room"}
+    assert sum(" " in o for o in h.objects) >= 10  # `shaving cream`, `duct tape`, ...
+    for room in {r for r, _ in h.places}:  # things of every room
+        assert sum(any(r == room for r, _ in ok) for ok in h.objects.values()) >= 5, room
+    # the check can fail: a made-up name, a study called a living room, plain2's objects
+    made_up = CheckHouse(h.name, h.places, {("zorblax" if o == "butter" else o): ok
+                                            for o, ok in h.objects.items()})
+    assert plain3_faults(made_up) == ["unpublished 'zorblax'"]
+    moved = tuple(("living room" if r == "study" else r, c) for r, c in h.places)
+    assert plain3_faults(CheckHouse(h.name, moved, h.objects))[0].startswith("rooms ")
+    (old,) = load_check("plain2").houses
+    copied = CheckHouse(h.name, h.places, {**dict(list(h.objects.items())[:30]), **old.objects})
+    assert "more than a third of plain2's objects" in plain3_faults(copied)
