@@ -79,3 +79,30 @@ def test_the_tight_box_given_is_matplotlibs_own(plan, tmp_path, monkeypatch):
     for a, b in zip(ours, draw("-tight"), strict=True):
         assert a.shape == b.shape
         assert np.array_equal(a, b)
+
+
+def test_an_opaque_picture_is_written_as_rgb_with_agg_s_pixels(plan, tmp_path, monkeypatch):
+    """The floor plan's PNG is RGB (its alpha was 255 everywhere) and decodes to the pixels
+    matplotlib's own Agg writer gives; a figure with transparent pixels stays RGBA."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    import tidyscene.viz.floorplan as F
+
+    ours = plot_plan(plan, tmp_path / "ours.png")
+    monkeypatch.setattr(F, "_canvas", lambda: FigureCanvasAgg)
+    agg = plot_plan(plan, tmp_path / "agg.png")
+    monkeypatch.undo()
+    assert Image.open(ours).mode == "RGB" and Image.open(agg).mode == "RGBA"
+    assert np.array_equal(np.asarray(Image.open(ours).convert("RGBA")),
+                          np.asarray(Image.open(agg)))
+    assert Image.open(ours).info["dpi"] == Image.open(agg).info["dpi"]
+
+    from matplotlib.figure import Figure
+
+    from tidyscene.outputs import save_png
+
+    fig = Figure(figsize=(2, 2))
+    F._canvas()(fig)
+    fig.subplots().plot([0, 1], [0, 1])
+    save_png(fig, tmp_path / "clear.png", transparent=True)
+    assert Image.open(tmp_path / "clear.png").mode == "RGBA"

@@ -1,11 +1,12 @@
 """Top-down floor plans as PNG: the scene, a plan's moves, and a relevance heatmap.
 
 One drawing routine serves all three pictures so that a heatmap and a plan of the same house
-look like the same house. matplotlib is imported lazily (Agg backend) to keep the CLI fast.
+look like the same house. matplotlib is imported lazily (Agg, without pyplot) to keep the CLI fast.
 """
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -21,23 +22,55 @@ LABEL_PT = 5.5  # receptacle labels: small, the picture is for a glance
 DPI = 160
 
 
-def _pyplot():
-    import matplotlib
+@functools.cache
+def _canvas():
+    """The canvas class of the pictures: Agg, with an opaque picture's PNG written as RGB.
 
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
+    A floor plan is drawn on white, so its alpha channel is 255 everywhere; PNG-compressing
+    that channel was a fifth of writing a 10,000-object house's picture. The decoded colours
+    are the same; a picture with any transparent pixel is written as Agg writes it (RGBA).
+    No pyplot: its figure manager is of no use to a file written and closed.
+    """
+    import matplotlib as mpl
+    import numpy as np
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+    from PIL.PngImagePlugin import PngInfo
 
-    return plt
+    class OpaqueAgg(FigureCanvasAgg):
+        def print_png(self, filename_or_obj, *, metadata=None, pil_kwargs=None, **_drawn):
+            # (savefig's facecolor, dpi, ...: already applied to the figure, as Agg's own
+            # print_png is told only after matplotlib drops them from its call)
+            FigureCanvasAgg.draw(self)
+            rgba = np.asarray(self.buffer_rgba())
+            if not (rgba[..., 3] == 255).all():
+                mpl.image.imsave(filename_or_obj, rgba, format="png", origin="upper",
+                                 dpi=self.figure.dpi, metadata=metadata, pil_kwargs=pil_kwargs)
+                return
+            info = PngInfo()  # what Agg writes: matplotlib's name and the dpi
+            text = {"Software": f"Matplotlib version{mpl.__version__}, https://matplotlib.org/",
+                    **(metadata or {})}
+            for k, v in text.items():
+                if v is not None:
+                    info.add_text(k, v)
+            dpi = self.figure.dpi
+            Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(
+                filename_or_obj, **{"format": "png", "dpi": (dpi, dpi), "pnginfo": info,
+                                    **(pil_kwargs or {})})
+
+    return OpaqueAgg
 
 
 def _figure(view: L.View, extra_width: float = 0.0) -> tuple[Figure, Axes]:
-    plt = _pyplot()
+    from matplotlib.figure import Figure
     x0, y0, x1, y1 = view.bounds(margin=0.6)
     w, h = x1 - x0, y1 - y0
     # About 1.1 inch per metre, clamped so tiny or huge houses stay a sensible picture.
     scale = min(1.1, 13.0 / max(w, 1e-6), 13.0 / max(h, 1e-6))
     fw, fh = max(w * scale, 4.0) + extra_width, max(h * scale, 3.0) + 1.0
-    fig, ax = plt.subplots(figsize=(fw, fh), dpi=DPI)
+    fig = Figure(figsize=(fw, fh), dpi=DPI)
+    _canvas()(fig)
+    ax = fig.subplots()
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
@@ -276,10 +309,7 @@ def _save(fig: Figure, path: str | Path, view: L.View) -> Path:
     if view.missing:
         fig.text(0.01, 0.005, f"{len(view.missing)} object(s) without a box or support not drawn",
                  fontsize=6, color="#777777")
-    try:
-        return save_png(fig, path, dpi=DPI, bbox_inches=_tight_box(fig), facecolor="white")
-    finally:
-        _pyplot().close(fig)
+    return save_png(fig, path, dpi=DPI, bbox_inches=_tight_box(fig), facecolor="white")
 
 
 def _tight_box(fig: Figure):
