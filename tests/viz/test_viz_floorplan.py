@@ -106,3 +106,27 @@ def test_an_opaque_picture_is_written_as_rgb_with_agg_s_pixels(plan, tmp_path, m
     fig.subplots().plot([0, 1], [0, 1])
     save_png(fig, tmp_path / "clear.png", transparent=True)
     assert Image.open(tmp_path / "clear.png").mode == "RGBA"
+
+
+def test_a_plan_drawn_aside_is_the_same_picture(plan, tmp_path, monkeypatch):
+    """PlotAside: the forked child's PNG has plot_plan's pixels; where the child cannot draw
+    it (a path under a file), the error is raised by wait(), in this process; without fork
+    the plan is drawn in this process."""
+    import os
+
+    from tidyscene.viz.floorplan import PlotAside
+
+    seconds: dict[str, float] = {}
+    aside = PlotAside(plan, tmp_path / "aside.png")
+    assert aside.pid > 0
+    got = aside.wait(seconds)
+    assert seconds["plot"] > 0
+    assert np.array_equal(_rgb(got), _rgb(plot_plan(plan, tmp_path / "here.png")))
+    (tmp_path / "file").write_text("x")
+    from tidyscene.errors import InputError
+
+    with pytest.raises(InputError, match="cannot write"):
+        PlotAside(plan, tmp_path / "file" / "p.png").wait()
+    monkeypatch.delattr(os, "fork")
+    aside = PlotAside(plan, tmp_path / "nofork.png")
+    assert aside.pid == 0 and aside.wait().exists()

@@ -365,13 +365,20 @@ def _run(g, models: ModelOptions, configured, outs: _Outputs, *, enhance_first: 
         else:
             p = tidy(g, prof, s, usage=usage)
     seconds = dict(seconds or {})
+    aside = None
+    if outs.plot is not None and (outs.plan is not None or outs.report is not None):
+        from tidyscene.viz.floorplan import PlotAside
+
+        aside = PlotAside(p, outs.plot)  # drawn by a second process while these are written
     t0 = time.perf_counter()
     if outs.plan is not None:
         save_plan(p, outs.plan)
         seconds["plan"] = time.perf_counter() - t0
     extras = {}
-    if outs.report is not None or outs.plot is not None:
-        extras = _pictures(p, outs.report, outs.plot, seconds)
+    if outs.report is not None or (outs.plot is not None and aside is None):
+        extras = _pictures(p, outs.report, outs.plot if aside is None else None, seconds)
+    if aside is not None:
+        extras["plot"] = str(aside.wait(seconds))
     if outs.json:
         print_json({**p.summary(), **extras,
                     "output_seconds": {k: round(v, 3) for k, v in seconds.items()}})

@@ -7,6 +7,7 @@ look like the same house. matplotlib is imported lazily (Agg, without pyplot) to
 from __future__ import annotations
 
 import functools
+import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -425,3 +426,56 @@ def plot_heatmap(
     """
     fig, _, view = heatmap_figure(g, scores, title, top)
     return _save(fig, path, view)
+
+
+class PlotAside:
+    """:func:`plot_plan` drawn by a forked child while this process writes the other outputs.
+
+    A 10,000-object house's floor plan takes 3-4 s (matplotlib's import, 250 labels, the PNG),
+    the plan file and the report as long again; on a machine with a free core the two overlap.
+    :meth:`wait` gives the path once the child has written it; where the child failed (or the
+    platform cannot fork) the plan is drawn in this process then, so an error is raised here
+    as it would be without a child.
+    """
+
+    def __init__(self, plan: Plan, path: str | Path):
+        import os
+        import sys
+
+        self.plan, self.path, self.pid, self.read = plan, Path(path), 0, -1
+        if not hasattr(os, "fork"):
+            return
+        r, w = os.pipe()
+        sys.stdout.flush()
+        sys.stderr.flush()
+        self.pid = os.fork()
+        if self.pid == 0:  # the child: draw, tell the seconds, leave without exit handlers
+            os.close(r)
+            code = 1
+            try:
+                t0 = time.perf_counter()
+                plot_plan(plan, path)
+                os.write(w, repr(time.perf_counter() - t0).encode())
+                code = 0
+            finally:
+                os._exit(code)
+        os.close(w)
+        self.read = r
+
+    def wait(self, seconds: dict[str, float] | None = None) -> Path:
+        """The picture's path once it is written; ``seconds["plot"]``: the drawing's wall time."""
+        import os
+
+        got = b""
+        if self.pid:
+            with os.fdopen(self.read, "rb") as f:
+                got = f.read()
+            _, status = os.waitpid(self.pid, 0)
+            if os.waitstatus_to_exitcode(status) != 0:
+                got = b""
+        t0 = time.perf_counter()
+        if not got:
+            plot_plan(self.plan, self.path)
+        if seconds is not None:
+            seconds["plot"] = float(got) if got else time.perf_counter() - t0
+        return self.path
