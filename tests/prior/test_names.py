@@ -152,10 +152,42 @@ def test_a_specific_kind_counts_beyond_the_rooms_standing_in(kn):
     assert kn.term("laundry_detergent", "bedroom", "shelf", 0.0, house=flat) == 0.0
 
 
+def test_the_usual_kind_elsewhere_beats_a_generic_kind_of_the_room_standing_in(kn):
+    # a flat without laundry or utility room, the washing machine in the kitchen: laundry
+    # detergent (laundry-room shelf, then its washer) goes to the washer, not to the cabinet of
+    # the bathroom standing in for the laundry room
+    flat = ("bathroom", "bedroom", "childs_room", "corridor", "kitchen", "living_room")
+    washer = kn.term("laundry_detergent", "kitchen", "washer", 0.0, house=flat)
+    assert washer > kn.term("laundry_detergent", "bathroom", "bathroom_cabinet", 0.0,
+                            house=flat) > 0
+    e = kn.match("laundry_detergent").entry
+    assert kn.place_match(e, "kitchen", "washer", None, 0.0, frozenset(flat)) \
+        == (1, "absent room")
+    # desk things to the only desk (the child's room's) before the bedroom's nightstand, the
+    # entry's last place; a desk in the bedroom standing in for the home office comes first
+    desk = kn.term("notebook", "childs_room", "desk", 0.0, house=flat)
+    assert kn.term("notebook", "bedroom", "desk", 0.0, house=flat) > desk > kn.term(
+        "notebook", "bedroom", "nightstand", 0.0, house=flat)
+
+
+def test_the_hall_closet_stands_in_for_a_cleaning_cupboard(kn):
+    # no cleaning cupboard: the vacuum, broom and mop go in the hallway's closet, then in a
+    # kitchen cabinet; a bedroom wardrobe is no hall closet
+    flat = ("bathroom", "bedroom", "corridor", "kitchen", "living_room")
+    for obj in ("vacuum_cleaner", "broom", "mop"):
+        closet = kn.term(obj, "corridor", "wardrobe", 0.0, house=flat)
+        assert closet > kn.term(obj, "kitchen", "kitchen_cabinet", 0.0, house=flat) > 0, obj
+        assert kn.term(obj, "bedroom", "wardrobe", 0.0, house=flat) == 0.0, obj
+        assert kn.place_match(kn.match(obj).entry, "corridor", "wardrobe", None, 0.0,
+                              frozenset(flat)) == (0, "kind stands in")
+
+
 @pytest.mark.parametrize(("stands_in", "error"), [
     ("{shoe_rack: [shelf]}", "generic kind 'shelf'"),
     ("{shoe_rack: [no_such_kind]}", "unknown or own kind 'no_such_kind'"),
     ("{no_such_room/*: [wardrobe]}", "unknown or own kind 'no_such_room/\\*'"),
+    ("{cleaning_cabinet: [no_such_room/wardrobe]}", "unknown or own kind 'no_such_room/"),
+    ("{cleaning_cabinet: [corridor/shelf]}", "generic kind 'shelf'"),
 ])
 def test_a_kind_standing_in_must_be_a_known_specific_kind(tmp_path, stands_in, error):
     from tidyscene.prior.knowledge import ADDITIONS_FILE, NAMES_FILE

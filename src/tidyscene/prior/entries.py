@@ -147,13 +147,16 @@ class TableLoading:
             # a kind, or "room/*": every place of that room, when the house lacks the room
             room, _, star = str(kind).partition("/")
             of = [] if star == "*" and room in rooms else [kind]
-            bad = [k for k in (*of, *others) if k not in kinds]
+            # a kind standing in may name its room: "corridor/wardrobe", the hall closet
+            bare = [str(k).rpartition("/")[2] for k in others]
+            bad = [k for k in (*of, *bare) if k not in kinds]
+            bad += [k for k in others if "/" in k and k.rpartition("/")[0] not in rooms]
             if bad or kind in others:
                 raise ValueError(f"receptacle_stands_in {kind!r}: unknown or own kind "
                                  f"{(bad or [kind])[0]!r}")
-            if generic & set(others):
+            if generic & set(bare):
                 raise ValueError(f"receptacle_stands_in {kind!r}: generic kind "
-                                 f"{sorted(generic & set(others))[0]!r}")
+                                 f"{sorted(generic & set(bare))[0]!r}")
             self.kind_stands_in[kind] = tuple(others)
         for spelling, by_room in (data.get("receptacles_by_room") or {}).items():
             for room, kind in by_room.items():

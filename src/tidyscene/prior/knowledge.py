@@ -62,11 +62,14 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   equal of the bedroom's wardrobe; where no stand-in is in the house, the entry's first place
   credits its kind in any room at ``ABSENT_ROOM`` (``ABSENT_PLACES``) -- any kind when the house
   has none of the entry's rooms, a specific one (a desk, not a shelf) when only the usual room
-  is missing: the object goes to its usual kind of receptacle wherever that stands. A specific
-  kind also counts beyond the rooms standing in, a rank after the last of them (a bedroom shoe
-  rack in a house without a hallway, whose living room stands in). A kind the house may lack
+  is missing: the object goes to its usual kind of receptacle wherever that stands. The usual
+  kind (the entry's first place of a specific kind: a laundry room's washer after its shelf)
+  also counts beyond the rooms standing in, a rank after the first of them (a bedroom shoe rack
+  in a house without a hallway, whose living room stands in; a kitchen washer before the
+  bathroom cabinet standing in for the laundry room's). A kind the house may lack
   has kinds standing in for it (``receptacle_stands_in``: a wardrobe for a shoe rack, a side
-  table for a hall table; ``closet/*``, a wardrobe for a walk-in closet's places), read for a
+  table for a hall table, the hall closet -- ``corridor/wardrobe``, a kind in one room -- for a
+  cleaning cupboard; ``closet/*``, a wardrobe for a walk-in closet's places), read for a
   place of a room the house lacks or of any room at ``KIND_STAND_IN``, one rank later each;
   never a generic kind, and a related kind (a shelf for a garage shelf) gets no credit outside
   the place's room and the rooms serving or standing in for it: the object does not go to

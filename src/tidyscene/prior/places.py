@@ -57,7 +57,8 @@ ABSENT_ROOM = STAR
 #: (``GENERIC_KINDS``) only when the house has none of the entry's rooms (as ``"specific"``).
 STAND_IN = ABSENT_ROOM
 #: Matcher 3: a kind standing in for a place's kind (``receptacle_stands_in``: a wardrobe for
-#: a shoe rack), for a place of a room the house lacks or of any room: as one rank later, the
+#: a shoe rack; ``corridor/wardrobe``, the hall closet, only in a corridor or a room serving as
+#: one), for a place of a room the house lacks or of any room: as one rank later, the
 #: next stand-in kind a rank later again. The judge is not told which kinds the house has, so
 #: a house with the place's own kind ranks it first, by that rank.
 KIND_STAND_IN = DECAY
@@ -175,6 +176,10 @@ class PlaceCredit:
         none_present = house is not None and not any(
             self.present(r, house) for r, _ in entry.places if r != "*")
         absent_how = "absent room" if none_present else "usual room absent"
+        # the usual kind of receptacle: the first place of a specific kind (a washing machine
+        # after a laundry room's shelf, a desk)
+        usual = next((i for i, (_, p) in enumerate(entry.places)
+                      if p.partition(":")[0] not in GENERIC_KINDS), None)
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
             absent = house is not None and p_room != "*" and not self.present(p_room, house)
@@ -185,12 +190,13 @@ class PlaceCredit:
             if p_kind != kind and (absent or (house is not None and p_room == "*")):
                 kinds = (*self.kind_stands_in.get(p_kind, ()),
                          *(self.kind_stands_in.get(f"{p_room}/*", ()) if absent else ()))
-                if kind in kinds:
-                    stand_kind = KIND_STAND_IN * DECAY ** kinds.index(kind)
+                at = self._stand_index(kinds, kind, room)
+                if at is not None:
+                    stand_kind = KIND_STAND_IN * DECAY ** at
                     p_kind, p_part = kind, ""
             stands = ([r for r in self.stands_in.get(p_room, ()) if r in house]
                       if absent and (none_present or p_kind not in GENERIC_KINDS) else [])
-            applies = absent and _absent_applies(i, p_kind, none_present)
+            applies = absent and _absent_applies(i, p_kind, none_present, usual)
             away = p_room not in (room, "*")
             serves = ("serves" in rules and away and room is not None
                       and p_room in self.serves.get(room, ()))
@@ -206,12 +212,12 @@ class PlaceCredit:
                     # no room standing in: the usual place's kind counts anywhere
                     (away and applies and not stands, ABSENT_ROOM, absent_how),
                     stand_in,
-                    # a specific kind still counts wherever else it stands, a rank after the
-                    # last room standing in (a shoe rack in the bedroom of a house without a
-                    # hallway; not a shelf: that would be whatever shelf the towers like)
+                    # the usual kind still counts wherever else it stands, a rank after the
+                    # first room standing in (a shoe rack in the bedroom of a house without a
+                    # hallway; desk things to the kids' room desk before the bedroom's
+                    # nightstand; not a shelf: that would be whatever shelf the towers like)
                     (away and applies and bool(stands) and room not in stands
-                     and p_kind not in GENERIC_KINDS, ABSENT_ROOM * DECAY ** len(stands),
-                     absent_how),
+                     and p_kind not in GENERIC_KINDS, ABSENT_ROOM * DECAY, absent_how),
                 ))
                 f, k_how = _first((
                     (stand_kind < 1.0, stand_kind, "kind stands in"),
@@ -235,6 +241,17 @@ class PlaceCredit:
             else:
                 continue
             yield i, c * DECAY**i, how
+
+    def _stand_index(self, kinds: tuple[str, ...], kind: str, room: str | None) -> int | None:
+        """Where ``kind`` in ``room`` is among the kinds standing in (``receptacle_stands_in``,
+        a kind or ``room/kind``: a wardrobe in a corridor is the hall closet, in a bedroom it
+        is not), or None."""
+        for j, k in enumerate(kinds):
+            k_room, _, k_kind = k.rpartition("/")
+            if k_kind == kind and (not k_room or k_room == room
+                                   or room is not None and k_room in self.serves.get(room, ())):
+                return j
+        return None
 
     def present(self, room: str, house: frozenset[str]) -> bool:
         """Whether a house of these table rooms has ``room``, or a room that serves as it."""
@@ -310,14 +327,16 @@ class PlaceCredit:
         return np.array([got[t] for t in triples], dtype=np.float64)
 
 
-def _absent_applies(i: int, kind: str, none_present: bool = True) -> bool:
+def _absent_applies(i: int, kind: str, none_present: bool = True,
+                    usual: int | None = 0) -> bool:
     """Whether the absent-room rule credits an entry's place ``i`` of ``kind``
-    (:data:`ABSENT_PLACES` when the house has none of the entry's rooms; else only the usual
-    place, the first, of a specific kind)."""
+    (:data:`ABSENT_PLACES` when the house has none of the entry's rooms, and the usual kind;
+    else only the usual kind). ``usual``: the entry's first place of a specific kind, its
+    usual kind of receptacle (a laundry room's washer after its shelf)."""
     if not none_present:
-        return i == 0 and kind not in GENERIC_KINDS
+        return i == usual and kind not in GENERIC_KINDS
     if ABSENT_PLACES == "first":
-        return i == 0
+        return i in (0, usual)
     if ABSENT_PLACES == "specific":
         return kind not in GENERIC_KINDS
     return True

@@ -51,14 +51,16 @@ room_stands_in:
 # 3's absent-room rule reads them for a place of a room the house lacks and for a `*` place:
 # the first kind takes the place one rank later (KIND_STAND_IN), each next one a rank later
 # again, in the rooms the place's own kind would count in. Never a generic kind (shelf,
-# cabinet, box, table): any shelf would take the boots.
+# cabinet, box, table): any shelf would take the boots. `ROOM/KIND` stands in only in that room
+# (or one serving as it): a flat's hall closet keeps the vacuum, broom and mop, a bedroom's
+# wardrobe does not.
 receptacle_stands_in:
   shoe_rack: [wardrobe]
   coat_rack: [wardrobe]
   umbrella_stand: [coat_rack, shoe_rack, wardrobe]
   key_rack: [console_table, side_table, dresser]
   console_table: [side_table, dresser]
-  cleaning_cabinet: [kitchen_cabinet]
+  cleaning_cabinet: [corridor/wardrobe, kitchen_cabinet]
   workbench: [tool_cabinet]
   closet/*: [wardrobe]
   utility_room/*: [cleaning_cabinet]
