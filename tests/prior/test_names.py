@@ -190,11 +190,16 @@ def test_the_hall_closet_stands_in_for_a_cleaning_cupboard(kn):
     ("{cleaning_cabinet: [corridor/shelf]}", "generic kind 'shelf'"),
 ])
 def test_a_kind_standing_in_must_be_a_known_specific_kind(tmp_path, stands_in, error):
+    _refused(tmp_path, lambda text: text.replace(
+        "receptacle_stands_in:", f"receptacle_stands_in: {stands_in}\nunused_stands_in:"), error)
+
+
+def _refused(tmp_path, edit, error: str) -> None:
+    """The shipped names file changed by ``edit`` is refused at load with ``error``."""
     from tidyscene.prior.knowledge import ADDITIONS_FILE, NAMES_FILE
 
     names = tmp_path / "names.yaml"
-    names.write_text(NAMES_FILE.read_text(encoding="utf-8").replace(
-        "receptacle_stands_in:", f"receptacle_stands_in: {stands_in}\nunused_stands_in:"))
+    names.write_text(edit(NAMES_FILE.read_text(encoding="utf-8")))
     with pytest.raises(ValueError, match=error):
         Knowledge(additions=ADDITIONS_FILE, names=names, vocabularies=VOCABULARY_DIR)
 
@@ -280,14 +285,9 @@ def test_an_iron_without_a_laundry_room_goes_in_the_wardrobe(kn):
     ("receptacle_kinds: {toilet: [loo]}", "'toilet' is a kind already"),
 ])
 def test_a_place_refinement_naming_unknown_things_is_refused(tmp_path, section, error):
-    from tidyscene.prior.knowledge import ADDITIONS_FILE, NAMES_FILE
-
-    names = tmp_path / "names.yaml"
     key = section.split(":")[0]
-    names.write_text(NAMES_FILE.read_text(encoding="utf-8").replace(
-        f"\n{key}:", f"\nunused_{key}:") + f"\n{section}\n")
-    with pytest.raises(ValueError, match=error):
-        Knowledge(additions=ADDITIONS_FILE, names=names, vocabularies=VOCABULARY_DIR)
+    _refused(tmp_path, lambda text: text.replace(f"\n{key}:", f"\nunused_{key}:")
+             + f"\n{section}\n", error)
 
 
 def test_place_match_says_how_a_place_fits(kn):

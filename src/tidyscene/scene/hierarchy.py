@@ -138,8 +138,7 @@ def _kmeans(emb: np.ndarray, k: int, seed: int) -> np.ndarray:
     per-call cost, paid once per room, was most of a 10k-object house's time; rooms have
     tens of objects, where these loops take microseconds.
     """
-    norm = np.linalg.norm(emb, axis=1, keepdims=True)
-    x = emb / np.where(norm > 0, norm, 1.0)
+    x = _unit_rows(emb)
     rng = np.random.default_rng(seed)
     state = rng.bit_generator.state
     seeds = _plusplus_starts(x, k, rng, N_INIT)
@@ -243,6 +242,7 @@ def _lloyd(x: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def _unit_rows(emb: np.ndarray) -> np.ndarray:
+    """The rows of ``emb`` at unit length (zero rows kept): what :func:`_kmeans` clusters."""
     norm = np.linalg.norm(emb, axis=1, keepdims=True)
     return emb / np.where(norm > 0, norm, 1.0)
 
