@@ -18,6 +18,7 @@ import pytest
 from tidyscene.bench.episodes import bundled_episode_files
 from tidyscene.bench.runs import ITEMS_FILE, Run, read_items
 from tidyscene.cli import run_captured
+from tidyscene.errors import InputError
 from tidyscene.scale import LOCAL, TasksFailed, expand_ray_flag, is_address, run_items
 
 ray = pytest.importorskip("ray")
@@ -211,3 +212,13 @@ def test_trace_writes_the_timeline_only_when_asked(tmp_path, monkeypatch):
         ("task end", "n5")]
     assert all(x["pid"] == os.getpid() and x["t"] > 0 for x in lines)
     assert lines[2]["started"] is None or lines[2]["started"] <= lines[2]["t"]
+
+
+def test_a_timeline_that_cannot_be_written_is_one_line_naming_it(tmp_path, monkeypatch):
+    from tidyscene import scale
+
+    (tmp_path / "afile").write_text("")
+    monkeypatch.setenv(scale.TRACE, str(tmp_path / "afile" / "trace.jsonl"))
+    with pytest.raises(InputError, match="cannot write the timeline .TIDYSCENE_TRACE.") as e:
+        run_items([1], lambda i: i, lambda *_: None, progress=False)
+    assert e.value.file == str(tmp_path / "afile" / "trace.jsonl")

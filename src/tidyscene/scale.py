@@ -236,8 +236,12 @@ def trace(event: str, **fields: Any) -> None:
     if not path:
         return
     line = json.dumps({"t": round(time.time(), 4), "pid": os.getpid(), "event": event, **fields})
-    with open(path, "a", encoding="utf-8") as f:  # one write per line: lines do not mix
-        f.write(line + "\n")
+    try:
+        with open(path, "a", encoding="utf-8") as f:  # one write per line: lines do not mix
+            f.write(line + "\n")
+    except OSError as e:
+        raise InputError(f"cannot write the timeline ({TRACE}): {e.strerror or e}",
+                         file=path) from None
 
 
 def _process_started() -> float | None:
