@@ -164,24 +164,60 @@ def test_the_second_plain_house_is_typed_in_plain_words_from_the_public_lists():
 PLAIN3_ROOMS = {"kitchen", "bedroom", "home_office", "bathroom", "garage", "utility_room"}
 
 
-def plain3_faults(h: CheckHouse) -> list[str]:
-    """What keeps a house from being plain3's shape: a name on no public list or not in plain
-    lower-case words, another set of room kinds, a sofa outside the kitchen, too few or too many
-    objects, or too many of plain2's objects."""
+def plain_faults(h: CheckHouse, rooms: set[str], sizes: range, *older: str) -> list[str]:
+    """What keeps a plain-English house from its shape: a name on no public list or not in plain
+    lower-case words, another set of room kinds, too few or too many objects, or more than a
+    third of the objects of one of the ``older`` plain sets."""
     lists = on_lists(("lvis", "scannet200", "hssd", "objects365", "housekeep"), any_case=True)
     faults = [f"unpublished {n!r}" for n in unpublished(h, lists)]
     words = [*h.objects, *(rec for _, rec in h.places), *(r for r, _ in h.places)]
     faults += [f"not plain words {w!r}" for w in words if not re.fullmatch(r"[a-z]+( [a-z]+)*", w)]
-    if not 45 <= len(h.objects) <= 60:
+    if len(h.objects) not in sizes:
         faults.append(f"{len(h.objects)} objects")
-    if room_kinds(h) != PLAIN3_ROOMS:
+    if room_kinds(h) != rooms:
         faults.append(f"rooms {sorted(map(str, room_kinds(h)))}")
+    for name in older:
+        (old,) = load_check(name).houses
+        if len({_key(o) for o in h.objects} & {_key(o) for o in old.objects}) * 3 > len(h.objects):
+            faults.append(f"more than a third of {name}'s objects")
+    return faults
+
+
+def rooms_of(h: CheckHouse, rec: str) -> set[str | None]:
+    """The room kinds of the rooms where a house has a receptacle."""
     kn = knowledge(3)
-    if {kn.room(r) for r, rec in h.places if rec == "couch"} != {"kitchen"}:
+    return {kn.room(r) for r, c in h.places if c == rec}
+
+
+def rooms_with_few_things(h: CheckHouse) -> list[str]:
+    """The rooms of a house that are an acceptable place of fewer than five of its objects."""
+    return [room for room in dict.fromkeys(r for r, _ in h.places)
+            if sum(any(r == room for r, _ in ok) for ok in h.objects.values()) < 5]
+
+
+def renamed(h: CheckHouse, old: str, new: str) -> CheckHouse:
+    """A house with one object renamed (a made-up name for the checks to catch)."""
+    return CheckHouse(h.name, h.places,
+                      {(new if o == old else o): ok for o, ok in h.objects.items()})
+
+
+def room_renamed(h: CheckHouse, old: str, new: str) -> CheckHouse:
+    """A house with one room renamed (another room kind for the checks to catch)."""
+    return CheckHouse(h.name, tuple((new if r == old else r, c) for r, c in h.places), h.objects)
+
+
+def with_objects_of(h: CheckHouse, name: str) -> CheckHouse:
+    """A house with its first 30 objects and all of another set's (copied objects to catch)."""
+    (old,) = load_check(name).houses
+    return CheckHouse(h.name, h.places, {**dict(list(h.objects.items())[:30]), **old.objects})
+
+
+def plain3_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being plain3's shape (``plain_faults``) or has a sofa outside the
+    kitchen."""
+    faults = plain_faults(h, PLAIN3_ROOMS, range(45, 61), "plain2")
+    if rooms_of(h, "couch") != {"kitchen"}:
         faults.append("the couch is not the kitchen's")
-    (old,) = load_check("plain2").houses
-    if len({_key(o) for o in h.objects} & {_key(o) for o in old.objects}) * 3 > len(h.objects):
-        faults.append("more than a third of plain2's objects")
     return faults
 
 
@@ -193,14 +229,45 @@ def test_the_third_plain_house_is_typed_in_plain_words_with_the_kitchen_as_its_s
     assert not room_kinds(h) & {"living_room", "dining_room", "corridor", "laundry_room",
                                 "childs_room"}
     assert sum(" " in o for o in h.objects) >= 10  # `shaving cream`, `duct tape`, ...
-    for room in {r for r, _ in h.places}:  # things of every room
-        assert sum(any(r == room for r, _ in ok) for ok in h.objects.values()) >= 5, room
+    assert rooms_with_few_things(h) == []  # things of every room
     # the check can fail: a made-up name, a study called a living room, plain2's objects
-    made_up = CheckHouse(h.name, h.places, {("zorblax" if o == "butter" else o): ok
-                                            for o, ok in h.objects.items()})
-    assert plain3_faults(made_up) == ["unpublished 'zorblax'"]
-    moved = tuple(("living room" if r == "study" else r, c) for r, c in h.places)
-    assert plain3_faults(CheckHouse(h.name, moved, h.objects))[0].startswith("rooms ")
-    (old,) = load_check("plain2").houses
-    copied = CheckHouse(h.name, h.places, {**dict(list(h.objects.items())[:30]), **old.objects})
-    assert "more than a third of plain2's objects" in plain3_faults(copied)
+    assert plain3_faults(renamed(h, "butter", "zorblax")) == ["unpublished 'zorblax'"]
+    assert plain3_faults(room_renamed(h, "study", "living room"))[0].startswith("rooms ")
+    assert "more than a third of plain2's objects" in plain3_faults(with_objects_of(h, "plain2"))
+
+
+#: plain4's room kinds: a city flat with a nursery and a hallway, no study, garage or laundry room
+PLAIN4_ROOMS = {"kitchen", "living_room", "bedroom", "childs_room", "bathroom", "corridor"}
+
+
+def plain4_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being plain4's shape (``plain_faults``, against plain2 and
+    plain3) or has its desk outside the living room or its washing machine outside the
+    bathroom (plain2 has the same room kinds, its desk in the kids' room and its washing machine
+    in the kitchen)."""
+    faults = plain_faults(h, PLAIN4_ROOMS, range(50, 61), "plain2", "plain3")
+    if rooms_of(h, "desk") != {"living_room"}:
+        faults.append("the desk is not the living room's alone")
+    if rooms_of(h, "washing machine") != {"bathroom"}:
+        faults.append("the washing machine is not the bathroom's alone")
+    return faults
+
+
+def test_the_fourth_plain_house_is_a_city_flat_with_its_desk_in_the_living_room():
+    # plain4: lower-case words as a person types them, a six-room city flat (a nursery, a
+    # hallway whose cabinet is the store), the only desk in the living room, the washing machine
+    # in the bathroom
+    (h,) = load_check("plain4").houses
+    assert plain4_faults(h) == []
+    assert sum(" " in o for o in h.objects) >= 10  # `wooden spoon`, `cell phone`, ...
+    assert rooms_with_few_things(h) == []
+    # desk things have only the living room's desk, laundry things only the bathroom's machine
+    assert {r for r, _ in h.objects["notepad"]} == {"living room"}
+    assert {r for r, _ in h.objects["laundry detergent"]} == {"bathroom"}
+    # the check can fail: a made-up name, a wrong room, the desk in the nursery, plain3's objects
+    assert plain4_faults(renamed(h, "cereal", "zorblax")) == ["unpublished 'zorblax'"]
+    assert plain4_faults(room_renamed(h, "nursery", "study"))[0].startswith("rooms ")
+    desk = tuple(p for p in h.places if p[1] != "desk") + (("nursery", "desk"),)
+    assert plain4_faults(CheckHouse(h.name, desk, {})) == [
+        "0 objects", "the desk is not the living room's alone"]
+    assert "more than a third of plain3's objects" in plain4_faults(with_objects_of(h, "plain3"))
