@@ -176,6 +176,12 @@ def plain_faults(h: CheckHouse, rooms: set[str], sizes: range, *older: str) -> l
         faults.append(f"{len(h.objects)} objects")
     if room_kinds(h) != rooms:
         faults.append(f"rooms {sorted(map(str, room_kinds(h)))}")
+    return faults + copied_from(h, *older)
+
+
+def copied_from(h: CheckHouse, *older: str) -> list[str]:
+    """The ``older`` sets that share more than a third of a house's object names."""
+    faults = []
     for name in older:
         (old,) = load_check(name).houses
         if len({_key(o) for o in h.objects} & {_key(o) for o in old.objects}) * 3 > len(h.objects):
@@ -271,3 +277,70 @@ def test_the_fourth_plain_house_is_a_city_flat_with_its_desk_in_the_living_room(
     assert plain4_faults(CheckHouse(h.name, desk, {})) == [
         "0 objects", "the desk is not the living room's alone"]
     assert "more than a third of plain3's objects" in plain4_faults(with_objects_of(h, "plain3"))
+
+
+#: mixed4's room kinds: seven rooms with a kids' room, a home office and an entry hallway
+MIXED4_ROOMS = {"kitchen", "living_room", "bedroom", "childs_room", "bathroom", "home_office",
+                "corridor"}
+MIXED4_LISTS = ("ai2thor", "lvis", "hssd", "scannet200", "housekeep", "objects365")
+
+
+def mixed4_styles(h: CheckHouse) -> dict[str, list[str]]:
+    """A mixed house's object names by convention: AI2-THOR CamelCase, lower-case snake_case
+    (LVIS's senses and hyphens as published: `first-aid_kit`), free text in lower-case words
+    (`rag doll`, `file (tool)`) and Objects365 names as published (`Wallet/Purse`)."""
+    lists = on_lists(MIXED4_LISTS)
+    return {
+        "camel": [o for o in h.objects
+                  if "ai2thor" in lists(o) and re.fullmatch(r"[A-Z][A-Za-z]+", o)],
+        "snake": [o for o in h.objects if o == o.lower() and " " not in o],
+        "words": [o for o in h.objects if o == o.lower() and " " in o],
+        "objects365": [o for o in h.objects if lists(o) == {"objects365"} and o[0].isupper()],
+    }
+
+
+def mixed4_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being mixed4's shape: a name on no public list, an object in no
+    convention of the mix, receptacles or rooms not mixed, another set of room kinds, the
+    washer-dryer outside the hallway, too few or too many objects, a room few things belong in,
+    or more than a third of an earlier mixed house's objects."""
+    faults = [f"unpublished {n!r}" for n in unpublished(h, on_lists(MIXED4_LISTS))]
+    styles = mixed4_styles(h)
+    if sum(map(len, styles.values())) != len(h.objects):
+        faults.append("an object in no convention")
+    need = {"camel": 15, "snake": 15, "words": 8, "objects365": 3}
+    faults += [f"{len(styles[s])} {s}" for s, n in need.items() if len(styles[s]) < n]
+    if not 50 <= len(h.objects) <= 60:
+        faults.append(f"{len(h.objects)} objects")
+    recs = [rec for _, rec in h.places]
+    if not (sum(r[0].isupper() for r in recs) >= 10 and sum("_" in r for r in recs) >= 5
+            and sum(" " in r for r in recs) >= 3):
+        faults.append("receptacles not mixed")
+    rooms = {r for r, _ in h.places}
+    if not (any(r[0].isupper() for r in rooms) and any("_" in r for r in rooms)
+            and any(" " in r for r in rooms)):
+        faults.append("rooms not mixed")
+    if room_kinds(h) != MIXED4_ROOMS:
+        faults.append(f"rooms {sorted(map(str, room_kinds(h)))}")
+    if rooms_of(h, "washer_dryer") != {"corridor"}:
+        faults.append("the washer-dryer is not the hallway's")
+    faults += [f"few things in {room}" for room in rooms_with_few_things(h)]
+    return faults + copied_from(h, "mixed", "mixed2", "mixed3")
+
+
+def test_the_fourth_mixed_house_names_a_seven_room_house_as_a_merged_scene_graph_would():
+    # mixed4: CamelCase, snake_case, free text and Objects365 names in one graph, seven rooms
+    # with a kids' room, a home office and an entry hallway whose closet holds the washer-dryer
+    (h,) = load_check("mixed4").houses
+    assert mixed4_faults(h) == []
+    assert not room_kinds(h) & {"garage", "laundry_room", "utility_room", "dining_room"}
+    assert any("(" in o for o in mixed4_styles(h)["words"])  # LVIS's senses: `file (tool)`
+    # the bedroom's SideTable and the living room's are two places
+    assert {r for r, rec in h.places if rec == "SideTable"} == {"LivingRoom", "master_bedroom"}
+    # the check can fail: a made-up name, the hallway called a garage, mixed3's objects
+    assert mixed4_faults(renamed(h, "Egg", "Zorblax")) == ["unpublished 'Zorblax'",
+                                                           "an object in no convention"]
+    faults = mixed4_faults(room_renamed(h, "Hallway", "Garage"))
+    assert any(f.startswith("rooms ") for f in faults)
+    assert "the washer-dryer is not the hallway's" in faults
+    assert "more than a third of mixed3's objects" in mixed4_faults(with_objects_of(h, "mixed3"))
