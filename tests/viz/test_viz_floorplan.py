@@ -130,3 +130,34 @@ def test_a_plan_drawn_aside_is_the_same_picture(plan, tmp_path, monkeypatch):
     monkeypatch.delattr(os, "fork")
     aside = PlotAside(plan, tmp_path / "nofork.png")
     assert aside.pid == 0 and aside.wait().exists()
+
+
+def test_a_killed_drawing_child_is_said_and_drawn_here(plan, tmp_path, monkeypatch, capsys):
+    """A child ended by a signal (as the out-of-memory killer does) is named on stderr and the
+    plan is drawn in this process; a child's error is not said twice (wait raises it)."""
+    import os
+    import signal
+    import time
+
+    from tidyscene.errors import InputError
+    from tidyscene.viz import floorplan
+
+    parent, draw = os.getpid(), floorplan.plot_plan
+
+    def slow_in_child(p, path):
+        if os.getpid() != parent:
+            time.sleep(60)
+        return draw(p, path)
+
+    monkeypatch.setattr(floorplan, "plot_plan", slow_in_child)
+    aside = floorplan.PlotAside(plan, tmp_path / "killed.png")
+    os.kill(aside.pid, signal.SIGKILL)
+    got = aside.wait()
+    assert np.array_equal(_rgb(got), _rgb(draw(plan, tmp_path / "here.png")))
+    err = capsys.readouterr().err
+    assert "drawing process was killed (SIGKILL); drawing killed.png here" in err
+    monkeypatch.undo()
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(InputError, match="cannot write"):
+        floorplan.PlotAside(plan, tmp_path / "file" / "p.png").wait()
+    assert capsys.readouterr().err == ""

@@ -435,7 +435,8 @@ class PlotAside:
     the plan file and the report as long again; on a machine with a free core the two overlap.
     :meth:`wait` gives the path once the child has written it; where the child failed (or the
     platform cannot fork) the plan is drawn in this process then, so an error is raised here
-    as it would be without a child.
+    as it would be without a child; a child killed by a signal is said on stderr first, as
+    the drawing here will not repeat that.
     """
 
     def __init__(self, plan: Plan, path: str | Path):
@@ -471,7 +472,15 @@ class PlotAside:
             with os.fdopen(self.read, "rb") as f:
                 got = f.read()
             _, status = os.waitpid(self.pid, 0)
-            if os.waitstatus_to_exitcode(status) != 0:
+            code = os.waitstatus_to_exitcode(status)
+            if code < 0:  # killed (the kernel's out-of-memory killer, a user): say so
+                import signal
+                import sys
+
+                print(f"tidyscene: the floor plan's drawing process was killed "
+                      f"({signal.Signals(-code).name}); drawing {self.path.name} here",
+                      file=sys.stderr)
+            if code != 0:  # an error in the child is raised by the drawing here
                 got = b""
         t0 = time.perf_counter()
         if not got:
