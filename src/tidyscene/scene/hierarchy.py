@@ -36,6 +36,7 @@ eigenvalue), and then either grouping is as good (docs/history.md: what was comp
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
@@ -144,9 +145,16 @@ def _kmeans(emb: np.ndarray, k: int, seed: int) -> np.ndarray:
     seeds = _plusplus_starts(x, k, rng, N_INIT)
     if seeds is None:  # a start ran out of distinct points: each start on its own, as before
         rng.bit_generator.state = state
+    return _lowest_inertia(_lloyd(x, seeds[s] if seeds is not None else _plusplus(x, k, rng))
+                           for s in range(N_INIT))
+
+
+def _lowest_inertia(starts: Iterable[tuple[np.ndarray, float]]) -> np.ndarray:
+    """The labels of the start with the lowest inertia, the first among near-equals: a later
+    start must be lower by more than 1e-12, so rounding never picks. ``starts`` is consumed
+    in order (a generator keeps :func:`_kmeans`'s random draws in their order)."""
     best, best_inertia = None, np.inf
-    for s in range(N_INIT):
-        lab, inertia = _lloyd(x, seeds[s] if seeds is not None else _plusplus(x, k, rng))
+    for lab, inertia in starts:
         if inertia < best_inertia - 1e-12:
             best, best_inertia = lab, inertia
     return best
@@ -301,13 +309,12 @@ def _kmeans_group(problems: list[tuple[np.ndarray, int]], seed: int) -> list[np.
             continue
         n, k = len(x), int(ks[r])
         xx = (x * x).sum(1)
-        best, best_inertia = None, np.inf
+        starts = []
         for s in range(N_INIT):  # the inertia as _lloyd computes it, from the same centres
             c = np.ascontiguousarray(centres[r, s, :k, :x.shape[1]])
-            inertia = float(_sq_dist(x, c, xx)[np.arange(n), lab[r, s, :n]].sum())
-            if inertia < best_inertia - 1e-12:
-                best, best_inertia = lab[r, s, :n].copy(), inertia
-        out.append(best)
+            starts.append((lab[r, s, :n], float(_sq_dist(x, c, xx)[np.arange(n),
+                                                                     lab[r, s, :n]].sum())))
+        out.append(_lowest_inertia(starts).copy())
     return out
 
 
