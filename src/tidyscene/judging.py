@@ -72,6 +72,10 @@ class JudgeRequest:
     # household knowledge reads them to send an object whose usual room the house lacks to
     # its usual kind of receptacle wherever that stands
     house_rooms: tuple[str, ...] = ()
+    # the (room category, receptacle category) pairs of the house's receptacles (empty: not
+    # known); the prior's household knowledge reads them for the rooms furnished as a room the
+    # house lacks (an open-plan kitchen with a sofa and a coffee table is its sitting room)
+    house_places: frozenset[tuple[str, str]] = frozenset()
 
 
 @dataclass
@@ -122,10 +126,12 @@ class PlaceScores(Protocol):
 class RatesPlacesAtOnce(Protocol):
     """A judge that rates every place of a house for a subject in one vectorised call."""
 
-    def place_table(self, places: Sequence[Place],
-                    house_rooms: tuple[str, ...]) -> PlaceScores | None:
-        """The table over ``places`` of a house with these room categories (what the pairs'
-        requests carry: :attr:`JudgeRequest.house_rooms`); None when this judge cannot
+    def place_table(self, places: Sequence[Place], house_rooms: tuple[str, ...],
+                    house_places: frozenset[tuple[str, str]] = frozenset(),
+                    ) -> PlaceScores | None:
+        """The table over ``places`` of a house with these room categories and (room,
+        receptacle) categories (what the pairs' requests carry: :attr:`JudgeRequest.house_rooms`,
+        :attr:`JudgeRequest.house_places`); None when this judge cannot
         tabulate them (e.g. it reads more of each place than its categories)."""
         ...
 
@@ -138,7 +144,8 @@ class ReportsPartsAtOnce(Protocol):
     ``extra`` parts ``rate`` reports per pair (``house_rooms``: what the pairs' requests
     carry); None when this judge cannot tabulate them."""
 
-    def place_parts(self, places: Sequence[Place], house_rooms: tuple[str, ...]) -> Any | None:
+    def place_parts(self, places: Sequence[Place], house_rooms: tuple[str, ...],
+                    house_places: frozenset[tuple[str, str]] = frozenset()) -> Any | None:
         ...
 
 
@@ -162,12 +169,15 @@ class KnowsPlaces(Protocol):
         ...
 
     def table_credit(self, category: str, room_category: str, receptacle_category: str,
-                     house_rooms: tuple[str, ...] = ()) -> float:
+                     house_rooms: tuple[str, ...] = (),
+                     house_places: frozenset[tuple[str, str]] = frozenset()) -> float:
         """The table's credit (0-1) for one place (of a house with these rooms)."""
         ...
 
     def table_match(self, category: str, room_category: str, receptacle_category: str,
-                    house_rooms: tuple[str, ...] = ()) -> tuple[int, str] | None:
+                    house_rooms: tuple[str, ...] = (),
+                    house_places: frozenset[tuple[str, str]] = frozenset(),
+                    ) -> tuple[int, str] | None:
         """Which of the table's places credits this place, and how; None: no credit."""
         ...
 

@@ -182,6 +182,60 @@ def test_the_hall_closet_stands_in_for_a_cleaning_cupboard(kn):
                               frozenset(flat)) == (0, "kind stands in")
 
 
+def test_a_room_furnished_as_a_missing_room_serves_as_it(kn):
+    # an open-plan kitchen with the sofa and the coffee table is the sitting room, a utility
+    # room with the coat rack and the shoe rack by the back door the entry
+    rooms = ("kitchen", "bedroom", "study", "bathroom", "garage", "utility room")
+    places = frozenset({("kitchen", "couch"), ("kitchen", "coffee table"),
+                        ("kitchen", "dining table"), ("kitchen", "basket"),
+                        ("utility room", "coat rack"), ("utility room", "shoe rack"),
+                        ("utility room", "shelf"), ("bedroom", "chest of drawers"),
+                        ("bedroom", "armchair"), ("garage", "shelves")})
+    house = kn.house(rooms)
+    assert kn.room_roles(places, house) == {"kitchen": frozenset({"living_room"}),
+                                            "utility_room": frozenset({"corridor"})}
+
+    def term(obj, room, rec, at=places):
+        return kn.term(obj, room, rec, 0.0, house=rooms, places=at)
+
+    # the vase to the dining table, not to whatever shelf scores high: the house has a
+    # sitting room, so the living room's shelf is not its usual place "anywhere"
+    assert term("vase", "utility room", "shelf") == 0.0
+    assert term("vase", "utility room", "shelf", frozenset()) > 0  # without the furniture
+    assert term("vase", "kitchen", "dining table") > 0
+    # the gloves by the door they are worn out of, before the bedroom's chest of drawers
+    assert term("gloves", "utility room", "coat rack") >= term(
+        "gloves", "bedroom", "chest of drawers") > 0
+    assert kn.term_match("gloves", "utility room", "coat rack", 0.0, rooms, places) == (
+        1, "serves")
+    # a room furnished as the entry need not have a hall table: the kinds standing in count
+    assert kn.term_match("gloves", "utility room", "side table", 0.0, rooms,
+                         places | {("utility room", "side table")}) == (0, "kind stands in")
+    # toys to the basket of the sitting room (it stands in for a playroom), not the garage
+    assert term("lego", "kitchen", "basket") > 0 == term("lego", "garage", "shelves")
+    # one piece alone makes no room: an armchair in the bedroom
+    alone = frozenset({("bedroom", "armchair"), ("kitchen", "dining table")})
+    assert kn.room_roles(alone, house) == {}
+    # a house with the room keeps its own: no room is furnished as a room it has
+    assert kn.room_roles(places | {("living room", "sofa")},
+                         kn.house((*rooms, "living room"))) == {
+        "utility_room": frozenset({"corridor"})}
+
+
+def test_a_toy_boxs_things_go_in_a_box_or_basket_of_the_room(kn):
+    # a child's room with a storage bin and no toy box: the ball in the bin, not on a shelf
+    house = ("kids room", "kitchen", "bedroom", "hallway")
+    assert kn.term("soccer ball", "kids room", "storage bin", 0.0, house=house) > 0
+    assert kn.term("soccer ball", "kids room", "shelf", 0.0, house=house) == 0.0
+    # a basket is a laundry basket in a bedroom, a storage basket in a living room; a bin
+    # there is the waste bin
+    assert kn.receptacle_kind("basket", "bedroom") == "laundry_basket"
+    assert kn.receptacle_kind("basket", "living_room") == "storage_box"
+    assert kn.receptacle_kind("bin", "living_room") == "trash_can"
+    toys = frozenset(("toy_box", "storage_box"))
+    assert toys in kn.kin and toys not in knowledge(2).related  # matcher 3's only
+
+
 @pytest.mark.parametrize(("stands_in", "error"), [
     ("{shoe_rack: [shelf]}", "generic kind 'shelf'"),
     ("{shoe_rack: [no_such_kind]}", "unknown or own kind 'no_such_kind'"),
@@ -283,6 +337,9 @@ def test_an_iron_without_a_laundry_room_goes_in_the_wardrobe(kn):
     ("senses: {no_such_name: sponge}", "not a table name"),
     ("senses: {dish_rag: no_such_entry}", "unknown entry 'no_such_entry'"),
     ("receptacle_kinds: {toilet: [loo]}", "'toilet' is a kind already"),
+    ("room_furnished_as: {no_such_room: [sofa, coffee_table]}", "unknown room or kind"),
+    ("room_furnished_as: {living_room: [sofa, no_such_kind]}", "unknown room or kind"),
+    ("related: {toy_box: [no_such_kind]}", "unknown kind 'no_such_kind'"),
 ])
 def test_a_place_refinement_naming_unknown_things_is_refused(tmp_path, section, error):
     key = section.split(":")[0]

@@ -76,8 +76,9 @@ def test_every_housekeep_room_and_receptacle_name_keeps_matcher_1s_kind(kn, k1, 
 def test_housekeep_credits_are_matcher_1s_except_a_room_serving_as_another(kn, k1, ann,
                                                                            shipped):
     """Every annotated object at every annotated place, and at every shipped house's places
-    with that house's rooms: the credit is matcher 1's, except that a room serving as another
-    (a child's room as a bedroom) may gain that room's places; it never loses."""
+    with that house's rooms and receptacles: the credit is matcher 1's, except that a room
+    serving as another (a child's room as a bedroom) may gain that room's places; it never
+    loses."""
     served = set(kn.serves)
     gained = 0
     places = list(zip(ann.place_rooms, ann.place_receptacles, strict=True))
@@ -90,10 +91,11 @@ def test_housekeep_credits_are_matcher_1s_except_a_room_serving_as_another(kn, k
     assert gained  # the child's room's bedroom places
     objects = ann.objects[::7]
     for recs in shipped.values():
-        house = tuple(sorted({r for r, _ in recs}))
+        house, places = tuple(sorted({r for r, _ in recs})), frozenset(recs)
         for o in objects:
-            for room, rec in set(recs):
-                a, b = kn.term(o, room, rec, 0.0, house=house), k1.term(o, room, rec, 0.0)
+            for room, rec in places:
+                a = kn.term(o, room, rec, 0.0, house=house, places=places)
+                b = k1.term(o, room, rec, 0.0)
                 assert a == b or (a > b and kn.room(room) in served), (o, room, rec)
 
 

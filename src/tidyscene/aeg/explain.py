@@ -189,6 +189,7 @@ class Grounding:
     _best: dict[tuple[str, str], list[tuple[float, str]]] | None = field(
         default=None, init=False, repr=False)
     _keys: list[tuple[str, str]] | None = field(default=None, init=False, repr=False)
+    _places: frozenset[tuple[str, str]] | None = field(default=None, init=False, repr=False)
     _notes: dict[tuple, str | None] = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -242,6 +243,7 @@ class Grounding:
                         wording="place", subject_id=c, subject_category=c, subject_text="",
                         place_id=f"{room}|{cat}", place_category=cat, room_category=room,
                         place_text="", task=self.task, house_rooms=house,
+                        house_places=self._house_places(),
                     )
                     for room, cat in places
                     for c in vocab
@@ -346,6 +348,12 @@ class Grounding:
     def _house(self) -> tuple[str, ...]:
         return tuple(sorted({r.category for r in self.g.rooms}))
 
+    def _house_places(self) -> frozenset[tuple[str, str]]:
+        """The house's (room, receptacle) categories, as the plan's requests carry them."""
+        if self._places is None:
+            self._places = frozenset(self._place_key(r) for r in self.g.receptacles)
+        return self._places
+
     def table_note(self, obj: SceneObject, dst: SceneObject) -> str | None:
         """What the judge's household knowledge table says of this move, where the judge has
         one and it knows the object (:class:`~tidyscene.judging.KnowsPlaces`, an optional
@@ -365,8 +373,12 @@ class Grounding:
         return self._notes[key]
 
     def _table_note(self, obj: SceneObject, dst: SceneObject) -> str | None:
-        places_of, credit = self.judge.table_places, self.judge.table_credit
-        house = self._house()
+        places_of = self.judge.table_places
+        house, spots = self._house(), self._house_places()
+
+        def credit(category: str, room: str, cat: str, house: tuple[str, ...]) -> float:
+            return self.judge.table_credit(category, room, cat, house, spots)
+
         t = places_of(obj.category, house)
         if t is None or not t.places:
             return None
@@ -375,7 +387,7 @@ class Grounding:
         listed = _list([_table_place(room, kind) for room, kind in t.places], limit=3,
                        the=False)
         room, cat = self._place_key(dst)
-        fit = self.judge.table_match(obj.category, room, cat, house)
+        fit = self.judge.table_match(obj.category, room, cat, house, spots)
         if fit is None and credit(obj.category, room, cat, house) > 0:
             fit = (None, "place")  # a judge without table_match: credited, fit unknown
         if fit is not None:

@@ -141,7 +141,7 @@ class PlaceTable:
         if not isinstance(judge, RatesPlacesAtOnce):
             return None
         fn = judge.place_table([(r.id, ctx.room_category(r), r.category) for r in receptacles],
-                               ctx.house_rooms)
+                               ctx.house_rooms, house_places=ctx.house_places)
         return cls(fn, receptacles, keep) if fn is not None else None
 
     def retrieve(self, subject: SceneObject, exclude: str | None,
@@ -326,7 +326,8 @@ class _Planning:
         # rate() would report them for the pair's request
         self.part_table = (
             scorer.place_parts([(r.id, self.ctx.room_category(r), r.category)
-                                for r in self.receptacles], self.ctx.house_rooms)
+                                for r in self.receptacles], self.ctx.house_rooms,
+                               house_places=self.ctx.house_places)
             if table is not None and self.read_parts and isinstance(scorer, ReportsPartsAtOnce)
             else None)
         self.room_array = np.array([self.room_of[r.id] for r in self.receptacles], dtype=object)

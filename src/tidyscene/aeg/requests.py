@@ -38,6 +38,9 @@ class Context:
         self.area_name = {m: a.name for a in g.areas if a.name for m in a.members}
         #: the house's room categories, as every placement request carries them
         self.house_rooms = tuple(sorted({r.category for r in g.rooms}))
+        #: the house's (room category, receptacle category) pairs, as they carry them too
+        self.house_places = frozenset((self.room_category(r), r.category)
+                                      for r in g.receptacles)
         self._held_by: dict[str, tuple[tuple[str, ...], dict[str, list[int]]]] = {}
 
     def _held(self, place_id: str, subject_id: str) -> tuple[str, ...]:
@@ -92,6 +95,7 @@ class Context:
             area_name=self.area_name.get(place.id) if place is not None else None,
             task=self.task,
             house_rooms=self.house_rooms,
+            house_places=self.house_places,
         )
 
     def room_request(self, subject: SceneObject, room_id: str) -> JudgeRequest:
@@ -108,6 +112,7 @@ class Context:
             place_text="",
             task=self.task,
             house_rooms=self.house_rooms,
+            house_places=self.house_places,
         )
 
     def activity_request(self, activity: str, obj: SceneObject) -> JudgeRequest:

@@ -206,27 +206,30 @@ class PreferenceJudge:
         return self.base.table_places(category, house_rooms)
 
     def table_credit(self, category: str, room_category: str, receptacle_category: str,
-                     house_rooms: tuple[str, ...] = ()) -> float:
+                     house_rooms: tuple[str, ...] = (),
+                     house_places: frozenset[tuple[str, str]] = frozenset()) -> float:
         if not isinstance(self.base, KnowsPlaces):
             return 0.0
         return self.base.table_credit(category, room_category, receptacle_category,
-                                      house_rooms)
+                                      house_rooms, house_places)
 
     def table_match(self, category: str, room_category: str, receptacle_category: str,
-                    house_rooms: tuple[str, ...] = ()):
+                    house_rooms: tuple[str, ...] = (),
+                    house_places: frozenset[tuple[str, str]] = frozenset()):
         if not isinstance(self.base, KnowsPlaces):
             return None
         return self.base.table_match(category, room_category, receptacle_category,
-                                     house_rooms)
+                                     house_rooms, house_places)
 
-    def place_table(self, places: Sequence[Place],
-                    house_rooms: tuple[str, ...]) -> _PreferenceTable | None:
+    def place_table(self, places: Sequence[Place], house_rooms: tuple[str, ...],
+                    house_places: frozenset[tuple[str, str]] = frozenset(),
+                    ) -> _PreferenceTable | None:
         """The base judge's place table (:class:`~tidyscene.judging.RatesPlacesAtOnce`) with
         the pins and the examples' scores put in, as :meth:`rate` puts them: the same numbers
         for every place, in one call per subject."""
         if not isinstance(self.base, RatesPlacesAtOnce):
             return None
-        base = self.base.place_table(places, house_rooms)
+        base = self.base.place_table(places, house_rooms, house_places=house_places)
         return _PreferenceTable(self, base, [p[0] for p in places]) if base is not None else None
 
     def _pinned_parts(self, score: float) -> dict[str, float]:

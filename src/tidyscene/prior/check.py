@@ -156,6 +156,7 @@ def load_check(path: str | Path = CHECK_FILE) -> CheckSet:
 def house_requests(house: CheckHouse) -> list[JudgeRequest]:
     """Placement requests for every object x every place of ``house`` (object-major)."""
     rooms = tuple(sorted({room for room, _ in house.places}))
+    places = frozenset(house.places)
     return [
         JudgeRequest(
             wording="place",
@@ -167,6 +168,7 @@ def house_requests(house: CheckHouse) -> list[JudgeRequest]:
             room_category=room,
             place_text=f"{phrase(rec)} in the {phrase(room)}",
             house_rooms=rooms,
+            house_places=places,
         )
         for obj in house.objects
         for room, rec in house.places

@@ -158,6 +158,19 @@ class TableLoading:
                 raise ValueError(f"receptacle_stands_in {kind!r}: generic kind "
                                  f"{sorted(generic & set(bare))[0]!r}")
             self.kind_stands_in[kind] = tuple(others)
+        for room, marks in (data.get("room_furnished_as") or {}).items():
+            # the kinds that furnish a room: two of them in another room make it serve as one
+            bad = [k for k in marks if k not in kinds]
+            if room not in rooms or bad:
+                raise ValueError(f"room_furnished_as {room!r}: unknown room or kind "
+                                 f"{(bad or [room])[0]!r}")
+            self.furnished_as[room] = frozenset(marks)
+        for kind, others in (data.get("related") or {}).items():
+            # kinds of one family the table does not relate (a toy box is a box for toys)
+            bad = [k for k in (kind, *others) if k not in kinds]
+            if bad:
+                raise ValueError(f"related {kind!r}: unknown kind {bad[0]!r}")
+            self.kin |= {frozenset((kind, k)) for k in others}
         for spelling, by_room in (data.get("receptacles_by_room") or {}).items():
             for room, kind in by_room.items():
                 if room not in rooms or kind not in kinds:

@@ -103,13 +103,15 @@ class _CategoryTable:
     house's room categories, which every request carries)."""
 
     def __init__(self, judge: PriorJudge, places: list[tuple[str, str]],
-                 house_rooms: tuple[str, ...]):
+                 house_rooms: tuple[str, ...],
+                 house_places: frozenset[tuple[str, str]] = frozenset()):
         self.judge = judge
         self.uniq = list(dict.fromkeys(places))
         # the graph's rooms, as the requests of ``rate`` carry them: not the rooms of the
         # places, which miss a room without receptacles and add the placeholder room of a
         # place outside every room, and so may read the house otherwise
         self.house = tuple(house_rooms)
+        self.house_places = frozenset(house_places)
         pos = {k: i for i, k in enumerate(self.uniq)}
         self.idx = np.array([pos[k] for k in places], dtype=np.int64)
         self.memo: dict[str, np.ndarray] = {}  # houses repeat categories: one row per category
@@ -130,6 +132,7 @@ class _CategoryTable:
                     room_category=room,
                     place_text="",
                     house_rooms=self.house,
+                    house_places=self.house_places,
                 )
                 for room, cat in self.uniq
             ]
@@ -143,10 +146,12 @@ class _CategoryParts:
     """The prior's parts table: like :class:`_CategoryTable`, the parts of each place."""
 
     def __init__(self, judge: PriorJudge, places: list[tuple[str, str]],
-                 house_rooms: tuple[str, ...]):
+                 house_rooms: tuple[str, ...],
+                 house_places: frozenset[tuple[str, str]] = frozenset()):
         self.judge = judge
         self.uniq = list(dict.fromkeys(places))
         self.house = tuple(house_rooms)
+        self.house_places = frozenset(house_places)
         pos = {k: i for i, k in enumerate(self.uniq)}
         self.idx = np.array([pos[k] for k in places], dtype=np.int64)
         self.memo: dict[str, dict[str, np.ndarray]] = {}
@@ -159,7 +164,8 @@ class _CategoryParts:
             reqs = [
                 JudgeRequest(wording="place", subject_id="", subject_category=subject_category,
                              subject_text="", place_id="", place_category=cat,
-                             room_category=room, place_text="", house_rooms=self.house)
+                             room_category=room, place_text="", house_rooms=self.house,
+                             house_places=self.house_places)
                 for room, cat in self.uniq
             ]
             got: dict = {}
@@ -237,8 +243,8 @@ class PriorJudge:
 
             kn = table(self.model.knowledge_reading)
             k = kn.terms(
-                [(r.subject_category, r.room_category, r.place_category, r.house_rooms)
-                 for r in requests],
+                [(r.subject_category, r.room_category, r.place_category, r.house_rooms,
+                  r.house_places) for r in requests],
                 self.model.knowledge_other_room,
             )
             # whether the table names the subject, and the gate, are the subject's (in its
@@ -297,11 +303,13 @@ class PriorJudge:
         """P(correct place) for placement requests, in order."""
         return _sigmoid(self.logits(requests, parts))
 
-    def place_table(self, places: Sequence[Place],
-                    house_rooms: tuple[str, ...]) -> _CategoryTable | None:
+    def place_table(self, places: Sequence[Place], house_rooms: tuple[str, ...],
+                    house_places: frozenset[tuple[str, str]] = frozenset(),
+                    ) -> _CategoryTable | None:
         """``(subject id, category) -> 100 * P(correct)`` over many places (id, room
-        category, receptacle category) of a house with these room categories (what the
-        requests carry: :attr:`~tidyscene.judging.JudgeRequest.house_rooms`): the
+        category, receptacle category) of a house with these room categories and (room,
+        receptacle) categories (what the requests carry:
+        :attr:`~tidyscene.judging.JudgeRequest.house_rooms`, ``house_places``): the
         :class:`~tidyscene.judging.RatesPlacesAtOnce` ability.
 
         Planning rates every receptacle of the house for every misplaced object, and one
@@ -313,10 +321,12 @@ class PriorJudge:
         """
         if self.context is not None and self.context.weight:
             return None
-        return _CategoryTable(self, [(room, cat) for _, room, cat in places], house_rooms)
+        return _CategoryTable(self, [(room, cat) for _, room, cat in places], house_rooms,
+                              house_places)
 
-    def place_parts(self, places: Sequence[Place],
-                    house_rooms: tuple[str, ...]) -> _CategoryParts | None:
+    def place_parts(self, places: Sequence[Place], house_rooms: tuple[str, ...],
+                    house_places: frozenset[tuple[str, str]] = frozenset(),
+                    ) -> _CategoryParts | None:
         """``(subject id, category) -> {part: array over places}``: the parts :meth:`rate`
         reports for each placement (:func:`_parts`: towers, credit, gate, named) over many
         places (id, room category, receptacle category) at once, ``house_rooms`` being what
@@ -329,7 +339,8 @@ class PriorJudge:
         :meth:`probabilities`, as :meth:`rate` asks. None when the context term is on."""
         if self.context is not None and self.context.weight:
             return None
-        return _CategoryParts(self, [(room, cat) for _, room, cat in places], house_rooms)
+        return _CategoryParts(self, [(room, cat) for _, room, cat in places], house_rooms,
+                              house_places)
 
     def placement_scores(self, requests: list[JudgeRequest]) -> np.ndarray:
         """``100 * P(correct)`` of placement requests: the scores :meth:`rate` gives them,
@@ -378,7 +389,8 @@ class PriorJudge:
         return TablePlaces(kind=m.entry.kind, exact=m.how == "exact", places=m.entry.places)
 
     def table_credit(self, category: str, room_category: str, receptacle_category: str,
-                     house_rooms: tuple[str, ...] = ()) -> float:
+                     house_rooms: tuple[str, ...] = (),
+                     house_places: frozenset[tuple[str, str]] = frozenset()) -> float:
         """The table's credit (0-1, match strength included) for one place, as the judge's
         knowledge term reads it (``house_rooms``: the house's room categories, as the
         placement requests carry them)."""
@@ -388,10 +400,12 @@ class PriorJudge:
 
         return table(self.model.knowledge_reading).term(
             category, room_category, receptacle_category, self.model.knowledge_other_room,
-            house=tuple(house_rooms))
+            house=tuple(house_rooms), places=frozenset(house_places))
 
     def table_match(self, category: str, room_category: str, receptacle_category: str,
-                    house_rooms: tuple[str, ...] = ()) -> tuple[int, str] | None:
+                    house_rooms: tuple[str, ...] = (),
+                    house_places: frozenset[tuple[str, str]] = frozenset(),
+                    ) -> tuple[int, str] | None:
         """Which of the table's places for ``category`` credits this place, and how
         (:meth:`tidyscene.prior.knowledge.Knowledge.place_match`): ``(index into
         table_places(category).places, how)``, or None where the table gives it no credit."""
@@ -402,7 +416,7 @@ class PriorJudge:
 
         return table(self.model.knowledge_reading).term_match(
             category, room_category, receptacle_category, self.model.knowledge_other_room,
-            house=tuple(house_rooms))
+            house=tuple(house_rooms), places=frozenset(house_places))
 
     def _rate_rubbish(
         self, requests: list[JudgeRequest], rows: list[int], out: list[Judgement | None]

@@ -54,7 +54,13 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   in a bedroom is a nightstand, a ``bottom_cabinet`` in a bathroom a bathroom cabinet), then a
   vocabulary's receptacle aliases, then version 2's steps;
 - a room may serve as others (``room_serves``: a child's room is a bedroom too): their places
-  credit it at ``ROOM_ALSO``;
+  credit it at ``ROOM_ALSO``; so does a room furnished as a room the house lacks
+  (``room_furnished_as``, two of its kinds: an open-plan kitchen with the sofa and the coffee
+  table is the sitting room, a utility room with the coat rack and the shoe rack the entry),
+  read from the house's receptacles (the requests' ``house_places``): the house then has that
+  room, and the room stands in where it would;
+- kinds of one family the table does not relate (``related`` in the names file: a toy box and
+  a storage box) are related for matcher 3's names (the rule ``kin``);
 - a place of a room the house lacks (nor one serving as it) credits its kind in the rooms that
   stand in for that room (``room_stands_in``: a bedroom for a home office) at ``STAND_IN``, a
   rank later per later stand-in -- a generic kind (a shelf, a cabinet) only when the house has
@@ -249,6 +255,8 @@ class Knowledge(TableLoading, PlaceCredit):
         self.serves: dict[str, tuple[str, ...]] = {}  # room -> the rooms it also serves as
         self.stands_in: dict[str, tuple[str, ...]] = {}  # room -> rooms taking its things
         self.kind_stands_in: dict[str, tuple[str, ...]] = {}  # kind -> kinds taking its things
+        self.furnished_as: dict[str, frozenset[str]] = {}  # room -> the kinds furnishing it
+        self.kin: set[frozenset[str]] = set()  # matcher 3: kinds related beyond the table's
         self.strip_prefixes: tuple[str, ...] = ()
         self.vocabularies: dict[str, dict] = {}  # name -> the file's data (coverage, headers)
         if self.matcher >= 3:

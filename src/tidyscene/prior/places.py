@@ -34,6 +34,9 @@ import numpy as np
 
 from tidyscene.prior.entries import Entry
 
+#: the rooms each table room of a house is furnished as (:meth:`PlaceCredit.room_roles`)
+Roles = dict[str, frozenset[str]]
+
 #: From this many distinct (object, room, receptacle) questions a progress bar is drawn (on
 #: a terminal): objects in words that the table does not name are each embedded
 PROGRESS_FROM = 500
@@ -72,10 +75,15 @@ GENERIC_KINDS = frozenset({"cabinet", "shelf", "storage_box", "table", "carpet"}
 #: the kind but its part is not known (a plain ``Cabinet`` in a kitchen): halfway, in rank,
 #: between the named part (1) and another part (``DECAY``).
 PART_UNKNOWN = DECAY**0.5
+#: Matcher 3: a room holding this many of the kinds that furnish a room the house lacks
+#: (``room_furnished_as``: a sofa, a coffee table, a tv stand for a living room) serves as that
+#: room: one such piece may stand anywhere, two make the corner a room of that kind.
+FURNISHED_FROM = 2
 #: Matcher 3's place rules (module docstring): a named part before an unknown one, rooms that
-#: serve as others, rooms the house lacks. Reading 4 (:mod:`tidyscene.prior.reading`) keeps
-#: only ``serves`` for the names matcher 1 reads.
-RULES = frozenset({"parts", "serves", "absent"})
+#: serve as others, rooms the house lacks, rooms furnished as a missing one (``roles``), the
+#: kinds the names file relates (``kin``: a toy box and a storage box). Reading 4
+#: (:mod:`tidyscene.prior.reading`) keeps only ``serves`` for the names matcher 1 reads.
+RULES = frozenset({"parts", "serves", "absent", "roles", "kin"})
 
 
 class PlaceCredit:
@@ -89,7 +97,9 @@ class PlaceCredit:
     serves: dict[str, tuple[str, ...]]
     stands_in: dict[str, tuple[str, ...]]
     kind_stands_in: dict[str, tuple[str, ...]]
+    furnished_as: dict[str, frozenset[str]]
     related: set[frozenset[str]]
+    kin: set[frozenset[str]]
 
     @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
     def receptacle_part(self, category: str, room: str | None = None) -> str | None:
@@ -113,14 +123,16 @@ class PlaceCredit:
         other_room: float = OTHER_ROOM,
         house: frozenset[str] | None = None,
         rules: frozenset[str] | None = None,
+        roles: Roles | None = None,
     ) -> float:
         """How well (room, kind[, part]) matches the entry's places, 0..1 (module docstring);
         ``other_room``: the factor of a place of the right kind in another room. Matcher 3 also
         reads ``house``, the table rooms of the house (None: not known), for the rooms that
         serve as others and the places of rooms the house lacks. ``rules``: which of matcher
-        3's place rules apply (:data:`RULES`; None: all of them for matcher 3, none before)."""
+        3's place rules apply (:data:`RULES`; None: all of them for matcher 3, none before);
+        ``roles``: the rooms each room of the house is furnished as (:meth:`room_roles`)."""
         return max((c for _, c, _ in self._place_credits(entry, room, kind, part, other_room,
-                                                           house, rules)), default=0.0)
+                                                           house, rules, roles)), default=0.0)
 
     def place_match(
         self,
@@ -131,6 +143,7 @@ class PlaceCredit:
         other_room: float = OTHER_ROOM,
         house: frozenset[str] | None = None,
         rules: frozenset[str] | None = None,
+        roles: Roles | None = None,
     ) -> tuple[int, str] | None:
         """Which of the entry's places gives :meth:`place_credit` its value, and how it fits:
         ``"place"`` (its room and kind), ``"any room"`` (a ``*`` place), ``"part"`` (its room
@@ -143,7 +156,8 @@ class PlaceCredit:
         ``"related"`` (a kind of its family, or declared related). None: no credit. Explanations
         say which (:mod:`tidyscene.aeg.explain`)."""
         best = None
-        for i, c, how in self._place_credits(entry, room, kind, part, other_room, house, rules):
+        for i, c, how in self._place_credits(entry, room, kind, part, other_room, house, rules,
+                                             roles):
             if c > 0 and (best is None or c > best[0]):
                 best = (c, i, how)
         return None if best is None else (best[1], best[2])
@@ -153,7 +167,8 @@ class PlaceCredit:
             return RULES if self.matcher >= 3 else frozenset()
         return rules
 
-    def _place_credits(self, entry, room, kind, part, other_room, house, rules=None):
+    def _place_credits(self, entry, room, kind, part, other_room, house, rules=None,
+                       roles=None):
         """``(place index, credit, how)`` of every entry place that fits (:meth:`place_match`).
 
         Each place's credit is a room factor times a kind factor times ``DECAY ** i``, each
@@ -165,6 +180,13 @@ class PlaceCredit:
         rules = self._rules(rules)
         if "absent" not in rules:
             house = None
+        if house is None or "roles" not in rules:
+            roles = None
+        roles = roles or {}
+        # rooms the house has only as a room furnished as them (an open-plan kitchen's sitting
+        # corner is the living room): present, and serving as them, like a room_serves room
+        furnished = frozenset().union(*roles.values())
+        serving = (*self.serves.get(room, ()), *roles.get(room, ())) if room is not None else ()
         parts = kind in self.part_words
         # the absent-room rule speaks for the places of rooms the house lacks: a place of such
         # a room credits its kind in a room that stands in for it (room_stands_in: a bedroom
@@ -174,7 +196,7 @@ class PlaceCredit:
         # in: where the house has one of the object's rooms, they take only a specific kind
         # (a suitcase's closet shelf is no bedroom shelf beside the bedroom's wardrobe)
         none_present = house is not None and not any(
-            self.present(r, house) for r, _ in entry.places if r != "*")
+            self.present(r, house) or r in furnished for r, _ in entry.places if r != "*")
         absent_how = "absent room" if none_present else "usual room absent"
         # the usual kind of receptacle: the first place of a specific kind (a washing machine
         # after a laundry room's shelf, a desk)
@@ -182,27 +204,33 @@ class PlaceCredit:
                       if p.partition(":")[0] not in GENERIC_KINDS), None)
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
-            absent = house is not None and p_room != "*" and not self.present(p_room, house)
+            own = house is not None and p_room != "*" and self.present(p_room, house)
+            absent = house is not None and p_room != "*" and not own and p_room not in furnished
+            # a room furnished as the place's room need not have all its kinds: the kinds
+            # standing in count there as where the room is missing
+            lacking = absent or (house is not None and p_room in furnished and not own)
             # a kind standing in for the place's kind (a wardrobe for a shoe rack) takes the
             # place as its own kind would, a rank later per stand-in kind: for a place of a room
             # the house lacks, or of any room ("*"); never a generic kind (load refuses one)
             stand_kind = 1.0
-            if p_kind != kind and (absent or (house is not None and p_room == "*")):
+            if p_kind != kind and (lacking or (house is not None and p_room == "*")):
                 kinds = (*self.kind_stands_in.get(p_kind, ()),
-                         *(self.kind_stands_in.get(f"{p_room}/*", ()) if absent else ()))
-                at = self._stand_index(kinds, kind, room)
+                         *(self.kind_stands_in.get(f"{p_room}/*", ()) if lacking else ()))
+                at = self._stand_index(kinds, kind, room, serving)
                 if at is not None:
                     stand_kind = KIND_STAND_IN * DECAY ** at
                     p_kind, p_part = kind, ""
-            stands = ([r for r in self.stands_in.get(p_room, ()) if r in house]
+            stands = ([r for r in self.stands_in.get(p_room, ()) if r in house or r in furnished]
                       if absent and (none_present or p_kind not in GENERIC_KINDS) else [])
             applies = absent and _absent_applies(i, p_kind, none_present, usual)
             away = p_room not in (room, "*")
-            serves = ("serves" in rules and away and room is not None
-                      and p_room in self.serves.get(room, ()))
+            serves = "serves" in rules and away and p_room in serving
             # the first room standing in takes the place at STAND_IN, later ones a rank later
-            stand_in = (room in stands, STAND_IN * DECAY ** stands.index(room)
-                        if room in stands else 0.0, "stands in")
+            # (a room furnished as one standing in is that one)
+            at_stand = next((j for j, r in enumerate(stands)
+                             if r == room or r in roles.get(room, ())), None)
+            stand_in = (at_stand is not None, STAND_IN * DECAY ** at_stand
+                        if at_stand is not None else 0.0, "stands in")
             if p_kind == kind:
                 c, how = _best((
                     (p_room == room, 1.0, "place"),
@@ -216,7 +244,7 @@ class PlaceCredit:
                     # first room standing in (a shoe rack in the bedroom of a house without a
                     # hallway; desk things to the kids' room desk before the bedroom's
                     # nightstand; not a shelf: that would be whatever shelf the towers like)
-                    (away and applies and bool(stands) and room not in stands
+                    (away and applies and bool(stands) and at_stand is None
                      and p_kind not in GENERIC_KINDS, ABSENT_ROOM * DECAY, absent_how),
                 ))
                 f, k_how = _first((
@@ -227,7 +255,8 @@ class PlaceCredit:
                 ))
                 c *= f
                 how = k_how if k_how == "kind stands in" or how == "place" and k_how else how
-            elif _same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related:
+            elif (_same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related
+                  or "kin" in rules and frozenset((p_kind, kind)) in self.kin):
                 # a related kind counts in the place's room, one serving as it or standing in
                 # for it; not anywhere for a room the house lacks: the kin of a garage shelf
                 # anywhere is whatever shelf the towers like
@@ -242,16 +271,42 @@ class PlaceCredit:
                 continue
             yield i, c * DECAY**i, how
 
-    def _stand_index(self, kinds: tuple[str, ...], kind: str, room: str | None) -> int | None:
+    def _stand_index(self, kinds: tuple[str, ...], kind: str, room: str | None,
+                     serving: tuple[str, ...] = ()) -> int | None:
         """Where ``kind`` in ``room`` is among the kinds standing in (``receptacle_stands_in``,
         a kind or ``room/kind``: a wardrobe in a corridor is the hall closet, in a bedroom it
-        is not), or None."""
+        is not; ``serving``: the rooms ``room`` serves as), or None."""
         for j, k in enumerate(kinds):
             k_room, _, k_kind = k.rpartition("/")
-            if k_kind == kind and (not k_room or k_room == room
-                                   or room is not None and k_room in self.serves.get(room, ())):
+            if k_kind == kind and (not k_room or k_room == room or k_room in serving):
                 return j
         return None
+
+    @lru_cache(maxsize=256)  # noqa: B019 - one instance per process
+    def room_roles(self, places: frozenset[tuple[str, str]],
+                   house: frozenset[str] | None) -> Roles:
+        """The rooms each table room of a house is furnished as: a room the house lacks
+        (nor a room serving as it) whose furnishing kinds (``room_furnished_as``) stand, at
+        least :data:`FURNISHED_FROM` of them, in one room (an open-plan kitchen with a sofa and
+        a coffee table is the sitting room; a utility room with the coat rack and the shoe
+        rack by the back door is the entry). ``places``: the house's (room category,
+        receptacle category) pairs."""
+        if not places or house is None or not self.furnished_as:
+            return {}
+        kinds: dict[str, set[str]] = {}
+        for room_category, receptacle in places:
+            r = self.room(room_category)
+            k = self.receptacle_kind(receptacle, r) if r is not None else None
+            if k is not None:
+                kinds.setdefault(r, set()).add(k)
+        out = {}
+        for r, ks in sorted(kinds.items()):
+            got = frozenset(role for role, marks in self.furnished_as.items()
+                            if role != r and not self.present(role, house)
+                            and len(ks & marks) >= FURNISHED_FROM)
+            if got:
+                out[r] = got
+        return out
 
     def present(self, room: str, house: frozenset[str]) -> bool:
         """Whether a house of these table rooms has ``room``, or a room that serves as it."""
@@ -271,21 +326,25 @@ class PlaceCredit:
         receptacle: str,
         other_room: float = OTHER_ROOM,
         house: tuple[str, ...] = (),
+        places: frozenset[tuple[str, str]] = frozenset(),
     ) -> float:
         """Match strength times place credit for one (object, room, receptacle); ``house``,
-        the house's room categories (matcher 3 reads them; empty: not known)."""
+        the house's room categories, ``places`` its (room, receptacle) categories (matcher 3
+        reads them; empty: not known)."""
         m = self.match(obj)
         if m.entry is None:
             return 0.0
         r = self.room(room)
         at = r if self.matcher >= 3 else None
+        rooms = self.house(tuple(house)) if self.matcher >= 3 else None
         return m.strength * self.place_credit(
             m.entry,
             r,
             self.receptacle_kind(receptacle, at),
             self.receptacle_part(receptacle, at),
             other_room,
-            self.house(tuple(house)) if self.matcher >= 3 else None,
+            rooms,
+            roles=self.room_roles(frozenset(places), rooms) if self.matcher >= 3 else None,
         )
 
     def term_match(
@@ -295,6 +354,7 @@ class PlaceCredit:
         receptacle: str,
         other_room: float = OTHER_ROOM,
         house: tuple[str, ...] = (),
+        places: frozenset[tuple[str, str]] = frozenset(),
     ) -> tuple[int, str] | None:
         """Which of the object's entry places gives :meth:`term` its value, and how
         (:meth:`place_match`); None where the table gives the place no credit."""
@@ -303,14 +363,16 @@ class PlaceCredit:
             return None
         r = self.room(room)
         at = r if self.matcher >= 3 else None
+        rooms = self.house(tuple(house)) if self.matcher >= 3 else None
         return self.place_match(
             m.entry, r, self.receptacle_kind(receptacle, at), self.receptacle_part(receptacle, at),
-            other_room, self.house(tuple(house)) if self.matcher >= 3 else None)
+            other_room, rooms,
+            roles=self.room_roles(frozenset(places), rooms) if self.matcher >= 3 else None)
 
     def terms(
         self, triples: list[tuple], other_room: float = OTHER_ROOM
     ) -> np.ndarray:
-        """:meth:`term` of many ``(object, room, receptacle[, house rooms])``."""
+        """:meth:`term` of many ``(object, room, receptacle[, house rooms[, house places]])``."""
         # a house asks about few distinct triples many times: each is worked out once
         distinct = list(dict.fromkeys(triples))
         if len(distinct) >= PROGRESS_FROM:  # thousands of objects in words: show the work
@@ -321,7 +383,8 @@ class PlaceCredit:
             distinct = tqdm(distinct, desc="matching objects to the knowledge table",
                             **bar_options())
         got = {
-            t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
+            t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else (),
+                         places=t[4] if len(t) > 4 else frozenset())
             for t in distinct
         }
         return np.array([got[t] for t in triples], dtype=np.float64)

@@ -168,9 +168,10 @@ class Reading:
         return self.wide._not_a_receptacle(words)
 
     # ------------------------------------------------------------------ the term
-    def _place(self, obj: str, room: str, receptacle: str, house: tuple[str, ...]):
-        """``(entry, strength, credit arguments, rules)`` of one question, or None when the
-        object matches no entry."""
+    def _place(self, obj: str, room: str, receptacle: str, house: tuple[str, ...],
+               places: frozenset[tuple[str, str]] = frozenset()):
+        """``(entry, strength, credit arguments, rules, house, roles)`` of one question, or
+        None when the object matches no entry."""
         m = self.match(obj)
         if m.entry is None:
             return None
@@ -180,38 +181,43 @@ class Reading:
         wide = self.reads_object(obj) is self.wide or rec is self.wide
         at = r if rec is self.wide else None
         args = (r, rec.receptacle_kind(receptacle, at), rec.receptacle_part(receptacle, at))
-        return m.entry, m.strength, args, (None if wide else TRAINED_RULES), (
-            self.wide.house(tuple(house)) if wide else None)
+        rooms = self.wide.house(tuple(house)) if wide else None
+        roles = self.wide.room_roles(frozenset(places), rooms) if wide else None
+        return m.entry, m.strength, args, (None if wide else TRAINED_RULES), rooms, roles
 
     def term(self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM,
-             house: tuple[str, ...] = ()) -> float:
+             house: tuple[str, ...] = (),
+             places: frozenset[tuple[str, str]] = frozenset()) -> float:
         """Match strength times place credit (module docstring: which matcher's rules)."""
         if self.in_house(house) is self.wide:
-            return self.wide.term(obj, room, receptacle, other_room, house)
-        got = self._place(obj, room, receptacle, house)
+            return self.wide.term(obj, room, receptacle, other_room, house, places)
+        got = self._place(obj, room, receptacle, house, places)
         if got is None:
             return 0.0
-        entry, strength, args, rules, at = got
-        return strength * self.wide.place_credit(entry, *args, other_room, at, rules=rules)
+        entry, strength, args, rules, at, roles = got
+        return strength * self.wide.place_credit(entry, *args, other_room, at, rules=rules,
+                                                 roles=roles)
 
     def term_match(self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM,
-                   house: tuple[str, ...] = ()) -> tuple[int, str] | None:
+                   house: tuple[str, ...] = (),
+                   places: frozenset[tuple[str, str]] = frozenset()) -> tuple[int, str] | None:
         """:meth:`Knowledge.term_match`: which entry place gives :meth:`term` its value."""
         if self.in_house(house) is self.wide:
-            return self.wide.term_match(obj, room, receptacle, other_room, house)
-        got = self._place(obj, room, receptacle, house)
+            return self.wide.term_match(obj, room, receptacle, other_room, house, places)
+        got = self._place(obj, room, receptacle, house, places)
         if got is None:
             return None
-        entry, _, args, rules, at = got
-        return self.wide.place_match(entry, *args, other_room, at, rules=rules)
+        entry, _, args, rules, at, roles = got
+        return self.wide.place_match(entry, *args, other_room, at, rules=rules, roles=roles)
 
     def place_credit(self, entry: Entry, *args, **kwargs) -> float:
         return self.wide.place_credit(entry, *args, **kwargs)
 
     def terms(self, triples: list[tuple], other_room: float = OTHER_ROOM) -> np.ndarray:
-        """:meth:`term` of many ``(object, room, receptacle[, house rooms])``."""
+        """:meth:`term` of many ``(object, room, receptacle[, house rooms[, house places]])``."""
         distinct = list(dict.fromkeys(triples))
-        got = {t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else ())
+        got = {t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else (),
+                            places=t[4] if len(t) > 4 else frozenset())
                for t in distinct}
         return np.array([got[t] for t in triples], dtype=np.float64)
 

@@ -20,6 +20,15 @@ room_serves:
   garden_shed: [garage]
   storage_room: [closet]
 
+# A room the house lacks is there where another room holds its furniture: two of these kinds
+# in one room make it serve as that room too (as room_serves does; its own places come first).
+# An open-plan kitchen with the sofa, the coffee table and the tv stand is the house's sitting
+# room; a utility room or a living room with the coat rack and the shoe rack by the door is the
+# entry. One piece alone (an armchair in a bedroom, a coat hook in a bathroom) makes no room.
+room_furnished_as:
+  living_room: [sofa, coffee_table, tv_stand, armchair]
+  corridor: [coat_rack, shoe_rack, umbrella_stand, key_rack]
+
 # A room the house lacks, and the rooms that take its things when it does, best first (a desk
 # in the bedroom is the home office's desk; a house without a garage keeps the sports gear in a
 # closet or the bedroom). Matcher 3's absent-room rule credits the missing room's places in the
@@ -66,6 +75,12 @@ receptacle_stands_in:
   utility_room/*: [cleaning_cabinet]
   pantry_room/*: [kitchen_cabinet]
 
+# Kinds of one family the table does not relate (`related` in household_knowledge.yaml, for
+# matcher 3 only): a toy box is a box for toys, so the bin, box or basket of the room where the
+# toys are kept takes a toy box's things, at GENERIC, in the rooms its places count in.
+related:
+  toy_box: [storage_box]
+
 # Spellings whose kind depends on the room (snake_case; CamelCase is split first: SideTable is
 # side_table). A room not listed keeps the spelling's own kind.
 receptacles_by_room:
@@ -91,8 +106,8 @@ receptacles_by_room:
   storage_shelf: {closet: shelf, storage_room: shelf}
   rack: {garage: garage_shelf, bathroom: towel_rack, laundry_room: dryer, kitchen: dish_rack, corridor: coat_rack, lobby: coat_rack}
   cart: {kitchen: counter, bathroom: bathroom_cabinet, garage: tool_cabinet}
-  bin: {kitchen: trash_can, bathroom: trash_can, home_office: trash_can, laundry_room: laundry_basket, childs_room: toy_box, playroom: toy_box}
-  basket: {childs_room: toy_box, playroom: toy_box}
+  bin: {kitchen: trash_can, bathroom: trash_can, home_office: trash_can, living_room: trash_can, television_room: trash_can, dining_room: trash_can, bedroom: trash_can, laundry_room: laundry_basket, childs_room: toy_box, playroom: toy_box}
+  basket: {childs_room: toy_box, playroom: toy_box, living_room: storage_box, television_room: storage_box, kitchen: storage_box, dining_room: storage_box, corridor: storage_box, lobby: storage_box, home_office: storage_box, garage: storage_box}
   box: {childs_room: toy_box, playroom: toy_box}
   chest: {childs_room: toy_box, playroom: toy_box, living_room: storage_box, corridor: storage_box, kitchen: storage_box}
   storage_box: {childs_room: toy_box, playroom: toy_box}
