@@ -213,6 +213,14 @@ def test_a_room_furnished_as_a_missing_room_serves_as_it(kn):
                          places | {("utility room", "side table")}) == (0, "kind stands in")
     # toys to the basket of the sitting room (it stands in for a playroom), not the garage
     assert term("lego", "kitchen", "basket") > 0 == term("lego", "garage", "shelves")
+    # the room furnished as the living room is as its first room standing in: the remote's
+    # usual kind, a coffee table, still counts where it stands, a rank after that room
+    sitting = frozenset({("kitchen", "couch"), ("kitchen", "tv stand"),
+                         ("study", "coffee table")})
+    elsewhere = term("remote control", "study", "coffee table", sitting)
+    assert term("remote control", "kitchen", "tv stand", sitting) >= elsewhere > 0
+    assert kn.term_match("remote control", "study", "coffee table", 0.0, rooms, sitting) == (
+        0, "usual room absent")
     # one piece alone makes no room: an armchair in the bedroom
     alone = frozenset({("bedroom", "armchair"), ("kitchen", "dining table")})
     assert kn.room_roles(alone, house) == {}

@@ -208,7 +208,8 @@ class PlaceCredit:
             absent = house is not None and p_room != "*" and not own and p_room not in furnished
             # a room furnished as the place's room need not have all its kinds: the kinds
             # standing in count there as where the room is missing
-            lacking = absent or (house is not None and p_room in furnished and not own)
+            by_furniture = house is not None and p_room in furnished and not own
+            lacking = absent or by_furniture
             # a kind standing in for the place's kind (a wardrobe for a shoe rack) takes the
             # place as its own kind would, a rank later per stand-in kind: for a place of a room
             # the house lacks, or of any room ("*"); never a generic kind (load refuses one)
@@ -246,6 +247,11 @@ class PlaceCredit:
                     # nightstand; not a shelf: that would be whatever shelf the towers like)
                     (away and applies and bool(stands) and at_stand is None
                      and p_kind not in GENERIC_KINDS, ABSENT_ROOM * DECAY, absent_how),
+                    # a room furnished as the place's room is as its first room standing in:
+                    # the usual kind counts elsewhere a rank later (a study's bookcase for a
+                    # book where the kitchen's sitting corner has none)
+                    (away and by_furniture and i == usual and p_kind not in GENERIC_KINDS,
+                     ABSENT_ROOM * DECAY, absent_how),
                 ))
                 f, k_how = _first((
                     (stand_kind < 1.0, stand_kind, "kind stands in"),
