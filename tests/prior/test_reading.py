@@ -222,3 +222,28 @@ def test_the_shipped_houses_have_a_childs_room_bed_and_guest_rooms_are_bedrooms(
                for recs in shipped.values() for room, cat in recs)
     assert kn.room("guest_room") == kn.room("guest_bedroom") == "bedroom"
     assert kn.room("kids_bedroom") == "childs_room" and _bedroom_like(kn, "kids_bedroom")
+
+
+def test_terms_of_many_questions_are_each_questions_term(kn, ann, shipped):
+    """Reading.terms (the object's match once, the place once, one credit per entry and
+    place) gives every question exactly the term it gets alone: Housekeep names in shipped
+    houses, other conventions, a house named otherwise and no house."""
+    objects = [*sorted(ann.objects)[::4], "AlarmClock", "alarm clock", "025_mug",
+               "stapler_(stapling_machine)", "pen/pencil", "dirty_plate", "no_such_thing"]
+    houses = [tuple(sorted({r for r, _ in places})) for places in shipped.values()][:2]
+    houses += [("LivingRoom", "kitchen"), (), ("bedroom", "kitchen")]  # the last: no sitting room
+    for places, house in zip([*list(shipped.values())[:2], [("LivingRoom", "SideTable"),
+                              ("kitchen", "drawer")], [("bedroom", "bed")], [("bedroom", "bed")]],
+                             houses, strict=True):
+        places = [*places, ("house", "table"), ("childs_room", "bed"), ("kitchen", "sofa"),
+                  ("kitchen", "coffee_table")]
+        questions = [(o, r, c, house) for r, c in places for o in objects]
+        got = kn.terms(questions)
+        want = [kn.term(o, r, c, house=h) for o, r, c, h in questions]
+        assert got.tolist() == want
+        assert kn.terms(questions, 0.25).tolist() == [
+            kn.term(o, r, c, 0.25, house=h) for o, r, c, h in questions]
+        # with the house's places, which the rooms' roles read
+        questions = [(*q, frozenset(places)) for q in questions]
+        assert kn.terms(questions).tolist() == [
+            kn.term(o, r, c, house=h, places=ps) for o, r, c, h, ps in questions]

@@ -175,15 +175,29 @@ class Reading:
         m = self.match(obj)
         if m.entry is None:
             return None
+        wide_place, args = self._at(room, receptacle)
+        # a house named otherwise never gets here (:meth:`term`): matcher 3 reads it all
+        wide = self.reads_object(obj) is self.wide or wide_place
+        return m.entry, m.strength, args, *self._rules_in(wide, house, places)
+
+    @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
+    def _at(self, room: str, receptacle: str) -> tuple[bool, tuple]:
+        """Whether matcher 3 reads the receptacle, and the place's (room, kind, part) as the
+        credit reads them: the same for every object asked about there."""
         r = self.room(room)
         rec = self.reads_receptacle(receptacle)
-        # a house named otherwise never gets here (:meth:`term`): matcher 3 reads it all
-        wide = self.reads_object(obj) is self.wide or rec is self.wide
         at = r if rec is self.wide else None
-        args = (r, rec.receptacle_kind(receptacle, at), rec.receptacle_part(receptacle, at))
+        return rec is self.wide, (r, rec.receptacle_kind(receptacle, at),
+                                  rec.receptacle_part(receptacle, at))
+
+    def _rules_in(self, wide: bool, house: tuple[str, ...],
+                  places: frozenset[tuple[str, str]] = frozenset()) -> tuple:
+        """The credit's rules, the house's table rooms and the rooms' roles: matcher 3's
+        rules with the house where it reads the object or the place (module docstring), else
+        the trained rules and no house."""
         rooms = self.wide.house(tuple(house)) if wide else None
         roles = self.wide.room_roles(frozenset(places), rooms) if wide else None
-        return m.entry, m.strength, args, (None if wide else TRAINED_RULES), rooms, roles
+        return (None if wide else TRAINED_RULES), rooms, roles
 
     def term(self, obj: str, room: str, receptacle: str, other_room: float = OTHER_ROOM,
              house: tuple[str, ...] = (),
@@ -214,11 +228,40 @@ class Reading:
         return self.wide.place_credit(entry, *args, **kwargs)
 
     def terms(self, triples: list[tuple], other_room: float = OTHER_ROOM) -> np.ndarray:
-        """:meth:`term` of many ``(object, room, receptacle[, house rooms[, house places]])``."""
+        """:meth:`term` of many ``(object, room, receptacle[, house rooms[, house places]])``,
+        each the value :meth:`term` gives it.
+
+        Why not :meth:`term` per question: a house's explanations ask for every vocabulary
+        category at every place of the house (thousands), a house's first episode spent most
+        of its knowledge time there, and the work splits into what depends on the object
+        alone (its match, once per object), on the place alone (:meth:`_at`) and on the
+        entry and the place (the credit, once per entry a place: many categories share an
+        entry)."""
         distinct = list(dict.fromkeys(triples))
-        got = {t: self.term(*t[:3], other_room=other_room, house=t[3] if len(t) > 3 else (),
-                            places=t[4] if len(t) > 4 else frozenset())
-               for t in distinct}
+        objects: dict[str, tuple] = {}
+        credits: dict[tuple, float] = {}
+        got: dict[tuple, float] = {}
+        for t in distinct:
+            obj, room, receptacle = t[:3]
+            house = t[3] if len(t) > 3 else ()
+            places = t[4] if len(t) > 4 else frozenset()
+            if self.in_house(house) is self.wide:
+                got[t] = self.wide.term(obj, room, receptacle, other_room, house, places)
+                continue
+            if obj not in objects:
+                objects[obj] = (self.match(obj), self.reads_object(obj) is self.wide)
+            m, wide_object = objects[obj]
+            if m.entry is None:
+                got[t] = 0.0
+                continue
+            wide_place, args = self._at(room, receptacle)
+            wide = wide_object or wide_place
+            key = (id(m.entry), args, wide, (house, places) if wide else ())
+            if key not in credits:
+                rules, at, roles = self._rules_in(wide, house, places)
+                credits[key] = self.wide.place_credit(m.entry, *args, other_room, at,
+                                                      rules=rules, roles=roles)
+            got[t] = m.strength * credits[key]
         return np.array([got[t] for t in triples], dtype=np.float64)
 
 
