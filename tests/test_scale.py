@@ -68,6 +68,8 @@ def test_ray_run_gives_the_same_results_file_and_resumes(tmp_path, local_ray):
     assert a == (tmp_path / "ray" / "results.json").read_bytes()
     assert _sorted_items(tmp_path / "plain") == _sorted_items(tmp_path / "ray")
     assert len(_sorted_items(tmp_path / "ray")) == 2 * 2 * 2  # houses x episodes x methods
+    # the folder where the workers shared the houses' prepared texts is gone with the run
+    assert not list((tmp_path / "ray").glob(".prepared-*"))
 
     # an interrupted run: the first three records survived; the rerun does the other five only
     items = tmp_path / "ray" / ITEMS_FILE

@@ -150,6 +150,18 @@ class ReportsPartsAtOnce(Protocol):
 
 
 @runtime_checkable
+class EmbedsPlaces(Protocol):
+    """A judge that embeds texts of the places it rates (MiniLM phrases of a room and a
+    receptacle), the same for every subject: ``place_texts(places)`` names those of
+    ``places``, so a caller that rates a house's places over many runs embeds them together
+    once (:func:`tidyscene.llm.embeddings.prepare`) instead of as each request first needs
+    them."""
+
+    def place_texts(self, places: Sequence[Place]) -> list[str]:
+        ...
+
+
+@runtime_checkable
 class ScoresPlacements(Protocol):
     """A judge that gives the scores of many placement requests without a Judgement each
     (an array, equal to the ``score`` of each judgement ``rate`` returns)."""

@@ -4,16 +4,21 @@ import json
 import subprocess
 import sys
 from dataclasses import dataclass
+from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tidyscene.aeg.profiles import NoTextModel, Profile
+from tidyscene.aeg.requests import Context
+from tidyscene.aeg.scoring import EmbeddingJudge
 from tidyscene.bench import housekeep
 from tidyscene.bench.annotations import load_annotations
 from tidyscene.bench.baselines import HousekeepJudge, orr_check
 from tidyscene.bench.episodes import bundled_episode_files, votes_at
 from tidyscene.bench.methods import ModelEnv, parse_methods
 from tidyscene.judging import Judgement
+from tidyscene.llm import embeddings
 
 VAL = [p for p in bundled_episode_files(("val",)) if "Merom" in p.name]
 ANN = load_annotations()
@@ -178,3 +183,41 @@ def test_cli_bad_episode_file_is_one_line_exit_2(tmp_path):
     assert "nope.json.gz" in p.stderr and "Traceback" not in p.stderr
     p = _cli("bench", "housekeep", "--methods", "ours:top_k=zero", "--out", str(tmp_path / "o"))
     assert p.returncode == 2 and "top_k" in p.stderr
+
+
+def test_ray_tasks_take_the_houses_in_turn():
+    """alternate: the first tasks are of different houses, each house's in its own order."""
+
+    def unit(scene: str, ep: int):
+        return (housekeep.Unit(Path(f"train__{scene}.json.gz"), scene, ep), ("random",))
+
+    todo = [unit("A", 1), unit("A", 2), unit("A", 3), unit("B", 7), unit("C", 4), unit("C", 5)]
+    got = [(u.scene, u.episode) for u, _ in housekeep.alternate(todo)]
+    assert got == [("A", 1), ("B", 7), ("C", 4), ("A", 2), ("C", 5), ("A", 3)]
+    assert housekeep.alternate([]) == []
+
+
+def test_a_house_is_prepared_once_per_sharing_folder(tmp_path, monkeypatch):
+    """prepare_places: the similarity judge's place phrases of an episode's house computed
+    once; a second process (an empty memo) with the same folder reads them, bit for bit."""
+    monkeypatch.setattr(embeddings, "_memo", {})
+    [u] = housekeep.plan_units(bundled_episode_files(("train",))[:1], None, 1, 0, 0)
+    ut = housekeep.unit_truth(u)
+    judge = EmbeddingJudge()
+    ctx = Context(ut.g)
+    texts = judge.place_texts([(r.id, ctx.room_category(r), r.category)
+                               for r in ut.g.receptacles])
+    assert "bed in the bedroom" in texts
+    housekeep.prepare_places(judge, ut, tmp_path)
+    first = embeddings.embed(texts)
+    assert list(tmp_path.glob("prepared-*.npz"))
+    monkeypatch.setattr(embeddings, "_memo", {})
+    real = embeddings._encoder
+
+    def no_model():
+        raise AssertionError("the model was loaded")
+
+    monkeypatch.setattr(embeddings, "_encoder", no_model)
+    housekeep.prepare_places(judge, ut, tmp_path)
+    monkeypatch.setattr(embeddings, "_encoder", real)
+    assert np.array_equal(embeddings.embed(texts), first)

@@ -86,3 +86,30 @@ def test_a_fixed_list_is_written_even_when_already_in_memory(fresh):
     assert np.array_equal(got, first)
     [f] = fresh.glob("table-*.npz")
     assert vectors.read(f, embeddings.DIM)[0] == ["the lamp of mine", "the rug of mine"]
+
+
+def test_prepare_computes_a_set_once_per_folder_and_as_each_text_alone(fresh, tmp_path,
+                                                                       monkeypatch):
+    """prepare: a second process with the sharing folder reads the vectors the first
+    computed (no model), bit for bit what it would compute itself; texts it lacks are
+    computed and left there too."""
+    share = tmp_path / "share"
+    share.mkdir()
+    texts = ["In the den of mine, in the bed of mine.", "sofa of mine in the den of mine",
+             "lamp"]  # the last one ships with the package
+    assert embeddings.prepare(texts, share) == 2
+    first = embeddings.embed(texts)
+    alone = np.stack([embeddings.compute([t])[0] for t in texts[:2]])
+    assert np.array_equal(first[:2], alone)
+    assert embeddings.prepare(texts, share) == 0  # in the memo
+    monkeypatch.setattr(embeddings, "_memo", {})
+    real = embeddings._encoder()
+    _no_model(monkeypatch)
+    assert embeddings.prepare(texts, share) == 0  # read from the folder
+    assert np.array_equal(embeddings.embed(texts), first)
+    monkeypatch.setattr(embeddings, "_memo", {})
+    monkeypatch.setattr(embeddings, "_encoder", lambda: real)
+    more = [*texts, "rug of mine in the den of mine"]
+    assert embeddings.prepare(more, share) == 1  # only the new one
+    assert len(list(share.glob("prepared-*.npz"))) == 2
+    assert embeddings.prepare(["a chair of mine"], tmp_path / "gone") == 1  # unwritable

@@ -83,3 +83,23 @@ def test_the_weights_read_in_place_are_load_files():
     for k, v in want.items():
         assert got[k].dtype == v.dtype and got[k].shape == v.shape
         assert np.array_equal(got[k], v)
+
+
+def test_unpadded_vectors_are_each_texts_own():
+    """encode_unpadded: a text's vector is the one it gets alone, whatever it is computed
+    with (different sets and orders give the same bits), and encode's within rounding."""
+    enc = MiniLM(embeddings.model_dir())
+    texts = [answer(r, c) for r in ("bedroom", "kitchen", "home_office")
+             for c in ("bed", "table", "bottom_cabinet", "top_cabinet_no_top")]
+    texts += ["lamp", "set-top box", "Where do you keep the lamp?", ""]
+    alone = np.stack([enc.encode([t])[0] for t in texts])
+    assert np.array_equal(enc.encode_unpadded(texts), alone)
+    rng = random.Random(1)
+    for _ in range(5):
+        some = rng.sample(range(len(texts)), 7)
+        got = enc.encode_unpadded([texts[i] for i in some], batch_size=3)
+        assert np.array_equal(got, alone[some])
+    padded = enc.encode(texts)
+    assert not np.array_equal(padded, alone)  # padding moves the last bits ...
+    np.testing.assert_allclose(padded, alone, atol=1e-6)  # ... and no more
+    assert enc.encode_unpadded([]).shape == (0, embeddings.DIM)

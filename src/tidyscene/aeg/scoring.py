@@ -38,7 +38,7 @@ from typing import Any
 from tidyscene.aeg import replies
 from tidyscene.aeg.requests import ROOM_PLACE
 from tidyscene.errors import ModelUnavailable
-from tidyscene.judging import Judgement, JudgeRequest
+from tidyscene.judging import Judgement, JudgeRequest, Place
 from tidyscene.llm.base import LanguageModel, Message
 from tidyscene.llm.batch import score_all
 from tidyscene.prefs.prompting import digest as prefs_digest
@@ -340,7 +340,11 @@ def subject_phrase(req: JudgeRequest) -> str:
 def place_phrase(req: JudgeRequest) -> str:
     if req.wording == "activity":
         return _name(req.place_category)
-    return f"{_name(req.place_category)} in the {_name(req.room_category)}"
+    return _place_words(req.room_category, req.place_category)
+
+
+def _place_words(room: str, receptacle: str) -> str:
+    return f"{_name(receptacle)} in the {_name(room)}"
 
 
 class EmbeddingJudge:
@@ -370,6 +374,11 @@ class EmbeddingJudge:
             s = 100.0 * (float(c) - self.low) / (self.high - self.low)
             out.append(Judgement(score=max(0.0, min(100.0, s)), extra={"cosine": float(c)}))
         return out
+
+    def place_texts(self, places: Sequence[Place]) -> list[str]:
+        """The place phrases :meth:`rate` embeds for placement requests at ``places``
+        (:class:`~tidyscene.judging.EmbedsPlaces`)."""
+        return [_place_words(room, cat) for _, room, cat in places]
 
 
 class RandomJudge:

@@ -40,6 +40,7 @@ from tidyscene.bench.methods import (
     MethodSpec,
     ModelEnv,
     no_text_note,
+    ours_config,
     run_ours,
     usage_delta,
     worker_env,
@@ -55,7 +56,7 @@ from tidyscene.bench.metrics import (
 )
 from tidyscene.bench.runs import Run, by_method, in_shard, latest, method_key, sum_usage
 from tidyscene.errors import InputError, ModelUnavailable
-from tidyscene.judging import Judge
+from tidyscene.judging import EmbedsPlaces, Judge
 from tidyscene.scale import preflight, run_items, trace
 from tidyscene.scene.model import Relation, SceneGraph
 
@@ -287,13 +288,17 @@ def run_unit(
     seed: int,
     gain: str,
     threshold: float,
+    share: Path | None = None,
 ) -> dict[str, Any]:
-    """One method on one episode (+ its messy scenes): the record written to items.jsonl."""
+    """One method on one episode (+ its messy scenes): the record written to items.jsonl.
+    ``share``: where this run's processes share the house's prepared texts
+    (:func:`prepare_places`)."""
     todo = sorted(o for o, m in ut.misplaced.items() if m)
     rankings: dict[str, list[str]] = {}
     failed: list[str] = []
     fallbacks: list[str] = []
     if spec.name == "ours":
+        prepare_places(env.judge(ours_config(spec, threshold)[0]), ut, share)
         p, judge, failed, fallbacks = run_ours(ut.g, env, spec, todo, threshold=threshold)
         g = p.aeg
         rankings = {m.object: list(m.ranking) for m in p.moves}
@@ -303,6 +308,7 @@ def run_unit(
 
         g = ut.g
         judge = baseline_judge(spec, seed)
+        prepare_places(judge, ut, share)
         ctx = Context(g)
         for o in todo:
             rankings[o] = rank_by_judge(ctx, judge, o, ut.candidates, ut.start[o])
@@ -330,6 +336,25 @@ def run_unit(
         "failed": failed,
         "fallbacks": fallbacks,
     }
+
+
+def prepare_places(judge: Judge, ut: UnitTruth, share: Path | None = None) -> None:
+    """The texts ``judge`` embeds for the house's places (:class:`EmbedsPlaces`), embedded
+    together before its first question (:func:`tidyscene.llm.embeddings.prepare`): once per
+    house and process, and with ``share`` once per house and run.
+
+    Why: they are most of a house's first episode (a few dozen MiniLM texts), and every Ray
+    worker meets every house; the worker that prepares a house first leaves the vectors in
+    ``share`` and the others read them. The set depends on the house alone, so the vectors
+    are the same in every process and in a run without Ray."""
+    if not isinstance(judge, EmbedsPlaces):
+        return
+    from tidyscene.aeg.requests import Context
+    from tidyscene.llm.embeddings import prepare
+
+    ctx = Context(ut.g)
+    prepare(judge.place_texts([(r.id, ctx.room_category(r), r.category)
+                               for r in ut.g.receptacles]), share)
 
 
 def method_settings(
@@ -423,20 +448,32 @@ def run_housekeep(
         pending = tuple(m.label for m in methods if not run.get(job.key(m), unit.item))
         if pending:
             todo.append((unit, pending))
+    share = None
     if ray is None:
         env = env or ModelEnv(llm, seed=seed, progress=progress)
         work = partial(unit_records, job, env=env, put=run.put)
     else:
+        import socket
+        import tempfile
+
         # the task is handed its episode: workers need neither the file nor its parse
-        todo = [(u, p, kept[(str(u.file), u.episode)]) for u, p in todo]
+        todo = alternate([(u, p, kept[(str(u.file), u.episode)]) for u, p in todo])
+        share = Path(tempfile.mkdtemp(prefix=".prepared-", dir=out))  # this run's alone
+        job = replace(job, share=str(share), share_host=socket.gethostname())
         work = partial(unit_records, job)
         env = env or ModelEnv(llm, seed=seed, progress=False)
 
     def put(_, records: list[dict[str, Any]]) -> None:
         run.put_many(records)
 
-    run_items(todo, work, put, ray=ray, desc="housekeep", progress=progress,
-              label=lambda t: t[0].item)
+    try:
+        run_items(todo, work, put, ray=ray, desc="housekeep", progress=progress,
+                  label=lambda t: t[0].item)
+    finally:
+        if share is not None:
+            import shutil
+
+            shutil.rmtree(share, ignore_errors=True)
     trace("items done")
     # only this run's houses and episodes: a folder resumed with other --episodes also holds
     # the other houses' items, which must not be averaged into what this run reports
@@ -446,6 +483,21 @@ def run_housekeep(
     result["notes"] = run_notes(methods, env)
     trace("housekeep end")
     return result
+
+
+def alternate(todo: list[tuple]) -> list[tuple]:
+    """The tasks with the houses taking turns (each house's in its order): the first
+    tasks, which Ray hands to the workers one each, are of different houses, so each house
+    is first prepared by one worker, which leaves it to the others (:func:`prepare_places`),
+    not by every worker at once."""
+    from itertools import chain, zip_longest
+
+    houses: dict[str, list[tuple]] = {}
+    for t in todo:
+        houses.setdefault(t[0].scene, []).append(t)
+    gap = object()
+    return [t for t in chain.from_iterable(zip_longest(*houses.values(), fillvalue=gap))
+            if t is not gap]
 
 
 @dataclass(frozen=True)
@@ -458,6 +510,18 @@ class UnitJob:
     gain: str
     threshold: float
     objects: str
+    #: where the run's processes on the host named ``share_host`` share the houses' prepared
+    #: texts (:func:`prepare_places`); a worker on another host has no such folder
+    share: str | None = None
+    share_host: str = ""
+
+    def shared(self) -> Path | None:
+        """The sharing folder, on the host that has it."""
+        import socket
+
+        if self.share is None or socket.gethostname() != self.share_host:
+            return None
+        return Path(self.share)
 
     def key(self, spec: MethodSpec) -> str:
         return method_key(
@@ -480,10 +544,12 @@ def unit_records(
     ann = _annotations()
     ut = restrict_objects(unit_truth(unit, ep[0] if ep else None), job.objects)
     out = []
+    share = job.shared()
     for spec in (m for m in job.methods if m.label in pending):
         before = env.usage()
         rec = run_unit(
-            unit, ut, spec, env, ann, seed=job.seed, gain=job.gain, threshold=job.threshold
+            unit, ut, spec, env, ann, seed=job.seed, gain=job.gain, threshold=job.threshold,
+            share=share,
         )
         rec.update(
             item=unit.item,

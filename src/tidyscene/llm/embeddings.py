@@ -20,13 +20,13 @@ import hashlib
 import importlib.util
 import threading
 from collections.abc import Iterable, Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
-from tidyscene.errors import ModelUnavailable
+from tidyscene.errors import InputError, ModelUnavailable
 
 MODEL_NAME = "all-MiniLM-L6-v2"
 DIM = 384
@@ -114,6 +114,43 @@ def embed(texts: list[str] | tuple[str, ...], batch_size: int = 64) -> np.ndarra
     if not texts:
         return np.zeros((0, DIM), dtype=np.float32)
     return np.stack([_memo[t] for t in texts])
+
+
+def prepare(texts: Iterable[str], share: Path | None = None) -> int:
+    """Put the vectors of a house's fixed texts (its places, as a judge phrases them) in the
+    memo before they are asked for: those neither shipped nor in the memo, each computed
+    without padding (:meth:`~tidyscene.llm.minilm.MiniLM.encode_unpadded`), so its vector is
+    its own, not its batch's. Returns how many were computed here.
+
+    ``share``, a folder only this run uses (its Ray workers on one machine): a text's vector
+    is read there when another process computed it, and what is computed here is left there
+    (one file per call, written in one rename). A vector read is the one this process would
+    compute, bit for bit; so a house is embedded once per run, not once per worker. A file
+    that cannot be read or written there only costs the computation."""
+    from tidyscene.llm import vectors
+
+    todo = sorted({t for t in texts if t not in _memo and not shipped(t)})
+    if not todo:
+        return 0
+    wanted = set(todo)
+    found: dict[str, np.ndarray] = {}
+    name = f"prepared-{disk_key(model_tag())[:8]}-"
+    for file in sorted(share.glob(f"{name}*{vectors.SUFFIX}")) if share else ():
+        held, vecs = vectors.read(file, DIM)
+        found.update((t, v) for t, v in zip(held, vecs, strict=True) if t in wanted)
+    new = [t for t in todo if t not in found]
+    if new:
+        computed = _encoder().encode_unpadded(new)
+        found.update(zip(new, computed, strict=True))
+        if share is not None:
+            with suppress(InputError):  # unwritable: the others compute them too
+                vectors.write(share / f"{name}{disk_key(*new)}{vectors.SUFFIX}", new, computed)
+    with _lock:
+        for t in todo:
+            _memo.setdefault(t, found[t].astype(np.float32))
+        if _recording:
+            _recording[-1].extend(new)
+    return len(new)
 
 
 def cosine(a: str, b: str) -> float:

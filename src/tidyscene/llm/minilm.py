@@ -150,25 +150,52 @@ class MiniLM:
         # machine OpenBLAS's threads spin waiting for each other (measured under load 40 on
         # 2 cores: 100 names took 1.2 s of CPU on one thread, over 300 s on the default two)
         with threadpool_limits(limits=1, user_api="blas"):
-            self._encode(texts, batch_size, out)
+            enc = self.tokenizer.encode_batch([str(t).strip() for t in texts])
+            order = sorted(range(len(texts)), key=lambda i: -len(enc[i].ids))
+            for s in range(0, len(order), batch_size):
+                self._batch(enc, order[s:s + batch_size], out)
         return out
 
-    def _encode(self, texts, batch_size: int, out: np.ndarray) -> None:
-        enc = self.tokenizer.encode_batch([str(t).strip() for t in texts])
-        order = sorted(range(len(texts)), key=lambda i: -len(enc[i].ids))
-        for s in range(0, len(order), batch_size):
-            rows = order[s:s + batch_size]
-            n = max(len(enc[i].ids) for i in rows)
-            ids = np.zeros((len(rows), n), dtype=np.int64)
-            mask = np.zeros((len(rows), n), dtype=np.float32)
-            for j, i in enumerate(rows):
-                t = enc[i].ids
-                ids[j, :len(t)] = t
-                mask[j, :len(t)] = 1.0
-            x = self._forward(ids, mask)
-            m = mask[:, :, None]
-            pooled = (x * m).sum(1) / np.maximum(m.sum(1), np.float32(1e-9))
-            if self.normalize:
-                norm = np.sqrt(np.square(pooled).sum(-1, keepdims=True))
-                pooled = pooled / np.maximum(norm, np.float32(1e-12))
-            out[rows] = pooled
+    def encode_unpadded(self, texts: list[str] | tuple[str, ...],
+                        batch_size: int = 64) -> np.ndarray:
+        """:meth:`encode`'s vectors with no padding: a batch holds texts of one token count.
+
+        Why: padding a batch to its longest text changes the last bits of the shorter ones'
+        vectors (the attention's sums run over the padded length), so a text's vector from
+        :meth:`encode` depends on the texts it was batched with. Without padding each row
+        is computed over its own tokens alone, the same whatever else is in its batch
+        (``tests/llm/test_minilm.py`` checks it against one text at a time), so vectors
+        computed by different processes for different sets of texts agree bit for bit; and
+        no product is spent on padding."""
+        out = np.zeros((len(texts), self.dim), dtype=np.float32)
+        if not texts:
+            return out
+        from threadpoolctl import threadpool_limits
+
+        with threadpool_limits(limits=1, user_api="blas"):  # as in encode
+            enc = self.tokenizer.encode_batch([str(t).strip() for t in texts])
+            same: dict[int, list[int]] = {}
+            for i, e in enumerate(enc):
+                same.setdefault(len(e.ids), []).append(i)
+            for _, rows in sorted(same.items()):
+                for s in range(0, len(rows), batch_size):
+                    self._batch(enc, rows[s:s + batch_size], out)
+        return out
+
+    def _batch(self, enc: list, rows: list[int], out: np.ndarray) -> None:
+        """The vectors of the tokenised texts ``enc[rows]`` into ``out[rows]``, padded to the
+        longest of them."""
+        n = max(len(enc[i].ids) for i in rows)
+        ids = np.zeros((len(rows), n), dtype=np.int64)
+        mask = np.zeros((len(rows), n), dtype=np.float32)
+        for j, i in enumerate(rows):
+            t = enc[i].ids
+            ids[j, :len(t)] = t
+            mask[j, :len(t)] = 1.0
+        x = self._forward(ids, mask)
+        m = mask[:, :, None]
+        pooled = (x * m).sum(1) / np.maximum(m.sum(1), np.float32(1e-9))
+        if self.normalize:
+            norm = np.sqrt(np.square(pooled).sum(-1, keepdims=True))
+            pooled = pooled / np.maximum(norm, np.float32(1e-12))
+        out[rows] = pooled

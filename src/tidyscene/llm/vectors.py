@@ -70,7 +70,7 @@ def add(file: Path, new: dict[str, np.ndarray], dim: int) -> None:
     merged with what another process added meanwhile). A folder that cannot be written is
     reported once (:func:`unusable`) and the vectors stay in memory."""
     from tidyscene.errors import InputError
-    from tidyscene.outputs import atomic_path, locked
+    from tidyscene.outputs import locked
 
     if not new:
         return
@@ -85,10 +85,19 @@ def add(file: Path, new: dict[str, np.ndarray], dim: int) -> None:
             every = texts + extra
             stacked = np.concatenate([vecs.astype(np.float32),
                                       np.stack([new[t] for t in extra]).astype(np.float32)])
-            with atomic_path(file, suffix=".tmp" + SUFFIX) as tmp:
-                np.savez(tmp, **_arrays(every, stacked))
+            write(file, every, stacked)
     except (OSError, InputError) as e:
         unusable(file.parent, e)
+
+
+def write(file: Path, texts: list[str], vecs: np.ndarray) -> None:
+    """``file`` holding exactly these texts and vectors, replaced in one rename (a reader
+    sees the old file or the new one, never part of one); InputError when it cannot be
+    written."""
+    from tidyscene.outputs import atomic_path
+
+    with atomic_path(file, suffix=".tmp" + SUFFIX) as tmp:
+        np.savez(tmp, **_arrays(texts, vecs))
 
 
 def unusable(folder: Path, why: object) -> None:

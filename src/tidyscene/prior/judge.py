@@ -214,6 +214,15 @@ class PriorJudge:
                 self._place[p] = v
         return np.stack([self._place[p] for p in pairs])
 
+    def place_texts(self, places: Sequence[Place]) -> list[str]:
+        """What :meth:`prior_logits` embeds for any subject at ``places``: the room and
+        receptacle phrases of the place tower and, with the zero-shot term, the answer naming
+        the place (:class:`~tidyscene.judging.EmbedsPlaces`)."""
+        out = [t for _, room, cat in places for t in (phrase(room), phrase(cat))]
+        if self.model.uses_zeroshot:
+            out += [answer(room, cat) for _, room, cat in places]
+        return out
+
     def prior_logits(self, requests: list[JudgeRequest], parts: dict | None = None) -> np.ndarray:
         """The prior's blended scores (towers, the zero-shot term and, when the file has one,
         the gated knowledge term; before calibration). ``parts``, when given, receives the score
