@@ -19,7 +19,14 @@ from tidyscene.bench.episodes import bundled_episode_files
 from tidyscene.bench.runs import ITEMS_FILE, Run, read_items
 from tidyscene.cli import run_captured
 from tidyscene.errors import InputError
-from tidyscene.scale import LOCAL, TasksFailed, expand_ray_flag, is_address, run_items
+from tidyscene.scale import (
+    LOCAL,
+    TasksFailed,
+    expand_ray_flag,
+    is_address,
+    run_items,
+    take_turns,
+)
 
 ray = pytest.importorskip("ray")
 
@@ -184,6 +191,13 @@ def test_batch_execute_on_ray_writes_what_it_writes_without(tmp_path, local_ray)
         assert a == b
         assert (tmp_path / "plain" / name / "tidied.json").read_bytes() == (
             tmp_path / "ray" / name / "tidied.json").read_bytes()
+
+
+def test_keys_take_turns_each_in_its_order():
+    """take_turns: the first tasks are of different keys (houses), each key's in its order."""
+    items = ["a1", "a2", "a3", "b1", "c1", "c2"]
+    assert take_turns(items, lambda x: x[0]) == ["a1", "b1", "c1", "a2", "c2", "a3"]
+    assert take_turns([], str) == []
 
 
 def test_progress_lines_where_no_bar_is_drawn(monkeypatch, capsys):

@@ -35,13 +35,14 @@ answers every call of the run, as after a run without Ray.
 from __future__ import annotations
 
 import contextlib
+import itertools
 import json
 import os
 import re
 import socket
 import sys
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Hashable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
@@ -292,6 +293,7 @@ def run_items(
     label: Callable[[T], str] = str,
     max_retries: int = MAX_RETRIES,
     cpus: int | None = None,
+    turns: Callable[[T], Hashable] | None = None,
 ) -> Tally:
     """``on_result(item, work(item))`` for every item: here, or one Ray task per item.
 
@@ -301,6 +303,9 @@ def run_items(
     runs here as each task finishes, in completion order. A task whose worker died more than
     ``max_retries`` times is counted in ``failed`` and the others go on; then
     :class:`TasksFailed` says which. An error raised by ``work`` stops the run (as without Ray).
+    ``turns``: items of one key share a set-up that one worker can leave to the others (a
+    house); on more than one CPU the keys take turns in the order sent (:func:`take_turns`),
+    so the first tasks, one to each worker, are of different keys.
     """
     t0 = time.perf_counter()
     tally = Tally(len(items))
@@ -317,6 +322,8 @@ def run_items(
         tally.where = cluster.describe()
         if progress:
             _say(f"{desc}: {len(items)} task(s) on {tally.where}")
+        if turns is not None and cluster.cpus > 1:
+            items = take_turns(items, turns)
         _run_on_ray(items, work, on_result, tally, cluster, desc, progress, label, max_retries)
     tally.seconds = time.perf_counter() - t0
     if progress:
@@ -332,6 +339,17 @@ def run_items(
             "same output folder does the rest"
         )
     return tally
+
+
+def take_turns(items: Sequence[T], key: Callable[[T], Hashable]) -> list[T]:
+    """``items`` with their keys taking turns, each key's items in their order (keys in the
+    order they first appear): ``a1 a2 a3 b1 c1 c2`` -> ``a1 b1 c1 a2 c2 a3``."""
+    groups: dict[Hashable, list[T]] = {}
+    for item in items:
+        groups.setdefault(key(item), []).append(item)
+    gap = object()
+    return [x for x in itertools.chain.from_iterable(
+        itertools.zip_longest(*groups.values(), fillvalue=gap)) if x is not gap]
 
 
 def _say(line: str) -> None:

@@ -4,7 +4,6 @@ import json
 import subprocess
 import sys
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -183,18 +182,6 @@ def test_cli_bad_episode_file_is_one_line_exit_2(tmp_path):
     assert "nope.json.gz" in p.stderr and "Traceback" not in p.stderr
     p = _cli("bench", "housekeep", "--methods", "ours:top_k=zero", "--out", str(tmp_path / "o"))
     assert p.returncode == 2 and "top_k" in p.stderr
-
-
-def test_ray_tasks_take_the_houses_in_turn():
-    """alternate: the first tasks are of different houses, each house's in its own order."""
-
-    def unit(scene: str, ep: int):
-        return (housekeep.Unit(Path(f"train__{scene}.json.gz"), scene, ep), ("random",))
-
-    todo = [unit("A", 1), unit("A", 2), unit("A", 3), unit("B", 7), unit("C", 4), unit("C", 5)]
-    got = [(u.scene, u.episode) for u, _ in housekeep.alternate(todo)]
-    assert got == [("A", 1), ("B", 7), ("C", 4), ("A", 2), ("C", 5), ("A", 3)]
-    assert housekeep.alternate([]) == []
 
 
 def test_a_house_is_prepared_once_per_sharing_folder(tmp_path, monkeypatch):

@@ -457,7 +457,7 @@ def run_housekeep(
         import tempfile
 
         # the task is handed its episode: workers need neither the file nor its parse
-        todo = alternate([(u, p, kept[(str(u.file), u.episode)]) for u, p in todo])
+        todo = [(u, p, kept[(str(u.file), u.episode)]) for u, p in todo]
         share = Path(tempfile.mkdtemp(prefix=".prepared-", dir=out))  # this run's alone
         job = replace(job, share=str(share), share_host=socket.gethostname())
         work = partial(unit_records, job)
@@ -467,8 +467,10 @@ def run_housekeep(
         run.put_many(records)
 
     try:
+        # the houses take turns: each is prepared by one worker, which leaves it to the
+        # others (prepare_places), not by every worker at once
         run_items(todo, work, put, ray=ray, desc="housekeep", progress=progress,
-                  label=lambda t: t[0].item)
+                  label=lambda t: t[0].item, turns=lambda t: t[0].scene)
     finally:
         if share is not None:
             import shutil
@@ -483,21 +485,6 @@ def run_housekeep(
     result["notes"] = run_notes(methods, env)
     trace("housekeep end")
     return result
-
-
-def alternate(todo: list[tuple]) -> list[tuple]:
-    """The tasks with the houses taking turns (each house's in its order): the first
-    tasks, which Ray hands to the workers one each, are of different houses, so each house
-    is first prepared by one worker, which leaves it to the others (:func:`prepare_places`),
-    not by every worker at once."""
-    from itertools import chain, zip_longest
-
-    houses: dict[str, list[tuple]] = {}
-    for t in todo:
-        houses.setdefault(t[0].scene, []).append(t)
-    gap = object()
-    return [t for t in chain.from_iterable(zip_longest(*houses.values(), fillvalue=gap))
-            if t is not gap]
 
 
 @dataclass(frozen=True)
