@@ -55,3 +55,10 @@ def test_a_correction_is_the_stated_reason():
     assert f"where the household's preferences put it: you said it belongs on the {name}" in (
         m.analysis)
     assert "the judge's best place" not in m.analysis.split(". The ")[0]
+
+
+def test_the_article_follows_the_sound_of_the_word():
+    from tidyscene.aeg.explain import _a
+
+    assert [_a(w) for w in ("utility room", "umbrella stand", "entry", "bedroom")] == [
+        "a utility room", "an umbrella stand", "an entry", "a bedroom"]

@@ -457,8 +457,14 @@ def _weakable(judge) -> bool:
     return True
 
 
+#: word starts spelled with a vowel but said with a "y" or "w" sound: "a utility room"
+_CONSONANT_SOUNDS = ("uni", "use", "usu", "uti", "ure", "eu", "one")
+
+
 def _a(phrase: str) -> str:
-    return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
+    low = phrase.lower()
+    vowel = low[:1] in "aeiou" and not low.startswith(_CONSONANT_SOUNDS)
+    return ("an " if vowel else "a ") + phrase
 
 
 def _table_kind(kind: str) -> str:
