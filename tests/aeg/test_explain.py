@@ -1,5 +1,6 @@
 """The checker of texts shown to people, and the grounded templates that replace bad ones."""
 
+import re
 from pathlib import Path
 
 import pytest
@@ -157,14 +158,85 @@ def test_the_table_note_says_what_the_judges_table_says(scene):
     assert ("The household knowledge table's places for the dumbbell are a weight rack in an "
             "exercise room, a carpet in an exercise room, a shelf in an exercise room, and 1 "
             "more; this house has none of them, so the table had no say in this choice.") in text
-    # a sub-phrase match names the kind it matched
+    # a sub-phrase match names the object, the kind it matched, and how the target was read
     sweet = idx["plate_0"].model_copy(update={"category": "xylitol_sweetener",
                                               "name": "xylitol sweetener"})
-    assert ("The household knowledge table agrees: its places for sugar (the nearest kind it "
-            "knows) are a kitchen cabinet in a kitchen") in g.table_note(
-                sweet, idx["bottom_cabinet_0"])
+    note = g.table_note(sweet, idx["bottom_cabinet_0"])
+    assert ('The household knowledge table agrees: its places for the xylitol sweetener (read '
+            'as "sugar", the nearest kind it knows) are a kitchen cabinet in a kitchen') in note
+    assert note.endswith("; the bottom cabinet in the kitchen is read as a kitchen cabinet.")
     # a judge without a table, and an object the table does not know: no note
     assert "knowledge table" not in Grounding(scene, TableJudge({})).move_analysis(
         idx["plate_0"], idx["sofa_0"], idx["bottom_cabinet_0"], 12.0, 90.0, "judge")
     odd = idx["plate_0"].model_copy(update={"category": "zxqv_gizmo", "name": "zxqv gizmo"})
     assert g.table_note(odd, idx["bottom_cabinet_0"]) is None
+
+
+@pytest.mark.parametrize("name,plural", [
+    ("frozen peas", True), ("house keys", True), ("pajamas", True), ("avocados", True),
+    ("chest of drawers", False), ("box of tissues", False), ("lens", False),
+])
+def test_plurals_of_household_names(name, plural):
+    from tidyscene.aeg.explain import _plural
+
+    assert _plural(name) is plural
+
+
+def test_articles_and_table_kinds_read_as_words():
+    from tidyscene.aeg.explain import _a, _table_kind, _table_place
+
+    assert _a("utensil holder") == "a utensil holder" and _a("umbrella stand") == \
+        "an umbrella stand"
+    assert _a("shelves") == "shelves" and _a("hour glass") == "an hour glass"
+    assert _table_kind("kitchen_cabinet:lower") == "a lower kitchen cabinet"
+    assert _table_kind("kitchen_cabinet:drawer") == "a kitchen cabinet drawer"
+    assert _table_place("*", "utensil_holder") == "a utensil holder in any room"
+
+
+def _camel_house():
+    from tidyscene.prior.check import CheckHouse, house_scene
+
+    house = CheckHouse(
+        name="camel",
+        places=(("Kitchen", "CounterTop"), ("Kitchen", "Cabinet"), ("Bedroom", "SideTable"),
+                ("Bedroom", "Bed"), ("LivingRoom", "ShelvingUnit"), ("LivingRoom", "Sofa")),
+        objects={"AlarmClock": frozenset({("Bedroom", "SideTable")}),
+                 "SaltShaker": frozenset({("Kitchen", "Cabinet")}),
+                 "HouseKeys": frozenset({("LivingRoom", "ShelvingUnit")})})
+    return house_scene(house, seed=1)
+
+
+def test_a_camelcase_house_is_explained_in_words():
+    """CamelCase names (AI2-THOR) read as words in the grounded texts: the object, both
+    places and their rooms, what the target holds and is near; a plural name takes "go"."""
+    g = _camel_house()
+    idx = g.index()
+    grounding = Grounding(g, TableJudge({}))
+    for oid, to in (("alarm_clock_0", "side_table_0"), ("salt_shaker_0", "cabinet_0"),
+                    ("house_keys_0", "shelving_unit_0")):
+        src = idx[g.targets(oid, "on")[0]]
+        text = grounding.move_analysis(idx[oid], src, idx[to], 12.0, 90.0, "judge")
+        name = {"alarm_clock_0": "alarm clock", "salt_shaker_0": "salt shaker",
+                "house_keys_0": "house keys"}[oid]
+        room = {"side_table_0": "bedroom", "cabinet_0": "kitchen",
+                "shelving_unit_0": "living room"}[to]
+        verb = "go" if oid == "house_keys_0" else "goes"
+        assert text.startswith(f"The {name} {verb} from the "), text
+        assert f"in the {room} (score 90)" in text, text
+        assert not re.search(r"[a-z][A-Z]|[A-Z][a-z]+[A-Z]|_", text), text
+        assert check_analysis(text, g, idx[oid], idx[to]) == []
+    affordance = grounding.affordance(idx["side_table_0"])
+    assert affordance.geometry == "The side table stands in the bedroom."
+
+
+def test_a_table_kind_the_scene_does_not_use_is_said_as_what_the_name_was_read_as():
+    """The judge reads a bedroom ``SideTable`` as a nightstand: the text says so, and never
+    calls the scene's side table a nightstand."""
+    from tidyscene.prior.judge import PriorJudge
+
+    g = _camel_house()
+    idx = g.index()
+    text = Grounding(g, PriorJudge()).move_analysis(
+        idx["alarm_clock_0"], idx["bed_0"], idx["side_table_0"], 12.0, 90.0, "judge")
+    assert "the side table in the bedroom is read as a nightstand" in text, text
+    assert "the nightstand in the bedroom" not in text

@@ -204,3 +204,16 @@ def test_the_tables_places_for_an_object_it_knows():
         "among the clearly better ones: the best, the bottom cabinet (score 95), gets no credit "
         "from the table")
     assert rules.exhaustive and rules.reads_parts
+
+
+def test_the_reasons_name_places_in_words():
+    """A CamelCase or childs_room house's reasons read as the explanations do: "the side table
+    in the child's room", not "the SideTable in the childs room"."""
+    rules = Rules(margin=20, target_bar=50, room_margin=10)
+    s = {"st": 80.0, "cab": 30.0}
+    cats = {"st": "SideTable", "cab": "Cabinet"}
+    el = eligible_places(order(s), s, 55.0, cats, lambda: False, rules,
+                         room={"st": "childs_room", "cab": "Kitchen"}, here_room="Kitchen")
+    assert el.places == []
+    assert "the side table in the child's room" in el.reason, el.reason
+    assert "SideTable" not in el.reason and "childs" not in el.reason

@@ -54,3 +54,19 @@ def test_rank_bad_scene_is_one_line_exit_2(tmp_path):
     assert p.returncode == 2
     assert len(p.stderr.strip().splitlines()) == 1 and str(bad) in p.stderr
     assert "Traceback" not in p.stderr
+
+
+@pytest.mark.model
+def test_rank_table_names_places_as_the_moves_table_does(tmp_path, monkeypatch):
+    """A CamelCase house (AI2-THOR names): the table shows names and rooms in words, with ids."""
+    from tidyscene.prior.check import NAMING_SETS, house_scene, load_check
+    from tidyscene.scene.io import save_scene
+
+    scene = tmp_path / "camelcase.json"
+    save_scene(house_scene(load_check(NAMING_SETS["camelcase"]).houses[0]), scene)
+    monkeypatch.setenv("COLUMNS", "300")  # one row per object: the cells are not folded
+    t = run(scene, "--llm", "prior", tmp_path=tmp_path)
+    assert t.returncode == 0, t.stderr[-2000:]
+    assert "side table in the bedroom side_table_1" in t.stdout
+    assert "alarm clock alarm_clock_0" in t.stdout
+    assert "(Bedroom)" not in t.stdout and "LivingRoom" not in t.stdout

@@ -82,3 +82,30 @@ def test_multi_house_bad_place_names_the_house(tmp_path):
     f.write_text("houses:\n  - {name: a, rooms: {kitchen: [fridge]}, objects: {milk: [x/y]}}\n")
     with pytest.raises(InputError, match="unknown place"):
         load_check(f)
+
+
+@pytest.mark.parametrize("name", ["camelcase", "freetext", "replicacad", "mixed2"])
+def test_a_naming_set_house_becomes_a_scene_with_every_object_misplaced(name):
+    """``house_scene``: the set's rooms and receptacles under their own names, each object on a
+    receptacle that is not one of its places (by its inferred ``on`` relation), seeded."""
+    from tidyscene.prior.check import NAMING_SETS, house_scene
+    from tidyscene.scene.io import scene_from_data
+
+    house = load_check(NAMING_SETS[name]).houses[0]
+    g = house_scene(house, seed=3)
+    rooms = g.room_index()
+    assert [r.category for r in g.rooms] == list(dict.fromkeys(r for r, _ in house.places))
+    assert sorted((rooms[o.room].category, o.category) for o in g.receptacles) == \
+        sorted(house.places)
+    assert sorted(o.category for o in g.carriables) == sorted(house.objects)
+    idx = g.index()
+    for o in g.carriables:
+        on = g.targets(o.id, "on")
+        assert len(on) == 1 and idx[on[0]].type == "receptacle", o.id
+        rec = idx[on[0]]
+        assert rec.room == o.room
+        assert (rooms[rec.room].category, rec.category) not in house.objects[o.category], o.id
+    # a valid scene file, the same for the same seed, another for another seed
+    assert scene_from_data(g.model_dump(mode="json")) == g
+    assert house_scene(house, seed=3) == g
+    assert house_scene(house, seed=4).relations != g.relations

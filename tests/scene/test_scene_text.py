@@ -1,6 +1,7 @@
 from pathlib import Path
 
 import networkx as nx
+import pytest
 
 from tidyscene.scene.io import load_scene
 from tidyscene.scene.model import Box, Relation, Room, SceneGraph, SceneObject
@@ -57,3 +58,25 @@ def test_networkx_roundtrip():
     assert from_networkx(G) == g
     demo = load_scene(Path(__file__).resolve().parents[2] / "examples" / "merom_1_ep0.json")
     assert from_networkx(to_networkx(demo)) == demo
+
+
+@pytest.mark.parametrize("name,words", [
+    ("SideTable", "side table"), ("TVStand", "TV stand"), ("CD", "CD"),
+    ("chestOfDrawers_01", "chest of drawers"), ("kitchenCupboard_01", "kitchen cupboard"),
+    ("002_master_chef_can", "master chef can"), ("Wallet/Purse", "wallet/purse"),
+    ("mouse (computer equipment)", "mouse (computer equipment)"), ("iPhone", "iPhone"),
+    ("Cutting/chopping Board", "cutting/chopping board"),
+    # Housekeep's lower-case snake_case reads as it always did
+    ("bottom_cabinet_no_top", "bottom cabinet no top"), ("set-top_box", "set-top box"),
+])
+def test_names_of_every_convention_read_as_words(name, words):
+    from tidyscene.scene.text import in_words
+
+    assert in_words(name) == words
+
+
+def test_room_words_read_camelcase_rooms_too():
+    from tidyscene.scene.text import room_words
+
+    assert room_words("LivingRoom") == "living room"
+    assert room_words("childs_room") == "child's room" and room_words("kids_room") == "kids' room"

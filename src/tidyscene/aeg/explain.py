@@ -33,7 +33,7 @@ from tidyscene.aeg.echo import echoes_prompt, words
 from tidyscene.blas import one_blas_thread
 from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces, ScoresPlacements
 from tidyscene.scene.model import NO_ROOM, Affordance, SceneGraph, SceneObject
-from tidyscene.scene.text import room_words
+from tidyscene.scene.text import in_words, room_words
 
 _ID = re.compile(r"\b[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*_\d+\b")
 _FILLER = {"no", "top", "with", "of", "the", "and", "a", "an", "for", "in", "on"}
@@ -59,12 +59,16 @@ def _head_nouns(category: str) -> set[str]:
 
 
 def names(text: str, category: str) -> bool:
-    """Does ``text`` name a thing of ``category``: its phrase, or its head noun (plural too)?"""
+    """Does ``text`` name a thing of ``category``: its phrase as spelled or in words
+    (:func:`~tidyscene.scene.text.in_words`: ``SideTable`` is the side table), or its head noun
+    (plural too)?"""
     low = " ".join(words(text))
-    phrase = " ".join(words(spaced(category)))
-    if phrase and f" {phrase} " in f" {low} ":
-        return True
-    return bool(_head_nouns(category) & set(low.split()))
+    for phrase in dict.fromkeys(" ".join(words(c)) for c in (spaced(category),
+                                                              in_words(category))):
+        if phrase and f" {phrase} " in f" {low} ":
+            return True
+    heads = _head_nouns(category) | _head_nouns(in_words(category).replace(" ", "_"))
+    return bool(heads & set(low.split()))
 
 
 def ends_sentence(text: str) -> bool:
@@ -148,15 +152,28 @@ def check_affordance(a: Affordance, o: SceneObject, ids: set[str]) -> list[str]:
 
 # ---------------------------------------------------------------------------- grounding
 
-#: last words that end in "s" and are one thing (a glass, a bus, a canvas)
-_SINGULAR_S = ("ss", "us", "is", "as", "os", "ys")
+#: endings of last words that end in "s" and are one thing (a glass, a bus, tennis) ...
+_SINGULAR_S = ("ss", "us", "is")
+#: ... and such words with another ending ("peas", "keys", "pajamas", "avocados" are many)
+_SINGULAR_WORDS = frozenset({"atlas", "alias", "bias", "canvas", "gas", "lens", "news",
+                             "series", "species", "chaos", "cosmos", "kudos", "asbestos"})
+
+
+def said(o: SceneObject) -> str:
+    """How every text here names a node: its category in words (``SideTable`` -> side table;
+    :func:`~tidyscene.scene.text.in_words`, the one rule of every text shown)."""
+    return in_words(o.category)
 
 
 def _plural(name: str) -> bool:
-    """Whether a category name reads as plural ("herring fillets", "scissors"), so a sentence
-    about it takes "go", not "goes"."""
-    last = name.strip().split(" ")[-1].lower() if name.strip() else ""
-    return len(last) > 3 and last.endswith("s") and not last.endswith(_SINGULAR_S)
+    """Whether a category name reads as plural ("herring fillets", "scissors"; not "chest of
+    drawers", whose head is the chest), so a sentence about it takes "go", not "goes"."""
+    ws = name.strip().lower().split()
+    if "of" in ws[1:]:
+        ws = ws[: ws.index("of", 1)]
+    last = ws[-1] if ws else ""
+    return (len(last) > 3 and last.endswith("s") and not last.endswith(_SINGULAR_S)
+            and last not in _SINGULAR_WORDS)
 
 
 def _verb(name: str, singular: str, plural: str) -> str:
@@ -214,7 +231,7 @@ class Grounding:
     def place(self, o: SceneObject | None) -> str:
         if o is None:
             return "the floor"
-        return f"the {o.name} in the {self.room(o)}"
+        return f"the {said(o)} in the {self.room(o)}"
 
     def _place_key(self, o: SceneObject) -> tuple[str, str]:
         rcat = self.rooms[o.room].category if o.room in self.rooms else (o.room or NO_ROOM)
@@ -280,21 +297,22 @@ class Grounding:
         """Sentences about a receptacle: what it ``holds``, what it is ``near`` (furniture and
         fixtures) and what the judge rates as ``typical`` for it (when it has a vocabulary)."""
         skip = set(skip)
-        held = [self.index[h].name for h in self.holds.get(rec.id, []) if h not in skip]
-        near = [self.index[n].name for n in self.near.get(rec.id, [])
+        held = [said(self.index[h]) for h in self.holds.get(rec.id, []) if h not in skip]
+        near = [said(self.index[n]) for n in self.near.get(rec.id, [])
                 if self.index[n].type != "carriable" and n not in skip]
         out = {}
+        name = said(rec)
         if rec.type == "receptacle":
-            holds = _verb(rec.name, "holds", "hold")
-            out["holds"] = (f"The {rec.name} {holds} {_list(held)}." if held
-                            else f"The {rec.name} {holds} nothing else yet.")
+            holds = _verb(name, "holds", "hold")
+            out["holds"] = (f"The {name} {holds} {_list(held)}." if held
+                            else f"The {name} {holds} nothing else yet.")
         if near:
-            out["near"] = f"It is near {_list(near)}."
+            out["near"] = f"{_verb(name, 'It is', 'They are')} near {_list(near)}."
         typical = self.typical(rec) if rec.type == "receptacle" else []
         if typical:
             out["typical"] = (
                 f"Of {self.vocabulary_words}, the judge puts "
-                f"{_list([spaced(c) for c in typical])} best on {_a(rec.name)} in "
+                f"{_list([spaced(c) for c in typical])} best on {_a(name)} in "
                 f"{_a(self.room(rec))}."
             )
         return out
@@ -329,9 +347,9 @@ class Grounding:
             how = ("the best place that passed the safe-move rules; the judge ranked higher "
                    + "; and ".join(shown) + (f"; and {more} more" if more > 0 else ""))
         else:
-            how = "the judge's best place for it"
-        goes = _verb(obj.name, "goes", "go")
-        first = (f"The {obj.name} {goes} from {self.place(src)}{here} to {self.place(dst)} "
+            how = f"the judge's best place for {_verb(said(obj), 'it', 'them')}"
+        goes = _verb(said(obj), "goes", "go")
+        first = (f"The {said(obj)} {goes} from {self.place(src)}{here} to {self.place(dst)} "
                  f"(score {dst_score:.0f}), {how}.")
         table = self.table_note(obj, dst)
         return " ".join([first, *([table] if table else []),
@@ -382,8 +400,9 @@ class Grounding:
         t = places_of(obj.category, house)
         if t is None or not t.places:
             return None
-        whose = (f"the {obj.name}" if t.exact
-                 else f"{spaced(t.kind)} (the nearest kind it knows)")
+        whose = (f"the {said(obj)}" if t.exact
+                 else f'the {said(obj)} (read as "{spaced(t.kind)}", the nearest kind it '
+                      "knows)")
         listed = _list([_table_place(room, kind) for room, kind in t.places], limit=3,
                        the=False)
         room, cat = self._place_key(dst)
@@ -394,28 +413,35 @@ class Grounding:
             i, how = fit
             agrees = "The household knowledge table agrees"
             if how in ("place", "any room"):
+                # a target the table knows under another name says so ("the cabinet in the
+                # kitchen is read as a kitchen cabinet")
+                read = ("" if i is None or _named_as(dst, t.places[i][1])
+                        else f"; {self.place(dst)} {_is_kind(dst, t.places[i][1])}")
                 if i is None or i < 3:
-                    return f"{agrees}: its places for {whose} are {listed}."
+                    return f"{agrees}: its places for {whose} are {listed}{read}."
                 before = _list([_table_place(*p) for p in t.places[:i]], 3, the=False)
                 return (f"{agrees}: {_table_place(*t.places[i])} is one of its places for "
-                        f"{whose} (number {i + 1}, after {before}).")
+                        f"{whose} (number {i + 1}, after {before}){read}.")
             p_room, p_kind = t.places[i]
             kind = _table_kind(p_kind)
-            where = f"the {dst.name} in {_a(self.room(dst))}"
+            where = self.place(dst)
+            is_kind = _is_kind(dst, p_kind)
+            base, _, part = p_kind.partition(":")
             rel = {
-                "part": f"{where} is {kind}, though perhaps not the part it names",
-                "serves": (f"{where} is {kind} in a room that serves as "
+                "part": (f"{where} {_is_kind(dst, base)}, though perhaps not "
+                         f"{_part_words(part)}"),
+                "serves": (f"{where} {is_kind} in a room that serves as "
                            f"{_a(room_words(p_room))}"),
                 "absent room": (f"this house has none of their rooms, so {kind} counts "
-                                f"wherever it stands, and {where} is one"),
+                                f"wherever it stands: {where} {is_kind}"),
                 "usual room absent": (f"this house has no {room_words(p_room)}, the usual "
-                                      f"room, so {kind} counts wherever it stands, and "
-                                      f"{where} is one"),
-                "stands in": (f"this house has no {room_words(p_room)}, and {where} is "
-                              f"{kind} in a room that takes its things"),
+                                      f"room, so {kind} counts wherever it stands: "
+                                      f"{where} {is_kind}"),
+                "stands in": (f"this house has no {room_words(p_room)}, and {where} "
+                              f"{is_kind} in a room that takes its things"),
                 "kind stands in": f"{where} is a kind the table lets stand in for {kind}",
                 "related": f"{where} is a kind related to {kind}",
-                "other room": f"{where} is {kind}, in another room than its place's",
+                "other room": f"{where} {is_kind}, in another room than its place's",
             }[how]
             return f"The household knowledge table's places for {whose} are {listed}; {rel}."
         if not any(credit(obj.category, room, cat, house) > 0
@@ -431,17 +457,17 @@ class Grounding:
             on = [t for t in self.g.targets(o.id, "on") if t in self.index]
             where = self.place(self.index[on[0]]) if on else f"the floor of the {self.room(o)}"
             return Affordance(
-                geometry=(f"The {o.name} is a carriable object, now on {where}." if not
-                          _plural(o.name) else f"The {o.name} are carriable, now on {where}."),
-                fine_category=o.name,
+                geometry=(f"The {said(o)} is a carriable object, now on {where}." if not
+                          _plural(said(o)) else f"The {said(o)} are carriable, now on {where}."),
+                fine_category=said(o),
             )
         f = self.facts(o)
         rel = " ".join(x for x in (f.get("holds"), f.get("near")) if x)
         return Affordance(
-            geometry=f"The {o.name} {_verb(o.name, 'stands', 'stand')} in the {self.room(o)}.",
+            geometry=f"The {said(o)} {_verb(said(o), 'stands', 'stand')} in the {self.room(o)}.",
             relationship=rel or None,
             usage=f.get("typical"),
-            fine_category=o.name,
+            fine_category=said(o),
         )
 
 
@@ -457,21 +483,52 @@ def _weakable(judge) -> bool:
     return True
 
 
-#: word starts spelled with a vowel but said with a "y" or "w" sound: "a utility room"
-_CONSONANT_SOUNDS = ("uni", "use", "usu", "uti", "ure", "eu", "one")
+#: word starts spelled with a vowel but said with a "y" or "w" sound ("a utility room", "a
+#: utensil holder", "a one-drawer cabinet"), and the other way ("an hour")
+_CONSONANT_SOUNDS = ("uni", "use", "usu", "ute", "uti", "uro", "ure", "eu", "one", "once")
+_VOWEL_SOUNDS = ("hour", "honest", "honour", "heir")
 
 
 def _a(phrase: str) -> str:
+    """``phrase`` with its indefinite article; a plural name takes none ("shelves")."""
     low = phrase.lower()
-    vowel = low[:1] in "aeiou" and not low.startswith(_CONSONANT_SOUNDS)
+    if _plural(phrase):
+        return phrase
+    vowel = low.startswith(_VOWEL_SOUNDS) or (low[:1] in "aeiou"
+                                              and not low.startswith(_CONSONANT_SOUNDS))
     return ("an " if vowel else "a ") + phrase
+
+
+#: a table kind's part that reads before the kind ("a lower kitchen cabinet"); any other part
+#: reads after it ("a kitchen cabinet drawer")
+_BEFORE_PARTS = ("lower", "upper", "top", "bottom")
 
 
 def _table_kind(kind: str) -> str:
     """A table receptacle kind in words: ``kitchen_cabinet:drawer`` -> "a kitchen cabinet
-    (drawer)"."""
+    drawer", ``kitchen_cabinet:lower`` -> "a lower kitchen cabinet"."""
     base, _, part = kind.partition(":")
-    return _a(spaced(base)) + (f" ({spaced(part)})" if part else "")
+    if not part:
+        return _a(spaced(base))
+    return _a(f"{spaced(part)} {spaced(base)}" if part in _BEFORE_PARTS
+              else f"{spaced(base)} {spaced(part)}")
+
+
+def _part_words(part: str) -> str:
+    """The part a kind names, for "though perhaps not ...": "the lower one", "its drawer"."""
+    return f"the {spaced(part)} one" if part in _BEFORE_PARTS else f"its {spaced(part)}"
+
+
+def _named_as(o: SceneObject, kind: str) -> bool:
+    """Does the scene call ``o`` by the table's ``kind`` (its part aside)?"""
+    return in_words(o.category).lower() == spaced(kind.partition(":")[0]).lower()
+
+
+def _is_kind(o: SceneObject, kind: str) -> str:
+    """"is a shelf" when the scene calls the receptacle so; "is read as a nightstand" when the
+    table's kind is not its name (a ``SideTable`` in a bedroom): the text never passes a kind
+    of the table off as the scene's own name."""
+    return f"is {'' if _named_as(o, kind) else 'read as '}{_table_kind(kind)}"
 
 
 def _table_place(room: str, kind: str) -> str:
@@ -568,8 +625,8 @@ def explain_plan(plan, judge: Judge, *, task: str = "tidy the house",
                 n["detections_grounded"] += 1
             place = grounding.place(idx.get(j.receptacle) if j.receptacle else None)
             verdict = "flagged as misplaced" if j.misplaced else "it may stay"
-            scores = _verb(obj.name, "scores", "score")
-            j.analysis = f"The {obj.name} {scores} {j.score:.0f} on {place}: {verdict}."
+            scores = _verb(said(obj), "scores", "score")
+            j.analysis = f"The {said(obj)} {scores} {j.score:.0f} on {place}: {verdict}."
     checked = check_affordances(g, grounding)
     n["affordances"] = sum(1 for o in g.objects if o.affordance is not None)
     n["affordances_replaced"] = len(checked.replaced)

@@ -69,6 +69,7 @@ from tidyscene.llm.base import LanguageModel
 from tidyscene.llm.cache import stage
 from tidyscene.prompts import templates
 from tidyscene.scene.model import NO_ROOM, Provenance, SceneGraph, SceneObject
+from tidyscene.scene.text import in_words
 
 #: places of the judge's order the safe-move rules read first (the prefix grows 4x while it
 #: holds fewer than top_k accepted places; :meth:`_Planning._eligible`)
@@ -510,7 +511,7 @@ class _Planning:
             is_rubbish,
             rules,
             threshold=s.threshold,
-            here_name=f"the {here_obj.name}" if here_obj else "the floor",
+            here_name=f"the {in_words(here_obj.category)}" if here_obj else "the floor",
             room=self.room_of,
             here_room=ctx.room_category(subject),
             parts=parts,

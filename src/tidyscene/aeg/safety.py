@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.judging import Judge, JudgeRequest, ReportsParts
+from tidyscene.scene.text import in_words, room_words
 
 #: the activity whose relevance says how much an object is rubbish
 RUBBISH = "rubbish to throw away"
@@ -171,7 +172,12 @@ class Eligible:
 
 
 def _name(c: str) -> str:
-    return c.replace("_", " ")
+    """A receptacle category in the words every text shown uses (``SideTable`` -> side
+    table)."""
+    return in_words(c)
+
+
+_room_name = room_words  # a room category in words (``childs_room`` -> child's room)
 
 
 def eligible_places(
@@ -239,7 +245,7 @@ class _Filter:
 
     def where(self, r: str) -> str:
         return f"the {_name(self.category[r])}" + (
-            f" in the {_name(self.rooms[r])}" if r in self.rooms else "")
+            f" in the {_room_name(self.rooms[r])}" if r in self.rooms else "")
 
     def keep(self, rs: list[str], ok: Callable[[str], bool], why: Callable[[str], str]
              ) -> list[str]:

@@ -67,7 +67,10 @@ def first_sentence(text: str | None) -> str:
 
 
 def _names(g) -> dict[str, str]:
-    return {o.id: o.name for o in g.objects}
+    """Node names as every text shown spells them (:func:`tidyscene.scene.text.in_words`)."""
+    from tidyscene.scene.text import in_words
+
+    return {o.id: in_words(o.category) for o in g.objects}
 
 
 def _misplaced_table(judgements, g, title: str):
@@ -98,15 +101,15 @@ def _misplaced_table(judgements, g, title: str):
     return t
 
 
-def _place_words(idx: dict, rooms: dict[str, str], rid: str) -> str:
+def place_words(idx: dict, rooms: dict[str, str], rid: str) -> str:
     """A receptacle for a table cell: its name, its room and its id (two shelves differ)."""
-    from tidyscene.scene.text import room_words
+    from tidyscene.scene.text import in_words, room_words
 
     o = idx.get(rid)
     if o is None:
         return safe(rid)
     room = f" in the {room_words(rooms[o.room])}" if o.room in rooms else ""
-    return f"{safe(o.name + room)} [dim]{safe(rid)}[/dim]"
+    return f"{safe(in_words(o.category) + room)} [dim]{safe(rid)}[/dim]"
 
 
 def _moves_table(moves, g, title: str = "moves"):
@@ -122,8 +125,8 @@ def _moves_table(moves, g, title: str = "moves"):
             f"{safe(names.get(mv.object, mv.object))} [dim]{safe(mv.object)}[/dim]",
             safe(names.get(mv.from_, "floor") if mv.from_ else "floor"),
             f"[green]{safe(names.get(mv.to, mv.to))}[/green] [dim]{safe(mv.to)}[/dim]",
-            "; ".join(f"{_place_words(idx, rooms, r)} ({mv.scores[r]:.0f})" if r in mv.scores
-                      else _place_words(idx, rooms, r) for r in mv.ranking[1:4]),
+            "; ".join(f"{place_words(idx, rooms, r)} ({mv.scores[r]:.0f})" if r in mv.scores
+                      else place_words(idx, rooms, r) for r in mv.ranking[1:4]),
             safe(first_sentence(mv.analysis)),
         )
     return t

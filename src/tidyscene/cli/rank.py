@@ -51,12 +51,15 @@ def rank_cmd(
         return
     from rich.table import Table
 
+    from tidyscene.cli.method import place_words
+    from tidyscene.scene.text import in_words
+
     idx = g.index()
-    rooms = g.room_index()
+    rooms = {r.id: r.category for r in g.rooms}
 
     def where(rid: str) -> str:
-        room = rooms.get(idx[rid].room) if idx[rid].room else None
-        return f"{safe(rid)} [dim]({safe(room.category) if room else 'no room'})[/dim]"
+        """A place as the moves table names it: its name and room in words, and its id."""
+        return place_words(idx, rooms, rid)
 
     t = Table(
         title=f"{safe(scene)}: {sum(r.misplaced for r in res)} of {len(res)} carriables misplaced; "
@@ -68,7 +71,7 @@ def rank_cmd(
     for r in res:
         best = list(r.scores.items())[:TOP]
         t.add_row(
-            safe(r.object),
+            f"{safe(in_words(idx[r.object].category))} [dim]{safe(r.object)}[/dim]",
             f"{where(r.current) if r.current else 'floor'} {r.score:.0f}",
             "[red]yes[/red]" if r.misplaced else "no",
             *(f"{where(rid)} {sc:.0f}" for rid, sc in best),

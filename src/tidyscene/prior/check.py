@@ -35,19 +35,29 @@ Formats: the check set's single house, ``{house: {room: [recs]}, objects: {obj: 
 or several, ``{houses: [{name, rooms: {room: [recs]}, objects: {obj: [room/rec]}}]}``. For each
 object the judge rates every receptacle of its house (placement wording); the object passes when
 its top-rated place is acceptable (ties broken by place id, as the planner breaks them).
+
+:func:`house_scene` lays a check house out as a scene graph, every object on a receptacle that
+is not one of its places, so ``tidy`` has a move to make and explain for each: what the plan's
+texts say about a house named in a convention can then be checked against that house.
 """
 
 from __future__ import annotations
 
+import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
 
 from tidyscene.errors import InputError
 from tidyscene.judging import Judge, JudgeRequest
 from tidyscene.prior.texts import phrase
+
+if TYPE_CHECKING:
+    from tidyscene.scene.model import SceneGraph
 
 DATA = Path(__file__).resolve().parent / "data"
 CHECK_FILE = DATA / "commonsense_check.yaml"
@@ -199,3 +209,68 @@ def run_check(judge: Judge, check: CheckSet | None = None) -> CheckResult:
                 misses[obj if len(check.houses) == 1 else f"{house.name}/{obj}"] = miss
     total = check.total
     return CheckResult(top1=passed / total, passed=passed, total=total, misses=misses)
+
+
+#: a receptacle's box (metres) and the spacing of the grid laid out in each room
+_REC_SIZE, _REC_PITCH, _ROOM_GAP = (1.2, 0.8, 0.8), 1.6, 2.0
+#: a carriable's box edge and its spacing on its receptacle's top
+_OBJ_SIZE, _OBJ_PITCH = 0.08, 0.1
+
+
+def _slug(name: str) -> str:
+    """An id stem for any spelling: ``mouse (computer equipment)`` -> ``mouse_computer_
+    equipment``, ``SideTable`` -> ``side_table``, ``Wallet/Purse`` -> ``wallet_purse``."""
+    from tidyscene.scene.taxonomy import spelled
+
+    return re.sub(r"_+", "_", re.sub(r"[^a-z0-9]+", "_", spelled(name))).strip("_") or "x"
+
+
+def house_scene(house: CheckHouse, seed: int = 0) -> SceneGraph:
+    """``house`` as a scene graph: one room per room (category as the set names it), its
+    receptacles in a grid inside it (boxes, as the set names them), and every object on a
+    receptacle of the house that is *not* one of its acceptable places (drawn with ``seed``;
+    every receptacle when all are acceptable), its ``on`` relation inferred from the boxes as
+    for any scene with boxes (:func:`tidyscene.scene.relations.relate`)."""
+    import random
+
+    from tidyscene.scene.model import Box, Room, SceneGraph, SceneObject
+    from tidyscene.scene.relations import relate
+
+    rng = random.Random(seed)
+    rooms: dict[str, Room] = {}
+    ids: dict[str, int] = {}
+
+    def new_id(name: str) -> str:
+        stem = _slug(name)
+        ids[stem] = ids.get(stem, -1) + 1
+        return f"{stem}_{ids[stem]}"
+
+    objects: list[SceneObject] = []
+    place_of: dict[tuple[str, str], SceneObject] = {}
+    x0 = 0.0
+    for room in dict.fromkeys(r for r, _ in house.places):
+        rooms[room] = Room(id=new_id(room), category=room)
+        recs = [rec for r, rec in house.places if r == room]
+        cols = math.ceil(math.sqrt(len(recs)))
+        for i, rec in enumerate(recs):
+            cx, cy = x0 + (i % cols) * _REC_PITCH, (i // cols) * _REC_PITCH
+            o = SceneObject(id=new_id(rec), category=rec, room=rooms[room].id, type="receptacle",
+                            box=Box(center=(cx, cy, _REC_SIZE[2] / 2), extent=_REC_SIZE))
+            objects.append(o)
+            place_of[(room, rec)] = o
+        x0 += cols * _REC_PITCH + _ROOM_GAP
+    held: dict[str, int] = {}
+    per_row = int(_REC_SIZE[0] / _OBJ_PITCH)
+    for obj, ok in house.objects.items():
+        wrong = [p for p in house.places if p not in ok] or list(house.places)
+        rec = place_of[rng.choice(wrong)]
+        k = held[rec.id] = held.get(rec.id, -1) + 1
+        cx, cy, _ = rec.box.center
+        x = cx - _REC_SIZE[0] / 2 + _OBJ_PITCH * (k % per_row + 0.5)
+        y = cy - _REC_SIZE[1] / 2 + _OBJ_PITCH * (k // per_row + 0.5)
+        objects.append(SceneObject(
+            id=new_id(obj), category=obj, room=rec.room, type="carriable",
+            box=Box(center=(x, y, _REC_SIZE[2] + _OBJ_SIZE / 2), extent=(_OBJ_SIZE,) * 3)))
+    g = SceneGraph(name=house.name, rooms=list(rooms.values()), objects=objects,
+                   source={"check_house": house.name, "seed": seed})
+    return relate(g)

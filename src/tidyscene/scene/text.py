@@ -7,7 +7,9 @@ part that has no edge, so a lone object gets one short sentence instead of empty
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
+from functools import lru_cache
 from xml.etree import ElementTree as ET
 
 from tidyscene.scene.model import SceneGraph, SceneObject, a_kind
@@ -24,10 +26,36 @@ _POSSESSIVE = {"childs": "child's", "childrens": "children's", "kids": "kids'", 
                "womens": "women's", "guests": "guests'"}
 
 
+#: where CamelCase joins two words (``SideTable``, ``TVStand``, ``kitchenCupboard``,
+#: ``chestOfDrawers``; not ``iPhone``)
+_CAMEL = re.compile(r"(?<=[a-z0-9]{2})(?=[A-Z])|(?<=[A-Z][a-z])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")
+#: a capitalised word (``Kitchen``, ``Purse`` of ``Wallet/Purse``): lower-cased; an acronym
+#: (``TV``, ``CD``) stays
+_CAPITALISED = re.compile(r"\b[A-Z][a-z]*\b")
+#: numbers that count assets, not words: YCB's leading ``002_``, an instance's trailing ``_01``
+_ASSET_NUMBER = re.compile(r"^\d+[_\s]+(?=[A-Za-z])|(?<=[A-Za-z])[_\s]+\d+$")
+
+
+@lru_cache(maxsize=65536)  # pure, and called per text: houses repeat names
+def in_words(name: str) -> str:
+    """A scene's name as the words a person reads, the one rule for every text shown (plan
+    explanations, the terminal tables, the report): underscores are spaces, CamelCase is split
+    and its capitalised words lower-cased (``SideTable`` -> ``side table``, ``TVStand`` ->
+    ``TV stand``, ``kitchenCupboard_01`` -> ``kitchen cupboard``), free text keeps its own
+    spelling but for a capitalised word (``Wallet/Purse`` -> ``wallet/purse``, ``mouse
+    (computer equipment)`` stays), and asset numbers go (``002_master_chef_can`` -> ``master
+    chef can``; the ids keep them). Housekeep's lower-case snake_case reads as before:
+    ``bottom_cabinet`` -> ``bottom cabinet``. Prompts keep :attr:`SceneObject.name`."""
+    text = _ASSET_NUMBER.sub("", name.strip()) or name.strip()
+    text = _CAPITALISED.sub(lambda m: m.group().lower(), _CAMEL.sub(" ", text))
+    return " ".join(text.replace("_", " ").split()) or name
+
+
 def room_words(category: str) -> str:
-    """A room category in words for people: ``childs_room`` -> ``child's room`` (prompts keep
-    :func:`room_phrase`'s plain spacing, which their caches key on)."""
-    return " ".join(_POSSESSIVE.get(w, w) for w in _spaced(category).split())
+    """A room category in words for people (:func:`in_words`): ``childs_room`` -> ``child's
+    room``, ``LivingRoom`` -> ``living room`` (prompts keep :func:`room_phrase`'s plain
+    spacing, which their caches key on)."""
+    return " ".join(_POSSESSIVE.get(w, w) for w in in_words(category).split())
 
 
 def room_phrase(g: SceneGraph, room_id: str | None) -> str | None:

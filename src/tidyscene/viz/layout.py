@@ -23,6 +23,7 @@ import numpy as np
 
 from tidyscene.aeg.results import Move, Plan
 from tidyscene.scene.model import Box, SceneGraph, SceneObject
+from tidyscene.scene.text import in_words
 
 #: Okabe & Ito (2008) colour-blind-safe palette.
 OKABE_ITO = {
@@ -317,4 +318,5 @@ def room_label(view: View, rid: str) -> str:
 
 
 def pretty(category: str) -> str:
-    return category.replace("_", " ")
+    """A category as every text shown spells it (:func:`tidyscene.scene.text.in_words`)."""
+    return in_words(category)
