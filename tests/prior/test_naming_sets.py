@@ -299,11 +299,11 @@ def mixed4_styles(h: CheckHouse) -> dict[str, list[str]]:
     }
 
 
-def mixed4_faults(h: CheckHouse) -> list[str]:
-    """What keeps a house from being mixed4's shape: a name on no public list, an object in no
-    convention of the mix, receptacles or rooms not mixed, another set of room kinds, the
-    washer-dryer outside the hallway, too few or too many objects, a room few things belong in,
-    or more than a third of an earlier mixed house's objects."""
+def mixed_faults(h: CheckHouse, rooms: set[str], *older: str) -> list[str]:
+    """What keeps a house from the shape of a house in the four mixed conventions: a name on no
+    public list, an object in no convention of the mix, receptacles or rooms not mixed, another
+    set of room kinds than ``rooms``, too few or too many objects, a room few things belong in,
+    or more than a third of the objects of one of the ``older`` mixed houses."""
     faults = [f"unpublished {n!r}" for n in unpublished(h, on_lists(MIXED4_LISTS))]
     styles = mixed4_styles(h)
     if sum(map(len, styles.values())) != len(h.objects):
@@ -316,16 +316,23 @@ def mixed4_faults(h: CheckHouse) -> list[str]:
     if not (sum(r[0].isupper() for r in recs) >= 10 and sum("_" in r for r in recs) >= 5
             and sum(" " in r for r in recs) >= 3):
         faults.append("receptacles not mixed")
-    rooms = {r for r, _ in h.places}
-    if not (any(r[0].isupper() for r in rooms) and any("_" in r for r in rooms)
-            and any(" " in r for r in rooms)):
+    names = {r for r, _ in h.places}
+    if not (any(r[0].isupper() for r in names) and any("_" in r for r in names)
+            and any(" " in r for r in names)):
         faults.append("rooms not mixed")
-    if room_kinds(h) != MIXED4_ROOMS:
+    if room_kinds(h) != rooms:
         faults.append(f"rooms {sorted(map(str, room_kinds(h)))}")
+    faults += [f"few things in {room}" for room in rooms_with_few_things(h)]
+    return faults + copied_from(h, *older)
+
+
+def mixed4_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being mixed4's shape (``mixed_faults``, against mixed, mixed2 and
+    mixed3) or has its washer-dryer outside the hallway."""
+    faults = mixed_faults(h, MIXED4_ROOMS, "mixed", "mixed2", "mixed3")
     if rooms_of(h, "washer_dryer") != {"corridor"}:
         faults.append("the washer-dryer is not the hallway's")
-    faults += [f"few things in {room}" for room in rooms_with_few_things(h)]
-    return faults + copied_from(h, "mixed", "mixed2", "mixed3")
+    return faults
 
 
 def test_the_fourth_mixed_house_names_a_seven_room_house_as_a_merged_scene_graph_would():
@@ -344,3 +351,46 @@ def test_the_fourth_mixed_house_names_a_seven_room_house_as_a_merged_scene_graph
     assert any(f.startswith("rooms ") for f in faults)
     assert "the washer-dryer is not the hallway's" in faults
     assert "more than a third of mixed3's objects" in mixed4_faults(with_objects_of(h, "mixed3"))
+
+
+#: mixed5's room kinds: a single-floor house with a kids' room and a garage, no hallway or office
+MIXED5_ROOMS = {"kitchen", "living_room", "bedroom", "childs_room", "bathroom", "garage"}
+
+
+def mixed5_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being mixed5's shape (``mixed_faults``, against the four earlier
+    mixed houses) or has its washer and dryer outside the garage (the laundry) or its desk
+    outside the bedroom (mixed3 has a garage too, with a laundry room and the desk in the living
+    room)."""
+    faults = mixed_faults(h, MIXED5_ROOMS, "mixed", "mixed2", "mixed3", "mixed4")
+    if rooms_of(h, "washer") | rooms_of(h, "dryer") != {"garage"}:
+        faults.append("the washer and dryer are not the garage's")
+    if rooms_of(h, "Desk") != {"bedroom"}:
+        faults.append("the desk is not the bedroom's alone")
+    return faults
+
+
+def test_the_fifth_mixed_house_is_a_single_floor_house_whose_garage_is_the_laundry_and_entry():
+    # mixed5: CamelCase, snake_case, free text and Objects365 names in one graph, six rooms with
+    # a kids' room and a garage that is the entry from the car, the laundry and the store; the
+    # family eats in the kitchen, the only desk is in the master bedroom
+    (h,) = load_check("mixed5").houses
+    assert mixed5_faults(h) == []
+    assert not room_kinds(h) & {"corridor", "home_office", "dining_room", "laundry_room",
+                                "utility_room"}
+    assert any("(" in o for o in mixed4_styles(h)["words"])  # LVIS's senses: `orange (fruit)`
+    # desk things have only the bedroom's desk, laundry things only the garage
+    assert h.objects["Laptop"] == {("master bedroom", "Desk")}
+    assert {r for r, _ in h.objects["detergent"]} == {"Garage"}
+    # the bedroom's SideTable and the living room's are two places
+    assert {r for r, rec in h.places if rec == "SideTable"} == {"LivingRoom", "master bedroom"}
+    # the check can fail: a made-up name, the garage called a laundry room, the desk moved to
+    # the living room, mixed4's objects
+    assert mixed5_faults(renamed(h, "mallet", "zorblax")) == ["unpublished 'zorblax'"]
+    faults = mixed5_faults(room_renamed(h, "Garage", "LaundryRoom"))
+    assert any(f.startswith("rooms ") for f in faults)
+    assert "the washer and dryer are not the garage's" in faults
+    desk = tuple(p for p in h.places if p[1] != "Desk") + (("LivingRoom", "Desk"),)
+    assert "the desk is not the bedroom's alone" in mixed5_faults(CheckHouse(h.name, desk,
+                                                                             h.objects))
+    assert "more than a third of mixed4's objects" in mixed5_faults(with_objects_of(h, "mixed4"))

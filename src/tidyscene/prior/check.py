@@ -7,8 +7,8 @@ Two files share one scorer:
   before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
 - ``data/naming/*.yaml`` (the *naming* sets, ``--set camelcase|freetext|scannet|snake_case|
-  replicacad|mixed|mixed2|mixed3|mixed4|plain2|plain3|plain4``): one house each, named in one
-  convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels, snake_case,
+  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|plain2|plain3|plain4``): one house each, named in
+  one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels, snake_case,
   ReplicaCAD + YCB asset names, plain English words: ``plain2``, six rooms with a kids' room and
   a hallway, no dining room, office, laundry room or garage; ``plain3``, six rooms with a study,
   a garage and a utility room, the kitchen the only sitting room: no living room, dining room,
@@ -22,10 +22,14 @@ Two files share one scorer:
   mudroom, no office or hallway, the desk in the living room; ``mixed4``: CamelCase beside
   snake_case, LVIS and ScanNet200 words and Objects365 names as published, seven rooms with a
   kids' room, a home office and an entry hallway whose closet holds the washer-dryer, no
-  garage, laundry room, utility room or dining room) and lacking some usual rooms, at least 40
-  objects each; written before any judge ran on them, evaluation only (``replicacad``,
-  ``mixed``, ``mixed2``, ``mixed3``, ``mixed4``, ``plain2``, ``plain3`` and ``plain4`` were kept
-  out of the development of the judge's reading of names: held out).
+  garage, laundry room, utility room or dining room; ``mixed5``: the same four conventions, a
+  single-floor six-room house with a kids' room and a garage that is the entry from the car,
+  the laundry and the store, the only desk in the master bedroom, the family eating in the
+  kitchen: no hallway, office, dining room, laundry room or utility room) and lacking some usual
+  rooms, at least 40 objects each; written before any judge ran on them, evaluation only
+  (``replicacad``, ``mixed``, ``mixed2``, ``mixed3``, ``mixed4``, ``mixed5``, ``plain2``,
+  ``plain3`` and ``plain4`` were kept out of the development of the judge's reading of names:
+  held out).
 - ``data/commonsense_dev.yaml`` (the *development* set, ``--set dev``): 201 everyday objects in
   3 houses with different layouts and spellings, written independently of the check set and of
   the knowledge table. It is one of the two criteria that chose the knowledge term's weight
@@ -66,8 +70,8 @@ DEV_FILE = DATA / "commonsense_dev.yaml"
 #: lacking some usual rooms; evaluation sets like ``check`` (module docstring).
 NAMING_SETS = {n: DATA / "naming" / f"{n}.yaml" for n in ("camelcase", "freetext", "scannet",
                                                           "snake_case", "replicacad", "mixed",
-                                                          "mixed2", "mixed3", "mixed4", "plain2",
-                                                          "plain3", "plain4")}
+                                                          "mixed2", "mixed3", "mixed4", "mixed5",
+                                                          "plain2", "plain3", "plain4")}
 #: ``--set`` names of the bundled files.
 SETS = {"check": CHECK_FILE, "dev": DEV_FILE, **NAMING_SETS}
 
