@@ -279,6 +279,48 @@ def test_the_fourth_plain_house_is_a_city_flat_with_its_desk_in_the_living_room(
     assert "more than a third of plain3's objects" in plain4_faults(with_objects_of(h, "plain3"))
 
 
+#: plain5's room kinds: a terraced house with a dining room, a kids' room, a porch and a shed,
+#: no hallway, study, utility room, laundry room or garage
+PLAIN5_ROOMS = {"kitchen", "dining_room", "living_room", "bedroom", "childs_room", "bathroom",
+                "lobby", "garden_shed"}
+
+
+def plain5_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being plain5's shape (``plain_faults``, against plain2, plain3
+    and plain4), has its desk outside the dining room or its washing machine outside the
+    kitchen, or has a room few things belong in."""
+    faults = plain_faults(h, PLAIN5_ROOMS, range(50, 61), "plain2", "plain3", "plain4")
+    if rooms_of(h, "desk") != {"dining_room"}:
+        faults.append("the desk is not the dining room's alone")
+    if rooms_of(h, "washing machine") != {"kitchen"}:
+        faults.append("the washing machine is not the kitchen's alone")
+    return faults + [f"few things in {room}" for room in rooms_with_few_things(h)]
+
+
+def test_the_fifth_plain_house_is_a_terraced_house_whose_dining_room_is_the_desk_room():
+    # plain5: lower-case words as a person types them, eight rooms (a porch for the front door,
+    # a garden shed for the tools, the closet under the stairs for the store), the only desk in
+    # the dining room, the washing machine in the kitchen
+    (h,) = load_check("plain5").houses
+    assert plain5_faults(h) == []
+    assert not room_kinds(h) & {"corridor", "home_office", "utility_room", "laundry_room",
+                                "storage_room", "garage"}
+    assert sum(" " in o for o in h.objects) >= 10  # `peanut butter`, `paperback book`, ...
+    # desk things have only the dining room's desk, tools and garden things only the shed
+    assert {r for r, _ in h.objects["printer"]} == {"dining room"}
+    assert {r for r, _ in h.objects["shovel"]} == {"shed"}
+    # the check can fail: a made-up name, a wrong room, the desk in the kids room, plain4's
+    # objects, a room nothing belongs in
+    assert plain5_faults(renamed(h, "pasta", "zorblax")) == ["unpublished 'zorblax'"]
+    assert plain5_faults(room_renamed(h, "porch", "hallway"))[0].startswith("rooms ")
+    desk = tuple(p for p in h.places if p[1] != "desk") + (("kids room", "desk"),)
+    assert "the desk is not the dining room's alone" in plain5_faults(
+        CheckHouse(h.name, desk, h.objects))
+    assert "more than a third of plain4's objects" in plain5_faults(with_objects_of(h, "plain4"))
+    empty = CheckHouse(h.name, (*h.places, ("attic", "shelf")), h.objects)
+    assert plain5_faults(empty)[-1] == "few things in attic"
+
+
 #: mixed4's room kinds: seven rooms with a kids' room, a home office and an entry hallway
 MIXED4_ROOMS = {"kitchen", "living_room", "bedroom", "childs_room", "bathroom", "home_office",
                 "corridor"}

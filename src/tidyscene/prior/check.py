@@ -7,14 +7,17 @@ Two files share one scorer:
   before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
 - ``data/naming/*.yaml`` (the *naming* sets, ``--set camelcase|freetext|scannet|snake_case|
-  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|plain2|plain3|plain4``): one house each, named in
-  one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels, snake_case,
-  ReplicaCAD + YCB asset names, plain English words: ``plain2``, six rooms with a kids' room and
-  a hallway, no dining room, office, laundry room or garage; ``plain3``, six rooms with a study,
-  a garage and a utility room, the kitchen the only sitting room: no living room, dining room,
-  hallway or laundry room; ``plain4``, a six-room city flat with a nursery and a hallway whose
-  cabinet is the store, the only desk in the living room and the washing machine in the
-  bathroom: no dining room, study, utility room, laundry room or garage) or in several mixed
+  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|plain2|plain3|plain4|plain5``): one house each,
+  named in one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels,
+  snake_case, ReplicaCAD + YCB asset names, plain English words: ``plain2``, six rooms with a
+  kids' room and a hallway, no dining room, office, laundry room or garage; ``plain3``, six rooms
+  with a study, a garage and a utility room, the kitchen the only sitting room: no living room,
+  dining room, hallway or laundry room; ``plain4``, a six-room city flat with a nursery and a
+  hallway whose cabinet is the store, the only desk in the living room and the washing machine in
+  the bathroom: no dining room, study, utility room, laundry room or garage; ``plain5``, a small
+  terraced house of eight rooms with a dining room that is the desk room, a kids' room, a porch, a
+  garden shed and the washing machine in the kitchen: no hallway, study, utility room, laundry
+  room, storage room or garage) or in several mixed
   (``mixed``: CamelCase types beside snake_case names, six rooms with a garage and a laundry
   room; ``mixed2``: CamelCase beside free text, ScanNet200, HSSD and Objects365 names, a
   five-room flat with no hallway, garage or laundry room; ``mixed3``: CamelCase beside
@@ -28,8 +31,8 @@ Two files share one scorer:
   kitchen: no hallway, office, dining room, laundry room or utility room) and lacking some usual
   rooms, at least 40 objects each; written before any judge ran on them, evaluation only
   (``replicacad``, ``mixed``, ``mixed2``, ``mixed3``, ``mixed4``, ``mixed5``, ``plain2``,
-  ``plain3`` and ``plain4`` were kept out of the development of the judge's reading of names:
-  held out).
+  ``plain3``, ``plain4`` and ``plain5`` were kept out of the development of the judge's reading
+  of names: held out).
 - ``data/commonsense_dev.yaml`` (the *development* set, ``--set dev``): 201 everyday objects in
   3 houses with different layouts and spellings, written independently of the check set and of
   the knowledge table. It is one of the two criteria that chose the knowledge term's weight
@@ -71,7 +74,7 @@ DEV_FILE = DATA / "commonsense_dev.yaml"
 NAMING_SETS = {n: DATA / "naming" / f"{n}.yaml" for n in ("camelcase", "freetext", "scannet",
                                                           "snake_case", "replicacad", "mixed",
                                                           "mixed2", "mixed3", "mixed4", "mixed5",
-                                                          "plain2", "plain3", "plain4")}
+                                                          "plain2", "plain3", "plain4", "plain5")}
 #: ``--set`` names of the bundled files.
 SETS = {"check": CHECK_FILE, "dev": DEV_FILE, **NAMING_SETS}
 
