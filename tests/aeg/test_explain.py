@@ -240,3 +240,18 @@ def test_a_table_kind_the_scene_does_not_use_is_said_as_what_the_name_was_read_a
         idx["alarm_clock_0"], idx["bed_0"], idx["side_table_0"], 12.0, 90.0, "judge")
     assert "the side table in the bedroom is read as a nightstand" in text, text
     assert "the nightstand in the bedroom" not in text
+
+
+def test_a_room_the_table_names_otherwise_is_said_as_what_it_was_read_as():
+    """The table's coat rack is in a corridor; this flat calls its corridor a hallway: the
+    agreement says how the hallway's coat rack was read, so the two names meet."""
+    from tidyscene.prior.check import CheckHouse, house_scene
+    from tidyscene.prior.judge import PriorJudge
+
+    house = CheckHouse(name="flat", places=(("hallway", "coat rack"), ("kitchen", "cupboard")),
+                       objects={"umbrella": frozenset({("hallway", "coat rack")})})
+    g = house_scene(house)
+    idx = g.index()
+    text = Grounding(g, PriorJudge()).table_note(idx["umbrella_0"], idx["coat_rack_0"])
+    assert text.startswith("The household knowledge table agrees"), text
+    assert text.endswith("; the coat rack in the hallway is read as a coat rack in a corridor.")

@@ -414,9 +414,9 @@ class Grounding:
             agrees = "The household knowledge table agrees"
             if how in ("place", "any room"):
                 # a target the table knows under another name says so ("the cabinet in the
-                # kitchen is read as a kitchen cabinet")
-                read = ("" if i is None or _named_as(dst, t.places[i][1])
-                        else f"; {self.place(dst)} {_is_kind(dst, t.places[i][1])}")
+                # kitchen is read as a kitchen cabinet", "the coat rack in the hallway is
+                # read as a coat rack in a corridor")
+                read = "" if i is None else self._read_as(dst, *t.places[i])
                 if i is None or i < 3:
                     return f"{agrees}: its places for {whose} are {listed}{read}."
                 before = _list([_table_place(*p) for p in t.places[:i]], 3, the=False)
@@ -449,6 +449,16 @@ class Grounding:
             return (f"The household knowledge table's places for {whose} are {listed}; this "
                     "house has none of them, so the table had no say in this choice.")
         return None
+
+    def _read_as(self, dst: SceneObject, p_room: str, p_kind: str) -> str:
+        """``; the X in the Y is read as a K in a R`` where the table's place (``p_room``,
+        ``p_kind``) that matched ``dst`` is not what the scene calls it and its room; empty
+        where it is."""
+        same_room = p_room == "*" or room_words(p_room) == self.room(dst)
+        if _named_as(dst, p_kind) and same_room:
+            return ""
+        room = "" if same_room else f" in {_a(room_words(p_room))}"
+        return f"; {self.place(dst)} is read as {_table_kind(p_kind)}{room}"
 
     def affordance(self, o: SceneObject) -> Affordance:
         """A grounded affordance for ``o``: where it is, what it holds and is near, and (for a
