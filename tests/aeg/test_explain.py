@@ -255,3 +255,18 @@ def test_a_room_the_table_names_otherwise_is_said_as_what_it_was_read_as():
     text = Grounding(g, PriorJudge()).table_note(idx["umbrella_0"], idx["coat_rack_0"])
     assert text.startswith("The household knowledge table agrees"), text
     assert text.endswith("; the coat rack in the hallway is read as a coat rack in a corridor.")
+
+
+def test_a_plural_receptacle_read_as_a_table_kind_takes_are():
+    """``shelves`` in a garage are read as a garage shelf: "are read as", as "The shelves
+    hold" and "They are near" say of the same place."""
+    from tidyscene.prior.check import CheckHouse, house_scene
+    from tidyscene.prior.judge import PriorJudge
+
+    house = CheckHouse(name="house", places=(("garage", "shelves"), ("kitchen", "cupboard")),
+                       objects={"dumbbell": frozenset({("garage", "shelves")})})
+    g = house_scene(house)
+    idx = g.index()
+    text = Grounding(g, PriorJudge()).table_note(idx["dumbbell_0"], idx["shelves_0"])
+    assert "the shelves in the garage are read as a garage shelf" in text, text
+    assert " is read as" not in text, text

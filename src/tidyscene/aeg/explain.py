@@ -458,7 +458,8 @@ class Grounding:
         if _named_as(dst, p_kind) and same_room:
             return ""
         room = "" if same_room else f" in {_a(room_words(p_room))}"
-        return f"; {self.place(dst)} is read as {_table_kind(p_kind)}{room}"
+        return (f"; {self.place(dst)} {_verb(in_words(dst.category), 'is', 'are')} read as "
+                f"{_table_kind(p_kind)}{room}")
 
     def affordance(self, o: SceneObject) -> Affordance:
         """A grounded affordance for ``o``: where it is, what it holds and is near, and (for a
@@ -537,8 +538,9 @@ def _named_as(o: SceneObject, kind: str) -> bool:
 def _is_kind(o: SceneObject, kind: str) -> str:
     """"is a shelf" when the scene calls the receptacle so; "is read as a nightstand" when the
     table's kind is not its name (a ``SideTable`` in a bedroom): the text never passes a kind
-    of the table off as the scene's own name."""
-    return f"is {'' if _named_as(o, kind) else 'read as '}{_table_kind(kind)}"
+    of the table off as the scene's own name. "are" for a plural name (``shelves``)."""
+    return (f"{_verb(in_words(o.category), 'is', 'are')} "
+            f"{'' if _named_as(o, kind) else 'read as '}{_table_kind(kind)}")
 
 
 def _table_place(room: str, kind: str) -> str:
