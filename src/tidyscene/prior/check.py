@@ -29,10 +29,10 @@ Two files share one scorer:
   single-floor six-room house with a kids' room and a garage that is the entry from the car,
   the laundry and the store, the only desk in the master bedroom, the family eating in the
   kitchen: no hallway, office, dining room, laundry room or utility room) and lacking some usual
-  rooms, at least 40 objects each; written before any judge ran on them, evaluation only
-  (``replicacad``, ``mixed``, ``mixed2``, ``mixed3``, ``mixed4``, ``mixed5``, ``plain2``,
-  ``plain3``, ``plain4`` and ``plain5`` were kept out of the development of the judge's reading
-  of names: held out).
+  rooms, at least 40 objects each, each written before any judge ran on it. ``replicacad`` and
+  the ``mixed*`` and ``plain*`` houses were held out when written: run once on a candidate of
+  the judge's reading of names; some were studied after that run and are seen now (the table
+  of sets in docs/names.md says which).
 - ``data/commonsense_dev.yaml`` (the *development* set, ``--set dev``): 201 everyday objects in
   3 houses with different layouts and spellings, written independently of the check set and of
   the knowledge table. It is one of the two criteria that chose the knowledge term's weight
