@@ -430,3 +430,65 @@ def test_scene_names_report_every_room_carriable_and_receptacle(kn):
     assert sum(v["names"] for v in s.values()) == len(rows)
     for r in rows:
         assert (r.kind is None) == (r.how in ("none", "not a receptacle"))
+
+
+def test_a_hallway_without_a_coat_rack_keeps_the_coats_in_its_closet(kn):
+    # the house's receptacles are known: the hallway has a closet and a shoe rack but no coat
+    # rack, so its closet takes the coat rack's things before any bedroom wardrobe
+    rooms = ("kitchen", "bedroom", "bathroom", "hallway")
+    places = frozenset({("hallway", "closet"), ("hallway", "shoe rack"),
+                        ("hallway", "console table"), ("bedroom", "wardrobe"),
+                        ("kitchen", "cupboard")})
+
+    def term(obj, room, rec, at=places):
+        return kn.term(obj, room, rec, 0.0, house=rooms, places=at)
+
+    for obj in ("coat", "beanie", "umbrella"):
+        assert term(obj, "hallway", "closet") > term(obj, "bedroom", "wardrobe"), obj
+        assert kn.term_match(obj, "hallway", "closet", 0.0, rooms, places)[1] == (
+            "kind stands in"), obj
+    # the umbrella: the hall closet before the shoe rack
+    assert term("umbrella", "hallway", "closet") > term("umbrella", "hallway", "shoe rack")
+    # receptacles not known: the room's kinds are not known either, nothing stands in there
+    assert term("coat", "hallway", "closet", frozenset()) < term("coat", "hallway", "closet")
+    # a hallway with its coat rack keeps the coats there, first
+    racked = places | {("hallway", "coat rack")}
+    assert term("coat", "hallway", "coat rack", racked) > term("coat", "hallway", "closet",
+                                                                racked)
+
+
+def test_a_flats_hall_store_keeps_a_missing_garages_things(kn):
+    # no garage, storage room or utility room: the tools go in the hall's cabinet, the ladder
+    # and the ice skates in its closet -- not on a bathroom or kitchen shelf
+    rooms = ("kitchen", "bedroom", "bathroom", "hallway")
+    places = frozenset({("hallway", "closet"), ("hallway", "cabinet"),
+                        ("bathroom", "shelf"), ("kitchen", "cupboard")})
+
+    def term(obj, room, rec):
+        return kn.term(obj, room, rec, 0.0, house=rooms, places=places)
+
+    assert term("pliers", "hallway", "cabinet") > 0 == term("pliers", "bathroom", "shelf")
+    for obj in ("stepladder", "ice skate"):
+        assert term(obj, "hallway", "closet") > 0 == term(obj, "bathroom", "shelf"), obj
+        assert term(obj, "kitchen", "cupboard") == 0, obj
+    # a house with a garage keeps them there
+    with_garage = (*rooms, "garage")
+    more = places | {("garage", "tool cabinet")}
+    garage = kn.term("pliers", "garage", "tool cabinet", 0.0, house=with_garage, places=more)
+    assert garage > kn.term("pliers", "hallway", "cabinet", 0.0, house=with_garage,
+                            places=more) == 0
+
+
+def test_names_read_for_what_they_are(kn):
+    # an ironing board is no ironing-board cover, garbage is the kitchen's rubbish, a headset
+    # is desk equipment, a piggy bank a child's money box, a puppet a doll, a gym mat a yoga mat
+    assert kn.match("ironing board").entry.kind == "ironing_board"
+    assert kn.match("ironing board").strength == 1.0
+    assert kn.match("garbage").entry.rubbish
+    assert kn.match("headset").entry.kind == "webcam"
+    assert kn.match("headphones").entry.kind == "headphones"
+    assert kn.match("piggy bank").entry.kind == "coin_bank"
+    assert kn.match("coins").entry.kind == "loose_change"
+    assert kn.match("puppet").entry.kind == "doll"
+    assert kn.match("mat (gym equipment)").entry.kind == "yoga_mat"
+    assert knowledge(1).match("piggy_bank").entry.kind == "loose_change"

@@ -34,8 +34,18 @@ import numpy as np
 
 from tidyscene.prior.entries import Entry
 
-#: the rooms each table room of a house is furnished as (:meth:`PlaceCredit.room_roles`)
-Roles = dict[str, frozenset[str]]
+
+class Roles(dict[str, frozenset[str]]):
+    """The rooms each table room of a house is furnished as (:meth:`PlaceCredit.room_roles`),
+    and ``kinds``: the receptacle kinds each table room holds, where the house's receptacles
+    are known (a room not in it: not known)."""
+
+    kinds: dict[str, frozenset[str]]
+
+    def __init__(self, roles=(), kinds: dict[str, frozenset[str]] | None = None):
+        super().__init__(roles)
+        self.kinds = kinds or {}
+
 
 #: From this many distinct (object, room, receptacle) questions a progress bar is drawn (on
 #: a terminal): objects in words that the table does not name are each embedded
@@ -182,6 +192,8 @@ class PlaceCredit:
             house = None
         if house is None or "roles" not in rules:
             roles = None
+        # the kinds each room of the house holds (known where its receptacles are given)
+        held = getattr(roles, "kinds", {})
         roles = roles or {}
         # rooms the house has only as a room furnished as them (an open-plan kitchen's sitting
         # corner is the living room): present, and serving as them, like a room_serves room
@@ -210,11 +222,14 @@ class PlaceCredit:
             # standing in count there as where the room is missing
             by_furniture = house is not None and p_room in furnished and not own
             lacking = absent or by_furniture
+            # a room the house has without the place's kind (a hallway with no coat rack): the
+            # kinds standing in take the place there (its closet keeps the coats)
+            unheld = own and p_room in held and p_kind not in held[p_room]
             # a kind standing in for the place's kind (a wardrobe for a shoe rack) takes the
             # place as its own kind would, a rank later per stand-in kind: for a place of a room
             # the house lacks, or of any room ("*"); never a generic kind (load refuses one)
             stand_kind = 1.0
-            if p_kind != kind and (lacking or (house is not None and p_room == "*")):
+            if p_kind != kind and (lacking or unheld or (house is not None and p_room == "*")):
                 kinds = (*self.kind_stands_in.get(p_kind, ()),
                          *(self.kind_stands_in.get(f"{p_room}/*", ()) if lacking else ()))
                 at = self._stand_index(kinds, kind, room, serving)
@@ -297,14 +312,16 @@ class PlaceCredit:
         a coffee table is the sitting room; a utility room with the coat rack and the shoe
         rack by the back door is the entry). ``places``: the house's (room category,
         receptacle category) pairs."""
-        if not places or house is None or not self.furnished_as:
-            return {}
+        if not places or house is None:
+            return Roles()
         kinds: dict[str, set[str]] = {}
         for room_category, receptacle in places:
             r = self.room(room_category)
             k = self.receptacle_kind(receptacle, r) if r is not None else None
-            if k is not None:
-                kinds.setdefault(r, set()).add(k)
+            if r is not None:
+                kinds.setdefault(r, set())
+                if k is not None:
+                    kinds[r].add(k)
         out = {}
         for r, ks in sorted(kinds.items()):
             got = frozenset(role for role, marks in self.furnished_as.items()
@@ -312,7 +329,7 @@ class PlaceCredit:
                             and len(ks & marks) >= FURNISHED_FROM)
             if got:
                 out[r] = got
-        return out
+        return Roles(out, {r: frozenset(ks) for r, ks in kinds.items()})
 
     def present(self, room: str, house: frozenset[str]) -> bool:
         """Whether a house of these table rooms has ``room``, or a room that serves as it."""

@@ -34,7 +34,9 @@ room_furnished_as:
 # closet or the bedroom). Matcher 3's absent-room rule credits the missing room's places in the
 # first of them that the house has at ABSENT_ROOM, in the next ones a rank later each (a generic
 # kind -- shelf, cabinet, box, table -- only when the house has none of the object's rooms);
-# only when none of them is in the house does the usual place count anywhere.
+# only when none of them is in the house does the usual place count anywhere. A flat without a
+# garage, storage room or utility room keeps their things (tools, the ladder, sports gear) in
+# its hallway's store, the hall closet or cabinet: the corridor is their last stand-in.
 room_stands_in:
   home_office: [bedroom, living_room]
   exercise_room: [bedroom, living_room, garage]
@@ -46,11 +48,11 @@ room_stands_in:
   closet: [bedroom, corridor]
   corridor: [lobby, living_room]
   lobby: [corridor, living_room]
-  garage: [garden_shed, storage_room, utility_room]
+  garage: [garden_shed, storage_room, utility_room, corridor]
   garden_shed: [garage, storage_room]
   utility_room: [laundry_room, garage]
   laundry_room: [utility_room, bathroom]
-  storage_room: [closet, garage, utility_room]
+  storage_room: [closet, garage, utility_room, corridor]
   patio: [garage, garden_shed]
 
 # A receptacle kind a house may lack, and the kinds that keep its things instead, best first
@@ -62,16 +64,21 @@ room_stands_in:
 # again, in the rooms the place's own kind would count in. Never a generic kind (shelf,
 # cabinet, box, table): any shelf would take the boots. `ROOM/KIND` stands in only in that room
 # (or one serving as it): a flat's hall closet keeps the vacuum, broom and mop, a bedroom's
-# wardrobe does not.
+# wardrobe does not. A room the house has but that lacks the place's kind (a hallway without a
+# coat rack) takes the place in a kind standing in there (its closet) too, where the house's
+# receptacles are known. A hall closet is the flat's store: a missing garage's or storage
+# room's things (the ladder, the ice skates, the drill) go in it.
 receptacle_stands_in:
   shoe_rack: [wardrobe]
-  coat_rack: [wardrobe]
-  umbrella_stand: [coat_rack, shoe_rack, wardrobe]
+  coat_rack: [corridor/wardrobe, wardrobe]
+  umbrella_stand: [coat_rack, corridor/wardrobe, shoe_rack, wardrobe]
   key_rack: [console_table, side_table, dresser]
   console_table: [side_table, dresser]
   cleaning_cabinet: [corridor/wardrobe, kitchen_cabinet]
   workbench: [tool_cabinet]
   closet/*: [wardrobe]
+  garage/*: [corridor/wardrobe]
+  storage_room/*: [corridor/wardrobe]
   utility_room/*: [cleaning_cabinet]
   pantry_room/*: [kitchen_cabinet]
 
@@ -143,6 +150,12 @@ senses:
   dishcloth: sponge
   dish_cloth: sponge
   dish_rag: sponge
+  # a headset is headphones with a microphone (WordNet), worn for calls at the computer: kept
+  # at the desk with the microphone and webcam, not on the nightstand with the earbuds
+  headset: webcam
+  # a piggy bank is a child's money box, not the loose change in it
+  piggy_bank: coin_bank
+  money_box: coin_bank
 
 # Scene names that hold nothing put away (pet beds, fixtures and computers named by simulators:
 # a desktop computer is no desk).
@@ -155,5 +168,10 @@ strip_prefixes: [frl_apartment_]
 # household_knowledge_additions.yaml: aliases are names, places best first, commonsense).
 # `clothes`: the table had kinds of clothing and clean or dirty laundry but no plain word for
 # clothing, so ScanNet200's `clothes` was read as a plural of `cloth` (a cleaning cloth).
+# `ironing_board`: the table knew it only as a receptacle kind, so the object matched its cover
+# by embedding. It stands folded where the laundry is done, else in the hall closet.
+# `coin_bank`: a piggy bank or money box is a child's, kept on its shelf or chest of drawers.
 objects:
+  ironing_board: {aliases: [ironing_table, ironing_boards], places: [laundry_room/cleaning_cabinet, utility_room/cleaning_cabinet, corridor/wardrobe, storage_room/cabinet, bedroom/wardrobe]}
+  coin_bank: {aliases: [savings_box], places: [childs_room/shelf, childs_room/dresser, bedroom/dresser, bedroom/shelf]}
   clothes: {aliases: [clothing, garments, garment, clothing_item], places: [bedroom/wardrobe, bedroom/dresser, closet/wardrobe, laundry_room/laundry_basket]}

@@ -111,8 +111,10 @@ objects:
   hardback_book: book
   headscarf: scarf
   ice_maker: ice_cubes
+  garbage: food_scraps
   ice_skate: skateboard
   jelly_bean: candy
+  mat_(gym_equipment): yoga_mat
   jewel: necklace
   jewelry: necklace
   keycard: wallet
@@ -159,7 +161,7 @@ objects:
   pouch: pencil
   prune: dried_fruit
   puncher: stapler
-  puppet: teddy_bear
+  puppet: doll
   quesadilla: leftovers
   racket: tennis_racket
   radio_receiver: radio
