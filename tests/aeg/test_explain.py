@@ -249,10 +249,10 @@ def test_a_room_the_table_names_otherwise_is_said_as_what_it_was_read_as():
     from tidyscene.prior.judge import PriorJudge
 
     house = CheckHouse(name="flat", places=(("hallway", "coat rack"), ("kitchen", "cupboard")),
-                       objects={"umbrella": frozenset({("hallway", "coat rack")})})
+                       objects={"coat": frozenset({("hallway", "coat rack")})})
     g = house_scene(house)
     idx = g.index()
-    text = Grounding(g, PriorJudge()).table_note(idx["umbrella_0"], idx["coat_rack_0"])
+    text = Grounding(g, PriorJudge()).table_note(idx["coat_0"], idx["coat_rack_0"])
     assert text.startswith("The household knowledge table agrees"), text
     assert text.endswith("; the coat rack in the hallway is read as a coat rack in a corridor.")
 
