@@ -357,18 +357,8 @@ class PlaceCredit:
         m = self.match(obj)
         if m.entry is None:
             return 0.0
-        r = self.room(room)
-        at = r if self.matcher >= 3 else None
-        rooms = self.house(tuple(house)) if self.matcher >= 3 else None
-        return m.strength * self.place_credit(
-            m.entry,
-            r,
-            self.receptacle_kind(receptacle, at),
-            self.receptacle_part(receptacle, at),
-            other_room,
-            rooms,
-            roles=self.room_roles(frozenset(places), rooms) if self.matcher >= 3 else None,
-        )
+        args, roles = self._question(room, receptacle, other_room, house, places)
+        return m.strength * self.place_credit(m.entry, *args, roles=roles)
 
     def term_match(
         self,
@@ -384,13 +374,21 @@ class PlaceCredit:
         m = self.match(obj)
         if m.entry is None:
             return None
+        args, roles = self._question(room, receptacle, other_room, house, places)
+        return self.place_match(m.entry, *args, roles=roles)
+
+    def _question(self, room: str, receptacle: str, other_room: float,
+                  house: tuple[str, ...], places: frozenset[tuple[str, str]]
+                  ) -> tuple[tuple, Roles | None]:
+        """The credit's arguments after the entry for one place -- (room, kind, part,
+        other_room, house rooms) -- and the rooms' roles, as :meth:`term` and
+        :meth:`term_match` both ask them (matcher 3 reads the room and the house)."""
         r = self.room(room)
         at = r if self.matcher >= 3 else None
         rooms = self.house(tuple(house)) if self.matcher >= 3 else None
-        return self.place_match(
-            m.entry, r, self.receptacle_kind(receptacle, at), self.receptacle_part(receptacle, at),
-            other_room, rooms,
-            roles=self.room_roles(frozenset(places), rooms) if self.matcher >= 3 else None)
+        roles = self.room_roles(frozenset(places), rooms) if self.matcher >= 3 else None
+        return (r, self.receptacle_kind(receptacle, at), self.receptacle_part(receptacle, at),
+                other_room, rooms), roles
 
     def terms(
         self, triples: list[tuple], other_room: float = OTHER_ROOM
