@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import json
 import mmap
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -141,20 +142,12 @@ class MiniLM:
         """Sentence vectors, shape (len(texts), D), float32; L2-normalised (as the folder's
         Normalize module) and in the order given. Batches hold texts of similar length
         (sorted, as sentence-transformers does), so little is spent on padding."""
-        out = np.zeros((len(texts), self.dim), dtype=np.float32)
-        if not texts:
-            return out
-        from threadpoolctl import threadpool_limits
-
-        # one BLAS thread: the matrices of a batch of short names are small, and on a busy
-        # machine OpenBLAS's threads spin waiting for each other (measured under load 40 on
-        # 2 cores: 100 names took 1.2 s of CPU on one thread, over 300 s on the default two)
-        with threadpool_limits(limits=1, user_api="blas"):
-            enc = self.tokenizer.encode_batch([str(t).strip() for t in texts])
-            order = sorted(range(len(texts)), key=lambda i: -len(enc[i].ids))
+        def by_length(enc: list) -> Iterator[list[int]]:
+            order = sorted(range(len(enc)), key=lambda i: -len(enc[i].ids))
             for s in range(0, len(order), batch_size):
-                self._batch(enc, order[s:s + batch_size], out)
-        return out
+                yield order[s:s + batch_size]
+
+        return self._encode(texts, by_length)
 
     def encode_unpadded(self, texts: list[str] | tuple[str, ...],
                         batch_size: int = 64) -> np.ndarray:
@@ -167,19 +160,32 @@ class MiniLM:
         (``tests/llm/test_minilm.py`` checks it against one text at a time), so vectors
         computed by different processes for different sets of texts agree bit for bit; and
         no product is spent on padding."""
-        out = np.zeros((len(texts), self.dim), dtype=np.float32)
-        if not texts:
-            return out
-        from threadpoolctl import threadpool_limits
-
-        with threadpool_limits(limits=1, user_api="blas"):  # as in encode
-            enc = self.tokenizer.encode_batch([str(t).strip() for t in texts])
+        def by_token_count(enc: list) -> Iterator[list[int]]:
             same: dict[int, list[int]] = {}
             for i, e in enumerate(enc):
                 same.setdefault(len(e.ids), []).append(i)
             for _, rows in sorted(same.items()):
                 for s in range(0, len(rows), batch_size):
-                    self._batch(enc, rows[s:s + batch_size], out)
+                    yield rows[s:s + batch_size]
+
+        return self._encode(texts, by_token_count)
+
+    def _encode(self, texts: list[str] | tuple[str, ...],
+                batches: Callable[[list], Iterable[list[int]]]) -> np.ndarray:
+        """The vectors of ``texts``, computed in the batches of rows ``batches`` makes of
+        their tokenisations (:meth:`encode`, :meth:`encode_unpadded`)."""
+        out = np.zeros((len(texts), self.dim), dtype=np.float32)
+        if not texts:
+            return out
+        from threadpoolctl import threadpool_limits
+
+        # one BLAS thread: the matrices of a batch of short names are small, and on a busy
+        # machine OpenBLAS's threads spin waiting for each other (measured under load 40 on
+        # 2 cores: 100 names took 1.2 s of CPU on one thread, over 300 s on the default two)
+        with threadpool_limits(limits=1, user_api="blas"):
+            enc = self.tokenizer.encode_batch([str(t).strip() for t in texts])
+            for rows in batches(enc):
+                self._batch(enc, rows, out)
         return out
 
     def _batch(self, enc: list, rows: list[int], out: np.ndarray) -> None:
