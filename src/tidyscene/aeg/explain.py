@@ -458,7 +458,7 @@ class Grounding:
         if _named_as(dst, p_kind) and same_room:
             return ""
         room = "" if same_room else f" in {_a(room_words(p_room))}"
-        return (f"; {self.place(dst)} {_verb(in_words(dst.category), 'is', 'are')} read as "
+        return (f"; {self.place(dst)} {_verb(said(dst), 'is', 'are')} read as "
                 f"{_table_kind(p_kind)}{room}")
 
     def affordance(self, o: SceneObject) -> Affordance:
@@ -532,14 +532,14 @@ def _part_words(part: str) -> str:
 
 def _named_as(o: SceneObject, kind: str) -> bool:
     """Does the scene call ``o`` by the table's ``kind`` (its part aside)?"""
-    return in_words(o.category).lower() == spaced(kind.partition(":")[0]).lower()
+    return said(o).lower() == spaced(kind.partition(":")[0]).lower()
 
 
 def _is_kind(o: SceneObject, kind: str) -> str:
     """"is a shelf" when the scene calls the receptacle so; "is read as a nightstand" when the
     table's kind is not its name (a ``SideTable`` in a bedroom): the text never passes a kind
     of the table off as the scene's own name. "are" for a plural name (``shelves``)."""
-    return (f"{_verb(in_words(o.category), 'is', 'are')} "
+    return (f"{_verb(said(o), 'is', 'are')} "
             f"{'' if _named_as(o, kind) else 'read as '}{_table_kind(kind)}")
 
 
