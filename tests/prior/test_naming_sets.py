@@ -195,6 +195,12 @@ def rooms_of(h: CheckHouse, rec: str) -> set[str | None]:
     return {kn.room(r) for r, c in h.places if c == rec}
 
 
+def not_alone(h: CheckHouse, rec: str, kind: str, room: str) -> list[str]:
+    """The fault of a house whose ``rec`` is missing or stands in a room of another kind than
+    ``kind``, the one room kind its set keeps it in (``room``: that room in words)."""
+    return [] if rooms_of(h, rec) == {kind} else [f"the {rec} is not the {room}'s alone"]
+
+
 def rooms_with_few_things(h: CheckHouse) -> list[str]:
     """The rooms of a house that are an acceptable place of fewer than five of its objects."""
     return [room for room in dict.fromkeys(r for r, _ in h.places)
@@ -252,10 +258,8 @@ def plain4_faults(h: CheckHouse) -> list[str]:
     bathroom (plain2 has the same room kinds, its desk in the kids' room and its washing machine
     in the kitchen)."""
     faults = plain_faults(h, PLAIN4_ROOMS, range(50, 61), "plain2", "plain3")
-    if rooms_of(h, "desk") != {"living_room"}:
-        faults.append("the desk is not the living room's alone")
-    if rooms_of(h, "washing machine") != {"bathroom"}:
-        faults.append("the washing machine is not the bathroom's alone")
+    faults += not_alone(h, "desk", "living_room", "living room")
+    faults += not_alone(h, "washing machine", "bathroom", "bathroom")
     return faults
 
 
@@ -290,10 +294,8 @@ def plain5_faults(h: CheckHouse) -> list[str]:
     and plain4), has its desk outside the dining room or its washing machine outside the
     kitchen, or has a room few things belong in."""
     faults = plain_faults(h, PLAIN5_ROOMS, range(50, 61), "plain2", "plain3", "plain4")
-    if rooms_of(h, "desk") != {"dining_room"}:
-        faults.append("the desk is not the dining room's alone")
-    if rooms_of(h, "washing machine") != {"kitchen"}:
-        faults.append("the washing machine is not the kitchen's alone")
+    faults += not_alone(h, "desk", "dining_room", "dining room")
+    faults += not_alone(h, "washing machine", "kitchen", "kitchen")
     return faults + [f"few things in {room}" for room in rooms_with_few_things(h)]
 
 
@@ -319,6 +321,55 @@ def test_the_fifth_plain_house_is_a_terraced_house_whose_dining_room_is_the_desk
     assert "more than a third of plain4's objects" in plain5_faults(with_objects_of(h, "plain4"))
     empty = CheckHouse(h.name, (*h.places, ("attic", "shelf")), h.objects)
     assert plain5_faults(empty)[-1] == "few things in attic"
+
+
+#: plain6's room kinds: a two-storey house with a hall and a landing, a study, a utility room and
+#: a garage, no dining room, kids' room, laundry room, storage room or shed
+PLAIN6_ROOMS = {"kitchen", "living_room", "home_office", "bedroom", "bathroom", "corridor",
+                "utility_room", "garage"}
+
+
+def plain6_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being plain6's shape (``plain_faults``, against plain2 to plain5),
+    has its desk outside the study or its washing machine outside the utility room, has no
+    linen cupboard on the landing, or has a room few things belong in (plain3 has a study and a
+    utility room too, with no living room and no hallway)."""
+    faults = plain_faults(h, PLAIN6_ROOMS, range(50, 61), "plain2", "plain3", "plain4", "plain5")
+    faults += not_alone(h, "desk", "home_office", "study")
+    faults += not_alone(h, "washing machine", "utility_room", "utility room")
+    if ("landing", "cupboard") not in h.objects.get("bath towel", ()):
+        faults.append("the towels are not in the landing's cupboard")
+    return faults + [f"few things in {room}" for room in rooms_with_few_things(h)]
+
+
+def test_the_sixth_plain_house_is_a_two_storey_house_with_a_landing_a_study_and_a_garage():
+    # plain6: lower-case words as a person types them, nine rooms over two floors (a hall for
+    # the front door, an upstairs landing with the linen cupboard), the only desk in the study,
+    # the washing machine in the utility room, the tools, garden things and sports gear in the
+    # garage, the couple eating in the kitchen
+    (h,) = load_check("plain6").houses
+    assert plain6_faults(h) == []
+    assert not room_kinds(h) & {"dining_room", "childs_room", "laundry_room", "storage_room",
+                                "garden_shed"}
+    assert sum(" " in o for o in h.objects) >= 10  # `salt shaker`, `dental floss`, ...
+    # two rooms of the hallway kind, one a floor above the other
+    assert {r for r, _ in h.places if knowledge(3).room(r) == "corridor"} == {"hall", "landing"}
+    # desk things have only the study's desk, laundry things only the utility room
+    assert h.objects["laptop"] == {("study", "desk")}
+    assert {r for r, _ in h.objects["detergent"]} == {"utility room"}
+    # the check can fail: a made-up name, a wrong room, the desk in the bedroom, plain3's
+    # objects, the towels off the landing, a room nothing belongs in
+    assert plain6_faults(renamed(h, "hummus", "zorblax")) == ["unpublished 'zorblax'"]
+    assert plain6_faults(room_renamed(h, "study", "kids room"))[0].startswith("rooms ")
+    desk = tuple(p for p in h.places if p[1] != "desk") + (("bedroom", "desk"),)
+    assert "the desk is not the study's alone" in plain6_faults(
+        CheckHouse(h.name, desk, h.objects))
+    assert "more than a third of plain3's objects" in plain6_faults(with_objects_of(h, "plain3"))
+    towels = {**h.objects, "bath towel": frozenset({("bathroom", "towel rack")})}
+    assert plain6_faults(CheckHouse(h.name, h.places, towels)) == [
+        "the towels are not in the landing's cupboard"]
+    empty = CheckHouse(h.name, (*h.places, ("attic", "shelf")), h.objects)
+    assert plain6_faults(empty)[-1] == "few things in attic"
 
 
 #: mixed4's room kinds: seven rooms with a kids' room, a home office and an entry hallway

@@ -7,8 +7,8 @@ Two files share one scorer:
   before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
 - ``data/naming/*.yaml`` (the *naming* sets, ``--set camelcase|freetext|scannet|snake_case|
-  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|plain2|plain3|plain4|plain5``): one house each,
-  named in one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels,
+  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|plain2|plain3|plain4|plain5|plain6``): one house
+  each, named in one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels,
   snake_case, ReplicaCAD + YCB asset names, plain English words: ``plain2``, six rooms with a
   kids' room and a hallway, no dining room, office, laundry room or garage; ``plain3``, six rooms
   with a study, a garage and a utility room, the kitchen the only sitting room: no living room,
@@ -17,7 +17,11 @@ Two files share one scorer:
   the bathroom: no dining room, study, utility room, laundry room or garage; ``plain5``, a small
   terraced house of eight rooms with a dining room that is the desk room, a kids' room, a porch, a
   garden shed and the washing machine in the kitchen: no hallway, study, utility room, laundry
-  room, storage room or garage) or in several mixed
+  room, storage room or garage; ``plain6``, a two-storey house of nine rooms with a hall, an
+  upstairs landing whose cupboard is the linen cupboard, a study with the only desk, a utility
+  room with the washing machine and a garage that keeps the tools, the garden things and the
+  sports gear, the couple eating in the kitchen: no dining room, kids' room, laundry room,
+  storage room or shed) or in several mixed
   (``mixed``: CamelCase types beside snake_case names, six rooms with a garage and a laundry
   room; ``mixed2``: CamelCase beside free text, ScanNet200, HSSD and Objects365 names, a
   five-room flat with no hallway, garage or laundry room; ``mixed3``: CamelCase beside
@@ -74,7 +78,8 @@ DEV_FILE = DATA / "commonsense_dev.yaml"
 NAMING_SETS = {n: DATA / "naming" / f"{n}.yaml" for n in ("camelcase", "freetext", "scannet",
                                                           "snake_case", "replicacad", "mixed",
                                                           "mixed2", "mixed3", "mixed4", "mixed5",
-                                                          "plain2", "plain3", "plain4", "plain5")}
+                                                          "plain2", "plain3", "plain4", "plain5",
+                                                          "plain6")}
 #: ``--set`` names of the bundled files.
 SETS = {"check": CHECK_FILE, "dev": DEV_FILE, **NAMING_SETS}
 
