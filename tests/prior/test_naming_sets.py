@@ -487,3 +487,48 @@ def test_the_fifth_mixed_house_is_a_single_floor_house_whose_garage_is_the_laund
     assert "the desk is not the bedroom's alone" in mixed5_faults(CheckHouse(h.name, desk,
                                                                              h.objects))
     assert "more than a third of mixed4's objects" in mixed5_faults(with_objects_of(h, "mixed4"))
+
+
+#: mixed6's room kinds: a farmhouse with a pantry, a boot room at the back door and a tool shed,
+#: no garage, kids' room, office, hallway, dining room or laundry room
+MIXED6_ROOMS = {"kitchen", "pantry_room", "living_room", "bedroom", "bathroom", "lobby",
+                "garden_shed"}
+
+
+def mixed6_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being mixed6's shape (``mixed_faults``, against the five earlier
+    mixed houses) or has its washing machine outside the boot room (the laundry) or its desk
+    outside the guest bedroom (mixed5's desk is in the master bedroom, a room of the same kind,
+    so the room's own name is checked)."""
+    faults = mixed_faults(h, MIXED6_ROOMS, "mixed", "mixed2", "mixed3", "mixed4", "mixed5")
+    faults += not_alone(h, "washing machine", "lobby", "boot room")
+    if {r for r, rec in h.places if rec == "Desk"} != {"guest bedroom"}:
+        faults.append("the desk is not the guest bedroom's alone")
+    return faults
+
+
+def test_the_sixth_mixed_house_is_a_farmhouse_with_a_boot_room_a_pantry_and_a_tool_shed():
+    # mixed6: CamelCase, snake_case, free text and Objects365 names in one graph, eight rooms:
+    # a pantry, a guest bedroom that is the farm office, a boot room at the back door that is
+    # the mudroom and the laundry, a tool shed for the tools, garden and sports things
+    (h,) = load_check("mixed6").houses
+    assert mixed6_faults(h) == []
+    assert not room_kinds(h) & {"garage", "childs_room", "home_office", "corridor",
+                                "dining_room", "laundry_room", "utility_room", "storage_room"}
+    assert any("(" in o for o in mixed4_styles(h)["words"])  # LVIS's senses: `cayenne (spice)`
+    # desk things have only the guest bedroom's desk, tools only the shed
+    assert h.objects["Laptop"] == {("guest bedroom", "Desk")}
+    assert {r for r, _ in h.objects["Pliers"]} == {"tool_shed"}
+    # the master bedroom's SideTable and the living room's are two places
+    assert {r for r, rec in h.places if rec == "SideTable"} == {"LivingRoom", "master_bedroom"}
+    # the check can fail: a made-up name, the shed called a garage, the desk moved to the master
+    # bedroom, mixed2's objects
+    assert mixed6_faults(renamed(h, "pitchfork", "zorblax")) == ["unpublished 'zorblax'"]
+    assert any(f.startswith("rooms ") for f in mixed6_faults(room_renamed(h, "tool_shed",
+                                                                          "Garage")))
+    faults = mixed6_faults(room_renamed(h, "boot room", "LaundryRoom"))
+    assert "the washing machine is not the boot room's alone" in faults
+    desk = tuple(p for p in h.places if p[1] != "Desk") + (("master_bedroom", "Desk"),)
+    assert "the desk is not the guest bedroom's alone" in mixed6_faults(
+        CheckHouse(h.name, desk, h.objects))
+    assert "more than a third of mixed2's objects" in mixed6_faults(with_objects_of(h, "mixed2"))

@@ -7,8 +7,8 @@ Two files share one scorer:
   before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
 - ``data/naming/*.yaml`` (the *naming* sets, ``--set camelcase|freetext|scannet|snake_case|
-  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|plain2|plain3|plain4|plain5|plain6``): one house
-  each, named in one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels,
+  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|mixed6|plain2|plain3|plain4|plain5|plain6``): one
+  house each, named in one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels,
   snake_case, ReplicaCAD + YCB asset names, plain English words: ``plain2``, six rooms with a
   kids' room and a hallway, no dining room, office, laundry room or garage; ``plain3``, six rooms
   with a study, a garage and a utility room, the kitchen the only sitting room: no living room,
@@ -32,7 +32,11 @@ Two files share one scorer:
   garage, laundry room, utility room or dining room; ``mixed5``: the same four conventions, a
   single-floor six-room house with a kids' room and a garage that is the entry from the car,
   the laundry and the store, the only desk in the master bedroom, the family eating in the
-  kitchen: no hallway, office, dining room, laundry room or utility room) and lacking some usual
+  kitchen: no hallway, office, dining room, laundry room or utility room; ``mixed6``: the same
+  four conventions, an eight-room farmhouse with a pantry, a guest bedroom that is the only desk
+  room, a boot room at the back door that is the mudroom and the laundry, and a tool shed for
+  the tools, garden and sports things: no garage, kids' room, office, dining room, hallway,
+  laundry room, utility room or storage room) and lacking some usual
   rooms, at least 40 objects each, each written before any judge ran on it. ``replicacad`` and
   the ``mixed*`` and ``plain*`` houses were held out when written: run once on a candidate of
   the judge's reading of names; some were studied after that run and are seen now (the table
@@ -78,8 +82,8 @@ DEV_FILE = DATA / "commonsense_dev.yaml"
 NAMING_SETS = {n: DATA / "naming" / f"{n}.yaml" for n in ("camelcase", "freetext", "scannet",
                                                           "snake_case", "replicacad", "mixed",
                                                           "mixed2", "mixed3", "mixed4", "mixed5",
-                                                          "plain2", "plain3", "plain4", "plain5",
-                                                          "plain6")}
+                                                          "mixed6", "plain2", "plain3", "plain4",
+                                                          "plain5", "plain6")}
 #: ``--set`` names of the bundled files.
 SETS = {"check": CHECK_FILE, "dev": DEV_FILE, **NAMING_SETS}
 
