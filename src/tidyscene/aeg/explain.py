@@ -394,8 +394,9 @@ class Grounding:
         places_of = self.judge.table_places
         house, spots = self._house(), self._house_places()
 
-        def credit(category: str, room: str, cat: str, house: tuple[str, ...]) -> float:
-            return self.judge.table_credit(category, room, cat, house, spots)
+        def credit(room: str, cat: str) -> float:
+            """The table's credit for the object in ``room``'s ``cat``, in this house."""
+            return self.judge.table_credit(obj.category, room, cat, house, spots)
 
         t = places_of(obj.category, house)
         if t is None or not t.places:
@@ -407,7 +408,7 @@ class Grounding:
                        the=False)
         room, cat = self._place_key(dst)
         fit = self.judge.table_match(obj.category, room, cat, house, spots)
-        if fit is None and credit(obj.category, room, cat, house) > 0:
+        if fit is None and credit(room, cat) > 0:
             fit = (None, "place")  # a judge without table_match: credited, fit unknown
         if fit is not None:
             i, how = fit
@@ -444,7 +445,7 @@ class Grounding:
                 "other room": f"{where} {is_kind}, in another room than its place's",
             }[how]
             return f"The household knowledge table's places for {whose} are {listed}; {rel}."
-        if not any(credit(obj.category, room, cat, house) > 0
+        if not any(credit(room, cat) > 0
                    for room, cat in self._place_keys()):
             return (f"The household knowledge table's places for {whose} are {listed}; this "
                     "house has none of them, so the table had no say in this choice.")

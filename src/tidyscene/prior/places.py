@@ -275,7 +275,10 @@ class PlaceCredit:
                      PART_UNKNOWN, "part"),
                 ))
                 c *= f
-                how = k_how if k_how == "kind stands in" or how == "place" and k_how else how
+                # a kind standing in is what is said of the place; a part's note replaces
+                # only a plain "place" (a room standing in keeps its own reason)
+                if k_how == "kind stands in" or (how == "place" and k_how):
+                    how = k_how
             elif (_same_family(p_kind, kind) or frozenset((p_kind, kind)) in self.related
                   or "kin" in rules and frozenset((p_kind, kind)) in self.kin):
                 # a related kind counts in the place's room, one serving as it or standing in
