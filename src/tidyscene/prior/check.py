@@ -201,16 +201,22 @@ def house_requests(house: CheckHouse) -> list[JudgeRequest]:
     ]
 
 
-def score_house(house: CheckHouse, scores: Sequence[float]) -> dict[str, str | None]:
-    """Object -> its top place ``room/rec`` when that is wrong, else None (scores object-major,
-    as :func:`house_requests` lays them out; ties broken by place id)."""
+def top_places(house: CheckHouse, scores: Sequence[float]) -> dict[str, tuple[str, str]]:
+    """Object -> its top-rated place (scores object-major, as :func:`house_requests` lays them
+    out; ties broken by place id, as the planner breaks them)."""
     n = len(house.places)
-    out: dict[str, str | None] = {}
-    for k, (obj, ok) in enumerate(house.objects.items()):
+    out = {}
+    for k, obj in enumerate(house.objects):
         row = scores[k * n : (k + 1) * n]
-        best = min(range(n), key=lambda i: (-float(row[i]), "/".join(house.places[i])))
-        out[obj] = None if house.places[best] in ok else "/".join(house.places[best])
+        out[obj] = house.places[min(range(n), key=lambda i: (-float(row[i]),
+                                                              "/".join(house.places[i])))]
     return out
+
+
+def score_house(house: CheckHouse, scores: Sequence[float]) -> dict[str, str | None]:
+    """Object -> its top place ``room/rec`` when that is wrong, else None."""
+    return {obj: None if top in house.objects[obj] else "/".join(top)
+            for obj, top in top_places(house, scores).items()}
 
 
 def run_check(judge: Judge, check: CheckSet | None = None) -> CheckResult:
