@@ -63,3 +63,20 @@ def test_check_dev_set_and_bad_path(app, tmp_path):
     # the CLI's entry point turns an InputError into one line and exit 2
     r = CliRunner().invoke(app, ["prior", "check", "--set", str(tmp_path / "none.yaml")])
     assert isinstance(r.exception, InputError) and "none.yaml" in str(r.exception)
+
+
+def test_check_ask_json_and_bad_k(app):
+    r = CliRunner().invoke(app, ["prior", "check", "--llm", "random:0", "--set", "scannet",
+                                 "--ask", "0,1", "--json"])
+    assert r.exit_code == 0, r.output
+    out = json.loads(r.stdout)
+    # the plain check's keys as they are, then the per-K totals and the houses
+    assert {"llm", "set", "top1", "passed", "total", "misses"} < set(out)
+    assert set(out["ask"]) == {"0", "1"} and set(out["houses"]) == {"house"}
+    assert out["ask"]["0"]["top1"] == out["passed"] and out["ask"]["0"]["questions"] == 0
+    assert "house 1 of 1" in r.stderr
+    from tidyscene.errors import InputError
+
+    for bad in ("1,x", "-1", ""):
+        r = CliRunner().invoke(app, ["prior", "check", "--set", "scannet", "--ask", bad])
+        assert isinstance(r.exception, InputError) and "--ask" in str(r.exception)

@@ -53,9 +53,13 @@ class Asked:
     question: Question
     answer: str  # a receptacle id or LEAVE
     answered: bool  # False: the answerer had no answer (counted as "leave it")
+    #: where the draft asked about would have left the object: its move's target, else where
+    #: it is (None: on no receptacle) -- what the question changed, for whoever measures it
+    planned: str | None = None
 
     def as_dict(self) -> dict[str, Any]:
-        return {**self.question.as_dict(), "answer": self.answer, "answered": self.answered}
+        return {**self.question.as_dict(), "answer": self.answer, "answered": self.answered,
+                "planned": self.planned}
 
 
 @dataclass
@@ -161,7 +165,8 @@ def tidy_asking(scene: SceneGraph, models, settings, asking: Asking, **tidy_kw: 
             stopped = True
             break
         choice = check_choice(g, q, raw)
-        asked.append(Asked(q, choice or LEAVE, choice is not None))
+        planned = next((m.to for m in p.moves if m.object == q.object), g.support_of(q.object))
+        asked.append(Asked(q, choice or LEAVE, choice is not None, planned))
         g = apply_answer(g, q, choice or LEAVE)
         target = q.here if choice == LEAVE else choice
         if asking.household is not None and target is not None:  # what was said, not a gap

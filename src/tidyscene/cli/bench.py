@@ -9,7 +9,7 @@ import typer
 
 from tidyscene.aeg.detect import THRESHOLD
 from tidyscene.aeg.settings import OPTIONS
-from tidyscene.cli.common import JsonOpt, RayOpt, err_console, print_json, safe
+from tidyscene.cli.common import JsonOpt, RayOpt, counts, err_console, print_json, safe
 from tidyscene.cli.options import LlmOpt, llm_option
 
 bench_app = typer.Typer(
@@ -299,18 +299,6 @@ def _ask_files(files: list[Path] | None, split: str) -> list[Path]:
     return out
 
 
-def _ints(text: str, flag: str) -> tuple[int, ...]:
-    from tidyscene.errors import InputError
-
-    try:
-        got = tuple(int(x) for x in text.split(",") if x.strip())
-    except ValueError:
-        raise InputError(f"{flag} {text!r}: expected numbers separated by commas") from None
-    if not got or any(x < 0 for x in got):
-        raise InputError(f"{flag} {text!r}: expected numbers >= 0 separated by commas")
-    return got
-
-
 def _print_ask(res: dict, title: str) -> None:
     """The arms of a ``bench ask`` result as one table, then each paired difference's line."""
     from rich.table import Table
@@ -408,7 +396,7 @@ def ask_cmd(
 
         load_calibration(params.calibration)  # an unknown name: one line, before any episode
     rules = tuple(r.strip() for r in compare.split(",") if r.strip())
-    res = run_ask(files=files, out=out, per_house=per_house, ks=_ints(k, "--k"),
+    res = run_ask(files=files, out=out, per_house=per_house, ks=counts(k, "--k"),
                   compared=rules, llm=llm, seed=seed, params=params, progress=not quiet,
                   shard=parse_shard(shard), ray=ray, paired=paired, start=start)
     res["out"] = str(out)

@@ -44,6 +44,20 @@ err_console = _Console(stderr=True, highlight=False)
 JsonOpt = typer.Option(False, "--json", help="Print a machine-readable JSON result.")
 
 
+def counts(text: str, flag: str) -> tuple[int, ...]:
+    """``0,1,3,5`` (or one number) as numbers >= 0, for options such as ``--k`` and ``--ask``
+    that run once per number; anything else is one line naming the flag."""
+    from tidyscene.errors import InputError
+
+    try:
+        got = tuple(int(x) for x in text.split(",") if x.strip())
+    except ValueError:
+        raise InputError(f"{flag} {text!r}: expected numbers separated by commas") from None
+    if not got or any(x < 0 for x in got):
+        raise InputError(f"{flag} {text!r}: expected numbers >= 0 separated by commas")
+    return got
+
+
 def print_json(data: Any) -> None:
     """Print JSON to stdout, nothing else, so ``--json`` output pipes into other tools.
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from tidyscene.cli.common import JsonOpt, console, err_console, print_json, safe
+from tidyscene.cli.common import JsonOpt, console, counts, err_console, print_json, safe
 
 prior_app = typer.Typer(
     help="The learned placement prior: small towers on MiniLM embeddings, Housekeep votes.",
@@ -146,6 +146,13 @@ def check_cmd(
         "mixed5, mixed6, plain2, plain3, plain4, plain5, plain6: a house each, evaluation) or a "
         "PATH in either format.",
     ),
+    ask: str = typer.Option(
+        None, "--ask", help="Also tidy each house (every object on a wrong place) asking at "
+        "most K questions, answered with the first place of the set's key: K a number or a "
+        "list like 0,1,3,5. Reports, per K, the top place with the answers as preferences "
+        "(all objects, and those not asked), the plan's objects on an acceptable place and "
+        "each question's effect on the other objects (docs/ask.md).",
+    ),
     as_json: bool = JsonOpt,
 ) -> None:
     """Commonsense check: top-1 of the whole house for everyday objects
@@ -153,7 +160,11 @@ def check_cmd(
     from tidyscene.aeg.profiles import make_judge
     from tidyscene.prior.check import load_check, run_check
 
+    ks = counts(ask, "--ask") if ask is not None else None
     check = load_check(check_set)
+    if ks is not None:
+        _check_asking(llm, check_set, check, ks, as_json)
+        return
     res = run_check(make_judge(llm, None, progress=False), check)
     if as_json:
         print_json({"llm": llm, "set": check_set, **res.as_dict()})
@@ -164,6 +175,57 @@ def check_cmd(
     )
     for obj, place in sorted(res.misses.items()):
         console.print(f"  [dim]miss[/dim] {obj} -> {place}")
+
+
+def _check_asking(llm: str, name: str, check, ks: tuple[int, ...], as_json: bool) -> None:
+    """``prior check --ask``: the plain check, then every house tidied at each K
+    (:mod:`tidyscene.prior.asking`), as a table or ``--json``."""
+    from rich.table import Table
+
+    from tidyscene.aeg.profiles import resolve_profile
+    from tidyscene.aeg.settings import DEFAULT_PRESET, configure
+    from tidyscene.prior.asking import ask_check
+    from tidyscene.prior.check import run_check
+
+    choice, settings = configure(DEFAULT_PRESET)
+    profile = resolve_profile(llm, choice=choice, progress=False)
+    res = run_check(profile.judge, check)
+
+    def progress(n: int, m: int, house: str, k: int) -> None:
+        err_console.print(f"house {n} of {m} ({safe(house)}): K = {k}")
+
+    got = ask_check(check, ks, profile, settings, progress=progress)
+    if as_json:
+        print_json({"llm": llm, "set": name, **res.as_dict(), **got})
+        return
+
+    def pct(n: int, of: int) -> str:
+        return f"{n}/{of} {100 * n / of:.1f}%" if of else "-"
+
+    t = Table(title=f"{safe(llm)} on --set {safe(name)}: {check.total} objects in "
+              f"{len(check.houses)} house(s), each on a wrong place, answered with the key's "
+              "first place", title_justify="left")
+    for col in ("K", "asked", "top place right", "not asked", "plan right", "not asked",
+                "asked: right before", "others: fixed/broken"):
+        t.add_column(col)
+    for k, d in got["ask"].items():
+        t.add_row(k, str(d["questions"]), pct(d["top1"], d["objects"]),
+                  pct(d["top1_unasked"], d["unasked"]), pct(d["plan_correct"], d["objects"]),
+                  pct(d["plan_correct_unasked"], d["unasked"]),
+                  f"{d['asked_right_before']} (plan {d['asked_planned_right']})",
+                  f"+{d['others_fixed']}/-{d['others_broken']}")
+    console.print(t)
+    last = str(max(ks))
+    for house, by_k in got["houses"].items():
+        for q in by_k[last]["items"]:
+            said = ("top place right before" if q["right_before"] else
+                    "top place wrong before") + (", plan right" if q["planned_right"] else "")
+            effect = "".join(f"; {sign} {', '.join(map(safe, q[key]))}"
+                             for sign, key in (("fixed", "fixed"), ("broke", "broke"))
+                             if q[key])
+            console.print(f"  K={last} {safe(house)}: {safe(q['object'])} -> "
+                          f"{safe(q['answer'])} ({said}){effect}")
+    console.print(f"plain check: top place acceptable for {res.passed} of {res.total}")
 
 
 def register(app: typer.Typer) -> None:

@@ -93,6 +93,14 @@ class CheckHouse:
     name: str
     places: tuple[tuple[str, str], ...]  # (room, receptacle)
     objects: dict[str, frozenset[tuple[str, str]]]  # object -> acceptable places
+    #: object -> its acceptable places in the file's order (the first is the one a person
+    #: who knows the house names first: :mod:`tidyscene.prior.asking` answers with it)
+    listed: dict[str, tuple[tuple[str, str], ...]] = field(default_factory=dict)
+
+    def first_place(self, obj: str) -> tuple[str, str]:
+        """The first acceptable place of ``obj`` as the set lists it (a house made without
+        the list: the first by name)."""
+        return (self.listed[obj] if obj in self.listed else sorted(self.objects[obj]))[0]
 
 
 @dataclass(frozen=True)
@@ -137,18 +145,19 @@ def _house(name: str, rooms: object, objs: object, file: str, at: str, objs_at: 
     if not isinstance(objs, dict) or not objs:
         raise InputError("expected a mapping of objects", file=file, path=objs_at)
     known = set(places)
-    objects = {}
+    objects, listed = {}, {}
     for obj, acc in objs.items():
-        ok = set()
+        ok: dict[tuple[str, str], None] = {}
         for p in acc or []:
             room, _, rec = str(p).partition("/")
             if (room, rec) not in known:
                 raise InputError(f"unknown place {p!r}", file=file, path=f"{objs_at}.{obj}")
-            ok.add((room, rec))
+            ok[(room, rec)] = None
         if not ok:
             raise InputError("no acceptable place", file=file, path=f"{objs_at}.{obj}")
         objects[str(obj)] = frozenset(ok)
-    return CheckHouse(name=name, places=places, objects=objects)
+        listed[str(obj)] = tuple(ok)
+    return CheckHouse(name=name, places=places, objects=objects, listed=listed)
 
 
 def load_check(path: str | Path = CHECK_FILE) -> CheckSet:
