@@ -206,7 +206,7 @@ def _check_asking(llm: str, name: str, check, ks: tuple[int, ...], as_json: bool
               f"{len(check.houses)} house(s), each on a wrong place, answered with the key's "
               "first place", title_justify="left")
     for col in ("K", "asked", "top place right", "not asked", "plan right", "not asked",
-                "asked: right before", "others: fixed/broken"):
+                "asked: right before", "others +/-"):
         t.add_column(col)
     for k, d in got["ask"].items():
         t.add_row(k, str(d["questions"]), pct(d["top1"], d["objects"]),
