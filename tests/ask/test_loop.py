@@ -100,6 +100,8 @@ def test_an_answer_is_a_correction_used_at_once_and_remembered(scene):
     assert (ex.object_id, ex.receptacle, ex.source) == (
         "remote_control_0", "coffee_table_0", "correction")
     assert p.questions() == {"asked": 1, "answered": 1, "leave": 0}
+    # the record says where the draft would have left it: an unsure object stays where it is
+    assert p.usage["questions"]["items"][0]["planned"] == "counter_0"
     assert [a.receptacle for a in memory.answers] == ["coffee_table_0"] and saved == [memory]
     # the next tidy-up of the house starts from the memory and asks nothing about it
     later = with_household(scene, memory)

@@ -80,3 +80,16 @@ def test_check_ask_json_and_bad_k(app):
     for bad in ("1,x", "-1", ""):
         r = CliRunner().invoke(app, ["prior", "check", "--set", "scannet", "--ask", bad])
         assert isinstance(r.exception, InputError) and "--ask" in str(r.exception)
+
+
+def test_check_ask_table(app):
+    r = CliRunner().invoke(app, ["prior", "check", "--llm", "random:0", "--set", "scannet",
+                                 "--ask", "1"])
+    assert r.exit_code == 0, r.output
+    from tidyscene.aeg.profiles import make_judge
+    from tidyscene.prior.check import load_check, run_check
+
+    plain = run_check(make_judge("random:0", None), load_check("scannet"))
+    assert f"{plain.total} objects in 1 house(s)" in r.stdout
+    assert f"plain check: top place acceptable for {plain.passed} of {plain.total}" in r.stdout
+    assert "K=1 house: " in r.stdout  # the one question, its object and answer
