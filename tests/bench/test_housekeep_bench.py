@@ -208,3 +208,23 @@ def test_a_house_is_prepared_once_per_sharing_folder(tmp_path, monkeypatch):
     housekeep.prepare_places(judge, ut, tmp_path)
     monkeypatch.setattr(embeddings, "_encoder", real)
     assert np.array_equal(embeddings.embed(texts), first)
+
+
+def test_files_read_side_by_side_give_the_units_read_one_after_another(monkeypatch):
+    """plan_units reads its files in one thread per CPU: the same units and the same parsed
+    episodes as one file after another; without ``keep`` the first file is the one left read."""
+    files = bundled_episode_files(("train",))[:2]
+    got = []
+    for cpus in (1, 2):
+        monkeypatch.setattr(housekeep.os, "cpu_count", lambda n=cpus: n)
+        kept: dict = {}
+        got.append((housekeep.plan_units(files, None, 3, 2, 0, keep=kept), kept))
+    assert got[0] == got[1]
+    units, kept = got[1]
+    assert [u.scene for u in units] == [housekeep.scene_name(files[0])] * 3 + [
+        housekeep.scene_name(files[1])] * 3
+    assert sorted(kept) == sorted((str(u.file), u.episode) for u in units)
+    assert kept[(str(units[4].file), units[4].episode)] == housekeep.EpisodeFile(files[1])[
+        units[4].episode]
+    housekeep.plan_units(files, None, 3, 0, 0)
+    assert list(housekeep._episodes_memo) == [str(files[0].resolve())]

@@ -25,6 +25,7 @@ top-k decision step.
 
 from __future__ import annotations
 
+import os
 import random
 from dataclasses import dataclass, field, replace
 from functools import lru_cache, partial
@@ -98,19 +99,20 @@ def plan_units(
 
     Each file is read once per run, and of it only the chosen episodes are parsed
     (:class:`EpisodeFile`): ``keep`` (the Ray path, whose tasks are handed their episodes)
-    receives every chosen episode as its file is read; without it the files are counted last
-    first, so the one left read is the first the run works on."""
+    receives every chosen episode; without it the first file is kept read
+    (:func:`episodes_of`), the first the run works on. The files are read side by side, one
+    thread per CPU (:func:`_read_samples`)."""
     if per_scene < 1:
         raise InputError("--episodes-per-scene must be >= 1")
     if messy < 0:
         raise InputError("--messy must be >= 0")
     chosen = files[:scenes] if scenes is not None else files
     samples: dict[str, list[int]] = {}
-    for f in chosen if keep is not None else reversed(chosen):
-        eps = episodes_of(Path(f))
-        samples[str(f)] = idx = _sample(f, len(eps), per_scene, seed)
+    for f, (idx, eps) in zip(chosen, _read_samples(chosen, per_scene, seed, keep is not None),
+                             strict=True):
+        samples[str(f)] = idx
         if keep is not None:
-            keep.update({(str(f), e): eps[e] for e in idx})
+            keep.update({(str(f), e): ep for e, ep in zip(idx, eps, strict=True)})
     units: list[Unit] = []
     for f in chosen:
         idx = samples[str(f)]
@@ -118,6 +120,38 @@ def plan_units(
             mine = tuple(j for j in range(messy) if j % len(idx) == pos)
             units.append(Unit(Path(f), scene_name(f), e, mine))
     return units
+
+
+def _read_samples(
+    files: list[Path], per_scene: int, seed: int, parse: bool
+) -> list[tuple[list[int], list[dict]]]:
+    """Per file, in order: its seeded sample and (``parse``) the sampled episodes, parsed.
+
+    Why threads: most of reading a file -- gzip and the numpy scan for where its episodes
+    lie, 0.15-0.2 s for a 24 MB file -- runs without the GIL, and before the first task is
+    sent this process is all a run does (the workers and the second core wait): two files read
+    side by side take 0.24 s instead of 0.35 s. The first file's :class:`EpisodeFile` is
+    left in :func:`episodes_of`'s memo for the run without Ray."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def one(k: int) -> tuple[list[int], list[dict]]:
+        eps = EpisodeFile(files[k])  # its bytes are let go on return, but the first's
+        idx = _sample(files[k], len(eps), per_scene, seed)
+        if k == 0 and not parse:
+            first.append(eps)
+        return idx, [eps[e] for e in idx] if parse else []
+
+    first: list[EpisodeFile] = []
+    threads = min(len(files), os.cpu_count() or 1)
+    if threads > 1:
+        with ThreadPoolExecutor(threads) as pool:
+            read = list(pool.map(one, range(len(files))))
+    else:
+        read = [one(k) for k in range(len(files))]
+    if first:
+        _episodes_memo.clear()
+        _episodes_memo[str(Path(files[0]).resolve())] = first[0]
+    return read
 
 
 def _sample(file: Path, n: int, per_scene: int, seed: int) -> list[int]:
