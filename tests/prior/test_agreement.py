@@ -6,8 +6,8 @@ import pytest
 
 from tidyscene.errors import InputError
 from tidyscene.judging import Judgement
-from tidyscene.prior.agreement import agreement, ordered_key, second_keys
-from tidyscene.prior.check import NAMING_SETS, load_check
+from tidyscene.prior.agreement import agreement, second_keys
+from tidyscene.prior.check import NAMING_SETS, load_check, load_key
 
 
 class FirstChoiceJudge:
@@ -25,13 +25,13 @@ class FirstChoiceJudge:
 
 def _keys(name):
     (house,) = load_check(NAMING_SETS[name]).houses
-    return house, ordered_key(NAMING_SETS[name], house), ordered_key(second_keys()[name], house)
+    return house, house.listed, load_key(second_keys()[name], house).listed
 
 
 def test_every_second_key_covers_its_house_and_names_only_its_places():
     assert {"plain5", "mixed5", "plain6", "mixed6"} <= set(second_keys())
     for name in second_keys():
-        house, first, second = _keys(name)  # ordered_key checks objects and places
+        house, first, second = _keys(name)  # load_key checks objects and places
         assert set(second) == set(house.objects) == set(first)
         # written independently: not the first key copied (about half the objects have one
         # obvious place and the same list in both; 19-30 of 58-67 on the shipped keys)
@@ -61,9 +61,9 @@ def test_a_key_with_a_place_the_house_lacks_is_one_clear_error(tmp_path):
     bad = tmp_path / "key.yaml"
     bad.write_text(f"objects:\n  {obj}: [attic/trunk]\n")
     with pytest.raises(InputError, match="unknown place 'attic/trunk'"):
-        ordered_key(bad, house)
+        load_key(bad, house)
     bad.write_text(f"objects:\n  {obj}: [{'/'.join(first[obj][0])}]\n")
     with pytest.raises(InputError, match="no places for"):
-        ordered_key(bad, house)
+        load_key(bad, house)
     with pytest.raises(InputError, match="no second key for 'camelcase'"):
         agreement(FirstChoiceJudge(first), "camelcase")

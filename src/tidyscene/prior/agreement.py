@@ -18,57 +18,23 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-import yaml
-
 from tidyscene.errors import InputError
 from tidyscene.judging import Judge
 from tidyscene.prior.check import (
     DATA,
     NAMING_SETS,
-    CheckHouse,
     house_requests,
     load_check,
+    load_key,
     top_places,
 )
 
 SECOND = DATA / "naming" / "second"
 
-Place = tuple[str, str]
-
 
 def second_keys() -> dict[str, Path]:
     """The naming sets with a second key, by ``--set`` name."""
     return {n: SECOND / f"{n}.yaml" for n in NAMING_SETS if (SECOND / f"{n}.yaml").is_file()}
-
-
-def ordered_key(path: Path, house: CheckHouse) -> dict[str, list[Place]]:
-    """A key file's places per object, in the writer's order (best first), checked against
-    ``house``: every object of the house exactly once, every place one of the house's."""
-    file = str(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as e:
-        raise InputError(f"cannot read the key ({e})".splitlines()[0], file=file) from None
-    objs = data.get("objects") if isinstance(data, dict) else None
-    if not isinstance(objs, dict):
-        raise InputError("expected a mapping of objects", file=file, path="$.objects")
-    known = set(house.places)
-    key: dict[str, list[Place]] = {}
-    for obj, places in objs.items():
-        at = f"$.objects.{obj}"
-        if str(obj) not in house.objects:
-            raise InputError("not an object of the set's house", file=file, path=at)
-        ps = [tuple(str(p).split("/", 1)) for p in places or []]
-        bad = next(("/".join(p) for p in ps if p not in known), None)
-        if bad is not None or not ps:
-            raise InputError(f"unknown place {bad!r}" if bad else "no acceptable place",
-                             file=file, path=at)
-        key[str(obj)] = ps  # type: ignore[assignment]
-    missing = sorted(set(house.objects) - set(key))
-    if missing:
-        raise InputError(f"no places for {len(missing)} objects of the set ({missing[0]!r}...)",
-                         file=file, path="$.objects")
-    return key
 
 
 @dataclass
@@ -100,8 +66,8 @@ def agreement(judge: Judge, name: str) -> Agreement:
         raise InputError(f"no second key for {name!r} (there is one for "
                          f"{', '.join(keys) or 'no set'})")
     (house,) = load_check(NAMING_SETS[name]).houses
-    first = ordered_key(NAMING_SETS[name], house)
-    second = ordered_key(keys[name], house)
+    other = load_key(keys[name], house)
+    first, second = house.listed, other.listed
     top = top_places(house, [j.score for j in judge.rate(house_requests(house))])
     differ: dict[str, dict[str, object]] = {}
     for o in house.objects:

@@ -188,6 +188,30 @@ def load_check(path: str | Path = CHECK_FILE) -> CheckSet:
     )
 
 
+def load_key(path: str | Path, house: CheckHouse) -> CheckHouse:
+    """``house`` with the places of another key for it (a file of ``{objects: {obj: [room/rec]}}``,
+    best first): every object of the house exactly once, every place one of the house's."""
+    file = str(path)
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as e:
+        raise InputError(f"cannot read the key ({e})".splitlines()[0], file=file) from None
+    objs = data.get("objects") if isinstance(data, dict) else None
+    rooms: dict[str, list[str]] = {}
+    for room, rec in house.places:
+        rooms.setdefault(room, []).append(rec)
+    key = _house(house.name, rooms, objs, file, "$.house", "$.objects")
+    strange = sorted(set(key.objects) - set(house.objects))
+    missing = sorted(set(house.objects) - set(key.objects))
+    if strange:
+        raise InputError("not an object of the set's house", file=file,
+                         path=f"$.objects.{strange[0]}")
+    if missing:
+        raise InputError(f"no places for {len(missing)} objects of the set ({missing[0]!r}...)",
+                         file=file, path="$.objects")
+    return key
+
+
 def house_requests(house: CheckHouse) -> list[JudgeRequest]:
     """Placement requests for every object x every place of ``house`` (object-major)."""
     rooms = tuple(sorted({room for room, _ in house.places}))
