@@ -43,6 +43,18 @@ def test_disposal_only_for_rubbish_and_asked_once():
     assert is_disposal("recycling_bin") and is_disposal("Trash Can") and not is_disposal("basket")
 
 
+def test_disposal_for_the_place_the_person_named():
+    rules = Rules(margin=10, target_bar=50)
+    s = {"bin": 100.0, "cab": 0.0}
+    el = eligible_places(order(s), s, 0.0, CATS, lambda: False, rules, pinned="bin")
+    assert el.places == ["bin"]
+    # only the named bin: another disposal receptacle is still for rubbish only
+    cats = {**CATS, "bin2": "trash_can"}
+    s = {"bin2": 95.0, "bin": 90.0, "cab": 70.0}
+    el = eligible_places(order(s), s, 10.0, cats, lambda: False, rules, pinned="bin")
+    assert el.places == ["bin", "cab"] and "rubbish" in el.passed["bin2"]
+
+
 def test_target_bar():
     s = {"cab": 75.0, "shelf": 90.0}
     el = eligible_places(order(s), s, 10.0, CATS, lambda: False, Rules(margin=10, target_bar=80))

@@ -91,3 +91,48 @@ def test_bad_preference_files_one_line_exit_2(scene, capsys, text, message):
         assert len(lines) == 1 and str(bad) in lines[0] and message in lines[0], err
     err = run(capsys, "prefer", scene, "candle", "sofa", code=2).err
     assert len(err.strip().splitlines()) == 1 and "unknown receptacle 'sofa'" in err
+
+
+def _newspaper_scene(path):
+    """A kitchen with a recycling bin and a living room, the newspaper on the kitchen floor."""
+    def box(x, z):
+        return {"center": [x, 0.5, z], "extent": [0.8, 0.6, 2 * z]}
+
+    objects = [
+        {"id": "counter_0", "category": "counter", "room": "kitchen_0", "box": box(1.0, 0.45)},
+        {"id": "recycling_bin_0", "category": "recycling_bin", "room": "kitchen_0",
+         "box": box(2.5, 0.3)},
+        {"id": "sofa_0", "category": "sofa", "room": "living_room_0", "box": box(5.0, 0.4)},
+        {"id": "coffee_table_0", "category": "coffee_table", "room": "living_room_0",
+         "box": box(6.5, 0.225)},
+    ]
+    objects = [{**o, "type": "receptacle"} for o in objects] + [
+        {"id": "newspaper_0", "category": "newspaper", "room": "kitchen_0", "type": "carriable",
+         "box": {"center": [0.5, 2.0, 0.01], "extent": [0.3, 0.4, 0.02]}}]
+    path.write_text(json.dumps({
+        "format": "tidyscene.scene", "version": 2, "name": "newspaper",
+        "rooms": [{"id": "kitchen_0", "category": "kitchen"},
+                  {"id": "living_room_0", "category": "living_room"}],
+        "objects": objects}), encoding="utf-8")
+
+
+def test_a_correction_naming_a_bin_is_followed(tmp_path, capsys, monkeypatch):
+    """The disposal rule keeps the judge's guesses out of the bins, not the person's word:
+    "the newspaper goes in the recycling bin" is planned, with the safe-move rules on."""
+    monkeypatch.setenv("TIDYSCENE_CACHE_DIR", str(tmp_path / "cache"))
+    scene = tmp_path / "paper.json"
+    _newspaper_scene(scene)
+
+    def tidied():
+        out = run(capsys, "tidy", scene, "-o", tmp_path / "plan.json", "--llm", "prior",
+                  "--json")
+        return json.loads(out.out)
+
+    first = tidied()
+    assert not any(m["to"] == "recycling_bin_0" for m in first["moves"])
+    run(capsys, "prefer", scene, "newspaper_0", "recycling_bin_0")
+    second = tidied()
+    assert {m["object"]: m["to"] for m in second["moves"]} == {"newspaper_0": "recycling_bin_0"}
+    assert not second["unsure"]
+    said = second["moves"][0]["analysis"]
+    assert "you said it belongs on the recycling bin" in said

@@ -67,6 +67,7 @@ from tidyscene.judging import (
 )
 from tidyscene.llm.base import LanguageModel
 from tidyscene.llm.cache import stage
+from tidyscene.prefs.judge import pins
 from tidyscene.prompts import templates
 from tidyscene.scene.model import NO_ROOM, Provenance, SceneGraph, SceneObject
 from tidyscene.scene.text import in_words
@@ -305,6 +306,8 @@ class _Planning:
         #: object -> places the rules took out, and why
         self.passed: dict[str, dict[str, str]] = {}
         self._records: dict[tuple[str, float, str], PassedOver] = {}
+        #: object -> the receptacle the person said it belongs on (the rules obey it)
+        self.pins = pins(aeg) if aeg.preferences.examples else {}
 
     def _here_request(self, m: Misplacement):
         ctx = self.ctx
@@ -516,6 +519,7 @@ class _Planning:
             here_room=ctx.room_category(subject),
             parts=parts,
             here_parts=here_parts,
+            pinned=self.pins.get(m.object),
         )
 
     def _passed_over(self, place: str, score: float, rule: str) -> PassedOver:

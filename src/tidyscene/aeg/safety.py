@@ -9,7 +9,9 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
   run would flag the object again on its new place -- and at least ``bar``;
 * **disposal only for rubbish**: trash cans, recycling bins and the like are targets only for an
   object the judge rates as rubbish (the activity question "rubbish to throw away", above
-  :data:`RUBBISH_THRESHOLD` on the 0-100 scale);
+  :data:`RUBBISH_THRESHOLD` on the 0-100 scale) -- or for an object the person said belongs
+  there (``pinned``: a correction, an answer): the rule guards against the judge's guess, and
+  the person's word is not a guess;
 * **a ranking the judge is sure of** (``lead``): the chosen target must beat the best place of
   a different *kind* by ``lead`` points -- kind ``place`` (room category and receptacle
   category: the finest a categorical judge tells apart), ``receptacle`` (receptacle category)
@@ -194,6 +196,7 @@ def eligible_places(
     here_room: str | None = None,
     parts: dict[str, dict[str, float]] | None = None,
     here_parts: dict[str, float] | None = None,
+    pinned: str | None = None,
 ) -> Eligible:
     """Filter ``order`` (receptacle ids, best first; only the scored ones count) by the rules.
 
@@ -206,7 +209,9 @@ def eligible_places(
 
     ``here_room``: the object's room category (``room_margin`` reads it). ``parts`` /
     ``here_parts``: the judge's parts per place and of the current place (the second opinion
-    reads them; ``None``: not applied)."""
+    reads them; ``None``: not applied). ``pinned``: the receptacle the person said the object
+    belongs on, which the disposal rule lets through (the other rules let it through by its
+    scores: a pin scores 100 there and 0 elsewhere, in every part)."""
     scored = [r for r in order if r in scores]
     if not scored:
         return Eligible([], "no other place was scored")
@@ -220,7 +225,7 @@ def eligible_places(
             and here_parts.get("named", 0.0) > 0:
         places, why = f.known(places, parts)
     if why is None:
-        places, why = f.disposal(places, is_rubbish)
+        places, why = f.disposal(places, is_rubbish, pinned)
     if why is None and rules.lead > 0:
         why = f.lead(places, scored)
     if why is not None:
@@ -337,13 +342,14 @@ class _Filter:
             f"it is among the clearly better ones: the best, {self.where(top)} (score "
             f"{self.scores[top]:.0f}), gets no credit from the table")
 
-    def disposal(self, places: list[str], is_rubbish: Callable[[], bool]
-                 ) -> tuple[list[str], str | None]:
-        """A disposal receptacle only for rubbish (``is_rubbish`` asked at most once)."""
+    def disposal(self, places: list[str], is_rubbish: Callable[[], bool],
+                 pinned: str | None = None) -> tuple[list[str], str | None]:
+        """A disposal receptacle only for rubbish (``is_rubbish`` asked at most once), or
+        the one the person named (``pinned``)."""
         out: list[str] = []
         rubbish: bool | None = None
         for r in places:
-            if is_disposal(self.category[r]):
+            if r != pinned and is_disposal(self.category[r]):
                 if rubbish is None:
                     rubbish = is_rubbish()
                 if not rubbish:

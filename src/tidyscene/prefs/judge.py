@@ -64,6 +64,40 @@ def words(o) -> str:
     return str(o.attributes.get("name") or o.category.replace("_", " "))
 
 
+def _statements(scene: SceneGraph) -> tuple[dict[str, tuple[str, str]],
+                                             dict[str, tuple[str, str]]]:
+    """The scene's examples, the latest statement about each object (a correction replaces an
+    example): ``(object words or id -> (words, receptacle), pinned object id -> (receptacle,
+    source))``. An example in words that names a scene object exactly is about that object
+    too: "prefer kitchen.json 'paper towels' counter" pins every "paper towels" of the
+    scene."""
+    index = scene.index()
+    latest: dict[str, tuple[str, str]] = {}
+    pinned: dict[str, tuple[str, str]] = {}
+    for e in scene.preferences.examples:
+        if e.receptacle not in index:
+            continue
+        latest[e.object_id or e.object.lower()] = (e.object, e.receptacle)
+        if e.object_id:
+            pinned[e.object_id] = (e.receptacle, e.source)
+    named = {k: v for k, v in latest.items() if k not in pinned}
+    src = {(e.object_id or e.object.lower()): e.source for e in scene.preferences.examples}
+    for o in scene.carriables:
+        said = words(o).lower()
+        hit = named.get(said)
+        if o.id not in pinned and hit is not None:
+            pinned[o.id] = (hit[1], src[said])
+    return latest, pinned
+
+
+def pins(scene: SceneGraph) -> dict[str, str]:
+    """Object id -> the receptacle the person said it belongs on (a correction, an answer, a
+    seen placement): what :class:`PreferenceJudge` pins. The plan obeys them
+    (:func:`tidyscene.aeg.safety.eligible_places`: the person's word is not second-guessed by
+    a rule about the kind of place, such as the disposal rule)."""
+    return {o: r for o, (r, _) in _statements(scene)[1].items()}
+
+
 @dataclass
 class _Said:
     probs: np.ndarray  # Q over the scene's receptacles (0 where no example)
@@ -89,30 +123,12 @@ class PreferenceJudge:
         self.similarity = similarity
         self.params = params or load_params()
         self.name = f"preferences+{getattr(base, 'name', type(base).__name__)}"
-        index = scene.index()
         self._words = {o.id: words(o) for o in scene.objects}
         self.receptacles = tuple(o.id for o in scene.receptacles)
-        # later statements about the same object win (a correction replaces an example)
-        latest: dict[str, tuple[str, str]] = {}
-        self.pins: dict[str, str] = {}
-        self._pin_source: dict[str, str] = {}
-        for e in scene.preferences.examples:
-            if e.receptacle not in index:
-                continue
-            latest[e.object_id or e.object.lower()] = (e.object, e.receptacle)
-            if e.object_id:
-                self.pins[e.object_id] = e.receptacle
-                self._pin_source[e.object_id] = e.source
+        latest, pinned = _statements(scene)
         self.examples = list(latest.values())
-        # an example in words that names a scene object exactly is about that object too:
-        # "prefer kitchen.json 'paper towels' counter" pins every "paper towels" of the scene
-        named = {k: v for k, v in latest.items() if k not in self.pins}
-        src = {(e.object_id or e.object.lower()): e.source for e in scene.preferences.examples}
-        for o in scene.carriables:
-            hit = named.get(self._words[o.id].lower())
-            if o.id not in self.pins and hit is not None:
-                self.pins[o.id] = hit[1]
-                self._pin_source[o.id] = src[self._words[o.id].lower()]
+        self.pins: dict[str, str] = {o: r for o, (r, _) in pinned.items()}
+        self._pin_source: dict[str, str] = {o: src for o, (_, src) in pinned.items()}
         self.kept = kept_here(scene)
         self.rules = tuple(scene.preferences.rules)
         self.context = [self._words[o.id] for o in scene.carriables]
