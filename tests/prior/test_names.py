@@ -250,6 +250,8 @@ def test_a_toy_boxs_things_go_in_a_box_or_basket_of_the_room(kn):
     ("{no_such_room/*: [wardrobe]}", "unknown or own kind 'no_such_room/\\*'"),
     ("{cleaning_cabinet: [no_such_room/wardrobe]}", "unknown or own kind 'no_such_room/"),
     ("{cleaning_cabinet: [corridor/shelf]}", "generic kind 'shelf'"),
+    ("{cleaning_cabinet: ['kitchen_cabinet:attic']}", "unknown or own kind 'kitchen_cabinet:at"),
+    ("{cleaning_cabinet: [[corridor/wardrobe, no_such_kind]]}", "unknown or own kind 'no_such"),
 ])
 def test_a_kind_standing_in_must_be_a_known_specific_kind(tmp_path, stands_in, error):
     _refused(tmp_path, lambda text: text.replace(
@@ -348,6 +350,8 @@ def test_an_iron_without_a_laundry_room_goes_in_the_wardrobe(kn):
     ("room_furnished_as: {no_such_room: [sofa, coffee_table]}", "unknown room or kind"),
     ("room_furnished_as: {living_room: [sofa, no_such_kind]}", "unknown room or kind"),
     ("related: {toy_box: [no_such_kind]}", "unknown kind 'no_such_kind'"),
+    ("outdoors: {rooms: [no_such_room], kinds: []}", "unknown room or kind 'no_such_room'"),
+    ("outdoors: {rooms: [patio], kinds: [no_such_kind]}", "unknown room or kind 'no_such_kind'"),
 ])
 def test_a_place_refinement_naming_unknown_things_is_refused(tmp_path, section, error):
     key = section.split(":")[0]
@@ -491,4 +495,94 @@ def test_names_read_for_what_they_are(kn):
     assert kn.match("coins").entry.kind == "loose_change"
     assert kn.match("puppet").entry.kind == "doll"
     assert kn.match("mat (gym equipment)").entry.kind == "yoga_mat"
+    assert kn.match("gargle").entry.kind == "mouthwash"
     assert knowledge(1).match("piggy_bank").entry.kind == "loose_change"
+
+
+#: a terraced house: the porch is the entry, the living room's closet under the stairs the
+#: store, the garden shed keeps the tools, garden things and sports gear
+TERRACE_ROOMS = ("kitchen", "dining room", "living room", "bedroom", "bathroom", "porch", "shed")
+TERRACE = frozenset({
+    ("kitchen", "cupboard"), ("kitchen", "drawer"), ("kitchen", "top cabinet"),
+    ("kitchen", "bottom cabinet"), ("dining room", "dining table"), ("living room", "sofa"),
+    ("living room", "coffee table"), ("living room", "closet"), ("bedroom", "wardrobe"),
+    ("porch", "coat rack"), ("porch", "shoe rack"), ("porch", "hook"), ("shed", "shelves"),
+    ("shed", "toolbox")})
+
+
+def _terrace(kn, obj, room, rec, places=TERRACE, rooms=TERRACE_ROOMS):
+    return kn.term(obj, room, rec, 0.0, house=rooms, places=places)
+
+
+def test_a_garden_shed_keeps_no_indoor_things(kn):
+    # a cleaning cupboard's things (any room's) are kept indoors: the shed's shelves, kin of a
+    # cleaning cupboard as a garage's are, get nothing; the living room's closet keeps them
+    assert _terrace(kn, "vacuum cleaner", "shed", "shelves") == 0.0
+    for obj in ("vacuum cleaner", "mop"):
+        # (the mop's last place, a garage's shelf, still counts in a shed serving as a garage)
+        closet = _terrace(kn, obj, "living room", "closet")
+        assert closet > _terrace(kn, obj, "shed", "shelves"), obj
+        assert closet > _terrace(kn, obj, "kitchen", "cupboard") > 0, obj
+        assert kn.term_match(obj, "living room", "closet", 0.0, TERRACE_ROOMS, TERRACE)[1] == (
+            "kind stands in")
+    # the shed's own things, and a garage's (which it serves as), stay there
+    assert _terrace(kn, "garden hose", "shed", "shelves") > 0
+    assert _terrace(kn, "tennis racket", "shed", "shelves") > 0
+    # a garage is indoors: its shelves are still a cleaning cupboard's kin
+    garage = ("kitchen", "bedroom", "garage")
+    assert kn.term("mop", "garage", "shelves", 0.0, house=garage) > 0
+
+
+def test_a_living_room_closet_is_the_store_as_a_hall_closet_is(kn):
+    # the same rank as a hall's closet: an ironing board in the closet under the stairs before
+    # the bedroom's wardrobe (its last place) and the kitchen's cupboards
+    closet = _terrace(kn, "ironing board", "living room", "closet")
+    assert closet > _terrace(kn, "ironing board", "bedroom", "wardrobe")
+    assert closet > _terrace(kn, "ironing board", "kitchen", "cupboard")
+    flat = ("kitchen", "bedroom", "hallway")
+    hall = frozenset({("hallway", "closet"), ("kitchen", "cupboard"), ("bedroom", "wardrobe")})
+    living = frozenset({("living room", "closet"), ("kitchen", "cupboard"),
+                        ("bedroom", "wardrobe")})
+    assert kn.term("vacuum cleaner", "hallway", "closet", 0.0, house=flat, places=hall) == (
+        kn.term("vacuum cleaner", "living room", "closet", 0.0,
+                house=("kitchen", "bedroom", "living room"), places=living))
+    # a bedroom's wardrobe is no store
+    assert kn.term("vacuum cleaner", "bedroom", "wardrobe", 0.0, house=flat, places=hall) == 0
+
+
+def test_a_kitchen_keeps_its_cleaning_things_under_the_sink(kn):
+    # a kind standing in names its part: no cleaning cupboard and no store closet, so the mop
+    # goes in the kitchen's lower cupboard before a wall cupboard; so do the cloths and the
+    # shopping bags, as the bin bags do
+    rooms = ("kitchen", "bedroom", "bathroom")
+    places = frozenset({("kitchen", "top cabinet"), ("kitchen", "bottom cabinet"),
+                        ("kitchen", "drawer"), ("bedroom", "wardrobe")})
+    for obj in ("mop", "cloth", "shopping bag"):
+        low = kn.term(obj, "kitchen", "bottom cabinet", 0.0, house=rooms, places=places)
+        assert low > kn.term(obj, "kitchen", "top cabinet", 0.0, house=rooms, places=places), obj
+        assert low > kn.term(obj, "kitchen", "drawer", 0.0, house=rooms, places=places), obj
+
+
+def test_table_linen_lies_in_a_kitchen_drawer(kn):
+    # where there is no dining room's sideboard: place mats, napkins, tablecloths in the drawer
+    for obj in ("place mat", "napkin", "tablecloth"):
+        drawer = kn.term(obj, "kitchen", "Drawer", 0.0)
+        assert drawer > kn.term(obj, "kitchen", "Cabinet", 0.0) > 0, obj
+        assert drawer > kn.term(obj, "kitchen", "top_cabinet", 0.0), obj
+    # the sideboard first where the house has one
+    assert _terrace(kn, "place mat", "dining room", "sideboard") > _terrace(
+        kn, "place mat", "kitchen", "drawer")
+
+
+def test_the_hook_by_the_door_holds_the_keys_and_the_lead(kn):
+    for obj in ("key", "dog collar"):
+        assert _terrace(kn, obj, "porch", "hook") > _terrace(kn, obj, "porch", "coat rack"), obj
+    assert kn.receptacle_kind("hook", "corridor") == "key_rack"
+    # a row of hooks is the coats' rack; a hook elsewhere too
+    assert kn.receptacle_kind("hooks", "corridor") == "coat_rack"
+    assert kn.receptacle_kind("hook", "bedroom") == "coat_rack"
+    # without a key hook the lead hangs on the coat rack by the door
+    hall = ("kitchen", "bedroom", "hallway")
+    racked = frozenset({("hallway", "coat rack"), ("bedroom", "dresser")})
+    assert kn.term("dog collar", "hallway", "coat rack", 0.0, house=hall, places=racked) > (
+        kn.term("dog collar", "bedroom", "dresser", 0.0, house=hall, places=racked))

@@ -143,21 +143,36 @@ class TableLoading:
             if bad:
                 raise ValueError(f"room_stands_in: unknown room {bad[0]!r}")
             self.stands_in[room] = tuple(others)
-        for kind, others in (data.get("receptacle_stands_in") or {}).items():
+        for kind, ranks in (data.get("receptacle_stands_in") or {}).items():
             # a kind, or "room/*": every place of that room, when the house lacks the room
             room, _, star = str(kind).partition("/")
             of = [] if star == "*" and room in rooms else [kind]
-            # a kind standing in may name its room: "corridor/wardrobe", the hall closet
-            bare = [str(k).rpartition("/")[2] for k in others]
+            # a kind standing in may name its room: "corridor/wardrobe", the hall closet, and
+            # its part: "kitchen_cabinet:lower", the cupboard under the sink; a list is one
+            # rank (a hall closet or the living room's closet under the stairs: the same store)
+            groups = tuple(tuple(map(str, k)) if isinstance(k, list) else (str(k),)
+                           for k in ranks)
+            others = [k for g in groups for k in g]
+            bare = [k.rpartition("/")[2].partition(":")[0] for k in others]
             bad = [k for k in (*of, *bare) if k not in kinds]
             bad += [k for k in others if "/" in k and k.rpartition("/")[0] not in rooms]
+            bad += [k for k in others if ":" in k and k.rpartition(":")[2] not in set(
+                self.part_words.get(k.rpartition("/")[2].partition(":")[0], {}).values())]
             if bad or kind in others:
                 raise ValueError(f"receptacle_stands_in {kind!r}: unknown or own kind "
                                  f"{(bad or [kind])[0]!r}")
             if generic & set(bare):
                 raise ValueError(f"receptacle_stands_in {kind!r}: generic kind "
                                  f"{sorted(generic & set(bare))[0]!r}")
-            self.kind_stands_in[kind] = tuple(others)
+            self.kind_stands_in[kind] = groups
+        outdoors = data.get("outdoors") or {}
+        bad = [r for r in outdoors.get("rooms") or () if r not in rooms]
+        bad += [k for k in outdoors.get("kinds") or () if k not in kinds]
+        if bad:
+            raise ValueError(f"outdoors: unknown room or kind {bad[0]!r}")
+        # rooms outside the house (a garden shed, a patio) and the kinds at home there
+        self.outdoor_rooms = frozenset(outdoors.get("rooms") or ())
+        self.outdoor_kinds = frozenset(outdoors.get("kinds") or ())
         for room, marks in (data.get("room_furnished_as") or {}).items():
             # the kinds that furnish a room: two of them in another room make it serve as one
             bad = [k for k in marks if k not in kinds]

@@ -75,12 +75,17 @@ ReplicaCAD, Housekeep train names; each file's header names its source):
   bathroom cabinet standing in for the laundry room's). A kind the house may lack
   has kinds standing in for it (``receptacle_stands_in``: a wardrobe for a shoe rack, a side
   table for a hall table, the hall closet -- ``corridor/wardrobe``, a kind in one room -- for a
-  cleaning cupboard; ``closet/*``, a wardrobe for a walk-in closet's places), read for a
+  cleaning cupboard, a living room's closet at the same rank: ``[corridor/wardrobe,
+  living_room/wardrobe]``; a kind's part: ``kitchen_cabinet:lower``, the cupboard under the
+  sink; ``closet/*``, a wardrobe for a walk-in closet's places), read for a
   place of a room the house lacks or of any room at ``KIND_STAND_IN``, one rank later each;
   never a generic kind, and a related kind (a shelf for a garage shelf) gets no credit outside
   the place's room and the rooms serving or standing in for it: the object does not go to
   whatever shelf scores high elsewhere. The house is the requests' ``house_rooms``; without
   them (training, a place asked about alone) this rule is off;
+- a room outside the house (``outdoors``: a garden shed, a patio) keeps only its own things:
+  a place of any room (``*``: a cleaning cupboard) counts there only for a kind at home
+  outdoors (garden storage, the bins), so the vacuum cleaner is no garden shed's;
 - a receptacle of a kind with parts whose part is not known (a kitchen ``Cabinet``) gets
   ``PART_UNKNOWN`` of a place naming a part (a fork's drawer), no longer full credit;
 - the table's places refined by class of entry (``household_names.yaml``): ``place_parts`` (a
@@ -254,9 +259,12 @@ class Knowledge(TableLoading, PlaceCredit):
         self.rec_by_room: dict[str, dict[str, str]] = {}  # spelling -> {room: kind}
         self.serves: dict[str, tuple[str, ...]] = {}  # room -> the rooms it also serves as
         self.stands_in: dict[str, tuple[str, ...]] = {}  # room -> rooms taking its things
-        self.kind_stands_in: dict[str, tuple[str, ...]] = {}  # kind -> kinds taking its things
+        # kind -> the kinds taking its things, by rank (a rank may hold several)
+        self.kind_stands_in: dict[str, tuple[tuple[str, ...], ...]] = {}
         self.furnished_as: dict[str, frozenset[str]] = {}  # room -> the kinds furnishing it
         self.kin: set[frozenset[str]] = set()  # matcher 3: kinds related beyond the table's
+        self.outdoor_rooms: frozenset[str] = frozenset()  # matcher 3: rooms outside the house
+        self.outdoor_kinds: frozenset[str] = frozenset()  # matcher 3: kinds at home outdoors
         self.strip_prefixes: tuple[str, ...] = ()
         self.vocabularies: dict[str, dict] = {}  # name -> the file's data (coverage, headers)
         if self.matcher >= 3:

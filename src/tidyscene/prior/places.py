@@ -106,10 +106,12 @@ class PlaceCredit:
     part_spelling: dict[str, str]
     serves: dict[str, tuple[str, ...]]
     stands_in: dict[str, tuple[str, ...]]
-    kind_stands_in: dict[str, tuple[str, ...]]
+    kind_stands_in: dict[str, tuple[tuple[str, ...], ...]]
     furnished_as: dict[str, frozenset[str]]
     related: set[frozenset[str]]
     kin: set[frozenset[str]]
+    outdoor_rooms: frozenset[str]
+    outdoor_kinds: frozenset[str]
 
     @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
     def receptacle_part(self, category: str, room: str | None = None) -> str | None:
@@ -214,8 +216,15 @@ class PlaceCredit:
         # after a laundry room's shelf, a desk)
         usual = next((i for i, (_, p) in enumerate(entry.places)
                       if p.partition(":")[0] not in GENERIC_KINDS), None)
+        # a room outside the house (a garden shed) keeps only its own things: a place of any
+        # room ("*": a cleaning cupboard, a freezer) means any room indoors, but for a kind at
+        # home outdoors (garden storage); the vacuum cleaner is no garden shed's, though a
+        # garage shelf is a cleaning cupboard's kin
+        outdoors = house is not None and room in self.outdoor_rooms
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
+            if outdoors and p_room == "*" and p_kind not in self.outdoor_kinds:
+                continue
             own = house is not None and p_room != "*" and self.present(p_room, house)
             absent = house is not None and p_room != "*" and not own and p_room not in furnished
             # a room furnished as the place's room need not have all its kinds: the kinds
@@ -234,8 +243,8 @@ class PlaceCredit:
                          *(self.kind_stands_in.get(f"{p_room}/*", ()) if lacking else ()))
                 at = self._stand_index(kinds, kind, room, serving)
                 if at is not None:
-                    stand_kind = KIND_STAND_IN * DECAY ** at
-                    p_kind, p_part = kind, ""
+                    stand_kind = KIND_STAND_IN * DECAY ** at[0]
+                    p_kind, p_part = kind, at[1]
             stands = ([r for r in self.stands_in.get(p_room, ()) if r in house or r in furnished]
                       if absent and (none_present or p_kind not in GENERIC_KINDS) else [])
             applies = absent and _absent_applies(i, p_kind, none_present, usual)
@@ -268,12 +277,15 @@ class PlaceCredit:
                     (away and by_furniture and i == usual and p_kind not in GENERIC_KINDS,
                      ABSENT_ROOM * DECAY, absent_how),
                 ))
+                # a kind standing in may name its part (the kitchen's cupboard under the sink
+                # for a cleaning cupboard): the part counts as a place's would
                 f, k_how = _first((
-                    (stand_kind < 1.0, stand_kind, "kind stands in"),
                     (bool(p_part and part and p_part != part), DECAY, "part"),
                     (bool(p_part and part is None and parts and "parts" in rules),
                      PART_UNKNOWN, "part"),
                 ))
+                if stand_kind < 1.0:
+                    f, k_how = f * stand_kind, "kind stands in"
                 c *= f
                 # a kind standing in is what is said of the place; a part's note replaces
                 # only a plain "place" (a room standing in keeps its own reason)
@@ -295,15 +307,19 @@ class PlaceCredit:
                 continue
             yield i, c * DECAY**i, how
 
-    def _stand_index(self, kinds: tuple[str, ...], kind: str, room: str | None,
-                     serving: tuple[str, ...] = ()) -> int | None:
-        """Where ``kind`` in ``room`` is among the kinds standing in (``receptacle_stands_in``,
-        a kind or ``room/kind``: a wardrobe in a corridor is the hall closet, in a bedroom it
-        is not; ``serving``: the rooms ``room`` serves as), or None."""
-        for j, k in enumerate(kinds):
-            k_room, _, k_kind = k.rpartition("/")
-            if k_kind == kind and (not k_room or k_room == room or k_room in serving):
-                return j
+    def _stand_index(self, kinds: tuple[tuple[str, ...], ...], kind: str, room: str | None,
+                     serving: tuple[str, ...] = ()) -> tuple[int, str] | None:
+        """The rank of ``kind`` in ``room`` among the kinds standing in, best first
+        (``receptacle_stands_in``: each rank a kind or ``room/kind`` -- a wardrobe in a corridor
+        is the hall closet, in a bedroom it is not -- or several of them; ``serving``: the rooms
+        ``room`` serves as), and the part it names (``kitchen_cabinet:lower``; "" for none), or
+        None."""
+        for j, group in enumerate(kinds):
+            for k in group:
+                k_room, _, k_full = k.rpartition("/")
+                k_kind, _, k_part = k_full.partition(":")
+                if k_kind == kind and (not k_room or k_room == room or k_room in serving):
+                    return j, k_part
         return None
 
     @lru_cache(maxsize=256)  # noqa: B019 - one instance per process

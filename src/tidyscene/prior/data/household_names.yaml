@@ -67,20 +67,33 @@ room_stands_in:
 # wardrobe does not. A room the house has but that lacks the place's kind (a hallway without a
 # coat rack) takes the place in a kind standing in there (its closet) too, where the house's
 # receptacles are known. A hall closet is the flat's store: a missing garage's or storage
-# room's things (the ladder, the ice skates, the drill) go in it.
+# room's things (the ladder, the ice skates, the drill) go in it. So is a closet in the living
+# room (the cupboard under the stairs, by the front door): a living room's wardrobe is no
+# clothes wardrobe. A list is one rank: a hall closet and a living room's closet are the same
+# store (a house seldom has both). `KIND:PART` names a part of a kind with parts: a kitchen
+# keeps the cleaning things in the cupboard under the sink, not in a wall cupboard.
 receptacle_stands_in:
   shoe_rack: [wardrobe]
   coat_rack: [corridor/wardrobe, wardrobe]
   umbrella_stand: [coat_rack, corridor/wardrobe, shoe_rack, wardrobe]
   key_rack: [console_table, side_table, dresser]
   console_table: [side_table, dresser]
-  cleaning_cabinet: [corridor/wardrobe, kitchen_cabinet]
+  cleaning_cabinet: [[corridor/wardrobe, living_room/wardrobe], "kitchen_cabinet:lower"]
   workbench: [tool_cabinet]
   closet/*: [wardrobe]
-  garage/*: [corridor/wardrobe]
-  storage_room/*: [corridor/wardrobe]
+  garage/*: [[corridor/wardrobe, living_room/wardrobe]]
+  storage_room/*: [[corridor/wardrobe, living_room/wardrobe]]
   utility_room/*: [cleaning_cabinet]
   pantry_room/*: [kitchen_cabinet]
+
+# Rooms outside the house, and the kinds at home there: a place of any room (`*`: a cleaning
+# cupboard, a freezer, a linen cabinet) is any room indoors. A garden shed keeps the tools, the
+# garden things and the sports gear (its own places and a garage's, which it serves as), not
+# the vacuum cleaner or the mop because a garage shelf is a cleaning cupboard's kin: those go to
+# the indoor store. The bins and garden storage stand outdoors too.
+outdoors:
+  rooms: [garden_shed, patio]
+  kinds: [garden_storage, barbecue, trash_can, recycling_bin]
 
 # Kinds of one family the table does not relate (`related` in household_knowledge.yaml, for
 # matcher 3 only): a toy box is a box for toys, so the bin, box or basket of the room where the
@@ -89,7 +102,8 @@ related:
   toy_box: [storage_box]
 
 # Spellings whose kind depends on the room (snake_case; CamelCase is split first: SideTable is
-# side_table). A room not listed keeps the spelling's own kind.
+# side_table). A room not listed keeps the spelling's own kind. One hook by the door is where
+# the keys hang (the coats have their rack or its row of hooks).
 receptacles_by_room:
   side_table: {bedroom: nightstand, childs_room: nightstand}
   end_table: {bedroom: nightstand, childs_room: nightstand}
@@ -119,21 +133,29 @@ receptacles_by_room:
   chest: {childs_room: toy_box, playroom: toy_box, living_room: storage_box, corridor: storage_box, kitchen: storage_box}
   storage_box: {childs_room: toy_box, playroom: toy_box}
   bench: {corridor: shoe_rack, lobby: shoe_rack, garage: workbench}
+  hook: {corridor: key_rack, lobby: key_rack}
+  hooks: {corridor: coat_rack, lobby: coat_rack}
 
 # Small stores a kitchen keeps in its odds-and-ends drawer, not on a cupboard shelf: batteries, a
 # torch, matches and lighters, tape, scissors, pens, notes, clips and rubber bands, straws. For
 # these entries the table's `kitchen/kitchen_cabinet` place names the drawer part (as cutlery's
 # does), so a kitchen `Drawer` ranks before a plain `Cabinet` (a part not known: PART_UNKNOWN).
+# Table linen (place mats, napkins, tablecloths) lies flat in a kitchen drawer, where the
+# dining room's sideboard is not there to take it. The cleaning things and the bags a kitchen
+# keeps are under the sink, in its lower cupboard (as the bin bags and sprays already are).
 place_parts:
-  kitchen/kitchen_cabinet:drawer: [batteries, used_battery, flashlight, matches, tape, scissors, pen, sticky_notes, paper_clips, reusable_straw]
+  kitchen/kitchen_cabinet:drawer: [batteries, used_battery, flashlight, matches, tape, scissors, pen, sticky_notes, paper_clips, reusable_straw, placemat, tablecloth, paper_napkins, cocktail_napkins]
+  kitchen/kitchen_cabinet:lower: [microfiber_cloth, broom, floor_cleaner, furniture_polish, cleaning_caddy, shopping_bag]
 
 # Receptacle kinds the table folds into another, told apart here (spellings move to the new
 # kind): a toilet-roll holder holds the roll in use and nothing else (the plunger and the toilet
-# brush stand by the toilet); the toilet paper's first place is the holder.
+# brush stand by the toilet); the toilet paper's first place is the holder. The dog's lead and
+# collar hang by the door with the keys, on the key hook.
 receptacle_kinds:
   toilet_roll_holder: [toilet_paper_hanger, toilet_paper_holder, toilet_roll_holder]
 kept_first:
   bathroom/toilet_roll_holder: [toilet_paper]
+  "*/key_rack": [dog_leash]
 
 # A place appended after an entry's own ones, for a house without the entry's rooms: ironing
 # things are kept in a laundry or utility room and, where the house has neither, in the

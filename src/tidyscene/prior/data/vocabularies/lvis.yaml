@@ -112,6 +112,7 @@ objects:
   headscarf: scarf
   ice_maker: ice_cubes
   garbage: food_scraps
+  gargle: mouthwash
   ice_skate: skateboard
   jelly_bean: candy
   mat_(gym_equipment): yoga_mat
