@@ -496,6 +496,11 @@ def test_names_read_for_what_they_are(kn):
     assert kn.match("puppet").entry.kind == "doll"
     assert kn.match("mat (gym equipment)").entry.kind == "yoga_mat"
     assert kn.match("gargle").entry.kind == "mouthwash"
+    # a shower cap is kept in the bathroom cabinet; a hair towel hangs to dry on the rack
+    cap = kn.match("shower cap").entry
+    assert cap.places[0] == ("bathroom", "bathroom_cabinet")
+    assert kn.match("hair towel").entry.places[0] == ("bathroom", "towel_rack")
+    assert knowledge(1).match("shower_cap").entry.places[0] == ("bathroom", "towel_rack")
     assert knowledge(1).match("piggy_bank").entry.kind == "loose_change"
 
 

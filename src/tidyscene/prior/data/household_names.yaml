@@ -178,6 +178,9 @@ senses:
   # a piggy bank is a child's money box, not the loose change in it
   piggy_bank: coin_bank
   money_box: coin_bank
+  # a shower cap is a plastic cap kept dry in the bathroom cabinet; the table files it with
+  # the hair towels and turbans, which hang to dry on the towel rack
+  shower_cap: bath_cap
 
 # Scene names that hold nothing put away (pet beds, fixtures and computers named by simulators:
 # a desktop computer is no desk).
@@ -193,7 +196,10 @@ strip_prefixes: [frl_apartment_]
 # `ironing_board`: the table knew it only as a receptacle kind, so the object matched its cover
 # by embedding. It stands folded where the laundry is done, else in the hall closet.
 # `coin_bank`: a piggy bank or money box is a child's, kept on its shelf or chest of drawers.
+# `bath_cap`: a shower cap (the table's `shower_cap` is the hair towels' and turbans' entry,
+# hung on the towel rack) is kept in the bathroom cabinet, last on the rack to dry.
 objects:
   ironing_board: {aliases: [ironing_table, ironing_boards], places: [laundry_room/cleaning_cabinet, utility_room/cleaning_cabinet, corridor/wardrobe, storage_room/cabinet, bedroom/wardrobe]}
   coin_bank: {aliases: [savings_box], places: [childs_room/shelf, childs_room/dresser, bedroom/dresser, bedroom/shelf]}
+  bath_cap: {aliases: [], places: [bathroom/bathroom_cabinet, bathroom/cabinet, bathroom/shelf, bathroom/towel_rack]}
   clothes: {aliases: [clothing, garments, garment, clothing_item], places: [bedroom/wardrobe, bedroom/dresser, closet/wardrobe, laundry_room/laundry_basket]}
