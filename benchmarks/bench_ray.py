@@ -16,7 +16,10 @@ Configurations: ``none`` (no Ray, in the process; ``--none-repeats`` of them), `
 is reported apart). Reported:
 the speed-up of 2 workers over 1, and Ray's overhead per task -- (1 worker - no Ray) / tasks on
 the real work, and the empty tasks' time per task. The load of the machine (1-minute load
-average) is printed before and after every measurement: the machine is shared.
+average) is printed before and after every measurement: the machine is shared. So is each
+run's CPU over the clock by process (``cpu_seconds``: the driver, the workers, the raylet,
+the GCS, the log monitor, Ray's agents; from /proc): what the driver and Ray's own processes
+take from the cores the workers run on.
 ``--trace DIR`` writes each run's timeline there (``TIDYSCENE_TRACE``: the driver's reading,
 submits and results, each worker's start and every task) and prints where its seconds went.
 
@@ -58,6 +61,7 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
         ray_addr = "local"
     out = work_dir / f"out-{kind}-{config}-{time.time_ns()}"
     load0 = os.getloadavg()[0]
+    cpu0 = cpu_by_process()
     t0 = time.perf_counter()
     from tidyscene.scale import trace  # TIDYSCENE_TRACE=FILE: the run's timeline (else nothing)
 
@@ -91,6 +95,7 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
                   progress=False)
         done = len(got)
     seconds = time.perf_counter() - t0
+    cpu = cpu_spent(cpu0, cpu_by_process())
     trace("clock end", seconds=round(seconds, 3))
     if kind == "housekeep":
         from tidyscene.bench.runs import read_items
@@ -100,7 +105,55 @@ def child(kind: str, config: str, work_dir: Path, n: int) -> dict:
     ray_session.close()
     shutil.rmtree(out, ignore_errors=True)
     return {"kind": kind, "config": config, "tasks": done, "seconds": seconds,
-            "ray_startup": startup, "load_before": load0, "load_after": os.getloadavg()[0]}
+            "ray_startup": startup, "load_before": load0, "load_after": os.getloadavg()[0],
+            "cpu_seconds": cpu}
+
+
+def cpu_by_process() -> dict[int, tuple[str, float]]:
+    """CPU seconds (user + system) so far of this process and of every process under it (the
+    Ray instance it started: GCS, raylet, log monitor, agents, the workers), from Linux's
+    /proc; empty elsewhere. Read before and after the clock, so not in the time."""
+    try:
+        pids = [int(p) for p in os.listdir("/proc") if p.isdigit()]
+    except OSError:
+        return {}
+    tick = os.sysconf("SC_CLK_TCK")
+    info: dict[int, tuple[int, str, float]] = {}
+    for pid in pids:
+        try:
+            with open(f"/proc/{pid}/stat", encoding="utf-8", errors="replace") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                cmd = f.read().replace(b"\0", b" ").decode("utf-8", "replace")
+        except OSError:  # ended meanwhile
+            continue
+        info[pid] = (int(fields[1]), cmd, (int(fields[11]) + int(fields[12])) / tick)
+    mine, grew = {os.getpid()}, True
+    while grew:
+        more = {pid for pid, (parent, _, _) in info.items() if parent in mine} - mine
+        mine |= more
+        grew = bool(more)
+    return {pid: (_role(pid, info[pid][1]), info[pid][2]) for pid in mine if pid in info}
+
+
+def _role(pid: int, cmd: str) -> str:
+    if pid == os.getpid():
+        return "driver"
+    for needle, role in (("raylet/raylet", "raylet"), ("gcs_server", "gcs"),
+                         ("log_monitor", "log monitor"), ("Agent", "agents"),
+                         ("ray::", "workers"), ("default_worker", "workers")):
+        if needle in cmd:
+            return role
+    return "other"
+
+
+def cpu_spent(before: dict, after: dict) -> dict[str, float]:
+    """CPU seconds over the clock by role (the driver, the workers, each of Ray's processes):
+    what runs beside the workers on the same cores."""
+    out: dict[str, float] = {}
+    for pid, (role, now) in after.items():
+        out[role] = out.get(role, 0.0) + now - before.get(pid, (role, 0.0))[1]
+    return {k: round(v, 2) for k, v in sorted(out.items())}
 
 
 def _noop(i: int) -> int:
@@ -212,7 +265,9 @@ def main() -> None:
                           f"{m['seconds']:.2f} s (load {m['load_before']:.1f} -> "
                           f"{m['load_after']:.1f}"
                           + (f"; ray start {m['ray_startup']:.1f} s" if m["ray_startup"]
-                             else "") + ")", file=sys.stderr, flush=True)
+                             else "") + "; CPU s: " + ", ".join(
+                              f"{k} {v:.2f}" for k, v in m["cpu_seconds"].items()) + ")",
+                          file=sys.stderr, flush=True)
                     if trace is not None and trace.exists():
                         print("\n".join(timeline(trace)), file=sys.stderr, flush=True)
     finally:
