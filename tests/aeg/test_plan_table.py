@@ -129,3 +129,28 @@ def test_placement_scores_are_the_scores_rate_gives(prior):
     ctx = Context(g)
     reqs = [ctx.request("place", o, r) for o in g.carriables for r in g.receptacles]
     assert list(prior.placement_scores(reqs)) == [j.score for j in prior.rate(reqs)]
+
+
+@pytest.mark.parametrize("first", [1, 10**9])
+def test_table_and_per_pair_agree_where_the_towers_never_saw_the_place(
+        prior, first, monkeypatch):
+    """The commonsense check's house laid out with every object on a wrong place: its desk,
+    nightstand and TV stand are places the towers never saw votes for (the ``trained`` part
+    0), where the second opinion has no say. The place table's masks and the rules over the
+    whole order give the same moves and unsure objects, and the desk things reach the desk."""
+    import tidyscene.aeg.plan as plan_mod
+    from tidyscene.prior.check import house_scene, load_check
+
+    g = house_scene(load_check().houses[0])
+    judgements = detect(g, prior, threshold=50)
+    lm = NoTextModel("prior")
+    monkeypatch.setattr(plan_mod, "FIRST_PREFIX", first)
+    s = Settings(decision_margin=None)
+    runs = []
+    for judge in (prior, PerPair(prior)):
+        got = plan(g, judgements, (lm, judge), s, progress=False)
+        runs.append(([m.model_dump() for m in got.moves], [u.model_dump() for u in got.unsure]))
+    assert runs[0] == runs[1]
+    idx = g.index()
+    to = {idx[m["object"]].category: idx[m["to"]].category for m in runs[0][0]}
+    assert to["stapler"] == to["paper_clips"] == "desk"

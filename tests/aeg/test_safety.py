@@ -188,6 +188,16 @@ def test_second_opinion_of_the_judges_parts():
     # a judge that reports no parts is not second-guessed
     assert places(R(second="always", agree=20), p=None, h=None).places == [
         "cab", "shelf"]
+    # the towers speak only of places they were trained on: not of the target ...
+    unseen = {**parts, "cab": {**parts["cab"], "trained": 0.0}}
+    assert places(R(second="always", agree=20), p=unseen).places == ["cab", "shelf"]
+    seen = {k: {**v, "trained": 1.0} for k, v in parts.items()}
+    assert places(R(second="always", agree=20), p=seen).places == ["shelf"]
+    # ... nor of the current place the target is compared with
+    assert places(R(second="always", agree=20), p=seen,
+                  h={**here, "trained": 0.0}).places == ["cab", "shelf"]
+    assert places(R(second="always", agree=20), p=seen,
+                  h={**here, "trained": 1.0}).places == ["shelf"]
     with pytest.raises(ValueError, match="second"):
         Rules(second="sometimes")
 

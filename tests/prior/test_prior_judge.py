@@ -224,7 +224,7 @@ def test_parts_are_reported_and_add_up(judge):
     assert any(j.extra["named"] for j in js)
     for j in js:
         e = j.extra
-        assert set(e) == {"p_correct", "towers", "credit", "gate", "named"}
+        assert set(e) == {"p_correct", "towers", "credit", "gate", "named", "trained"}
         assert e["named"] == float(knowledge().named(j_cat[id(j)]))
         z = np.log(e["towers"] / (100 - e["towers"]))  # the calibrated logit without the term
         a = float(judge.model.arrays["calibration"][0])
@@ -235,6 +235,24 @@ def test_parts_are_reported_and_add_up(judge):
     # the rubbish question is no placement: no parts
     assert "towers" not in judge.rate([req("rubbish to throw away", "kitchen", "sofa",
                                            wording="activity")])[0].extra
+
+
+def test_trained_part_says_where_the_towers_saw_votes(judge):
+    """``trained`` is 1 exactly at the (room, receptacle) places of Housekeep's annotations,
+    as the towers read them (phrases): a kitchen fridge or a ``living room``'s sofa, not a
+    desk, a nightstand, a sofa in the bathroom or a ``LivingRoom``."""
+    from tidyscene.bench.annotations import load_annotations
+    from tidyscene.prior.judge import trained_places
+
+    assert len(trained_places()) == len(load_annotations().places) == 128
+    rs = [req("yogurt", "kitchen", "fridge"), req("mug", "living room", "sofa"),
+          req("stapler", "home_office", "desk"), req("lamp", "bedroom", "nightstand"),
+          req("towel", "bathroom", "sofa"), req("book", "LivingRoom", "sofa")]
+    got = {(r.room_category, r.place_category): j.extra["trained"]
+           for r, j in zip(rs, judge.rate(rs), strict=True)}
+    assert got == {("kitchen", "fridge"): 1.0, ("living room", "sofa"): 1.0,
+                   ("home_office", "desk"): 0.0, ("bedroom", "nightstand"): 0.0,
+                   ("bathroom", "sofa"): 0.0, ("LivingRoom", "sofa"): 0.0}
 
 
 def test_scores_rise_strictly_and_never_reach_100():

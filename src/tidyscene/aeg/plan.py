@@ -53,6 +53,7 @@ from tidyscene.aeg.safety import (
     lead_cut,
     reports_parts,
     rubbish_score,
+    towers_know,
 )
 from tidyscene.aeg.scoring import EmbeddingJudge, LMJudge, RandomJudge
 from tidyscene.aeg.settings import DECIDE_TOKENS, RETRIEVALS, Settings
@@ -472,6 +473,10 @@ class _Planning:
                 if rules.second == "knowledge":
                     gate = p["gate"][at] if "gate" in p else none
                     agree = agree | ~((gate > 0) & (credit > 0))
+                if "trained" in p:  # no opinion where the towers never saw votes
+                    agree = agree | ~(p["trained"][at] > 0)
+                if not towers_know(here_parts):
+                    agree = np.ones(len(at), dtype=bool)
                 ok = ok & agree
                 stages.append(ok)
             if rules.known and here_parts.get("named", 0.0) > 0:

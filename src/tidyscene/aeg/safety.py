@@ -23,7 +23,11 @@ A person trusts a plan that never makes things worse. The rules, all in the judg
   trained on Housekeep's votes, plus a household knowledge table's credit), the score without the
   knowledge term must also put the target ``agree`` points above the current place and at least
   at ``agree_bar`` -- for every target (``second="always"``) or only for those the table's
-  credit lifts (``"knowledge"``; ``"off"``: no second opinion). A judge that reports no
+  credit lifts (``"knowledge"``; ``"off"``: no second opinion). The towers speak only where
+  they were trained: when the target or the current place is a place the towers never saw
+  votes for (the judge's ``trained`` part is 0: a ``desk``, a ``nightstand``, a
+  ``CounterTop``), their score there is the embedding's extrapolation, not the annotators'
+  opinion, and the second opinion has no say (:func:`towers_know`). A judge that reports no
   parts (:func:`reports_parts`) is not second-guessed;
 * **the table's places** (``known``): for an object the judge's household knowledge table
   knows by name (the ``named`` part), only a place the table credits may be a target -- the
@@ -147,6 +151,12 @@ def reports_parts(judge: Judge) -> bool:
     """Whether ``judge``'s placement judgements carry the parts the second opinion reads
     (``extra["towers"]``, and ``"credit"`` / ``"gate"`` with a knowledge term)."""
     return isinstance(judge, ReportsParts) and "towers" in judge.parts
+
+
+def towers_know(parts: dict[str, float]) -> bool:
+    """The towers were trained on votes for this place (the ``trained`` part; a judge that
+    does not report it: yes), so the second opinion may speak of it."""
+    return parts.get("trained", 1.0) > 0
 
 
 def knowledge_led(parts: dict[str, float]) -> bool:
@@ -389,6 +399,8 @@ def _agrees(p: dict[str, float], here: dict[str, float], rules: Rules) -> bool:
     """The second opinion on one place (module docstring)."""
     if rules.second == "knowledge" and not knowledge_led(p):
         return True
+    if not (towers_know(p) and towers_know(here)):
+        return True  # the towers never saw votes for one of the two places: no opinion
     return p["towers"] >= here["towers"] + rules.agree and p["towers"] >= rules.agree_bar
 
 

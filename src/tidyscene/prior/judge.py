@@ -40,6 +40,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -182,7 +183,7 @@ class PriorJudge:
     name = "prior"
     #: the parts each placement judgement reports in ``extra`` (:func:`_parts`); the safe-move
     #: rules' second opinion reads them (:func:`tidyscene.aeg.safety.reports_parts`)
-    parts = ("towers", "credit", "gate", "named")
+    parts = ("towers", "credit", "gate", "named", "trained")
 
     def __init__(
         self,
@@ -246,6 +247,11 @@ class PriorJudge:
         out = self.model.blend(tower, cos)
         if parts is not None:
             parts["blend"] = out
+            seen = trained_places()
+            if seen is not None:
+                parts["trained"] = np.array(
+                    [(phrase(r.room_category), phrase(r.place_category)) in seen
+                     for r in requests], dtype=bool)
         if self.model.uses_knowledge:
             from tidyscene.llm.embeddings import embed
             from tidyscene.prior.reading import table
@@ -454,13 +460,37 @@ class PriorJudge:
         return left
 
 
+@lru_cache(maxsize=1)
+def trained_places() -> frozenset[tuple[str, str]] | None:
+    """The (room, receptacle) phrases the towers were trained on: the places of Housekeep's
+    annotations, whose votes the shipped recipe trains the towers with
+    (:mod:`tidyscene.prior.data`); None when the annotations file is missing.
+
+    Why the judge reports it (the ``trained`` part): the towers learned from votes over
+    these 128 places only. At another place (a ``desk``, a ``nightstand``, a ``LivingRoom``'s
+    ``TVStand``) their score is the embedding's extrapolation, not the annotators' opinion,
+    so the safe-move rules' second opinion has nothing to say there
+    (:mod:`tidyscene.aeg.safety`)."""
+    from tidyscene.scene.taxonomy import housekeep_annotations
+
+    data = housekeep_annotations()
+    if not isinstance(data, dict):
+        return None
+    pairs = (str(p).split("|", 1) for p in data.get("room_receptacles") or ())
+    return frozenset((phrase(p[0]), phrase(p[-1])) for p in pairs)
+
+
 def _parts(parts: dict, n: int, judge: PriorJudge) -> dict[str, float]:
     """Row ``n`` of the prior's parts as a judgement reports them: ``towers``, the score the
     prior gives without the knowledge term (towers and zero-shot, the same calibration, 0-100;
     the context term is not in it), and with a knowledge term its ``credit`` (0-1) and
     ``gate`` (0-1; the term adds ``weight * gate * credit`` before calibration), and ``named``
-    (1.0 when the table knows the object by name: the safe-move rule ``known`` reads it)."""
+    (1.0 when the table knows the object by name: the safe-move rule ``known`` reads it), and
+    ``trained`` (1.0 when the towers were trained on votes for this place:
+    :func:`trained_places`)."""
     out = {"towers": float(100.0 * _sigmoid(judge.model.calibrate(parts["blend"][n])))}
+    if "trained" in parts:
+        out["trained"] = float(parts["trained"][n])
     if "credit" in parts:
         out["credit"] = float(parts["credit"][n])
         out["gate"] = float(np.broadcast_to(parts["gate"], parts["credit"].shape)[n])
@@ -473,6 +503,8 @@ def _part_arrays(parts: dict, judge: PriorJudge) -> dict[str, np.ndarray]:
     if "blend" not in parts:
         return {}
     out = {"towers": 100.0 * _sigmoid(judge.model.calibrate(parts["blend"]))}
+    if "trained" in parts:
+        out["trained"] = np.asarray(parts["trained"], dtype=float)
     if "credit" in parts:
         shape = parts["credit"].shape
         out["credit"] = np.asarray(parts["credit"], dtype=float)

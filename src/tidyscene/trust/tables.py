@@ -225,7 +225,8 @@ def tabulate(llm: str | None, per_house: int, oof: bool, tables: Path | None,
     oof = oof and isinstance(judge, PriorJudge)
     key = {"llm": llm, "judge": judge.name, "fingerprint": fingerprint(judge),
            "out_of_fold": oof, "episodes_per_house": per_house,
-           "table": "parts (named too), unrounded scores", "gate": "open" if unseen_gate else None,
+           "table": "parts (named and trained too), unrounded scores",
+           "gate": "open" if unseen_gate else None,
            "synthetic": SYNTH_EPISODES if synthetic else None}
     if unseen_gate and not oof:
         raise SystemExit("--unseen-gate needs out-of-fold tables (a prior judge, no --in-sample)")
