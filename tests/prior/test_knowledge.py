@@ -93,6 +93,29 @@ def test_receptacle_spellings_and_rooms_normalise(kn):
     assert kn.room("hallway") == "corridor"
 
 
+def test_exact_receptacle_is_matcher_1s_exact_step_alone(kn):
+    """Reading 4 tells Housekeep's receptacle names by the exact step alone (no vectors): it
+    must say not None exactly where matcher 1's full match says "exact", on every name of the
+    vocabularies, the table's spellings and names that reach the later steps."""
+    from tidyscene.prior.reading import TRAINED_VOCABULARY
+
+    wide = knowledge(3)
+    names = {n for v in wide.vocabularies.values() for n in v["names"]}
+    names |= set(kn.rec_kind) | {f"{s}s" for s in kn.rec_kind}
+    names |= {"Kitchen Cabinet", "coffee-table_2", "", "wall_mounted_tv", "bathroom_mirror",
+              "shiny_thing", "top_cabinet"}
+    assert len(wide.vocabularies[TRAINED_VOCABULARY]["names"]) > 100
+    seen = set()
+    for name in sorted(names):
+        kind, how = kn.receptacle_match(name)
+        got = kn.exact_receptacle(name)
+        assert (got is not None) == (how == "exact"), name
+        if how == "exact":
+            assert got == kind, name
+        seen.add(how)
+    assert {"exact", "none"} <= seen and len(seen) >= 3
+
+
 def test_place_credit_decays_best_first_and_is_partial_elsewhere(kn):
     e = Entry("x", (("kitchen", "fridge"), ("*", "freezer"), ("kitchen", "counter")), False)
     assert kn.place_credit(e, "kitchen", "fridge") == 1.0

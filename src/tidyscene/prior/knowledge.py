@@ -458,9 +458,8 @@ class Knowledge(TableLoading, PlaceCredit):
                     return by_room[room], "alias"
             if snake in self.vocab_recs:
                 return self.vocab_recs[snake], "alias"
-        for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
-            if cand in self.rec_kind:
-                return self.rec_kind[cand], "exact"
+        if (kind := self._spelled_kind(snake, words)) is not None:
+            return kind, "exact"
         if self._not_a_receptacle(words):
             return None, "not a receptacle"
         for i, size, sub in _head_sub_phrases(words):
@@ -478,6 +477,20 @@ class Knowledge(TableLoading, PlaceCredit):
         if sims[j] >= NEAR_COS:
             return self.rec_kind[self._spellings[j]], "embedding"
         return None, "none"
+
+    def exact_receptacle(self, category: str) -> str | None:
+        """The receptacle kind of one of the table's spellings of ``category`` (or of its
+        singular), else None: :meth:`receptacle_match`'s ``"exact"`` step alone, with no
+        embedding, so telling which names a table spells costs no vectors. For matcher 1 it
+        is not None exactly where :meth:`receptacle_match` says ``"exact"``."""
+        snake = self.clean(category)
+        return self._spelled_kind(snake, snake.split("_")) if snake else None
+
+    def _spelled_kind(self, snake: str, words: list[str]) -> str | None:
+        for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
+            if cand in self.rec_kind:
+                return self.rec_kind[cand]
+        return None
 
     def full_name(self, category: str) -> str | None:
         """What the table knows ``category`` as at full strength without any embedding: the

@@ -87,8 +87,9 @@ class Reading:
         self.rec_kind = wide.rec_kind
         self._room_names = frozenset(trained.rooms)
         vocab = wide.vocabularies[TRAINED_VOCABULARY]
+        # the exact step alone (matcher 1's "exact"): no receptacle vectors loaded to tell
         self.trained_receptacles = frozenset(
-            n for n in vocab["names"] if trained.receptacle_match(n)[1] == "exact"
+            n for n in vocab["names"] if trained.exact_receptacle(n) is not None
         ) | frozenset(vocab.get("scene_receptacles") or ())
 
     # ------------------------------------------------------------------ which matcher reads
