@@ -106,3 +106,64 @@ def test_shipped_file_read_once_gives_what_a_copy_gives(ann, tmp_path):
     assert (other.objects, other.places) == (ann.objects, ann.places)
     np.testing.assert_array_equal(other.ranks, ann.ranks)
     assert housekeep_annotations() == json.loads(copy.read_text())
+
+
+def test_the_shipped_arrays_are_the_annotations_file(ann, tmp_path):
+    """The arrays the shipped file is read from were made from it as it is (its SHA-256, the
+    names as it spells them, every vote), and give the same tensor and the same taxonomy
+    names as parsing the JSON; ``write_arrays`` makes them again from the file."""
+    from tidyscene.bench.annotations import ANNOTATIONS_FILE, write_arrays
+    from tidyscene.scene import taxonomy
+
+    arrays = taxonomy.housekeep_arrays()
+    assert arrays is not None, "annotations.npz is stale: python -m tidyscene.bench.annotations"
+    data = json.loads(ANNOTATIONS_FILE.read_text())
+    objects, places, ranks = arrays
+    assert objects == data["objects"] and places == data["room_receptacles"]
+    want = [[data["ranks"][o][p] for p in places] for o in objects]
+    np.testing.assert_array_equal(ranks, np.array(want, dtype=np.int8))
+    copy = tmp_path / "copy.json"  # elsewhere: parsed and checked, not read from the arrays
+    copy.write_bytes(ANNOTATIONS_FILE.read_bytes())
+    parsed = load_annotations(copy)
+    assert (parsed.objects, parsed.places) == (ann.objects, ann.places)
+    np.testing.assert_array_equal(parsed.ranks, ann.ranks)
+    assert ann.ranks.dtype == parsed.ranks.dtype and ann.ranks.shape == parsed.ranks.shape
+    rebuilt = write_arrays(out=tmp_path / "again.npz")
+    with np.load(rebuilt) as z, np.load(taxonomy.HOUSEKEEP_ARRAYS) as shipped:
+        assert sorted(z.files) == sorted(shipped.files)
+        for k in z.files:
+            np.testing.assert_array_equal(z[k], shipped[k])
+    names = taxonomy._housekeep_names()
+    taxonomy._housekeep_names.cache_clear()
+    try:
+        taxonomy.housekeep_arrays.cache_clear()
+        real = taxonomy.HOUSEKEEP_ARRAYS
+        taxonomy.HOUSEKEEP_ARRAYS = tmp_path / "missing.npz"  # the JSON is parsed instead
+        assert taxonomy.housekeep_arrays() is None
+        assert taxonomy._housekeep_names() == names
+    finally:
+        taxonomy.HOUSEKEEP_ARRAYS = real
+        taxonomy.housekeep_arrays.cache_clear()
+        taxonomy._housekeep_names.cache_clear()
+
+
+def test_arrays_of_another_annotations_file_are_not_read(tmp_path, monkeypatch):
+    """Arrays made from another file than the one shipped (an edited annotations file) are
+    not read: the JSON is."""
+    from tidyscene.bench.annotations import ANNOTATIONS_FILE, write_arrays
+    from tidyscene.scene import taxonomy
+
+    data = json.loads(ANNOTATIONS_FILE.read_text())
+    data["ranks"][data["objects"][0]][data["room_receptacles"][0]] = [1] * 10
+    edited = tmp_path / "edited.json"
+    edited.write_text(json.dumps(data))
+    monkeypatch.setattr(taxonomy, "HOUSEKEEP_ARRAYS", write_arrays(edited, tmp_path / "e.npz"))
+    taxonomy.housekeep_arrays.cache_clear()
+    try:
+        assert taxonomy.housekeep_arrays() is None
+        shipped = json.loads(ANNOTATIONS_FILE.read_text())
+        want = shipped["ranks"][shipped["objects"][0]][shipped["room_receptacles"][0]]
+        assert want != [1] * 10
+        assert load_annotations().ranks[0, 0].tolist() == want
+    finally:
+        taxonomy.housekeep_arrays.cache_clear()

@@ -12,6 +12,7 @@ with :func:`norm_name` before lookup, exactly as Housekeep's own evaluator does.
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import chain
@@ -19,12 +20,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from tidyscene.errors import InputError
 from tidyscene.paths import HOUSEKEEP_DIR
 from tidyscene.scene.io import read_json
-from tidyscene.scene.taxonomy import housekeep_annotations
+from tidyscene.scene.taxonomy import HOUSEKEEP_ARRAYS, housekeep_annotations, housekeep_arrays
 
 ANNOTATIONS_FILE = HOUSEKEEP_DIR / "annotations.json"
 SPLITS_FILE = HOUSEKEEP_DIR / "annotation_splits.yaml"
@@ -110,11 +110,45 @@ class Annotations:
 
 
 def load_annotations(path: str | Path = ANNOTATIONS_FILE) -> Annotations:
-    """Read ``annotations.json`` (``objects``, ``room_receptacles``, ``ranks``) and check it."""
+    """Read ``annotations.json`` (``objects``, ``room_receptacles``, ``ranks``) and check it.
+    The shipped file is read from its arrays (:data:`~tidyscene.scene.taxonomy.HOUSEKEEP_ARRAYS`,
+    made from it as checked here) when they were made from the file as it is: a benchmark's
+    worker reads the votes in its first episode, and parsing the JSON was a tenth of a second."""
+    same = Path(path).resolve() == ANNOTATIONS_FILE.resolve()
+    arrays = housekeep_arrays() if same else None
+    if arrays is not None:
+        objects, places, ranks = arrays
+        return _annotations(objects, places, ranks.copy())
+    return _annotations(*_read_checked(path, same))
+
+
+def _annotations(objects: list[str], places: list[str], ranks: np.ndarray) -> Annotations:
+    return Annotations(
+        objects=tuple(norm_name(o) for o in objects),
+        places=tuple("|".join(norm_name(x) for x in p.split("|")) for p in places),
+        ranks=ranks,
+    )
+
+
+def write_arrays(path: str | Path = ANNOTATIONS_FILE, out: str | Path = HOUSEKEEP_ARRAYS) -> Path:
+    """Write the arrays :func:`load_annotations` reads for the shipped file (names as the file
+    spells them, the votes, the file's SHA-256), from the file as :func:`load_annotations`
+    checks it: ``python -m tidyscene.bench.annotations`` after the file changes."""
+    raw = Path(path).read_bytes()
+    objects, places, ranks = _read_checked(path, False)
+    out = Path(out)
+    tmp = out.with_name(f"{out.stem}.tmp.npz")
+    np.savez_compressed(tmp, objects=np.array(objects), room_receptacles=np.array(places),
+                        ranks=ranks, source_sha256=np.array(hashlib.sha256(raw).hexdigest()))
+    tmp.replace(out)
+    return out
+
+
+def _read_checked(path: str | Path, shipped: bool) -> tuple[list[str], list[str], np.ndarray]:
+    """The file's object names, places and votes as it spells them, checked."""
     file = str(path)
     # the shipped file is parsed once per process, for the taxonomy's names too
-    same = Path(path).resolve() == ANNOTATIONS_FILE.resolve()
-    data = housekeep_annotations() if same else None
+    data = housekeep_annotations() if shipped else None
     if data is None:
         data = read_json(path)
     if not isinstance(data, dict):
@@ -150,11 +184,7 @@ def load_annotations(path: str | Path = ANNOTATIONS_FILE) -> Annotations:
         where = f'$.ranks.{objects[k // len(places)]}["{places[k % len(places)]}"]'
         raise InputError("annotator values must be integers", file=file, path=where)
     ranks = np.array(flat, dtype=np.int8).reshape(len(objects), len(places), N_ANNOTATORS)
-    return Annotations(
-        objects=tuple(norm_name(o) for o in objects),
-        places=tuple("|".join(norm_name(x) for x in p.split("|")) for p in places),
-        ranks=ranks,
-    )
+    return objects, places, ranks
 
 
 def _str_list(value: Any, file: str, where: str) -> list[str]:
@@ -181,6 +211,8 @@ def load_splits(path: str | Path = SPLITS_FILE) -> Splits:
     p = Path(path)
     if not p.exists():
         raise InputError("no such file", file=file)
+    import yaml  # here: a benchmark's worker reads the votes, never the splits
+
     try:
         data = yaml.safe_load(p.read_text(encoding="utf-8"))
     except yaml.YAMLError as e:
@@ -256,3 +288,7 @@ def load_baseline(name: str, directory: str | Path = BASELINES_DIR) -> BaselineS
     if scores.shape != shape:
         raise InputError(f"scores shape {scores.shape} does not match names {shape}", file=file)
     return BaselineScores(name=name, scores=scores, **names)
+
+
+if __name__ == "__main__":
+    print(f"wrote {write_arrays()}")

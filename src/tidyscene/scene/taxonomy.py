@@ -94,14 +94,52 @@ def housekeep_annotations() -> Any:
     return read_json(f) if f.exists() else None
 
 
+#: The annotations file's names and votes as arrays, so a process reads them without parsing
+#: 2 MB of JSON: ``objects`` and ``room_receptacles`` as the file spells them, ``ranks`` (int8,
+#: objects x places x annotators) and ``source_sha256``, the SHA-256 of the annotations file
+#: they were made from. Built by ``python -m tidyscene.bench.annotations`` (from the file as
+#: :func:`tidyscene.bench.annotations.load_annotations` checks it); a test checks the shipped
+#: one against the file.
+HOUSEKEEP_ARRAYS = paths.HOUSEKEEP_DIR / "annotations.npz"
+
+
+@lru_cache(maxsize=1)
+def housekeep_arrays() -> tuple[list[str], list[str], Any] | None:
+    """``(objects, room_receptacles, ranks)`` of the shipped annotations from
+    :data:`HOUSEKEEP_ARRAYS`, or None when that file is missing, unreadable or was made from
+    another annotations file than the one beside it (then the JSON is read, as before).
+    Callers must not change what it returns."""
+    import hashlib
+
+    import numpy as np
+
+    src = paths.HOUSEKEEP_DIR / "annotations.json"
+    try:
+        sha = hashlib.sha256(src.read_bytes()).hexdigest()
+        with np.load(HOUSEKEEP_ARRAYS, allow_pickle=False) as z:
+            if str(z["source_sha256"]) != sha:
+                return None
+            objects, places, ranks = z["objects"], z["room_receptacles"], z["ranks"]
+    except (OSError, ValueError, KeyError):
+        return None
+    if ranks.dtype != np.int8 or ranks.shape[:2] != (len(objects), len(places)):
+        return None
+    return [str(o) for o in objects], [str(p) for p in places], ranks
+
+
 @lru_cache(maxsize=1)
 def _housekeep_names() -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
     """Housekeep's object, receptacle and room categories, normalised."""
-    data = housekeep_annotations()
-    if data is None:
-        return frozenset(), frozenset(), frozenset()
-    pairs = [rr.split("|", 1) for rr in data.get("room_receptacles", [])]
-    return (frozenset(normalise(o) for o in data.get("objects", [])),
+    arrays = housekeep_arrays()
+    if arrays is not None:
+        objects, room_receptacles = arrays[0], arrays[1]
+    else:
+        data = housekeep_annotations()
+        if data is None:
+            return frozenset(), frozenset(), frozenset()
+        objects, room_receptacles = data.get("objects", []), data.get("room_receptacles", [])
+    pairs = [rr.split("|", 1) for rr in room_receptacles]
+    return (frozenset(normalise(o) for o in objects),
             frozenset(normalise(p[-1]) for p in pairs), frozenset(normalise(p[0]) for p in pairs))
 
 
