@@ -122,3 +122,30 @@ def test_the_base_judges_parts_stay_for_the_second_opinion(scene):
     w = o.extra["preference"]
     assert o.extra["towers"] == pytest.approx(w * o.extra["examples_score"] + (1 - w) * 20.0,
                                               abs=0.02)
+
+
+@pytest.fixture(scope="module")
+def prior():
+    from tidyscene.aeg.profiles import make_judge
+
+    return make_judge("prior", None, progress=False)
+
+
+def test_an_answer_about_an_unlike_object_leaves_the_right_place_of_others(prior):
+    """Answers into the fridge, then one about shampoo: milk's fridge -- the place its like
+    examples agree on -- is not pulled down by the unlike answer, nor below what commonsense
+    alone gives it (the commonsense check's house, every object on a wrong place)."""
+    from tidyscene.prior.asking import layout, top_misses
+    from tidyscene.prior.check import load_check
+
+    lay = layout(load_check().houses[0])
+    fridge, bathtub = (lay.receptacle(p) for p in (("kitchen", "fridge"), ("bathroom", "bathtub")))
+    g = lay.scene
+    for obj, rec in (("butter", fridge), ("leftovers", fridge), ("shampoo", bathtub)):
+        g = prefer(g, lay.ids[obj], rec)
+        assert top_misses(lay, g, prior)["milk"] is None, obj
+    ctx = Context(g)
+    milk = ctx.index[lay.ids["milk"]]
+    alone, taught = (j.rate([ctx.request("place", milk, ctx.index[fridge])])[0].score
+                     for j in (prior, with_preferences(prior, g)))
+    assert taught >= alone

@@ -9,18 +9,34 @@ for one scene with preferences:
   the user put it, and is moved back if it lies elsewhere;
 * **objects like the examples** -- for every other carriable the examples' evidence
   (:mod:`tidyscene.prefs.similarity`) gives a distribution ``Q`` over the receptacles that have
-  examples and a weight ``g``: how much the examples speak for this object at all (an example
-  must be about as like it as its closest objects in play are). On a receptacle with examples
-  the score is::
+  examples, a weight ``g``: how much the examples speak for this object at all (an example
+  must be about as like it as its closest objects in play are), and the same weight ``g(r)``
+  of each receptacle's own examples. On a receptacle with examples the score is::
 
-      g * (50 + 50 * (Q(r) - max_{r' != r} Q(r')))  +  (1 - g) * commonsense(r)
+      g * (50 + 50 * (Q(r) - max_{r' != r} g(r') * Q(r')))  +  (1 - g) * commonsense(r)
 
-  The first term puts the examples' best receptacle above the 50 threshold and every other one
-  below it, by how much it is preferred -- detection and placement read the same number, so a
-  planned target is never a place the same run would flag. Where no example speaks (``g`` near
-  0: nothing like it was shown) the commonsense judge decides alone. A receptacle *without*
-  examples keeps the commonsense score: one correction ("the mug goes on this shelf") says
-  nothing against the cupboard the plates are in.
+  and, on the examples' best receptacle (the highest ``Q``), never less than
+  ``commonsense(r)``. The first term puts the examples' best receptacle above the 50 threshold
+  and every other one below it, by how much it is preferred -- detection and placement read
+  the same number, so a planned target is never a place the same run would flag. Where no
+  example speaks (``g`` near 0: nothing like it was shown) the commonsense judge decides
+  alone. A receptacle *without* examples keeps the commonsense score: one correction ("the
+  mug goes on this shelf") says nothing against the cupboard the plates are in.
+
+  Why the rival's ``g(r')`` and the floor: without them the examples' evidence turned
+  against the place it agrees with. ``Q`` is a softmax over the receptacles with examples, so
+  answers about unlike objects take a share of it, and the rival term pulled the place the
+  like examples name down: milk's fridge, with butter and leftovers answered into it, scored
+  94, and after "shampoo -> bathtub" 73, below the untouched top cabinet's 78 -- shampoo
+  spoke against the fridge for milk although it is nothing like milk. A rival now speaks only
+  as far as its own examples are like the object. And a best receptacle whose ``Q`` is split
+  (0.6 against 0.4: an example score of 60) was pulled below what commonsense alone gives
+  it, although the examples agree with commonsense there; they may raise it, not lower it.
+  Two stronger forms broke fewer objects in the commonsense check's houses but lost TidyBot
+  accuracy, where every receptacle has examples and a household sorts by an attribute the
+  plain cosine that ``g(r)`` reads misses (the centred ``Q`` sees it): ``Q`` renormalised over
+  the receptacles whose own examples speak, and the floor on every receptacle no rival is
+  preferred to (docs/history.md). So ``Q`` and the best receptacle are the centred evidence's.
 
 A language-model judge does not get the similarity evidence: like the paper, it reads the
 examples in its prompts -- what the person keeps on each place, and the rules in words
@@ -104,6 +120,7 @@ class _Said:
     weight: float  # g: how much the examples speak for this subject
     nearest: list[list[int]]
     covered: np.ndarray  # bool per receptacle: it has examples
+    speaks_at: np.ndarray  # g per receptacle: how much its own examples speak for this subject
 
 
 class PreferenceJudge:
@@ -144,9 +161,10 @@ class PreferenceJudge:
         ev = evidence(new, self.examples, self.receptacles, self.context, self.params)
         probs = ev.probabilities(self.params)
         weights = ev.speaks(self.params)
+        each = ev.speaks_at_each(self.params)
         for i, s in enumerate(new):
             self._said[s] = _Said(probs[i], float(weights[i]), ev.nearest[i] if ev.nearest else [],
-                                  ~np.isnan(ev.sims[i]))
+                                  ~np.isnan(ev.sims[i]), each[i])
 
     def said(self, subject_words: str) -> tuple[dict[str, float], float]:
         """``(Q per receptacle id, g)`` for an object in words."""
@@ -155,10 +173,19 @@ class PreferenceJudge:
         return dict(zip(self.receptacles, map(float, s.probs), strict=True)), s.weight
 
     def _example_score(self, s: _Said, k: int) -> float:
+        """``50 + 50 * (Q(k) - the rival)``, the rival the best other receptacle's share as
+        far as its own examples speak for the subject (module docstring)."""
         q = s.probs
-        other = np.delete(q[s.covered], int(s.covered[:k].sum()))
+        other = np.delete((q * s.speaks_at)[s.covered], int(s.covered[:k].sum()))
         rival = float(other.max()) if other.size else 0.0
         return 50.0 + 50.0 * (float(q[k]) - rival)
+
+    def _blend(self, s: _Said, k: int, base: float) -> float:
+        """The score of receptacle ``k`` (it has examples) for a subject whose commonsense
+        score there is ``base`` (module docstring): the examples' best receptacle never
+        below ``base``."""
+        score = s.weight * self._example_score(s, k) + (1.0 - s.weight) * base
+        return max(score, base) if k == int(np.argmax(s.probs)) else score
 
     def _why(self, subject: str, s: _Said, k: int) -> str:
         if (subject, k) not in self._whys:
@@ -303,7 +330,7 @@ class PreferenceJudge:
                 continue
             s = said
             ex = self._example_score(s, k)
-            score = s.weight * ex + (1.0 - s.weight) * b.score
+            score = self._blend(s, k, b.score)
             best = int(np.argmax(s.probs))
             analysis = b.analysis
             if s.weight >= SPEAKS:
@@ -314,7 +341,7 @@ class PreferenceJudge:
             extra = {**b.extra, "preference": round(s.weight, 4),
                      "examples_score": round(ex, 2), "commonsense_score": round(b.score, 2)}
             if "towers" in b.extra:  # the score without the knowledge table, blended alike
-                extra["towers"] = s.weight * ex + (1.0 - s.weight) * float(b.extra["towers"])
+                extra["towers"] = self._blend(s, k, float(b.extra["towers"]))
             out.append(Judgement(
                 score=float(score),
                 analysis=analysis,
@@ -361,7 +388,7 @@ class _PreferenceTable:
         s = j._said[subject]
         for at, k in self.recs:
             if s.covered[k]:
-                out[at] = s.weight * j._example_score(s, k) + (1.0 - s.weight) * float(out[at])
+                out[at] = j._blend(s, k, float(out[at]))
         return out
 
 

@@ -108,6 +108,9 @@ class Evidence:
     nearest: list[list[int]]  # per subject, per receptacle: example indices, most alike first
     likeness: np.ndarray  # (subjects,): plain cosine to the most alike example
     reference: np.ndarray  # (subjects,): plain cosine to the k-th most alike object in play
+    #: (subjects, receptacles): plain cosine to the most alike example on each receptacle
+    #: (NaN: no example there)
+    likeness_at: np.ndarray | None = None
 
     def probabilities(self, p: Params) -> np.ndarray:
         """``Q``: (subjects, receptacles), 0 where a receptacle has no example."""
@@ -120,8 +123,35 @@ class Evidence:
 
     def speaks(self, p: Params) -> np.ndarray:
         """``g`` per subject: how much the examples speak for it (0..1)."""
-        bar = np.maximum(self.reference, p.speaks_at)
-        return 1.0 / (1.0 + np.exp(-(self.likeness - bar) / p.speaks_width))
+        return self._speaks(self.likeness, p)
+
+    def speaks_at_each(self, p: Params) -> np.ndarray:
+        """``g`` per (subject, receptacle): how much each receptacle's own examples speak for
+        the subject, by the same bar (0 where a receptacle has no example). The preference
+        judge reads it for a rival receptacle: examples unlike the subject do not speak
+        against another place (:mod:`tidyscene.prefs.judge`)."""
+        if self.likeness_at is None:
+            return np.zeros_like(self.sims)
+        like = np.nan_to_num(self.likeness_at, nan=-np.inf)
+        return self._speaks(like, p, self.reference[:, None])
+
+    def _speaks(self, likeness: np.ndarray, p: Params, reference: np.ndarray | None = None
+                ) -> np.ndarray:
+        bar = np.maximum(self.reference if reference is None else reference, p.speaks_at)
+        return 1.0 / (1.0 + np.exp(-(likeness - bar) / p.speaks_width))
+
+
+def _max_per_receptacle(to_ex: np.ndarray, ex_recs: np.ndarray, r: int) -> np.ndarray:
+    """(subjects, receptacles): the highest of ``to_ex``'s columns (examples) on each
+    receptacle, NaN where it has none -- one pass over the examples sorted by receptacle."""
+    out = np.full((to_ex.shape[0], r), np.nan)
+    on = np.flatnonzero(ex_recs >= 0)
+    if not on.size:
+        return out
+    order = on[np.argsort(ex_recs[on], kind="stable")]
+    recs, starts = np.unique(ex_recs[order], return_index=True)
+    out[:, recs] = np.maximum.reduceat(to_ex[:, order], starts, axis=1)
+    return out
 
 
 def evidence(
@@ -154,8 +184,14 @@ def evidence(
     to_pool = plain[[at[t] for t in subjects]] @ plain.T  # (subjects, pool)
     for i, t in enumerate(subjects):
         to_pool[i, at[t]] = -np.inf  # not itself
-    likeness = to_pool[:, [at[t] for t in ex_objs]].max(axis=1)
-    likeness = np.where([t in at and t in ex_objs for t in subjects], 1.0, likeness)
+    to_ex = to_pool[:, [at[t] for t in ex_objs]]  # (subjects, examples)
+    same: dict[str, list[int]] = {}
+    for j, t in enumerate(ex_objs):
+        same.setdefault(t, []).append(j)
+    for i, t in enumerate(subjects):  # an example with the subject's own words: alike
+        to_ex[i, same.get(t, [])] = 1.0
+    likeness = to_ex.max(axis=1)
+    likeness_at = _max_per_receptacle(to_ex, ex_recs, r)
     k = min(p.speaks_rank, max(1, to_pool.shape[1] - 1))
     reference = np.sort(to_pool, axis=1)[:, ::-1][:, k - 1]
     per_phrase = []
@@ -180,7 +216,7 @@ def evidence(
         for k in covered:
             idx = np.flatnonzero(ex_recs == k)
             nearest[i][k] = [int(j) for j in idx[np.argsort(-cos[i, idx], kind="stable")]]
-    return Evidence(recs, sims, nearest, likeness, reference)
+    return Evidence(recs, sims, nearest, likeness, reference, likeness_at)
 
 
 def closest_aspect(subject: str, group: Sequence[str], others: Sequence[str]) -> str | None:
