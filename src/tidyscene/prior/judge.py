@@ -471,12 +471,17 @@ def trained_places() -> frozenset[tuple[str, str]] | None:
     ``TVStand``) their score is the embedding's extrapolation, not the annotators' opinion,
     so the safe-move rules' second opinion has nothing to say there
     (:mod:`tidyscene.aeg.safety`)."""
-    from tidyscene.scene.taxonomy import housekeep_annotations
+    from tidyscene.scene.taxonomy import housekeep_annotations, housekeep_arrays
 
-    data = housekeep_annotations()
-    if not isinstance(data, dict):
-        return None
-    pairs = (str(p).split("|", 1) for p in data.get("room_receptacles") or ())
+    arrays = housekeep_arrays()  # the shipped arrays: no 2 MB of JSON parsed per process
+    if arrays is not None:
+        places = arrays[1]
+    else:
+        data = housekeep_annotations()
+        if not isinstance(data, dict):
+            return None
+        places = data.get("room_receptacles") or ()
+    pairs = (str(p).split("|", 1) for p in places)
     return frozenset((phrase(p[0]), phrase(p[-1])) for p in pairs)
 
 
