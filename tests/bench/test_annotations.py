@@ -133,14 +133,15 @@ def test_the_shipped_arrays_are_the_annotations_file(ann, tmp_path):
         assert sorted(z.files) == sorted(shipped.files)
         for k in z.files:
             np.testing.assert_array_equal(z[k], shipped[k])
-    names = taxonomy._housekeep_names()
+    names, spelt = taxonomy._housekeep_names(), taxonomy.housekeep_names()
+    assert spelt == (data["objects"], data["room_receptacles"])
     taxonomy._housekeep_names.cache_clear()
     try:
         taxonomy.housekeep_arrays.cache_clear()
         real = taxonomy.HOUSEKEEP_ARRAYS
         taxonomy.HOUSEKEEP_ARRAYS = tmp_path / "missing.npz"  # the JSON is parsed instead
         assert taxonomy.housekeep_arrays() is None
-        assert taxonomy._housekeep_names() == names
+        assert taxonomy._housekeep_names() == names and taxonomy.housekeep_names() == spelt
     finally:
         taxonomy.HOUSEKEEP_ARRAYS = real
         taxonomy.housekeep_arrays.cache_clear()

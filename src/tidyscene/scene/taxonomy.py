@@ -127,17 +127,26 @@ def housekeep_arrays() -> tuple[list[str], list[str], Any] | None:
     return [str(o) for o in objects], [str(p) for p in places], ranks
 
 
+def housekeep_names() -> tuple[list[str], list[str]] | None:
+    """The annotations' object names and ``room|receptacle`` places as the file spells them
+    (from :data:`HOUSEKEEP_ARRAYS` when they are the file's), or None when the file is missing
+    or is not a JSON object. Callers must not change what it returns."""
+    arrays = housekeep_arrays()
+    if arrays is not None:
+        return arrays[0], arrays[1]
+    data = housekeep_annotations()
+    if not isinstance(data, dict):
+        return None
+    return data.get("objects") or [], data.get("room_receptacles") or []
+
+
 @lru_cache(maxsize=1)
 def _housekeep_names() -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
     """Housekeep's object, receptacle and room categories, normalised."""
-    arrays = housekeep_arrays()
-    if arrays is not None:
-        objects, room_receptacles = arrays[0], arrays[1]
-    else:
-        data = housekeep_annotations()
-        if data is None:
-            return frozenset(), frozenset(), frozenset()
-        objects, room_receptacles = data.get("objects", []), data.get("room_receptacles", [])
+    names = housekeep_names()
+    if names is None:
+        return frozenset(), frozenset(), frozenset()
+    objects, room_receptacles = names
     pairs = [rr.split("|", 1) for rr in room_receptacles]
     return (frozenset(normalise(o) for o in objects),
             frozenset(normalise(p[-1]) for p in pairs), frozenset(normalise(p[0]) for p in pairs))
