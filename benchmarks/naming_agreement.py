@@ -14,8 +14,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 
 from tidyscene.aeg.profiles import make_judge
+from tidyscene.errors import InputError
 from tidyscene.prior.agreement import agreement, second_keys
 
 COLUMNS = (("second_in_first", "2nd in 1st"), ("first_in_second", "1st in 2nd"),
@@ -31,7 +33,11 @@ def main() -> None:
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     judge = make_judge(args.llm, None, progress=False)
-    rows = [agreement(judge, s) for s in args.sets.split(",") if s]
+    try:
+        rows = [agreement(judge, s) for s in args.sets.split(",") if s]
+    except InputError as e:
+        print(f"naming_agreement: error: {e}", file=sys.stderr)
+        sys.exit(2)
     if args.json:
         print(json.dumps({"llm": args.llm, "sets": [r.as_dict() for r in rows]}, indent=2))
         return
