@@ -183,15 +183,6 @@ class Eligible:
     passed: dict[str, str] = field(default_factory=dict)
 
 
-def _name(c: str) -> str:
-    """A receptacle category in the words every text shown uses (``SideTable`` -> side
-    table)."""
-    return in_words(c)
-
-
-_room_name = room_words  # a room category in words (``childs_room`` -> child's room)
-
-
 def eligible_places(
     order: Sequence[str],
     scores: dict[str, float],
@@ -259,8 +250,8 @@ class _Filter:
     passed: dict[str, str] = field(default_factory=dict)
 
     def where(self, r: str) -> str:
-        return f"the {_name(self.category[r])}" + (
-            f" in the {_room_name(self.rooms[r])}" if r in self.rooms else "")
+        return f"the {in_words(self.category[r])}" + (
+            f" in the {room_words(self.rooms[r])}" if r in self.rooms else "")
 
     def keep(self, rs: list[str], ok: Callable[[str], bool], why: Callable[[str], str]
              ) -> list[str]:
@@ -279,18 +270,18 @@ class _Filter:
         if not better:
             return [], (
                 f"no place is clearly better than {self.here_name} (score {here:.0f}): the "
-                f"best, the {_name(self.category[best])}, scores {scores[best]:.0f} (a move "
+                f"best, the {in_words(self.category[best])}, scores {scores[best]:.0f} (a move "
                 f"needs {rules.margin:g} points more{_beyond(here + rules.margin)})")
         unflagged = [r for r in better if scores[r] > threshold]
         if not unflagged:
             return [], (
                 f"every clearly better place would still be flagged: the best, the "
-                f"{_name(self.category[best])}, scores {scores[best]:.0f} (<= {threshold:g})")
+                f"{in_words(self.category[best])}, scores {scores[best]:.0f} (<= {threshold:g})")
         unflagged = [r for r in unflagged if scores[r] >= rules.target_bar]
         if not unflagged:
             return [], (
                 f"no clearly better place scores {rules.target_bar:g} or more: the best, the "
-                f"{_name(self.category[best])}, scores {scores[best]:.0f}")
+                f"{in_words(self.category[best])}, scores {scores[best]:.0f}")
         return unflagged, None
 
     def same_room(self, places: list[str], here_room: str) -> tuple[list[str], str | None]:
@@ -461,7 +452,7 @@ def unflagged(aeg, moves: list, judge: Judge, threshold: float, task: str) -> tu
             dropped.append(Unsure(
                 object=oid, receptacle=m.from_, score=m.from_score or 0.0, best=m.to,
                 best_score=m.scores.get(m.to),
-                reason=f"detection would flag it on the {_name(idx[m.to].category)} too "
+                reason=f"detection would flag it on the {in_words(idx[m.to].category)} too "
                        f"(score {score:.0f} <= {threshold:g})"))
         moves = [m for m in moves if m.object not in flagged]
     return moves, dropped
