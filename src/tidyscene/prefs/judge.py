@@ -180,11 +180,11 @@ class PreferenceJudge:
         rival = float(other.max()) if other.size else 0.0
         return 50.0 + 50.0 * (float(q[k]) - rival)
 
-    def _blend(self, s: _Said, k: int, base: float) -> float:
-        """The score of receptacle ``k`` (it has examples) for a subject whose commonsense
-        score there is ``base`` (module docstring): the examples' best receptacle never
-        below ``base``."""
-        score = s.weight * self._example_score(s, k) + (1.0 - s.weight) * base
+    def _blend(self, s: _Said, k: int, ex: float, base: float) -> float:
+        """The score of receptacle ``k`` (it has examples; ``ex`` its :meth:`_example_score`)
+        for a subject whose commonsense score there is ``base`` (module docstring): the
+        examples' best receptacle never below ``base``."""
+        score = s.weight * ex + (1.0 - s.weight) * base
         return max(score, base) if k == int(np.argmax(s.probs)) else score
 
     def _why(self, subject: str, s: _Said, k: int) -> str:
@@ -330,7 +330,7 @@ class PreferenceJudge:
                 continue
             s = said
             ex = self._example_score(s, k)
-            score = self._blend(s, k, b.score)
+            score = self._blend(s, k, ex, b.score)
             best = int(np.argmax(s.probs))
             analysis = b.analysis
             if s.weight >= SPEAKS:
@@ -341,7 +341,7 @@ class PreferenceJudge:
             extra = {**b.extra, "preference": round(s.weight, 4),
                      "examples_score": round(ex, 2), "commonsense_score": round(b.score, 2)}
             if "towers" in b.extra:  # the score without the knowledge table, blended alike
-                extra["towers"] = self._blend(s, k, float(b.extra["towers"]))
+                extra["towers"] = self._blend(s, k, ex, float(b.extra["towers"]))
             out.append(Judgement(
                 score=float(score),
                 analysis=analysis,
@@ -388,7 +388,7 @@ class _PreferenceTable:
         s = j._said[subject]
         for at, k in self.recs:
             if s.covered[k]:
-                out[at] = j._blend(s, k, float(out[at]))
+                out[at] = j._blend(s, k, j._example_score(s, k), float(out[at]))
         return out
 
 
