@@ -98,3 +98,20 @@ def test_malformed_metadata_names_the_field(tmp_path):
     with pytest.raises(InputError, match="3 numbers") as e:
         house_receptacles(bad)
     assert "urdfs.table_1.urdf.pos" in str(e.value) and "House_int.yaml" in str(e.value)
+
+
+def test_metadata_reads_positions_as_tuples_and_runs_no_code(tmp_path):
+    import yaml
+
+    from tidyscene.bench.synth import _MetadataLoader
+
+    for path in sorted(SCENE_METADATA.glob("*.yaml")):  # what PyYAML's full loader gave
+        text = path.read_text(encoding="utf-8")
+        assert yaml.load(text, Loader=_MetadataLoader) == yaml.unsafe_load(text)  # noqa: S506
+    bad = tmp_path / "m.yaml"
+    bad.write_text("urdfs: !!python/object/apply:os.system ['echo hi']\n")
+    with pytest.raises(InputError, match="cannot read scene metadata"):
+        house_receptacles(bad)
+    bad.write_bytes(b"\xff\xfeurdfs: {}\n")
+    with pytest.raises(InputError, match="cannot read scene metadata"):
+        house_receptacles(bad)

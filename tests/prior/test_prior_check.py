@@ -109,3 +109,16 @@ def test_a_naming_set_house_becomes_a_scene_with_every_object_misplaced(name):
     assert scene_from_data(g.model_dump(mode="json")) == g
     assert house_scene(house, seed=3) == g
     assert house_scene(house, seed=4).relations != g.relations
+
+
+def test_a_check_file_or_key_that_is_not_utf8_is_an_input_error(tmp_path):
+    from tidyscene.prior.check import load_key
+
+    bad = tmp_path / "c.yaml"
+    bad.write_bytes(b"\xff\xfehouse: {}\n")
+    with pytest.raises(InputError, match="cannot read the check set"):
+        load_check(bad)
+    good = tmp_path / "g.yaml"
+    good.write_text("house: {kitchen: [fridge]}\nobjects: {milk: [kitchen/fridge]}\n")
+    with pytest.raises(InputError, match="cannot read the key"):
+        load_key(bad, load_check(good).houses[0])

@@ -43,6 +43,16 @@ from tidyscene.outputs import write_bytes
 from tidyscene.paths import HOUSEKEEP_DIR
 
 SCENE_METADATA = HOUSEKEEP_DIR / "scene_metadata"
+
+
+class _MetadataLoader(yaml.SafeLoader):
+    """Safe YAML plus the one Python tag the scene_metadata files carry (``!!python/tuple``,
+    their positions): a metadata file can build tuples, never run code."""
+
+
+_MetadataLoader.add_constructor(
+    "tag:yaml.org,2002:python/tuple",
+    lambda loader, node: tuple(loader.construct_sequence(node, deep=True)))
 #: the train houses of Housekeep's split that ship no episodes
 SYNTH_HOUSES = ("Beechwood_0_int", "Pomaria_1_int", "Rs_int", "Wainscott_0_int",
                 "Wainscott_1_int")
@@ -55,8 +65,9 @@ def house_receptacles(meta_path: str | Path) -> list[dict[str, Any]]:
     (``None`` for doors and windows, as in the shipped episodes) and position, by key."""
     file = str(meta_path)
     try:
-        meta = yaml.unsafe_load(Path(meta_path).read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as e:
+        meta = yaml.load(Path(meta_path).read_text(encoding="utf-8"),  # noqa: S506
+                         Loader=_MetadataLoader)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
         raise InputError(f"cannot read scene metadata: {e}", file=file) from None
     urdfs = meta.get("urdfs") if isinstance(meta, dict) else None
     if not isinstance(urdfs, dict):

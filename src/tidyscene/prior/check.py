@@ -166,7 +166,7 @@ def load_check(path: str | Path = CHECK_FILE) -> CheckSet:
     file = str(path)
     try:
         data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as e:
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
         raise InputError(f"cannot read the check set ({e})".splitlines()[0], file=file) from None
     if isinstance(data, dict) and isinstance(data.get("houses"), list) and data["houses"]:
         houses = []
@@ -194,7 +194,7 @@ def load_key(path: str | Path, house: CheckHouse) -> CheckHouse:
     file = str(path)
     try:
         data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as e:
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
         raise InputError(f"cannot read the key ({e})".splitlines()[0], file=file) from None
     objs = data.get("objects") if isinstance(data, dict) else None
     rooms: dict[str, list[str]] = {}
