@@ -372,6 +372,61 @@ def test_the_sixth_plain_house_is_a_two_storey_house_with_a_landing_a_study_and_
     assert plain6_faults(empty)[-1] == "few things in attic"
 
 
+#: plain7's room kinds: a cottage with a kitchen diner, a sitting room and a conservatory, a
+#: cloakroom at the back door, a box room and a potting shed, no hallway, dining room, office,
+#: kids' room, utility room, laundry room or garage
+PLAIN7_ROOMS = {"kitchen", "living_room", "lobby", "bedroom", "storage_room", "bathroom",
+                "garden_shed"}
+
+
+def plain7_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being plain7's shape (``plain_faults``, against plain2 to plain6),
+    has its washing machine outside the cloakroom or its sewing machine off the box room's
+    table, has a desk, or has a room few things belong in (plain5 has a porch and a shed too,
+    with a dining room, a kids' room and the washing machine in the kitchen)."""
+    faults = plain_faults(h, PLAIN7_ROOMS, range(50, 61), "plain2", "plain3", "plain4", "plain5",
+                          "plain6")
+    faults += not_alone(h, "washing machine", "lobby", "cloakroom")
+    if h.objects.get("sewing machine") != {("box room", "table")}:
+        faults.append("the sewing machine is not on the box room's table")
+    if rooms_of(h, "desk"):
+        faults.append("a desk")
+    return faults + [f"few things in {room}" for room in rooms_with_few_things(h)]
+
+
+def test_the_seventh_plain_house_is_a_cottage_with_a_cloakroom_a_box_room_and_no_desk():
+    # plain7: lower-case words as a person types them, eight rooms: a kitchen diner, a sitting
+    # room whose cabinet is the bureau, a conservatory, a cloakroom at the back door that is the
+    # only toilet and the laundry, a box room that is the sewing room and the store, a shower
+    # room with no toilet and a potting shed for the garden things, tools and sports gear
+    (h,) = load_check("plain7").houses
+    assert plain7_faults(h) == []
+    assert not room_kinds(h) & {"corridor", "dining_room", "home_office", "childs_room",
+                                "utility_room", "laundry_room", "garage"}
+    assert sum(" " in o for o in h.objects) >= 10  # `tea bag`, `flower arrangement`, ...
+    # two rooms of the living-room kind; the only toilet is the cloakroom's
+    assert {r for r, _ in h.places if knowledge(3).room(r) == "living_room"} == {
+        "sitting room", "conservatory"}
+    assert rooms_of(h, "toilet") == {"lobby"} and rooms_of(h, "shower") == {"bathroom"}
+    # laundry things only the cloakroom, tools only the shed, paper things the bureau first
+    assert {r for r, _ in h.objects["laundry detergent"]} == {"cloakroom"}
+    assert {r for r, _ in h.objects["screwdriver"]} == {"potting shed"}
+    assert ("sitting room", "cabinet") in h.objects["envelope"]
+    # the check can fail: a made-up name, a wrong room, the washing machine in the kitchen, a
+    # desk, plain5's objects, a room nothing belongs in
+    assert plain7_faults(renamed(h, "honey", "zorblax")) == ["unpublished 'zorblax'"]
+    assert plain7_faults(room_renamed(h, "box room", "study"))[0].startswith("rooms ")
+    washer = tuple(p for p in h.places if p[1] != "washing machine") + (
+        ("kitchen diner", "washing machine"),)
+    assert plain7_faults(CheckHouse(h.name, washer, h.objects)) == [
+        "the washing machine is not the cloakroom's alone"]
+    desk = CheckHouse(h.name, (*h.places, ("sitting room", "desk")), h.objects)
+    assert plain7_faults(desk) == ["a desk"]
+    assert "more than a third of plain5's objects" in plain7_faults(with_objects_of(h, "plain5"))
+    empty = CheckHouse(h.name, (*h.places, ("attic", "shelf")), h.objects)
+    assert plain7_faults(empty)[-1] == "few things in attic"
+
+
 #: mixed4's room kinds: seven rooms with a kids' room, a home office and an entry hallway
 MIXED4_ROOMS = {"kitchen", "living_room", "bedroom", "childs_room", "bathroom", "home_office",
                 "corridor"}

@@ -7,7 +7,8 @@ Two files share one scorer:
   before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
 - ``data/naming/*.yaml`` (the *naming* sets, ``--set camelcase|freetext|scannet|snake_case|
-  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|mixed6|plain2|plain3|plain4|plain5|plain6``): one
+  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|mixed6|plain2|plain3|plain4|plain5|plain6|
+  plain7``): one
   house each, named in one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels,
   snake_case, ReplicaCAD + YCB asset names, plain English words: ``plain2``, six rooms with a
   kids' room and a hallway, no dining room, office, laundry room or garage; ``plain3``, six rooms
@@ -21,7 +22,12 @@ Two files share one scorer:
   upstairs landing whose cupboard is the linen cupboard, a study with the only desk, a utility
   room with the washing machine and a garage that keeps the tools, the garden things and the
   sports gear, the couple eating in the kitchen: no dining room, kids' room, laundry room,
-  storage room or shed) or in several mixed
+  storage room or shed; ``plain7``, a country cottage of eight rooms with a kitchen diner, a
+  sitting room whose cabinet is the bureau, a conservatory for the plants, a cloakroom at the
+  back door that is the only toilet and holds the washing machine, a box room that is the sewing
+  room and the store, a shower room and a potting shed for the garden things, tools and sports
+  gear: no hallway, dining room, office, kids' room, utility room, laundry room or garage, and no
+  desk) or in several mixed
   (``mixed``: CamelCase types beside snake_case names, six rooms with a garage and a laundry
   room; ``mixed2``: CamelCase beside free text, ScanNet200, HSSD and Objects365 names, a
   five-room flat with no hallway, garage or laundry room; ``mixed3``: CamelCase beside
@@ -83,7 +89,7 @@ NAMING_SETS = {n: DATA / "naming" / f"{n}.yaml" for n in ("camelcase", "freetext
                                                           "snake_case", "replicacad", "mixed",
                                                           "mixed2", "mixed3", "mixed4", "mixed5",
                                                           "mixed6", "plain2", "plain3", "plain4",
-                                                          "plain5", "plain6")}
+                                                          "plain5", "plain6", "plain7")}
 #: ``--set`` names of the bundled files.
 SETS = {"check": CHECK_FILE, "dev": DEV_FILE, **NAMING_SETS}
 
