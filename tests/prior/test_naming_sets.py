@@ -550,6 +550,13 @@ MIXED6_ROOMS = {"kitchen", "pantry_room", "living_room", "bedroom", "bathroom", 
                 "garden_shed"}
 
 
+def desk_not_in(h: CheckHouse, room: str) -> list[str]:
+    """The fault of a house whose ``Desk`` stands elsewhere than in the one room named ``room``
+    (by the room's own name: another room of the same kind is another place)."""
+    desks = {r for r, rec in h.places if rec == "Desk"}
+    return [] if desks == {room} else [f"the desk is not the {room}'s alone"]
+
+
 def mixed6_faults(h: CheckHouse) -> list[str]:
     """What keeps a house from being mixed6's shape (``mixed_faults``, against the five earlier
     mixed houses) or has its washing machine outside the boot room (the laundry) or its desk
@@ -557,9 +564,7 @@ def mixed6_faults(h: CheckHouse) -> list[str]:
     so the room's own name is checked)."""
     faults = mixed_faults(h, MIXED6_ROOMS, "mixed", "mixed2", "mixed3", "mixed4", "mixed5")
     faults += not_alone(h, "washing machine", "lobby", "boot room")
-    if {r for r, rec in h.places if rec == "Desk"} != {"guest bedroom"}:
-        faults.append("the desk is not the guest bedroom's alone")
-    return faults
+    return faults + desk_not_in(h, "guest bedroom")
 
 
 def test_the_sixth_mixed_house_is_a_farmhouse_with_a_boot_room_a_pantry_and_a_tool_shed():
@@ -587,3 +592,55 @@ def test_the_sixth_mixed_house_is_a_farmhouse_with_a_boot_room_a_pantry_and_a_to
     assert "the desk is not the guest bedroom's alone" in mixed6_faults(
         CheckHouse(h.name, desk, h.objects))
     assert "more than a third of mixed2's objects" in mixed6_faults(with_objects_of(h, "mixed2"))
+
+
+#: mixed7's room kinds: a duplex apartment with a walk-in closet, a home gym, a balcony and a
+#: bike storage room in the basement, no dining room, hallway, office, kids' room, laundry room,
+#: garage or shed
+MIXED7_ROOMS = {"kitchen", "living_room", "bedroom", "closet", "bathroom", "exercise_room",
+                "patio", "storage_room"}
+
+
+def mixed7_faults(h: CheckHouse) -> list[str]:
+    """What keeps a house from being mixed7's shape (``mixed_faults``, against the six earlier
+    mixed houses), has its washer-dryer outside the walk-in closet (the laundry), its bike rack
+    outside the basement's bike storage or its desk outside the loft bedroom (mixed5's desk is in
+    a bedroom too, so the room's own name is checked)."""
+    faults = mixed_faults(h, MIXED7_ROOMS, "mixed", "mixed2", "mixed3", "mixed4", "mixed5",
+                          "mixed6")
+    faults += not_alone(h, "washer_dryer", "closet", "walk-in closet")
+    faults += not_alone(h, "rack", "storage_room", "bike storage")
+    return faults + desk_not_in(h, "loft bedroom")
+
+
+def test_the_seventh_mixed_house_is_a_duplex_with_a_walk_in_closet_a_gym_and_a_bike_store():
+    # mixed7: CamelCase, snake_case, free text and Objects365 names in one graph, nine rooms on
+    # two floors and a basement: a loft bedroom with the only desk, a walk-in closet that is the
+    # laundry, a home gym, a half bathroom downstairs, a balcony that is the only garden and a
+    # bike storage room for the bikes, tools and camping things
+    (h,) = load_check("mixed7").houses
+    assert mixed7_faults(h) == []
+    assert not room_kinds(h) & {"dining_room", "corridor", "home_office", "childs_room",
+                                "laundry_room", "utility_room", "garage", "garden_shed"}
+    assert any("(" in o for o in mixed4_styles(h)["words"])  # LVIS's senses: `shaver (electric)`
+    # desk things have only the loft's desk, laundry things only the walk-in closet, bikes only
+    # the basement
+    assert h.objects["laptop computer"] == {("loft bedroom", "Desk")}
+    assert {r for r, _ in h.objects["detergent"]} == {"walk-in closet"}
+    assert h.objects["bicycle"] == {("bike storage", "rack")}
+    # two bathrooms, one a half bath; the loft's SideTable and the living room's are two places
+    kn = knowledge(3)
+    assert {r for r, _ in h.places if kn.room(r) == "bathroom"} == {"half_bath", "Bathroom"}
+    assert {r for r, rec in h.places if rec == "SideTable"} == {"LivingRoom", "loft bedroom"}
+    # the check can fail: a made-up name, the bike storage called a garage, the walk-in closet
+    # called a laundry room, the desk moved to the living room, mixed2's objects
+    assert mixed7_faults(renamed(h, "wrench", "zorblax")) == ["unpublished 'zorblax'"]
+    faults = mixed7_faults(room_renamed(h, "bike storage", "Garage"))
+    assert any(f.startswith("rooms ") for f in faults)
+    assert "the rack is not the bike storage's alone" in faults
+    faults = mixed7_faults(room_renamed(h, "walk-in closet", "LaundryRoom"))
+    assert "the washer_dryer is not the walk-in closet's alone" in faults
+    desk = tuple(p for p in h.places if p[1] != "Desk") + (("LivingRoom", "Desk"),)
+    assert "the desk is not the loft bedroom's alone" in mixed7_faults(
+        CheckHouse(h.name, desk, h.objects))
+    assert "more than a third of mixed2's objects" in mixed7_faults(with_objects_of(h, "mixed2"))

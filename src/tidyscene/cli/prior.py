@@ -143,7 +143,7 @@ def check_cmd(
         help="check (113 objects, evaluation; never tuned on), dev (201 objects in 3 houses, "
         "the development set that chose the knowledge weight), one of the naming sets "
         "(camelcase, freetext, scannet, snake_case, replicacad, mixed, mixed2, mixed3, mixed4, "
-        "mixed5, mixed6, plain2, plain3, plain4, plain5, plain6, plain7: a house each, "
+        "mixed5, mixed6, mixed7, plain2, plain3, plain4, plain5, plain6, plain7: a house each, "
         "evaluation) or a PATH in either format.",
     ),
     ask: str = typer.Option(

@@ -7,8 +7,8 @@ Two files share one scorer:
   before any design of the prior was chosen and steers nothing; it is reported once per shipped
   prior.
 - ``data/naming/*.yaml`` (the *naming* sets, ``--set camelcase|freetext|scannet|snake_case|
-  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|mixed6|plain2|plain3|plain4|plain5|plain6|
-  plain7``): one
+  replicacad|mixed|mixed2|mixed3|mixed4|mixed5|mixed6|mixed7|plain2|plain3|plain4|plain5|
+  plain6|plain7``): one
   house each, named in one convention (AI2-THOR CamelCase, LVIS-style free text, ScanNet200 labels,
   snake_case, ReplicaCAD + YCB asset names, plain English words: ``plain2``, six rooms with a
   kids' room and a hallway, no dining room, office, laundry room or garage; ``plain3``, six rooms
@@ -42,7 +42,12 @@ Two files share one scorer:
   four conventions, an eight-room farmhouse with a pantry, a guest bedroom that is the only desk
   room, a boot room at the back door that is the mudroom and the laundry, and a tool shed for
   the tools, garden and sports things: no garage, kids' room, office, dining room, hallway,
-  laundry room, utility room or storage room) and lacking some usual
+  laundry room, utility room or storage room; ``mixed7``: the same four conventions, a
+  nine-room duplex apartment on two floors with a loft bedroom that is the only desk room, a
+  walk-in closet that holds the washer-dryer, a home gym, a half bathroom downstairs, a balcony
+  that is the only garden and a bike storage room in the basement for the bikes, tools and
+  camping things, the family eating at the living room's dining table: no dining room,
+  hallway, office, kids' room, laundry room, utility room, garage or shed) and lacking some usual
   rooms, at least 40 objects each, each written before any judge ran on it. ``replicacad`` and
   the ``mixed*`` and ``plain*`` houses were held out when written: run once on a candidate of
   the judge's reading of names; some were studied after that run and are seen now (the table
@@ -88,8 +93,8 @@ DEV_FILE = DATA / "commonsense_dev.yaml"
 NAMING_SETS = {n: DATA / "naming" / f"{n}.yaml" for n in ("camelcase", "freetext", "scannet",
                                                           "snake_case", "replicacad", "mixed",
                                                           "mixed2", "mixed3", "mixed4", "mixed5",
-                                                          "mixed6", "plain2", "plain3", "plain4",
-                                                          "plain5", "plain6", "plain7")}
+                                                          "mixed6", "mixed7", "plain2", "plain3",
+                                                          "plain4", "plain5", "plain6", "plain7")}
 #: ``--set`` names of the bundled files.
 SETS = {"check": CHECK_FILE, "dev": DEV_FILE, **NAMING_SETS}
 
