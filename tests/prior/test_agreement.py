@@ -29,7 +29,7 @@ def _keys(name):
 
 
 def test_every_second_key_covers_its_house_and_names_only_its_places():
-    assert {"plain5", "mixed5", "plain6", "mixed6", "plain7"} <= set(second_keys())
+    assert {"plain5", "mixed5", "plain6", "mixed6", "plain7", "mixed7"} <= set(second_keys())
     for name in second_keys():
         house, first, second = _keys(name)  # load_key checks objects and places
         assert set(second) == set(house.objects) == set(first)
