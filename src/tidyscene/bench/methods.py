@@ -166,6 +166,20 @@ class ModelEnv:
 
     @property
     def can_generate(self) -> bool:
+        """Whether the profile's writer writes text. A spec of one judge-only kind (``prior``,
+        ``embedding``, ``random``) has none (:class:`tidyscene.aeg.profiles.NoTextModel`), so
+        that is told from the spec, loading no model: a run on Ray asks this in the driver
+        after its last result, where building the profile would load the judge (the prior's
+        weights) for nothing."""
+        if not self._profiles:
+            from tidyscene.llm.spec import split_combination
+
+            try:
+                parts = split_combination(self.spec)
+            except InputError:  # not a spec of the table: the profile says what it says
+                parts = []
+            if len(parts) == 1 and parts[0].backend.judge_only:
+                return False
         return bool(self.lm.can_generate)
 
     def judge(self, choice: JudgeChoice | None = None) -> Any:
