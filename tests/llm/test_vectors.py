@@ -41,3 +41,42 @@ def test_an_unusable_folder_is_said_once(tmp_path, capsys):
     vectors.add(f, {"b": _vec(2)}, DIM)
     err = capsys.readouterr().err
     assert err.count("cannot be used") == 1 and "TIDYSCENE_CACHE_DIR" in err
+
+
+def _same(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(
+        a[k].dtype == b[k].dtype and a[k].shape == b[k].shape and np.array_equal(a[k], b[k])
+        for k in a)
+
+
+def test_read_npz_maps_stored_members_with_np_load_s_values(tmp_path):
+    rng = np.random.default_rng(0)
+    arrays = {"vectors": rng.standard_normal((50, 7)).astype(np.float32),
+              "texts": np.array(["kitchen", "bed", "x" * 30, ""]), "tag": np.array("model 1"),
+              "fortran": np.asfortranarray(rng.standard_normal((3, 5))),
+              "empty": np.zeros((0, 4), np.int64), "ids": np.arange(11, dtype=">i4")}
+    f = tmp_path / "a.npz"
+    np.savez(f, **arrays)
+    got = vectors.read_npz(f)
+    with np.load(f) as z:
+        assert _same(got, {k: z[k] for k in z.files})
+    assert not got["vectors"].flags.writeable  # a view of the mapped file
+    assert str(got["tag"]) == "model 1" and got["texts"].tolist()[2] == "x" * 30
+
+
+def test_read_npz_reads_a_deflated_file_with_np_load(tmp_path):
+    f = tmp_path / "c.npz"
+    np.savez_compressed(f, v=np.arange(12.0).reshape(3, 4))
+    got = vectors.read_npz(f)
+    assert np.array_equal(got["v"], np.arange(12.0).reshape(3, 4)) and got["v"].flags.writeable
+
+
+def test_read_npz_gives_the_shipped_vectors_as_np_load_does():
+    from tidyscene.llm.embeddings import SHIPPED, _shipped
+
+    with np.load(SHIPPED) as z:
+        want = {k: z[k] for k in z.files}
+    assert _same(vectors.read_npz(SHIPPED), want)
+    rows, vecs = _shipped()
+    assert rows == {str(t): i for i, t in enumerate(want["texts"])}
+    assert np.array_equal(vecs, want["vectors"])

@@ -69,14 +69,18 @@ def _encoder():
 def _shipped() -> tuple[dict[str, int], np.ndarray]:
     """The shipped texts (text -> row) and their vectors; empty when the file is missing or
     was made for another model or encoder (then every text is computed, as before)."""
+    from zipfile import BadZipFile
+
+    from tidyscene.llm.vectors import read_npz
+
     try:
-        with np.load(SHIPPED, allow_pickle=False) as z:
-            texts, vecs, tag = z["texts"], z["vectors"], str(z["tag"])
-    except (OSError, ValueError, KeyError):
+        z = read_npz(SHIPPED)  # mapped, read as far as rows are used
+        texts, vecs, tag = z["texts"], z["vectors"], str(z["tag"])
+    except (OSError, ValueError, KeyError, BadZipFile):
         return {}, np.zeros((0, DIM), dtype=np.float32)
     if tag != model_tag() or vecs.shape != (len(texts), DIM) or vecs.dtype != np.float32:
         return {}, np.zeros((0, DIM), dtype=np.float32)
-    return {str(t): i for i, t in enumerate(texts)}, vecs
+    return {t: i for i, t in enumerate(texts.tolist())}, vecs
 
 
 def compute(texts: list[str] | tuple[str, ...]) -> np.ndarray:

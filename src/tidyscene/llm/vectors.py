@@ -58,6 +58,64 @@ def read(file: Path, dim: int) -> tuple[list[str], np.ndarray]:
     return texts, vecs
 
 
+def read_npz(file: Path) -> dict[str, np.ndarray]:
+    """Every array of an ``.npz`` file: read-only views of the file, memory-mapped, where its
+    members are stored as ``np.savez`` writes them (not deflated); else ``np.load``'s copies.
+
+    Why: ``np.load`` reads each member through :mod:`zipfile`, copying it and checking its CRC.
+    The shipped vectors (12 MB, :data:`tidyscene.llm.embeddings.SHIPPED`) are read so by every
+    process that embeds a text, 0.015-0.025 s of its start-up, while a stored member is its
+    ``.npy`` bytes as they are: its data is mapped where it lies and read only as far as rows
+    are used. The values are ``np.load``'s, bit for bit (``tests/llm/test_vectors.py``).
+    Raises what ``np.load`` raises for a file that is not an ``.npz`` (OSError, ValueError,
+    :class:`zipfile.BadZipFile`)."""
+    import mmap
+    import zipfile
+
+    with open(file, "rb") as f, zipfile.ZipFile(f) as z:
+        infos = z.infolist()
+        if infos and all(i.compress_type == zipfile.ZIP_STORED and not i.flag_bits & 1
+                         and i.filename.endswith(".npy") for i in infos):
+            buf = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
+            mapped = {i.filename[:-4]: _stored(buf, i) for i in infos}
+            if all(a is not None for a in mapped.values()):
+                return mapped  # type: ignore[return-value]
+    with np.load(file, allow_pickle=False) as z:
+        return {k: z[k] for k in z.files}
+
+
+def _stored(buf: Any, info: Any) -> np.ndarray | None:
+    """The array of one stored ``.npy`` member of a mapped zip file, or None where its
+    layout is not the plain one (the caller then reads the file with ``np.load``)."""
+    import io
+
+    from numpy.lib import format as npf
+
+    h = info.header_offset
+    if buf[h:h + 4] != b"PK\x03\x04":
+        return None
+    # the local header: 30 bytes, the name, the extra field; then the member's bytes
+    start = h + 30 + int.from_bytes(buf[h + 26:h + 28], "little") \
+        + int.from_bytes(buf[h + 28:h + 30], "little")
+    head = io.BytesIO(buf[start:start + min(info.file_size, 1 << 16)])
+    try:
+        version = npf.read_magic(head)
+        read = {(1, 0): npf.read_array_header_1_0, (2, 0): npf.read_array_header_2_0}
+        if version not in read:
+            return None
+        shape, fortran, dtype = read[version](head)
+    except ValueError:
+        return None
+    count = 1
+    for n in shape:
+        count *= n
+    offset = start + head.tell()
+    if dtype.hasobject or offset + count * dtype.itemsize != start + info.file_size:
+        return None
+    arr = np.frombuffer(buf, dtype=dtype, count=count, offset=offset)
+    return arr.reshape(shape, order="F" if fortran else "C")
+
+
 def _arrays(texts: list[str], vecs: np.ndarray) -> dict[str, Any]:
     raw = [t.encode("utf-8") for t in texts]
     ends = np.cumsum([len(b) for b in raw], dtype=np.int64) if raw else np.zeros(0, np.int64)
