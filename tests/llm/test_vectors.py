@@ -49,7 +49,7 @@ def _same(a: dict, b: dict) -> bool:
         for k in a)
 
 
-def test_read_npz_maps_stored_members_with_np_load_s_values(tmp_path):
+def test_read_npz_reads_stored_members_with_np_load_s_values(tmp_path):
     rng = np.random.default_rng(0)
     arrays = {"vectors": rng.standard_normal((50, 7)).astype(np.float32),
               "texts": np.array(["kitchen", "bed", "x" * 30, ""]), "tag": np.array("model 1"),
@@ -60,7 +60,7 @@ def test_read_npz_maps_stored_members_with_np_load_s_values(tmp_path):
     got = vectors.read_npz(f)
     with np.load(f) as z:
         assert _same(got, {k: z[k] for k in z.files})
-    assert not got["vectors"].flags.writeable  # a view of the mapped file
+    assert all(a.flags.aligned for a in got.values())
     assert str(got["tag"]) == "model 1" and got["texts"].tolist()[2] == "x" * 30
 
 
@@ -68,7 +68,7 @@ def test_read_npz_reads_a_deflated_file_with_np_load(tmp_path):
     f = tmp_path / "c.npz"
     np.savez_compressed(f, v=np.arange(12.0).reshape(3, 4))
     got = vectors.read_npz(f)
-    assert np.array_equal(got["v"], np.arange(12.0).reshape(3, 4)) and got["v"].flags.writeable
+    assert np.array_equal(got["v"], np.arange(12.0).reshape(3, 4))
 
 
 def test_read_npz_gives_the_shipped_vectors_as_np_load_does():

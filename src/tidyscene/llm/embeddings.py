@@ -74,7 +74,7 @@ def _shipped() -> tuple[dict[str, int], np.ndarray]:
     from tidyscene.llm.vectors import read_npz
 
     try:
-        z = read_npz(SHIPPED)  # mapped, read as far as rows are used
+        z = read_npz(SHIPPED)  # one read per array, not zipfile's chunks and CRC
         texts, vecs, tag = z["texts"], z["vectors"], str(z["tag"])
     except (OSError, ValueError, KeyError, BadZipFile):
         return {}, np.zeros((0, DIM), dtype=np.float32)

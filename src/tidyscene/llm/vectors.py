@@ -59,60 +59,60 @@ def read(file: Path, dim: int) -> tuple[list[str], np.ndarray]:
 
 
 def read_npz(file: Path) -> dict[str, np.ndarray]:
-    """Every array of an ``.npz`` file: read-only views of the file, memory-mapped, where its
-    members are stored as ``np.savez`` writes them (not deflated); else ``np.load``'s copies.
+    """Every array of an ``.npz`` file, ``np.load``'s values bit for bit
+    (``tests/llm/test_vectors.py``): where its members are stored as ``np.savez`` writes them
+    (not deflated), each read straight from its place in the file into a new array.
 
-    Why: ``np.load`` reads each member through :mod:`zipfile`, copying it and checking its CRC.
+    Why: ``np.load`` reads each member through :mod:`zipfile`, in chunks, checking its CRC.
     The shipped vectors (12 MB, :data:`tidyscene.llm.embeddings.SHIPPED`) are read so by every
     process that embeds a text, 0.015-0.025 s of its start-up, while a stored member is its
-    ``.npy`` bytes as they are: its data is mapped where it lies and read only as far as rows
-    are used. The values are ``np.load``'s, bit for bit (``tests/llm/test_vectors.py``).
-    Raises what ``np.load`` raises for a file that is not an ``.npz`` (OSError, ValueError,
-    :class:`zipfile.BadZipFile`)."""
-    import mmap
+    ``.npy`` bytes as they are: one read of the data after its header. (Mapping the file
+    instead made the rows slower to gather, twice as slow as from memory read in: every
+    episode stacks hundreds of them.) A deflated file or an unusual member is read by
+    ``np.load``. Raises what ``np.load`` raises for a file that is not an ``.npz`` (OSError,
+    ValueError, :class:`zipfile.BadZipFile`)."""
     import zipfile
 
     with open(file, "rb") as f, zipfile.ZipFile(f) as z:
         infos = z.infolist()
         if infos and all(i.compress_type == zipfile.ZIP_STORED and not i.flag_bits & 1
                          and i.filename.endswith(".npy") for i in infos):
-            buf = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
-            mapped = {i.filename[:-4]: _stored(buf, i) for i in infos}
-            if all(a is not None for a in mapped.values()):
-                return mapped  # type: ignore[return-value]
+            read = {i.filename[:-4]: _stored(f, i) for i in infos}
+            if all(a is not None for a in read.values()):
+                return read  # type: ignore[return-value]
     with np.load(file, allow_pickle=False) as z:
         return {k: z[k] for k in z.files}
 
 
-def _stored(buf: Any, info: Any) -> np.ndarray | None:
-    """The array of one stored ``.npy`` member of a mapped zip file, or None where its
-    layout is not the plain one (the caller then reads the file with ``np.load``)."""
-    import io
-
+def _stored(f: Any, info: Any) -> np.ndarray | None:
+    """The array of one stored ``.npy`` member of an open zip file, or None where its layout
+    is not the plain one (the caller then reads the file with ``np.load``)."""
     from numpy.lib import format as npf
 
-    h = info.header_offset
-    if buf[h:h + 4] != b"PK\x03\x04":
+    f.seek(info.header_offset)
+    local = f.read(30)
+    if len(local) != 30 or local[:4] != b"PK\x03\x04":
         return None
     # the local header: 30 bytes, the name, the extra field; then the member's bytes
-    start = h + 30 + int.from_bytes(buf[h + 26:h + 28], "little") \
-        + int.from_bytes(buf[h + 28:h + 30], "little")
-    head = io.BytesIO(buf[start:start + min(info.file_size, 1 << 16)])
+    start = info.header_offset + 30 + int.from_bytes(local[26:28], "little") \
+        + int.from_bytes(local[28:30], "little")
+    f.seek(start)
     try:
-        version = npf.read_magic(head)
-        read = {(1, 0): npf.read_array_header_1_0, (2, 0): npf.read_array_header_2_0}
-        if version not in read:
+        version = npf.read_magic(f)
+        header = {(1, 0): npf.read_array_header_1_0, (2, 0): npf.read_array_header_2_0}
+        if version not in header:
             return None
-        shape, fortran, dtype = read[version](head)
+        shape, fortran, dtype = header[version](f)
     except ValueError:
         return None
     count = 1
     for n in shape:
         count *= n
-    offset = start + head.tell()
-    if dtype.hasobject or offset + count * dtype.itemsize != start + info.file_size:
+    if dtype.hasobject or f.tell() + count * dtype.itemsize != start + info.file_size:
         return None
-    arr = np.frombuffer(buf, dtype=dtype, count=count, offset=offset)
+    arr = np.fromfile(f, dtype=dtype, count=count)
+    if arr.size != count:
+        return None
     return arr.reshape(shape, order="F" if fortran else "C")
 
 
