@@ -140,6 +140,68 @@ def collect_outcomes(out: Path, lo: int, hi: int, episodes: list[Path] | None = 
                 fh.flush()
 
 
+def collect_check(out: Path, sets: list[str], seed: int = 0) -> None:
+    """The same records for the commonsense check's houses (:mod:`tidyscene.prior.asking`):
+    each house laid out with every object on a wrong place (``seed``), its first draft's open
+    objects, what the key says of each (every object is misplaced; for a move, is the target
+    acceptable; ``top_ok``: is the judge's top place acceptable) and the house's ``net`` had
+    the one question been about it, the answer the key's first place as ``prior check --ask``
+    answers: the objects the plan leaves on an acceptable place (every object starts on a
+    wrong one, so that is fixed - broken, as an episode's ``net``; ``base``: the draft's). One line
+    per house, its ``house`` the set's name (and the house's, for a set of several), so the
+    fit's leave-one-house-out is leave-one-set-out."""
+    from tidyscene.aeg.pipeline import tidy
+    from tidyscene.aeg.profiles import DEFAULT_LLM, resolve_profile
+    from tidyscene.aeg.settings import DEFAULT_PRESET, configure
+    from tidyscene.ask.loop import LEAVE, _Kept, apply_answer, check_choice
+    from tidyscene.ask.questions import AskParams, Ranked, open_objects, question
+    from tidyscene.prefs.judge import with_preferences
+    from tidyscene.prior.asking import key_answer, layout, top_misses
+    from tidyscene.prior.check import load_check
+
+    choice, s = configure(DEFAULT_PRESET)
+    prof = resolve_profile(DEFAULT_LLM, choice=choice, progress=False)
+    params, task = AskParams(), "tidy the house"
+    with open(out, "a", encoding="utf-8") as fh:
+        for name in sets:
+            check = load_check(name)
+            for house in check.houses:
+                lay = layout(house, seed)
+                objects, answer = lay.objects, key_answer(lay)
+                models = replace(prof, judge=_Kept(prof.judge))
+
+                def right(p, lay=lay, house=house) -> dict[str, bool]:
+                    to = {m.object: m.to for m in p.moves}
+                    return {i: lay.places.get(to.get(i, lay.scene.support_of(i)))
+                            in house.objects[o] for o, i in lay.ids.items()}
+
+                p0 = tidy(lay.scene, models, s, progress=False, explain=False)
+                ok0 = right(p0)
+                top = top_misses(lay, p0.aeg, prof.judge)
+                found = open_objects(p0, p0.aeg, params, models.judge, task)
+                moves = {m.object: m.to for m in p0.moves}
+                wrapped = with_preferences(prof.judge, p0.aeg, language_model=False)
+                rows = []
+                for o in found:
+                    obj = objects[o.object]
+                    q = question(p0.aeg, Ranked(o, o.u, ()), wrapped, params, task)
+                    ch = check_choice(p0.aeg, q, answer(q)) or LEAVE
+                    ok1 = right(tidy(apply_answer(p0.aeg, q, ch), models, s, progress=False,
+                                     explain=False))
+                    rows.append({
+                        "object": o.object, "kind": o.kind, "u": o.u, "features": o.features(),
+                        "here": o.here_score, "top": o.top, "lead": o.lead, "misplaced": True,
+                        "target_ok": (lay.places.get(moves[o.object]) in house.objects[obj])
+                        if o.kind == "move" else None,
+                        "top_ok": top[obj] is None, "answer": ch,
+                        "net": sum(ok1.values()),
+                        "changed": sorted(x for x in ok1 if ok1[x] != ok0[x])})
+                tag = name if len(check.houses) == 1 else f"{name}:{house.name}"
+                fh.write(json.dumps({"house": tag, "episode": 0, "base": sum(ok0.values()),
+                                     "net": 0, "asked": [], "check": True, "open": rows}) + "\n")
+                fh.flush()
+
+
 def outcomes(r: dict) -> tuple[bool, bool]:
     """(asking fixes it, asking saves a correct object from a wrong move)."""
     if r["kind"] == "unsure":
@@ -165,13 +227,21 @@ def _x(r: dict, features: dict) -> list[float]:
     return [r["features"][n] for n in features[r["kind"]]]
 
 
-def worth(models: dict, r: dict, save_weight: float, features: dict) -> float:
+def _part(r: dict, by_reading: bool) -> str:
+    """Which models read an open object: ``""`` (one set for every house), or with
+    ``by_reading`` ``"novel:"`` for a house named otherwise than the train houses."""
+    return "novel:" if by_reading and r["features"].get("novel") else ""
+
+
+def worth(models: dict, r: dict, save_weight: float, features: dict,
+          by_reading: bool = False) -> float:
     """``u`` of an open object under fitted ``models`` (sklearn), as the rule computes it."""
     x = [_x(r, features)]
+    at = _part(r, by_reading)
     if r["kind"] == "unsure":
-        return float(models["unsure_fix"].predict_proba(x)[0, 1])
-    return min(1.0, float(models["move_fix"].predict_proba(x)[0, 1]
-                          + save_weight * models["move_save"].predict_proba(x)[0, 1]))
+        return float(models[f"{at}unsure_fix"].predict_proba(x)[0, 1])
+    return min(1.0, float(models[f"{at}move_fix"].predict_proba(x)[0, 1]
+                          + save_weight * models[f"{at}move_save"].predict_proba(x)[0, 1]))
 
 
 def _total(diffs: list[float], seed: int = 0) -> str:
@@ -183,9 +253,14 @@ def _total(diffs: list[float], seed: int = 0) -> str:
 
 
 def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: float = 1.0,
-        move_lead: float = 100.0, features: dict | None = None) -> None:
+        move_lead: float = 100.0, features: dict | None = None,
+        by_reading: bool = False) -> None:
     """The models (module docstring) over the ``outcomes`` data; ``reg``: scikit-learn's C
-    (inverse regularisation); ``features``: what each kind's models read."""
+    (inverse regularisation); ``features``: what each kind's models read. ``by_reading``: two
+    sets of models, one for the houses named as the train houses (fit on those houses' open
+    objects only: every train episode and the check houses named so) and one for the houses
+    named otherwise (``"novel:..."``, fit on every open object), each held-out object
+    predicted by its own set."""
     import numpy as np
     from sklearn.metrics import log_loss
 
@@ -197,39 +272,59 @@ def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: f
     rows = [dict(r, house=d["house"]) for d in eps for r in d["open"]]
     houses = sorted({d["house"] for d in eps})
     models, held = {}, {h: {} for h in houses}
+    parts = ("", "novel:") if by_reading else ("",)
     for kind, targets in (("unsure", ("fix",)), ("move", ("fix", "save"))):
         rs = [r for r in rows if r["kind"] == kind]
         x = np.array([_x(r, features) for r in rs])
         h = np.array([r["house"] for r in rs])
+        mine = np.array([_part(r, by_reading) for r in rs])
         for name in targets:
             y = np.array([outcomes(r)[0 if name == "fix" else 1] for r in rs])
             p, base = np.zeros(len(y)), np.zeros(len(y))
-            for house in houses:
-                tr = h != house
-                m = _logistic(x[tr], y[tr], reg)
-                held[house][f"{kind}_{name}"] = m
-                if (~tr).any():
-                    p[~tr] = m.predict_proba(x[~tr])[:, 1]
-                    base[~tr] = y[tr].mean()
+            for at in parts:
+                # a part's models learn from its own houses ("novel:": from every house)
+                use = mine == at if at == "" else np.ones(len(y), dtype=bool)
+                for house in houses:
+                    tr, te = use & (h != house), (mine == at) & (h == house)
+                    m = _logistic(x[tr], y[tr], reg)
+                    held[house][f"{at}{kind}_{name}"] = m
+                    if te.any():
+                        p[te] = m.predict_proba(x[te])[:, 1]
+                        base[te] = y[tr].mean()
             print(f"{kind} {name}: n={len(y)} rate {y.mean():.3f}  leave-one-house-out log loss "
                   f"{log_loss(y, p):.3f} (base rate {log_loss(y, base):.3f})")
-            m = _logistic(x, y, reg)
-            models[f"{kind}_{name}"] = {"coef": [round(float(v), 4) for v in m.coef_[0]],
-                                        "intercept": round(float(m.intercept_[0]), 4),
-                                        "n": int(len(y)), "rate": round(float(y.mean()), 4)}
+            hk = np.array([str(v).startswith(f"{SPLIT}__") for v in h])
+            for part, on in (("Housekeep", hk), ("check sets", ~hk)):
+                if on.any() and not on.all():
+                    print(f"  {part}: n={int(on.sum())} rate {y[on].mean():.3f}  log loss "
+                          f"{log_loss(y[on], p[on], labels=[0, 1]):.3f} (base rate "
+                          f"{log_loss(y[on], base[on], labels=[0, 1]):.3f})")
+            for at in parts:
+                use = mine == at if at == "" else np.ones(len(y), dtype=bool)
+                m = _logistic(x[use], y[use], reg)
+                models[f"{at}{kind}_{name}"] = {
+                    "coef": [round(float(v), 4) for v in m.coef_[0]],
+                    "intercept": round(float(m.intercept_[0]), 4),
+                    "n": int(use.sum()), "rate": round(float(y[use].mean()), 4)}
     # the one question of each episode with two open objects or more, the models fit without
     # its house: the episode's net had the rule asked it, against list order, random order
     # (expected), the chain's own question and the best one could ask
     print("episodes with >= 2 open objects, the models fit without the house: net per rule; "
           "this rule minus list / random / the chain's rule (95 % bootstrap)")
-    for group, name in ((houses, "all"), *(([h], h) for h in houses)):
+    # the Housekeep houses and the check houses (collect_check) each as a group too
+    train = [h for h in houses if h.startswith(f"{SPLIT}__")]
+    checks = [h for h in houses if h not in train]
+    groups = [(houses, "all")]
+    if train and checks:
+        groups += [(train, "Housekeep"), (checks, "check sets")]
+    for group, name in (*groups, *(([h], h) for h in houses)):
         mine = [d for d in eps if d["house"] in group and len(d["open"]) >= 2]
         got: dict[str, list[float]] = {"value": [], "list": [], "random": [], "chain": [],
                                        "best": []}
         for d in mine:
             o = d["open"]
             pick = max(o, key=lambda r, d=d: (worth(held[d["house"]], r, save_weight,
-                                                   features), r["object"]))
+                                                   features, by_reading), r["object"]))
             got["value"].append(pick["net"])
             got["list"].append(o[0]["net"])
             got["random"].append(float(np.mean([r["net"] for r in o])))
@@ -241,11 +336,16 @@ def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: f
             f"{k} {_total([a - b for a, b in zip(got['value'], got[k], strict=True)])}"
             for k in ("list", "random", "chain")))
     if write:
+        n_train = sum(d["house"] in train for d in eps)
+        fit_on = f"{n_train} train episodes ({len(train)} houses)"
+        source = "the train houses"
+        if checks:
+            fit_on += f" and the first drafts of {len(checks)} check houses"
+            source = "the train houses and the check houses"
         data = {"format": "tidyscene.ask-calibration", "version": 2,
                 "features": {k: list(v) for k, v in features.items()},
-                "fit": f"benchmarks/ask_calibration.py fit on {len(eps)} train episodes "
-                       f"({len(houses)} houses), C = {reg}",
-                "models": models}
+                "fit": f"benchmarks/ask_calibration.py fit on {fit_on}, C = {reg}",
+                "source": source, "models": models}
         write.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
         print(f"wrote {write}")
 
@@ -261,6 +361,9 @@ def main() -> None:
     o.add_argument("--chain", default="ask-v2", help="the weights of the chain's own rule")
     o.add_argument("--synthetic-seed", type=int, default=None,
                    help="the five synthetic train houses drawn with this seed")
+    c = sub.add_parser("check", help="the same records for the commonsense check's houses")
+    c.add_argument("--out", type=Path, required=True)
+    c.add_argument("sets", nargs="+", help="check sets (prior check --set names)")
     f = sub.add_parser("fit")
     f.add_argument("data", type=Path, nargs="+", help="collected files (train houses only)")
     f.add_argument("--write", type=Path)
@@ -269,15 +372,19 @@ def main() -> None:
     for kind in FEATURES:
         f.add_argument(f"--{kind}-features", default=",".join(FEATURES[kind]),
                        help=f"what the {kind} models read (Open.features' names)")
+    f.add_argument("--by-reading", action="store_true",
+                   help="one set of models for houses named as the train houses, one for others")
     f.add_argument("--save-weight", type=float, default=1.0,
                    help="what keeping a correct object from a wrong move is worth (the rule's)")
     a = ap.parse_args()
     if a.cmd == "outcomes":
         collect_outcomes(a.out, a.lo, a.hi, a.episodes, a.chain, a.synthetic_seed)
+    elif a.cmd == "check":
+        collect_check(a.out, a.sets)
     else:
         fit(a.data, a.write, a.c, a.save_weight,
             features={k: tuple(x for x in getattr(a, f"{k}_features").split(",") if x)
-                      for k in FEATURES})
+                      for k in FEATURES}, by_reading=a.by_reading)
 
 
 if __name__ == "__main__":

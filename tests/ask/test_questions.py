@@ -4,7 +4,14 @@ import json
 
 import pytest
 
-from tidyscene.ask.questions import CALIBRATION, AskParams, Open, chances, worth
+from tidyscene.ask.questions import (
+    CALIBRATION,
+    AskParams,
+    Open,
+    calibration_source,
+    chances,
+    worth,
+)
 
 
 def unsure(here, best):
@@ -17,16 +24,45 @@ def move(here, top, lead):
 
 def test_the_shipped_weights_are_read_and_name_their_fit():
     data = json.loads(CALIBRATION.read_text(encoding="utf-8"))
-    assert set(data["models"]) == {"unsure_fix", "move_fix", "move_save"}
+    # one set of models for houses named as the train houses, one for houses named otherwise
+    assert set(data["models"]) == {f"{at}{m}" for at in ("", "novel:")
+                                   for m in ("unsure_fix", "move_fix", "move_save")}
     assert "benchmarks/ask_calibration.py" in data["fit"]
     for name, m in data["models"].items():
-        names = data["features"][name.split("_")[0]]
+        names = data["features"][name.rpartition(":")[2].split("_")[0]]
         assert len(m["coef"]) == len(names) and 0 < m["rate"] < 1 and m["n"] > 100
         # every feature the weights read is one the open objects give
         assert set(names) <= set(unsure(5, 70).features()) == set(move(5, 95, 5).features())
-    # the calibration the rule shipped before is still read, with its own features
+    # the calibrations the rule shipped before are still read, with their own features
     for o in (unsure(20, 60), move(10, 90, 30)):
-        assert 0 < chances(o, "ask-v2")[0] < 1
+        assert 0 < chances(o, "ask-v2")[0] < 1 and 0 < chances(o, "ask-v3")[0] < 1
+
+
+def test_the_default_calibration_reads_how_the_judge_knows_the_house():
+    # fit on the train houses and the check houses' drafts: it reads the places the towers
+    # learned, the table's credit and how the object's name was read
+    data = json.loads(CALIBRATION.read_text(encoding="utf-8"))
+    assert AskParams().calibration == "ask-v4" and "check houses" in data["fit"]
+    for kind in ("unsure", "move"):
+        assert {"trained_here", "trained_top", "credit_here", "credit_top",
+                "reading"} <= set(data["features"][kind])
+    assert calibration_source("ask-v4") == "the train houses and the check houses"
+    assert calibration_source("ask-v3") == "the train houses"
+
+
+def test_the_judges_parts_are_read():
+    o = move(10, 90, 30)
+    o.judged = {"here": {"score": 10.0, "trained": 1.0, "credit": 0.0},
+                "top": {"score": 90.0, "trained": 0.0, "credit": 0.75, "named": 1.0},
+                "name": {"reading": 0.8, "novel": 1.0}}
+    f = o.features()
+    assert (f["trained_here"], f["trained_top"]) == (1.0, 0.0)
+    assert (f["credit_here"], f["credit_top"], f["named"]) == (0.0, 0.75, 1.0)
+    assert (f["reading"], f["novel"]) == (0.8, 1.0)
+    # a judge that reports none of them: a house named as the train houses, a place the
+    # towers learned, no credit
+    f = move(10, 90, 30).features()
+    assert (f["trained_top"], f["credit_top"], f["reading"], f["novel"]) == (1.0, 0.0, 1.0, 0.0)
 
 
 def test_what_the_judge_says_without_the_preferences_is_read():
@@ -50,13 +86,14 @@ def test_an_unknown_calibration_is_an_input_error():
 
 
 def test_what_the_calibration_says():
+    v3 = "ask-v3"
     # an unsure object on a place the judge scores low is more often misplaced
-    assert chances(unsure(5, 70))[0] > chances(unsure(45, 70))[0]
+    assert chances(unsure(5, 70), v3)[0] > chances(unsure(45, 70), v3)[0]
     assert chances(unsure(5, 70))[1] == 0.0  # nothing to save an unsure object from
     # a move far ahead of its rival, or from a place the judge scores well: more often a
     # correct object sent to a wrong place
-    assert chances(move(5, 95, 80))[1] > chances(move(5, 95, 5))[1]
-    assert chances(move(40, 95, 5))[1] > chances(move(5, 95, 5))[1]
+    assert chances(move(5, 95, 80), v3)[1] > chances(move(5, 95, 5), v3)[1]
+    assert chances(move(40, 95, 5), v3)[1] > chances(move(5, 95, 5), v3)[1]
     for o in (unsure(20, 60), move(10, 90, 30)):
         fix, save = chances(o)
         assert 0 < fix < 1 and 0 <= save < 1
@@ -68,3 +105,34 @@ def test_what_the_calibration_says():
     o = move(10, 90, 5)
     o.u = 0.75
     assert worth(o, AskParams(calibrated=False)) == 0.75
+
+
+def _judged(o: Open, here: dict, top: dict, novel: float) -> Open:
+    o.judged = {"here": {"score": o.here_score, "towers": o.here_score, **here},
+                "top": {"score": o.top, "towers": o.top, **top},
+                "name": {"reading": 1.0, "novel": novel}}
+    return o
+
+
+@pytest.mark.parametrize("novel", [0.0, 1.0])  # named as the train houses, or otherwise
+def test_what_the_default_calibration_says_of_the_table_and_the_towers(novel):
+    # a move to a place the knowledge table credits is less often wrong than one it does not
+    credited = _judged(move(10, 100, 0), {"credit": 0.0}, {"credit": 1.0, "trained": 0.0}, novel)
+    uncredited = _judged(move(10, 100, 0), {"credit": 0.0}, {"credit": 0.0, "trained": 0.0},
+                         novel)
+    assert sum(chances(credited)) < sum(chances(uncredited))
+    # an unsure object lying where the table credits it is seldom misplaced; lying on a place
+    # the towers never learned and the table does not credit, it mostly is
+    kept = _judged(unsure(40, 60), {"credit": 1.0, "trained": 1.0}, {}, novel)
+    stray = _judged(unsure(40, 60), {"credit": 0.0, "trained": 0.0}, {}, novel)
+    assert chances(kept)[0] < 0.1 < 0.8 < chances(stray)[0]
+    # the calibration shipped before read none of it
+    assert chances(kept, "ask-v3") == chances(stray, "ask-v3")
+
+
+def test_a_house_named_otherwise_is_read_by_its_own_models():
+    o = _judged(move(10, 100, 0), {}, {"credit": 1.0, "trained": 0.0}, 0.0)
+    other = _judged(move(10, 100, 0), {}, {"credit": 1.0, "trained": 0.0}, 1.0)
+    assert chances(o) != chances(other)
+    # weights with one set of models read it for every house
+    assert chances(o, "ask-v3") == chances(other, "ask-v3")

@@ -68,7 +68,7 @@ class AskParams:
     #: weight of the other open objects an answer is expected to settle (``g(o | c) u(o)``)
     spread: float = 0.0
     #: the calibration's weights (``ask/weights/NAME.json``) that ``u`` is read from
-    calibration: str = "ask-v3"
+    calibration: str = "ask-v4"
 
 
 @dataclass(frozen=True)
@@ -143,7 +143,17 @@ class Open:
         on 0..1. ``pull_*``: how far the scene's preferences moved the judge's score of a
         place (a memory that already speaks for the object, or for objects like it);
         ``towers_*``: the score the prior gives without its knowledge table (a place the
-        table alone carries is less sure)."""
+        table alone carries is less sure).
+
+        What tells a judge that is wrong on a house with names it never saw (measured in
+        docs/ask.md; a judge that does not report them gives the value of a house named as
+        the train houses are): ``trained_*``, 1 when the place is one the towers learned
+        from votes (a ``desk`` or a ``LivingRoom``'s anything is not: the towers' score there
+        is an extrapolation); ``credit_*``, the knowledge table's credit for the place (0-1);
+        ``named``, 1 when the table knows the object by name; ``reading``, how strongly the
+        table matched the object's name (1 exact or alias, 0.6-1 a sub-phrase, lower an
+        embedding, 0 none); ``novel``, 1 when the house is named otherwise than the train
+        houses (read by the wide matcher)."""
         top = (self.top if self.top is not None else
                self.here_score if self.kind == "unsure" else 0.0)
         out = {"here": self.here_score / 100, "top": top / 100,
@@ -153,13 +163,24 @@ class Open:
             base = j.get("score", mine)
             out[f"towers_{name}"] = j.get("towers", base) / 100
             out[f"pull_{name}"] = (mine - base) / 100
+            out[f"trained_{name}"] = float(j.get("trained", 1.0))
+            out[f"credit_{name}"] = float(j.get("credit", 0.0))
+        name = self.judged.get("name", {})
+        out["named"] = float(self.judged.get("top", {}).get("named", 1.0))
+        out["reading"] = float(name.get("reading", 1.0))
+        out["novel"] = float(name.get("novel", 0.0))
         return out
 
 
-#: How often asking about an open object pays, fit on the train houses' episodes
-#: (``benchmarks/ask_calibration.py``): logistic models of "asking fixes it" (an unsure object
-#: that is misplaced; a move of a misplaced object to a wrong place) and, for moves, "asking
-#: saves a correct object from a wrong move", over :meth:`Open.features`.
+#: How often asking about an open object pays (``benchmarks/ask_calibration.py``): logistic
+#: models of "asking fixes it" (an unsure object that is misplaced; a move of a misplaced
+#: object to a wrong place) and, for moves, "asking saves a correct object from a wrong move",
+#: over :meth:`Open.features`. ``ask-v4`` is fit on the train houses' episodes and the first
+#: drafts of the commonsense check's houses (every object misplaced, the key's answers), with
+#: one set of models for houses named as the train houses and one for houses named otherwise:
+#: on those, ``ask-v3`` (fit on Housekeep alone) sent most questions to moves already right,
+#: because the towers' score and the lead it trusted mean the opposite at places the towers
+#: never learned (docs/ask.md).
 WEIGHTS = Path(__file__).resolve().parent / "weights"
 CALIBRATION = WEIGHTS / f"{AskParams.calibration}.json"
 
@@ -169,7 +190,8 @@ def load_calibration(name: str = AskParams.calibration) -> dict[
         str, tuple[tuple[float, ...], float, tuple[str, ...]]]:
     """``{model: (coefficients, intercept, the names of the features it reads)}`` of the
     weights ``name``; a model ``KIND_...`` reads the file's ``features[KIND]``
-    (:meth:`Open.features`' names)."""
+    (:meth:`Open.features`' names). A model ``novel:KIND_...`` is the one read for an object
+    of a house named otherwise than the train houses (:func:`chances`)."""
     from tidyscene.errors import InputError
 
     path = WEIGHTS / f"{name}.json"
@@ -178,8 +200,15 @@ def load_calibration(name: str = AskParams.calibration) -> dict[
         raise InputError(f"no question-rule calibration {name!r} (shipped: {known})")
     data = json.loads(path.read_text(encoding="utf-8"))
     return {k: (tuple(v["coef"]), float(v["intercept"]),
-                tuple(data["features"][k.split("_")[0]]))
+                tuple(data["features"][k.rpartition(":")[2].split("_")[0]]))
             for k, v in data["models"].items()}
+
+
+@lru_cache(maxsize=4)
+def calibration_source(name: str = AskParams.calibration) -> str:
+    """The houses the weights ``name`` were fit on, in words (the question's text says it)."""
+    data = json.loads((WEIGHTS / f"{name}.json").read_text(encoding="utf-8"))
+    return str(data.get("source", "the train houses"))
 
 
 def chances(o: Open, calibration: str = AskParams.calibration) -> tuple[float, float]:
@@ -187,9 +216,12 @@ def chances(o: Open, calibration: str = AskParams.calibration) -> tuple[float, f
     for an unsure object (it stays where it is: no move to save it from)."""
     models = load_calibration(calibration)
     f = o.features()
+    # a house named otherwise than the train houses has models of its own, where the weights
+    # have them: what the towers' and the table's scores say of a move differs there
+    at = "novel:" if f["novel"] and "novel:unsure_fix" in models else ""
 
     def p(name: str) -> float:
-        coef, b, names = models[name]
+        coef, b, names = models[at + name]
         x = [f[n] for n in names]
         return 1.0 / (1.0 + math.exp(-(b + sum(c * v for c, v in zip(coef, x, strict=True)))))
 
@@ -280,8 +312,9 @@ def open_objects(plan, g: SceneGraph, params: AskParams, judge=None,
                 fix, save = chances(o, params.calibration)
                 o.why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}, "
                          f"{lead:.0f} points ahead of the {label(g, rival)}), but the "
-                         "calibration on the train houses puts the chance that a move like it "
-                         f"is wrong at about {100 * (fix + save):.0f} %.")
+                         f"calibration on {calibration_source(params.calibration)} puts the "
+                         f"chance that a move like it is wrong at about {100 * (fix + save):.0f}"
+                         " %.")
             found[m.object] = o
             places[m.object] = m.to
     for o in found.values():
@@ -299,9 +332,33 @@ def judged(ctx, oid: str, top: str | None, judge) -> dict[str, dict]:
     here = ctx.g.support_of(oid)
     named = [(k, r) for k, r in (("here", here), ("top", top)) if r is not None]
     rated = judge.rate([ctx.request("place", ctx.index[oid], ctx.index[r]) for _, r in named])
-    return {k: {"score": j.score, **({"towers": j.extra["towers"]}
-                                     if "towers" in j.extra else {})}
-            for (k, _), j in zip(named, rated, strict=True)}
+    out = {k: {"score": j.score, **{p: float(j.extra[p]) for p in PARTS if p in j.extra}}
+           for (k, _), j in zip(named, rated, strict=True)}
+    reading = name_reading(judge, ctx.index[oid].category, ctx.house_rooms)
+    if reading is not None:
+        out["name"] = reading
+    return out
+
+
+#: the parts of a judgement :attr:`Open.judged` keeps (the prior judge's: ``prior/judge.py``)
+PARTS = ("towers", "trained", "credit", "gate", "named")
+
+
+def name_reading(judge, category: str, house_rooms: tuple[str, ...]) -> dict[str, float] | None:
+    """How the judge's knowledge table read an object's name in a house with these rooms:
+    ``reading`` (the match's strength, 0 when none) and ``novel`` (1 when the house's names
+    are read by the wide matcher, not as the train houses'); None for a judge without one."""
+    model = getattr(judge, "model", None)
+    if model is None or not getattr(model, "uses_knowledge", False):
+        return None
+    from tidyscene.prior.reading import table
+
+    kn = table(model.knowledge_reading)
+    mine = kn.in_house(tuple(house_rooms))
+    m = mine.match(category)
+    wide = getattr(kn, "wide", None)
+    return {"reading": float(m.strength if m.entry is not None else 0.0),
+            "novel": float(wide is not None and mine is wide)}
 
 
 def generalisation(g: SceneGraph, subjects: Sequence[str], about: str) -> dict[str, float]:
