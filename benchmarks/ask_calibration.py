@@ -210,6 +210,41 @@ def outcomes(r: dict) -> tuple[bool, bool]:
     return bool(r["misplaced"] and wrong), bool(not r["misplaced"] and wrong)
 
 
+class Kept:
+    """A model of shipped weights, read as the rule reads it, with sklearn's
+    ``predict_proba``: ``fit --familiar NAME`` keeps those models for the houses named as the
+    train houses. ``coef`` is over ``names``; the features the model does not read weigh 0."""
+
+    def __init__(self, model: dict, names: tuple[str, ...], features: tuple[str, ...]):
+        self.coef = [dict(zip(names, model["coef"], strict=True)).get(f, 0.0) for f in features]
+        self.intercept = float(model["intercept"])
+        self.record = {"coef": self.coef, "intercept": self.intercept, "n": model["n"],
+                       "rate": model["rate"]}
+
+    def predict_proba(self, x):
+        import numpy as np
+
+        z = self.intercept + np.asarray(x, dtype=float) @ np.asarray(self.coef)
+        p = 1.0 / (1.0 + np.exp(-z))
+        return np.stack([1.0 - p, p], axis=1)
+
+
+def kept_models(name: str, features: dict) -> dict[str, Kept]:
+    """The models of the shipped weights ``name`` (``ask/weights/NAME.json``) over
+    ``features`` (each kind's names must include the ones those weights read)."""
+    from tidyscene.ask.questions import WEIGHTS
+
+    data = json.loads((WEIGHTS / f"{name}.json").read_text(encoding="utf-8"))
+    out = {}
+    for k, m in data["models"].items():
+        kind = k.split("_")[0]
+        names = tuple(data["features"][kind])
+        if not set(names) <= set(features[kind]):
+            raise SystemExit(f"--familiar {name}: {k} reads {names}, not all fit here")
+        out[k] = Kept(m, names, tuple(features[kind]))
+    return out
+
+
 def _logistic(x, y, reg: float):
     from sklearn.linear_model import LogisticRegression
 
@@ -254,13 +289,15 @@ def _total(diffs: list[float], seed: int = 0) -> str:
 
 def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: float = 1.0,
         move_lead: float = 100.0, features: dict | None = None,
-        by_reading: bool = False) -> None:
+        by_reading: bool = False, familiar: str | None = None) -> None:
     """The models (module docstring) over the ``outcomes`` data; ``reg``: scikit-learn's C
     (inverse regularisation); ``features``: what each kind's models read. ``by_reading``: two
     sets of models, one for the houses named as the train houses (fit on those houses' open
     objects only: every train episode and the check houses named so) and one for the houses
     named otherwise (``"novel:..."``, fit on every open object), each held-out object
-    predicted by its own set."""
+    predicted by its own set. ``familiar``: the models for the houses named as the train houses
+    are not fit but those of the shipped weights of that name (``ask-v4`` keeps ``ask-v3``'s:
+    refit there, they measured worse on ``bench ask``, docs/ask.md)."""
     import numpy as np
     from sklearn.metrics import log_loss
 
@@ -273,6 +310,7 @@ def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: f
     houses = sorted({d["house"] for d in eps})
     models, held = {}, {h: {} for h in houses}
     parts = ("", "novel:") if by_reading else ("",)
+    kept = kept_models(familiar, features) if familiar else {}
     for kind, targets in (("unsure", ("fix",)), ("move", ("fix", "save"))):
         rs = [r for r in rows if r["kind"] == kind]
         x = np.array([_x(r, features) for r in rs])
@@ -286,7 +324,8 @@ def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: f
                 use = mine == at if at == "" else np.ones(len(y), dtype=bool)
                 for house in houses:
                     tr, te = use & (h != house), (mine == at) & (h == house)
-                    m = _logistic(x[tr], y[tr], reg)
+                    m = kept[f"{kind}_{name}"] if at == "" and kept else _logistic(x[tr], y[tr],
+                                                                                    reg)
                     held[house][f"{at}{kind}_{name}"] = m
                     if te.any():
                         p[te] = m.predict_proba(x[te])[:, 1]
@@ -301,6 +340,9 @@ def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: f
                           f"{log_loss(y[on], base[on], labels=[0, 1]):.3f})")
             for at in parts:
                 use = mine == at if at == "" else np.ones(len(y), dtype=bool)
+                if at == "" and kept:
+                    models[f"{kind}_{name}"] = kept[f"{kind}_{name}"].record
+                    continue
                 m = _logistic(x[use], y[use], reg)
                 models[f"{at}{kind}_{name}"] = {
                     "coef": [round(float(v), 4) for v in m.coef_[0]],
@@ -342,6 +384,11 @@ def fit(paths: list[Path], write: Path | None, reg: float = 10.0, save_weight: f
         if checks:
             fit_on += f" and the first drafts of {len(checks)} check houses"
             source = "the train houses and the check houses"
+        if kept:
+            fit_on += (f"; for houses named as the train houses the models of {familiar}")
+        if by_reading:  # the houses each part's models learned from, in words
+            source = {"": "the train houses" if kept or not checks else source,
+                      "novel:": source}
         data = {"format": "tidyscene.ask-calibration", "version": 2,
                 "features": {k: list(v) for k, v in features.items()},
                 "fit": f"benchmarks/ask_calibration.py fit on {fit_on}, C = {reg}",
@@ -374,6 +421,8 @@ def main() -> None:
                        help=f"what the {kind} models read (Open.features' names)")
     f.add_argument("--by-reading", action="store_true",
                    help="one set of models for houses named as the train houses, one for others")
+    f.add_argument("--familiar", help="with --by-reading: keep these shipped weights' models "
+                   "for the houses named as the train houses (e.g. ask-v3)")
     f.add_argument("--save-weight", type=float, default=1.0,
                    help="what keeping a correct object from a wrong move is worth (the rule's)")
     a = ap.parse_args()
@@ -384,7 +433,7 @@ def main() -> None:
     else:
         fit(a.data, a.write, a.c, a.save_weight,
             features={k: tuple(x for x in getattr(a, f"{k}_features").split(",") if x)
-                      for k in FEATURES}, by_reading=a.by_reading)
+                      for k in FEATURES}, by_reading=a.by_reading, familiar=a.familiar)
 
 
 if __name__ == "__main__":

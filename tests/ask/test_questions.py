@@ -46,8 +46,9 @@ def test_the_default_calibration_reads_how_the_judge_knows_the_house():
     for kind in ("unsure", "move"):
         assert {"trained_here", "trained_top", "credit_here", "credit_top",
                 "reading"} <= set(data["features"][kind])
-    assert calibration_source("ask-v4") == "the train houses and the check houses"
-    assert calibration_source("ask-v3") == "the train houses"
+    # what the question says of the chance a move is wrong names the houses it was fit on
+    assert calibration_source("ask-v4", novel=True) == "the train houses and the check houses"
+    assert calibration_source("ask-v4") == calibration_source("ask-v3") == "the train houses"
 
 
 def test_the_judges_parts_are_read():
@@ -114,8 +115,8 @@ def _judged(o: Open, here: dict, top: dict, novel: float) -> Open:
     return o
 
 
-@pytest.mark.parametrize("novel", [0.0, 1.0])  # named as the train houses, or otherwise
-def test_what_the_default_calibration_says_of_the_table_and_the_towers(novel):
+def test_what_the_default_calibration_says_of_the_table_and_the_towers():
+    novel = 1.0  # a house named otherwise than the train houses
     # a move to a place the knowledge table credits is less often wrong than one it does not
     credited = _judged(move(10, 100, 0), {"credit": 0.0}, {"credit": 1.0, "trained": 0.0}, novel)
     uncredited = _judged(move(10, 100, 0), {"credit": 0.0}, {"credit": 0.0, "trained": 0.0},
@@ -130,9 +131,12 @@ def test_what_the_default_calibration_says_of_the_table_and_the_towers(novel):
     assert chances(kept, "ask-v3") == chances(stray, "ask-v3")
 
 
-def test_a_house_named_otherwise_is_read_by_its_own_models():
-    o = _judged(move(10, 100, 0), {}, {"credit": 1.0, "trained": 0.0}, 0.0)
+def test_a_house_named_as_the_train_houses_is_asked_as_before():
+    # there the default keeps the models shipped before (refit, they measured worse on the
+    # train episodes); a house named otherwise is read by its own
+    for o in (unsure(20, 60), move(10, 90, 30), move(5, 100, 0)):
+        for here, top in (({}, {}), ({"credit": 1.0, "trained": 0.0}, {"credit": 0.5})):
+            mine = _judged(o, here, top, 0.0)
+            assert chances(mine) == pytest.approx(chances(mine, "ask-v3"), abs=1e-12)
     other = _judged(move(10, 100, 0), {}, {"credit": 1.0, "trained": 0.0}, 1.0)
-    assert chances(o) != chances(other)
-    # weights with one set of models read it for every house
-    assert chances(o, "ask-v3") == chances(other, "ask-v3")
+    assert chances(other) != pytest.approx(chances(other, "ask-v3"))

@@ -204,11 +204,16 @@ def load_calibration(name: str = AskParams.calibration) -> dict[
             for k, v in data["models"].items()}
 
 
-@lru_cache(maxsize=4)
-def calibration_source(name: str = AskParams.calibration) -> str:
-    """The houses the weights ``name`` were fit on, in words (the question's text says it)."""
+@lru_cache(maxsize=8)
+def calibration_source(name: str = AskParams.calibration, novel: bool = False) -> str:
+    """The houses the models of the weights ``name`` that read an object were fit on, in
+    words (the question's text says it); ``novel``: of a house named otherwise than the train
+    houses."""
     data = json.loads((WEIGHTS / f"{name}.json").read_text(encoding="utf-8"))
-    return str(data.get("source", "the train houses"))
+    source = data.get("source", "the train houses")
+    if isinstance(source, dict):  # by the models' part, as chances() picks them
+        source = source.get("novel:" if novel else "", source.get("", "the train houses"))
+    return str(source)
 
 
 def chances(o: Open, calibration: str = AskParams.calibration) -> tuple[float, float]:
@@ -310,9 +315,12 @@ def open_objects(plan, g: SceneGraph, params: AskParams, judge=None,
                          f"but the {label(g, rival)} scores {rs:.0f}, {gap}.")
             else:  # a clear lead: asked because moves like it are often wrong
                 fix, save = chances(o, params.calibration)
+                novel = bool(o.features()["novel"]) and "novel:unsure_fix" in load_calibration(
+                    params.calibration)
                 o.why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}, "
                          f"{lead:.0f} points ahead of the {label(g, rival)}), but the "
-                         f"calibration on {calibration_source(params.calibration)} puts the "
+                         f"calibration on {calibration_source(params.calibration, novel)} "
+                         "puts the "
                          f"chance that a move like it is wrong at about {100 * (fix + save):.0f}"
                          " %.")
             found[m.object] = o
