@@ -338,6 +338,54 @@ def test_an_iron_without_a_laundry_room_goes_in_the_wardrobe(kn):
         "iron", "bedroom", "wardrobe", 0.0, house=house)
 
 
+def test_a_room_with_the_washing_machine_and_the_dryer_is_the_laundry_room(kn):
+    # a boot room by the back door with the washer, the dryer and the tall cabinet: the iron
+    # goes in its cabinet; the bedroom's wardrobe is only for a house without a laundry room
+    rooms = ("kitchen", "bedroom", "boot room", "bathroom")
+    places = frozenset({("boot room", "washing machine"), ("boot room", "clothes dryer"),
+                        ("boot room", "cabinet"), ("bedroom", "wardrobe")})
+    assert kn.room_roles(places, kn.house(rooms))[kn.room("boot room")] >= {"laundry_room"}
+    assert kn.term("iron", "boot room", "cabinet", 0.0, house=rooms, places=places) > 0
+    assert kn.term("iron", "bedroom", "wardrobe", 0.0, house=rooms, places=places) == 0
+    # one of them alone makes no laundry room: the wardrobe as before
+    alone = places - {("boot room", "clothes dryer")}
+    assert kn.term("iron", "bedroom", "wardrobe", 0.0, house=rooms, places=alone) > 0
+
+
+def test_a_room_standing_in_lends_no_store_kept_for_one_kind_of_thing(kn):
+    # a house without a playroom or child's room: the crayons (a playroom's shelf first) do not
+    # go on the living room's bookcase, the living room's plain shelf stands in
+    rooms = ("kitchen", "living room", "bedroom", "bathroom")
+    assert kn.term("crayon", "living room", "bookcase", 0.0, house=rooms) == 0
+    assert kn.term("crayon", "living room", "shelf", 0.0, house=rooms) > 0
+    # a bathroom standing in for the laundry room still lends its cabinet to the detergent
+    assert kn.term("laundry detergent", "bathroom", "bathroom cabinet", 0.0, house=rooms) > 0
+
+
+def test_a_guest_room_is_a_bedroom_for_guests(kn):
+    # the household's nightwear and watch go to their own bedroom, not the guest bed
+    rooms = ("kitchen", "master_bedroom", "guest bedroom", "bathroom")
+    assert kn.room("guest bedroom") == kn.room("spare room") == "guest_room"
+    assert kn.room("master_bedroom") == "bedroom"
+    for obj, rec in (("nightshirt", "bed"), ("watch", "nightstand")):
+        own = kn.term(obj, "master_bedroom", rec, 0.0, house=rooms)
+        assert own > kn.term(obj, "guest bedroom", rec, 0.0, house=rooms) > 0, obj
+    # its side table is a nightstand, as a bedroom's is; it doubles as the missing study
+    assert kn.receptacle_kind("SideTable", "guest_room") == "nightstand"
+    assert kn.term_match("stapler", "guest bedroom", "desk", 0.0, rooms) == (0, "stands in")
+    # a house whose only bedroom is the guest room keeps the bedroom's things there
+    alone = ("kitchen", "guest room", "bathroom")
+    assert kn.term("pillow", "guest room", "bed", 0.0, house=alone) > 0
+    # Housekeep's names in Housekeep's houses (matcher 1) read it as a bedroom
+    assert knowledge(1).room("guest_room") == "bedroom"
+
+
+def test_lvis_names_read_for_what_they_are(kn):
+    # WordNet pitchfork.n.01: a long-handled hand tool for lifting hay, a garden tool
+    assert kn.match("pitchfork").entry.kind == "garden_tools"
+    assert kn.match("pitchfork").how == "alias"
+
+
 @pytest.mark.parametrize(("section", "error"), [
     ("place_parts: {kitchen/kitchen_cabinet:shelf: [batteries]}", "has no part 'shelf'"),
     ("place_parts: {kitchen/kitchen_cabinet:drawer: [pillow]}", "'pillow' has no place"),
@@ -352,6 +400,9 @@ def test_an_iron_without_a_laundry_room_goes_in_the_wardrobe(kn):
     ("related: {toy_box: [no_such_kind]}", "unknown kind 'no_such_kind'"),
     ("outdoors: {rooms: [no_such_room], kinds: []}", "unknown room or kind 'no_such_room'"),
     ("outdoors: {rooms: [patio], kinds: [no_such_kind]}", "unknown room or kind 'no_such_kind'"),
+    ("single_purpose: [bookshelf, no_such_kind]", "single_purpose: unknown kind 'no_such_kind'"),
+    ("rooms_told_apart: {kitchen: {of: bedroom, spellings: [galley]}}", "a room already"),
+    ("rooms_told_apart: {guest_room: {of: no_such_room, spellings: [x]}}", "unknown room"),
 ])
 def test_a_place_refinement_naming_unknown_things_is_refused(tmp_path, section, error):
     key = section.split(":")[0]

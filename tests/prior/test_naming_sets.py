@@ -545,9 +545,10 @@ def test_the_fifth_mixed_house_is_a_single_floor_house_whose_garage_is_the_laund
 
 
 #: mixed6's room kinds: a farmhouse with a pantry, a boot room at the back door and a tool shed,
-#: no garage, kids' room, office, hallway, dining room or laundry room
-MIXED6_ROOMS = {"kitchen", "pantry_room", "living_room", "bedroom", "bathroom", "lobby",
-                "garden_shed"}
+#: no garage, kids' room, office, hallway, dining room or laundry room (its guest bedroom is a
+#: guest room, which matcher 3 tells apart from the master bedroom)
+MIXED6_ROOMS = {"kitchen", "pantry_room", "living_room", "bedroom", "guest_room", "bathroom",
+                "lobby", "garden_shed"}
 
 
 def desk_not_in(h: CheckHouse, room: str) -> list[str]:

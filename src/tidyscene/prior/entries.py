@@ -17,6 +17,9 @@ class Entry:
     kind: str
     places: tuple[tuple[str, str], ...]  # (room or "*", receptacle kind), best first
     rubbish: bool
+    #: places kept only in a house without the entry's other rooms (``also_kept``: an iron in
+    #: the bedroom's wardrobe where there is no laundry or utility room)
+    fallback: frozenset[tuple[str, str]] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -88,6 +91,7 @@ class TableLoading:
     modifiers: dict[str, tuple[Rule, ...]]
     part_words: dict[str, dict[str, str]]
     spelled: dict[str, str]
+    told_apart: dict[str, str]
 
     def _add_names(self, extra: dict, kinds: set[str]) -> None:
         """The additions file's entries and aliases; a name the table already has, an alias of
@@ -120,6 +124,17 @@ class TableLoading:
         unknown kind, room or entry is a table error, found at load; so is a ``generic`` kind
         standing in for another (any shelf would take a shoe rack's boots)."""
         data = load_yaml_file(names) or {}
+        for room, spec in (data.get("rooms_told_apart") or {}).items():
+            # a room the table files under another (a guest room is a bedroom), told apart:
+            # its spellings name it, and it reads receptacle spellings as that room does
+            spellings = [str(sp) for sp in spec.get("spellings") or ()]
+            if room in self.rooms or spec.get("of") not in self.rooms or not spellings:
+                raise ValueError(f"rooms_told_apart {room!r}: a room already, or unknown room "
+                                 f"{spec.get('of')!r}, or no spellings")
+            self.rooms.append(room)
+            self.told_apart[room] = str(spec["of"])
+            for sp in spellings:
+                self.room_synonyms[sp] = room
         rooms = set(self.rooms)
         for kind, spellings in (data.get("receptacle_kinds") or {}).items():
             # a kind the table folds into another (a toilet-roll holder is no toilet: the
@@ -173,6 +188,11 @@ class TableLoading:
         # rooms outside the house (a garden shed, a patio) and the kinds at home there
         self.outdoor_rooms = frozenset(outdoors.get("rooms") or ())
         self.outdoor_kinds = frozenset(outdoors.get("kinds") or ())
+        bad = [k for k in data.get("single_purpose") or () if k not in kinds]
+        if bad:
+            raise ValueError(f"single_purpose: unknown kind {bad[0]!r}")
+        # stores kept for one kind of thing: a room standing in does not lend them for a shelf
+        self.single_purpose = frozenset(data.get("single_purpose") or ())
         for room, marks in (data.get("room_furnished_as") or {}).items():
             # the kinds that furnish a room: two of them in another room make it serve as one
             bad = [k for k in marks if k not in kinds]
@@ -226,8 +246,9 @@ class TableLoading:
         small stores of a kitchen's odds-and-ends drawer), ``kept_first`` (``room/kind:
         [entries]``: a place put before the entries' own, of a kind matcher 3 tells apart:
         ``receptacle_kinds``) and ``also_kept`` (the same, appended after them, for a house
-        without their rooms). An unknown entry, part or place, or an entry without the place
-        it refines, is a table error, found at load."""
+        without their rooms: a ``fallback`` place, no credit where the house has one of the
+        entry's own rooms, or a room furnished as one). An unknown entry, part or place, or an
+        entry without the place it refines, is a table error, found at load."""
         for place, names in (data.get("place_parts") or {}).items():
             room, full = _place(place)
             kind, _, part = full.partition(":")
@@ -249,9 +270,12 @@ class TableLoading:
                     if entry is None or (room, kind) in entry.places:
                         raise ValueError(f"{section} {place!r}: unknown entry or its own place "
                                          f"{name!r}")
-                    self.entries[name] = replace(entry, places=(
-                        ((room, kind), *entry.places) if section == "kept_first"
-                        else (*entry.places, (room, kind))))
+                    if section == "kept_first":
+                        entry = replace(entry, places=((room, kind), *entry.places))
+                    else:
+                        entry = replace(entry, places=(*entry.places, (room, kind)),
+                                        fallback=entry.fallback | {(room, kind)})
+                    self.entries[name] = entry
 
     @staticmethod
     def _rule(r: dict) -> Rule:

@@ -257,6 +257,8 @@ class Knowledge(TableLoading, PlaceCredit):
         self.vocab_recs: dict[str, str] = {}  # matcher 3: a vocabulary's receptacle -> kind
         self.spelled: dict[str, str] = {}  # matcher 3: a vocabulary's own spelling -> entry kind
         self.rec_by_room: dict[str, dict[str, str]] = {}  # spelling -> {room: kind}
+        # matcher 3: a room told apart from the room the table files it under (a guest room)
+        self.told_apart: dict[str, str] = {}
         self.serves: dict[str, tuple[str, ...]] = {}  # room -> the rooms it also serves as
         self.stands_in: dict[str, tuple[str, ...]] = {}  # room -> rooms taking its things
         # kind -> the kinds taking its things, by rank (a rank may hold several)
@@ -265,6 +267,8 @@ class Knowledge(TableLoading, PlaceCredit):
         self.kin: set[frozenset[str]] = set()  # matcher 3: kinds related beyond the table's
         self.outdoor_rooms: frozenset[str] = frozenset()  # matcher 3: rooms outside the house
         self.outdoor_kinds: frozenset[str] = frozenset()  # matcher 3: kinds at home outdoors
+        # matcher 3: stores kept for one kind of thing (a bookcase), lent for no generic place
+        self.single_purpose: frozenset[str] = frozenset()
         self.strip_prefixes: tuple[str, ...] = ()
         self.vocabularies: dict[str, dict] = {}  # name -> the file's data (coverage, headers)
         if self.matcher >= 3:
@@ -452,10 +456,12 @@ class Knowledge(TableLoading, PlaceCredit):
             return None, "none"
         words = snake.split("_")
         if self.matcher >= 3:
+            # a room told apart (a guest room) reads the spellings as its room (a bedroom)
+            at = (room, self.told_apart[room]) if room in self.told_apart else (room,)
             for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
-                by_room = self.rec_by_room.get(cand)
-                if by_room and room in by_room:
-                    return by_room[room], "alias"
+                by_room = self.rec_by_room.get(cand) or {}
+                if (r := next((r for r in at if r in by_room), None)) is not None:
+                    return by_room[r], "alias"
             if snake in self.vocab_recs:
                 return self.vocab_recs[snake], "alias"
         if (kind := self._spelled_kind(snake, words)) is not None:

@@ -112,6 +112,7 @@ class PlaceCredit:
     kin: set[frozenset[str]]
     outdoor_rooms: frozenset[str]
     outdoor_kinds: frozenset[str]
+    single_purpose: frozenset[str]
 
     @lru_cache(maxsize=4096)  # noqa: B019 - one instance per process
     def receptacle_part(self, category: str, room: str | None = None) -> str | None:
@@ -221,9 +222,17 @@ class PlaceCredit:
         # home outdoors (garden storage); the vacuum cleaner is no garden shed's, though a
         # garage shelf is a cleaning cupboard's kin
         outdoors = house is not None and room in self.outdoor_rooms
+        # a fallback place (``also_kept``: an iron in the bedroom's wardrobe) is for a house
+        # without the entry's own rooms: none where the house has one, or a room furnished as
+        # one (a boot room with the washing machine and the dryer is the laundry room)
+        own_rooms = house is not None and bool(entry.fallback) and any(
+            self.present(r, house) or r in furnished
+            for r, k in entry.places if r != "*" and (r, k) not in entry.fallback)
         for i, (p_room, p_full) in enumerate(entry.places):
             p_kind, _, p_part = p_full.partition(":")
             if outdoors and p_room == "*" and p_kind not in self.outdoor_kinds:
+                continue
+            if own_rooms and (p_room, p_full) in entry.fallback:
                 continue
             own = house is not None and p_room != "*" and self.present(p_room, house)
             absent = house is not None and p_room != "*" and not own and p_room not in furnished
@@ -295,12 +304,16 @@ class PlaceCredit:
                   or "kin" in rules and frozenset((p_kind, kind)) in self.kin):
                 # a related kind counts in the place's room, one serving as it or standing in
                 # for it; not anywhere for a room the house lacks: the kin of a garage shelf
-                # anywhere is whatever shelf the towers like
+                # anywhere is whatever shelf the towers like. A room standing in lends its
+                # shelves and cupboards for a generic place, not a store kept for one kind of
+                # thing (``single_purpose``): a playroom's shelf in the living room is no
+                # bookcase, a bookcase is the books'
+                lends = not (p_kind in GENERIC_FAMILY and kind in self.single_purpose)
                 c, how = _best((
                     (not away, 1.0, "related"),
                     (away, other_room, "related"),
                     (serves, ROOM_ALSO, "related"),
-                    stand_in,
+                    stand_in if lends else (False, 0.0, ""),
                 ))
                 c, how = GENERIC * c, "related"
             else:

@@ -9,10 +9,19 @@
 #
 # Licence: MIT (same as the tidyscene project).
 
+# Rooms the table files under another (room_synonyms), told apart: a guest room (a spare room)
+# is a bedroom kept for guests. It serves as a bedroom (room_serves), a rank after the
+# household's own: the clothes, the nightwear and the bedside things go to the bedroom they
+# are used in, not onto the guest bed; a house with no other bedroom keeps them there. It
+# reads receptacle spellings as a bedroom does (its side table is a nightstand).
+rooms_told_apart:
+  guest_room: {of: bedroom, spellings: [guest_room, guest_bedroom, spare_room, spare_bedroom]}
+
 # A room that serves as other rooms: the other room's places count here at ROOM_ALSO (a child's
 # room is a bedroom too: a pillow's bed, a nightstand's alarm clock), after the room's own.
 room_serves:
   childs_room: [bedroom]
+  guest_room: [bedroom]
   playroom: [childs_room]
   television_room: [living_room]
   laundry_room: [utility_room]
@@ -28,6 +37,7 @@ room_serves:
 room_furnished_as:
   living_room: [sofa, coffee_table, tv_stand, armchair]
   corridor: [coat_rack, shoe_rack, umbrella_stand, key_rack]
+  laundry_room: [washer, dryer, ironing_board]
 
 # A room the house lacks, and the rooms that take its things when it does, best first (a desk
 # in the bedroom is the home office's desk; a house without a garage keeps the sports gear in a
@@ -38,7 +48,7 @@ room_furnished_as:
 # garage, storage room or utility room keeps their things (tools, the ladder, sports gear) in
 # its hallway's store, the hall closet or cabinet: the corridor is their last stand-in.
 room_stands_in:
-  home_office: [bedroom, living_room]
+  home_office: [guest_room, bedroom, living_room]
   exercise_room: [bedroom, living_room, garage]
   playroom: [childs_room, living_room, bedroom]
   childs_room: [bedroom]
@@ -94,6 +104,13 @@ receptacle_stands_in:
 outdoors:
   rooms: [garden_shed, patio]
   kinds: [garden_storage, barbecue, trash_can, recycling_bin]
+
+# Stores kept for one kind of thing: a bookcase holds the books, a filing cabinet the papers, a
+# tool cabinet the tools, a bar cabinet the drinks, a linen cupboard the linen. A room standing
+# in for a missing one lends its shelves and cupboards (the kitchen's or the bathroom's cabinet,
+# the garage's shelving) for that room's shelf or cabinet, not these: a playroom's shelf of
+# crayons is no bookcase in the living room.
+single_purpose: [bookshelf, filing_cabinet, tool_cabinet, bar_cabinet, linen_cabinet]
 
 # Kinds of one family the table does not relate (`related` in household_knowledge.yaml, for
 # matcher 3 only): a toy box is a box for toys, so the bin, box or basket of the room where the

@@ -155,6 +155,7 @@ objects:
   pinecone: outdoor_decor
   ping-pong_ball: tennis_racket
   pinwheel: toy_blocks
+  pitchfork: garden_tools
   plastic_bag: shopping_bag
   poker_chip: board_game
   postcard: greeting_card
