@@ -54,6 +54,22 @@ def test_prompt_echo(text, fills, echo):
     assert echoes_prompt(text, fills) is echo
 
 
+def test_an_echo_of_a_name_in_words_is_found():
+    """The enhancement's prompts name a ``SideTable`` "side table": a copy of them is an echo
+    though the node is spelled otherwise."""
+    text = "Analyse the side table in this house. What this particular side table is used for."
+    assert check_text(text, scene_ids=set(), fills={"name": "SideTable"}) == ["echoes the prompt"]
+
+
+def test_an_id_with_a_hyphen_is_read_whole():
+    from tidyscene.aeg.explain import named_ids
+
+    assert named_ids("The set-top box (set-top_box_1) is near lamp_1.") == ["set-top_box_1",
+                                                                            "lamp_1"]
+    assert not check_text("It stands by the set-top box (set-top_box_1).",
+                          scene_ids={"set-top_box_1"})
+
+
 def test_names_by_phrase_or_head_noun():
     assert names("Put it in the bottom cabinet.", "bottom_cabinet")
     assert names("Cabinets hold dishes.", "bottom_cabinet")
@@ -175,6 +191,8 @@ def test_the_table_note_says_what_the_judges_table_says(scene):
 @pytest.mark.parametrize("name,plural", [
     ("frozen peas", True), ("house keys", True), ("pajamas", True), ("avocados", True),
     ("chest of drawers", False), ("box of tissues", False), ("lens", False),
+    # a sense in brackets is no part of the name's number
+    ("clippers (for plants)", True), ("iron (for clothing)", False),
 ])
 def test_plurals_of_household_names(name, plural):
     from tidyscene.aeg.explain import _plural

@@ -140,3 +140,20 @@ def test_a_house_named_as_the_train_houses_is_asked_as_before():
             assert chances(mine) == pytest.approx(chances(mine, "ask-v3"), abs=1e-12)
     other = _judged(move(10, 100, 0), {}, {"credit": 1.0, "trained": 0.0}, 1.0)
     assert chances(other) != pytest.approx(chances(other, "ask-v3"))
+
+
+def test_a_question_names_its_places_in_words_and_its_verb_agrees():
+    """``SideTable`` in ``LivingRoom`` is the side table in the living room, as every text
+    shown; "scissors" take "do"."""
+    from tidyscene.ask.questions import Question, label
+    from tidyscene.scene.model import Room, SceneGraph, SceneObject
+
+    g = SceneGraph(name="t", rooms=[Room(id="lr", category="LivingRoom")], objects=[
+        SceneObject(id="t_1", category="SideTable", room="lr", type="receptacle"),
+        SceneObject(id="s_1", category="scissors", room="lr", type="carriable")])
+    assert label(g, "t_1") == "side table in the living room" and label(g, None) == "floor"
+    q = Question(object="s_1", name="scissors", here="t_1", here_label=label(g, "t_1"),
+                 kind="unsure", why="", options=(), value=1.0, unsure=1.0)
+    assert q.text().startswith("Where do the scissors (s_1) go? It is on the side table in "
+                               "the living room now.")
+    assert Question(**{**q.__dict__, "name": "mug"}).text().startswith("Where does the mug")

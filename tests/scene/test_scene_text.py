@@ -32,13 +32,32 @@ def scene():
 def test_sentences_leave_out_missing_parts():
     g = scene()
     s = node_sentence(g, "table_1")
-    assert s == ("The dining table (table_1) is a receptacle in the kitchen. It is near the "
-                 "chair (chair_1) and the chair (chair_2). It supports the mug (mug_1).")
-    assert node_sentence(g, "mug_1") == ("The mug (mug_1) is a carriable in the kitchen. "
-                                         "It is supported by the dining table (table_1).")
-    assert node_sentence(g, "door_1") == ("The door (door_1) is neither a carriable nor a "
+    # names in words; an id only beside a name two nodes share (the two chairs)
+    assert s == ("The dining table is a receptacle in the kitchen. It is near the "
+                 "chair (chair_1) and the chair (chair_2). It supports the mug.")
+    assert node_sentence(g, "mug_1") == ("The mug is a carriable in the kitchen. "
+                                         "It is supported by the dining table.")
+    assert node_sentence(g, "door_1") == ("The door is neither a carriable nor a "
                                           "receptacle, not assigned to a room.")
+    assert node_sentence(g, "chair_1").startswith("The chair (chair_1) is a receptacle")
     assert "1 more" in node_sentence(g, "table_1", max_items=1)
+
+
+def test_sentences_name_every_convention_in_words():
+    """What a language model reads of a node, and the default's affordance shown by ``graph
+    show`` and the report: ``SideTable`` in ``LivingRoom`` is the side table in the living
+    room; two rooms of one category keep their ids."""
+    objs = [SceneObject(id="r_3", category="SideTable", room="lr", type="receptacle"),
+            SceneObject(id="m_1", category="AlarmClock", room="lr", type="carriable"),
+            SceneObject(id="c_1", category="childs_toy_01", room="kid", type="carriable")]
+    rels = [Relation(kind="on", source="m_1", target="r_3"),
+            Relation(kind="support", source="r_3", target="m_1")]
+    rooms = [Room(id="lr", category="LivingRoom"), Room(id="kid", category="childs_room"),
+             Room(id="kid2", category="childs_room")]
+    g = SceneGraph(name="t", rooms=rooms, objects=objs, relations=rels)
+    assert node_sentence(g, "r_3") == ("The side table is a receptacle in the living room. "
+                                       "It supports the alarm clock.")
+    assert node_sentence(g, "c_1") == "The childs toy is a carriable in the child's room (kid)."
 
 
 def test_xml_subgraph():

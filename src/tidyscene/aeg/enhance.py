@@ -39,7 +39,7 @@ from tidyscene.scene.model import (
     SceneGraph,
     SceneObject,
 )
-from tidyscene.scene.text import Sentences
+from tidyscene.scene.text import Sentences, in_words, room_words
 
 CONTEXTS = ("vanilla", "visual", "textual", "visual+textual", "full", "lazy")
 #: The fields each prompt asks for, as the templates number them.
@@ -122,7 +122,7 @@ def local_analysis(
                 name,
                 images=imgs,
                 sentence=sentences[o.id],
-                name=o.name,
+                name=in_words(o.category),
                 image_note=IMAGE_NOTE if imgs else "",
             )
             prompts.append((o, pid, msgs))
@@ -140,7 +140,7 @@ def local_analysis(
         for (o, pid, _), (vals, reply) in zip(prompts, answers, strict=True):
             if vals[0] is _RAW:
                 unreadable += 1
-                o.affordance = Affordance(geometry=vals[1], fine_category=o.name)
+                o.affordance = Affordance(geometry=vals[1], fine_category=in_words(o.category))
             elif o.type == "carriable":
                 o.affordance = Affordance(geometry=vals[0], fine_category=vals[1])
             else:
@@ -207,7 +207,8 @@ def analyse_lazily(
         )
     elif todo:
         for o in todo:  # no text model: the templated sentence, marked as such in meta
-            o.affordance = Affordance(geometry=sentences[o.id], fine_category=o.name)
+            o.affordance = Affordance(geometry=sentences[o.id],
+                                      fine_category=in_words(o.category))
         meta["affordances"] = f"templates only ({lm.backend} cannot generate text)"
     done += [o.id for o in todo]
     meta["lazy"] = done
@@ -250,7 +251,8 @@ def enhance(
         return g
     if not lm.can_generate:
         for o in g.objects:
-            o.affordance = Affordance(geometry=sentences[o.id], fine_category=o.name)
+            o.affordance = Affordance(geometry=sentences[o.id],
+                                      fine_category=in_words(o.category))
         meta["affordances"] = f"templates only ({lm.backend} cannot generate text)"
         g.meta["aeg"] = meta
         return g
@@ -261,7 +263,8 @@ def enhance(
     if use_image and not lm.supports_images:
         meta["images"] = f"not used: the {lm.backend} backend takes no images"
     # visual-only: the picture (if any) and the category, not the scene-graph sentence
-    shown = sentences if use_text else {o.id: f"A {o.name}." for o in g.objects}
+    # ("The milk.", not "A milk.": no article to get wrong for a mass noun or a plural)
+    shown = sentences if use_text else {o.id: f"The {in_words(o.category)}." for o in g.objects}
     unreadable = local_analysis(g, lm, g.objects, shown, images=use_image, progress=progress)
     meta["unreadable_replies"] = {"local": unreadable}
 
@@ -293,7 +296,7 @@ def _name_areas(g: SceneGraph, lm: LanguageModel, use_image: bool, progress: boo
     for a in g.areas:
         members = [index[m] for m in a.members if m in index]
         lines = [
-            f"- {m.name}"
+            f"- {in_words(m.category)}"
             + (
                 f" ({m.affordance.fine_category})"
                 if m.affordance and m.affordance.fine_category
@@ -306,7 +309,7 @@ def _name_areas(g: SceneGraph, lm: LanguageModel, use_image: bool, progress: boo
         pid, msgs = templates.render(
             "area",
             images=imgs,
-            room=(room.category if room else a.room).replace("_", " "),
+            room=room_words(room.category if room else a.room),
             members="\n".join(lines) or "- (nothing)",
             image_note=IMAGE_NOTE if imgs else "",
         )
@@ -355,10 +358,11 @@ def _semantic_edges(g: SceneGraph, lm: LanguageModel, hosts: list, sentences: di
         room = g.room_index().get(o.room) if o.room else None
         pid, msgs = templates.render(
             "semantic_edges",
-            room=(room.category if room else NO_ROOM).replace("_", " "),
-            objects="\n".join(f"{x.id}: {x.name}" for x in others) or "(no other objects)",
+            room=room_words(room.category if room else NO_ROOM),
+            objects="\n".join(f"{x.id}: {in_words(x.category)}" for x in others)
+            or "(no other objects)",
             subject_id=o.id,
-            name=o.name,
+            name=in_words(o.category),
             affordance=o.affordance.text() if o.affordance else sentences[o.id],
             max_related=max_related,
         )
@@ -406,12 +410,13 @@ def _update_affordances(g: SceneGraph, lm: LanguageModel, hosts: list,
     upd_prompts = []
     for o in hosts:
         room = g.room_index().get(o.room) if o.room else None
-        rel_lines = [f"- {index[t].name} ({t}): {txt}" for t, txt in related.get(o.id, [])]
+        rel_lines = [f"- {in_words(index[t].category)} ({t}): {txt}"
+                     for t, txt in related.get(o.id, [])]
         pid, msgs = templates.render(
             "affordance_update",
-            room=(room.category if room else NO_ROOM).replace("_", " "),
+            room=room_words(room.category if room else NO_ROOM),
             context=room_ctx.get(o.room) or "- (no areas)",
-            name=o.name,
+            name=in_words(o.category),
             subject_id=o.id,
             affordance=o.affordance.text() if o.affordance else sentences[o.id],
             relations="\n".join(rel_lines) or "- (none)",

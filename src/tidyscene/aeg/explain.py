@@ -34,8 +34,11 @@ from tidyscene.blas import one_blas_thread
 from tidyscene.judging import AsksAModel, Judge, JudgeRequest, KnowsPlaces, ScoresPlacements
 from tidyscene.scene.model import NO_ROOM, Affordance, SceneGraph, SceneObject
 from tidyscene.scene.text import in_words, room_words
+from tidyscene.scene.text import reads_plural as _plural
 
-_ID = re.compile(r"\b[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*_\d+\b")
+#: a scene id: words joined by underscores (a word may have a hyphen: ``set-top_box_1``), a
+#: number last
+_ID = re.compile(r"(?<![\w-])[A-Za-z][A-Za-z0-9-]*(?:_[A-Za-z0-9-]+)*_\d+\b")
 _FILLER = {"no", "top", "with", "of", "the", "and", "a", "an", "for", "in", "on"}
 #: words of choosing that carry no reason ("the best place for the mug is the cupboard")
 _CHOOSING = {
@@ -96,7 +99,7 @@ def check_text(
     if text is None or not text.strip():
         return ["empty"]
     problems = []
-    if echoes_prompt(text, fills):
+    if echoes_prompt(text, fills) or any(echoes_prompt(text, f) for f in _worded(fills)):
         problems.append("echoes the prompt")
     ghosts = [i for i in named_ids(text) if i not in scene_ids]
     if ghosts:
@@ -115,6 +118,20 @@ def check_text(
         if len(rest) < 3:
             problems.append("gives no reason")
     return problems
+
+
+#: the template fields that carry a node's name
+_NAME_FIELDS = ("name", "subject_name")
+
+
+def _worded(fills: dict[str, str] | None) -> list[dict[str, str]]:
+    """``fills`` with the names in words, where that differs: the enhancement's and the
+    decision's prompts name a node in words (``SideTable`` -> side table), the scorer's as
+    spelled, so an echo of either is found."""
+    if not fills:
+        return []
+    alt = {k: in_words(v) if k in _NAME_FIELDS else v for k, v in fills.items()}
+    return [alt] if alt != fills else []
 
 
 def check_analysis(text: str | None, g: SceneGraph, obj: SceneObject, target: SceneObject,
@@ -152,28 +169,10 @@ def check_affordance(a: Affordance, o: SceneObject, ids: set[str]) -> list[str]:
 
 # ---------------------------------------------------------------------------- grounding
 
-#: endings of last words that end in "s" and are one thing (a glass, a bus, tennis) ...
-_SINGULAR_S = ("ss", "us", "is")
-#: ... and such words with another ending ("peas", "keys", "pajamas", "avocados" are many)
-_SINGULAR_WORDS = frozenset({"atlas", "alias", "bias", "canvas", "gas", "lens", "news",
-                             "series", "species", "chaos", "cosmos", "kudos", "asbestos"})
-
-
 def said(o: SceneObject) -> str:
     """How every text here names a node: its category in words (``SideTable`` -> side table;
     :func:`~tidyscene.scene.text.in_words`, the one rule of every text shown)."""
     return in_words(o.category)
-
-
-def _plural(name: str) -> bool:
-    """Whether a category name reads as plural ("herring fillets", "scissors"; not "chest of
-    drawers", whose head is the chest), so a sentence about it takes "go", not "goes"."""
-    ws = name.strip().lower().split()
-    if "of" in ws[1:]:
-        ws = ws[: ws.index("of", 1)]
-    last = ws[-1] if ws else ""
-    return (len(last) > 3 and last.endswith("s") and not last.endswith(_SINGULAR_S)
-            and last not in _SINGULAR_WORDS)
 
 
 def _verb(name: str, singular: str, plural: str) -> str:

@@ -71,7 +71,7 @@ from tidyscene.llm.cache import stage
 from tidyscene.prefs.judge import pins
 from tidyscene.prompts import templates
 from tidyscene.scene.model import NO_ROOM, Provenance, SceneGraph, SceneObject
-from tidyscene.scene.text import in_words
+from tidyscene.scene.text import in_words, room_words
 
 #: places of the judge's order the safe-move rules read first (the prefix grows 4x while it
 #: holds fewer than top_k accepted places; :meth:`_Planning._eligible`)
@@ -595,16 +595,17 @@ def decision_messages(ctx: Context, subject, cands: list[str], task: str):
     lines = []
     for i, cid in enumerate(cands, 1):
         o = ctx.index[cid]
-        room = ctx.room_category(o).replace("_", " ")
+        room = room_words(ctx.room_category(o))
         extra = (" " + kept_sentence(kept[cid])) if cid in kept else ""
-        lines.append(f"{i}. {cid} (the {o.name} in the {room}): {ctx.text(cid)}{extra}")
+        lines.append(f"{i}. {cid} (the {in_words(o.category)} in the {room}): "
+                     f"{ctx.text(cid)}{extra}")
     subject_text = ctx.text(subject.id)
     if ctx.g.preferences.rules:
         subject_text += "\n\n" + rules_block(ctx.g.preferences.rules)
     return templates.render(
         "decide",
         task=task,
-        subject_name=subject.name,
+        subject_name=in_words(subject.category),
         subject_id=subject.id,
         subject_text=subject_text,
         candidates="\n".join(lines),

@@ -40,6 +40,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from tidyscene.scene.model import SceneGraph
+from tidyscene.scene.text import in_words, reads_plural, room_words
 
 #: the answer "leave it where it is" (the object belongs where it is)
 LEAVE = "leave"
@@ -97,7 +98,8 @@ class Question:
 
     def text(self) -> str:
         """The question as a person reads it (the numbered options follow)."""
-        return (f"Where does the {self.name} ({self.object}) go? It is on the "
+        does = "do" if reads_plural(self.name) else "does"
+        return (f"Where {does} the {self.name} ({self.object}) go? It is on the "
                 f"{self.here_label} now. {self.why}")
 
     def lines(self) -> list[str]:
@@ -244,12 +246,15 @@ def worth(o: Open, params: AskParams) -> float:
 
 
 def label(g: SceneGraph, rid: str | None) -> str:
-    """``bottom cabinet in the kitchen`` (a receptacle and its room) or ``floor``."""
+    """``bottom cabinet in the kitchen`` (a receptacle and its room, in words as every text
+    shown: ``SideTable`` in ``LivingRoom`` is the side table in the living room) or
+    ``floor``."""
     if rid is None:
         return "floor"
     o = g.obj(rid)
     room = g.room_index().get(o.room) if o.room else None
-    return f"{o.name} in the {room.category.replace('_', ' ')}" if room else o.name
+    name = in_words(o.category)
+    return f"{name} in the {room_words(room.category)}" if room else name
 
 
 def pinned(g: SceneGraph) -> set[str]:
@@ -446,7 +451,8 @@ def question(g: SceneGraph, ranked: Ranked, judge, params: AskParams, task: str)
     from tidyscene.prefs.store import object_words
 
     return Question(
-        object=o.object, name=object_words(g, o.object), here=here, here_label=label(g, here),
+        object=o.object, name=in_words(object_words(g, o.object)), here=here,
+        here_label=label(g, here),
         kind=o.kind, why=o.why, options=tuple(opts), value=ranked.value, unsure=o.u,
         settles=ranked.settles,
     )

@@ -33,7 +33,8 @@ def matches(g: SceneGraph, text: str) -> list[str]:
         return [text.strip()]
     out = []
     for r in g.receptacles:
-        words = set(re.split(r"[\s_\-]+", f"{r.id} {label(g, r.id)}".lower()))
+        # the id, the name as the scene spells it, and the words the questions show
+        words = set(re.split(r"[\s_\-]+", f"{r.id} {r.name} {label(g, r.id)}".lower()))
         if all(w in words for w in want):
             out.append(r.id)
     return out

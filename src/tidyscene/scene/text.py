@@ -17,10 +17,6 @@ from tidyscene.scene.model import SceneGraph, SceneObject, a_kind
 _KIND_TAG = {"near": "near", "on": "on", "support": "supports", "semantic": "related"}
 
 
-def _spaced(s: str) -> str:
-    return s.replace("_", " ")
-
-
 #: room words whose snake_case spelling drops an apostrophe (texts shown to people restore it)
 _POSSESSIVE = {"childs": "child's", "childrens": "children's", "kids": "kids'", "mens": "men's",
                "womens": "women's", "guests": "guests'"}
@@ -53,26 +49,37 @@ def in_words(name: str) -> str:
 
 def room_words(category: str) -> str:
     """A room category in words for people (:func:`in_words`): ``childs_room`` -> ``child's
-    room``, ``LivingRoom`` -> ``living room`` (prompts keep :func:`room_phrase`'s plain
-    spacing, which their caches key on)."""
+    room``, ``LivingRoom`` -> ``living room``."""
     return " ".join(_POSSESSIVE.get(w, w) for w in in_words(category).split())
 
 
-def room_phrase(g: SceneGraph, room_id: str | None) -> str | None:
-    """``'the living room'``; with the id when two rooms share a category."""
-    if room_id is None:
-        return None
-    rooms = g.room_index()
-    room = rooms.get(room_id)
-    if room is None:
-        return f"the {_spaced(room_id)}"
-    twins = sum(1 for r in g.rooms if r.category == room.category)
-    return f"the {_spaced(room.category)}" + (f" ({room.id})" if twins > 1 else "")
+#: endings of last words that end in "s" and are one thing (a glass, a bus, tennis) ...
+_SINGULAR_S = ("ss", "us", "is")
+#: ... and such words with another ending ("peas", "keys", "pajamas", "avocados" are many)
+_SINGULAR_WORDS = frozenset({"atlas", "alias", "bias", "canvas", "gas", "lens", "news",
+                             "series", "species", "chaos", "cosmos", "kudos", "asbestos"})
 
 
-def object_phrase(o: SceneObject) -> str:
-    """``'the coffee table (coffee_table_27_0)'``: readable, and the id the model must echo."""
-    return f"the {o.name} ({o.id})"
+#: a sense in brackets (LVIS: ``iron_(for_clothing)``, ``clippers (for plants)``)
+_SENSE = re.compile(r"\([^()]*\)")
+
+
+def reads_plural(name: str) -> bool:
+    """Whether a category name reads as plural ("herring fillets", "scissors"; not "chest of
+    drawers", whose head is the chest; a sense in brackets aside: "clippers (for plants)"), so a
+    sentence about it takes "go", not "goes"."""
+    ws = _SENSE.sub(" ", name).strip().lower().split()
+    if "of" in ws[1:]:
+        ws = ws[: ws.index("of", 1)]
+    last = ws[-1] if ws else ""
+    return (len(last) > 3 and last.endswith("s") and not last.endswith(_SINGULAR_S)
+            and last not in _SINGULAR_WORDS)
+
+
+def object_phrase(o: SceneObject, twin: bool = True) -> str:
+    """``'the coffee table (coffee_table_27_0)'``: the name in words, and the id where another
+    node of the scene has the same name (``twin``), so a reader can tell the two apart."""
+    return f"the {in_words(o.category)}" + (f" ({o.id})" if twin else "")
 
 
 class Sentences:
@@ -81,6 +88,11 @@ class Sentences:
     One sentence reads the node's room and its near / on / support edges; finding those by
     scanning the graph for every node made sentences for a whole house quadratic (a 10k-object
     house spent most of its enhancement there). Build one per graph state and reuse it.
+
+    Names are in words (:func:`in_words`, rooms :func:`room_words`), as every text shown to
+    people: the sentence is what a language model reads of a node, and without a model it is
+    the node's affordance, shown by ``graph show`` and the report. An id follows a name only
+    where two nodes share that name (or two rooms their category): it tells them apart.
     """
 
     def __init__(self, g: SceneGraph):
@@ -90,6 +102,11 @@ class Sentences:
         self.twins: dict[str, int] = {}
         for r in g.rooms:
             self.twins[r.category] = self.twins.get(r.category, 0) + 1
+        named: dict[str, int] = {}
+        for o in g.objects:
+            w = in_words(o.category)
+            named[w] = named.get(w, 0) + 1
+        self.shared = {w for w, n in named.items() if n > 1}
         self.edges: dict[tuple[str, str], list[str]] = {}
         for r in g.relations:
             self.edges.setdefault((r.kind, r.source), []).append(r.target)
@@ -99,15 +116,20 @@ class Sentences:
             return None
         room = self.rooms.get(room_id)
         if room is None:
-            return f"the {_spaced(room_id)}"
+            return f"the {room_words(room_id)}"
         twins = self.twins.get(room.category, 0)
-        return f"the {_spaced(room.category)}" + (f" ({room.id})" if twins > 1 else "")
+        return f"the {room_words(room.category)}" + (f" ({room.id})" if twins > 1 else "")
+
+    def phrase(self, o: SceneObject) -> str:
+        """``the side table``, or ``the chair (chair_2)`` where two nodes are chairs."""
+        return object_phrase(o, in_words(o.category) in self.shared)
 
     def __call__(self, oid: str, max_items: int | None = None) -> str:
         idx = self.idx
         o = idx[oid]
         room = self.room_phrase(o.room)
-        parts = [f"The {o.name} ({o.id}) is {a_kind(o.type)}"
+        me = self.phrase(o)
+        parts = [f"{me[0].upper()}{me[1:]} is {a_kind(o.type)}"
                  + (f" in {room}." if room else ", not assigned to a room.")]
 
         def listed(kind: str) -> list[str]:
@@ -116,7 +138,7 @@ class Sentences:
             if max_items is not None and len(ts) > max_items:
                 more = len(ts) - max_items
                 ts = ts[:max_items]
-            words = [object_phrase(idx[t]) for t in ts]
+            words = [self.phrase(idx[t]) for t in ts]
             if more:
                 words.append(f"{more} more")
             return words
