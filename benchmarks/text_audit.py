@@ -1,7 +1,7 @@
 """Audit of every text shown or read about the seen naming sets' houses: how many texts are false or
 unreadable, per set and kind.
 
-Each seen set's house (``prior.check.NAMING_SETS``) is laid out as a scene
+Each seen naming set's house (``explain_checks.SEEN_SETS``) is laid out as a scene
 (:func:`tidyscene.prior.check.house_scene`) and tidied with a profile (the default ``prior``,
 or e.g. ``embedded`` with ``--fast``: SmolLM2 writes), then every text is checked:
 
@@ -20,8 +20,8 @@ or e.g. ``embedded`` with ``--fast``: SmolLM2 writes), then every text is checke
     PYTHONPATH=src python benchmarks/text_audit.py [--sets a,b] [--llm embedded --fast]
         [--show 5]
 
-Exit 1 when any fault is found. The held-out sets being written (not in ``NAMING_SETS``) are
-never read.
+Exit 1 when any fault is found. By default every seen set (``explain_checks.SEEN_SETS``); the
+sets written blind are read only when named.
 """
 
 from __future__ import annotations
@@ -116,6 +116,8 @@ def audit(name: str, profile, settings, tmp: Path) -> dict[str, list[tuple[str, 
 
 
 def main() -> None:
+    from explain_checks import SEEN_SETS
+
     from tidyscene.aeg.profiles import resolve_profile
     from tidyscene.aeg.settings import Settings, configure
     from tidyscene.prior.check import NAMING_SETS
@@ -128,7 +130,11 @@ def main() -> None:
     ap.add_argument("--replaced", action="store_true",
                     help="also show what the text checks replaced, and why")
     args = ap.parse_args()
-    sets = args.sets.split(",") if args.sets else list(NAMING_SETS)
+    sets = args.sets.split(",") if args.sets else list(SEEN_SETS)
+    unknown = [s for s in sets if s not in NAMING_SETS]
+    if unknown:
+        raise SystemExit(f"--sets: no naming set {', '.join(unknown)} "
+                         f"(known: {', '.join(NAMING_SETS)})")
     preset = "fast" if args.fast else "full"
     profile = resolve_profile(args.llm, preset=preset, progress=False)
     _, settings = configure(preset) if args.fast else (None, Settings())

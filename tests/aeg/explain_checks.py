@@ -23,6 +23,11 @@ from tidyscene.aeg.safety import SAFE_MARGIN, TARGET_BAR
 from tidyscene.scene.text import in_words, room_words
 
 BEST = "the judge's best place for"
+#: the naming sets whose houses the text checks read: every seen set. The sets written blind
+#: (``plain7``, ``mixed7``) are left out until their one run is done and reported.
+SEEN_SETS = ("camelcase", "freetext", "scannet", "snake_case", "replicacad", "mixed", "mixed2",
+             "mixed3", "mixed4", "mixed5", "mixed6", "plain2", "plain3", "plain4", "plain5",
+             "plain6")
 
 
 def said(o) -> str:
@@ -144,6 +149,82 @@ def naming_problems(plan, m) -> list[str]:
     return problems
 
 
+def raw_names(text: str, g) -> list[str]:
+    """Names of ``g`` that ``text`` shows as the scene spells them (``SideTable``,
+    ``kitchenCupboard 01``), not in words."""
+    out = []
+    for o in g.objects:
+        for raw in dict.fromkeys((o.category, o.name)):
+            if raw != said(o) and re.search(rf"(?<![\w/]){re.escape(raw)}(?![\w/])", text):
+                out.append(raw)
+    return list(dict.fromkeys(out))
+
+
+def without_ids(text: str, ids: set[str]) -> str:
+    """``text`` without the scene ids it shows beside names on purpose (the tables, the
+    questions): "(side_table_0)", or a bare id word."""
+    text = re.sub(r"\(([^()\s]+)\)", lambda m: "" if m.group(1) in ids else m.group(), text)
+    return " ".join(w for w in text.split(" ") if w.strip("(),.;:") not in ids)
+
+
+def text_problems(text: str, g, *, ids_ok: bool = False) -> list[str]:
+    """What one text of ``g`` shows that is not in words or not in the scene: identifiers,
+    raw names, and "the X in the Y" that is no receptacle X of a room Y (``ids_ok``: ids
+    beside the names are meant)."""
+    ids = {o.id for o in g.objects} | {r.id for r in g.rooms}
+    plain = without_ids(text, ids) if ids_ok else text
+    places = scene_places(g)
+    out = [f"identifier {w!r}" for w in identifiers(plain, shown_names(g))]
+    out += [f"raw name {n!r}" for n in raw_names(plain, g)]
+    for thing, room in places_named(plain, {r for _, r in places}):
+        if (thing, room) not in places:
+            out.append(f"names the {thing} in the {room}, not in the scene")
+    return out
+
+
+AFFORDANCE_FIELDS = ("geometry", "relationship", "usage", "fine_category", "updated")
+
+
+def affordance_problems(g) -> dict[str, list[str]]:
+    """``node.field -> problems`` of every affordance of ``g`` (what ``graph show``, the report
+    and a language-model judge read): in words, true places, and an id only beside a name
+    another node shares."""
+    from collections import Counter
+
+    count = Counter(said(o) for o in g.objects)
+    out = {}
+    for o in g.objects:
+        for f in AFFORDANCE_FIELDS:
+            v = getattr(o.affordance, f, None) if o.affordance is not None else None
+            if not v:
+                continue
+            problems = text_problems(v, g, ids_ok=True)
+            problems += [f"the id of the one {said(x)} ({x.id})" for x in g.objects
+                         if f"({x.id})" in v and count[said(x)] == 1]
+            if problems:
+                out[f"{o.id}.{f}"] = problems
+    return out
+
+
+_DOES = re.compile(r"^Where (does|do) the ")
+
+
+def question_problems(q, g) -> list[str]:
+    """What a question of ``tidy --ask`` (``ask.questions.Question``) says that is not in
+    words or not in the scene, and its verb against its object's name."""
+    from tidyscene.scene.text import reads_plural
+
+    problems = [p for line in q.lines() for p in text_problems(line, g, ids_ok=True)]
+    m = _DOES.match(q.text())
+    if m is None or not q.text().startswith(f"Where {m.group(1)} the {q.name} ("):
+        problems.append(f"not a question of the {q.name}: {q.text()[:60]!r}")
+    elif (m.group(1) == "do") != reads_plural(q.name):
+        problems.append(f"'where {m.group(1)}' the {q.name}")
+    if ".." in q.text():
+        problems.append("two full stops")
+    return list(dict.fromkeys(problems))
+
+
 def other_problems(plan) -> list[str]:
     """The plan's other texts -- the reasons for leaving flagged things in place, the detection
     analyses -- must be readable, and every place they name as "the X in the Y" a place of the
@@ -161,4 +242,5 @@ def other_problems(plan) -> list[str]:
     return problems
 
 
-__all__ = ["BEST", "PASSED", "naming_problems", "other_problems", "reason_problems"]
+__all__ = ["BEST", "PASSED", "SEEN_SETS", "affordance_problems", "naming_problems",
+           "other_problems", "question_problems", "reason_problems", "text_problems"]

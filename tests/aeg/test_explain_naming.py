@@ -1,4 +1,4 @@
-"""What the default ``tidy`` says about houses named in every convention of the design naming
+"""What the default ``tidy`` says about houses named in every convention of the seen naming
 sets is true of the house and reads as words.
 
 Each set's house is laid out as a scene (:func:`tidyscene.prior.check.house_scene`: every
@@ -6,15 +6,24 @@ object on a receptacle that is not one of its places) and tidied as ``make demo`
 move's analysis must state the reason that chose it (the val audit's checks) and say only true,
 readable things of the scene (``explain_checks.naming_problems``); the reasons for leaving
 flagged things in place and the detection analyses must name only places of the scene, in
-words; the terminal's moves table and the
-report name things in the same words as the texts. The held-out ``plain4`` and ``mixed4`` are
-left out: their one look is kept for the judge's final check.
+words; the terminal's moves table and the report name things in the same words as the texts;
+the AEG's affordances (the templated sentences: what ``graph show``, the report and a language
+model read) name things in words, an id only beside a name two nodes share; and the question
+``tidy --ask`` would put about every open object names its places in words and truly. Every
+seen set is read (``explain_checks.SEEN_SETS``); the sets written blind are not.
 """
 
 from __future__ import annotations
 
 import pytest
-from explain_checks import naming_problems, other_problems, reason_problems
+from explain_checks import (
+    SEEN_SETS,
+    affordance_problems,
+    naming_problems,
+    other_problems,
+    question_problems,
+    reason_problems,
+)
 
 from tidyscene.aeg.pipeline import tidy
 from tidyscene.aeg.profiles import resolve_profile
@@ -24,8 +33,6 @@ from tidyscene.scene.text import in_words
 
 pytestmark = [pytest.mark.model, pytest.mark.slow, pytest.mark.timeout(1800)]
 
-DESIGN_SETS = ("camelcase", "freetext", "scannet", "snake_case", "replicacad", "mixed",
-               "mixed2", "mixed3", "plain2", "plain3")
 
 
 @pytest.fixture(scope="module")
@@ -33,14 +40,14 @@ def profile():
     return resolve_profile("prior")
 
 
-@pytest.fixture(scope="module", params=DESIGN_SETS)
+@pytest.fixture(scope="module", params=SEEN_SETS)
 def planned(request, profile):
     g = house_scene(load_check(NAMING_SETS[request.param]).houses[0])
-    return request.param, tidy(g, profile, Settings(), progress=False)
+    return request.param, g, tidy(g, profile, Settings(), progress=False)
 
 
 def test_every_move_of_a_naming_set_house_says_true_readable_things(planned, profile):
-    name, plan = planned
+    name, _, plan = planned
     assert len(plan.moves) >= 20, name  # the house was laid out wrong: too little to check
     bad = {}
     for m in plan.moves:
@@ -59,7 +66,7 @@ def test_the_moves_table_and_the_report_name_things_as_the_texts_do(planned):
     from tidyscene.cli.method import _moves_table
     from tidyscene.viz.report import render_report
 
-    name, plan = planned
+    name, _, plan = planned
     idx = plan.aeg.index()
     console = Console(width=400, record=True)
     console.print(_moves_table(plan.moves, plan.aeg))
@@ -72,3 +79,25 @@ def test_the_moves_table_and_the_report_name_things_as_the_texts_do(planned):
             # the report's moves table: the name in words, then the id
             assert f"{html.escape(words)}</b><br><span class=id>{oid}" in page or \
                 f"<td>{html.escape(words)}<br><span class=id>{oid}" in page, (name, oid)
+
+
+def test_the_aeg_names_things_in_words_and_ids_only_where_names_are_shared(planned):
+    name, _, plan = planned
+    assert sum(o.affordance is not None for o in plan.aeg.objects) == len(plan.aeg.objects)
+    bad = affordance_problems(plan.aeg)
+    assert not bad, (name, dict(list(bad.items())[:3]))
+
+
+def test_the_question_about_every_open_object_names_true_places_in_words(planned, profile):
+    from tidyscene.ask.questions import AskParams, open_objects, question, rank_open
+
+    name, g, plan = planned
+    params = AskParams()
+    ranked = rank_open(g, open_objects(plan, g, params, profile.judge), params)
+    assert len(ranked) >= 5, name  # too few open objects: the check would say little
+    bad = {}
+    for r in ranked:
+        q = question(g, r, profile.judge, params, "tidy the house")
+        if problems := question_problems(q, g):
+            bad[q.object] = problems
+    assert not bad, (name, dict(list(bad.items())[:3]))
