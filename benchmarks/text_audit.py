@@ -94,7 +94,10 @@ def audit(name: str, profile, settings, tmp: Path) -> dict[str, list[tuple[str, 
     g = plan.aeg
     faults: dict[str, list[tuple[str, str]]] = defaultdict(list)
     for m in plan.moves:
-        problems = reason_problems(plan, m, profile.judge) + naming_problems(plan, m)
+        # the stated-reason check reads the default's reasons (the judge's best, the safe-move
+        # rules); a move the writer decided says "the writer's choice", or the writer's words
+        reason = reason_problems(plan, m, profile.judge) if m.decided_by != "writer" else []
+        problems = reason + naming_problems(plan, m)
         if problems:
             faults["move"].append((m.object, "; ".join(problems)))
     faults["other"] += [("-", p) for p in other_problems(plan)]
@@ -113,6 +116,21 @@ def audit(name: str, profile, settings, tmp: Path) -> dict[str, list[tuple[str, 
     faults["_replaced"] += [(k, "; ".join(v)) for k, v in
                             (g.meta.get("aeg") or {}).get("replaced_texts", {}).items()]
     return faults
+
+
+#: a problem's kind, for the summary: the first words the checks start it with
+_FAULT = re.compile(r"^(?:\w+: )?(identifier|raw name|names the|the id of the one|"
+                    r"'where do(?:es)?'|not a question|two full stops|says|shows|echoes|"
+                    r"does not name|no stated|stops|gives no|names ids)")
+
+
+def fault_kinds(problems: str) -> list[str]:
+    """The kinds of the problems of one text (joined by "; ")."""
+    out = []
+    for p in problems.split("; "):
+        m = _FAULT.match(p)
+        out.append(m.group(1).strip("'") if m else p[:30])
+    return list(dict.fromkeys(out))
 
 
 def main() -> None:
@@ -139,6 +157,7 @@ def main() -> None:
     profile = resolve_profile(args.llm, preset=preset, progress=False)
     _, settings = configure(preset) if args.fast else (None, Settings())
     total = Counter()
+    kinds = Counter()  # texts per (kind of text, kind of fault)
     print(f"{'set':12} {'moves':>5} " + " ".join(f"{k:>10}" for k in KINDS))
     with tempfile.TemporaryDirectory(prefix="text-audit-") as t:
         for name in sets:
@@ -149,12 +168,16 @@ def main() -> None:
                   flush=True)
             for k in KINDS:
                 total[k] += len(f[k])
+                for _, p in f[k]:
+                    kinds.update(f"{k}: {x}" for x in fault_kinds(p))
                 for oid, p in f[k][: args.show]:
                     print(f"    {k}: {oid}: {p}")
             if args.replaced:
                 for oid, p in replaced[: args.show + 1]:
                     print(f"    replaced: {oid}: {p}")
     print(f"{'total':12} {'':>5} " + " ".join(f"{total[k]:>10}" for k in KINDS))
+    for k, n in sorted(kinds.items()):
+        print(f"  texts with {k}: {n}")
     sys.exit(1 if sum(total.values()) else 0)
 
 

@@ -61,6 +61,36 @@ def test_an_echo_of_a_name_in_words_is_found():
     assert check_text(text, scene_ids=set(), fills={"name": "SideTable"}) == ["echoes the prompt"]
 
 
+def test_a_tautology_about_camelcase_names_gives_no_reason():
+    """SmolLM2's "The best receptacle for the remote control is the sofa in this house." names
+    the two things and says nothing more, however the scene spells them."""
+    text = "The best receptacle for the remote control is the sofa in this house."
+    got = check_text(text, scene_ids=set(), must_name=("RemoteControl", "Sofa"), reason=True)
+    assert got == ["gives no reason"]
+    got = check_text("The best receptacle for the tennis racket is shelving unit 1.",
+                     scene_ids=set(), must_name=("TennisRacket", "ShelvingUnit"), reason=True)
+    assert got == ["gives no reason"]
+
+
+def test_a_writer_saying_the_target_holds_what_it_does_not_is_caught():
+    from tidyscene.scene.model import Relation, Room, SceneGraph, SceneObject
+
+    g = SceneGraph(name="t", rooms=[Room(id="b", category="Bedroom")], objects=[
+        SceneObject(id="c_1", category="Closet", room="b", type="receptacle"),
+        SceneObject(id="h_1", category="GardenHose", room="b", type="carriable"),
+        SceneObject(id="s_1", category="Sweater", room="b", type="carriable"),
+        SceneObject(id="k_1", category="Cardigan", room="b", type="carriable")],
+        relations=[Relation(kind="on", source="s_1", target="c_1")])
+    idx = g.index()
+    text = ("The closet is the best place for the cardigan: clothes are kept there. It supports "
+            "the garden hose and the sweater.")
+    assert check_analysis(text, g, idx["k_1"], idx["c_1"]) == [
+        "says the closet holds the garden hose; it does not"]
+    true = ("The closet is the best place for the cardigan: it holds the sweater, clothes too. "
+            "It holds the garden hose reel and the sweater vest.")  # not the garden hose
+    assert check_analysis(true, g, idx["k_1"], idx["c_1"]) == []
+
+
 def test_an_id_with_a_hyphen_is_read_whole():
     from tidyscene.aeg.explain import named_ids
 

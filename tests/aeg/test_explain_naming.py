@@ -29,7 +29,7 @@ from tidyscene.aeg.pipeline import tidy
 from tidyscene.aeg.profiles import resolve_profile
 from tidyscene.aeg.settings import Settings
 from tidyscene.prior.check import NAMING_SETS, house_scene, load_check
-from tidyscene.scene.text import in_words
+from tidyscene.scene.text import in_words, room_words
 
 pytestmark = [pytest.mark.model, pytest.mark.slow, pytest.mark.timeout(1800)]
 
@@ -79,6 +79,8 @@ def test_the_moves_table_and_the_report_name_things_as_the_texts_do(planned):
             # the report's moves table: the name in words, then the id
             assert f"{html.escape(words)}</b><br><span class=id>{oid}" in page or \
                 f"<td>{html.escape(words)}<br><span class=id>{oid}" in page, (name, oid)
+    for r in plan.aeg.rooms:  # the floor plan's room labels: "CHILD'S ROOM", "LIVING ROOM"
+        assert html.escape(room_words(r.category).upper()) in page, (name, r.category)
 
 
 def test_the_aeg_names_things_in_words_and_ids_only_where_names_are_shared(planned):

@@ -13,8 +13,10 @@ is therefore checked here:
 * **it names this object** (and for an analysis, the target receptacle): the category's phrase
   or its head noun;
 * **it ends at a sentence end** (fine-grained categories are phrases: exempt);
-* an analysis also **gives a reason**: some words beyond the two names and the words of
-  choosing ("best", "place", "put", ...).
+* an analysis also **gives a reason**: some words beyond the two names (as spelled and in
+  words) and the words of choosing ("best", "place", "put", ...);
+* and **says the target holds only what is on it**: a thing of the scene it says the target
+  supports or holds rests there.
 
 A text that fails is replaced by a grounded template: sentences built only from the graph and
 the judge -- the scores, the rooms, what the receptacle holds and is near, and what the judge
@@ -111,8 +113,9 @@ def check_text(
         problems.append("stops mid-sentence")
     if reason:
         named = set()
-        for cat in must_name:
-            named |= set(words(spaced(cat))) | _head_nouns(cat)
+        for cat in must_name:  # as spelled and in words: "RemoteControl" is "remote control"
+            named |= (set(words(spaced(cat))) | _head_nouns(cat) | set(words(in_words(cat)))
+                      | _head_nouns(in_words(cat).replace(" ", "_")))
         rest = [w for w in words(text) if w not in _CHOOSING and w not in named
                 and not w.isdigit()]
         if len(rest) < 3:
@@ -139,13 +142,34 @@ def check_analysis(text: str | None, g: SceneGraph, obj: SceneObject, target: Sc
     """Problems of a move's analysis: it must name the object and the target and say why."""
     if ids is None:
         ids = {o.id for o in g.objects} | {r.id for r in g.rooms} | {a.id for a in g.areas}
-    return check_text(
+    problems = check_text(
         text,
         scene_ids=ids,
         must_name=(obj.category, target.category),
         fills={"subject_name": obj.name, "name": obj.name, "subject_id": obj.id},
         reason=True,
     )
+    return problems + (_false_holds(text, g, target) if problems != ["empty"] else [])
+
+
+#: a claim of what a receptacle holds, to the sentence's end ("It supports the potato.")
+_HOLDS_CLAIM = re.compile(r"\b(?:supports|support|holds|hold)\b([^.]*)")
+
+
+def _false_holds(text: str, g: SceneGraph, target: SceneObject) -> list[str]:
+    """Things of the scene a text says the target holds that are not on it (a small writer
+    says "It supports the garden hose" of a closet that holds none)."""
+    claims = _HOLDS_CLAIM.findall(text or "")
+    if not claims:
+        return []
+    on = {r.source for r in g.relations if r.kind == "on" and r.target == target.id}
+    held = {in_words(o.category) for o in g.objects if o.id in on}
+    named = {in_words(o.category) for o in g.objects if o.type == "carriable"}
+    false = [n for n in sorted(named - held) for c in claims
+             # the whole item of a list: "the paper" is not "the paper towels"
+             if re.search(rf"\bthe {re.escape(n)}(?=\s*(?:,|\band\b|\bwhich\b|$))", c)]
+    return [f"says the {in_words(target.category)} holds the {n}; it does not"
+            for n in dict.fromkeys(false)]
 
 
 AFFORDANCE_FIELDS = ("geometry", "relationship", "usage", "fine_category", "updated")

@@ -23,7 +23,7 @@ import numpy as np
 
 from tidyscene.aeg.results import Move, Plan
 from tidyscene.scene.model import Box, SceneGraph, SceneObject
-from tidyscene.scene.text import in_words
+from tidyscene.scene.text import in_words, room_words
 
 #: Okabe & Ito (2008) colour-blind-safe palette.
 OKABE_ITO = {
@@ -311,7 +311,7 @@ def room_label(view: View, rid: str) -> str:
     if rid not in rooms:
         return rid
     r = rooms[rid]
-    name = pretty(r.category)
+    name = room_words(r.category)  # "child's room", as every text shown names a room
     # Two rooms of one category are told apart by id ("bedroom_1").
     same = [x for x in view.graph.rooms if x.category == r.category]
     return f"{name} ({rid})" if len(same) > 1 else name
