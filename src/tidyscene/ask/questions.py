@@ -358,20 +358,12 @@ PARTS = ("towers", "trained", "credit", "gate", "named")
 
 
 def name_reading(judge, category: str, house_rooms: tuple[str, ...]) -> dict[str, float] | None:
-    """How the judge's knowledge table read an object's name in a house with these rooms:
-    ``reading`` (the match's strength, 0 when none) and ``novel`` (1 when the house's names
-    are read by the wide matcher, not as the train houses'); None for a judge without one."""
-    model = getattr(judge, "model", None)
-    if model is None or not getattr(model, "uses_knowledge", False):
-        return None
-    from tidyscene.prior.reading import table
-
-    kn = table(model.knowledge_reading)
-    mine = kn.in_house(tuple(house_rooms))
-    m = mine.match(category)
-    wide = getattr(kn, "wide", None)
-    return {"reading": float(m.strength if m.entry is not None else 0.0),
-            "novel": float(wide is not None and mine is wide)}
+    """How the judge's knowledge table read an object's name in a house with these rooms
+    (:meth:`tidyscene.prior.judge.PriorJudge.name_reading`: ``reading``, the match's strength,
+    and ``novel``, read by the wide matcher); None for a judge without one. Asked of the judge,
+    so the question rule needs no import of the prior (which imports this package)."""
+    reads = getattr(judge, "name_reading", None)
+    return reads(category, tuple(house_rooms)) if callable(reads) else None
 
 
 def generalisation(g: SceneGraph, subjects: Sequence[str], about: str) -> dict[str, float]:

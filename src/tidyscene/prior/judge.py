@@ -403,6 +403,23 @@ class PriorJudge:
             return None
         return TablePlaces(kind=m.entry.kind, exact=m.how == "exact", places=m.entry.places)
 
+    def name_reading(self, category: str,
+                     house_rooms: tuple[str, ...] = ()) -> dict[str, float] | None:
+        """How the knowledge table reads an object's name in a house with these room
+        categories: ``reading`` (the match's strength, 0 when none) and ``novel`` (1 when the
+        house's names are read by the wide matcher, not as the train houses'); None without a
+        table. The question rule reads it (:func:`tidyscene.ask.questions.name_reading`)."""
+        if not self.model.uses_knowledge:
+            return None
+        from tidyscene.prior.reading import table
+
+        kn = table(self.model.knowledge_reading)
+        mine = kn.in_house(tuple(house_rooms))
+        m = mine.match(category)
+        wide = getattr(kn, "wide", None)
+        return {"reading": float(m.strength if m.entry is not None else 0.0),
+                "novel": float(wide is not None and mine is wide)}
+
     def table_credit(self, category: str, room_category: str, receptacle_category: str,
                      house_rooms: tuple[str, ...] = (),
                      house_places: frozenset[tuple[str, str]] = frozenset()) -> float:
