@@ -218,14 +218,19 @@ def calibration_source(name: str = AskParams.calibration, novel: bool = False) -
     return str(source)
 
 
+def reads_as_novel(o: Open, calibration: str = AskParams.calibration) -> bool:
+    """Whether ``o`` is read by the models of the weights ``calibration`` for a house named
+    otherwise than the train houses (where the weights have them): what the towers' and the
+    table's scores say of a move differs there."""
+    return bool(o.features()["novel"]) and "novel:unsure_fix" in load_calibration(calibration)
+
+
 def chances(o: Open, calibration: str = AskParams.calibration) -> tuple[float, float]:
     """``(p_fix, p_save)`` of asking about ``o`` (the weights ``calibration``); p_save is 0
     for an unsure object (it stays where it is: no move to save it from)."""
     models = load_calibration(calibration)
     f = o.features()
-    # a house named otherwise than the train houses has models of its own, where the weights
-    # have them: what the towers' and the table's scores say of a move differs there
-    at = "novel:" if f["novel"] and "novel:unsure_fix" in models else ""
+    at = "novel:" if reads_as_novel(o, calibration) else ""
 
     def p(name: str) -> float:
         coef, b, names = models[at + name]
@@ -320,14 +325,12 @@ def open_objects(plan, g: SceneGraph, params: AskParams, judge=None,
                          f"but the {label(g, rival)} scores {rs:.0f}, {gap}.")
             else:  # a clear lead: asked because moves like it are often wrong
                 fix, save = chances(o, params.calibration)
-                novel = bool(o.features()["novel"]) and "novel:unsure_fix" in load_calibration(
-                    params.calibration)
+                source = calibration_source(params.calibration,
+                                            reads_as_novel(o, params.calibration))
                 o.why = (f"The plan would move it to the {label(g, m.to)} (score {top:.0f}, "
                          f"{lead:.0f} points ahead of the {label(g, rival)}), but the "
-                         f"calibration on {calibration_source(params.calibration, novel)} "
-                         "puts the "
-                         f"chance that a move like it is wrong at about {100 * (fix + save):.0f}"
-                         " %.")
+                         f"calibration on {source} puts the chance that a move like it is "
+                         f"wrong at about {100 * (fix + save):.0f} %.")
             found[m.object] = o
             places[m.object] = m.to
     for o in found.values():
