@@ -66,6 +66,13 @@ def _singulars(word: str) -> list[str]:
     return out
 
 
+def _with_singulars(snake: str) -> tuple[str, ...]:
+    """``snake`` and the spellings with its last word singular (``wine_glasses`` ->
+    ``wine_glasses``, ``wine_glass``, ``wine_glasse``): the forms a spelling is looked up by."""
+    words = snake.split("_")
+    return (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1])))
+
+
 def _base(kind: str) -> str:
     """``kitchen_cabinet:lower`` -> ``kitchen_cabinet`` (an entry place may name a part)."""
     return kind.partition(":")[0]

@@ -153,6 +153,7 @@ from tidyscene.prior.entries import (
     _place,
     _singulars,
     _snake,
+    _with_singulars,
 )
 from tidyscene.prior.places import DECAY, GENERIC_KINDS, OTHER_ROOM, STAR, PlaceCredit
 from tidyscene.prior.texts import phrase
@@ -315,9 +316,7 @@ class Knowledge(TableLoading, PlaceCredit):
     def _exact(self, snake: str) -> str | None:
         if snake in self.names:
             return self.names[snake]
-        words = snake.split("_")
-        for s in _singulars(words[-1]):
-            cand = "_".join([*words[:-1], s])
+        for cand in _with_singulars(snake)[1:]:
             if cand in self.names:
                 return self.names[cand]
         flat = snake.replace("_", "")
@@ -458,13 +457,13 @@ class Knowledge(TableLoading, PlaceCredit):
         if self.matcher >= 3:
             # a room told apart (a guest room) reads the spellings as its room (a bedroom)
             at = (room, self.told_apart[room]) if room in self.told_apart else (room,)
-            for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
+            for cand in _with_singulars(snake):
                 by_room = self.rec_by_room.get(cand) or {}
                 if (r := next((r for r in at if r in by_room), None)) is not None:
                     return by_room[r], "alias"
             if snake in self.vocab_recs:
                 return self.vocab_recs[snake], "alias"
-        if (kind := self._spelled_kind(snake, words)) is not None:
+        if (kind := self._spelled_kind(snake)) is not None:
             return kind, "exact"
         if self._not_a_receptacle(words):
             return None, "not a receptacle"
@@ -490,10 +489,10 @@ class Knowledge(TableLoading, PlaceCredit):
         embedding, so telling which names a table spells costs no vectors. For matcher 1 it
         is not None exactly where :meth:`receptacle_match` says ``"exact"``."""
         snake = self.clean(category)
-        return self._spelled_kind(snake, snake.split("_")) if snake else None
+        return self._spelled_kind(snake) if snake else None
 
-    def _spelled_kind(self, snake: str, words: list[str]) -> str | None:
-        for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
+    def _spelled_kind(self, snake: str) -> str | None:
+        for cand in _with_singulars(snake):
             if cand in self.rec_kind:
                 return self.rec_kind[cand]
         return None
@@ -515,8 +514,7 @@ class Knowledge(TableLoading, PlaceCredit):
         kind = (self.names.get(snake) or self.vocab_names.get(snake) or self._exact(snake))
         if kind is not None:
             return kind
-        words = snake.split("_")
-        for cand in (snake, *("_".join([*words[:-1], s]) for s in _singulars(words[-1]))):
+        for cand in _with_singulars(snake):
             if cand in self.vocab_recs:
                 return self.vocab_recs[cand]
             if cand in self.rec_kind:
